@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(ridgeline VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(RIDGELINE_BUILD_TESTS "Build the test suite" ON)
+option(RIDGELINE_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+# Every dependency comes from Debian 12 packages (deploy/install-deps.sh).
+find_package(absl CONFIG REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings as errors on our own targets only; generated code gets warnings off.
+function(ridgeline_strict_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+endfunction()
+
+add_subdirectory(core)
+
+# The wire, server and client layers need gRPC, protobuf and Draco; core does not.
+find_package(Protobuf REQUIRED)
+find_package(gRPC CONFIG REQUIRED)
+find_package(draco CONFIG REQUIRED)
+add_subdirectory(proto)
+add_subdirectory(server)
+add_subdirectory(client)
+
+if(RIDGELINE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest CONFIG REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,91 @@
+#include "core/detect_options.h"
+
+#include <cmath>
+
+#include "absl/strings/str_cat.h"
+
+namespace ridgeline {
+namespace {
+
+absl::Status ValidateGroup(const char* group, double upper_deg,
+                           double lower_deg, double ratio) {
+  const std::string upper_name = absl::StrCat(group, "_upper_deg");
+  const std::string lower_name = absl::StrCat(group, "_lower_deg");
+  if (!std::isfinite(lower_deg) || lower_deg <= 0 || lower_deg >= 180) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        lower_name, " must be in (0, 180) degrees, got ", lower_deg));
+  }
+  if (!std::isfinite(upper_deg) || upper_deg <= 0 || upper_deg >= 180) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        upper_name, " must be in (0, 180) degrees, got ", upper_deg));
+  }
+  if (lower_deg > upper_deg) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(lower_name, " (", lower_deg, ") must not exceed ",
+                     upper_name, " (", upper_deg, ")"));
+  }
+  if (!std::isfinite(ratio) || ratio < 1) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(group, "_ratio must be a finite number >= 1, got ", ratio));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+DetectOptions DetectOptions::Paper() {
+  DetectOptions paper;
+  paper.face_angle_upper_deg = 40.0;
+  paper.face_angle_lower_deg = 5.0;
+  paper.face_angle_ratio = 4.0;
+  paper.angle_defect_upper_deg = 80.0;
+  paper.angle_defect_lower_deg = 20.0;
+  paper.angle_defect_ratio = 3.0;
+  paper.edge_angle_upper_deg = 80.0;
+  paper.edge_angle_lower_deg = 15.0;
+  paper.edge_angle_ratio = 2.0;
+  paper.short_length_edges = 6;
+  return paper;
+}
+
+bool operator==(const DetectOptions& a, const DetectOptions& b) {
+  return a.face_angle_upper_deg == b.face_angle_upper_deg &&
+         a.face_angle_lower_deg == b.face_angle_lower_deg &&
+         a.face_angle_ratio == b.face_angle_ratio &&
+         a.angle_defect_upper_deg == b.angle_defect_upper_deg &&
+         a.angle_defect_lower_deg == b.angle_defect_lower_deg &&
+         a.angle_defect_ratio == b.angle_defect_ratio &&
+         a.edge_angle_upper_deg == b.edge_angle_upper_deg &&
+         a.edge_angle_lower_deg == b.edge_angle_lower_deg &&
+         a.edge_angle_ratio == b.edge_angle_ratio &&
+         a.short_length_edges == b.short_length_edges;
+}
+
+absl::Status ValidateDetectOptions(const DetectOptions& options) {
+  if (auto s = ValidateGroup("face_angle", options.face_angle_upper_deg,
+                             options.face_angle_lower_deg,
+                             options.face_angle_ratio);
+      !s.ok()) {
+    return s;
+  }
+  if (auto s = ValidateGroup("angle_defect", options.angle_defect_upper_deg,
+                             options.angle_defect_lower_deg,
+                             options.angle_defect_ratio);
+      !s.ok()) {
+    return s;
+  }
+  if (auto s = ValidateGroup("edge_angle", options.edge_angle_upper_deg,
+                             options.edge_angle_lower_deg,
+                             options.edge_angle_ratio);
+      !s.ok()) {
+    return s;
+  }
+  if (options.short_length_edges < 0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("short_length_edges must be >= 0, got ",
+                     options.short_length_edges));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace ridgeline

@@ -1,0 +1,47 @@
+#ifndef RIDGELINE_CORE_DETECT_OPTIONS_H_
+#define RIDGELINE_CORE_DETECT_OPTIONS_H_
+
+#include "absl/status/status.h"
+
+namespace ridgeline {
+
+// The ten parameters of Jiao & Heath's url-thresholding (ALGORITHM.md,
+// "Parameters"). Angles are in degrees here because callers and the paper
+// think in degrees; the detector converts once. The defaults below are the
+// ones every request gets unless it sets a field; this struct is the one
+// place they live.
+//
+// TODO(core): where Ridgeline's defaults depart from the paper's, this
+// comment and README.md say which field and why; Paper() keeps the paper's.
+struct DetectOptions {
+  // Face angle A(e) between the two facet normals of an edge.
+  double face_angle_upper_deg = 40.0;  // theta_u: strong on its own.
+  double face_angle_lower_deg = 5.0;   // theta_l: strong relative to rivals.
+  double face_angle_ratio = 4.0;       // r: signal/noise among rivals, >= 1.
+
+  // Angle defect d(v) = b*pi - sum of facet angles at v.
+  double angle_defect_upper_deg = 80.0;
+  double angle_defect_lower_deg = 20.0;
+  double angle_defect_ratio = 3.0;
+
+  // Edge (turning) angle at a vertex inside a curve.
+  double edge_angle_upper_deg = 80.0;
+  double edge_angle_lower_deg = 15.0;
+  double edge_angle_ratio = 2.0;
+
+  // l: a subcurve with fewer than b*l edges may be short-false.
+  int short_length_edges = 6;
+
+  // The paper's values exactly, as a named preset.
+  static DetectOptions Paper();
+
+  friend bool operator==(const DetectOptions& a, const DetectOptions& b);
+};
+
+// OK, or InvalidArgument naming the first bad field and its value. Requires
+// 0 < lower <= upper < 180 in every group, ratio >= 1 (finite), length >= 0.
+absl::Status ValidateDetectOptions(const DetectOptions& options);
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_DETECT_OPTIONS_H_

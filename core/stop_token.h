@@ -1,0 +1,48 @@
+#ifndef RIDGELINE_CORE_STOP_TOKEN_H_
+#define RIDGELINE_CORE_STOP_TOKEN_H_
+
+#include <atomic>
+
+#include "absl/status/status.h"
+#include "absl/time/clock.h"
+#include "absl/time/time.h"
+
+namespace ridgeline {
+
+// Lets another thread (the server, on client cancel or deadline) stop a
+// running detection. The core calls Check() between stages and every few
+// thousand iterations of its long loops; Check() is a relaxed atomic load plus
+// a clock read only when a deadline is set, so it is cheap to call often.
+// Thread-safe.
+class StopToken {
+ public:
+  StopToken() = default;
+  explicit StopToken(absl::Time deadline) : deadline_(deadline) {}
+
+  // Asks the detection to stop at its next check; Check() then returns
+  // Cancelled.
+  void RequestStop() { stop_requested_.store(true, std::memory_order_relaxed); }
+  bool stop_requested() const {
+    return stop_requested_.load(std::memory_order_relaxed);
+  }
+
+  absl::Time deadline() const { return deadline_; }
+
+  // OK while the work may go on; Cancelled once RequestStop() was called;
+  // DeadlineExceeded once the deadline has passed.
+  absl::Status Check() const {
+    if (stop_requested()) return absl::CancelledError("detection cancelled");
+    if (deadline_ != absl::InfiniteFuture() && absl::Now() >= deadline_) {
+      return absl::DeadlineExceededError("detection passed its deadline");
+    }
+    return absl::OkStatus();
+  }
+
+ private:
+  std::atomic<bool> stop_requested_{false};
+  absl::Time deadline_ = absl::InfiniteFuture();
+};
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_STOP_TOKEN_H_

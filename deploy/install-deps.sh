@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package Ridgeline's build, tests, benchmarks and
+# Docker build stage need. Idempotent and non-interactive; run as root.
+# This is the one package list: the README, CI and the Dockerfile all call it.
+set -euo pipefail
+
+packages=(
+  # Toolchain.
+  cmake g++ make pkg-config ca-certificates
+  # gRPC, protobuf and their code generators (C++ and Python).
+  libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
+  grpc-proto
+  # Core libraries.
+  libabsl-dev libopenmesh-dev
+  # Mesh transport: the library and Debian's own encoder/decoder tools,
+  # which the tests use as an independent Draco producer.
+  libdraco-dev draco
+  # Tests and benchmarks.
+  libgtest-dev libgmock-dev googletest libbenchmark-dev
+  # The second, independent client in the tests (run with /usr/bin/python3).
+  python3 python3-grpcio python3-protobuf
+  # Used by the README's run command to find a free loopback port.
+  iproute2
+)
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps.sh: run as root (it calls apt-get)" >&2
+  exit 1
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
+    missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps.sh: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "install-deps.sh: installed ${#missing[@]} packages"

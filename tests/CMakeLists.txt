@@ -1,0 +1,21 @@
+# Test binaries, one per stage or component, each registered with CTest.
+# Tests never read ../shared: data they need is in tests/data (with its
+# attribution) or built in code by tests/fixtures.
+
+# ridgeline_add_test(NAME SOURCES a.cc b.cc LIBS lib1 lib2 [PROPERTIES ...])
+function(ridgeline_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    RIDGELINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+    RIDGELINE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  ridgeline_strict_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${ARG_PROPERTIES})
+endfunction()
+
+foreach(area fixtures core service)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+ridgeline_add_test(detect_options_test SOURCES detect_options_test.cc LIBS ridgeline_core)
