@@ -19,8 +19,8 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # The second, independent client in the tests (run with /usr/bin/python3).
   python3 python3-grpcio python3-protobuf
-  # Used by the README's run command to find a free loopback port.
-  iproute2
+  # Certificates for the TLS and mTLS tests.
+  openssl
 )
 
 if [ "$(id -u)" -ne 0 ]; then

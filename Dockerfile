@@ -1,0 +1,29 @@
+# Ridgeline server image.
+#   docker build -t ridgeline .
+#   docker run --rm -p 50051:50051 ridgeline
+# Build stage: the same install script and build as CI.
+FROM debian:bookworm AS build
+WORKDIR /src
+COPY deploy/install-deps.sh deploy/install-deps.sh
+RUN bash deploy/install-deps.sh && rm -rf /var/lib/apt/lists/*
+COPY . .
+RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release \
+      -DRIDGELINE_BUILD_TESTS=OFF -DRIDGELINE_BUILD_BENCHMARKS=OFF \
+ && cmake --build /build -j2 --target ridgeline-server ridgeline \
+ && strip /build/server/ridgeline-server /build/client/ridgeline
+
+# Runtime stage: Debian slim with only the shared libraries the binaries use.
+FROM debian:bookworm-slim
+RUN apt-get update -qq \
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+      libgrpc++1.51 libgrpc29 libprotobuf32 libabsl20220623 libopenmesh1 \
+      libdraco7 ca-certificates \
+ && rm -rf /var/lib/apt/lists/* \
+ && useradd --system --uid 10001 --no-create-home ridgeline
+COPY --from=build /build/server/ridgeline-server /usr/local/bin/ridgeline-server
+COPY --from=build /build/client/ridgeline /usr/local/bin/ridgeline
+USER 10001
+EXPOSE 50051
+HEALTHCHECK --interval=15s --timeout=5s --start-period=5s --retries=3 \
+  CMD ["/usr/local/bin/ridgeline", "health", "--server", "127.0.0.1:50051"]
+CMD ["/usr/local/bin/ridgeline-server", "--address", "0.0.0.0", "--port", "50051"]
