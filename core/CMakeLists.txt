@@ -1,7 +1,16 @@
 # ridgeline_core: the detector. OpenMesh + Abseil only: no gRPC, protobuf or
 # Draco may appear here (adapters live in proto/, server/, client/).
 add_library(ridgeline_core
+  curve_breaking.cc
+  curve_growing.cc
+  detect.cc
   detect_options.cc
+  edge_strength.cc
+  falseness.cc
+  feature_topology.cc
+  measures.cc
+  url_thresholds.cc
+  vertex_strength.cc
 )
 target_include_directories(ridgeline_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ridgeline_core PUBLIC _USE_MATH_DEFINES)

@@ -1,1 +1,2 @@
 ridgeline_add_test(detect_options_test SOURCES detect_options_test.cc LIBS ridgeline_core)
+ridgeline_add_test(measures_test SOURCES measures_test.cc LIBS ridgeline_core)

@@ -1,0 +1,32 @@
+#ifndef RIDGELINE_CORE_CURVE_BREAKING_H_
+#define RIDGELINE_CORE_CURVE_BREAKING_H_
+
+#include <vector>
+
+#include "core/curve_growing.h"
+#include "core/tri_mesh.h"
+#include "core/url_thresholds.h"
+
+namespace ridgeline {
+
+// One piece of a grown curve between strong vertices (the paper's Figure 7,
+// line 8). Same layout as GrownCurve: vertices.size() == edges.size() + 1,
+// and a closed subcurve (a loop with no strong vertex) repeats its first
+// vertex at the end.
+struct Subcurve {
+  std::vector<int> vertices;
+  std::vector<int> edges;
+  bool closed = false;
+};
+
+// Breaks `curve` at its vertices that are strong in it by edge angle
+// (IsStrongInCurve with `edge_angle` thresholds). An open curve's ends stay
+// ends; a closed curve with no strong vertex stays one closed subcurve, one
+// with k strong vertices becomes k open subcurves. O(length).
+std::vector<Subcurve> BreakAtStrongVertices(const TriMesh& mesh,
+                                            const GrownCurve& curve,
+                                            const UrlThresholds& edge_angle);
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_CURVE_BREAKING_H_

@@ -1,0 +1,72 @@
+#include "core/curve_growing.h"
+
+#include <algorithm>
+#include <deque>
+
+#include "core/edge_strength.h"
+
+namespace ridgeline {
+
+std::vector<int> SortedSeeds(const std::vector<double>& face_angle,
+                             double upper_rad) {
+  std::vector<int> seeds;
+  for (size_t e = 0; e < face_angle.size(); ++e) {
+    if (face_angle[e] >= upper_rad) seeds.push_back(static_cast<int>(e));
+  }
+  std::sort(seeds.begin(), seeds.end(), [&](int a, int b) {
+    if (face_angle[a] != face_angle[b]) return face_angle[a] > face_angle[b];
+    return a < b;
+  });
+  return seeds;
+}
+
+GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
+                     const UrlThresholds& thresholds, int seed,
+                     std::vector<uint8_t>& visited,
+                     absl::FunctionRef<bool(int vertex)> known_or_strong) {
+  GrownCurve curve;
+  std::deque<int> vertices;
+  std::deque<int> edges;
+  const auto seed_h = mesh.halfedge_handle(TriMesh::EdgeHandle(seed), 0);
+  vertices.push_back(mesh.from_vertex_handle(seed_h).idx());
+  vertices.push_back(mesh.to_vertex_handle(seed_h).idx());
+  edges.push_back(seed);
+  visited[seed] = 1;
+
+  // Grows one end from `arriving` (a halfedge into that end) until it
+  // stops; `at_back` says which end of the deques to extend.
+  auto grow = [&](TriMesh::HalfedgeHandle arriving, bool at_back) {
+    while (true) {
+      const auto next =
+          UrlStrongestEdge(mesh, face_angle, thresholds, arriving,
+                           known_or_strong);
+      if (!next.has_value()) return;
+      const int e = mesh.edge_handle(next->leaving).idx();
+      if (visited[e]) return;
+      visited[e] = 1;
+      if (next->relaxed) ++curve.relaxed_steps;
+      const int w = mesh.to_vertex_handle(next->leaving).idx();
+      if (at_back) {
+        vertices.push_back(w);
+        edges.push_back(e);
+      } else {
+        vertices.push_front(w);
+        edges.push_front(e);
+      }
+      arriving = next->leaving;
+    }
+  };
+  grow(seed_h, /*at_back=*/true);
+  // If the back end came round to the start, the curve is a loop and the
+  // front has nothing left to grow into.
+  if (vertices.back() != vertices.front()) {
+    grow(mesh.opposite_halfedge_handle(seed_h), /*at_back=*/false);
+  }
+  curve.vertices.assign(vertices.begin(), vertices.end());
+  curve.edges.assign(edges.begin(), edges.end());
+  curve.closed = curve.edges.size() >= 3 &&
+                 curve.vertices.front() == curve.vertices.back();
+  return curve;
+}
+
+}  // namespace ridgeline

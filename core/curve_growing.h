@@ -1,0 +1,44 @@
+#ifndef RIDGELINE_CORE_CURVE_GROWING_H_
+#define RIDGELINE_CORE_CURVE_GROWING_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "absl/functional/function_ref.h"
+#include "core/tri_mesh.h"
+#include "core/url_thresholds.h"
+
+namespace ridgeline {
+
+// Curve growing, steps 2-3 and 5-7 of the paper's Figure 7 (ALGORITHM.md,
+// "The algorithm").
+
+// The seeds: indices of the theta_u-strong edges (A(e) >= `upper_rad`),
+// largest face angle first, ties by smaller edge index so the order is
+// deterministic. O(n + m log m) for m seeds.
+std::vector<int> SortedSeeds(const std::vector<double>& face_angle,
+                             double upper_rad);
+
+// A url-strong curve as grown from one seed: vertices[i] and vertices[i+1]
+// are the ends of edges[i]. A closed curve repeats its first vertex at the
+// end (vertices.size() == edges.size() + 1 always).
+struct GrownCurve {
+  std::vector<int> vertices;
+  std::vector<int> edges;
+  bool closed = false;
+  int64_t relaxed_steps = 0;  // Edges added by the gap-filling step.
+};
+
+// Grows the curve gamma = {seed} at both ends by url-strongest edges (or
+// the relaxed step, whose far end must satisfy `known_or_strong`), marking
+// every edge it takes in `visited` (by edge index; the seed too). An end
+// stops when its strongest edge is already visited or none exists; a curve
+// that comes back to its own start closes. O(length * valence).
+GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
+                     const UrlThresholds& thresholds, int seed,
+                     std::vector<uint8_t>& visited,
+                     absl::FunctionRef<bool(int vertex)> known_or_strong);
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_CURVE_GROWING_H_

@@ -1,0 +1,152 @@
+#include "core/feature_topology.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/measures.h"
+
+namespace ridgeline {
+namespace {
+
+using HalfedgeHandle = TriMesh::HalfedgeHandle;
+using VertexHandle = TriMesh::VertexHandle;
+
+}  // namespace
+
+FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
+                                     const std::vector<int>& feature_edges,
+                                     const std::vector<double>& angle_defect,
+                                     AngleDefectStrength& defect_strength,
+                                     const UrlThresholds& angle_defect_group,
+                                     const UrlThresholds& edge_angle,
+                                     const std::vector<uint8_t>& subcurve_end) {
+  const size_t n_vertices = mesh.n_vertices();
+  std::vector<uint8_t> is_feature(mesh.n_edges(), 0);
+  std::vector<int> rank(n_vertices, 0);
+  std::vector<int> feature_vertices;
+  for (int e : feature_edges) {
+    is_feature[e] = 1;
+    const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    for (int v : {mesh.from_vertex_handle(h).idx(),
+                  mesh.to_vertex_handle(h).idx()}) {
+      if (rank[v]++ == 0) feature_vertices.push_back(v);
+    }
+  }
+  std::sort(feature_vertices.begin(), feature_vertices.end());
+
+  // The other end of each of a rank-2 vertex's two feature edges.
+  auto feature_neighbours = [&](int v, int out[2]) {
+    int k = 0;
+    for (auto h : mesh.voh_range(VertexHandle(v))) {
+      if (is_feature[mesh.edge_handle(h).idx()] && k < 2) {
+        out[k++] = mesh.to_vertex_handle(h).idx();
+      }
+    }
+  };
+  // Edge angle at v in the merged curve through it: its turning angle if it
+  // has rank 2, else pi (it ends the merged curve).
+  std::vector<double> turn(n_vertices, M_PI);
+  for (int v : feature_vertices) {
+    if (rank[v] != 2) continue;
+    int nb[2];
+    feature_neighbours(v, nb);
+    turn[v] = TurningAngle(mesh.point(VertexHandle(nb[0])),
+                           mesh.point(VertexHandle(v)),
+                           mesh.point(VertexHandle(nb[1])));
+  }
+
+  FeatureTopology out;
+  std::vector<uint8_t> is_corner(n_vertices, 0);
+  std::vector<MeshCorner> corners;
+  for (int v : feature_vertices) {
+    MeshCorner c;
+    c.vertex = v;
+    if (rank[v] == 1) {
+      const bool strong = defect_strength.IsStrong(v);
+      c.rank = strong ? 1 : -1;
+      c.kind = strong ? CornerKind::kTerminus : CornerKind::kOpenEnd;
+    } else if (rank[v] >= 3) {
+      c.rank = rank[v];
+      c.kind = CornerKind::kJunction;
+    } else {
+      int nb[2];
+      feature_neighbours(v, nb);
+      const double a = turn[v];
+      const bool strong_turn =
+          a >= edge_angle.upper_rad ||
+          (a >= edge_angle.lower_rad && a >= edge_angle.ratio * turn[nb[0]] &&
+           a >= edge_angle.ratio * turn[nb[1]]);
+      if (!strong_turn && !defect_strength.IsStrong(v)) {
+        if (!subcurve_end.empty() && subcurve_end[v]) ++out.merges;
+        continue;
+      }
+      c.rank = 2;
+      c.kind = CornerKind::kTurn;
+    }
+    is_corner[v] = 1;
+    corners.push_back(c);
+  }
+  // Tips: strong in angle defect with no feature edge. The cheap absolute
+  // bound filters all but a handful before the one-ring test.
+  for (size_t v = 0; v < n_vertices; ++v) {
+    if (rank[v] != 0 || std::fabs(angle_defect[v]) < angle_defect_group.lower_rad)
+      continue;
+    if (!defect_strength.IsStrong(static_cast<int>(v))) continue;
+    corners.push_back(MeshCorner{static_cast<int>(v), 0, CornerKind::kTip});
+  }
+  std::sort(corners.begin(), corners.end(),
+            [](const MeshCorner& a, const MeshCorner& b) {
+              return a.vertex < b.vertex;
+            });
+  out.corners = std::move(corners);
+
+  // Trace links from corners, then whatever is left, which is loops.
+  std::vector<uint8_t> used(mesh.n_edges(), 0);
+  auto next_feature = [&](int v, int came_by) -> HalfedgeHandle {
+    for (auto h : mesh.voh_range(VertexHandle(v))) {
+      const int e = mesh.edge_handle(h).idx();
+      if (is_feature[e] && e != came_by && !used[e]) return h;
+    }
+    return HalfedgeHandle();
+  };
+  auto walk = [&](HalfedgeHandle h, MeshCurve& curve) {
+    curve.vertices.push_back(mesh.from_vertex_handle(h).idx());
+    while (h.is_valid()) {
+      const int e = mesh.edge_handle(h).idx();
+      used[e] = 1;
+      const int w = mesh.to_vertex_handle(h).idx();
+      if (is_corner[w] || w == curve.vertices.front()) {
+        curve.vertices.push_back(w);
+        return;
+      }
+      curve.vertices.push_back(w);
+      h = next_feature(w, e);
+    }
+  };
+  for (const MeshCorner& c : out.corners) {
+    if (c.rank == 0) continue;
+    for (auto h : mesh.voh_range(VertexHandle(c.vertex))) {
+      if (!is_feature[mesh.edge_handle(h).idx()] ||
+          used[mesh.edge_handle(h).idx()]) {
+        continue;
+      }
+      MeshCurve curve;
+      walk(h, curve);
+      out.curves.push_back(std::move(curve));
+    }
+  }
+  std::vector<int> sorted_edges = feature_edges;
+  std::sort(sorted_edges.begin(), sorted_edges.end());
+  for (int e : sorted_edges) {
+    if (used[e]) continue;
+    MeshCurve curve;
+    walk(mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0), curve);
+    // Came back to its start: drop the repeat, it is a loop.
+    curve.vertices.pop_back();
+    curve.closed = true;
+    out.curves.push_back(std::move(curve));
+  }
+  return out;
+}
+
+}  // namespace ridgeline

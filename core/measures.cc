@@ -1,0 +1,188 @@
+#include "core/measures.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include "absl/status/status.h"
+
+namespace ridgeline {
+namespace {
+
+using Vec3 = OpenMesh::Vec3d;
+
+// Below this many elements a second thread costs more than it saves.
+constexpr size_t kParallelMin = 1 << 15;
+// How many elements a pass handles between two stop-token checks.
+constexpr size_t kCheckEvery = 1 << 14;
+// A face is without area when |cross| <= this * (sum of squared edge
+// lengths): relative, so that scaling the mesh changes nothing.
+constexpr double kZeroAreaRel = 1e-14;
+
+// Runs body(begin, end, half) on the two fixed halves of [0, n): the second
+// half on a helper thread when n is large, else both on this thread. Stops
+// early (both halves) once the token fires; returns the token's status.
+template <typename Body>
+absl::Status RunInHalves(size_t n, const StopToken* stop, const Body& body) {
+  std::atomic<bool> stopped{false};
+  auto run = [&](size_t begin, size_t end, int half) {
+    for (size_t chunk = begin; chunk < end; chunk += kCheckEvery) {
+      if (stopped.load(std::memory_order_relaxed)) return;
+      if (stop != nullptr && !stop->Check().ok()) {
+        stopped.store(true, std::memory_order_relaxed);
+        return;
+      }
+      body(chunk, std::min(end, chunk + kCheckEvery), half);
+    }
+  };
+  const size_t mid = n / 2;
+  if (n >= kParallelMin) {
+    std::thread helper(run, mid, n, 1);
+    run(0, mid, 0);
+    helper.join();
+  } else {
+    run(0, mid, 0);
+    run(mid, n, 1);
+  }
+  if (stopped.load(std::memory_order_relaxed)) return stop->Check();
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+double TurningCosine(const Vec3& u, const Vec3& v, const Vec3& w) {
+  const Vec3 in = v - u;
+  const Vec3 out = w - v;
+  const double len = in.norm() * out.norm();
+  if (!(len > 0)) return 1.0;
+  return std::clamp(OpenMesh::dot(in, out) / len, -1.0, 1.0);
+}
+
+double TurningAngle(const Vec3& u, const Vec3& v, const Vec3& w) {
+  const Vec3 in = v - u;
+  const Vec3 out = w - v;
+  return std::atan2(OpenMesh::cross(in, out).norm(), OpenMesh::dot(in, out));
+}
+
+absl::StatusOr<MeshMeasures> ComputeMeasures(
+    const TriMesh& mesh, const std::vector<bool>& non_manifold_edge,
+    const StopToken* stop) {
+  const size_t n_faces = mesh.n_faces();
+  const size_t n_edges = mesh.n_edges();
+  const size_t n_vertices = mesh.n_vertices();
+  const Vec3* points = mesh.points();
+
+  MeshMeasures out;
+  out.face_normal.assign(n_faces, Vec3(0, 0, 0));
+  out.face_angle.assign(n_edges, 0.0);
+  out.angle_defect.assign(n_vertices, 0.0);
+  // Each half of the face pass sums its own corner angles, so the two
+  // threads never write the same slot; the vertex pass adds the two.
+  std::array<std::vector<double>, 2> angle_sum;
+  angle_sum[0].assign(n_vertices, 0.0);
+  angle_sum[1].assign(n_vertices, 0.0);
+  std::array<std::vector<uint32_t>, 2> zero_area;
+
+  // Pass 1, faces: normals and corner angles.
+  absl::Status status = RunInHalves(
+      n_faces, stop, [&](size_t begin, size_t end, int half) {
+        std::vector<double>& sum = angle_sum[half];
+        for (size_t f = begin; f < end; ++f) {
+          const auto h0 = mesh.halfedge_handle(TriMesh::FaceHandle(f));
+          const auto h1 = mesh.next_halfedge_handle(h0);
+          const auto h2 = mesh.next_halfedge_handle(h1);
+          const int i0 = mesh.to_vertex_handle(h2).idx();
+          const int i1 = mesh.to_vertex_handle(h0).idx();
+          const int i2 = mesh.to_vertex_handle(h1).idx();
+          const Vec3& p0 = points[i0];
+          const Vec3& p1 = points[i1];
+          const Vec3& p2 = points[i2];
+          const Vec3 e01 = p1 - p0;
+          const Vec3 e12 = p2 - p1;
+          const Vec3 e20 = p0 - p2;
+          const Vec3 cross = OpenMesh::cross(e01, -e20);
+          const double area2 = cross.norm();
+          const double scale = e01.sqrnorm() + e12.sqrnorm() + e20.sqrnorm();
+          if (area2 > kZeroAreaRel * scale) {
+            out.face_normal[f] = cross / area2;
+          } else {
+            zero_area[half].push_back(static_cast<uint32_t>(f));
+          }
+          // atan2 keeps precision near 0 and pi and gives 0, not NaN, for
+          // coincident corners.
+          sum[i0] += std::atan2(area2, -OpenMesh::dot(e01, e20));
+          sum[i1] += std::atan2(area2, -OpenMesh::dot(e12, e01));
+          sum[i2] += std::atan2(area2, -OpenMesh::dot(e20, e12));
+        }
+      });
+  if (!status.ok()) return status;
+
+  // Zero-area faces are rare: borrow serially, in index order, repeating
+  // until no face gains a normal (a sliver strip fills from its ends).
+  std::vector<uint32_t> pending = zero_area[0];
+  pending.insert(pending.end(), zero_area[1].begin(), zero_area[1].end());
+  out.zero_area_faces = static_cast<int64_t>(pending.size());
+  for (bool changed = true; changed && !pending.empty();) {
+    changed = false;
+    std::vector<uint32_t> still;
+    for (uint32_t f : pending) {
+      bool found = false;
+      for (auto h : mesh.fh_range(TriMesh::FaceHandle(f))) {
+        const auto g = mesh.opposite_face_handle(h);
+        if (g.is_valid() && out.face_normal[g.idx()].sqrnorm() > 0) {
+          out.face_normal[f] = out.face_normal[g.idx()];
+          found = true;
+          break;
+        }
+      }
+      if (found) {
+        ++out.borrowed_normals;
+        changed = true;
+      } else {
+        still.push_back(f);
+      }
+    }
+    pending.swap(still);
+  }
+
+  // Pass 2, edges: face angles.
+  const bool has_nm = !non_manifold_edge.empty();
+  status = RunInHalves(n_edges, stop, [&](size_t begin, size_t end, int) {
+    for (size_t e = begin; e < end; ++e) {
+      const auto h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+      const auto f0 = mesh.face_handle(h0);
+      const auto f1 = mesh.face_handle(mesh.opposite_halfedge_handle(h0));
+      if (!f0.is_valid() || !f1.is_valid() || (has_nm && non_manifold_edge[e])) {
+        out.face_angle[e] = M_PI;
+        continue;
+      }
+      const Vec3& n0 = out.face_normal[f0.idx()];
+      const Vec3& n1 = out.face_normal[f1.idx()];
+      // A zero normal (no area anywhere near) would give dot 0, i.e. 90
+      // degrees; such an edge has no geometry to fold, so it is flat.
+      if (n0.sqrnorm() == 0 || n1.sqrnorm() == 0) continue;
+      out.face_angle[e] =
+          std::acos(std::clamp(OpenMesh::dot(n0, n1), -1.0, 1.0));
+    }
+  });
+  if (!status.ok()) return status;
+
+  // Pass 3, vertices: defects.
+  status = RunInHalves(n_vertices, stop, [&](size_t begin, size_t end, int) {
+    for (size_t v = begin; v < end; ++v) {
+      const auto vh = TriMesh::VertexHandle(v);
+      const auto h = mesh.halfedge_handle(vh);
+      if (!h.is_valid()) continue;  // Isolated: no facet angles, no defect.
+      // OpenMesh keeps a boundary vertex's outgoing halfedge on the
+      // boundary, so this is O(1).
+      const double b = mesh.is_boundary(h) ? 1.0 : 2.0;
+      out.angle_defect[v] = b * M_PI - (angle_sum[0][v] + angle_sum[1][v]);
+    }
+  });
+  if (!status.ok()) return status;
+  return out;
+}
+
+}  // namespace ridgeline

@@ -1,0 +1,29 @@
+#include "core/url_thresholds.h"
+
+#include <cmath>
+
+namespace ridgeline {
+namespace {
+
+constexpr double kRadPerDeg = M_PI / 180.0;
+
+UrlThresholds Group(double upper_deg, double lower_deg, double ratio) {
+  return UrlThresholds{upper_deg * kRadPerDeg, lower_deg * kRadPerDeg, ratio};
+}
+
+}  // namespace
+
+DetectorThresholds ToDetectorThresholds(const DetectOptions& options) {
+  DetectorThresholds t;
+  t.face_angle = Group(options.face_angle_upper_deg,
+                       options.face_angle_lower_deg, options.face_angle_ratio);
+  t.angle_defect =
+      Group(options.angle_defect_upper_deg, options.angle_defect_lower_deg,
+            options.angle_defect_ratio);
+  t.edge_angle = Group(options.edge_angle_upper_deg,
+                       options.edge_angle_lower_deg, options.edge_angle_ratio);
+  t.short_length_edges = options.short_length_edges;
+  return t;
+}
+
+}  // namespace ridgeline

@@ -1,0 +1,62 @@
+#include "core/vertex_strength.h"
+
+#include <cmath>
+
+#include "core/measures.h"
+
+namespace ridgeline {
+
+AngleDefectStrength::AngleDefectStrength(const TriMesh& mesh,
+                                         const std::vector<double>& defect,
+                                         const UrlThresholds& thresholds)
+    : mesh_(mesh),
+      defect_(defect),
+      thresholds_(thresholds),
+      memo_(defect.size(), -1) {}
+
+bool AngleDefectStrength::IsStrong(int vertex) {
+  int8_t& m = memo_[vertex];
+  if (m < 0) m = Compute(vertex) ? 1 : 0;
+  return m == 1;
+}
+
+bool AngleDefectStrength::Compute(int vertex) const {
+  const double d = std::fabs(defect_[vertex]);
+  if (d >= thresholds_.upper_rad) return true;
+  if (d < thresholds_.lower_rad) return false;
+  for (auto u : mesh_.vv_range(TriMesh::VertexHandle(vertex))) {
+    if (d < thresholds_.ratio * std::fabs(defect_[u.idx()])) return false;
+  }
+  return true;
+}
+
+std::vector<double> ChainEdgeAngles(const TriMesh& mesh,
+                                    const std::vector<int>& vertices,
+                                    bool closed) {
+  const size_t n = vertices.size();
+  std::vector<double> angles(n, M_PI);
+  if (n < 3 && !closed) return angles;
+  for (size_t i = 0; i < n; ++i) {
+    if (!closed && (i == 0 || i + 1 == n)) continue;
+    const int prev = vertices[(i + n - 1) % n];
+    const int next = vertices[(i + 1) % n];
+    angles[i] = TurningAngle(mesh.point(TriMesh::VertexHandle(prev)),
+                             mesh.point(TriMesh::VertexHandle(vertices[i])),
+                             mesh.point(TriMesh::VertexHandle(next)));
+  }
+  return angles;
+}
+
+bool IsStrongInCurve(const std::vector<double>& edge_angles, size_t i,
+                     bool closed, const UrlThresholds& thresholds) {
+  const size_t n = edge_angles.size();
+  const double a = edge_angles[i];
+  if (a >= thresholds.upper_rad) return true;
+  if (a < thresholds.lower_rad) return false;
+  if (!closed && (i == 0 || i + 1 == n)) return true;
+  const double prev = edge_angles[(i + n - 1) % n];
+  const double next = edge_angles[(i + 1) % n];
+  return a >= thresholds.ratio * prev && a >= thresholds.ratio * next;
+}
+
+}  // namespace ridgeline

@@ -1,0 +1,54 @@
+#ifndef RIDGELINE_CORE_VERTEX_STRENGTH_H_
+#define RIDGELINE_CORE_VERTEX_STRENGTH_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "core/tri_mesh.h"
+#include "core/url_thresholds.h"
+
+namespace ridgeline {
+
+// Strongness of vertices (ALGORITHM.md, "Strongness of vertices"; paper,
+// "Strong Vertices"), in two independent senses.
+
+// Strong in angle defect: |d(v)| >= theta_u, or |d(v)| >= theta_l and
+// |d(v)| >= r * |d(u)| for every vertex u of v's one-ring. `defect` is
+// MeshMeasures::angle_defect. Answers are memoised per vertex, so asking
+// about the same vertex again is O(1); the first answer costs O(valence).
+// Not thread-safe.
+class AngleDefectStrength {
+ public:
+  AngleDefectStrength(const TriMesh& mesh, const std::vector<double>& defect,
+                      const UrlThresholds& thresholds);
+
+  bool IsStrong(int vertex);
+
+ private:
+  bool Compute(int vertex) const;
+
+  const TriMesh& mesh_;
+  const std::vector<double>& defect_;
+  UrlThresholds thresholds_;
+  std::vector<int8_t> memo_;  // -1 unknown, else 0 / 1.
+};
+
+// Edge angles along a chain of vertex ids: the turning angle at each vertex
+// between its two chain edges, in radians; pi at the two ends of an open
+// chain (ALGORITHM.md). A closed chain lists each vertex once (its closing
+// edge is back() -> front()) and has no ends. O(length).
+std::vector<double> ChainEdgeAngles(const TriMesh& mesh,
+                                    const std::vector<int>& vertices,
+                                    bool closed);
+
+// Strong in the curve at position i of `edge_angles` (from ChainEdgeAngles):
+// its edge angle >= theta_u, or >= theta_l and >= r times the edge angle at
+// each neighbouring position. ALGORITHM.md reads the paper's "and" between
+// the two as "or", as for edges. Neighbours wrap around on a closed chain;
+// an open chain's ends (pi) are always strong.
+bool IsStrongInCurve(const std::vector<double>& edge_angles, size_t i,
+                     bool closed, const UrlThresholds& thresholds);
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_VERTEX_STRENGTH_H_
