@@ -135,6 +135,26 @@ inline MeshArrays Sphere(int rings, int segments) {
   return m;
 }
 
+// A closed cone: apex (0, 0, height), base circle of radius 1 in z = 0 with
+// k segments, and a flat base fanned from its centre (the last vertex).
+// The apex has defect 2 pi (1 - sin(half angle)); the base rim is a ridge.
+inline MeshArrays Cone(int k, double height) {
+  MeshArrays m;
+  m.positions.push_back({0, 0, height});
+  for (int i = 0; i < k; ++i) {
+    const double a = 2 * M_PI * i / k;
+    m.positions.push_back({std::cos(a), std::sin(a), 0});
+  }
+  m.positions.push_back({0, 0, 0});
+  const uint32_t centre = static_cast<uint32_t>(k + 1);
+  for (int i = 0; i < k; ++i) {
+    const uint32_t a = 1 + i, b = 1 + (i + 1) % k;
+    m.triangles.push_back({0, a, b});
+    m.triangles.push_back({centre, b, a});
+  }
+  return m;
+}
+
 // The index of the edge between mesh vertices a and b (-1 if none).
 inline int EdgeBetween(const TriMesh& mesh, int a, int b) {
   const auto h = mesh.find_halfedge(TriMesh::VertexHandle(a),

@@ -1,0 +1,124 @@
+// GCC 12 flags OpenMesh's property push_back (a default-constructed Vec3d)
+// as maybe-uninitialized once add_vertex is inlined; it must be silenced
+// before OpenMesh is included.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "core/falseness.h"
+
+#include <cmath>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/core/test_meshes.h"
+
+namespace ridgeline {
+namespace {
+
+using ::ridgeline::testing::EdgeBetween;
+using ::ridgeline::testing::HeightField;
+using ::ridgeline::testing::ToTriMesh;
+
+constexpr double kDeg = M_PI / 180;
+const UrlThresholds kDefect{80 * kDeg, 20 * kDeg, 3};
+constexpr int kN = 10;  // A flat 10 x 10 grid: ids j * 11 + i.
+
+int Id(int i, int j) { return j * (kN + 1) + i; }
+
+Subcurve Row(const TriMesh& mesh, int j, int i0, int i1) {
+  Subcurve s;
+  for (int i = i0; i <= i1; ++i) s.vertices.push_back(Id(i, j));
+  for (int i = i0; i < i1; ++i) {
+    s.edges.push_back(EdgeBetween(mesh, Id(i, j), Id(i + 1, j)));
+  }
+  return s;
+}
+
+class FalsenessTest : public ::testing::Test {
+ protected:
+  FalsenessTest()
+      : mesh_(ToTriMesh(HeightField([](double, double) { return 0.0; }, kN))),
+        defect_(mesh_.n_vertices(), 0.0),
+        known_(mesh_.n_vertices(), 0) {}
+  AngleDefectStrength Strength() {
+    return AngleDefectStrength(mesh_, defect_, kDefect);
+  }
+  TriMesh mesh_;
+  std::vector<double> defect_;
+  std::vector<uint8_t> known_;
+};
+
+TEST_F(FalsenessTest, ThreeEdgesWithWeakUnknownEndsAreShortFalse) {
+  const Subcurve s = Row(mesh_, 5, 3, 6);
+  AngleDefectStrength strength = Strength();
+  EXPECT_TRUE(IsShortFalse(s, known_, strength, 6));    // 3 < 2 * 6.
+  EXPECT_FALSE(IsShortFalse(s, known_, strength, 1));   // 3 >= 2 * 1.
+}
+
+TEST_F(FalsenessTest, StrongEndsAndKnownEndsSaveShortSubcurves) {
+  const Subcurve s = Row(mesh_, 5, 3, 6);
+  defect_[Id(3, 5)] = 90 * kDeg;  // One strong end: b = 1, 3 < 6 still.
+  {
+    AngleDefectStrength strength = Strength();
+    EXPECT_TRUE(IsShortFalse(s, known_, strength, 6));
+    EXPECT_FALSE(IsShortFalse(s, known_, strength, 3));
+  }
+  defect_[Id(6, 5)] = 90 * kDeg;  // Both strong: b = 0.
+  {
+    AngleDefectStrength strength = Strength();
+    EXPECT_FALSE(IsShortFalse(s, known_, strength, 6));
+  }
+  defect_[Id(3, 5)] = defect_[Id(6, 5)] = 0;
+  known_[Id(3, 5)] = known_[Id(6, 5)] = 1;  // Both ends on known features.
+  AngleDefectStrength strength = Strength();
+  EXPECT_FALSE(IsShortFalse(s, known_, strength, 6));
+}
+
+TEST_F(FalsenessTest, CurveAlongsideAKnownFeatureIsLongFalse) {
+  for (int i = 0; i <= kN; ++i) known_[Id(i, 4)] = 1;  // Row 4 is a feature.
+  AngleDefectStrength strength = Strength();
+  EXPECT_TRUE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength));
+  // Two rows away: not every vertex touches the feature.
+  EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 6, 1, 9), known_, strength));
+}
+
+TEST_F(FalsenessTest, KnownOrStrongEndKeepsAParallelCurve) {
+  for (int i = 0; i <= kN; ++i) known_[Id(i, 4)] = 1;
+  known_[Id(9, 5)] = 1;
+  {
+    AngleDefectStrength strength = Strength();
+    EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength));
+  }
+  known_[Id(9, 5)] = 0;
+  defect_[Id(1, 5)] = 90 * kDeg;
+  AngleDefectStrength strength = Strength();
+  EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength));
+}
+
+TEST_F(FalsenessTest, ClosedLoopIsKeptUnlessItHugsAKnownFeature) {
+  // The square loop round the grid cell block (3..6) x (3..6).
+  Subcurve loop;
+  loop.closed = true;
+  auto add = [&](int i, int j) { loop.vertices.push_back(Id(i, j)); };
+  for (int i = 3; i < 6; ++i) add(i, 3);
+  for (int j = 3; j < 6; ++j) add(6, j);
+  for (int i = 6; i > 3; --i) add(i, 6);
+  for (int j = 6; j > 3; --j) add(3, j);
+  add(3, 3);
+  for (size_t k = 0; k + 1 < loop.vertices.size(); ++k) {
+    loop.edges.push_back(
+        EdgeBetween(mesh_, loop.vertices[k], loop.vertices[k + 1]));
+  }
+  {
+    AngleDefectStrength strength = Strength();
+    EXPECT_FALSE(IsShortFalse(loop, known_, strength, 6));
+    EXPECT_FALSE(IsLongFalse(mesh_, loop, known_, strength));
+  }
+  // A known feature loop just outside it, round (2..7) x (2..7).
+  for (int k = 2; k <= 7; ++k) {
+    known_[Id(k, 2)] = known_[Id(k, 7)] = known_[Id(2, k)] = known_[Id(7, k)] = 1;
+  }
+  AngleDefectStrength strength = Strength();
+  EXPECT_TRUE(IsLongFalse(mesh_, loop, known_, strength));
+}
+
+}  // namespace
+}  // namespace ridgeline

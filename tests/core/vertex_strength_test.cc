@@ -1,0 +1,78 @@
+// GCC 12 flags OpenMesh's property push_back (a default-constructed Vec3d)
+// as maybe-uninitialized once add_vertex is inlined; it must be silenced
+// before OpenMesh is included.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "core/vertex_strength.h"
+
+#include <cmath>
+
+#include "core/measures.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/core/test_meshes.h"
+
+namespace ridgeline {
+namespace {
+
+using ::ridgeline::testing::Cube;
+using ::ridgeline::testing::Disk;
+using ::ridgeline::testing::HeightField;
+using ::ridgeline::testing::ToTriMesh;
+
+constexpr double kDeg = M_PI / 180;
+const UrlThresholds kDefect{80 * kDeg, 20 * kDeg, 3};
+const UrlThresholds kEdgeAngle{80 * kDeg, 15 * kDeg, 2};
+
+TEST(AngleDefectStrengthTest, CubeCornersAreStrongFaceVerticesAreNot) {
+  const TriMesh mesh = ToTriMesh(Cube(2));
+  const auto m = ComputeMeasures(mesh, {});
+  ASSERT_TRUE(m.ok());
+  AngleDefectStrength strength(mesh, m->angle_defect, kDefect);
+  int strong = 0;
+  for (auto v : mesh.vertices()) strong += strength.IsStrong(v.idx());
+  EXPECT_EQ(strong, 8);
+}
+
+TEST(AngleDefectStrengthTest, RelativeRuleNeedsRTimesEveryNeighbour) {
+  const TriMesh mesh = ToTriMesh(HeightField([](double, double) { return 0.0; }, 4));
+  const int centre = 2 * 5 + 2;
+  std::vector<double> defect(mesh.n_vertices(), 5 * kDeg);
+  defect[centre] = 25 * kDeg;  // >= theta_l and >= 3 * 5.
+  AngleDefectStrength strong(mesh, defect, kDefect);
+  EXPECT_TRUE(strong.IsStrong(centre));
+  EXPECT_FALSE(strong.IsStrong(0));
+
+  defect[centre + 1] = -10 * kDeg;  // |d| of a neighbour: 25 < 3 * 10.
+  AngleDefectStrength weak(mesh, defect, kDefect);
+  EXPECT_FALSE(weak.IsStrong(centre));
+
+  defect[centre] = -85 * kDeg;  // Above theta_u: strong whatever the ring.
+  AngleDefectStrength upper(mesh, defect, kDefect);
+  EXPECT_TRUE(upper.IsStrong(centre));
+}
+
+TEST(ChainEdgeAnglesTest, OpenEndsArePiClosedChainsWrap) {
+  const TriMesh mesh = ToTriMesh(Disk(4));  // Rim 1..4 is a square.
+  const std::vector<double> closed = ChainEdgeAngles(mesh, {1, 2, 3, 4}, true);
+  for (double a : closed) EXPECT_NEAR(a, M_PI / 2, 1e-12);
+  const std::vector<double> open = ChainEdgeAngles(mesh, {1, 0, 3}, false);
+  EXPECT_EQ(open.front(), M_PI);
+  EXPECT_EQ(open.back(), M_PI);
+  EXPECT_NEAR(open[1], 0, 1e-12);  // 1 -> centre -> 3 is straight.
+}
+
+TEST(IsStrongInCurveTest, UpperOrRelativeToNeighbours) {
+  const std::vector<double> a = {M_PI, 0.1, 0.5, 0.1, 90 * kDeg, 0.3, M_PI};
+  EXPECT_FALSE(IsStrongInCurve(a, 1, false, kEdgeAngle));  // Below theta_l.
+  EXPECT_TRUE(IsStrongInCurve(a, 2, false, kEdgeAngle));   // 0.5 >= 2 * 0.1.
+  EXPECT_TRUE(IsStrongInCurve(a, 4, false, kEdgeAngle));   // >= theta_u.
+  EXPECT_FALSE(IsStrongInCurve(a, 5, false, kEdgeAngle));  // Next to an end.
+  EXPECT_TRUE(IsStrongInCurve(a, 0, false, kEdgeAngle));   // An end.
+  // Closed: position 0 has neighbours 0.3 (wrapped) and 0.1.
+  const std::vector<double> c = {0.7, 0.1, 0.1, 0.3};
+  EXPECT_TRUE(IsStrongInCurve(c, 0, true, kEdgeAngle));
+  EXPECT_FALSE(IsStrongInCurve(c, 3, true, kEdgeAngle));
+}
+
+}  // namespace
+}  // namespace ridgeline
