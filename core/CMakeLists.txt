@@ -2,6 +2,7 @@
 # Draco may appear here (adapters live in proto/, server/, client/).
 add_library(ridgeline_core
   detect_options.cc
+  mesh_intake.cc
 )
 target_include_directories(ridgeline_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ridgeline_core PUBLIC _USE_MATH_DEFINES)

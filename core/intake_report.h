@@ -40,6 +40,10 @@ struct IntakeReport {
   int64_t non_manifold_edges = 0;
   int64_t non_manifold_vertices = 0;
   int64_t split_vertex_copies = 0;  // Extra mesh vertices made by splitting.
+  // Faces OpenMesh refused even after splitting (intake's construction
+  // should make this 0): represented as separate triangles on their own
+  // vertex copies (counted in split_vertex_copies too) rather than lost.
+  int64_t detached_faces = 0;
 
   int64_t boundary_edges = 0;  // In the final mesh, including split ones.
   int64_t components = 0;      // Edge-connected components of the final mesh.

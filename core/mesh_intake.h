@@ -25,8 +25,28 @@ struct IntakeMesh {
   // are features by definition even where the split left them looking like
   // ordinary boundary.
   std::vector<bool> non_manifold_edge;  // By edge index.
+  // True for mesh faces whose corners are (nearly) collinear or coincident:
+  // |(b-a) x (c-a)| <= kZeroAreaRel * (longest edge)^2. Their own normal is
+  // noise or a zero vector and must never be normalized.
+  std::vector<bool> zero_area_face;  // By face index.
+  // THE ZERO-AREA RULE (ALGORITHM.md, "Input assumptions"): measures take the
+  // normal of face f from face normal_source_face[f]. It is f itself for a
+  // face with area; for a zero-area face it is the nearest face with area,
+  // found by a breadth-first walk across interior edges from all faces with
+  // area at once (seeds and neighbours visited in index order, so the choice
+  // is deterministic). A sliver inside a crease thus takes one side's normal:
+  // the crease survives on its other side, and no NaN reaches any angle.
+  // In a component with no face of positive area at all, the entry stays f
+  // and zero_area_face[f] is true: measures must give every edge between two
+  // such faces A(e) = 0 (there is no surface direction to disagree about).
+  std::vector<uint32_t> normal_source_face;  // By face index.
   IntakeReport report;
 };
+
+// Relative area below which a face counts as zero-area (see
+// IntakeMesh::zero_area_face): the face's height over its longest edge,
+// roughly, below which a double-precision normal is not trustworthy.
+inline constexpr double kZeroAreaRel = 1e-12;
 
 // Builds the half-edge mesh from the caller's arrays without ever letting
 // OpenMesh see an index it would assert on (Debian's build aborts). Handles
@@ -34,6 +54,29 @@ struct IntakeMesh {
 // faces, inconsistent orientation (re-oriented per component, non-orientable
 // components cut), non-manifold edges and vertices (split), unreferenced
 // vertices. No input face is lost without being counted in the report.
+//
+// What the mesh looks like, exactly:
+// - Mesh faces are the represented input faces in input order; mesh vertices
+//   are the referenced input vertices in input order, each followed by its
+//   extra copies. A clean mesh with no unreferenced vertex therefore gets
+//   identity maps.
+// - Faces with a repeated index are not represented; of faces with the same
+//   vertex set (in either orientation) only the first is.
+// - Orientation: faces are joined across edges with exactly two faces and
+//   flipped (breadth first, per component) to agree; then the whole
+//   component is flipped back if that changed more than half its faces, so
+//   `flipped_faces` counts the minority. An edge whose two faces still
+//   disagree (a non-orientable component) is cut: the faces are not joined
+//   there and it becomes boundary.
+// - Splitting: each input vertex becomes one mesh vertex per fan, a fan being
+//   its faces linked across joined edges at that vertex. Faces on an edge
+//   with three or more faces are never joined across it. So every mesh
+//   vertex is manifold and add_face never meets a complex edge; should
+//   OpenMesh refuse a face anyway, it is added on three fresh vertex copies
+//   and counted in IntakeReport::detached_faces.
+// - report.non_manifold_vertices counts input vertices with several fans
+//   when faces are linked across all two-face edges (orientation cuts do not
+//   count); endpoints of non-manifold edges usually are such vertices.
 //
 // Errors: InvalidArgument naming the first vertex with a NaN/Inf coordinate,
 // the first face with an out-of-range index, or an empty face list.

@@ -1,1 +1,2 @@
 ridgeline_add_test(detect_options_test SOURCES detect_options_test.cc LIBS ridgeline_core)
+ridgeline_add_test(mesh_intake_test SOURCES mesh_intake_test.cc LIBS ridgeline_core)

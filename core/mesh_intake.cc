@@ -1,0 +1,535 @@
+// GCC 12 reports OpenMesh's default-constructed VectorT (deliberately left
+// uninitialized) as maybe-uninitialized once add_vertex is inlined here.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+#include "core/mesh_intake.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
+#include "core/status_macros.h"
+
+namespace ridgeline {
+namespace {
+
+constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+// Long loops poll the stop token this often (a power of two: a mask test).
+constexpr size_t kStopPollMask = (size_t{1} << 16) - 1;
+
+absl::Status Poll(const StopToken* stop, size_t i) {
+  if (stop == nullptr || (i & kStopPollMask) != 0) return absl::OkStatus();
+  return stop->Check();
+}
+
+// Union-find over face corners. The smaller root wins so that results do not
+// depend on the order of unions; path halving keeps it near-linear.
+class DisjointSets {
+ public:
+  explicit DisjointSets(size_t n) : parent_(n) {
+    std::iota(parent_.begin(), parent_.end(), uint32_t{0});
+  }
+  uint32_t Find(uint32_t x) {
+    while (parent_[x] != x) {
+      parent_[x] = parent_[parent_[x]];
+      x = parent_[x];
+    }
+    return x;
+  }
+  void Union(uint32_t a, uint32_t b) {
+    a = Find(a);
+    b = Find(b);
+    if (a < b) {
+      parent_[b] = a;
+    } else if (b < a) {
+      parent_[a] = b;
+    }
+  }
+
+ private:
+  std::vector<uint32_t> parent_;
+};
+
+// Offsets of a compressed bucket table: offsets[k]..offsets[k+1] are bucket
+// k's slots, given each bucket's size in `counts` (consumed).
+std::vector<uint32_t> PrefixOffsets(const std::vector<uint32_t>& counts) {
+  std::vector<uint32_t> offsets(counts.size() + 1, 0);
+  for (size_t k = 0; k < counts.size(); ++k) {
+    offsets[k + 1] = offsets[k] + counts[k];
+  }
+  return offsets;
+}
+
+// Position (0..2) of vertex v in triangle t; t must contain v.
+int CornerOf(const std::array<uint32_t, 3>& t, uint32_t v) {
+  return t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+}
+
+bool IsZeroArea(const MeshArrays& arrays, const std::array<uint32_t, 3>& t) {
+  const auto& a = arrays.positions[t[0]];
+  const auto& b = arrays.positions[t[1]];
+  const auto& c = arrays.positions[t[2]];
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double x[3] = {c[0] - b[0], c[1] - b[1], c[2] - b[2]};
+  const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                       u[0] * w[1] - u[1] * w[0]};
+  const double area2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+  const double longest2 =
+      std::max({u[0] * u[0] + u[1] * u[1] + u[2] * u[2],
+                w[0] * w[0] + w[1] * w[1] + w[2] * w[2],
+                x[0] * x[0] + x[1] * x[1] + x[2] * x[2]});
+  // |n| <= k * L^2, squared on both sides to avoid square roots.
+  return area2 <= kZeroAreaRel * kZeroAreaRel * longest2 * longest2;
+}
+
+absl::Status ValidateArrays(const MeshArrays& arrays) {
+  const size_t nv = arrays.positions.size();
+  const size_t nf = arrays.triangles.size();
+  if (nf == 0) return absl::InvalidArgumentError("mesh has no faces");
+  // Corner ids 3f+k and vertex ids must fit in uint32 with kNone spare.
+  if (nv >= kNone || nf >= kNone / 3) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("mesh too large: ", nv, " vertices, ", nf, " faces"));
+  }
+  for (size_t v = 0; v < nv; ++v) {
+    const auto& p = arrays.positions[v];
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("vertex ", v, " has a non-finite coordinate (", p[0],
+                       ", ", p[1], ", ", p[2], ")"));
+    }
+  }
+  for (size_t f = 0; f < nf; ++f) {
+    const auto& t = arrays.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      if (t[k] >= nv) {
+        return absl::InvalidArgumentError(
+            absl::StrCat("face ", f, " has vertex index ", t[k],
+                         " out of range (the mesh has ", nv, " vertices)"));
+      }
+    }
+  }
+  return absl::OkStatus();
+}
+
+// Marks faces with a repeated index and later copies of a vertex set as not
+// represented (live[f] = false), counting both.
+absl::Status DropDegenerateAndDuplicates(const MeshArrays& arrays,
+                                         const StopToken* stop,
+                                         std::vector<uint8_t>& live,
+                                         IntakeReport& report) {
+  const size_t nv = arrays.positions.size();
+  const size_t nf = arrays.triangles.size();
+  live.assign(nf, 1);
+  // Bucket faces by their smallest vertex, then sort each small bucket by the
+  // other two: O(n) plus tiny sorts, far cheaper than one global sort.
+  std::vector<uint32_t> counts(nv, 0);
+  for (size_t f = 0; f < nf; ++f) {
+    const auto& t = arrays.triangles[f];
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      if (report.repeated_index_faces++ == 0) {
+        report.first_repeated_index_face = static_cast<int64_t>(f);
+      }
+      live[f] = 0;
+      continue;
+    }
+    ++counts[std::min({t[0], t[1], t[2]})];
+  }
+  std::vector<uint32_t> offsets = PrefixOffsets(counts);
+  struct Key {
+    uint32_t mid, hi, face;
+  };
+  std::vector<Key> keys(offsets.back());
+  std::vector<uint32_t> fill(offsets.begin(), offsets.end() - 1);
+  for (size_t f = 0; f < nf; ++f) {
+    if (!live[f]) continue;
+    std::array<uint32_t, 3> s = arrays.triangles[f];
+    std::sort(s.begin(), s.end());
+    keys[fill[s[0]]++] = Key{s[1], s[2], static_cast<uint32_t>(f)};
+  }
+  std::vector<uint32_t> duplicates;
+  for (size_t v = 0; v < nv; ++v) {
+    RIDGELINE_RETURN_IF_ERROR(Poll(stop, v));
+    const uint32_t begin = offsets[v], end = offsets[v + 1];
+    if (end - begin < 2) continue;
+    std::sort(keys.begin() + begin, keys.begin() + end,
+              [](const Key& a, const Key& b) {
+                return std::tie(a.mid, a.hi, a.face) <
+                       std::tie(b.mid, b.hi, b.face);
+              });
+    for (uint32_t i = begin + 1; i < end; ++i) {
+      if (keys[i].mid == keys[i - 1].mid && keys[i].hi == keys[i - 1].hi) {
+        duplicates.push_back(keys[i].face);
+      }
+    }
+  }
+  for (uint32_t f : duplicates) live[f] = 0;
+  report.duplicate_faces = static_cast<int64_t>(duplicates.size());
+  if (!duplicates.empty()) {
+    report.first_duplicate_face =
+        *std::min_element(duplicates.begin(), duplicates.end());
+  }
+  return absl::OkStatus();
+}
+
+// Per-corner edge adjacency: corner c = 3f+k stands for the edge from
+// triangle[f][k] to triangle[f][(k+1)%3].
+struct EdgeTable {
+  // The other face's corner on the same undirected edge when exactly two
+  // live faces share it; kNone on boundary and non-manifold edges.
+  std::vector<uint32_t> partner;
+  // True where three or more live faces share the corner's edge.
+  std::vector<uint8_t> non_manifold;
+  int64_t non_manifold_edges = 0;
+};
+
+absl::Status BuildEdgeTable(const MeshArrays& arrays,
+                            const std::vector<uint8_t>& live,
+                            const StopToken* stop, EdgeTable& table) {
+  const size_t nv = arrays.positions.size();
+  const size_t nf = arrays.triangles.size();
+  table.partner.assign(3 * nf, kNone);
+  table.non_manifold.assign(3 * nf, 0);
+  std::vector<uint32_t> counts(nv, 0);
+  for (size_t f = 0; f < nf; ++f) {
+    if (!live[f]) continue;
+    const auto& t = arrays.triangles[f];
+    for (int k = 0; k < 3; ++k) ++counts[std::min(t[k], t[(k + 1) % 3])];
+  }
+  std::vector<uint32_t> offsets = PrefixOffsets(counts);
+  struct Entry {
+    uint32_t hi, corner;
+  };
+  std::vector<Entry> entries(offsets.back());
+  std::vector<uint32_t> fill(offsets.begin(), offsets.end() - 1);
+  for (size_t f = 0; f < nf; ++f) {
+    if (!live[f]) continue;
+    const auto& t = arrays.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = t[k], b = t[(k + 1) % 3];
+      entries[fill[std::min(a, b)]++] =
+          Entry{std::max(a, b), static_cast<uint32_t>(3 * f + k)};
+    }
+  }
+  for (size_t v = 0; v < nv; ++v) {
+    RIDGELINE_RETURN_IF_ERROR(Poll(stop, v));
+    const uint32_t begin = offsets[v], end = offsets[v + 1];
+    std::sort(entries.begin() + begin, entries.begin() + end,
+              [](const Entry& a, const Entry& b) {
+                return a.hi != b.hi ? a.hi < b.hi : a.corner < b.corner;
+              });
+    for (uint32_t i = begin; i < end;) {
+      uint32_t j = i + 1;
+      while (j < end && entries[j].hi == entries[i].hi) ++j;
+      if (j - i == 2) {
+        table.partner[entries[i].corner] = entries[i + 1].corner;
+        table.partner[entries[i + 1].corner] = entries[i].corner;
+      } else if (j - i > 2) {
+        ++table.non_manifold_edges;
+        for (uint32_t k = i; k < j; ++k) {
+          table.non_manifold[entries[k].corner] = 1;
+        }
+      }
+      i = j;
+    }
+  }
+  return absl::OkStatus();
+}
+
+// Orientation: flip[f] says whether face f is reversed in the mesh. cut[c]
+// marks two-face edges whose faces still disagree (not joined).
+struct Orientation {
+  std::vector<uint8_t> flip;
+  std::vector<uint8_t> cut;
+  int64_t components = 0;
+};
+
+absl::Status Orient(const MeshArrays& arrays, const std::vector<uint8_t>& live,
+                    const EdgeTable& edges, const StopToken* stop,
+                    Orientation& orientation, IntakeReport& report) {
+  const size_t nf = arrays.triangles.size();
+  orientation.flip.assign(nf, 0);
+  orientation.cut.assign(3 * nf, 0);
+  std::vector<uint8_t> visited(nf, 0);
+  std::vector<uint32_t> order;  // Faces in BFS order; components contiguous.
+  order.reserve(nf);
+  size_t polled = 0;
+  for (size_t seed = 0; seed < nf; ++seed) {
+    if (!live[seed] || visited[seed]) continue;
+    ++orientation.components;
+    const size_t component_begin = order.size();
+    bool conflict = false;
+    visited[seed] = 1;
+    order.push_back(static_cast<uint32_t>(seed));
+    for (size_t head = component_begin; head < order.size(); ++head) {
+      RIDGELINE_RETURN_IF_ERROR(Poll(stop, ++polled));
+      const uint32_t f = order[head];
+      const auto& tf = arrays.triangles[f];
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t c = 3 * f + k;
+        const uint32_t p = edges.partner[c];
+        if (p == kNone) continue;
+        const uint32_t g = p / 3;
+        // Two faces agree when they run along their shared edge in opposite
+        // directions; same_direction says they do not, as given.
+        const uint8_t same_direction = arrays.triangles[g][p % 3] == tf[k];
+        const uint8_t wanted = orientation.flip[f] ^ same_direction;
+        if (!visited[g]) {
+          visited[g] = 1;
+          orientation.flip[g] = wanted;
+          order.push_back(g);
+        } else if (orientation.flip[g] != wanted && !orientation.cut[c]) {
+          orientation.cut[c] = orientation.cut[p] = 1;
+          ++report.orientation_cut_edges;
+          conflict = true;
+        }
+      }
+    }
+    // Keep the majority's orientation so flipped_faces names the odd ones.
+    size_t flipped = 0;
+    for (size_t i = component_begin; i < order.size(); ++i) {
+      flipped += orientation.flip[order[i]];
+    }
+    const size_t size = order.size() - component_begin;
+    if (2 * flipped > size) {
+      for (size_t i = component_begin; i < order.size(); ++i) {
+        orientation.flip[order[i]] ^= 1;
+      }
+      flipped = size - flipped;
+    }
+    report.flipped_faces += static_cast<int64_t>(flipped);
+    if (conflict) ++report.non_orientable_components;
+  }
+  return absl::OkStatus();
+}
+
+// Every face whose normal is needed gets one: see IntakeMesh.
+void AssignNormalSources(IntakeMesh& out) {
+  TriMesh& mesh = out.mesh;
+  const size_t nf = mesh.n_faces();
+  out.normal_source_face.assign(nf, kNone);
+  std::vector<uint32_t> queue;
+  queue.reserve(nf);
+  bool any_zero = false;
+  for (size_t f = 0; f < nf; ++f) {
+    if (out.zero_area_face[f]) {
+      any_zero = true;
+    } else {
+      out.normal_source_face[f] = static_cast<uint32_t>(f);
+      queue.push_back(static_cast<uint32_t>(f));
+    }
+  }
+  if (any_zero) {
+    for (size_t head = 0; head < queue.size(); ++head) {
+      const OpenMesh::FaceHandle fh(static_cast<int>(queue[head]));
+      for (auto g : mesh.ff_range(fh)) {
+        const size_t gi = static_cast<size_t>(g.idx());
+        if (out.normal_source_face[gi] != kNone) continue;
+        out.normal_source_face[gi] = out.normal_source_face[queue[head]];
+        queue.push_back(static_cast<uint32_t>(gi));
+      }
+    }
+  }
+  for (size_t f = 0; f < nf; ++f) {
+    if (out.normal_source_face[f] == kNone) {
+      out.normal_source_face[f] = static_cast<uint32_t>(f);
+    }
+  }
+}
+
+}  // namespace
+
+absl::StatusOr<IntakeMesh> BuildIntakeMesh(const MeshArrays& arrays,
+                                           const StopToken* stop) {
+  RIDGELINE_RETURN_IF_ERROR(ValidateArrays(arrays));
+  if (stop != nullptr) RIDGELINE_RETURN_IF_ERROR(stop->Check());
+  const size_t nv = arrays.positions.size();
+  const size_t nf = arrays.triangles.size();
+
+  IntakeMesh out;
+  IntakeReport& report = out.report;
+  report.input_vertices = static_cast<int64_t>(nv);
+  report.input_faces = static_cast<int64_t>(nf);
+
+  std::vector<uint8_t> live;
+  RIDGELINE_RETURN_IF_ERROR(
+      DropDegenerateAndDuplicates(arrays, stop, live, report));
+
+  EdgeTable edges;
+  RIDGELINE_RETURN_IF_ERROR(BuildEdgeTable(arrays, live, stop, edges));
+  report.non_manifold_edges = edges.non_manifold_edges;
+
+  Orientation orientation;
+  RIDGELINE_RETURN_IF_ERROR(
+      Orient(arrays, live, edges, stop, orientation, report));
+  report.components = orientation.components;
+
+  // Fans: corners (3f+k = vertex k of face f) of one input vertex linked
+  // across joined edges. Joining edge c (a->b in face f) with partner p
+  // links f's corners at a and at b with g's corners at a and at b.
+  DisjointSets fans(3 * nf);
+  auto join_across = [&](uint32_t c, uint32_t p) {
+    const uint32_t f = c / 3, g = p / 3;
+    const auto& tf = arrays.triangles[f];
+    const auto& tg = arrays.triangles[g];
+    const uint32_t a = tf[c % 3], b = tf[(c % 3 + 1) % 3];
+    fans.Union(3 * f + c % 3, 3 * g + CornerOf(tg, a));
+    fans.Union(3 * f + (c % 3 + 1) % 3, 3 * g + CornerOf(tg, b));
+  };
+  bool any_cut = false;
+  for (uint32_t c = 0; c < 3 * nf; ++c) {
+    RIDGELINE_RETURN_IF_ERROR(Poll(stop, c));
+    const uint32_t p = edges.partner[c];
+    if (p == kNone || p < c) continue;
+    if (orientation.cut[c]) {
+      any_cut = true;
+      continue;
+    }
+    join_across(c, p);
+  }
+
+  // Vertex -> live corners, in corner order, so mesh vertices come out in
+  // input vertex order with each vertex's copies in order of first face.
+  std::vector<uint32_t> counts(nv, 0);
+  for (size_t f = 0; f < nf; ++f) {
+    if (!live[f]) continue;
+    for (uint32_t v : arrays.triangles[f]) ++counts[v];
+  }
+  // A vertex only in unrepresented faces is still referenced by the input.
+  std::vector<uint8_t> referenced(nv, 0);
+  for (const auto& t : arrays.triangles) {
+    for (uint32_t v : t) referenced[v] = 1;
+  }
+  for (size_t v = 0; v < nv; ++v) report.unreferenced_vertices += !referenced[v];
+  std::vector<uint32_t> offsets = PrefixOffsets(counts);
+  std::vector<uint32_t> vertex_corners(offsets.back());
+  {
+    std::vector<uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (size_t f = 0; f < nf; ++f) {
+      if (!live[f]) continue;
+      for (int k = 0; k < 3; ++k) {
+        vertex_corners[fill[arrays.triangles[f][k]]++] =
+            static_cast<uint32_t>(3 * f + k);
+      }
+    }
+  }
+  std::vector<uint32_t> root_vertex(3 * nf, kNone);
+  std::vector<uint32_t> corner_vertex(3 * nf, kNone);
+  out.input_vertex.reserve(nv);
+  for (size_t v = 0; v < nv; ++v) {
+    RIDGELINE_RETURN_IF_ERROR(Poll(stop, v));
+    int copies = 0;
+    for (uint32_t i = offsets[v]; i < offsets[v + 1]; ++i) {
+      const uint32_t c = vertex_corners[i];
+      const uint32_t r = fans.Find(c);
+      if (root_vertex[r] == kNone) {
+        root_vertex[r] = static_cast<uint32_t>(out.input_vertex.size());
+        out.input_vertex.push_back(static_cast<uint32_t>(v));
+        ++copies;
+      }
+      corner_vertex[c] = root_vertex[r];
+    }
+    if (copies > 1) report.split_vertex_copies += copies - 1;
+  }
+
+  // Non-manifold vertices are judged on the input's own adjacency, so the
+  // orientation cuts are joined back for this count only.
+  if (any_cut) {
+    for (uint32_t c = 0; c < 3 * nf; ++c) {
+      const uint32_t p = edges.partner[c];
+      if (p != kNone && p > c && orientation.cut[c]) join_across(c, p);
+    }
+  }
+  for (size_t v = 0; v < nv; ++v) {
+    const uint32_t begin = offsets[v], end = offsets[v + 1];
+    if (end - begin < 2) continue;
+    const uint32_t r0 = fans.Find(vertex_corners[begin]);
+    for (uint32_t i = begin + 1; i < end; ++i) {
+      if (fans.Find(vertex_corners[i]) != r0) {
+        ++report.non_manifold_vertices;
+        break;
+      }
+    }
+  }
+
+  // The half-edge mesh.
+  TriMesh& mesh = out.mesh;
+  const size_t live_faces =
+      static_cast<size_t>(std::count(live.begin(), live.end(), uint8_t{1}));
+  mesh.reserve(out.input_vertex.size(), live_faces * 3 / 2 + 3, live_faces);
+  for (uint32_t iv : out.input_vertex) {
+    const auto& p = arrays.positions[iv];
+    mesh.add_vertex(TriMesh::Point(p[0], p[1], p[2]));
+  }
+  out.input_face.reserve(live_faces);
+  out.zero_area_face.reserve(live_faces);
+  for (size_t f = 0; f < nf; ++f) {
+    RIDGELINE_RETURN_IF_ERROR(Poll(stop, f));
+    if (!live[f]) continue;
+    const auto& t = arrays.triangles[f];
+    std::array<OpenMesh::VertexHandle, 3> vh;
+    for (int k = 0; k < 3; ++k) {
+      vh[k] = OpenMesh::VertexHandle(static_cast<int>(corner_vertex[3 * f + k]));
+    }
+    if (orientation.flip[f]) std::swap(vh[1], vh[2]);
+    OpenMesh::FaceHandle fh = mesh.add_face(vh[0], vh[1], vh[2]);
+    if (!fh.is_valid()) {
+      // Not expected (see the header); a face must still not be lost.
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t iv = out.input_vertex[static_cast<size_t>(vh[k].idx())];
+        vh[k] = mesh.add_vertex(mesh.point(vh[k]));
+        out.input_vertex.push_back(iv);
+      }
+      fh = mesh.add_face(vh[0], vh[1], vh[2]);
+      ++report.detached_faces;
+      report.split_vertex_copies += 3;
+    }
+    out.input_face.push_back(static_cast<uint32_t>(f));
+    const bool zero_area = IsZeroArea(arrays, t);
+    out.zero_area_face.push_back(zero_area);
+    if (zero_area && report.zero_area_faces++ == 0) {
+      report.first_zero_area_face = static_cast<int64_t>(f);
+    }
+  }
+
+  out.non_manifold_edge.assign(mesh.n_edges(), false);
+  if (edges.non_manifold_edges > 0) {
+    for (size_t mf = 0; mf < out.input_face.size(); ++mf) {
+      const uint32_t f = out.input_face[mf];
+      for (int k = 0; k < 3; ++k) {
+        if (!edges.non_manifold[3 * f + k]) continue;
+        // The face's own vertices (detached copies included) hold the edge.
+        OpenMesh::FaceHandle fh(static_cast<int>(mf));
+        const uint32_t a = arrays.triangles[f][k];
+        const uint32_t b = arrays.triangles[f][(k + 1) % 3];
+        for (auto heh : mesh.fh_range(fh)) {
+          const uint32_t from =
+              out.input_vertex[static_cast<size_t>(mesh.from_vertex_handle(heh).idx())];
+          const uint32_t to =
+              out.input_vertex[static_cast<size_t>(mesh.to_vertex_handle(heh).idx())];
+          if ((from == a && to == b) || (from == b && to == a)) {
+            out.non_manifold_edge[static_cast<size_t>(mesh.edge_handle(heh).idx())] = true;
+          }
+        }
+      }
+    }
+  }
+
+  AssignNormalSources(out);
+
+  for (auto eh : mesh.edges()) report.boundary_edges += mesh.is_boundary(eh);
+  report.mesh_vertices = static_cast<int64_t>(mesh.n_vertices());
+  report.mesh_faces = static_cast<int64_t>(mesh.n_faces());
+  return out;
+}
+
+}  // namespace ridgeline
