@@ -194,7 +194,8 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   RIDGELINE_RETURN_IF_ERROR(clock.Start("measures", 0.2));
   RIDGELINE_ASSIGN_OR_RETURN(
       MeshMeasures measures,
-      ComputeMeasures(mesh, intake.non_manifold_edge, control.stop));
+      ComputeMeasures(mesh, intake.non_manifold_edge,
+                      intake.normal_source_face, control.stop));
 
   // Steps 2-12: grow curves from the seeds in decreasing strength, break
   // them at strong vertices, assert the subcurves that are not false.

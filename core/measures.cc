@@ -68,7 +68,7 @@ double TurningAngle(const Vec3& u, const Vec3& v, const Vec3& w) {
 
 absl::StatusOr<MeshMeasures> ComputeMeasures(
     const TriMesh& mesh, const std::vector<bool>& non_manifold_edge,
-    const StopToken* stop) {
+    const std::vector<uint32_t>& normal_source_face, const StopToken* stop) {
   const size_t n_faces = mesh.n_faces();
   const size_t n_edges = mesh.n_edges();
   const size_t n_vertices = mesh.n_vertices();
@@ -119,11 +119,28 @@ absl::StatusOr<MeshMeasures> ComputeMeasures(
       });
   if (!status.ok()) return status;
 
-  // Zero-area faces are rare: borrow serially, in index order, repeating
-  // until no face gains a normal (a sliver strip fills from its ends).
   std::vector<uint32_t> pending = zero_area[0];
   pending.insert(pending.end(), zero_area[1].begin(), zero_area[1].end());
   out.zero_area_faces = static_cast<int64_t>(pending.size());
+  if (!normal_source_face.empty()) {
+    // Intake's threshold is looser than kZeroAreaRel, so every face without
+    // a normal here has a source there (or none has area near it), and a
+    // source face always has its own normal.
+    out.zero_area_faces = 0;
+    for (size_t f = 0; f < n_faces; ++f) {
+      const uint32_t source = normal_source_face[f];
+      if (source == f) {
+        if (out.face_normal[f].sqrnorm() == 0) ++out.zero_area_faces;
+        continue;
+      }
+      ++out.zero_area_faces;
+      ++out.borrowed_normals;
+      out.face_normal[f] = out.face_normal[source];
+    }
+    pending.clear();
+  }
+  // Zero-area faces are rare: borrow serially, in index order, repeating
+  // until no face gains a normal (a sliver strip fills from its ends).
   for (bool changed = true; changed && !pending.empty();) {
     changed = false;
     std::vector<uint32_t> still;

@@ -38,12 +38,17 @@ struct MeshMeasures {
 //
 // `non_manifold_edge` (by edge index; may be empty) marks edges that were
 // non-manifold in the input: their face angle is pi whatever the geometry.
+// `normal_source_face` (by face index; may be empty) is intake's zero-area
+// rule (IntakeMesh::normal_source_face): face f takes the normal of face
+// normal_source_face[f]. Without it, a face without area borrows from its
+// first neighbour (in halfedge order) that has a normal, repeatedly.
 //
 // Errors: Cancelled / DeadlineExceeded from `stop` (checked every few
 // thousand elements). Cost: O(n), one atan2 per facet corner and one acos
 // per edge; this is the performance baseline of the whole detector.
 absl::StatusOr<MeshMeasures> ComputeMeasures(
     const TriMesh& mesh, const std::vector<bool>& non_manifold_edge,
+    const std::vector<uint32_t>& normal_source_face = {},
     const StopToken* stop = nullptr);
 
 // The turning angle B(e, g) in [0, pi] of the path u -> v -> w, where
