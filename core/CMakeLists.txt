@@ -3,6 +3,7 @@
 add_library(ridgeline_core
   detect_options.cc
   mesh_intake.cc
+  vertex_weld.cc
 )
 target_include_directories(ridgeline_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ridgeline_core PUBLIC _USE_MATH_DEFINES)
