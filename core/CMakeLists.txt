@@ -2,6 +2,7 @@
 # Draco may appear here (adapters live in proto/, server/, client/).
 add_library(ridgeline_core
   detect_options.cc
+  mesh_file_reader.cc
   mesh_intake.cc
   vertex_weld.cc
 )
