@@ -9,9 +9,11 @@ add_library(ridgeline_core
   falseness.cc
   feature_topology.cc
   measures.cc
+  mesh_file_reader.cc
   mesh_intake.cc
   url_thresholds.cc
   vertex_strength.cc
+  vertex_weld.cc
 )
 target_include_directories(ridgeline_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ridgeline_core PUBLIC _USE_MATH_DEFINES)
