@@ -346,16 +346,15 @@ void AssignNormalSources(IntakeMesh& out) {
   }
 }
 
-}  // namespace
-
-absl::StatusOr<IntakeMesh> BuildIntakeMesh(const MeshArrays& arrays,
-                                           const StopToken* stop) {
+// The whole construction, into `out` (OpenMesh meshes cannot be moved, only
+// copied, so the result is built where it will be returned).
+absl::Status BuildInto(const MeshArrays& arrays, const StopToken* stop,
+                       IntakeMesh& out) {
   RIDGELINE_RETURN_IF_ERROR(ValidateArrays(arrays));
   if (stop != nullptr) RIDGELINE_RETURN_IF_ERROR(stop->Check());
   const size_t nv = arrays.positions.size();
   const size_t nf = arrays.triangles.size();
 
-  IntakeMesh out;
   IntakeReport& report = out.report;
   report.input_vertices = static_cast<int64_t>(nv);
   report.input_faces = static_cast<int64_t>(nf);
@@ -465,7 +464,17 @@ absl::StatusOr<IntakeMesh> BuildIntakeMesh(const MeshArrays& arrays,
   TriMesh& mesh = out.mesh;
   const size_t live_faces =
       static_cast<size_t>(std::count(live.begin(), live.end(), uint8_t{1}));
-  mesh.reserve(out.input_vertex.size(), live_faces * 3 / 2 + 3, live_faces);
+  // Exact but for non-manifold pairs OpenMesh joins: one edge per joined
+  // corner pair, one per corner left alone.
+  size_t edge_bound = 0;
+  for (size_t f = 0; f < nf; ++f) {
+    if (!live[f]) continue;
+    for (uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
+      const uint32_t p = edges.partner[c];
+      edge_bound += (p == kNone || orientation.cut[c] || c < p) ? 1 : 0;
+    }
+  }
+  mesh.reserve(out.input_vertex.size(), edge_bound, live_faces);
   for (uint32_t iv : out.input_vertex) {
     const auto& p = arrays.positions[iv];
     mesh.add_vertex(TriMesh::Point(p[0], p[1], p[2]));
@@ -529,7 +538,17 @@ absl::StatusOr<IntakeMesh> BuildIntakeMesh(const MeshArrays& arrays,
   for (auto eh : mesh.edges()) report.boundary_edges += mesh.is_boundary(eh);
   report.mesh_vertices = static_cast<int64_t>(mesh.n_vertices());
   report.mesh_faces = static_cast<int64_t>(mesh.n_faces());
-  return out;
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<IntakeMesh> BuildIntakeMesh(const MeshArrays& arrays,
+                                           const StopToken* stop) {
+  absl::StatusOr<IntakeMesh> result(absl::in_place);
+  absl::Status status = BuildInto(arrays, stop, *result);
+  if (!status.ok()) result = std::move(status);
+  return result;  // The one return: named return value optimization.
 }
 
 }  // namespace ridgeline

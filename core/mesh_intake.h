@@ -13,6 +13,10 @@
 namespace ridgeline {
 
 // The mesh the detector works on, and the way back to the caller's ids.
+// Expensive to copy, and OpenMesh meshes have no move constructor (a "move"
+// copies): keep the StatusOr that BuildIntakeMesh returns and use it in
+// place (`auto intake = BuildIntakeMesh(a); ... intake->mesh`), never
+// `IntakeMesh m = *std::move(intake)`.
 struct IntakeMesh {
   TriMesh mesh;
   // input_vertex[v.idx()]: the input vertex a mesh vertex stands for. Several
