@@ -1,0 +1,366 @@
+#include "proto/draco_codec.h"
+
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <new>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "draco/attributes/geometry_attribute.h"
+#include "draco/attributes/point_attribute.h"
+#include "draco/compression/decode.h"
+#include "draco/compression/encode.h"
+#include "draco/core/decoder_buffer.h"
+#include "draco/core/draco_types.h"
+#include "draco/core/encoder_buffer.h"
+#include "draco/mesh/mesh.h"
+#include "draco/metadata/geometry_metadata.h"
+
+namespace ridgeline {
+namespace {
+
+constexpr char kVertexIdName[] = "ridgeline_vertex_id";
+constexpr char kVertexCountKey[] = "ridgeline_vertex_count";
+// Vertices in no face: their ids and xyz triples, in id order.
+constexpr char kLooseIdsKey[] = "ridgeline_unreferenced_ids";
+constexpr char kLoosePositionsKey[] = "ridgeline_unreferenced_positions";
+
+absl::Status FromDraco(const draco::Status& status, absl::string_view what) {
+  if (status.ok()) return absl::OkStatus();
+  return absl::InvalidArgumentError(
+      absl::StrCat(what, ": ", status.error_msg_string()));
+}
+
+// True if `attribute` can be read at every value index below size() with
+// `components` components without leaving its buffer.
+bool AttributeStorageIsSound(const draco::PointAttribute& attribute,
+                             int components) {
+  const draco::DataBuffer* buffer = attribute.buffer();
+  if (buffer == nullptr) return false;
+  if (attribute.num_components() != components) return false;
+  const int64_t value_bytes =
+      static_cast<int64_t>(components) *
+      draco::DataTypeLength(attribute.data_type());
+  if (value_bytes <= 0 || attribute.byte_stride() < value_bytes) return false;
+  const int64_t needed =
+      attribute.byte_offset() +
+      static_cast<int64_t>(attribute.size()) * attribute.byte_stride();
+  return attribute.byte_offset() >= 0 &&
+         needed <= static_cast<int64_t>(buffer->data_size());
+}
+
+// Checks that every point of `mesh` maps to a stored value of `attribute`.
+absl::Status CheckMapping(const draco::Mesh& mesh,
+                          const draco::PointAttribute& attribute,
+                          absl::string_view name) {
+  const uint32_t points = mesh.num_points();
+  if (!attribute.is_mapping_identity() &&
+      attribute.indices_map_size() < points) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "corrupted Draco mesh: the ", name, " attribute maps ",
+        attribute.indices_map_size(), " of ", points, " points"));
+  }
+  for (uint32_t p = 0; p < points; ++p) {
+    const uint32_t value = attribute.mapped_index(draco::PointIndex(p)).value();
+    if (value >= attribute.size()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "corrupted Draco mesh: point ", p, " maps to ", name, " value ",
+          value, " of ", attribute.size()));
+    }
+  }
+  return absl::OkStatus();
+}
+
+using PositionBits = std::array<uint64_t, 3>;
+
+PositionBits BitsOf(const std::array<double, 3>& p) {
+  PositionBits bits;
+  std::memcpy(bits.data(), p.data(), sizeof(bits));
+  return bits;
+}
+
+struct PositionBitsHash {
+  size_t operator()(const PositionBits& b) const {
+    uint64_t h = 1469598103934665603ull;
+    for (uint64_t word : b) h = (h ^ word) * 1099511628211ull;
+    return static_cast<size_t>(h ^ (h >> 29));
+  }
+};
+
+absl::StatusOr<MeshArrays> DecodeChecked(absl::string_view buffer) {
+  draco::DecoderBuffer type_buffer;
+  type_buffer.Init(buffer.data(), buffer.size());
+  auto type_or = draco::Decoder::GetEncodedGeometryType(&type_buffer);
+  if (!type_or.ok()) {
+    return FromDraco(type_or.status(), "not a Draco buffer");
+  }
+  if (type_or.value() == draco::POINT_CLOUD) {
+    return absl::InvalidArgumentError(
+        "the Draco buffer holds a point cloud; a triangle mesh is required");
+  }
+  if (type_or.value() != draco::TRIANGULAR_MESH) {
+    return absl::InvalidArgumentError(
+        "the Draco buffer holds no triangle mesh");
+  }
+
+  draco::DecoderBuffer mesh_buffer;
+  mesh_buffer.Init(buffer.data(), buffer.size());
+  draco::Decoder decoder;
+  auto mesh_or = decoder.DecodeMeshFromBuffer(&mesh_buffer);
+  if (!mesh_or.ok()) {
+    return FromDraco(mesh_or.status(), "malformed Draco mesh");
+  }
+  const draco::Mesh& mesh = *mesh_or.value();
+  const uint32_t points = mesh.num_points();
+
+  const draco::PointAttribute* position =
+      mesh.GetNamedAttribute(draco::GeometryAttribute::POSITION);
+  if (position == nullptr) {
+    return absl::InvalidArgumentError("the Draco mesh has no positions");
+  }
+  if (!AttributeStorageIsSound(*position, 3)) {
+    return absl::InvalidArgumentError(
+        "corrupted Draco mesh: positions are not three components per value "
+        "within their buffer");
+  }
+  if (absl::Status s = CheckMapping(mesh, *position, "position"); !s.ok()) {
+    return s;
+  }
+  for (uint32_t f = 0; f < mesh.num_faces(); ++f) {
+    const draco::Mesh::Face& face = mesh.face(draco::FaceIndex(f));
+    for (int c = 0; c < 3; ++c) {
+      if (face[c].value() >= points) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "corrupted Draco mesh: face ", f, " uses point ", face[c].value(),
+            " of ", points));
+      }
+    }
+  }
+
+  std::vector<std::array<double, 3>> point_xyz(points);
+  for (uint32_t p = 0; p < points; ++p) {
+    if (!position->ConvertValue<double>(
+            position->mapped_index(draco::PointIndex(p)), 3,
+            point_xyz[p].data())) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "the Draco mesh's positions have an unusable type at point ", p));
+    }
+  }
+
+  MeshArrays arrays;
+  std::vector<uint32_t> vertex_of_point(points);
+  const int id_attribute_id =
+      mesh.GetAttributeIdByMetadataEntry("name", kVertexIdName);
+  if (id_attribute_id >= 0) {
+    const draco::PointAttribute* ids = mesh.attribute(id_attribute_id);
+    int32_t count = -1;
+    if (mesh.GetMetadata() == nullptr ||
+        !mesh.GetMetadata()->GetEntryInt(kVertexCountKey, &count) ||
+        count < 0) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "the Draco mesh has a ", kVertexIdName, " attribute but no valid ",
+          kVertexCountKey, " metadata"));
+    }
+    if (ids == nullptr || ids->data_type() != draco::DT_UINT32 ||
+        !AttributeStorageIsSound(*ids, 1)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "the Draco mesh's ", kVertexIdName,
+          " attribute is not one uint32 per value"));
+    }
+    if (absl::Status s = CheckMapping(mesh, *ids, kVertexIdName); !s.ok()) {
+      return s;
+    }
+    arrays.positions.resize(count);
+    std::vector<bool> placed(count, false);
+    for (uint32_t p = 0; p < points; ++p) {
+      uint32_t id = 0;
+      ids->GetValue(ids->mapped_index(draco::PointIndex(p)), &id);
+      if (id >= static_cast<uint32_t>(count)) {
+        return absl::InvalidArgumentError(
+            absl::StrCat("Draco point ", p, " has vertex id ", id,
+                         " but the mesh declares ", count, " vertices"));
+      }
+      if (placed[id] && BitsOf(arrays.positions[id]) != BitsOf(point_xyz[p])) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "vertex id ", id, " is carried by Draco points with different "
+            "positions"));
+      }
+      arrays.positions[id] = point_xyz[p];
+      placed[id] = true;
+      vertex_of_point[p] = id;
+    }
+    std::vector<int32_t> loose_ids;
+    std::vector<double> loose_xyz;
+    mesh.GetMetadata()->GetEntryIntArray(kLooseIdsKey, &loose_ids);
+    mesh.GetMetadata()->GetEntryDoubleArray(kLoosePositionsKey, &loose_xyz);
+    if (loose_xyz.size() != 3 * loose_ids.size()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "the Draco mesh's ", kLooseIdsKey, " and ", kLoosePositionsKey,
+          " metadata disagree in length"));
+    }
+    for (size_t i = 0; i < loose_ids.size(); ++i) {
+      const int32_t id = loose_ids[i];
+      const std::array<double, 3> xyz = {loose_xyz[3 * i], loose_xyz[3 * i + 1],
+                                         loose_xyz[3 * i + 2]};
+      if (id < 0 || id >= count) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "the Draco mesh's unreferenced vertex id ", id, " is out of range"));
+      }
+      // Sequential coding keeps unreferenced points, so both may be present.
+      if (placed[id] && BitsOf(arrays.positions[id]) != BitsOf(xyz)) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "the Draco mesh gives two positions for vertex ", id));
+      }
+      arrays.positions[id] = xyz;
+      placed[id] = true;
+    }
+    for (int32_t id = 0; id < count; ++id) {
+      if (!placed[id]) {
+        return absl::InvalidArgumentError(
+            absl::StrCat("the Draco mesh gives no position for vertex ", id));
+      }
+    }
+  } else {
+    // A foreign encoder: Draco splits a vertex into several points at
+    // attribute seams (normals, texture coordinates); identical positions
+    // are one vertex again.
+    std::unordered_map<PositionBits, uint32_t, PositionBitsHash> vertex_at;
+    vertex_at.reserve(points);
+    for (uint32_t p = 0; p < points; ++p) {
+      auto [it, inserted] = vertex_at.emplace(
+          BitsOf(point_xyz[p]), static_cast<uint32_t>(arrays.positions.size()));
+      if (inserted) arrays.positions.push_back(point_xyz[p]);
+      vertex_of_point[p] = it->second;
+    }
+  }
+
+  arrays.triangles.resize(mesh.num_faces());
+  for (uint32_t f = 0; f < mesh.num_faces(); ++f) {
+    const draco::Mesh::Face& face = mesh.face(draco::FaceIndex(f));
+    for (int c = 0; c < 3; ++c) {
+      arrays.triangles[f][c] = vertex_of_point[face[c].value()];
+    }
+  }
+  return arrays;
+}
+
+}  // namespace
+
+absl::StatusOr<std::string> EncodeDracoMesh(const MeshArrays& mesh,
+                                            const DracoEncodeOptions& options) {
+  const size_t n = mesh.positions.size();
+  if (n > static_cast<size_t>(std::numeric_limits<int32_t>::max())) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("a Draco mesh holds at most 2^31-1 vertices, got ", n));
+  }
+  if (options.quantization_bits.has_value() &&
+      (*options.quantization_bits < 1 || *options.quantization_bits > 30)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("quantization bits must be in [1, 30], got ",
+                     *options.quantization_bits));
+  }
+  if (options.speed < 0 || options.speed > 10) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("Draco speed must be in [0, 10], got ", options.speed));
+  }
+  std::vector<bool> referenced(n, false);
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    for (uint32_t v : mesh.triangles[f]) {
+      if (v >= n) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "face ", f, " has vertex index ", v, " but there are ", n,
+            " vertices"));
+      }
+      referenced[v] = true;
+    }
+  }
+
+  draco::Mesh out;
+  out.set_num_points(static_cast<uint32_t>(n));
+  const bool lossless = !options.quantization_bits.has_value();
+  draco::GeometryAttribute position_spec;
+  position_spec.Init(draco::GeometryAttribute::POSITION, nullptr, 3,
+                     lossless ? draco::DT_FLOAT64 : draco::DT_FLOAT32, false,
+                     lossless ? sizeof(double) * 3 : sizeof(float) * 3, 0);
+  const int position_id = out.AddAttribute(position_spec, true, n);
+  draco::GeometryAttribute id_spec;
+  id_spec.Init(draco::GeometryAttribute::GENERIC, nullptr, 1, draco::DT_UINT32,
+               false, sizeof(uint32_t), 0);
+  const int id_id = out.AddAttribute(id_spec, true, n);
+  if (position_id < 0 || id_id < 0) {
+    return absl::InternalError("Draco refused the mesh's attributes");
+  }
+  draco::PointAttribute* position = out.attribute(position_id);
+  draco::PointAttribute* ids = out.attribute(id_id);
+  std::vector<int32_t> loose_ids;
+  std::vector<double> loose_xyz;
+  for (uint32_t i = 0; i < n; ++i) {
+    const std::array<double, 3>& p = mesh.positions[i];
+    if (lossless) {
+      position->SetAttributeValue(draco::AttributeValueIndex(i), p.data());
+    } else {
+      const std::array<float, 3> pf = {static_cast<float>(p[0]),
+                                       static_cast<float>(p[1]),
+                                       static_cast<float>(p[2])};
+      position->SetAttributeValue(draco::AttributeValueIndex(i), pf.data());
+    }
+    ids->SetAttributeValue(draco::AttributeValueIndex(i), &i);
+    if (!referenced[i]) {
+      loose_ids.push_back(static_cast<int32_t>(i));
+      loose_xyz.insert(loose_xyz.end(), p.begin(), p.end());
+    }
+  }
+  auto id_metadata = std::make_unique<draco::AttributeMetadata>();
+  id_metadata->AddEntryString("name", kVertexIdName);
+  out.AddAttributeMetadata(id_id, std::move(id_metadata));
+  out.metadata()->AddEntryInt(kVertexCountKey, static_cast<int32_t>(n));
+  if (!loose_ids.empty()) {
+    out.metadata()->AddEntryIntArray(kLooseIdsKey, loose_ids);
+    out.metadata()->AddEntryDoubleArray(kLoosePositionsKey, loose_xyz);
+  }
+
+  out.SetNumFaces(mesh.triangles.size());
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const std::array<uint32_t, 3>& t = mesh.triangles[f];
+    out.SetFace(draco::FaceIndex(static_cast<uint32_t>(f)),
+                {draco::PointIndex(t[0]), draco::PointIndex(t[1]),
+                 draco::PointIndex(t[2])});
+  }
+
+  draco::Encoder encoder;
+  encoder.SetEncodingMethod(options.method == DracoMethod::kEdgebreaker
+                                ? draco::MESH_EDGEBREAKER_ENCODING
+                                : draco::MESH_SEQUENTIAL_ENCODING);
+  encoder.SetSpeedOptions(options.speed, options.speed);
+  if (!lossless) {
+    encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION,
+                                     *options.quantization_bits);
+  }
+  draco::EncoderBuffer buffer;
+  const draco::Status status = encoder.EncodeMeshToBuffer(out, &buffer);
+  if (!status.ok()) {
+    return absl::InternalError(
+        absl::StrCat("Draco encoding failed: ", status.error_msg_string()));
+  }
+  return std::string(buffer.data(), buffer.size());
+}
+
+absl::StatusOr<MeshArrays> DecodeDracoMesh(absl::string_view buffer) {
+  // A corrupted header can make Draco size a vector from garbage.
+  try {
+    return DecodeChecked(buffer);
+  } catch (const std::bad_alloc&) {
+    return absl::InvalidArgumentError(
+        "malformed Draco mesh: its header asks for more memory than exists");
+  } catch (const std::length_error&) {
+    return absl::InvalidArgumentError(
+        "malformed Draco mesh: its header declares impossible sizes");
+  }
+}
+
+}  // namespace ridgeline
