@@ -1,1 +1,33 @@
-# Filled in by the service layer (issue 4).
+# ridgeline_server_lib: the service, its limits, auth and worker pool.
+# ridgeline-server: the binary; its flags live only in main.cc.
+add_library(ridgeline_server_lib
+  bearer_auth.cc
+  detect_job.cc
+  feature_service.cc
+  request_log.cc
+  ridgeline_server.cc
+  worker_pool.cc
+)
+target_link_libraries(ridgeline_server_lib
+  PUBLIC
+    ridgeline_wire
+    ridgeline_core
+    gRPC::grpc++
+    gRPC::grpc++_reflection
+    absl::status
+    absl::statusor
+    absl::strings
+    absl::str_format
+    absl::time
+    Threads::Threads
+)
+ridgeline_strict_warnings(ridgeline_server_lib)
+
+add_executable(ridgeline-server main.cc)
+target_link_libraries(ridgeline-server PRIVATE
+  ridgeline_server_lib
+  absl::flags
+  absl::flags_parse
+  absl::flags_usage
+)
+ridgeline_strict_warnings(ridgeline-server)

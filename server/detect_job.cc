@@ -1,0 +1,46 @@
+#include "server/detect_job.h"
+
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "absl/time/clock.h"
+#include "core/status_macros.h"
+#include "proto/draco_codec.h"
+#include "proto/sha256.h"
+
+namespace ridgeline {
+
+absl::StatusOr<DetectionResult> RunDetectJob(const DetectJob& job,
+                                             const MeshLimits& limits,
+                                             const RunControl& control) {
+  if (control.stop != nullptr) RIDGELINE_RETURN_IF_ERROR(control.stop->Check());
+  RIDGELINE_RETURN_IF_ERROR(ValidateDetectOptions(job.options));
+  if (!job.sha256.empty() && Sha256Digest(job.encoded) != job.sha256) {
+    return absl::InvalidArgumentError(
+        "the mesh bytes do not match the header's sha256");
+  }
+  if (control.progress) control.progress("decode", 0.0);
+  const absl::Time decode_start = absl::Now();
+  RIDGELINE_ASSIGN_OR_RETURN(MeshArrays mesh, DecodeDracoMesh(job.encoded));
+  const double decode_seconds =
+      absl::ToDoubleSeconds(absl::Now() - decode_start);
+  if (static_cast<int64_t>(mesh.positions.size()) > limits.max_vertices) {
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "the mesh has ", mesh.positions.size(),
+        " vertices; this server accepts at most ", limits.max_vertices,
+        " (--max_vertices)"));
+  }
+  if (static_cast<int64_t>(mesh.triangles.size()) > limits.max_faces) {
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "the mesh has ", mesh.triangles.size(),
+        " faces; this server accepts at most ", limits.max_faces,
+        " (--max_faces)"));
+  }
+  RIDGELINE_ASSIGN_OR_RETURN(DetectionResult result,
+                             DetectFeatures(mesh, job.options, control));
+  result.timings.insert(result.timings.begin(),
+                        StageTiming{"decode", decode_seconds});
+  return result;
+}
+
+}  // namespace ridgeline

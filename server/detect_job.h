@@ -1,0 +1,42 @@
+#ifndef RIDGELINE_SERVER_DETECT_JOB_H_
+#define RIDGELINE_SERVER_DETECT_JOB_H_
+
+#include <cstdint>
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "core/detect.h"
+#include "core/detect_options.h"
+#include "core/detection_result.h"
+
+namespace ridgeline {
+
+// What one Detect request asks for, once its stream has been received.
+struct DetectJob {
+  std::string encoded;  // The Draco buffer.
+  std::string sha256;   // Empty, or the 32-byte digest the client declared.
+  DetectOptions options;
+};
+
+// Caps on what a decoded mesh may hold.
+struct MeshLimits {
+  int64_t max_vertices = 0;
+  int64_t max_faces = 0;
+};
+
+// The worker's whole task: checks the digest, decodes and validates the
+// mesh, applies the size caps, then runs the core's DetectFeatures. The
+// result's timings start with a "decode" stage. Progress reports a "decode"
+// stage at 0 before handing on to the core's own reports.
+//
+// Errors: InvalidArgument (digest mismatch, a malformed buffer or mesh, bad
+// options), ResourceExhausted (over a cap, naming it and its flag),
+// Cancelled / DeadlineExceeded from `control.stop`, and whatever the core
+// returns. Cost: decoding plus detection, O(n log n).
+absl::StatusOr<DetectionResult> RunDetectJob(const DetectJob& job,
+                                             const MeshLimits& limits,
+                                             const RunControl& control);
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_SERVER_DETECT_JOB_H_

@@ -1,0 +1,45 @@
+#ifndef RIDGELINE_SERVER_SERVER_OPTIONS_H_
+#define RIDGELINE_SERVER_SERVER_OPTIONS_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "absl/time/time.h"
+
+namespace ridgeline {
+
+// PEM texts (not paths) for TLS; main.cc reads the files.
+struct TlsConfig {
+  std::string cert_chain_pem;
+  std::string private_key_pem;
+  // Set: clients must present a certificate signed by this CA (mTLS).
+  std::optional<std::string> client_ca_pem;
+};
+
+// Everything the server can be told. main.cc fills it from flags; the
+// defaults here are the documented ones (README, --help).
+struct ServerOptions {
+  std::string address = "127.0.0.1";
+  int port = 50051;  // 0: the OS picks a free port (see bound_port()).
+
+  int workers = 0;       // Detection threads; 0 means one per core.
+  int queue_length = 4;  // Admitted requests beyond `workers` that may wait.
+
+  int64_t max_upload_bytes = int64_t{256} << 20;  // Encoded mesh, bytes.
+  int64_t max_vertices = 20'000'000;
+  int64_t max_faces = 40'000'000;
+  // A request's upload plus detection may take at most this long, whatever
+  // deadline the client set (or none).
+  absl::Duration max_request_duration = absl::Minutes(10);
+  // On SIGTERM: running requests get this long before they are cancelled.
+  absl::Duration drain_grace = absl::Seconds(20);
+
+  std::optional<TlsConfig> tls;
+  // Set: every Detect needs `authorization: Bearer <token>` with this token.
+  std::optional<std::string> bearer_token;
+};
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_SERVER_SERVER_OPTIONS_H_
