@@ -5,6 +5,7 @@ add_library(ridgeline_wire
   draco_codec.cc
   grpc_status.cc
   ridgeline/v1/feature_service.proto
+  sha256.cc
   wire_conversion.cc
 )
 protobuf_generate(TARGET ridgeline_wire LANGUAGE cpp)
@@ -31,5 +32,6 @@ target_link_libraries(ridgeline_wire
     absl::strings
   PRIVATE
     draco::draco
+    OpenSSL::Crypto
 )
 ridgeline_strict_warnings(ridgeline_wire)

@@ -1,2 +1,3 @@
 ridgeline_add_test(detect_options_test SOURCES detect_options_test.cc LIBS ridgeline_core)
 ridgeline_add_test(measures_test SOURCES measures_test.cc LIBS ridgeline_core)
+ridgeline_add_test(mesh_intake_test SOURCES mesh_intake_test.cc LIBS ridgeline_core)
