@@ -13,10 +13,31 @@ protobuf_generate(TARGET ridgeline_wire LANGUAGE grpc
   GENERATE_EXTENSIONS .grpc.pb.h .grpc.pb.cc
   PLUGIN "protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>")
 
+# grpc.health.v1 stubs for clients (the server uses gRPC's built-in health
+# service). The .proto ships in Debian's grpc-proto package.
+set(RIDGELINE_HEALTH_PROTO_DIR /usr/share/grpc-proto CACHE PATH
+    "Directory holding grpc/health/v1/health.proto")
+set(health_out ${CMAKE_CURRENT_BINARY_DIR}/grpc/health/v1)
+add_custom_command(
+  OUTPUT ${health_out}/health.pb.cc ${health_out}/health.pb.h
+         ${health_out}/health.grpc.pb.cc ${health_out}/health.grpc.pb.h
+  COMMAND protobuf::protoc
+  ARGS --cpp_out=${CMAKE_CURRENT_BINARY_DIR} --grpc_out=${CMAKE_CURRENT_BINARY_DIR}
+       --plugin=protoc-gen-grpc=$<TARGET_FILE:gRPC::grpc_cpp_plugin>
+       -I ${RIDGELINE_HEALTH_PROTO_DIR}
+       ${RIDGELINE_HEALTH_PROTO_DIR}/grpc/health/v1/health.proto
+  DEPENDS ${RIDGELINE_HEALTH_PROTO_DIR}/grpc/health/v1/health.proto
+  COMMENT "Generating grpc.health.v1 stubs"
+  VERBATIM)
+target_sources(ridgeline_wire PRIVATE
+  ${health_out}/health.pb.cc ${health_out}/health.grpc.pb.cc)
+
 # Generated code is not ours to keep warning-free.
 set_source_files_properties(
   ${CMAKE_CURRENT_BINARY_DIR}/ridgeline/v1/feature_service.pb.cc
   ${CMAKE_CURRENT_BINARY_DIR}/ridgeline/v1/feature_service.grpc.pb.cc
+  ${health_out}/health.pb.cc
+  ${health_out}/health.grpc.pb.cc
   PROPERTIES COMPILE_OPTIONS "-w")
 
 target_include_directories(ridgeline_wire PUBLIC

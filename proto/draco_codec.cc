@@ -1,9 +1,12 @@
 #include "proto/draco_codec.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <deque>
 #include <limits>
+#include <map>
 #include <memory>
 #include <new>
 #include <unordered_map>
@@ -11,6 +14,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "core/status_macros.h"
 #include "draco/attributes/geometry_attribute.h"
 #include "draco/attributes/point_attribute.h"
 #include "draco/compression/decode.h"
@@ -29,6 +33,12 @@ constexpr char kVertexCountKey[] = "ridgeline_vertex_count";
 // Vertices in no face: their ids and xyz triples, in id order.
 constexpr char kLooseIdsKey[] = "ridgeline_unreferenced_ids";
 constexpr char kLoosePositionsKey[] = "ridgeline_unreferenced_positions";
+// Entry k: 8 * (input face of decoded face k) + (index into kCornerOrders).
+// Absent when Draco kept every face in order.
+constexpr char kFaceOrderKey[] = "ridgeline_face_order";
+// Faces Draco did not encode (it drops degenerate ones): (input face, a, b,
+// c) quadruples.
+constexpr char kExtraFacesKey[] = "ridgeline_extra_faces";
 
 absl::Status FromDraco(const draco::Status& status, absl::string_view what) {
   if (status.ok()) return absl::OkStatus();
@@ -91,6 +101,73 @@ struct PositionBitsHash {
     return static_cast<size_t>(h ^ (h >> 29));
   }
 };
+
+// The six ways to order a triangle's corners: input corner i is decoded
+// corner kCornerOrders[p][i].
+constexpr int kCornerOrders[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1},
+                                     {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
+
+// Puts faces back in the caller's order and corner rotation, and restores
+// faces Draco did not encode (see FaceOrderFor).
+absl::Status RestoreFaceOrder(const draco::GeometryMetadata& metadata,
+                              MeshArrays* arrays) {
+  std::vector<int32_t> order;
+  std::vector<int32_t> extra;
+  const bool has_order = metadata.GetEntryIntArray(kFaceOrderKey, &order);
+  metadata.GetEntryIntArray(kExtraFacesKey, &extra);
+  if (!has_order && extra.empty()) return absl::OkStatus();
+  const size_t decoded = arrays->triangles.size();
+  if (!has_order && decoded > 0) {
+    return absl::InvalidArgumentError(
+        "the Draco mesh lists extra faces but no face order");
+  }
+  if (order.size() != decoded || extra.size() % 4 != 0) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "the Draco mesh's face order covers ", order.size(), " of ", decoded,
+        " faces"));
+  }
+  const size_t total = decoded + extra.size() / 4;
+  const uint32_t vertices = static_cast<uint32_t>(arrays->positions.size());
+  std::vector<std::array<uint32_t, 3>> faces(total);
+  std::vector<bool> filled(total, false);
+  for (size_t k = 0; k < decoded; ++k) {
+    const uint32_t code = static_cast<uint32_t>(order[k]);
+    const uint32_t f = code >> 3;
+    const uint32_t p = code & 7;
+    if (order[k] < 0 || f >= total || p >= 6 || filled[f]) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "the Draco mesh's face order entry ", k, " is invalid"));
+    }
+    for (int i = 0; i < 3; ++i) {
+      faces[f][i] = arrays->triangles[k][kCornerOrders[p][i]];
+    }
+    filled[f] = true;
+  }
+  for (size_t e = 0; e < extra.size(); e += 4) {
+    const int32_t f = extra[e];
+    if (f < 0 || static_cast<size_t>(f) >= total || filled[f]) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("the Draco mesh's extra face ", f, " is invalid"));
+    }
+    for (int i = 0; i < 3; ++i) {
+      if (extra[e + 1 + i] < 0 ||
+          static_cast<uint32_t>(extra[e + 1 + i]) >= vertices) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "the Draco mesh's extra face ", f, " uses an unknown vertex"));
+      }
+      faces[f][i] = static_cast<uint32_t>(extra[e + 1 + i]);
+    }
+    filled[f] = true;
+  }
+  for (size_t f = 0; f < total; ++f) {
+    if (!filled[f]) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("the Draco mesh's face order misses face ", f));
+    }
+  }
+  arrays->triangles = std::move(faces);
+  return absl::OkStatus();
+}
 
 absl::StatusOr<MeshArrays> DecodeChecked(absl::string_view buffer) {
   draco::DecoderBuffer type_buffer;
@@ -246,38 +323,25 @@ absl::StatusOr<MeshArrays> DecodeChecked(absl::string_view buffer) {
       arrays.triangles[f][c] = vertex_of_point[face[c].value()];
     }
   }
+  if (id_attribute_id >= 0) {
+    if (absl::Status s = RestoreFaceOrder(*mesh.GetMetadata(), &arrays);
+        !s.ok()) {
+      return s;
+    }
+  }
   return arrays;
 }
 
-}  // namespace
-
-absl::StatusOr<std::string> EncodeDracoMesh(const MeshArrays& mesh,
-                                            const DracoEncodeOptions& options) {
+// One Draco encoding of `mesh`, with `face_order` / `extra_faces` metadata
+// when non-empty. Inputs are already checked.
+absl::StatusOr<std::string> EncodeOnce(const MeshArrays& mesh,
+                                       const DracoEncodeOptions& options,
+                                       const std::vector<int32_t>& face_order,
+                                       const std::vector<int32_t>& extra_faces) {
   const size_t n = mesh.positions.size();
-  if (n > static_cast<size_t>(std::numeric_limits<int32_t>::max())) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("a Draco mesh holds at most 2^31-1 vertices, got ", n));
-  }
-  if (options.quantization_bits.has_value() &&
-      (*options.quantization_bits < 1 || *options.quantization_bits > 30)) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("quantization bits must be in [1, 30], got ",
-                     *options.quantization_bits));
-  }
-  if (options.speed < 0 || options.speed > 10) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("Draco speed must be in [0, 10], got ", options.speed));
-  }
   std::vector<bool> referenced(n, false);
-  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-    for (uint32_t v : mesh.triangles[f]) {
-      if (v >= n) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            "face ", f, " has vertex index ", v, " but there are ", n,
-            " vertices"));
-      }
-      referenced[v] = true;
-    }
+  for (const auto& t : mesh.triangles) {
+    for (uint32_t v : t) referenced[v] = true;
   }
 
   draco::Mesh out;
@@ -319,6 +383,12 @@ absl::StatusOr<std::string> EncodeDracoMesh(const MeshArrays& mesh,
   id_metadata->AddEntryString("name", kVertexIdName);
   out.AddAttributeMetadata(id_id, std::move(id_metadata));
   out.metadata()->AddEntryInt(kVertexCountKey, static_cast<int32_t>(n));
+  if (!face_order.empty()) {
+    out.metadata()->AddEntryIntArray(kFaceOrderKey, face_order);
+  }
+  if (!extra_faces.empty()) {
+    out.metadata()->AddEntryIntArray(kExtraFacesKey, extra_faces);
+  }
   if (!loose_ids.empty()) {
     out.metadata()->AddEntryIntArray(kLooseIdsKey, loose_ids);
     out.metadata()->AddEntryDoubleArray(kLoosePositionsKey, loose_xyz);
@@ -348,6 +418,113 @@ absl::StatusOr<std::string> EncodeDracoMesh(const MeshArrays& mesh,
         absl::StrCat("Draco encoding failed: ", status.error_msg_string()));
   }
   return std::string(buffer.data(), buffer.size());
+}
+
+
+// Draco may reorder faces, rotate their corners and drop degenerate ones.
+// Matching the decoded faces back to the input (by vertex set, in order for
+// duplicates) gives the metadata that undoes all three. Empty outputs when
+// nothing needs undoing.
+absl::Status FaceOrderFor(const MeshArrays& input, const MeshArrays& decoded,
+                          std::vector<int32_t>* face_order,
+                          std::vector<int32_t>* extra_faces) {
+  std::map<std::array<uint32_t, 3>, std::deque<uint32_t>> by_vertex_set;
+  for (uint32_t f = 0; f < input.triangles.size(); ++f) {
+    std::array<uint32_t, 3> key = input.triangles[f];
+    std::sort(key.begin(), key.end());
+    by_vertex_set[key].push_back(f);
+  }
+  std::vector<bool> matched(input.triangles.size(), false);
+  bool identity = decoded.triangles.size() == input.triangles.size();
+  face_order->clear();
+  extra_faces->clear();
+  for (size_t k = 0; k < decoded.triangles.size(); ++k) {
+    std::array<uint32_t, 3> key = decoded.triangles[k];
+    std::sort(key.begin(), key.end());
+    auto it = by_vertex_set.find(key);
+    if (it == by_vertex_set.end() || it->second.empty()) {
+      return absl::InternalError(
+          absl::StrCat("Draco produced face ", k, ", which is not in the input"));
+    }
+    const uint32_t f = it->second.front();
+    it->second.pop_front();
+    matched[f] = true;
+    int order = -1;
+    for (int p = 0; p < 6 && order < 0; ++p) {
+      bool same = true;
+      for (int i = 0; i < 3; ++i) {
+        same = same && input.triangles[f][i] ==
+                           decoded.triangles[k][kCornerOrders[p][i]];
+      }
+      if (same) order = p;
+    }
+    identity = identity && f == k && order == 0;
+    face_order->push_back(static_cast<int32_t>(8 * f + order));
+  }
+  for (uint32_t f = 0; f < input.triangles.size(); ++f) {
+    if (matched[f]) continue;
+    extra_faces->push_back(static_cast<int32_t>(f));
+    for (uint32_t v : input.triangles[f]) {
+      extra_faces->push_back(static_cast<int32_t>(v));
+    }
+  }
+  if (identity) face_order->clear();
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<std::string> EncodeDracoMesh(const MeshArrays& mesh,
+                                            const DracoEncodeOptions& options) {
+  const size_t n = mesh.positions.size();
+  if (n > static_cast<size_t>(std::numeric_limits<int32_t>::max())) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("a Draco mesh holds at most 2^31-1 vertices, got ", n));
+  }
+  if (options.quantization_bits.has_value() &&
+      (*options.quantization_bits < 1 || *options.quantization_bits > 30)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("quantization bits must be in [1, 30], got ",
+                     *options.quantization_bits));
+  }
+  if (options.speed < 0 || options.speed > 10) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("Draco speed must be in [0, 10], got ", options.speed));
+  }
+  std::vector<bool> referenced(n, false);
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    for (uint32_t v : mesh.triangles[f]) {
+      if (v >= n) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "face ", f, " has vertex index ", v, " but there are ", n,
+            " vertices"));
+      }
+      referenced[v] = true;
+    }
+  }
+
+  if (mesh.triangles.size() >
+      static_cast<size_t>(std::numeric_limits<int32_t>::max() / 8)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "a Draco mesh holds at most 2^28 faces, got ", mesh.triangles.size()));
+  }
+  RIDGELINE_ASSIGN_OR_RETURN(std::string first,
+                             EncodeOnce(mesh, options, {}, {}));
+  RIDGELINE_ASSIGN_OR_RETURN(MeshArrays decoded, DecodeChecked(first));
+  std::vector<int32_t> face_order;
+  std::vector<int32_t> extra_faces;
+  RIDGELINE_RETURN_IF_ERROR(
+      FaceOrderFor(mesh, decoded, &face_order, &extra_faces));
+  if (face_order.empty() && extra_faces.empty()) return first;
+  RIDGELINE_ASSIGN_OR_RETURN(
+      std::string second, EncodeOnce(mesh, options, face_order, extra_faces));
+  // The metadata must not have changed how Draco coded the connectivity.
+  RIDGELINE_ASSIGN_OR_RETURN(MeshArrays check, DecodeChecked(second));
+  if (check.triangles != mesh.triangles) {
+    return absl::InternalError(
+        "Draco's face order changed between two encodings of one mesh");
+  }
+  return second;
 }
 
 absl::StatusOr<MeshArrays> DecodeDracoMesh(absl::string_view buffer) {

@@ -70,8 +70,14 @@ void RidgelineServer::Drain() {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   service_->StopAll();
-  // Calls still open after this are cancelled by gRPC.
-  server_->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(5));
+  // Stopped detections end within a stop-token check; give them a moment to
+  // send their status, then cancel whatever is left (idle connections would
+  // otherwise hold Shutdown until its deadline).
+  const absl::Time stopped_by = absl::Now() + absl::Seconds(3);
+  while (service_->InFlight() > 0 && absl::Now() < stopped_by) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  server_->Shutdown(std::chrono::system_clock::now());
   server_->Wait();
   service_.reset();  // Joins the workers.
 }

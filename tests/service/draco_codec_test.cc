@@ -79,10 +79,22 @@ TEST_P(LosslessRoundTripTest, KeepsIdsAndExactPositions) {
   for (size_t i = 0; i < in.positions.size(); ++i) {
     EXPECT_EQ(out->positions[i], in.positions[i]) << "vertex " << i;
   }
-  EXPECT_EQ(CanonicalFaces(*out), CanonicalFaces(in));
-  if (GetParam() == DracoMethod::kSequential) {
-    EXPECT_EQ(out->triangles, in.triangles);
-  }
+  // Face order and corner rotation too: the core's tie-breaks see them.
+  EXPECT_EQ(out->triangles, in.triangles);
+}
+
+TEST_P(LosslessRoundTripTest, KeepsDegenerateAndDuplicateFaces) {
+  MeshArrays in = Grid(4, 4);
+  in.triangles.insert(in.triangles.begin() + 3, {2, 2, 7});  // Repeated index.
+  in.triangles.push_back(in.triangles[10]);                  // Duplicate.
+  in.triangles.push_back({in.triangles[11][0], in.triangles[11][2],
+                          in.triangles[11][1]});             // Flipped copy.
+  DracoEncodeOptions options;
+  options.method = GetParam();
+  absl::StatusOr<MeshArrays> out = DecodeDracoMesh(EncodeOrDie(in, options));
+  ASSERT_TRUE(out.ok()) << out.status();
+  EXPECT_EQ(out->triangles, in.triangles);
+  EXPECT_EQ(out->positions, in.positions);
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, LosslessRoundTripTest,
@@ -105,7 +117,7 @@ TEST(DracoCodecTest, QuantizedKeepsIdsWithinTheQuantum) {
         EXPECT_NEAR(out->positions[i][k], in.positions[i][k], 2.0 / 16384);
       }
     }
-    EXPECT_EQ(CanonicalFaces(*out), CanonicalFaces(in));
+    EXPECT_EQ(out->triangles, in.triangles);
     DracoEncodeOptions lossless;
     lossless.method = method;
     EXPECT_LT(buffer.size(), EncodeOrDie(in, lossless).size());
