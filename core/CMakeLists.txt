@@ -9,6 +9,7 @@ add_library(ridgeline_core
   falseness.cc
   feature_topology.cc
   measures.cc
+  mesh_file_reader.cc
   mesh_intake.cc
   url_thresholds.cc
   vertex_strength.cc
