@@ -11,7 +11,11 @@ function(ridgeline_add_test name)
     RIDGELINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
     RIDGELINE_BINARY_DIR="${PROJECT_BINARY_DIR}")
   ridgeline_strict_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${ARG_PROPERTIES})
+  if(ARG_PROPERTIES)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARG_PROPERTIES})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 foreach(area fixtures core service)
