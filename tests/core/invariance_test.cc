@@ -1,0 +1,106 @@
+// Invariance and reliability of DetectFeatures with default options:
+// - rigid motion and uniform scaling (1e-3 .. 1e3) change nothing: the same
+//   feature edges, corners (vertex, rank, kind) and curves;
+// - the same input twice gives the same output;
+// - the paper's reliability check: one CAD shape meshed at two resolutions
+//   gives the same numbers of 1-features and of 0-features by rank.
+
+#include <map>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "core/detect.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/fixtures/analytic_fixtures.h"
+#include "tests/fixtures/feature_score.h"
+#include "tests/fixtures/fixture_transforms.h"
+
+namespace ridgeline {
+namespace {
+
+// What "nothing changed" compares: everything keyed by input ids.
+struct Features {
+  std::vector<std::pair<uint32_t, uint32_t>> edges;
+  std::vector<std::tuple<uint32_t, int, CornerKind>> corners;
+  std::vector<std::pair<std::vector<uint32_t>, bool>> curves;
+  bool operator==(const Features& o) const {
+    return edges == o.edges && corners == o.corners && curves == o.curves;
+  }
+};
+
+Features Detect(const MeshArrays& mesh) {
+  auto result = DetectFeatures(mesh, DetectOptions{});
+  EXPECT_TRUE(result.ok()) << result.status();
+  Features f;
+  if (!result.ok()) return f;
+  for (const auto& e : result->edges) f.edges.emplace_back(e.v0, e.v1);
+  for (const auto& c : result->corners) f.corners.emplace_back(c.vertex, c.rank, c.kind);
+  for (const auto& c : result->curves) f.curves.emplace_back(c.vertices, c.closed);
+  return f;
+}
+
+std::vector<Fixture> InvarianceFixtures() {
+  return {Cube(4), ChamferedBox(18, 8), CappedCylinder(24), Cone(12),
+          PlateWithHole(32), BoxWithCylinder(32), OpenSquare(10),
+          HeightField(40)};
+}
+
+TEST(InvarianceTest, RigidMotionChangesNothing) {
+  for (const Fixture& f : InvarianceFixtures()) {
+    SCOPED_TRACE(f.name);
+    const Features original = Detect(f.mesh);
+    EXPECT_FALSE(original.edges.empty());
+    const Fixture moved =
+        WithRigidMotion(f, {1, 2, 3}, 0.7, {5, -3, 2}, 1, "_moved");
+    EXPECT_TRUE(Detect(moved.mesh) == original);
+  }
+}
+
+TEST(InvarianceTest, UniformScalingChangesNothing) {
+  for (const Fixture& f : InvarianceFixtures()) {
+    const Features original = Detect(f.mesh);
+    for (double scale : {1e-3, 1e-1, 10.0, 1e3}) {
+      SCOPED_TRACE(f.name + " x" + std::to_string(scale));
+      const Fixture scaled =
+          WithRigidMotion(f, {0, 0, 1}, 0, {0, 0, 0}, scale, "_scaled");
+      EXPECT_TRUE(Detect(scaled.mesh) == original);
+    }
+  }
+}
+
+TEST(InvarianceTest, SameInputSameOutput) {
+  for (const Fixture& f : InvarianceFixtures()) {
+    SCOPED_TRACE(f.name);
+    auto a = DetectFeatures(f.mesh, DetectOptions{});
+    auto b = DetectFeatures(f.mesh, DetectOptions{});
+    ASSERT_TRUE(a.ok() && b.ok());
+    ASSERT_EQ(a->edges.size(), b->edges.size());
+    for (size_t i = 0; i < a->edges.size(); ++i) {
+      EXPECT_EQ(a->edges[i].v0, b->edges[i].v0);
+      EXPECT_EQ(a->edges[i].v1, b->edges[i].v1);
+      EXPECT_EQ(a->edges[i].face_angle_deg, b->edges[i].face_angle_deg);
+    }
+    EXPECT_TRUE(Detect(f.mesh) == Detect(f.mesh));
+  }
+}
+
+TEST(ReliabilityTest, TwoResolutionsGiveTheSameTopology) {
+  for (const auto& [coarse, fine] : ReliabilityPairs()) {
+    SCOPED_TRACE(coarse.name + " vs " + fine.name);
+    auto a = DetectFeatures(coarse.mesh, DetectOptions{});
+    auto b = DetectFeatures(fine.mesh, DetectOptions{});
+    ASSERT_TRUE(a.ok()) << a.status();
+    ASSERT_TRUE(b.ok()) << b.status();
+    std::map<int, int> ranks_a, ranks_b;
+    for (const auto& c : a->corners) ++ranks_a[c.rank];
+    for (const auto& c : b->corners) ++ranks_b[c.rank];
+    EXPECT_EQ(a->curves.size(), b->curves.size());
+    EXPECT_EQ(ranks_a, ranks_b)
+        << RankHistogram(ranks_a) << " vs " << RankHistogram(ranks_b);
+  }
+}
+
+}  // namespace
+}  // namespace ridgeline
