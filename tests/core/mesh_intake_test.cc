@@ -79,7 +79,46 @@ bool SameCycle(const std::array<uint32_t, 3>& a,
   return false;
 }
 
+// The half-edge structure is what OpenMesh's own add_face would leave:
+// next/prev/opposite consistent, faces are triangles, boundary halfedges
+// form loops, a boundary vertex's halfedge is its outgoing boundary one,
+// and circulating each vertex visits each of its faces once.
+void ExpectValidConnectivity(const TriMesh& mesh) {
+  for (auto h : mesh.halfedges()) {
+    ASSERT_EQ(mesh.next_halfedge_handle(mesh.prev_halfedge_handle(h)), h);
+    ASSERT_EQ(mesh.opposite_halfedge_handle(mesh.opposite_halfedge_handle(h)), h);
+    ASSERT_EQ(mesh.from_vertex_handle(mesh.next_halfedge_handle(h)),
+              mesh.to_vertex_handle(h));
+    ASSERT_NE(mesh.from_vertex_handle(h), mesh.to_vertex_handle(h));
+    if (mesh.is_boundary(h)) continue;
+    ASSERT_EQ(mesh.face_handle(mesh.next_halfedge_handle(h)), mesh.face_handle(h));
+    ASSERT_EQ(mesh.next_halfedge_handle(mesh.next_halfedge_handle(
+                  mesh.next_halfedge_handle(h))), h);
+  }
+  std::vector<int> corners(mesh.n_vertices(), 0);
+  for (auto f : mesh.faces()) {
+    ASSERT_EQ(mesh.face_handle(mesh.halfedge_handle(f)), f);
+    for (auto v : mesh.fv_range(f)) ++corners[v.idx()];
+  }
+  for (auto v : mesh.vertices()) {
+    auto h = mesh.halfedge_handle(v);
+    ASSERT_TRUE(h.is_valid());
+    ASSERT_EQ(mesh.from_vertex_handle(h), v);
+    bool boundary = false;
+    int faces = 0;
+    for (auto vf : mesh.vf_range(v)) {
+      (void)vf;
+      ++faces;
+    }
+    for (auto out : mesh.voh_range(v)) boundary |= mesh.is_boundary(out);
+    EXPECT_EQ(faces, corners[v.idx()]) << "vertex " << v.idx();
+    EXPECT_EQ(mesh.is_boundary(h), boundary) << "vertex " << v.idx();
+    EXPECT_TRUE(mesh.is_manifold(v)) << "vertex " << v.idx();
+  }
+}
+
 void ExpectMapsBack(const MeshArrays& arrays, const IntakeMesh& in) {
+  ExpectValidConnectivity(in.mesh);
   ASSERT_EQ(in.input_vertex.size(), in.mesh.n_vertices());
   ASSERT_EQ(in.input_face.size(), in.mesh.n_faces());
   ASSERT_EQ(in.zero_area_face.size(), in.mesh.n_faces());
