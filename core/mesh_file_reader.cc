@@ -185,10 +185,11 @@ std::optional<int64_t> DeclaredFaces(const std::string& path,
     in.seekg(0);
     int64_t facets = 0;
     while (std::getline(in, line)) {
-      if (line.find("outer") != std::string::npos ||
-          line.find("OUTER") != std::string::npos) {
-        ++facets;
-      }
+      std::istringstream words(line);
+      std::string first;
+      // Lines starting "outer loop", as the reader counts facets (a solid
+      // named "outer..." must not count).
+      if (words >> first && absl::AsciiStrToLower(first) == "outer") ++facets;
     }
     return facets;
   }

@@ -45,7 +45,9 @@ struct MeshFileInfo {
 // distinct corner position met reading the facets in order.
 // Triangles are the file's faces in order, a polygon with k corners fanned
 // into k-2 triangles (c0, ci, ci+1) in place. Coordinates are as OpenMesh
-// parses them (single precision for every format in OpenMesh 9).
+// parses them (single precision for every format in OpenMesh 9). OpenMesh's
+// OFF reader takes no '#' comment lines between "OFF" and the counts (such
+// a file reads as having no faces).
 //
 // Errors: NotFound when the file does not exist; InvalidArgument, with the
 // path and the problem, for an unknown extension, a file the reader
