@@ -20,6 +20,11 @@ std::vector<Subcurve> BreakAtStrongVertices(const TriMesh& mesh,
     if (!curve.closed && (i == 0 || i + 1 == chain.size())) continue;
     if (IsStrongInCurve(angles, i, curve.closed, edge_angle)) cuts.push_back(i);
   }
+  auto sharp = [&](size_t i) {
+    const size_t at = i % chain.size();
+    if (!curve.closed && (at == 0 || i == chain.size() - 1)) return false;
+    return angles[at] >= edge_angle.upper_rad;
+  };
 
   std::vector<Subcurve> out;
   // Emits the piece from chain position `from` along `count` edges,
@@ -32,6 +37,8 @@ std::vector<Subcurve> BreakAtStrongVertices(const TriMesh& mesh,
       s.edges.push_back(curve.edges[(from + k) % n_edges]);
     }
     s.vertices.push_back(chain[(from + count) % chain.size()]);
+    s.sharp_front = !closed && sharp(from);
+    s.sharp_back = !closed && sharp(from + count);
     out.push_back(std::move(s));
   };
   if (!curve.closed) {

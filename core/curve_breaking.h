@@ -17,6 +17,11 @@ struct Subcurve {
   std::vector<int> vertices;
   std::vector<int> edges;
   bool closed = false;
+  // The grown curve turned by at least theta_u of the edge-angle group at
+  // this end (it was broken there): the end is a corner on the curve's own
+  // evidence, whatever its angle defect.
+  bool sharp_front = false;
+  bool sharp_back = false;
 };
 
 // Breaks `curve` at its vertices that are strong in it by edge angle

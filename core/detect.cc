@@ -13,6 +13,7 @@
 #include "core/feature_topology.h"
 #include "core/measures.h"
 #include "core/mesh_intake.h"
+#include "core/smooth_turning.h"
 #include "core/status_macros.h"
 #include "core/url_thresholds.h"
 #include "core/vertex_strength.h"
@@ -197,13 +198,25 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
       ComputeMeasures(mesh, intake.non_manifold_edge,
                       intake.normal_source_face, control.stop));
 
+  // Ridgeline's addition: facet edges of coarsely tessellated smooth
+  // surfaces (cylinders, cones, fillets) are not features; growing sees
+  // them as flat. Outputs keep the true face angles.
+  RIDGELINE_RETURN_IF_ERROR(clock.Start("smooth_turning", 0.5));
+  RIDGELINE_ASSIGN_OR_RETURN(
+      const std::vector<uint8_t> smooth,
+      SmoothTurningEdges(mesh, measures, t.face_angle.lower_rad, control.stop));
+  std::vector<double> crease_angle = measures.face_angle;
+  for (size_t e = 0; e < smooth.size(); ++e) {
+    if (smooth[e]) crease_angle[e] = 0;
+  }
+
   // Steps 2-12: grow curves from the seeds in decreasing strength, break
   // them at strong vertices, assert the subcurves that are not false.
   RIDGELINE_RETURN_IF_ERROR(clock.Start("curves", 0.6));
   AngleDefectStrength defect_strength(mesh, measures.angle_defect,
                                       t.angle_defect);
   const std::vector<int> seeds =
-      SortedSeeds(measures.face_angle, t.face_angle.upper_rad);
+      SortedSeeds(crease_angle, t.face_angle.upper_rad);
   result.stats.strong_edges = static_cast<int64_t>(seeds.size());
   std::vector<uint8_t> visited(mesh.n_edges(), 0);
   std::vector<uint8_t> feature(mesh.n_edges(), 0);
@@ -241,7 +254,7 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
     }
     if (visited[seeds[i]]) continue;
     ++result.stats.seeds;
-    const GrownCurve gamma = GrowCurve(mesh, measures.face_angle, t.face_angle,
+    const GrownCurve gamma = GrowCurve(mesh, crease_angle, t.face_angle,
                                        seeds[i], visited, known_or_strong);
     if (gamma.edges.size() > 1) ++result.stats.curves_grown;
     result.stats.relaxed_steps += gamma.relaxed_steps;
@@ -254,7 +267,8 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
     for (const Subcurve& s : pieces) {
       if (IsShortFalse(s, known, defect_strength, t.short_length_edges)) {
         ++result.stats.dropped_short;
-      } else if (IsLongFalse(mesh, s, known, defect_strength)) {
+      } else if (IsLongFalse(mesh, s, known, defect_strength,
+                             measures.face_angle, feature)) {
         ++result.stats.dropped_long;
       } else {
         kept.push_back(&s);

@@ -1,5 +1,7 @@
 #include "core/falseness.h"
 
+#include <algorithm>
+
 namespace ridgeline {
 
 bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
@@ -9,14 +11,17 @@ bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
   const int p = s.vertices.front();
   const int q = s.vertices.back();
   if (known[p] && known[q]) return false;
-  const int64_t weak_ends = (defect_strength.IsStrong(p) ? 0 : 1) +
-                            (defect_strength.IsStrong(q) ? 0 : 1);
+  const int64_t weak_ends =
+      (s.sharp_front || defect_strength.IsStrong(p) ? 0 : 1) +
+      (s.sharp_back || defect_strength.IsStrong(q) ? 0 : 1);
   return static_cast<int64_t>(s.edges.size()) < weak_ends * short_length_edges;
 }
 
 bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
                  const std::vector<uint8_t>& known,
-                 AngleDefectStrength& defect_strength) {
+                 AngleDefectStrength& defect_strength,
+                 const std::vector<double>& face_angle,
+                 const std::vector<uint8_t>& feature) {
   if (!s.closed) {
     for (int end : {s.vertices.front(), s.vertices.back()}) {
       if (known[end] || defect_strength.IsStrong(end)) return false;
@@ -33,7 +38,27 @@ bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
     }
     if (!near_known) return false;
   }
-  return true;
+  // Every vertex hugs a known feature: compare strengths. The known
+  // feature edges beside s are those at its vertices and their neighbours.
+  std::vector<int> beside;
+  for (int v : s.vertices) {
+    for (auto u : mesh.vv_range(TriMesh::VertexHandle(v))) {
+      for (auto h : mesh.voh_range(u)) {
+        const int e = mesh.edge_handle(h).idx();
+        if (feature[e]) beside.push_back(e);
+      }
+    }
+  }
+  std::sort(beside.begin(), beside.end());
+  beside.erase(std::unique(beside.begin(), beside.end()), beside.end());
+  if (beside.empty()) return true;
+  double own = 0;
+  for (int e : s.edges) own += face_angle[e];
+  own /= static_cast<double>(s.edges.size());
+  double theirs = 0;
+  for (int e : beside) theirs += face_angle[e];
+  theirs /= static_cast<double>(beside.size());
+  return own < kParallelStrengthRatio * theirs;
 }
 
 }  // namespace ridgeline

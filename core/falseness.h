@@ -18,6 +18,14 @@ namespace ridgeline {
 // defect and l = `short_length_edges`, s is false if p or q is not a known
 // feature and s has fewer than b * l edges. A closed subcurve has no ends
 // and is never short-false. O(1) plus two defect tests.
+//
+// Departure from ALGORITHM.md: an end where the grown curve turned by at
+// least theta_u (Subcurve::sharp_front / sharp_back) counts as strong too.
+// The paper only asks the angle defect, but a corner where a short ridge
+// meets others at a saddle (|d| of 60-70 degrees on real CAD parts, or a
+// noisy 90-degree box corner at 76) is weak in defect while the curve's own
+// 90-degree turn says plainly that it is a corner; without this, every
+// ridge shorter than 2 l edges between such corners is lost.
 bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
                   AngleDefectStrength& defect_strength,
                   int short_length_edges);
@@ -25,10 +33,22 @@ bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
 // Long-falseness: s is false if neither end is strong in angle defect nor a
 // known feature, and every vertex of s is a known feature or adjacent (by an
 // edge) to one. A closed subcurve has no ends, so only the second condition
-// applies. O(length * valence).
+// applies.
+//
+// Departure from ALGORITHM.md: s is kept all the same when it is about as
+// strong as the known features beside it (mean face angle at least
+// kParallelStrengthRatio times theirs). The rule exists to delete the
+// weaker of two parallel curves (boundary layers beside a ridge); two
+// equally sharp parallel ridges are a thin wall or a thin rib (the rims at
+// both ends of a hole through a plate one facet thick, a tray's walls), and
+// both are real. `face_angle` is MeshMeasures::face_angle, `feature` the
+// asserted edges by edge index. O(length * valence^2).
+inline constexpr double kParallelStrengthRatio = 0.5;
 bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
                  const std::vector<uint8_t>& known,
-                 AngleDefectStrength& defect_strength);
+                 AngleDefectStrength& defect_strength,
+                 const std::vector<double>& face_angle,
+                 const std::vector<uint8_t>& feature);
 
 }  // namespace ridgeline
 

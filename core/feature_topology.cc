@@ -43,17 +43,50 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
       }
     }
   };
-  // Edge angle at v in the merged curve through it: its turning angle if it
-  // has rank 2, else pi (it ends the merged curve).
-  std::vector<double> turn(n_vertices, M_PI);
-  for (int v : feature_vertices) {
-    if (rank[v] != 2) continue;
+  // The other feature neighbour of rank-2 vertex v, coming from u.
+  auto onward = [&](int v, int from) {
     int nb[2];
     feature_neighbours(v, nb);
-    turn[v] = TurningAngle(mesh.point(VertexHandle(nb[0])),
-                           mesh.point(VertexHandle(v)),
-                           mesh.point(VertexHandle(nb[1])));
-  }
+    return nb[0] == from ? nb[1] : nb[0];
+  };
+  // Turning angle at v in the merged curve through it: its real turn if it
+  // has rank 2, else pi (the merged curve ends there).
+  auto turn = [&](int prev, int v, int next) {
+    if (rank[v] != 2) return M_PI;
+    return TurningAngle(mesh.point(VertexHandle(prev)),
+                        mesh.point(VertexHandle(v)),
+                        mesh.point(VertexHandle(next)));
+  };
+  // Is rank-2 vertex v strong in the merged curve? Its edge angle against
+  // those within kCurveNeighbourhood positions along the curve.
+  auto strong_in_merged = [&](int v) {
+    int nb[2];
+    feature_neighbours(v, nb);
+    // window[k]: vertex k - kCurveNeighbourhood - 1 positions along (one
+    // extra each side to measure the outermost turns).
+    constexpr int kReach = kCurveNeighbourhood + 1;
+    std::vector<int> left{v}, right{v};
+    for (auto [side, first] : {std::pair{&left, nb[0]}, std::pair{&right, nb[1]}}) {
+      int prev = v, cur = first;
+      side->push_back(cur);
+      while (static_cast<int>(side->size()) <= kReach && rank[cur] == 2 &&
+             cur != v) {
+        const int next = onward(cur, prev);
+        prev = cur;
+        cur = next;
+        side->push_back(cur);
+      }
+    }
+    // Chain from the far left to the far right through v.
+    std::vector<int> chain(left.rbegin(), left.rend());
+    chain.insert(chain.end(), right.begin() + 1, right.end());
+    const size_t at = left.size() - 1;
+    std::vector<double> angles(chain.size(), M_PI);
+    for (size_t i = 1; i + 1 < chain.size(); ++i) {
+      angles[i] = turn(chain[i - 1], chain[i], chain[i + 1]);
+    }
+    return IsStrongInCurve(angles, at, false, edge_angle);
+  };
 
   FeatureTopology out;
   std::vector<uint8_t> is_corner(n_vertices, 0);
@@ -69,14 +102,11 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
       c.rank = rank[v];
       c.kind = CornerKind::kJunction;
     } else {
-      int nb[2];
-      feature_neighbours(v, nb);
-      const double a = turn[v];
-      const bool strong_turn =
-          a >= edge_angle.upper_rad ||
-          (a >= edge_angle.lower_rad && a >= edge_angle.ratio * turn[nb[0]] &&
-           a >= edge_angle.ratio * turn[nb[1]]);
-      if (!strong_turn && !defect_strength.IsStrong(v)) {
+      // Step 6 merges unless v is strong in the merged curve; ALGORITHM.md's
+      // "Outputs" also names angle defect for turns, but a vertex merged
+      // away is no curve's end, so edge angle alone decides (a coarse
+      // circle's vertices have large defects and are no corners).
+      if (!strong_in_merged(v)) {
         if (!subcurve_end.empty() && subcurve_end[v]) ++out.merges;
         continue;
       }

@@ -54,9 +54,19 @@ bool IsStrongInCurve(const std::vector<double>& edge_angles, size_t i,
   if (a >= thresholds.upper_rad) return true;
   if (a < thresholds.lower_rad) return false;
   if (!closed && (i == 0 || i + 1 == n)) return true;
-  const double prev = edge_angles[(i + n - 1) % n];
-  const double next = edge_angles[(i + 1) % n];
-  return a >= thresholds.ratio * prev && a >= thresholds.ratio * next;
+  for (int k = 1; k <= kCurveNeighbourhood; ++k) {
+    for (long j : {static_cast<long>(i) - k, static_cast<long>(i) + k}) {
+      if (closed) {
+        j = ((j % static_cast<long>(n)) + static_cast<long>(n)) %
+            static_cast<long>(n);
+        if (static_cast<size_t>(j) == i) continue;
+      } else if (j < 0 || j >= static_cast<long>(n)) {
+        continue;  // Past an end: the end itself (pi) already counted.
+      }
+      if (a < thresholds.ratio * edge_angles[j]) return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace ridgeline

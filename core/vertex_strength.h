@@ -46,6 +46,13 @@ std::vector<double> ChainEdgeAngles(const TriMesh& mesh,
 // each neighbouring position. ALGORITHM.md reads the paper's "and" between
 // the two as "or", as for edges. Neighbours wrap around on a closed chain;
 // an open chain's ends (pi) are always strong.
+//
+// Departure from ALGORITHM.md: "neighbouring" is the two positions on each
+// side (kCurveNeighbourhood), not one. Noise of a few percent of the edge
+// length makes a smooth circle's turning angles alternate (15 +- 6 degrees
+// on 24 segments), and against its two nearest neighbours alone a vertex
+// passes r = 2 by chance; a real corner stands out over a wider window.
+inline constexpr int kCurveNeighbourhood = 2;
 bool IsStrongInCurve(const std::vector<double>& edge_angles, size_t i,
                      bool closed, const UrlThresholds& thresholds);
 

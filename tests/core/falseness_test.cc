@@ -37,13 +37,27 @@ class FalsenessTest : public ::testing::Test {
   FalsenessTest()
       : mesh_(ToTriMesh(HeightField([](double, double) { return 0.0; }, kN))),
         defect_(mesh_.n_vertices(), 0.0),
-        known_(mesh_.n_vertices(), 0) {}
+        known_(mesh_.n_vertices(), 0),
+        angle_(mesh_.n_edges(), 0.0),
+        feature_(mesh_.n_edges(), 0) {}
+  // Asserts the grid edge (a, b) as a known feature of face angle `deg`.
+  void Known(int a, int b, double deg) {
+    const int e = EdgeBetween(mesh_, a, b);
+    feature_[e] = 1;
+    angle_[e] = deg * kDeg;
+    known_[a] = known_[b] = 1;
+  }
+  void SetAngle(const Subcurve& s, double deg) {
+    for (int e : s.edges) angle_[e] = deg * kDeg;
+  }
   AngleDefectStrength Strength() {
     return AngleDefectStrength(mesh_, defect_, kDefect);
   }
   TriMesh mesh_;
   std::vector<double> defect_;
   std::vector<uint8_t> known_;
+  std::vector<double> angle_;
+  std::vector<uint8_t> feature_;
 };
 
 TEST_F(FalsenessTest, ThreeEdgesWithWeakUnknownEndsAreShortFalse) {
@@ -72,25 +86,47 @@ TEST_F(FalsenessTest, StrongEndsAndKnownEndsSaveShortSubcurves) {
   EXPECT_FALSE(IsShortFalse(s, known_, strength, 6));
 }
 
-TEST_F(FalsenessTest, CurveAlongsideAKnownFeatureIsLongFalse) {
-  for (int i = 0; i <= kN; ++i) known_[Id(i, 4)] = 1;  // Row 4 is a feature.
+TEST_F(FalsenessTest, SharpTurnAtAnEndCountsAsStrong) {
+  Subcurve s = Row(mesh_, 5, 3, 6);
+  s.sharp_front = true;  // b = 1: 3 < 6 but 3 >= 3.
   AngleDefectStrength strength = Strength();
-  EXPECT_TRUE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength));
+  EXPECT_TRUE(IsShortFalse(s, known_, strength, 6));
+  EXPECT_FALSE(IsShortFalse(s, known_, strength, 3));
+  s.sharp_back = true;  // b = 0.
+  EXPECT_FALSE(IsShortFalse(s, known_, strength, 6));
+}
+
+TEST_F(FalsenessTest, CurveAlongsideAKnownFeatureIsLongFalse) {
+  for (int i = 0; i < kN; ++i) Known(Id(i, 4), Id(i + 1, 4), 60);
+  SetAngle(Row(mesh_, 5, 1, 9), 20);
+  SetAngle(Row(mesh_, 6, 1, 9), 20);
+  AngleDefectStrength strength = Strength();
+  EXPECT_TRUE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength, angle_, feature_));
   // Two rows away: not every vertex touches the feature.
-  EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 6, 1, 9), known_, strength));
+  EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 6, 1, 9), known_, strength, angle_, feature_));
+}
+
+TEST_F(FalsenessTest, EquallySharpParallelCurveIsAThinWallAndKept) {
+  for (int i = 0; i < kN; ++i) Known(Id(i, 4), Id(i + 1, 4), 90);
+  const Subcurve s = Row(mesh_, 5, 1, 9);
+  SetAngle(s, 85);
+  AngleDefectStrength strength = Strength();
+  EXPECT_FALSE(IsLongFalse(mesh_, s, known_, strength, angle_, feature_));
+  SetAngle(s, 40);  // Under half as sharp: the weaker parallel goes.
+  EXPECT_TRUE(IsLongFalse(mesh_, s, known_, strength, angle_, feature_));
 }
 
 TEST_F(FalsenessTest, KnownOrStrongEndKeepsAParallelCurve) {
-  for (int i = 0; i <= kN; ++i) known_[Id(i, 4)] = 1;
+  for (int i = 0; i < kN; ++i) Known(Id(i, 4), Id(i + 1, 4), 60);
   known_[Id(9, 5)] = 1;
   {
     AngleDefectStrength strength = Strength();
-    EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength));
+    EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength, angle_, feature_));
   }
   known_[Id(9, 5)] = 0;
   defect_[Id(1, 5)] = 90 * kDeg;
   AngleDefectStrength strength = Strength();
-  EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength));
+  EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength, angle_, feature_));
 }
 
 TEST_F(FalsenessTest, ClosedLoopIsKeptUnlessItHugsAKnownFeature) {
@@ -110,14 +146,18 @@ TEST_F(FalsenessTest, ClosedLoopIsKeptUnlessItHugsAKnownFeature) {
   {
     AngleDefectStrength strength = Strength();
     EXPECT_FALSE(IsShortFalse(loop, known_, strength, 6));
-    EXPECT_FALSE(IsLongFalse(mesh_, loop, known_, strength));
+    EXPECT_FALSE(IsLongFalse(mesh_, loop, known_, strength, angle_, feature_));
   }
-  // A known feature loop just outside it, round (2..7) x (2..7).
-  for (int k = 2; k <= 7; ++k) {
-    known_[Id(k, 2)] = known_[Id(k, 7)] = known_[Id(2, k)] = known_[Id(7, k)] = 1;
+  // A much sharper known feature loop just outside it, round (2..7)^2.
+  for (int k = 2; k < 7; ++k) {
+    Known(Id(k, 2), Id(k + 1, 2), 90);
+    Known(Id(k, 7), Id(k + 1, 7), 90);
+    Known(Id(2, k), Id(2, k + 1), 90);
+    Known(Id(7, k), Id(7, k + 1), 90);
   }
+  for (int e : loop.edges) angle_[e] = 20 * kDeg;
   AngleDefectStrength strength = Strength();
-  EXPECT_TRUE(IsLongFalse(mesh_, loop, known_, strength));
+  EXPECT_TRUE(IsLongFalse(mesh_, loop, known_, strength, angle_, feature_));
 }
 
 }  // namespace

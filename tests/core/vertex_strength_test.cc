@@ -62,13 +62,19 @@ TEST(ChainEdgeAnglesTest, OpenEndsArePiClosedChainsWrap) {
 }
 
 TEST(IsStrongInCurveTest, UpperOrRelativeToNeighbours) {
-  const std::vector<double> a = {M_PI, 0.1, 0.5, 0.1, 90 * kDeg, 0.3, M_PI};
+  const std::vector<double> a = {M_PI, 0.05, 0.1, 0.5, 0.1, 0.05,
+                                 90 * kDeg, 0.3, M_PI};
   EXPECT_FALSE(IsStrongInCurve(a, 1, false, kEdgeAngle));  // Below theta_l.
-  EXPECT_TRUE(IsStrongInCurve(a, 2, false, kEdgeAngle));   // 0.5 >= 2 * 0.1.
-  EXPECT_TRUE(IsStrongInCurve(a, 4, false, kEdgeAngle));   // >= theta_u.
-  EXPECT_FALSE(IsStrongInCurve(a, 5, false, kEdgeAngle));  // Next to an end.
+  // 0.5 >= 2 x each of the two positions either side.
+  EXPECT_TRUE(IsStrongInCurve(a, 3, false, kEdgeAngle));
+  EXPECT_TRUE(IsStrongInCurve(a, 6, false, kEdgeAngle));   // >= theta_u.
+  EXPECT_FALSE(IsStrongInCurve(a, 7, false, kEdgeAngle));  // Next to an end.
   EXPECT_TRUE(IsStrongInCurve(a, 0, false, kEdgeAngle));   // An end.
-  // Closed: position 0 has neighbours 0.3 (wrapped) and 0.1.
+  // A noisy smooth curve: 0.3 beats its nearest neighbours by 2x, but not
+  // the ones two away.
+  const std::vector<double> noisy = {0.26, 0.1, 0.3, 0.12, 0.28};
+  EXPECT_FALSE(IsStrongInCurve(noisy, 2, false, kEdgeAngle));
+  // Closed: position 0 has neighbours 0.3 and 0.1 (wrapped), and 0.1.
   const std::vector<double> c = {0.7, 0.1, 0.1, 0.3};
   EXPECT_TRUE(IsStrongInCurve(c, 0, true, kEdgeAngle));
   EXPECT_FALSE(IsStrongInCurve(c, 3, true, kEdgeAngle));

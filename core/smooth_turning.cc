@@ -1,0 +1,121 @@
+#include "core/smooth_turning.h"
+
+#include <cmath>
+
+namespace ridgeline {
+namespace {
+
+using Vec3 = OpenMesh::Vec3d;
+using HalfedgeHandle = TriMesh::HalfedgeHandle;
+
+constexpr double kRadPerDeg = M_PI / 180.0;
+constexpr size_t kCheckEvery = 1 << 14;
+
+// +1 convex, -1 concave, 0 flat or boundary: where the far vertex of the
+// face on the other side lies relative to this face's plane.
+int Convexity(const TriMesh& mesh, const MeshMeasures& m, int edge) {
+  const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(edge), 0);
+  const auto f0 = mesh.face_handle(h);
+  const auto o = mesh.opposite_halfedge_handle(h);
+  if (!f0.is_valid() || !mesh.face_handle(o).is_valid()) return 0;
+  const Vec3& a = mesh.point(mesh.to_vertex_handle(h));
+  const Vec3& far = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(o)));
+  const double s = OpenMesh::dot(far - a, m.face_normal[f0.idx()]);
+  return s < 0 ? 1 : (s > 0 ? -1 : 0);
+}
+
+struct Neighbour {
+  int edge = -1;
+  double angle = 0;
+};
+
+// The strongest near-parallel edge across face `inside` (a halfedge of e
+// whose face is that side), see the header.
+Neighbour Across(const TriMesh& mesh, const MeshMeasures& m,
+                 HalfedgeHandle inside, const Vec3& dir, double min_cos) {
+  Neighbour best;
+  const int e = mesh.edge_handle(inside).idx();
+  auto consider = [&](HalfedgeHandle g) {
+    const int ge = mesh.edge_handle(g).idx();
+    if (ge == e) return;
+    const Vec3 d = mesh.point(mesh.to_vertex_handle(g)) -
+                   mesh.point(mesh.from_vertex_handle(g));
+    const double len = d.norm();
+    if (!(len > 0) || std::fabs(OpenMesh::dot(d, dir)) < min_cos * len) return;
+    const double a = m.face_angle[ge];
+    if (best.edge < 0 || a > best.angle) best = Neighbour{ge, a};
+  };
+  const HalfedgeHandle n1 = mesh.next_halfedge_handle(inside);
+  const HalfedgeHandle n2 = mesh.next_halfedge_handle(n1);
+  consider(n1);
+  consider(n2);
+  const auto opposite_vertex = mesh.to_vertex_handle(n1);
+  for (auto g : mesh.voh_range(opposite_vertex)) {
+    if (g == n2 || mesh.opposite_halfedge_handle(g) == n1) continue;
+    consider(g);
+  }
+  return best;
+}
+
+}  // namespace
+
+absl::StatusOr<std::vector<uint8_t>> SmoothTurningEdges(
+    const TriMesh& mesh, const MeshMeasures& m, double min_angle_rad,
+    const StopToken* stop) {
+  const size_t n_edges = mesh.n_edges();
+  const double max_rad = kSmoothMaxDeg * kRadPerDeg;
+  const double min_cos = std::cos(kAcrossMaxDeg * kRadPerDeg);
+  std::vector<uint8_t> smooth(n_edges, 0);
+
+  auto similar = [&](int e, int g, int convex_e) {
+    const double a = m.face_angle[e], b = m.face_angle[g];
+    return b < max_rad && b * kSimilarRatio >= a && a * kSimilarRatio >= b &&
+           Convexity(mesh, m, g) == convex_e;
+  };
+  // The examined edges with their two across neighbours, if similar.
+  struct Candidate {
+    int edge;
+    int side[2];
+  };
+  std::vector<Candidate> candidates;
+  for (size_t e = 0; e < n_edges; ++e) {
+    if (e % kCheckEvery == 0 && stop != nullptr) {
+      if (absl::Status s = stop->Check(); !s.ok()) return s;
+    }
+    const double a = m.face_angle[e];
+    if (a < min_angle_rad || a >= max_rad) continue;
+    const auto h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    const auto h1 = mesh.opposite_halfedge_handle(h0);
+    if (!mesh.face_handle(h0).is_valid() || !mesh.face_handle(h1).is_valid()) {
+      continue;
+    }
+    const int convex = Convexity(mesh, m, static_cast<int>(e));
+    if (convex == 0) continue;
+    Vec3 dir = mesh.point(mesh.to_vertex_handle(h0)) -
+               mesh.point(mesh.from_vertex_handle(h0));
+    const double len = dir.norm();
+    if (!(len > 0)) continue;
+    dir /= len;
+    Candidate c{static_cast<int>(e), {-1, -1}};
+    int k = 0;
+    for (auto h : {h0, h1}) {
+      const Neighbour n = Across(mesh, m, h, dir, min_cos);
+      if (n.edge >= 0 && similar(c.edge, n.edge, convex)) c.side[k] = n.edge;
+      ++k;
+    }
+    if (c.side[0] >= 0 || c.side[1] >= 0) candidates.push_back(c);
+  }
+  // Middles first, then the ends of their runs.
+  for (const Candidate& c : candidates) {
+    if (c.side[0] >= 0 && c.side[1] >= 0) smooth[c.edge] = 2;
+  }
+  for (const Candidate& c : candidates) {
+    for (int g : c.side) {
+      if (g >= 0 && smooth[g] == 2 && smooth[c.edge] == 0) smooth[c.edge] = 1;
+    }
+  }
+  for (uint8_t& s : smooth) s = s != 0 ? 1 : 0;
+  return smooth;
+}
+
+}  // namespace ridgeline
