@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/detect.h"
+#include "core/mesh_file_reader.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/analytic_fixtures.h"
@@ -100,6 +101,25 @@ TEST(ReliabilityTest, TwoResolutionsGiveTheSameTopology) {
     EXPECT_EQ(ranks_a, ranks_b)
         << RankHistogram(ranks_a) << " vs " << RankHistogram(ranks_b);
   }
+}
+
+// The paper's check on a real CAD model: ABC 00000006 as its dataset OBJ
+// (32k triangles) and as Onshape's coarse STL export (1k, in meters).
+TEST(ReliabilityTest, RealCadModelAtTwoTessellations) {
+  const std::string data = RIDGELINE_TEST_DATA_DIR;
+  auto fine = ReadMeshFile(data + "/abc_00000006.obj");
+  auto coarse = ReadMeshFile(data + "/abc_00000006_onshape_meters.stl");
+  ASSERT_TRUE(fine.ok() && coarse.ok());
+  auto a = DetectFeatures(*coarse, DetectOptions{});
+  auto b = DetectFeatures(*fine, DetectOptions{});
+  ASSERT_TRUE(a.ok()) << a.status();
+  ASSERT_TRUE(b.ok()) << b.status();
+  std::map<int, int> ranks_a, ranks_b;
+  for (const auto& c : a->corners) ++ranks_a[c.rank];
+  for (const auto& c : b->corners) ++ranks_b[c.rank];
+  EXPECT_EQ(a->curves.size(), b->curves.size());
+  EXPECT_EQ(ranks_a, ranks_b)
+      << RankHistogram(ranks_a) << " vs " << RankHistogram(ranks_b);
 }
 
 }  // namespace
