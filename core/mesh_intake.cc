@@ -53,6 +53,11 @@ class DisjointSets {
       parent_[a] = b;
     }
   }
+  // Element -> its root, for every element; the sets are consumed.
+  std::vector<uint32_t> Flatten() && {
+    for (uint32_t x = 0; x < parent_.size(); ++x) parent_[x] = Find(x);
+    return std::move(parent_);
+  }
 
  private:
   std::vector<uint32_t> parent_;
@@ -95,8 +100,9 @@ absl::Status ValidateArrays(const MeshArrays& arrays) {
   const size_t nv = arrays.positions.size();
   const size_t nf = arrays.triangles.size();
   if (nf == 0) return absl::InvalidArgumentError("mesh has no faces");
-  // Corner ids 3f+k and vertex ids must fit in uint32 with kNone spare.
-  if (nv >= kNone || nf >= kNone / 3) {
+  // Vertex ids must fit in uint32 with kNone spare, corner ids 3f+k in 31
+  // bits (the fan numbering tags one bit).
+  if (nv >= kNone || nf >= (uint32_t{1} << 31) / 3) {
     return absl::InvalidArgumentError(
         absl::StrCat("mesh too large: ", nv, " vertices, ", nf, " faces"));
   }
@@ -504,66 +510,86 @@ absl::Status BuildInto(const MeshArrays& arrays, const StopToken* stop,
     join_across(c, p);
   }
 
-  // Vertex -> live corners, in corner order, so mesh vertices come out in
-  // input vertex order with each vertex's copies in order of first face.
-  std::vector<uint32_t> counts(nv, 0);
-  for (size_t f = 0; f < nf; ++f) {
-    if (!live[f]) continue;
-    for (uint32_t v : arrays.triangles[f]) ++counts[v];
-  }
   // A vertex only in unrepresented faces is still referenced by the input.
   std::vector<uint8_t> referenced(nv, 0);
   for (const auto& t : arrays.triangles) {
     for (uint32_t v : t) referenced[v] = 1;
   }
   for (size_t v = 0; v < nv; ++v) report.unreferenced_vertices += !referenced[v];
-  std::vector<uint32_t> offsets = PrefixOffsets(counts);
-  std::vector<uint32_t> vertex_corners(offsets.back());
+
+  // One mesh vertex per fan, numbered in input vertex order and, within a
+  // vertex, in order of the fans' first faces. The union-find's own array
+  // becomes corner -> mesh vertex in place (no per-corner tables: fresh
+  // memory is what costs most here). While numbering, a fan's root slot
+  // holds its number tagged with kNumbered.
+  std::vector<uint32_t> corner_vertex = std::move(fans).Flatten();
+  std::vector<uint32_t> fans_of(nv, 0);
   {
-    std::vector<uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    std::vector<bool> counted(3 * nf, false);
     for (size_t f = 0; f < nf; ++f) {
       if (!live[f]) continue;
       for (int k = 0; k < 3; ++k) {
-        vertex_corners[fill[arrays.triangles[f][k]]++] =
-            static_cast<uint32_t>(3 * f + k);
+        const uint32_t root = corner_vertex[3 * f + k];
+        if (counted[root]) continue;
+        counted[root] = true;
+        ++fans_of[arrays.triangles[f][k]];
       }
     }
   }
-  std::vector<uint32_t> root_vertex(3 * nf, kNone);
-  std::vector<uint32_t> corner_vertex(3 * nf, kNone);
-  out.input_vertex.reserve(nv);
+  const std::vector<uint32_t> first_copy = PrefixOffsets(fans_of);
   for (size_t v = 0; v < nv; ++v) {
-    RIDGELINE_RETURN_IF_ERROR(Poll(stop, v));
-    int copies = 0;
-    for (uint32_t i = offsets[v]; i < offsets[v + 1]; ++i) {
-      const uint32_t c = vertex_corners[i];
-      const uint32_t r = fans.Find(c);
-      if (root_vertex[r] == kNone) {
-        root_vertex[r] = static_cast<uint32_t>(out.input_vertex.size());
-        out.input_vertex.push_back(static_cast<uint32_t>(v));
-        ++copies;
+    if (fans_of[v] > 1) report.split_vertex_copies += fans_of[v] - 1;
+    if (!any_cut && fans_of[v] > 1) ++report.non_manifold_vertices;
+  }
+  out.input_vertex.assign(first_copy.back(), 0);
+  constexpr uint32_t kNumbered = uint32_t{1} << 31;
+  std::vector<uint32_t>& numbered = fans_of;  // Now: copies numbered so far.
+  std::fill(numbered.begin(), numbered.end(), 0);
+  for (size_t f = 0; f < nf; ++f) {
+    RIDGELINE_RETURN_IF_ERROR(Poll(stop, f));
+    if (!live[f]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t c = static_cast<uint32_t>(3 * f + k);
+      const uint32_t root = corner_vertex[c];
+      if (root & kNumbered) continue;  // c is a root numbered earlier.
+      uint32_t id = corner_vertex[root];
+      if (id & kNumbered) {
+        id &= ~kNumbered;
+      } else {
+        const uint32_t v = arrays.triangles[f][k];
+        id = first_copy[v] + numbered[v]++;
+        out.input_vertex[id] = v;
+        corner_vertex[root] = id | kNumbered;
       }
-      corner_vertex[c] = root_vertex[r];
+      if (root != c) corner_vertex[c] = id;
     }
-    if (copies > 1) report.split_vertex_copies += copies - 1;
+  }
+  for (size_t f = 0; f < nf; ++f) {
+    if (!live[f]) continue;
+    for (int k = 0; k < 3; ++k) corner_vertex[3 * f + k] &= ~kNumbered;
   }
 
-  // Non-manifold vertices are judged on the input's own adjacency, so the
-  // orientation cuts are joined back for this count only.
+  // Non-manifold vertices are judged on the input's own adjacency: join the
+  // copies that only an orientation cut separated, then count the vertices
+  // still in several pieces.
   if (any_cut) {
+    DisjointSets copies(out.input_vertex.size());
     for (uint32_t c = 0; c < 3 * nf; ++c) {
       const uint32_t p = edges.partner[c];
-      if (p != kNone && p > c && orientation.cut[c]) join_across(c, p);
+      if (p == kNone || p < c || !orientation.cut[c]) continue;
+      const uint32_t f = c / 3, g = p / 3;
+      const auto& tg = arrays.triangles[g];
+      for (uint32_t corner : {c, 3 * f + (c % 3 + 1) % 3}) {
+        const uint32_t v = arrays.triangles[f][corner % 3];
+        copies.Union(corner_vertex[corner], corner_vertex[3 * g + CornerOf(tg, v)]);
+      }
     }
-  }
-  for (size_t v = 0; v < nv; ++v) {
-    const uint32_t begin = offsets[v], end = offsets[v + 1];
-    if (end - begin < 2) continue;
-    const uint32_t r0 = fans.Find(vertex_corners[begin]);
-    for (uint32_t i = begin + 1; i < end; ++i) {
-      if (fans.Find(vertex_corners[i]) != r0) {
-        ++report.non_manifold_vertices;
-        break;
+    for (size_t v = 0; v < nv; ++v) {
+      for (uint32_t id = first_copy[v] + 1; id < first_copy[v + 1]; ++id) {
+        if (copies.Find(id) != copies.Find(first_copy[v])) {
+          ++report.non_manifold_vertices;
+          break;
+        }
       }
     }
   }
