@@ -616,6 +616,7 @@ absl::Status BuildInto(const MeshArrays& arrays, const StopToken* stop,
   out.input_face.reserve(live_faces);
   out.zero_area_face.reserve(live_faces);
   for (size_t f = 0; f < nf; ++f) {
+    RIDGELINE_RETURN_IF_ERROR(Poll(stop, f));
     if (!live[f]) continue;
     out.input_face.push_back(static_cast<uint32_t>(f));
     const bool zero_area = IsZeroArea(arrays, arrays.triangles[f]);

@@ -75,9 +75,11 @@ inline constexpr double kZeroAreaRel = 1e-12;
 // - Splitting: each input vertex becomes one mesh vertex per fan, a fan being
 //   its faces linked across joined edges at that vertex. Faces on an edge
 //   with three or more faces are never joined across it. So every mesh
-//   vertex is manifold and add_face never meets a complex edge; should
-//   OpenMesh refuse a face anyway, it is added on three fresh vertex copies
-//   and counted in IntakeReport::detached_faces.
+//   vertex is manifold. Without non-manifold edges the half-edge links are
+//   set directly from this adjacency (no add_face); otherwise add_face
+//   builds the mesh, never meeting a complex edge, and should OpenMesh
+//   refuse a face anyway, it is added on three fresh vertex copies and
+//   counted in IntakeReport::detached_faces.
 // - report.non_manifold_vertices counts input vertices with several fans
 //   when faces are linked across all two-face edges (orientation cuts do not
 //   count); endpoints of non-manifold edges usually are such vertices.
@@ -85,7 +87,10 @@ inline constexpr double kZeroAreaRel = 1e-12;
 // Errors: InvalidArgument naming the first vertex with a NaN/Inf coordinate,
 // the first face with an out-of-range index, or an empty face list.
 // Cancelled / DeadlineExceeded from `stop`.
-// Cost: O(n log n) in the number of faces (sorting for duplicates).
+// Cost: O(n) plus sorts of each vertex's few edges and faces; about 165 ms
+// of CPU for 1M triangles with huge-page malloc
+// (GLIBC_TUNABLES=glibc.malloc.hugetlb=1), 550-650 ms without, where page
+// faults on fresh memory dominate.
 absl::StatusOr<IntakeMesh> BuildIntakeMesh(const MeshArrays& arrays,
                                            const StopToken* stop = nullptr);
 
