@@ -30,8 +30,9 @@ absl::Status Poll(const StopToken* stop, size_t i) {
   return stop->Check();
 }
 
-// Union-find over face corners. The smaller root wins so that results do not
-// depend on the order of unions; path halving keeps it near-linear.
+// Union-find (over face corners, or mesh vertices). The smaller root wins so
+// that results do not depend on the order of unions; path halving keeps it
+// near-linear.
 class DisjointSets {
  public:
   explicit DisjointSets(size_t n) : parent_(n) {
@@ -64,7 +65,7 @@ class DisjointSets {
 };
 
 // Offsets of a compressed bucket table: offsets[k]..offsets[k+1] are bucket
-// k's slots, given each bucket's size in `counts` (consumed).
+// k's slots, given each bucket's size in `counts`.
 std::vector<uint32_t> PrefixOffsets(const std::vector<uint32_t>& counts) {
   std::vector<uint32_t> offsets(counts.size() + 1, 0);
   for (size_t k = 0; k < counts.size(); ++k) {
