@@ -445,6 +445,12 @@ TEST(MeshIntakeTest, UnreferencedVerticesAreCountedAndLeftOut) {
   EXPECT_EQ(in->mesh.n_vertices(), 4u);
 }
 
+TEST(MeshIntakeTest, PassedDeadlineIsReported) {
+  const StopToken stop(absl::Now() - absl::Seconds(1));
+  auto in = BuildIntakeMesh(Cube(), &stop);
+  EXPECT_EQ(in.status().code(), absl::StatusCode::kDeadlineExceeded);
+}
+
 TEST(MeshIntakeTest, StopTokenCancels) {
   StopToken stop;
   stop.RequestStop();
