@@ -5,13 +5,13 @@ add_library(ridgeline_core
   curve_growing.cc
   detect.cc
   detect_options.cc
+  edge_contrast.cc
   edge_strength.cc
   falseness.cc
   feature_topology.cc
   measures.cc
   mesh_file_reader.cc
   mesh_intake.cc
-  smooth_turning.cc
   url_thresholds.cc
   vertex_strength.cc
   vertex_weld.cc

@@ -6,7 +6,8 @@ namespace ridgeline {
 
 std::vector<Subcurve> BreakAtStrongVertices(const TriMesh& mesh,
                                             const GrownCurve& curve,
-                                            const UrlThresholds& edge_angle) {
+                                            const UrlThresholds& edge_angle,
+                                            int neighbourhood) {
   const size_t n_edges = curve.edges.size();
   // The chain without a closed curve's repeated last vertex: position i is
   // the vertex where edges[i-1] and edges[i] meet.
@@ -18,7 +19,9 @@ std::vector<Subcurve> BreakAtStrongVertices(const TriMesh& mesh,
   std::vector<size_t> cuts;
   for (size_t i = 0; i < chain.size(); ++i) {
     if (!curve.closed && (i == 0 || i + 1 == chain.size())) continue;
-    if (IsStrongInCurve(angles, i, curve.closed, edge_angle)) cuts.push_back(i);
+    if (IsStrongInCurve(angles, i, curve.closed, edge_angle, neighbourhood)) {
+      cuts.push_back(i);
+    }
   }
   auto sharp = [&](size_t i) {
     const size_t at = i % chain.size();
@@ -37,8 +40,8 @@ std::vector<Subcurve> BreakAtStrongVertices(const TriMesh& mesh,
       s.edges.push_back(curve.edges[(from + k) % n_edges]);
     }
     s.vertices.push_back(chain[(from + count) % chain.size()]);
-    s.sharp_front = !closed && sharp(from);
-    s.sharp_back = !closed && sharp(from + count);
+    s.corner_front = !closed && sharp(from);
+    s.corner_back = !closed && sharp(from + count);
     out.push_back(std::move(s));
   };
   if (!curve.closed) {

@@ -6,6 +6,7 @@
 #include "core/curve_growing.h"
 #include "core/tri_mesh.h"
 #include "core/url_thresholds.h"
+#include "core/vertex_strength.h"
 
 namespace ridgeline {
 
@@ -17,20 +18,23 @@ struct Subcurve {
   std::vector<int> vertices;
   std::vector<int> edges;
   bool closed = false;
-  // The grown curve turned by at least theta_u of the edge-angle group at
-  // this end (it was broken there): the end is a corner on the curve's own
-  // evidence, whatever its angle defect.
-  bool sharp_front = false;
-  bool sharp_back = false;
+  // The end is a corner on the curves' own evidence, whatever its angle
+  // defect: the grown curve turned by at least theta_u of the edge-angle
+  // group there (set here), or three or more pieces end there (set by the
+  // detector's second look at short pieces, detect.cc).
+  bool corner_front = false;
+  bool corner_back = false;
 };
 
 // Breaks `curve` at its vertices that are strong in it by edge angle
-// (IsStrongInCurve with `edge_angle` thresholds). An open curve's ends stay
+// (IsStrongInCurve with `edge_angle` thresholds over `neighbourhood`
+// positions either side). An open curve's ends stay
 // ends; a closed curve with no strong vertex stays one closed subcurve, one
 // with k strong vertices becomes k open subcurves. O(length).
-std::vector<Subcurve> BreakAtStrongVertices(const TriMesh& mesh,
-                                            const GrownCurve& curve,
-                                            const UrlThresholds& edge_angle);
+std::vector<Subcurve> BreakAtStrongVertices(
+    const TriMesh& mesh, const GrownCurve& curve,
+    const UrlThresholds& edge_angle,
+    int neighbourhood = kCurveNeighbourhood);
 
 }  // namespace ridgeline
 

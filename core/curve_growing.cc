@@ -8,10 +8,13 @@
 namespace ridgeline {
 
 std::vector<int> SortedSeeds(const std::vector<double>& face_angle,
-                             double upper_rad) {
+                             double upper_rad, const std::vector<int>& extra) {
   std::vector<int> seeds;
   for (size_t e = 0; e < face_angle.size(); ++e) {
     if (face_angle[e] >= upper_rad) seeds.push_back(static_cast<int>(e));
+  }
+  for (int e : extra) {
+    if (face_angle[e] > 0 && face_angle[e] < upper_rad) seeds.push_back(e);
   }
   std::sort(seeds.begin(), seeds.end(), [&](int a, int b) {
     if (face_angle[a] != face_angle[b]) return face_angle[a] > face_angle[b];

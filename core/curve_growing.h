@@ -13,11 +13,13 @@ namespace ridgeline {
 // Curve growing, steps 2-3 and 5-7 of the paper's Figure 7 (ALGORITHM.md,
 // "The algorithm").
 
-// The seeds: indices of the theta_u-strong edges (A(e) >= `upper_rad`),
+// The seeds: indices of the theta_u-strong edges (A(e) >= `upper_rad`) and
+// of `extra` (crisp shallow creases, edge_contrast.h; not in the paper),
 // largest face angle first, ties by smaller edge index so the order is
 // deterministic. O(n + m log m) for m seeds.
 std::vector<int> SortedSeeds(const std::vector<double>& face_angle,
-                             double upper_rad);
+                             double upper_rad,
+                             const std::vector<int>& extra = {});
 
 // A url-strong curve as grown from one seed: vertices[i] and vertices[i+1]
 // are the ends of edges[i]. A closed curve repeats its first vertex at the

@@ -9,11 +9,11 @@
 #include "absl/time/time.h"
 #include "core/curve_breaking.h"
 #include "core/curve_growing.h"
+#include "core/edge_contrast.h"
 #include "core/falseness.h"
 #include "core/feature_topology.h"
 #include "core/measures.h"
 #include "core/mesh_intake.h"
-#include "core/smooth_turning.h"
 #include "core/status_macros.h"
 #include "core/url_thresholds.h"
 #include "core/vertex_strength.h"
@@ -178,7 +178,7 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
                                                const DetectOptions& options,
                                                const RunControl& control) {
   RIDGELINE_RETURN_IF_ERROR(ValidateDetectOptions(options));
-  const DetectorThresholds t = ToDetectorThresholds(options);
+  DetectorThresholds t = ToDetectorThresholds(options);
   DetectionResult result;
   result.vertices = static_cast<int64_t>(arrays.positions.size());
   result.faces = static_cast<int64_t>(arrays.triangles.size());
@@ -198,17 +198,22 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
       ComputeMeasures(mesh, intake.non_manifold_edge,
                       intake.normal_source_face, control.stop));
 
-  // Ridgeline's addition: facet edges of coarsely tessellated smooth
-  // surfaces (cylinders, cones, fillets) are not features; growing sees
-  // them as flat. Outputs keep the true face angles.
-  RIDGELINE_RETURN_IF_ERROR(clock.Start("smooth_turning", 0.5));
-  RIDGELINE_ASSIGN_OR_RETURN(
-      const std::vector<uint8_t> smooth,
-      SmoothTurningEdges(mesh, measures, t.face_angle.lower_rad, control.stop));
+  // Ridgeline's addition (edge_contrast.h): facet edges of coarsely
+  // tessellated smooth surfaces are not features, so growing sees them as
+  // flat (outputs keep the true face angles); crisp shallow creases seed
+  // curves as theta_u-strong edges do.
   std::vector<double> crease_angle = measures.face_angle;
-  for (size_t e = 0; e < smooth.size(); ++e) {
-    if (smooth[e]) crease_angle[e] = 0;
+  EdgeContrast contrast;
+  if (t.adaptive_rules) {
+    RIDGELINE_RETURN_IF_ERROR(clock.Start("edge_contrast", 0.5));
+    RIDGELINE_ASSIGN_OR_RETURN(
+        contrast,
+        ClassifyEdgeContrast(mesh, measures, t.face_angle, control.stop));
+    for (size_t e = 0; e < contrast.smooth_turning.size(); ++e) {
+      if (contrast.smooth_turning[e]) crease_angle[e] = 0;
+    }
   }
+  const int neighbourhood = t.adaptive_rules ? kCurveNeighbourhood : 1;
 
   // Steps 2-12: grow curves from the seeds in decreasing strength, break
   // them at strong vertices, assert the subcurves that are not false.
@@ -216,13 +221,14 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   AngleDefectStrength defect_strength(mesh, measures.angle_defect,
                                       t.angle_defect);
   const std::vector<int> seeds =
-      SortedSeeds(crease_angle, t.face_angle.upper_rad);
+      SortedSeeds(crease_angle, t.face_angle.upper_rad, contrast.crisp);
   result.stats.strong_edges = static_cast<int64_t>(seeds.size());
   std::vector<uint8_t> visited(mesh.n_edges(), 0);
   std::vector<uint8_t> feature(mesh.n_edges(), 0);
   std::vector<uint8_t> known(mesh.n_vertices(), 0);
   std::vector<uint8_t> subcurve_end(mesh.n_vertices(), 0);
   std::vector<int> feature_edges;
+  const std::vector<uint8_t> kNoFeatures;
   auto known_or_strong = [&](int v) {
     return known[v] != 0 || defect_strength.IsStrong(v);
   };
@@ -244,6 +250,18 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
     known[mesh.from_vertex_handle(h).idx()] = 1;
     known[mesh.to_vertex_handle(h).idx()] = 1;
   };
+  auto assert_subcurve = [&](const Subcurve& s) {
+    ++result.stats.asserted_subcurves;
+    for (int e : s.edges) assert_edge(e);
+    if (!s.closed) {
+      subcurve_end[s.vertices.front()] = 1;
+      subcurve_end[s.vertices.back()] = 1;
+    }
+  };
+  // Pieces dropped as short, and how many pieces end at each vertex, for
+  // the second look below.
+  std::vector<Subcurve> dropped_short;
+  std::vector<uint8_t> piece_ends(mesh.n_vertices(), 0);
   for (size_t i = 0; i < seeds.size(); ++i) {
     if (i % kSeedsPerCheck == 0 && i > 0) {
       if (control.stop != nullptr) {
@@ -259,16 +277,24 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
     if (gamma.edges.size() > 1) ++result.stats.curves_grown;
     result.stats.relaxed_steps += gamma.relaxed_steps;
     const std::vector<Subcurve> pieces =
-        BreakAtStrongVertices(mesh, gamma, t.edge_angle);
+        BreakAtStrongVertices(mesh, gamma, t.edge_angle, neighbourhood);
     result.stats.subcurves += static_cast<int64_t>(pieces.size());
     // Every piece of gamma is judged against the features known before
     // gamma, so the verdicts do not depend on the order of its pieces.
     std::vector<const Subcurve*> kept;
     for (const Subcurve& s : pieces) {
-      if (IsShortFalse(s, known, defect_strength, t.short_length_edges)) {
+      if (!s.closed) {
+        for (int v : {s.vertices.front(), s.vertices.back()}) {
+          if (piece_ends[v] < 255) ++piece_ends[v];
+        }
+      }
+      if (IsShortFalse(s, known, defect_strength, t.short_length_edges,
+                       t.adaptive_rules)) {
         ++result.stats.dropped_short;
+        if (t.adaptive_rules) dropped_short.push_back(s);
       } else if (IsLongFalse(mesh, s, known, defect_strength,
-                             measures.face_angle, feature)) {
+                             measures.face_angle,
+                             t.adaptive_rules ? feature : kNoFeatures)) {
         ++result.stats.dropped_long;
       } else {
         kept.push_back(&s);
@@ -278,13 +304,40 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
         if (by_definition(e)) assert_edge(e);
       }
     }
-    for (const Subcurve* s : kept) {
-      ++result.stats.asserted_subcurves;
-      for (int e : s->edges) assert_edge(e);
-      if (!s->closed) {
-        subcurve_end[s->vertices.front()] = 1;
-        subcurve_end[s->vertices.back()] = 1;
+    for (const Subcurve* s : kept) assert_subcurve(*s);
+  }
+
+  // Ridgeline's second look at the short pieces (adaptive_rules; not in the
+  // paper). Processing in decreasing strength judges a short piece before
+  // the weaker curves that will end at it are known: a shallow chamfer's
+  // corner edge comes before the chamfer's sides, and the corner where they
+  // meet has almost no angle defect. Once every seed is grown, an end where
+  // three or more pieces meet is a corner on the curves' own evidence, and
+  // ends may have become known; dropped pieces are judged again until
+  // nothing changes.
+  for (bool changed = t.adaptive_rules; changed;) {
+    changed = false;
+    if (control.stop != nullptr) {
+      RIDGELINE_RETURN_IF_ERROR(control.stop->Check());
+    }
+    for (Subcurve& s : dropped_short) {
+      if (s.edges.empty() || feature[s.edges.front()]) continue;
+      // A lone edge or two with no known end is too little evidence: noise
+      // makes such pieces, several to a vertex.
+      if (2 * static_cast<int>(s.edges.size()) < t.short_length_edges &&
+          !known[s.vertices.front()] && !known[s.vertices.back()]) {
+        continue;
       }
+      s.corner_front = s.corner_front || piece_ends[s.vertices.front()] >= 3;
+      s.corner_back = s.corner_back || piece_ends[s.vertices.back()] >= 3;
+      if (IsShortFalse(s, known, defect_strength, t.short_length_edges) ||
+          IsLongFalse(mesh, s, known, defect_strength, measures.face_angle,
+                      feature)) {
+        continue;
+      }
+      --result.stats.dropped_short;
+      assert_subcurve(s);
+      changed = true;
     }
   }
 
@@ -293,7 +346,7 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   RIDGELINE_RETURN_IF_ERROR(clock.Start("topology", 0.9));
   const FeatureTopology topology = BuildFeatureTopology(
       mesh, feature_edges, measures.angle_defect, defect_strength,
-      t.angle_defect, t.edge_angle, subcurve_end);
+      t.angle_defect, t.edge_angle, subcurve_end, t.adaptive_rules);
   result.stats.merges = topology.merges;
 
   RIDGELINE_RETURN_IF_ERROR(clock.Start("output", 0.95));

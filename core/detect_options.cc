@@ -45,6 +45,7 @@ DetectOptions DetectOptions::Paper() {
   paper.edge_angle_lower_deg = 15.0;
   paper.edge_angle_ratio = 2.0;
   paper.short_length_edges = 6;
+  paper.adaptive_rules = false;
   return paper;
 }
 
@@ -58,7 +59,8 @@ bool operator==(const DetectOptions& a, const DetectOptions& b) {
          a.edge_angle_upper_deg == b.edge_angle_upper_deg &&
          a.edge_angle_lower_deg == b.edge_angle_lower_deg &&
          a.edge_angle_ratio == b.edge_angle_ratio &&
-         a.short_length_edges == b.short_length_edges;
+         a.short_length_edges == b.short_length_edges &&
+         a.adaptive_rules == b.adaptive_rules;
 }
 
 absl::Status ValidateDetectOptions(const DetectOptions& options) {

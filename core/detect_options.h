@@ -32,6 +32,18 @@ struct DetectOptions {
   // l: a subcurve with fewer than b*l edges may be short-false.
   int short_length_edges = 6;
 
+  // Ridgeline's departures from the paper for real CAD meshes (each is
+  // described where it is made; false gives the paper's algorithm exactly):
+  // facet edges of coarsely tessellated smooth surfaces are not features,
+  // and crisp shallow creases (10-25 degree chamfers, never theta_u-strong)
+  // seed curves too (core/edge_contrast.h); an end where the curve turns
+  // sharply is a
+  // corner for short-falseness, equally sharp parallel curves are both kept
+  // (core/falseness.h); strong-in-curve looks two vertices either side
+  // (core/vertex_strength.h); rank-2 turns are decided by edge angle alone
+  // (core/feature_topology.h). Not in the paper's table of ten.
+  bool adaptive_rules = true;
+
   // The paper's values exactly, as a named preset.
   static DetectOptions Paper();
 

@@ -5,15 +5,19 @@
 namespace ridgeline {
 
 bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
-                  AngleDefectStrength& defect_strength,
-                  int short_length_edges) {
+                  AngleDefectStrength& defect_strength, int short_length_edges,
+                  bool corner_ends_strong) {
   if (s.closed) return false;
   const int p = s.vertices.front();
   const int q = s.vertices.back();
   if (known[p] && known[q]) return false;
   const int64_t weak_ends =
-      (s.sharp_front || defect_strength.IsStrong(p) ? 0 : 1) +
-      (s.sharp_back || defect_strength.IsStrong(q) ? 0 : 1);
+      ((corner_ends_strong && s.corner_front) || defect_strength.IsStrong(p)
+           ? 0
+           : 1) +
+      ((corner_ends_strong && s.corner_back) || defect_strength.IsStrong(q)
+           ? 0
+           : 1);
   return static_cast<int64_t>(s.edges.size()) < weak_ends * short_length_edges;
 }
 
@@ -38,6 +42,7 @@ bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
     }
     if (!near_known) return false;
   }
+  if (feature.empty()) return true;
   // Every vertex hugs a known feature: compare strengths. The known
   // feature edges beside s are those at its vertices and their neighbours.
   std::vector<int> beside;

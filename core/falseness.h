@@ -19,16 +19,18 @@ namespace ridgeline {
 // feature and s has fewer than b * l edges. A closed subcurve has no ends
 // and is never short-false. O(1) plus two defect tests.
 //
-// Departure from ALGORITHM.md: an end where the grown curve turned by at
-// least theta_u (Subcurve::sharp_front / sharp_back) counts as strong too.
+// Departure from ALGORITHM.md: an end that is a corner on the curves' own
+// evidence (Subcurve::corner_front / corner_back: the grown curve turned by
+// at least theta_u there, or three pieces meet there) counts as strong too.
 // The paper only asks the angle defect, but a corner where a short ridge
 // meets others at a saddle (|d| of 60-70 degrees on real CAD parts, or a
 // noisy 90-degree box corner at 76) is weak in defect while the curve's own
 // 90-degree turn says plainly that it is a corner; without this, every
 // ridge shorter than 2 l edges between such corners is lost.
+// `corner_ends_strong` false gives the paper's rule.
 bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
-                  AngleDefectStrength& defect_strength,
-                  int short_length_edges);
+                  AngleDefectStrength& defect_strength, int short_length_edges,
+                  bool corner_ends_strong = true);
 
 // Long-falseness: s is false if neither end is strong in angle defect nor a
 // known feature, and every vertex of s is a known feature or adjacent (by an
@@ -42,7 +44,8 @@ bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
 // equally sharp parallel ridges are a thin wall or a thin rib (the rims at
 // both ends of a hole through a plate one facet thick, a tray's walls), and
 // both are real. `face_angle` is MeshMeasures::face_angle, `feature` the
-// asserted edges by edge index. O(length * valence^2).
+// asserted edges by edge index; an empty `feature` gives the paper's rule.
+// O(length * valence^2).
 inline constexpr double kParallelStrengthRatio = 0.5;
 bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
                  const std::vector<uint8_t>& known,

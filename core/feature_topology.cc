@@ -19,7 +19,9 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
                                      AngleDefectStrength& defect_strength,
                                      const UrlThresholds& angle_defect_group,
                                      const UrlThresholds& edge_angle,
-                                     const std::vector<uint8_t>& subcurve_end) {
+                                     const std::vector<uint8_t>& subcurve_end,
+                                     bool adaptive_rules) {
+  const int reach = adaptive_rules ? kCurveNeighbourhood : 1;
   const size_t n_vertices = mesh.n_vertices();
   std::vector<uint8_t> is_feature(mesh.n_edges(), 0);
   std::vector<int> rank(n_vertices, 0);
@@ -62,14 +64,14 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
   auto strong_in_merged = [&](int v) {
     int nb[2];
     feature_neighbours(v, nb);
-    // window[k]: vertex k - kCurveNeighbourhood - 1 positions along (one
-    // extra each side to measure the outermost turns).
-    constexpr int kReach = kCurveNeighbourhood + 1;
+    // Walk up to reach + 1 vertices each way (one more than compared, to
+    // measure the outermost turns), stopping where the curve ends.
+    const int far = reach + 1;
     std::vector<int> left{v}, right{v};
     for (auto [side, first] : {std::pair{&left, nb[0]}, std::pair{&right, nb[1]}}) {
       int prev = v, cur = first;
       side->push_back(cur);
-      while (static_cast<int>(side->size()) <= kReach && rank[cur] == 2 &&
+      while (static_cast<int>(side->size()) <= far && rank[cur] == 2 &&
              cur != v) {
         const int next = onward(cur, prev);
         prev = cur;
@@ -85,7 +87,7 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
     for (size_t i = 1; i + 1 < chain.size(); ++i) {
       angles[i] = turn(chain[i - 1], chain[i], chain[i + 1]);
     }
-    return IsStrongInCurve(angles, at, false, edge_angle);
+    return IsStrongInCurve(angles, at, false, edge_angle, reach);
   };
 
   FeatureTopology out;
@@ -106,7 +108,8 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
       // "Outputs" also names angle defect for turns, but a vertex merged
       // away is no curve's end, so edge angle alone decides (a coarse
       // circle's vertices have large defects and are no corners).
-      if (!strong_in_merged(v)) {
+      if (!strong_in_merged(v) &&
+          (adaptive_rules || !defect_strength.IsStrong(v))) {
         if (!subcurve_end.empty() && subcurve_end[v]) ++out.merges;
         continue;
       }

@@ -35,8 +35,10 @@ struct FeatureTopology {
 // Step 6 of the paper's Figure 7 and ALGORITHM.md "Outputs": ranks from the
 // asserted feature edges, curves broken at rank >= 3 and merged at rank-2
 // vertices unless the vertex is strong in the merged curve (IsStrongInCurve
-// with `edge_angle`, neighbours that end the merged curve counting pi); then
-// corners by kind: tip (rank 0 and strong in
+// with `edge_angle`, neighbours that end the merged curve counting pi; with
+// `adaptive_rules` false, over one neighbour either side and also breaking
+// where the vertex is strong in angle defect, as ALGORITHM.md "Outputs"
+// reads); then corners by kind: tip (rank 0 and strong in
 // angle defect), terminus (rank 1, strong), open end (rank 1, weak; rank
 // -1), turn (a rank-2 vertex where the curve breaks), junction (rank >= 3).
 //
@@ -51,7 +53,8 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
                                      AngleDefectStrength& defect_strength,
                                      const UrlThresholds& angle_defect_group,
                                      const UrlThresholds& edge_angle,
-                                     const std::vector<uint8_t>& subcurve_end);
+                                     const std::vector<uint8_t>& subcurve_end,
+                                     bool adaptive_rules = true);
 
 }  // namespace ridgeline
 

@@ -23,6 +23,7 @@ DetectorThresholds ToDetectorThresholds(const DetectOptions& options) {
   t.edge_angle = Group(options.edge_angle_upper_deg,
                        options.edge_angle_lower_deg, options.edge_angle_ratio);
   t.short_length_edges = options.short_length_edges;
+  t.adaptive_rules = options.adaptive_rules;
   return t;
 }
 

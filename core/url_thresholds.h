@@ -20,6 +20,7 @@ struct DetectorThresholds {
   UrlThresholds angle_defect;  // Vertices, by |d(v)|.
   UrlThresholds edge_angle;    // Vertices inside a curve, by turning angle.
   int short_length_edges = 6;  // l of the short-falseness rule.
+  bool adaptive_rules = true;  // DetectOptions::adaptive_rules.
 };
 
 // Converts validated options (see ValidateDetectOptions) to radians.

@@ -48,13 +48,14 @@ std::vector<double> ChainEdgeAngles(const TriMesh& mesh,
 }
 
 bool IsStrongInCurve(const std::vector<double>& edge_angles, size_t i,
-                     bool closed, const UrlThresholds& thresholds) {
+                     bool closed, const UrlThresholds& thresholds,
+                     int neighbourhood) {
   const size_t n = edge_angles.size();
   const double a = edge_angles[i];
   if (a >= thresholds.upper_rad) return true;
   if (a < thresholds.lower_rad) return false;
   if (!closed && (i == 0 || i + 1 == n)) return true;
-  for (int k = 1; k <= kCurveNeighbourhood; ++k) {
+  for (int k = 1; k <= neighbourhood; ++k) {
     for (long j : {static_cast<long>(i) - k, static_cast<long>(i) + k}) {
       if (closed) {
         j = ((j % static_cast<long>(n)) + static_cast<long>(n)) %

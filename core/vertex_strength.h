@@ -52,9 +52,11 @@ std::vector<double> ChainEdgeAngles(const TriMesh& mesh,
 // length makes a smooth circle's turning angles alternate (15 +- 6 degrees
 // on 24 segments), and against its two nearest neighbours alone a vertex
 // passes r = 2 by chance; a real corner stands out over a wider window.
+// The paper's neighbourhood is 1.
 inline constexpr int kCurveNeighbourhood = 2;
 bool IsStrongInCurve(const std::vector<double>& edge_angles, size_t i,
-                     bool closed, const UrlThresholds& thresholds);
+                     bool closed, const UrlThresholds& thresholds,
+                     int neighbourhood = kCurveNeighbourhood);
 
 }  // namespace ridgeline
 

@@ -27,6 +27,14 @@ TEST(DetectOptionsTest, PaperPresetHasThePapersValues) {
   EXPECT_EQ(paper.edge_angle_lower_deg, 15);
   EXPECT_EQ(paper.edge_angle_ratio, 2);
   EXPECT_EQ(paper.short_length_edges, 6);
+  EXPECT_FALSE(paper.adaptive_rules);
+}
+
+TEST(DetectOptionsTest, DefaultsAreThePapersTenPlusRidgelinesRules) {
+  DetectOptions defaults;
+  EXPECT_TRUE(defaults.adaptive_rules);
+  defaults.adaptive_rules = false;
+  EXPECT_EQ(defaults, DetectOptions::Paper());
 }
 
 TEST(DetectOptionsTest, NamesTheBadField) {

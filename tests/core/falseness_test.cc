@@ -88,11 +88,11 @@ TEST_F(FalsenessTest, StrongEndsAndKnownEndsSaveShortSubcurves) {
 
 TEST_F(FalsenessTest, SharpTurnAtAnEndCountsAsStrong) {
   Subcurve s = Row(mesh_, 5, 3, 6);
-  s.sharp_front = true;  // b = 1: 3 < 6 but 3 >= 3.
+  s.corner_front = true;  // b = 1: 3 < 6 but 3 >= 3.
   AngleDefectStrength strength = Strength();
   EXPECT_TRUE(IsShortFalse(s, known_, strength, 6));
   EXPECT_FALSE(IsShortFalse(s, known_, strength, 3));
-  s.sharp_back = true;  // b = 0.
+  s.corner_back = true;  // b = 0.
   EXPECT_FALSE(IsShortFalse(s, known_, strength, 6));
 }
 

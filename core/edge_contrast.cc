@@ -1,4 +1,4 @@
-#include "core/smooth_turning.h"
+#include "core/edge_contrast.h"
 
 #include <cmath>
 
@@ -59,20 +59,23 @@ Neighbour Across(const TriMesh& mesh, const MeshMeasures& m,
 
 }  // namespace
 
-absl::StatusOr<std::vector<uint8_t>> SmoothTurningEdges(
-    const TriMesh& mesh, const MeshMeasures& m, double min_angle_rad,
+absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
+    const TriMesh& mesh, const MeshMeasures& m, const UrlThresholds& face,
     const StopToken* stop) {
   const size_t n_edges = mesh.n_edges();
   const double max_rad = kSmoothMaxDeg * kRadPerDeg;
+  const double crisp_min = kCrispMinDeg * kRadPerDeg;
   const double min_cos = std::cos(kAcrossMaxDeg * kRadPerDeg);
-  std::vector<uint8_t> smooth(n_edges, 0);
+  EdgeContrast out;
+  out.smooth_turning.assign(n_edges, 0);
+  std::vector<uint8_t>& smooth = out.smooth_turning;
 
   auto similar = [&](int e, int g, int convex_e) {
     const double a = m.face_angle[e], b = m.face_angle[g];
     return b < max_rad && b * kSimilarRatio >= a && a * kSimilarRatio >= b &&
            Convexity(mesh, m, g) == convex_e;
   };
-  // The examined edges with their two across neighbours, if similar.
+  // Edges with a similar neighbour, and which side(s) it is on.
   struct Candidate {
     int edge;
     int side[2];
@@ -83,25 +86,40 @@ absl::StatusOr<std::vector<uint8_t>> SmoothTurningEdges(
       if (absl::Status s = stop->Check(); !s.ok()) return s;
     }
     const double a = m.face_angle[e];
-    if (a < min_angle_rad || a >= max_rad) continue;
+    if (a < face.lower_rad || a >= M_PI) continue;
     const auto h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
     const auto h1 = mesh.opposite_halfedge_handle(h0);
     if (!mesh.face_handle(h0).is_valid() || !mesh.face_handle(h1).is_valid()) {
       continue;
     }
-    const int convex = Convexity(mesh, m, static_cast<int>(e));
-    if (convex == 0) continue;
+    const bool may_smooth = a < max_rad;
+    const bool may_crisp = a >= crisp_min && a < face.upper_rad;
+    if (!may_smooth && !may_crisp) continue;
     Vec3 dir = mesh.point(mesh.to_vertex_handle(h0)) -
                mesh.point(mesh.from_vertex_handle(h0));
     const double len = dir.norm();
     if (!(len > 0)) continue;
     dir /= len;
+    const Neighbour side[2] = {Across(mesh, m, h0, dir, min_cos),
+                               Across(mesh, m, h1, dir, min_cos)};
+    if (may_crisp) {
+      bool crisp = true;
+      for (const Neighbour& n : side) {
+        if (n.edge >= 0 && n.angle * face.ratio > a &&
+            n.angle < face.upper_rad) {
+          crisp = false;
+        }
+      }
+      if (crisp) out.crisp.push_back(static_cast<int>(e));
+    }
+    if (!may_smooth) continue;
+    const int convex = Convexity(mesh, m, static_cast<int>(e));
+    if (convex == 0) continue;
     Candidate c{static_cast<int>(e), {-1, -1}};
-    int k = 0;
-    for (auto h : {h0, h1}) {
-      const Neighbour n = Across(mesh, m, h, dir, min_cos);
-      if (n.edge >= 0 && similar(c.edge, n.edge, convex)) c.side[k] = n.edge;
-      ++k;
+    for (int k = 0; k < 2; ++k) {
+      if (side[k].edge >= 0 && similar(c.edge, side[k].edge, convex)) {
+        c.side[k] = side[k].edge;
+      }
     }
     if (c.side[0] >= 0 || c.side[1] >= 0) candidates.push_back(c);
   }
@@ -115,7 +133,7 @@ absl::StatusOr<std::vector<uint8_t>> SmoothTurningEdges(
     }
   }
   for (uint8_t& s : smooth) s = s != 0 ? 1 : 0;
-  return smooth;
+  return out;
 }
 
 }  // namespace ridgeline
