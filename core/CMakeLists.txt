@@ -5,6 +5,7 @@ add_library(ridgeline_core
   curve_growing.cc
   detect.cc
   detect_options.cc
+  edge_contrast.cc
   edge_strength.cc
   falseness.cc
   feature_topology.cc
