@@ -1,0 +1,137 @@
+#include "proto/wire_conversion.h"
+
+#include <cstdint>
+#include <vector>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+
+namespace ridgeline {
+namespace {
+
+DetectionResult SampleResult() {
+  DetectionResult r;
+  r.vertices = 100000;
+  r.faces = 200000;
+  r.options.face_angle_upper_deg = 33.5;
+  for (uint32_t i = 0; i < 3000; ++i) r.edges.push_back({i, i + 7, 41.25 + i});
+  for (uint32_t i = 0; i < 500; ++i) {
+    r.corners.push_back({i * 3, static_cast<int>(i % 5) - 1,
+                         i % 2 ? CornerKind::kJunction : CornerKind::kOpenEnd});
+  }
+  FeatureCurve loop;
+  loop.closed = true;
+  for (uint32_t v = 0; v < 20000; ++v) loop.vertices.push_back(v * 5 + 99999);
+  r.curves.push_back(loop);
+  FeatureCurve link;
+  link.vertices = {1, 2, 3};
+  link.front_corner = 4;
+  link.back_corner = 9;
+  r.curves.push_back(link);
+  r.curves.push_back(FeatureCurve{});
+  r.intake.duplicate_faces = 3;
+  r.intake.first_duplicate_face = 17;
+  r.stats.seeds = 12;
+  r.timings = {{"decode", 0.5}, {"intake", 1.25}};
+  return r;
+}
+
+void ExpectSameResult(const DetectionResult& a, const DetectionResult& b) {
+  EXPECT_EQ(a.vertices, b.vertices);
+  EXPECT_EQ(a.faces, b.faces);
+  EXPECT_TRUE(a.options == b.options);
+  ASSERT_EQ(a.edges.size(), b.edges.size());
+  for (size_t i = 0; i < a.edges.size(); ++i) {
+    EXPECT_EQ(a.edges[i].v0, b.edges[i].v0);
+    EXPECT_EQ(a.edges[i].v1, b.edges[i].v1);
+    EXPECT_EQ(a.edges[i].face_angle_deg, b.edges[i].face_angle_deg);
+  }
+  ASSERT_EQ(a.corners.size(), b.corners.size());
+  for (size_t i = 0; i < a.corners.size(); ++i) {
+    EXPECT_EQ(a.corners[i].vertex, b.corners[i].vertex);
+    EXPECT_EQ(a.corners[i].rank, b.corners[i].rank);
+    EXPECT_EQ(a.corners[i].kind, b.corners[i].kind);
+  }
+  ASSERT_EQ(a.curves.size(), b.curves.size());
+  for (size_t i = 0; i < a.curves.size(); ++i) {
+    EXPECT_EQ(a.curves[i].vertices, b.curves[i].vertices);
+    EXPECT_EQ(a.curves[i].closed, b.curves[i].closed);
+    EXPECT_EQ(a.curves[i].front_corner, b.curves[i].front_corner);
+    EXPECT_EQ(a.curves[i].back_corner, b.curves[i].back_corner);
+  }
+  EXPECT_EQ(a.intake.duplicate_faces, b.intake.duplicate_faces);
+  EXPECT_EQ(a.intake.first_duplicate_face, b.intake.first_duplicate_face);
+  EXPECT_EQ(a.stats.seeds, b.stats.seeds);
+  ASSERT_EQ(a.timings.size(), b.timings.size());
+  EXPECT_EQ(a.timings[1].stage, b.timings[1].stage);
+  EXPECT_EQ(a.timings[1].seconds, b.timings[1].seconds);
+}
+
+TEST(WireConversionTest, BatchesStayUnderTheBudgetAndReassemble) {
+  const DetectionResult in = SampleResult();
+  for (size_t budget : {size_t{1} << 10, size_t{16} << 10, size_t{256} << 10}) {
+    const std::vector<v1::DetectResponse> stream =
+        ResultToResponses(in, "req-7", 1234, budget);
+    ASSERT_TRUE(stream.back().has_summary());
+    EXPECT_EQ(stream.back().summary().request_id(), "req-7");
+    EXPECT_EQ(stream.back().summary().received_bytes(), 1234);
+    for (const v1::DetectResponse& r : stream) {
+      EXPECT_LE(r.ByteSizeLong(), budget + 64) << "budget " << budget;
+    }
+    if (budget < 100000) {
+      EXPECT_GT(stream.size(), 3u);
+    }
+    ResultAssembler assembler;
+    for (const v1::DetectResponse& r : stream) {
+      ASSERT_TRUE(assembler.Add(r).ok());
+    }
+    absl::StatusOr<DetectionResult> out = std::move(assembler).Finish();
+    ASSERT_TRUE(out.ok()) << out.status();
+    ExpectSameResult(in, *out);
+  }
+}
+
+TEST(WireConversionTest, AssemblerRejectsBrokenStreams) {
+  const std::vector<v1::DetectResponse> stream =
+      ResultToResponses(SampleResult(), "r", 1, 1 << 10);
+  {
+    ResultAssembler missing_summary;
+    for (size_t i = 0; i + 1 < stream.size(); ++i) {
+      ASSERT_TRUE(missing_summary.Add(stream[i]).ok());
+    }
+    EXPECT_FALSE(std::move(missing_summary).Finish().ok());
+  }
+  {
+    ResultAssembler dropped_batch;
+    for (size_t i = 1; i < stream.size(); ++i) (void)dropped_batch.Add(stream[i]);
+    EXPECT_FALSE(std::move(dropped_batch).Finish().ok());
+  }
+  {
+    ResultAssembler after_summary;
+    for (const auto& r : stream) ASSERT_TRUE(after_summary.Add(r).ok());
+    EXPECT_FALSE(after_summary.Add(stream.front()).ok());
+  }
+  {
+    v1::DetectResponse bad_kind;
+    bad_kind.mutable_batch()->add_feature_vertices()->set_kind(
+        static_cast<v1::CornerKind>(42));
+    ResultAssembler assembler;
+    EXPECT_FALSE(assembler.Add(bad_kind).ok());
+  }
+}
+
+TEST(WireConversionTest, UnsetParametersTakeTheCoreDefaults) {
+  v1::DetectParameters p;
+  EXPECT_TRUE(OptionsFromProto(p) == DetectOptions{});
+  p.set_edge_angle_ratio(2.5);
+  p.set_short_length_edges(0);
+  const DetectOptions o = OptionsFromProto(p);
+  EXPECT_EQ(o.edge_angle_ratio, 2.5);
+  EXPECT_EQ(o.short_length_edges, 0);
+  EXPECT_EQ(o.face_angle_upper_deg, DetectOptions{}.face_angle_upper_deg);
+  EXPECT_TRUE(OptionsFromProto(OptionsToProto(o)) == o);
+  EXPECT_TRUE(OptionsToProto(o).has_face_angle_lower_deg());
+}
+
+}  // namespace
+}  // namespace ridgeline
