@@ -15,3 +15,12 @@ ridgeline_add_test(service_round_trip_test SOURCES service_round_trip_test.cc
 add_dependencies(service_round_trip_test ridgeline-server)
 ridgeline_add_test(wire_conversion_test SOURCES wire_conversion_test.cc LIBS ridgeline_wire)
 ridgeline_add_test(json_writer_test SOURCES json_writer_test.cc LIBS ridgeline_client_lib)
+
+add_library(ridgeline_raw_detect STATIC raw_detect.cc)
+target_link_libraries(ridgeline_raw_detect PUBLIC ridgeline_wire absl::time)
+ridgeline_strict_warnings(ridgeline_raw_detect)
+
+ridgeline_add_test(service_errors_test SOURCES service_errors_test.cc
+  LIBS ridgeline_client_lib ridgeline_raw_detect ridgeline_server_process
+       ridgeline_test_fixtures draco::draco)
+add_dependencies(service_errors_test ridgeline-server)
