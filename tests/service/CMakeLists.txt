@@ -24,3 +24,8 @@ ridgeline_add_test(service_errors_test SOURCES service_errors_test.cc
   LIBS ridgeline_client_lib ridgeline_raw_detect ridgeline_server_process
        ridgeline_test_fixtures draco::draco)
 add_dependencies(service_errors_test ridgeline-server)
+
+ridgeline_add_test(service_lifecycle_test SOURCES service_lifecycle_test.cc
+  LIBS ridgeline_client_lib ridgeline_raw_detect ridgeline_server_process
+       ridgeline_test_fixtures absl::synchronization)
+add_dependencies(service_lifecycle_test ridgeline-server)

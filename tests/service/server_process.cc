@@ -99,8 +99,16 @@ ServerProcess::~ServerProcess() {
 }
 
 int ServerProcess::Terminate(double timeout_seconds) {
+  SendSignal(SIGTERM);
+  return WaitForExit(timeout_seconds);
+}
+
+void ServerProcess::SendSignal(int signal_number) {
+  if (pid_ > 0) kill(pid_, signal_number);
+}
+
+int ServerProcess::WaitForExit(double timeout_seconds) {
   if (pid_ <= 0) return -1;
-  kill(pid_, SIGTERM);
   const auto give_up = std::chrono::steady_clock::now() +
                        std::chrono::milliseconds(
                            static_cast<int64_t>(timeout_seconds * 1000));

@@ -31,6 +31,10 @@ class ServerProcess {
   // Sends SIGTERM and waits up to `timeout_seconds`; the exit code, or -1 if
   // it was killed by a signal or had to be killed.
   int Terminate(double timeout_seconds = 30);
+  void SendSignal(int signal_number);
+  // Waits up to `timeout_seconds` for the process to exit (then kills it);
+  // its exit code, or -1 as for Terminate.
+  int WaitForExit(double timeout_seconds);
 
   // What the server wrote to stderr so far.
   std::string Log() const;

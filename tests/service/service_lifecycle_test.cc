@@ -1,0 +1,262 @@
+// Overload, deadlines, cancellation and SIGTERM drain against a real server
+// process with one worker.
+#include <signal.h>
+
+#include <atomic>
+#include <chrono>
+#include <future>
+#include <string>
+#include <thread>
+
+#include "absl/strings/match.h"
+#include "absl/strings/str_split.h"
+#include "absl/synchronization/notification.h"
+#include "absl/time/clock.h"
+#include "client/feature_client.h"
+#include "gmock/gmock.h"
+#include "grpcpp/client_context.h"
+#include "gtest/gtest.h"
+#include "proto/draco_codec.h"
+#include "ridgeline/v1/feature_service.grpc.pb.h"
+#include "tests/fixtures/analytic_fixtures.h"
+#include "tests/service/raw_detect.h"
+#include "tests/service/server_process.h"
+
+namespace ridgeline {
+namespace {
+
+using ::testing::AnyOf;
+using ::testing::HasSubstr;
+
+// Big enough that detection runs for about a second (480k faces).
+const std::string& BigMesh() {
+  static const std::string* encoded = [] {
+    DracoEncodeOptions options;
+    options.method = DracoMethod::kSequential;
+    options.quantization_bits = 16;
+    return new std::string(*EncodeDracoMesh(Cube(200).mesh, options));
+  }();
+  return *encoded;
+}
+
+const std::string& SmallMesh() {
+  static const std::string* encoded =
+      new std::string(*EncodeDracoMesh(Cube(2).mesh, {}));
+  return *encoded;
+}
+
+std::unique_ptr<FeatureClient> ClientFor(const ServerProcess& server) {
+  ConnectionOptions connection;
+  connection.target = server.target();
+  return *FeatureClient::Connect(connection);
+}
+
+// The log line of `request_id`, or "".
+std::string LogLine(const ServerProcess& server, const std::string& request_id) {
+  for (absl::string_view line : absl::StrSplit(server.Log(), '\n')) {
+    if (absl::StrContains(line, "request_id=\"" + request_id + "\"")) {
+      return std::string(line);
+    }
+  }
+  return "";
+}
+
+// Holds the server's only admission slot: a stream that sent its header and
+// waits until Release() to send the rest.
+class SlotHolder {
+ public:
+  explicit SlotHolder(const std::string& target) {
+    worker_ = std::thread([this, target] {
+      auto stub = v1::FeatureService::NewStub(PlainChannel(target));
+      grpc::ClientContext context;
+      auto stream = stub->Detect(&context);
+      const std::vector<v1::DetectRequest> requests = Requests(SmallMesh());
+      stream->Write(requests[0]);
+      sent_.Notify();
+      release_.WaitForNotification();
+      for (size_t i = 1; i < requests.size(); ++i) stream->Write(requests[i]);
+      stream->WritesDone();
+      v1::DetectResponse response;
+      while (stream->Read(&response)) {
+      }
+      status_ = stream->Finish();
+    });
+    sent_.WaitForNotification();
+    // The header is on the wire; give the server a moment to admit it.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  }
+  grpc::Status Release() {
+    release_.Notify();
+    worker_.join();
+    return status_;
+  }
+
+ private:
+  absl::Notification sent_;
+  absl::Notification release_;
+  grpc::Status status_;
+  std::thread worker_;
+};
+
+TEST(ServiceLifecycleTest, OverloadIsRefusedAtOnceWithARetryHint) {
+  absl::StatusOr<ServerProcess> server =
+      ServerProcess::Start({"--workers=1", "--queue_length=0"});
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto channel = PlainChannel(server->target());
+
+  SlotHolder holder(server->target());
+  const absl::Time start = absl::Now();
+  const RawOutcome refused = RawDetect(channel, Requests(SmallMesh()));
+  EXPECT_LT(absl::Now() - start, absl::Seconds(2));
+  EXPECT_EQ(refused.status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED)
+      << refused.status.error_message();
+  EXPECT_THAT(refused.status.error_message(), HasSubstr("capacity"));
+  ASSERT_EQ(refused.trailers.count("retry-after-ms"), 1u);
+  EXPECT_EQ(refused.trailers.find("retry-after-ms")->second, "500");
+
+  // The client library retries a refused call with backoff until it fits.
+  auto client = ClientFor(*server);
+  std::future<absl::StatusOr<DetectionResult>> retried =
+      std::async(std::launch::async, [&] {
+        DetectCall call;
+        call.deadline = absl::Seconds(20);
+        RetryPolicy policy;
+        policy.max_attempts = 10;
+        return client->DetectWithRetry(SmallMesh(), call, policy);
+      });
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  EXPECT_TRUE(holder.Release().ok());
+  const absl::StatusOr<DetectionResult> result = retried.get();
+  EXPECT_TRUE(result.ok()) << result.status();
+  EXPECT_EQ(RawDetect(channel, Requests(SmallMesh())).status.error_code(),
+            grpc::StatusCode::OK);
+  EXPECT_EQ(server->Terminate(), 0);
+}
+
+TEST(ServiceLifecycleTest, DeadlinesEndUploadsAndDetections) {
+  absl::StatusOr<ServerProcess> server = ServerProcess::Start(
+      {"--workers=1", "--queue_length=2", "--max_request_duration=1s"});
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto channel = PlainChannel(server->target());
+
+  // A client that sets no deadline and stalls mid-upload is ended by the
+  // server's maximum request duration.
+  RawOptions stall;
+  stall.close_writes = false;
+  std::vector<v1::DetectRequest> header_only = {Header(SmallMesh())};
+  header_only[0].mutable_header()->set_request_id("stalled");
+  const absl::Time start = absl::Now();
+  const RawOutcome stalled = RawDetect(channel, header_only, stall);
+  EXPECT_EQ(stalled.status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED)
+      << stalled.status.error_message();
+  EXPECT_LT(absl::Now() - start, absl::Seconds(5));
+
+  // A detection that outlives the client's deadline is stopped through the
+  // core's stop token, and the worker is free again at once.
+  std::vector<v1::DetectRequest> big = Requests(BigMesh(), 1 << 20);
+  big[0].mutable_header()->set_request_id("too-slow");
+  RawOptions hurry;
+  hurry.deadline = absl::Milliseconds(700);
+  EXPECT_EQ(RawDetect(channel, big, hurry).status.error_code(),
+            grpc::StatusCode::DEADLINE_EXCEEDED);
+  const absl::Time after = absl::Now();
+  EXPECT_EQ(RawDetect(channel, Requests(SmallMesh())).status.error_code(),
+            grpc::StatusCode::OK);
+  EXPECT_LT(absl::Now() - after, absl::Seconds(3));
+
+  EXPECT_EQ(server->Terminate(), 0);
+  EXPECT_THAT(LogLine(*server, "stalled"), HasSubstr("status=DEADLINE_EXCEEDED"));
+  EXPECT_THAT(LogLine(*server, "too-slow"),
+              AnyOf(HasSubstr("status=DEADLINE_EXCEEDED"),
+                    HasSubstr("status=CANCELLED")));
+}
+
+TEST(ServiceLifecycleTest, CancelMidDetectionFreesTheWorker) {
+  absl::StatusOr<ServerProcess> server =
+      ServerProcess::Start({"--workers=1", "--queue_length=2"});
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto channel = PlainChannel(server->target());
+
+  {
+    auto stub = v1::FeatureService::NewStub(channel);
+    grpc::ClientContext context;
+    auto stream = stub->Detect(&context);
+    std::vector<v1::DetectRequest> big = Requests(BigMesh(), 1 << 20);
+    big[0].mutable_header()->set_request_id("cancelled");
+    for (const auto& r : big) ASSERT_TRUE(stream->Write(r));
+    stream->WritesDone();
+    // Wait until the core itself reports progress, then walk away.
+    v1::DetectResponse response;
+    bool in_core = false;
+    while (!in_core && stream->Read(&response)) {
+      in_core = response.has_progress() && response.progress().stage() != "decode";
+    }
+    ASSERT_TRUE(in_core);
+    context.TryCancel();
+    while (stream->Read(&response)) {
+    }
+    EXPECT_EQ(stream->Finish().error_code(), grpc::StatusCode::CANCELLED);
+  }
+  const absl::Time after = absl::Now();
+  EXPECT_EQ(RawDetect(channel, Requests(SmallMesh())).status.error_code(),
+            grpc::StatusCode::OK);
+  EXPECT_LT(absl::Now() - after, absl::Seconds(3));
+  EXPECT_EQ(server->Terminate(), 0);
+  // The core stopped (a finished detection would have logged OK).
+  EXPECT_THAT(LogLine(*server, "cancelled"), HasSubstr("status=CANCELLED"));
+}
+
+// Starts the big detection and returns once the core is running it.
+std::future<absl::StatusOr<DetectionResult>> StartBigDetection(
+    FeatureClient* client, absl::Notification* in_core) {
+  return std::async(std::launch::async, [client, in_core] {
+    DetectCall call;
+    call.deadline = absl::Seconds(40);
+    call.progress = [in_core](absl::string_view stage, double) {
+      if (stage != "decode" && !in_core->HasBeenNotified()) in_core->Notify();
+    };
+    return client->Detect(BigMesh(), call);
+  });
+}
+
+TEST(ServiceLifecycleTest, SigtermDrainsARunningJobAndExitsZero) {
+  absl::StatusOr<ServerProcess> server =
+      ServerProcess::Start({"--workers=1", "--drain_grace=30s"});
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto client = ClientFor(*server);
+  absl::Notification in_core;
+  auto job = StartBigDetection(client.get(), &in_core);
+  ASSERT_TRUE(in_core.WaitForNotificationWithTimeout(absl::Seconds(30)));
+  server->SendSignal(SIGTERM);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // Draining: health says so and new work is refused, retryably.
+  absl::StatusOr<std::string> health = client->Health("", absl::Seconds(5));
+  if (health.ok()) {
+    EXPECT_EQ(*health, "NOT_SERVING");
+  }
+  const RawOutcome refused =
+      RawDetect(PlainChannel(server->target()), Requests(SmallMesh()));
+  EXPECT_EQ(refused.status.error_code(), grpc::StatusCode::UNAVAILABLE);
+  // The running job finishes within the grace period.
+  const absl::StatusOr<DetectionResult> result = job.get();
+  EXPECT_TRUE(result.ok()) << result.status();
+  EXPECT_EQ(server->WaitForExit(30), 0);
+}
+
+TEST(ServiceLifecycleTest, SigtermPastTheGraceCancelsCleanly) {
+  absl::StatusOr<ServerProcess> server =
+      ServerProcess::Start({"--workers=1", "--drain_grace=0s"});
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto client = ClientFor(*server);
+  absl::Notification in_core;
+  auto job = StartBigDetection(client.get(), &in_core);
+  ASSERT_TRUE(in_core.WaitForNotificationWithTimeout(absl::Seconds(30)));
+  server->SendSignal(SIGTERM);
+  const absl::StatusOr<DetectionResult> result = job.get();
+  EXPECT_EQ(result.status().code(), absl::StatusCode::kUnavailable)
+      << result.status();
+  EXPECT_EQ(server->WaitForExit(30), 0);
+}
+
+}  // namespace
+}  // namespace ridgeline
