@@ -29,3 +29,8 @@ ridgeline_add_test(service_lifecycle_test SOURCES service_lifecycle_test.cc
   LIBS ridgeline_client_lib ridgeline_raw_detect ridgeline_server_process
        ridgeline_test_fixtures absl::synchronization)
 add_dependencies(service_lifecycle_test ridgeline-server)
+
+ridgeline_add_test(service_security_test SOURCES service_security_test.cc
+  LIBS ridgeline_client_lib ridgeline_raw_detect ridgeline_server_process
+       ridgeline_test_fixtures)
+add_dependencies(service_security_test ridgeline-server ridgeline)
