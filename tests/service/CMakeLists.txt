@@ -34,3 +34,38 @@ ridgeline_add_test(service_security_test SOURCES service_security_test.cc
   LIBS ridgeline_client_lib ridgeline_raw_detect ridgeline_server_process
        ridgeline_test_fixtures)
 add_dependencies(service_security_test ridgeline-server ridgeline)
+
+# The second, independent client: Python stubs generated at build time.
+find_program(RIDGELINE_GRPC_PYTHON_PLUGIN grpc_python_plugin)
+set(RIDGELINE_SYSTEM_PYTHON /usr/bin/python3 CACHE FILEPATH
+    "The Python whose grpcio is Debian's python3-grpcio")
+if(RIDGELINE_GRPC_PYTHON_PLUGIN AND EXISTS ${RIDGELINE_SYSTEM_PYTHON})
+  set(py_out ${CMAKE_CURRENT_BINARY_DIR}/python)
+  set(grpc_protos ${RIDGELINE_HEALTH_PROTO_DIR}/grpc)
+  set(py_plugin --plugin=protoc-gen-grpc_python=${RIDGELINE_GRPC_PYTHON_PLUGIN})
+  add_custom_command(
+    OUTPUT ${py_out}/ridgeline/v1/feature_service_pb2.py
+           ${py_out}/ridgeline/v1/feature_service_pb2_grpc.py
+           ${py_out}/health_pb2.py ${py_out}/health_pb2_grpc.py
+           ${py_out}/reflection_pb2.py ${py_out}/reflection_pb2_grpc.py
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${py_out}
+    COMMAND protobuf::protoc --python_out=${py_out} --grpc_python_out=${py_out}
+            ${py_plugin} -I ${PROJECT_SOURCE_DIR}/proto
+            ${PROJECT_SOURCE_DIR}/proto/ridgeline/v1/feature_service.proto
+    COMMAND protobuf::protoc --python_out=${py_out} --grpc_python_out=${py_out}
+            ${py_plugin} -I ${grpc_protos}/health/v1
+            ${grpc_protos}/health/v1/health.proto
+    COMMAND protobuf::protoc --python_out=${py_out} --grpc_python_out=${py_out}
+            ${py_plugin} -I ${grpc_protos}/reflection/v1alpha
+            ${grpc_protos}/reflection/v1alpha/reflection.proto
+    DEPENDS ${PROJECT_SOURCE_DIR}/proto/ridgeline/v1/feature_service.proto
+    COMMENT "Generating Python stubs for the Python client test"
+    VERBATIM)
+  add_custom_target(ridgeline_python_stubs ALL DEPENDS
+    ${py_out}/ridgeline/v1/feature_service_pb2.py)
+  add_test(NAME python_client_test
+    COMMAND ${RIDGELINE_SYSTEM_PYTHON}
+            ${CMAKE_CURRENT_SOURCE_DIR}/python_client_test.py
+            $<TARGET_FILE:ridgeline-server> ${py_out})
+  set_tests_properties(python_client_test PROPERTIES TIMEOUT 60)
+endif()
