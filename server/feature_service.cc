@@ -8,6 +8,7 @@
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <new>
 #include <set>
 #include <string>
 #include <thread>
@@ -172,7 +173,12 @@ class DetectReactor final
           submit = true;
         }
       } else {
-        problem = Accept(request_);
+        try {
+          problem = Accept(request_);
+        } catch (const std::bad_alloc&) {
+          problem = absl::ResourceExhaustedError(
+              "the server is out of memory for this upload");
+        }
       }
     }
     if (!problem.ok()) {

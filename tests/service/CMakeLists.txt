@@ -12,7 +12,7 @@ ridgeline_strict_warnings(ridgeline_server_process)
 
 ridgeline_add_test(service_round_trip_test SOURCES service_round_trip_test.cc
   LIBS ridgeline_client_lib ridgeline_server_process ridgeline_test_fixtures)
-add_dependencies(service_round_trip_test ridgeline-server)
+add_dependencies(service_round_trip_test ridgeline-server ridgeline)
 ridgeline_add_test(wire_conversion_test SOURCES wire_conversion_test.cc LIBS ridgeline_wire)
 ridgeline_add_test(json_writer_test SOURCES json_writer_test.cc LIBS ridgeline_client_lib)
 
