@@ -135,7 +135,7 @@ TEST(MeasuresTest, StopsWhenAsked) {
   const TriMesh mesh = ToTriMesh(Cube(4));
   StopToken stop;
   stop.RequestStop();
-  EXPECT_EQ(ComputeMeasures(mesh, {}, &stop).status().code(),
+  EXPECT_EQ(ComputeMeasures(mesh, {}, {}, &stop).status().code(),
             absl::StatusCode::kCancelled);
 }
 
