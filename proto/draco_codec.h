@@ -28,12 +28,18 @@ struct DracoEncodeOptions {
 // proto/ridgeline/v1/feature_service.proto: every point carries its input
 // vertex id in a GENERIC uint32 attribute named "ridgeline_vertex_id", the
 // geometry metadata records the vertex count, and vertices no face uses
-// (which edgebreaker would drop) travel in the metadata, so that
-// DecodeDracoMesh returns the same vertex numbering, whatever the method.
+// (which edgebreaker would drop) travel in the metadata. Faces keep their
+// order and corner rotation too: the buffer is decoded once here, matched
+// to the input, and re-encoded with the permutation (and any face Draco
+// dropped) in the metadata when Draco changed anything. So DecodeDracoMesh
+// returns the input arrays exactly (positions too, unless quantized),
+// whatever the method, and the core computes the same result from them.
 //
 // Errors: InvalidArgument for a face index out of range (naming the face),
-// more than 2^31-1 vertices, or bad quantization bits; Internal when Draco
-// itself fails. Cost: O(n) plus Draco's encoding time.
+// more than 2^31-1 vertices or 2^28 faces, or bad quantization bits;
+// Internal when Draco itself fails. Cost: O(n log n); up to two Draco
+// encodings and two decodings (one of each when Draco keeps the order, as
+// sequential coding does).
 absl::StatusOr<std::string> EncodeDracoMesh(const MeshArrays& mesh,
                                             const DracoEncodeOptions& options);
 
