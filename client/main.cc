@@ -54,6 +54,8 @@ ABSL_FLAG(std::string, encoding, "edgebreaker",
 ABSL_FLAG(int, chunk_kib, 256, "Upload chunk size, KiB (64-1024 is good).");
 ABSL_FLAG(bool, timings, true,
           "Include per-stage timings in the JSON (they vary run to run).");
+ABSL_FLAG(bool, progress, true,
+          "Show progress on stderr (a bar on a terminal, lines otherwise).");
 ABSL_FLAG(std::string, service, "",
           "health: the service to ask about (\"\" = the whole server).");
 // The ten detection parameters; unset means the server's default.
@@ -200,8 +202,8 @@ int Detect(std::vector<std::string> files) {
 
   ridgeline::ProgressDisplay display(stderr, isatty(STDERR_FILENO) != 0,
                                      static_cast<int>(files.size()));
-  const std::vector<ridgeline::FileOutcome> outcomes =
-      ridgeline::RunBatch(files, options, &display);
+  const std::vector<ridgeline::FileOutcome> outcomes = ridgeline::RunBatch(
+      files, options, absl::GetFlag(FLAGS_progress) ? &display : nullptr);
   display.Clear();
   bool failed = false;
   for (const auto& o : outcomes) failed = failed || !o.status.ok();

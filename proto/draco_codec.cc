@@ -503,6 +503,9 @@ absl::StatusOr<std::string> EncodeDracoMesh(const MeshArrays& mesh,
     }
   }
 
+  if (mesh.triangles.empty()) {
+    return absl::InvalidArgumentError("the mesh has no faces");
+  }
   if (mesh.triangles.size() >
       static_cast<size_t>(std::numeric_limits<int32_t>::max() / 8)) {
     return absl::InvalidArgumentError(absl::StrCat(

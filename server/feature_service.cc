@@ -36,6 +36,7 @@ namespace ridgeline {
 constexpr char kRetryAfterKey[] = "retry-after-ms";
 constexpr int kRetryAfterMs = 500;
 constexpr size_t kMaxRequestIdLength = 128;
+constexpr uint64_t kInitialBufferBytes = 4 << 20;
 
 class DetectReactor;
 
@@ -319,7 +320,8 @@ class DetectReactor final
         }
         header_ = h;
         have_header_ = true;
-        buffer_.reserve(h.total_bytes());
+        // Grown as chunks arrive, so a header alone cannot claim memory.
+        buffer_.reserve(std::min<uint64_t>(h.total_bytes(), kInitialBufferBytes));
         return absl::OkStatus();
       }
       case v1::DetectRequest::kChunk: {

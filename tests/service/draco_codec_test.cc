@@ -128,6 +128,8 @@ TEST(DracoCodecTest, RejectsBadEncodeInput) {
   MeshArrays m = Grid(2, 2);
   m.triangles[3][1] = 99;
   EXPECT_THAT(EncodeDracoMesh(m, {}).status().message(), HasSubstr("face 3"));
+  EXPECT_EQ(EncodeDracoMesh(MeshArrays{}, {}).status().code(),
+            absl::StatusCode::kInvalidArgument);
   DracoEncodeOptions options;
   options.quantization_bits = 31;
   EXPECT_EQ(EncodeDracoMesh(Grid(2, 2), options).status().code(),
