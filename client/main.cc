@@ -49,8 +49,11 @@ ABSL_FLAG(std::string, token_file, "",
 ABSL_FLAG(std::optional<int>, quantization_bits, std::nullopt,
           "Quantize positions to this many bits (1-30) for a smaller upload; "
           "unset: lossless float64 positions.");
-ABSL_FLAG(std::string, encoding, "edgebreaker",
-          "Draco connectivity coding: edgebreaker or sequential.");
+ABSL_FLAG(std::string, encoding, "sequential",
+          "Draco connectivity coding: sequential (fast; the default, since "
+          "lossless float64 positions dominate the size) or edgebreaker "
+          "(smaller connectivity, several times slower to encode; best with "
+          "--quantization_bits). Results are identical either way.");
 ABSL_FLAG(int, chunk_kib, 256, "Upload chunk size, KiB (64-1024 is good).");
 ABSL_FLAG(bool, timings, true,
           "Include per-stage timings in the JSON (they vary run to run).");
