@@ -1,17 +1,20 @@
 # ridgeline_core: the detector. OpenMesh + Abseil only: no gRPC, protobuf or
 # Draco may appear here (adapters live in proto/, server/, client/).
 add_library(ridgeline_core
+  box_tree.cc
   curve_breaking.cc
   curve_growing.cc
   detect.cc
   detect_options.cc
   edge_strength.cc
   falseness.cc
+  feature_matching.cc
   feature_topology.cc
   measures.cc
   mesh_file_reader.cc
   mesh_intake.cc
   smooth_turning.cc
+  topology_to_input.cc
   url_thresholds.cc
   vertex_strength.cc
   vertex_weld.cc

@@ -15,6 +15,7 @@
 #include "core/mesh_intake.h"
 #include "core/smooth_turning.h"
 #include "core/status_macros.h"
+#include "core/topology_to_input.h"
 #include "core/url_thresholds.h"
 #include "core/vertex_strength.h"
 
@@ -60,24 +61,6 @@ class StageClock {
   absl::Time started_;
 };
 
-// Turns a chain of input ids into its canonical form, so that the same
-// curve always prints the same: a link runs from its smaller end (its
-// smaller second vertex if both ends are one vertex); a loop starts at its
-// smallest vertex and goes towards the smaller of that vertex's neighbours.
-void Canonicalize(FeatureCurve& curve) {
-  std::vector<uint32_t>& v = curve.vertices;
-  if (v.size() < 2) return;
-  if (curve.closed) {
-    std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());
-    if (v.size() > 2 && v.back() < v[1]) std::reverse(v.begin() + 1, v.end());
-    return;
-  }
-  if (v.back() < v.front() ||
-      (v.back() == v.front() && v.size() > 2 && v[v.size() - 2] < v[1])) {
-    std::reverse(v.begin(), v.end());
-  }
-}
-
 // Maps the mesh-side features to the caller's ids, removing the copies
 // that vertex splitting made, and sorts everything as DetectionResult says.
 void MapToInput(const IntakeMesh& intake, const MeshMeasures& measures,
@@ -108,52 +91,7 @@ void MapToInput(const IntakeMesh& intake, const MeshMeasures& measures,
                   }),
       result.edges.end());
 
-  for (const MeshCorner& c : topology.corners) {
-    result.corners.push_back(Corner{id[c.vertex], c.rank, c.kind});
-  }
-  // Copies of one input vertex keep the highest rank (an open end, -1,
-  // loses to everything).
-  std::sort(result.corners.begin(), result.corners.end(),
-            [](const Corner& x, const Corner& y) {
-              return std::tie(x.vertex, y.rank) < std::tie(y.vertex, x.rank);
-            });
-  result.corners.erase(std::unique(result.corners.begin(), result.corners.end(),
-                                   [](const Corner& x, const Corner& y) {
-                                     return x.vertex == y.vertex;
-                                   }),
-                       result.corners.end());
-
-  for (const MeshCurve& mc : topology.curves) {
-    FeatureCurve curve;
-    curve.closed = mc.closed;
-    for (int v : mc.vertices) curve.vertices.push_back(id[v]);
-    Canonicalize(curve);
-    result.curves.push_back(std::move(curve));
-  }
-  std::sort(result.curves.begin(), result.curves.end(),
-            [](const FeatureCurve& x, const FeatureCurve& y) {
-              return std::tie(x.vertices, x.closed) <
-                     std::tie(y.vertices, y.closed);
-            });
-  result.curves.erase(std::unique(result.curves.begin(), result.curves.end(),
-                                  [](const FeatureCurve& x,
-                                     const FeatureCurve& y) {
-                                    return x.vertices == y.vertices &&
-                                           x.closed == y.closed;
-                                  }),
-                      result.curves.end());
-  auto corner_index = [&](uint32_t v) -> std::optional<uint32_t> {
-    auto it = std::lower_bound(
-        result.corners.begin(), result.corners.end(), v,
-        [](const Corner& c, uint32_t x) { return c.vertex < x; });
-    if (it == result.corners.end() || it->vertex != v) return std::nullopt;
-    return static_cast<uint32_t>(it - result.corners.begin());
-  };
-  for (FeatureCurve& curve : result.curves) {
-    if (curve.closed || curve.vertices.empty()) continue;
-    curve.front_corner = corner_index(curve.vertices.front());
-    curve.back_corner = corner_index(curve.vertices.back());
-  }
+  TopologyToInput(intake, topology, result.corners, result.curves);
 }
 
 }  // namespace

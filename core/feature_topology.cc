@@ -19,7 +19,8 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
                                      AngleDefectStrength& defect_strength,
                                      const UrlThresholds& angle_defect_group,
                                      const UrlThresholds& edge_angle,
-                                     const std::vector<uint8_t>& subcurve_end) {
+                                     const std::vector<uint8_t>& subcurve_end,
+                                     const std::vector<uint8_t>& false_corner) {
   const size_t n_vertices = mesh.n_vertices();
   std::vector<uint8_t> is_feature(mesh.n_edges(), 0);
   std::vector<int> rank(n_vertices, 0);
@@ -106,7 +107,8 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
       // "Outputs" also names angle defect for turns, but a vertex merged
       // away is no curve's end, so edge angle alone decides (a coarse
       // circle's vertices have large defects and are no corners).
-      if (!strong_in_merged(v)) {
+      const bool is_false = !false_corner.empty() && false_corner[v];
+      if (is_false || !strong_in_merged(v)) {
         if (!subcurve_end.empty() && subcurve_end[v]) ++out.merges;
         continue;
       }
@@ -121,6 +123,7 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
   for (size_t v = 0; v < n_vertices; ++v) {
     if (rank[v] != 0 || std::fabs(angle_defect[v]) < angle_defect_group.lower_rad)
       continue;
+    if (!false_corner.empty() && false_corner[v]) continue;
     if (!defect_strength.IsStrong(static_cast<int>(v))) continue;
     corners.push_back(MeshCorner{static_cast<int>(v), 0, CornerKind::kTip});
   }

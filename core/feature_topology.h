@@ -43,6 +43,10 @@ struct FeatureTopology {
 // `feature_edges` are edge indices (any order, no repeats); `subcurve_end`
 // (by vertex; may be empty) marks ends of asserted subcurves, to count the
 // merges. `angle_defect` is MeshMeasures::angle_defect, scanned for tips.
+// `false_corner` (by vertex; may be empty) marks vertices that feature
+// matching found to be false 0-features (no partner in the other mesh): a
+// rank-2 one is merged whatever its turn, a rank-0 one is no tip. Ranks 1
+// and >= 3 end curves whatever it says.
 // Cost: O(n) for the tip scan (one compare per vertex) plus O(m) for m
 // feature edges.
 FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
@@ -51,7 +55,8 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
                                      AngleDefectStrength& defect_strength,
                                      const UrlThresholds& angle_defect_group,
                                      const UrlThresholds& edge_angle,
-                                     const std::vector<uint8_t>& subcurve_end);
+                                     const std::vector<uint8_t>& subcurve_end,
+                                     const std::vector<uint8_t>& false_corner = {});
 
 }  // namespace ridgeline
 

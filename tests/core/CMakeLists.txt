@@ -12,3 +12,6 @@ ridgeline_add_test(mesh_file_reader_test SOURCES mesh_file_reader_test.cc LIBS r
 ridgeline_add_test(vertex_weld_test SOURCES vertex_weld_test.cc LIBS ridgeline_core)
 ridgeline_add_test(accuracy_test SOURCES accuracy_test.cc LIBS ridgeline_test_fixtures PROPERTIES LABELS accuracy TIMEOUT 300)
 ridgeline_add_test(invariance_test SOURCES invariance_test.cc LIBS ridgeline_test_fixtures)
+ridgeline_add_test(box_tree_test SOURCES box_tree_test.cc LIBS ridgeline_core)
+ridgeline_add_test(feature_matching_test SOURCES feature_matching_test.cc
+  LIBS ridgeline_test_fixtures)

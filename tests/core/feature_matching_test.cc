@@ -1,0 +1,510 @@
+#include "core/feature_matching.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/detect.h"
+#include "core/mesh_file_reader.h"
+#include "core/vertex_weld.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/fixtures/analytic_fixtures.h"
+
+namespace ridgeline {
+namespace {
+
+using Point = std::array<double, 3>;
+
+double Distance(const Point& a, const Point& b) {
+  return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+// Another tessellation of the same surface: every edge inside one flat
+// piece of a patch (its two triangles coplanar, the quad they form convex)
+// is flipped, each triangle at most once. Truth edges are never flipped,
+// so the fixture's truth still holds.
+Fixture FlipDiagonals(Fixture f) {
+  MeshArrays& m = f.mesh;
+  std::map<VertexPair, std::vector<size_t>> faces_of;
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      faces_of[MakePair(m.triangles[t][k], m.triangles[t][(k + 1) % 3])]
+          .push_back(t);
+    }
+  }
+  auto normal = [&](uint32_t a, uint32_t b, uint32_t c) {
+    const Point& p = m.positions[a];
+    const Point& q = m.positions[b];
+    const Point& r = m.positions[c];
+    const Point u{q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+    const Point v{r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+    Point n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0]};
+    const double len = std::hypot(n[0], n[1], n[2]);
+    for (double& x : n) x /= len;
+    return n;
+  };
+  auto dot = [](const Point& a, const Point& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
+  std::vector<uint8_t> changed(m.triangles.size(), 0);
+  for (const auto& [edge, faces] : faces_of) {
+    if (faces.size() != 2 || f.truth.edges.count(edge)) continue;
+    const size_t t0 = faces[0], t1 = faces[1];
+    if (changed[t0] || changed[t1]) continue;
+    // t0 = (a, b, c) with edge a->b, t1 = (b, a, d).
+    auto rotate_to = [&](size_t t, uint32_t first) {
+      std::array<uint32_t, 3> r = m.triangles[t];
+      while (r[0] != first) r = {r[1], r[2], r[0]};
+      return r;
+    };
+    std::array<uint32_t, 3> x = rotate_to(t0, edge.first);
+    if (x[1] != edge.second) x = rotate_to(t0, edge.second);
+    const uint32_t a = x[0], b = x[1], c = x[2];
+    const std::array<uint32_t, 3> y = rotate_to(t1, b);
+    if (y[1] != a) continue;
+    const uint32_t d = y[2];
+    if (faces_of.count(MakePair(c, d))) continue;
+    const Point n0 = normal(a, b, c);
+    if (dot(n0, normal(b, a, d)) < 1 - 1e-12) continue;
+    const Point n2 = normal(a, d, c), n3 = normal(d, b, c);
+    if (dot(n0, n2) < 1 - 1e-9 || dot(n0, n3) < 1 - 1e-9) continue;
+    m.triangles[t0] = {a, d, c};
+    m.triangles[t1] = {d, b, c};
+    changed[t0] = changed[t1] = 1;
+  }
+  f.name += "_flipped";
+  return f;
+}
+
+// A convex polyhedron given by its planar faces (convex polygons), each
+// fanned from its centroid and every fan triangle cut into n^2, so every
+// polygon edge gets n equal segments and neighbouring faces agree. Truth:
+// edges between two polygons; corners: polygon vertices where >= 3 meet.
+Fixture Polyhedron(const std::string& name,
+                   const std::vector<std::vector<Point>>& polygons, int n) {
+  MeshArrays soup;
+  std::vector<int> patch;
+  for (size_t f = 0; f < polygons.size(); ++f) {
+    const std::vector<Point>& poly = polygons[f];
+    Point c{0, 0, 0};
+    for (const Point& p : poly) {
+      for (int k = 0; k < 3; ++k) c[k] += p[k] / poly.size();
+    }
+    // Orient outward (the shapes are convex about the origin).
+    Point nrm{0, 0, 0};
+    for (size_t i = 0; i < poly.size(); ++i) {
+      const Point& p = poly[i];
+      const Point& q = poly[(i + 1) % poly.size()];
+      nrm[0] += (p[1] - q[1]) * (p[2] + q[2]);
+      nrm[1] += (p[2] - q[2]) * (p[0] + q[0]);
+      nrm[2] += (p[0] - q[0]) * (p[1] + q[1]);
+    }
+    const bool flip = nrm[0] * c[0] + nrm[1] * c[1] + nrm[2] * c[2] < 0;
+    for (size_t i = 0; i < poly.size(); ++i) {
+      const Point& p = poly[i];
+      const Point& q = poly[(i + 1) % poly.size()];
+      auto at = [&](int r, int s) {  // r + s <= n; r along p, s along q.
+        Point x;
+        for (int k = 0; k < 3; ++k) {
+          x[k] = c[k] + (p[k] - c[k]) * r / n + (q[k] - c[k]) * s / n;
+        }
+        return x;
+      };
+      auto tri = [&](const Point& u, const Point& v, const Point& w) {
+        const uint32_t base = static_cast<uint32_t>(soup.positions.size());
+        soup.positions.push_back(u);
+        soup.positions.push_back(flip ? w : v);
+        soup.positions.push_back(flip ? v : w);
+        soup.triangles.push_back({base, base + 1, base + 2});
+        patch.push_back(static_cast<int>(f));
+      };
+      for (int r = 0; r < n; ++r) {
+        for (int s = 0; r + s < n; ++s) {
+          tri(at(r, s), at(r + 1, s), at(r, s + 1));
+          if (r + s + 1 < n) tri(at(r + 1, s), at(r + 1, s + 1), at(r, s + 1));
+        }
+      }
+    }
+  }
+  WeldVertices(soup, 1e-9);
+  Fixture fx;
+  fx.name = name;
+  fx.shape = name;
+  fx.mesh = soup;
+  std::map<VertexPair, std::set<int>> patches;
+  for (size_t t = 0; t < soup.triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      patches[MakePair(soup.triangles[t][k], soup.triangles[t][(k + 1) % 3])]
+          .insert(patch[t]);
+    }
+  }
+  std::map<uint32_t, int> rank;
+  for (const auto& [edge, ps] : patches) {
+    if (ps.size() < 2) continue;
+    fx.truth.edges.insert(edge);
+    ++rank[edge.first];
+    ++rank[edge.second];
+  }
+  for (const auto& [v, r] : rank) {
+    if (r >= 3) fx.truth.corners[v] = r;
+  }
+  return fx;
+}
+
+// The cube [-1,1]^3, optionally with its edge y = -1, z = 1 chamfered by
+// legs of `leg` (a 45-degree bevel).
+Fixture ChamferCube(bool chamfer, double leg, int n) {
+  const double d = chamfer ? leg : 0;
+  std::vector<std::vector<Point>> faces = {
+      {{-1, -1 + d, 1}, {1, -1 + d, 1}, {1, 1, 1}, {-1, 1, 1}},        // top
+      {{-1, -1, -1}, {1, -1, -1}, {1, -1, 1 - d}, {-1, -1, 1 - d}},    // front
+      {{-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}},                // back
+      {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}},            // bottom
+  };
+  std::vector<Point> right = {{1, -1, -1}, {1, 1, -1}, {1, 1, 1}};
+  std::vector<Point> left = {{-1, -1, -1}, {-1, 1, -1}, {-1, 1, 1}};
+  if (chamfer) {
+    faces.push_back({{-1, -1, 1 - d}, {1, -1, 1 - d}, {1, -1 + d, 1},
+                     {-1, -1 + d, 1}});
+    right.insert(right.end(), {{1, -1 + d, 1}, {1, -1, 1 - d}});
+    left.insert(left.end(), {{-1, -1 + d, 1}, {-1, -1, 1 - d}});
+  } else {
+    right.push_back({1, -1, 1});
+    left.push_back({-1, -1, 1});
+  }
+  faces.push_back(right);
+  faces.push_back(left);
+  return Polyhedron(chamfer ? "chamfer_cube" : "plain_cube", faces, n);
+}
+
+DetectionResult Detect(const Fixture& f) {
+  auto r = DetectFeatures(f.mesh, DetectOptions{});
+  EXPECT_TRUE(r.ok()) << f.name << ": " << r.status();
+  return *r;
+}
+
+std::set<VertexPair> DetectedEdges(const DetectionResult& d) {
+  std::set<VertexPair> out;
+  for (const FeatureEdge& e : d.edges) out.insert(MakePair(e.v0, e.v1));
+  return out;
+}
+
+std::vector<VertexPair> ChainEdges(const FeatureCurve& c) {
+  std::vector<VertexPair> out;
+  for (size_t i = 0; i + 1 < c.vertices.size(); ++i) {
+    out.push_back(MakePair(c.vertices[i], c.vertices[i + 1]));
+  }
+  if (c.closed && c.vertices.size() > 2) {
+    out.push_back(MakePair(c.vertices.back(), c.vertices.front()));
+  }
+  return out;
+}
+
+double LongestTruthEdge(const Fixture& f) {
+  double h = 0;
+  for (const VertexPair& e : f.truth.edges) {
+    h = std::max(h, Distance(f.mesh.positions[e.first],
+                             f.mesh.positions[e.second]));
+  }
+  return h;
+}
+
+// Every true feature of both fixtures matched, nothing false matched, and
+// every correspondence within the coarser mesh's edge length.
+void ExpectPerfectMatch(const Fixture& fa, const Fixture& fb) {
+  SCOPED_TRACE(fa.name + " vs " + fb.name);
+  const DetectionResult da = Detect(fa), db = Detect(fb);
+  // The matcher cannot be better than the detector: check that first.
+  ASSERT_EQ(DetectedEdges(da), fa.truth.edges);
+  ASSERT_EQ(DetectedEdges(db), fb.truth.edges);
+  auto r = MatchFeatures(fa.mesh, da, fb.mesh, db, MatchOptions{});
+  ASSERT_TRUE(r.ok()) << r.status();
+  const MatchResult& m = *r;
+
+  EXPECT_THAT(m.a.unmatched_corners, ::testing::IsEmpty());
+  EXPECT_THAT(m.b.unmatched_corners, ::testing::IsEmpty());
+  EXPECT_THAT(m.a.unmatched_curves, ::testing::IsEmpty());
+  EXPECT_THAT(m.b.unmatched_curves, ::testing::IsEmpty());
+  EXPECT_EQ(m.a.removed_edges, 0);
+  EXPECT_EQ(m.b.removed_edges, 0);
+
+  // Corners: each true corner of a with the true corner of b at its place.
+  ASSERT_EQ(m.corners.size(), m.a.corners.size());
+  ASSERT_EQ(m.corners.size(), m.b.corners.size());
+  size_t true_corners = 0;
+  for (const MatchedCorner& c : m.corners) {
+    const bool ta = fa.truth.corners.count(c.vertex_a) > 0;
+    const bool tb = fb.truth.corners.count(c.vertex_b) > 0;
+    EXPECT_EQ(ta, tb) << c.vertex_a << " ~ " << c.vertex_b;
+    true_corners += ta;
+    EXPECT_LT(Distance(fa.mesh.positions[c.vertex_a],
+                       fb.mesh.positions[c.vertex_b]),
+              1e-9);
+  }
+  EXPECT_EQ(true_corners, fa.truth.corners.size());
+  EXPECT_EQ(fa.truth.corners.size(), fb.truth.corners.size());
+
+  // Curves: all matched one to one, each made of true edges only.
+  ASSERT_EQ(m.curves.size(), m.a.curves.size());
+  ASSERT_EQ(m.curves.size(), m.b.curves.size());
+  const double h = std::max(LongestTruthEdge(fa), LongestTruthEdge(fb));
+  for (const MatchedCurve& c : m.curves) {
+    const FeatureCurve& ca = m.a.curves[c.curve_a];
+    const FeatureCurve& cb = m.b.curves[c.curve_b];
+    for (const VertexPair& e : ChainEdges(ca)) EXPECT_TRUE(fa.truth.edges.count(e));
+    for (const VertexPair& e : ChainEdges(cb)) EXPECT_TRUE(fb.truth.edges.count(e));
+    EXPECT_EQ(ca.closed, cb.closed);
+    EXPECT_NEAR(c.length_a, c.length_b, h);
+    ASSERT_EQ(c.a_on_b.size(), ca.vertices.size());
+    ASSERT_EQ(c.b_on_a.size(), cb.vertices.size());
+    for (size_t i = 0; i < ca.vertices.size(); ++i) {
+      const CurvePoint& p = c.a_on_b[i];
+      EXPECT_EQ(p.vertex, ca.vertices[i]);
+      EXPECT_TRUE(fb.truth.edges.count(MakePair(p.edge_from, p.edge_to)));
+      EXPECT_GE(p.t, 0);
+      EXPECT_LE(p.t, 1);
+      EXPECT_LE(p.distance, h) << "vertex " << p.vertex;
+    }
+    for (size_t j = 0; j < cb.vertices.size(); ++j) {
+      const CurvePoint& p = c.b_on_a[j];
+      EXPECT_EQ(p.vertex, cb.vertices[j]);
+      EXPECT_TRUE(fa.truth.edges.count(MakePair(p.edge_from, p.edge_to)));
+      EXPECT_LE(p.distance, h) << "vertex " << p.vertex;
+    }
+  }
+}
+
+// (The shallow-chamfer boxes of the fixtures are left out while the
+// detector misses their 10-25 degree bevels: matching cannot recover what
+// detection lost, and the precondition check would fail.)
+TEST(FeatureMatchingTest, OneShapeAtTwoResolutionsMatchesCompletely) {
+  ExpectPerfectMatch(Cube(4), Cube(9));
+  ExpectPerfectMatch(PlateWithHole(32), PlateWithHole(64));
+  ExpectPerfectMatch(BoxWithCylinder(32), BoxWithCylinder(64));
+  ExpectPerfectMatch(ChamferCube(true, 0.5, 6), ChamferCube(true, 0.5, 13));
+}
+
+TEST(FeatureMatchingTest, TwoTessellationsMatchCompletely) {
+  ExpectPerfectMatch(FlipDiagonals(BoxWithCylinder(32)), BoxWithCylinder(32));
+  ExpectPerfectMatch(PlateWithHole(32), FlipDiagonals(PlateWithHole(64)));
+  ExpectPerfectMatch(FlipDiagonals(Cube(9)), Cube(4));
+}
+
+TEST(FeatureMatchingTest, FlippingChangesTheTessellation) {
+  const Fixture f = BoxWithCylinder(32);
+  const Fixture g = FlipDiagonals(f);
+  std::set<std::array<uint32_t, 3>> tf, tg;
+  auto sorted = [](std::array<uint32_t, 3> t) {
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+  for (const auto& t : f.mesh.triangles) tf.insert(sorted(t));
+  for (const auto& t : g.mesh.triangles) tg.insert(sorted(t));
+  std::vector<std::array<uint32_t, 3>> common;
+  std::set_intersection(tf.begin(), tf.end(), tg.begin(), tg.end(),
+                        std::back_inserter(common));
+  EXPECT_LT(common.size(), tf.size() / 4);
+}
+
+// The chamfer of one cube edge against the plain cube: exactly the
+// chamfer's features come back unmatched on one side, and the plain edge
+// with its two corners on the other.
+TEST(FeatureMatchingTest, MissingChamferComesBackUnmatched) {
+  constexpr double kLeg = 0.5;
+  for (int n : {6, 9}) {
+    const Fixture fa = ChamferCube(true, kLeg, n);
+    const Fixture fb = ChamferCube(false, kLeg, n + 2);
+    SCOPED_TRACE(n);
+    const DetectionResult da = Detect(fa), db = Detect(fb);
+    ASSERT_EQ(DetectedEdges(da), fa.truth.edges);
+    ASSERT_EQ(DetectedEdges(db), fb.truth.edges);
+    ASSERT_EQ(da.curves.size(), 15u);
+    ASSERT_EQ(db.curves.size(), 12u);
+    auto r = MatchFeatures(fa.mesh, da, fb.mesh, db, MatchOptions{});
+    ASSERT_TRUE(r.ok()) << r.status();
+    const MatchResult& m = *r;
+
+    // On the chamfer's plane y - z = leg - 2 (its two long edges and the
+    // two short ones at its ends).
+    auto on_chamfer = [&](const Point& p) {
+      return std::fabs(p[1] - p[2] - (kLeg - 2)) < 1e-9;
+    };
+    ASSERT_EQ(m.a.unmatched_curves.size(), 4u);
+    for (const UnmatchedCurve& u : m.a.unmatched_curves) {
+      EXPECT_TRUE(u.removed);
+      EXPECT_EQ(u.reason, UnmatchedReason::kNoCurveWithinTolerance);
+      for (uint32_t v : u.curve.vertices) {
+        EXPECT_TRUE(on_chamfer(fa.mesh.positions[v])) << v;
+      }
+    }
+    ASSERT_EQ(m.a.unmatched_corners.size(), 4u);
+    for (const UnmatchedCorner& c : m.a.unmatched_corners) {
+      EXPECT_TRUE(on_chamfer(fa.mesh.positions[c.vertex]));
+      EXPECT_FALSE(c.removed);  // The shortened cube edges still end there.
+    }
+    // b: the plain edge y = -1, z = 1 and its two end corners.
+    auto on_edge = [&](const Point& p) {
+      return std::fabs(p[1] + 1) < 1e-9 && std::fabs(p[2] - 1) < 1e-9;
+    };
+    ASSERT_EQ(m.b.unmatched_curves.size(), 1u);
+    EXPECT_TRUE(m.b.unmatched_curves[0].removed);
+    for (uint32_t v : m.b.unmatched_curves[0].curve.vertices) {
+      EXPECT_TRUE(on_edge(fb.mesh.positions[v]));
+    }
+    ASSERT_EQ(m.b.unmatched_corners.size(), 2u);
+    for (const UnmatchedCorner& c : m.b.unmatched_corners) {
+      EXPECT_TRUE(on_edge(fb.mesh.positions[c.vertex]));
+      EXPECT_EQ(c.rank, 2);  // Was a junction; its third curve is gone.
+    }
+    // Everything else pairs up: the 6 untouched corners, the 11 edges.
+    EXPECT_EQ(m.corners.size(), 6u);
+    EXPECT_EQ(m.curves.size(), 11u);
+    EXPECT_EQ(m.a.curves.size(), 11u);
+    EXPECT_EQ(m.b.curves.size(), 11u);
+    for (const MatchedCorner& c : m.corners) EXPECT_EQ(c.distance, 0);
+  }
+}
+
+// Turns that only one mesh has are false 0-features: removed, and the
+// curves through them merged. The open square (four boundary links meeting
+// at four turns) against itself rotated by 45 degrees about its centre: no
+// corner has a partner, so each boundary merges into one loop; the two
+// loops cross at 8 points only, so neither matches and both are removed.
+TEST(FeatureMatchingTest, UnmatchedTurnsAreRemovedAndTheCurvesMerge) {
+  const Fixture a = OpenSquare(8);
+  const DetectionResult da = Detect(a);
+  ASSERT_EQ(da.curves.size(), 4u);
+  Fixture b = a;
+  for (Point& p : b.mesh.positions) {
+    const double x = p[0] - 0.5, y = p[1] - 0.5;
+    p = {0.5 + (x - y) / std::sqrt(2.0), 0.5 + (x + y) / std::sqrt(2.0), p[2]};
+  }
+  const DetectionResult db = Detect(b);
+  auto r = MatchFeatures(a.mesh, da, b.mesh, db, MatchOptions{});
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_THAT(r->corners, ::testing::IsEmpty());
+  EXPECT_THAT(r->curves, ::testing::IsEmpty());
+  EXPECT_EQ(r->stats.corner_rounds, 2);
+  for (const MatchSide* side : {&r->a, &r->b}) {
+    ASSERT_EQ(side->unmatched_corners.size(), 4u);
+    for (const UnmatchedCorner& c : side->unmatched_corners) {
+      EXPECT_TRUE(c.removed);
+      EXPECT_EQ(c.rank, 2);
+      EXPECT_EQ(c.reason, UnmatchedReason::kNoCornerWithinTolerance);
+    }
+    ASSERT_EQ(side->unmatched_curves.size(), 1u);
+    EXPECT_TRUE(side->unmatched_curves[0].curve.closed);  // Merged.
+    EXPECT_EQ(side->unmatched_curves[0].curve.vertices.size(), 32u);
+    EXPECT_TRUE(side->unmatched_curves[0].removed);
+    EXPECT_THAT(side->curves, ::testing::IsEmpty());
+    EXPECT_EQ(side->removed_edges, 32);
+  }
+}
+
+TEST(FeatureMatchingTest, SameInputSameOutputAndSymmetricCounts) {
+  const Fixture fa = ChamferCube(true, 0.5, 6), fb = ChamferCube(false, 0.5, 8);
+  const DetectionResult da = Detect(fa), db = Detect(fb);
+  auto r1 = MatchFeatures(fa.mesh, da, fb.mesh, db, MatchOptions{});
+  auto r2 = MatchFeatures(fa.mesh, da, fb.mesh, db, MatchOptions{});
+  auto swapped = MatchFeatures(fb.mesh, db, fa.mesh, da, MatchOptions{});
+  ASSERT_TRUE(r1.ok() && r2.ok() && swapped.ok());
+  ASSERT_EQ(r1->curves.size(), r2->curves.size());
+  for (size_t i = 0; i < r1->curves.size(); ++i) {
+    EXPECT_EQ(r1->curves[i].curve_a, r2->curves[i].curve_a);
+    EXPECT_EQ(r1->curves[i].curve_b, r2->curves[i].curve_b);
+    ASSERT_EQ(r1->curves[i].a_on_b.size(), r2->curves[i].a_on_b.size());
+    for (size_t k = 0; k < r1->curves[i].a_on_b.size(); ++k) {
+      EXPECT_EQ(r1->curves[i].a_on_b[k].t, r2->curves[i].a_on_b[k].t);
+    }
+  }
+  EXPECT_EQ(r1->a.curves.size(), swapped->b.curves.size());
+  EXPECT_EQ(r1->b.unmatched_curves.size(), swapped->a.unmatched_curves.size());
+  EXPECT_EQ(r1->corners.size(), swapped->corners.size());
+}
+
+TEST(FeatureMatchingTest, ErrorsAndStop) {
+  const Fixture f = Cube(2), g = Cube(3);
+  const DetectionResult df = Detect(f), dg = Detect(g);
+  MatchOptions bad;
+  bad.curve_tolerance_rel = 0;
+  auto r = MatchFeatures(f.mesh, df, g.mesh, dg, bad);
+  EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(r.status().message()),
+              ::testing::HasSubstr("curve_tolerance_rel"));
+  bad = MatchOptions{};
+  bad.corner_tolerance_rel = NAN;
+  EXPECT_EQ(MatchFeatures(f.mesh, df, g.mesh, dg, bad).status().code(),
+            absl::StatusCode::kInvalidArgument);
+
+  // A detection of another mesh.
+  r = MatchFeatures(f.mesh, dg, g.mesh, dg, MatchOptions{});
+  EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(r.status().message()), ::testing::HasSubstr("detection a"));
+  // A feature edge that is no edge of the mesh.
+  DetectionResult forged = dg;
+  forged.edges.push_back(FeatureEdge{0, static_cast<uint32_t>(dg.vertices - 1), 90});
+  r = MatchFeatures(f.mesh, df, g.mesh, forged, MatchOptions{});
+  EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(r.status().message()), ::testing::HasSubstr("not an edge of mesh b"));
+
+  StopToken stop;
+  stop.RequestStop();
+  RunControl control;
+  control.stop = &stop;
+  EXPECT_EQ(MatchFeatures(f.mesh, df, g.mesh, dg, MatchOptions{}, control)
+                .status()
+                .code(),
+            absl::StatusCode::kCancelled);
+  StopToken late(absl::Now() - absl::Seconds(1));
+  control.stop = &late;
+  EXPECT_EQ(MatchFeatures(f.mesh, df, g.mesh, dg, MatchOptions{}, control)
+                .status()
+                .code(),
+            absl::StatusCode::kDeadlineExceeded);
+}
+
+// The ABC model 00000006 as NH-Rep's OBJ and as Onshape's STL export (in
+// metres, another tessellation): scale the STL by 1000 and match.
+TEST(FeatureMatchingTest, AbcModelAgainstItsOnshapeExport) {
+  const std::string data = RIDGELINE_TEST_DATA_DIR;
+  auto obj = ReadMeshFile(data + "/abc_00000006.obj");
+  auto stl = ReadMeshFile(data + "/abc_00000006_onshape_meters.stl");
+  ASSERT_TRUE(obj.ok()) << obj.status();
+  ASSERT_TRUE(stl.ok()) << stl.status();
+  for (auto& p : stl->positions) {
+    for (double& x : p) x *= 1000;
+  }
+  auto da = DetectFeatures(*obj, DetectOptions{});
+  auto db = DetectFeatures(*stl, DetectOptions{});
+  ASSERT_TRUE(da.ok() && db.ok());
+  auto r = MatchFeatures(*obj, *da, *stl, *db, MatchOptions{});
+  ASSERT_TRUE(r.ok()) << r.status();
+  const MatchResult& m = *r;
+  std::printf(
+      "abc_00000006: obj %zu corners %zu curves, stl %zu corners %zu curves;"
+      " matched %zu corners, %zu curves; removed curves obj %zu stl %zu;"
+      " unmatched corners obj %zu stl %zu\n",
+      da->corners.size(), da->curves.size(), db->corners.size(),
+      db->curves.size(), m.corners.size(), m.curves.size(),
+      m.a.unmatched_curves.size(), m.b.unmatched_curves.size(),
+      m.a.unmatched_corners.size(), m.b.unmatched_corners.size());
+  for (const auto* side : {&m.a, &m.b}) {
+    for (const UnmatchedCurve& u : side->unmatched_curves) {
+      std::printf("  %s curve of %zu vertices: %s%s\n",
+                  side == &m.a ? "obj" : "stl", u.curve.vertices.size(),
+                  UnmatchedReasonName(u.reason), u.removed ? " (removed)" : "");
+    }
+  }
+  EXPECT_FALSE(m.curves.empty());
+}
+
+}  // namespace
+}  // namespace ridgeline
