@@ -503,7 +503,28 @@ TEST(FeatureMatchingTest, AbcModelAgainstItsOnshapeExport) {
                   UnmatchedReasonName(u.reason), u.removed ? " (removed)" : "");
     }
   }
-  EXPECT_FALSE(m.curves.empty());
+  // Robust under detector tuning: nearly everything pairs up (today: all
+  // 18 corners and all 32 curves of each, nothing removed), and every
+  // correspondence lands within the longer mesh's longest feature edge.
+  EXPECT_GE(m.corners.size(), 0.9 * da->corners.size());
+  EXPECT_GE(m.corners.size(), 0.9 * db->corners.size());
+  EXPECT_GE(m.curves.size(), 0.9 * da->curves.size());
+  EXPECT_GE(m.curves.size(), 0.9 * db->curves.size());
+  double h = 0;
+  for (const auto& [mesh, d] : {std::pair{&*obj, &*da}, std::pair{&*stl, &*db}}) {
+    for (const FeatureEdge& e : d->edges) {
+      h = std::max(h, Distance(mesh->positions[e.v0], mesh->positions[e.v1]));
+    }
+  }
+  double worst = 0;
+  for (const MatchedCurve& c : m.curves) {
+    for (const CurvePoint& p : c.a_on_b) worst = std::max(worst, p.distance);
+    for (const CurvePoint& p : c.b_on_a) worst = std::max(worst, p.distance);
+    EXPECT_NEAR(c.length_a, c.length_b, 0.05 * std::max(c.length_a, c.length_b) + h);
+  }
+  for (const MatchedCorner& c : m.corners) EXPECT_LT(c.distance, 1e-3 * h);
+  std::printf("  worst correspondence %.4g, longest feature edge %.4g\n", worst, h);
+  EXPECT_LE(worst, h);
 }
 
 }  // namespace
