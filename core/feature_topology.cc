@@ -20,7 +20,8 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
                                      const UrlThresholds& angle_defect_group,
                                      const UrlThresholds& edge_angle,
                                      const std::vector<uint8_t>& subcurve_end,
-                                     bool adaptive_rules) {
+                                     bool adaptive_rules,
+                                     const std::vector<uint8_t>& false_corner) {
   const int reach = adaptive_rules ? kCurveNeighbourhood : 1;
   const size_t n_vertices = mesh.n_vertices();
   std::vector<uint8_t> is_feature(mesh.n_edges(), 0);
@@ -108,8 +109,9 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
       // "Outputs" also names angle defect for turns, but a vertex merged
       // away is no curve's end, so edge angle alone decides (a coarse
       // circle's vertices have large defects and are no corners).
-      if (!strong_in_merged(v) &&
-          (adaptive_rules || !defect_strength.IsStrong(v))) {
+      const bool is_false = !false_corner.empty() && false_corner[v];
+      if (is_false || (!strong_in_merged(v) &&
+                       (adaptive_rules || !defect_strength.IsStrong(v)))) {
         if (!subcurve_end.empty() && subcurve_end[v]) ++out.merges;
         continue;
       }
@@ -124,6 +126,7 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
   for (size_t v = 0; v < n_vertices; ++v) {
     if (rank[v] != 0 || std::fabs(angle_defect[v]) < angle_defect_group.lower_rad)
       continue;
+    if (!false_corner.empty() && false_corner[v]) continue;
     if (!defect_strength.IsStrong(static_cast<int>(v))) continue;
     corners.push_back(MeshCorner{static_cast<int>(v), 0, CornerKind::kTip});
   }
