@@ -9,12 +9,13 @@
 #include "absl/time/time.h"
 #include "core/curve_breaking.h"
 #include "core/curve_growing.h"
+#include "core/edge_contrast.h"
 #include "core/falseness.h"
 #include "core/feature_topology.h"
 #include "core/measures.h"
 #include "core/mesh_intake.h"
-#include "core/smooth_turning.h"
 #include "core/status_macros.h"
+#include "core/topology_to_input.h"
 #include "core/url_thresholds.h"
 #include "core/vertex_strength.h"
 
@@ -60,24 +61,6 @@ class StageClock {
   absl::Time started_;
 };
 
-// Turns a chain of input ids into its canonical form, so that the same
-// curve always prints the same: a link runs from its smaller end (its
-// smaller second vertex if both ends are one vertex); a loop starts at its
-// smallest vertex and goes towards the smaller of that vertex's neighbours.
-void Canonicalize(FeatureCurve& curve) {
-  std::vector<uint32_t>& v = curve.vertices;
-  if (v.size() < 2) return;
-  if (curve.closed) {
-    std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());
-    if (v.size() > 2 && v.back() < v[1]) std::reverse(v.begin() + 1, v.end());
-    return;
-  }
-  if (v.back() < v.front() ||
-      (v.back() == v.front() && v.size() > 2 && v[v.size() - 2] < v[1])) {
-    std::reverse(v.begin(), v.end());
-  }
-}
-
 // Maps the mesh-side features to the caller's ids, removing the copies
 // that vertex splitting made, and sorts everything as DetectionResult says.
 void MapToInput(const IntakeMesh& intake, const MeshMeasures& measures,
@@ -108,52 +91,7 @@ void MapToInput(const IntakeMesh& intake, const MeshMeasures& measures,
                   }),
       result.edges.end());
 
-  for (const MeshCorner& c : topology.corners) {
-    result.corners.push_back(Corner{id[c.vertex], c.rank, c.kind});
-  }
-  // Copies of one input vertex keep the highest rank (an open end, -1,
-  // loses to everything).
-  std::sort(result.corners.begin(), result.corners.end(),
-            [](const Corner& x, const Corner& y) {
-              return std::tie(x.vertex, y.rank) < std::tie(y.vertex, x.rank);
-            });
-  result.corners.erase(std::unique(result.corners.begin(), result.corners.end(),
-                                   [](const Corner& x, const Corner& y) {
-                                     return x.vertex == y.vertex;
-                                   }),
-                       result.corners.end());
-
-  for (const MeshCurve& mc : topology.curves) {
-    FeatureCurve curve;
-    curve.closed = mc.closed;
-    for (int v : mc.vertices) curve.vertices.push_back(id[v]);
-    Canonicalize(curve);
-    result.curves.push_back(std::move(curve));
-  }
-  std::sort(result.curves.begin(), result.curves.end(),
-            [](const FeatureCurve& x, const FeatureCurve& y) {
-              return std::tie(x.vertices, x.closed) <
-                     std::tie(y.vertices, y.closed);
-            });
-  result.curves.erase(std::unique(result.curves.begin(), result.curves.end(),
-                                  [](const FeatureCurve& x,
-                                     const FeatureCurve& y) {
-                                    return x.vertices == y.vertices &&
-                                           x.closed == y.closed;
-                                  }),
-                      result.curves.end());
-  auto corner_index = [&](uint32_t v) -> std::optional<uint32_t> {
-    auto it = std::lower_bound(
-        result.corners.begin(), result.corners.end(), v,
-        [](const Corner& c, uint32_t x) { return c.vertex < x; });
-    if (it == result.corners.end() || it->vertex != v) return std::nullopt;
-    return static_cast<uint32_t>(it - result.corners.begin());
-  };
-  for (FeatureCurve& curve : result.curves) {
-    if (curve.closed || curve.vertices.empty()) continue;
-    curve.front_corner = corner_index(curve.vertices.front());
-    curve.back_corner = corner_index(curve.vertices.back());
-  }
+  TopologyToInput(intake, topology, result.corners, result.curves);
 }
 
 }  // namespace
@@ -178,7 +116,7 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
                                                const DetectOptions& options,
                                                const RunControl& control) {
   RIDGELINE_RETURN_IF_ERROR(ValidateDetectOptions(options));
-  const DetectorThresholds t = ToDetectorThresholds(options);
+  DetectorThresholds t = ToDetectorThresholds(options);
   DetectionResult result;
   result.vertices = static_cast<int64_t>(arrays.positions.size());
   result.faces = static_cast<int64_t>(arrays.triangles.size());
@@ -198,17 +136,22 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
       ComputeMeasures(mesh, intake.non_manifold_edge,
                       intake.normal_source_face, control.stop));
 
-  // Ridgeline's addition: facet edges of coarsely tessellated smooth
-  // surfaces (cylinders, cones, fillets) are not features; growing sees
-  // them as flat. Outputs keep the true face angles.
-  RIDGELINE_RETURN_IF_ERROR(clock.Start("smooth_turning", 0.5));
-  RIDGELINE_ASSIGN_OR_RETURN(
-      const std::vector<uint8_t> smooth,
-      SmoothTurningEdges(mesh, measures, t.face_angle.lower_rad, control.stop));
+  // Ridgeline's addition (edge_contrast.h): facet edges of coarsely
+  // tessellated smooth surfaces are not features, so growing sees them as
+  // flat (outputs keep the true face angles); crisp shallow creases seed
+  // curves as theta_u-strong edges do.
   std::vector<double> crease_angle = measures.face_angle;
-  for (size_t e = 0; e < smooth.size(); ++e) {
-    if (smooth[e]) crease_angle[e] = 0;
+  EdgeContrast contrast;
+  if (t.adaptive_rules) {
+    RIDGELINE_RETURN_IF_ERROR(clock.Start("edge_contrast", 0.5));
+    RIDGELINE_ASSIGN_OR_RETURN(
+        contrast,
+        ClassifyEdgeContrast(mesh, measures, t.face_angle, control.stop));
+    for (size_t e = 0; e < contrast.smooth_turning.size(); ++e) {
+      if (contrast.smooth_turning[e]) crease_angle[e] = 0;
+    }
   }
+  const int neighbourhood = t.adaptive_rules ? kCurveNeighbourhood : 1;
 
   // Steps 2-12: grow curves from the seeds in decreasing strength, break
   // them at strong vertices, assert the subcurves that are not false.
@@ -216,13 +159,14 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   AngleDefectStrength defect_strength(mesh, measures.angle_defect,
                                       t.angle_defect);
   const std::vector<int> seeds =
-      SortedSeeds(crease_angle, t.face_angle.upper_rad);
+      SortedSeeds(crease_angle, t.face_angle.upper_rad, contrast.crisp);
   result.stats.strong_edges = static_cast<int64_t>(seeds.size());
   std::vector<uint8_t> visited(mesh.n_edges(), 0);
   std::vector<uint8_t> feature(mesh.n_edges(), 0);
   std::vector<uint8_t> known(mesh.n_vertices(), 0);
   std::vector<uint8_t> subcurve_end(mesh.n_vertices(), 0);
   std::vector<int> feature_edges;
+  const std::vector<uint8_t> kNoFeatures;
   auto known_or_strong = [&](int v) {
     return known[v] != 0 || defect_strength.IsStrong(v);
   };
@@ -244,6 +188,18 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
     known[mesh.from_vertex_handle(h).idx()] = 1;
     known[mesh.to_vertex_handle(h).idx()] = 1;
   };
+  auto assert_subcurve = [&](const Subcurve& s) {
+    ++result.stats.asserted_subcurves;
+    for (int e : s.edges) assert_edge(e);
+    if (!s.closed) {
+      subcurve_end[s.vertices.front()] = 1;
+      subcurve_end[s.vertices.back()] = 1;
+    }
+  };
+  // Pieces dropped as short, and how many pieces end at each vertex, for
+  // the second look below.
+  std::vector<Subcurve> dropped_short;
+  std::vector<uint8_t> piece_ends(mesh.n_vertices(), 0);
   for (size_t i = 0; i < seeds.size(); ++i) {
     if (i % kSeedsPerCheck == 0 && i > 0) {
       if (control.stop != nullptr) {
@@ -259,16 +215,24 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
     if (gamma.edges.size() > 1) ++result.stats.curves_grown;
     result.stats.relaxed_steps += gamma.relaxed_steps;
     const std::vector<Subcurve> pieces =
-        BreakAtStrongVertices(mesh, gamma, t.edge_angle);
+        BreakAtStrongVertices(mesh, gamma, t.edge_angle, neighbourhood);
     result.stats.subcurves += static_cast<int64_t>(pieces.size());
     // Every piece of gamma is judged against the features known before
     // gamma, so the verdicts do not depend on the order of its pieces.
     std::vector<const Subcurve*> kept;
     for (const Subcurve& s : pieces) {
-      if (IsShortFalse(s, known, defect_strength, t.short_length_edges)) {
+      if (!s.closed) {
+        for (int v : {s.vertices.front(), s.vertices.back()}) {
+          if (piece_ends[v] < 255) ++piece_ends[v];
+        }
+      }
+      if (IsShortFalse(s, known, defect_strength, t.short_length_edges,
+                       t.adaptive_rules)) {
         ++result.stats.dropped_short;
+        if (t.adaptive_rules) dropped_short.push_back(s);
       } else if (IsLongFalse(mesh, s, known, defect_strength,
-                             measures.face_angle, feature)) {
+                             measures.face_angle,
+                             t.adaptive_rules ? feature : kNoFeatures)) {
         ++result.stats.dropped_long;
       } else {
         kept.push_back(&s);
@@ -278,13 +242,40 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
         if (by_definition(e)) assert_edge(e);
       }
     }
-    for (const Subcurve* s : kept) {
-      ++result.stats.asserted_subcurves;
-      for (int e : s->edges) assert_edge(e);
-      if (!s->closed) {
-        subcurve_end[s->vertices.front()] = 1;
-        subcurve_end[s->vertices.back()] = 1;
+    for (const Subcurve* s : kept) assert_subcurve(*s);
+  }
+
+  // Ridgeline's second look at the short pieces (adaptive_rules; not in the
+  // paper). Processing in decreasing strength judges a short piece before
+  // the weaker curves that will end at it are known: a shallow chamfer's
+  // corner edge comes before the chamfer's sides, and the corner where they
+  // meet has almost no angle defect. Once every seed is grown, an end where
+  // three or more pieces meet is a corner on the curves' own evidence, and
+  // ends may have become known; dropped pieces are judged again until
+  // nothing changes.
+  for (bool changed = t.adaptive_rules; changed;) {
+    changed = false;
+    if (control.stop != nullptr) {
+      RIDGELINE_RETURN_IF_ERROR(control.stop->Check());
+    }
+    for (Subcurve& s : dropped_short) {
+      if (s.edges.empty() || feature[s.edges.front()]) continue;
+      // A lone edge or two with no known end is too little evidence: noise
+      // makes such pieces, several to a vertex.
+      if (2 * static_cast<int>(s.edges.size()) < t.short_length_edges &&
+          !known[s.vertices.front()] && !known[s.vertices.back()]) {
+        continue;
       }
+      s.corner_front = s.corner_front || piece_ends[s.vertices.front()] >= 3;
+      s.corner_back = s.corner_back || piece_ends[s.vertices.back()] >= 3;
+      if (IsShortFalse(s, known, defect_strength, t.short_length_edges) ||
+          IsLongFalse(mesh, s, known, defect_strength, measures.face_angle,
+                      feature)) {
+        continue;
+      }
+      --result.stats.dropped_short;
+      assert_subcurve(s);
+      changed = true;
     }
   }
 
@@ -293,7 +284,7 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   RIDGELINE_RETURN_IF_ERROR(clock.Start("topology", 0.9));
   const FeatureTopology topology = BuildFeatureTopology(
       mesh, feature_edges, measures.angle_defect, defect_strength,
-      t.angle_defect, t.edge_angle, subcurve_end);
+      t.angle_defect, t.edge_angle, subcurve_end, t.adaptive_rules);
   result.stats.merges = topology.merges;
 
   RIDGELINE_RETURN_IF_ERROR(clock.Start("output", 0.95));
