@@ -26,7 +26,11 @@ struct DetectOptions {
 
   // Edge (turning) angle at a vertex inside a curve.
   double edge_angle_upper_deg = 80.0;
-  double edge_angle_lower_deg = 15.0;
+  // 30, not the paper's 15: moving vertices by 5% of the edge length (the
+  // noisy fixtures, issue 3) makes a smooth circle's turning angles reach
+  // 20-25 degrees, and the relative rule then calls those vertices turns;
+  // Paper() keeps 15.
+  double edge_angle_lower_deg = 30.0;
   double edge_angle_ratio = 2.0;
 
   // l: a subcurve with fewer than b*l edges may be short-false.

@@ -1,5 +1,6 @@
 #include "core/edge_contrast.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ridgeline {
@@ -64,7 +65,20 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const StopToken* stop) {
   const size_t n_edges = mesh.n_edges();
   const double max_rad = kSmoothMaxDeg * kRadPerDeg;
-  const double crisp_min = kCrispMinDeg * kRadPerDeg;
+  double crisp_min = kCrispMinDeg * kRadPerDeg;
+  {
+    const size_t stride = std::max<size_t>(1, n_edges / kNoiseSamples);
+    std::vector<double> sample;
+    for (size_t e = 0; e < n_edges; e += stride) {
+      if (m.face_angle[e] < M_PI) sample.push_back(m.face_angle[e]);
+    }
+    if (!sample.empty()) {
+      std::nth_element(sample.begin(), sample.begin() + sample.size() / 2,
+                       sample.end());
+      crisp_min =
+          std::max(crisp_min, kCrispNoiseFactor * sample[sample.size() / 2]);
+    }
+  }
   const double min_cos = std::cos(kAcrossMaxDeg * kRadPerDeg);
   EdgeContrast out;
   out.smooth_turning.assign(n_edges, 0);

@@ -35,11 +35,16 @@ namespace ridgeline {
 // chamfer between two planes is two parallel edges and is real.
 //
 // Crisp (shallow creases: a 10-25 degree chamfer is never theta_u-strong,
-// so the paper never seeds it). An edge with kCrispMinDeg <= A(e) < theta_u
-// is crisp when neither side turns more than A(e) / r (r = the face-angle
-// ratio) unless that side's neighbour is theta_u-strong itself (the other
-// edge of a one-facet chamfer). Noise and the irregular facets of a smooth
-// curved surface have neighbours of comparable angle and are not crisp.
+// so the paper never seeds it). An edge with m <= A(e) < theta_u is crisp
+// when neither side turns more than A(e) / r (r = the face-angle ratio)
+// unless that side's neighbour is theta_u-strong itself (the other edge of
+// a one-facet chamfer). Noise and the irregular facets of a smooth curved
+// surface have neighbours of comparable angle and are mostly not crisp; the
+// floor m = max(kCrispMinDeg, kCrispNoiseFactor * median interior face
+// angle) rises with the mesh's own noise (a clean CAD mesh has a median of
+// about 0; 5% vertex noise gives about 5 degrees), so that a noisy mesh's
+// chance crisp edges are not taken for creases. The median is taken over
+// every k-th edge, k fixed by the edge count (deterministic).
 struct EdgeContrast {
   std::vector<uint8_t> smooth_turning;  // By edge index, 1 = smooth-turning.
   std::vector<int> crisp;               // Crisp edge indices, ascending.
@@ -49,6 +54,8 @@ inline constexpr double kAcrossMaxDeg = 40.0;
 inline constexpr double kSimilarRatio = 2.0;
 inline constexpr double kSmoothMaxDeg = 72.0;
 inline constexpr double kCrispMinDeg = 8.0;
+inline constexpr double kCrispNoiseFactor = 2.5;
+inline constexpr size_t kNoiseSamples = 1 << 16;
 
 // Only edges with theta_l <= A(e) are examined; boundary edges never are.
 // Errors: Cancelled / DeadlineExceeded from `stop`. Cost: an O(n) scan plus

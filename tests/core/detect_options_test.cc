@@ -33,7 +33,9 @@ TEST(DetectOptionsTest, PaperPresetHasThePapersValues) {
 TEST(DetectOptionsTest, DefaultsAreThePapersTenPlusRidgelinesRules) {
   DetectOptions defaults;
   EXPECT_TRUE(defaults.adaptive_rules);
+  EXPECT_EQ(defaults.edge_angle_lower_deg, 30);  // Noise; see the header.
   defaults.adaptive_rules = false;
+  defaults.edge_angle_lower_deg = 15;
   EXPECT_EQ(defaults, DetectOptions::Paper());
 }
 
