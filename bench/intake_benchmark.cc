@@ -1,0 +1,67 @@
+// Mesh intake speed: BuildIntakeMesh on a closed, clean tube of n triangles
+// (the common case), and on the same tube with a flipped face every 1000
+// and a duplicate every 10000 (the repair paths).
+//
+//   build/bench/intake_benchmark
+//   GLIBC_TUNABLES=glibc.malloc.hugetlb=1 build/bench/intake_benchmark
+//
+// The second line uses huge pages for malloc; on the development VM page
+// faults on fresh memory otherwise cost more than the work itself.
+
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <utility>
+
+#include "core/mesh_intake.h"
+
+namespace ridgeline {
+namespace {
+
+// A tube of `around` x `along` quads (two triangles each), closed around.
+MeshArrays Tube(int triangles, bool defects) {
+  const int around = 1000;
+  const int along = triangles / (2 * around);
+  MeshArrays m;
+  for (int j = 0; j <= along; ++j) {
+    for (int i = 0; i < around; ++i) {
+      m.positions.push_back({double(i), double(j), double((i * 7 + j * 3) % 5) * 0.01});
+    }
+  }
+  for (uint32_t j = 0; j < uint32_t(along); ++j) {
+    for (uint32_t i = 0; i < uint32_t(around); ++i) {
+      const uint32_t a = j * around + i, b = j * around + (i + 1) % around;
+      const uint32_t c = (j + 1) * around + (i + 1) % around, d = (j + 1) * around + i;
+      m.triangles.push_back({a, b, c});
+      m.triangles.push_back({a, c, d});
+    }
+  }
+  if (defects) {
+    for (size_t f = 0; f < m.triangles.size(); f += 1000) {
+      std::swap(m.triangles[f][1], m.triangles[f][2]);
+    }
+    const size_t n = m.triangles.size();
+    for (size_t f = 0; f < n; f += 10000) m.triangles.push_back(m.triangles[f]);
+  }
+  return m;
+}
+
+void BM_BuildIntakeMesh(benchmark::State& state) {
+  const MeshArrays mesh = Tube(static_cast<int>(state.range(0)), state.range(1) != 0);
+  for (auto _ : state) {
+    auto intake = BuildIntakeMesh(mesh);
+    benchmark::DoNotOptimize(intake);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(mesh.triangles.size()));
+}
+BENCHMARK(BM_BuildIntakeMesh)
+    ->ArgNames({"triangles", "defects"})
+    ->Args({100000, 0})
+    ->Args({1000000, 0})
+    ->Args({1000000, 1})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace ridgeline
+
+BENCHMARK_MAIN();
