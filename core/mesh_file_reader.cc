@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cstdint>
 #include <fstream>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -216,8 +217,16 @@ absl::StatusOr<MeshArrays> ReadMeshFile(const std::string& path,
   MeshArrays arrays;
   ArraysImporter importer(arrays);
   OpenMesh::IO::Options options;
-  // OpenMesh picks readers by extension, in lower case.
-  if (!OpenMesh::IO::IOManager().read(path, importer, options)) {
+  // OpenMesh's readers are process-wide singletons that keep per-file state
+  // (the OBJ reader its directory and materials): one file at a time.
+  static std::mutex* const reader_mutex = new std::mutex;
+  bool read_ok;
+  {
+    std::lock_guard<std::mutex> lock(*reader_mutex);
+    // OpenMesh picks readers by extension, in lower case.
+    read_ok = OpenMesh::IO::IOManager().read(path, importer, options);
+  }
+  if (!read_ok) {
     return absl::InvalidArgumentError(absl::StrCat(
         path, ": OpenMesh's ", format, " reader could not parse the file"));
   }

@@ -52,6 +52,8 @@ struct MeshFileInfo {
 // Errors: NotFound when the file does not exist; InvalidArgument, with the
 // path and the problem, for an unknown extension, a file the reader
 // rejects, no faces, or a face index outside the vertex list.
+// Thread-safe: calls are serialised around OpenMesh's readers, which are
+// shared singletons with per-file state.
 // Cost: O(file size) plus the weld (O(n) expected).
 absl::StatusOr<MeshArrays> ReadMeshFile(const std::string& path,
                                         MeshFileInfo* info = nullptr);

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "gmock/gmock.h"
@@ -172,6 +173,32 @@ TEST(MeshFileReaderTest, IndexOutOfRangeNamesTheTriangle) {
   ASSERT_EQ(m.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(m.status().message(), HasSubstr("triangle 1"));
   EXPECT_THAT(m.status().message(), HasSubstr("bad.obj"));
+}
+
+TEST(MeshFileReaderTest, ConcurrentReadsGiveTheSameArrays) {
+  const std::string obj = WriteFile("c.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                                             "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  const std::string off = WriteFile("c.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+                                             "4 0 1 2 3\n");
+  auto want_obj = ReadMeshFile(obj);
+  auto want_off = ReadMeshFile(off);
+  ASSERT_TRUE(want_obj.ok() && want_off.ok());
+  std::vector<std::thread> threads;
+  std::vector<int> mismatches(4, 0);
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < 50; ++i) {
+        auto got = ReadMeshFile((t + i) % 2 ? obj : off);
+        const MeshArrays& want = (t + i) % 2 ? *want_obj : *want_off;
+        if (!got.ok() || got->positions != want.positions ||
+            got->triangles != want.triangles) {
+          ++mismatches[t];
+        }
+      }
+    });
+  }
+  for (auto& thread : threads) thread.join();
+  EXPECT_EQ(mismatches, (std::vector<int>{0, 0, 0, 0}));
 }
 
 }  // namespace
