@@ -44,7 +44,12 @@ void ProgressDisplay::DrawLocked() {
   std::string detail;
   for (const auto& [file, state] : running_) {
     progress += std::clamp(state.second, 0.0, 1.0);
-    if (detail.empty()) detail = absl::StrCat(file, ": ", state.first);
+    if (detail.empty()) {
+      const size_t slash = file.find_last_of('/');
+      detail = absl::StrCat(
+          slash == std::string::npos ? file : file.substr(slash + 1), ": ",
+          state.first);
+    }
   }
   const double share = total_ > 0 ? progress / total_ : 1.0;
   constexpr int kWidth = 30;

@@ -252,6 +252,17 @@ absl::StatusOr<MeshArrays> DecodeChecked(absl::string_view buffer) {
     if (absl::Status s = CheckMapping(mesh, *ids, kVertexIdName); !s.ok()) {
       return s;
     }
+    std::vector<int32_t> loose_ids;
+    std::vector<double> loose_xyz;
+    mesh.GetMetadata()->GetEntryIntArray(kLooseIdsKey, &loose_ids);
+    mesh.GetMetadata()->GetEntryDoubleArray(kLoosePositionsKey, &loose_xyz);
+    // Every vertex is a point or an unreferenced entry: a larger count is
+    // corruption, and must not size an allocation.
+    if (static_cast<uint64_t>(count) > points + loose_ids.size()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "the Draco mesh declares ", count, " vertices but carries only ",
+          points + loose_ids.size()));
+    }
     arrays.positions.resize(count);
     std::vector<bool> placed(count, false);
     for (uint32_t p = 0; p < points; ++p) {
@@ -271,10 +282,6 @@ absl::StatusOr<MeshArrays> DecodeChecked(absl::string_view buffer) {
       placed[id] = true;
       vertex_of_point[p] = id;
     }
-    std::vector<int32_t> loose_ids;
-    std::vector<double> loose_xyz;
-    mesh.GetMetadata()->GetEntryIntArray(kLooseIdsKey, &loose_ids);
-    mesh.GetMetadata()->GetEntryDoubleArray(kLoosePositionsKey, &loose_xyz);
     if (loose_xyz.size() != 3 * loose_ids.size()) {
       return absl::InvalidArgumentError(absl::StrCat(
           "the Draco mesh's ", kLooseIdsKey, " and ", kLoosePositionsKey,
