@@ -139,7 +139,8 @@ TEST(DracoCodecTest, RejectsBadEncodeInput) {
 // A mesh as Draco's own loaders build it: a per-corner attribute (texture
 // coordinates here) splits vertices into several points along seams.
 std::unique_ptr<draco::Mesh> SeamedGrid(const MeshArrays& grid,
-                                        bool with_ids) {
+                                        bool with_ids,
+                                        int32_t declared_vertices = -1) {
   auto owned = std::make_unique<draco::Mesh>();
   draco::Mesh& mesh = *owned;
   const uint32_t corners = 3 * grid.triangles.size();
@@ -168,8 +169,10 @@ std::unique_ptr<draco::Mesh> SeamedGrid(const MeshArrays& grid,
     auto metadata = std::make_unique<draco::AttributeMetadata>();
     metadata->AddEntryString("name", "ridgeline_vertex_id");
     mesh.AddAttributeMetadata(id_id, std::move(metadata));
-    mesh.metadata()->AddEntryInt("ridgeline_vertex_count",
-                                 static_cast<int32_t>(grid.positions.size()));
+    mesh.metadata()->AddEntryInt(
+        "ridgeline_vertex_count",
+        declared_vertices >= 0 ? declared_vertices
+                               : static_cast<int32_t>(grid.positions.size()));
   }
   for (uint32_t f = 0; f < grid.triangles.size(); ++f) {
     draco::Mesh::Face face;
@@ -217,6 +220,16 @@ TEST(DracoCodecTest, WeldsSeamDuplicatedPoints) {
       }
     }
   }
+}
+
+TEST(DracoCodecTest, AnAbsurdVertexCountIsRejectedNotAllocated) {
+  const MeshArrays grid = Grid(3, 3);
+  const absl::Status status =
+      DecodeDracoMesh(EncodeDracoObject(*SeamedGrid(grid, true, 1 << 30),
+                                        draco::MESH_SEQUENTIAL_ENCODING))
+          .status();
+  EXPECT_EQ(status.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(status.message(), HasSubstr("declares"));
 }
 
 TEST(DracoCodecTest, RejectsAPointCloud) {
