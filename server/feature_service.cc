@@ -216,17 +216,10 @@ class DetectReactor final
 
   void OnCancel() override {
     stop_.RequestStop();
-    bool receiving;
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      receiving = phase_ == Phase::kReceiving;
-    }
     // A worker that owns the call finishes it itself, promptly, since the
     // stop token fired.
-    if (receiving) {
-      RequestFinish(grpc::Status(grpc::StatusCode::CANCELLED,
-                                 "the client cancelled the call"));
-    }
+    FinishIfReceiving(grpc::Status(grpc::StatusCode::CANCELLED,
+                                   "the client cancelled the call"));
   }
 
   void OnDone() override {
@@ -245,31 +238,17 @@ class DetectReactor final
   // watches the deadline while it runs).
   void CheckDeadline(absl::Time now) {
     if (now < stop_.deadline()) return;
-    bool receiving;
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      receiving = phase_ == Phase::kReceiving;
-    }
-    if (receiving) {
-      RequestFinish(grpc::Status(
-          grpc::StatusCode::DEADLINE_EXCEEDED,
-          "the upload did not complete before the call's deadline or the "
-          "server's maximum request duration"));
-    }
+    FinishIfReceiving(grpc::Status(
+        grpc::StatusCode::DEADLINE_EXCEEDED,
+        "the upload did not complete before the call's deadline or the "
+        "server's maximum request duration"));
   }
 
   // Draining past its grace period.
   void Stop() {
     stop_.RequestStop();
-    bool receiving;
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      receiving = phase_ == Phase::kReceiving;
-    }
-    if (receiving) {
-      RequestFinish(grpc::Status(grpc::StatusCode::UNAVAILABLE,
-                                 "the server is shutting down"));
-    }
+    FinishIfReceiving(grpc::Status(grpc::StatusCode::UNAVAILABLE,
+                                   "the server is shutting down"));
   }
 
  private:
@@ -415,6 +394,20 @@ class DetectReactor final
       next = &outbox_.front();
     }
     StartWrite(next);
+  }
+
+  // Finishes the call now if it is still receiving. Checked and decided
+  // under one lock: once a worker owns the call, only the worker may finish
+  // it (the reactor must outlive the queued job).
+  void FinishIfReceiving(grpc::Status status) {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (phase_ != Phase::kReceiving || finish_requested_) return;
+      finish_requested_ = true;
+      finished_ = true;  // Nothing is written while receiving.
+      final_status_ = std::move(status);
+    }
+    FinishNow();
   }
 
   // Finishes once, after the queued responses are written.
