@@ -151,6 +151,9 @@ class DetectReactor final
     }
     admitted_ = true;
     StartRead(&request_);
+    // Only now may other threads (watchdog, drain) finish the call: never
+    // between a Finish and this constructor's StartRead.
+    started_.store(true);
   }
 
   void OnReadDone(bool ok) override {
@@ -400,6 +403,7 @@ class DetectReactor final
   // under one lock: once a worker owns the call, only the worker may finish
   // it (the reactor must outlive the queued job).
   void FinishIfReceiving(grpc::Status status) {
+    if (!started_.load()) return;  // Refused in the constructor, or starting.
     {
       std::lock_guard<std::mutex> lock(mu_);
       if (phase_ != Phase::kReceiving || finish_requested_) return;
@@ -438,6 +442,7 @@ class DetectReactor final
   const absl::Time start_;
   StopToken stop_;
   std::atomic<int> refs_{1};  // gRPC's, dropped in OnDone.
+  std::atomic<bool> started_{false};
   bool admitted_ = false;
   absl::Time queued_at_;
   RequestLogEntry log_;
