@@ -82,6 +82,9 @@ ABSL_FLAG(std::optional<double>, edge_angle_ratio, std::nullopt,
           "r for edge angles (default 2).");
 ABSL_FLAG(std::optional<int>, short_length_edges, std::nullopt,
           "l, the short-falseness length in edges (default 6).");
+ABSL_FLAG(std::optional<bool>, adaptive_rules, std::nullopt,
+          "Ridgeline's CAD-mesh departures from the paper (default true); "
+          "false runs the paper's algorithm exactly.");
 
 namespace {
 
@@ -117,6 +120,7 @@ ridgeline::v1::DetectParameters ParametersFromFlags() {
   if (auto v = absl::GetFlag(FLAGS_edge_angle_lower_deg)) p.set_edge_angle_lower_deg(*v);
   if (auto v = absl::GetFlag(FLAGS_edge_angle_ratio)) p.set_edge_angle_ratio(*v);
   if (auto v = absl::GetFlag(FLAGS_short_length_edges)) p.set_short_length_edges(*v);
+  if (auto v = absl::GetFlag(FLAGS_adaptive_rules)) p.set_adaptive_rules(*v);
   return p;
 }
 

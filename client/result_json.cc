@@ -17,6 +17,7 @@ void WriteParameters(const DetectOptions& o, JsonWriter* w) {
   w->Key("edge_angle_lower_deg"); w->Double(o.edge_angle_lower_deg);
   w->Key("edge_angle_ratio"); w->Double(o.edge_angle_ratio);
   w->Key("short_length_edges"); w->Int(o.short_length_edges);
+  w->Key("adaptive_rules"); w->Bool(o.adaptive_rules);
   w->EndObject();
 }
 

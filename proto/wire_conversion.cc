@@ -157,6 +157,7 @@ DetectOptions OptionsFromProto(const v1::DetectParameters& p) {
   if (p.has_edge_angle_lower_deg()) o.edge_angle_lower_deg = p.edge_angle_lower_deg();
   if (p.has_edge_angle_ratio()) o.edge_angle_ratio = p.edge_angle_ratio();
   if (p.has_short_length_edges()) o.short_length_edges = p.short_length_edges();
+  if (p.has_adaptive_rules()) o.adaptive_rules = p.adaptive_rules();
   return o;
 }
 
@@ -172,6 +173,7 @@ v1::DetectParameters OptionsToProto(const DetectOptions& o) {
   p.set_edge_angle_lower_deg(o.edge_angle_lower_deg);
   p.set_edge_angle_ratio(o.edge_angle_ratio);
   p.set_short_length_edges(o.short_length_edges);
+  p.set_adaptive_rules(o.adaptive_rules);
   return p;
 }
 

@@ -125,7 +125,9 @@ TEST(WireConversionTest, UnsetParametersTakeTheCoreDefaults) {
   EXPECT_TRUE(OptionsFromProto(p) == DetectOptions{});
   p.set_edge_angle_ratio(2.5);
   p.set_short_length_edges(0);
+  p.set_adaptive_rules(false);
   const DetectOptions o = OptionsFromProto(p);
+  EXPECT_FALSE(o.adaptive_rules);
   EXPECT_EQ(o.edge_angle_ratio, 2.5);
   EXPECT_EQ(o.short_length_edges, 0);
   EXPECT_EQ(o.face_angle_upper_deg, DetectOptions{}.face_angle_upper_deg);
