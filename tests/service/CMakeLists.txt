@@ -15,6 +15,8 @@ ridgeline_add_test(service_round_trip_test SOURCES service_round_trip_test.cc
 add_dependencies(service_round_trip_test ridgeline-server ridgeline)
 ridgeline_add_test(wire_conversion_test SOURCES wire_conversion_test.cc LIBS ridgeline_wire)
 ridgeline_add_test(json_writer_test SOURCES json_writer_test.cc LIBS ridgeline_client_lib)
+ridgeline_add_test(bearer_auth_test SOURCES bearer_auth_test.cc LIBS ridgeline_server_lib)
+ridgeline_add_test(request_log_test SOURCES request_log_test.cc LIBS ridgeline_server_lib)
 
 add_library(ridgeline_raw_detect STATIC raw_detect.cc)
 target_link_libraries(ridgeline_raw_detect PUBLIC ridgeline_wire absl::time)
