@@ -61,29 +61,30 @@ ABSL_FLAG(bool, progress, true,
           "Show progress on stderr (a bar on a terminal, lines otherwise).");
 ABSL_FLAG(std::string, service, "",
           "health: the service to ask about (\"\" = the whole server).");
-// The ten detection parameters; unset means the server's default.
+// The ten detection parameters; unset means the server's default
+// (DetectOptions{} in core/detect_options.h).
 ABSL_FLAG(std::optional<double>, face_angle_upper_deg, std::nullopt,
-          "theta_u for face angles, degrees (default 40).");
+          "theta_u for face angles, degrees.");
 ABSL_FLAG(std::optional<double>, face_angle_lower_deg, std::nullopt,
-          "theta_l for face angles, degrees (default 5).");
+          "theta_l for face angles, degrees.");
 ABSL_FLAG(std::optional<double>, face_angle_ratio, std::nullopt,
-          "r for face angles (default 4).");
+          "r for face angles.");
 ABSL_FLAG(std::optional<double>, angle_defect_upper_deg, std::nullopt,
-          "theta_u for angle defects, degrees (default 80).");
+          "theta_u for angle defects, degrees.");
 ABSL_FLAG(std::optional<double>, angle_defect_lower_deg, std::nullopt,
-          "theta_l for angle defects, degrees (default 20).");
+          "theta_l for angle defects, degrees.");
 ABSL_FLAG(std::optional<double>, angle_defect_ratio, std::nullopt,
-          "r for angle defects (default 3).");
+          "r for angle defects.");
 ABSL_FLAG(std::optional<double>, edge_angle_upper_deg, std::nullopt,
-          "theta_u for edge angles, degrees (default 80).");
+          "theta_u for edge angles, degrees.");
 ABSL_FLAG(std::optional<double>, edge_angle_lower_deg, std::nullopt,
-          "theta_l for edge angles, degrees (default 15).");
+          "theta_l for edge angles, degrees.");
 ABSL_FLAG(std::optional<double>, edge_angle_ratio, std::nullopt,
-          "r for edge angles (default 2).");
+          "r for edge angles.");
 ABSL_FLAG(std::optional<int>, short_length_edges, std::nullopt,
-          "l, the short-falseness length in edges (default 6).");
+          "l, the short-falseness length in edges.");
 ABSL_FLAG(std::optional<bool>, adaptive_rules, std::nullopt,
-          "Ridgeline's CAD-mesh departures from the paper (default true); "
+          "Ridgeline's CAD-mesh departures from the paper; "
           "false runs the paper's algorithm exactly.");
 
 namespace {
