@@ -10,6 +10,8 @@ packages=(
   # gRPC, protobuf and their code generators (C++ and Python).
   libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
   grpc-proto
+  # OpenSSL: SHA-256 of uploads (libcrypto).
+  libssl-dev
   # Core libraries.
   libabsl-dev libopenmesh-dev
   # Mesh transport: the library and Debian's own encoder/decoder tools,

@@ -227,7 +227,7 @@ class DetectReactor final
 
   void OnDone() override {
     core_->Unregister(this);
-    if (admitted_) core_->gate.Leave();
+    LeaveGate();
     Unref();
   }
 
@@ -434,7 +434,14 @@ class DetectReactor final
         static_cast<absl::StatusCode>(final_status_.error_code()));
     log_.message = final_status_.error_message();
     WriteRequestLog(log_);
+    // The slot is free once the work is: a client that already holds its
+    // answer must not be refused while gRPC has yet to run OnDone.
+    LeaveGate();
     Finish(final_status_);
+  }
+
+  void LeaveGate() {
+    if (admitted_ && !left_gate_.exchange(true)) core_->gate.Leave();
   }
 
   grpc::CallbackServerContext* const context_;
@@ -444,6 +451,7 @@ class DetectReactor final
   std::atomic<int> refs_{1};  // gRPC's, dropped in OnDone.
   std::atomic<bool> started_{false};
   bool admitted_ = false;
+  std::atomic<bool> left_gate_{false};
   absl::Time queued_at_;
   RequestLogEntry log_;
 
