@@ -49,11 +49,16 @@ ABSL_FLAG(std::string, token_file, "",
 ABSL_FLAG(std::optional<int>, quantization_bits, std::nullopt,
           "Quantize positions to this many bits (1-30) for a smaller upload; "
           "unset: lossless float64 positions.");
-ABSL_FLAG(std::string, encoding, "edgebreaker",
-          "Draco connectivity coding: edgebreaker or sequential.");
+ABSL_FLAG(std::string, encoding, "sequential",
+          "Draco connectivity coding: sequential (fast; the default, since "
+          "lossless float64 positions dominate the size) or edgebreaker "
+          "(smaller connectivity, several times slower to encode; best with "
+          "--quantization_bits). Results are identical either way.");
 ABSL_FLAG(int, chunk_kib, 256, "Upload chunk size, KiB (64-1024 is good).");
 ABSL_FLAG(bool, timings, true,
           "Include per-stage timings in the JSON (they vary run to run).");
+ABSL_FLAG(bool, progress, true,
+          "Show progress on stderr (a bar on a terminal, lines otherwise).");
 ABSL_FLAG(std::string, service, "",
           "health: the service to ask about (\"\" = the whole server).");
 // The ten detection parameters; unset means the server's default.
@@ -200,8 +205,8 @@ int Detect(std::vector<std::string> files) {
 
   ridgeline::ProgressDisplay display(stderr, isatty(STDERR_FILENO) != 0,
                                      static_cast<int>(files.size()));
-  const std::vector<ridgeline::FileOutcome> outcomes =
-      ridgeline::RunBatch(files, options, &display);
+  const std::vector<ridgeline::FileOutcome> outcomes = ridgeline::RunBatch(
+      files, options, absl::GetFlag(FLAGS_progress) ? &display : nullptr);
   display.Clear();
   bool failed = false;
   for (const auto& o : outcomes) failed = failed || !o.status.ok();
