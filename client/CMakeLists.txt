@@ -4,6 +4,8 @@ add_library(ridgeline_client_lib
   batch_runner.cc
   feature_client.cc
   json_writer.cc
+  match_json.cc
+  match_runner.cc
   mesh_input.cc
   progress_display.cc
   result_json.cc

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <random>
 #include <thread>
+#include <tuple>
 #include <utility>
 
 #include "absl/strings/cord.h"
@@ -19,6 +20,7 @@
 #include "grpcpp/security/credentials.h"
 #include "grpcpp/support/channel_arguments.h"
 #include "proto/grpc_status.h"
+#include "proto/match_conversion.h"
 #include "proto/sha256.h"
 #include "proto/wire_conversion.h"
 #include "ridgeline/v1/feature_service.grpc.pb.h"
@@ -192,6 +194,71 @@ absl::StatusOr<DetectionResult> FeatureClient::DetectWithRetry(
     std::this_thread::sleep_for(absl::ToChronoMilliseconds(wait));
     backoff = std::min(backoff * 2, policy.max_backoff);
   }
+}
+
+absl::StatusOr<MatchReport> FeatureClient::Match(absl::string_view encoded_a,
+                                                 absl::string_view encoded_b,
+                                                 const MatchCall& call) {
+  auto stub = v1::FeatureService::NewStub(NextChannel());
+  grpc::ClientContext context;
+  SetDeadline(&context, call.deadline);
+  if (!token_.empty()) context.AddMetadata("authorization", "Bearer " + token_);
+  auto stream = stub->Match(&context);
+
+  v1::MatchRequest header;
+  v1::MatchHeader* h = header.mutable_header();
+  h->set_request_id(call.request_id);
+  h->set_encoding(v1::MESH_ENCODING_DRACO);
+  *h->mutable_parameters() = call.match_parameters;
+  for (const auto& [upload, encoded, parameters] :
+       {std::tuple{h->mutable_mesh_a(), encoded_a, &call.parameters_a},
+        std::tuple{h->mutable_mesh_b(), encoded_b, &call.parameters_b}}) {
+    upload->set_total_bytes(encoded.size());
+    if (call.send_sha256) upload->set_sha256(Sha256Digest(encoded));
+    *upload->mutable_parameters() = *parameters;
+  }
+  bool open = stream->Write(header);
+  const size_t chunk = std::max<size_t>(call.chunk_bytes, 1);
+  for (int side = 0; side < 2; ++side) {
+    const absl::string_view encoded = side == 0 ? encoded_a : encoded_b;
+    for (size_t at = 0; open && at < encoded.size(); at += chunk) {
+      v1::MatchRequest request;
+      if (side == 0) {
+        request.set_chunk_a(std::string(encoded.substr(at, chunk)));
+      } else {
+        request.set_chunk_b(std::string(encoded.substr(at, chunk)));
+      }
+      open = stream->Write(request);
+    }
+  }
+  if (open) stream->WritesDone();
+
+  MatchAssembler assembler;
+  absl::Status protocol = absl::OkStatus();
+  v1::MatchResponse response;
+  while (stream->Read(&response)) {
+    if (response.has_progress() && call.progress) {
+      call.progress(response.progress().stage(), response.progress().fraction());
+    }
+    if (protocol.ok()) protocol = assembler.Add(response);
+  }
+  const absl::Status status = FromGrpcStatus(stream->Finish());
+  if (!status.ok()) {
+    absl::Status failed = status;
+    const auto& trailers = context.GetServerTrailingMetadata();
+    auto it = trailers.find("retry-after-ms");
+    if (it != trailers.end()) {
+      failed.SetPayload(kRetryAfterPayload,
+                        absl::Cord(std::string(it->second.data(),
+                                               it->second.size())));
+    }
+    return failed;
+  }
+  if (!protocol.ok()) {
+    return absl::InternalError(
+        absl::StrCat("the server broke the protocol: ", protocol.message()));
+  }
+  return std::move(assembler).Finish();
 }
 
 absl::StatusOr<std::string> FeatureClient::Health(absl::string_view service,

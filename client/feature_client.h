@@ -12,6 +12,7 @@
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
 #include "absl/time/time.h"
+#include "core/detect_and_match.h"
 #include "core/detection_result.h"
 #include "grpcpp/channel.h"
 #include "ridgeline/v1/feature_service.pb.h"
@@ -39,6 +40,18 @@ struct DetectCall {
   size_t chunk_bytes = 256 * 1024;         // 64 KiB .. 1 MiB is efficient.
   bool send_sha256 = true;
   // Called from the calling thread with the server's progress reports.
+  std::function<void(absl::string_view stage, double fraction)> progress;
+};
+
+// One Match call's settings (feature_service.proto, rpc Match).
+struct MatchCall {
+  v1::DetectParameters parameters_a;  // Detection parameters of mesh A.
+  v1::DetectParameters parameters_b;  // ... and of mesh B.
+  v1::MatchParameters match_parameters;
+  std::string request_id;  // Empty: the server makes one up.
+  std::optional<absl::Duration> deadline;
+  size_t chunk_bytes = 256 * 1024;
+  bool send_sha256 = true;
   std::function<void(absl::string_view stage, double fraction)> progress;
 };
 
@@ -72,6 +85,12 @@ class FeatureClient {
   absl::StatusOr<DetectionResult> DetectWithRetry(absl::string_view encoded,
                                                   const DetectCall& call,
                                                   const RetryPolicy& policy);
+
+  // Streams both Draco buffers (all of A's chunks, then B's) and assembles
+  // both detections and the matching. One attempt; statuses as Detect's.
+  absl::StatusOr<MatchReport> Match(absl::string_view encoded_a,
+                                    absl::string_view encoded_b,
+                                    const MatchCall& call);
 
   // The health service's answer for `service` ("" = the whole server):
   // "SERVING", "NOT_SERVING", ... or the call's error.

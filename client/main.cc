@@ -2,6 +2,7 @@
 //   ridgeline detect --server HOST:PORT [options] FILES...
 //   ridgeline detect --local MESH -o OUT.json
 //   ridgeline health --server HOST:PORT
+//   ridgeline match A B [--local | --server HOST:PORT] -o OUT.json
 // Flags live here and only here. Flag names accept '-' for '_'
 // (--out-dir == --out_dir).
 #include <unistd.h>
@@ -23,6 +24,8 @@
 #include "absl/time/time.h"
 #include "client/batch_runner.h"
 #include "client/feature_client.h"
+#include "client/match_json.h"
+#include "client/match_runner.h"
 #include "client/progress_display.h"
 
 ABSL_FLAG(std::string, server, "",
@@ -83,6 +86,17 @@ ABSL_FLAG(std::optional<double>, edge_angle_ratio, std::nullopt,
 ABSL_FLAG(std::optional<int>, short_length_edges, std::nullopt,
           "l, the short-falseness length in edges (default 6).");
 
+// Matching (ridgeline match); the detection flags above apply to both meshes.
+ABSL_FLAG(std::optional<double>, corner_tolerance_rel, std::nullopt,
+          "match: 0-features match within this fraction of the smaller local "
+          "edge length, infinity norm (default 0.5).");
+ABSL_FLAG(std::optional<double>, curve_tolerance_rel, std::nullopt,
+          "match: a curve's test point matches within this fraction of the "
+          "longer edge involved, infinity norm (default 0.25).");
+ABSL_FLAG(double, scale_b, 1.0,
+          "match: multiply mesh B's coordinates by this first (1000 brings a "
+          "metre export to millimetres).");
+
 namespace {
 
 constexpr char kUsage[] =
@@ -90,6 +104,7 @@ constexpr char kUsage[] =
     "  ridgeline detect --server HOST:PORT [options] FILES...\n"
     "  ridgeline detect --local MESH -o OUT.json\n"
     "  ridgeline health --server HOST:PORT\n"
+    "  ridgeline match A B [--local | --server HOST:PORT] -o OUT.json\n"
     "Inputs: .obj .off .ply .stl .drc";
 
 absl::StatusOr<std::string> ReadText(const std::string& path) {
@@ -216,6 +231,77 @@ int Detect(std::vector<std::string> files) {
   return failed ? 1 : 0;
 }
 
+// `ridgeline match A B`: in process with --local (no value needed:
+// --local=1 or any non-empty value), else on --server.
+int Match(const std::vector<std::string>& files) {
+  if (files.size() != 2) return Fail("match takes exactly two mesh files");
+  ridgeline::MatchRunOptions options;
+  std::unique_ptr<ridgeline::FeatureClient> client;
+  const bool local = !absl::GetFlag(FLAGS_local).empty();
+  if (local == !absl::GetFlag(FLAGS_server).empty()) {
+    return Fail("match needs --local or --server (one of them)");
+  }
+  if (!local) {
+    absl::StatusOr<std::unique_ptr<ridgeline::FeatureClient>> made =
+        ClientFromFlags();
+    if (!made.ok()) return Fail(made.status().ToString());
+    client = std::move(*made);
+    options.client = client.get();
+  }
+  options.call.parameters_a = ParametersFromFlags();
+  options.call.parameters_b = ParametersFromFlags();
+  if (auto v = absl::GetFlag(FLAGS_corner_tolerance_rel)) {
+    options.call.match_parameters.set_corner_tolerance_rel(*v);
+  }
+  if (auto v = absl::GetFlag(FLAGS_curve_tolerance_rel)) {
+    options.call.match_parameters.set_curve_tolerance_rel(*v);
+  }
+  options.call.deadline = absl::GetFlag(FLAGS_deadline);
+  const int chunk_kib = absl::GetFlag(FLAGS_chunk_kib);
+  if (chunk_kib < 1 || chunk_kib > 3072) return Fail("--chunk_kib must be in [1, 3072]");
+  options.call.chunk_bytes = static_cast<size_t>(chunk_kib) * 1024;
+  const std::string encoding = absl::GetFlag(FLAGS_encoding);
+  if (encoding == "edgebreaker") {
+    options.encode.method = ridgeline::DracoMethod::kEdgebreaker;
+  } else if (encoding == "sequential") {
+    options.encode.method = ridgeline::DracoMethod::kSequential;
+  } else {
+    return Fail("--encoding must be edgebreaker or sequential");
+  }
+  options.encode.quantization_bits = absl::GetFlag(FLAGS_quantization_bits);
+  options.scale_b = absl::GetFlag(FLAGS_scale_b);
+
+  absl::StatusOr<ridgeline::MatchReport> report =
+      ridgeline::RunMatchFiles(files[0], files[1], options);
+  if (!report.ok()) {
+    std::fprintf(stderr, "ridgeline: match %s %s: %s\n", files[0].c_str(),
+                 files[1].c_str(), report.status().ToString().c_str());
+    return 1;
+  }
+  ridgeline::ResultJsonOptions json;
+  json.include_timings = absl::GetFlag(FLAGS_timings);
+  const std::string text = ridgeline::MatchReportToJson(*report, json);
+  const std::string out = absl::GetFlag(FLAGS_o);
+  if (out.empty()) {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+  } else {
+    std::ofstream file(out, std::ios::binary);
+    file << text;
+    if (!file.flush()) return Fail(absl::StrCat("cannot write ", out));
+  }
+  const ridgeline::MatchResult& m = report->match;
+  std::fprintf(stderr,
+               "matched %zu of %zu/%zu corners and %zu of %zu/%zu curves; "
+               "unmatched: a %zu corners %zu curves, b %zu corners %zu curves\n",
+               m.corners.size(), report->detection_a.corners.size(),
+               report->detection_b.corners.size(), m.curves.size(),
+               report->detection_a.curves.size(),
+               report->detection_b.curves.size(), m.a.unmatched_corners.size(),
+               m.a.unmatched_curves.size(), m.b.unmatched_corners.size(),
+               m.b.unmatched_curves.size());
+  return 0;
+}
+
 // absl flags want underscores; people type dashes.
 std::vector<char*> NormalizeFlagNames(int argc, char** argv,
                                       std::vector<std::string>* storage) {
@@ -247,6 +333,7 @@ int main(int argc, char** argv) {
   const std::string command = positional[1];
   std::vector<std::string> rest(positional.begin() + 2, positional.end());
   if (command == "detect") return Detect(rest);
+  if (command == "match") return Match(rest);
   if (command == "health") {
     if (!rest.empty()) return Fail("health takes no files");
     return Health();

@@ -3,7 +3,6 @@
 #include "client/json_writer.h"
 
 namespace ridgeline {
-namespace {
 
 void WriteParameters(const DetectOptions& o, JsonWriter* w) {
   w->BeginObject();
@@ -57,8 +56,6 @@ void WriteStats(const DetectStats& s, JsonWriter* w) {
   w->Key("merges"); w->Int(s.merges);
   w->EndObject();
 }
-
-}  // namespace
 
 std::string DetectionResultToJson(const DetectionResult& result,
                                   const ResultJsonOptions& options) {

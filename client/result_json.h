@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "client/json_writer.h"
 #include "core/detection_result.h"
 
 namespace ridgeline {
@@ -18,6 +19,12 @@ struct ResultJsonOptions {
 // was computed in-process or came from a server.
 std::string DetectionResultToJson(const DetectionResult& result,
                                   const ResultJsonOptions& options = {});
+
+// The pieces of that document, for other documents that embed them (the
+// match JSON): `parameters`, `intake` and `stats` objects.
+void WriteParameters(const DetectOptions& options, JsonWriter* w);
+void WriteIntake(const IntakeReport& report, JsonWriter* w);
+void WriteStats(const DetectStats& stats, JsonWriter* w);
 
 }  // namespace ridgeline
 

@@ -5,6 +5,7 @@ add_library(ridgeline_core
   curve_breaking.cc
   curve_growing.cc
   detect.cc
+  detect_and_match.cc
   detect_options.cc
   edge_strength.cc
   falseness.cc

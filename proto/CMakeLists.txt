@@ -4,6 +4,7 @@
 add_library(ridgeline_wire
   draco_codec.cc
   grpc_status.cc
+  match_conversion.cc
   ridgeline/v1/feature_service.proto
   sha256.cc
   wire_conversion.cc

@@ -145,6 +145,12 @@ class BatchCutter {
 
 }  // namespace
 
+v1::CornerKind CornerKindToProto(CornerKind kind) { return KindToProto(kind); }
+
+absl::StatusOr<CornerKind> CornerKindFromProto(v1::CornerKind kind) {
+  return KindFromProto(kind);
+}
+
 DetectOptions OptionsFromProto(const v1::DetectParameters& p) {
   DetectOptions o;
   if (p.has_face_angle_upper_deg()) o.face_angle_upper_deg = p.face_angle_upper_deg();

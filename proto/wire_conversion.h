@@ -20,6 +20,10 @@ DetectOptions OptionsFromProto(const v1::DetectParameters& parameters);
 // Every field set.
 v1::DetectParameters OptionsToProto(const DetectOptions& options);
 
+// Corner kinds on the wire; InvalidArgument for an unknown value.
+v1::CornerKind CornerKindToProto(CornerKind kind);
+absl::StatusOr<CornerKind> CornerKindFromProto(v1::CornerKind kind);
+
 // The response stream for one finished detection: result batches whose
 // estimated encoded size stays below `max_batch_bytes` (a curve longer than
 // that is split into `continued` parts), then the summary. `received_bytes`

@@ -4,6 +4,8 @@ add_library(ridgeline_server_lib
   bearer_auth.cc
   detect_job.cc
   feature_service.cc
+  match_job.cc
+  match_reactor.cc
   request_log.cc
   ridgeline_server.cc
   worker_pool.cc

@@ -10,20 +10,17 @@
 
 namespace ridgeline {
 
-absl::StatusOr<DetectionResult> RunDetectJob(const DetectJob& job,
-                                             const MeshLimits& limits,
-                                             const RunControl& control) {
-  if (control.stop != nullptr) RIDGELINE_RETURN_IF_ERROR(control.stop->Check());
-  RIDGELINE_RETURN_IF_ERROR(ValidateDetectOptions(job.options));
-  if (!job.sha256.empty() && Sha256Digest(job.encoded) != job.sha256) {
+absl::StatusOr<MeshArrays> DecodeUploadedMesh(const std::string& encoded,
+                                              const std::string& sha256,
+                                              const MeshLimits& limits,
+                                              double* decode_seconds) {
+  if (!sha256.empty() && Sha256Digest(encoded) != sha256) {
     return absl::InvalidArgumentError(
         "the mesh bytes do not match the header's sha256");
   }
-  if (control.progress) control.progress("decode", 0.0);
   const absl::Time decode_start = absl::Now();
-  RIDGELINE_ASSIGN_OR_RETURN(MeshArrays mesh, DecodeDracoMesh(job.encoded));
-  const double decode_seconds =
-      absl::ToDoubleSeconds(absl::Now() - decode_start);
+  RIDGELINE_ASSIGN_OR_RETURN(MeshArrays mesh, DecodeDracoMesh(encoded));
+  *decode_seconds = absl::ToDoubleSeconds(absl::Now() - decode_start);
   if (static_cast<int64_t>(mesh.positions.size()) > limits.max_vertices) {
     return absl::ResourceExhaustedError(absl::StrCat(
         "the mesh has ", mesh.positions.size(),
@@ -36,6 +33,19 @@ absl::StatusOr<DetectionResult> RunDetectJob(const DetectJob& job,
         " faces; this server accepts at most ", limits.max_faces,
         " (--max_faces)"));
   }
+  return mesh;
+}
+
+absl::StatusOr<DetectionResult> RunDetectJob(const DetectJob& job,
+                                             const MeshLimits& limits,
+                                             const RunControl& control) {
+  if (control.stop != nullptr) RIDGELINE_RETURN_IF_ERROR(control.stop->Check());
+  RIDGELINE_RETURN_IF_ERROR(ValidateDetectOptions(job.options));
+  if (control.progress) control.progress("decode", 0.0);
+  double decode_seconds = 0;
+  RIDGELINE_ASSIGN_OR_RETURN(
+      MeshArrays mesh,
+      DecodeUploadedMesh(job.encoded, job.sha256, limits, &decode_seconds));
   RIDGELINE_ASSIGN_OR_RETURN(DetectionResult result,
                              DetectFeatures(mesh, job.options, control));
   result.timings.insert(result.timings.begin(),

@@ -8,6 +8,7 @@
 #include "core/detect.h"
 #include "core/detect_options.h"
 #include "core/detection_result.h"
+#include "core/mesh_arrays.h"
 
 namespace ridgeline {
 
@@ -23,6 +24,16 @@ struct MeshLimits {
   int64_t max_vertices = 0;
   int64_t max_faces = 0;
 };
+
+// Checks `encoded` against `sha256` (if set), decodes and validates the
+// Draco mesh and applies the size caps: what every uploaded mesh goes
+// through. Sets `decode_seconds`. Errors: InvalidArgument (digest mismatch,
+// a malformed buffer or mesh), ResourceExhausted (over a cap, naming it and
+// its flag).
+absl::StatusOr<MeshArrays> DecodeUploadedMesh(const std::string& encoded,
+                                              const std::string& sha256,
+                                              const MeshLimits& limits,
+                                              double* decode_seconds);
 
 // The worker's whole task: checks the digest, decodes and validates the
 // mesh, applies the size caps, then runs the core's DetectFeatures. The

@@ -27,6 +27,8 @@
 #include "server/admission_gate.h"
 #include "server/bearer_auth.h"
 #include "server/detect_job.h"
+#include "server/live_call.h"
+#include "server/match_reactor.h"
 #include "server/request_log.h"
 #include "server/worker_pool.h"
 
@@ -60,11 +62,11 @@ class ServiceCore {
     watchdog_.join();
   }
 
-  void Register(DetectReactor* r) {
+  void Register(LiveCall* r) {
     std::lock_guard<std::mutex> lock(live_mu_);
     live_.insert(r);
   }
-  void Unregister(DetectReactor* r) {
+  void Unregister(LiveCall* r) {
     std::lock_guard<std::mutex> lock(live_mu_);
     live_.erase(r);
   }
@@ -83,12 +85,25 @@ class ServiceCore {
   AdmissionGate gate;
   std::atomic<bool> draining{false};
 
+  // What a Match call's reactor needs of the service.
+  CallServices Services() {
+    CallServices s;
+    s.options = &options;
+    s.pool = &pool;
+    s.gate = &gate;
+    s.draining = &draining;
+    s.new_request_id = [this] { return NewRequestId(); };
+    s.register_call = [this](LiveCall* c) { Register(c); };
+    s.unregister_call = [this](LiveCall* c) { Unregister(c); };
+    return s;
+  }
+
  private:
   void WatchDeadlines();
 
   std::atomic<uint64_t> next_id_{1};
   std::mutex live_mu_;
-  std::set<DetectReactor*> live_;
+  std::set<LiveCall*> live_;
   std::thread watchdog_;
   std::mutex watch_mu_;
   std::condition_variable watch_cv_;
@@ -116,7 +131,8 @@ bool IsPrintableAscii(absl::string_view s) {
 }  // namespace
 
 class DetectReactor final
-    : public grpc::ServerBidiReactor<v1::DetectRequest, v1::DetectResponse> {
+    : public grpc::ServerBidiReactor<v1::DetectRequest, v1::DetectResponse>,
+      public LiveCall {
  public:
   DetectReactor(grpc::CallbackServerContext* context, ServiceCore* core)
       : context_(context),
@@ -236,14 +252,14 @@ class DetectReactor final
   }
 
   // For ServiceCore's snapshots: keeps `this` alive while it is used.
-  void Ref() { refs_.fetch_add(1); }
-  void Unref() {
+  void Ref() override { refs_.fetch_add(1); }
+  void Unref() override {
     if (refs_.fetch_sub(1) == 1) delete this;
   }
 
   // Ends an upload that outlived its deadline (a detection's own stop token
   // watches the deadline while it runs).
-  void CheckDeadline(absl::Time now) {
+  void CheckDeadline(absl::Time now) override {
     if (now < stop_.deadline()) return;
     bool receiving;
     {
@@ -259,7 +275,7 @@ class DetectReactor final
   }
 
   // Draining past its grace period.
-  void Stop() {
+  void Stop() override {
     stop_.RequestStop();
     bool receiving;
     {
@@ -464,15 +480,15 @@ class DetectReactor final
 
 template <typename F>
 void ServiceCore::ForEachLive(F f) {
-  std::vector<DetectReactor*> snapshot;
+  std::vector<LiveCall*> snapshot;
   {
     std::lock_guard<std::mutex> lock(live_mu_);
-    for (DetectReactor* r : live_) {
+    for (LiveCall* r : live_) {
       r->Ref();
       snapshot.push_back(r);
     }
   }
-  for (DetectReactor* r : snapshot) {
+  for (LiveCall* r : snapshot) {
     f(r);
     r->Unref();
   }
@@ -484,7 +500,7 @@ void ServiceCore::WatchDeadlines() {
                              [this] { return stop_watch_; })) {
     lock.unlock();
     const absl::Time now = absl::Now();
-    ForEachLive([now](DetectReactor* r) { r->CheckDeadline(now); });
+    ForEachLive([now](LiveCall* r) { r->CheckDeadline(now); });
     lock.lock();
   }
 }
@@ -499,12 +515,17 @@ FeatureService::Detect(grpc::CallbackServerContext* context) {
   return new DetectReactor(context, core_.get());
 }
 
+grpc::ServerBidiReactor<v1::MatchRequest, v1::MatchResponse>*
+FeatureService::Match(grpc::CallbackServerContext* context) {
+  return NewMatchReactor(context, core_->Services());
+}
+
 void FeatureService::BeginDrain() { core_->draining.store(true); }
 
 int FeatureService::InFlight() const { return core_->gate.in_flight(); }
 
 void FeatureService::StopAll() {
-  core_->ForEachLive([](DetectReactor* r) { r->Stop(); });
+  core_->ForEachLive([](LiveCall* r) { r->Stop(); });
 }
 
 }  // namespace ridgeline

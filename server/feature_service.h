@@ -26,6 +26,9 @@ class FeatureService final : public v1::FeatureService::CallbackService {
 
   grpc::ServerBidiReactor<v1::DetectRequest, v1::DetectResponse>* Detect(
       grpc::CallbackServerContext* context) override;
+  // Two uploads, both detections and their matching (server/match_reactor.h).
+  grpc::ServerBidiReactor<v1::MatchRequest, v1::MatchResponse>* Match(
+      grpc::CallbackServerContext* context) override;
 
   // From now on new calls get UNAVAILABLE; running ones go on.
   void BeginDrain();

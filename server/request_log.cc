@@ -32,7 +32,7 @@ std::string FormatRequestLog(const RequestLogEntry& e) {
   std::string line = absl::StrCat(
       "ts=", absl::FormatTime("%Y-%m-%dT%H:%M:%E3SZ", e.finished,
                               absl::UTCTimeZone()),
-      " event=detect request_id=", Quoted(e.request_id),
+      " event=", e.event, " request_id=", Quoted(e.request_id),
       " peer=", Quoted(e.peer), " bytes=", e.received_bytes);
   if (e.vertices >= 0) absl::StrAppend(&line, " vertices=", e.vertices);
   if (e.faces >= 0) absl::StrAppend(&line, " faces=", e.faces);

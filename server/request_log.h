@@ -11,6 +11,7 @@ namespace ridgeline {
 // What the server says about one finished request.
 struct RequestLogEntry {
   absl::Time finished;
+  std::string event = "detect";  // The rpc: "detect" or "match".
   std::string request_id;
   std::string peer;
   int64_t received_bytes = 0;

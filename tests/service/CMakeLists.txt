@@ -69,3 +69,9 @@ if(RIDGELINE_GRPC_PYTHON_PLUGIN AND EXISTS ${RIDGELINE_SYSTEM_PYTHON})
             $<TARGET_FILE:ridgeline-server> ${py_out})
   set_tests_properties(python_client_test PROPERTIES TIMEOUT 60)
 endif()
+
+ridgeline_add_test(match_conversion_test SOURCES match_conversion_test.cc
+  LIBS ridgeline_wire ridgeline_test_fixtures)
+ridgeline_add_test(match_service_test SOURCES match_service_test.cc
+  LIBS ridgeline_client_lib ridgeline_server_process ridgeline_test_fixtures)
+add_dependencies(match_service_test ridgeline-server ridgeline)
