@@ -7,6 +7,7 @@ add_library(ridgeline_core
   detect.cc
   detect_and_match.cc
   detect_options.cc
+  edge_contrast.cc
   edge_strength.cc
   falseness.cc
   feature_matching.cc
@@ -14,7 +15,6 @@ add_library(ridgeline_core
   measures.cc
   mesh_file_reader.cc
   mesh_intake.cc
-  smooth_turning.cc
   topology_to_input.cc
   url_thresholds.cc
   vertex_strength.cc

@@ -294,7 +294,8 @@ class Side {
     }
     const FeatureTopology topology = BuildFeatureTopology(
         intake_->mesh, edges, measures_.angle_defect, *defect_strength_,
-        thresholds_.angle_defect, thresholds_.edge_angle, {}, false_corner_);
+        thresholds_.angle_defect, thresholds_.edge_angle, {},
+        thresholds_.adaptive_rules, false_corner_);
     TopologyToInput(*intake_, topology, corners_, curves_);
   }
 

@@ -53,6 +53,11 @@ class DisjointSets {
       parent_[a] = b;
     }
   }
+  // Element -> its root, for every element; the sets are consumed.
+  std::vector<uint32_t> Flatten() && {
+    for (uint32_t x = 0; x < parent_.size(); ++x) parent_[x] = Find(x);
+    return std::move(parent_);
+  }
 
  private:
   std::vector<uint32_t> parent_;
@@ -95,8 +100,9 @@ absl::Status ValidateArrays(const MeshArrays& arrays) {
   const size_t nv = arrays.positions.size();
   const size_t nf = arrays.triangles.size();
   if (nf == 0) return absl::InvalidArgumentError("mesh has no faces");
-  // Corner ids 3f+k and vertex ids must fit in uint32 with kNone spare.
-  if (nv >= kNone || nf >= kNone / 3) {
+  // Vertex ids must fit in uint32 with kNone spare, corner ids 3f+k in 31
+  // bits (the fan numbering tags one bit).
+  if (nv >= kNone || nf >= (uint32_t{1} << 31) / 3) {
     return absl::InvalidArgumentError(
         absl::StrCat("mesh too large: ", nv, " vertices, ", nf, " faces"));
   }
@@ -346,6 +352,114 @@ void AssignNormalSources(IntakeMesh& out) {
   }
 }
 
+// Builds the half-edge connectivity straight from intake's own adjacency,
+// with no search: every joined corner pair becomes one edge, every other
+// corner an edge with a boundary twin. Valid only without non-manifold
+// edges: then no two unjoined corners span the same pair of mesh vertices
+// (distinct input edges have distinct vertex pairs, and an orientation cut
+// always separates its endpoints' fans), and every mesh vertex has at most
+// one outgoing boundary halfedge (one fan). add_face instead searches each
+// vertex's fan for every face: 1M triangles take 165 instead of 265 ms of
+// CPU here with GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (huge pages: without
+// them page faults dominate, 650 instead of 750 ms).
+//
+// Consumes `partner`: once corner p has made the edge it shares with a
+// later corner c, partner[p] holds that halfedge's index for c to find (no
+// extra per-corner array: on this kind of machine each fresh page of
+// memory costs more than the work done in it).
+absl::Status ConnectDirectly(const std::vector<uint32_t>& faces,
+                             const std::vector<uint32_t>& corner_vertex,
+                             std::vector<uint32_t>& partner,
+                             const Orientation& orientation,
+                             const StopToken* stop, TriMesh& mesh) {
+  using OpenMesh::HalfedgeHandle;
+  using OpenMesh::VertexHandle;
+  for (size_t i = 0; i < faces.size(); ++i) {
+    RIDGELINE_RETURN_IF_ERROR(Poll(stop, i));
+    const uint32_t f = faces[i];
+    const bool flip = orientation.flip[f];
+    const OpenMesh::FaceHandle fh = mesh.new_face();
+    std::array<HalfedgeHandle, 3> h;
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t c = 3 * f + k;
+      // Corner c is the edge from vertex k to k+1, reversed on a flipped face.
+      VertexHandle from(static_cast<int>(corner_vertex[c]));
+      VertexHandle to(static_cast<int>(corner_vertex[3 * f + (k + 1) % 3]));
+      if (flip) std::swap(from, to);
+      const uint32_t p = partner[c];
+      const bool joined = p != kNone && !orientation.cut[c];
+      if (joined && p < c) {
+        h[k] = mesh.opposite_halfedge_handle(
+            HalfedgeHandle(static_cast<int>(partner[p])));
+      } else {
+        h[k] = mesh.new_edge(from, to);
+        if (joined) partner[c] = static_cast<uint32_t>(h[k].idx());
+      }
+      mesh.set_face_handle(h[k], fh);
+      mesh.set_halfedge_handle(from, h[k]);
+    }
+    if (flip) {
+      mesh.set_next_halfedge_handle(h[2], h[1]);
+      mesh.set_next_halfedge_handle(h[1], h[0]);
+      mesh.set_next_halfedge_handle(h[0], h[2]);
+    } else {
+      mesh.set_next_halfedge_handle(h[0], h[1]);
+      mesh.set_next_halfedge_handle(h[1], h[2]);
+      mesh.set_next_halfedge_handle(h[2], h[0]);
+    }
+    mesh.set_halfedge_handle(fh, h[0]);
+  }
+  // Boundary loops: a boundary halfedge continues with the one boundary
+  // halfedge leaving its end vertex, which is also that vertex's halfedge
+  // (OpenMesh's convention for boundary vertices).
+  std::vector<HalfedgeHandle> boundary_out(mesh.n_vertices());
+  const int halfedges = static_cast<int>(mesh.n_halfedges());
+  for (int i = 0; i < halfedges; ++i) {
+    const HalfedgeHandle h(i);
+    if (mesh.face_handle(h).is_valid()) continue;
+    const VertexHandle from = mesh.to_vertex_handle(mesh.opposite_halfedge_handle(h));
+    boundary_out[from.idx()] = h;
+    mesh.set_halfedge_handle(from, h);
+  }
+  for (int i = 0; i < halfedges; ++i) {
+    const HalfedgeHandle h(i);
+    if (mesh.face_handle(h).is_valid()) continue;
+    mesh.set_next_halfedge_handle(h, boundary_out[mesh.to_vertex_handle(h).idx()]);
+  }
+  return absl::OkStatus();
+}
+
+// The general path, for meshes with non-manifold edges: OpenMesh's add_face
+// (which also joins two faces left on a split non-manifold edge where they
+// share both its mesh vertices). A face it refuses (not expected, see the
+// header) is added on fresh vertex copies rather than lost.
+absl::Status AddFaces(const std::vector<uint32_t>& corner_vertex,
+                      const Orientation& orientation, const StopToken* stop,
+                      IntakeMesh& out) {
+  TriMesh& mesh = out.mesh;
+  for (size_t i = 0; i < out.input_face.size(); ++i) {
+    RIDGELINE_RETURN_IF_ERROR(Poll(stop, i));
+    const uint32_t f = out.input_face[i];
+    std::array<OpenMesh::VertexHandle, 3> vh;
+    for (int k = 0; k < 3; ++k) {
+      vh[k] = OpenMesh::VertexHandle(static_cast<int>(corner_vertex[3 * f + k]));
+    }
+    if (orientation.flip[f]) std::swap(vh[1], vh[2]);
+    OpenMesh::FaceHandle fh = mesh.add_face(vh[0], vh[1], vh[2]);
+    if (!fh.is_valid()) {
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t iv = out.input_vertex[static_cast<size_t>(vh[k].idx())];
+        vh[k] = mesh.add_vertex(mesh.point(vh[k]));
+        out.input_vertex.push_back(iv);
+      }
+      mesh.add_face(vh[0], vh[1], vh[2]);
+      ++out.report.detached_faces;
+      out.report.split_vertex_copies += 3;
+    }
+  }
+  return absl::OkStatus();
+}
+
 // The whole construction, into `out` (OpenMesh meshes cannot be moved, only
 // copied, so the result is built where it will be returned).
 absl::Status BuildInto(const MeshArrays& arrays, const StopToken* stop,
@@ -396,66 +510,86 @@ absl::Status BuildInto(const MeshArrays& arrays, const StopToken* stop,
     join_across(c, p);
   }
 
-  // Vertex -> live corners, in corner order, so mesh vertices come out in
-  // input vertex order with each vertex's copies in order of first face.
-  std::vector<uint32_t> counts(nv, 0);
-  for (size_t f = 0; f < nf; ++f) {
-    if (!live[f]) continue;
-    for (uint32_t v : arrays.triangles[f]) ++counts[v];
-  }
   // A vertex only in unrepresented faces is still referenced by the input.
   std::vector<uint8_t> referenced(nv, 0);
   for (const auto& t : arrays.triangles) {
     for (uint32_t v : t) referenced[v] = 1;
   }
   for (size_t v = 0; v < nv; ++v) report.unreferenced_vertices += !referenced[v];
-  std::vector<uint32_t> offsets = PrefixOffsets(counts);
-  std::vector<uint32_t> vertex_corners(offsets.back());
+
+  // One mesh vertex per fan, numbered in input vertex order and, within a
+  // vertex, in order of the fans' first faces. The union-find's own array
+  // becomes corner -> mesh vertex in place (no per-corner tables: fresh
+  // memory is what costs most here). While numbering, a fan's root slot
+  // holds its number tagged with kNumbered.
+  std::vector<uint32_t> corner_vertex = std::move(fans).Flatten();
+  std::vector<uint32_t> fans_of(nv, 0);
   {
-    std::vector<uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    std::vector<bool> counted(3 * nf, false);
     for (size_t f = 0; f < nf; ++f) {
       if (!live[f]) continue;
       for (int k = 0; k < 3; ++k) {
-        vertex_corners[fill[arrays.triangles[f][k]]++] =
-            static_cast<uint32_t>(3 * f + k);
+        const uint32_t root = corner_vertex[3 * f + k];
+        if (counted[root]) continue;
+        counted[root] = true;
+        ++fans_of[arrays.triangles[f][k]];
       }
     }
   }
-  std::vector<uint32_t> root_vertex(3 * nf, kNone);
-  std::vector<uint32_t> corner_vertex(3 * nf, kNone);
-  out.input_vertex.reserve(nv);
+  const std::vector<uint32_t> first_copy = PrefixOffsets(fans_of);
   for (size_t v = 0; v < nv; ++v) {
-    RIDGELINE_RETURN_IF_ERROR(Poll(stop, v));
-    int copies = 0;
-    for (uint32_t i = offsets[v]; i < offsets[v + 1]; ++i) {
-      const uint32_t c = vertex_corners[i];
-      const uint32_t r = fans.Find(c);
-      if (root_vertex[r] == kNone) {
-        root_vertex[r] = static_cast<uint32_t>(out.input_vertex.size());
-        out.input_vertex.push_back(static_cast<uint32_t>(v));
-        ++copies;
+    if (fans_of[v] > 1) report.split_vertex_copies += fans_of[v] - 1;
+    if (!any_cut && fans_of[v] > 1) ++report.non_manifold_vertices;
+  }
+  out.input_vertex.assign(first_copy.back(), 0);
+  constexpr uint32_t kNumbered = uint32_t{1} << 31;
+  std::vector<uint32_t>& numbered = fans_of;  // Now: copies numbered so far.
+  std::fill(numbered.begin(), numbered.end(), 0);
+  for (size_t f = 0; f < nf; ++f) {
+    RIDGELINE_RETURN_IF_ERROR(Poll(stop, f));
+    if (!live[f]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t c = static_cast<uint32_t>(3 * f + k);
+      const uint32_t root = corner_vertex[c];
+      if (root & kNumbered) continue;  // c is a root numbered earlier.
+      uint32_t id = corner_vertex[root];
+      if (id & kNumbered) {
+        id &= ~kNumbered;
+      } else {
+        const uint32_t v = arrays.triangles[f][k];
+        id = first_copy[v] + numbered[v]++;
+        out.input_vertex[id] = v;
+        corner_vertex[root] = id | kNumbered;
       }
-      corner_vertex[c] = root_vertex[r];
+      if (root != c) corner_vertex[c] = id;
     }
-    if (copies > 1) report.split_vertex_copies += copies - 1;
+  }
+  for (size_t f = 0; f < nf; ++f) {
+    if (!live[f]) continue;
+    for (int k = 0; k < 3; ++k) corner_vertex[3 * f + k] &= ~kNumbered;
   }
 
-  // Non-manifold vertices are judged on the input's own adjacency, so the
-  // orientation cuts are joined back for this count only.
+  // Non-manifold vertices are judged on the input's own adjacency: join the
+  // copies that only an orientation cut separated, then count the vertices
+  // still in several pieces.
   if (any_cut) {
+    DisjointSets copies(out.input_vertex.size());
     for (uint32_t c = 0; c < 3 * nf; ++c) {
       const uint32_t p = edges.partner[c];
-      if (p != kNone && p > c && orientation.cut[c]) join_across(c, p);
+      if (p == kNone || p < c || !orientation.cut[c]) continue;
+      const uint32_t f = c / 3, g = p / 3;
+      const auto& tg = arrays.triangles[g];
+      for (uint32_t corner : {c, 3 * f + (c % 3 + 1) % 3}) {
+        const uint32_t v = arrays.triangles[f][corner % 3];
+        copies.Union(corner_vertex[corner], corner_vertex[3 * g + CornerOf(tg, v)]);
+      }
     }
-  }
-  for (size_t v = 0; v < nv; ++v) {
-    const uint32_t begin = offsets[v], end = offsets[v + 1];
-    if (end - begin < 2) continue;
-    const uint32_t r0 = fans.Find(vertex_corners[begin]);
-    for (uint32_t i = begin + 1; i < end; ++i) {
-      if (fans.Find(vertex_corners[i]) != r0) {
-        ++report.non_manifold_vertices;
-        break;
+    for (size_t v = 0; v < nv; ++v) {
+      for (uint32_t id = first_copy[v] + 1; id < first_copy[v + 1]; ++id) {
+        if (copies.Find(id) != copies.Find(first_copy[v])) {
+          ++report.non_manifold_vertices;
+          break;
+        }
       }
     }
   }
@@ -484,30 +618,18 @@ absl::Status BuildInto(const MeshArrays& arrays, const StopToken* stop,
   for (size_t f = 0; f < nf; ++f) {
     RIDGELINE_RETURN_IF_ERROR(Poll(stop, f));
     if (!live[f]) continue;
-    const auto& t = arrays.triangles[f];
-    std::array<OpenMesh::VertexHandle, 3> vh;
-    for (int k = 0; k < 3; ++k) {
-      vh[k] = OpenMesh::VertexHandle(static_cast<int>(corner_vertex[3 * f + k]));
-    }
-    if (orientation.flip[f]) std::swap(vh[1], vh[2]);
-    OpenMesh::FaceHandle fh = mesh.add_face(vh[0], vh[1], vh[2]);
-    if (!fh.is_valid()) {
-      // Not expected (see the header); a face must still not be lost.
-      for (int k = 0; k < 3; ++k) {
-        const uint32_t iv = out.input_vertex[static_cast<size_t>(vh[k].idx())];
-        vh[k] = mesh.add_vertex(mesh.point(vh[k]));
-        out.input_vertex.push_back(iv);
-      }
-      fh = mesh.add_face(vh[0], vh[1], vh[2]);
-      ++report.detached_faces;
-      report.split_vertex_copies += 3;
-    }
     out.input_face.push_back(static_cast<uint32_t>(f));
-    const bool zero_area = IsZeroArea(arrays, t);
+    const bool zero_area = IsZeroArea(arrays, arrays.triangles[f]);
     out.zero_area_face.push_back(zero_area);
     if (zero_area && report.zero_area_faces++ == 0) {
       report.first_zero_area_face = static_cast<int64_t>(f);
     }
+  }
+  if (edges.non_manifold_edges == 0) {
+    RIDGELINE_RETURN_IF_ERROR(ConnectDirectly(
+        out.input_face, corner_vertex, edges.partner, orientation, stop, mesh));
+  } else {
+    RIDGELINE_RETURN_IF_ERROR(AddFaces(corner_vertex, orientation, stop, out));
   }
 
   out.non_manifold_edge.assign(mesh.n_edges(), false);
