@@ -298,6 +298,56 @@ TEST(FeatureMatchingTest, TwoTessellationsMatchCompletely) {
   ExpectPerfectMatch(FlipDiagonals(Cube(9)), Cube(4));
 }
 
+// The paper's height field at two resolutions (40 and 80: at 20 the
+// detector misses the crease): its crease fades out at an
+// open end whose place depends on the mesh. Everything matches but the open
+// ends (kept: the crease still ends there), and the crease's
+// correspondence runs monotonically along its partner, the part beyond the
+// partner's end clamped to that end.
+TEST(FeatureMatchingTest, OpenEndedCreaseMatchesWithClampedCorrespondence) {
+  const Fixture fa = HeightField(40), fb = HeightField(80);
+  const DetectionResult da = Detect(fa), db = Detect(fb);
+  auto r = MatchFeatures(fa.mesh, da, fb.mesh, db, MatchOptions{});
+  ASSERT_TRUE(r.ok()) << r.status();
+  const MatchResult& m = *r;
+  EXPECT_THAT(m.a.unmatched_curves, ::testing::IsEmpty());
+  EXPECT_THAT(m.b.unmatched_curves, ::testing::IsEmpty());
+  EXPECT_EQ(m.curves.size(), da.curves.size());
+  EXPECT_EQ(m.curves.size(), db.curves.size());
+  for (const MatchSide* side : {&m.a, &m.b}) {
+    EXPECT_LE(side->unmatched_corners.size(), 1u);
+    for (const UnmatchedCorner& c : side->unmatched_corners) {
+      EXPECT_EQ(c.kind, CornerKind::kOpenEnd);
+      EXPECT_FALSE(c.removed);
+    }
+  }
+  // The crease is the curve with an open end.
+  int creases = 0;
+  for (const MatchedCurve& c : m.curves) {
+    const FeatureCurve& ca = m.a.curves[c.curve_a];
+    bool open_end = false;
+    for (auto corner : {ca.front_corner, ca.back_corner}) {
+      open_end |= corner && m.a.corners[*corner].kind == CornerKind::kOpenEnd;
+    }
+    if (!open_end) continue;
+    ++creases;
+    // Arc-length position of each image along b's chain: never decreasing
+    // (or never increasing when b runs the other way).
+    const FeatureCurve& cb = m.b.curves[c.curve_b];
+    std::map<uint32_t, size_t> at;
+    for (size_t i = 0; i < cb.vertices.size(); ++i) at[cb.vertices[i]] = i;
+    std::vector<double> pos;
+    for (const CurvePoint& p : c.a_on_b) {
+      ASSERT_TRUE(at.count(p.edge_from) && at.count(p.edge_to));
+      pos.push_back(at[p.edge_from] +
+                    p.t * (static_cast<double>(at[p.edge_to]) - at[p.edge_from]));
+    }
+    if (c.reversed) std::reverse(pos.begin(), pos.end());
+    EXPECT_TRUE(std::is_sorted(pos.begin(), pos.end()));
+  }
+  EXPECT_EQ(creases, 1);
+}
+
 TEST(FeatureMatchingTest, FlippingChangesTheTessellation) {
   const Fixture f = BoxWithCylinder(32);
   const Fixture g = FlipDiagonals(f);
