@@ -7,6 +7,7 @@
 #include <tuple>
 #include <utility>
 
+#include "absl/functional/function_ref.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
@@ -154,8 +155,12 @@ void Correspond(Polyline a, bool a_closed, Polyline b, bool b_closed,
   const size_t na = a_closed ? a.ids.size() - 1 : a.ids.size();
   const size_t nb = b_closed ? b.ids.size() - 1 : b.ids.size();
   if (a.points.size() < 2 || b.points.size() < 2) return;
-
-  if (a_closed && b_closed) {
+  // A link from a corner back to itself (a loop with one turn) has no two
+  // ends to match: it is parameterized as a loop.
+  auto loop_like = [](const Polyline& l, bool closed) {
+    return closed || (l.ids.size() > 2 && l.ids.front() == l.ids.back());
+  };
+  if (loop_like(a, a_closed) && loop_like(b, b_closed)) {
     const double la = a.length(), lb = b.length();
     const double start = Project(b, a.points[0]).first;
     // Direction: where a quarter of the way along a lands on b.
@@ -439,6 +444,7 @@ class CurveIndex {
         boxes.push_back(Box3::Segment(side.arrays().positions[u],
                                       side.arrays().positions[v]));
       });
+      lengths_.push_back(MakePolyline(curve, side.arrays()).length());
     }
     tree_ = std::make_unique<BoxTree>(std::move(boxes));
   }
@@ -449,16 +455,24 @@ class CurveIndex {
     double distance = kInf;  // Euclidean.
     double edge_length = 0;  // Of the segment holding `point`.
   };
-  std::optional<Nearest> Find(const Vec& p) const {
-    const auto& pos = side_.arrays().positions;
-    auto dist = [&](int s) {
-      const Segment& g = segments_[s];
-      const double t = ClosestParameter(p, pos[g.u], pos[g.v]);
-      return Norm(Sub(p, Lerp(pos[g.u], pos[g.v], t)));
-    };
-    const auto hit = tree_->Nearest(p, dist);
+  // The nearest curve to p. Exact ties (curves that overlap, as the copies
+  // of a split non-manifold edge do) go to a curve `taken` says is free,
+  // then to the one whose length is closest to `length`, then to the
+  // smaller index.
+  std::optional<Nearest> Find(const Vec& p, double length,
+                              absl::FunctionRef<bool(int curve)> taken) const {
+    const auto hit = tree_->Nearest(p, [&](int s) { return Distance(p, s); });
     if (!hit) return std::nullopt;
-    const Segment& g = segments_[hit->item];
+    int best = hit->item;
+    auto rank = [&](int s) {
+      const int c = segments_[s].curve;
+      return std::make_tuple(taken(c), std::fabs(lengths_[c] - length), c);
+    };
+    tree_->ForEachOverlapping(Box3::Around(p, hit->distance), [&](int s) {
+      if (Distance(p, s) <= hit->distance && rank(s) < rank(best)) best = s;
+    });
+    const auto& pos = side_.arrays().positions;
+    const Segment& g = segments_[best];
     Nearest n;
     n.curve = g.curve;
     n.point = Lerp(pos[g.u], pos[g.v], ClosestParameter(p, pos[g.u], pos[g.v]));
@@ -472,8 +486,16 @@ class CurveIndex {
     int curve;
     uint32_t u, v;
   };
+  double Distance(const Vec& p, int s) const {
+    const auto& pos = side_.arrays().positions;
+    const Segment& g = segments_[s];
+    const double t = ClosestParameter(p, pos[g.u], pos[g.v]);
+    return Norm(Sub(p, Lerp(pos[g.u], pos[g.v], t)));
+  }
+
   const Side& side_;
   std::vector<Segment> segments_;
+  std::vector<double> lengths_;  // By curve.
   std::unique_ptr<BoxTree> tree_;
 };
 
@@ -682,7 +704,8 @@ absl::StatusOr<MatchResult> MatchFeatures(const MeshArrays& mesh_a,
       verdict.curve = gamma;
       verdict.curve.front_corner.reset();
       verdict.curve.back_corner.reset();
-      const auto tau = index[o].Find(e.probe.point);
+      const auto tau = index[o].Find(e.probe.point, e.probe.length,
+                                     [&](int c) { return partner[o][c] >= 0; });
       bool is_false = true;
       if (!tau) {
         verdict.reason = UnmatchedReason::kNoCurveWithinTolerance;
@@ -695,7 +718,8 @@ absl::StatusOr<MatchResult> MatchFeatures(const MeshArrays& mesh_a,
           verdict.reason = UnmatchedReason::kNoCurveWithinTolerance;
         } else {
           // Mutual: gamma is its own mesh's curve nearest to q (ties pass).
-          const auto own = index[s].Find(tau->point);
+          const auto own = index[s].Find(tau->point, e.probe.length,
+                                         [](int) { return false; });
           const Polyline line =
               MakePolyline(gamma, sides[s]->arrays());
           const double own_d = Project(line, tau->point).second;

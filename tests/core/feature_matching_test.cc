@@ -521,6 +521,39 @@ TEST(FeatureMatchingTest, ErrorsAndStop) {
             absl::StatusCode::kDeadlineExceeded);
 }
 
+// Invariant on real meshes: a mesh matched with itself pairs every feature
+// with itself, at distance 0, including overlapping curves (crank.off's
+// split non-manifold edges put one edge in two curves).
+TEST(FeatureMatchingTest, EveryRealMeshMatchesItselfCompletely) {
+  const std::string data = RIDGELINE_TEST_DATA_DIR;
+  for (const char* name :
+       {"fandisk.off", "crank.off", "block.off", "casting.off",
+        "rocker-arm.off", "abc_00007974_5.obj", "plane_holes.obj",
+        "1002_tray_bottom.stl", "featuretype.stl"}) {
+    SCOPED_TRACE(name);
+    auto mesh = ReadMeshFile(data + "/" + name);
+    ASSERT_TRUE(mesh.ok()) << mesh.status();
+    auto d = DetectFeatures(*mesh, DetectOptions{});
+    ASSERT_TRUE(d.ok()) << d.status();
+    auto r = MatchFeatures(*mesh, *d, *mesh, *d, MatchOptions{});
+    ASSERT_TRUE(r.ok()) << r.status();
+    EXPECT_THAT(r->a.unmatched_corners, ::testing::IsEmpty());
+    EXPECT_THAT(r->a.unmatched_curves, ::testing::IsEmpty());
+    EXPECT_THAT(r->b.unmatched_curves, ::testing::IsEmpty());
+    EXPECT_EQ(r->corners.size(), d->corners.size());
+    ASSERT_EQ(r->curves.size(), d->curves.size());
+    for (const MatchedCorner& c : r->corners) {
+      EXPECT_EQ(c.vertex_a, c.vertex_b);
+      EXPECT_EQ(c.distance, 0);
+    }
+    for (const MatchedCurve& c : r->curves) {
+      EXPECT_EQ(r->a.curves[c.curve_a].vertices, r->b.curves[c.curve_b].vertices);
+      EXPECT_EQ(c.distance, 0);
+      for (const CurvePoint& p : c.a_on_b) EXPECT_LT(p.distance, 1e-9 * c.length_a);
+    }
+  }
+}
+
 // The ABC model 00000006 as NH-Rep's OBJ and as Onshape's STL export (in
 // metres, another tessellation): scale the STL by 1000 and match.
 TEST(FeatureMatchingTest, AbcModelAgainstItsOnshapeExport) {
