@@ -16,6 +16,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/analytic_fixtures.h"
+#include "tests/fixtures/fixture_transforms.h"
 
 namespace ridgeline {
 namespace {
@@ -219,7 +220,10 @@ double LongestTruthEdge(const Fixture& f) {
 
 // Every true feature of both fixtures matched, nothing false matched, and
 // every correspondence within the coarser mesh's edge length.
-void ExpectPerfectMatch(const Fixture& fa, const Fixture& fb) {
+// `corner_distance`: how far matched true corners may be apart (0 unless a
+// fixture is noisy).
+void ExpectPerfectMatch(const Fixture& fa, const Fixture& fb,
+                        double corner_distance = 1e-9) {
   SCOPED_TRACE(fa.name + " vs " + fb.name);
   const DetectionResult da = Detect(fa), db = Detect(fb);
   // The matcher cannot be better than the detector: check that first.
@@ -245,9 +249,9 @@ void ExpectPerfectMatch(const Fixture& fa, const Fixture& fb) {
     const bool tb = fb.truth.corners.count(c.vertex_b) > 0;
     EXPECT_EQ(ta, tb) << c.vertex_a << " ~ " << c.vertex_b;
     true_corners += ta;
-    EXPECT_LT(Distance(fa.mesh.positions[c.vertex_a],
+    EXPECT_LE(Distance(fa.mesh.positions[c.vertex_a],
                        fb.mesh.positions[c.vertex_b]),
-              1e-9);
+              corner_distance);
   }
   EXPECT_EQ(true_corners, fa.truth.corners.size());
   EXPECT_EQ(fa.truth.corners.size(), fb.truth.corners.size());
@@ -296,6 +300,16 @@ TEST(FeatureMatchingTest, TwoTessellationsMatchCompletely) {
   ExpectPerfectMatch(FlipDiagonals(BoxWithCylinder(32)), BoxWithCylinder(32));
   ExpectPerfectMatch(PlateWithHole(32), FlipDiagonals(PlateWithHole(64)));
   ExpectPerfectMatch(FlipDiagonals(Cube(9)), Cube(4));
+}
+
+// Vertices moved along the normal by 5% of the local edge length: true
+// corners are still paired (within that noise), curves too.
+TEST(FeatureMatchingTest, NoisyMeshMatchesTheCleanOne) {
+  // 5% of the mean incident edge, diagonals included: <= sqrt(2) x side.
+  ExpectPerfectMatch(WithNormalNoise(Cube(9), 0.05, 7), Cube(4),
+                     0.05 * std::sqrt(2.0) * 2.0 / 9);
+  ExpectPerfectMatch(WithNormalNoise(PlateWithHole(64), 0.05, 11),
+                     PlateWithHole(32), 0.05);
 }
 
 // The paper's height field at two resolutions (40 and 80: at 20 the
