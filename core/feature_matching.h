@@ -91,8 +91,9 @@ struct CurvePoint {
 
 // A pair of matched 1-features with their correspondence: by arc length
 // between matched ends (a link's ends, or for a loop the projection of
-// curve a's first vertex onto curve b), the direction taken from the curves'
-// shape. Where one curve runs past the other's end (an open end detected
+// curve a's first vertex onto curve b; a link from a corner back to itself
+// counts as a loop), the direction taken from the curves' shape. Where one
+// curve runs past the other's end (an open end detected
 // farther along in one mesh), its extra vertices map to the other's end.
 struct MatchedCurve {
   uint32_t curve_a = 0;  // Index into MatchResult::a.curves.
@@ -162,7 +163,10 @@ struct MatchResult {
 //     then longer): gamma's test point p is the midpoint of its strongest
 //     edge (among edges within 1 degree of the strongest, the one nearest
 //     the chain's middle, so a corner does not decide); tau is the other
-//     mesh's curve nearest to p and q the nearest point on it. Accepted when
+//     mesh's curve nearest to p and q the nearest point on it (exact ties,
+//     as between the overlapping curves of a split non-manifold edge, go to
+//     a curve not yet matched, then to the one closest in length to
+//     gamma, then to the smaller index). Accepted when
 //     |p - q|_inf is within the tolerance and gamma is the curve of its own
 //     mesh nearest to q. A curve that fails is false: its edges are removed,
 //     the breaking and merging redone, and matching starts over (paper:
@@ -174,8 +178,10 @@ struct MatchResult {
 // feature edge that is no mesh edge), and intake's errors for the meshes;
 // Cancelled / DeadlineExceeded from `control.stop`, checked between stages
 // and passes. Deterministic.
-// Cost: O(n) to rebuild each mesh's measures, plus O(k log k) per pass for
-// k feature elements, with one pass per false curve (usually few).
+// Cost: O(n) to rebuild each mesh's intake and measures (as much as one
+// detection: crank.off, 100k faces, 0.36 s for both), plus O(k log k) per
+// pass for k feature elements (0.05 s for its 1,900 curves), with one pass
+// per false curve and an O(n) topology redo after each (usually few).
 absl::StatusOr<MatchResult> MatchFeatures(const MeshArrays& mesh_a,
                                           const DetectionResult& detection_a,
                                           const MeshArrays& mesh_b,

@@ -36,7 +36,8 @@ struct ServerOptions {
   absl::Duration drain_grace = absl::Seconds(20);
 
   std::optional<TlsConfig> tls;
-  // Set: every Detect needs `authorization: Bearer <token>` with this token.
+  // Set: every Detect and Match needs `authorization: Bearer <token>` with
+  // this token.
   std::optional<std::string> bearer_token;
 };
 
