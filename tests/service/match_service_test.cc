@@ -255,6 +255,30 @@ TEST_F(MatchServiceTest, BadInputGetsItsExactCode) {
   EXPECT_THAT(server_->Log(), HasSubstr("event=match"));
 }
 
+// Auth comes first, as for Detect: no token, no decode.
+TEST(MatchServiceAuthTest, MatchWithoutTheTokenIsUnauthenticated) {
+  const std::string dir = MakeTempDir("match_token");
+  const std::string token_file = dir + "/token";
+  std::string ignored;
+  ASSERT_EQ(RunProcess({"/bin/sh", "-c", "printf s3cret > " + token_file},
+                       &ignored),
+            0);
+  absl::StatusOr<ServerProcess> server =
+      ServerProcess::Start({"--token_file=" + token_file});
+  ASSERT_TRUE(server.ok()) << server.status();
+  const std::string a = Encode(Cube(2).mesh, DracoMethod::kSequential);
+  const grpc::Status refused =
+      RawMatch(server->target(), {Header(a, a), ChunkA(a), ChunkB(a)});
+  EXPECT_EQ(refused.error_code(), grpc::StatusCode::UNAUTHENTICATED);
+  ConnectionOptions c;
+  c.target = server->target();
+  c.token = "s3cret";
+  auto client = FeatureClient::Connect(c);
+  ASSERT_TRUE(client.ok());
+  EXPECT_TRUE((*client)->Match(a, a, MatchCall{}).ok());
+  EXPECT_EQ(server->Terminate(), 0);
+}
+
 TEST_F(MatchServiceTest, CliRemoteEqualsLocal) {
   const std::string dir = MakeTempDir("match_cli");
   const std::string data = RIDGELINE_TEST_DATA_DIR;
