@@ -24,6 +24,9 @@ namespace {
 constexpr double kDegPerRad = 180.0 / M_PI;
 // Seeds handled between two stop-token checks and progress reports.
 constexpr size_t kSeedsPerCheck = 1024;
+// See the use: how much angle defect, in units of theta_l, a sharp turn
+// needs to count as a corner.
+constexpr double kTurnCornerDefectFactor = 2.0;
 
 // Times the stages and reports progress as they start.
 class StageClock {
@@ -258,10 +261,10 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
       subcurve_end[s.vertices.back()] = 1;
     }
   };
-  // Pieces dropped as short, and how many pieces end at each vertex, for
-  // the second look below.
+  // Pieces dropped as short, and how many grown curves have a piece ending
+  // at each vertex, for the second look below.
   std::vector<Subcurve> dropped_short;
-  std::vector<uint8_t> piece_ends(mesh.n_vertices(), 0);
+  std::vector<uint8_t> curve_ends(mesh.n_vertices(), 0);
   for (size_t i = 0; i < seeds.size(); ++i) {
     if (i % kSeedsPerCheck == 0 && i > 0) {
       if (control.stop != nullptr) {
@@ -276,18 +279,38 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
                                        seeds[i], visited, known_or_strong);
     if (gamma.edges.size() > 1) ++result.stats.curves_grown;
     result.stats.relaxed_steps += gamma.relaxed_steps;
-    const std::vector<Subcurve> pieces =
+    std::vector<Subcurve> pieces =
         BreakAtStrongVertices(mesh, gamma, t.edge_angle, neighbourhood);
+    // A sharp turn vouches for a corner only with some angle defect behind
+    // it (kTurnCornerDefectFactor * theta_l): a noisy organic surface
+    // zig-zags through sharp turns at vertices of small defect, a box
+    // corner with noise still has 70-odd degrees and a CAD saddle 60-odd.
+    for (Subcurve& s : pieces) {
+      const double min_defect = kTurnCornerDefectFactor * t.angle_defect.lower_rad;
+      if (std::fabs(measures.angle_defect[s.vertices.front()]) < min_defect) {
+        s.corner_front = false;
+      }
+      if (std::fabs(measures.angle_defect[s.vertices.back()]) < min_defect) {
+        s.corner_back = false;
+      }
+    }
+    // Each grown curve counts once at each vertex where its pieces end.
+    std::vector<int> ends;
+    for (const Subcurve& s : pieces) {
+      if (s.closed) continue;
+      ends.push_back(s.vertices.front());
+      ends.push_back(s.vertices.back());
+    }
+    std::sort(ends.begin(), ends.end());
+    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+    for (int v : ends) {
+      if (curve_ends[v] < 255) ++curve_ends[v];
+    }
     result.stats.subcurves += static_cast<int64_t>(pieces.size());
     // Every piece of gamma is judged against the features known before
     // gamma, so the verdicts do not depend on the order of its pieces.
     std::vector<const Subcurve*> kept;
     for (const Subcurve& s : pieces) {
-      if (!s.closed) {
-        for (int v : {s.vertices.front(), s.vertices.back()}) {
-          if (piece_ends[v] < 255) ++piece_ends[v];
-        }
-      }
       if (IsShortFalse(s, known, defect_strength, t.short_length_edges,
                        t.adaptive_rules)) {
         ++result.stats.dropped_short;
@@ -312,7 +335,9 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   // the weaker curves that will end at it are known: a shallow chamfer's
   // corner edge comes before the chamfer's sides, and the corner where they
   // meet has almost no angle defect. Once every seed is grown, an end where
-  // three or more pieces meet is a corner on the curves' own evidence, and
+  // pieces of three or more grown curves meet is a corner on the curves' own
+  // evidence (pieces of one curve meet at every break, so one curve counts
+  // once), and
   // ends may have become known; dropped pieces are judged again until
   // nothing changes.
   for (bool changed = t.adaptive_rules; changed;) {
@@ -328,8 +353,8 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
           !known[s.vertices.front()] && !known[s.vertices.back()]) {
         continue;
       }
-      s.corner_front = s.corner_front || piece_ends[s.vertices.front()] >= 3;
-      s.corner_back = s.corner_back || piece_ends[s.vertices.back()] >= 3;
+      s.corner_front = s.corner_front || curve_ends[s.vertices.front()] >= 3;
+      s.corner_back = s.corner_back || curve_ends[s.vertices.back()] >= 3;
       if (IsShortFalse(s, known, defect_strength, t.short_length_edges) ||
           IsLongFalse(mesh, s, known, defect_strength, measures.face_angle,
                       feature)) {

@@ -120,10 +120,16 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
     corners.push_back(c);
   }
   // Tips: strong in angle defect with no feature edge. The cheap absolute
-  // bound filters all but a handful before the one-ring test.
+  // bound filters all but a handful before the one-ring test. With
+  // adaptive_rules a tip must pass theta_u itself: the relative rule is
+  // what noise satisfies at high-valence fan vertices (a cylinder cap's
+  // centre with 48 spokes, moved by 5% of the spoke, reads -24 degrees
+  // against a ring of at most 6), and a lone vertex, unlike a curve's end,
+  // has nothing else to vouch for it.
+  const double tip_min =
+      adaptive_rules ? angle_defect_group.upper_rad : angle_defect_group.lower_rad;
   for (size_t v = 0; v < n_vertices; ++v) {
-    if (rank[v] != 0 || std::fabs(angle_defect[v]) < angle_defect_group.lower_rad)
-      continue;
+    if (rank[v] != 0 || std::fabs(angle_defect[v]) < tip_min) continue;
     if (!defect_strength.IsStrong(static_cast<int>(v))) continue;
     corners.push_back(MeshCorner{static_cast<int>(v), 0, CornerKind::kTip});
   }

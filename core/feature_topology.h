@@ -38,8 +38,8 @@ struct FeatureTopology {
 // with `edge_angle`, neighbours that end the merged curve counting pi; with
 // `adaptive_rules` false, over one neighbour either side and also breaking
 // where the vertex is strong in angle defect, as ALGORITHM.md "Outputs"
-// reads); then corners by kind: tip (rank 0 and strong in
-// angle defect), terminus (rank 1, strong), open end (rank 1, weak; rank
+// reads); then corners by kind: tip (rank 0 and strong in angle defect;
+// with `adaptive_rules`, |d| >= theta_u itself, see the source), terminus (rank 1, strong), open end (rank 1, weak; rank
 // -1), turn (a rank-2 vertex where the curve breaks), junction (rank >= 3).
 //
 // `feature_edges` are edge indices (any order, no repeats); `subcurve_end`
