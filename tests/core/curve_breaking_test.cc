@@ -48,6 +48,7 @@ TEST(BreakAtStrongVerticesTest, SquareRimBreaksAtItsFourCorners) {
   for (const Subcurve& x : s) {
     EXPECT_FALSE(x.closed);
     EXPECT_EQ(x.edges.size(), 2u);
+    EXPECT_TRUE(x.corner_front && x.corner_back);  // 90-degree turns.
   }
 }
 

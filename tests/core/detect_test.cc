@@ -13,6 +13,8 @@ namespace {
 using ::ridgeline::testing::Cone;
 using ::ridgeline::testing::Cube;
 using ::ridgeline::testing::HeightField;
+using ::ridgeline::testing::Prism;
+using ::ridgeline::testing::RegularPolygon;
 using ::ridgeline::testing::Sphere;
 using ::testing::HasSubstr;
 
@@ -182,6 +184,24 @@ TEST(DetectFeaturesTest, BadOptionsAndBadMeshesAreInvalidArgument) {
             absl::StatusCode::kInvalidArgument);
   EXPECT_EQ(DetectFeatures(MeshArrays{}, DetectOptions{}).status().code(),
             absl::StatusCode::kInvalidArgument);
+}
+
+// The paper's hard case: a 6-facet cylinder one strip tall, whose facets
+// meet at 60 degrees, above the paper's theta_u. Ridgeline's default rules
+// see a smooth surface with its two rim loops. The paper's preset loses a
+// rim instead: every vertex of the second rim is next to the first, so it
+// is long-false (the thin-wall case), and only 6 of the 12 rim edges stay.
+TEST(DetectFeaturesTest, CoarseCylinderFacetsAreNotRidgesByDefault) {
+  const MeshArrays cylinder = Prism(RegularPolygon(6), 2.0);
+  const auto ours = DetectFeatures(cylinder, DetectOptions{});
+  ASSERT_TRUE(ours.ok());
+  EXPECT_EQ(ours->edges.size(), 12u);
+  ASSERT_EQ(ours->curves.size(), 2u);
+  EXPECT_TRUE(ours->curves[0].closed && ours->curves[1].closed);
+  EXPECT_TRUE(ours->corners.empty());
+  const auto paper = DetectFeatures(cylinder, DetectOptions::Paper());
+  ASSERT_TRUE(paper.ok());
+  EXPECT_EQ(paper->edges.size(), 6u);
 }
 
 TEST(CornerKindNameTest, WireNames) {

@@ -155,6 +155,42 @@ inline MeshArrays Cone(int k, double height) {
   return m;
 }
 
+// A closed prism: the polygon `profile` (counter-clockwise in z = 0) swept
+// to z = height in one strip of two triangles per side, capped by fans from
+// the profile's centroid. A regular k-gon profile is a k-facet cylinder.
+inline MeshArrays Prism(const std::vector<std::array<double, 2>>& profile,
+                        double height) {
+  MeshArrays m;
+  const uint32_t k = static_cast<uint32_t>(profile.size());
+  double cx = 0, cy = 0;
+  for (const auto& p : profile) {
+    cx += p[0] / k;
+    cy += p[1] / k;
+  }
+  for (double z : {0.0, height}) {
+    for (const auto& p : profile) m.positions.push_back({p[0], p[1], z});
+  }
+  m.positions.push_back({cx, cy, 0});
+  m.positions.push_back({cx, cy, height});
+  const uint32_t bottom = 2 * k, top = 2 * k + 1;
+  for (uint32_t i = 0; i < k; ++i) {
+    const uint32_t j = (i + 1) % k;
+    m.triangles.push_back({i, j, k + j});
+    m.triangles.push_back({i, k + j, k + i});
+    m.triangles.push_back({bottom, j, i});
+    m.triangles.push_back({top, k + i, k + j});
+  }
+  return m;
+}
+
+inline std::vector<std::array<double, 2>> RegularPolygon(int k) {
+  std::vector<std::array<double, 2>> p;
+  for (int i = 0; i < k; ++i) {
+    p.push_back({std::cos(2 * M_PI * i / k), std::sin(2 * M_PI * i / k)});
+  }
+  return p;
+}
+
 // The index of the edge between mesh vertices a and b (-1 if none).
 inline int EdgeBetween(const TriMesh& mesh, int a, int b) {
   const auto h = mesh.find_halfedge(TriMesh::VertexHandle(a),

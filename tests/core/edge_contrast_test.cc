@@ -1,0 +1,112 @@
+// GCC 12 flags OpenMesh's property push_back (a default-constructed Vec3d)
+// as maybe-uninitialized once add_vertex is inlined; it must be silenced
+// before OpenMesh is included.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "core/edge_contrast.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/core/test_meshes.h"
+
+namespace ridgeline {
+namespace {
+
+using ::ridgeline::testing::Cube;
+using ::ridgeline::testing::HeightField;
+using ::ridgeline::testing::Prism;
+using ::ridgeline::testing::RegularPolygon;
+using ::ridgeline::testing::ToTriMesh;
+
+constexpr double kDeg = M_PI / 180;
+const UrlThresholds kFace{40 * kDeg, 5 * kDeg, 4};
+
+struct Classified {
+  TriMesh mesh;
+  MeshMeasures measures;
+  EdgeContrast contrast;
+};
+
+Classified Classify(const MeshArrays& arrays) {
+  Classified c;
+  c.mesh = ToTriMesh(arrays);
+  c.measures = ComputeMeasures(c.mesh, {}).value();
+  c.contrast = ClassifyEdgeContrast(c.mesh, c.measures, kFace).value();
+  return c;
+}
+
+// Vertical (side) edges of a prism: both ends at the same x, y.
+bool IsVertical(const TriMesh& mesh, OpenMesh::SmartEdgeHandle e) {
+  const auto p = mesh.point(e.v0()), q = mesh.point(e.v1());
+  return std::fabs(p[0] - q[0]) < 1e-12 && std::fabs(p[1] - q[1]) < 1e-12;
+}
+
+TEST(EdgeContrastTest, CoarseCylinderFacetEdgesAreSmoothTurningRimsAreNot) {
+  for (int k : {6, 8, 12}) {
+    const Classified c = Classify(Prism(RegularPolygon(k), 2.0));
+    int smooth = 0;
+    for (auto e : c.mesh.edges()) {
+      const bool s = c.contrast.smooth_turning[e.idx()];
+      smooth += s;
+      EXPECT_EQ(s, IsVertical(c.mesh, e)) << "k " << k << " edge " << e.idx();
+    }
+    EXPECT_EQ(smooth, k);
+  }
+}
+
+TEST(EdgeContrastTest, OneChamferedCornerIsARunOfTwoAndKept) {
+  // The unit square with its (1, 1) corner cut at 45 degrees: the cut's
+  // two vertical edges turn 45 degrees each, the same way, one face apart.
+  const Classified c = Classify(
+      Prism({{0, 0}, {1, 0}, {1, 0.7}, {0.7, 1}, {0, 1}}, 1.0));
+  for (auto e : c.mesh.edges()) {
+    EXPECT_FALSE(c.contrast.smooth_turning[e.idx()]) << e.idx();
+  }
+}
+
+TEST(EdgeContrastTest, BoxEdgesAreNeitherSmoothNorCrisp) {
+  const Classified c = Classify(Cube(1));
+  EXPECT_TRUE(c.contrast.crisp.empty());
+  EXPECT_EQ(std::count(c.contrast.smooth_turning.begin(),
+                       c.contrast.smooth_turning.end(), 1),
+            0);
+}
+
+TEST(EdgeContrastTest, ShallowCreaseBetweenFlatsIsCrisp) {
+  // z = 0.09 |x|: a 10.3-degree crease along x = 0, flat on both sides.
+  const int n = 8;
+  const Classified c = Classify(
+      HeightField([](double x, double) { return 0.09 * std::fabs(x); }, n));
+  ASSERT_EQ(c.contrast.crisp.size(), static_cast<size_t>(n));
+  for (int e : c.contrast.crisp) {
+    const auto eh = OpenMesh::make_smart(TriMesh::EdgeHandle(e), c.mesh);
+    EXPECT_EQ(c.mesh.point(eh.v0())[0], 0);
+    EXPECT_EQ(c.mesh.point(eh.v1())[0], 0);
+    EXPECT_NEAR(c.measures.face_angle[e], 2 * std::atan(0.09), 1e-9);
+  }
+}
+
+TEST(EdgeContrastTest, ShallowFoldsSideBySideAreNotCrisp) {
+  // z = 0.09 |x| + 0.09 |x - 0.25|: two 10-degree creases one grid step
+  // apart; each has the other across it, as noise would.
+  const Classified c = Classify(HeightField(
+      [](double x, double) {
+        return 0.09 * std::fabs(x) + 0.09 * std::fabs(x - 0.25);
+      },
+      8));
+  EXPECT_TRUE(c.contrast.crisp.empty());
+}
+
+TEST(EdgeContrastTest, StopsWhenAsked) {
+  const Classified c = Classify(Cube(2));
+  StopToken stop;
+  stop.RequestStop();
+  EXPECT_EQ(
+      ClassifyEdgeContrast(c.mesh, c.measures, kFace, &stop).status().code(),
+      absl::StatusCode::kCancelled);
+}
+
+}  // namespace
+}  // namespace ridgeline
