@@ -16,6 +16,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/analytic_fixtures.h"
+#include "tests/fixtures/fixture_transforms.h"
 
 namespace ridgeline {
 namespace {
@@ -219,7 +220,10 @@ double LongestTruthEdge(const Fixture& f) {
 
 // Every true feature of both fixtures matched, nothing false matched, and
 // every correspondence within the coarser mesh's edge length.
-void ExpectPerfectMatch(const Fixture& fa, const Fixture& fb) {
+// `corner_distance`: how far matched true corners may be apart (0 unless a
+// fixture is noisy).
+void ExpectPerfectMatch(const Fixture& fa, const Fixture& fb,
+                        double corner_distance = 1e-9) {
   SCOPED_TRACE(fa.name + " vs " + fb.name);
   const DetectionResult da = Detect(fa), db = Detect(fb);
   // The matcher cannot be better than the detector: check that first.
@@ -245,9 +249,9 @@ void ExpectPerfectMatch(const Fixture& fa, const Fixture& fb) {
     const bool tb = fb.truth.corners.count(c.vertex_b) > 0;
     EXPECT_EQ(ta, tb) << c.vertex_a << " ~ " << c.vertex_b;
     true_corners += ta;
-    EXPECT_LT(Distance(fa.mesh.positions[c.vertex_a],
+    EXPECT_LE(Distance(fa.mesh.positions[c.vertex_a],
                        fb.mesh.positions[c.vertex_b]),
-              1e-9);
+              corner_distance);
   }
   EXPECT_EQ(true_corners, fa.truth.corners.size());
   EXPECT_EQ(fa.truth.corners.size(), fb.truth.corners.size());
@@ -296,6 +300,66 @@ TEST(FeatureMatchingTest, TwoTessellationsMatchCompletely) {
   ExpectPerfectMatch(FlipDiagonals(BoxWithCylinder(32)), BoxWithCylinder(32));
   ExpectPerfectMatch(PlateWithHole(32), FlipDiagonals(PlateWithHole(64)));
   ExpectPerfectMatch(FlipDiagonals(Cube(9)), Cube(4));
+}
+
+// Vertices moved along the normal by 5% of the local edge length: true
+// corners are still paired (within that noise), curves too.
+TEST(FeatureMatchingTest, NoisyMeshMatchesTheCleanOne) {
+  // 5% of the mean incident edge, diagonals included: <= sqrt(2) x side.
+  ExpectPerfectMatch(WithNormalNoise(Cube(9), 0.05, 7), Cube(4),
+                     0.05 * std::sqrt(2.0) * 2.0 / 9);
+  ExpectPerfectMatch(WithNormalNoise(PlateWithHole(64), 0.05, 11),
+                     PlateWithHole(32), 0.05);
+}
+
+// The paper's height field at two resolutions (40 and 80: at 20 the
+// detector misses the crease): its crease fades out at an
+// open end whose place depends on the mesh. Everything matches but the open
+// ends (kept: the crease still ends there), and the crease's
+// correspondence runs monotonically along its partner, the part beyond the
+// partner's end clamped to that end.
+TEST(FeatureMatchingTest, OpenEndedCreaseMatchesWithClampedCorrespondence) {
+  const Fixture fa = HeightField(40), fb = HeightField(80);
+  const DetectionResult da = Detect(fa), db = Detect(fb);
+  auto r = MatchFeatures(fa.mesh, da, fb.mesh, db, MatchOptions{});
+  ASSERT_TRUE(r.ok()) << r.status();
+  const MatchResult& m = *r;
+  EXPECT_THAT(m.a.unmatched_curves, ::testing::IsEmpty());
+  EXPECT_THAT(m.b.unmatched_curves, ::testing::IsEmpty());
+  EXPECT_EQ(m.curves.size(), da.curves.size());
+  EXPECT_EQ(m.curves.size(), db.curves.size());
+  for (const MatchSide* side : {&m.a, &m.b}) {
+    EXPECT_LE(side->unmatched_corners.size(), 1u);
+    for (const UnmatchedCorner& c : side->unmatched_corners) {
+      EXPECT_EQ(c.kind, CornerKind::kOpenEnd);
+      EXPECT_FALSE(c.removed);
+    }
+  }
+  // The crease is the curve with an open end.
+  int creases = 0;
+  for (const MatchedCurve& c : m.curves) {
+    const FeatureCurve& ca = m.a.curves[c.curve_a];
+    bool open_end = false;
+    for (auto corner : {ca.front_corner, ca.back_corner}) {
+      open_end |= corner && m.a.corners[*corner].kind == CornerKind::kOpenEnd;
+    }
+    if (!open_end) continue;
+    ++creases;
+    // Arc-length position of each image along b's chain: never decreasing
+    // (or never increasing when b runs the other way).
+    const FeatureCurve& cb = m.b.curves[c.curve_b];
+    std::map<uint32_t, size_t> at;
+    for (size_t i = 0; i < cb.vertices.size(); ++i) at[cb.vertices[i]] = i;
+    std::vector<double> pos;
+    for (const CurvePoint& p : c.a_on_b) {
+      ASSERT_TRUE(at.count(p.edge_from) && at.count(p.edge_to));
+      pos.push_back(at[p.edge_from] +
+                    p.t * (static_cast<double>(at[p.edge_to]) - at[p.edge_from]));
+    }
+    if (c.reversed) std::reverse(pos.begin(), pos.end());
+    EXPECT_TRUE(std::is_sorted(pos.begin(), pos.end()));
+  }
+  EXPECT_EQ(creases, 1);
 }
 
 TEST(FeatureMatchingTest, FlippingChangesTheTessellation) {
@@ -469,6 +533,39 @@ TEST(FeatureMatchingTest, ErrorsAndStop) {
                 .status()
                 .code(),
             absl::StatusCode::kDeadlineExceeded);
+}
+
+// Invariant on real meshes: a mesh matched with itself pairs every feature
+// with itself, at distance 0, including overlapping curves (crank.off's
+// split non-manifold edges put one edge in two curves).
+TEST(FeatureMatchingTest, EveryRealMeshMatchesItselfCompletely) {
+  const std::string data = RIDGELINE_TEST_DATA_DIR;
+  for (const char* name :
+       {"fandisk.off", "crank.off", "block.off", "casting.off",
+        "rocker-arm.off", "abc_00007974_5.obj", "plane_holes.obj",
+        "1002_tray_bottom.stl", "featuretype.stl"}) {
+    SCOPED_TRACE(name);
+    auto mesh = ReadMeshFile(data + "/" + name);
+    ASSERT_TRUE(mesh.ok()) << mesh.status();
+    auto d = DetectFeatures(*mesh, DetectOptions{});
+    ASSERT_TRUE(d.ok()) << d.status();
+    auto r = MatchFeatures(*mesh, *d, *mesh, *d, MatchOptions{});
+    ASSERT_TRUE(r.ok()) << r.status();
+    EXPECT_THAT(r->a.unmatched_corners, ::testing::IsEmpty());
+    EXPECT_THAT(r->a.unmatched_curves, ::testing::IsEmpty());
+    EXPECT_THAT(r->b.unmatched_curves, ::testing::IsEmpty());
+    EXPECT_EQ(r->corners.size(), d->corners.size());
+    ASSERT_EQ(r->curves.size(), d->curves.size());
+    for (const MatchedCorner& c : r->corners) {
+      EXPECT_EQ(c.vertex_a, c.vertex_b);
+      EXPECT_EQ(c.distance, 0);
+    }
+    for (const MatchedCurve& c : r->curves) {
+      EXPECT_EQ(r->a.curves[c.curve_a].vertices, r->b.curves[c.curve_b].vertices);
+      EXPECT_EQ(c.distance, 0);
+      for (const CurvePoint& p : c.a_on_b) EXPECT_LT(p.distance, 1e-9 * c.length_a);
+    }
+  }
 }
 
 // The ABC model 00000006 as NH-Rep's OBJ and as Onshape's STL export (in
