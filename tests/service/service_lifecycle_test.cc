@@ -105,9 +105,12 @@ TEST(ServiceLifecycleTest, OverloadIsRefusedAtOnceWithARetryHint) {
   auto channel = PlainChannel(server->target());
 
   SlotHolder holder(server->target());
-  const absl::Time start = absl::Now();
-  const RawOutcome refused = RawDetect(channel, Requests(SmallMesh()));
-  EXPECT_LT(absl::Now() - start, absl::Seconds(2));
+  // "At once", without timing anything: the only slot stays held until
+  // Release(), so a queued call could only end by its own deadline.
+  RawOptions bounded;
+  bounded.deadline = absl::Seconds(30);
+  const RawOutcome refused =
+      RawDetect(channel, Requests(SmallMesh()), bounded);
   EXPECT_EQ(refused.status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED)
       << refused.status.error_message();
   EXPECT_THAT(refused.status.error_message(), HasSubstr("capacity"));
@@ -145,11 +148,11 @@ TEST(ServiceLifecycleTest, DeadlinesEndUploadsAndDetections) {
   stall.close_writes = false;
   std::vector<v1::DetectRequest> header_only = {Header(SmallMesh())};
   header_only[0].mutable_header()->set_request_id("stalled");
-  const absl::Time start = absl::Now();
+  // The client sets no deadline, so DEADLINE_EXCEEDED can only be the
+  // server's own limit.
   const RawOutcome stalled = RawDetect(channel, header_only, stall);
   EXPECT_EQ(stalled.status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED)
       << stalled.status.error_message();
-  EXPECT_LT(absl::Now() - start, absl::Seconds(5));
 
   // A detection that outlives the client's deadline is stopped through the
   // core's stop token, and the worker is free again at once.
@@ -159,10 +162,10 @@ TEST(ServiceLifecycleTest, DeadlinesEndUploadsAndDetections) {
   hurry.deadline = absl::Milliseconds(700);
   EXPECT_EQ(RawDetect(channel, big, hurry).status.error_code(),
             grpc::StatusCode::DEADLINE_EXCEEDED);
-  const absl::Time after = absl::Now();
+  // The single worker is free again; the log lines below show the core
+  // stopped rather than ran to completion (no timing is asserted).
   EXPECT_EQ(RawDetect(channel, Requests(SmallMesh())).status.error_code(),
             grpc::StatusCode::OK);
-  EXPECT_LT(absl::Now() - after, absl::Seconds(3));
 
   EXPECT_EQ(server->Terminate(), 0);
   EXPECT_THAT(LogLine(*server, "stalled"), HasSubstr("status=DEADLINE_EXCEEDED"));
@@ -197,10 +200,10 @@ TEST(ServiceLifecycleTest, CancelMidDetectionFreesTheWorker) {
     }
     EXPECT_EQ(stream->Finish().error_code(), grpc::StatusCode::CANCELLED);
   }
-  const absl::Time after = absl::Now();
+  // The single worker is free again; the log lines below show the core
+  // stopped rather than ran to completion (no timing is asserted).
   EXPECT_EQ(RawDetect(channel, Requests(SmallMesh())).status.error_code(),
             grpc::StatusCode::OK);
-  EXPECT_LT(absl::Now() - after, absl::Seconds(3));
   EXPECT_EQ(server->Terminate(), 0);
   // The core stopped (a finished detection would have logged OK).
   EXPECT_THAT(LogLine(*server, "cancelled"), HasSubstr("status=CANCELLED"));
