@@ -202,19 +202,18 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
                       intake.normal_source_face, control.stop));
 
   // Ridgeline's addition (edge_contrast.h): facet edges of coarsely
-  // tessellated smooth surfaces are not features, so growing sees them as
-  // flat (outputs keep the true face angles); crisp shallow creases seed
+  // tessellated smooth surfaces are not features, so every later stage sees
+  // them as flat (their face angle is set to 0 in place: such an edge is
+  // never output, so no true angle is lost); crisp shallow creases seed
   // curves as theta_u-strong edges do.
-  std::vector<double> crease_angle = measures.face_angle;
+  std::vector<double>& crease_angle = measures.face_angle;
   EdgeContrast contrast;
   if (t.adaptive_rules) {
     RIDGELINE_RETURN_IF_ERROR(clock.Start("edge_contrast", 0.5));
     RIDGELINE_ASSIGN_OR_RETURN(
         contrast,
         ClassifyEdgeContrast(mesh, measures, t.face_angle, control.stop));
-    for (size_t e = 0; e < contrast.smooth_turning.size(); ++e) {
-      if (contrast.smooth_turning[e]) crease_angle[e] = 0;
-    }
+    for (int e : contrast.smooth_turning) crease_angle[e] = 0;
   }
   const int neighbourhood = t.adaptive_rules ? kCurveNeighbourhood : 1;
 

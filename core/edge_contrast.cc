@@ -81,8 +81,7 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
   }
   const double min_cos = std::cos(kAcrossMaxDeg * kRadPerDeg);
   EdgeContrast out;
-  out.smooth_turning.assign(n_edges, 0);
-  std::vector<uint8_t>& smooth = out.smooth_turning;
+  std::vector<uint8_t> smooth(n_edges, 0);
 
   auto similar = [&](int e, int g, int convex_e) {
     const double a = m.face_angle[e], b = m.face_angle[g];
@@ -146,7 +145,9 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
       if (g >= 0 && smooth[g] == 2 && smooth[c.edge] == 0) smooth[c.edge] = 1;
     }
   }
-  for (uint8_t& s : smooth) s = s != 0 ? 1 : 0;
+  for (const Candidate& c : candidates) {
+    if (smooth[c.edge] != 0) out.smooth_turning.push_back(c.edge);
+  }
   return out;
 }
 

@@ -46,8 +46,8 @@ namespace ridgeline {
 // chance crisp edges are not taken for creases. The median is taken over
 // every k-th edge, k fixed by the edge count (deterministic).
 struct EdgeContrast {
-  std::vector<uint8_t> smooth_turning;  // By edge index, 1 = smooth-turning.
-  std::vector<int> crisp;               // Crisp edge indices, ascending.
+  std::vector<int> smooth_turning;  // Smooth-turning edge indices, ascending.
+  std::vector<int> crisp;           // Crisp edge indices, ascending.
 };
 
 inline constexpr double kAcrossMaxDeg = 40.0;

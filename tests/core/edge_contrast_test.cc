@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -46,13 +47,13 @@ bool IsVertical(const TriMesh& mesh, OpenMesh::SmartEdgeHandle e) {
 TEST(EdgeContrastTest, CoarseCylinderFacetEdgesAreSmoothTurningRimsAreNot) {
   for (int k : {6, 8, 12}) {
     const Classified c = Classify(Prism(RegularPolygon(k), 2.0));
-    int smooth = 0;
+    const std::set<int> smooth(c.contrast.smooth_turning.begin(),
+                               c.contrast.smooth_turning.end());
     for (auto e : c.mesh.edges()) {
-      const bool s = c.contrast.smooth_turning[e.idx()];
-      smooth += s;
-      EXPECT_EQ(s, IsVertical(c.mesh, e)) << "k " << k << " edge " << e.idx();
+      EXPECT_EQ(smooth.count(e.idx()) == 1, IsVertical(c.mesh, e))
+          << "k " << k << " edge " << e.idx();
     }
-    EXPECT_EQ(smooth, k);
+    EXPECT_EQ(smooth.size(), static_cast<size_t>(k));
   }
 }
 
@@ -61,17 +62,13 @@ TEST(EdgeContrastTest, OneChamferedCornerIsARunOfTwoAndKept) {
   // two vertical edges turn 45 degrees each, the same way, one face apart.
   const Classified c = Classify(
       Prism({{0, 0}, {1, 0}, {1, 0.7}, {0.7, 1}, {0, 1}}, 1.0));
-  for (auto e : c.mesh.edges()) {
-    EXPECT_FALSE(c.contrast.smooth_turning[e.idx()]) << e.idx();
-  }
+  EXPECT_TRUE(c.contrast.smooth_turning.empty());
 }
 
 TEST(EdgeContrastTest, BoxEdgesAreNeitherSmoothNorCrisp) {
   const Classified c = Classify(Cube(1));
   EXPECT_TRUE(c.contrast.crisp.empty());
-  EXPECT_EQ(std::count(c.contrast.smooth_turning.begin(),
-                       c.contrast.smooth_turning.end(), 1),
-            0);
+  EXPECT_TRUE(c.contrast.smooth_turning.empty());
 }
 
 TEST(EdgeContrastTest, ShallowCreaseBetweenFlatsIsCrisp) {
