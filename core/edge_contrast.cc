@@ -58,6 +58,29 @@ Neighbour Across(const TriMesh& mesh, const MeshMeasures& m,
   return best;
 }
 
+// Does the edge of `h` (face angle a) continue nearly straight, at either
+// end, into an edge of similar face angle? A crease is a line of such
+// edges; the stray facet edges of an irregularly cut small cylinder are not.
+bool ContinuesStraight(const TriMesh& mesh, const MeshMeasures& m,
+                       HalfedgeHandle h, double a) {
+  const double min_cos = std::cos(kAlongMaxDeg * kRadPerDeg);
+  for (auto arriving : {h, mesh.opposite_halfedge_handle(h)}) {
+    const auto v = mesh.to_vertex_handle(arriving);
+    const Vec3& pu = mesh.point(mesh.from_vertex_handle(arriving));
+    const Vec3& pv = mesh.point(v);
+    for (auto g : mesh.voh_range(v)) {
+      if (g == mesh.opposite_halfedge_handle(arriving)) continue;
+      const double b = m.face_angle[mesh.edge_handle(g).idx()];
+      if (b * kSimilarRatio < a || a * kSimilarRatio < b) continue;
+      if (TurningCosine(pu, pv, mesh.point(mesh.to_vertex_handle(g))) >=
+          min_cos) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
@@ -123,7 +146,9 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
           crisp = false;
         }
       }
-      if (crisp) out.crisp.push_back(static_cast<int>(e));
+      if (crisp && ContinuesStraight(mesh, m, h0, a)) {
+        out.crisp.push_back(static_cast<int>(e));
+      }
     }
     if (!may_smooth) continue;
     const int convex = Convexity(mesh, m, static_cast<int>(e));

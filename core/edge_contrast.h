@@ -44,7 +44,10 @@ namespace ridgeline {
 // angle) rises with the mesh's own noise (a clean CAD mesh has a median of
 // about 0; 5% vertex noise gives about 5 degrees), so that a noisy mesh's
 // chance crisp edges are not taken for creases. The median is taken over
-// every k-th edge, k fixed by the edge count (deterministic).
+// every k-th edge, k fixed by the edge count (deterministic). And a crisp
+// edge continues, at one end at least, within kAlongMaxDeg of straight into
+// an edge of similar face angle: a crease is a line, where the stray facet
+// edges of an irregularly cut small cylinder (abc_00007974_5) are not.
 struct EdgeContrast {
   std::vector<int> smooth_turning;  // Smooth-turning edge indices, ascending.
   std::vector<int> crisp;           // Crisp edge indices, ascending.
@@ -54,6 +57,7 @@ inline constexpr double kAcrossMaxDeg = 40.0;
 inline constexpr double kSimilarRatio = 2.0;
 inline constexpr double kSmoothMaxDeg = 72.0;
 inline constexpr double kCrispMinDeg = 8.0;
+inline constexpr double kAlongMaxDeg = 20.0;
 inline constexpr double kCrispNoiseFactor = 2.5;
 inline constexpr size_t kNoiseSamples = 1 << 16;
 
