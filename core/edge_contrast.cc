@@ -58,6 +58,29 @@ Neighbour Across(const TriMesh& mesh, const MeshMeasures& m,
   return best;
 }
 
+// Does the edge of `h` (face angle a) continue nearly straight, at either
+// end, into an edge of similar face angle? A crease is a line of such
+// edges; the stray facet edges of an irregularly cut small cylinder are not.
+bool ContinuesStraight(const TriMesh& mesh, const MeshMeasures& m,
+                       HalfedgeHandle h, double a) {
+  const double min_cos = std::cos(kAlongMaxDeg * kRadPerDeg);
+  for (auto arriving : {h, mesh.opposite_halfedge_handle(h)}) {
+    const auto v = mesh.to_vertex_handle(arriving);
+    const Vec3& pu = mesh.point(mesh.from_vertex_handle(arriving));
+    const Vec3& pv = mesh.point(v);
+    for (auto g : mesh.voh_range(v)) {
+      if (g == mesh.opposite_halfedge_handle(arriving)) continue;
+      const double b = m.face_angle[mesh.edge_handle(g).idx()];
+      if (b * kSimilarRatio < a || a * kSimilarRatio < b) continue;
+      if (TurningCosine(pu, pv, mesh.point(mesh.to_vertex_handle(g))) >=
+          min_cos) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
@@ -81,8 +104,7 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
   }
   const double min_cos = std::cos(kAcrossMaxDeg * kRadPerDeg);
   EdgeContrast out;
-  out.smooth_turning.assign(n_edges, 0);
-  std::vector<uint8_t>& smooth = out.smooth_turning;
+  std::vector<uint8_t> smooth(n_edges, 0);
 
   auto similar = [&](int e, int g, int convex_e) {
     const double a = m.face_angle[e], b = m.face_angle[g];
@@ -124,7 +146,9 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
           crisp = false;
         }
       }
-      if (crisp) out.crisp.push_back(static_cast<int>(e));
+      if (crisp && ContinuesStraight(mesh, m, h0, a)) {
+        out.crisp.push_back(static_cast<int>(e));
+      }
     }
     if (!may_smooth) continue;
     const int convex = Convexity(mesh, m, static_cast<int>(e));
@@ -146,7 +170,9 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
       if (g >= 0 && smooth[g] == 2 && smooth[c.edge] == 0) smooth[c.edge] = 1;
     }
   }
-  for (uint8_t& s : smooth) s = s != 0 ? 1 : 0;
+  for (const Candidate& c : candidates) {
+    if (smooth[c.edge] != 0) out.smooth_turning.push_back(c.edge);
+  }
   return out;
 }
 
