@@ -11,6 +11,7 @@ add_library(ridgeline_core
   measures.cc
   mesh_file_reader.cc
   mesh_intake.cc
+  tri_mesh_builder.cc
   url_thresholds.cc
   vertex_strength.cc
   vertex_weld.cc

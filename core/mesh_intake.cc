@@ -17,6 +17,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "core/status_macros.h"
+#include "core/tri_mesh_builder.h"
 
 namespace ridgeline {
 namespace {
@@ -475,16 +476,53 @@ absl::Status BuildInto(const MeshArrays& arrays, const StopToken* stop,
     }
   }
   mesh.reserve(out.input_vertex.size(), edge_bound, live_faces);
-  for (uint32_t iv : out.input_vertex) {
-    const auto& p = arrays.positions[iv];
-    mesh.add_vertex(TriMesh::Point(p[0], p[1], p[2]));
+  // add_vertex one by one, without its per-call property resizing.
+  mesh.resize(out.input_vertex.size(), 0, 0);
+  for (size_t v = 0; v < out.input_vertex.size(); ++v) {
+    const auto& p = arrays.positions[out.input_vertex[v]];
+    mesh.set_point(OpenMesh::VertexHandle(static_cast<int>(v)),
+                   TriMesh::Point(p[0], p[1], p[2]));
   }
-  out.input_face.reserve(live_faces);
-  out.zero_area_face.reserve(live_faces);
-  for (size_t f = 0; f < nf; ++f) {
+  // Mesh face f's side i is input corner CornerOfSide(f, i) (a flipped face
+  // runs its corners backwards: (t0, t2, t1)); and back.
+  auto corner_of_side = [&](uint32_t f, uint32_t i) {
+    return 3 * f + (orientation.flip[f] ? 2 - i : i);
+  };
+  // Without non-manifold edges or orientation cuts, every edge of the mesh
+  // is one input edge and its faces are exactly the corner partners, so the
+  // connectivity can be written directly (add_face's searches are most of
+  // intake's time); anything else goes through add_face, which knows how to
+  // refuse a face.
+  bool built = false;
+  if (edges.non_manifold_edges == 0 && !any_cut) {
+    std::vector<uint32_t> mesh_face(nf, kNone);
+    std::vector<std::array<uint32_t, 3>> faces;
+    faces.reserve(live_faces);
+    for (size_t f = 0; f < nf; ++f) {
+      if (!live[f]) continue;
+      mesh_face[f] = static_cast<uint32_t>(faces.size());
+      std::array<uint32_t, 3> v = {corner_vertex[3 * f], corner_vertex[3 * f + 1],
+                                   corner_vertex[3 * f + 2]};
+      if (orientation.flip[f]) std::swap(v[1], v[2]);
+      faces.push_back(v);
+    }
+    std::vector<uint32_t> joined(3 * live_faces, kNotJoined);
+    for (size_t f = 0; f < nf; ++f) {
+      if (!live[f]) continue;
+      for (uint32_t i = 0; i < 3; ++i) {
+        const uint32_t p = edges.partner[corner_of_side(static_cast<uint32_t>(f), i)];
+        if (p == kNone) continue;
+        const uint32_t g = p / 3;
+        const uint32_t j = orientation.flip[g] ? 2 - p % 3 : p % 3;
+        joined[3 * mesh_face[f] + i] = 3 * mesh_face[g] + j;
+      }
+    }
+    RIDGELINE_RETURN_IF_ERROR(Poll(stop, 0));
+    built = BuildTriMeshConnectivity(faces, joined, edge_bound, mesh);
+  }
+  for (size_t f = 0; f < nf && !built; ++f) {
     RIDGELINE_RETURN_IF_ERROR(Poll(stop, f));
     if (!live[f]) continue;
-    const auto& t = arrays.triangles[f];
     std::array<OpenMesh::VertexHandle, 3> vh;
     for (int k = 0; k < 3; ++k) {
       vh[k] = OpenMesh::VertexHandle(static_cast<int>(corner_vertex[3 * f + k]));
@@ -502,8 +540,13 @@ absl::Status BuildInto(const MeshArrays& arrays, const StopToken* stop,
       ++report.detached_faces;
       report.split_vertex_copies += 3;
     }
+  }
+  out.input_face.reserve(live_faces);
+  out.zero_area_face.reserve(live_faces);
+  for (size_t f = 0; f < nf; ++f) {
+    if (!live[f]) continue;
     out.input_face.push_back(static_cast<uint32_t>(f));
-    const bool zero_area = IsZeroArea(arrays, t);
+    const bool zero_area = IsZeroArea(arrays, arrays.triangles[f]);
     out.zero_area_face.push_back(zero_area);
     if (zero_area && report.zero_area_faces++ == 0) {
       report.first_zero_area_face = static_cast<int64_t>(f);

@@ -10,3 +10,4 @@ ridgeline_add_test(mesh_intake_test SOURCES mesh_intake_test.cc LIBS ridgeline_c
 ridgeline_add_test(detect_test SOURCES detect_test.cc LIBS ridgeline_core)
 ridgeline_add_test(mesh_file_reader_test SOURCES mesh_file_reader_test.cc LIBS ridgeline_core)
 ridgeline_add_test(vertex_weld_test SOURCES vertex_weld_test.cc LIBS ridgeline_core)
+ridgeline_add_test(tri_mesh_builder_test SOURCES tri_mesh_builder_test.cc LIBS ridgeline_core ridgeline_test_fixtures)
