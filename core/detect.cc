@@ -185,8 +185,11 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   StageClock clock(control, result.timings);
 
   RIDGELINE_RETURN_IF_ERROR(clock.Start("intake", 0.0));
-  RIDGELINE_ASSIGN_OR_RETURN(IntakeMesh intake,
-                             BuildIntakeMesh(arrays, control.stop));
+  // Used in place: moving an IntakeMesh out of its StatusOr would copy the
+  // whole OpenMesh mesh (see core/mesh_intake.h).
+  absl::StatusOr<IntakeMesh> built = BuildIntakeMesh(arrays, control.stop);
+  if (!built.ok()) return built.status();
+  const IntakeMesh& intake = *built;
   result.intake = intake.report;
   const TriMesh& mesh = intake.mesh;
 
