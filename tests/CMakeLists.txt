@@ -19,3 +19,8 @@ foreach(area fixtures core service)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# Benchmarks reuse the fixtures library, so they live under tests/.
+if(RIDGELINE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,24 @@
+# ridgeline-bench: one binary that times every layer on the same meshes in
+# one run and prints the table of issue 5 (ratios against the measures pass
+# measured in the same run, medians of several repetitions). Speed is only
+# ever measured here, never asserted in a test.
+add_executable(ridgeline-bench ridgeline_bench.cc)
+target_link_libraries(ridgeline-bench PRIVATE
+  ridgeline_test_fixtures
+  ridgeline_core
+  ridgeline_wire
+  ridgeline_server_lib
+  ridgeline_client_lib
+  absl::strings
+  absl::time
+  Threads::Threads)
+target_compile_definitions(ridgeline-bench PRIVATE
+  RIDGELINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+ridgeline_strict_warnings(ridgeline-bench)
+
+# `cmake --build build --target bench` builds the tool and prints the table.
+add_custom_target(bench
+  COMMAND ridgeline-bench
+  DEPENDS ridgeline-bench
+  USES_TERMINAL
+  COMMENT "Running ridgeline-bench (a few minutes)")

@@ -1,0 +1,452 @@
+// ridgeline-bench: times every layer of Ridgeline on the same meshes in one
+// run and prints one table (issue 5). Every figure is the median of several
+// repetitions; every ratio is against a baseline measured in this run on
+// this machine, so the ratios mean something on any machine.
+//
+// Meshes: the largest shared real mesh (tests/data/crank.off) and a CAD-like
+// box with a cylinder standing on it (tests/fixtures BoxWithCylinder: planar
+// and cylindrical patches meeting at real creases, a concave loop, 8
+// junctions) tessellated to 0.25M, 1M and 4M triangles.
+//
+// Columns:
+//   decode    DecodeDracoMesh of the buffer a client sends (default codec).
+//   intake    BuildIntakeMesh: arrays -> validated half-edge mesh.
+//   measures  ComputeMeasures alone (face normals, face angles, angle
+//             defects) on the intake mesh: the paper's baseline pass.
+//   detect    DetectFeatures minus its intake stage: measures, curves,
+//             topology and output.
+//   det/meas  detect / measures (the paper's 1 + eps).
+//   rpc       FeatureClient::Detect of the encoded mesh against the real
+//             FeatureService on 127.0.0.1 (in this process, its own port).
+//   in-proc   RunDetectJob on the same buffer: the server's whole work
+//             (digest, decode, intake, detection) without the RPC.
+//   B/tri     peak RSS of a fresh process that holds the encoded buffer and
+//             runs RunDetectJob on it, per triangle.
+// Then small meshes (10k triangles) per second with 1, 2 and 8 concurrent
+// clients over loopback, against twice the single-thread in-process rate.
+//
+// Usage: ridgeline-bench [--reps=N] [--quick]   (--quick: no 4M mesh)
+//        ridgeline-bench [--reps=N] --profile=I   (DetectFeatures on mesh I
+//        alone, for perf or callgrind)
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/match.h"
+#include "absl/time/clock.h"
+#include "absl/time/time.h"
+#include "client/feature_client.h"
+#include "core/detect.h"
+#include "core/detect_options.h"
+#include "core/measures.h"
+#include "core/mesh_file_reader.h"
+#include "core/mesh_intake.h"
+#include "proto/draco_codec.h"
+#include "proto/sha256.h"
+#include "server/detect_job.h"
+#include "server/ridgeline_server.h"
+#include "tests/fixtures/analytic_fixtures.h"
+
+namespace ridgeline {
+namespace {
+
+constexpr char kCrankPath[] = RIDGELINE_TEST_DATA_DIR "/crank.off";
+
+struct BenchMesh {
+  std::string name;
+  // Builds the arrays (not timed).
+  std::function<MeshArrays()> build;
+  bool rpc = true;
+};
+
+// BoxWithCylinder(around) has 1.5 around^2 triangles; around stays a
+// multiple of 8 so the square's corners fall on mesh rays.
+std::vector<BenchMesh> Meshes(bool quick) {
+  std::vector<BenchMesh> meshes;
+  meshes.push_back({"crank (real)", [] {
+                      absl::StatusOr<MeshArrays> m = ReadMeshFile(kCrankPath);
+                      if (!m.ok()) {
+                        std::fprintf(stderr, "%s\n",
+                                     m.status().ToString().c_str());
+                        std::exit(1);
+                      }
+                      return *std::move(m);
+                    }});
+  meshes.push_back({"cad 0.25M", [] { return BoxWithCylinder(408).mesh; }});
+  meshes.push_back({"cad 1M", [] { return BoxWithCylinder(816).mesh; }});
+  if (!quick) {
+    meshes.push_back({"cad 4M", [] { return BoxWithCylinder(1632).mesh; }});
+  }
+  return meshes;
+}
+
+double Seconds(const std::function<void()>& body) {
+  const absl::Time start = absl::Now();
+  body();
+  return absl::ToDoubleSeconds(absl::Now() - start);
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+template <typename T>
+T OrDie(absl::StatusOr<T> value, const char* what) {
+  if (!value.ok()) {
+    std::fprintf(stderr, "%s: %s\n", what, value.status().ToString().c_str());
+    std::exit(1);
+  }
+  return *std::move(value);
+}
+
+std::unique_ptr<FeatureClient> ConnectTo(const std::string& target) {
+  ConnectionOptions options;
+  options.target = target;
+  return OrDie(FeatureClient::Connect(options), "connect");
+}
+
+DetectJob MakeJob(std::string encoded) {
+  DetectJob job;
+  job.sha256 = Sha256Digest(encoded);
+  job.encoded = std::move(encoded);
+  return job;
+}
+
+constexpr MeshLimits kLimits{int64_t{1} << 40, int64_t{1} << 40};
+
+// The child side of the peak-RSS figure: builds mesh `index`, encodes it,
+// then forgets the high-water mark of that setup (clear_refs "5") and
+// reports the peak of RunDetectJob alone, buffer included.
+int RssChild(int index) {
+  const std::vector<BenchMesh> meshes = Meshes(false);
+  DetectJob job;
+  size_t faces = 0;
+  {
+    const MeshArrays arrays = meshes[index].build();
+    faces = arrays.triangles.size();
+    job = MakeJob(OrDie(EncodeDracoMesh(arrays, {}), "encode"));
+  }
+  std::ofstream("/proc/self/clear_refs") << "5";
+  const DetectionResult result =
+      OrDie(RunDetectJob(job, kLimits, {}), "detect");
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  int64_t hwm_kb = 0;
+  while (std::getline(status, line)) {
+    if (absl::StartsWith(line, "VmHWM:")) {
+      std::string digits;
+      for (char c : line) {
+        if (c >= '0' && c <= '9') digits += c;
+      }
+      (void)absl::SimpleAtoi(digits, &hwm_kb);
+    }
+  }
+  std::printf("%lld %zu %zu\n", static_cast<long long>(hwm_kb), faces,
+              result.edges.size());
+  return 0;
+}
+
+// For a profiler (perf, callgrind): DetectFeatures on mesh `index`, `reps`
+// times, with the stage timings on stderr.
+int ProfileChild(int index, int reps) {
+  const MeshArrays arrays = Meshes(false)[index].build();
+  for (int r = 0; r < reps; ++r) {
+    const DetectionResult result =
+        OrDie(DetectFeatures(arrays, DetectOptions{}, {}), "detect");
+    for (const StageTiming& t : result.timings) {
+      std::fprintf(stderr, "%s %.1f ms  ", t.stage.c_str(), 1e3 * t.seconds);
+    }
+    std::fprintf(stderr, "\n");
+  }
+  return 0;
+}
+
+// Runs this binary as an RSS child; bytes per triangle, or 0 on failure.
+double PeakBytesPerTriangle(int index) {
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
+  if (n <= 0) return 0;
+  self[n] = '\0';
+  const std::string command = absl::StrCat(self, " --rss_child=", index);
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return 0;
+  long long hwm_kb = 0;
+  size_t faces = 0, edges = 0;
+  const int got = std::fscanf(pipe, "%lld %zu %zu", &hwm_kb, &faces, &edges);
+  pclose(pipe);
+  if (got != 3 || faces == 0) return 0;
+  return 1024.0 * static_cast<double>(hwm_kb) / static_cast<double>(faces);
+}
+
+struct Row {
+  std::string name;
+  size_t faces = 0;
+  double decode = 0, intake = 0, measures = 0, detect = 0;
+  double rpc = 0, in_process = 0;
+  double bytes_per_triangle = 0;
+};
+
+Row TimeMesh(const BenchMesh& mesh, int index, int reps,
+             FeatureClient* client) {
+  Row row;
+  row.name = mesh.name;
+  const MeshArrays arrays = mesh.build();
+  row.faces = arrays.triangles.size();
+  const DetectJob job = MakeJob(OrDie(EncodeDracoMesh(arrays, {}), "encode"));
+  std::vector<double> decode, intake, measures, detect, rpc, in_process;
+  size_t edges = 0;
+  for (int r = 0; r < reps; ++r) {
+    decode.push_back(Seconds([&] {
+      const MeshArrays decoded = OrDie(DecodeDracoMesh(job.encoded), "decode");
+    }));
+    {
+      absl::StatusOr<IntakeMesh> built;
+      intake.push_back(Seconds([&] { built = BuildIntakeMesh(arrays); }));
+      if (!built.ok()) OrDie(std::move(built), "intake");
+      measures.push_back(Seconds([&] {
+        OrDie(ComputeMeasures(built->mesh, built->non_manifold_edge,
+                              built->normal_source_face),
+              "measures");
+      }));
+    }
+    const DetectionResult result =
+        OrDie(DetectFeatures(arrays, DetectOptions{}, {}), "detect");
+    double seconds = 0;
+    for (const StageTiming& t : result.timings) {
+      if (t.stage != "intake") seconds += t.seconds;
+    }
+    detect.push_back(seconds);
+    edges = result.edges.size();
+    if (mesh.rpc && client != nullptr) {
+      in_process.push_back(Seconds(
+          [&] { OrDie(RunDetectJob(job, kLimits, {}), "in-process job"); }));
+      DetectCall call;
+      rpc.push_back(Seconds(
+          [&] { OrDie(client->Detect(job.encoded, call), "Detect RPC"); }));
+    }
+  }
+  row.decode = Median(decode);
+  row.intake = Median(intake);
+  row.measures = Median(measures);
+  row.detect = Median(detect);
+  row.rpc = Median(rpc);
+  row.in_process = Median(in_process);
+  std::fprintf(stderr, "  %s: %zu triangles, %zu feature edges\n",
+               mesh.name.c_str(), row.faces, edges);
+  (void)index;
+  return row;
+}
+
+// Requests per second that `clients` threads, each with its own channel,
+// complete in `duration` of back-to-back Detect calls.
+double Throughput(const std::string& target, const std::string& encoded,
+                  int clients, absl::Duration duration) {
+  std::vector<std::unique_ptr<FeatureClient>> connections;
+  for (int i = 0; i < clients; ++i) {
+    connections.push_back(ConnectTo(target));
+    DetectCall call;
+    OrDie(connections.back()->Detect(encoded, call), "warm-up");
+  }
+  std::atomic<int64_t> done{0};
+  std::atomic<int64_t> failed{0};
+  const absl::Time start = absl::Now();
+  const absl::Time end = start + duration;
+  std::vector<std::thread> threads;
+  for (int i = 0; i < clients; ++i) {
+    threads.emplace_back([&, i] {
+      DetectCall call;
+      while (absl::Now() < end) {
+        if (connections[i]->Detect(encoded, call).ok()) {
+          done.fetch_add(1);
+        } else {
+          failed.fetch_add(1);
+        }
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  const double seconds = absl::ToDoubleSeconds(absl::Now() - start);
+  if (failed.load() > 0) {
+    std::fprintf(stderr, "  %d clients: %lld failed calls\n", clients,
+                 static_cast<long long>(failed.load()));
+  }
+  return static_cast<double>(done.load()) / seconds;
+}
+
+double SingleThreadRate(const DetectJob& job, absl::Duration duration) {
+  OrDie(RunDetectJob(job, kLimits, {}), "warm-up");
+  int64_t done = 0;
+  const absl::Time start = absl::Now();
+  while (absl::Now() - start < duration) {
+    OrDie(RunDetectJob(job, kLimits, {}), "job");
+    ++done;
+  }
+  return static_cast<double>(done) /
+         absl::ToDoubleSeconds(absl::Now() - start);
+}
+
+std::string Ms(double seconds) {
+  return seconds > 0 ? absl::StrFormat("%.1f", 1e3 * seconds) : "-";
+}
+
+std::string Ratio(double a, double b) {
+  return a > 0 && b > 0 ? absl::StrFormat("%.2f", a / b) : "-";
+}
+
+const char* Verdict(bool met) { return met ? "met" : "MISSED"; }
+
+int Run(int reps, bool quick) {
+  const std::vector<BenchMesh> meshes = Meshes(quick);
+  std::fprintf(stderr, "peak RSS (one child process per mesh)...\n");
+  std::vector<double> bytes(meshes.size(), 0);
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    bytes[i] = PeakBytesPerTriangle(static_cast<int>(i));
+  }
+
+  ServerOptions server_options;
+  server_options.port = 0;
+  // Room for all 8 throughput clients: the default queue (4) would turn
+  // two of them away with RESOURCE_EXHAUSTED.
+  server_options.queue_length = 8;
+  std::unique_ptr<RidgelineServer> server =
+      OrDie(RidgelineServer::Start(server_options), "server");
+  const std::string target = absl::StrCat("127.0.0.1:", server->port());
+  std::unique_ptr<FeatureClient> client = ConnectTo(target);
+
+  std::vector<Row> rows;
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    std::fprintf(stderr, "timing %s (%d repetitions)...\n",
+                 meshes[i].name.c_str(), reps);
+    rows.push_back(TimeMesh(meshes[i], static_cast<int>(i), reps,
+                            client.get()));
+    rows.back().bytes_per_triangle = bytes[i];
+  }
+
+  std::fprintf(stderr, "small-mesh throughput...\n");
+  const MeshArrays small = BoxWithCylinder(80).mesh;
+  const DetectJob small_job =
+      MakeJob(OrDie(EncodeDracoMesh(small, {}), "encode"));
+  const double single = SingleThreadRate(small_job, absl::Seconds(2));
+  std::vector<std::pair<int, double>> rates;
+  for (int clients : {1, 2, 8}) {
+    rates.emplace_back(clients, Throughput(target, small_job.encoded, clients,
+                                           absl::Seconds(3)));
+  }
+  server->Drain();
+
+  std::printf(
+      "\nridgeline-bench: median of %d runs, %u hardware threads; ms unless "
+      "said\n\n",
+      reps, std::thread::hardware_concurrency());
+  std::printf(
+      "| mesh | triangles | decode | intake | measures | detect | det/meas "
+      "| rpc | in-proc | rpc/in-proc | peak B/tri |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (const Row& r : rows) {
+    std::printf("| %s | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+                r.name.c_str(), r.faces, Ms(r.decode).c_str(),
+                Ms(r.intake).c_str(), Ms(r.measures).c_str(),
+                Ms(r.detect).c_str(), Ratio(r.detect, r.measures).c_str(),
+                Ms(r.rpc).c_str(), Ms(r.in_process).c_str(),
+                Ratio(r.rpc, r.in_process).c_str(),
+                r.bytes_per_triangle > 0
+                    ? absl::StrFormat("%.0f", r.bytes_per_triangle).c_str()
+                    : "-");
+  }
+  std::printf(
+      "\nsmall mesh (%zu triangles): single-thread in-process %.1f req/s, "
+      "2 cores x that = %.1f req/s\n\n",
+      small.triangles.size(), single, 2 * single);
+  std::printf("| clients | req/s | of 2 x single-thread |\n|---:|---:|---:|\n");
+  for (const auto& [clients, rate] : rates) {
+    std::printf("| %d | %.1f | %.0f%% |\n", clients, rate,
+                100 * rate / (2 * single));
+  }
+
+  // The issue's targets, judged on the figures above.
+  const Row* one = nullptr;
+  const Row* four = nullptr;
+  for (const Row& r : rows) {
+    if (r.name == "cad 1M") one = &r;
+    if (r.name == "cad 4M") four = &r;
+  }
+  std::printf("\ntargets (issue 5):\n");
+  if (one != nullptr) {
+    for (const Row* r : {one, four}) {
+      if (r == nullptr) continue;
+      std::printf("  detect/measures <= 1.3 (%s): %.2f %s\n", r->name.c_str(),
+                  r->detect / r->measures,
+                  Verdict(r->detect <= 1.3 * r->measures));
+    }
+    std::printf("  detect 1M <= 150 ms: %.1f ms %s\n", 1e3 * one->detect,
+                Verdict(one->detect <= 0.150));
+    std::printf("  intake 1M <= 250 ms: %.1f ms %s\n", 1e3 * one->intake,
+                Verdict(one->intake <= 0.250));
+    if (four != nullptr) {
+      const double t1 = one->intake + one->detect;
+      const double t4 = four->intake + four->detect;
+      std::printf("  intake+detect 4M <= 4.5 x 1M: %.2f x %s\n", t4 / t1,
+                  Verdict(t4 <= 4.5 * t1));
+    }
+    std::printf("  rpc/in-process 1M <= 1.2: %.2f %s\n",
+                one->rpc / one->in_process,
+                Verdict(one->rpc <= 1.2 * one->in_process));
+  }
+  double worst_bytes = 0;
+  for (const Row& r : rows) {
+    if (r.faces >= 1000000) {
+      worst_bytes = std::max(worst_bytes, r.bytes_per_triangle);
+    }
+  }
+  std::printf("  peak RSS <= 400 B/tri (>= 1M): %.0f %s\n", worst_bytes,
+              Verdict(worst_bytes > 0 && worst_bytes <= 400));
+  const double eight = rates.back().second;
+  std::printf("  8 clients >= 80%% of 2 x single-thread: %.0f%% %s\n",
+              100 * eight / (2 * single), Verdict(eight >= 1.6 * single));
+  return 0;
+}
+
+}  // namespace
+}  // namespace ridgeline
+
+int main(int argc, char** argv) {
+  int reps = 5;
+  bool quick = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    int value = 0;
+    if (absl::StartsWith(arg, "--rss_child=") &&
+        absl::SimpleAtoi(arg.substr(12), &value)) {
+      return ridgeline::RssChild(value);
+    } else if (absl::StartsWith(arg, "--profile=") &&
+               absl::SimpleAtoi(arg.substr(10), &value)) {
+      return ridgeline::ProfileChild(value, reps);
+    } else if (absl::StartsWith(arg, "--reps=") &&
+               absl::SimpleAtoi(arg.substr(7), &value) && value > 0) {
+      reps = value;
+    } else if (arg == "--quick") {
+      quick = true;
+    } else {
+      std::fprintf(stderr, "usage: %s [--reps=N] [--quick]\n", argv[0]);
+      return 2;
+    }
+  }
+  return ridgeline::Run(reps, quick);
+}
