@@ -4,6 +4,7 @@ add_library(ridgeline_server_lib
   bearer_auth.cc
   detect_job.cc
   feature_service.cc
+  malloc_policy.cc
   request_log.cc
   ridgeline_server.cc
   worker_pool.cc

@@ -18,6 +18,7 @@
 #include "absl/time/time.h"
 #include "server/ridgeline_server.h"
 #include "server/server_options.h"
+#include "server/malloc_policy.h"
 
 ABSL_FLAG(std::string, address, "127.0.0.1",
           "Address to listen on (\"0.0.0.0\" or \"::\" for every interface).");
@@ -130,6 +131,7 @@ bool WritePortFile(const std::string& path, int port) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ridgeline::UseOneMallocArena();
   absl::SetProgramUsageMessage(
       "Ridgeline feature-detection gRPC server.\n"
       "  ridgeline-server --port=50051 [--workers=N] [--tls_cert=... "

@@ -17,8 +17,10 @@ target_compile_definitions(ridgeline-bench PRIVATE
 ridgeline_strict_warnings(ridgeline-bench)
 
 # `cmake --build build --target bench` builds the tool and prints the table.
+# Progress and the server's request log go to bench-log.txt in the build
+# directory; the table goes to the terminal.
 add_custom_target(bench
-  COMMAND ridgeline-bench
+  COMMAND sh -c "$<TARGET_FILE:ridgeline-bench> 2> ${PROJECT_BINARY_DIR}/bench-log.txt"
   DEPENDS ridgeline-bench
   USES_TERMINAL
   COMMENT "Running ridgeline-bench (a few minutes)")

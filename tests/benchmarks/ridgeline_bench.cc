@@ -26,6 +26,8 @@
 // clients over loopback, against twice the single-thread in-process rate.
 //
 // Usage: ridgeline-bench [--reps=N] [--quick]   (--quick: no 4M mesh)
+//        ridgeline-bench [--reps=N] --mesh=I   (the table for mesh I only:
+//        0 crank, 1 cad 0.25M, 2 cad 1M, 3 cad 4M)
 //        ridgeline-bench [--reps=N] --profile=I   (DetectFeatures on mesh I
 //        alone, for perf or callgrind)
 
@@ -58,6 +60,7 @@
 #include "proto/draco_codec.h"
 #include "proto/sha256.h"
 #include "server/detect_job.h"
+#include "server/malloc_policy.h"
 #include "server/ridgeline_server.h"
 #include "tests/fixtures/analytic_fixtures.h"
 
@@ -312,12 +315,15 @@ std::string Ratio(double a, double b) {
 
 const char* Verdict(bool met) { return met ? "met" : "MISSED"; }
 
-int Run(int reps, bool quick) {
-  const std::vector<BenchMesh> meshes = Meshes(quick);
+int Run(int reps, bool quick, int only) {
+  std::vector<BenchMesh> meshes = Meshes(quick);
+  if (only >= 0 && only < static_cast<int>(meshes.size())) {
+    meshes = {meshes[only]};
+  }
   std::fprintf(stderr, "peak RSS (one child process per mesh)...\n");
   std::vector<double> bytes(meshes.size(), 0);
   for (size_t i = 0; i < meshes.size(); ++i) {
-    bytes[i] = PeakBytesPerTriangle(static_cast<int>(i));
+    bytes[i] = PeakBytesPerTriangle(only >= 0 ? only : static_cast<int>(i));
   }
 
   ServerOptions server_options;
@@ -351,10 +357,13 @@ int Run(int reps, bool quick) {
   }
   server->Drain();
 
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) != 3) load[0] = 0;
   std::printf(
-      "\nridgeline-bench: median of %d runs, %u hardware threads; ms unless "
+      "\nridgeline-bench: median of %d runs, %u hardware threads, load "
+      "average %.1f at the end (other work shares these cores); ms unless "
       "said\n\n",
-      reps, std::thread::hardware_concurrency());
+      reps, std::thread::hardware_concurrency(), load[0]);
   std::printf(
       "| mesh | triangles | decode | intake | measures | detect | det/meas "
       "| rpc | in-proc | rpc/in-proc | peak B/tri |\n");
@@ -411,7 +420,7 @@ int Run(int reps, bool quick) {
   }
   double worst_bytes = 0;
   for (const Row& r : rows) {
-    if (r.faces >= 1000000) {
+    if (r.faces >= 900000) {  // The "1M" and "4M" meshes.
       worst_bytes = std::max(worst_bytes, r.bytes_per_triangle);
     }
   }
@@ -427,8 +436,11 @@ int Run(int reps, bool quick) {
 }  // namespace ridgeline
 
 int main(int argc, char** argv) {
+  // As ridgeline-server does, so the in-process server is the real one.
+  ridgeline::UseOneMallocArena();
   int reps = 5;
   bool quick = false;
+  int only = -1;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     int value = 0;
@@ -441,6 +453,9 @@ int main(int argc, char** argv) {
     } else if (absl::StartsWith(arg, "--reps=") &&
                absl::SimpleAtoi(arg.substr(7), &value) && value > 0) {
       reps = value;
+    } else if (absl::StartsWith(arg, "--mesh=") &&
+               absl::SimpleAtoi(arg.substr(7), &value)) {
+      only = value;
     } else if (arg == "--quick") {
       quick = true;
     } else {
@@ -448,5 +463,5 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  return ridgeline::Run(reps, quick);
+  return ridgeline::Run(reps, quick, only);
 }
