@@ -8,6 +8,9 @@ namespace {
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
 using VertexHandle = TriMesh::VertexHandle;
 
+// A gap search longer than this is a vertex no real mesh has.
+constexpr int kMaxRelinkSteps = 1 << 16;
+
 // Puts `mesh` back to its vertices alone.
 void Reset(size_t n_vertices, TriMesh& mesh) {
   mesh.resize(n_vertices, 0, 0);
@@ -38,7 +41,8 @@ bool BuildTriMeshConnectivity(const std::vector<std::array<uint32_t, 3>>& faces,
     const HalfedgeHandle h = mesh.halfedge_handle(v);
     return !h.is_valid() || !mesh.face_handle(h).is_valid();
   };
-  std::array<std::pair<HalfedgeHandle, HalfedgeHandle>, 12> cache;
+  // add_face's deferred next-links: at most 3 x 3 relinks + 3 x 3 links.
+  std::array<std::pair<HalfedgeHandle, HalfedgeHandle>, 18> cache;
   for (size_t f = 0; f < n_faces; ++f) {
     std::array<VertexHandle, 3> vh;
     for (int i = 0; i < 3; ++i) vh[i] = VertexHandle(static_cast<int>(faces[f][i]));
@@ -60,13 +64,33 @@ bool BuildTriMeshConnectivity(const std::vector<std::array<uint32_t, 3>>& faces,
         return false;
       }
     }
-    // add_face would relink a patch here: leave that to add_face.
+    size_t cached = 0;
+    // Two old sides meeting at a vertex whose boundary does not run from
+    // one to the other: move the patch between them to another gap of that
+    // vertex's boundary (faces added out of order, e.g. a shuffled soup).
+    // OpenMesh versions differ only where no other gap exists; there this
+    // gives up and leaves the face to add_face.
     for (int i = 0; i < 3; ++i) {
       const int ii = (i + 1) % 3;
-      if (!is_new[i] && !is_new[ii] && mesh.next_halfedge_handle(he[i]) != he[ii]) {
+      if (is_new[i] || is_new[ii]) continue;
+      const HalfedgeHandle inner_prev = he[i];
+      const HalfedgeHandle inner_next = he[ii];
+      if (mesh.next_halfedge_handle(inner_prev) == inner_next) continue;
+      HalfedgeHandle boundary_prev = mesh.opposite_halfedge_handle(inner_next);
+      int steps = 0;
+      do {
+        boundary_prev = mesh.opposite_halfedge_handle(
+            mesh.next_halfedge_handle(boundary_prev));
+      } while (!mesh.is_boundary(boundary_prev) && ++steps < kMaxRelinkSteps);
+      const HalfedgeHandle boundary_next = mesh.next_halfedge_handle(boundary_prev);
+      if (steps >= kMaxRelinkSteps || boundary_prev == inner_prev ||
+          boundary_next == inner_next) {
         Reset(n_vertices, mesh);
         return false;
       }
+      cache[cached++] = {boundary_prev, mesh.next_halfedge_handle(inner_prev)};
+      cache[cached++] = {mesh.prev_halfedge_handle(inner_next), boundary_next};
+      cache[cached++] = {inner_prev, inner_next};
     }
     for (int i = 0; i < 3; ++i) {
       if (!is_new[i]) continue;
@@ -91,7 +115,6 @@ bool BuildTriMeshConnectivity(const std::vector<std::array<uint32_t, 3>>& faces,
     }
     const TriMesh::FaceHandle fh(static_cast<int>(f));
     mesh.set_halfedge_handle(fh, he[2]);
-    size_t cached = 0;
     for (int i = 0; i < 3; ++i) {
       const int ii = (i + 1) % 3;
       const VertexHandle v = vh[ii];

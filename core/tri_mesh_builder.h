@@ -27,8 +27,10 @@ namespace ridgeline {
 // unjoined sides joins the same two vertices (intake guarantees this when
 // the input has no non-manifold edge and no orientation cut). Returns false,
 // with `mesh` back to its vertices only, whenever one face would have made
-// add_face do anything else (refuse the face, relink a patch): the caller
-// then adds the faces with add_face itself.
+// add_face do anything else (refuse the face, or relink a patch where
+// OpenMesh versions disagree on how): the caller then adds the faces with
+// add_face itself. Faces in any order are fine (patches are relinked as
+// add_face relinks them).
 //
 // `joined` is used as scratch and left unspecified.
 //

@@ -4,8 +4,10 @@
 
 #include "core/tri_mesh_builder.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -131,6 +133,24 @@ TEST(TriMeshBuilderTest, IntakeMeshEqualsAddFaceMesh) {
     ASSERT_TRUE(intake.ok());
     ExpectSameConnectivity(AddFaceCopy(intake->mesh), intake->mesh,
                            fixture.name);
+  }
+}
+
+// Faces in random order (an STL soup) make add_face relink patches; the
+// direct build must relink them the same way.
+TEST(TriMeshBuilderTest, MatchesAddFaceOnShuffledFaces) {
+  std::mt19937 random(20261213);
+  for (Fixture fixture : {BoxWithCylinder(32), PlateWithHole(32), Sphere(24),
+                          OpenSquare(12), HeightField(16)}) {
+    std::shuffle(fixture.mesh.triangles.begin(), fixture.mesh.triangles.end(),
+                 random);
+    const auto intake = BuildIntakeMesh(fixture.mesh);
+    ASSERT_TRUE(intake.ok());
+    const TriMesh reference = AddFaceCopy(intake->mesh);
+    ExpectSameConnectivity(reference, intake->mesh, fixture.name);
+    TriMesh rebuilt;
+    ASSERT_TRUE(Rebuild(reference, rebuilt)) << fixture.name;
+    ExpectSameConnectivity(reference, rebuilt, fixture.name);
   }
 }
 
