@@ -20,8 +20,8 @@
 //             FeatureService on 127.0.0.1 (in this process, its own port).
 //   in-proc   RunDetectJob on the same buffer: the server's whole work
 //             (digest, decode, intake, detection) without the RPC.
-//   B/tri     peak RSS of a fresh process that holds the encoded buffer and
-//             runs RunDetectJob on it, per triangle.
+//   B/tri     peak RSS of a fresh process that reads the encoded buffer and
+//             runs RunDetectJob on it (as a server does), per triangle.
 // Then small meshes (10k triangles) per second with 1, 2 and 8 concurrent
 // clients over loopback, against twice the single-thread in-process rate.
 //
@@ -39,6 +39,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <functional>
 #include <memory>
 #include <string>
@@ -134,19 +135,15 @@ DetectJob MakeJob(std::string encoded) {
 
 constexpr MeshLimits kLimits{int64_t{1} << 40, int64_t{1} << 40};
 
-// The child side of the peak-RSS figure: builds mesh `index`, encodes it,
-// then forgets the high-water mark of that setup (clear_refs "5") and
-// reports the peak of RunDetectJob alone, buffer included.
-int RssChild(int index) {
-  const std::vector<BenchMesh> meshes = Meshes(false);
-  DetectJob job;
-  size_t faces = 0;
-  {
-    const MeshArrays arrays = meshes[index].build();
-    faces = arrays.triangles.size();
-    job = MakeJob(OrDie(EncodeDracoMesh(arrays, {}), "encode"));
-  }
-  std::ofstream("/proc/self/clear_refs") << "5";
+// The child side of the peak-RSS figure: a fresh process reads the encoded
+// mesh from `path` and runs RunDetectJob on it, as a server does with an
+// upload; prints its peak RSS (buffer, decoding, intake, detection and the
+// process itself) and the triangle count.
+int RssChild(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::string encoded((std::istreambuf_iterator<char>(file)),
+                      std::istreambuf_iterator<char>());
+  const DetectJob job = MakeJob(std::move(encoded));
   const DetectionResult result =
       OrDie(RunDetectJob(job, kLimits, {}), "detect");
   std::ifstream status("/proc/self/status");
@@ -161,9 +158,32 @@ int RssChild(int index) {
       (void)absl::SimpleAtoi(digits, &hwm_kb);
     }
   }
-  std::printf("%lld %zu %zu\n", static_cast<long long>(hwm_kb), faces,
-              result.edges.size());
+  std::printf("%lld %lld\n", static_cast<long long>(hwm_kb),
+              static_cast<long long>(result.faces));
   return 0;
+}
+
+// Peak RSS per triangle of a child process detecting `encoded`; 0 on
+// failure.
+double PeakBytesPerTriangle(const std::string& encoded) {
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
+  if (n <= 0) return 0;
+  self[n] = '\0';
+  char path[] = "/tmp/ridgeline-bench-XXXXXX";
+  const int fd = mkstemp(path);
+  if (fd < 0) return 0;
+  close(fd);
+  std::ofstream(path, std::ios::binary) << encoded;
+  const std::string command = absl::StrCat(self, " --rss_child=", path);
+  FILE* pipe = popen(command.c_str(), "r");
+  long long hwm_kb = 0, faces = 0;
+  const int got =
+      pipe == nullptr ? 0 : std::fscanf(pipe, "%lld %lld", &hwm_kb, &faces);
+  if (pipe != nullptr) pclose(pipe);
+  unlink(path);
+  if (got != 2 || faces <= 0) return 0;
+  return 1024.0 * static_cast<double>(hwm_kb) / static_cast<double>(faces);
 }
 
 // For a profiler (perf, callgrind): DetectFeatures on mesh `index`, `reps`
@@ -181,23 +201,6 @@ int ProfileChild(int index, int reps) {
   return 0;
 }
 
-// Runs this binary as an RSS child; bytes per triangle, or 0 on failure.
-double PeakBytesPerTriangle(int index) {
-  char self[4096];
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
-  if (n <= 0) return 0;
-  self[n] = '\0';
-  const std::string command = absl::StrCat(self, " --rss_child=", index);
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return 0;
-  long long hwm_kb = 0;
-  size_t faces = 0, edges = 0;
-  const int got = std::fscanf(pipe, "%lld %zu %zu", &hwm_kb, &faces, &edges);
-  pclose(pipe);
-  if (got != 3 || faces == 0) return 0;
-  return 1024.0 * static_cast<double>(hwm_kb) / static_cast<double>(faces);
-}
-
 struct Row {
   std::string name;
   size_t faces = 0;
@@ -213,6 +216,7 @@ Row TimeMesh(const BenchMesh& mesh, int index, int reps,
   const MeshArrays arrays = mesh.build();
   row.faces = arrays.triangles.size();
   const DetectJob job = MakeJob(OrDie(EncodeDracoMesh(arrays, {}), "encode"));
+  row.bytes_per_triangle = PeakBytesPerTriangle(job.encoded);
   std::vector<double> decode, intake, measures, detect, rpc, in_process;
   size_t edges = 0;
   for (int r = 0; r < reps; ++r) {
@@ -320,12 +324,6 @@ int Run(int reps, bool quick, int only) {
   if (only >= 0 && only < static_cast<int>(meshes.size())) {
     meshes = {meshes[only]};
   }
-  std::fprintf(stderr, "peak RSS (one child process per mesh)...\n");
-  std::vector<double> bytes(meshes.size(), 0);
-  for (size_t i = 0; i < meshes.size(); ++i) {
-    bytes[i] = PeakBytesPerTriangle(only >= 0 ? only : static_cast<int>(i));
-  }
-
   ServerOptions server_options;
   server_options.port = 0;
   // Room for all 8 throughput clients: the default queue (4) would turn
@@ -342,7 +340,6 @@ int Run(int reps, bool quick, int only) {
                  meshes[i].name.c_str(), reps);
     rows.push_back(TimeMesh(meshes[i], static_cast<int>(i), reps,
                             client.get()));
-    rows.back().bytes_per_triangle = bytes[i];
   }
 
   std::fprintf(stderr, "small-mesh throughput...\n");
@@ -444,9 +441,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     int value = 0;
-    if (absl::StartsWith(arg, "--rss_child=") &&
-        absl::SimpleAtoi(arg.substr(12), &value)) {
-      return ridgeline::RssChild(value);
+    if (absl::StartsWith(arg, "--rss_child=")) {
+      return ridgeline::RssChild(arg.substr(12));
     } else if (absl::StartsWith(arg, "--profile=") &&
                absl::SimpleAtoi(arg.substr(10), &value)) {
       return ridgeline::ProfileChild(value, reps);
