@@ -22,6 +22,8 @@
 //             (digest, decode, intake, detection) without the RPC.
 //   B/tri     peak RSS of a fresh process that reads the encoded buffer and
 //             runs RunDetectJob on it (as a server does), per triangle.
+// Then intake, measures and detect again in process CPU time (every
+// thread's), which other work on the machine does not inflate.
 // Then small meshes (10k triangles) per second with 1, 2 and 8 concurrent
 // clients over loopback, against twice the single-thread in-process rate.
 //
@@ -102,6 +104,15 @@ double Seconds(const std::function<void()>& body) {
   const absl::Time start = absl::Now();
   body();
   return absl::ToDoubleSeconds(absl::Now() - start);
+}
+
+// CPU seconds of every thread of this process so far.
+double ProcessCpuSeconds() {
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec +
+                                    usage.ru_stime.tv_usec);
 }
 
 double Median(std::vector<double> v) {
@@ -205,6 +216,9 @@ struct Row {
   std::string name;
   size_t faces = 0;
   double decode = 0, intake = 0, measures = 0, detect = 0;
+  // Process CPU time of the same calls: what they cost without the other
+  // work this machine may be running.
+  double intake_cpu = 0, measures_cpu = 0, detect_cpu = 0;
   double rpc = 0, in_process = 0;
   double bytes_per_triangle = 0;
 };
@@ -218,23 +232,32 @@ Row TimeMesh(const BenchMesh& mesh, int index, int reps,
   const DetectJob job = MakeJob(OrDie(EncodeDracoMesh(arrays, {}), "encode"));
   row.bytes_per_triangle = PeakBytesPerTriangle(job.encoded);
   std::vector<double> decode, intake, measures, detect, rpc, in_process;
+  std::vector<double> intake_cpu, measures_cpu, detect_cpu;
   size_t edges = 0;
   for (int r = 0; r < reps; ++r) {
     decode.push_back(Seconds([&] {
       const MeshArrays decoded = OrDie(DecodeDracoMesh(job.encoded), "decode");
     }));
+    double intake_cpu_seconds = 0;
     {
       absl::StatusOr<IntakeMesh> built;
+      double cpu = ProcessCpuSeconds();
       intake.push_back(Seconds([&] { built = BuildIntakeMesh(arrays); }));
+      intake_cpu_seconds = ProcessCpuSeconds() - cpu;
+      intake_cpu.push_back(intake_cpu_seconds);
       if (!built.ok()) OrDie(std::move(built), "intake");
+      cpu = ProcessCpuSeconds();
       measures.push_back(Seconds([&] {
         OrDie(ComputeMeasures(built->mesh, built->non_manifold_edge,
                               built->normal_source_face),
               "measures");
       }));
+      measures_cpu.push_back(ProcessCpuSeconds() - cpu);
     }
+    const double cpu = ProcessCpuSeconds();
     const DetectionResult result =
         OrDie(DetectFeatures(arrays, DetectOptions{}, {}), "detect");
+    detect_cpu.push_back(ProcessCpuSeconds() - cpu - intake_cpu_seconds);
     double seconds = 0;
     for (const StageTiming& t : result.timings) {
       if (t.stage != "intake") seconds += t.seconds;
@@ -253,6 +276,9 @@ Row TimeMesh(const BenchMesh& mesh, int index, int reps,
   row.intake = Median(intake);
   row.measures = Median(measures);
   row.detect = Median(detect);
+  row.intake_cpu = Median(intake_cpu);
+  row.measures_cpu = Median(measures_cpu);
+  row.detect_cpu = Median(detect_cpu);
   row.rpc = Median(rpc);
   row.in_process = Median(in_process);
   std::fprintf(stderr, "  %s: %zu triangles, %zu feature edges\n",
@@ -375,6 +401,16 @@ int Run(int reps, bool quick, int only) {
                 r.bytes_per_triangle > 0
                     ? absl::StrFormat("%.0f", r.bytes_per_triangle).c_str()
                     : "-");
+  }
+  std::printf(
+      "\nthe same, in process CPU time (all threads; immune to other load):"
+      "\n\n| mesh | intake cpu | measures cpu | detect cpu | det/meas cpu "
+      "|\n|---|---:|---:|---:|---:|\n");
+  for (const Row& r : rows) {
+    std::printf("| %s | %s | %s | %s | %s |\n", r.name.c_str(),
+                Ms(r.intake_cpu).c_str(), Ms(r.measures_cpu).c_str(),
+                Ms(r.detect_cpu).c_str(),
+                Ratio(r.detect_cpu, r.measures_cpu).c_str());
   }
   std::printf(
       "\nsmall mesh (%zu triangles): single-thread in-process %.1f req/s, "
