@@ -35,14 +35,20 @@ struct FeatureTopology {
 // Step 6 of the paper's Figure 7 and ALGORITHM.md "Outputs": ranks from the
 // asserted feature edges, curves broken at rank >= 3 and merged at rank-2
 // vertices unless the vertex is strong in the merged curve (IsStrongInCurve
-// with `edge_angle`, neighbours that end the merged curve counting pi) or
-// strong in angle defect; then corners by kind: tip (rank 0 and strong in
+// with `edge_angle`, neighbours that end the merged curve counting pi; with
+// `adaptive_rules` false, over one neighbour either side and also breaking
+// where the vertex is strong in angle defect, as ALGORITHM.md "Outputs"
+// reads); then corners by kind: tip (rank 0 and strong in
 // angle defect), terminus (rank 1, strong), open end (rank 1, weak; rank
 // -1), turn (a rank-2 vertex where the curve breaks), junction (rank >= 3).
 //
 // `feature_edges` are edge indices (any order, no repeats); `subcurve_end`
 // (by vertex; may be empty) marks ends of asserted subcurves, to count the
 // merges. `angle_defect` is MeshMeasures::angle_defect, scanned for tips.
+// `false_corner` (by vertex; may be empty) marks vertices that feature
+// matching found to be false 0-features (no partner in the other mesh): a
+// rank-2 one is merged whatever its turn, a rank-0 one is no tip. Ranks 1
+// and >= 3 end curves whatever it says.
 // Cost: O(n) for the tip scan (one compare per vertex) plus O(m) for m
 // feature edges.
 FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
@@ -51,7 +57,9 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
                                      AngleDefectStrength& defect_strength,
                                      const UrlThresholds& angle_defect_group,
                                      const UrlThresholds& edge_angle,
-                                     const std::vector<uint8_t>& subcurve_end);
+                                     const std::vector<uint8_t>& subcurve_end,
+                                     bool adaptive_rules = true,
+                                     const std::vector<uint8_t>& false_corner = {});
 
 }  // namespace ridgeline
 
