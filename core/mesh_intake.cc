@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <thread>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -28,6 +29,28 @@ constexpr size_t kStopPollMask = (size_t{1} << 16) - 1;
 absl::Status Poll(const StopToken* stop, size_t i) {
   if (stop == nullptr || (i & kStopPollMask) != 0) return absl::OkStatus();
   return stop->Check();
+}
+
+// Below this many elements a second thread costs more than it saves.
+constexpr size_t kParallelMin = size_t{1} << 15;
+
+// Runs body(begin, end, half) -> absl::Status on the two fixed halves of
+// [0, n), the second on a helper thread when n is large. The split is by
+// index, so what each half computes never depends on timing. The first
+// half's error wins.
+template <typename Body>
+absl::Status InTwoHalves(size_t n, const Body& body) {
+  const size_t mid = n / 2;
+  if (n < kParallelMin) {
+    RIDGELINE_RETURN_IF_ERROR(body(size_t{0}, mid, 0));
+    return body(mid, n, 1);
+  }
+  absl::Status second;
+  std::thread helper([&] { second = body(mid, n, 1); });
+  const absl::Status first = body(size_t{0}, mid, 0);
+  helper.join();
+  RIDGELINE_RETURN_IF_ERROR(first);
+  return second;
 }
 
 // Union-find over face corners. The smaller root wins so that results do not
@@ -156,22 +179,31 @@ absl::Status DropDegenerateAndDuplicates(const MeshArrays& arrays,
     std::sort(s.begin(), s.end());
     keys[fill[s[0]]++] = Key{s[1], s[2], static_cast<uint32_t>(f)};
   }
-  std::vector<uint32_t> duplicates;
-  for (size_t v = 0; v < nv; ++v) {
-    RIDGELINE_RETURN_IF_ERROR(Poll(stop, v));
-    const uint32_t begin = offsets[v], end = offsets[v + 1];
-    if (end - begin < 2) continue;
-    std::sort(keys.begin() + begin, keys.begin() + end,
-              [](const Key& a, const Key& b) {
-                return std::tie(a.mid, a.hi, a.face) <
-                       std::tie(b.mid, b.hi, b.face);
-              });
-    for (uint32_t i = begin + 1; i < end; ++i) {
-      if (keys[i].mid == keys[i - 1].mid && keys[i].hi == keys[i - 1].hi) {
-        duplicates.push_back(keys[i].face);
-      }
-    }
-  }
+  // The buckets are independent: each half of the vertices sorts its own,
+  // and the halves' duplicates are taken in vertex order.
+  std::array<std::vector<uint32_t>, 2> found;
+  RIDGELINE_RETURN_IF_ERROR(InTwoHalves(
+      nv, [&](size_t first, size_t last, int half) -> absl::Status {
+        for (size_t v = first; v < last; ++v) {
+          RIDGELINE_RETURN_IF_ERROR(Poll(stop, v));
+          const uint32_t begin = offsets[v], end = offsets[v + 1];
+          if (end - begin < 2) continue;
+          std::sort(keys.begin() + begin, keys.begin() + end,
+                    [](const Key& a, const Key& b) {
+                      return std::tie(a.mid, a.hi, a.face) <
+                             std::tie(b.mid, b.hi, b.face);
+                    });
+          for (uint32_t i = begin + 1; i < end; ++i) {
+            if (keys[i].mid == keys[i - 1].mid &&
+                keys[i].hi == keys[i - 1].hi) {
+              found[half].push_back(keys[i].face);
+            }
+          }
+        }
+        return absl::OkStatus();
+      }));
+  std::vector<uint32_t>& duplicates = found[0];
+  duplicates.insert(duplicates.end(), found[1].begin(), found[1].end());
   for (uint32_t f : duplicates) live[f] = 0;
   report.duplicate_faces = static_cast<int64_t>(duplicates.size());
   if (!duplicates.empty()) {
@@ -220,28 +252,36 @@ absl::Status BuildEdgeTable(const MeshArrays& arrays,
           Entry{std::max(a, b), static_cast<uint32_t>(3 * f + k)};
     }
   }
-  for (size_t v = 0; v < nv; ++v) {
-    RIDGELINE_RETURN_IF_ERROR(Poll(stop, v));
-    const uint32_t begin = offsets[v], end = offsets[v + 1];
-    std::sort(entries.begin() + begin, entries.begin() + end,
-              [](const Entry& a, const Entry& b) {
-                return a.hi != b.hi ? a.hi < b.hi : a.corner < b.corner;
-              });
-    for (uint32_t i = begin; i < end;) {
-      uint32_t j = i + 1;
-      while (j < end && entries[j].hi == entries[i].hi) ++j;
-      if (j - i == 2) {
-        table.partner[entries[i].corner] = entries[i + 1].corner;
-        table.partner[entries[i + 1].corner] = entries[i].corner;
-      } else if (j - i > 2) {
-        ++table.non_manifold_edges;
-        for (uint32_t k = i; k < j; ++k) {
-          table.non_manifold[entries[k].corner] = 1;
+  // Each corner is in exactly one bucket, so the two halves of the vertices
+  // write disjoint entries of partner and non_manifold.
+  std::array<int64_t, 2> non_manifold_edges = {0, 0};
+  RIDGELINE_RETURN_IF_ERROR(InTwoHalves(
+      nv, [&](size_t first, size_t last, int half) -> absl::Status {
+        for (size_t v = first; v < last; ++v) {
+          RIDGELINE_RETURN_IF_ERROR(Poll(stop, v));
+          const uint32_t begin = offsets[v], end = offsets[v + 1];
+          std::sort(entries.begin() + begin, entries.begin() + end,
+                    [](const Entry& a, const Entry& b) {
+                      return a.hi != b.hi ? a.hi < b.hi : a.corner < b.corner;
+                    });
+          for (uint32_t i = begin; i < end;) {
+            uint32_t j = i + 1;
+            while (j < end && entries[j].hi == entries[i].hi) ++j;
+            if (j - i == 2) {
+              table.partner[entries[i].corner] = entries[i + 1].corner;
+              table.partner[entries[i + 1].corner] = entries[i].corner;
+            } else if (j - i > 2) {
+              ++non_manifold_edges[half];
+              for (uint32_t k = i; k < j; ++k) {
+                table.non_manifold[entries[k].corner] = 1;
+              }
+            }
+            i = j;
+          }
         }
-      }
-      i = j;
-    }
-  }
+        return absl::OkStatus();
+      }));
+  table.non_manifold_edges = non_manifold_edges[0] + non_manifold_edges[1];
   return absl::OkStatus();
 }
 
