@@ -401,18 +401,31 @@ void AssignNormalSources(IntakeMesh& out) {
 // later corner c, partner[p] holds that halfedge's index for c to find (no
 // extra per-corner array: on this kind of machine each fresh page of
 // memory costs more than the work done in it).
+//
+// `n_edges` is the exact edge count: the mesh is sized once, and the edges
+// and faces are then written in place (new_edge / new_face resize every
+// property container per call, a third of this function's time).
 absl::Status ConnectDirectly(const std::vector<uint32_t>& faces,
                              const std::vector<uint32_t>& corner_vertex,
                              std::vector<uint32_t>& partner,
-                             const Orientation& orientation,
+                             const Orientation& orientation, size_t n_edges,
                              const StopToken* stop, TriMesh& mesh) {
   using OpenMesh::HalfedgeHandle;
   using OpenMesh::VertexHandle;
+  mesh.resize(mesh.n_vertices(), n_edges, faces.size());
+  size_t next_edge = 0;
+  // new_edge(from, to), on the next edge of the sized mesh.
+  auto make_edge = [&](VertexHandle from, VertexHandle to) {
+    const HalfedgeHandle h(static_cast<int>(2 * next_edge++));
+    mesh.set_vertex_handle(h, to);
+    mesh.set_vertex_handle(mesh.opposite_halfedge_handle(h), from);
+    return h;
+  };
   for (size_t i = 0; i < faces.size(); ++i) {
     RIDGELINE_RETURN_IF_ERROR(Poll(stop, i));
     const uint32_t f = faces[i];
     const bool flip = orientation.flip[f];
-    const OpenMesh::FaceHandle fh = mesh.new_face();
+    const OpenMesh::FaceHandle fh(static_cast<int>(i));
     std::array<HalfedgeHandle, 3> h;
     for (int k = 0; k < 3; ++k) {
       const uint32_t c = 3 * f + k;
@@ -426,7 +439,10 @@ absl::Status ConnectDirectly(const std::vector<uint32_t>& faces,
         h[k] = mesh.opposite_halfedge_handle(
             HalfedgeHandle(static_cast<int>(partner[p])));
       } else {
-        h[k] = mesh.new_edge(from, to);
+        if (next_edge == n_edges) {
+          return absl::InternalError("intake: edge count disagrees with the mesh");
+        }
+        h[k] = make_edge(from, to);
         if (joined) partner[c] = static_cast<uint32_t>(h[k].idx());
       }
       mesh.set_face_handle(h[k], fh);
@@ -442,6 +458,9 @@ absl::Status ConnectDirectly(const std::vector<uint32_t>& faces,
       mesh.set_next_halfedge_handle(h[2], h[0]);
     }
     mesh.set_halfedge_handle(fh, h[0]);
+  }
+  if (next_edge != n_edges) {
+    return absl::InternalError("intake: edge count disagrees with the mesh");
   }
   // Boundary loops: a boundary halfedge continues with the one boundary
   // halfedge leaving its end vertex, which is also that vertex's halfedge
@@ -623,9 +642,12 @@ absl::Status BuildInto(const MeshArrays& arrays, const StopToken* stop,
     }
   }
   mesh.reserve(out.input_vertex.size(), edge_bound, live_faces);
-  for (uint32_t iv : out.input_vertex) {
-    const auto& p = arrays.positions[iv];
-    mesh.add_vertex(TriMesh::Point(p[0], p[1], p[2]));
+  // add_vertex, without its per-call resizing of every vertex property.
+  mesh.resize(out.input_vertex.size(), 0, 0);
+  for (size_t v = 0; v < out.input_vertex.size(); ++v) {
+    const auto& p = arrays.positions[out.input_vertex[v]];
+    mesh.set_point(OpenMesh::VertexHandle(static_cast<int>(v)),
+                   TriMesh::Point(p[0], p[1], p[2]));
   }
   out.input_face.reserve(live_faces);
   out.zero_area_face.reserve(live_faces);
@@ -639,8 +661,9 @@ absl::Status BuildInto(const MeshArrays& arrays, const StopToken* stop,
     }
   }
   if (edges.non_manifold_edges == 0) {
-    RIDGELINE_RETURN_IF_ERROR(ConnectDirectly(
-        out.input_face, corner_vertex, edges.partner, orientation, stop, mesh));
+    RIDGELINE_RETURN_IF_ERROR(ConnectDirectly(out.input_face, corner_vertex,
+                                              edges.partner, orientation,
+                                              edge_bound, stop, mesh));
   } else {
     RIDGELINE_RETURN_IF_ERROR(AddFaces(corner_vertex, orientation, stop, out));
   }
