@@ -20,7 +20,8 @@ ridgeline_strict_warnings(ridgeline-bench)
 # Progress and the server's request log go to bench-log.txt in the build
 # directory; the table goes to the terminal.
 add_custom_target(bench
-  COMMAND sh -c "$<TARGET_FILE:ridgeline-bench> 2> ${PROJECT_BINARY_DIR}/bench-log.txt"
+  COMMAND sh -c "$<TARGET_FILE:ridgeline-bench> 2>${PROJECT_BINARY_DIR}/bench-log.txt"
   DEPENDS ridgeline-bench
+  VERBATIM
   USES_TERMINAL
   COMMENT "Running ridgeline-bench (a few minutes)")
