@@ -131,7 +131,7 @@ bool WritePortFile(const std::string& path, int port) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ridgeline::UseOneMallocArena();
+  ridgeline::TuneMallocForDetection();
   absl::SetProgramUsageMessage(
       "Ridgeline feature-detection gRPC server.\n"
       "  ridgeline-server --port=50051 [--workers=N] [--tls_cert=... "

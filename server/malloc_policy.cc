@@ -8,9 +8,13 @@
 
 namespace ridgeline {
 
-void UseOneMallocArena() {
-#if defined(__GLIBC__) && defined(M_ARENA_MAX)
+void TuneMallocForDetection() {
+#if defined(__GLIBC__)
   mallopt(M_ARENA_MAX, 1);
+  // Everything from the heap, which is never given back: no page faults on
+  // memory a previous request already touched.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, -1);
 #endif
 }
 

@@ -3,20 +3,24 @@
 
 namespace ridgeline {
 
-// Makes every thread allocate from glibc's one main arena.
+// Sets glibc's allocator up for a process that runs detections one after
+// another: one arena for every thread, no memory mapped per allocation, and
+// freed memory kept for the next request.
 //
 // Why: a detection allocates and frees a few hundred bytes per triangle in
-// blocks of tens of megabytes. On a worker thread, glibc serves those from a
-// per-thread arena whose heaps it maps and unmaps per request, so every
-// request pays a page fault per 4 KiB touched again -- measured at 2.5-3x
-// the in-process time of a 1M-triangle request on a 2-core VM
-// (ridgeline-bench, rpc / in-proc). The main arena keeps its pages between
-// requests. Workers are few (one per core), so arena lock contention is
+// blocks of tens to hundreds of megabytes. By default glibc maps each block
+// above 32 MiB (and, on a worker thread, whole per-thread heaps) afresh and
+// unmaps it when freed, so every request pays a page fault per 4 KiB it
+// touches; on this kind of VM that was 2.5-3x the in-process time of a
+// 1M-triangle request (ridgeline-bench, rpc / in-proc) and made 4M triangles
+// cost 6x 1M instead of 4x. Kept memory is reused without faults. The cost:
+// the process holds on to its largest request's peak (which it needed
+// anyway). Workers are few (one per core), so one arena's lock is
 // negligible next to detection.
 //
 // Call first thing in main(), before any thread starts. Linux/glibc only; a
 // no-op elsewhere.
-void UseOneMallocArena();
+void TuneMallocForDetection();
 
 }  // namespace ridgeline
 

@@ -470,7 +470,7 @@ int Run(int reps, bool quick, int only) {
 
 int main(int argc, char** argv) {
   // As ridgeline-server does, so the in-process server is the real one.
-  ridgeline::UseOneMallocArena();
+  ridgeline::TuneMallocForDetection();
   int reps = 5;
   bool quick = false;
   int only = -1;
