@@ -151,6 +151,9 @@ class DetectReactor final
     }
     admitted_ = true;
     StartRead(&request_);
+    // Only now may other threads (watchdog, drain) finish the call: never
+    // between a Finish and this constructor's StartRead.
+    started_.store(true);
   }
 
   void OnReadDone(bool ok) override {
@@ -216,22 +219,15 @@ class DetectReactor final
 
   void OnCancel() override {
     stop_.RequestStop();
-    bool receiving;
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      receiving = phase_ == Phase::kReceiving;
-    }
     // A worker that owns the call finishes it itself, promptly, since the
     // stop token fired.
-    if (receiving) {
-      RequestFinish(grpc::Status(grpc::StatusCode::CANCELLED,
-                                 "the client cancelled the call"));
-    }
+    FinishIfReceiving(grpc::Status(grpc::StatusCode::CANCELLED,
+                                   "the client cancelled the call"));
   }
 
   void OnDone() override {
     core_->Unregister(this);
-    if (admitted_) core_->gate.Leave();
+    LeaveGate();
     Unref();
   }
 
@@ -245,31 +241,17 @@ class DetectReactor final
   // watches the deadline while it runs).
   void CheckDeadline(absl::Time now) {
     if (now < stop_.deadline()) return;
-    bool receiving;
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      receiving = phase_ == Phase::kReceiving;
-    }
-    if (receiving) {
-      RequestFinish(grpc::Status(
-          grpc::StatusCode::DEADLINE_EXCEEDED,
-          "the upload did not complete before the call's deadline or the "
-          "server's maximum request duration"));
-    }
+    FinishIfReceiving(grpc::Status(
+        grpc::StatusCode::DEADLINE_EXCEEDED,
+        "the upload did not complete before the call's deadline or the "
+        "server's maximum request duration"));
   }
 
   // Draining past its grace period.
   void Stop() {
     stop_.RequestStop();
-    bool receiving;
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      receiving = phase_ == Phase::kReceiving;
-    }
-    if (receiving) {
-      RequestFinish(grpc::Status(grpc::StatusCode::UNAVAILABLE,
-                                 "the server is shutting down"));
-    }
+    FinishIfReceiving(grpc::Status(grpc::StatusCode::UNAVAILABLE,
+                                   "the server is shutting down"));
   }
 
  private:
@@ -417,6 +399,21 @@ class DetectReactor final
     StartWrite(next);
   }
 
+  // Finishes the call now if it is still receiving. Checked and decided
+  // under one lock: once a worker owns the call, only the worker may finish
+  // it (the reactor must outlive the queued job).
+  void FinishIfReceiving(grpc::Status status) {
+    if (!started_.load()) return;  // Refused in the constructor, or starting.
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (phase_ != Phase::kReceiving || finish_requested_) return;
+      finish_requested_ = true;
+      finished_ = true;  // Nothing is written while receiving.
+      final_status_ = std::move(status);
+    }
+    FinishNow();
+  }
+
   // Finishes once, after the queued responses are written.
   void RequestFinish(grpc::Status status) {
     {
@@ -437,7 +434,14 @@ class DetectReactor final
         static_cast<absl::StatusCode>(final_status_.error_code()));
     log_.message = final_status_.error_message();
     WriteRequestLog(log_);
+    // The slot is free once the work is: a client that already holds its
+    // answer must not be refused while gRPC has yet to run OnDone.
+    LeaveGate();
     Finish(final_status_);
+  }
+
+  void LeaveGate() {
+    if (admitted_ && !left_gate_.exchange(true)) core_->gate.Leave();
   }
 
   grpc::CallbackServerContext* const context_;
@@ -445,7 +449,9 @@ class DetectReactor final
   const absl::Time start_;
   StopToken stop_;
   std::atomic<int> refs_{1};  // gRPC's, dropped in OnDone.
+  std::atomic<bool> started_{false};
   bool admitted_ = false;
+  std::atomic<bool> left_gate_{false};
   absl::Time queued_at_;
   RequestLogEntry log_;
 
