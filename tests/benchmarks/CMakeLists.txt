@@ -1,0 +1,27 @@
+# ridgeline-bench: one binary that times every layer on the same meshes in
+# one run and prints the table of issue 5 (ratios against the measures pass
+# measured in the same run, medians of several repetitions). Speed is only
+# ever measured here, never asserted in a test.
+add_executable(ridgeline-bench ridgeline_bench.cc)
+target_link_libraries(ridgeline-bench PRIVATE
+  ridgeline_test_fixtures
+  ridgeline_core
+  ridgeline_wire
+  ridgeline_server_lib
+  ridgeline_client_lib
+  absl::strings
+  absl::time
+  Threads::Threads)
+target_compile_definitions(ridgeline-bench PRIVATE
+  RIDGELINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+ridgeline_strict_warnings(ridgeline-bench)
+
+# `cmake --build build --target bench` builds the tool and prints the table.
+# Progress and the server's request log go to bench-log.txt in the build
+# directory; the table goes to the terminal.
+add_custom_target(bench
+  COMMAND sh -c "$<TARGET_FILE:ridgeline-bench> 2>${PROJECT_BINARY_DIR}/bench-log.txt"
+  DEPENDS ridgeline-bench
+  VERBATIM
+  USES_TERMINAL
+  COMMENT "Running ridgeline-bench (a few minutes)")
