@@ -38,7 +38,3 @@ if(RIDGELINE_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
-
-if(RIDGELINE_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
-endif()

@@ -16,6 +16,13 @@ target_compile_definitions(ridgeline-bench PRIVATE
   RIDGELINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 ridgeline_strict_warnings(ridgeline-bench)
 
+# Google Benchmark of intake alone (arrays -> half-edge mesh), for profiling
+# that stage in isolation.
+find_package(benchmark CONFIG REQUIRED)
+add_executable(intake_benchmark intake_benchmark.cc)
+target_link_libraries(intake_benchmark PRIVATE ridgeline_core benchmark::benchmark)
+ridgeline_strict_warnings(intake_benchmark)
+
 # `cmake --build build --target bench` builds the tool and prints the table.
 # Progress and the server's request log go to bench-log.txt in the build
 # directory; the table goes to the terminal.

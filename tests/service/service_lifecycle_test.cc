@@ -158,8 +158,13 @@ TEST(ServiceLifecycleTest, DeadlinesEndUploadsAndDetections) {
   // core's stop token, and the worker is free again at once.
   std::vector<v1::DetectRequest> big = Requests(BigMesh(), 1 << 20);
   big[0].mutable_header()->set_request_id("too-slow");
+  // The deadline is a small fraction of what upload, decode and detection of
+  // this mesh take together (~450 ms on an idle 2-core machine), so it fires
+  // whatever the machine's speed; where it fires (late upload or inside the
+  // core) varies, and either way the call must end DEADLINE_EXCEEDED and
+  // free the single worker.
   RawOptions hurry;
-  hurry.deadline = absl::Milliseconds(700);
+  hurry.deadline = absl::Milliseconds(120);
   EXPECT_EQ(RawDetect(channel, big, hurry).status.error_code(),
             grpc::StatusCode::DEADLINE_EXCEEDED);
   // The single worker is free again; the log lines below show the core
