@@ -1,6 +1,7 @@
 #ifndef RIDGELINE_SERVER_ADMISSION_GATE_H_
 #define RIDGELINE_SERVER_ADMISSION_GATE_H_
 
+#include <atomic>
 #include <mutex>
 
 namespace ridgeline {
@@ -33,6 +34,32 @@ class AdmissionGate {
   const int capacity_;
   mutable std::mutex mu_;
   int in_flight_ = 0;
+};
+
+// One request's place in an AdmissionGate. Release() gives it back once,
+// however often it is called and from whichever thread: a reactor releases
+// it as soon as its work is finished (a client that already holds its answer
+// must not be refused while gRPC has yet to run OnDone), and again,
+// harmlessly, in OnDone for calls that ended some other way.
+class AdmissionSlot {
+ public:
+  AdmissionSlot() = default;
+  AdmissionSlot(const AdmissionSlot&) = delete;
+  AdmissionSlot& operator=(const AdmissionSlot&) = delete;
+  ~AdmissionSlot() { Release(); }
+
+  // True and holds a place in `gate` if it has room; false at capacity.
+  bool TryHold(AdmissionGate& gate) {
+    if (!gate.TryEnter()) return false;
+    gate_.store(&gate);
+    return true;
+  }
+  void Release() {
+    if (AdmissionGate* gate = gate_.exchange(nullptr)) gate->Leave();
+  }
+
+ private:
+  std::atomic<AdmissionGate*> gate_{nullptr};
 };
 
 }  // namespace ridgeline

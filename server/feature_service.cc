@@ -155,7 +155,7 @@ class DetectReactor final
         return;
       }
     }
-    if (!core_->gate.TryEnter()) {
+    if (!slot_.TryHold(core_->gate)) {
       context->AddTrailingMetadata(kRetryAfterKey,
                                    std::to_string(kRetryAfterMs));
       RequestFinish(grpc::Status(
@@ -165,7 +165,6 @@ class DetectReactor final
                        " ms")));
       return;
     }
-    admitted_ = true;
     StartRead(&request_);
     // Only now may other threads (watchdog, drain) finish the call: never
     // between a Finish and this constructor's StartRead.
@@ -243,7 +242,7 @@ class DetectReactor final
 
   void OnDone() override {
     core_->Unregister(this);
-    LeaveGate();
+    slot_.Release();
     Unref();
   }
 
@@ -450,14 +449,8 @@ class DetectReactor final
         static_cast<absl::StatusCode>(final_status_.error_code()));
     log_.message = final_status_.error_message();
     WriteRequestLog(log_);
-    // The slot is free once the work is: a client that already holds its
-    // answer must not be refused while gRPC has yet to run OnDone.
-    LeaveGate();
+    slot_.Release();
     Finish(final_status_);
-  }
-
-  void LeaveGate() {
-    if (admitted_ && !left_gate_.exchange(true)) core_->gate.Leave();
   }
 
   grpc::CallbackServerContext* const context_;
@@ -466,8 +459,7 @@ class DetectReactor final
   StopToken stop_;
   std::atomic<int> refs_{1};  // gRPC's, dropped in OnDone.
   std::atomic<bool> started_{false};
-  bool admitted_ = false;
-  std::atomic<bool> left_gate_{false};
+  AdmissionSlot slot_;
   absl::Time queued_at_;
   RequestLogEntry log_;
 

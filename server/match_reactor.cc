@@ -104,7 +104,7 @@ class MatchReactor final
         return;
       }
     }
-    if (!services_.gate->TryEnter()) {
+    if (!slot_.TryHold(*services_.gate)) {
       context->AddTrailingMetadata(kRetryAfterKey,
                                    std::to_string(kRetryAfterMs));
       RequestFinish(grpc::Status(
@@ -115,7 +115,6 @@ class MatchReactor final
                        " ms")));
       return;
     }
-    admitted_ = true;
     StartRead(&request_);
   }
 
@@ -189,7 +188,7 @@ class MatchReactor final
 
   void OnDone() override {
     services_.unregister_call(this);
-    if (admitted_) services_.gate->Leave();
+    slot_.Release();
     Unref();
   }
 
@@ -394,6 +393,7 @@ class MatchReactor final
         static_cast<absl::StatusCode>(final_status_.error_code()));
     log_.message = final_status_.error_message();
     WriteRequestLog(log_);
+    slot_.Release();
     Finish(final_status_);
   }
 
@@ -403,7 +403,7 @@ class MatchReactor final
   const absl::Time start_;
   StopToken stop_;
   std::atomic<int> refs_{1};  // gRPC's, dropped in OnDone.
-  bool admitted_ = false;
+  AdmissionSlot slot_;
   absl::Time queued_at_;
   RequestLogEntry log_;
 
