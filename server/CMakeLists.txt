@@ -2,6 +2,7 @@
 # ridgeline-server: the binary; its flags live only in main.cc.
 add_library(ridgeline_server_lib
   bearer_auth.cc
+  call_admission.cc
   detect_job.cc
   feature_service.cc
   malloc_policy.cc

@@ -16,16 +16,16 @@
 #include <vector>
 
 #include "absl/status/status.h"
-#include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
 #include "core/detect.h"
+#include "core/status_macros.h"
 #include "core/stop_token.h"
 #include "proto/grpc_status.h"
 #include "proto/wire_conversion.h"
 #include "server/admission_gate.h"
-#include "server/bearer_auth.h"
+#include "server/call_admission.h"
 #include "server/detect_job.h"
 #include "server/live_call.h"
 #include "server/match_reactor.h"
@@ -35,10 +35,6 @@
 namespace ridgeline {
 
 // Told to a client refused for capacity, in trailing metadata.
-constexpr char kRetryAfterKey[] = "retry-after-ms";
-constexpr int kRetryAfterMs = 500;
-constexpr size_t kMaxRequestIdLength = 128;
-constexpr uint64_t kInitialBufferBytes = 4 << 20;
 
 class DetectReactor;
 
@@ -110,26 +106,6 @@ class ServiceCore {
   bool stop_watch_ = false;
 };
 
-namespace {
-
-absl::Time CallDeadline(const grpc::CallbackServerContext* context,
-                        absl::Time start, absl::Duration max_duration) {
-  absl::Time deadline = start + max_duration;
-  const auto client = context->deadline();
-  if (client != std::chrono::system_clock::time_point::max()) {
-    deadline = std::min(deadline, absl::FromChrono(client));
-  }
-  return deadline;
-}
-
-bool IsPrintableAscii(absl::string_view s) {
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return absl::ascii_isprint(static_cast<unsigned char>(c));
-  });
-}
-
-}  // namespace
-
 class DetectReactor final
     : public grpc::ServerBidiReactor<v1::DetectRequest, v1::DetectResponse>,
       public LiveCall {
@@ -142,27 +118,11 @@ class DetectReactor final
                            core->options.max_request_duration)) {
     log_.peer = context->peer();
     core_->Register(this);
-    if (core_->draining.load()) {
-      RequestFinish(grpc::Status(grpc::StatusCode::UNAVAILABLE,
-                                 "the server is draining; retry elsewhere"));
-      return;
-    }
-    if (core_->options.bearer_token.has_value()) {
-      const absl::Status auth = CheckBearerToken(
-          context->client_metadata(), *core_->options.bearer_token);
-      if (!auth.ok()) {
-        RequestFinish(ToGrpcStatus(auth));
-        return;
-      }
-    }
-    if (!slot_.TryHold(core_->gate)) {
-      context->AddTrailingMetadata(kRetryAfterKey,
-                                   std::to_string(kRetryAfterMs));
-      RequestFinish(grpc::Status(
-          grpc::StatusCode::RESOURCE_EXHAUSTED,
-          absl::StrCat("the server is at capacity (", core_->gate.capacity(),
-                       " requests in flight); retry after ", kRetryAfterMs,
-                       " ms")));
+    if (grpc::Status refused = AdmitCall(context, core_->options,
+                                         core_->draining.load(), core_->gate,
+                                         slot_);
+        !refused.ok()) {
+      RequestFinish(std::move(refused));
       return;
     }
     StartRead(&request_);
@@ -282,12 +242,7 @@ class DetectReactor final
           return absl::InvalidArgumentError("a second header arrived");
         }
         const v1::DetectHeader& h = request.header();
-        if (h.request_id().size() > kMaxRequestIdLength ||
-            !IsPrintableAscii(h.request_id())) {
-          return absl::InvalidArgumentError(absl::StrCat(
-              "request_id must be at most ", kMaxRequestIdLength,
-              " printable ASCII characters"));
-        }
+        RIDGELINE_RETURN_IF_ERROR(CheckRequestId(h.request_id()));
         log_.request_id =
             h.request_id().empty() ? core_->NewRequestId() : h.request_id();
         if (h.encoding() != v1::MESH_ENCODING_DRACO) {

@@ -1,7 +1,6 @@
 #include "server/match_reactor.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdint>
 #include <deque>
 #include <exception>
@@ -11,7 +10,6 @@
 #include <utility>
 
 #include "absl/status/status.h"
-#include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
@@ -20,28 +18,12 @@
 #include "proto/grpc_status.h"
 #include "proto/match_conversion.h"
 #include "proto/wire_conversion.h"
-#include "server/bearer_auth.h"
+#include "server/call_admission.h"
 #include "server/match_job.h"
 #include "server/request_log.h"
 
 namespace ridgeline {
 namespace {
-
-// As the Detect reactor's (feature_service.cc): one client-visible policy.
-constexpr char kRetryAfterKey[] = "retry-after-ms";
-constexpr int kRetryAfterMs = 500;
-constexpr size_t kMaxRequestIdLength = 128;
-constexpr uint64_t kInitialBufferBytes = 4 << 20;
-
-absl::Time CallDeadline(const grpc::CallbackServerContext* context,
-                        absl::Time start, absl::Duration max_duration) {
-  absl::Time deadline = start + max_duration;
-  const auto client = context->deadline();
-  if (client != std::chrono::system_clock::time_point::max()) {
-    deadline = std::min(deadline, absl::FromChrono(client));
-  }
-  return deadline;
-}
 
 // One mesh's upload: its declaration and the bytes so far.
 struct Upload {
@@ -91,28 +73,11 @@ class MatchReactor final
     log_.event = "match";
     log_.peer = context->peer();
     services_.register_call(this);
-    if (services_.draining->load()) {
-      RequestFinish(grpc::Status(grpc::StatusCode::UNAVAILABLE,
-                                 "the server is draining; retry elsewhere"));
-      return;
-    }
-    if (options_.bearer_token.has_value()) {
-      const absl::Status auth =
-          CheckBearerToken(context->client_metadata(), *options_.bearer_token);
-      if (!auth.ok()) {
-        RequestFinish(ToGrpcStatus(auth));
-        return;
-      }
-    }
-    if (!slot_.TryHold(*services_.gate)) {
-      context->AddTrailingMetadata(kRetryAfterKey,
-                                   std::to_string(kRetryAfterMs));
-      RequestFinish(grpc::Status(
-          grpc::StatusCode::RESOURCE_EXHAUSTED,
-          absl::StrCat("the server is at capacity (",
-                       services_.gate->capacity(),
-                       " requests in flight); retry after ", kRetryAfterMs,
-                       " ms")));
+    if (grpc::Status refused =
+            AdmitCall(context, options_, services_.draining->load(),
+                      *services_.gate, slot_);
+        !refused.ok()) {
+      RequestFinish(std::move(refused));
       return;
     }
     StartRead(&request_);
@@ -257,16 +222,7 @@ class MatchReactor final
           return absl::InvalidArgumentError("a second header arrived");
         }
         const v1::MatchHeader& h = request.header();
-        if (h.request_id().size() > kMaxRequestIdLength ||
-            !std::all_of(h.request_id().begin(), h.request_id().end(),
-                         [](char c) {
-                           return absl::ascii_isprint(
-                               static_cast<unsigned char>(c));
-                         })) {
-          return absl::InvalidArgumentError(absl::StrCat(
-              "request_id must be at most ", kMaxRequestIdLength,
-              " printable ASCII characters"));
-        }
+        RIDGELINE_RETURN_IF_ERROR(CheckRequestId(h.request_id()));
         log_.request_id = h.request_id().empty() ? services_.new_request_id()
                                                  : h.request_id();
         if (h.encoding() != v1::MESH_ENCODING_DRACO) {
