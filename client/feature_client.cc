@@ -85,6 +85,40 @@ void SetDeadline(grpc::ClientContext* context,
   }
 }
 
+// Reads a whole response stream (Detect's or Match's) into `assembler`,
+// reporting progress, then ends the call. The server's status wins over a
+// protocol error, and a busy server's retry hint travels on as a payload.
+template <typename Response, typename Stream, typename Assembler,
+          typename Progress>
+auto ReadResponses(Stream& stream, grpc::ClientContext& context,
+                   const Progress& progress, Assembler assembler)
+    -> decltype(std::move(assembler).Finish()) {
+  absl::Status protocol = absl::OkStatus();
+  Response response;
+  while (stream.Read(&response)) {
+    if (response.has_progress() && progress) {
+      progress(response.progress().stage(), response.progress().fraction());
+    }
+    if (protocol.ok()) protocol = assembler.Add(response);
+  }
+  absl::Status status = FromGrpcStatus(stream.Finish());
+  if (!status.ok()) {
+    const auto& trailers = context.GetServerTrailingMetadata();
+    auto it = trailers.find("retry-after-ms");
+    if (it != trailers.end()) {
+      status.SetPayload(kRetryAfterPayload,
+                        absl::Cord(std::string(it->second.data(),
+                                               it->second.size())));
+    }
+    return status;
+  }
+  if (!protocol.ok()) {
+    return absl::InternalError(
+        absl::StrCat("the server broke the protocol: ", protocol.message()));
+  }
+  return std::move(assembler).Finish();
+}
+
 }  // namespace
 
 std::optional<absl::Duration> RetryAfter(const absl::Status& status) {
@@ -145,32 +179,8 @@ absl::StatusOr<DetectionResult> FeatureClient::Detect(
   }
   if (open) stream->WritesDone();
 
-  ResultAssembler assembler;
-  absl::Status protocol = absl::OkStatus();
-  v1::DetectResponse response;
-  while (stream->Read(&response)) {
-    if (response.has_progress() && call.progress) {
-      call.progress(response.progress().stage(), response.progress().fraction());
-    }
-    if (protocol.ok()) protocol = assembler.Add(response);
-  }
-  const absl::Status status = FromGrpcStatus(stream->Finish());
-  if (!status.ok()) {
-    absl::Status failed = status;
-    const auto& trailers = context.GetServerTrailingMetadata();
-    auto it = trailers.find("retry-after-ms");
-    if (it != trailers.end()) {
-      failed.SetPayload(kRetryAfterPayload,
-                        absl::Cord(std::string(it->second.data(),
-                                               it->second.size())));
-    }
-    return failed;
-  }
-  if (!protocol.ok()) {
-    return absl::InternalError(
-        absl::StrCat("the server broke the protocol: ", protocol.message()));
-  }
-  return std::move(assembler).Finish();
+  return ReadResponses<v1::DetectResponse>(*stream, context, call.progress,
+                                           ResultAssembler());
 }
 
 absl::StatusOr<DetectionResult> FeatureClient::DetectWithRetry(
@@ -233,32 +243,8 @@ absl::StatusOr<MatchReport> FeatureClient::Match(absl::string_view encoded_a,
   }
   if (open) stream->WritesDone();
 
-  MatchAssembler assembler;
-  absl::Status protocol = absl::OkStatus();
-  v1::MatchResponse response;
-  while (stream->Read(&response)) {
-    if (response.has_progress() && call.progress) {
-      call.progress(response.progress().stage(), response.progress().fraction());
-    }
-    if (protocol.ok()) protocol = assembler.Add(response);
-  }
-  const absl::Status status = FromGrpcStatus(stream->Finish());
-  if (!status.ok()) {
-    absl::Status failed = status;
-    const auto& trailers = context.GetServerTrailingMetadata();
-    auto it = trailers.find("retry-after-ms");
-    if (it != trailers.end()) {
-      failed.SetPayload(kRetryAfterPayload,
-                        absl::Cord(std::string(it->second.data(),
-                                               it->second.size())));
-    }
-    return failed;
-  }
-  if (!protocol.ok()) {
-    return absl::InternalError(
-        absl::StrCat("the server broke the protocol: ", protocol.message()));
-  }
-  return std::move(assembler).Finish();
+  return ReadResponses<v1::MatchResponse>(*stream, context, call.progress,
+                                          MatchAssembler());
 }
 
 absl::StatusOr<std::string> FeatureClient::Health(absl::string_view service,
