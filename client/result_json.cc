@@ -55,6 +55,7 @@ void WriteStats(const DetectStats& s, JsonWriter* w) {
   w->Key("dropped_long"); w->Int(s.dropped_long);
   w->Key("asserted_subcurves"); w->Int(s.asserted_subcurves);
   w->Key("merges"); w->Int(s.merges);
+  w->Key("line_averaged_edges"); w->Int(s.line_averaged_edges);
   w->EndObject();
 }
 

@@ -12,6 +12,7 @@ add_library(ridgeline_core
   falseness.cc
   feature_matching.cc
   feature_topology.cc
+  line_smoothing.cc
   measures.cc
   mesh_file_reader.cc
   mesh_intake.cc

@@ -12,6 +12,7 @@
 #include "core/edge_contrast.h"
 #include "core/falseness.h"
 #include "core/feature_topology.h"
+#include "core/line_smoothing.h"
 #include "core/measures.h"
 #include "core/mesh_intake.h"
 #include "core/status_macros.h"
@@ -23,6 +24,7 @@ namespace ridgeline {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / M_PI;
+constexpr double kRadPerDeg = M_PI / 180.0;
 // Seeds handled between two stop-token checks and progress reports.
 constexpr size_t kSeedsPerCheck = 1024;
 // See the use: how much angle defect, in units of theta_l, a sharp turn
@@ -78,7 +80,8 @@ void MapToInput(const IntakeMesh& intake, const MeshMeasures& measures,
     uint32_t b = id[mesh.to_vertex_handle(h).idx()];
     if (a == b) continue;
     if (a > b) std::swap(a, b);
-    result.edges.push_back(FeatureEdge{a, b, measures.face_angle[e] * kDegPerRad});
+    result.edges.push_back(
+        FeatureEdge{a, b, measures.face_angle[e] * kDegPerRad});
   }
   // Copies of one input edge (split non-manifold edges) keep the largest
   // face angle.
@@ -139,21 +142,41 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   RIDGELINE_RETURN_IF_ERROR(clock.Start("measures", 0.2));
   RIDGELINE_ASSIGN_OR_RETURN(
       MeshMeasures measures,
-      ComputeMeasures(mesh, intake.non_manifold_edge,
-                      intake.normal_source_face, control.stop));
+      ComputeMeasures(mesh, intake.non_manifold_edge, intake.normal_source_face,
+                      control.stop));
 
-  // Ridgeline's addition (edge_contrast.h): facet edges of coarsely
-  // tessellated smooth surfaces are not features, so every later stage sees
-  // them as flat (their face angle is set to 0 in place: such an edge is
-  // never output, so no true angle is lost); crisp shallow creases seed
-  // curves as theta_u-strong edges do.
-  std::vector<double>& crease_angle = measures.face_angle;
+  // Ridgeline's additions (adaptive_rules). On a noisy mesh
+  // (line_smoothing.h) every later stage judges edges by their crease angle
+  // averaged along straight lines, and curves grow with the smaller ratio
+  // kNoisyGrowRatio; on a clean mesh the crease angle is the face angle
+  // itself. Either way (edge_contrast.h) facet edges of coarsely tessellated
+  // smooth surfaces are not features, so every later stage sees them as
+  // flat (their crease angle is set to 0 in place: such an edge is never
+  // output, so no true angle is lost), and crisp shallow creases seed
+  // curves as theta_u-strong edges do. Output keeps the true face angle.
+  LineAverage line;
+  UrlThresholds grow_face = t.face_angle;
+  const bool noisy =
+      t.adaptive_rules && MedianInteriorFaceAngle(measures.face_angle) >=
+                              kNoisyMedianDeg * kRadPerDeg;
+  if (noisy) {
+    RIDGELINE_RETURN_IF_ERROR(clock.Start("line_average", 0.4));
+    RIDGELINE_ASSIGN_OR_RETURN(
+        line, AverageAlongLines(mesh, measures, t.face_angle.upper_rad,
+                                control.stop));
+    result.stats.line_averaged_edges = line.averaged_edges;
+    grow_face.ratio = std::min(grow_face.ratio, kNoisyGrowRatio);
+  }
+  std::vector<double>& crease_angle =
+      noisy ? line.crease_angle : measures.face_angle;
   EdgeContrast contrast;
   if (t.adaptive_rules) {
     RIDGELINE_RETURN_IF_ERROR(clock.Start("edge_contrast", 0.5));
     RIDGELINE_ASSIGN_OR_RETURN(
         contrast,
-        ClassifyEdgeContrast(mesh, measures, t.face_angle, control.stop));
+        ClassifyEdgeContrast(mesh, measures, crease_angle, t.face_angle,
+                             control.stop, noisy ? &line.convexity : nullptr,
+                             noisy ? kNoisyCrispMinDeg : kCrispMinDeg));
     for (int e : contrast.smooth_turning) crease_angle[e] = 0;
   }
   const int neighbourhood = t.adaptive_rules ? kCurveNeighbourhood : 1;
@@ -215,8 +238,8 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
     }
     if (visited[seeds[i]]) continue;
     ++result.stats.seeds;
-    const GrownCurve gamma = GrowCurve(mesh, crease_angle, t.face_angle,
-                                       seeds[i], visited, known_or_strong);
+    const GrownCurve gamma = GrowCurve(mesh, crease_angle, grow_face, seeds[i],
+                                       visited, known_or_strong);
     if (gamma.edges.size() > 1) ++result.stats.curves_grown;
     result.stats.relaxed_steps += gamma.relaxed_steps;
     std::vector<Subcurve> pieces =
@@ -226,7 +249,8 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
     // zig-zags through sharp turns at vertices of small defect, a box
     // corner with noise still has 70-odd degrees and a CAD saddle 60-odd.
     for (Subcurve& s : pieces) {
-      const double min_defect = kTurnCornerDefectFactor * t.angle_defect.lower_rad;
+      const double min_defect =
+          kTurnCornerDefectFactor * t.angle_defect.lower_rad;
       if (std::fabs(measures.angle_defect[s.vertices.front()]) < min_defect) {
         s.corner_front = false;
       }
@@ -255,8 +279,7 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
                        t.adaptive_rules)) {
         ++result.stats.dropped_short;
         if (t.adaptive_rules) dropped_short.push_back(s);
-      } else if (IsLongFalse(mesh, s, known, defect_strength,
-                             measures.face_angle,
+      } else if (IsLongFalse(mesh, s, known, defect_strength, crease_angle,
                              t.adaptive_rules ? feature : kNoFeatures)) {
         ++result.stats.dropped_long;
       } else {
@@ -296,8 +319,7 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
       s.corner_front = s.corner_front || curve_ends[s.vertices.front()] >= 3;
       s.corner_back = s.corner_back || curve_ends[s.vertices.back()] >= 3;
       if (IsShortFalse(s, known, defect_strength, t.short_length_edges) ||
-          IsLongFalse(mesh, s, known, defect_strength, measures.face_angle,
-                      feature)) {
+          IsLongFalse(mesh, s, known, defect_strength, crease_angle, feature)) {
         continue;
       }
       --result.stats.dropped_short;

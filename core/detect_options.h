@@ -16,8 +16,8 @@ namespace ridgeline {
 // field), and adaptive_rules (not one of the paper's ten) is on, which
 // switches on the rules for coarse and noisy CAD tessellations listed at
 // the field. The other nine values are the paper's. On the accuracy suite
-// (ridgeline-accuracy) the defaults reach CAD pooled edge F1 0.977 and exact
-// topology on 91% of cases; Paper() reaches 0.933 and 50%.
+// (ridgeline-accuracy) the defaults reach CAD pooled edge F1 0.982 and exact
+// topology on 93% of cases; Paper() reaches 0.933 and 50%.
 struct DetectOptions {
   // Face angle A(e) between the two facet normals of an edge.
   double face_angle_upper_deg = 40.0;  // theta_u: strong on its own.
@@ -43,10 +43,11 @@ struct DetectOptions {
 
   // Ridgeline's departures from the paper for real CAD meshes (each is
   // described where it is made; false gives the paper's algorithm exactly):
-  // facet edges of coarsely tessellated smooth surfaces are not features,
-  // and crisp shallow creases (10-25 degree chamfers, never theta_u-strong)
-  // seed curves too (core/edge_contrast.h); an end where the curve turns
-  // sharply is a
+  // on a noisy mesh edges are judged by their angle averaged along straight
+  // lines (core/line_smoothing.h); facet edges of coarsely tessellated
+  // smooth surfaces are not features, and crisp shallow creases (10-25
+  // degree chamfers, never theta_u-strong) seed curves too
+  // (core/edge_contrast.h); an end where the curve turns sharply is a
   // corner for short-falseness, equally sharp parallel curves are both kept
   // (core/falseness.h); strong-in-curve looks two vertices either side
   // (core/vertex_strength.h); rank-2 turns are decided by edge angle alone

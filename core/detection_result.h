@@ -59,6 +59,9 @@ struct DetectStats {
   int64_t dropped_long = 0;        // Subcurves rejected by long-falseness.
   int64_t asserted_subcurves = 0;
   int64_t merges = 0;              // Rank-2 merges in the final step.
+  // Edges judged by their angle averaged along a line (line_smoothing.h):
+  // 0 on a clean mesh, where that stage does not run.
+  int64_t line_averaged_edges = 0;
 };
 
 // Wall time of one stage, for the summary a user or a benchmark reads.

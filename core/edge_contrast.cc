@@ -12,19 +12,6 @@ using HalfedgeHandle = TriMesh::HalfedgeHandle;
 constexpr double kRadPerDeg = M_PI / 180.0;
 constexpr size_t kCheckEvery = 1 << 14;
 
-// +1 convex, -1 concave, 0 flat or boundary: where the far vertex of the
-// face on the other side lies relative to this face's plane.
-int Convexity(const TriMesh& mesh, const MeshMeasures& m, int edge) {
-  const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(edge), 0);
-  const auto f0 = mesh.face_handle(h);
-  const auto o = mesh.opposite_halfedge_handle(h);
-  if (!f0.is_valid() || !mesh.face_handle(o).is_valid()) return 0;
-  const Vec3& a = mesh.point(mesh.to_vertex_handle(h));
-  const Vec3& far = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(o)));
-  const double s = OpenMesh::dot(far - a, m.face_normal[f0.idx()]);
-  return s < 0 ? 1 : (s > 0 ? -1 : 0);
-}
-
 struct Neighbour {
   int edge = -1;
   double angle = 0;
@@ -32,7 +19,7 @@ struct Neighbour {
 
 // The strongest near-parallel edge across face `inside` (a halfedge of e
 // whose face is that side), see the header.
-Neighbour Across(const TriMesh& mesh, const MeshMeasures& m,
+Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
                  HalfedgeHandle inside, const Vec3& dir, double min_cos) {
   Neighbour best;
   const int e = mesh.edge_handle(inside).idx();
@@ -43,7 +30,7 @@ Neighbour Across(const TriMesh& mesh, const MeshMeasures& m,
                    mesh.point(mesh.from_vertex_handle(g));
     const double len = d.norm();
     if (!(len > 0) || std::fabs(OpenMesh::dot(d, dir)) < min_cos * len) return;
-    const double a = m.face_angle[ge];
+    const double a = angle[ge];
     if (best.edge < 0 || a > best.angle) best = Neighbour{ge, a};
   };
   const HalfedgeHandle n1 = mesh.next_halfedge_handle(inside);
@@ -61,7 +48,7 @@ Neighbour Across(const TriMesh& mesh, const MeshMeasures& m,
 // Does the edge of `h` (face angle a) continue nearly straight, at either
 // end, into an edge of similar face angle? A crease is a line of such
 // edges; the stray facet edges of an irregularly cut small cylinder are not.
-bool ContinuesStraight(const TriMesh& mesh, const MeshMeasures& m,
+bool ContinuesStraight(const TriMesh& mesh, const std::vector<double>& angle,
                        HalfedgeHandle h, double a) {
   const double min_cos = std::cos(kAlongMaxDeg * kRadPerDeg);
   for (auto arriving : {h, mesh.opposite_halfedge_handle(h)}) {
@@ -70,7 +57,7 @@ bool ContinuesStraight(const TriMesh& mesh, const MeshMeasures& m,
     const Vec3& pv = mesh.point(v);
     for (auto g : mesh.voh_range(v)) {
       if (g == mesh.opposite_halfedge_handle(arriving)) continue;
-      const double b = m.face_angle[mesh.edge_handle(g).idx()];
+      const double b = angle[mesh.edge_handle(g).idx()];
       if (b * kSimilarRatio < a || a * kSimilarRatio < b) continue;
       if (TurningCosine(pu, pv, mesh.point(mesh.to_vertex_handle(g))) >=
           min_cos) {
@@ -84,32 +71,26 @@ bool ContinuesStraight(const TriMesh& mesh, const MeshMeasures& m,
 }  // namespace
 
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
-    const TriMesh& mesh, const MeshMeasures& m, const UrlThresholds& face,
-    const StopToken* stop) {
+    const TriMesh& mesh, const MeshMeasures& m,
+    const std::vector<double>& angle, const UrlThresholds& face,
+    const StopToken* stop, const std::vector<int8_t>* convexity,
+    double crisp_min_deg) {
   const size_t n_edges = mesh.n_edges();
   const double max_rad = kSmoothMaxDeg * kRadPerDeg;
-  double crisp_min = kCrispMinDeg * kRadPerDeg;
-  {
-    const size_t stride = std::max<size_t>(1, n_edges / kNoiseSamples);
-    std::vector<double> sample;
-    for (size_t e = 0; e < n_edges; e += stride) {
-      if (m.face_angle[e] < M_PI) sample.push_back(m.face_angle[e]);
-    }
-    if (!sample.empty()) {
-      std::nth_element(sample.begin(), sample.begin() + sample.size() / 2,
-                       sample.end());
-      crisp_min =
-          std::max(crisp_min, kCrispNoiseFactor * sample[sample.size() / 2]);
-    }
-  }
+  const double crisp_min =
+      std::max(crisp_min_deg * kRadPerDeg,
+               kCrispNoiseFactor * MedianInteriorFaceAngle(angle));
   const double min_cos = std::cos(kAcrossMaxDeg * kRadPerDeg);
   EdgeContrast out;
   std::vector<uint8_t> smooth(n_edges, 0);
 
+  auto convex_of = [&](int e) -> int {
+    return convexity != nullptr ? (*convexity)[e] : EdgeConvexity(mesh, m, e);
+  };
   auto similar = [&](int e, int g, int convex_e) {
-    const double a = m.face_angle[e], b = m.face_angle[g];
+    const double a = angle[e], b = angle[g];
     return b < max_rad && b * kSimilarRatio >= a && a * kSimilarRatio >= b &&
-           Convexity(mesh, m, g) == convex_e;
+           convex_of(g) == convex_e;
   };
   // Edges with a similar neighbour, and which side(s) it is on.
   struct Candidate {
@@ -121,7 +102,7 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     if (e % kCheckEvery == 0 && stop != nullptr) {
       if (absl::Status s = stop->Check(); !s.ok()) return s;
     }
-    const double a = m.face_angle[e];
+    const double a = angle[e];
     if (a < face.lower_rad || a >= M_PI) continue;
     const auto h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
     const auto h1 = mesh.opposite_halfedge_handle(h0);
@@ -136,8 +117,8 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const double len = dir.norm();
     if (!(len > 0)) continue;
     dir /= len;
-    const Neighbour side[2] = {Across(mesh, m, h0, dir, min_cos),
-                               Across(mesh, m, h1, dir, min_cos)};
+    const Neighbour side[2] = {Across(mesh, angle, h0, dir, min_cos),
+                               Across(mesh, angle, h1, dir, min_cos)};
     if (may_crisp) {
       bool crisp = true;
       for (const Neighbour& n : side) {
@@ -146,12 +127,12 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
           crisp = false;
         }
       }
-      if (crisp && ContinuesStraight(mesh, m, h0, a)) {
+      if (crisp && ContinuesStraight(mesh, angle, h0, a)) {
         out.crisp.push_back(static_cast<int>(e));
       }
     }
     if (!may_smooth) continue;
-    const int convex = Convexity(mesh, m, static_cast<int>(e));
+    const int convex = convex_of(static_cast<int>(e));
     if (convex == 0) continue;
     Candidate c{static_cast<int>(e), {-1, -1}};
     for (int k = 0; k < 2; ++k) {

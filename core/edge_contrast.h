@@ -43,8 +43,8 @@ namespace ridgeline {
 // floor m = max(kCrispMinDeg, kCrispNoiseFactor * median interior face
 // angle) rises with the mesh's own noise (a clean CAD mesh has a median of
 // about 0; 5% vertex noise gives about 5 degrees), so that a noisy mesh's
-// chance crisp edges are not taken for creases. The median is taken over
-// every k-th edge, k fixed by the edge count (deterministic). And a crisp
+// chance crisp edges are not taken for creases (MedianInteriorFaceAngle,
+// measures.h). And a crisp
 // edge continues, at one end at least, within kAlongMaxDeg of straight into
 // an edge of similar face angle: a crease is a line, where the stray facet
 // edges of an irregularly cut small cylinder (abc_00007974_5) are not.
@@ -59,14 +59,24 @@ inline constexpr double kSmoothMaxDeg = 72.0;
 inline constexpr double kCrispMinDeg = 8.0;
 inline constexpr double kAlongMaxDeg = 20.0;
 inline constexpr double kCrispNoiseFactor = 2.5;
-inline constexpr size_t kNoiseSamples = 1 << 16;
 
 // Only edges with theta_l <= A(e) are examined; boundary edges never are.
+// `angle` (by edge index) is the crease angle the detector works with:
+// MeshMeasures::face_angle, or on a noisy mesh LineAverage::crease_angle
+// (line_smoothing.h); "face angle" above means it. `convexity` (by edge index;
+// null: from the geometry, EdgeConvexity) is the sign each edge bends by: on a
+// noisy mesh the raw sign of a 5-degree facet edge is a coin toss, and the sign
+// of its line average (LineAverage::convexity) is not. `crisp_min_deg` is
+// the crisp floor's fixed part (kCrispMinDeg; on a noisy mesh,
+// kNoisyCrispMinDeg).
 // Errors: Cancelled / DeadlineExceeded from `stop`. Cost: an O(n) scan plus
 // O(valence) per examined edge.
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const TriMesh& mesh, const MeshMeasures& measures,
-    const UrlThresholds& face, const StopToken* stop = nullptr);
+    const std::vector<double>& angle, const UrlThresholds& face,
+    const StopToken* stop = nullptr,
+    const std::vector<int8_t>* convexity = nullptr,
+    double crisp_min_deg = kCrispMinDeg);
 
 }  // namespace ridgeline
 

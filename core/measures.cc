@@ -60,6 +60,32 @@ double TurningCosine(const Vec3& u, const Vec3& v, const Vec3& w) {
   return std::clamp(OpenMesh::dot(in, out) / len, -1.0, 1.0);
 }
 
+int EdgeConvexity(const TriMesh& mesh, const MeshMeasures& m, int edge) {
+  const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(edge), 0);
+  const auto f0 = mesh.face_handle(h);
+  const auto o = mesh.opposite_halfedge_handle(h);
+  if (!f0.is_valid() || !mesh.face_handle(o).is_valid()) return 0;
+  const Vec3& a = mesh.point(mesh.to_vertex_handle(h));
+  const Vec3& far =
+      mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(o)));
+  const double s = OpenMesh::dot(far - a, m.face_normal[f0.idx()]);
+  return s < 0 ? 1 : (s > 0 ? -1 : 0);
+}
+
+double MedianInteriorFaceAngle(const std::vector<double>& face_angle) {
+  const size_t n = face_angle.size();
+  const size_t stride = std::max<size_t>(1, n / kMedianSamples);
+  std::vector<double> sample;
+  sample.reserve(std::min(n, kMedianSamples + 1));
+  for (size_t e = 0; e < n; e += stride) {
+    if (face_angle[e] < M_PI) sample.push_back(face_angle[e]);
+  }
+  if (sample.empty()) return 0;
+  std::nth_element(sample.begin(), sample.begin() + sample.size() / 2,
+                   sample.end());
+  return sample[sample.size() / 2];
+}
+
 double TurningAngle(const Vec3& u, const Vec3& v, const Vec3& w) {
   const Vec3 in = v - u;
   const Vec3 out = w - v;

@@ -96,6 +96,7 @@ void StatsToProto(const DetectStats& s, v1::DetectStats* p) {
   p->set_dropped_long(s.dropped_long);
   p->set_asserted_subcurves(s.asserted_subcurves);
   p->set_merges(s.merges);
+  p->set_line_averaged_edges(s.line_averaged_edges);
 }
 
 DetectStats StatsFromProto(const v1::DetectStats& p) {
@@ -109,6 +110,7 @@ DetectStats StatsFromProto(const v1::DetectStats& p) {
   s.dropped_long = p.dropped_long();
   s.asserted_subcurves = p.asserted_subcurves();
   s.merges = p.merges();
+  s.line_averaged_edges = p.line_averaged_edges();
   return s;
 }
 

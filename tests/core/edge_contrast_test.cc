@@ -34,7 +34,7 @@ Classified Classify(const MeshArrays& arrays) {
   Classified c;
   c.mesh = ToTriMesh(arrays);
   c.measures = ComputeMeasures(c.mesh, {}).value();
-  c.contrast = ClassifyEdgeContrast(c.mesh, c.measures, kFace).value();
+  c.contrast = ClassifyEdgeContrast(c.mesh, c.measures, c.measures.face_angle, kFace).value();
   return c;
 }
 
@@ -101,7 +101,7 @@ TEST(EdgeContrastTest, StopsWhenAsked) {
   StopToken stop;
   stop.RequestStop();
   EXPECT_EQ(
-      ClassifyEdgeContrast(c.mesh, c.measures, kFace, &stop).status().code(),
+      ClassifyEdgeContrast(c.mesh, c.measures, c.measures.face_angle, kFace, &stop).status().code(),
       absl::StatusCode::kCancelled);
 }
 

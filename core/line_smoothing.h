@@ -1,0 +1,74 @@
+#ifndef RIDGELINE_CORE_LINE_SMOOTHING_H_
+#define RIDGELINE_CORE_LINE_SMOOTHING_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/measures.h"
+#include "core/stop_token.h"
+#include "core/tri_mesh.h"
+
+namespace ridgeline {
+
+// Crease angles averaged along straight lines of edges, for noisy meshes:
+// Ridgeline's addition to the paper (DetectOptions::adaptive_rules), which
+// judges every edge by its own face angle alone.
+//
+// Why. Vertex noise of 5% of the edge length tilts each facet by a few
+// degrees, so the face angles of flat edges spread over 0-20 degrees (median
+// about 6) and a 10-25 degree chamfer's edges over 0-30: edge by edge the
+// two cannot be told apart, and no threshold and no ratio among rivals
+// finds the chamfer. Along the crease, though, the bend has one sign
+// (convex or concave) and about one size, while the noise's sign is a coin
+// toss from edge to edge. So each edge below theta_u takes the mean of the
+// *signed* face angles (EdgeConvexity * A) of itself and of up to
+// kLineSteps edges continuing it straight on at each end (turning by at
+// most kLineStraightMaxDeg; an edge at or above theta_u, or a boundary,
+// stops the walk), divided by the full window 2 * kLineSteps + 1 whether or
+// not the walk got that far: an edge with no straight continuation is
+// damped rather than trusted on its own evidence. On the fixtures with 5%
+// noise this takes the flat edges' 99th percentile from about 19 degrees
+// to about 9, while a 25-degree chamfer keeps a median of 20.
+//
+// Edges at or above theta_u keep their face angle: a real sharp edge needs
+// no help, and averaging it with its flat continuation past a corner would
+// only blur it. Boundary and non-manifold edges keep pi.
+//
+// When. Only on a noisy mesh, one whose MedianInteriorFaceAngle is at least
+// kNoisyMedianDeg: on a clean CAD mesh (median about 0) the averaging would
+// only shorten shallow creases at their ends, and the detector runs as
+// without this stage, bit for bit. The detector then also grows curves with
+// face-angle ratio kNoisyGrowRatio instead of r (the averaged angles of the
+// rivals at a crease's vertex are smaller than on a clean mesh, but not 0),
+// and takes crisp edges (edge_contrast.h) only from kNoisyCrispMinDeg: the
+// line averages of a finely faceted hole's walls under noise reach 8-13
+// degrees, and one such seed between the two rims is a false curve; a
+// shallow chamfer needs only one seed on its line, and growing does the
+// rest. (A 10-degree chamfer under 5% noise is still lost.)
+inline constexpr double kNoisyMedianDeg = 3.0;
+inline constexpr int kLineSteps = 2;
+inline constexpr double kLineStraightMaxDeg = 15.0;
+inline constexpr double kNoisyGrowRatio = 2.0;
+inline constexpr double kNoisyCrispMinDeg = 14.0;
+
+struct LineAverage {
+  // The crease angle in [0, pi] by edge index: |mean signed face angle| for
+  // edges below theta_u, MeshMeasures::face_angle for the others.
+  std::vector<double> crease_angle;
+  // The sign of the mean by edge index (+1 convex, -1 concave, 0 flat);
+  // EdgeConvexity for edges at or above theta_u.
+  std::vector<int8_t> convexity;
+  int64_t averaged_edges = 0;  // Edges whose angle is a line mean.
+};
+
+// Cost: O(n * valence) for the straight walks. Errors: Cancelled /
+// DeadlineExceeded from `stop`.
+absl::StatusOr<LineAverage> AverageAlongLines(const TriMesh& mesh,
+                                              const MeshMeasures& measures,
+                                              double upper_rad,
+                                              const StopToken* stop = nullptr);
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_LINE_SMOOTHING_H_

@@ -1,0 +1,139 @@
+// GCC 12 flags OpenMesh's property push_back (a default-constructed Vec3d)
+// as maybe-uninitialized once add_vertex is inlined; it must be silenced
+// before OpenMesh is included.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "core/line_smoothing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/detect.h"
+#include "core/mesh_intake.h"
+#include "gtest/gtest.h"
+#include "tests/core/test_meshes.h"
+#include "tests/fixtures/analytic_fixtures.h"
+#include "tests/fixtures/fixture_transforms.h"
+
+namespace ridgeline {
+namespace {
+
+using ::ridgeline::testing::EdgeBetween;
+using ::ridgeline::testing::HeightField;
+using ::ridgeline::testing::ToTriMesh;
+
+constexpr double kDeg = M_PI / 180;
+constexpr double kUpper = 40 * kDeg;
+
+// A sheet folded along x = 0 by `fold_deg`, n x n squares over [-1, 1]^2:
+// the crease is the column of vertices i = n / 2, edges j -> j + 1.
+constexpr int kN = 8;
+MeshArrays FoldedSheet(double fold_deg) {
+  const double slope = std::tan(fold_deg / 2 * kDeg);
+  return HeightField([=](double x, double) { return slope * std::fabs(x); },
+                     kN);
+}
+int CreaseEdge(const TriMesh& mesh, int j) {
+  const int i = kN / 2;
+  return EdgeBetween(mesh, j * (kN + 1) + i, (j + 1) * (kN + 1) + i);
+}
+
+double Quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
+}
+
+TEST(LineSmoothingTest, CleanCreaseKeepsItsAngleAndFadesWhereItsLineEnds) {
+  const TriMesh mesh = ToTriMesh(FoldedSheet(10));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  const LineAverage line = AverageAlongLines(mesh, m, kUpper).value();
+  for (int j = 0; j < kN; ++j) {
+    const int e = CreaseEdge(mesh, j);
+    ASSERT_GE(e, 0);
+    EXPECT_NEAR(m.face_angle[e], 10 * kDeg, 1e-9);
+    // The window is 2 * kLineSteps + 1 edges; the sheet's rim cuts it short
+    // within kLineSteps of either end, and what is missing counts as 0.
+    const int inside =
+        1 + std::min(j, kLineSteps) + std::min(kN - 1 - j, kLineSteps);
+    EXPECT_NEAR(line.crease_angle[e], 10 * kDeg * inside / (2 * kLineSteps + 1),
+                1e-9)
+        << "crease edge " << j;
+    EXPECT_EQ(line.convexity[e], EdgeConvexity(mesh, m, e));
+    EXPECT_NE(line.convexity[e], 0);
+  }
+  // Off the crease the sheet is flat, and stays so; the rim keeps pi.
+  for (auto e : mesh.edges()) {
+    if (mesh.is_boundary(e)) {
+      EXPECT_EQ(line.crease_angle[e.idx()], M_PI);
+    } else if (m.face_angle[e.idx()] == 0) {
+      EXPECT_EQ(line.crease_angle[e.idx()], 0) << "edge " << e.idx();
+    }
+  }
+  EXPECT_EQ(line.averaged_edges,
+            static_cast<int64_t>(mesh.n_edges()) - 4 * kN);  // All but rim.
+}
+
+TEST(LineSmoothingTest, EdgesAtOrAboveUpperKeepTheirFaceAngle) {
+  const TriMesh mesh = ToTriMesh(FoldedSheet(10));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  const LineAverage line = AverageAlongLines(mesh, m, 5 * kDeg).value();
+  for (int j = 0; j < kN; ++j) {
+    const int e = CreaseEdge(mesh, j);
+    EXPECT_EQ(line.crease_angle[e], m.face_angle[e]);
+  }
+}
+
+// The reason for the stage: under 5% vertex noise a 25-degree chamfer's
+// edges and the flat edges overlap in face angle, and along lines they
+// separate.
+TEST(LineSmoothingTest, SeparatesANoisyShallowChamferFromFlatNoise) {
+  const Fixture f = WithNormalNoise(ChamferedBox(25, 12), 0.05, 7);
+  const absl::StatusOr<IntakeMesh> intake = BuildIntakeMesh(f.mesh);
+  ASSERT_TRUE(intake.ok());
+  const TriMesh& mesh = intake->mesh;
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  const LineAverage line = AverageAlongLines(mesh, m, kUpper).value();
+  std::vector<double> raw_chamfer, raw_flat, line_chamfer, line_flat;
+  for (auto e : mesh.edges()) {
+    if (mesh.is_boundary(e)) continue;
+    const auto& id = intake->input_vertex;
+    const bool truth =
+        f.truth.edges.count(MakePair(id[e.v0().idx()], id[e.v1().idx()])) > 0;
+    if (truth && m.face_angle[e.idx()] >= kUpper) continue;  // Not shallow.
+    (truth ? raw_chamfer : raw_flat).push_back(m.face_angle[e.idx()]);
+    (truth ? line_chamfer : line_flat).push_back(line.crease_angle[e.idx()]);
+  }
+  ASSERT_GT(raw_chamfer.size(), 40u);
+  EXPECT_LT(Quantile(raw_chamfer, 0.1), Quantile(raw_flat, 0.99));
+  EXPECT_GT(Quantile(line_chamfer, 0.1), Quantile(line_flat, 0.99));
+}
+
+TEST(LineSmoothingTest,
+     DetectorAveragesOnlyOnNoisyMeshesAndOnlyWithAdaptiveRules) {
+  const Fixture clean = ChamferedBox(25, 12);
+  const Fixture noisy = WithNormalNoise(clean, 0.05, 7);
+  EXPECT_EQ(DetectFeatures(clean.mesh, DetectOptions())
+                .value()
+                .stats.line_averaged_edges,
+            0);
+  EXPECT_GT(DetectFeatures(noisy.mesh, DetectOptions())
+                .value()
+                .stats.line_averaged_edges,
+            0);
+  EXPECT_EQ(DetectFeatures(noisy.mesh, DetectOptions::Paper())
+                .value()
+                .stats.line_averaged_edges,
+            0);
+}
+
+TEST(LineSmoothingTest, StopsWhenAsked) {
+  const TriMesh mesh = ToTriMesh(FoldedSheet(10));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  StopToken stop;
+  stop.RequestStop();
+  EXPECT_EQ(AverageAlongLines(mesh, m, kUpper, &stop).status().code(),
+            absl::StatusCode::kCancelled);
+}
+
+}  // namespace
+}  // namespace ridgeline
