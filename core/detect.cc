@@ -148,7 +148,8 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   // Ridgeline's additions (adaptive_rules). On a noisy mesh
   // (line_smoothing.h) every later stage judges edges by their crease angle
   // averaged along straight lines, and curves grow with the smaller ratio
-  // kNoisyGrowRatio; on a clean mesh the crease angle is the face angle
+  // kNoisyGrowRatio and go straight on through the noise's zig-zags
+  // (kLineStraightMaxDeg); on a clean mesh the crease angle is the face angle
   // itself. Either way (edge_contrast.h) facet edges of coarsely tessellated
   // smooth surfaces are not features, so every later stage sees them as
   // flat (their crease angle is set to 0 in place: such an edge is never
@@ -166,6 +167,7 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
                                 control.stop));
     result.stats.line_averaged_edges = line.averaged_edges;
     grow_face.ratio = std::min(grow_face.ratio, kNoisyGrowRatio);
+    grow_face.straight_rad = kLineStraightMaxDeg * kRadPerDeg;
   }
   std::vector<double>& crease_angle =
       noisy ? line.crease_angle : measures.face_angle;

@@ -37,9 +37,10 @@ std::vector<EdgeCandidate> EdgeCandidates(const TriMesh& mesh,
 }
 
 bool IsRThetaStrong(const std::vector<EdgeCandidate>& candidates, size_t g,
-                    double ratio, double theta_rad) {
+                    double ratio, double theta_rad, double straight_rad) {
   const EdgeCandidate& c = candidates[g];
-  if (c.face_angle < c.edge_angle || c.weighted < theta_rad) return false;
+  if (c.edge_angle > straight_rad && c.face_angle < c.edge_angle) return false;
+  if (c.weighted < theta_rad) return false;
   for (size_t h = 0; h < candidates.size(); ++h) {
     if (h != g && c.weighted < ratio * candidates[h].weighted) return false;
   }
@@ -65,21 +66,21 @@ std::optional<StrongestEdge> UrlStrongestEdge(
       best_w = i;
     }
     if (c.face_angle >= thresholds.upper_rad &&
-        (!best_upper.has_value() ||
-         Better(mesh, c.face_angle, c.leaving,
-                candidates[*best_upper].face_angle,
-                candidates[*best_upper].leaving))) {
+        (!best_upper.has_value() || Better(mesh, c.face_angle, c.leaving,
+                                           candidates[*best_upper].face_angle,
+                                           candidates[*best_upper].leaving))) {
       best_upper = i;
     }
   }
-  if (IsRThetaStrong(candidates, best_w, thresholds.ratio,
-                     thresholds.lower_rad)) {
+  if (IsRThetaStrong(candidates, best_w, thresholds.ratio, thresholds.lower_rad,
+                     thresholds.straight_rad)) {
     return StrongestEdge{candidates[best_w].leaving, false};
   }
   if (best_upper.has_value()) {
     return StrongestEdge{candidates[*best_upper].leaving, false};
   }
-  if (IsRThetaStrong(candidates, best_w, 1.0, thresholds.lower_rad) &&
+  if (IsRThetaStrong(candidates, best_w, 1.0, thresholds.lower_rad,
+                     thresholds.straight_rad) &&
       far_end_ok(mesh.to_vertex_handle(candidates[best_w].leaving).idx())) {
     return StrongestEdge{candidates[best_w].leaving, true};
   }

@@ -34,8 +34,10 @@ std::vector<EdgeCandidate> EdgeCandidates(const TriMesh& mesh,
 // s(g, e, r, theta): A(g) >= B(g, e), w(g, e) >= theta, and
 // w(g, e) >= r * w(h, e) for every other candidate h. `g` indexes
 // `candidates`.
+// A turn of at most `straight_rad` is exempt from A(g) >= B(g, e)
+// (UrlThresholds::straight_rad).
 bool IsRThetaStrong(const std::vector<EdgeCandidate>& candidates, size_t g,
-                    double ratio, double theta_rad);
+                    double ratio, double theta_rad, double straight_rad = 0);
 
 // The result of looking for a curve's next edge at one end.
 struct StrongestEdge {

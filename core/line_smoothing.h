@@ -40,7 +40,11 @@ namespace ridgeline {
 // only shorten shallow creases at their ends, and the detector runs as
 // without this stage, bit for bit. The detector then also grows curves with
 // face-angle ratio kNoisyGrowRatio instead of r (the averaged angles of the
-// rivals at a crease's vertex are smaller than on a clean mesh, but not 0),
+// rivals at a crease's vertex are smaller than on a clean mesh, but not 0)
+// and takes a turn of up to kLineStraightMaxDeg as going straight on
+// (UrlThresholds::straight_rad: noise moves a crease's vertices off its
+// line, so the paper's A(g) >= B(g, e) stops a 10-degree crease at the
+// first vertex where it zig-zags by 13),
 // and takes crisp edges (edge_contrast.h) only from kNoisyCrispMinDeg: the
 // line averages of a finely faceted hole's walls under noise reach 8-13
 // degrees, and one such seed between the two rims is a false curve; a

@@ -12,6 +12,11 @@ struct UrlThresholds {
   double upper_rad = 0;  // theta_u: strong on its own.
   double lower_rad = 0;  // theta_l: strong relative to rivals.
   double ratio = 1;      // r: signal/noise among rivals, >= 1.
+  // Face angle only: a curve turning by at most this much counts as going
+  // straight on, exempt from A(g) >= B(g, e) (edge_strength.h). 0 is the
+  // paper's rule; a noisy mesh's creases zig-zag by 10-odd degrees
+  // (line_smoothing.h, kLineStraightMaxDeg).
+  double straight_rad = 0;
 };
 
 // All ten parameters in the detector's units.

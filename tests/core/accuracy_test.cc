@@ -40,8 +40,8 @@ TEST_F(AccuracyTest, EveryCaseRuns) {
 }
 
 // Issue 3's target: F1 >= 0.98 both pooled over every CAD edge and as the
-// mean over cases. With the default noise seed the suite reads 0.982 pooled
-// and 0.989 mean; seeds 1-5 give 0.9799-0.9822 pooled (`ridgeline-accuracy
+// mean over cases. With the default noise seed the suite reads 0.984 pooled
+// and 0.992 mean; seeds 1-5 give 0.981-0.983 pooled (`ridgeline-accuracy
 // --noise_seed=N`), so the margin is small but not luck.
 TEST_F(AccuracyTest, CadEdgeF1) {
   const SuiteSummary& s = report_->summary;

@@ -82,6 +82,24 @@ TEST_F(HexFanTest, WeakButDominantEdgeIsRThetaStrong) {
   EXPECT_EQ(EdgeOf(*s), Spoke(4));
 }
 
+// A shallow crease that zig-zags by more than its own face angle (noise)
+// fails the paper's A(g) >= B(g, e) unless the turn counts as straight on.
+TEST(IsRThetaStrongTest, SmallTurnsCountAsStraightOnlyUpToStraightRad) {
+  std::vector<EdgeCandidate> c(2);
+  c[0].face_angle = 10 * kDeg;
+  c[0].edge_angle = 13 * kDeg;
+  c[0].weighted = std::cos(c[0].edge_angle) * c[0].face_angle;
+  c[1].face_angle = 2 * kDeg;
+  c[1].edge_angle = 60 * kDeg;
+  c[1].weighted = std::cos(c[1].edge_angle) * c[1].face_angle;
+  EXPECT_FALSE(IsRThetaStrong(c, 0, 4, 5 * kDeg));
+  EXPECT_FALSE(IsRThetaStrong(c, 0, 4, 5 * kDeg, 10 * kDeg));
+  EXPECT_TRUE(IsRThetaStrong(c, 0, 4, 5 * kDeg, 15 * kDeg));
+  // The exemption is for the turn only: theta and the ratio still hold.
+  EXPECT_FALSE(IsRThetaStrong(c, 0, 4, 12 * kDeg, 15 * kDeg));
+  EXPECT_FALSE(IsRThetaStrong(c, 0, 20, 5 * kDeg, 15 * kDeg));
+}
+
 TEST_F(HexFanTest, RatioNotMetFallsBackToRelaxedStepOnlyNearKnownFeature) {
   SetSpoke(4, 8);
   SetSpoke(3, 6);  // w = 3: 8 < 4 * 3, so not r-strong; but 8 >= 1 * 3.
