@@ -167,6 +167,9 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
                                 control.stop));
     result.stats.line_averaged_edges = line.averaged_edges;
     grow_face.ratio = std::min(grow_face.ratio, kNoisyGrowRatio);
+    grow_face.lower_rad = std::max(
+        grow_face.lower_rad,
+        kNoisyGrowLowerFactor * MedianInteriorFaceAngle(line.crease_angle));
     grow_face.straight_rad = kLineStraightMaxDeg * kRadPerDeg;
   }
   std::vector<double>& crease_angle =

@@ -17,7 +17,7 @@ namespace ridgeline {
 // switches on the rules for coarse and noisy CAD tessellations listed at
 // the field. The other nine values are the paper's. On the accuracy suite
 // (ridgeline-accuracy) the defaults reach CAD pooled edge F1 0.984 and exact
-// topology on 94% of cases; Paper() reaches 0.933 and 50%.
+// topology on 93% of cases; Paper() reaches 0.933 and 50%.
 struct DetectOptions {
   // Face angle A(e) between the two facet normals of an edge.
   double face_angle_upper_deg = 40.0;  // theta_u: strong on its own.

@@ -38,22 +38,27 @@ namespace ridgeline {
 // When. Only on a noisy mesh, one whose MedianInteriorFaceAngle is at least
 // kNoisyMedianDeg: on a clean CAD mesh (median about 0) the averaging would
 // only shorten shallow creases at their ends, and the detector runs as
-// without this stage, bit for bit. The detector then also grows curves with
-// face-angle ratio kNoisyGrowRatio instead of r (the averaged angles of the
-// rivals at a crease's vertex are smaller than on a clean mesh, but not 0)
-// and takes a turn of up to kLineStraightMaxDeg as going straight on
-// (UrlThresholds::straight_rad: noise moves a crease's vertices off its
-// line, so the paper's A(g) >= B(g, e) stops a 10-degree crease at the
-// first vertex where it zig-zags by 13),
-// and takes crisp edges (edge_contrast.h) only from kNoisyCrispMinDeg: the
-// line averages of a finely faceted hole's walls under noise reach 8-13
-// degrees, and one such seed between the two rims is a false curve; a
-// shallow chamfer needs only one seed on its line, and growing does the
-// rest. (A 10-degree chamfer under 5% noise is still lost.)
+// without this stage, bit for bit. On a noisy mesh the detector also
+// - grows curves with face-angle ratio kNoisyGrowRatio instead of r: the
+//   averaged angles of the rivals at a crease's vertex are smaller than on
+//   a clean mesh, but not 0;
+// - with theta_l at least kNoisyGrowLowerFactor times the median averaged
+//   angle: the smaller ratio alone lets curves wander along the lines of a
+//   noisy sphere or torus, whose averages keep the curvature's sign;
+// - takes a turn of up to kLineStraightMaxDeg as going straight on
+//   (UrlThresholds::straight_rad): noise moves a crease's vertices off its
+//   line, and the paper's A(g) >= B(g, e) stopped an 18-degree crease at
+//   the first vertex where it zig-zags by 13;
+// - takes crisp edges (edge_contrast.h) only from kNoisyCrispMinDeg: the
+//   line averages of a finely faceted hole's walls reach 8-13 degrees, and
+//   one such seed between the two rims is a false curve, while a shallow
+//   chamfer needs only one seed on its line and growing does the rest.
+// A 10-degree chamfer under 5% noise is still lost.
 inline constexpr double kNoisyMedianDeg = 3.0;
 inline constexpr int kLineSteps = 2;
 inline constexpr double kLineStraightMaxDeg = 15.0;
 inline constexpr double kNoisyGrowRatio = 2.0;
+inline constexpr double kNoisyGrowLowerFactor = 3.0;
 inline constexpr double kNoisyCrispMinDeg = 14.0;
 
 struct LineAverage {
