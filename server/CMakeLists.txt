@@ -4,6 +4,7 @@ add_library(ridgeline_server_lib
   bearer_auth.cc
   call_admission.cc
   detect_job.cc
+  detect_reactor.cc
   feature_service.cc
   malloc_policy.cc
   match_job.cc

@@ -8,11 +8,10 @@
 
 namespace ridgeline {
 
-// The reactor of one Match call (feature_service.proto, rpc Match): the
-// same life as a Detect call (draining and auth checked first, one
-// admission slot, upload deadline watched by the service, work on the
-// worker pool, one log line), with two uploads (`chunk_a`, `chunk_b`) and
-// RunMatchJob as its work. Deletes itself when gRPC is done with it.
+// The reactor of one Match call (feature_service.proto, rpc Match): a
+// StreamingCall (server/streaming_call.h), the same life as a Detect call,
+// with two uploads (`chunk_a`, `chunk_b`) and RunMatchJob as its job.
+// Deletes itself when gRPC is done with it.
 grpc::ServerBidiReactor<v1::MatchRequest, v1::MatchResponse>* NewMatchReactor(
     grpc::CallbackServerContext* context, const CallServices& services);
 

@@ -1,0 +1,334 @@
+#ifndef RIDGELINE_SERVER_STREAMING_CALL_H_
+#define RIDGELINE_SERVER_STREAMING_CALL_H_
+
+#include <atomic>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <new>
+#include <string>
+#include <utility>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
+#include "absl/time/clock.h"
+#include "absl/time/time.h"
+#include "core/detect.h"
+#include "core/stop_token.h"
+#include "grpcpp/grpcpp.h"
+#include "proto/grpc_status.h"
+#include "ridgeline/v1/feature_service.pb.h"
+#include "server/call_admission.h"
+#include "server/live_call.h"
+#include "server/request_log.h"
+
+namespace ridgeline {
+
+// The life of one streaming call, Detect's or Match's: admission, the
+// upload (one message at a time, checked as it comes), the queued job on
+// the worker pool, the responses written in order while the job runs, and
+// one Finish. A derived reactor supplies only what its rpc means: how a
+// request message is accepted, when the upload is complete, and the job.
+//
+// Who may finish. While the call is receiving, whoever ends it first (the
+// reactor on a bad message or end of stream, the watchdog on the deadline,
+// the drain, a cancel); once a worker owns the job (kQueued, kWorking),
+// only the worker, when the job returns: the reactor must outlive the job
+// that points at it. The phase and the finish are decided under one lock
+// (FinishIfReceiving), so the two can never both happen.
+//
+// Threads: gRPC's callbacks, one worker, the watchdog and the drain. mu_
+// guards the phase, the upload, the outbox and the finish flags; gRPC is
+// never called with mu_ held (it may run callbacks inline).
+template <typename Request, typename Response>
+class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
+                      public LiveCall {
+ public:
+  void OnReadDone(bool ok) override {
+    absl::Status problem;
+    bool submit = false;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (finish_requested_ || phase_ != Phase::kReceiving) return;
+      if (!ok) {
+        // The client closed its side (or the call died: OnCancel handles).
+        if (context_->IsCancelled()) return;
+        problem = UploadComplete();
+        if (problem.ok()) {
+          phase_ = Phase::kQueued;
+          submit = true;
+        }
+      } else {
+        try {
+          problem = Accept(request_);
+        } catch (const std::bad_alloc&) {
+          problem = absl::ResourceExhaustedError(
+              "the server is out of memory for this upload");
+        }
+      }
+    }
+    if (!problem.ok()) {
+      RequestFinish(ToGrpcStatus(problem));
+    } else if (submit) {
+      queued_at_ = absl::Now();
+      services_.pool->Submit([this] { Work(); });
+    } else {
+      this->StartRead(&request_);
+    }
+  }
+
+  void OnWriteDone(bool ok) override {
+    const Response* next = nullptr;
+    bool finish = false;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      outbox_.pop_front();
+      if (!ok) outbox_.clear();  // The client is gone; OnCancel stops work.
+      if (!outbox_.empty()) {
+        next = &outbox_.front();
+      } else {
+        writing_ = false;
+        finish = finish_requested_ && !finished_;
+        if (finish) finished_ = true;
+      }
+    }
+    if (next != nullptr) {
+      this->StartWrite(next);
+    } else if (finish) {
+      FinishNow();
+    }
+  }
+
+  void OnCancel() override {
+    stop_.RequestStop();
+    // A worker that owns the call finishes it itself, promptly, since the
+    // stop token fired.
+    FinishIfReceiving(grpc::Status(grpc::StatusCode::CANCELLED,
+                                   "the client cancelled the call"));
+  }
+
+  void OnDone() override {
+    services_.unregister_call(this);
+    slot_.Release();
+    Unref();
+  }
+
+  // For the registry's snapshots: keeps `this` alive while it is used.
+  void Ref() override { refs_.fetch_add(1); }
+  void Unref() override {
+    if (refs_.fetch_sub(1) == 1) delete this;
+  }
+
+  // Ends an upload that outlived its deadline (a job's own stop token
+  // watches the deadline while it runs).
+  void CheckDeadline(absl::Time now) override {
+    if (now < stop_.deadline()) return;
+    FinishIfReceiving(grpc::Status(
+        grpc::StatusCode::DEADLINE_EXCEEDED,
+        "the upload did not complete before the call's deadline or the "
+        "server's maximum request duration"));
+  }
+
+  // Draining past its grace period.
+  void Stop() override {
+    stop_.RequestStop();
+    FinishIfReceiving(grpc::Status(grpc::StatusCode::UNAVAILABLE,
+                                   "the server is shutting down"));
+  }
+
+ protected:
+  // `event` names the rpc in the request log ("detect", "match").
+  StreamingCall(grpc::CallbackServerContext* context,
+                const CallServices& services, const char* event)
+      : context_(context),
+        services_(services),
+        start_(absl::Now()),
+        stop_(CallDeadline(context, start_,
+                           services.options->max_request_duration)) {
+    log_.event = event;
+    log_.peer = context->peer();
+  }
+  ~StreamingCall() override = default;
+
+  // The derived constructor's last step (virtual calls are only safe once
+  // the derived object exists): registers the call, admits it or finishes
+  // it refused, and starts reading.
+  void Start() {
+    services_.register_call(this);
+    if (grpc::Status refused =
+            AdmitCall(context_, *services_.options, services_.draining->load(),
+                      *services_.gate, slot_);
+        !refused.ok()) {
+      RequestFinish(std::move(refused));
+      return;
+    }
+    this->StartRead(&request_);
+    // Only now may other threads (watchdog, drain) finish the call: never
+    // between a Finish and this StartRead.
+    started_.store(true);
+  }
+
+  // One request message while receiving; under mu_.
+  virtual absl::Status Accept(const Request& request) = 0;
+  // At the end of the request stream; under mu_. OK queues the job.
+  virtual absl::Status UploadComplete() = 0;
+  // Under mu_, once, as the worker takes the call: move the upload into
+  // the job (the reactor's buffers are not touched again).
+  virtual void TakeJob() = 0;
+  // On the worker, without mu_: runs the job, Enqueue()s the responses and
+  // fills log_'s work fields (work_seconds, sizes); returns the call's
+  // final status. May throw: the call then ends INTERNAL.
+  virtual grpc::Status RunJob(const RunControl& control) = 0;
+
+  // Sends `response` after those already queued. Only the newest unsent
+  // progress matters to a slow reader, so progress replaces progress.
+  void Enqueue(Response response) {
+    const Response* next = nullptr;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (finish_requested_) return;
+      if (response.has_progress() && outbox_.size() >= 2 &&
+          outbox_.back().has_progress()) {
+        outbox_.back() = std::move(response);
+        return;
+      }
+      outbox_.push_back(std::move(response));
+      if (writing_) return;
+      writing_ = true;
+      next = &outbox_.front();
+    }
+    this->StartWrite(next);
+  }
+
+  // The header checks every rpc shares, cheapest first: one header only, a
+  // request id fit for the log (or a fresh one: log_.request_id is set),
+  // Draco encoding. Under mu_, from Accept.
+  absl::Status AcceptHeaderBasics(bool have_header,
+                                  const std::string& request_id,
+                                  v1::MeshEncoding encoding) {
+    if (have_header) {
+      return absl::InvalidArgumentError("a second header arrived");
+    }
+    if (absl::Status s = CheckRequestId(request_id); !s.ok()) return s;
+    log_.request_id = request_id.empty() ? NewRequestId() : request_id;
+    if (encoding != v1::MESH_ENCODING_DRACO) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("unsupported encoding ", static_cast<int>(encoding),
+                       "; only MESH_ENCODING_DRACO is accepted"));
+    }
+    return absl::OkStatus();
+  }
+
+  // A failed job's final status: a cancel the drain caused is UNAVAILABLE
+  // (the client may retry elsewhere), anything else what the job said.
+  // `job` names it for the message ("detection", "matching").
+  grpc::Status FailedJobStatus(const absl::Status& status,
+                               const char* job) const {
+    if (status.code() == absl::StatusCode::kCancelled &&
+        services_.draining->load()) {
+      return grpc::Status(
+          grpc::StatusCode::UNAVAILABLE,
+          absl::StrCat("the server shut down during the ", job));
+    }
+    return ToGrpcStatus(status);
+  }
+
+  const ServerOptions& options() const { return *services_.options; }
+  std::string NewRequestId() const { return services_.new_request_id(); }
+
+  RequestLogEntry log_;  // Written by the one thread that owns each phase.
+
+ private:
+  enum class Phase { kReceiving, kQueued, kWorking };
+
+  // The worker's part. The call stays alive until RequestFinish below
+  // (only this path finishes a call once it left kReceiving).
+  void Work() {
+    const absl::Time began = absl::Now();
+    log_.queue_seconds = absl::ToDoubleSeconds(began - queued_at_);
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      phase_ = Phase::kWorking;
+      TakeJob();
+    }
+    grpc::Status status;
+    try {
+      RunControl control;
+      control.stop = &stop_;
+      control.progress = [this](std::string_view stage, double fraction) {
+        Response response;
+        response.mutable_progress()->set_stage(std::string(stage));
+        response.mutable_progress()->set_fraction(fraction);
+        Enqueue(std::move(response));
+      };
+      status = RunJob(control);
+    } catch (const std::exception& e) {
+      status = grpc::Status(grpc::StatusCode::INTERNAL,
+                            absl::StrCat("internal error: ", e.what()));
+    } catch (...) {
+      status = grpc::Status(grpc::StatusCode::INTERNAL, "internal error");
+    }
+    RequestFinish(status);  // `this` may be gone after this line.
+  }
+
+  // Finishes the call now if it is still receiving. Checked and decided
+  // under one lock: once a worker owns the call, only the worker may finish
+  // it (the reactor must outlive the queued job).
+  void FinishIfReceiving(grpc::Status status) {
+    if (!started_.load()) return;  // Refused in Start(), or starting.
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (phase_ != Phase::kReceiving || finish_requested_) return;
+      finish_requested_ = true;
+      finished_ = true;  // Nothing is written while receiving.
+      final_status_ = std::move(status);
+    }
+    FinishNow();
+  }
+
+  // Finishes once, after the queued responses are written.
+  void RequestFinish(grpc::Status status) {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (finish_requested_) return;
+      finish_requested_ = true;
+      final_status_ = std::move(status);
+      if (writing_) return;  // OnWriteDone finishes.
+      finished_ = true;
+    }
+    FinishNow();
+  }
+
+  void FinishNow() {
+    log_.finished = absl::Now();
+    log_.total_seconds = absl::ToDoubleSeconds(log_.finished - start_);
+    log_.status = absl::StatusCodeToString(
+        static_cast<absl::StatusCode>(final_status_.error_code()));
+    log_.message = final_status_.error_message();
+    WriteRequestLog(log_);
+    slot_.Release();
+    this->Finish(final_status_);
+  }
+
+  grpc::CallbackServerContext* const context_;
+  const CallServices services_;
+  const absl::Time start_;
+  StopToken stop_;
+  std::atomic<int> refs_{1};  // gRPC's, dropped in OnDone.
+  std::atomic<bool> started_{false};
+  AdmissionSlot slot_;
+  absl::Time queued_at_;
+
+  std::mutex mu_;
+  Phase phase_ = Phase::kReceiving;
+  Request request_;
+  std::deque<Response> outbox_;  // front() is being written.
+  bool writing_ = false;
+  bool finish_requested_ = false;
+  bool finished_ = false;
+  grpc::Status final_status_;
+};
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_SERVER_STREAMING_CALL_H_
