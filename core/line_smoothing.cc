@@ -1,35 +1,82 @@
 #include "core/line_smoothing.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "core/run_in_halves.h"
+#include "core/status_macros.h"
 
 namespace ridgeline {
 namespace {
 
-constexpr size_t kCheckEvery = 1 << 14;
-
-// The outgoing halfedge at the to-vertex of `arriving` that continues it
-// most nearly straight on, if it turns by at most `max_turn_cos`'s angle;
-// invalid otherwise. Ties go to the last in circulation order, which is
-// fixed by the mesh (deterministic).
-TriMesh::HalfedgeHandle StraightOn(const TriMesh& mesh,
-                                   TriMesh::HalfedgeHandle arriving,
-                                   double min_cos) {
-  const auto v = mesh.to_vertex_handle(arriving);
-  const auto back = mesh.opposite_halfedge_handle(arriving);
-  const auto& pu = mesh.point(mesh.from_vertex_handle(arriving));
-  const auto& pv = mesh.point(v);
-  TriMesh::HalfedgeHandle best;
-  double best_cos = min_cos;
-  for (auto g : mesh.voh_range(v)) {
-    if (g == back) continue;
-    const double c =
-        TurningCosine(pu, pv, mesh.point(mesh.to_vertex_handle(g)));
-    if (c >= best_cos) {
-      best_cos = c;
-      best = g;
-    }
-  }
-  return best;
+// straight[h] for every halfedge h: the outgoing halfedge at h's
+// to-vertex that continues h most nearly straight on, turning by at most
+// acos(min_cos), or -1. Ties go to the last in circulation order, which
+// the mesh fixes (deterministic). One pass over the vertices with unit
+// edge directions computed once: each vertex compares its incoming and
+// outgoing edges pairwise (valence^2 dot products), far cheaper than a
+// TurningCosine per candidate per walk step.
+absl::StatusOr<std::vector<int>> StraightOnTable(const TriMesh& mesh,
+                                                 double min_cos,
+                                                 const StopToken* stop) {
+  using Vec3 = OpenMesh::Vec3d;
+  const size_t n_edges = mesh.n_edges();
+  std::vector<Vec3> unit(n_edges);  // From halfedge 0's from- to to-vertex.
+  RIDGELINE_RETURN_IF_ERROR(
+      RunInHalves(n_edges, stop, [&](size_t begin, size_t end, int) {
+        for (size_t e = begin; e < end; ++e) {
+          const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+          const Vec3 d = mesh.point(mesh.to_vertex_handle(h)) -
+                         mesh.point(mesh.from_vertex_handle(h));
+          const double len = d.norm();
+          // A zero-length edge keeps the zero vector: TurningCosine calls
+          // any turn through it straight (cosine 1), and so does the test
+          // below.
+          unit[e] = len > 0 ? d / len : Vec3(0, 0, 0);
+        }
+      }));
+  std::vector<int> straight(mesh.n_halfedges(), -1);
+  struct Out {
+    int halfedge;
+    Vec3 dir;  // Unit, leaving the vertex; zero for a zero-length edge.
+  };
+  // Each vertex writes only the entries of the halfedges arriving at it.
+  RIDGELINE_RETURN_IF_ERROR(
+      RunInHalves(mesh.n_vertices(), stop, [&](size_t begin, size_t end, int) {
+        std::vector<Out> out;
+        for (size_t v = begin; v < end; ++v) {
+          out.clear();
+          for (auto g :
+               mesh.voh_range(TriMesh::VertexHandle(static_cast<int>(v)))) {
+            const int e = mesh.edge_handle(g).idx();
+            const bool forward =
+                mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0) == g;
+            out.push_back(Out{g.idx(), forward ? unit[e] : -unit[e]});
+          }
+          for (const Out& back : out) {
+            // The halfedge arriving along `back`'s edge travels -back.dir.
+            const int arriving = mesh.opposite_halfedge_handle(
+                                         TriMesh::HalfedgeHandle(back.halfedge))
+                                     .idx();
+            const bool zero_in = back.dir.sqrnorm() == 0;
+            int best = -1;
+            double best_cos = min_cos;
+            for (const Out& g : out) {
+              if (g.halfedge == back.halfedge) continue;
+              const double c =
+                  zero_in || g.dir.sqrnorm() == 0
+                      ? 1.0
+                      : std::min(1.0, -OpenMesh::dot(back.dir, g.dir));
+              if (c >= best_cos) {
+                best_cos = c;
+                best = g.halfedge;
+              }
+            }
+            straight[arriving] = best;
+          }
+        }
+      }));
+  return straight;
 }
 
 }  // namespace
@@ -42,35 +89,44 @@ absl::StatusOr<LineAverage> AverageAlongLines(const TriMesh& mesh,
   LineAverage out;
   out.convexity.resize(n);
   std::vector<double> signed_angle(n);
-  for (size_t e = 0; e < n; ++e) {
-    out.convexity[e] =
-        static_cast<int8_t>(EdgeConvexity(mesh, m, static_cast<int>(e)));
-    signed_angle[e] = out.convexity[e] * m.face_angle[e];
-  }
+  RIDGELINE_RETURN_IF_ERROR(
+      RunInHalves(n, stop, [&](size_t begin, size_t end, int) {
+        for (size_t e = begin; e < end; ++e) {
+          out.convexity[e] =
+              static_cast<int8_t>(EdgeConvexity(mesh, m, static_cast<int>(e)));
+          signed_angle[e] = out.convexity[e] * m.face_angle[e];
+        }
+      }));
+  RIDGELINE_ASSIGN_OR_RETURN(
+      const std::vector<int> straight,
+      StraightOnTable(mesh, std::cos(kLineStraightMaxDeg * M_PI / 180.0),
+                      stop));
   out.crease_angle = m.face_angle;
-  const double min_cos = std::cos(kLineStraightMaxDeg * M_PI / 180.0);
   constexpr double kWindow = 2 * kLineSteps + 1;
-  for (size_t e = 0; e < n; ++e) {
-    if (e % kCheckEvery == 0 && stop != nullptr) {
-      if (absl::Status s = stop->Check(); !s.ok()) return s;
-    }
-    if (m.face_angle[e] >= upper_rad) continue;
-    const auto h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
-    double sum = signed_angle[e];
-    for (auto h : {h0, mesh.opposite_halfedge_handle(h0)}) {
-      for (int k = 0; k < kLineSteps; ++k) {
-        h = StraightOn(mesh, h, min_cos);
-        if (!h.is_valid()) break;
-        const int g = mesh.edge_handle(h).idx();
-        if (m.face_angle[g] >= upper_rad) break;
-        sum += signed_angle[g];
-      }
-    }
-    const double mean = sum / kWindow;
-    out.crease_angle[e] = std::fabs(mean);
-    out.convexity[e] = mean > 0 ? 1 : (mean < 0 ? -1 : 0);
-    ++out.averaged_edges;
-  }
+  int64_t averaged[2] = {0, 0};
+  RIDGELINE_RETURN_IF_ERROR(
+      RunInHalves(n, stop, [&](size_t begin, size_t end, int half) {
+        for (size_t e = begin; e < end; ++e) {
+          if (m.face_angle[e] >= upper_rad) continue;
+          const auto h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+          double sum = signed_angle[e];
+          for (auto start : {h0, mesh.opposite_halfedge_handle(h0)}) {
+            int h = start.idx();
+            for (int k = 0; k < kLineSteps; ++k) {
+              h = straight[h];
+              if (h < 0) break;
+              const int g = mesh.edge_handle(TriMesh::HalfedgeHandle(h)).idx();
+              if (m.face_angle[g] >= upper_rad) break;
+              sum += signed_angle[g];
+            }
+          }
+          const double mean = sum / kWindow;
+          out.crease_angle[e] = std::fabs(mean);
+          out.convexity[e] = mean > 0 ? 1 : (mean < 0 ? -1 : 0);
+          ++averaged[half];
+        }
+      }));
+  out.averaged_edges = averaged[0] + averaged[1];
   return out;
 }
 

@@ -71,8 +71,11 @@ struct LineAverage {
   int64_t averaged_edges = 0;  // Edges whose angle is a line mean.
 };
 
-// Cost: O(n * valence) for the straight walks. Errors: Cancelled /
-// DeadlineExceeded from `stop`.
+// Cost: O(n * valence^2) once, for a table of each halfedge's straight
+// continuation (unit edge directions compared pairwise at each vertex),
+// then O(1) per walk step; each pass runs in two fixed halves on two
+// threads for large meshes (RunInHalves: deterministic). About 2x the
+// measures pass. Errors: Cancelled / DeadlineExceeded from `stop`.
 absl::StatusOr<LineAverage> AverageAlongLines(const TriMesh& mesh,
                                               const MeshMeasures& measures,
                                               double upper_rad,

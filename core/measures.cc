@@ -2,53 +2,19 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
-#include <thread>
 
 #include "absl/status/status.h"
+#include "core/run_in_halves.h"
 
 namespace ridgeline {
 namespace {
 
 using Vec3 = OpenMesh::Vec3d;
 
-// Below this many elements a second thread costs more than it saves.
-constexpr size_t kParallelMin = 1 << 15;
-// How many elements a pass handles between two stop-token checks.
-constexpr size_t kCheckEvery = 1 << 14;
 // A face is without area when |cross| <= this * (sum of squared edge
 // lengths): relative, so that scaling the mesh changes nothing.
 constexpr double kZeroAreaRel = 1e-14;
-
-// Runs body(begin, end, half) on the two fixed halves of [0, n): the second
-// half on a helper thread when n is large, else both on this thread. Stops
-// early (both halves) once the token fires; returns the token's status.
-template <typename Body>
-absl::Status RunInHalves(size_t n, const StopToken* stop, const Body& body) {
-  std::atomic<bool> stopped{false};
-  auto run = [&](size_t begin, size_t end, int half) {
-    for (size_t chunk = begin; chunk < end; chunk += kCheckEvery) {
-      if (stopped.load(std::memory_order_relaxed)) return;
-      if (stop != nullptr && !stop->Check().ok()) {
-        stopped.store(true, std::memory_order_relaxed);
-        return;
-      }
-      body(chunk, std::min(end, chunk + kCheckEvery), half);
-    }
-  };
-  const size_t mid = n / 2;
-  if (n >= kParallelMin) {
-    std::thread helper(run, mid, n, 1);
-    run(0, mid, 0);
-    helper.join();
-  } else {
-    run(0, mid, 0);
-    run(mid, n, 1);
-  }
-  if (stopped.load(std::memory_order_relaxed)) return stop->Check();
-  return absl::OkStatus();
-}
 
 }  // namespace
 
@@ -112,8 +78,8 @@ absl::StatusOr<MeshMeasures> ComputeMeasures(
   std::array<std::vector<uint32_t>, 2> zero_area;
 
   // Pass 1, faces: normals and corner angles.
-  absl::Status status = RunInHalves(
-      n_faces, stop, [&](size_t begin, size_t end, int half) {
+  absl::Status status =
+      RunInHalves(n_faces, stop, [&](size_t begin, size_t end, int half) {
         std::vector<double>& sum = angle_sum[half];
         for (size_t f = begin; f < end; ++f) {
           const auto h0 = mesh.halfedge_handle(TriMesh::FaceHandle(f));
@@ -197,7 +163,8 @@ absl::StatusOr<MeshMeasures> ComputeMeasures(
       const auto h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
       const auto f0 = mesh.face_handle(h0);
       const auto f1 = mesh.face_handle(mesh.opposite_halfedge_handle(h0));
-      if (!f0.is_valid() || !f1.is_valid() || (has_nm && non_manifold_edge[e])) {
+      if (!f0.is_valid() || !f1.is_valid() ||
+          (has_nm && non_manifold_edge[e])) {
         out.face_angle[e] = M_PI;
         continue;
       }

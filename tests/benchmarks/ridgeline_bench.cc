@@ -6,7 +6,8 @@
 // Meshes: the largest shared real mesh (tests/data/crank.off) and a CAD-like
 // box with a cylinder standing on it (tests/fixtures BoxWithCylinder: planar
 // and cylindrical patches meeting at real creases, a concave loop, 8
-// junctions) tessellated to 0.25M, 1M and 4M triangles.
+// junctions) tessellated to 0.25M, 1M and 4M triangles, and at 1M again
+// with every vertex moved along its normal by 5% of its edge length.
 //
 // Columns:
 //   decode    DecodeDracoMesh of the buffer a client sends (default codec).
@@ -29,7 +30,7 @@
 //
 // Usage: ridgeline-bench [--reps=N] [--quick]   (--quick: no 4M mesh)
 //        ridgeline-bench [--reps=N] --mesh=I   (the table for mesh I only:
-//        0 crank, 1 cad 0.25M, 2 cad 1M, 3 cad 4M)
+//        0 crank, 1 cad 0.25M, 2 cad 1M, 3 cad 1M noisy, 4 cad 4M)
 //        ridgeline-bench [--reps=N] --profile=I   (DetectFeatures on mesh I
 //        alone, for perf or callgrind)
 
@@ -66,6 +67,7 @@
 #include "server/malloc_policy.h"
 #include "server/ridgeline_server.h"
 #include "tests/fixtures/analytic_fixtures.h"
+#include "tests/fixtures/fixture_transforms.h"
 
 namespace ridgeline {
 namespace {
@@ -94,6 +96,14 @@ std::vector<BenchMesh> Meshes(bool quick) {
                     }});
   meshes.push_back({"cad 0.25M", [] { return BoxWithCylinder(408).mesh; }});
   meshes.push_back({"cad 1M", [] { return BoxWithCylinder(816).mesh; }});
+  // The same with 5% vertex noise: the noisy path (line averaging,
+  // core/line_smoothing.h) and its cost against the same measures pass.
+  meshes.push_back({"cad 1M noisy",
+                    [] {
+                      return WithNormalNoise(BoxWithCylinder(816), 0.05, 1)
+                          .mesh;
+                    },
+                    /*rpc=*/false});
   if (!quick) {
     meshes.push_back({"cad 4M", [] { return BoxWithCylinder(1632).mesh; }});
   }
