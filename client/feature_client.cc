@@ -85,6 +85,21 @@ void SetDeadline(grpc::ClientContext* context,
   }
 }
 
+// Writes `encoded` as chunk messages of at most `chunk` bytes, `set(request,
+// bytes)` putting each into its field; stops at the first failed write (the
+// server ended the call; Finish() tells why). Returns whether the stream is
+// still open.
+template <typename Request, typename Stream, typename SetChunk>
+bool WriteChunks(Stream& stream, absl::string_view encoded, size_t chunk,
+                 const SetChunk& set) {
+  for (size_t at = 0; at < encoded.size(); at += chunk) {
+    Request request;
+    set(request, std::string(encoded.substr(at, chunk)));
+    if (!stream.Write(request)) return false;
+  }
+  return true;
+}
+
 // Reads a whole response stream (Detect's or Match's) into `assembler`,
 // reporting progress, then ends the call. The server's status wins over a
 // protocol error, and a busy server's retry hint travels on as a payload.
@@ -106,9 +121,9 @@ auto ReadResponses(Stream& stream, grpc::ClientContext& context,
     const auto& trailers = context.GetServerTrailingMetadata();
     auto it = trailers.find("retry-after-ms");
     if (it != trailers.end()) {
-      status.SetPayload(kRetryAfterPayload,
-                        absl::Cord(std::string(it->second.data(),
-                                               it->second.size())));
+      status.SetPayload(
+          kRetryAfterPayload,
+          absl::Cord(std::string(it->second.data(), it->second.size())));
     }
     return status;
   }
@@ -142,8 +157,7 @@ absl::StatusOr<std::unique_ptr<FeatureClient>> FeatureClient::Connect(
       Credentials(options);
   std::vector<std::shared_ptr<grpc::Channel>> channels;
   for (const std::string& target : ChannelTargets(options.target)) {
-    channels.push_back(
-        grpc::CreateCustomChannel(target, credentials, args));
+    channels.push_back(grpc::CreateCustomChannel(target, credentials, args));
   }
   return std::unique_ptr<FeatureClient>(
       new FeatureClient(std::move(channels), options.token));
@@ -153,12 +167,19 @@ std::shared_ptr<grpc::Channel> FeatureClient::NextChannel() {
   return channels_[next_.fetch_add(1) % channels_.size()];
 }
 
-absl::StatusOr<DetectionResult> FeatureClient::Detect(
-    absl::string_view encoded, const DetectCall& call) {
+void FeatureClient::PrepareContext(
+    grpc::ClientContext* context,
+    const std::optional<absl::Duration>& deadline) const {
+  SetDeadline(context, deadline);
+  if (!token_.empty())
+    context->AddMetadata("authorization", "Bearer " + token_);
+}
+
+absl::StatusOr<DetectionResult> FeatureClient::Detect(absl::string_view encoded,
+                                                      const DetectCall& call) {
   auto stub = v1::FeatureService::NewStub(NextChannel());
   grpc::ClientContext context;
-  SetDeadline(&context, call.deadline);
-  if (!token_.empty()) context.AddMetadata("authorization", "Bearer " + token_);
+  PrepareContext(&context, call.deadline);
   auto stream = stub->Detect(&context);
 
   v1::DetectRequest header;
@@ -170,13 +191,13 @@ absl::StatusOr<DetectionResult> FeatureClient::Detect(
   if (call.send_sha256) h->set_sha256(Sha256Digest(encoded));
   // A failed write means the server already ended the call; its status
   // comes from Finish() below.
-  bool open = stream->Write(header);
   const size_t chunk = std::max<size_t>(call.chunk_bytes, 1);
-  for (size_t at = 0; open && at < encoded.size(); at += chunk) {
-    v1::DetectRequest request;
-    request.set_chunk(std::string(encoded.substr(at, chunk)));
-    open = stream->Write(request);
-  }
+  const bool open =
+      stream->Write(header) &&
+      WriteChunks<v1::DetectRequest>(
+          *stream, encoded, chunk, [](v1::DetectRequest& r, std::string bytes) {
+            r.set_chunk(std::move(bytes));
+          });
   if (open) stream->WritesDone();
 
   return ReadResponses<v1::DetectResponse>(*stream, context, call.progress,
@@ -199,7 +220,8 @@ absl::StatusOr<DetectionResult> FeatureClient::DetectWithRetry(
     if (!retryable || attempt >= policy.max_attempts) return result;
     // Full jitter keeps a batch of refused clients from returning together.
     std::uniform_real_distribution<double> jitter(0.5, 1.5);
-    absl::Duration wait = std::max(backoff, hint.value_or(absl::ZeroDuration()));
+    absl::Duration wait =
+        std::max(backoff, hint.value_or(absl::ZeroDuration()));
     wait = wait * jitter(rng);
     std::this_thread::sleep_for(absl::ToChronoMilliseconds(wait));
     backoff = std::min(backoff * 2, policy.max_backoff);
@@ -211,8 +233,7 @@ absl::StatusOr<MatchReport> FeatureClient::Match(absl::string_view encoded_a,
                                                  const MatchCall& call) {
   auto stub = v1::FeatureService::NewStub(NextChannel());
   grpc::ClientContext context;
-  SetDeadline(&context, call.deadline);
-  if (!token_.empty()) context.AddMetadata("authorization", "Bearer " + token_);
+  PrepareContext(&context, call.deadline);
   auto stream = stub->Match(&context);
 
   v1::MatchRequest header;
@@ -227,20 +248,17 @@ absl::StatusOr<MatchReport> FeatureClient::Match(absl::string_view encoded_a,
     if (call.send_sha256) upload->set_sha256(Sha256Digest(encoded));
     *upload->mutable_parameters() = *parameters;
   }
-  bool open = stream->Write(header);
   const size_t chunk = std::max<size_t>(call.chunk_bytes, 1);
-  for (int side = 0; side < 2; ++side) {
-    const absl::string_view encoded = side == 0 ? encoded_a : encoded_b;
-    for (size_t at = 0; open && at < encoded.size(); at += chunk) {
-      v1::MatchRequest request;
-      if (side == 0) {
-        request.set_chunk_a(std::string(encoded.substr(at, chunk)));
-      } else {
-        request.set_chunk_b(std::string(encoded.substr(at, chunk)));
-      }
-      open = stream->Write(request);
-    }
-  }
+  const bool open =
+      stream->Write(header) &&
+      WriteChunks<v1::MatchRequest>(*stream, encoded_a, chunk,
+                                    [](v1::MatchRequest& r, std::string bytes) {
+                                      r.set_chunk_a(std::move(bytes));
+                                    }) &&
+      WriteChunks<v1::MatchRequest>(*stream, encoded_b, chunk,
+                                    [](v1::MatchRequest& r, std::string bytes) {
+                                      r.set_chunk_b(std::move(bytes));
+                                    });
   if (open) stream->WritesDone();
 
   return ReadResponses<v1::MatchResponse>(*stream, context, call.progress,

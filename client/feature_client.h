@@ -35,7 +35,7 @@ struct ConnectionOptions {
 // One Detect call's settings.
 struct DetectCall {
   v1::DetectParameters parameters;
-  std::string request_id;  // Empty: the server makes one up.
+  std::string request_id;                  // Empty: the server makes one up.
   std::optional<absl::Duration> deadline;  // Per attempt.
   size_t chunk_bytes = 256 * 1024;         // 64 KiB .. 1 MiB is efficient.
   bool send_sha256 = true;
@@ -102,6 +102,9 @@ class FeatureClient {
                          std::string token)
       : channels_(std::move(channels)), token_(std::move(token)) {}
   std::shared_ptr<grpc::Channel> NextChannel();
+  // The call's deadline (if any) and the bearer token (if configured).
+  void PrepareContext(grpc::ClientContext* context,
+                      const std::optional<absl::Duration>& deadline) const;
 
   std::vector<std::shared_ptr<grpc::Channel>> channels_;
   std::atomic<size_t> next_{0};
