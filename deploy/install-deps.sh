@@ -17,6 +17,8 @@ packages=(
   # Mesh transport: the library and Debian's own encoder/decoder tools,
   # which the tests use as an independent Draco producer.
   libdraco-dev draco
+  # Prometheus metrics endpoint (prometheus-cpp with its civetweb exposer).
+  prometheus-cpp-dev
   # Tests and benchmarks.
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # The second, independent client in the tests (run with /usr/bin/python3).

@@ -1,4 +1,6 @@
-# ridgeline_server_lib: the service, its limits, auth and worker pool.
+# ridgeline_server_lib: the service, its limits, auth, worker pool, logs and
+# metrics (prometheus-cpp, Debian's prometheus-cpp-dev).
+find_package(prometheus-cpp CONFIG REQUIRED)
 # ridgeline-server: the binary; its flags live only in main.cc.
 add_library(ridgeline_server_lib
   bearer_auth.cc
@@ -6,10 +8,14 @@ add_library(ridgeline_server_lib
   detect_job.cc
   detect_reactor.cc
   feature_service.cc
+  logging.cc
   malloc_policy.cc
   match_job.cc
   match_reactor.cc
+  memory_budget.cc
+  metrics.cc
   request_log.cc
+  resources.cc
   ridgeline_server.cc
   worker_pool.cc
 )
@@ -19,6 +25,7 @@ target_link_libraries(ridgeline_server_lib
     ridgeline_core
     gRPC::grpc++
     gRPC::grpc++_reflection
+    prometheus-cpp::pull
     absl::status
     absl::statusor
     absl::strings
@@ -33,6 +40,7 @@ target_link_libraries(ridgeline-server PRIVATE
   ridgeline_server_lib
   absl::flags
   absl::flags_parse
+  absl::flags_reflection
   absl::flags_usage
 )
 ridgeline_strict_warnings(ridgeline-server)

@@ -36,6 +36,14 @@ absl::StatusOr<MeshArrays> DecodeUploadedMesh(const std::string& encoded,
   return mesh;
 }
 
+absl::StatusOr<MemoryReservation> ReserveDetectionMemory(
+    const MeshLimits& limits, int64_t vertices, int64_t faces) {
+  if (limits.memory == nullptr) return MemoryReservation();
+  return limits.memory->Reserve(
+      DetectionMemoryEstimate(vertices, faces),
+      absl::StrCat("detecting ", faces, " faces and ", vertices, " vertices"));
+}
+
 absl::StatusOr<DetectionResult> RunDetectJob(const DetectJob& job,
                                              const MeshLimits& limits,
                                              const RunControl& control) {
@@ -46,6 +54,10 @@ absl::StatusOr<DetectionResult> RunDetectJob(const DetectJob& job,
   RIDGELINE_ASSIGN_OR_RETURN(
       MeshArrays mesh,
       DecodeUploadedMesh(job.encoded, job.sha256, limits, &decode_seconds));
+  RIDGELINE_ASSIGN_OR_RETURN(
+      MemoryReservation held,
+      ReserveDetectionMemory(limits, static_cast<int64_t>(mesh.positions.size()),
+                             static_cast<int64_t>(mesh.triangles.size())));
   RIDGELINE_ASSIGN_OR_RETURN(DetectionResult result,
                              DetectFeatures(mesh, job.options, control));
   result.timings.insert(result.timings.begin(),

@@ -9,6 +9,7 @@
 #include "core/detect_options.h"
 #include "core/detection_result.h"
 #include "core/mesh_arrays.h"
+#include "server/memory_budget.h"
 
 namespace ridgeline {
 
@@ -23,7 +24,17 @@ struct DetectJob {
 struct MeshLimits {
   int64_t max_vertices = 0;
   int64_t max_faces = 0;
+  // Set: a decoded mesh's detection must fit in it (see
+  // ReserveDetectionMemory).
+  MemoryBudget* memory = nullptr;
 };
+
+// Holds the memory detecting meshes of these sizes needs
+// (DetectionMemoryEstimate, summed) in `limits.memory` while the returned
+// reservation lives; nothing without a budget. ResourceExhausted naming
+// --memory_budget when it cannot fit.
+absl::StatusOr<MemoryReservation> ReserveDetectionMemory(
+    const MeshLimits& limits, int64_t vertices, int64_t faces);
 
 // Checks `encoded` against `sha256` (if set), decodes and validates the
 // Draco mesh and applies the size caps: what every uploaded mesh goes
@@ -41,7 +52,8 @@ absl::StatusOr<MeshArrays> DecodeUploadedMesh(const std::string& encoded,
 // stage at 0 before handing on to the core's own reports.
 //
 // Errors: InvalidArgument (digest mismatch, a malformed buffer or mesh, bad
-// options), ResourceExhausted (over a cap, naming it and its flag),
+// options), ResourceExhausted (over a cap or the memory budget, naming the
+// flag),
 // Cancelled / DeadlineExceeded from `control.stop`, and whatever the core
 // returns. Cost: decoding plus detection, O(n log n).
 absl::StatusOr<DetectionResult> RunDetectJob(const DetectJob& job,

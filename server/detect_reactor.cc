@@ -55,6 +55,7 @@ class DetectReactor final
         // Bad parameters cost no upload.
         RIDGELINE_RETURN_IF_ERROR(
             ValidateDetectOptions(OptionsFromProto(h.parameters())));
+        RIDGELINE_RETURN_IF_ERROR(ReserveUpload(h.total_bytes()));
         header_ = h;
         have_header_ = true;
         // Grown as chunks arrive, so a header alone cannot claim memory.
@@ -103,14 +104,15 @@ class DetectReactor final
 
   grpc::Status RunJob(const RunControl& control) override {
     const absl::Time began = absl::Now();
-    absl::StatusOr<DetectionResult> result = RunDetectJob(
-        job_, MeshLimits{options().max_vertices, options().max_faces}, control);
+    absl::StatusOr<DetectionResult> result =
+        RunDetectJob(job_, mesh_limits(), control);
     log_.work_seconds = absl::ToDoubleSeconds(absl::Now() - began);
     if (!result.ok()) return FailedJobStatus(result.status(), "detection");
     log_.vertices = result->vertices;
     log_.faces = result->faces;
     log_.feature_edges = static_cast<int64_t>(result->edges.size());
     log_.curves = static_cast<int64_t>(result->curves.size());
+    log_.stages = result->timings;
     for (v1::DetectResponse& r :
          ResultToResponses(*result, log_.request_id,
                            static_cast<int64_t>(job_.encoded.size()))) {

@@ -18,6 +18,9 @@
 #include "server/detect_reactor.h"
 #include "server/live_call.h"
 #include "server/match_reactor.h"
+#include "server/memory_budget.h"
+#include "server/metrics.h"
+#include "server/resources.h"
 #include "server/worker_pool.h"
 
 namespace ridgeline {
@@ -29,8 +32,13 @@ class ServiceCore {
       : options(options),
         pool(options.workers > 0
                  ? options.workers
-                 : std::max(1u, std::thread::hardware_concurrency())),
-        gate(pool.threads() + std::max(0, options.queue_length)) {
+                 : DefaultWorkerCount(ReadOwnCgroupLimits(), UsableCpuCount())),
+        gate(pool.threads() + std::max(0, options.queue_length)),
+        memory(options.memory_budget_bytes > 0
+                   ? options.memory_budget_bytes
+                   : DefaultMemoryBudget(ReadOwnCgroupLimits(),
+                                         PhysicalMemoryBytes())) {
+    metrics.SetStateProbe([this] { return State(); });
     watchdog_ = std::thread([this] { WatchDeadlines(); });
   }
   ~ServiceCore() {
@@ -64,6 +72,21 @@ class ServiceCore {
   WorkerPool pool;
   AdmissionGate gate;
   std::atomic<bool> draining{false};
+  MemoryBudget memory;
+  ServerMetrics metrics;
+
+  ServiceState State() const {
+    ServiceState s;
+    s.in_flight = gate.in_flight();
+    s.capacity = gate.capacity();
+    s.queued = pool.queued();
+    s.workers = pool.threads();
+    s.workers_busy = pool.busy();
+    s.draining = draining.load();
+    s.memory_reserved_bytes = memory.reserved();
+    s.memory_budget_bytes = memory.capacity();
+    return s;
+  }
 
   // What a call's reactor needs of the service.
   CallServices Services() {
@@ -72,6 +95,8 @@ class ServiceCore {
     s.pool = &pool;
     s.gate = &gate;
     s.draining = &draining;
+    s.memory = &memory;
+    s.metrics = &metrics;
     s.new_request_id = [this] { return NewRequestId(); };
     s.register_call = [this](LiveCall* c) { Register(c); };
     s.unregister_call = [this](LiveCall* c) { Unregister(c); };
@@ -135,6 +160,14 @@ FeatureService::Match(grpc::CallbackServerContext* context) {
 void FeatureService::BeginDrain() { core_->draining.store(true); }
 
 int FeatureService::InFlight() const { return core_->gate.in_flight(); }
+
+int FeatureService::workers() const { return core_->pool.threads(); }
+
+int64_t FeatureService::memory_budget_bytes() const {
+  return core_->memory.capacity();
+}
+
+ServerMetrics& FeatureService::metrics() { return core_->metrics; }
 
 void FeatureService::StopAll() {
   core_->ForEachLive([](LiveCall* r) { r->Stop(); });

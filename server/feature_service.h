@@ -1,9 +1,11 @@
 #ifndef RIDGELINE_SERVER_FEATURE_SERVICE_H_
 #define RIDGELINE_SERVER_FEATURE_SERVICE_H_
 
+#include <cstdint>
 #include <memory>
 
 #include "ridgeline/v1/feature_service.grpc.pb.h"
+#include "server/metrics.h"
 #include "server/server_options.h"
 
 namespace ridgeline {
@@ -36,6 +38,12 @@ class FeatureService final : public v1::FeatureService::CallbackService {
   int InFlight() const;
   // Stops every running detection (they end UNAVAILABLE) and ends uploads.
   void StopAll();
+
+  // The effective sizes, defaults resolved (server/resources.h).
+  int workers() const;
+  int64_t memory_budget_bytes() const;
+  // Counters, histograms and gauges for an exposer.
+  ServerMetrics& metrics();
 
  private:
   std::unique_ptr<ServiceCore> core_;

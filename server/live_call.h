@@ -7,6 +7,8 @@
 
 #include "absl/time/time.h"
 #include "server/admission_gate.h"
+#include "server/memory_budget.h"
+#include "server/metrics.h"
 #include "server/server_options.h"
 #include "server/worker_pool.h"
 
@@ -33,6 +35,8 @@ struct CallServices {
   WorkerPool* pool = nullptr;
   AdmissionGate* gate = nullptr;
   const std::atomic<bool>* draining = nullptr;
+  MemoryBudget* memory = nullptr;
+  ServerMetrics* metrics = nullptr;
   std::function<std::string()> new_request_id;
   std::function<void(LiveCall*)> register_call;
   std::function<void(LiveCall*)> unregister_call;

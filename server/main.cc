@@ -1,24 +1,32 @@
 // ridgeline-server: serves ridgeline.v1.FeatureService, grpc.health.v1.Health
-// and reflection. Flags live here and only here. SIGTERM or SIGINT drains
-// (see RidgelineServer::Drain) and exits 0.
+// and reflection. Flags live here and only here; each can also be set from
+// the environment as RIDGELINE_<FLAG NAME IN CAPITALS> (the command line
+// wins). SIGTERM or SIGINT drains (see RidgelineServer::Drain) and exits 0.
+// Everything it writes is one logfmt line per event (server/logging.h).
 #include <signal.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <thread>
 
+#include "absl/flags/commandlineflag.h"
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
+#include "absl/flags/reflection.h"
 #include "absl/flags/usage.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/ascii.h"
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
+#include "server/logging.h"
+#include "server/malloc_policy.h"
+#include "server/resources.h"
 #include "server/ridgeline_server.h"
 #include "server/server_options.h"
-#include "server/malloc_policy.h"
 
 ABSL_FLAG(std::string, address, "127.0.0.1",
           "Address to listen on (\"0.0.0.0\" or \"::\" for every interface).");
@@ -27,7 +35,8 @@ ABSL_FLAG(std::string, port_file, "",
           "If set, the bound port is written to this file (atomically) once "
           "the server is listening.");
 ABSL_FLAG(int, workers, 0,
-          "Detection worker threads; 0 means one per CPU core.");
+          "Detection worker threads; 0 means the cgroup CPU quota (rounded "
+          "down), else one per usable CPU core.");
 ABSL_FLAG(int, queue_length, 4,
           "Requests that may wait for a worker; beyond workers + "
           "queue_length in flight, requests get RESOURCE_EXHAUSTED at once.");
@@ -35,6 +44,20 @@ ABSL_FLAG(int64_t, max_upload_bytes, int64_t{256} << 20,
           "Largest encoded mesh accepted, in bytes (default 256 MiB).");
 ABSL_FLAG(int64_t, max_vertices, 20'000'000, "Largest mesh accepted, vertices.");
 ABSL_FLAG(int64_t, max_faces, 40'000'000, "Largest mesh accepted, faces.");
+ABSL_FLAG(std::string, memory_budget, "",
+          "Memory admitted requests may hold at once: uploads plus ~400 B "
+          "per face detected; a request that cannot fit gets "
+          "RESOURCE_EXHAUSTED. Bytes or a quantity (1536Mi, 2Gi); empty: "
+          "3/4 of the cgroup memory limit, else of physical memory.");
+ABSL_FLAG(int, metrics_port, -1,
+          "Serve Prometheus metrics at http://<address>:<port>/metrics; -1: "
+          "off, 0: the OS picks a port (logged at startup).");
+ABSL_FLAG(int, health_port, -1,
+          "Also serve grpc.health.v1.Health alone, plaintext, on this port "
+          "(for probes when the main port is TLS); -1: off, 0: the OS picks.");
+ABSL_FLAG(std::string, log_level, "info",
+          "Lowest level logged: debug, info, warning or error (gRPC's own "
+          "lines included).");
 ABSL_FLAG(absl::Duration, max_request_duration, absl::Minutes(10),
           "Longest a request (upload + detection) may take, whatever the "
           "client's deadline; then DEADLINE_EXCEEDED.");
@@ -61,6 +84,25 @@ absl::StatusOr<std::string> ReadFile(const std::string& path) {
   return text.str();
 }
 
+// RIDGELINE_<NAME> for each flag defined in this file, applied before the
+// command line is parsed so that the command line wins. A value the flag
+// cannot parse is an error naming the variable.
+absl::Status ApplyEnvironment() {
+  for (const auto& [name, flag] : absl::GetAllFlags()) {
+    if (!absl::EndsWith(flag->Filename(), "server/main.cc")) continue;
+    const std::string variable =
+        absl::StrCat("RIDGELINE_", absl::AsciiStrToUpper(name));
+    const char* value = std::getenv(variable.c_str());
+    if (value == nullptr) continue;
+    std::string error;
+    if (!flag->ParseFrom(value, &error)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(variable, "=\"", value, "\": ", error));
+    }
+  }
+  return absl::OkStatus();
+}
+
 absl::StatusOr<ridgeline::ServerOptions> OptionsFromFlags() {
   ridgeline::ServerOptions o;
   o.address = absl::GetFlag(FLAGS_address);
@@ -72,6 +114,22 @@ absl::StatusOr<ridgeline::ServerOptions> OptionsFromFlags() {
   o.max_faces = absl::GetFlag(FLAGS_max_faces);
   o.max_request_duration = absl::GetFlag(FLAGS_max_request_duration);
   o.drain_grace = absl::GetFlag(FLAGS_drain_grace);
+  o.metrics_port = absl::GetFlag(FLAGS_metrics_port);
+  o.health_port = absl::GetFlag(FLAGS_health_port);
+  if (const std::string budget = absl::GetFlag(FLAGS_memory_budget);
+      !budget.empty()) {
+    absl::StatusOr<int64_t> bytes = ridgeline::ParseByteSize(budget);
+    if (!bytes.ok()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("--memory_budget: ", bytes.status().message()));
+    }
+    o.memory_budget_bytes = *bytes;
+  }
+  if (o.metrics_port < -1 || o.metrics_port > 65535 || o.health_port < -1 ||
+      o.health_port > 65535) {
+    return absl::InvalidArgumentError(
+        "--metrics_port and --health_port must be -1 (off) or in [0, 65535]");
+  }
   if (o.port < 0 || o.port > 65535 || o.workers < 0 || o.queue_length < 0 ||
       o.max_upload_bytes <= 0 || o.max_vertices <= 0 || o.max_faces <= 0 ||
       o.max_request_duration <= absl::ZeroDuration() ||
@@ -128,20 +186,59 @@ bool WritePortFile(const std::string& path, int port) {
   return std::rename(tmp.c_str(), path.c_str()) == 0;
 }
 
+// One startup line with everything an operator wants to check.
+void LogListening(const ridgeline::ServerOptions& o,
+                  const ridgeline::RidgelineServer& server) {
+  const ridgeline::CgroupLimits cgroup = ridgeline::ReadOwnCgroupLimits();
+  ridgeline::LogLine line(ridgeline::LogLevel::kInfo, "listening");
+  line.Add("address", o.address)
+      .Add("port", server.port())
+      .AddWord("tls", !o.tls.has_value()              ? "off"
+                      : o.tls->client_ca_pem.has_value() ? "mtls"
+                                                         : "on")
+      .AddWord("token", o.bearer_token.has_value() ? "required" : "off")
+      .Add("health_port", server.health_port())
+      .Add("metrics_port", server.metrics_port())
+      .Add("workers", server.workers())
+      .Add("queue_length", o.queue_length)
+      .Add("memory_budget_bytes", server.memory_budget_bytes())
+      .AddWord("cgroup_cpus", cgroup.cpus ? absl::StrCat(*cgroup.cpus) : "none")
+      .AddWord("cgroup_memory_bytes", cgroup.memory_bytes
+                                          ? absl::StrCat(*cgroup.memory_bytes)
+                                          : "none")
+      .Add("pid", static_cast<int64_t>(getpid()))
+      .Write();
+}
+
+int Fail(const char* event, absl::string_view message, int code) {
+  ridgeline::LogLine(ridgeline::LogLevel::kError, event)
+      .Add("message", message)
+      .Write();
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   ridgeline::TuneMallocForDetection();
+  ridgeline::RouteGrpcLogsToLogfmt();
   absl::SetProgramUsageMessage(
       "Ridgeline feature-detection gRPC server.\n"
       "  ridgeline-server --port=50051 [--workers=N] [--tls_cert=... "
-      "--tls_key=...]");
+      "--tls_key=...]\n"
+      "Every flag can also be set as RIDGELINE_<FLAG>, e.g. "
+      "RIDGELINE_METRICS_PORT=9090.");
+  if (absl::Status env = ApplyEnvironment(); !env.ok()) {
+    return Fail("bad_configuration", env.message(), 2);
+  }
   absl::ParseCommandLine(argc, argv);
+  absl::StatusOr<ridgeline::LogLevel> level =
+      ridgeline::ParseLogLevel(absl::GetFlag(FLAGS_log_level));
+  if (!level.ok()) return Fail("bad_configuration", level.status().message(), 2);
+  ridgeline::SetMinLogLevel(*level);
   absl::StatusOr<ridgeline::ServerOptions> options = OptionsFromFlags();
   if (!options.ok()) {
-    std::fprintf(stderr, "ridgeline-server: %s\n",
-                 std::string(options.status().message()).c_str());
-    return 2;
+    return Fail("bad_configuration", options.status().message(), 2);
   }
 
   // Every thread started from here on inherits the blocked mask, so the
@@ -154,31 +251,19 @@ int main(int argc, char** argv) {
 
   absl::StatusOr<std::unique_ptr<ridgeline::RidgelineServer>> server =
       ridgeline::RidgelineServer::Start(*options);
-  if (!server.ok()) {
-    std::fprintf(stderr, "ridgeline-server: %s\n",
-                 std::string(server.status().message()).c_str());
-    return 1;
-  }
-  std::fprintf(stderr,
-               "ridgeline-server: listening on %s:%d (%s%s), pid %d\n",
-               options->address.c_str(), (*server)->port(),
-               options->tls.has_value() ? "TLS" : "plaintext",
-               options->tls.has_value() && options->tls->client_ca_pem
-                   ? ", client certificates required"
-                   : "",
-               static_cast<int>(getpid()));
+  if (!server.ok()) return Fail("start_failed", server.status().message(), 1);
+  LogListening(*options, **server);
   const std::string port_file = absl::GetFlag(FLAGS_port_file);
   if (!port_file.empty() && !WritePortFile(port_file, (*server)->port())) {
-    std::fprintf(stderr, "ridgeline-server: cannot write %s\n",
-                 port_file.c_str());
-    return 1;
+    return Fail("start_failed", absl::StrCat("cannot write ", port_file), 1);
   }
 
   int signal_number = 0;
   sigwait(&signals, &signal_number);
-  std::fprintf(stderr, "ridgeline-server: signal %d, draining\n",
-               signal_number);
+  ridgeline::LogLine(ridgeline::LogLevel::kInfo, "draining")
+      .AddWord("signal", signal_number == SIGTERM ? "SIGTERM" : "SIGINT")
+      .Write();
   (*server)->Drain();
-  std::fprintf(stderr, "ridgeline-server: drained, exiting\n");
+  ridgeline::LogLine(ridgeline::LogLevel::kInfo, "drained").Write();
   return 0;
 }

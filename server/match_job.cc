@@ -36,6 +36,11 @@ absl::StatusOr<MatchReport> RunMatchJob(const MatchJob& job,
       DecodeUploadedMesh(job.b.encoded, job.b.sha256, limits, &seconds_b);
   if (!b.ok()) return Named("b", b.status());
   RIDGELINE_ASSIGN_OR_RETURN(
+      MemoryReservation held,
+      ReserveDetectionMemory(
+          limits, static_cast<int64_t>(a->positions.size() + b->positions.size()),
+          static_cast<int64_t>(a->triangles.size() + b->triangles.size())));
+  RIDGELINE_ASSIGN_OR_RETURN(
       MatchReport report,
       DetectAndMatch(*a, job.a.options, *b, job.b.options, job.options,
                      control));

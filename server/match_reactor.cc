@@ -95,6 +95,8 @@ class MatchReactor final
         // Bad parameters cost no upload.
         RIDGELINE_RETURN_IF_ERROR(
             ValidateMatchOptions(MatchOptionsFromProto(h.parameters())));
+        RIDGELINE_RETURN_IF_ERROR(ReserveUpload(h.mesh_a().total_bytes() +
+                                                h.mesh_b().total_bytes()));
         header_ = h;
         have_header_ = true;
         a_.header = h.mesh_a();
@@ -144,8 +146,8 @@ class MatchReactor final
 
   grpc::Status RunJob(const RunControl& control) override {
     const absl::Time began = absl::Now();
-    absl::StatusOr<MatchReport> report = RunMatchJob(
-        job_, MeshLimits{options().max_vertices, options().max_faces}, control);
+    absl::StatusOr<MatchReport> report =
+        RunMatchJob(job_, mesh_limits(), control);
     log_.work_seconds = absl::ToDoubleSeconds(absl::Now() - began);
     if (!report.ok()) return FailedJobStatus(report.status(), "matching");
     log_.vertices = report->detection_a.vertices + report->detection_b.vertices;

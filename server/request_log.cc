@@ -1,60 +1,43 @@
 #include "server/request_log.h"
 
-#include <unistd.h>
-
-#include "absl/strings/str_cat.h"
-#include "absl/strings/str_format.h"
-#include "absl/strings/string_view.h"
+#include "server/logging.h"
 
 namespace ridgeline {
 namespace {
 
-std::string Quoted(absl::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (u < 0x20 || u == 0x7f) {
-      absl::StrAppend(&out, absl::StrFormat("\\x%02x", u));
-    } else {
-      out += c;
-    }
-  }
-  out += '"';
-  return out;
+// Failures the server caused; a client's bad request is not the server's
+// error.
+LogLevel LevelFor(const std::string& status) {
+  return status == "INTERNAL" || status == "UNKNOWN" || status == "DATA_LOSS"
+             ? LogLevel::kError
+             : LogLevel::kInfo;
+}
+
+LogLine RequestLine(const RequestLogEntry& e) {
+  LogLine line(LevelFor(e.status), e.event, e.finished);
+  line.Add("request_id", e.request_id)
+      .Add("peer", e.peer)
+      .Add("bytes", e.received_bytes);
+  if (e.vertices >= 0) line.Add("vertices", e.vertices);
+  if (e.faces >= 0) line.Add("faces", e.faces);
+  if (e.feature_edges >= 0) line.Add("feature_edges", e.feature_edges);
+  if (e.curves >= 0) line.Add("curves", e.curves);
+  line.Add("queue_ms", e.queue_seconds * 1e3, 1)
+      .Add("work_ms", e.work_seconds * 1e3, 1)
+      .Add("total_ms", e.total_seconds * 1e3, 1)
+      .AddWord("status", e.status);
+  if (!e.message.empty()) line.Add("message", e.message);
+  return line;
 }
 
 }  // namespace
 
 std::string FormatRequestLog(const RequestLogEntry& e) {
-  std::string line = absl::StrCat(
-      "ts=", absl::FormatTime("%Y-%m-%dT%H:%M:%E3SZ", e.finished,
-                              absl::UTCTimeZone()),
-      " event=", e.event, " request_id=", Quoted(e.request_id),
-      " peer=", Quoted(e.peer), " bytes=", e.received_bytes);
-  if (e.vertices >= 0) absl::StrAppend(&line, " vertices=", e.vertices);
-  if (e.faces >= 0) absl::StrAppend(&line, " faces=", e.faces);
-  if (e.feature_edges >= 0) {
-    absl::StrAppend(&line, " feature_edges=", e.feature_edges);
-  }
-  if (e.curves >= 0) absl::StrAppend(&line, " curves=", e.curves);
-  absl::StrAppend(&line,
-                  absl::StrFormat(" queue_ms=%.1f work_ms=%.1f total_ms=%.1f",
-                                  e.queue_seconds * 1e3, e.work_seconds * 1e3,
-                                  e.total_seconds * 1e3),
-                  " status=", e.status);
-  if (!e.message.empty()) absl::StrAppend(&line, " message=", Quoted(e.message));
-  line += '\n';
-  return line;
+  return RequestLine(e).text() + "\n";
 }
 
 void WriteRequestLog(const RequestLogEntry& entry) {
-  const std::string line = FormatRequestLog(entry);
-  // A failed log write must not fail the request.
-  ssize_t ignored = ::write(STDERR_FILENO, line.data(), line.size());
-  (void)ignored;
+  RequestLine(entry).Write();
 }
 
 }  // namespace ridgeline

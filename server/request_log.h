@@ -4,7 +4,10 @@
 #include <cstdint>
 #include <string>
 
+#include <vector>
+
 #include "absl/time/time.h"
+#include "core/detection_result.h"
 
 namespace ridgeline {
 
@@ -24,10 +27,13 @@ struct RequestLogEntry {
   double total_seconds = 0;   // Call start -> finish.
   std::string status;         // Canonical code name, e.g. "OK".
   std::string message;
+  // Detection stages in order (a Detect's "decode" first), for metrics.
+  std::vector<StageTiming> stages;
 };
 
-// One logfmt line (`key=value`, strings quoted and escaped, no newline
-// inside), ending in '\n'.
+// One line in the server's log format (server/logging.h): level info, or
+// error for the server's own failures (INTERNAL, UNKNOWN, DATA_LOSS),
+// `event` the rpc; ends in '\n'.
 std::string FormatRequestLog(const RequestLogEntry& entry);
 
 // Writes the line to stderr in one write(2), so lines from concurrent

@@ -1,6 +1,7 @@
 #include "server/ridgeline_server.h"
 
 #include <chrono>
+#include <exception>
 #include <string>
 #include <thread>
 #include <utility>
@@ -31,6 +32,42 @@ std::shared_ptr<grpc::ServerCredentials> Credentials(
   return grpc::SslServerCredentials(ssl);
 }
 
+std::string HostPort(const std::string& address, int port) {
+  const std::string host =
+      absl::StrContains(address, ':') && !absl::StartsWith(address, "[")
+          ? absl::StrCat("[", address, "]")
+          : address;
+  return absl::StrCat(host, ":", port);
+}
+
+// A second gRPC server with only grpc.health.v1.Health (EnableDefault-
+// HealthCheckService is on), always plaintext: Kubernetes' gRPC probes and
+// the image's HEALTHCHECK cannot speak TLS.
+std::unique_ptr<grpc::Server> StartHealthServer(const std::string& address,
+                                                int* port) {
+  grpc::ServerBuilder builder;
+  builder.AddListeningPort(address, grpc::InsecureServerCredentials(), port);
+  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+  if (server == nullptr || *port == 0) return nullptr;
+  server->GetHealthCheckService()->SetServingStatus(kServiceName, true);
+  return server;
+}
+
+// Serves /metrics over HTTP with civetweb (prometheus-cpp's exposer).
+absl::StatusOr<std::unique_ptr<prometheus::Exposer>> StartExposer(
+    const std::string& address, FeatureService& service) {
+  std::unique_ptr<prometheus::Exposer> exposer;
+  try {
+    exposer = std::make_unique<prometheus::Exposer>(address, 1);
+  } catch (const std::exception& e) {
+    return absl::UnavailableError(absl::StrCat(
+        "could not serve metrics on ", address, ": ", e.what()));
+  }
+  exposer->RegisterCollectable(service.metrics().registry());
+  exposer->RegisterCollectable(service.metrics().gauges());
+  return exposer;
+}
+
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<RidgelineServer>> RidgelineServer::Start(
@@ -42,11 +79,7 @@ absl::StatusOr<std::unique_ptr<RidgelineServer>> RidgelineServer::Start(
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
-  const std::string host = absl::StrContains(options.address, ':') &&
-                                   !absl::StartsWith(options.address, "[")
-                               ? absl::StrCat("[", options.address, "]")
-                               : options.address;
-  const std::string address = absl::StrCat(host, ":", options.port);
+  const std::string address = HostPort(options.address, options.port);
   builder.AddListeningPort(address, Credentials(options), &server->port_);
   builder.RegisterService(server->service_.get());
   server->server_ = builder.BuildAndStart();
@@ -55,6 +88,20 @@ absl::StatusOr<std::unique_ptr<RidgelineServer>> RidgelineServer::Start(
   }
   server->server_->GetHealthCheckService()->SetServingStatus(kServiceName,
                                                              true);
+  if (options.health_port >= 0) {
+    const std::string health = HostPort(options.address, options.health_port);
+    server->health_server_ = StartHealthServer(health, &server->health_port_);
+    if (server->health_server_ == nullptr) {
+      return absl::UnavailableError(absl::StrCat("could not listen on ", health));
+    }
+  }
+  if (options.metrics_port >= 0) {
+    absl::StatusOr<std::unique_ptr<prometheus::Exposer>> exposer = StartExposer(
+        HostPort(options.address, options.metrics_port), *server->service_);
+    if (!exposer.ok()) return exposer.status();
+    server->exposer_ = *std::move(exposer);
+    server->metrics_port_ = server->exposer_->GetListeningPorts().at(0);
+  }
   return server;
 }
 
@@ -64,6 +111,9 @@ void RidgelineServer::Drain() {
   if (drained_) return;
   drained_ = true;
   server_->GetHealthCheckService()->SetServingStatus(false);
+  if (health_server_ != nullptr) {
+    health_server_->GetHealthCheckService()->SetServingStatus(false);
+  }
   service_->BeginDrain();
   const absl::Time give_up = absl::Now() + options_.drain_grace;
   while (service_->InFlight() > 0 && absl::Now() < give_up) {
@@ -79,6 +129,11 @@ void RidgelineServer::Drain() {
   }
   server_->Shutdown(std::chrono::system_clock::now());
   server_->Wait();
+  if (health_server_ != nullptr) {
+    health_server_->Shutdown(std::chrono::system_clock::now());
+    health_server_->Wait();
+  }
+  exposer_.reset();  // Before the metrics it serves.
   service_.reset();  // Joins the workers.
 }
 

@@ -5,6 +5,7 @@
 
 #include "absl/status/statusor.h"
 #include "grpcpp/server.h"
+#include "prometheus/exposer.h"
 #include "server/feature_service.h"
 #include "server/server_options.h"
 
@@ -12,7 +13,8 @@ namespace ridgeline {
 
 // A running Ridgeline server: FeatureService, grpc.health.v1.Health and
 // server reflection (v1alpha) on one port, plain or TLS (mTLS when a client
-// CA is given).
+// CA is given); optionally a plaintext health-only port and a Prometheus
+// /metrics port.
 class RidgelineServer {
  public:
   // Binds and starts serving. Unavailable if the address cannot be bound.
@@ -24,8 +26,15 @@ class RidgelineServer {
 
   // The bound port (the OS's choice when options.port was 0).
   int port() const { return port_; }
+  // The bound health-only and metrics ports; -1 when not served.
+  int health_port() const { return health_port_; }
+  int metrics_port() const { return metrics_port_; }
+  // Effective sizes, defaults resolved.
+  int workers() const { return service_->workers(); }
+  int64_t memory_budget_bytes() const { return service_->memory_budget_bytes(); }
 
-  // Graceful stop: health turns NOT_SERVING, new Detect calls get
+  // Graceful stop: health (both ports) turns NOT_SERVING, the
+  // ridgeline_draining gauge 1, new Detect calls get
   // UNAVAILABLE, running ones get options.drain_grace to finish; the rest
   // are stopped (UNAVAILABLE); then the server shuts down. Blocks until
   // done. Idempotent.
@@ -37,7 +46,11 @@ class RidgelineServer {
   ServerOptions options_;
   std::unique_ptr<FeatureService> service_;
   std::unique_ptr<grpc::Server> server_;
+  std::unique_ptr<grpc::Server> health_server_;
+  std::unique_ptr<prometheus::Exposer> exposer_;
   int port_ = 0;
+  int health_port_ = -1;
+  int metrics_port_ = -1;
   bool drained_ = false;
 };
 

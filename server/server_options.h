@@ -23,7 +23,9 @@ struct ServerOptions {
   std::string address = "127.0.0.1";
   int port = 50051;  // 0: the OS picks a free port (see bound_port()).
 
-  int workers = 0;       // Detection threads; 0 means one per core.
+  // Detection threads; 0: the cgroup CPU quota, else one per usable core
+  // (server/resources.h).
+  int workers = 0;
   int queue_length = 4;  // Admitted requests beyond `workers` that may wait.
 
   int64_t max_upload_bytes = int64_t{256} << 20;  // Encoded mesh, bytes.
@@ -34,6 +36,19 @@ struct ServerOptions {
   absl::Duration max_request_duration = absl::Minutes(10);
   // On SIGTERM: running requests get this long before they are cancelled.
   absl::Duration drain_grace = absl::Seconds(20);
+
+  // Memory admitted requests may hold at once (uploads plus the detection
+  // estimate, server/memory_budget.h), bytes; 0: 3/4 of the cgroup memory
+  // limit, else of physical memory.
+  int64_t memory_budget_bytes = 0;
+
+  // Prometheus text exposition at http://address:metrics_port/metrics;
+  // -1: none, 0: the OS picks a port.
+  int metrics_port = -1;
+  // A plaintext port serving only grpc.health.v1.Health (probes and the
+  // image's HEALTHCHECK when the main port is TLS); -1: none, 0: the OS
+  // picks.
+  int health_port = -1;
 
   std::optional<TlsConfig> tls;
   // Set: every Detect and Match needs `authorization: Bearer <token>` with

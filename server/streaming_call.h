@@ -19,7 +19,9 @@
 #include "proto/grpc_status.h"
 #include "ridgeline/v1/feature_service.pb.h"
 #include "server/call_admission.h"
+#include "server/detect_job.h"
 #include "server/live_call.h"
+#include "server/memory_budget.h"
 #include "server/request_log.h"
 
 namespace ridgeline {
@@ -234,6 +236,21 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
   }
 
   const ServerOptions& options() const { return *services_.options; }
+  // The size caps and memory budget a decoded mesh is held to.
+  MeshLimits mesh_limits() const {
+    return MeshLimits{options().max_vertices, options().max_faces,
+                      services_.memory};
+  }
+  // Holds `bytes` of the memory budget for the upload's buffers until the
+  // call finishes; ResourceExhausted (naming --memory_budget) if they do
+  // not fit. Once per call, under mu_, from Accept.
+  absl::Status ReserveUpload(uint64_t bytes) {
+    absl::StatusOr<MemoryReservation> held = services_.memory->Reserve(
+        static_cast<int64_t>(bytes), "the upload");
+    if (!held.ok()) return held.status();
+    upload_memory_ = *std::move(held);
+    return absl::OkStatus();
+  }
   std::string NewRequestId() const { return services_.new_request_id(); }
 
   RequestLogEntry log_;  // Written by the one thread that owns each phase.
@@ -306,6 +323,8 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
         static_cast<absl::StatusCode>(final_status_.error_code()));
     log_.message = final_status_.error_message();
     WriteRequestLog(log_);
+    services_.metrics->RecordCall(log_);
+    upload_memory_.Release();
     slot_.Release();
     this->Finish(final_status_);
   }
@@ -317,6 +336,7 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
   std::atomic<int> refs_{1};  // gRPC's, dropped in OnDone.
   std::atomic<bool> started_{false};
   AdmissionSlot slot_;
+  MemoryReservation upload_memory_;
   absl::Time queued_at_;
 
   std::mutex mu_;

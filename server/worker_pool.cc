@@ -37,8 +37,15 @@ void WorkerPool::Run() {
       job = std::move(jobs_.front());
       jobs_.pop_front();
     }
+    busy_.fetch_add(1);
     job();
+    busy_.fetch_sub(1);
   }
+}
+
+int WorkerPool::queued() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return static_cast<int>(jobs_.size());
 }
 
 }  // namespace ridgeline

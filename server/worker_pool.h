@@ -1,6 +1,7 @@
 #ifndef RIDGELINE_SERVER_WORKER_POOL_H_
 #define RIDGELINE_SERVER_WORKER_POOL_H_
 
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -23,11 +24,16 @@ class WorkerPool {
 
   void Submit(std::function<void()> job);
   int threads() const { return static_cast<int>(threads_.size()); }
+  // Jobs submitted and not yet started; threads running a job. For the
+  // metrics' gauges, so a snapshot, not a promise.
+  int queued() const;
+  int busy() const { return busy_.load(); }
 
  private:
   void Run();
 
-  std::mutex mu_;
+  mutable std::mutex mu_;
+  std::atomic<int> busy_{0};
   std::condition_variable wake_;
   std::deque<std::function<void()>> jobs_;
   bool stopping_ = false;

@@ -77,3 +77,11 @@ ridgeline_add_test(match_conversion_test SOURCES match_conversion_test.cc
 ridgeline_add_test(match_service_test SOURCES match_service_test.cc
   LIBS ridgeline_client_lib ridgeline_server_process ridgeline_test_fixtures)
 add_dependencies(match_service_test ridgeline-server ridgeline)
+
+# Operations: cgroup limits, the memory budget, metrics, logs, environment.
+ridgeline_add_test(resources_test SOURCES resources_test.cc LIBS ridgeline_server_lib)
+ridgeline_add_test(memory_budget_test SOURCES memory_budget_test.cc
+  LIBS ridgeline_server_lib)
+ridgeline_add_test(service_operations_test SOURCES service_operations_test.cc
+  LIBS ridgeline_raw_detect ridgeline_server_process ridgeline_test_fixtures)
+add_dependencies(service_operations_test ridgeline-server)

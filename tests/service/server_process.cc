@@ -49,7 +49,8 @@ std::string MakeTempDir(const std::string& prefix) {
 }
 
 absl::StatusOr<ServerProcess> ServerProcess::Start(
-    const std::vector<std::string>& extra_flags) {
+    const std::vector<std::string>& extra_flags,
+    const std::vector<std::string>& environment) {
   ServerProcess server;
   server.dir_ = MakeTempDir("ridgeline_server_");
   const std::string port_file = server.dir_ + "/port";
@@ -62,6 +63,9 @@ absl::StatusOr<ServerProcess> ServerProcess::Start(
   if (pid == 0) {
     const int fd = open(log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) dup2(fd, STDERR_FILENO);
+    for (const std::string& variable : environment) {
+      putenv(const_cast<char*>(variable.c_str()));  // Lives until exec.
+    }
     std::vector<char*> argv = Argv(args);
     execv(argv[0], argv.data());
     _exit(127);

@@ -15,10 +15,12 @@ namespace ridgeline {
 // SIGKILLs it if still running.
 class ServerProcess {
  public:
-  // Starts the server with `extra_flags` and waits (up to 30 s) until it
-  // listens.
+  // Starts the server with `extra_flags` and `environment` ("NAME=value"
+  // entries added to this process's environment) and waits (up to 30 s)
+  // until it listens.
   static absl::StatusOr<ServerProcess> Start(
-      const std::vector<std::string>& extra_flags = {});
+      const std::vector<std::string>& extra_flags = {},
+      const std::vector<std::string>& environment = {});
 
   ServerProcess(ServerProcess&& other) noexcept;
   ServerProcess& operator=(ServerProcess&&) = delete;
