@@ -25,7 +25,12 @@ packages=(
   python3 python3-grpcio python3-protobuf
   # Certificates for the TLS and mTLS tests.
   openssl
+  # The Kubernetes manifests' offline check (deploy/k8s/check-manifests.py).
+  python3-yaml
 )
+# kubectl renders the manifests (kubectl kustomize) in that check: any
+# kubectl already on PATH will do, else Debian's.
+command -v kubectl >/dev/null || packages+=(kubernetes-client)
 
 if [ "$(id -u)" -ne 0 ]; then
   echo "install-deps.sh: run as root (it calls apt-get)" >&2

@@ -85,3 +85,12 @@ ridgeline_add_test(memory_budget_test SOURCES memory_budget_test.cc
 ridgeline_add_test(service_operations_test SOURCES service_operations_test.cc
   LIBS ridgeline_raw_detect ridgeline_server_process ridgeline_test_fixtures)
 add_dependencies(service_operations_test ridgeline-server)
+
+# The Kubernetes manifests and compose files, rendered and checked offline.
+find_program(RIDGELINE_KUBECTL kubectl)
+if(RIDGELINE_KUBECTL AND EXISTS ${RIDGELINE_SYSTEM_PYTHON})
+  add_test(NAME k8s_manifests_test
+    COMMAND ${RIDGELINE_SYSTEM_PYTHON}
+            ${PROJECT_SOURCE_DIR}/deploy/k8s/check-manifests.py ${RIDGELINE_KUBECTL})
+  set_tests_properties(k8s_manifests_test PROPERTIES TIMEOUT 60)
+endif()
