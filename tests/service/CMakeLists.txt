@@ -94,3 +94,28 @@ if(RIDGELINE_KUBECTL AND EXISTS ${RIDGELINE_SYSTEM_PYTHON})
             ${PROJECT_SOURCE_DIR}/deploy/k8s/check-manifests.py ${RIDGELINE_KUBECTL})
   set_tests_properties(k8s_manifests_test PROPERTIES TIMEOUT 60)
 endif()
+
+# The Python client package (client/python) against a real server, its
+# stubs from the directory above.
+if(RIDGELINE_GRPC_PYTHON_PLUGIN AND EXISTS ${RIDGELINE_SYSTEM_PYTHON})
+  add_test(NAME python_package_test
+    COMMAND ${CMAKE_COMMAND} -E env
+            PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${py_out}
+            ${RIDGELINE_SYSTEM_PYTHON}
+            ${PROJECT_SOURCE_DIR}/client/python/tests/test_ridgeline.py
+            $<TARGET_FILE:ridgeline-server> $<TARGET_FILE:ridgeline>
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_package_test PROPERTIES TIMEOUT 120)
+endif()
+
+# Scale-out: a batch spread over 3 real servers (comma list and DNS), one
+# killed mid-batch (tests/benchmarks/scale_out.py; without --check it is the
+# throughput benchmark).
+if(EXISTS ${RIDGELINE_SYSTEM_PYTHON})
+  add_test(NAME scale_out_test
+    COMMAND ${RIDGELINE_SYSTEM_PYTHON}
+            ${PROJECT_SOURCE_DIR}/tests/benchmarks/scale_out.py
+            $<TARGET_FILE:ridgeline-server> $<TARGET_FILE:ridgeline>
+            ${PROJECT_SOURCE_DIR} --check)
+  set_tests_properties(scale_out_test PROPERTIES TIMEOUT 300)
+endif()
