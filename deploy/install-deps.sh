@@ -22,7 +22,8 @@ packages=(
   # Tests and benchmarks.
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # The second, independent client in the tests (run with /usr/bin/python3).
-  python3 python3-grpcio python3-protobuf
+  # It and the Python client package (client/python) use numpy for results.
+  python3 python3-grpcio python3-protobuf python3-numpy
   # Certificates for the TLS and mTLS tests.
   openssl
   # The Kubernetes manifests' offline check (deploy/k8s/check-manifests.py).
