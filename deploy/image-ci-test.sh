@@ -12,6 +12,7 @@
 # Needs build/client/ridgeline (deploy/run-tests.sh builds it). Prints the
 # time each phase took.
 #   bash deploy/image-ci-test.sh
+#   REUSE_IMAGE=1 bash deploy/image-ci-test.sh   (checks an image built before)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 started=$SECONDS
@@ -45,11 +46,16 @@ fi
 # The runtime stage's base; minbase is slim enough.
 "${B[@]}" tag docker.io/library/debian:bookworm docker.io/library/debian:bookworm-slim
 
-phase "building the image"
-# Docker format keeps HEALTHCHECK (OCI has no such field).
-"${B[@]}" bud --format docker --pull=never --isolation chroot --network host \
-  -t "$IMAGE" . >/tmp/ridgeline-image-build.log 2>&1 ||
-  { tail -40 /tmp/ridgeline-image-build.log; exit 1; }
+if [[ ${REUSE_IMAGE:-} == 1 ]] &&
+    "${B[@]}" inspect --type image "$IMAGE" >/dev/null 2>&1; then
+  phase "reusing $IMAGE"
+else
+  phase "building the image"
+  # Docker format keeps HEALTHCHECK (OCI has no such field).
+  "${B[@]}" bud --format docker --pull=never --isolation chroot --network host \
+    -t "$IMAGE" . >/tmp/ridgeline-image-build.log 2>&1 ||
+    { tail -40 /tmp/ridgeline-image-build.log; exit 1; }
+fi
 user=$("${B[@]}" inspect --type image --format '{{.Docker.Config.User}}' "$IMAGE")
 health_cmd=$("${B[@]}" inspect --type image \
   --format '{{range .Docker.Config.Healthcheck.Test}}{{.}} {{end}}' "$IMAGE")
@@ -59,6 +65,7 @@ phase "built: user=$user healthcheck=[$health_cmd]"
 read -r -a health <<<"${health_cmd#CMD }"
 
 work=$(mktemp -d)
+chmod 0755 "$work"  # Mounted into the container, read by uid 10001.
 ctr=$("${B[@]}" from -q "$IMAGE")
 server_pid=
 stop_server() {
@@ -130,7 +137,7 @@ scrape() {
 phase "plaintext: server as uid 10001"
 start_server
 image_healthcheck
-"$client" detect tests/data/fandisk.off --server "127.0.0.1:$port" -o "$work/plain.json" >/dev/null
+"$client" detect tests/data/fandisk.off --server "127.0.0.1:$port" -o "$work/plain.json" --progress=false >/dev/null
 grep -q '"feature_edges"' "$work/plain.json"
 scrape | grep -q '^ridgeline_requests_total{code="OK",rpc="detect"} 1$' ||
   { scrape | grep ridgeline_requests; exit 1; }
@@ -146,7 +153,7 @@ if "$client" health --server "127.0.0.1:$port" >/dev/null 2>&1; then
   echo "the TLS port answered plaintext" >&2; exit 1
 fi
 "$client" detect tests/data/fandisk.off --server "127.0.0.1:$port" --tls \
-  --ca "$work/tls.pem" -o "$work/tls.json" >/dev/null
+  --ca "$work/tls.pem" -o "$work/tls.json" --progress=false >/dev/null
 grep -q '"feature_edges"' "$work/tls.json"
 drain
 phase "TLS: healthcheck, Detect from outside, SIGTERM drain passed"

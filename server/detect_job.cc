@@ -56,7 +56,8 @@ absl::StatusOr<DetectionResult> RunDetectJob(const DetectJob& job,
       DecodeUploadedMesh(job.encoded, job.sha256, limits, &decode_seconds));
   RIDGELINE_ASSIGN_OR_RETURN(
       MemoryReservation held,
-      ReserveDetectionMemory(limits, static_cast<int64_t>(mesh.positions.size()),
+      ReserveDetectionMemory(limits,
+                             static_cast<int64_t>(mesh.positions.size()),
                              static_cast<int64_t>(mesh.triangles.size())));
   RIDGELINE_ASSIGN_OR_RETURN(DetectionResult result,
                              DetectFeatures(mesh, job.options, control));

@@ -92,7 +92,8 @@ void RouteGrpcLogsToLogfmt() { gpr_set_log_function(GrpcLogToLogfmt); }
 LogLine::LogLine(LogLevel level, absl::string_view event, absl::Time when)
     : level_(level) {
   text_ = absl::StrCat(
-      "ts=", absl::FormatTime("%Y-%m-%dT%H:%M:%E3SZ", when, absl::UTCTimeZone()),
+      "ts=",
+      absl::FormatTime("%Y-%m-%dT%H:%M:%E3SZ", when, absl::UTCTimeZone()),
       " level=", LogLevelName(level), " event=", event);
 }
 
@@ -108,7 +109,8 @@ LogLine& LogLine::Add(absl::string_view key, int64_t value) {
 }
 
 LogLine& LogLine::Add(absl::string_view key, double value, int decimals) {
-  absl::StrAppend(&text_, " ", key, "=", absl::StrFormat("%.*f", decimals, value));
+  absl::StrAppend(&text_, " ", key, "=",
+                  absl::StrFormat("%.*f", decimals, value));
   return *this;
 }
 

@@ -42,7 +42,8 @@ ABSL_FLAG(int, queue_length, 4,
           "queue_length in flight, requests get RESOURCE_EXHAUSTED at once.");
 ABSL_FLAG(int64_t, max_upload_bytes, int64_t{256} << 20,
           "Largest encoded mesh accepted, in bytes (default 256 MiB).");
-ABSL_FLAG(int64_t, max_vertices, 20'000'000, "Largest mesh accepted, vertices.");
+ABSL_FLAG(int64_t, max_vertices, 20'000'000,
+          "Largest mesh accepted, vertices.");
 ABSL_FLAG(int64_t, max_faces, 40'000'000, "Largest mesh accepted, faces.");
 ABSL_FLAG(std::string, memory_budget, "",
           "Memory admitted requests may hold at once: uploads plus ~400 B "
@@ -193,7 +194,7 @@ void LogListening(const ridgeline::ServerOptions& o,
   ridgeline::LogLine line(ridgeline::LogLevel::kInfo, "listening");
   line.Add("address", o.address)
       .Add("port", server.port())
-      .AddWord("tls", !o.tls.has_value()              ? "off"
+      .AddWord("tls", !o.tls.has_value()                 ? "off"
                       : o.tls->client_ca_pem.has_value() ? "mtls"
                                                          : "on")
       .AddWord("token", o.bearer_token.has_value() ? "required" : "off")
@@ -234,7 +235,8 @@ int main(int argc, char** argv) {
   absl::ParseCommandLine(argc, argv);
   absl::StatusOr<ridgeline::LogLevel> level =
       ridgeline::ParseLogLevel(absl::GetFlag(FLAGS_log_level));
-  if (!level.ok()) return Fail("bad_configuration", level.status().message(), 2);
+  if (!level.ok())
+    return Fail("bad_configuration", level.status().message(), 2);
   ridgeline::SetMinLogLevel(*level);
   absl::StatusOr<ridgeline::ServerOptions> options = OptionsFromFlags();
   if (!options.ok()) {

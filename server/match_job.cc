@@ -38,7 +38,8 @@ absl::StatusOr<MatchReport> RunMatchJob(const MatchJob& job,
   RIDGELINE_ASSIGN_OR_RETURN(
       MemoryReservation held,
       ReserveDetectionMemory(
-          limits, static_cast<int64_t>(a->positions.size() + b->positions.size()),
+          limits,
+          static_cast<int64_t>(a->positions.size() + b->positions.size()),
           static_cast<int64_t>(a->triangles.size() + b->triangles.size())));
   RIDGELINE_ASSIGN_OR_RETURN(
       MatchReport report,

@@ -40,16 +40,18 @@ void MemoryReservation::Release() {
 absl::StatusOr<MemoryReservation> MemoryBudget::Reserve(
     int64_t bytes, absl::string_view what) {
   if (bytes > capacity_) {
-    return absl::ResourceExhaustedError(absl::StrCat(
-        what, " needs about ", Mib(bytes), " of memory, more than this "
-        "server's whole budget of ", Mib(capacity_), " (--memory_budget)"));
+    return absl::ResourceExhaustedError(
+        absl::StrCat(what, " needs about ", Mib(bytes),
+                     " of memory, more than this "
+                     "server's whole budget of ",
+                     Mib(capacity_), " (--memory_budget)"));
   }
   std::lock_guard<std::mutex> lock(mu_);
   if (reserved_ + bytes > capacity_) {
-    return absl::ResourceExhaustedError(absl::StrCat(
-        what, " needs about ", Mib(bytes), " of memory; ",
-        Mib(capacity_ - reserved_), " of the ", Mib(capacity_),
-        " budget are free now (--memory_budget); retry later"));
+    return absl::ResourceExhaustedError(
+        absl::StrCat(what, " needs about ", Mib(bytes), " of memory; ",
+                     Mib(capacity_ - reserved_), " of the ", Mib(capacity_),
+                     " budget are free now (--memory_budget); retry later"));
   }
   reserved_ += bytes;
   return MemoryReservation(this, bytes);

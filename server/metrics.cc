@@ -155,8 +155,8 @@ void ServerMetrics::RecordCall(const RequestLogEntry& e) {
     stage_seconds_.Add({{"rpc", e.event}, {"stage", "queue"}}, LatencyBuckets())
         .Observe(e.queue_seconds);
     for (const StageTiming& t : e.stages) {
-      stage_seconds_.Add({{"rpc", e.event}, {"stage", t.stage}},
-                         LatencyBuckets())
+      stage_seconds_
+          .Add({{"rpc", e.event}, {"stage", t.stage}}, LatencyBuckets())
           .Observe(t.seconds);
     }
   }

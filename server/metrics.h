@@ -19,9 +19,9 @@ namespace ridgeline {
 
 // The service's state as the gauges report it, read at each scrape.
 struct ServiceState {
-  int in_flight = 0;       // Admitted calls not yet finished.
-  int capacity = 0;        // workers + queue_length.
-  int queued = 0;          // Jobs waiting for a worker.
+  int in_flight = 0;  // Admitted calls not yet finished.
+  int capacity = 0;   // workers + queue_length.
+  int queued = 0;     // Jobs waiting for a worker.
   int workers = 0;
   int workers_busy = 0;
   bool draining = false;
@@ -52,7 +52,9 @@ class ServerMetrics {
   void RecordCall(const RequestLogEntry& entry);
 
   // What an HTTP exposer serves: counters, histograms and the gauges.
-  std::shared_ptr<prometheus::Collectable> registry() const { return registry_; }
+  std::shared_ptr<prometheus::Collectable> registry() const {
+    return registry_;
+  }
   std::shared_ptr<prometheus::Collectable> gauges() const;
 
  private:

@@ -87,7 +87,8 @@ void ReadV1MemoryGroup(const std::string& dir, CgroupLimits& limits) {
 // One /proc/self/cgroup line, "hierarchy-id:controllers:path".
 void ReadLine(const std::string& root, absl::string_view line,
               CgroupLimits& limits) {
-  std::vector<absl::string_view> f = absl::StrSplit(line, absl::MaxSplits(':', 2));
+  std::vector<absl::string_view> f =
+      absl::StrSplit(line, absl::MaxSplits(':', 2));
   if (f.size() != 3) return;
   const std::vector<absl::string_view> controllers = absl::StrSplit(f[1], ',');
   const auto has = [&](absl::string_view c) {
@@ -100,8 +101,8 @@ void ReadLine(const std::string& root, absl::string_view line,
       continue;
     }
     // v1 mounts a controller at its name or its joint name (cpu,cpuacct).
-    for (const std::string& mount : {std::string(f[1]), std::string("cpu"),
-                                     std::string("memory")}) {
+    for (const std::string& mount :
+         {std::string(f[1]), std::string("cpu"), std::string("memory")}) {
       if (has("cpu") && mount != "memory") {
         ReadV1CpuGroup(root + "/" + mount + group, limits);
       }
@@ -120,9 +121,11 @@ absl::StatusOr<int64_t> ParseByteSize(absl::string_view text) {
     double factor;
   };
   static constexpr Suffix kSuffixes[] = {
-      {"Ki", 1024.0},  {"Mi", 1048576.0}, {"Gi", 1073741824.0},
-      {"Ti", 1099511627776.0}, {"k", 1e3}, {"K", 1e3},
-      {"M", 1e6},      {"G", 1e9},        {"T", 1e12}};
+      {"Ki", 1024.0},       {"Mi", 1048576.0},
+      {"Gi", 1073741824.0}, {"Ti", 1099511627776.0},
+      {"k", 1e3},           {"K", 1e3},
+      {"M", 1e6},           {"G", 1e9},
+      {"T", 1e12}};
   absl::string_view number = absl::StripAsciiWhitespace(text);
   double factor = 1;
   for (const Suffix& s : kSuffixes) {

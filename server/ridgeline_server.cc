@@ -6,8 +6,8 @@
 #include <thread>
 #include <utility>
 
-#include "absl/strings/str_cat.h"
 #include "absl/strings/match.h"
+#include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "grpcpp/ext/proto_server_reflection_plugin.h"
 #include "grpcpp/health_check_service_interface.h"
@@ -60,8 +60,8 @@ absl::StatusOr<std::unique_ptr<prometheus::Exposer>> StartExposer(
   try {
     exposer = std::make_unique<prometheus::Exposer>(address, 1);
   } catch (const std::exception& e) {
-    return absl::UnavailableError(absl::StrCat(
-        "could not serve metrics on ", address, ": ", e.what()));
+    return absl::UnavailableError(
+        absl::StrCat("could not serve metrics on ", address, ": ", e.what()));
   }
   exposer->RegisterCollectable(service.metrics().registry());
   exposer->RegisterCollectable(service.metrics().gauges());
@@ -84,7 +84,8 @@ absl::StatusOr<std::unique_ptr<RidgelineServer>> RidgelineServer::Start(
   builder.RegisterService(server->service_.get());
   server->server_ = builder.BuildAndStart();
   if (server->server_ == nullptr || server->port_ == 0) {
-    return absl::UnavailableError(absl::StrCat("could not listen on ", address));
+    return absl::UnavailableError(
+        absl::StrCat("could not listen on ", address));
   }
   server->server_->GetHealthCheckService()->SetServingStatus(kServiceName,
                                                              true);
@@ -92,7 +93,8 @@ absl::StatusOr<std::unique_ptr<RidgelineServer>> RidgelineServer::Start(
     const std::string health = HostPort(options.address, options.health_port);
     server->health_server_ = StartHealthServer(health, &server->health_port_);
     if (server->health_server_ == nullptr) {
-      return absl::UnavailableError(absl::StrCat("could not listen on ", health));
+      return absl::UnavailableError(
+          absl::StrCat("could not listen on ", health));
     }
   }
   if (options.metrics_port >= 0) {

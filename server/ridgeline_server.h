@@ -31,7 +31,9 @@ class RidgelineServer {
   int metrics_port() const { return metrics_port_; }
   // Effective sizes, defaults resolved.
   int workers() const { return service_->workers(); }
-  int64_t memory_budget_bytes() const { return service_->memory_budget_bytes(); }
+  int64_t memory_budget_bytes() const {
+    return service_->memory_budget_bytes();
+  }
 
   // Graceful stop: health (both ports) turns NOT_SERVING, the
   // ridgeline_draining gauge 1, new Detect calls get

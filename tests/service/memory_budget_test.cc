@@ -40,14 +40,16 @@ TEST(MemoryBudgetTest, ReservesReleasesAndRefuses) {
 }
 
 TEST(MemoryBudgetTest, EstimateScalesWithTheMesh) {
-  EXPECT_EQ(DetectionMemoryEstimate(500'000, 1'000'000),
-            1'000'000 * kDetectionBytesPerFace + 500'000 * kDetectionBytesPerVertex);
+  EXPECT_EQ(
+      DetectionMemoryEstimate(500'000, 1'000'000),
+      1'000'000 * kDetectionBytesPerFace + 500'000 * kDetectionBytesPerVertex);
 }
 
 // The reasons ridgeline_rejections_total is labelled with.
 TEST(MetricsTest, RejectionReasons) {
   using C = absl::StatusCode;
-  EXPECT_EQ(RejectionReason(C::kUnauthenticated, "no token"), "unauthenticated");
+  EXPECT_EQ(RejectionReason(C::kUnauthenticated, "no token"),
+            "unauthenticated");
   EXPECT_EQ(RejectionReason(C::kUnavailable, "the server is draining; retry"),
             "draining");
   EXPECT_EQ(RejectionReason(C::kUnavailable, "the server shut down"), "");

@@ -13,7 +13,8 @@ namespace ridgeline {
 namespace {
 
 CgroupLimits Fixture(const std::string& name) {
-  const std::string dir = std::string(RIDGELINE_TEST_DATA_DIR) + "/cgroup/" + name;
+  const std::string dir =
+      std::string(RIDGELINE_TEST_DATA_DIR) + "/cgroup/" + name;
   std::ifstream in(dir + "/proc_self_cgroup");
   std::stringstream text;
   text << in.rdbuf();

@@ -16,10 +16,10 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "gmock/gmock.h"
+#include "grpc/health/v1/health.grpc.pb.h"
 #include "grpcpp/grpcpp.h"
 #include "gtest/gtest.h"
 #include "proto/draco_codec.h"
-#include "grpc/health/v1/health.grpc.pb.h"
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/service/raw_detect.h"
 #include "tests/service/server_process.h"
@@ -48,8 +48,8 @@ std::string HttpGet(int port, const std::string& path) {
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   std::string response;
   if (connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0) {
-    const std::string request = absl::StrCat(
-        "GET ", path, " HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n");
+    const std::string request =
+        absl::StrCat("GET ", path, " HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n");
     if (write(fd, request.data(), request.size()) ==
         static_cast<ssize_t>(request.size())) {
       char buffer[65536];
@@ -115,8 +115,10 @@ TEST(ServiceOperationsTest, MetricsCountCallsStagesAndRejections) {
             2.0 * encoded.size());
   EXPECT_EQ(s.at("ridgeline_triangles_processed_total"),
             2.0 * Cube(3).mesh.triangles.size());
-  EXPECT_EQ(s.at("ridgeline_request_duration_seconds_count{rpc=\"detect\"}"), 3);
-  for (const char* stage : {"queue", "decode", "intake", "measures", "curves"}) {
+  EXPECT_EQ(s.at("ridgeline_request_duration_seconds_count{rpc=\"detect\"}"),
+            3);
+  for (const char* stage :
+       {"queue", "decode", "intake", "measures", "curves"}) {
     EXPECT_EQ(s.at(absl::StrCat("ridgeline_stage_duration_seconds_count{rpc="
                                 "\"detect\",stage=\"",
                                 stage, "\"}")),
@@ -150,7 +152,8 @@ TEST(ServiceOperationsTest, MemoryBudgetRefusesWhatCannotFit) {
   EXPECT_EQ(server->Terminate(), 0);
 
   // Too little for the upload itself: refused at the header.
-  absl::StatusOr<ServerProcess> tiny = ServerProcess::Start({"--memory_budget=1k"});
+  absl::StatusOr<ServerProcess> tiny =
+      ServerProcess::Start({"--memory_budget=1k"});
   ASSERT_TRUE(tiny.ok()) << tiny.status();
   const RawOutcome upload =
       RawDetect(PlainChannel(tiny->target()), {Header(encoded)});
@@ -187,8 +190,8 @@ TEST(ServiceOperationsTest, EveryLogLineIsLogfmt) {
   absl::StatusOr<ServerProcess> server =
       ServerProcess::Start({"--log_level=debug"});
   ASSERT_TRUE(server.ok()) << server.status();
-  ASSERT_TRUE(
-      RawDetect(PlainChannel(server->target()), Requests(CubeDraco())).status.ok());
+  ASSERT_TRUE(RawDetect(PlainChannel(server->target()), Requests(CubeDraco()))
+                  .status.ok());
   EXPECT_EQ(server->Terminate(), 0);
   const std::string log = server->Log();
   const std::regex record(
@@ -224,11 +227,13 @@ grpc::health::v1::HealthCheckResponse::ServingStatus Health(int port) {
 
 // The health-only port answers in plaintext and offers nothing else.
 TEST(ServiceOperationsTest, HealthPortServesOnlyHealth) {
-  absl::StatusOr<ServerProcess> server = ServerProcess::Start({"--health_port=0"});
+  absl::StatusOr<ServerProcess> server =
+      ServerProcess::Start({"--health_port=0"});
   ASSERT_TRUE(server.ok()) << server.status();
   const int health_port = LoggedNumber(*server, "health_port");
   ASSERT_GT(health_port, 0);
-  EXPECT_EQ(Health(health_port), grpc::health::v1::HealthCheckResponse::SERVING);
+  EXPECT_EQ(Health(health_port),
+            grpc::health::v1::HealthCheckResponse::SERVING);
   const RawOutcome detect =
       RawDetect(PlainChannel(absl::StrCat("127.0.0.1:", health_port)),
                 Requests(CubeDraco()));
