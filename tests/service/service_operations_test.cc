@@ -7,9 +7,12 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <map>
 #include <regex>
 #include <string>
+#include <thread>
 
 #include "absl/strings/match.h"
 #include "absl/strings/numbers.h"
@@ -134,6 +137,39 @@ TEST(ServiceOperationsTest, MetricsCountCallsStagesAndRejections) {
   EXPECT_EQ(s.at("ridgeline_memory_reserved_bytes"), 0);
   EXPECT_GT(s.at("ridgeline_memory_budget_bytes"), 0);
   EXPECT_EQ(server->Terminate(), 0);
+}
+
+// Polls the metrics until `sample` reads `value` (or 30 s pass).
+double AwaitSample(int port, const std::string& sample, double value) {
+  double seen = -1;
+  for (int i = 0; i < 300 && seen != value; ++i) {
+    if (i > 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const std::map<std::string, double> s = Samples(HttpGet(port, "/metrics"));
+    seen = s.count(sample) ? s.at(sample) : -1;
+  }
+  return seen;
+}
+
+// A call that holds its slot (header sent, upload never finished) shows as
+// in flight; SIGTERM turns the drain gauge on while it runs.
+TEST(ServiceOperationsTest, GaugesShowACallInFlightAndTheDrain) {
+  absl::StatusOr<ServerProcess> server =
+      ServerProcess::Start({"--metrics_port=0", "--drain_grace=30s"});
+  ASSERT_TRUE(server.ok()) << server.status();
+  const int metrics_port = LoggedNumber(*server, "metrics_port");
+  ASSERT_GT(metrics_port, 0);
+  RawOptions hold;
+  hold.close_writes = false;
+  hold.deadline = absl::Seconds(8);
+  std::thread holder([&] {
+    RawDetect(PlainChannel(server->target()), {Header(CubeDraco())}, hold);
+  });
+  EXPECT_EQ(AwaitSample(metrics_port, "ridgeline_in_flight_calls", 1), 1);
+  EXPECT_EQ(AwaitSample(metrics_port, "ridgeline_draining", 0), 0);
+  server->SendSignal(SIGTERM);
+  EXPECT_EQ(AwaitSample(metrics_port, "ridgeline_draining", 1), 1);
+  holder.join();  // Its deadline ends the held call; the drain completes.
+  EXPECT_EQ(server->WaitForExit(60), 0);
 }
 
 TEST(ServiceOperationsTest, MemoryBudgetRefusesWhatCannotFit) {
