@@ -2,8 +2,12 @@
 # Draco may appear here (adapters live in proto/, server/, client/).
 add_library(ridgeline_core
   box_tree.cc
+  corner_matching.cc
   curve_breaking.cc
+  curve_correspondence.cc
   curve_growing.cc
+  curve_index.cc
+  curve_matching.cc
   detect.cc
   detect_and_match.cc
   detect_options.cc
@@ -13,9 +17,11 @@ add_library(ridgeline_core
   feature_matching.cc
   feature_topology.cc
   line_smoothing.cc
+  matching_mesh.cc
   measures.cc
   mesh_file_reader.cc
   mesh_intake.cc
+  polyline.cc
   topology_to_input.cc
   url_thresholds.cc
   vertex_strength.cc

@@ -43,6 +43,11 @@ class StopToken {
   absl::Time deadline_ = absl::InfiniteFuture();
 };
 
+// `stop->Check()`, or OK when there is no token.
+inline absl::Status CheckStop(const StopToken* stop) {
+  return stop != nullptr ? stop->Check() : absl::OkStatus();
+}
+
 }  // namespace ridgeline
 
 #endif  // RIDGELINE_CORE_STOP_TOKEN_H_
