@@ -22,6 +22,7 @@ add_library(ridgeline_core
   mesh_file_reader.cc
   mesh_intake.cc
   polyline.cc
+  stage_clock.cc
   topology_to_input.cc
   url_thresholds.cc
   vertex_strength.cc

@@ -15,6 +15,7 @@
 #include "core/line_smoothing.h"
 #include "core/measures.h"
 #include "core/mesh_intake.h"
+#include "core/stage_clock.h"
 #include "core/status_macros.h"
 #include "core/topology_to_input.h"
 #include "core/url_thresholds.h"
@@ -30,41 +31,6 @@ constexpr size_t kSeedsPerCheck = 1024;
 // See the use: how much angle defect, in units of theta_l, a sharp turn
 // needs to count as a corner.
 constexpr double kTurnCornerDefectFactor = 2.0;
-
-// Times the stages and reports progress as they start.
-class StageClock {
- public:
-  StageClock(const RunControl& control, std::vector<StageTiming>& timings)
-      : control_(control), timings_(timings) {}
-
-  // Closes the running stage (if any) and opens `stage` at `fraction` of
-  // the whole detection. Fails if the caller asked to stop.
-  absl::Status Start(const char* stage, double fraction) {
-    Close();
-    if (control_.stop != nullptr) {
-      RIDGELINE_RETURN_IF_ERROR(control_.stop->Check());
-    }
-    Progress(stage, fraction);
-    stage_ = stage;
-    started_ = absl::Now();
-    return absl::OkStatus();
-  }
-  void Progress(const char* stage, double fraction) const {
-    if (control_.progress) control_.progress(stage, fraction);
-  }
-  void Close() {
-    if (stage_ == nullptr) return;
-    timings_.push_back(
-        StageTiming{stage_, absl::ToDoubleSeconds(absl::Now() - started_)});
-    stage_ = nullptr;
-  }
-
- private:
-  const RunControl& control_;
-  std::vector<StageTiming>& timings_;
-  const char* stage_ = nullptr;
-  absl::Time started_;
-};
 
 // Maps the mesh-side features to the caller's ids, removing the copies
 // that vertex splitting made, and sorts everything as DetectionResult says.

@@ -5,46 +5,16 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "absl/time/clock.h"
-#include "absl/time/time.h"
 #include "core/corner_matching.h"
 #include "core/curve_correspondence.h"
 #include "core/curve_matching.h"
 #include "core/matching_mesh.h"
 #include "core/polyline.h"
+#include "core/stage_clock.h"
 #include "core/status_macros.h"
 
 namespace ridgeline {
 namespace {
-
-class StageClock {
- public:
-  StageClock(const RunControl& control, std::vector<StageTiming>& timings)
-      : control_(control), timings_(timings) {}
-  absl::Status Start(const char* stage, double fraction) {
-    Close();
-    RIDGELINE_RETURN_IF_ERROR(Check());
-    if (control_.progress) control_.progress(stage, fraction);
-    stage_ = stage;
-    started_ = absl::Now();
-    return absl::OkStatus();
-  }
-  absl::Status Check() const {
-    return control_.stop != nullptr ? control_.stop->Check() : absl::OkStatus();
-  }
-  void Close() {
-    if (stage_ == nullptr) return;
-    timings_.push_back(
-        StageTiming{stage_, absl::ToDoubleSeconds(absl::Now() - started_)});
-    stage_ = nullptr;
-  }
-
- private:
-  const RunControl& control_;
-  std::vector<StageTiming>& timings_;
-  const char* stage_ = nullptr;
-  absl::Time started_;
-};
 
 // Step 3's curve half: the correspondence of each matched pair.
 absl::StatusOr<std::vector<MatchedCurve>> CorrespondPairs(

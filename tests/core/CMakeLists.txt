@@ -22,3 +22,4 @@ ridgeline_add_test(feature_matching_test SOURCES feature_matching_test.cc
 ridgeline_add_test(polyline_test SOURCES polyline_test.cc LIBS ridgeline_core)
 ridgeline_add_test(curve_correspondence_test SOURCES curve_correspondence_test.cc
   LIBS ridgeline_core)
+ridgeline_add_test(stage_clock_test SOURCES stage_clock_test.cc LIBS ridgeline_core)
