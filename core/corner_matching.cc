@@ -1,7 +1,6 @@
 #include "core/corner_matching.h"
 
 #include <algorithm>
-#include <limits>
 #include <optional>
 #include <tuple>
 
@@ -10,8 +9,6 @@
 
 namespace ridgeline {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // For each corner of `from`, the index of the corner of `to` nearest in
 // infinity norm within the pair's tolerance (ties: smaller index), if any.
@@ -30,8 +27,8 @@ std::vector<std::optional<size_t>> NearestCorners(const MatchingMesh& from,
   for (size_t i = 0; i < fc.size(); ++i) {
     const Vec3& p = from.positions()[fc[i].vertex];
     const double h = from.local_length(fc[i].vertex);
-    if (!(h < kInf)) continue;
-    double best = kInf;
+    if (!(h < kInfiniteDistance)) continue;
+    double best = kInfiniteDistance;
     tree.ForEachOverlapping(Box3::Around(p, tolerance_rel * h), [&](int j) {
       const double tol =
           tolerance_rel * std::min(h, to.local_length(tc[j].vertex));

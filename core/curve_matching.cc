@@ -7,6 +7,7 @@
 #include <tuple>
 #include <utility>
 
+#include "core/angles.h"
 #include "core/curve_index.h"
 #include "core/polyline.h"
 #include "core/status_macros.h"
@@ -14,11 +15,9 @@
 namespace ridgeline {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kRadPerDeg = M_PI / 180.0;
 // Edges within this much of a curve's strongest count as equally strong
 // when choosing its test point (a CAD ridge has one angle all along).
-constexpr double kStrengthTieRad = 1.0 * kRadPerDeg;
+constexpr double kStrengthTieRad = DegToRad(1.0);
 
 // A curve's strength and test point.
 struct Probe {
@@ -49,7 +48,7 @@ Probe MakeProbe(const MatchingMesh& mesh, const FeatureCurve& curve) {
   }
   const double middle = 0.5 * static_cast<double>(edges.size() - 1);
   size_t chosen = 0;
-  double chosen_off = kInf;
+  double chosen_off = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < edges.size(); ++i) {
     if (edges[i].angle < probe.strength - kStrengthTieRad) continue;
     const double off = std::fabs(static_cast<double>(i) - middle);

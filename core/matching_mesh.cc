@@ -1,7 +1,6 @@
 #include "core/matching_mesh.h"
 
 #include <algorithm>
-#include <limits>
 
 #include "absl/strings/str_cat.h"
 #include "core/detect_options.h"
@@ -12,8 +11,6 @@
 
 namespace ridgeline {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // One key for the unordered input vertex pair {u, v}.
 uint64_t PairKey(uint32_t u, uint32_t v) {
@@ -79,7 +76,7 @@ absl::Status MatchingMesh::CheckDetectionCounts() const {
 void MatchingMesh::IndexMeshEdges() {
   const TriMesh& mesh = intake_->mesh;
   const std::vector<uint32_t>& id = intake_->input_vertex;
-  local_length_.assign(arrays_.positions.size(), kInf);
+  local_length_.assign(arrays_.positions.size(), kInfiniteDistance);
   pair_edges_.reserve(mesh.n_edges());
   for (const auto e : mesh.edges()) {
     const auto h = mesh.halfedge_handle(e, 0);

@@ -1,15 +1,8 @@
 #include "core/polyline.h"
 
 #include <algorithm>
-#include <limits>
 
 namespace ridgeline {
-namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-}  // namespace
-
 void Polyline::Append(uint32_t id, const Vec3& point) {
   arc.push_back(points.empty() ? 0
                                : arc.back() + Distance(point, points.back()));
@@ -29,7 +22,7 @@ Polyline MakePolyline(const FeatureCurve& curve,
 }
 
 PolylineProjection Project(const Polyline& line, const Vec3& p) {
-  PolylineProjection best{0, kInf};
+  PolylineProjection best{0, kInfiniteDistance};
   for (size_t k = 0; k + 1 < line.points.size(); ++k) {
     const Vec3& from = line.points[k];
     const Vec3& to = line.points[k + 1];
@@ -70,7 +63,7 @@ PolylinePoint PointAt(const Polyline& line, double s, const Vec3& from) {
 Polyline CutLoopAt(const Polyline& loop, const Vec3& p) {
   const size_t n = loop.ids.size() - 1;  // Distinct vertices.
   size_t at = 0;
-  double best = kInf;
+  double best = kInfiniteDistance;
   for (size_t i = 0; i < n; ++i) {
     const double d = Distance(loop.points[i], p);
     if (d < best) {

@@ -1,14 +1,12 @@
 #include "core/url_thresholds.h"
 
-#include <cmath>
+#include "core/angles.h"
 
 namespace ridgeline {
 namespace {
 
-constexpr double kRadPerDeg = M_PI / 180.0;
-
 UrlThresholds Group(double upper_deg, double lower_deg, double ratio) {
-  return UrlThresholds{upper_deg * kRadPerDeg, lower_deg * kRadPerDeg, ratio};
+  return UrlThresholds{DegToRad(upper_deg), DegToRad(lower_deg), ratio};
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace ridgeline {
 
@@ -12,6 +13,10 @@ namespace ridgeline {
 // own vector type does this). All inline and O(1).
 
 using Vec3 = std::array<double, 3>;
+
+// The distance to nothing: where no point was found yet, or none exists.
+inline constexpr double kInfiniteDistance =
+    std::numeric_limits<double>::infinity();
 
 inline Vec3 Sub(const Vec3& a, const Vec3& b) {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
