@@ -1,0 +1,9 @@
+# Unit tests of the server's parts, without a server process: the worker
+# pool, the admission gate and StreamingCall (driven through a fake stream,
+# gRPC's own seam for a call's transport).
+ridgeline_add_test(worker_pool_test SOURCES worker_pool_test.cc
+  LIBS ridgeline_server_lib)
+ridgeline_add_test(admission_gate_test SOURCES admission_gate_test.cc
+  LIBS ridgeline_server_lib)
+ridgeline_add_test(streaming_call_test SOURCES streaming_call_test.cc
+  LIBS ridgeline_server_lib absl::synchronization)
