@@ -87,19 +87,24 @@ TEST(InvarianceTest, SameInputSameOutput) {
   }
 }
 
+// Two meshes of one shape: as many curves, and corners of the same ranks.
+void ExpectSameTopology(const MeshArrays& coarse, const MeshArrays& fine) {
+  auto a = DetectFeatures(coarse, DetectOptions{});
+  auto b = DetectFeatures(fine, DetectOptions{});
+  ASSERT_TRUE(a.ok()) << a.status();
+  ASSERT_TRUE(b.ok()) << b.status();
+  std::map<int, int> ranks_a, ranks_b;
+  for (const auto& c : a->corners) ++ranks_a[c.rank];
+  for (const auto& c : b->corners) ++ranks_b[c.rank];
+  EXPECT_EQ(a->curves.size(), b->curves.size());
+  EXPECT_EQ(ranks_a, ranks_b)
+      << RankHistogram(ranks_a) << " vs " << RankHistogram(ranks_b);
+}
+
 TEST(ReliabilityTest, TwoResolutionsGiveTheSameTopology) {
   for (const auto& [coarse, fine] : ReliabilityPairs()) {
     SCOPED_TRACE(coarse.name + " vs " + fine.name);
-    auto a = DetectFeatures(coarse.mesh, DetectOptions{});
-    auto b = DetectFeatures(fine.mesh, DetectOptions{});
-    ASSERT_TRUE(a.ok()) << a.status();
-    ASSERT_TRUE(b.ok()) << b.status();
-    std::map<int, int> ranks_a, ranks_b;
-    for (const auto& c : a->corners) ++ranks_a[c.rank];
-    for (const auto& c : b->corners) ++ranks_b[c.rank];
-    EXPECT_EQ(a->curves.size(), b->curves.size());
-    EXPECT_EQ(ranks_a, ranks_b)
-        << RankHistogram(ranks_a) << " vs " << RankHistogram(ranks_b);
+    ExpectSameTopology(coarse.mesh, fine.mesh);
   }
 }
 
@@ -110,16 +115,7 @@ TEST(ReliabilityTest, RealCadModelAtTwoTessellations) {
   auto fine = ReadMeshFile(data + "/abc_00000006.obj");
   auto coarse = ReadMeshFile(data + "/abc_00000006_onshape_meters.stl");
   ASSERT_TRUE(fine.ok() && coarse.ok());
-  auto a = DetectFeatures(*coarse, DetectOptions{});
-  auto b = DetectFeatures(*fine, DetectOptions{});
-  ASSERT_TRUE(a.ok()) << a.status();
-  ASSERT_TRUE(b.ok()) << b.status();
-  std::map<int, int> ranks_a, ranks_b;
-  for (const auto& c : a->corners) ++ranks_a[c.rank];
-  for (const auto& c : b->corners) ++ranks_b[c.rank];
-  EXPECT_EQ(a->curves.size(), b->curves.size());
-  EXPECT_EQ(ranks_a, ranks_b)
-      << RankHistogram(ranks_a) << " vs " << RankHistogram(ranks_b);
+  ExpectSameTopology(*coarse, *fine);
 }
 
 }  // namespace
