@@ -93,14 +93,28 @@ std::vector<Candidate> StrongestFirst(
 
 enum class Outcome { kMatched, kPartnerTaken, kFalse };
 
+// What the test of one curve decided.
 struct Verdict {
   Outcome outcome = Outcome::kFalse;
+  // Why it has no partner (kPartnerTaken, kFalse).
   UnmatchedReason reason = UnmatchedReason::kNoCurveWithinTolerance;
   int partner = -1;                // kMatched: the other mesh's curve.
   std::optional<double> distance;  // |p - q|_inf, once q was found.
+
+  static Verdict False(UnmatchedReason why, std::optional<double> d) {
+    return Verdict{Outcome::kFalse, why, -1, d};
+  }
+  static Verdict PartnerTaken(double d) {
+    return Verdict{Outcome::kPartnerTaken, UnmatchedReason::kPartnerTaken, -1,
+                   d};
+  }
+  static Verdict Matched(int partner, double d) {
+    return Verdict{Outcome::kMatched, UnmatchedReason::kNoCurveWithinTolerance,
+                   partner, d};
+  }
 };
 
-// Everything one judgement looks at: the curve, its own mesh and the
+// Everything one test looks at: the curve (gamma), its own mesh and the
 // other's, and the partners chosen so far in the other mesh.
 struct CurveUnderTest {
   const Candidate& candidate;
@@ -111,33 +125,32 @@ struct CurveUnderTest {
   const std::vector<int>& other_partner;  // By curve; -1 when free.
 };
 
-Verdict Judge(const CurveUnderTest& j, double tolerance_rel) {
-  const Probe& p = j.candidate.probe;
-  const auto tau = j.other_index.Find(
-      p.point, p.length, [&](int c) { return j.other_partner[c] >= 0; });
-  if (!tau) return Verdict{};
+// The paper's test of gamma against tau, the other mesh's curve nearest to
+// gamma's test point p (q: the point of tau nearest to p).
+Verdict Judge(const CurveUnderTest& gamma, double tolerance_rel) {
+  const Probe& p = gamma.candidate.probe;
+  const auto tau = gamma.other_index.Find(
+      p.point, p.length, [&](int c) { return gamma.other_partner[c] >= 0; });
+  if (!tau) {
+    return Verdict::False(UnmatchedReason::kNoCurveWithinTolerance,
+                          std::nullopt);
+  }
   const double d = InfDistance(p.point, tau->point);
   if (d > tolerance_rel * std::max(p.edge_length, tau->edge_length)) {
-    return Verdict{Outcome::kFalse, UnmatchedReason::kNoCurveWithinTolerance,
-                   -1, d};
+    return Verdict::False(UnmatchedReason::kNoCurveWithinTolerance, d);
   }
-  // Mutual: the curve is its own mesh's curve nearest to q (ties pass).
+  // Mutual: gamma is its own mesh's curve nearest to q (ties pass).
   const auto own =
-      j.own_index.Find(tau->point, p.length, [](int) { return false; });
+      gamma.own_index.Find(tau->point, p.length, [](int) { return false; });
   const double own_d =
-      Project(MakePolyline(j.curve, j.own_mesh.positions()), tau->point)
+      Project(MakePolyline(gamma.curve, gamma.own_mesh.positions()), tau->point)
           .distance;
-  if (own && own->curve != static_cast<int>(j.candidate.curve) &&
+  if (own && own->curve != static_cast<int>(gamma.candidate.curve) &&
       own_d > own->distance) {
-    return Verdict{Outcome::kFalse, UnmatchedReason::kCloserCurveInOwnMesh, -1,
-                   d};
+    return Verdict::False(UnmatchedReason::kCloserCurveInOwnMesh, d);
   }
-  if (j.other_partner[tau->curve] >= 0) {
-    return Verdict{Outcome::kPartnerTaken, UnmatchedReason::kPartnerTaken, -1,
-                   d};
-  }
-  return Verdict{Outcome::kMatched, UnmatchedReason::kNoCurveWithinTolerance,
-                 tau->curve, d};
+  if (gamma.other_partner[tau->curve] >= 0) return Verdict::PartnerTaken(d);
+  return Verdict::Matched(tau->curve, d);
 }
 
 UnmatchedCurve Unmatched(const FeatureCurve& curve, const Verdict& verdict) {

@@ -57,7 +57,7 @@ class MatchingMesh {
   // 0 if none of its copies is a feature edge.
   double FaceAngle(uint32_t u, uint32_t v) const;
 
-  const MeshArrays& arrays() const { return arrays_; }
+  // Input positions, by input vertex id.
   const std::vector<Vec3>& positions() const { return arrays_.positions; }
   const std::vector<Corner>& corners() const { return corners_; }
   const std::vector<FeatureCurve>& curves() const { return curves_; }

@@ -5,7 +5,7 @@
 # differ and exits 1 if there is one (2 if it cannot check).
 #
 #   bash deploy/check-format.sh         # check the whole tree
-#   bash deploy/check-format.sh FILE... # check only these files
+#   bash deploy/check-format.sh FILE... # only these (paths from the root)
 #
 # To fix a file: clang-format-14 -i FILE.
 set -euo pipefail
