@@ -131,6 +131,7 @@ class TestCall final : public StreamingCall<Request, Response> {
   }
 
   using StreamingCall::Enqueue;
+  using StreamingCall::FailedJobStatus;
   const std::string& upload() const { return upload_; }  // After TakeJob.
   const std::string& request_id() const { return log_.request_id; }
 
@@ -419,6 +420,57 @@ TEST_F(StreamingCallTest, EndOfStreamWithoutHeaderIsRefused) {
   const std::optional<grpc::Status> status = stream_.WaitForFinish();
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(status->error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EndCall(call);
+}
+
+// A job cancelled because the server drains ends UNAVAILABLE (the client
+// may retry elsewhere); any other failure keeps its own code.
+TEST_F(StreamingCallTest, JobCancelledByTheDrainIsUnavailable) {
+  TestCall* call = StartCall([this](TestCall& c, const RunControl&) {
+    draining_ = true;
+    return c.FailedJobStatus(absl::CancelledError("stopped"), "detection");
+  });
+  stream_.Deliver(Header());
+  stream_.EndOfStream();
+  std::optional<grpc::Status> status = stream_.WaitForFinish();
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(status->error_code(), grpc::StatusCode::UNAVAILABLE);
+  EXPECT_EQ(status->error_message(),
+            "the server shut down during the detection");
+  EndCall(call);
+
+  draining_ = false;
+  FakeStream stream;
+  call = StartCall(
+      [](TestCall& c, const RunControl&) {
+        return c.FailedJobStatus(absl::InvalidArgumentError("bad mesh"),
+                                 "detection");
+      },
+      &stream);
+  stream.Deliver(Header());
+  stream.EndOfStream();
+  status = stream.WaitForFinish();
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(status->error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EndCall(call);
+}
+
+// A failed write (the client is gone) drops what is still queued; the
+// call still finishes once.
+TEST_F(StreamingCallTest, FailedWriteDropsTheRestAndStillFinishes) {
+  absl::Notification job_done;
+  TestCall* call = StartCall([&](TestCall& c, const RunControl&) {
+    c.Enqueue(Progress(0.1));
+    c.Enqueue(Summary());
+    job_done.Notify();
+    return grpc::Status::OK;
+  });
+  stream_.Deliver(Header());
+  stream_.EndOfStream();
+  job_done.WaitForNotification();
+  stream_.CompleteWrite(/*ok=*/false);
+  ASSERT_TRUE(stream_.WaitForFinish().has_value());
+  EXPECT_EQ(stream_.WaitForWrites(1).size(), 1u);
   EndCall(call);
 }
 
