@@ -23,3 +23,4 @@ ridgeline_add_test(polyline_test SOURCES polyline_test.cc LIBS ridgeline_core)
 ridgeline_add_test(curve_correspondence_test SOURCES curve_correspondence_test.cc
   LIBS ridgeline_core)
 ridgeline_add_test(stage_clock_test SOURCES stage_clock_test.cc LIBS ridgeline_core)
+ridgeline_add_test(corner_matching_test SOURCES corner_matching_test.cc LIBS ridgeline_core)
