@@ -214,6 +214,20 @@ class StreamingCallTest : public ::testing::Test {
     (stream != nullptr ? stream : &stream_)->Bind(call);
     return call;
   }
+  // Starts a call, uploads a header, and returns once its job has queued
+  // `responses` (and returned OK); none of them is acknowledged yet.
+  TestCall* CallWhoseJobWrites(std::vector<Response> responses) {
+    absl::Notification job_done;
+    TestCall* call = StartCall([&](TestCall& c, const RunControl&) {
+      for (Response& r : responses) c.Enqueue(std::move(r));
+      job_done.Notify();
+      return grpc::Status::OK;
+    });
+    stream_.Deliver(Header());
+    stream_.EndOfStream();
+    job_done.WaitForNotification();
+    return call;
+  }
   // Ends the call as gRPC does: after the worker is done with it.
   void EndCall(TestCall* call) {
     pool_.reset();  // Joins: no worker still returns through the call.
@@ -258,18 +272,8 @@ TEST_F(StreamingCallTest, UploadJobAndResponsesInOrder) {
 // While one write is out, newer progress replaces older unsent progress;
 // the rest goes out in order, and the finish waits for the last write.
 TEST_F(StreamingCallTest, SlowReaderGetsOnlyTheNewestProgress) {
-  absl::Notification job_done;
-  TestCall* call = StartCall([&](TestCall& c, const RunControl&) {
-    c.Enqueue(Progress(0.1));
-    c.Enqueue(Progress(0.2));
-    c.Enqueue(Progress(0.3));
-    c.Enqueue(Summary());
-    job_done.Notify();
-    return grpc::Status::OK;
-  });
-  stream_.Deliver(Header());
-  stream_.EndOfStream();
-  job_done.WaitForNotification();
+  TestCall* call = CallWhoseJobWrites(
+      {Progress(0.1), Progress(0.2), Progress(0.3), Summary()});
   EXPECT_EQ(stream_.WaitForWrites(1).size(), 1u);
   stream_.CompleteWrite();
   stream_.CompleteWrite();
@@ -458,16 +462,7 @@ TEST_F(StreamingCallTest, JobCancelledByTheDrainIsUnavailable) {
 // A failed write (the client is gone) drops what is still queued; the
 // call still finishes once.
 TEST_F(StreamingCallTest, FailedWriteDropsTheRestAndStillFinishes) {
-  absl::Notification job_done;
-  TestCall* call = StartCall([&](TestCall& c, const RunControl&) {
-    c.Enqueue(Progress(0.1));
-    c.Enqueue(Summary());
-    job_done.Notify();
-    return grpc::Status::OK;
-  });
-  stream_.Deliver(Header());
-  stream_.EndOfStream();
-  job_done.WaitForNotification();
+  TestCall* call = CallWhoseJobWrites({Progress(0.1), Summary()});
   stream_.CompleteWrite(/*ok=*/false);
   ASSERT_TRUE(stream_.WaitForFinish().has_value());
   EXPECT_EQ(stream_.WaitForWrites(1).size(), 1u);
