@@ -197,6 +197,8 @@ class StreamingCallTest : public ::testing::Test {
     services_.options = &options_;
     services_.gate = &gate_;
     services_.draining = &draining_;
+    services_.memory = &memory_;
+    services_.metrics = &metrics_;
     services_.new_request_id = [] { return std::string("fresh-id"); };
     services_.register_call = [this](LiveCall*) { ++registered_; };
     services_.unregister_call = [this](LiveCall*) { --registered_; };
@@ -240,6 +242,8 @@ class StreamingCallTest : public ::testing::Test {
   std::unique_ptr<WorkerPool> pool_;
   AdmissionGate gate_{1};
   std::atomic<bool> draining_{false};
+  MemoryBudget memory_{int64_t{1} << 30};
+  ServerMetrics metrics_;
   int registered_ = 0;
   CallServices services_;
   grpc::CallbackServerContext context_;
