@@ -51,6 +51,8 @@ if [[ ${REUSE_IMAGE:-} == 1 ]] &&
   phase "reusing $IMAGE"
 else
   phase "building the image"
+  # Earlier runs' untagged images: vfs storage keeps every layer in full.
+  "${B[@]}" rmi --prune >/dev/null 2>&1 || true
   # Docker format keeps HEALTHCHECK (OCI has no such field).
   "${B[@]}" bud --format docker --pull=never --isolation chroot --network host \
     -t "$IMAGE" . >/tmp/ridgeline-image-build.log 2>&1 ||
