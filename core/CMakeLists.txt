@@ -13,8 +13,15 @@ add_library(ridgeline_core
   feature_matching.cc
   feature_topology.cc
   line_smoothing.cc
+  locality_order.cc
   measures.cc
   mesh_file_reader.cc
+  obj_reader.cc
+  off_reader.cc
+  ply_header.cc
+  ply_reader.cc
+  stl_reader.cc
+  text_cursor.cc
   mesh_intake.cc
   topology_to_input.cc
   url_thresholds.cc
@@ -26,10 +33,15 @@ target_compile_definitions(ridgeline_core PUBLIC _USE_MATH_DEFINES)
 target_link_libraries(ridgeline_core
   PUBLIC
     OpenMeshCore
+    absl::flat_hash_map
     absl::status
     absl::statusor
     absl::strings
     absl::time
     Threads::Threads
 )
+# fast_float (header-only): correctly rounded text -> double, far faster
+# than strtod and locale-free.
+find_package(FastFloat CONFIG REQUIRED)
+target_link_libraries(ridgeline_core PRIVATE FastFloat::fast_float)
 ridgeline_strict_warnings(ridgeline_core)

@@ -17,6 +17,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "core/locality_order.h"
 #include "core/status_macros.h"
 
 namespace ridgeline {
@@ -102,10 +103,15 @@ int CornerOf(const std::array<uint32_t, 3>& t, uint32_t v) {
   return t[0] == v ? 0 : (t[1] == v ? 1 : 2);
 }
 
-bool IsZeroArea(const MeshArrays& arrays, const std::array<uint32_t, 3>& t) {
-  const auto& a = arrays.positions[t[0]];
-  const auto& b = arrays.positions[t[1]];
-  const auto& c = arrays.positions[t[2]];
+// On the corners' positions minus `origin`, as the mesh holds them.
+bool IsZeroArea(const MeshArrays& arrays, const std::array<uint32_t, 3>& t,
+                const std::array<double, 3>& origin) {
+  std::array<double, 3> a, b, c;
+  for (int k = 0; k < 3; ++k) {
+    a[k] = arrays.positions[t[0]][k] - origin[k];
+    b[k] = arrays.positions[t[1]][k] - origin[k];
+    c[k] = arrays.positions[t[2]][k] - origin[k];
+  }
   const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
   const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
   const double x[3] = {c[0] - b[0], c[1] - b[1], c[2] - b[2]};
@@ -520,11 +526,11 @@ absl::Status AddFaces(const std::vector<uint32_t>& corner_vertex,
   return absl::OkStatus();
 }
 
-// The whole construction, into `out` (OpenMesh meshes cannot be moved, only
-// copied, so the result is built where it will be returned).
-absl::Status BuildInto(const MeshArrays& arrays, const StopToken* stop,
-                       IntakeMesh& out) {
-  RIDGELINE_RETURN_IF_ERROR(ValidateArrays(arrays));
+// The whole construction on validated arrays, into `out` (OpenMesh meshes
+// cannot be moved, only copied, so the result is built where it will be
+// returned). Mesh points are the positions minus `origin`.
+absl::Status BuildInto(const MeshArrays& arrays, const std::array<double, 3>& origin,
+                       const StopToken* stop, IntakeMesh& out) {
   if (stop != nullptr) RIDGELINE_RETURN_IF_ERROR(stop->Check());
   const size_t nv = arrays.positions.size();
   const size_t nf = arrays.triangles.size();
@@ -674,7 +680,7 @@ absl::Status BuildInto(const MeshArrays& arrays, const StopToken* stop,
   for (size_t v = 0; v < out.input_vertex.size(); ++v) {
     const auto& p = arrays.positions[out.input_vertex[v]];
     mesh.set_point(OpenMesh::VertexHandle(static_cast<int>(v)),
-                   TriMesh::Point(p[0], p[1], p[2]));
+                   TriMesh::Point(p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]));
   }
   out.input_face.reserve(live_faces);
   out.zero_area_face.reserve(live_faces);
@@ -682,7 +688,7 @@ absl::Status BuildInto(const MeshArrays& arrays, const StopToken* stop,
     RIDGELINE_RETURN_IF_ERROR(Poll(stop, f));
     if (!live[f]) continue;
     out.input_face.push_back(static_cast<uint32_t>(f));
-    const bool zero_area = IsZeroArea(arrays, arrays.triangles[f]);
+    const bool zero_area = IsZeroArea(arrays, arrays.triangles[f], origin);
     out.zero_area_face.push_back(zero_area);
     if (zero_area && report.zero_area_faces++ == 0) {
       report.first_zero_area_face = static_cast<int64_t>(f);
@@ -727,12 +733,59 @@ absl::Status BuildInto(const MeshArrays& arrays, const StopToken* stop,
   return absl::OkStatus();
 }
 
+// After building on renumbered arrays: ids back to the caller's, and the
+// report's first_* faces recomputed in the caller's face order.
+void MapBack(const MeshArrays& arrays, const LocalityOrder& order, IntakeMesh& out) {
+  for (uint32_t& v : out.input_vertex) v = order.vertex_of[v];
+  for (uint32_t& f : out.input_face) f = order.face_of[f];
+  IntakeReport& report = out.report;
+  const size_t nf = arrays.triangles.size();
+  std::vector<uint8_t> represented(nf, 0);
+  for (uint32_t f : out.input_face) represented[f] = 1;
+  report.first_repeated_index_face = 0;
+  report.first_duplicate_face = 0;
+  bool repeated_found = false, duplicate_found = false;
+  for (size_t f = 0; f < nf && !(repeated_found && duplicate_found); ++f) {
+    if (represented[f]) continue;
+    const auto& t = arrays.triangles[f];
+    const bool repeated = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+    bool& found = repeated ? repeated_found : duplicate_found;
+    if (found) continue;
+    found = true;
+    (repeated ? report.first_repeated_index_face : report.first_duplicate_face) =
+        static_cast<int64_t>(f);
+  }
+  int64_t first_zero = std::numeric_limits<int64_t>::max();
+  for (size_t mf = 0; mf < out.zero_area_face.size(); ++mf) {
+    if (out.zero_area_face[mf]) first_zero = std::min<int64_t>(first_zero, out.input_face[mf]);
+  }
+  report.first_zero_area_face = report.zero_area_faces > 0 ? first_zero : 0;
+}
+
+// Validates, then builds in the caller's order or, when that is scattered,
+// in a locality order mapped back at the end (see the header).
+absl::Status BuildValidated(const MeshArrays& arrays, const StopToken* stop,
+                            IntakeMesh& out) {
+  RIDGELINE_RETURN_IF_ERROR(ValidateArrays(arrays));
+  const std::array<double, 3> origin = BoundingBoxCentre(arrays);
+  if (!NeedsLocalityOrder(arrays)) return BuildInto(arrays, origin, stop, out);
+  const LocalityOrder order = ComputeLocalityOrder(arrays);
+  {
+    const MeshArrays local = Renumber(arrays, order, origin);
+    RIDGELINE_RETURN_IF_ERROR(BuildInto(local, {0, 0, 0}, stop, out));
+  }
+  out.report.input_vertices = static_cast<int64_t>(arrays.positions.size());
+  out.report.input_faces = static_cast<int64_t>(arrays.triangles.size());
+  MapBack(arrays, order, out);
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 absl::StatusOr<IntakeMesh> BuildIntakeMesh(const MeshArrays& arrays,
                                            const StopToken* stop) {
   absl::StatusOr<IntakeMesh> result(absl::in_place);
-  absl::Status status = BuildInto(arrays, stop, *result);
+  absl::Status status = BuildValidated(arrays, stop, *result);
   if (!status.ok()) result = std::move(status);
   return result;  // The one return: named return value optimization.
 }

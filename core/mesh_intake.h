@@ -60,12 +60,22 @@ inline constexpr double kZeroAreaRel = 1e-12;
 // vertices. No input face is lost without being counted in the report.
 //
 // What the mesh looks like, exactly:
-// - Mesh faces are the represented input faces in input order; mesh vertices
-//   are the referenced input vertices in input order, each followed by its
-//   extra copies. A clean mesh with no unreferenced vertex therefore gets
-//   identity maps.
+// - Mesh points are the input positions minus the centre of their bounding
+//   box (in double), so that everything downstream computes on small
+//   coordinates whatever the caller's origin: a mesh translated by 1e5 gives
+//   the same features as far as double rounding of its input allows. Results
+//   are keyed to input ids; no position is ever reported from the mesh.
+// - The order: when the input's order is local (core/locality_order.h:
+//   NeedsLocalityOrder), mesh faces are the represented input faces in input
+//   order and mesh vertices the referenced input vertices in input order,
+//   each followed by its extra copies; a clean mesh with no unreferenced
+//   vertex then gets identity maps. When it is scattered, the same holds of
+//   the locality order (ComputeLocalityOrder) in its place, so intake and
+//   every stage after it take the same time per triangle in any input
+//   order; input_vertex and input_face map back, and the report's first_*
+//   ids are the first in input order all the same.
 // - Faces with a repeated index are not represented; of faces with the same
-//   vertex set (in either orientation) only the first is.
+//   vertex set (in either orientation) only the first in input order is.
 // - Orientation: faces are joined across edges with exactly two faces and
 //   flipped (breadth first, per component) to agree; then the whole
 //   component is flipped back if that changed more than half its faces, so

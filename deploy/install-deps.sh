@@ -14,6 +14,8 @@ packages=(
   libssl-dev
   # Core libraries.
   libabsl-dev libopenmesh-dev
+  # Mesh file readers: correctly rounded text -> double (header-only).
+  libfast-float-dev
   # Mesh transport: the library and Debian's own encoder/decoder tools,
   # which the tests use as an independent Draco producer.
   libdraco-dev draco

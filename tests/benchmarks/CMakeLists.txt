@@ -32,3 +32,17 @@ add_custom_target(bench
   VERBATIM
   USES_TERMINAL
   COMMENT "Running ridgeline-bench (a few minutes)")
+
+# ridgeline-file-bench: from a file on disk to features, in every face
+# order, and the whole CLI process (see the file's header).
+add_executable(ridgeline-file-bench file_bench.cc)
+target_link_libraries(ridgeline-file-bench PRIVATE
+  ridgeline_test_fixtures
+  ridgeline_core
+  ridgeline_server_lib
+  absl::strings
+  absl::time)
+target_compile_definitions(ridgeline-file-bench PRIVATE
+  RIDGELINE_CLI="$<TARGET_FILE:ridgeline>")
+add_dependencies(ridgeline-file-bench ridgeline)
+ridgeline_strict_warnings(ridgeline-file-bench)

@@ -9,9 +9,12 @@ ridgeline_add_test(feature_topology_test SOURCES feature_topology_test.cc LIBS r
 ridgeline_add_test(mesh_intake_test SOURCES mesh_intake_test.cc LIBS ridgeline_core)
 ridgeline_add_test(detect_test SOURCES detect_test.cc LIBS ridgeline_core)
 ridgeline_add_test(mesh_file_reader_test SOURCES mesh_file_reader_test.cc LIBS ridgeline_core)
+ridgeline_add_test(mesh_file_malformed_test SOURCES mesh_file_malformed_test.cc LIBS ridgeline_core)
+ridgeline_add_test(mesh_file_formats_test SOURCES mesh_file_formats_test.cc LIBS ridgeline_core)
 ridgeline_add_test(vertex_weld_test SOURCES vertex_weld_test.cc LIBS ridgeline_core)
 ridgeline_add_test(accuracy_test SOURCES accuracy_test.cc LIBS ridgeline_test_fixtures PROPERTIES LABELS accuracy TIMEOUT 300)
 ridgeline_add_test(invariance_test SOURCES invariance_test.cc LIBS ridgeline_test_fixtures)
+ridgeline_add_test(input_order_and_origin_test SOURCES input_order_and_origin_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(mesh_intake_real_test SOURCES mesh_intake_real_test.cc LIBS ridgeline_core)
 ridgeline_add_test(edge_contrast_test SOURCES edge_contrast_test.cc LIBS ridgeline_core)
 ridgeline_add_test(line_smoothing_test SOURCES line_smoothing_test.cc

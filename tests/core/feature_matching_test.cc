@@ -562,7 +562,9 @@ TEST(FeatureMatchingTest, EveryRealMeshMatchesItselfCompletely) {
     }
     for (const MatchedCurve& c : r->curves) {
       EXPECT_EQ(r->a.curves[c.curve_a].vertices, r->b.curves[c.curve_b].vertices);
-      EXPECT_EQ(c.distance, 0);
+      // Zero but for double rounding (coordinates are read as the decimal
+      // text's nearest doubles, not float-exact).
+      EXPECT_LE(c.distance, 1e-12 * c.length_a);
       for (const CurvePoint& p : c.a_on_b) EXPECT_LT(p.distance, 1e-9 * c.length_a);
     }
   }

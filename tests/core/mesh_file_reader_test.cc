@@ -41,18 +41,16 @@ TEST(MeshFileReaderTest, ObjKeepsVertexOrderAndFansPolygons) {
   EXPECT_EQ(info.reader_polygons, 2);
   EXPECT_EQ(info.fanned_polygons, 1);
   EXPECT_EQ(info.declared_faces, 2);
-  EXPECT_EQ(info.reader_dropped_faces, 0);
 }
 
-TEST(MeshFileReaderTest, ObjFaceWithARepeatedCornerIsCountedAsDropped) {
+TEST(MeshFileReaderTest, ObjFaceWithARepeatedCornerIsKeptForIntake) {
   const std::string path = WriteFile(
       "repeat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 1 2\n");
   MeshFileInfo info;
   auto m = ReadMeshFile(path, &info);
   ASSERT_TRUE(m.ok()) << m.status();
-  EXPECT_EQ(m->triangles.size(), 1u);
+  EXPECT_EQ(m->triangles, (std::vector<Tri>{{0, 1, 2}, {0, 0, 1}}));
   EXPECT_EQ(info.declared_faces, 2);
-  EXPECT_EQ(info.reader_dropped_faces, 1);
 }
 
 TEST(MeshFileReaderTest, OffReadsTrianglesAndQuads) {
@@ -66,7 +64,6 @@ TEST(MeshFileReaderTest, OffReadsTrianglesAndQuads) {
   EXPECT_EQ(m->positions.size(), 5u);
   EXPECT_EQ(m->triangles, (std::vector<Tri>{{3, 2, 1}, {3, 1, 0}, {0, 1, 4}}));
   EXPECT_EQ(info.declared_faces, 2);
-  EXPECT_EQ(info.reader_dropped_faces, 0);
 }
 
 TEST(MeshFileReaderTest, PlyAscii) {
@@ -128,7 +125,8 @@ std::string BinaryStl(const std::vector<std::array<float, 9>>& facets) {
 
 TEST(MeshFileReaderTest, BinaryStlIsToleranceWelded) {
   // The second facet repeats corner (1,1,0) with a float ulp of noise, as
-  // CAD exporters do; the third has two identical corners.
+  // CAD exporters do; the third has two identical corners (kept: intake
+  // counts it).
   const float noisy = std::nextafter(1.0f, 2.0f);
   const std::string path = WriteFile(
       "soup.stl", BinaryStl({{0, 0, 0, 1, 0, 0, 1, 1, 0},
@@ -137,13 +135,13 @@ TEST(MeshFileReaderTest, BinaryStlIsToleranceWelded) {
   MeshFileInfo info;
   auto m = ReadMeshFile(path, &info);
   ASSERT_TRUE(m.ok()) << m.status();
-  EXPECT_EQ(info.reader_vertices, 5);  // OpenMesh's exact weld.
+  EXPECT_EQ(info.reader_vertices, 5);  // The exact merge.
   EXPECT_EQ(info.welded_vertices, 1);
+  EXPECT_TRUE(info.binary);
   ASSERT_EQ(m->positions.size(), 4u);
   EXPECT_EQ(m->positions[3], (std::array<double, 3>{0, 1, 0}));
-  EXPECT_EQ(m->triangles, (std::vector<Tri>{{0, 1, 2}, {0, 2, 3}}));
+  EXPECT_EQ(m->triangles, (std::vector<Tri>{{0, 1, 2}, {0, 2, 3}, {0, 0, 3}}));
   EXPECT_EQ(info.declared_faces, 3);
-  EXPECT_EQ(info.reader_dropped_faces, 1);
 }
 
 TEST(MeshFileReaderTest, MissingFileIsNotFound) {
@@ -166,13 +164,12 @@ TEST(MeshFileReaderTest, FileWithoutFacesIsInvalid) {
   EXPECT_THAT(m.status().message(), HasSubstr("no faces"));
 }
 
-TEST(MeshFileReaderTest, IndexOutOfRangeNamesTheTriangle) {
+TEST(MeshFileReaderTest, IndexOutOfRangeNamesTheLine) {
   const std::string path = WriteFile(
       "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 7\n");
   auto m = ReadMeshFile(path);
   ASSERT_EQ(m.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(m.status().message(), HasSubstr("triangle 1"));
-  EXPECT_THAT(m.status().message(), HasSubstr("bad.obj"));
+  EXPECT_THAT(m.status().message(), HasSubstr("bad.obj:5: vertex index 7 is out of range"));
 }
 
 TEST(MeshFileReaderTest, ConcurrentReadsGiveTheSameArrays) {

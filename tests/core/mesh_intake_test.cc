@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/locality_order.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
@@ -124,9 +125,11 @@ void ExpectMapsBack(const MeshArrays& arrays, const IntakeMesh& in) {
   ASSERT_EQ(in.zero_area_face.size(), in.mesh.n_faces());
   ASSERT_EQ(in.normal_source_face.size(), in.mesh.n_faces());
   ASSERT_EQ(in.non_manifold_edge.size(), in.mesh.n_edges());
+  // Intake recentres on the bounding box's centre.
+  const std::array<double, 3> c = BoundingBoxCentre(arrays);
   for (auto v : in.mesh.vertices()) {
     const auto& p = arrays.positions[in.input_vertex[v.idx()]];
-    EXPECT_EQ(in.mesh.point(v), TriMesh::Point(p[0], p[1], p[2]));
+    EXPECT_EQ(in.mesh.point(v), TriMesh::Point(p[0] - c[0], p[1] - c[1], p[2] - c[2]));
   }
   for (auto f : in.mesh.faces()) {
     std::array<uint32_t, 3> t = arrays.triangles[in.input_face[f.idx()]];
