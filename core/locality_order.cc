@@ -45,6 +45,20 @@ std::vector<uint32_t> SortByKey(const std::vector<uint32_t>& keys, size_t bucket
   return order;
 }
 
+// Stable LSD radix sort of ids by 30-bit keys: three passes of 10 bits.
+std::vector<uint32_t> RadixSortByKey(const std::vector<uint32_t>& keys) {
+  std::vector<uint32_t> order(keys.size()), next(keys.size());
+  for (size_t i = 0; i < keys.size(); ++i) order[i] = static_cast<uint32_t>(i);
+  for (int shift = 0; shift < 30; shift += 10) {
+    std::vector<uint32_t> start(1025, 0);
+    for (uint32_t k : keys) ++start[((k >> shift) & 1023) + 1];
+    for (size_t b = 0; b < 1024; ++b) start[b + 1] += start[b];
+    for (uint32_t id : order) next[start[(keys[id] >> shift) & 1023]++] = id;
+    order.swap(next);
+  }
+  return order;
+}
+
 }  // namespace
 
 bool NeedsLocalityOrder(const MeshArrays& arrays) {
@@ -63,26 +77,25 @@ bool NeedsLocalityOrder(const MeshArrays& arrays) {
 
 LocalityOrder ComputeLocalityOrder(const MeshArrays& arrays) {
   const size_t nv = arrays.positions.size();
-  // About two vertices per cell: 8^bits ~ nv / 2, at most 10 bits per axis.
-  int bits = 1;
-  while (bits < 10 && (size_t{1} << (3 * (bits + 1))) <= nv / 2) ++bits;
+  // 10 bits per axis of cubic cells: with a scale per axis, a thin (or flat
+  // but noisy) axis would be cut as finely as the long ones and its noise
+  // would scramble the order at every level.
+  constexpr int kBits = 10;
   const Box box = Bounds(arrays);
-  std::array<double, 3> scale;
-  for (int k = 0; k < 3; ++k) {
-    const double extent = box.hi[k] - box.lo[k];
-    scale[k] = extent > 0 ? ((1 << bits) - 0.5) / extent : 0;
-  }
+  const double extent = std::max({box.hi[0] - box.lo[0], box.hi[1] - box.lo[1],
+                                  box.hi[2] - box.lo[2]});
+  const double scale = extent > 0 ? ((1 << kBits) - 0.5) / extent : 0;
   std::vector<uint32_t> cell(nv);
   for (size_t v = 0; v < nv; ++v) {
     const auto& p = arrays.positions[v];
     uint32_t code = 0;
     for (int k = 0; k < 3; ++k) {
-      code |= SpreadBits(static_cast<uint32_t>((p[k] - box.lo[k]) * scale[k])) << k;
+      code |= SpreadBits(static_cast<uint32_t>((p[k] - box.lo[k]) * scale)) << k;
     }
     cell[v] = code;
   }
   LocalityOrder order;
-  order.vertex_of = SortByKey(cell, size_t{1} << (3 * bits));
+  order.vertex_of = RadixSortByKey(cell);
   order.new_vertex.resize(nv);
   for (size_t i = 0; i < nv; ++i) order.new_vertex[order.vertex_of[i]] = static_cast<uint32_t>(i);
   std::vector<uint32_t>& lowest = cell;  // Reused: one key per face now.

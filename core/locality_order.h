@@ -15,8 +15,8 @@ namespace ridgeline {
 // stage after it walks neighbours, and on scattered ids each step is a cache
 // miss, 3-5x the time per triangle of a well-ordered mesh.
 //
-// Vertices are sorted (stably) by the Morton code of their cell in a grid
-// over the bounding box with about two vertices per cell; faces (stably) by
+// Vertices are sorted (stably) by the Morton code of their cell in a
+// 1024^3 grid of cubic cells over the bounding box; faces (stably) by
 // their smallest new vertex id. Stable sorts keep input order among equals,
 // so of duplicate faces the first in input order stays first.
 struct LocalityOrder {

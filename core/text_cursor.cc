@@ -36,11 +36,6 @@ bool TextCursor::NextLine() {
     const char* end = newline != nullptr ? newline : text_end_;
     next_line_ = newline != nullptr ? newline + 1 : text_end_;
     ++line_;
-    if (comment_ != '\0') {
-      const auto* mark = static_cast<const char*>(
-          std::memchr(begin, comment_, static_cast<size_t>(end - begin)));
-      if (mark != nullptr) end = mark;
-    }
     pos_ = begin;
     end_ = end;
     if (!LineDone()) return true;
@@ -58,18 +53,25 @@ void TextCursor::StartAt(size_t offset) {
 
 bool TextCursor::LineDone() {
   while (pos_ < end_ && IsSpace(*pos_)) ++pos_;
+  // A comment ends the line where a token would start (found here rather
+  // than by a second scan of every line: this is the readers' hot loop).
+  if (pos_ < end_ && *pos_ == comment_ && comment_ != '\0') pos_ = end_;
   return pos_ == end_;
+}
+
+bool TextCursor::Ends(const char* p) const {
+  return p == end_ || IsSpace(*p) || (*p == comment_ && comment_ != '\0');
 }
 
 absl::string_view TextCursor::Word() {
   LineDone();
   const char* begin = pos_;
-  while (pos_ < end_ && !IsSpace(*pos_)) ++pos_;
+  while (!Ends(pos_)) ++pos_;
   return absl::string_view(begin, static_cast<size_t>(pos_ - begin));
 }
 
 void TextCursor::SkipToSpace() {
-  while (pos_ < end_ && !IsSpace(*pos_)) ++pos_;
+  while (!Ends(pos_)) ++pos_;
 }
 
 absl::Status TextCursor::Double(absl::string_view what, double& value) {
@@ -77,7 +79,7 @@ absl::Status TextCursor::Double(absl::string_view what, double& value) {
   const char* begin = pos_;
   if (*begin == '+' && begin + 1 < end_) ++begin;  // fast_float takes no '+'.
   const fast_float::from_chars_result r = fast_float::from_chars(begin, end_, value);
-  const bool whole = r.ptr == end_ || IsSpace(*r.ptr);
+  const bool whole = Ends(r.ptr);
   if (r.ec == std::errc::result_out_of_range && whole) {
     return TokenError(absl::StrCat("is not a finite number (", what, ")"));
   }
@@ -102,7 +104,7 @@ absl::Status TextCursor::Integer(absl::string_view what, int64_t& value) {
     v = 10 * v + (*p - '0');
     ++p;
   }
-  if (p == digits || (p < end_ && !IsSpace(*p) && *p != '/')) {
+  if (p == digits || (!Ends(p) && *p != '/')) {
     return TokenError(absl::StrCat("is not an integer of at most 18 digits (", what, ")"));
   }
   value = negative ? -v : v;

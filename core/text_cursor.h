@@ -15,7 +15,8 @@ namespace ridgeline {
 // Numbers are parsed by fast_float (correctly rounded to double, as strtod,
 // without locale or allocation); NaN, Inf and anything that is not a whole
 // token of digits are errors. Lines end at '\n' ("\r\n" too); with a
-// comment character set, a line ends at that character as well.
+// comment character set, a line also ends where a token would start with
+// it, and a token ends before it ("1.5#c" is 1.5).
 // Cost: O(line length) per call, no allocation.
 class TextCursor {
  public:
@@ -48,6 +49,9 @@ class TextCursor {
   absl::Status Integer(absl::string_view what, int64_t& value);
   // Skips to the next space or tab on the line.
   void SkipToSpace();
+
+  // True at the end of the line, a space or a comment character.
+  bool Ends(const char* p) const;
 
   // InvalidArgument "NAME:LINE: problem".
   absl::Status Error(absl::string_view problem) const;

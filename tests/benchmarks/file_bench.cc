@@ -36,6 +36,7 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "absl/strings/match.h"
@@ -109,8 +110,21 @@ void WriteObj(const MeshArrays& mesh, const std::string& path) {
 
 struct ProcessRun {
   double seconds = 0;
+  double cpu = 0;  // User + system seconds of the child, all its threads.
   double peak_mb = 0;
 };
+
+double CpuSeconds(const rusage& u) {
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// CPU seconds of every thread of this process so far.
+double SelfCpuSeconds() {
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return CpuSeconds(usage);
+}
 
 // Runs argv to completion; wall time and peak RSS. Output to /dev/null.
 ProcessRun RunProcess(const std::vector<std::string>& args) {
@@ -133,6 +147,7 @@ ProcessRun RunProcess(const std::vector<std::string>& args) {
   wait4(pid, &status, 0, &usage);
   run.seconds = absl::ToDoubleSeconds(absl::Now() - start);
   run.peak_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  run.cpu = CpuSeconds(usage);
   posix_spawn_file_actions_destroy(&actions);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::fprintf(stderr, "%s failed (status %d)\n", argv[0], status);
@@ -145,22 +160,27 @@ struct Row {
   std::string name;
   size_t faces = 0;
   double read = 0, megabytes = 0, intake = 0, measures = 0, detect = 0;
+  double read_cpu = 0, intake_cpu = 0, measures_cpu = 0;
   ProcessRun process, baseline, cgal;
 };
 
 void TimeArrays(const MeshArrays& arrays, int reps, Row& row) {
   row.faces = arrays.triangles.size();
-  std::vector<double> intake, measures, detect;
+  std::vector<double> intake, measures, detect, intake_cpu, measures_cpu;
   for (int r = 0; r < reps; ++r) {
     absl::StatusOr<IntakeMesh> built;
     absl::Time start = absl::Now();
+    double cpu = SelfCpuSeconds();
     built = BuildIntakeMesh(arrays);
     intake.push_back(absl::ToDoubleSeconds(absl::Now() - start));
+    intake_cpu.push_back(SelfCpuSeconds() - cpu);
     if (!built.ok()) OrDie(std::move(built), "intake");
     start = absl::Now();
+    cpu = SelfCpuSeconds();
     OrDie(ComputeMeasures(built->mesh, built->non_manifold_edge, built->normal_source_face),
           "measures");
     measures.push_back(absl::ToDoubleSeconds(absl::Now() - start));
+    measures_cpu.push_back(SelfCpuSeconds() - cpu);
     const DetectionResult result = OrDie(DetectFeatures(arrays, DetectOptions{}, {}), "detect");
     double seconds = 0;
     for (const StageTiming& t : result.timings) {
@@ -170,17 +190,20 @@ void TimeArrays(const MeshArrays& arrays, int reps, Row& row) {
   }
   row.intake = Median(intake);
   row.measures = Median(measures);
+  row.intake_cpu = Median(intake_cpu);
+  row.measures_cpu = Median(measures_cpu);
   row.detect = Median(detect);
 }
 
 ProcessRun MedianRun(const std::vector<std::string>& args, int reps) {
-  std::vector<double> seconds, peak;
+  std::vector<double> seconds, cpu, peak;
   for (int r = 0; r < reps; ++r) {
     const ProcessRun run = RunProcess(args);
     seconds.push_back(run.seconds);
+    cpu.push_back(run.cpu);
     peak.push_back(run.peak_mb);
   }
-  return {Median(seconds), Median(peak)};
+  return {Median(seconds), Median(cpu), Median(peak)};
 }
 
 struct Flags {
@@ -191,14 +214,18 @@ struct Flags {
 };
 
 void TimeFile(const std::string& path, const Flags& flags, Row& row) {
-  std::vector<double> read;
+  std::vector<double> read, read_cpu;
   MeshArrays arrays;
   for (int r = 0; r < flags.reps; ++r) {
+    arrays = MeshArrays{};
     const absl::Time start = absl::Now();
+    const double cpu = SelfCpuSeconds();
     arrays = OrDie(ReadMeshFile(path), "read");
     read.push_back(absl::ToDoubleSeconds(absl::Now() - start));
+    read_cpu.push_back(SelfCpuSeconds() - cpu);
   }
   row.read = Median(read);
+  row.read_cpu = Median(read_cpu);
   FILE* f = std::fopen(path.c_str(), "rb");
   std::fseek(f, 0, SEEK_END);
   row.megabytes = static_cast<double>(std::ftell(f)) / 1e6;
@@ -255,6 +282,29 @@ int Run(const Flags& flags) {
                 Ms(r.baseline.seconds).c_str(), Ms(r.cgal.seconds).c_str(),
                 Ratio(r.process.seconds, r.cgal.seconds).c_str());
   }
+  std::printf(
+      "\nthe same in CPU seconds (user + system, all threads; what other work "
+      "on the machine inflates least):\n\n"
+      "| mesh | read cpu | MB/cpu-s | intake cpu | x ordered | measures cpu | process cpu "
+      "| baseline cpu | cgal cpu | process/cgal cpu |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (const Row& r : rows) {
+    std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", r.name.c_str(),
+                Ms(r.read_cpu).c_str(),
+                r.read_cpu > 0 ? absl::StrFormat("%.0f", r.megabytes / r.read_cpu).c_str()
+                               : "-",
+                Ms(r.intake_cpu).c_str(),
+                Ratio(r.intake_cpu / static_cast<double>(r.faces),
+                      rows[0].intake_cpu / static_cast<double>(rows[0].faces))
+                    .c_str(),
+                Ms(r.measures_cpu).c_str(), Ms(r.process.cpu).c_str(),
+                Ms(r.baseline.cpu).c_str(), Ms(r.cgal.cpu).c_str(),
+                Ratio(r.process.cpu, r.cgal.cpu).c_str());
+  }
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) != 3) load[0] = 0;
+  std::printf("\nload average at the end: %.1f on %u hardware threads\n", load[0],
+              std::thread::hardware_concurrency());
   return 0;
 }
 

@@ -1,6 +1,8 @@
 // Mesh intake speed: BuildIntakeMesh on a closed, clean tube of n triangles
-// (the common case), and on the same tube with a flipped face every 1000
-// and a duplicate every 10000 (the repair paths).
+// (the common case), on the same tube with a flipped face every 1000
+// and a duplicate every 10000 (the repair paths), and on the clean tube with
+// vertex and face ids shuffled (intake renumbers it for locality;
+// BM_LocalityOrder times that renumbering alone).
 //
 //   build/bench/intake_benchmark
 //   GLIBC_TUNABLES=glibc.malloc.hugetlb=1 build/bench/intake_benchmark
@@ -11,8 +13,12 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <numeric>
+#include <random>
 #include <utility>
+#include <vector>
 
+#include "core/locality_order.h"
 #include "core/mesh_intake.h"
 
 namespace ridgeline {
@@ -46,8 +52,25 @@ MeshArrays Tube(int triangles, bool defects) {
   return m;
 }
 
+// Vertex and face ids randomly permuted (fixed seed).
+MeshArrays Shuffled(MeshArrays m) {
+  std::mt19937_64 random(1);
+  std::vector<uint32_t> new_id(m.positions.size());
+  std::iota(new_id.begin(), new_id.end(), 0u);
+  std::shuffle(new_id.begin(), new_id.end(), random);
+  std::vector<std::array<double, 3>> positions(m.positions.size());
+  for (size_t v = 0; v < positions.size(); ++v) positions[new_id[v]] = m.positions[v];
+  m.positions = std::move(positions);
+  std::shuffle(m.triangles.begin(), m.triangles.end(), random);
+  for (auto& t : m.triangles) {
+    for (uint32_t& v : t) v = new_id[v];
+  }
+  return m;
+}
+
 void BM_BuildIntakeMesh(benchmark::State& state) {
-  const MeshArrays mesh = Tube(static_cast<int>(state.range(0)), state.range(1) != 0);
+  MeshArrays mesh = Tube(static_cast<int>(state.range(0)), state.range(1) == 1);
+  if (state.range(1) == 2) mesh = Shuffled(std::move(mesh));
   for (auto _ : state) {
     auto intake = BuildIntakeMesh(mesh);
     benchmark::DoNotOptimize(intake);
@@ -55,11 +78,22 @@ void BM_BuildIntakeMesh(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(mesh.triangles.size()));
 }
 BENCHMARK(BM_BuildIntakeMesh)
-    ->ArgNames({"triangles", "defects"})
+    ->ArgNames({"triangles", "order"})  // order: 0 clean, 1 defects, 2 shuffled.
     ->Args({100000, 0})
     ->Args({1000000, 0})
     ->Args({1000000, 1})
+    ->Args({1000000, 2})
     ->Unit(benchmark::kMillisecond);
+
+void BM_LocalityOrder(benchmark::State& state) {
+  const MeshArrays mesh = Shuffled(Tube(static_cast<int>(state.range(0)), false));
+  for (auto _ : state) {
+    const LocalityOrder order = ComputeLocalityOrder(mesh);
+    const MeshArrays local = Renumber(mesh, order, {0, 0, 0});
+    benchmark::DoNotOptimize(local);
+  }
+}
+BENCHMARK(BM_LocalityOrder)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace ridgeline
