@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -328,7 +329,20 @@ std::vector<char*> NormalizeFlagNames(int argc, char** argv,
 
 }  // namespace
 
+// Restarts this process once with huge pages for malloc, unless the caller
+// set GLIBC_TUNABLES (glibc reads it only at start-up). A --local detection
+// of a large mesh touches a few hundred bytes per triangle of fresh memory,
+// and on a VM the 4 KiB page faults cost more than the work done in the
+// pages: a 1.5M-triangle OBJ takes about half the CPU time with huge pages.
+// Should the exec fail, the process simply goes on without them.
+void RestartWithHugePages(char** argv) {
+  if (std::getenv("GLIBC_TUNABLES") != nullptr) return;
+  if (setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 0) != 0) return;
+  execv("/proc/self/exe", argv);
+}
+
 int main(int argc, char** argv) {
+  RestartWithHugePages(argv);
   absl::SetProgramUsageMessage(kUsage);
   std::vector<std::string> storage;
   std::vector<char*> normalized = NormalizeFlagNames(argc, argv, &storage);

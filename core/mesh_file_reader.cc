@@ -1,12 +1,13 @@
 #include "core/mesh_file_reader.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
-#include <memory>
 #include <string>
 #include "absl/strings/string_view.h"
 
@@ -20,10 +21,32 @@
 namespace ridgeline {
 namespace {
 
-// A whole file in memory (no zero-fill: it is overwritten by read()).
-struct FileBytes {
-  std::unique_ptr<char[]> data;
-  size_t size = 0;
+// A whole file in memory, in its own mapping with transparent huge pages
+// asked for: on a VM each 4 KiB page fault of a fresh buffer costs more than
+// parsing the page (a 68 MB OBJ: 17k faults, a third of the read time).
+class FileBytes {
+ public:
+  FileBytes() = default;
+  FileBytes(const FileBytes&) = delete;
+  FileBytes& operator=(const FileBytes&) = delete;
+  ~FileBytes() {
+    if (data_ != nullptr) ::munmap(data_, size_);
+  }
+  bool Allocate(size_t size) {
+    size_ = size;
+    if (size == 0) return true;
+    void* p = ::mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) return false;
+    data_ = static_cast<char*>(p);
+    ::madvise(data_, size, MADV_HUGEPAGE);  // A hint: failure changes nothing.
+    return true;
+  }
+  char* data() { return data_; }
+  size_t size() const { return size_; }
+
+ private:
+  char* data_ = nullptr;
+  size_t size_ = 0;
 };
 
 absl::Status ReadWholeFile(const std::string& path, FileBytes& file) {
@@ -43,11 +66,15 @@ absl::Status ReadWholeFile(const std::string& path, FileBytes& file) {
   } else if (!S_ISREG(st.st_mode)) {
     status = absl::InvalidArgumentError(absl::StrCat(path, ": not a regular file"));
   } else {
-    file.size = static_cast<size_t>(st.st_size);
-    file.data.reset(new char[file.size + 1]);
+    const size_t size = static_cast<size_t>(st.st_size);
+    if (!file.Allocate(size)) {
+      ::close(fd);
+      return absl::ResourceExhaustedError(
+          absl::StrCat(path, ": cannot allocate ", size, " bytes to read it"));
+    }
     size_t done = 0;
-    while (done < file.size) {
-      const ssize_t n = ::read(fd, file.data.get() + done, file.size - done);
+    while (done < size) {
+      const ssize_t n = ::read(fd, file.data() + done, size - done);
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) {
         status = absl::InvalidArgumentError(absl::StrCat(
@@ -80,7 +107,22 @@ bool Supported(const std::string& format) {
   return format == "obj" || format == "off" || format == "ply" || format == "stl";
 }
 
+// Advice only: the range's whole pages, where the kernel can use huge ones.
+void AdviseHugePages(const void* begin, size_t bytes) {
+  constexpr uintptr_t kPage = 4096;
+  const uintptr_t first = (reinterpret_cast<uintptr_t>(begin) + kPage - 1) & ~(kPage - 1);
+  const uintptr_t last = (reinterpret_cast<uintptr_t>(begin) + bytes) & ~(kPage - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
 }  // namespace
+
+void ReserveArrays(size_t vertices, size_t triangles, MeshArrays& out) {
+  out.positions.reserve(vertices);
+  out.triangles.reserve(triangles);
+  AdviseHugePages(out.positions.data(), out.positions.capacity() * sizeof(out.positions[0]));
+  AdviseHugePages(out.triangles.data(), out.triangles.capacity() * sizeof(out.triangles[0]));
+}
 
 void AppendFan(const uint32_t* corners, size_t count, MeshArrays& out) {
   for (size_t k = 1; k + 1 < count; ++k) {
@@ -124,7 +166,7 @@ absl::StatusOr<MeshArrays> ReadMeshFile(const std::string& path, MeshFileInfo* i
   if (!Supported(format)) return UnsupportedFormat(path, format);
   FileBytes file;
   RIDGELINE_RETURN_IF_ERROR(ReadWholeFile(path, file));
-  return ReadMeshBytes(absl::string_view(file.data.get(), file.size), format, path, info);
+  return ReadMeshBytes(absl::string_view(file.data(), file.size()), format, path, info);
 }
 
 }  // namespace ridgeline

@@ -24,6 +24,12 @@ absl::Status ReadPly(absl::string_view name, absl::string_view bytes,
 absl::Status ReadStl(absl::string_view name, absl::string_view bytes,
                      MeshArrays& out, MeshFileInfo& info);
 
+// Reserves room for this many vertices and triangles (counts the caller
+// has made plausible for the file size), asking for transparent huge pages
+// for the reserved memory: on a VM every 4 KiB page fault on fresh memory
+// costs more than parsing what fills it.
+void ReserveArrays(size_t vertices, size_t triangles, MeshArrays& out);
+
 // Appends the fan (c0, ci, ci+1) of a polygon's corners.
 void AppendFan(const uint32_t* corners, size_t count, MeshArrays& out);
 

@@ -90,8 +90,7 @@ absl::Status ReadObj(absl::string_view name, absl::string_view bytes,
   RIDGELINE_RETURN_IF_ERROR(RejectBinary(name, bytes, "OBJ"));
   size_t vertex_lines, face_lines;
   CountStatements(bytes, vertex_lines, face_lines);
-  out.positions.reserve(vertex_lines);
-  out.triangles.reserve(face_lines);
+  ReserveArrays(vertex_lines, face_lines, out);
   TextCursor cursor(name, bytes, '#');
   std::vector<uint32_t> corners;
   std::vector<ForwardReference> forward;

@@ -62,7 +62,6 @@ absl::Status ReadHeader(TextCursor& cursor, size_t file_size, OffCounts& counts)
 }
 
 absl::Status ReadVertices(TextCursor& cursor, int64_t count, MeshArrays& out) {
-  out.positions.reserve(static_cast<size_t>(count));
   for (int64_t v = 0; v < count; ++v) {
     if (!cursor.NextLine()) {
       return cursor.Error(absl::StrCat("file ends after ", v, " of the ", count,
@@ -79,7 +78,6 @@ absl::Status ReadVertices(TextCursor& cursor, int64_t count, MeshArrays& out) {
 
 absl::Status ReadFaces(TextCursor& cursor, int64_t count, MeshArrays& out,
                        MeshFileInfo& info) {
-  out.triangles.reserve(static_cast<size_t>(count));
   const int64_t nv = static_cast<int64_t>(out.positions.size());
   std::vector<uint32_t> corners;
   for (int64_t f = 0; f < count; ++f) {
@@ -118,6 +116,7 @@ absl::Status ReadOff(absl::string_view name, absl::string_view bytes,
   TextCursor cursor(name, bytes, '#');
   OffCounts counts;
   RIDGELINE_RETURN_IF_ERROR(ReadHeader(cursor, bytes.size(), counts));
+  ReserveArrays(static_cast<size_t>(counts.vertices), static_cast<size_t>(counts.faces), out);
   RIDGELINE_RETURN_IF_ERROR(ReadVertices(cursor, counts.vertices, out));
   RIDGELINE_RETURN_IF_ERROR(ReadFaces(cursor, counts.faces, out, info));
   if (cursor.NextLine()) {

@@ -234,8 +234,7 @@ absl::Status ReadPly(absl::string_view name, absl::string_view bytes, MeshArrays
     if (e.role == PlyRole::kFace) faces += e.count;
   }
   // CheckCounts made these plausible for the file size.
-  out.positions.reserve(static_cast<size_t>(header.vertices));
-  out.triangles.reserve(static_cast<size_t>(faces));
+  ReserveArrays(static_cast<size_t>(header.vertices), static_cast<size_t>(faces), out);
   PlySink sink(header.vertices, out, info);
   info.binary = header.format != PlyFormat::kAscii;
   RIDGELINE_RETURN_IF_ERROR(info.binary ? ReadBinaryBody(name, bytes, header, out, sink)

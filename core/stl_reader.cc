@@ -29,9 +29,8 @@ class CornerMerger {
  public:
   explicit CornerMerger(MeshArrays& out) : out_(out) {}
   void Reserve(size_t facets) {
-    ids_.reserve(facets / 2 + 16);
-    out_.positions.reserve(facets / 2 + 16);
-    out_.triangles.reserve(facets);
+    ids_.reserve(facets / 2 + 16);  // A closed mesh has ~f/2 vertices.
+    ReserveArrays(facets / 2 + 16, facets, out_);
   }
   uint32_t Id(std::array<double, 3> p) {
     for (double& c : p) c += 0.0;  // -0 becomes +0.
