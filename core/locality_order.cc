@@ -36,12 +36,14 @@ Box Bounds(const MeshArrays& arrays) {
 }
 
 // Stable counting sort of ids 0..keys.size()-1 by keys[i] < buckets.
-std::vector<uint32_t> SortByKey(const std::vector<uint32_t>& keys, size_t buckets) {
+std::vector<uint32_t> SortByKey(const std::vector<uint32_t>& keys,
+                                size_t buckets) {
   std::vector<uint32_t> start(buckets + 1, 0);
   for (uint32_t k : keys) ++start[k + 1];
   for (size_t b = 0; b < buckets; ++b) start[b + 1] += start[b];
   std::vector<uint32_t> order(keys.size());
-  for (size_t i = 0; i < keys.size(); ++i) order[start[keys[i]]++] = static_cast<uint32_t>(i);
+  for (size_t i = 0; i < keys.size(); ++i)
+    order[start[keys[i]]++] = static_cast<uint32_t>(i);
   return order;
 }
 
@@ -82,22 +84,24 @@ LocalityOrder ComputeLocalityOrder(const MeshArrays& arrays) {
   // would scramble the order at every level.
   constexpr int kBits = 10;
   const Box box = Bounds(arrays);
-  const double extent = std::max({box.hi[0] - box.lo[0], box.hi[1] - box.lo[1],
-                                  box.hi[2] - box.lo[2]});
+  const double extent = std::max(
+      {box.hi[0] - box.lo[0], box.hi[1] - box.lo[1], box.hi[2] - box.lo[2]});
   const double scale = extent > 0 ? ((1 << kBits) - 0.5) / extent : 0;
   std::vector<uint32_t> cell(nv);
   for (size_t v = 0; v < nv; ++v) {
     const auto& p = arrays.positions[v];
     uint32_t code = 0;
     for (int k = 0; k < 3; ++k) {
-      code |= SpreadBits(static_cast<uint32_t>((p[k] - box.lo[k]) * scale)) << k;
+      code |= SpreadBits(static_cast<uint32_t>((p[k] - box.lo[k]) * scale))
+              << k;
     }
     cell[v] = code;
   }
   LocalityOrder order;
   order.vertex_of = RadixSortByKey(cell);
   order.new_vertex.resize(nv);
-  for (size_t i = 0; i < nv; ++i) order.new_vertex[order.vertex_of[i]] = static_cast<uint32_t>(i);
+  for (size_t i = 0; i < nv; ++i)
+    order.new_vertex[order.vertex_of[i]] = static_cast<uint32_t>(i);
   std::vector<uint32_t>& lowest = cell;  // Reused: one key per face now.
   lowest.resize(arrays.triangles.size());
   for (size_t f = 0; f < arrays.triangles.size(); ++f) {
@@ -120,7 +124,8 @@ MeshArrays Renumber(const MeshArrays& arrays, const LocalityOrder& order,
   out.triangles.resize(order.face_of.size());
   for (size_t j = 0; j < order.face_of.size(); ++j) {
     const auto& t = arrays.triangles[order.face_of[j]];
-    out.triangles[j] = {order.new_vertex[t[0]], order.new_vertex[t[1]], order.new_vertex[t[2]]};
+    out.triangles[j] = {order.new_vertex[t[0]], order.new_vertex[t[1]],
+                        order.new_vertex[t[2]]};
   }
   return out;
 }

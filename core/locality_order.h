@@ -20,9 +20,9 @@ namespace ridgeline {
 // their smallest new vertex id. Stable sorts keep input order among equals,
 // so of duplicate faces the first in input order stays first.
 struct LocalityOrder {
-  std::vector<uint32_t> vertex_of;  // New vertex id -> input vertex id.
+  std::vector<uint32_t> vertex_of;   // New vertex id -> input vertex id.
   std::vector<uint32_t> new_vertex;  // Input vertex id -> new vertex id.
-  std::vector<uint32_t> face_of;    // New face id -> input face id.
+  std::vector<uint32_t> face_of;     // New face id -> input face id.
 };
 
 // Faces whose corners span more ids than this, or whose smallest id jumps

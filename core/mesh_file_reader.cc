@@ -9,11 +9,11 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
-#include "absl/strings/string_view.h"
 
 #include "absl/status/status.h"
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
 #include "core/mesh_format_readers.h"
 #include "core/status_macros.h"
 #include "core/vertex_weld.h"
@@ -35,7 +35,8 @@ class FileBytes {
   bool Allocate(size_t size) {
     size_ = size;
     if (size == 0) return true;
-    void* p = ::mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    void* p = ::mmap(nullptr, size, PROT_READ | PROT_WRITE,
+                     MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (p == MAP_FAILED) return false;
     data_ = static_cast<char*>(p);
     ::madvise(data_, size, MADV_HUGEPAGE);  // A hint: failure changes nothing.
@@ -53,7 +54,8 @@ absl::Status ReadWholeFile(const std::string& path, FileBytes& file) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) {
     const int error = errno;
-    if (error == ENOENT) return absl::NotFoundError(absl::StrCat(path, ": no such file"));
+    if (error == ENOENT)
+      return absl::NotFoundError(absl::StrCat(path, ": no such file"));
     return absl::InvalidArgumentError(
         absl::StrCat(path, ": cannot open: ", std::strerror(error)));
   }
@@ -62,9 +64,11 @@ absl::Status ReadWholeFile(const std::string& path, FileBytes& file) {
   if (::fstat(fd, &st) != 0) {
     status = absl::InvalidArgumentError(absl::StrCat(path, ": cannot stat"));
   } else if (S_ISDIR(st.st_mode)) {
-    status = absl::InvalidArgumentError(absl::StrCat(path, ": is a directory, not a mesh file"));
+    status = absl::InvalidArgumentError(
+        absl::StrCat(path, ": is a directory, not a mesh file"));
   } else if (!S_ISREG(st.st_mode)) {
-    status = absl::InvalidArgumentError(absl::StrCat(path, ": not a regular file"));
+    status =
+        absl::InvalidArgumentError(absl::StrCat(path, ": not a regular file"));
   } else {
     const size_t size = static_cast<size_t>(st.st_size);
     if (!file.Allocate(size)) {
@@ -77,9 +81,10 @@ absl::Status ReadWholeFile(const std::string& path, FileBytes& file) {
       const ssize_t n = ::read(fd, file.data() + done, size - done);
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) {
-        status = absl::InvalidArgumentError(absl::StrCat(
-            path, ": read failed at byte ", done, n < 0 ? ": " : " (file shrank)",
-            n < 0 ? std::strerror(errno) : ""));
+        status = absl::InvalidArgumentError(
+            absl::StrCat(path, ": read failed at byte ", done,
+                         n < 0 ? ": " : " (file shrank)",
+                         n < 0 ? std::strerror(errno) : ""));
         break;
       }
       done += static_cast<size_t>(n);
@@ -92,27 +97,34 @@ absl::Status ReadWholeFile(const std::string& path, FileBytes& file) {
 std::string Extension(absl::string_view path) {
   const size_t dot = path.rfind('.');
   const size_t slash = path.rfind('/');
-  if (dot == absl::string_view::npos || (slash != absl::string_view::npos && slash > dot)) {
+  if (dot == absl::string_view::npos ||
+      (slash != absl::string_view::npos && slash > dot)) {
     return "";
   }
   return absl::AsciiStrToLower(path.substr(dot + 1));
 }
 
-absl::Status UnsupportedFormat(absl::string_view name, absl::string_view format) {
-  return absl::InvalidArgumentError(absl::StrCat(
-      name, ": unsupported file type '", format, "' (read: .obj, .off, .ply, .stl)"));
+absl::Status UnsupportedFormat(absl::string_view name,
+                               absl::string_view format) {
+  return absl::InvalidArgumentError(
+      absl::StrCat(name, ": unsupported file type '", format,
+                   "' (read: .obj, .off, .ply, .stl)"));
 }
 
 bool Supported(const std::string& format) {
-  return format == "obj" || format == "off" || format == "ply" || format == "stl";
+  return format == "obj" || format == "off" || format == "ply" ||
+         format == "stl";
 }
 
 // Advice only: the range's whole pages, where the kernel can use huge ones.
 void AdviseHugePages(const void* begin, size_t bytes) {
   constexpr uintptr_t kPage = 4096;
-  const uintptr_t first = (reinterpret_cast<uintptr_t>(begin) + kPage - 1) & ~(kPage - 1);
-  const uintptr_t last = (reinterpret_cast<uintptr_t>(begin) + bytes) & ~(kPage - 1);
-  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+  const uintptr_t first =
+      (reinterpret_cast<uintptr_t>(begin) + kPage - 1) & ~(kPage - 1);
+  const uintptr_t last =
+      (reinterpret_cast<uintptr_t>(begin) + bytes) & ~(kPage - 1);
+  if (last > first)
+    ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
 }
 
 }  // namespace
@@ -120,8 +132,10 @@ void AdviseHugePages(const void* begin, size_t bytes) {
 void ReserveArrays(size_t vertices, size_t triangles, MeshArrays& out) {
   out.positions.reserve(vertices);
   out.triangles.reserve(triangles);
-  AdviseHugePages(out.positions.data(), out.positions.capacity() * sizeof(out.positions[0]));
-  AdviseHugePages(out.triangles.data(), out.triangles.capacity() * sizeof(out.triangles[0]));
+  AdviseHugePages(out.positions.data(),
+                  out.positions.capacity() * sizeof(out.positions[0]));
+  AdviseHugePages(out.triangles.data(),
+                  out.triangles.capacity() * sizeof(out.triangles[0]));
 }
 
 void AppendFan(const uint32_t* corners, size_t count, MeshArrays& out) {
@@ -130,15 +144,18 @@ void AppendFan(const uint32_t* corners, size_t count, MeshArrays& out) {
   }
 }
 
-absl::StatusOr<MeshArrays> ReadMeshBytes(absl::string_view bytes, absl::string_view format,
-                                         absl::string_view name, MeshFileInfo* info) {
+absl::StatusOr<MeshArrays> ReadMeshBytes(absl::string_view bytes,
+                                         absl::string_view format,
+                                         absl::string_view name,
+                                         MeshFileInfo* info) {
   const std::string lower = absl::AsciiStrToLower(format);
   if (!Supported(lower)) return UnsupportedFormat(name, format);
   MeshFileInfo local;
   MeshFileInfo& out = info != nullptr ? *info : local;
   out = MeshFileInfo{};
   out.format = lower;
-  if (bytes.empty()) return absl::InvalidArgumentError(absl::StrCat(name, ": empty file"));
+  if (bytes.empty())
+    return absl::InvalidArgumentError(absl::StrCat(name, ": empty file"));
   MeshArrays arrays;
   if (lower == "obj") {
     RIDGELINE_RETURN_IF_ERROR(ReadObj(name, bytes, arrays, out));
@@ -161,12 +178,14 @@ absl::StatusOr<MeshArrays> ReadMeshBytes(absl::string_view bytes, absl::string_v
   return arrays;
 }
 
-absl::StatusOr<MeshArrays> ReadMeshFile(const std::string& path, MeshFileInfo* info) {
+absl::StatusOr<MeshArrays> ReadMeshFile(const std::string& path,
+                                        MeshFileInfo* info) {
   const std::string format = Extension(path);
   if (!Supported(format)) return UnsupportedFormat(path, format);
   FileBytes file;
   RIDGELINE_RETURN_IF_ERROR(ReadWholeFile(path, file));
-  return ReadMeshBytes(absl::string_view(file.data(), file.size()), format, path, info);
+  return ReadMeshBytes(absl::string_view(file.data(), file.size()), format,
+                       path, info);
 }
 
 }  // namespace ridgeline

@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <optional>
 #include <string>
-#include "absl/strings/string_view.h"
 
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 #include "core/mesh_arrays.h"
 
 namespace ridgeline {
@@ -20,16 +20,16 @@ inline constexpr double kStlWeldToleranceRel = 1e-6;
 
 // What reading a file did, for reports and for the vertex numbering.
 struct MeshFileInfo {
-  std::string format;             // "obj", "off", "ply" or "stl".
-  bool binary = false;            // Binary PLY or STL.
-  int64_t reader_vertices = 0;    // Vertices read (STL: distinct corners).
-  int64_t reader_polygons = 0;    // Faces read (STL: facets).
-  int64_t fanned_polygons = 0;    // Of those, with more than 3 corners.
+  std::string format;           // "obj", "off", "ply" or "stl".
+  bool binary = false;          // Binary PLY or STL.
+  int64_t reader_vertices = 0;  // Vertices read (STL: distinct corners).
+  int64_t reader_polygons = 0;  // Faces read (STL: facets).
+  int64_t fanned_polygons = 0;  // Of those, with more than 3 corners.
   // Faces the file declares: the OFF/PLY header's count, the binary STL
   // facet count; for OBJ and ASCII STL the faces read. Always equal to
   // reader_polygons (a mismatch is an error).
   std::optional<int64_t> declared_faces;
-  int64_t welded_vertices = 0;    // Merged by the STL tolerance weld.
+  int64_t welded_vertices = 0;  // Merged by the STL tolerance weld.
 };
 
 // Reads an OBJ, OFF, PLY (ASCII, binary little or big endian) or STL (ASCII

@@ -6,9 +6,9 @@
 // from `bytes`; `name` starts every message. Internal to the core.
 
 #include <cstdint>
-#include "absl/strings/string_view.h"
 
 #include "absl/status/status.h"
+#include "absl/strings/string_view.h"
 #include "core/mesh_arrays.h"
 #include "core/mesh_file_reader.h"
 

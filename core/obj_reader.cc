@@ -3,11 +3,11 @@
 
 #include <cstdint>
 #include <cstring>
-#include "absl/strings/string_view.h"
 #include <vector>
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
 #include "core/mesh_format_readers.h"
 #include "core/status_macros.h"
 #include "core/text_cursor.h"
@@ -69,15 +69,16 @@ absl::Status ReadFace(TextCursor& cursor, std::vector<uint32_t>& corners,
       index += so_far + 1;
     } else if (index > so_far) {
       if (index > uint32_t{0xffffffff}) {
-        return cursor.Error(absl::StrCat("vertex index ", index, " is too large"));
+        return cursor.Error(
+            absl::StrCat("vertex index ", index, " is too large"));
       }
       forward.push_back({index, cursor.line()});
     }
     corners.push_back(static_cast<uint32_t>(index - 1));
   }
   if (corners.size() < 3) {
-    return cursor.Error(absl::StrCat("a face needs at least 3 vertices, this one has ",
-                                     corners.size()));
+    return cursor.Error(absl::StrCat(
+        "a face needs at least 3 vertices, this one has ", corners.size()));
   }
   AppendFan(corners.data(), corners.size(), out);
   return absl::OkStatus();

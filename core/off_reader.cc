@@ -2,12 +2,12 @@
 // line or the next), nv vertex lines, nf face lines "k i0 .. ik-1 [colour]".
 
 #include <cstdint>
-#include "absl/strings/string_view.h"
 #include <vector>
 
 #include "absl/status/status.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
 #include "core/mesh_format_readers.h"
 #include "core/status_macros.h"
 #include "core/text_cursor.h"
@@ -25,7 +25,8 @@ struct OffCounts {
 };
 
 // The keyword and the counts. Leaves the cursor at the end of the counts.
-absl::Status ReadHeader(TextCursor& cursor, size_t file_size, OffCounts& counts) {
+absl::Status ReadHeader(TextCursor& cursor, size_t file_size,
+                        OffCounts& counts) {
   if (!cursor.NextLine()) return cursor.Error("no OFF header");
   const absl::string_view keyword = cursor.Word();
   if (!absl::EndsWith(keyword, "OFF")) {
@@ -34,7 +35,8 @@ absl::Status ReadHeader(TextCursor& cursor, size_t file_size, OffCounts& counts)
   }
   const absl::string_view prefix = keyword.substr(0, keyword.size() - 3);
   if (absl::StrContains(prefix, "4") || absl::StrContains(prefix, "n")) {
-    return cursor.Error(absl::StrCat("'", keyword, "': only 3-dimensional OFF is read"));
+    return cursor.Error(
+        absl::StrCat("'", keyword, "': only 3-dimensional OFF is read"));
   }
   for (char c : prefix) {
     if (c != 'S' && c != 'T' && c != 'C' && c != 'N') {
@@ -52,11 +54,11 @@ absl::Status ReadHeader(TextCursor& cursor, size_t file_size, OffCounts& counts)
     return cursor.Error("negative vertex or face count");
   }
   const int64_t size = static_cast<int64_t>(file_size);
-  if (counts.vertices * kMinVertexBytes + counts.faces * kMinFaceBytes > size + 2) {
-    return cursor.Error(absl::StrCat("the header declares ", counts.vertices,
-                                     " vertices and ", counts.faces,
-                                     " faces, more than a file of ", size,
-                                     " bytes can hold"));
+  if (counts.vertices * kMinVertexBytes + counts.faces * kMinFaceBytes >
+      size + 2) {
+    return cursor.Error(absl::StrCat(
+        "the header declares ", counts.vertices, " vertices and ", counts.faces,
+        " faces, more than a file of ", size, " bytes can hold"));
   }
   return absl::OkStatus();
 }
@@ -88,7 +90,8 @@ absl::Status ReadFaces(TextCursor& cursor, int64_t count, MeshArrays& out,
     int64_t k;
     RIDGELINE_RETURN_IF_ERROR(cursor.Integer("corner count", k));
     if (k < 3) {
-      return cursor.Error(absl::StrCat("a face needs at least 3 vertices, this one has ", k));
+      return cursor.Error(
+          absl::StrCat("a face needs at least 3 vertices, this one has ", k));
     }
     corners.clear();
     for (int64_t i = 0; i < k; ++i) {
@@ -116,7 +119,8 @@ absl::Status ReadOff(absl::string_view name, absl::string_view bytes,
   TextCursor cursor(name, bytes, '#');
   OffCounts counts;
   RIDGELINE_RETURN_IF_ERROR(ReadHeader(cursor, bytes.size(), counts));
-  ReserveArrays(static_cast<size_t>(counts.vertices), static_cast<size_t>(counts.faces), out);
+  ReserveArrays(static_cast<size_t>(counts.vertices),
+                static_cast<size_t>(counts.faces), out);
   RIDGELINE_RETURN_IF_ERROR(ReadVertices(cursor, counts.vertices, out));
   RIDGELINE_RETURN_IF_ERROR(ReadFaces(cursor, counts.faces, out, info));
   if (cursor.NextLine()) {

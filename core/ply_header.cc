@@ -2,11 +2,11 @@
 
 #include <cstdint>
 #include <string>
-#include "absl/strings/string_view.h"
 #include <utility>
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
 #include "core/status_macros.h"
 #include "core/text_cursor.h"
 
@@ -19,11 +19,14 @@ bool ParsePlyType(absl::string_view word, PlyType& type) {
     const char* b;
     PlyType type;
   };
-  static constexpr Name kNames[] = {
-      {"char", "int8", PlyType::kInt8},       {"uchar", "uint8", PlyType::kUint8},
-      {"short", "int16", PlyType::kInt16},    {"ushort", "uint16", PlyType::kUint16},
-      {"int", "int32", PlyType::kInt32},      {"uint", "uint32", PlyType::kUint32},
-      {"float", "float32", PlyType::kFloat32}, {"double", "float64", PlyType::kFloat64}};
+  static constexpr Name kNames[] = {{"char", "int8", PlyType::kInt8},
+                                    {"uchar", "uint8", PlyType::kUint8},
+                                    {"short", "int16", PlyType::kInt16},
+                                    {"ushort", "uint16", PlyType::kUint16},
+                                    {"int", "int32", PlyType::kInt32},
+                                    {"uint", "uint32", PlyType::kUint32},
+                                    {"float", "float32", PlyType::kFloat32},
+                                    {"double", "float64", PlyType::kFloat64}};
   for (const Name& n : kNames) {
     if (word == n.a || word == n.b) {
       type = n.type;
@@ -60,24 +63,28 @@ absl::Status ReadProperty(TextCursor& cursor, PlyElement& element) {
   absl::string_view type = cursor.Word();
   if (type == "list") {
     property.list = true;
-    if (!ParsePlyType(cursor.Word(), property.count_type) || IsFloat(property.count_type)) {
+    if (!ParsePlyType(cursor.Word(), property.count_type) ||
+        IsFloat(property.count_type)) {
       return cursor.Error("a list's count must have an integer type");
     }
     type = cursor.Word();
   }
   if (!ParsePlyType(type, property.type)) {
-    return cursor.Error(absl::StrCat("unknown property type '", type.substr(0, 24), "'"));
+    return cursor.Error(
+        absl::StrCat("unknown property type '", type.substr(0, 24), "'"));
   }
   property.name = std::string(cursor.Word());
   const int index = static_cast<int>(element.properties.size());
   if (element.name == "vertex" && !property.list) {
     for (int k = 0; k < 3; ++k) {
-      if (property.name == std::string(1, static_cast<char>('x' + k))) element.xyz[k] = index;
+      if (property.name == std::string(1, static_cast<char>('x' + k)))
+        element.xyz[k] = index;
     }
   }
   if (element.name == "face" && property.list &&
       (property.name == "vertex_indices" || property.name == "vertex_index")) {
-    if (IsFloat(property.type)) return cursor.Error("vertex indices must be integers");
+    if (IsFloat(property.type))
+      return cursor.Error("vertex indices must be integers");
     element.indices = index;
   }
   element.properties.push_back(std::move(property));
@@ -96,7 +103,8 @@ absl::Status ReadElement(TextCursor& cursor, PlyHeader& header) {
 // Every element must fit in the bytes after the header even at its
 // smallest (ASCII: two characters per value), so no count reserves more
 // than the file can hold.
-absl::Status CheckCounts(absl::string_view name, const PlyHeader& header, size_t body_size) {
+absl::Status CheckCounts(absl::string_view name, const PlyHeader& header,
+                         size_t body_size) {
   double needed = 0;
   for (const PlyElement& e : header.elements) {
     double record = 0;
@@ -105,7 +113,8 @@ absl::Status CheckCounts(absl::string_view name, const PlyHeader& header, size_t
       record += header.format == PlyFormat::kAscii
                     ? 2.0 * values
                     : static_cast<double>(p.list ? PlyTypeSize(p.count_type) +
-                                                       (values - 1) * PlyTypeSize(p.type)
+                                                       (values - 1) *
+                                                           PlyTypeSize(p.type)
                                                  : PlyTypeSize(p.type));
     }
     needed += record * static_cast<double>(e.count);
@@ -154,21 +163,25 @@ absl::Status ReadPlyHeader(absl::string_view name, absl::string_view bytes,
     if (keyword == "end_header") break;
     if (keyword == "format") {
       const absl::string_view f = cursor.Word();
-      header.format = f == "ascii" ? PlyFormat::kAscii
+      header.format = f == "ascii"                  ? PlyFormat::kAscii
                       : f == "binary_little_endian" ? PlyFormat::kLittle
-                      : f == "binary_big_endian" ? PlyFormat::kBig
-                      : PlyFormat::kAscii;
-      if (f != "ascii" && f != "binary_little_endian" && f != "binary_big_endian") {
-        return cursor.Error(absl::StrCat("unknown PLY format '", f.substr(0, 24), "'"));
+                      : f == "binary_big_endian"    ? PlyFormat::kBig
+                                                    : PlyFormat::kAscii;
+      if (f != "ascii" && f != "binary_little_endian" &&
+          f != "binary_big_endian") {
+        return cursor.Error(
+            absl::StrCat("unknown PLY format '", f.substr(0, 24), "'"));
       }
       format = true;
     } else if (keyword == "element") {
       RIDGELINE_RETURN_IF_ERROR(ReadElement(cursor, header));
     } else if (keyword == "property") {
-      if (header.elements.empty()) return cursor.Error("property before any element");
+      if (header.elements.empty())
+        return cursor.Error("property before any element");
       RIDGELINE_RETURN_IF_ERROR(ReadProperty(cursor, header.elements.back()));
     } else if (keyword != "comment" && keyword != "obj_info") {
-      return cursor.Error(absl::StrCat("unknown header line '", keyword.substr(0, 24), "'"));
+      return cursor.Error(
+          absl::StrCat("unknown header line '", keyword.substr(0, 24), "'"));
     }
   }
   if (!format) return cursor.Error("the header has no format line");
@@ -176,6 +189,5 @@ absl::Status ReadPlyHeader(absl::string_view name, absl::string_view bytes,
   header.body_offset = cursor.NextLineOffset();
   return CheckCounts(name, header, bytes.size() - header.body_offset);
 }
-
 
 }  // namespace ridgeline

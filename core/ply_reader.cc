@@ -7,11 +7,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include "absl/strings/string_view.h"
 #include <vector>
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
 #include "core/mesh_format_readers.h"
 #include "core/ply_header.h"
 #include "core/status_macros.h"
@@ -37,12 +37,14 @@ class PlySink {
   // Empty string when the corner list is a face; else the problem.
   std::string CheckFace(const std::vector<int64_t>& corners) const {
     if (corners.size() < 3) {
-      return absl::StrCat("a face needs at least 3 vertices, this one has ", corners.size());
+      return absl::StrCat("a face needs at least 3 vertices, this one has ",
+                          corners.size());
     }
     for (int64_t index : corners) {
       if (index < 0 || index >= vertices_) {
-        return absl::StrCat("vertex index ", index, " is out of range (the file has ",
-                            vertices_, " vertices)");
+        return absl::StrCat("vertex index ", index,
+                            " is out of range (the file has ", vertices_,
+                            " vertices)");
       }
     }
     return "";
@@ -74,9 +76,11 @@ absl::Status ReadAsciiRecord(TextCursor& cursor, const PlyElement& e,
       continue;
     }
     int64_t count;
-    RIDGELINE_RETURN_IF_ERROR(cursor.Integer(absl::StrCat(property.name, " count"), count));
+    RIDGELINE_RETURN_IF_ERROR(
+        cursor.Integer(absl::StrCat(property.name, " count"), count));
     if (count < 0) return cursor.Error("negative list count");
-    const bool indices = static_cast<int>(i) == e.indices && e.role == PlyRole::kFace;
+    const bool indices =
+        static_cast<int>(i) == e.indices && e.role == PlyRole::kFace;
     corners.clear();
     for (int64_t k = 0; k < count; ++k) {
       if (indices) {
@@ -94,13 +98,15 @@ absl::Status ReadAsciiRecord(TextCursor& cursor, const PlyElement& e,
       sink.AddFace(corners);
     }
   }
-  if (!cursor.LineDone()) return cursor.TokenError("is more than the header's properties");
+  if (!cursor.LineDone())
+    return cursor.TokenError("is more than the header's properties");
   if (e.role == PlyRole::kVertex) out.positions.push_back(p);
   return absl::OkStatus();
 }
 
 absl::Status ReadAsciiBody(absl::string_view name, absl::string_view bytes,
-                           const PlyHeader& header, MeshArrays& out, PlySink& sink) {
+                           const PlyHeader& header, MeshArrays& out,
+                           PlySink& sink) {
   RIDGELINE_RETURN_IF_ERROR(RejectBinary(name, bytes, "ASCII PLY"));
   TextCursor cursor(name, bytes, '\0');
   cursor.StartAt(header.body_offset);
@@ -109,20 +115,24 @@ absl::Status ReadAsciiBody(absl::string_view name, absl::string_view bytes,
     const std::vector<int> slots = CoordinateSlots(e);
     for (int64_t r = 0; r < e.count; ++r) {
       if (!cursor.NextLine()) {
-        return cursor.Error(absl::StrCat("file ends after ", r, " of the ", e.count, " '",
-                                         e.name, "' records the header declares"));
+        return cursor.Error(absl::StrCat("file ends after ", r, " of the ",
+                                         e.count, " '", e.name,
+                                         "' records the header declares"));
       }
-      RIDGELINE_RETURN_IF_ERROR(ReadAsciiRecord(cursor, e, slots, out, sink, corners));
+      RIDGELINE_RETURN_IF_ERROR(
+          ReadAsciiRecord(cursor, e, slots, out, sink, corners));
     }
   }
-  if (cursor.NextLine()) return cursor.Error("data after the last element the header declares");
+  if (cursor.NextLine())
+    return cursor.Error("data after the last element the header declares");
   return absl::OkStatus();
 }
 
 // Binary values at a byte offset, bounds-checked.
 class ByteReader {
  public:
-  ByteReader(absl::string_view name, absl::string_view bytes, size_t pos, bool big)
+  ByteReader(absl::string_view name, absl::string_view bytes, size_t pos,
+             bool big)
       : name_(name), bytes_(bytes), pos_(pos), big_(big) {}
   size_t pos() const { return pos_; }
   // False when fewer than TypeSize(type) bytes remain.
@@ -137,20 +147,29 @@ class ByteReader {
     return true;
   }
   absl::Status Error(absl::string_view problem) const {
-    return absl::InvalidArgumentError(absl::StrCat(name_, ": byte ", pos_, ": ", problem));
+    return absl::InvalidArgumentError(
+        absl::StrCat(name_, ": byte ", pos_, ": ", problem));
   }
 
  private:
   static double Decode(PlyType type, const unsigned char* b) {
     switch (type) {
-      case PlyType::kInt8: return static_cast<int8_t>(b[0]);
-      case PlyType::kUint8: return b[0];
-      case PlyType::kInt16: return Get<int16_t>(b);
-      case PlyType::kUint16: return Get<uint16_t>(b);
-      case PlyType::kInt32: return Get<int32_t>(b);
-      case PlyType::kUint32: return Get<uint32_t>(b);
-      case PlyType::kFloat32: return Get<float>(b);
-      case PlyType::kFloat64: return Get<double>(b);
+      case PlyType::kInt8:
+        return static_cast<int8_t>(b[0]);
+      case PlyType::kUint8:
+        return b[0];
+      case PlyType::kInt16:
+        return Get<int16_t>(b);
+      case PlyType::kUint16:
+        return Get<uint16_t>(b);
+      case PlyType::kInt32:
+        return Get<int32_t>(b);
+      case PlyType::kUint32:
+        return Get<uint32_t>(b);
+      case PlyType::kFloat32:
+        return Get<float>(b);
+      case PlyType::kFloat64:
+        return Get<double>(b);
     }
     return 0;
   }
@@ -167,11 +186,12 @@ class ByteReader {
 };
 
 absl::Status ReadBinaryRecord(ByteReader& reader, const PlyElement& e,
-                              const std::vector<int>& slots, int64_t r, MeshArrays& out,
-                              PlySink& sink, std::vector<int64_t>& corners) {
+                              const std::vector<int>& slots, int64_t r,
+                              MeshArrays& out, PlySink& sink,
+                              std::vector<int64_t>& corners) {
   auto truncated = [&] {
-    return reader.Error(absl::StrCat("file ends inside '", e.name, "' record ", r, " of ",
-                                     e.count));
+    return reader.Error(absl::StrCat("file ends inside '", e.name, "' record ",
+                                     r, " of ", e.count));
   };
   std::array<double, 3> p = {0, 0, 0};
   for (size_t i = 0; i < e.properties.size(); ++i) {
@@ -181,7 +201,8 @@ absl::Status ReadBinaryRecord(ByteReader& reader, const PlyElement& e,
       if (!reader.Read(property.type, value)) return truncated();
       if (slots[i] >= 0) {
         if (!std::isfinite(value)) {
-          return reader.Error(absl::StrCat("vertex ", r, " has a non-finite ", property.name));
+          return reader.Error(
+              absl::StrCat("vertex ", r, " has a non-finite ", property.name));
         }
         p[static_cast<size_t>(slots[i])] = value;
       }
@@ -190,7 +211,8 @@ absl::Status ReadBinaryRecord(ByteReader& reader, const PlyElement& e,
     if (!reader.Read(property.count_type, value)) return truncated();
     if (value < 0) return reader.Error("negative list count");
     const int64_t count = static_cast<int64_t>(value);
-    const bool indices = static_cast<int>(i) == e.indices && e.role == PlyRole::kFace;
+    const bool indices =
+        static_cast<int>(i) == e.indices && e.role == PlyRole::kFace;
     corners.clear();
     for (int64_t k = 0; k < count; ++k) {
       if (!reader.Read(property.type, value)) return truncated();
@@ -198,7 +220,8 @@ absl::Status ReadBinaryRecord(ByteReader& reader, const PlyElement& e,
     }
     if (indices) {
       const std::string problem = sink.CheckFace(corners);
-      if (!problem.empty()) return reader.Error(absl::StrCat("face ", r, ": ", problem));
+      if (!problem.empty())
+        return reader.Error(absl::StrCat("face ", r, ": ", problem));
       sink.AddFace(corners);
     }
   }
@@ -207,26 +230,30 @@ absl::Status ReadBinaryRecord(ByteReader& reader, const PlyElement& e,
 }
 
 absl::Status ReadBinaryBody(absl::string_view name, absl::string_view bytes,
-                            const PlyHeader& header, MeshArrays& out, PlySink& sink) {
-  ByteReader reader(name, bytes, header.body_offset, header.format == PlyFormat::kBig);
+                            const PlyHeader& header, MeshArrays& out,
+                            PlySink& sink) {
+  ByteReader reader(name, bytes, header.body_offset,
+                    header.format == PlyFormat::kBig);
   std::vector<int64_t> corners;
   for (const PlyElement& e : header.elements) {
     const std::vector<int> slots = CoordinateSlots(e);
     for (int64_t r = 0; r < e.count; ++r) {
-      RIDGELINE_RETURN_IF_ERROR(ReadBinaryRecord(reader, e, slots, r, out, sink, corners));
+      RIDGELINE_RETURN_IF_ERROR(
+          ReadBinaryRecord(reader, e, slots, r, out, sink, corners));
     }
   }
   if (reader.pos() != bytes.size()) {
-    return reader.Error(absl::StrCat(bytes.size() - reader.pos(),
-                                     " bytes after the last element the header declares"));
+    return reader.Error(
+        absl::StrCat(bytes.size() - reader.pos(),
+                     " bytes after the last element the header declares"));
   }
   return absl::OkStatus();
 }
 
 }  // namespace
 
-absl::Status ReadPly(absl::string_view name, absl::string_view bytes, MeshArrays& out,
-                     MeshFileInfo& info) {
+absl::Status ReadPly(absl::string_view name, absl::string_view bytes,
+                     MeshArrays& out, MeshFileInfo& info) {
   PlyHeader header;
   RIDGELINE_RETURN_IF_ERROR(ReadPlyHeader(name, bytes, header));
   int64_t faces = 0;
@@ -234,11 +261,13 @@ absl::Status ReadPly(absl::string_view name, absl::string_view bytes, MeshArrays
     if (e.role == PlyRole::kFace) faces += e.count;
   }
   // CheckCounts made these plausible for the file size.
-  ReserveArrays(static_cast<size_t>(header.vertices), static_cast<size_t>(faces), out);
+  ReserveArrays(static_cast<size_t>(header.vertices),
+                static_cast<size_t>(faces), out);
   PlySink sink(header.vertices, out, info);
   info.binary = header.format != PlyFormat::kAscii;
-  RIDGELINE_RETURN_IF_ERROR(info.binary ? ReadBinaryBody(name, bytes, header, out, sink)
-                                        : ReadAsciiBody(name, bytes, header, out, sink));
+  RIDGELINE_RETURN_IF_ERROR(
+      info.binary ? ReadBinaryBody(name, bytes, header, out, sink)
+                  : ReadAsciiBody(name, bytes, header, out, sink));
   info.declared_faces = faces;
   return absl::OkStatus();
 }

@@ -7,13 +7,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include "absl/strings/string_view.h"
 
 #include "absl/container/flat_hash_map.h"
 #include "absl/status/status.h"
 #include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
 #include "core/mesh_format_readers.h"
 #include "core/status_macros.h"
 #include "core/text_cursor.h"
@@ -45,8 +45,8 @@ class CornerMerger {
   absl::flat_hash_map<std::array<double, 3>, uint32_t> ids_;
 };
 
-absl::Status ReadBinary(absl::string_view name, absl::string_view bytes, uint32_t facets,
-                        MeshArrays& out) {
+absl::Status ReadBinary(absl::string_view name, absl::string_view bytes,
+                        uint32_t facets, MeshArrays& out) {
   CornerMerger merger(out);
   merger.Reserve(facets);
   for (uint32_t f = 0; f < facets; ++f) {
@@ -55,11 +55,13 @@ absl::Status ReadBinary(absl::string_view name, absl::string_view bytes, uint32_
     std::memcpy(xyz, bytes.data() + base + 12, sizeof xyz);
     std::array<uint32_t, 3> t;
     for (int k = 0; k < 3; ++k) {
-      const std::array<double, 3> p = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]};
-      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
+      const std::array<double, 3> p = {xyz[3 * k], xyz[3 * k + 1],
+                                       xyz[3 * k + 2]};
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) ||
+          !std::isfinite(p[2])) {
         return absl::InvalidArgumentError(
-            absl::StrCat(name, ": byte ", base + 12 + 12 * k, ": facet ", f, " corner ", k,
-                         " has a non-finite coordinate"));
+            absl::StrCat(name, ": byte ", base + 12 + 12 * k, ": facet ", f,
+                         " corner ", k, " has a non-finite coordinate"));
       }
       t[static_cast<size_t>(k)] = merger.Id(p);
     }
@@ -68,7 +70,8 @@ absl::Status ReadBinary(absl::string_view name, absl::string_view bytes, uint32_
   return absl::OkStatus();
 }
 
-absl::Status ReadAscii(absl::string_view name, absl::string_view bytes, MeshArrays& out) {
+absl::Status ReadAscii(absl::string_view name, absl::string_view bytes,
+                       MeshArrays& out) {
   CornerMerger merger(out);
   merger.Reserve(bytes.size() / 256);  // An ASCII facet takes ~250 bytes.
   TextCursor cursor(name, bytes, '\0');
@@ -78,11 +81,13 @@ absl::Status ReadAscii(absl::string_view name, absl::string_view bytes, MeshArra
   while (cursor.NextLine()) {
     const std::string word = absl::AsciiStrToLower(cursor.Word());
     if (word == "facet") {
-      if (corners >= 0) return cursor.Error("'facet' inside a facet (no 'endfacet')");
+      if (corners >= 0)
+        return cursor.Error("'facet' inside a facet (no 'endfacet')");
       corners = 0;
     } else if (word == "vertex") {
       if (corners < 0) return cursor.Error("'vertex' outside a facet");
-      if (corners == 3) return cursor.Error("a facet with more than 3 vertices");
+      if (corners == 3)
+        return cursor.Error("a facet with more than 3 vertices");
       std::array<double, 3> p;
       RIDGELINE_RETURN_IF_ERROR(cursor.Double("x coordinate", p[0]));
       RIDGELINE_RETURN_IF_ERROR(cursor.Double("y coordinate", p[1]));
@@ -90,8 +95,9 @@ absl::Status ReadAscii(absl::string_view name, absl::string_view bytes, MeshArra
       t[static_cast<size_t>(corners++)] = merger.Id(p);
     } else if (word == "endfacet") {
       if (corners != 3) {
-        return cursor.Error(absl::StrCat("a facet needs 3 vertices, this one has ",
-                                         corners < 0 ? 0 : corners));
+        return cursor.Error(
+            absl::StrCat("a facet needs 3 vertices, this one has ",
+                         corners < 0 ? 0 : corners));
       }
       out.triangles.push_back(t);
       corners = -1;
@@ -104,20 +110,22 @@ absl::Status ReadAscii(absl::string_view name, absl::string_view bytes, MeshArra
     }
   }
   if (corners >= 0 || !ended) {
-    return cursor.Error(corners >= 0 ? "file ends inside a facet (truncated)"
-                                     : "file ends without 'endsolid' (truncated)");
+    return cursor.Error(corners >= 0
+                            ? "file ends inside a facet (truncated)"
+                            : "file ends without 'endsolid' (truncated)");
   }
   return absl::OkStatus();
 }
 
 }  // namespace
 
-absl::Status ReadStl(absl::string_view name, absl::string_view bytes, MeshArrays& out,
-                     MeshFileInfo& info) {
+absl::Status ReadStl(absl::string_view name, absl::string_view bytes,
+                     MeshArrays& out, MeshFileInfo& info) {
   if (bytes.size() >= kBinaryHeaderBytes) {
     uint32_t facets;
     std::memcpy(&facets, bytes.data() + 80, 4);
-    if (kBinaryHeaderBytes + kBinaryFacetBytes * uint64_t{facets} == bytes.size()) {
+    if (kBinaryHeaderBytes + kBinaryFacetBytes * uint64_t{facets} ==
+        bytes.size()) {
       info.binary = true;
       RIDGELINE_RETURN_IF_ERROR(ReadBinary(name, bytes, facets, out));
       info.declared_faces = facets;
@@ -125,21 +133,24 @@ absl::Status ReadStl(absl::string_view name, absl::string_view bytes, MeshArrays
       return absl::OkStatus();
     }
   }
-  const absl::string_view start = absl::StripLeadingAsciiWhitespace(bytes.substr(0, 512));
+  const absl::string_view start =
+      absl::StripLeadingAsciiWhitespace(bytes.substr(0, 512));
   // A binary file may start "solid" too; a NUL byte tells it apart.
   const bool ascii = absl::StartsWithIgnoreCase(start, "solid") &&
                      std::memchr(bytes.data(), '\0', bytes.size()) == nullptr;
   if (!ascii) {
     if (bytes.size() < kBinaryHeaderBytes) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          name, ": ", bytes.size(), " bytes: too short for binary STL and not ASCII STL"));
+      return absl::InvalidArgumentError(
+          absl::StrCat(name, ": ", bytes.size(),
+                       " bytes: too short for binary STL and not ASCII STL"));
     }
     uint32_t facets;
     std::memcpy(&facets, bytes.data() + 80, 4);
     return absl::InvalidArgumentError(absl::StrCat(
         name, ": byte 80: binary STL declares ", facets, " facets, which take ",
-        kBinaryHeaderBytes + kBinaryFacetBytes * uint64_t{facets}, " bytes, but the file has ",
-        bytes.size(), " (truncated or corrupt; not ASCII STL either)"));
+        kBinaryHeaderBytes + kBinaryFacetBytes * uint64_t{facets},
+        " bytes, but the file has ", bytes.size(),
+        " (truncated or corrupt; not ASCII STL either)"));
   }
   RIDGELINE_RETURN_IF_ERROR(ReadAscii(name, bytes, out));
   info.reader_polygons = static_cast<int64_t>(out.triangles.size());

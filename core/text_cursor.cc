@@ -3,23 +3,26 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include "absl/strings/string_view.h"
 #include <system_error>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
 #include "fast_float/fast_float.h"
 
 namespace ridgeline {
 namespace {
 
-bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+bool IsSpace(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 // At most this many characters of a bad token are quoted.
 constexpr size_t kQuoteMax = 24;
 
 }  // namespace
 
-TextCursor::TextCursor(absl::string_view name, absl::string_view text, char comment)
+TextCursor::TextCursor(absl::string_view name, absl::string_view text,
+                       char comment)
     : name_(name),
       text_begin_(text.data()),
       text_end_(text.data() + text.size()),
@@ -45,7 +48,9 @@ bool TextCursor::NextLine() {
 }
 
 void TextCursor::StartAt(size_t offset) {
-  const char* target = text_begin_ + std::min(offset, static_cast<size_t>(text_end_ - text_begin_));
+  const char* target =
+      text_begin_ +
+      std::min(offset, static_cast<size_t>(text_end_ - text_begin_));
   line_ = std::count(text_begin_, target, '\n');
   next_line_ = target;
   pos_ = end_ = target;
@@ -78,7 +83,8 @@ absl::Status TextCursor::Double(absl::string_view what, double& value) {
   if (LineDone()) return Error(absl::StrCat("missing ", what));
   const char* begin = pos_;
   if (*begin == '+' && begin + 1 < end_) ++begin;  // fast_float takes no '+'.
-  const fast_float::from_chars_result r = fast_float::from_chars(begin, end_, value);
+  const fast_float::from_chars_result r =
+      fast_float::from_chars(begin, end_, value);
   const bool whole = Ends(r.ptr);
   if (r.ec == std::errc::result_out_of_range && whole) {
     return TokenError(absl::StrCat("is not a finite number (", what, ")"));
@@ -105,7 +111,8 @@ absl::Status TextCursor::Integer(absl::string_view what, int64_t& value) {
     ++p;
   }
   if (p == digits || (!Ends(p) && *p != '/')) {
-    return TokenError(absl::StrCat("is not an integer of at most 18 digits (", what, ")"));
+    return TokenError(
+        absl::StrCat("is not an integer of at most 18 digits (", what, ")"));
   }
   value = negative ? -v : v;
   pos_ = p;
@@ -113,25 +120,30 @@ absl::Status TextCursor::Integer(absl::string_view what, int64_t& value) {
 }
 
 absl::Status TextCursor::Error(absl::string_view problem) const {
-  return absl::InvalidArgumentError(absl::StrCat(name_, ":", line_, ": ", problem));
+  return absl::InvalidArgumentError(
+      absl::StrCat(name_, ":", line_, ": ", problem));
 }
 
 absl::Status TextCursor::TokenError(absl::string_view problem) {
   LineDone();
   const char* end = pos_;
-  while (end < end_ && !IsSpace(*end) && static_cast<size_t>(end - pos_) < kQuoteMax) ++end;
-  return Error(absl::StrCat("'", absl::string_view(pos_, static_cast<size_t>(end - pos_)),
-                            "' ", problem));
+  while (end < end_ && !IsSpace(*end) &&
+         static_cast<size_t>(end - pos_) < kQuoteMax)
+    ++end;
+  return Error(absl::StrCat(
+      "'", absl::string_view(pos_, static_cast<size_t>(end - pos_)), "' ",
+      problem));
 }
 
 absl::Status RejectBinary(absl::string_view name, absl::string_view text,
                           absl::string_view format) {
   const void* nul = std::memchr(text.data(), '\0', text.size());
   if (nul == nullptr) return absl::OkStatus();
-  const size_t offset = static_cast<size_t>(static_cast<const char*>(nul) - text.data());
-  return absl::InvalidArgumentError(
-      absl::StrCat(name, ": byte ", offset, " is a NUL byte: binary data, not a text ",
-                   format, " file"));
+  const size_t offset =
+      static_cast<size_t>(static_cast<const char*>(nul) - text.data());
+  return absl::InvalidArgumentError(absl::StrCat(
+      name, ": byte ", offset, " is a NUL byte: binary data, not a text ",
+      format, " file"));
 }
 
 }  // namespace ridgeline

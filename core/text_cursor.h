@@ -2,9 +2,9 @@
 #define RIDGELINE_CORE_TEXT_CURSOR_H_
 
 #include <cstdint>
-#include "absl/strings/string_view.h"
 
 #include "absl/status/status.h"
+#include "absl/strings/string_view.h"
 
 namespace ridgeline {
 

@@ -101,7 +101,8 @@ void WriteObj(const MeshArrays& mesh, const std::string& path) {
     std::exit(1);
   }
   std::fprintf(f, "# BoxWithCylinder, shuffled\n");
-  for (const auto& p : mesh.positions) std::fprintf(f, "v %.17g %.17g %.17g\n", p[0], p[1], p[2]);
+  for (const auto& p : mesh.positions)
+    std::fprintf(f, "v %.17g %.17g %.17g\n", p[0], p[1], p[2]);
   for (const auto& t : mesh.triangles) {
     std::fprintf(f, "f %u %u %u\n", t[0] + 1, t[1] + 1, t[2] + 1);
   }
@@ -129,7 +130,8 @@ double SelfCpuSeconds() {
 // Runs argv to completion; wall time and peak RSS. Output to /dev/null.
 ProcessRun RunProcess(const std::vector<std::string>& args) {
   std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  for (const std::string& a : args)
+    argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -138,7 +140,8 @@ ProcessRun RunProcess(const std::vector<std::string>& args) {
   const absl::Time start = absl::Now();
   pid_t pid;
   ProcessRun run;
-  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) {
+  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) !=
+      0) {
     std::fprintf(stderr, "cannot run %s\n", argv[0]);
     std::exit(1);
   }
@@ -177,11 +180,13 @@ void TimeArrays(const MeshArrays& arrays, int reps, Row& row) {
     if (!built.ok()) OrDie(std::move(built), "intake");
     start = absl::Now();
     cpu = SelfCpuSeconds();
-    OrDie(ComputeMeasures(built->mesh, built->non_manifold_edge, built->normal_source_face),
+    OrDie(ComputeMeasures(built->mesh, built->non_manifold_edge,
+                          built->normal_source_face),
           "measures");
     measures.push_back(absl::ToDoubleSeconds(absl::Now() - start));
     measures_cpu.push_back(SelfCpuSeconds() - cpu);
-    const DetectionResult result = OrDie(DetectFeatures(arrays, DetectOptions{}, {}), "detect");
+    const DetectionResult result =
+        OrDie(DetectFeatures(arrays, DetectOptions{}, {}), "detect");
     double seconds = 0;
     for (const StageTiming& t : result.timings) {
       if (t.stage != "intake") seconds += t.seconds;
@@ -232,10 +237,12 @@ void TimeFile(const std::string& path, const Flags& flags, Row& row) {
   std::fclose(f);
   TimeArrays(arrays, flags.reps, row);
   const std::string out = path + ".features.json";
-  row.process = MedianRun({RIDGELINE_CLI, "detect", "--local", path, "-o", out}, flags.reps);
+  row.process = MedianRun({RIDGELINE_CLI, "detect", "--local", path, "-o", out},
+                          flags.reps);
   if (!flags.baseline.empty()) {
-    row.baseline = MedianRun({flags.baseline, "detect", "--local", path, "-o", out + ".base"},
-                             flags.reps);
+    row.baseline = MedianRun(
+        {flags.baseline, "detect", "--local", path, "-o", out + ".base"},
+        flags.reps);
   }
   if (!flags.cgal.empty()) row.cgal = MedianRun({flags.cgal, path}, flags.reps);
 }
@@ -263,36 +270,44 @@ int Run(const Flags& flags) {
   std::fprintf(stderr, "timing %s...\n", rows[2].name.c_str());
   TimeFile(path, flags, rows[2]);
 
-  std::printf("\nridgeline-file-bench: median of %d runs; ms unless said\n\n", flags.reps);
+  std::printf("\nridgeline-file-bench: median of %d runs; ms unless said\n\n",
+              flags.reps);
   std::printf(
-      "| mesh | triangles | read | MB/s | intake | x ordered | measures | detect "
+      "| mesh | triangles | read | MB/s | intake | x ordered | measures | "
+      "detect "
       "| process | peak MB | baseline | cgal | process/cgal |\n"
       "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Row& r : rows) {
-    std::printf("| %s | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
-                r.name.c_str(), r.faces, Ms(r.read).c_str(),
-                r.read > 0 ? absl::StrFormat("%.0f", r.megabytes / r.read).c_str() : "-",
-                Ms(r.intake).c_str(),
-                Ratio(r.intake / static_cast<double>(r.faces),
-                      rows[0].intake / static_cast<double>(rows[0].faces))
-                    .c_str(),
-                Ms(r.measures).c_str(), Ms(r.detect).c_str(), Ms(r.process.seconds).c_str(),
-                r.process.peak_mb > 0 ? absl::StrFormat("%.0f", r.process.peak_mb).c_str()
-                                      : "-",
-                Ms(r.baseline.seconds).c_str(), Ms(r.cgal.seconds).c_str(),
-                Ratio(r.process.seconds, r.cgal.seconds).c_str());
+    std::printf(
+        "| %s | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+        r.name.c_str(), r.faces, Ms(r.read).c_str(),
+        r.read > 0 ? absl::StrFormat("%.0f", r.megabytes / r.read).c_str()
+                   : "-",
+        Ms(r.intake).c_str(),
+        Ratio(r.intake / static_cast<double>(r.faces),
+              rows[0].intake / static_cast<double>(rows[0].faces))
+            .c_str(),
+        Ms(r.measures).c_str(), Ms(r.detect).c_str(),
+        Ms(r.process.seconds).c_str(),
+        r.process.peak_mb > 0
+            ? absl::StrFormat("%.0f", r.process.peak_mb).c_str()
+            : "-",
+        Ms(r.baseline.seconds).c_str(), Ms(r.cgal.seconds).c_str(),
+        Ratio(r.process.seconds, r.cgal.seconds).c_str());
   }
   std::printf(
       "\nthe same in CPU seconds (user + system, all threads; what other work "
       "on the machine inflates least):\n\n"
-      "| mesh | read cpu | MB/cpu-s | intake cpu | x ordered | measures cpu | process cpu "
+      "| mesh | read cpu | MB/cpu-s | intake cpu | x ordered | measures cpu | "
+      "process cpu "
       "| baseline cpu | cgal cpu | process/cgal cpu |\n"
       "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Row& r : rows) {
-    std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", r.name.c_str(),
-                Ms(r.read_cpu).c_str(),
-                r.read_cpu > 0 ? absl::StrFormat("%.0f", r.megabytes / r.read_cpu).c_str()
-                               : "-",
+    std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+                r.name.c_str(), Ms(r.read_cpu).c_str(),
+                r.read_cpu > 0
+                    ? absl::StrFormat("%.0f", r.megabytes / r.read_cpu).c_str()
+                    : "-",
                 Ms(r.intake_cpu).c_str(),
                 Ratio(r.intake_cpu / static_cast<double>(r.faces),
                       rows[0].intake_cpu / static_cast<double>(rows[0].faces))
@@ -303,8 +318,8 @@ int Run(const Flags& flags) {
   }
   double load[3] = {0, 0, 0};
   if (getloadavg(load, 3) != 3) load[0] = 0;
-  std::printf("\nload average at the end: %.1f on %u hardware threads\n", load[0],
-              std::thread::hardware_concurrency());
+  std::printf("\nload average at the end: %.1f on %u hardware threads\n",
+              load[0], std::thread::hardware_concurrency());
   return 0;
 }
 
@@ -317,8 +332,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     int value = 0;
-    if (absl::StartsWith(arg, "--reps=") && absl::SimpleAtoi(arg.substr(7), &value) &&
-        value > 0) {
+    if (absl::StartsWith(arg, "--reps=") &&
+        absl::SimpleAtoi(arg.substr(7), &value) && value > 0) {
       flags.reps = value;
     } else if (absl::StartsWith(arg, "--dir=")) {
       flags.dir = arg.substr(6);
@@ -327,9 +342,10 @@ int main(int argc, char** argv) {
     } else if (absl::StartsWith(arg, "--cgal=")) {
       flags.cgal = arg.substr(7);
     } else {
-      std::fprintf(stderr,
-                   "usage: %s [--reps=N] [--dir=DIR] [--baseline=PATH] [--cgal=PATH]\n",
-                   argv[0]);
+      std::fprintf(
+          stderr,
+          "usage: %s [--reps=N] [--dir=DIR] [--baseline=PATH] [--cgal=PATH]\n",
+          argv[0]);
       return 2;
     }
   }

@@ -31,13 +31,15 @@ MeshArrays Tube(int triangles, bool defects) {
   MeshArrays m;
   for (int j = 0; j <= along; ++j) {
     for (int i = 0; i < around; ++i) {
-      m.positions.push_back({double(i), double(j), double((i * 7 + j * 3) % 5) * 0.01});
+      m.positions.push_back(
+          {double(i), double(j), double((i * 7 + j * 3) % 5) * 0.01});
     }
   }
   for (uint32_t j = 0; j < uint32_t(along); ++j) {
     for (uint32_t i = 0; i < uint32_t(around); ++i) {
       const uint32_t a = j * around + i, b = j * around + (i + 1) % around;
-      const uint32_t c = (j + 1) * around + (i + 1) % around, d = (j + 1) * around + i;
+      const uint32_t c = (j + 1) * around + (i + 1) % around,
+                     d = (j + 1) * around + i;
       m.triangles.push_back({a, b, c});
       m.triangles.push_back({a, c, d});
     }
@@ -59,7 +61,8 @@ MeshArrays Shuffled(MeshArrays m) {
   std::iota(new_id.begin(), new_id.end(), 0u);
   std::shuffle(new_id.begin(), new_id.end(), random);
   std::vector<std::array<double, 3>> positions(m.positions.size());
-  for (size_t v = 0; v < positions.size(); ++v) positions[new_id[v]] = m.positions[v];
+  for (size_t v = 0; v < positions.size(); ++v)
+    positions[new_id[v]] = m.positions[v];
   m.positions = std::move(positions);
   std::shuffle(m.triangles.begin(), m.triangles.end(), random);
   for (auto& t : m.triangles) {
@@ -75,10 +78,12 @@ void BM_BuildIntakeMesh(benchmark::State& state) {
     auto intake = BuildIntakeMesh(mesh);
     benchmark::DoNotOptimize(intake);
   }
-  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(mesh.triangles.size()));
+  state.SetItemsProcessed(state.iterations() *
+                          static_cast<int64_t>(mesh.triangles.size()));
 }
 BENCHMARK(BM_BuildIntakeMesh)
-    ->ArgNames({"triangles", "order"})  // order: 0 clean, 1 defects, 2 shuffled.
+    ->ArgNames({"triangles",
+                "order"})  // order: 0 clean, 1 defects, 2 shuffled.
     ->Args({100000, 0})
     ->Args({1000000, 0})
     ->Args({1000000, 1})
@@ -86,7 +91,8 @@ BENCHMARK(BM_BuildIntakeMesh)
     ->Unit(benchmark::kMillisecond);
 
 void BM_LocalityOrder(benchmark::State& state) {
-  const MeshArrays mesh = Shuffled(Tube(static_cast<int>(state.range(0)), false));
+  const MeshArrays mesh =
+      Shuffled(Tube(static_cast<int>(state.range(0)), false));
   for (auto _ : state) {
     const LocalityOrder order = ComputeLocalityOrder(mesh);
     const MeshArrays local = Renumber(mesh, order, {0, 0, 0});

@@ -42,9 +42,11 @@ Features Detect(const MeshArrays& mesh, const std::vector<uint32_t>& id = {}) {
   if (!result.ok()) return f;
   auto map = [&](uint32_t v) { return id.empty() ? v : id[v]; };
   for (const auto& e : result->edges) {
-    f.edges.emplace_back(std::min(map(e.v0), map(e.v1)), std::max(map(e.v0), map(e.v1)));
+    f.edges.emplace_back(std::min(map(e.v0), map(e.v1)),
+                         std::max(map(e.v0), map(e.v1)));
   }
-  for (const auto& c : result->corners) f.corners.emplace_back(map(c.vertex), c.rank, c.kind);
+  for (const auto& c : result->corners)
+    f.corners.emplace_back(map(c.vertex), c.rank, c.kind);
   std::sort(f.edges.begin(), f.edges.end());
   std::sort(f.corners.begin(), f.corners.end());
   f.curves = result->curves.size();
@@ -54,18 +56,23 @@ Features Detect(const MeshArrays& mesh, const std::vector<uint32_t>& id = {}) {
 std::string WriteObj(const MeshArrays& mesh, const std::string& name) {
   const std::string path = ::testing::TempDir() + "/" + name;
   FILE* file = std::fopen(path.c_str(), "w");
-  for (const auto& p : mesh.positions) std::fprintf(file, "v %.17g %.17g %.17g\n", p[0], p[1], p[2]);
-  for (const auto& t : mesh.triangles) std::fprintf(file, "f %u %u %u\n", t[0] + 1, t[1] + 1, t[2] + 1);
+  for (const auto& p : mesh.positions)
+    std::fprintf(file, "v %.17g %.17g %.17g\n", p[0], p[1], p[2]);
+  for (const auto& t : mesh.triangles)
+    std::fprintf(file, "f %u %u %u\n", t[0] + 1, t[1] + 1, t[2] + 1);
   std::fclose(file);
   return path;
 }
 
 TEST(InputOriginTest, TranslatedBy1e5ChangesNothing) {
-  for (const Fixture& f : {Cube(4), ChamferedBox(18, 8), CappedCylinder(24), PlateWithHole(32),
-                           BoxWithCylinder(32), HeightField(40)}) {
+  for (const Fixture& f :
+       {Cube(4), ChamferedBox(18, 8), CappedCylinder(24), PlateWithHole(32),
+        BoxWithCylinder(32), HeightField(40)}) {
     SCOPED_TRACE(f.name);
-    const Fixture near = WithRigidMotion(f, {1, 2, 3}, 0.7, {0, 0, 0}, 1, "_near");
-    const Fixture far = WithRigidMotion(f, {1, 2, 3}, 0.7, {1e5, -1e5, 1e5}, 1, "_far");
+    const Fixture near =
+        WithRigidMotion(f, {1, 2, 3}, 0.7, {0, 0, 0}, 1, "_near");
+    const Fixture far =
+        WithRigidMotion(f, {1, 2, 3}, 0.7, {1e5, -1e5, 1e5}, 1, "_far");
     const Features want = Detect(near.mesh);
     EXPECT_FALSE(want.edges.empty());
     EXPECT_TRUE(Detect(far.mesh) == want);
@@ -78,7 +85,8 @@ TEST(InputOriginTest, TranslatedBy1e5ChangesNothing) {
 }
 
 TEST(InputOriginTest, IntakeRecentresTheMesh) {
-  const Fixture far = WithRigidMotion(Cube(4), {0, 0, 1}, 0, {1e5, 2e5, -3e5}, 1, "_far");
+  const Fixture far =
+      WithRigidMotion(Cube(4), {0, 0, 1}, 0, {1e5, 2e5, -3e5}, 1, "_far");
   auto intake = BuildIntakeMesh(far.mesh);
   ASSERT_TRUE(intake.ok()) << intake.status();
   for (auto v : intake->mesh.vertices()) {
@@ -110,7 +118,8 @@ MeshArrays Shuffled(const MeshArrays& in, std::vector<uint32_t>& old_id) {
 }
 
 TEST(InputOrderTest, ShuffledMeshGivesTheSameFeaturesInCallerIds) {
-  const MeshArrays mesh = BoxWithCylinder(400).mesh;  // Eight windows of vertices.
+  const MeshArrays mesh =
+      BoxWithCylinder(400).mesh;  // Eight windows of vertices.
   std::vector<uint32_t> old_id;
   const MeshArrays shuffled = Shuffled(mesh, old_id);
   ASSERT_FALSE(NeedsLocalityOrder(mesh));
@@ -124,7 +133,7 @@ TEST(InputOrderTest, RenumberedIntakeMapsBackAndReportsFirstsInInputOrder) {
   MeshArrays shuffled = Shuffled(mesh, old_id);
   const uint32_t nf = static_cast<uint32_t>(shuffled.triangles.size());
   shuffled.triangles.push_back(shuffled.triangles[nf / 2]);  // A duplicate.
-  shuffled.triangles.push_back({1, 1, 2});                   // A repeated index.
+  shuffled.triangles.push_back({1, 1, 2});  // A repeated index.
   ASSERT_TRUE(NeedsLocalityOrder(shuffled));
   auto intake = BuildIntakeMesh(shuffled);
   ASSERT_TRUE(intake.ok()) << intake.status();
@@ -134,8 +143,10 @@ TEST(InputOrderTest, RenumberedIntakeMapsBackAndReportsFirstsInInputOrder) {
   // Every mesh face stands for its input face: same corners (up to a flip).
   for (auto fh : intake->mesh.faces()) {
     std::vector<uint32_t> got;
-    for (auto v : intake->mesh.fv_range(fh)) got.push_back(intake->input_vertex[v.idx()]);
-    std::array<uint32_t, 3> want = shuffled.triangles[intake->input_face[fh.idx()]];
+    for (auto v : intake->mesh.fv_range(fh))
+      got.push_back(intake->input_vertex[v.idx()]);
+    std::array<uint32_t, 3> want =
+        shuffled.triangles[intake->input_face[fh.idx()]];
     std::sort(got.begin(), got.end());
     std::sort(want.begin(), want.end());
     ASSERT_TRUE(std::equal(got.begin(), got.end(), want.begin()));

@@ -31,20 +31,23 @@ TEST(MeshFileFormatsTest, CoordinatesAreExactDoubles) {
   const char* x = "100000.123456789012";
   const char* y = "-0.1";
   const char* z = "+6.02214076e23";
-  const std::string path = WriteFile(
-      "far.obj", std::string("v ") + x + " " + y + " " + z + "\nv 1 0 0\r\nv 0 1 0\nf 1 2 3\n");
+  const std::string path =
+      WriteFile("far.obj", std::string("v ") + x + " " + y + " " + z +
+                               "\nv 1 0 0\r\nv 0 1 0\nf 1 2 3\n");
   auto m = ReadMeshFile(path);
   ASSERT_TRUE(m.ok()) << m.status();
-  EXPECT_EQ(m->positions[0], (Point{std::strtod(x, nullptr), std::strtod(y, nullptr),
-                                    std::strtod(z + 1, nullptr)}));
+  EXPECT_EQ(m->positions[0],
+            (Point{std::strtod(x, nullptr), std::strtod(y, nullptr),
+                   std::strtod(z + 1, nullptr)}));
 }
 
 TEST(MeshFileFormatsTest, ObjIndexFormsAndRelativeIndices) {
-  const std::string path = WriteFile("forms.obj",
-                                     "o part\ng a\nv 0 0 0 1\nv 1 0 0\nvt 0 0\nvn 0 0 1\n"
-                                     "usemtl m\ns off\nv 1 1 0 0.5 0.5 0.5\n"
-                                     "f 1/1 2/1/1 3//1  # comment\n"
-                                     "v 0 1 0\nf -4 -2 -1\nl 1 2\n");
+  const std::string path =
+      WriteFile("forms.obj",
+                "o part\ng a\nv 0 0 0 1\nv 1 0 0\nvt 0 0\nvn 0 0 1\n"
+                "usemtl m\ns off\nv 1 1 0 0.5 0.5 0.5\n"
+                "f 1/1 2/1/1 3//1  # comment\n"
+                "v 0 1 0\nf -4 -2 -1\nl 1 2\n");
   MeshFileInfo info;
   auto m = ReadMeshFile(path, &info);
   ASSERT_TRUE(m.ok()) << m.status();
@@ -54,7 +57,8 @@ TEST(MeshFileFormatsTest, ObjIndexFormsAndRelativeIndices) {
 }
 
 TEST(MeshFileFormatsTest, ObjFaceMayNameALaterVertex) {
-  auto m = ReadMeshFile(WriteFile("later.obj", "v 0 0 0\nf 1 2 3\nv 1 0 0\nv 0 1 0\n"));
+  auto m = ReadMeshFile(
+      WriteFile("later.obj", "v 0 0 0\nf 1 2 3\nv 1 0 0\nv 0 1 0\n"));
   ASSERT_TRUE(m.ok()) << m.status();
   EXPECT_EQ(m->triangles, (std::vector<Tri>{{0, 1, 2}}));
 }
@@ -83,15 +87,17 @@ void Put(std::string& bytes, T value, bool big) {
 // Two triangles of a square, double coordinates, an extra per-vertex
 // property and an extra element after the faces.
 std::string BinaryPly(bool big) {
-  std::string bytes = std::string("ply\nformat ") +
-                      (big ? "binary_big_endian" : "binary_little_endian") +
-                      " 1.0\ncomment test\nelement vertex 4\nproperty double x\n"
-                      "property double y\nproperty uchar red\nproperty double z\n"
-                      "element face 1\nproperty list uchar uint vertex_indices\n"
-                      "property list uchar float texcoord\n"
-                      "element edge 1\nproperty int vertex1\nproperty int vertex2\n"
-                      "end_header\n";
-  const double xy[4][3] = {{0, 0, 0.5}, {1, 0, 0.5}, {1, 1, 0.5}, {0, 1, 100000.1}};
+  std::string bytes =
+      std::string("ply\nformat ") +
+      (big ? "binary_big_endian" : "binary_little_endian") +
+      " 1.0\ncomment test\nelement vertex 4\nproperty double x\n"
+      "property double y\nproperty uchar red\nproperty double z\n"
+      "element face 1\nproperty list uchar uint vertex_indices\n"
+      "property list uchar float texcoord\n"
+      "element edge 1\nproperty int vertex1\nproperty int vertex2\n"
+      "end_header\n";
+  const double xy[4][3] = {
+      {0, 0, 0.5}, {1, 0, 0.5}, {1, 1, 0.5}, {0, 1, 100000.1}};
   for (const auto& p : xy) {
     Put(bytes, p[0], big);
     Put(bytes, p[1], big);
@@ -111,7 +117,8 @@ std::string BinaryPly(bool big) {
 TEST(MeshFileFormatsTest, BinaryPlyBothEndiannesses) {
   for (bool big : {false, true}) {
     MeshFileInfo info;
-    auto m = ReadMeshFile(WriteFile(big ? "big.ply" : "little.ply", BinaryPly(big)), &info);
+    auto m = ReadMeshFile(
+        WriteFile(big ? "big.ply" : "little.ply", BinaryPly(big)), &info);
     ASSERT_TRUE(m.ok()) << m.status();
     EXPECT_TRUE(info.binary);
     ASSERT_EQ(m->positions.size(), 4u);
@@ -127,7 +134,8 @@ TEST(MeshFileFormatsTest, InMemoryBytesReadLikeTheFile) {
   ASSERT_TRUE(m.ok()) << m.status();
   EXPECT_EQ(m->triangles, (std::vector<Tri>{{0, 1, 2}}));
   auto bad = ReadMeshBytes("OFF\n3 1 0\n", "off", "memory");
-  EXPECT_THAT(std::string(bad.status().message()), ::testing::HasSubstr("memory:2: the header declares"));
+  EXPECT_THAT(std::string(bad.status().message()),
+              ::testing::HasSubstr("memory:2: the header declares"));
 }
 
 }  // namespace

@@ -44,8 +44,8 @@ TEST(MeshFileReaderTest, ObjKeepsVertexOrderAndFansPolygons) {
 }
 
 TEST(MeshFileReaderTest, ObjFaceWithARepeatedCornerIsKeptForIntake) {
-  const std::string path = WriteFile(
-      "repeat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 1 2\n");
+  const std::string path =
+      WriteFile("repeat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 1 2\n");
   MeshFileInfo info;
   auto m = ReadMeshFile(path, &info);
   ASSERT_TRUE(m.ok()) << m.status();
@@ -128,10 +128,10 @@ TEST(MeshFileReaderTest, BinaryStlIsToleranceWelded) {
   // CAD exporters do; the third has two identical corners (kept: intake
   // counts it).
   const float noisy = std::nextafter(1.0f, 2.0f);
-  const std::string path = WriteFile(
-      "soup.stl", BinaryStl({{0, 0, 0, 1, 0, 0, 1, 1, 0},
-                             {0, 0, 0, noisy, 1, 0, 0, 1, 0},
-                             {0, 0, 0, 0, 0, 0, 0, 1, 0}}));
+  const std::string path =
+      WriteFile("soup.stl", BinaryStl({{0, 0, 0, 1, 0, 0, 1, 1, 0},
+                                       {0, 0, 0, noisy, 1, 0, 0, 1, 0},
+                                       {0, 0, 0, 0, 0, 0, 0, 1, 0}}));
   MeshFileInfo info;
   auto m = ReadMeshFile(path, &info);
   ASSERT_TRUE(m.ok()) << m.status();
@@ -165,18 +165,21 @@ TEST(MeshFileReaderTest, FileWithoutFacesIsInvalid) {
 }
 
 TEST(MeshFileReaderTest, IndexOutOfRangeNamesTheLine) {
-  const std::string path = WriteFile(
-      "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 7\n");
+  const std::string path =
+      WriteFile("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 7\n");
   auto m = ReadMeshFile(path);
   ASSERT_EQ(m.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(m.status().message(), HasSubstr("bad.obj:5: vertex index 7 is out of range"));
+  EXPECT_THAT(m.status().message(),
+              HasSubstr("bad.obj:5: vertex index 7 is out of range"));
 }
 
 TEST(MeshFileReaderTest, ConcurrentReadsGiveTheSameArrays) {
-  const std::string obj = WriteFile("c.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
-                                             "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
-  const std::string off = WriteFile("c.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
-                                             "4 0 1 2 3\n");
+  const std::string obj = WriteFile("c.obj",
+                                    "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                                    "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  const std::string off = WriteFile("c.off",
+                                    "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+                                    "4 0 1 2 3\n");
   auto want_obj = ReadMeshFile(obj);
   auto want_off = ReadMeshFile(off);
   ASSERT_TRUE(want_obj.ok() && want_off.ok());
