@@ -41,9 +41,7 @@ void CountStatements(absl::string_view text, size_t& vertices, size_t& faces) {
 
 absl::Status ReadVertex(TextCursor& cursor, MeshArrays& out) {
   std::array<double, 3> p;
-  RIDGELINE_RETURN_IF_ERROR(cursor.Double("x coordinate", p[0]));
-  RIDGELINE_RETURN_IF_ERROR(cursor.Double("y coordinate", p[1]));
-  RIDGELINE_RETURN_IF_ERROR(cursor.Double("z coordinate", p[2]));
+  RIDGELINE_RETURN_IF_ERROR(cursor.Point(p));
   out.positions.push_back(p);
   return absl::OkStatus();
 }

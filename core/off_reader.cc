@@ -70,9 +70,7 @@ absl::Status ReadVertices(TextCursor& cursor, int64_t count, MeshArrays& out) {
                                        " vertices the header declares"));
     }
     std::array<double, 3> p;
-    RIDGELINE_RETURN_IF_ERROR(cursor.Double("x coordinate", p[0]));
-    RIDGELINE_RETURN_IF_ERROR(cursor.Double("y coordinate", p[1]));
-    RIDGELINE_RETURN_IF_ERROR(cursor.Double("z coordinate", p[2]));
+    RIDGELINE_RETURN_IF_ERROR(cursor.Point(p));
     out.positions.push_back(p);
   }
   return absl::OkStatus();

@@ -89,9 +89,7 @@ absl::Status ReadAscii(absl::string_view name, absl::string_view bytes,
       if (corners == 3)
         return cursor.Error("a facet with more than 3 vertices");
       std::array<double, 3> p;
-      RIDGELINE_RETURN_IF_ERROR(cursor.Double("x coordinate", p[0]));
-      RIDGELINE_RETURN_IF_ERROR(cursor.Double("y coordinate", p[1]));
-      RIDGELINE_RETURN_IF_ERROR(cursor.Double("z coordinate", p[2]));
+      RIDGELINE_RETURN_IF_ERROR(cursor.Point(p));
       t[static_cast<size_t>(corners++)] = merger.Id(p);
     } else if (word == "endfacet") {
       if (corners != 3) {

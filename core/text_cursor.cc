@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/string_view.h"
+#include "core/status_macros.h"
 #include "fast_float/fast_float.h"
 
 namespace ridgeline {
@@ -97,6 +98,12 @@ absl::Status TextCursor::Double(absl::string_view what, double& value) {
   }
   pos_ = r.ptr;
   return absl::OkStatus();
+}
+
+absl::Status TextCursor::Point(std::array<double, 3>& p) {
+  RIDGELINE_RETURN_IF_ERROR(Double("x coordinate", p[0]));
+  RIDGELINE_RETURN_IF_ERROR(Double("y coordinate", p[1]));
+  return Double("z coordinate", p[2]);
 }
 
 absl::Status TextCursor::Integer(absl::string_view what, int64_t& value) {

@@ -1,6 +1,7 @@
 #ifndef RIDGELINE_CORE_TEXT_CURSOR_H_
 #define RIDGELINE_CORE_TEXT_CURSOR_H_
 
+#include <array>
 #include <cstdint>
 
 #include "absl/status/status.h"
@@ -43,6 +44,8 @@ class TextCursor {
   absl::string_view Word();
   // The next token as a finite double; `what` names it in the error.
   absl::Status Double(absl::string_view what, double& value);
+  // The next three tokens as the x, y and z coordinates of a point.
+  absl::Status Point(std::array<double, 3>& p);
   // The next token as a signed decimal integer of at most 18 digits. A token
   // like OBJ's "12/4/7" ends at the first '/', leaving the rest
   // (SkipToSpace skips it).

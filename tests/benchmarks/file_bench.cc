@@ -50,49 +50,13 @@
 #include "core/mesh_file_reader.h"
 #include "core/mesh_intake.h"
 #include "server/malloc_policy.h"
+#include "tests/benchmarks/bench_util.h"
 #include "tests/fixtures/analytic_fixtures.h"
 
 extern char** environ;
 
 namespace ridgeline {
 namespace {
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-template <typename T>
-T OrDie(absl::StatusOr<T> value, const char* what) {
-  if (!value.ok()) {
-    std::fprintf(stderr, "%s: %s\n", what, value.status().ToString().c_str());
-    std::exit(1);
-  }
-  return *std::move(value);
-}
-
-// The same mesh with vertex and face ids randomly permuted (fixed seed).
-MeshArrays Shuffled(const MeshArrays& in, uint64_t seed) {
-  std::mt19937_64 random(seed);
-  std::vector<uint32_t> vertex_order(in.positions.size());
-  std::iota(vertex_order.begin(), vertex_order.end(), 0u);
-  std::shuffle(vertex_order.begin(), vertex_order.end(), random);
-  std::vector<uint32_t> new_id(in.positions.size());
-  MeshArrays out;
-  out.positions.resize(in.positions.size());
-  for (size_t i = 0; i < vertex_order.size(); ++i) {
-    new_id[vertex_order[i]] = static_cast<uint32_t>(i);
-    out.positions[i] = in.positions[vertex_order[i]];
-  }
-  out.triangles = in.triangles;
-  std::shuffle(out.triangles.begin(), out.triangles.end(), random);
-  for (auto& t : out.triangles) {
-    for (uint32_t& v : t) v = new_id[v];
-  }
-  return out;
-}
 
 void WriteObj(const MeshArrays& mesh, const std::string& path) {
   FILE* f = std::fopen(path.c_str(), "w");

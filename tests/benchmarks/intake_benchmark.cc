@@ -20,6 +20,7 @@
 
 #include "core/locality_order.h"
 #include "core/mesh_intake.h"
+#include "tests/benchmarks/bench_util.h"
 
 namespace ridgeline {
 namespace {
@@ -54,26 +55,9 @@ MeshArrays Tube(int triangles, bool defects) {
   return m;
 }
 
-// Vertex and face ids randomly permuted (fixed seed).
-MeshArrays Shuffled(MeshArrays m) {
-  std::mt19937_64 random(1);
-  std::vector<uint32_t> new_id(m.positions.size());
-  std::iota(new_id.begin(), new_id.end(), 0u);
-  std::shuffle(new_id.begin(), new_id.end(), random);
-  std::vector<std::array<double, 3>> positions(m.positions.size());
-  for (size_t v = 0; v < positions.size(); ++v)
-    positions[new_id[v]] = m.positions[v];
-  m.positions = std::move(positions);
-  std::shuffle(m.triangles.begin(), m.triangles.end(), random);
-  for (auto& t : m.triangles) {
-    for (uint32_t& v : t) v = new_id[v];
-  }
-  return m;
-}
-
 void BM_BuildIntakeMesh(benchmark::State& state) {
   MeshArrays mesh = Tube(static_cast<int>(state.range(0)), state.range(1) == 1);
-  if (state.range(1) == 2) mesh = Shuffled(std::move(mesh));
+  if (state.range(1) == 2) mesh = Shuffled(mesh, 1);
   for (auto _ : state) {
     auto intake = BuildIntakeMesh(mesh);
     benchmark::DoNotOptimize(intake);
@@ -92,7 +76,7 @@ BENCHMARK(BM_BuildIntakeMesh)
 
 void BM_LocalityOrder(benchmark::State& state) {
   const MeshArrays mesh =
-      Shuffled(Tube(static_cast<int>(state.range(0)), false));
+      Shuffled(Tube(static_cast<int>(state.range(0)), false), 1);
   for (auto _ : state) {
     const LocalityOrder order = ComputeLocalityOrder(mesh);
     const MeshArrays local = Renumber(mesh, order, {0, 0, 0});

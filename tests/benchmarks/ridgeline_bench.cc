@@ -7,7 +7,9 @@
 // box with a cylinder standing on it (tests/fixtures BoxWithCylinder: planar
 // and cylindrical patches meeting at real creases, a concave loop, 8
 // junctions) tessellated to 0.25M, 1M and 4M triangles, and at 1M again
-// with every vertex moved along its normal by 5% of its edge length.
+// with every vertex moved along its normal by 5% of its edge length, and at
+// 1M with its vertex and face ids shuffled (the file path, with an OBJ
+// written in that order and the whole CLI process, is ridgeline-file-bench).
 //
 // Columns:
 //   decode    DecodeDracoMesh of the buffer a client sends (default codec).
@@ -30,7 +32,8 @@
 //
 // Usage: ridgeline-bench [--reps=N] [--quick]   (--quick: no 4M mesh)
 //        ridgeline-bench [--reps=N] --mesh=I   (the table for mesh I only:
-//        0 crank, 1 cad 0.25M, 2 cad 1M, 3 cad 1M noisy, 4 cad 4M)
+//        0 crank, 1 cad 0.25M, 2 cad 1M, 3 cad 1M noisy, 4 cad 1M
+//        shuffled, 5 cad 4M)
 //        ridgeline-bench [--reps=N] --profile=I   (DetectFeatures on mesh I
 //        alone, for perf or callgrind)
 
@@ -66,6 +69,7 @@
 #include "server/detect_job.h"
 #include "server/malloc_policy.h"
 #include "server/ridgeline_server.h"
+#include "tests/benchmarks/bench_util.h"
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/fixtures/fixture_transforms.h"
 
@@ -104,6 +108,11 @@ std::vector<BenchMesh> Meshes(bool quick) {
                           .mesh;
                     },
                     /*rpc=*/false});
+  // The 1M mesh with vertex and face ids shuffled: intake renumbers it for
+  // locality (core/locality_order.h); every stage should cost the same.
+  meshes.push_back({"cad 1M shuffled",
+                    [] { return Shuffled(BoxWithCylinder(816).mesh, 1); },
+                    /*rpc=*/false});
   if (!quick) {
     meshes.push_back({"cad 4M", [] { return BoxWithCylinder(1632).mesh; }});
   }
@@ -125,21 +134,7 @@ double ProcessCpuSeconds() {
                                     usage.ru_stime.tv_usec);
 }
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
-template <typename T>
-T OrDie(absl::StatusOr<T> value, const char* what) {
-  if (!value.ok()) {
-    std::fprintf(stderr, "%s: %s\n", what, value.status().ToString().c_str());
-    std::exit(1);
-  }
-  return *std::move(value);
-}
 
 std::unique_ptr<FeatureClient> ConnectTo(const std::string& target) {
   ConnectionOptions options;

@@ -1,0 +1,61 @@
+#ifndef RIDGELINE_TESTS_BENCHMARKS_BENCH_UTIL_H_
+#define RIDGELINE_TESTS_BENCHMARKS_BENCH_UTIL_H_
+
+// Small helpers the benchmark tools share.
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/mesh_arrays.h"
+
+namespace ridgeline {
+
+inline double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The value, or the error on stderr and exit(1): a benchmark has no use for
+// a partial run.
+template <typename T>
+T OrDie(absl::StatusOr<T> value, const char* what) {
+  if (!value.ok()) {
+    std::fprintf(stderr, "%s: %s\n", what, value.status().ToString().c_str());
+    std::exit(1);
+  }
+  return *std::move(value);
+}
+
+// The same mesh with vertex and face ids randomly permuted (fixed seed).
+inline MeshArrays Shuffled(const MeshArrays& in, uint64_t seed) {
+  std::mt19937_64 random(seed);
+  std::vector<uint32_t> vertex_order(in.positions.size());
+  std::iota(vertex_order.begin(), vertex_order.end(), 0u);
+  std::shuffle(vertex_order.begin(), vertex_order.end(), random);
+  std::vector<uint32_t> new_id(in.positions.size());
+  MeshArrays out;
+  out.positions.resize(in.positions.size());
+  for (size_t i = 0; i < vertex_order.size(); ++i) {
+    new_id[vertex_order[i]] = static_cast<uint32_t>(i);
+    out.positions[i] = in.positions[vertex_order[i]];
+  }
+  out.triangles = in.triangles;
+  std::shuffle(out.triangles.begin(), out.triangles.end(), random);
+  for (auto& t : out.triangles) {
+    for (uint32_t& v : t) v = new_id[v];
+  }
+  return out;
+}
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_TESTS_BENCHMARKS_BENCH_UTIL_H_
