@@ -125,7 +125,10 @@ std::vector<Case> Cases() {
 TEST(MeshFileMalformedTest, EveryCaseNamesFileLineAndProblem) {
   for (const Case& c : Cases()) {
     const std::string path = WriteFile(c.file, c.bytes);
+    // Nothing but the status speaks: no reader prints to stderr.
+    ::testing::internal::CaptureStderr();
     auto m = ReadMeshFile(path);
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << c.file;
     ASSERT_FALSE(m.ok()) << c.file;
     EXPECT_EQ(m.status().code(), absl::StatusCode::kInvalidArgument) << c.file;
     EXPECT_THAT(std::string(m.status().message()), HasSubstr(path + c.message))
