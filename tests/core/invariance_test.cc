@@ -3,13 +3,21 @@
 //   feature edges, corners (vertex, rank, kind) and curves;
 // - the same input twice gives the same output;
 // - the paper's reliability check: one CAD shape meshed at two resolutions
-//   gives the same numbers of 1-features and of 0-features by rank.
+//   gives the same numbers of 1-features and of 0-features by rank;
+// - the invariance figures (tests/fixtures/invariance_measures.h) on
+//   fixtures and on real CAD exports from tests/data, transformed in memory
+//   in double precision: vertex/face order, rotation with a 1e5 offset and
+//   scale 1e-3 / 1e3 change at most 0.1% of the feature edges; 1-to-4
+//   midpoint subdivision keeps >= 99% of them as both halves and adds
+//   <= 1% (a ratchet today: see SubdivisionAddsLittle).
 
+#include <iostream>
 #include <map>
 #include <string>
 #include <tuple>
 #include <vector>
 
+#include "absl/strings/match.h"
 #include "core/detect.h"
 #include "core/mesh_file_reader.h"
 #include "gmock/gmock.h"
@@ -17,6 +25,7 @@
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/fixtures/feature_score.h"
 #include "tests/fixtures/fixture_transforms.h"
+#include "tests/fixtures/invariance_measures.h"
 
 namespace ridgeline {
 namespace {
@@ -120,6 +129,85 @@ TEST(ReliabilityTest, RealCadModelAtTwoTessellations) {
   EXPECT_EQ(a->curves.size(), b->curves.size());
   EXPECT_EQ(ranks_a, ranks_b)
       << RankHistogram(ranks_a) << " vs " << RankHistogram(ranks_b);
+}
+
+// A perfect 5 cm cube, rotated and moved by (1e5, -2e5, 3e5) in memory:
+// double precision end to end keeps its 12 edges at 90 degrees.
+TEST(InvarianceTest, SmallCubeFarFromTheOriginKeepsRightAngles) {
+  const Fixture cube = WithRigidMotion(Cube(1), {1, 2, 3}, 0.7,
+                                       kInvarianceOffset, 0.025, "_far");
+  auto result = DetectFeatures(cube.mesh, DetectOptions{});
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_EQ(result->curves.size(), 12u);
+  EXPECT_EQ(result->corners.size(), 8u);
+  for (const FeatureEdge& e : result->edges) {
+    EXPECT_NEAR(e.face_angle_deg, 90, 1e-6);
+  }
+}
+
+class InvarianceFiguresTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    auto meshes = InvarianceMeshes(RIDGELINE_TEST_DATA_DIR);
+    ASSERT_TRUE(meshes.ok()) << meshes.status();
+    figures_ = new std::vector<InvarianceFigures>;
+    PrintInvarianceHeader(std::cout);
+    for (const NamedMesh& m : *meshes) {
+      auto f = MeasureInvariance(m.name, m.mesh, DetectOptions{});
+      ASSERT_TRUE(f.ok()) << m.name << ": " << f.status();
+      PrintInvarianceRow(*f, std::cout);
+      figures_->push_back(*f);
+    }
+  }
+  static void TearDownTestSuite() {
+    delete figures_;
+    figures_ = nullptr;
+  }
+  static std::vector<InvarianceFigures>* figures_;
+};
+
+std::vector<InvarianceFigures>* InvarianceFiguresTest::figures_ = nullptr;
+
+TEST_F(InvarianceFiguresTest, RealMeshesAreIncluded) {
+  int real = 0;
+  for (const InvarianceFigures& f : *figures_) {
+    real += absl::EndsWith(f.name, ".stl") || absl::EndsWith(f.name, ".off");
+  }
+  EXPECT_GE(real, 5);
+}
+
+// Target: order, rotation with a 1e5 offset and scale change at most 0.1%
+// of the feature edges. Met on main for meshes given in double.
+TEST_F(InvarianceFiguresTest, OrderMotionAndScaleChangeAtMostATenthOfAPercent) {
+  for (const InvarianceFigures& f : *figures_) {
+    SCOPED_TRACE(f.name);
+    EXPECT_LE(f.order.Fraction(), 1e-3);
+    EXPECT_LE(f.motion.Fraction(), 1e-3);
+    EXPECT_LE(f.scale.Fraction(), 1e-3);
+  }
+}
+
+// Target: 1-to-4 subdivision keeps >= 99% of the feature edges as both
+// halves. Met on main (1.000 on every mesh).
+TEST_F(InvarianceFiguresTest, SubdivisionKeepsBothHalves) {
+  for (const InvarianceFigures& f : *figures_) {
+    SCOPED_TRACE(f.name);
+    EXPECT_GE(f.subdivision.KeptFraction(), 0.99);
+  }
+}
+
+// Target: 1-to-4 subdivision adds <= 1% of the (halved) feature edges.
+// Ratchet: main adds 8018 half-edges to 2 x 4213 (0.95 pooled): facet lines
+// of cylinders and fillets become features, and lost chamfers come back
+// (the ring: 0 edges before, 768 after).
+TEST_F(InvarianceFiguresTest, SubdivisionAddsLittle) {
+  int64_t reference = 0, added = 0;
+  for (const InvarianceFigures& f : *figures_) {
+    reference += f.subdivision.reference_edges;
+    added += f.subdivision.added_edges;
+  }
+  ASSERT_GT(reference, 0);
+  EXPECT_LE(double(added) / (2 * reference), 0.96);  // Ratchet; target 0.01.
 }
 
 }  // namespace
