@@ -3,15 +3,23 @@
 # attribution) or built in code by tests/fixtures.
 
 # ridgeline_add_test(NAME SOURCES a.cc b.cc LIBS lib1 lib2 [PROPERTIES ...])
+# ONE_PROCESS: run the binary as one CTest test instead of one process per
+# test case (for suites whose shared set-up dominates, like the accuracy
+# suite's).
 function(ridgeline_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_PROCESS" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     RIDGELINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
     RIDGELINE_BINARY_DIR="${PROJECT_BINARY_DIR}")
   ridgeline_strict_warnings(${name})
-  if(ARG_PROPERTIES)
+  if(ARG_ONE_PROCESS)
+    add_test(NAME ${name} COMMAND ${name})
+    if(ARG_PROPERTIES)
+      set_tests_properties(${name} PROPERTIES ${ARG_PROPERTIES})
+    endif()
+  elseif(ARG_PROPERTIES)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARG_PROPERTIES})
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

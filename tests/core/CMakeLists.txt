@@ -10,7 +10,7 @@ ridgeline_add_test(mesh_intake_test SOURCES mesh_intake_test.cc LIBS ridgeline_c
 ridgeline_add_test(detect_test SOURCES detect_test.cc LIBS ridgeline_core)
 ridgeline_add_test(mesh_file_reader_test SOURCES mesh_file_reader_test.cc LIBS ridgeline_core)
 ridgeline_add_test(vertex_weld_test SOURCES vertex_weld_test.cc LIBS ridgeline_core)
-ridgeline_add_test(accuracy_test SOURCES accuracy_test.cc LIBS ridgeline_test_fixtures PROPERTIES LABELS accuracy TIMEOUT 300)
+ridgeline_add_test(accuracy_test ONE_PROCESS SOURCES accuracy_test.cc LIBS ridgeline_test_fixtures PROPERTIES LABELS accuracy TIMEOUT 300)
 ridgeline_add_test(invariance_test SOURCES invariance_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(mesh_intake_real_test SOURCES mesh_intake_real_test.cc LIBS ridgeline_core)
 ridgeline_add_test(edge_contrast_test SOURCES edge_contrast_test.cc LIBS ridgeline_core)

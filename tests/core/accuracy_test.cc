@@ -54,7 +54,8 @@ TEST_F(AccuracyTest, EveryCaseRuns) {
 
 TEST_F(AccuracyTest, EveryFamilyIsPresent) {
   for (CaseFamily f : {CaseFamily::kFine, CaseFamily::kCoarse,
-                       CaseFamily::kExport, CaseFamily::kNoisy,
+                       CaseFamily::kExport, CaseFamily::kExportX4,
+                       CaseFamily::kNoisy,
                        CaseFamily::kAbc, CaseFamily::kSmooth}) {
     EXPECT_GE(Family(f).cases, 3) << CaseFamilyName(f);
   }
@@ -108,6 +109,32 @@ TEST_F(AccuracyTest, ExportFamily) {
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
   EXPECT_GE(f.detector.pooled.F1(), 0.766);  // Ratchet; target 0.99.
   EXPECT_GE(f.detector.topology_exact, 6);  // Ratchet; target 0.80 x 18.
+}
+
+// The export family split 1-to-4 at edge midpoints: the same surfaces, so
+// the same targets (F1 >= 0.99, topology >= 0.80). Ratchet: main finds
+// every crease (recall 1.000) but turns the facet lines of cylinders and
+// fillets into features: precision 0.571, F1 0.727, topology 5 of 18.
+TEST_F(AccuracyTest, SubdividedExportFamily) {
+  const FamilyFigures f = Family(CaseFamily::kExportX4);
+  EXPECT_GE(f.detector.pooled.Recall(), 0.99);
+  EXPECT_GE(f.detector.pooled.F1(), 0.726);  // Ratchet; target 0.99.
+  EXPECT_GE(f.detector.topology_exact, 5);   // Ratchet; target 0.80 x 18.
+}
+
+// Real CAD exports (trimesh's models, truth: their creases, see
+// RealExportTruth). Target: pooled edge F1 >= 0.98 as on every CAD family,
+// and idler_riser with every chamfer. Ratchet: main reads F1 0.905, and
+// finds 28% of idler_riser's creases (its 570 chamfer edges are lost).
+TEST_F(AccuracyTest, RealExportFamily) {
+  const FamilyFigures f = Family(CaseFamily::kReal);
+  EXPECT_EQ(f.cases, 5);
+  EXPECT_GE(f.detector.pooled.Precision(), 0.99);
+  EXPECT_GE(f.detector.pooled.F1(), 0.905);  // Ratchet; target 0.98.
+  for (const CaseResult& r : report_->cases) {
+    if (r.name != "idler_riser.stl") continue;
+    EXPECT_GE(r.score.edges.Recall(), 0.28);  // Ratchet; target 1.
+  }
 }
 
 // Target: pooled edge F1 >= 0.98 on every CAD family (ABC: ratchet, main
