@@ -101,25 +101,25 @@ TEST_F(AccuracyTest, NoisyFamily) {
 }
 
 // Target: CAD-export meshes edge F1 >= 0.99 and exact topology >= 0.80,
-// above the best threshold chosen per mesh (0.982 here).
-// Ratchet: main reads F1 0.767 pooled (recall 0.62: every chamfer of the
-// ring, most 45-degree chamfers lost), topology 6 of 18.
+// above the best threshold chosen per mesh (0.989 here).
+// Ratchet: main reads F1 0.733 pooled (recall 0.58: every chamfer of the
+// ring, most 45-degree chamfers lost), topology 8 of 21.
 TEST_F(AccuracyTest, ExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExport);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
-  EXPECT_GE(f.detector.pooled.F1(), 0.766);  // Ratchet; target 0.99.
-  EXPECT_GE(f.detector.topology_exact, 6);  // Ratchet; target 0.80 x 18.
+  EXPECT_GE(f.detector.pooled.F1(), 0.733);  // Ratchet; target 0.99.
+  EXPECT_GE(f.detector.topology_exact, 8);  // Ratchet; target 0.80 x 21.
 }
 
 // The export family split 1-to-4 at edge midpoints: the same surfaces, so
 // the same targets (F1 >= 0.99, topology >= 0.80). Ratchet: main finds
 // every crease (recall 1.000) but turns the facet lines of cylinders and
-// fillets into features: precision 0.571, F1 0.727, topology 5 of 18.
+// fillets into features: precision 0.676, F1 0.806, topology 7 of 21.
 TEST_F(AccuracyTest, SubdividedExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExportX4);
   EXPECT_GE(f.detector.pooled.Recall(), 0.99);
-  EXPECT_GE(f.detector.pooled.F1(), 0.726);  // Ratchet; target 0.99.
-  EXPECT_GE(f.detector.topology_exact, 5);   // Ratchet; target 0.80 x 18.
+  EXPECT_GE(f.detector.pooled.F1(), 0.806);  // Ratchet; target 0.99.
+  EXPECT_GE(f.detector.topology_exact, 7);   // Ratchet; target 0.80 x 21.
 }
 
 // Real CAD exports (trimesh's models, truth: their creases, see
