@@ -144,6 +144,16 @@ TEST_F(AccuracyTest, AbcFamily) {
   EXPECT_GE(f.detector.pooled.F1(), 0.975);  // Ratchet; target 0.98.
 }
 
+// Target: no mesh-wide statistic switches a clean CAD export into the
+// noisy-mesh path (judged locally, a clean export has no noisy region).
+// Ratchet: on main that path runs on 20 of the 21 export fixtures and on 3
+// of the 5 real exports.
+TEST_F(AccuracyTest, NoisyPathOnCleanExports) {
+  const int cases = Family(CaseFamily::kExport).noise_path_cases +
+                    Family(CaseFamily::kReal).noise_path_cases;
+  EXPECT_LE(cases, 23);  // Ratchet; target 0.
+}
+
 TEST_F(AccuracyTest, NoFalseEdgesOnSmoothControls) {
   for (const CaseResult& r : report_->cases) {
     if (r.group != CaseGroup::kSmooth) continue;
