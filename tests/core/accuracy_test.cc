@@ -53,10 +53,10 @@ TEST_F(AccuracyTest, EveryCaseRuns) {
 }
 
 TEST_F(AccuracyTest, EveryFamilyIsPresent) {
-  for (CaseFamily f : {CaseFamily::kFine, CaseFamily::kCoarse,
-                       CaseFamily::kExport, CaseFamily::kExportX4,
-                       CaseFamily::kNoisy,
-                       CaseFamily::kAbc, CaseFamily::kSmooth}) {
+  for (CaseFamily f :
+       {CaseFamily::kFine, CaseFamily::kCoarse, CaseFamily::kExport,
+        CaseFamily::kExportX4, CaseFamily::kNoisy, CaseFamily::kAbc,
+        CaseFamily::kSmooth}) {
     EXPECT_GE(Family(f).cases, 3) << CaseFamilyName(f);
   }
 }
@@ -108,7 +108,7 @@ TEST_F(AccuracyTest, ExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExport);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
   EXPECT_GE(f.detector.pooled.F1(), 0.733);  // Ratchet; target 0.99.
-  EXPECT_GE(f.detector.topology_exact, 8);  // Ratchet; target 0.80 x 21.
+  EXPECT_GE(f.detector.topology_exact, 8);   // Ratchet; target 0.80 x 21.
 }
 
 // The export family split 1-to-4 at edge midpoints: the same surfaces, so

@@ -46,15 +46,17 @@ Features Detect(const MeshArrays& mesh) {
   Features f;
   if (!result.ok()) return f;
   for (const auto& e : result->edges) f.edges.emplace_back(e.v0, e.v1);
-  for (const auto& c : result->corners) f.corners.emplace_back(c.vertex, c.rank, c.kind);
-  for (const auto& c : result->curves) f.curves.emplace_back(c.vertices, c.closed);
+  for (const auto& c : result->corners)
+    f.corners.emplace_back(c.vertex, c.rank, c.kind);
+  for (const auto& c : result->curves)
+    f.curves.emplace_back(c.vertices, c.closed);
   return f;
 }
 
 std::vector<Fixture> InvarianceFixtures() {
-  return {Cube(4), ChamferedBox(18, 8), CappedCylinder(24), Cone(12),
-          PlateWithHole(32), BoxWithCylinder(32), OpenSquare(10),
-          HeightField(40)};
+  return {Cube(4),        ChamferedBox(18, 8), CappedCylinder(24),
+          Cone(12),       PlateWithHole(32),   BoxWithCylinder(32),
+          OpenSquare(10), HeightField(40)};
 }
 
 TEST(InvarianceTest, RigidMotionChangesNothing) {
