@@ -55,8 +55,8 @@ TEST_F(AccuracyTest, EveryCaseRuns) {
 TEST_F(AccuracyTest, EveryFamilyIsPresent) {
   for (CaseFamily f :
        {CaseFamily::kFine, CaseFamily::kCoarse, CaseFamily::kExport,
-        CaseFamily::kExportX4, CaseFamily::kNoisy, CaseFamily::kAbc,
-        CaseFamily::kSmooth}) {
+        CaseFamily::kExportX4, CaseFamily::kNoisy, CaseFamily::kHalfNoisy,
+        CaseFamily::kAbc, CaseFamily::kReal, CaseFamily::kSmooth}) {
     EXPECT_GE(Family(f).cases, 3) << CaseFamilyName(f);
   }
 }
@@ -98,6 +98,17 @@ TEST_F(AccuracyTest, NoisyFamily) {
   const FamilyFigures f = Family(CaseFamily::kNoisy);
   EXPECT_GE(f.detector.pooled.F1(), 0.980);  // Ratchet; target 0.985.
   EXPECT_GE(f.TopologyFraction(f.detector), 0.80);
+}
+
+// Noise on one half of a part only (x < 0): decisions must come from each
+// edge's surroundings, so the clean half reads as clean and the noisy half
+// as noisy. Target: as the noisy family (F1 >= 0.985, topology >= 0.80).
+// Ratchet: main reads F1 0.971, topology 3 of 6 (the global noise test
+// does not fire, and the noisy half's shallow chamfers are lost).
+TEST_F(AccuracyTest, HalfNoisyFamily) {
+  const FamilyFigures f = Family(CaseFamily::kHalfNoisy);
+  EXPECT_GE(f.detector.pooled.F1(), 0.971);  // Ratchet; target 0.985.
+  EXPECT_GE(f.detector.topology_exact, 3);   // Ratchet; target 0.80 x 6.
 }
 
 // Target: CAD-export meshes edge F1 >= 0.99 and exact topology >= 0.80,
@@ -166,8 +177,9 @@ TEST_F(AccuracyTest, NoFalseEdgesOnSmoothControls) {
 // degrees on every family but the exports, where the target is to beat
 // even the best angle per mesh (ExportFamily).
 TEST_F(AccuracyTest, BetterThanAFortyDegreeThreshold) {
-  for (CaseFamily f : {CaseFamily::kFine, CaseFamily::kCoarse,
-                       CaseFamily::kNoisy, CaseFamily::kAbc}) {
+  for (CaseFamily f :
+       {CaseFamily::kFine, CaseFamily::kCoarse, CaseFamily::kNoisy,
+        CaseFamily::kHalfNoisy, CaseFamily::kAbc}) {
     SCOPED_TRACE(CaseFamilyName(f));
     const FamilyFigures figures = Family(f);
     EXPECT_GT(figures.detector.pooled.F1(),
