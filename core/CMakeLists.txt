@@ -10,12 +10,14 @@ add_library(ridgeline_core
   edge_contrast.cc
   edge_strength.cc
   falseness.cc
+  feature_geometry.cc
   feature_matching.cc
   feature_topology.cc
   line_smoothing.cc
   measures.cc
   mesh_file_reader.cc
   mesh_intake.cc
+  patch_segmentation.cc
   topology_to_input.cc
   url_thresholds.cc
   vertex_strength.cc

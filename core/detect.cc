@@ -11,6 +11,7 @@
 #include "core/curve_growing.h"
 #include "core/edge_contrast.h"
 #include "core/falseness.h"
+#include "core/feature_geometry.h"
 #include "core/feature_topology.h"
 #include "core/line_smoothing.h"
 #include "core/measures.h"
@@ -343,6 +344,8 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
 
   RIDGELINE_RETURN_IF_ERROR(clock.Start("output", 0.95));
   MapToInput(intake, measures, feature_edges, topology, result);
+  RIDGELINE_RETURN_IF_ERROR(clock.Start("patches", 0.97));
+  DescribeFeatures(arrays, result);
   clock.Close();
   clock.Progress("done", 1.0);
   return result;

@@ -1,6 +1,7 @@
 #ifndef RIDGELINE_CORE_DETECTION_RESULT_H_
 #define RIDGELINE_CORE_DETECTION_RESULT_H_
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -48,6 +49,44 @@ struct FeatureCurve {
   std::optional<uint32_t> back_corner;
 };
 
+// One patch of the segmentation (core/patch_segmentation.h).
+struct Patch {
+  int64_t faces = 0;               // Input faces with this patch id.
+  double area = 0;                 // Their total area, length units squared.
+  std::vector<uint32_t> curves;    // Indices into curves bounding it, sorted.
+  std::vector<uint32_t> corners;   // Indices into corners on it, sorted.
+};
+
+// The surface split by the feature curves, and who touches whom.
+struct PatchGraph {
+  // Per input face, in input face order: its patch, or -1 for a face that
+  // intake does not represent (a repeated index).
+  std::vector<int32_t> face_patch;
+  std::vector<Patch> patches;
+  // Per curve (parallel to DetectionResult::curves): the distinct patches
+  // on its sides, sorted; one entry when both sides are one patch (a curve
+  // with a free end) or for a boundary curve, three or more where the
+  // curve is non-manifold.
+  std::vector<std::vector<uint32_t>> curve_patches;
+};
+
+// How a curve bends the surface, judged by its length-weighted edges
+// (core/feature_geometry.h).
+enum class CurveSign {
+  kNone,     // No dihedral to judge: boundary or non-manifold edges.
+  kConvex,   // A ridge: the surface turns away from its outward normal.
+  kConcave,  // A valley.
+};
+
+// "none", "convex", "concave": the names the JSON and the wire use.
+const char* CurveSignName(CurveSign sign);
+
+// Where a curve lies, from the input positions.
+struct CurveGeometry {
+  double length = 0;  // Sum of its edges' lengths, length units.
+  CurveSign sign = CurveSign::kNone;
+};
+
 // Why the result is what it is: counts from each stage.
 struct DetectStats {
   int64_t strong_edges = 0;        // theta_u-strong edges (the seeds' pool).
@@ -80,6 +119,12 @@ struct DetectionResult {
   std::vector<Corner> corners;
   std::vector<FeatureCurve> curves;
   IntakeReport intake;
+  // Described from the input positions after detection
+  // (core/feature_geometry.h): parallel to corners, curves and edges.
+  std::vector<std::array<double, 3>> corner_positions;
+  std::vector<CurveGeometry> curve_geometry;
+  std::vector<int32_t> feature_edge_curves;  // Curve index; -1 if none.
+  PatchGraph patches;
   DetectStats stats;
   std::vector<StageTiming> timings;
 };

@@ -1,0 +1,122 @@
+#include "core/feature_geometry.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include "core/patch_segmentation.h"
+
+namespace ridgeline {
+namespace {
+
+using Vec3 = std::array<double, 3>;
+
+Vec3 Sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 Cross(const Vec3& u, const Vec3& v) {
+  return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+          u[0] * v[1] - u[1] * v[0]};
+}
+double Dot(const Vec3& u, const Vec3& v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; }
+
+// Six times the signed volume the faces enclose (meaningful when closed).
+double SignedVolume6(const MeshArrays& mesh) {
+  double sum = 0;
+  for (const auto& t : mesh.triangles) {
+    sum += Dot(mesh.positions[t[0]],
+               Cross(mesh.positions[t[1]], mesh.positions[t[2]]));
+  }
+  return sum;
+}
+
+// +1 convex, -1 concave, 0 undecided, per key of `keys` (sorted): judged
+// from the first two faces found on the edge, 0 unless there are exactly
+// two.
+std::vector<int> EdgeSigns(const MeshArrays& mesh,
+                           const std::vector<uint64_t>& keys) {
+  std::vector<std::array<int64_t, 2>> faces(keys.size(), {-1, -1});
+  std::vector<int> count(keys.size(), 0);
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    const auto& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      const uint64_t key = EdgeKey(t[k], t[(k + 1) % 3]);
+      auto it = std::lower_bound(keys.begin(), keys.end(), key);
+      if (it == keys.end() || *it != key) continue;
+      const size_t i = static_cast<size_t>(it - keys.begin());
+      if (count[i] < 2) faces[i][count[i]] = f;
+      ++count[i];
+    }
+  }
+  std::vector<int> sign(keys.size(), 0);
+  for (size_t i = 0; i < keys.size(); ++i) {
+    if (count[i] != 2) continue;
+    const auto& t1 = mesh.triangles[faces[i][0]];
+    const auto& t2 = mesh.triangles[faces[i][1]];
+    const Vec3& a = mesh.positions[t1[0]];
+    const Vec3 normal = Cross(Sub(mesh.positions[t1[1]], a),
+                              Sub(mesh.positions[t1[2]], a));
+    uint32_t far = t2[0];
+    for (uint32_t v : t2) {
+      if (v != t1[0] && v != t1[1] && v != t1[2]) far = v;
+    }
+    const double s = Dot(normal, Sub(mesh.positions[far], a));
+    sign[i] = s < 0 ? 1 : (s > 0 ? -1 : 0);
+  }
+  return sign;
+}
+
+double Distance(const MeshArrays& mesh, uint64_t key) {
+  const Vec3 d = Sub(mesh.positions[key >> 32], mesh.positions[key & 0xffffffffu]);
+  return std::sqrt(Dot(d, d));
+}
+
+}  // namespace
+
+const char* CurveSignName(CurveSign sign) {
+  switch (sign) {
+    case CurveSign::kNone: return "none";
+    case CurveSign::kConvex: return "convex";
+    case CurveSign::kConcave: return "concave";
+  }
+  return "none";
+}
+
+void DescribeFeatures(const MeshArrays& mesh, DetectionResult& result) {
+  result.corner_positions.clear();
+  for (const Corner& c : result.corners) {
+    result.corner_positions.push_back(mesh.positions[c.vertex]);
+  }
+  std::vector<uint64_t> keys;
+  for (const FeatureEdge& e : result.edges) keys.push_back(EdgeKey(e.v0, e.v1));
+  std::sort(keys.begin(), keys.end());
+  std::vector<int> sign = EdgeSigns(mesh, keys);
+  const bool closed = result.intake.boundary_edges == 0 &&
+                      result.intake.non_manifold_edges == 0;
+  if (closed && SignedVolume6(mesh) < 0) {
+    for (int& s : sign) s = -s;
+  }
+  // Edges sorted by (v0, v1) are sorted by key: index i is edge i.
+  result.feature_edge_curves.assign(result.edges.size(), -1);
+  result.curve_geometry.assign(result.curves.size(), {});
+  for (size_t c = 0; c < result.curves.size(); ++c) {
+    CurveGeometry& g = result.curve_geometry[c];
+    double convex = 0, concave = 0;
+    for (uint64_t key : CurveEdgeKeys(result.curves[c])) {
+      const double length = Distance(mesh, key);
+      g.length += length;
+      auto it = std::lower_bound(keys.begin(), keys.end(), key);
+      if (it == keys.end() || *it != key) continue;
+      const size_t i = static_cast<size_t>(it - keys.begin());
+      result.feature_edge_curves[i] = static_cast<int32_t>(c);
+      if (sign[i] > 0) convex += length;
+      if (sign[i] < 0) concave += length;
+    }
+    if (convex > 0 || concave > 0) {
+      g.sign = convex >= concave ? CurveSign::kConvex : CurveSign::kConcave;
+    }
+  }
+  result.patches =
+      SegmentPatches(mesh, result.edges, result.corners, result.curves);
+}
+
+}  // namespace ridgeline

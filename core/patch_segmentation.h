@@ -1,0 +1,48 @@
+#ifndef RIDGELINE_CORE_PATCH_SEGMENTATION_H_
+#define RIDGELINE_CORE_PATCH_SEGMENTATION_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "core/detection_result.h"
+#include "core/mesh_arrays.h"
+
+namespace ridgeline {
+
+// The surface split into patches bounded by feature curves, with the graph
+// of which patch touches which curve and corner (what CAD extraction
+// pipelines call a sharp-edge segmentation).
+//
+// Two input faces are in one patch when a chain of faces joins them, each
+// step across an edge that (a) is shared by exactly two represented faces
+// and (b) is not a feature edge. So boundary, non-manifold and feature
+// edges cut; a curve with a free end (open end or terminus inside a patch)
+// does not separate anything, because faces join around its end, and it
+// lists the same patch on both sides.
+//
+// Faces follow mesh intake's representation rules (core/mesh_intake.h): a
+// face with a repeated index is not represented and gets no patch (-1); a
+// face with the same vertex set as an earlier face takes that face's patch
+// and never joins anything itself, as intake drops it before detection.
+// Input faces must be in range (DetectFeatures checked them).
+//
+// Patch ids are 0.. in the order of each patch's first input face, so the
+// result is a pure function of the input.
+PatchGraph SegmentPatches(const MeshArrays& mesh,
+                          const std::vector<FeatureEdge>& feature_edges,
+                          const std::vector<Corner>& corners,
+                          const std::vector<FeatureCurve>& curves);
+
+// Every edge of `curve` as a (low id, high id) key, in chain order, its
+// closing edge last for a loop. The one definition of a curve's edges for
+// patches, geometry and exports.
+std::vector<uint64_t> CurveEdgeKeys(const FeatureCurve& curve);
+
+// The undirected key of edge (a, b): (min << 32) | max.
+inline uint64_t EdgeKey(uint32_t a, uint32_t b) {
+  return a < b ? (uint64_t{a} << 32) | b : (uint64_t{b} << 32) | a;
+}
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_PATCH_SEGMENTATION_H_

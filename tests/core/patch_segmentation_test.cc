@@ -1,0 +1,188 @@
+// Patch segmentation against exact truth: analytic CAD solids whose patch
+// counts are known in closed form, open and non-manifold surfaces, and CAD
+// meshes whose true feature curves induce the partition the detector's
+// curves must reproduce face for face.
+#include "core/patch_segmentation.h"
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/detect.h"
+#include "core/feature_geometry.h"
+#include "core/mesh_file_reader.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/fixtures/abc_ground_truth.h"
+#include "tests/fixtures/analytic_fixtures.h"
+
+namespace ridgeline {
+namespace {
+
+using ::testing::ElementsAre;
+
+std::vector<FeatureEdge> TruthEdges(const std::set<VertexPair>& truth) {
+  std::vector<FeatureEdge> edges;
+  for (const auto& [a, b] : truth) edges.push_back({a, b, 90});
+  return edges;
+}
+
+PatchGraph TruthPatches(const Fixture& f) {
+  return SegmentPatches(f.mesh, TruthEdges(f.truth.edges), {}, {});
+}
+
+int64_t TotalFaces(const PatchGraph& g) {
+  int64_t total = 0;
+  for (const Patch& p : g.patches) total += p.faces;
+  return total;
+}
+
+TEST(PatchSegmentationTest, CubeHasSixPatchesOfEqualArea) {
+  const Fixture cube = Cube(4);
+  const PatchGraph g = TruthPatches(cube);
+  ASSERT_EQ(g.patches.size(), 6u);
+  EXPECT_EQ(TotalFaces(g), static_cast<int64_t>(cube.mesh.triangles.size()));
+  for (const Patch& p : g.patches) {
+    EXPECT_EQ(p.faces, 32);
+    EXPECT_NEAR(p.area, 4.0, 1e-12);  // [-1,1]^2.
+  }
+  EXPECT_EQ(g.face_patch.front(), 0);
+}
+
+TEST(PatchSegmentationTest, CylinderHasThreePatches) {
+  const PatchGraph g = TruthPatches(CappedCylinder(24));
+  EXPECT_EQ(g.patches.size(), 3u);
+}
+
+TEST(PatchSegmentationTest, BoxWithThroughHoleHasSevenPatches) {
+  const PatchGraph g = TruthPatches(PlateWithHole(32));
+  EXPECT_EQ(g.patches.size(), 7u);
+}
+
+TEST(PatchSegmentationTest, OpenSurfaceIsOnePatchBoundedByItsRim) {
+  const Fixture square = OpenSquare(4);
+  absl::StatusOr<DetectionResult> r = DetectFeatures(square.mesh, {});
+  ASSERT_TRUE(r.ok()) << r.status();
+  ASSERT_EQ(r->patches.patches.size(), 1u);
+  EXPECT_NEAR(r->patches.patches[0].area, 1.0, 1e-12);
+  EXPECT_EQ(r->patches.patches[0].curves.size(), r->curves.size());
+  EXPECT_EQ(r->patches.patches[0].corners.size(), r->corners.size());
+  for (const auto& sides : r->patches.curve_patches) {
+    EXPECT_THAT(sides, ElementsAre(0u));
+  }
+}
+
+TEST(PatchSegmentationTest, CurveWithFreeEndDoesNotCut) {
+  // The crease fades out inside the surface: both its sides are one patch.
+  const Fixture field = HeightField(16);
+  absl::StatusOr<DetectionResult> r = DetectFeatures(field.mesh, {});
+  ASSERT_TRUE(r.ok()) << r.status();
+  ASSERT_GE(r->curves.size(), 2u);
+  EXPECT_EQ(r->patches.patches.size(), 1u);
+}
+
+TEST(PatchSegmentationTest, NonManifoldEdgeSeparatesItsSheets) {
+  // Three triangles on the edge (0, 1) and nothing else: three patches,
+  // each of one face, the edge's curve touching all three.
+  MeshArrays book;
+  book.positions = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
+  book.triangles = {{0, 1, 2}, {0, 1, 3}, {1, 0, 4}};
+  const std::vector<FeatureEdge> none;
+  PatchGraph g = SegmentPatches(book, none, {}, {});
+  EXPECT_THAT(g.face_patch, ElementsAre(0, 1, 2));
+  FeatureCurve spine;
+  spine.vertices = {0, 1};
+  g = SegmentPatches(book, none, {}, {spine});
+  EXPECT_THAT(g.curve_patches[0], ElementsAre(0u, 1u, 2u));
+}
+
+TEST(PatchSegmentationTest, RepeatedAndDuplicateFacesFollowIntake) {
+  MeshArrays m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}, {1, 1, 2}, {2, 1, 0}};
+  const PatchGraph g = SegmentPatches(m, {}, {}, {});
+  // Face 3 repeats face 0's vertices: it takes face 0's patch and does not
+  // make edge (0, 2) non-manifold; face 2 is not represented.
+  EXPECT_THAT(g.face_patch, ElementsAre(0, 0, -1, 0));
+  ASSERT_EQ(g.patches.size(), 1u);
+  EXPECT_EQ(g.patches[0].faces, 3);
+  EXPECT_NEAR(g.patches[0].area, 1.0, 1e-12);
+}
+
+// The detector's patches are the truth's, face for face, wherever its
+// curves are exact.
+void ExpectTruePartition(const MeshArrays& mesh, const std::set<VertexPair>& truth,
+                         const std::string& name, size_t expected_patches) {
+  absl::StatusOr<DetectionResult> r = DetectFeatures(mesh, {});
+  ASSERT_TRUE(r.ok()) << name << ": " << r.status();
+  const PatchGraph want = SegmentPatches(mesh, TruthEdges(truth), {}, {});
+  EXPECT_EQ(want.patches.size(), expected_patches) << name;
+  EXPECT_EQ(r->patches.patches.size(), want.patches.size()) << name;
+  EXPECT_TRUE(r->patches.face_patch == want.face_patch) << name;
+}
+
+TEST(PatchSegmentationTest, DetectedPatchesAreTheTruePartitionOnAnalyticCad) {
+  ExpectTruePartition(Cube(6).mesh, Cube(6).truth.edges, "cube", 6);
+  const Fixture cylinder = CappedCylinder(32);
+  ExpectTruePartition(cylinder.mesh, cylinder.truth.edges, "cylinder", 3);
+  const Fixture plate = PlateWithHole(32);
+  ExpectTruePartition(plate.mesh, plate.truth.edges, "plate_with_hole", 7);
+  const Fixture tower = BoxWithCylinder(32);
+  ExpectTruePartition(tower.mesh, tower.truth.edges, "box_with_cylinder", 8);
+}
+
+TEST(PatchSegmentationTest, DetectedPatchesAreTheTruePartitionOnAbcModel) {
+  const std::string data = RIDGELINE_TEST_DATA_DIR;
+  absl::StatusOr<MeshArrays> mesh = ReadMeshFile(data + "/abc_00000006.obj");
+  ASSERT_TRUE(mesh.ok()) << mesh.status();
+  absl::StatusOr<AbcGroundTruth> gt = ReadAbcGroundTruth(
+      data + "/abc_00000006.yml", data + "/abc_00000006.fea",
+      AbcEdgeSource::kCurveVertices, *mesh);
+  ASSERT_TRUE(gt.ok()) << gt.status();
+  const PatchGraph want = SegmentPatches(*mesh, TruthEdges(gt->truth.edges), {}, {});
+  absl::StatusOr<DetectionResult> r = DetectFeatures(*mesh, {});
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_GT(want.patches.size(), 1u);
+  EXPECT_EQ(r->patches.patches.size(), want.patches.size());
+  EXPECT_TRUE(r->patches.face_patch == want.face_patch);
+}
+
+TEST(FeatureGeometryTest, CubeCurvesAreConvexWithTheirLengths) {
+  const Fixture cube = Cube(4);
+  absl::StatusOr<DetectionResult> r = DetectFeatures(cube.mesh, {});
+  ASSERT_TRUE(r.ok()) << r.status();
+  ASSERT_EQ(r->curve_geometry.size(), 12u);
+  for (const CurveGeometry& g : r->curve_geometry) {
+    EXPECT_EQ(g.sign, CurveSign::kConvex);
+    EXPECT_NEAR(g.length, 2.0, 1e-12);
+  }
+  for (size_t i = 0; i < r->corners.size(); ++i) {
+    for (double x : r->corner_positions[i]) EXPECT_NEAR(std::fabs(x), 1.0, 1e-12);
+  }
+  for (int32_t c : r->feature_edge_curves) EXPECT_GE(c, 0);
+  // Every cube patch is bounded by 4 curves and has 4 corners.
+  for (const Patch& p : r->patches.patches) {
+    EXPECT_EQ(p.curves.size(), 4u);
+    EXPECT_EQ(p.corners.size(), 4u);
+  }
+}
+
+TEST(FeatureGeometryTest, InwardOrientationKeepsTheSign) {
+  Fixture cube = Cube(2);
+  for (auto& t : cube.mesh.triangles) std::swap(t[1], t[2]);
+  absl::StatusOr<DetectionResult> r = DetectFeatures(cube.mesh, {});
+  ASSERT_TRUE(r.ok()) << r.status();
+  for (const CurveGeometry& g : r->curve_geometry) EXPECT_EQ(g.sign, CurveSign::kConvex);
+}
+
+TEST(FeatureGeometryTest, BaseOfAStandingCylinderIsConcave) {
+  const Fixture tower = BoxWithCylinder(32);
+  absl::StatusOr<DetectionResult> r = DetectFeatures(tower.mesh, {});
+  ASSERT_TRUE(r.ok()) << r.status();
+  int concave = 0;
+  for (const CurveGeometry& g : r->curve_geometry) concave += g.sign == CurveSign::kConcave;
+  EXPECT_EQ(concave, 1);  // The base loop; the 12 box edges and the rim are ridges.
+}
+
+}  // namespace
+}  // namespace ridgeline
