@@ -13,8 +13,30 @@ namespace {
 // max_batch_bytes by more than one element.
 constexpr size_t kEdgeBytes = 2 + 2 * 6 + 9;
 constexpr size_t kCornerBytes = 2 + 6 + 11 + 2;
-constexpr size_t kCurveOverheadBytes = 2 + 6 + 2 + 2 * 6 + 2 + 6;
+// Including the last part's length, sign and (typically two) patches.
+constexpr size_t kCurveOverheadBytes = 2 + 6 + 2 + 2 * 6 + 2 + 6 + 9 + 2 + 2 + 4 * 5;
 constexpr size_t kCurveVertexBytes = 5;
+constexpr size_t kGeometryBytes = 3 * 9 + 4;  // Positions or length + sign.
+constexpr size_t kFacePatchBytes = 5;
+constexpr size_t kPatchOverheadBytes = 2 + 11 + 9 + 2 * 6;
+constexpr size_t kIndexBytes = 5;
+
+v1::CurveSign SignToProto(CurveSign sign) {
+  switch (sign) {
+    case CurveSign::kConvex: return v1::CURVE_SIGN_CONVEX;
+    case CurveSign::kConcave: return v1::CURVE_SIGN_CONCAVE;
+    case CurveSign::kNone: break;
+  }
+  return v1::CURVE_SIGN_UNSPECIFIED;
+}
+
+CurveSign SignFromProto(v1::CurveSign sign) {
+  switch (sign) {
+    case v1::CURVE_SIGN_CONVEX: return CurveSign::kConvex;
+    case v1::CURVE_SIGN_CONCAVE: return CurveSign::kConcave;
+    default: return CurveSign::kNone;
+  }
+}
 
 v1::CornerKind KindToProto(CornerKind kind) {
   switch (kind) {
@@ -145,6 +167,75 @@ class BatchCutter {
   size_t used_ = 0;
 };
 
+// A curve's last part carries its length, sign and patches.
+void SetCurveGeometry(const DetectionResult& result, size_t index,
+                      v1::FeatureCurve* p) {
+  if (index < result.curve_geometry.size()) {
+    p->set_length(result.curve_geometry[index].length);
+    p->set_sign(SignToProto(result.curve_geometry[index].sign));
+  }
+  if (index < result.patches.curve_patches.size()) {
+    const std::vector<uint32_t>& sides = result.patches.curve_patches[index];
+    p->mutable_patches()->Add(sides.begin(), sides.end());
+  }
+}
+
+// Curves, each split into `continued` parts where it would overflow a
+// batch.
+void AddCurves(const DetectionResult& result, BatchCutter& cutter) {
+  for (size_t index = 0; index < result.curves.size(); ++index) {
+    const FeatureCurve& c = result.curves[index];
+    size_t next = 0;
+    do {
+      // A part shorter than this is not worth its overhead: start a batch.
+      constexpr size_t kMinPartBytes = kCurveOverheadBytes + 16 * kCurveVertexBytes;
+      if (cutter.space() < kMinPartBytes) cutter.StartNew();
+      const size_t take =
+          std::min((cutter.space() - kCurveOverheadBytes) / kCurveVertexBytes,
+                   c.vertices.size() - next);
+      v1::FeatureCurve* p =
+          cutter.Room(kCurveOverheadBytes + take * kCurveVertexBytes)
+              ->add_curves();
+      p->mutable_vertices()->Add(c.vertices.begin() + next,
+                                 c.vertices.begin() + next + take);
+      next += take;
+      if (next < c.vertices.size()) {
+        p->set_continued(true);
+      } else {
+        p->set_closed(c.closed);
+        if (c.front_corner) p->set_front_corner(*c.front_corner);
+        if (c.back_corner) p->set_back_corner(*c.back_corner);
+        SetCurveGeometry(result, index, p);
+      }
+    } while (next < c.vertices.size());
+  }
+}
+
+// face_patch in slices, then the patches (their lists are short: a
+// patch's curves and corners).
+void AddPatches(const PatchGraph& graph, BatchCutter& cutter) {
+  const std::vector<int32_t>& ids = graph.face_patch;
+  for (size_t at = 0; at < ids.size();) {
+    if (cutter.space() < 64 * kFacePatchBytes) cutter.StartNew();
+    const size_t take =
+        std::min(ids.size() - at, cutter.space() / kFacePatchBytes);
+    cutter.Room(take * kFacePatchBytes)
+        ->mutable_face_patch()
+        ->Add(ids.begin() + at, ids.begin() + at + take);
+    at += take;
+  }
+  for (const Patch& patch : graph.patches) {
+    const size_t bytes =
+        kPatchOverheadBytes +
+        (patch.curves.size() + patch.corners.size()) * kIndexBytes;
+    v1::Patch* p = cutter.Room(bytes)->add_patches();
+    p->set_faces(patch.faces);
+    p->set_area(patch.area);
+    p->mutable_curves()->Add(patch.curves.begin(), patch.curves.end());
+    p->mutable_corners()->Add(patch.corners.begin(), patch.corners.end());
+  }
+}
+
 }  // namespace
 
 v1::CornerKind CornerKindToProto(CornerKind kind) { return KindToProto(kind); }
@@ -192,42 +283,31 @@ std::vector<v1::DetectResponse> ResultToResponses(
   // A budget below one curve part's overhead could never make progress.
   max_batch_bytes = std::max<size_t>(max_batch_bytes, 4 * kCurveOverheadBytes);
   BatchCutter cutter(max_batch_bytes, &out);
-  for (const FeatureEdge& e : result.edges) {
-    v1::FeatureEdge* p = cutter.Room(kEdgeBytes)->add_feature_edges();
+  for (size_t i = 0; i < result.edges.size(); ++i) {
+    const FeatureEdge& e = result.edges[i];
+    v1::FeatureEdge* p = cutter.Room(kEdgeBytes + 6)->add_feature_edges();
     p->set_v0(e.v0);
     p->set_v1(e.v1);
     p->set_face_angle_deg(e.face_angle_deg);
+    p->set_curve(i < result.feature_edge_curves.size()
+                     ? result.feature_edge_curves[i]
+                     : -1);
   }
-  for (const Corner& c : result.corners) {
-    v1::FeatureVertex* p = cutter.Room(kCornerBytes)->add_feature_vertices();
+  for (size_t i = 0; i < result.corners.size(); ++i) {
+    const Corner& c = result.corners[i];
+    v1::FeatureVertex* p =
+        cutter.Room(kCornerBytes + kGeometryBytes)->add_feature_vertices();
     p->set_vertex(c.vertex);
     p->set_rank(c.rank);
     p->set_kind(KindToProto(c.kind));
+    if (i < result.corner_positions.size()) {
+      p->set_x(result.corner_positions[i][0]);
+      p->set_y(result.corner_positions[i][1]);
+      p->set_z(result.corner_positions[i][2]);
+    }
   }
-  for (const FeatureCurve& c : result.curves) {
-    size_t next = 0;
-    do {
-      // A part shorter than this is not worth its overhead: start a batch.
-      constexpr size_t kMinPartBytes = kCurveOverheadBytes + 16 * kCurveVertexBytes;
-      if (cutter.space() < kMinPartBytes) cutter.StartNew();
-      const size_t take =
-          std::min((cutter.space() - kCurveOverheadBytes) / kCurveVertexBytes,
-                   c.vertices.size() - next);
-      v1::FeatureCurve* p =
-          cutter.Room(kCurveOverheadBytes + take * kCurveVertexBytes)
-              ->add_curves();
-      p->mutable_vertices()->Add(c.vertices.begin() + next,
-                                 c.vertices.begin() + next + take);
-      next += take;
-      if (next < c.vertices.size()) {
-        p->set_continued(true);
-      } else {
-        p->set_closed(c.closed);
-        if (c.front_corner) p->set_front_corner(*c.front_corner);
-        if (c.back_corner) p->set_back_corner(*c.back_corner);
-      }
-    } while (next < c.vertices.size());
-  }
+  AddCurves(result, cutter);
+  AddPatches(result.patches, cutter);
 
   v1::DetectSummary* s = out.emplace_back().mutable_summary();
   s->set_request_id(std::string(request_id));
@@ -245,6 +325,9 @@ std::vector<v1::DetectResponse> ResultToResponses(
     p->set_seconds(t.seconds);
   }
   s->set_received_bytes(received_bytes);
+  s->set_patch_count(static_cast<int64_t>(result.patches.patches.size()));
+  s->set_face_patch_count(
+      static_cast<int64_t>(result.patches.face_patch.size()));
   return out;
 }
 
@@ -264,11 +347,13 @@ absl::Status ResultAssembler::Add(const v1::DetectResponse& response) {
       }
       for (const v1::FeatureEdge& e : b.feature_edges()) {
         result_.edges.push_back({e.v0(), e.v1(), e.face_angle_deg()});
+        result_.feature_edge_curves.push_back(e.curve());
       }
       for (const v1::FeatureVertex& c : b.feature_vertices()) {
         absl::StatusOr<CornerKind> kind = KindFromProto(c.kind());
         if (!kind.ok()) return kind.status();
         result_.corners.push_back({c.vertex(), c.rank(), *kind});
+        result_.corner_positions.push_back({c.x(), c.y(), c.z()});
       }
       for (const v1::FeatureCurve& c : b.curves()) {
         if (!curve_open_) result_.curves.emplace_back();
@@ -280,8 +365,17 @@ absl::Status ResultAssembler::Add(const v1::DetectResponse& response) {
           curve.closed = c.closed();
           if (c.has_front_corner()) curve.front_corner = c.front_corner();
           if (c.has_back_corner()) curve.back_corner = c.back_corner();
+          result_.curve_geometry.push_back(
+              {c.length(), SignFromProto(c.sign())});
+          result_.patches.curve_patches.emplace_back(c.patches().begin(),
+                                                     c.patches().end());
         }
       }
+      if (curve_open_ && (b.face_patch_size() > 0 || b.patches_size() > 0)) {
+        return absl::InvalidArgumentError(
+            "a continued curve was interrupted by patches");
+      }
+      AddPatchBatch(b);
       return absl::OkStatus();
     }
     case v1::DetectResponse::kSummary: {
@@ -303,6 +397,8 @@ absl::Status ResultAssembler::Add(const v1::DetectResponse& response) {
       expected_edges_ = s.feature_edge_count();
       expected_corners_ = s.feature_vertex_count();
       expected_curves_ = s.curve_count();
+      expected_patches_ = s.patch_count();
+      expected_face_patches_ = s.face_patch_count();
       return absl::OkStatus();
     }
     default:
@@ -323,7 +419,35 @@ absl::StatusOr<DetectionResult> ResultAssembler::Finish() && {
         result_.edges.size(), ", ", result_.corners.size(), " and ",
         result_.curves.size()));
   }
+  const int64_t patches = static_cast<int64_t>(result_.patches.patches.size());
+  if (expected_patches_ != patches ||
+      expected_face_patches_ !=
+          static_cast<int64_t>(result_.patches.face_patch.size())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "the summary counts ", expected_patches_, " patches and ",
+        expected_face_patches_, " face patch ids but the batches held ",
+        patches, " and ", result_.patches.face_patch.size()));
+  }
+  for (int32_t p : result_.patches.face_patch) {
+    if (p < -1 || p >= patches) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("a face's patch id ", p, " is out of range"));
+    }
+  }
   return std::move(result_);
+}
+
+void ResultAssembler::AddPatchBatch(const v1::ResultBatch& b) {
+  PatchGraph& graph = result_.patches;
+  graph.face_patch.insert(graph.face_patch.end(), b.face_patch().begin(),
+                          b.face_patch().end());
+  for (const v1::Patch& p : b.patches()) {
+    Patch& patch = graph.patches.emplace_back();
+    patch.faces = p.faces();
+    patch.area = p.area();
+    patch.curves.assign(p.curves().begin(), p.curves().end());
+    patch.corners.assign(p.corners().begin(), p.corners().end());
+  }
 }
 
 }  // namespace ridgeline

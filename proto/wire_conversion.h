@@ -57,6 +57,10 @@ class ResultAssembler {
   int64_t expected_edges_ = 0;
   int64_t expected_corners_ = 0;
   int64_t expected_curves_ = 0;
+  int64_t expected_patches_ = 0;
+  int64_t expected_face_patches_ = 0;
+
+  void AddPatchBatch(const v1::ResultBatch& batch);
 };
 
 }  // namespace ridgeline

@@ -91,6 +91,70 @@ TEST(WireConversionTest, BatchesStayUnderTheBudgetAndReassemble) {
   }
 }
 
+// SampleResult with what DescribeFeatures adds: positions, curve
+// geometry, edge-to-curve indices and a patch segmentation of every face.
+DetectionResult DescribedResult() {
+  DetectionResult r = SampleResult();
+  for (size_t i = 0; i < r.corners.size(); ++i) {
+    r.corner_positions.push_back({0.5 * i, -1.0 * i, 1e-9 * i});
+  }
+  r.curve_geometry = {{12.5, CurveSign::kConvex},
+                      {0.25, CurveSign::kConcave},
+                      {0, CurveSign::kNone}};
+  for (size_t i = 0; i < r.edges.size(); ++i) {
+    r.feature_edge_curves.push_back(static_cast<int32_t>(i % 4) - 1);
+  }
+  for (int64_t f = 0; f < r.faces; ++f) {
+    r.patches.face_patch.push_back(f % 7 == 6 ? -1 : static_cast<int32_t>(f % 3));
+  }
+  for (int p = 0; p < 3; ++p) {
+    r.patches.patches.push_back({100 + p, 2.5 * p, {0, 1}, {3, 4, 5}});
+  }
+  r.patches.curve_patches = {{0, 1}, {2}, {}};
+  return r;
+}
+
+TEST(WireConversionTest, GeometryAndPatchesSurviveTheStream) {
+  const DetectionResult in = DescribedResult();
+  for (size_t budget : {size_t{1} << 10, size_t{256} << 10}) {
+    const std::vector<v1::DetectResponse> stream =
+        ResultToResponses(in, "req", 1, budget);
+    EXPECT_EQ(stream.back().summary().patch_count(), 3);
+    EXPECT_EQ(stream.back().summary().face_patch_count(), in.faces);
+    for (const v1::DetectResponse& r : stream) {
+      EXPECT_LE(r.ByteSizeLong(), budget + 64) << "budget " << budget;
+    }
+    ResultAssembler assembler;
+    for (const v1::DetectResponse& r : stream) ASSERT_TRUE(assembler.Add(r).ok());
+    absl::StatusOr<DetectionResult> out = std::move(assembler).Finish();
+    ASSERT_TRUE(out.ok()) << out.status();
+    ExpectSameResult(in, *out);
+    EXPECT_EQ(out->corner_positions, in.corner_positions);
+    EXPECT_EQ(out->feature_edge_curves, in.feature_edge_curves);
+    EXPECT_EQ(out->patches.face_patch, in.patches.face_patch);
+    EXPECT_EQ(out->patches.curve_patches, in.patches.curve_patches);
+    ASSERT_EQ(out->curve_geometry.size(), 3u);
+    EXPECT_EQ(out->curve_geometry[0].length, 12.5);
+    EXPECT_EQ(out->curve_geometry[1].sign, CurveSign::kConcave);
+    ASSERT_EQ(out->patches.patches.size(), 3u);
+    EXPECT_EQ(out->patches.patches[2].faces, 102);
+    EXPECT_EQ(out->patches.patches[2].area, 5.0);
+    EXPECT_EQ(out->patches.patches[2].corners, (std::vector<uint32_t>{3, 4, 5}));
+  }
+}
+
+TEST(WireConversionTest, AssemblerRejectsPatchIdsOutOfRange) {
+  DetectionResult in = DescribedResult();
+  in.patches.face_patch[5] = 3;  // Only 0..2 exist.
+  ResultAssembler assembler;
+  for (const v1::DetectResponse& r : ResultToResponses(in, "r", 1)) {
+    ASSERT_TRUE(assembler.Add(r).ok());
+  }
+  absl::StatusOr<DetectionResult> out = std::move(assembler).Finish();
+  EXPECT_EQ(out.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(out.status().message()), ::testing::HasSubstr("patch id 3"));
+}
+
 TEST(WireConversionTest, AssemblerRejectsBrokenStreams) {
   const std::vector<v1::DetectResponse> stream =
       ResultToResponses(SampleResult(), "r", 1, 1 << 10);
