@@ -2,11 +2,15 @@
 # input, batches, JSON). ridgeline: the CLI; its flags live only in main.cc.
 add_library(ridgeline_client_lib
   batch_runner.cc
+  batch_summary.cc
+  cli_args.cc
+  exports.cc
   feature_client.cc
   json_writer.cc
   match_json.cc
   match_runner.cc
   mesh_input.cc
+  output_plan.cc
   progress_display.cc
   result_json.cc
 )
@@ -16,6 +20,8 @@ target_link_libraries(ridgeline_client_lib
     ridgeline_core
     gRPC::grpc++
     absl::cord
+    absl::flags
+    absl::flags_reflection
     absl::status
     absl::statusor
     absl::str_format
@@ -23,13 +29,13 @@ target_link_libraries(ridgeline_client_lib
     absl::time
     Threads::Threads
 )
+target_compile_definitions(ridgeline_client_lib PRIVATE
+  RIDGELINE_VERSION="${PROJECT_VERSION}")
 ridgeline_strict_warnings(ridgeline_client_lib)
 
 add_executable(ridgeline main.cc)
 target_link_libraries(ridgeline PRIVATE
   ridgeline_client_lib
   absl::flags
-  absl::flags_parse
-  absl::flags_usage
 )
 ridgeline_strict_warnings(ridgeline)

@@ -206,10 +206,11 @@ absl::StatusOr<DetectionResult> FeatureClient::Detect(absl::string_view encoded,
 
 absl::StatusOr<DetectionResult> FeatureClient::DetectWithRetry(
     absl::string_view encoded, const DetectCall& call,
-    const RetryPolicy& policy) {
+    const RetryPolicy& policy, int* attempts) {
   thread_local std::mt19937 rng(std::random_device{}());
   absl::Duration backoff = policy.initial_backoff;
   for (int attempt = 1;; ++attempt) {
+    if (attempts != nullptr) *attempts = attempt;
     absl::StatusOr<DetectionResult> result = Detect(encoded, call);
     if (result.ok()) return result;
     const absl::Status& s = result.status();
@@ -223,6 +224,7 @@ absl::StatusOr<DetectionResult> FeatureClient::DetectWithRetry(
     absl::Duration wait =
         std::max(backoff, hint.value_or(absl::ZeroDuration()));
     wait = wait * jitter(rng);
+    if (policy.on_retry) policy.on_retry(attempt, s, wait);
     std::this_thread::sleep_for(absl::ToChronoMilliseconds(wait));
     backoff = std::min(backoff * 2, policy.max_backoff);
   }

@@ -62,6 +62,11 @@ struct RetryPolicy {
   int max_attempts = 5;
   absl::Duration initial_backoff = absl::Milliseconds(200);
   absl::Duration max_backoff = absl::Seconds(5);
+  // Told before each wait, so no retry is silent: the attempt that failed
+  // (1-based), why, and how long the wait will be.
+  std::function<void(int attempt, const absl::Status& status,
+                     absl::Duration wait)>
+      on_retry;
 };
 
 // The server's retry hint on a status, if it gave one.
@@ -81,10 +86,12 @@ class FeatureClient {
   absl::StatusOr<DetectionResult> Detect(absl::string_view encoded,
                                          const DetectCall& call);
 
-  // Detect, retried per `policy`.
+  // Detect, retried per `policy`; `attempts` (if given) receives the number
+  // of calls made.
   absl::StatusOr<DetectionResult> DetectWithRetry(absl::string_view encoded,
                                                   const DetectCall& call,
-                                                  const RetryPolicy& policy);
+                                                  const RetryPolicy& policy,
+                                                  int* attempts = nullptr);
 
   // Streams both Draco buffers (all of A's chunks, then B's) and assembles
   // both detections and the matching. One attempt; statuses as Detect's.

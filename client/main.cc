@@ -3,8 +3,10 @@
 //   ridgeline detect --local MESH -o OUT.json
 //   ridgeline health --server HOST:PORT
 //   ridgeline match A B [--local | --server HOST:PORT] -o OUT.json
+//   ridgeline help [COMMAND]
 // Flags live here and only here. Flag names accept '-' for '_'
-// (--out-dir == --out_dir).
+// (--out-dir == --out_dir). Exit codes: 0 success, 1 a mesh (or the
+// server) failed, 2 a usage error, 3 results could not be written.
 #include <unistd.h>
 
 #include <cstdio>
@@ -15,25 +17,28 @@
 #include <vector>
 
 #include "absl/flags/flag.h"
-#include "absl/flags/parse.h"
-#include "absl/flags/usage.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/time.h"
 #include "client/batch_runner.h"
+#include "client/batch_summary.h"
+#include "client/cli_args.h"
+#include "client/exports.h"
 #include "client/feature_client.h"
 #include "client/match_json.h"
 #include "client/match_runner.h"
+#include "client/mesh_input.h"
+#include "client/output_plan.h"
 #include "client/progress_display.h"
 
 ABSL_FLAG(std::string, server, "",
           "Server target: host:port, a comma-separated list of them, or "
           "dns:///name:port (spread with round_robin).");
-ABSL_FLAG(std::string, local, "",
-          "Run the detector in-process on this mesh instead of calling a "
-          "server (same JSON as remote).");
+ABSL_FLAG(bool, local, false,
+          "Run the detector in-process instead of calling a server (same "
+          "JSON as remote).");
 ABSL_FLAG(std::string, o, "", "Output JSON file (one input only).");
 ABSL_FLAG(std::string, out_dir, ".",
           "Directory for <stem>.json outputs when -o is not given.");
@@ -62,6 +67,15 @@ ABSL_FLAG(bool, timings, true,
           "Include per-stage timings in the JSON (they vary run to run).");
 ABSL_FLAG(bool, progress, true,
           "Show progress on stderr (a bar on a terminal, lines otherwise).");
+ABSL_FLAG(std::string, input_format, "",
+          "detect: the format of '-' (standard input): obj, off, ply, stl or "
+          "drc.");
+ABSL_FLAG(std::string, export, "",
+          "detect: also write these beside each JSON, same stem: any of "
+          "vtp (VTK XML PolyData for ParaView), ply, obj (the feature lines "
+          "for MeshLab, Blender), comma-separated.");
+ABSL_FLAG(std::string, summary, "",
+          "detect: write per-file rows and totals to this .json or .csv file.");
 ABSL_FLAG(std::string, service, "",
           "health: the service to ask about (\"\" = the whole server).");
 // The ten detection parameters; unset means the server's default
@@ -103,13 +117,73 @@ ABSL_FLAG(double, scale_b, 1.0,
 
 namespace {
 
+constexpr int kExitMeshFailed = 1;
+constexpr int kExitUsage = 2;
+constexpr int kExitWriteFailed = 3;
+
 constexpr char kUsage[] =
     "Ridgeline feature detection client.\n"
     "  ridgeline detect --server HOST:PORT [options] FILES...\n"
     "  ridgeline detect --local MESH -o OUT.json\n"
     "  ridgeline health --server HOST:PORT\n"
     "  ridgeline match A B [--local | --server HOST:PORT] -o OUT.json\n"
-    "Inputs: .obj .off .ply .stl .drc";
+    "  ridgeline help [COMMAND]    (or COMMAND --help)\n"
+    "  ridgeline --version\n"
+    "Inputs: .obj .off .ply .stl .drc, or - (stdin) with --input_format.\n"
+    "Exit codes: 0 success, 1 a mesh or the server failed, 2 usage error,\n"
+    "3 results could not be written.";
+
+const std::vector<std::string>& DetectionFlags() {
+  static const auto* flags = new std::vector<std::string>{
+      "face_angle_upper_deg",  "face_angle_lower_deg",  "face_angle_ratio",
+      "angle_defect_upper_deg", "angle_defect_lower_deg", "angle_defect_ratio",
+      "edge_angle_upper_deg",  "edge_angle_lower_deg",  "edge_angle_ratio",
+      "short_length_edges",    "adaptive_rules"};
+  return *flags;
+}
+
+const std::vector<std::string> kConnectionFlags = {
+    "server", "tls", "ca", "cert", "key", "token_file", "deadline"};
+
+// `ridgeline help COMMAND`: the usage of one command and its flags.
+int Help(const std::string& command) {
+  std::string usage;
+  std::vector<std::string> flags;
+  if (command == "detect") {
+    usage =
+        "ridgeline detect --server HOST:PORT [flags] FILES...\n"
+        "ridgeline detect --local [flags] FILES...\n"
+        "Detects the features of each mesh and writes <out_dir>/<stem>.json\n"
+        "(or -o for one input); see client/JSON_SCHEMA.md.";
+    flags = {"local", "o", "out_dir", "jobs", "retries", "input_format",
+             "export", "summary", "quantization_bits", "encoding", "chunk_kib",
+             "timings", "progress"};
+    flags.insert(flags.end(), kConnectionFlags.begin(), kConnectionFlags.end());
+  } else if (command == "match") {
+    usage =
+        "ridgeline match A B [--local | --server HOST:PORT] [-o OUT.json]\n"
+        "Detects both meshes' features and matches them.";
+    flags = {"local", "o", "corner_tolerance_rel", "curve_tolerance_rel",
+             "scale_b", "quantization_bits", "encoding", "chunk_kib", "timings"};
+    flags.insert(flags.end(), kConnectionFlags.begin(), kConnectionFlags.end());
+  } else if (command == "health") {
+    usage = "ridgeline health --server HOST:PORT [--service NAME]";
+    flags = kConnectionFlags;
+    flags.push_back("service");
+  } else if (command.empty() || command == "help") {
+    std::printf("%s\n", kUsage);
+    return 0;
+  } else {
+    std::fprintf(stderr, "ridgeline: no help for unknown command \"%s\"\n%s\n",
+                 command.c_str(), kUsage);
+    return kExitUsage;
+  }
+  if (command != "health") {
+    flags.insert(flags.end(), DetectionFlags().begin(), DetectionFlags().end());
+  }
+  std::printf("%s", ridgeline::FormatCommandHelp(usage, flags).c_str());
+  return 0;
+}
 
 absl::StatusOr<std::string> ReadText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -119,9 +193,15 @@ absl::StatusOr<std::string> ReadText(const std::string& path) {
   return s.str();
 }
 
+// A usage error: the command line itself is wrong.
 int Fail(const std::string& message) {
   std::fprintf(stderr, "ridgeline: %s\n", message.c_str());
-  return 2;
+  return kExitUsage;
+}
+
+int FailWrite(const absl::Status& status) {
+  std::fprintf(stderr, "ridgeline: %s\n", std::string(status.message()).c_str());
+  return kExitWriteFailed;
 }
 
 ridgeline::v1::DetectParameters ParametersFromFlags() {
@@ -183,27 +263,61 @@ int Health() {
   return *status == "SERVING" ? 0 : 1;
 }
 
+// The checks that need no work done: what can be refused is refused
+// before the first mesh is read.
+int PlanDetect(const std::vector<std::string>& files,
+               ridgeline::BatchOptions& options) {
+  if (files.empty()) return Fail("no mesh files given");
+  const int stdin_inputs =
+      static_cast<int>(std::count(files.begin(), files.end(), "-"));
+  if (stdin_inputs > 1) return Fail("'-' (standard input) can be given once");
+  if (stdin_inputs == 1 && absl::GetFlag(FLAGS_input_format).empty()) {
+    return Fail("'-' reads standard input: give its format with "
+                "--input_format=obj|off|ply|stl|drc");
+  }
+  const std::string out_file = absl::GetFlag(FLAGS_o);
+  const std::string out_dir = absl::GetFlag(FLAGS_out_dir);
+  if (!out_file.empty() && files.size() > 1) {
+    return Fail("-o takes one input; use --out_dir for several");
+  }
+  absl::StatusOr<std::vector<std::string>> paths =
+      ridgeline::PlanJsonPaths(files, out_file, out_dir);
+  if (!paths.ok()) return Fail(std::string(paths.status().message()));
+  options.json_paths = *std::move(paths);
+  absl::StatusOr<std::vector<ridgeline::ExportFormat>> exports =
+      ridgeline::ParseExportFormats(absl::GetFlag(FLAGS_export));
+  if (!exports.ok()) return Fail(std::string(exports.status().message()));
+  options.exports = *std::move(exports);
+  std::vector<std::string> folders = {
+      out_file.empty() ? out_dir : ridgeline::FolderOf(out_file)};
+  const std::string summary = absl::GetFlag(FLAGS_summary);
+  if (!summary.empty()) {
+    if (!absl::EndsWith(summary, ".json") && !absl::EndsWith(summary, ".csv")) {
+      return Fail("--summary must name a .json or .csv file");
+    }
+    folders.push_back(ridgeline::FolderOf(summary));
+  }
+  for (const std::string& folder : folders) {
+    absl::Status ready = ridgeline::PrepareOutputFolder(folder);
+    if (!ready.ok()) return FailWrite(ready);
+  }
+  return 0;
+}
+
 int Detect(std::vector<std::string> files) {
   ridgeline::BatchOptions options;
-  const std::string local = absl::GetFlag(FLAGS_local);
   std::unique_ptr<ridgeline::FeatureClient> client;
-  if (!local.empty()) {
-    if (!absl::GetFlag(FLAGS_server).empty()) {
-      return Fail("give --server or --local, not both");
-    }
-    files.insert(files.begin(), local);
-  } else {
+  const bool local = absl::GetFlag(FLAGS_local);
+  if (local && !absl::GetFlag(FLAGS_server).empty()) {
+    return Fail("give --server or --local, not both");
+  }
+  if (const int planned = PlanDetect(files, options); planned != 0) return planned;
+  if (!local) {
     absl::StatusOr<std::unique_ptr<ridgeline::FeatureClient>> made =
         ClientFromFlags();
     if (!made.ok()) return Fail(made.status().ToString());
     client = std::move(*made);
     options.client = client.get();
-  }
-  if (files.empty()) return Fail("no mesh files given");
-  options.out_file = absl::GetFlag(FLAGS_o);
-  options.out_dir = absl::GetFlag(FLAGS_out_dir);
-  if (!options.out_file.empty() && files.size() > 1) {
-    return Fail("-o takes one input; use --out_dir for several");
   }
   options.jobs = absl::GetFlag(FLAGS_jobs);
   options.call.parameters = ParametersFromFlags();
@@ -222,27 +336,47 @@ int Detect(std::vector<std::string> files) {
   }
   options.encode.quantization_bits = absl::GetFlag(FLAGS_quantization_bits);
   options.json.include_timings = absl::GetFlag(FLAGS_timings);
+  auto stdin_at = std::find(files.begin(), files.end(), "-");
+  if (stdin_at != files.end()) {
+    absl::StatusOr<std::string> copy =
+        ridgeline::CopyStdinToFile(absl::GetFlag(FLAGS_input_format));
+    if (!copy.ok()) {
+      return copy.status().code() == absl::StatusCode::kInvalidArgument
+                 ? Fail(std::string(copy.status().message()))
+                 : FailWrite(copy.status());
+    }
+    *stdin_at = options.stdin_copy = *copy;
+  }
 
   ridgeline::ProgressDisplay display(stderr, isatty(STDERR_FILENO) != 0,
                                      static_cast<int>(files.size()));
   const std::vector<ridgeline::FileOutcome> outcomes = ridgeline::RunBatch(
       files, options, absl::GetFlag(FLAGS_progress) ? &display : nullptr);
   display.Clear();
-  bool failed = false;
-  for (const auto& o : outcomes) failed = failed || !o.status.ok();
+  ridgeline::RemoveStdinCopy(options.stdin_copy);
+  bool failed = false, write_failed = false;
+  for (const auto& o : outcomes) {
+    failed = failed || !o.status.ok();
+    write_failed = write_failed || o.write_failed;
+  }
   if (files.size() > 1 || failed) {
     std::printf("\n%s", ridgeline::FormatOutcomeTable(outcomes).c_str());
   }
-  return failed ? 1 : 0;
+  const std::string summary = absl::GetFlag(FLAGS_summary);
+  if (!summary.empty()) {
+    absl::Status written = ridgeline::WriteBatchSummary(summary, outcomes);
+    if (!written.ok()) return FailWrite(written);
+  }
+  if (write_failed) return kExitWriteFailed;
+  return failed ? kExitMeshFailed : 0;
 }
 
-// `ridgeline match A B`: in process with --local (no value needed:
-// --local=1 or any non-empty value), else on --server.
+// `ridgeline match A B`: in process with --local, else on --server.
 int Match(const std::vector<std::string>& files) {
   if (files.size() != 2) return Fail("match takes exactly two mesh files");
   ridgeline::MatchRunOptions options;
   std::unique_ptr<ridgeline::FeatureClient> client;
-  const bool local = !absl::GetFlag(FLAGS_local).empty();
+  const bool local = absl::GetFlag(FLAGS_local);
   if (local == !absl::GetFlag(FLAGS_server).empty()) {
     return Fail("match needs --local or --server (one of them)");
   }
@@ -275,24 +409,27 @@ int Match(const std::vector<std::string>& files) {
   }
   options.encode.quantization_bits = absl::GetFlag(FLAGS_quantization_bits);
   options.scale_b = absl::GetFlag(FLAGS_scale_b);
+  const std::string out = absl::GetFlag(FLAGS_o);
+  if (!out.empty()) {
+    absl::Status ready = ridgeline::PrepareOutputFolder(ridgeline::FolderOf(out));
+    if (!ready.ok()) return FailWrite(ready);
+  }
 
   absl::StatusOr<ridgeline::MatchReport> report =
       ridgeline::RunMatchFiles(files[0], files[1], options);
   if (!report.ok()) {
     std::fprintf(stderr, "ridgeline: match %s %s: %s\n", files[0].c_str(),
                  files[1].c_str(), report.status().ToString().c_str());
-    return 1;
+    return kExitMeshFailed;
   }
   ridgeline::ResultJsonOptions json;
   json.include_timings = absl::GetFlag(FLAGS_timings);
   const std::string text = ridgeline::MatchReportToJson(*report, json);
-  const std::string out = absl::GetFlag(FLAGS_o);
   if (out.empty()) {
     std::fwrite(text.data(), 1, text.size(), stdout);
   } else {
-    std::ofstream file(out, std::ios::binary);
-    file << text;
-    if (!file.flush()) return Fail(absl::StrCat("cannot write ", out));
+    absl::Status written = ridgeline::WriteOutputFile(out, text);
+    if (!written.ok()) return FailWrite(written);
   }
   const ridgeline::MatchResult& m = report->match;
   std::fprintf(stderr,
@@ -307,36 +444,21 @@ int Match(const std::vector<std::string>& files) {
   return 0;
 }
 
-// absl flags want underscores; people type dashes.
-std::vector<char*> NormalizeFlagNames(int argc, char** argv,
-                                      std::vector<std::string>* storage) {
-  storage->reserve(argc);
-  std::vector<char*> out;
-  for (int i = 0; i < argc; ++i) {
-    std::string arg = argv[i];
-    if (i > 0 && absl::StartsWith(arg, "--")) {
-      const size_t end = std::min(arg.find('='), arg.size());
-      for (size_t k = 2; k < end; ++k) {
-        if (arg[k] == '-') arg[k] = '_';
-      }
-    }
-    storage->push_back(arg);
-  }
-  for (std::string& s : *storage) out.push_back(s.data());
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  absl::SetProgramUsageMessage(kUsage);
-  std::vector<std::string> storage;
-  std::vector<char*> normalized = NormalizeFlagNames(argc, argv, &storage);
-  std::vector<char*> positional = absl::ParseCommandLine(
-      static_cast<int>(normalized.size()), normalized.data());
-  if (positional.size() < 2) return Fail(std::string("missing command\n") + kUsage);
-  const std::string command = positional[1];
-  std::vector<std::string> rest(positional.begin() + 2, positional.end());
+  absl::StatusOr<ridgeline::CliArgs> args = ridgeline::ParseCliArgs(argc, argv);
+  if (!args.ok()) return Fail(std::string(args.status().message()));
+  if (args->version) {
+    std::printf("ridgeline %s\n", ridgeline::RidgelineVersion());
+    return 0;
+  }
+  const std::vector<std::string>& positional = args->positional;
+  const std::string command = positional.empty() ? "" : positional[0];
+  if (args->help) return Help(command);
+  if (command.empty()) return Fail(std::string("missing command\n") + kUsage);
+  std::vector<std::string> rest(positional.begin() + 1, positional.end());
+  if (command == "help") return Help(rest.empty() ? "" : rest[0]);
   if (command == "detect") return Detect(rest);
   if (command == "match") return Match(rest);
   if (command == "health") {

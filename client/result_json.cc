@@ -3,6 +3,95 @@
 #include "client/json_writer.h"
 
 namespace ridgeline {
+namespace {
+
+void WriteIndexList(const std::vector<uint32_t>& ids, JsonWriter* w) {
+  w->BeginArray();
+  for (uint32_t i : ids) w->Int(i);
+  w->EndArray();
+}
+
+void WriteSource(const ResultSource& s, bool include_request_id,
+                 JsonWriter* w) {
+  w->BeginObject();
+  w->Key("file"); w->String(s.file);
+  w->Key("sha256"); w->String(s.sha256_hex);
+  w->Key("ridgeline_version"); w->String(RidgelineVersion());
+  if (include_request_id) {
+    w->Key("request_id"); w->String(s.request_id);
+  }
+  w->EndObject();
+}
+
+void WriteCorners(const DetectionResult& result, JsonWriter* w) {
+  w->BeginArray();
+  for (size_t i = 0; i < result.corners.size(); ++i) {
+    const Corner& c = result.corners[i];
+    w->BeginObject();
+    w->Key("vertex"); w->Int(c.vertex);
+    w->Key("rank"); w->Int(c.rank);
+    w->Key("kind"); w->String(CornerKindName(c.kind));
+    if (i < result.corner_positions.size()) {
+      w->Key("position");
+      w->BeginArray();
+      for (double x : result.corner_positions[i]) w->Double(x);
+      w->EndArray();
+    }
+    w->EndObject();
+  }
+  w->EndArray();
+}
+
+void WriteCurves(const DetectionResult& result, JsonWriter* w) {
+  w->BeginArray();
+  for (size_t i = 0; i < result.curves.size(); ++i) {
+    const FeatureCurve& c = result.curves[i];
+    w->BeginObject();
+    w->Key("vertices");
+    WriteIndexList(c.vertices, w);
+    w->Key("closed"); w->Bool(c.closed);
+    w->Key("front_corner");
+    if (c.front_corner) w->Int(*c.front_corner); else w->Null();
+    w->Key("back_corner");
+    if (c.back_corner) w->Int(*c.back_corner); else w->Null();
+    if (i < result.curve_geometry.size()) {
+      w->Key("length"); w->Double(result.curve_geometry[i].length);
+      w->Key("sign"); w->String(CurveSignName(result.curve_geometry[i].sign));
+    }
+    if (i < result.patches.curve_patches.size()) {
+      w->Key("patches");
+      WriteIndexList(result.patches.curve_patches[i], w);
+    }
+    w->EndObject();
+  }
+  w->EndArray();
+}
+
+void WritePatches(const PatchGraph& graph, JsonWriter* w) {
+  w->BeginObject();
+  w->Key("face_patch");
+  w->BeginArray();
+  for (int32_t p : graph.face_patch) w->Int(p);
+  w->EndArray();
+  w->Key("list");
+  w->BeginArray();
+  for (const Patch& p : graph.patches) {
+    w->BeginObject();
+    w->Key("faces"); w->Int(p.faces);
+    w->Key("area"); w->Double(p.area);
+    w->Key("curves");
+    WriteIndexList(p.curves, w);
+    w->Key("corners");
+    WriteIndexList(p.corners, w);
+    w->EndObject();
+  }
+  w->EndArray();
+  w->EndObject();
+}
+
+}  // namespace
+
+const char* RidgelineVersion() { return RIDGELINE_VERSION; }
 
 void WriteParameters(const DetectOptions& o, JsonWriter* w) {
   w->BeginObject();
@@ -63,6 +152,10 @@ std::string DetectionResultToJson(const DetectionResult& result,
                                   const ResultJsonOptions& options) {
   JsonWriter w;
   w.BeginObject();
+  if (options.source) {
+    w.Key("source");
+    WriteSource(*options.source, options.include_timings, &w);
+  }
   w.Key("mesh");
   w.BeginObject();
   w.Key("vertices"); w.Int(result.vertices);
@@ -84,34 +177,17 @@ std::string DetectionResultToJson(const DetectionResult& result,
   w.BeginArray();
   for (const FeatureEdge& e : result.edges) w.Double(e.face_angle_deg);
   w.EndArray();
+  w.Key("feature_edge_curves");
+  w.BeginArray();
+  for (int32_t c : result.feature_edge_curves) w.Int(c);
+  w.EndArray();
 
   w.Key("feature_vertices");
-  w.BeginArray();
-  for (const Corner& c : result.corners) {
-    w.BeginObject();
-    w.Key("vertex"); w.Int(c.vertex);
-    w.Key("rank"); w.Int(c.rank);
-    w.Key("kind"); w.String(CornerKindName(c.kind));
-    w.EndObject();
-  }
-  w.EndArray();
-
+  WriteCorners(result, &w);
   w.Key("curves");
-  w.BeginArray();
-  for (const FeatureCurve& c : result.curves) {
-    w.BeginObject();
-    w.Key("vertices");
-    w.BeginArray();
-    for (uint32_t v : c.vertices) w.Int(v);
-    w.EndArray();
-    w.Key("closed"); w.Bool(c.closed);
-    w.Key("front_corner");
-    if (c.front_corner) w.Int(*c.front_corner); else w.Null();
-    w.Key("back_corner");
-    if (c.back_corner) w.Int(*c.back_corner); else w.Null();
-    w.EndObject();
-  }
-  w.EndArray();
+  WriteCurves(result, &w);
+  w.Key("patches");
+  WritePatches(result.patches, &w);
 
   w.Key("intake");
   WriteIntake(result.intake, &w);

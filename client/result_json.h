@@ -1,6 +1,7 @@
 #ifndef RIDGELINE_CLIENT_RESULT_JSON_H_
 #define RIDGELINE_CLIENT_RESULT_JSON_H_
 
+#include <optional>
 #include <string>
 
 #include "client/json_writer.h"
@@ -8,10 +9,21 @@
 
 namespace ridgeline {
 
+// Where a result came from: the JSON's "source" object.
+struct ResultSource {
+  std::string file;        // The input path as given ("-": stdin).
+  std::string sha256_hex;  // Of the input file's bytes, lowercase hex.
+  std::string request_id;  // Sent with the call (file name + random suffix).
+};
+
+// The version of this build (CMake's project VERSION).
+const char* RidgelineVersion();
+
 struct ResultJsonOptions {
-  // Timings differ run to run; without them the JSON is a pure function of
-  // the mesh and the parameters.
+  // Timings and the request id differ run to run; without them the JSON is
+  // a pure function of the input file and the parameters.
   bool include_timings = true;
+  std::optional<ResultSource> source;  // Unset: no "source" object.
 };
 
 // The result as the JSON document of client/JSON_SCHEMA.md, ending in a
