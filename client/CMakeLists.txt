@@ -1,5 +1,11 @@
 # ridgeline_client_lib: the client library (connections, retries, mesh
 # input, batches, JSON). ridgeline: the CLI; its flags live only in main.cc.
+# Cairo draws the pictures (render, report thumbnails); nlohmann-json reads
+# results back for `ridgeline render --result`.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
+find_package(nlohmann_json CONFIG REQUIRED)
+
 add_library(ridgeline_client_lib
   batch_runner.cc
   batch_summary.cc
@@ -12,7 +18,9 @@ add_library(ridgeline_client_lib
   mesh_input.cc
   output_plan.cc
   progress_display.cc
+  render.cc
   result_json.cc
+  result_json_reader.cc
 )
 target_link_libraries(ridgeline_client_lib
   PUBLIC
@@ -28,6 +36,9 @@ target_link_libraries(ridgeline_client_lib
     absl::strings
     absl::time
     Threads::Threads
+  PRIVATE
+    PkgConfig::CAIRO
+    nlohmann_json::nlohmann_json
 )
 target_compile_definitions(ridgeline_client_lib PRIVATE
   RIDGELINE_VERSION="${PROJECT_VERSION}")

@@ -32,6 +32,10 @@
 #include "client/mesh_input.h"
 #include "client/output_plan.h"
 #include "client/progress_display.h"
+#include "client/render.h"
+#include "client/result_json_reader.h"
+#include "core/detect.h"
+#include "proto/wire_conversion.h"
 
 ABSL_FLAG(std::string, server, "",
           "Server target: host:port, a comma-separated list of them, or "
@@ -76,6 +80,13 @@ ABSL_FLAG(std::string, export, "",
           "for MeshLab, Blender), comma-separated.");
 ABSL_FLAG(std::string, summary, "",
           "detect: write per-file rows and totals to this .json or .csv file.");
+ABSL_FLAG(std::string, result, "",
+          "render: draw the features of this detect JSON (it must be of the "
+          "same mesh); unset: detect in-process first.");
+ABSL_FLAG(std::string, views, "iso",
+          "render: the views, side by side: iso, top, front, side "
+          "(comma-separated).");
+ABSL_FLAG(int, size, 512, "render: pixels per view (square).");
 ABSL_FLAG(std::string, service, "",
           "health: the service to ask about (\"\" = the whole server).");
 // The ten detection parameters; unset means the server's default
@@ -127,6 +138,8 @@ constexpr char kUsage[] =
     "  ridgeline detect --local MESH -o OUT.json\n"
     "  ridgeline health --server HOST:PORT\n"
     "  ridgeline match A B [--local | --server HOST:PORT] -o OUT.json\n"
+    "  ridgeline render MESH [--result R.json] -o OUT.png|OUT.svg "
+    "[--views iso,top,front,side]\n"
     "  ridgeline help [COMMAND]    (or COMMAND --help)\n"
     "  ridgeline --version\n"
     "Inputs: .obj .off .ply .stl .drc, or - (stdin) with --input_format.\n"
@@ -166,6 +179,13 @@ int Help(const std::string& command) {
     flags = {"local", "o", "corner_tolerance_rel", "curve_tolerance_rel",
              "scale_b", "quantization_bits", "encoding", "chunk_kib", "timings"};
     flags.insert(flags.end(), kConnectionFlags.begin(), kConnectionFlags.end());
+  } else if (command == "render") {
+    usage =
+        "ridgeline render MESH [--result R.json] -o OUT.png|OUT.svg "
+        "[--views iso,top,front,side]\n"
+        "Draws the shaded mesh tinted by patch, each curve in its own colour\n"
+        "and the corners marked by kind, with a legend.";
+    flags = {"o", "result", "views", "size"};
   } else if (command == "health") {
     usage = "ridgeline health --server HOST:PORT [--service NAME]";
     flags = kConnectionFlags;
@@ -178,7 +198,7 @@ int Help(const std::string& command) {
                  command.c_str(), kUsage);
     return kExitUsage;
   }
-  if (command != "health") {
+  if (command != "health" && command != "render") {
     flags.insert(flags.end(), DetectionFlags().begin(), DetectionFlags().end());
   }
   std::printf("%s", ridgeline::FormatCommandHelp(usage, flags).c_str());
@@ -444,6 +464,59 @@ int Match(const std::vector<std::string>& files) {
   return 0;
 }
 
+// The result to draw: --result's, checked against the mesh, or a fresh
+// in-process detection.
+absl::StatusOr<ridgeline::DetectionResult> ResultToRender(
+    const ridgeline::MeshArrays& mesh) {
+  const std::string path = absl::GetFlag(FLAGS_result);
+  if (path.empty()) {
+    return ridgeline::DetectFeatures(
+        mesh, ridgeline::OptionsFromProto(ParametersFromFlags()));
+  }
+  absl::StatusOr<ridgeline::DetectionResult> result =
+      ridgeline::ReadResultJson(path);
+  if (result.ok() &&
+      (result->vertices != static_cast<int64_t>(mesh.positions.size()) ||
+       result->faces != static_cast<int64_t>(mesh.triangles.size()))) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        path, " is a result for ", result->vertices, " vertices and ",
+        result->faces, " faces, not for this mesh (", mesh.positions.size(),
+        " and ", mesh.triangles.size(), ")"));
+  }
+  return result;
+}
+
+int Render(const std::vector<std::string>& files) {
+  if (files.size() != 1) return Fail("render takes one mesh file");
+  const std::string out = absl::GetFlag(FLAGS_o);
+  if (!absl::EndsWith(out, ".png") && !absl::EndsWith(out, ".svg")) {
+    return Fail("render needs -o OUT.png or -o OUT.svg");
+  }
+  ridgeline::RenderOptions options;
+  absl::StatusOr<std::vector<ridgeline::RenderView>> views =
+      ridgeline::ParseRenderViews(absl::GetFlag(FLAGS_views));
+  if (!views.ok()) return Fail(std::string(views.status().message()));
+  options.views = *views;
+  options.panel_pixels = absl::GetFlag(FLAGS_size);
+  if (options.panel_pixels < 32 || options.panel_pixels > 4096) {
+    return Fail("--size must be in [32, 4096]");
+  }
+  options.title = files[0].substr(files[0].find_last_of('/') + 1);
+  absl::Status ready = ridgeline::PrepareOutputFolder(ridgeline::FolderOf(out));
+  if (!ready.ok()) return FailWrite(ready);
+  absl::StatusOr<ridgeline::MeshArrays> mesh = ridgeline::LoadMeshArrays(files[0]);
+  absl::StatusOr<ridgeline::DetectionResult> result =
+      mesh.ok() ? ResultToRender(*mesh) : mesh.status();
+  if (!result.ok()) {
+    std::fprintf(stderr, "ridgeline: render: %s\n", result.status().ToString().c_str());
+    return kExitMeshFailed;
+  }
+  absl::Status drawn = ridgeline::RenderToFile(*mesh, *result, options, out);
+  if (!drawn.ok()) return FailWrite(drawn);
+  std::printf("%s -> %s\n", files[0].c_str(), out.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -461,6 +534,7 @@ int main(int argc, char** argv) {
   if (command == "help") return Help(rest.empty() ? "" : rest[0]);
   if (command == "detect") return Detect(rest);
   if (command == "match") return Match(rest);
+  if (command == "render") return Render(rest);
   if (command == "health") {
     if (!rest.empty()) return Fail("health takes no files");
     return Health();

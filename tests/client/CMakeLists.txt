@@ -12,3 +12,6 @@ add_test(NAME vtk_export_test
   COMMAND ${RIDGELINE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtk_export_test.py
           $<TARGET_FILE:ridgeline> ${PROJECT_SOURCE_DIR}/tests/data/fandisk.off)
 set_tests_properties(vtk_export_test PROPERTIES TIMEOUT 120)
+
+ridgeline_add_test(render_test SOURCES render_test.cc
+  LIBS ridgeline_client_lib ridgeline_test_fixtures PkgConfig::CAIRO)

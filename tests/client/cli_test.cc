@@ -230,5 +230,20 @@ TEST(CliTest, SummaryHasRowsAndTotalsInJsonAndCsv) {
   EXPECT_EQ(Cli({"detect", "--local", "--summary", dir + "/s.txt", a}).code, 2);
 }
 
+TEST(CliTest, RenderDrawsAMeshAndRefusesAResultOfAnotherMesh) {
+  const std::string dir = MakeTempDir("ridgeline_cli_render_");
+  const std::string mesh = CopyMesh(dir, "part.off");
+  const CliRun drawn = Cli({"render", mesh, "-o", dir + "/pics/part.png", "--views", "iso,top"});
+  EXPECT_EQ(drawn.code, 0) << drawn.err;
+  EXPECT_EQ(ReadAll(dir + "/pics/part.png").substr(1, 3), "PNG");
+  const std::string other = CopyMesh(dir, "other.off", "fandisk.off");
+  ASSERT_EQ(Cli({"detect", "--local", "--progress=false", other, "-o", dir + "/other.json"}).code, 0);
+  const CliRun wrong = Cli({"render", mesh, "--result", dir + "/other.json", "-o", dir + "/x.png"});
+  EXPECT_EQ(wrong.code, 1);
+  EXPECT_THAT(wrong.err, HasSubstr("not for this mesh"));
+  EXPECT_EQ(Cli({"render", mesh, "-o", dir + "/x.gif"}).code, 2);
+  EXPECT_EQ(Cli({"render", mesh, "-o", dir + "/x.png", "--views", "up"}).code, 2);
+}
+
 }  // namespace
 }  // namespace ridgeline
