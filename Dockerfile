@@ -17,7 +17,7 @@ FROM debian:bookworm-slim
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
       libgrpc++1.51 libgrpc29 libprotobuf32 libabsl20220623 libopenmesh1 \
-      libdraco7 ca-certificates \
+      libdraco7 libcairo2 fonts-dejavu-core ca-certificates \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --no-create-home ridgeline
 COPY --from=build /build/server/ridgeline-server /usr/local/bin/ridgeline-server

@@ -12,6 +12,7 @@ add_library(ridgeline_client_lib
   cli_args.cc
   exports.cc
   feature_client.cc
+  html_report.cc
   json_writer.cc
   match_json.cc
   match_runner.cc

@@ -17,6 +17,7 @@
 #include "absl/time/clock.h"
 #include "client/mesh_input.h"
 #include "client/output_plan.h"
+#include "client/render.h"
 #include "core/detect.h"
 #include "proto/sha256.h"
 #include "proto/wire_conversion.h"
@@ -101,11 +102,20 @@ absl::Status WriteOutputs(const std::string& file, const std::string& label,
                              o.request_id};
   absl::Status written =
       WriteOutputFile(o.json_path, DetectionResultToJson(result, json));
-  if (!written.ok() || options.exports.empty()) return written;
-  // Exports need coordinates; the server sent none back, so read the mesh
-  // here (the same ids either way, client/mesh_input.h).
+  if (!written.ok() || (options.exports.empty() && !options.thumbnails)) {
+    return written;
+  }
+  // Exports and pictures need coordinates; the server sent none back, so
+  // read the mesh here (the same ids either way, client/mesh_input.h).
   absl::StatusOr<MeshArrays> mesh = LoadMeshArrays(file);
   if (!mesh.ok()) return mesh.status();
+  if (options.thumbnails) {
+    RenderOptions picture;
+    picture.panel_pixels = 160;
+    picture.legend = false;
+    absl::StatusOr<std::string> png = RenderPng(*mesh, result, picture);
+    if (png.ok()) o.thumbnail_png = *std::move(png);
+  }
   return WriteExports(*mesh, result, o.json_path, options.exports);
 }
 

@@ -27,6 +27,7 @@ struct BatchOptions {
   std::vector<std::string> json_paths;
   ResultJsonOptions json;
   std::vector<ExportFormat> exports;  // Written beside each JSON.
+  bool thumbnails = false;  // Render FileOutcome::thumbnail_png (--report).
   // A file that holds a copy of standard input: reported as "-".
   std::string stdin_copy;
 };
@@ -49,6 +50,7 @@ struct FileOutcome {
   double seconds = 0;
   std::string json_path;  // Written when status is OK.
   std::string request_id;
+  std::string thumbnail_png;  // A small picture, when asked for.
 };
 
 // Runs every file (`options.jobs` at a time); a failed file does not stop

@@ -27,6 +27,7 @@
 #include "client/cli_args.h"
 #include "client/exports.h"
 #include "client/feature_client.h"
+#include "client/html_report.h"
 #include "client/match_json.h"
 #include "client/match_runner.h"
 #include "client/mesh_input.h"
@@ -80,6 +81,9 @@ ABSL_FLAG(std::string, export, "",
           "for MeshLab, Blender), comma-separated.");
 ABSL_FLAG(std::string, summary, "",
           "detect: write per-file rows and totals to this .json or .csv file.");
+ABSL_FLAG(std::string, report, "",
+          "detect: write an HTML page with one row per mesh (thumbnail, "
+          "counts, intake findings, time, status) and totals.");
 ABSL_FLAG(std::string, result, "",
           "render: draw the features of this detect JSON (it must be of the "
           "same mesh); unset: detect in-process first.");
@@ -169,7 +173,7 @@ int Help(const std::string& command) {
         "Detects the features of each mesh and writes <out_dir>/<stem>.json\n"
         "(or -o for one input); see client/JSON_SCHEMA.md.";
     flags = {"local", "o", "out_dir", "jobs", "retries", "input_format",
-             "export", "summary", "quantization_bits", "encoding", "chunk_kib",
+             "export", "summary", "report", "quantization_bits", "encoding", "chunk_kib",
              "timings", "progress"};
     flags.insert(flags.end(), kConnectionFlags.begin(), kConnectionFlags.end());
   } else if (command == "match") {
@@ -317,6 +321,12 @@ int PlanDetect(const std::vector<std::string>& files,
     }
     folders.push_back(ridgeline::FolderOf(summary));
   }
+  const std::string report = absl::GetFlag(FLAGS_report);
+  if (!report.empty()) {
+    if (!absl::EndsWith(report, ".html")) return Fail("--report must name an .html file");
+    folders.push_back(ridgeline::FolderOf(report));
+    options.thumbnails = true;
+  }
   for (const std::string& folder : folders) {
     absl::Status ready = ridgeline::PrepareOutputFolder(folder);
     if (!ready.ok()) return FailWrite(ready);
@@ -385,6 +395,12 @@ int Detect(std::vector<std::string> files) {
   const std::string summary = absl::GetFlag(FLAGS_summary);
   if (!summary.empty()) {
     absl::Status written = ridgeline::WriteBatchSummary(summary, outcomes);
+    if (!written.ok()) return FailWrite(written);
+  }
+  const std::string report = absl::GetFlag(FLAGS_report);
+  if (!report.empty()) {
+    absl::Status written =
+        ridgeline::WriteOutputFile(report, ridgeline::BatchReportHtml(outcomes));
     if (!written.ok()) return FailWrite(written);
   }
   if (write_failed) return kExitWriteFailed;

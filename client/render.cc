@@ -111,7 +111,7 @@ void Marker(cairo_t* cr, CornerKind kind, double x, double y, double r) {
   cairo_set_source_rgb(cr, fill[0], fill[1], fill[2]);
   cairo_fill_preserve(cr);
   cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_set_line_width(cr, 1.2);
+  cairo_set_line_width(cr, std::min(1.2, r / 3));
   cairo_stroke(cr);
 }
 
@@ -142,6 +142,10 @@ class PanelPainter {
     }
     radius_ = radius > 0 ? radius : 1;
     scale_ = 0.47 * size / radius_;
+    // Lines and markers keep their proportion to the picture: 2.4 and 4.5
+    // pixels in a 512-pixel view, never thinner than a hairline.
+    line_width_ = std::max(0.8, size / 213);
+    marker_radius_ = std::max(1.8, size / 114);
     cx_ = x0 + size / 2;
     cy_ = size / 2;
   }
@@ -228,14 +232,14 @@ class PanelPainter {
     Project(result_.edges[e].v1, &x, &y);
     cairo_line_to(cr, x, y);
     cairo_set_source_rgb(cr, colour[0], colour[1], colour[2]);
-    cairo_set_line_width(cr, 2.4);
+    cairo_set_line_width(cr, line_width_);
     cairo_stroke(cr);
   }
 
   void DrawCorner(cairo_t* cr, uint32_t c) const {
     double x, y;
     Project(result_.corners[c].vertex, &x, &y);
-    Marker(cr, result_.corners[c].kind, x, y, 4.5);
+    Marker(cr, result_.corners[c].kind, x, y, marker_radius_);
   }
 
   const MeshArrays& mesh_;
@@ -243,6 +247,7 @@ class PanelPainter {
   const Camera camera_;
   Vec3 center_;
   double radius_ = 1, scale_ = 1, cx_ = 0, cy_ = 0;
+  double line_width_ = 2.4, marker_radius_ = 4.5;
 };
 
 void Text(cairo_t* cr, double x, double y, const std::string& text) {

@@ -23,6 +23,12 @@ packages=(
   python3 python3-grpcio python3-protobuf
   # Certificates for the TLS and mTLS tests.
   openssl
+  # Pictures (ridgeline render, report thumbnails) and their legend's font;
+  # reading results back for render --result.
+  libcairo2-dev fonts-dejavu-core nlohmann-json3-dev
+  # Tests of what users take away: VTK's own reader for the .vtp export,
+  # a real headless browser for the HTML report.
+  python3-vtk9 chromium
 )
 
 if [ "$(id -u)" -ne 0 ]; then

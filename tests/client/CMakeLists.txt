@@ -15,3 +15,14 @@ set_tests_properties(vtk_export_test PROPERTIES TIMEOUT 120)
 
 ridgeline_add_test(render_test SOURCES render_test.cc
   LIBS ridgeline_client_lib ridgeline_test_fixtures PkgConfig::CAIRO)
+
+# The HTML report in a real headless Chromium (Debian's chromium).
+find_program(RIDGELINE_CHROMIUM chromium)
+if(RIDGELINE_CHROMIUM)
+  add_test(NAME report_chromium_test
+    COMMAND ${RIDGELINE_SYSTEM_PYTHON}
+            ${CMAKE_CURRENT_SOURCE_DIR}/report_chromium_test.py
+            $<TARGET_FILE:ridgeline> ${RIDGELINE_CHROMIUM}
+            ${PROJECT_SOURCE_DIR}/tests/data)
+  set_tests_properties(report_chromium_test PROPERTIES TIMEOUT 180)
+endif()
