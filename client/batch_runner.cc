@@ -207,6 +207,11 @@ std::vector<FileOutcome> RunBatch(const std::vector<std::string>& files,
   return outcomes;
 }
 
+std::string OutcomeStatusName(const FileOutcome& o) {
+  if (o.status.ok()) return "OK";
+  return o.write_failed ? "WRITE_FAILED" : absl::StatusCodeToString(o.status.code());
+}
+
 std::string FormatOutcomeTable(const std::vector<FileOutcome>& outcomes) {
   size_t width = 4;
   for (const FileOutcome& o : outcomes) width = std::max(width, o.file.size());
@@ -215,10 +220,7 @@ std::string FormatOutcomeTable(const std::vector<FileOutcome>& outcomes) {
       "vertices", "faces", "edges", "corners", "curves", "patches", "attempts",
       "seconds");
   for (const FileOutcome& o : outcomes) {
-    const std::string status =
-        o.status.ok() ? "OK"
-                      : (o.write_failed ? "WRITE_FAILED"
-                                        : absl::StatusCodeToString(o.status.code()));
+    const std::string status = OutcomeStatusName(o);
     table += absl::StrFormat("%-*s  %-19s %10d %10d %8d %8d %7d %7d %8d %8.2f\n",
                              width, o.file, status, o.vertices, o.faces,
                              o.feature_edges, o.feature_vertices, o.curves,

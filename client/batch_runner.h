@@ -68,6 +68,9 @@ std::vector<FileOutcome> RunBatch(const std::vector<std::string>& files,
 // (8 junction), 12 curves (0 closed), 6 patches".
 std::string SummaryLine(const std::string& file, const DetectionResult& result);
 
+// "OK", the status code's name, or "WRITE_FAILED" for a local write error.
+std::string OutcomeStatusName(const FileOutcome& outcome);
+
 // The final table: file, status, counts, attempts, time; one row per file.
 std::string FormatOutcomeTable(const std::vector<FileOutcome>& outcomes);
 

@@ -10,15 +10,18 @@
 namespace ridgeline {
 namespace {
 
-// The summed columns; `files_ok` counts rows whose status is OK.
-struct Totals {
-  int64_t files = 0, files_ok = 0, vertices = 0, faces = 0, feature_edges = 0,
-          feature_vertices = 0, curves = 0, patches = 0, attempts = 0;
-  double seconds = 0;
-};
+std::string CsvField(absl::string_view text) {
+  if (!absl::StrContains(text, ",") && !absl::StrContains(text, "\"") &&
+      !absl::StrContains(text, "\n")) {
+    return std::string(text);
+  }
+  return absl::StrCat("\"", absl::StrReplaceAll(text, {{"\"", "\"\""}}), "\"");
+}
 
-Totals Sum(const std::vector<FileOutcome>& outcomes) {
-  Totals t;
+}  // namespace
+
+BatchTotals SumOutcomes(const std::vector<FileOutcome>& outcomes) {
+  BatchTotals t;
   for (const FileOutcome& o : outcomes) {
     ++t.files;
     t.files_ok += o.status.ok();
@@ -32,21 +35,6 @@ Totals Sum(const std::vector<FileOutcome>& outcomes) {
     t.seconds += o.seconds;
   }
   return t;
-}
-
-std::string CsvField(absl::string_view text) {
-  if (!absl::StrContains(text, ",") && !absl::StrContains(text, "\"") &&
-      !absl::StrContains(text, "\n")) {
-    return std::string(text);
-  }
-  return absl::StrCat("\"", absl::StrReplaceAll(text, {{"\"", "\"\""}}), "\"");
-}
-
-}  // namespace
-
-std::string OutcomeStatusName(const FileOutcome& o) {
-  if (o.status.ok()) return "OK";
-  return o.write_failed ? "WRITE_FAILED" : absl::StatusCodeToString(o.status.code());
 }
 
 std::string BatchSummaryJson(const std::vector<FileOutcome>& outcomes) {
@@ -72,7 +60,7 @@ std::string BatchSummaryJson(const std::vector<FileOutcome>& outcomes) {
     w.EndObject();
   }
   w.EndArray();
-  const Totals t = Sum(outcomes);
+  const BatchTotals t = SumOutcomes(outcomes);
   w.Key("totals");
   w.BeginObject();
   w.Key("files"); w.Int(t.files);
@@ -102,7 +90,7 @@ std::string BatchSummaryCsv(const std::vector<FileOutcome>& outcomes) {
                     ",", o.patches, ",", o.attempts, ",", JsonNumber(o.seconds),
                     ",", CsvField(o.json_path), "\n");
   }
-  const Totals t = Sum(outcomes);
+  const BatchTotals t = SumOutcomes(outcomes);
   absl::StrAppend(&out, "TOTAL,", t.files_ok, " of ", t.files, " OK,,",
                   t.vertices, ",", t.faces, ",", t.feature_edges, ",",
                   t.feature_vertices, ",", t.curves, ",", t.patches, ",",

@@ -9,6 +9,15 @@
 
 namespace ridgeline {
 
+// The summed columns of a batch; `files_ok` counts rows whose status is
+// OK.
+struct BatchTotals {
+  int64_t files = 0, files_ok = 0, vertices = 0, faces = 0, feature_edges = 0,
+          feature_vertices = 0, curves = 0, patches = 0, attempts = 0;
+  double seconds = 0;
+};
+BatchTotals SumOutcomes(const std::vector<FileOutcome>& outcomes);
+
 // One row per file (file, status, message, counts, attempts, seconds,
 // json) and the totals, as a JSON document {"files": [...], "totals":
 // {...}}. Deterministic but for the times.
@@ -22,9 +31,6 @@ std::string BatchSummaryCsv(const std::vector<FileOutcome>& outcomes);
 // .csv); FailedPrecondition when it cannot be written.
 absl::Status WriteBatchSummary(const std::string& path,
                                const std::vector<FileOutcome>& outcomes);
-
-// "OK", the status code's name, or "WRITE_FAILED" for a local write error.
-std::string OutcomeStatusName(const FileOutcome& outcome);
 
 }  // namespace ridgeline
 

@@ -54,27 +54,14 @@ std::string Row(const FileOutcome& o) {
 }
 
 std::string TotalsRow(const std::vector<FileOutcome>& outcomes) {
-  int64_t ok = 0, vertices = 0, faces = 0, edges = 0, corners = 0, curves = 0,
-          patches = 0, attempts = 0;
-  double seconds = 0;
-  for (const FileOutcome& o : outcomes) {
-    ok += o.status.ok();
-    vertices += o.vertices;
-    faces += o.faces;
-    edges += o.feature_edges;
-    corners += o.feature_vertices;
-    curves += o.curves;
-    patches += o.patches;
-    attempts += o.attempts;
-    seconds += o.seconds;
-  }
+  const BatchTotals t = SumOutcomes(outcomes);
   return absl::StrCat(
-      "<tr>", Cell("file", absl::StrCat("Total: ", outcomes.size(), " files")), Cell("", ""),
-      Cell("status", absl::StrCat(ok, " OK, ", outcomes.size() - ok, " failed")),
-      Cell("", absl::StrCat(vertices)), Cell("", absl::StrCat(faces)),
-      Cell("", absl::StrCat(edges)), Cell("", absl::StrCat(corners)),
-      Cell("", absl::StrCat(curves)), Cell("", absl::StrCat(patches)), Cell("", ""),
-      Cell("", absl::StrCat(attempts)), Cell("", absl::StrFormat("%.2f", seconds)),
+      "<tr>", Cell("file", absl::StrCat("Total: ", t.files, " files")), Cell("", ""),
+      Cell("status", absl::StrCat(t.files_ok, " OK, ", t.files - t.files_ok, " failed")),
+      Cell("", absl::StrCat(t.vertices)), Cell("", absl::StrCat(t.faces)),
+      Cell("", absl::StrCat(t.feature_edges)), Cell("", absl::StrCat(t.feature_vertices)),
+      Cell("", absl::StrCat(t.curves)), Cell("", absl::StrCat(t.patches)), Cell("", ""),
+      Cell("", absl::StrCat(t.attempts)), Cell("", absl::StrFormat("%.2f", t.seconds)),
       "</tr>\n");
 }
 
