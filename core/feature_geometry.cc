@@ -29,29 +29,23 @@ double SignedVolume6(const MeshArrays& mesh) {
   return sum;
 }
 
-// +1 convex, -1 concave, 0 undecided, per key of `keys` (sorted): judged
-// from the first two faces found on the edge, 0 unless there are exactly
-// two.
+// +1 convex, -1 concave, 0 undecided, per key of `keys`: judged from the
+// edge's two faces, 0 unless there are exactly two.
 std::vector<int> EdgeSigns(const MeshArrays& mesh,
                            const std::vector<uint64_t>& keys) {
-  std::vector<std::array<int64_t, 2>> faces(keys.size(), {-1, -1});
-  std::vector<int> count(keys.size(), 0);
-  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-    const auto& t = mesh.triangles[f];
-    for (int k = 0; k < 3; ++k) {
-      const uint64_t key = EdgeKey(t[k], t[(k + 1) % 3]);
-      auto it = std::lower_bound(keys.begin(), keys.end(), key);
-      if (it == keys.end() || *it != key) continue;
-      const size_t i = static_cast<size_t>(it - keys.begin());
-      if (count[i] < 2) faces[i][count[i]] = f;
-      ++count[i];
-    }
-  }
+  const VertexFaces around(mesh);
   std::vector<int> sign(keys.size(), 0);
   for (size_t i = 0; i < keys.size(); ++i) {
-    if (count[i] != 2) continue;
-    const auto& t1 = mesh.triangles[faces[i][0]];
-    const auto& t2 = mesh.triangles[faces[i][1]];
+    std::array<uint32_t, 3> faces;
+    int count = 0;
+    around.ForEachFaceOnEdge(
+        static_cast<uint32_t>(keys[i] >> 32), static_cast<uint32_t>(keys[i]),
+        [&](uint32_t f) {
+          if (count < 3) faces[count++] = f;
+        });
+    if (count != 2) continue;
+    const auto& t1 = mesh.triangles[faces[0]];
+    const auto& t2 = mesh.triangles[faces[1]];
     const Vec3& a = mesh.positions[t1[0]];
     const Vec3 normal = Cross(Sub(mesh.positions[t1[1]], a),
                               Sub(mesh.positions[t1[2]], a));

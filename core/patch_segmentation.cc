@@ -30,24 +30,33 @@ class FaceSets {
   std::vector<uint32_t> parent_;
 };
 
+bool Repeated(const std::array<uint32_t, 3>& t) {
+  return t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+}
+
+std::array<uint32_t, 3> Sorted(std::array<uint32_t, 3> t) {
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
 // Per input face: -1 for a repeated index, the first face with the same
 // vertex set for a duplicate, else the face itself (intake's rules).
-std::vector<int64_t> RepresentedFace(const MeshArrays& mesh) {
-  const size_t n = mesh.triangles.size();
-  std::vector<int64_t> rep(n);
-  std::vector<std::pair<std::array<uint32_t, 3>, uint32_t>> sorted;
-  sorted.reserve(n);
-  for (uint32_t f = 0; f < n; ++f) {
-    std::array<uint32_t, 3> t = mesh.triangles[f];
-    std::sort(t.begin(), t.end());
-    const bool repeated = t[0] == t[1] || t[1] == t[2];
-    rep[f] = repeated ? int64_t{-1} : int64_t{f};
-    if (!repeated) sorted.push_back({t, f});
-  }
-  std::sort(sorted.begin(), sorted.end());
-  for (size_t i = 1; i < sorted.size(); ++i) {
-    if (sorted[i].first == sorted[i - 1].first) {
-      rep[sorted[i].second] = rep[sorted[i - 1].second];
+std::vector<int64_t> RepresentedFace(const MeshArrays& mesh,
+                                     const VertexFaces& around) {
+  std::vector<int64_t> rep(mesh.triangles.size());
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    const auto& t = mesh.triangles[f];
+    if (Repeated(t)) {
+      rep[f] = -1;
+      continue;
+    }
+    rep[f] = f;
+    const std::array<uint32_t, 3> mine = Sorted(t);
+    for (const uint32_t* g = around.begin(mine[0]); *g < f; ++g) {
+      if (Sorted(mesh.triangles[*g]) == mine) {
+        rep[f] = rep[*g];
+        break;
+      }
     }
   }
   return rep;
@@ -66,19 +75,15 @@ double FaceArea(const MeshArrays& mesh, uint32_t f) {
   return 0.5 * std::sqrt(x * x + y * y + z * z);
 }
 
-// (edge key, face) for every edge of every face that represents itself,
-// sorted by key, so each edge's faces are adjacent.
-std::vector<std::pair<uint64_t, uint32_t>> EdgeFaces(
-    const MeshArrays& mesh, const std::vector<int64_t>& rep) {
-  std::vector<std::pair<uint64_t, uint32_t>> out;
-  out.reserve(3 * mesh.triangles.size());
-  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-    if (rep[f] != f) continue;
-    const auto& t = mesh.triangles[f];
-    for (int k = 0; k < 3; ++k) out.push_back({EdgeKey(t[k], t[(k + 1) % 3]), f});
-  }
-  std::sort(out.begin(), out.end());
-  return out;
+// The faces on edge (a, b) that represent themselves.
+std::vector<uint32_t> EdgeFaces(const VertexFaces& around,
+                                const std::vector<int64_t>& rep, uint32_t a,
+                                uint32_t b) {
+  std::vector<uint32_t> faces;
+  around.ForEachFaceOnEdge(a, b, [&](uint32_t g) {
+    if (rep[g] == g) faces.push_back(g);
+  });
+  return faces;
 }
 
 void SortUnique(std::vector<uint32_t>& v) {
@@ -88,17 +93,16 @@ void SortUnique(std::vector<uint32_t>& v) {
 
 // Each curve's patches and each patch's curves, from the faces on the
 // curves' edges.
-void LinkCurves(const std::vector<FeatureCurve>& curves,
-                const std::vector<std::pair<uint64_t, uint32_t>>& edge_faces,
-                PatchGraph& graph) {
+void LinkCurves(const std::vector<FeatureCurve>& curves, const VertexFaces& around,
+                const std::vector<int64_t>& rep, PatchGraph& graph) {
   graph.curve_patches.assign(curves.size(), {});
   for (uint32_t c = 0; c < curves.size(); ++c) {
     std::vector<uint32_t>& sides = graph.curve_patches[c];
     for (uint64_t key : CurveEdgeKeys(curves[c])) {
-      auto it = std::lower_bound(edge_faces.begin(), edge_faces.end(),
-                                 std::pair<uint64_t, uint32_t>{key, 0});
-      for (; it != edge_faces.end() && it->first == key; ++it) {
-        sides.push_back(static_cast<uint32_t>(graph.face_patch[it->second]));
+      const uint32_t a = static_cast<uint32_t>(key >> 32);
+      const uint32_t b = static_cast<uint32_t>(key);
+      for (uint32_t f : EdgeFaces(around, rep, a, b)) {
+        sides.push_back(static_cast<uint32_t>(graph.face_patch[f]));
       }
     }
     SortUnique(sides);
@@ -135,27 +139,48 @@ std::vector<uint64_t> CurveEdgeKeys(const FeatureCurve& curve) {
   return keys;
 }
 
+VertexFaces::VertexFaces(const MeshArrays& mesh)
+    : mesh_(mesh), start_(mesh.positions.size() + 1, 0) {
+  for (const auto& t : mesh.triangles) {
+    if (Repeated(t)) continue;
+    for (uint32_t v : t) ++start_[v + 1];
+  }
+  for (size_t v = 0; v < mesh.positions.size(); ++v) start_[v + 1] += start_[v];
+  faces_.resize(start_.back());
+  std::vector<uint32_t> next(start_.begin(), start_.end() - 1);
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    if (Repeated(mesh.triangles[f])) continue;
+    for (uint32_t v : mesh.triangles[f]) faces_[next[v]++] = f;
+  }
+}
+
 PatchGraph SegmentPatches(const MeshArrays& mesh,
                           const std::vector<FeatureEdge>& feature_edges,
                           const std::vector<Corner>& corners,
                           const std::vector<FeatureCurve>& curves) {
-  const std::vector<int64_t> rep = RepresentedFace(mesh);
-  const std::vector<std::pair<uint64_t, uint32_t>> edge_faces =
-      EdgeFaces(mesh, rep);
+  const VertexFaces around(mesh);
+  const std::vector<int64_t> rep = RepresentedFace(mesh, around);
   std::vector<uint64_t> cuts;
   cuts.reserve(feature_edges.size());
   for (const FeatureEdge& e : feature_edges) cuts.push_back(EdgeKey(e.v0, e.v1));
   std::sort(cuts.begin(), cuts.end());
 
+  // Each edge is looked at from its faces; joining twice is harmless.
   FaceSets sets(mesh.triangles.size());
-  for (size_t i = 0; i < edge_faces.size();) {
-    size_t end = i;
-    while (end < edge_faces.size() && edge_faces[end].first == edge_faces[i].first) ++end;
-    if (end - i == 2 &&
-        !std::binary_search(cuts.begin(), cuts.end(), edge_faces[i].first)) {
-      sets.Join(edge_faces[i].second, edge_faces[i + 1].second);
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    if (rep[f] != f) continue;
+    const auto& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = t[k], b = t[(k + 1) % 3];
+      std::array<uint32_t, 3> on_edge;
+      int count = 0;
+      around.ForEachFaceOnEdge(a, b, [&](uint32_t g) {
+        if (rep[g] == g && count < 3) on_edge[count++] = g;
+      });
+      if (count == 2 && !std::binary_search(cuts.begin(), cuts.end(), EdgeKey(a, b))) {
+        sets.Join(on_edge[0], on_edge[1]);
+      }
     }
-    i = end;
   }
 
   PatchGraph graph;
@@ -177,7 +202,7 @@ PatchGraph SegmentPatches(const MeshArrays& mesh,
     ++graph.patches[p].faces;
     if (rep[f] == f) graph.patches[p].area += FaceArea(mesh, f);
   }
-  LinkCurves(curves, edge_faces, graph);
+  LinkCurves(curves, around, rep, graph);
   LinkCorners(mesh, corners, graph);
   return graph;
 }

@@ -28,10 +28,37 @@ namespace ridgeline {
 //
 // Patch ids are 0.. in the order of each patch's first input face, so the
 // result is a pure function of the input.
+// Cost: O(F d) for F faces and d faces around a vertex (no sorting).
 PatchGraph SegmentPatches(const MeshArrays& mesh,
                           const std::vector<FeatureEdge>& feature_edges,
                           const std::vector<Corner>& corners,
                           const std::vector<FeatureCurve>& curves);
+
+// The faces around each input vertex (compressed rows, faces ascending),
+// so the faces on an edge are found by scanning one vertex's few faces
+// instead of sorting all edges. Faces with a repeated index are left out
+// (intake does not represent them). Cost: O(F) to build.
+class VertexFaces {
+ public:
+  explicit VertexFaces(const MeshArrays& mesh);
+
+  // Calls visit(face) for each face holding both a and b, ascending.
+  template <typename Visit>
+  void ForEachFaceOnEdge(uint32_t a, uint32_t b, const Visit& visit) const {
+    for (uint32_t i = start_[a]; i < start_[a + 1]; ++i) {
+      const auto& t = mesh_.triangles[faces_[i]];
+      if (t[0] == b || t[1] == b || t[2] == b) visit(faces_[i]);
+    }
+  }
+  // The faces holding v, ascending.
+  const uint32_t* begin(uint32_t v) const { return faces_.data() + start_[v]; }
+  const uint32_t* end(uint32_t v) const { return faces_.data() + start_[v + 1]; }
+
+ private:
+  const MeshArrays& mesh_;
+  std::vector<uint32_t> start_;  // Per vertex, into faces_; one extra.
+  std::vector<uint32_t> faces_;
+};
 
 // Every edge of `curve` as a (low id, high id) key, in chain order, its
 // closing edge last for a loop. The one definition of a curve's edges for
