@@ -423,6 +423,8 @@ int Match(const std::vector<std::string>& files) {
     client = std::move(*made);
     options.client = client.get();
   }
+  // The server logs it: a match can be joined to its files.
+  options.call.request_id = ridgeline::MakeRequestId(files[0]);
   options.call.parameters_a = ParametersFromFlags();
   options.call.parameters_b = ParametersFromFlags();
   if (auto v = absl::GetFlag(FLAGS_corner_tolerance_rel)) {

@@ -26,3 +26,6 @@ if(RIDGELINE_CHROMIUM)
             ${PROJECT_SOURCE_DIR}/tests/data)
   set_tests_properties(report_chromium_test PROPERTIES TIMEOUT 180)
 endif()
+
+ridgeline_add_test(result_json_reader_test SOURCES result_json_reader_test.cc
+  LIBS ridgeline_client_lib ridgeline_test_fixtures)

@@ -207,6 +207,12 @@ TEST(CliTest, ResultsCarryTheirSourceAndTheServerSeesTheRequestId) {
   const std::string id = json.substr(at + 15, std::string("part.off-12345678").size());
   EXPECT_THAT(server->Log(), HasSubstr(id));
   EXPECT_THAT(json, HasSubstr("\"patches\": {"));
+  // match names its calls the same way.
+  const std::string pair = CopyMesh(dir, "pair.off");
+  EXPECT_THAT(server->Log(), Not(HasSubstr("pair.off")));
+  ASSERT_EQ(Cli({"match", pair, pair, "--server", server->target(), "-o",
+                 dir + "/m.json"}).code, 0);
+  EXPECT_THAT(server->Log(), HasSubstr("request_id=\"pair.off-"));
 }
 
 TEST(CliTest, SummaryHasRowsAndTotalsInJsonAndCsv) {
