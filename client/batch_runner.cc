@@ -68,15 +68,17 @@ absl::StatusOr<DetectionResult> DetectOne(const std::string& file,
   if (display != nullptr) display->Update(label, "upload", 0);
   RetryPolicy retry = options.retry;
   if (state.servers_down.load()) retry.max_attempts = 1;
-  retry.on_retry = [&](int attempt, const absl::Status& s, absl::Duration wait) {
+  retry.on_retry = [&](int attempt, const absl::Status& s,
+                       absl::Duration wait) {
     std::lock_guard<std::mutex> lock(state.print_mu);
     if (display != nullptr) display->Clear();
-    std::fprintf(stderr, "%s: attempt %d failed (%s); retrying in %s\n",
-                 label.c_str(), attempt, s.ToString().c_str(),
-                 absl::FormatDuration(absl::Trunc(wait, absl::Milliseconds(1))).c_str());
+    std::fprintf(
+        stderr, "%s: attempt %d failed (%s); retrying in %s\n", label.c_str(),
+        attempt, s.ToString().c_str(),
+        absl::FormatDuration(absl::Trunc(wait, absl::Milliseconds(1))).c_str());
   };
-  absl::StatusOr<DetectionResult> result = options.client->DetectWithRetry(
-      *encoded, call, retry, &outcome.attempts);
+  absl::StatusOr<DetectionResult> result =
+      options.client->DetectWithRetry(*encoded, call, retry, &outcome.attempts);
   if (result.ok()) {
     state.servers_down = false;
   } else if (result.status().code() == absl::StatusCode::kUnavailable &&
@@ -98,8 +100,8 @@ absl::Status WriteOutputs(const std::string& file, const std::string& label,
   ResultJsonOptions json = options.json;
   absl::StatusOr<std::string> bytes = ReadFileBytes(file);
   if (!bytes.ok()) return bytes.status();
-  json.source = ResultSource{label, absl::BytesToHexString(Sha256Digest(*bytes)),
-                             o.request_id};
+  json.source = ResultSource{
+      label, absl::BytesToHexString(Sha256Digest(*bytes)), o.request_id};
   absl::Status written =
       WriteOutputFile(o.json_path, DetectionResultToJson(result, json));
   if (!written.ok() || (options.exports.empty() && !options.thumbnails)) {
@@ -135,7 +137,9 @@ std::string MakeRequestId(const std::string& file) {
   thread_local std::mt19937_64 rng(std::random_device{}());
   const size_t slash = file.find_last_of('/');
   const std::string name =
-      file == "-" ? "stdin" : (slash == std::string::npos ? file : file.substr(slash + 1));
+      file == "-"
+          ? "stdin"
+          : (slash == std::string::npos ? file : file.substr(slash + 1));
   return absl::StrFormat("%s-%08x", name, static_cast<uint32_t>(rng()));
 }
 
@@ -154,7 +158,9 @@ std::string SummaryLine(const std::string& file,
       file, ": ", result.vertices, " vertices, ", result.faces, " faces -> ",
       result.edges.size(), " feature edges, ", result.corners.size(),
       " feature vertices",
-      kind_text.empty() ? "" : absl::StrCat(" (", absl::StrJoin(kind_text, ", "), ")"),
+      kind_text.empty()
+          ? ""
+          : absl::StrCat(" (", absl::StrJoin(kind_text, ", "), ")"),
       ", ", result.curves.size(), " curves (", closed, " closed), ",
       result.patches.patches.size(), " patches");
 }
@@ -166,7 +172,8 @@ std::vector<FileOutcome> RunBatch(const std::vector<std::string>& files,
   std::atomic<size_t> next{0};
   BatchState state;
   auto work = [&] {
-    for (size_t i = next.fetch_add(1); i < files.size(); i = next.fetch_add(1)) {
+    for (size_t i = next.fetch_add(1); i < files.size();
+         i = next.fetch_add(1)) {
       FileOutcome& o = outcomes[i];
       const std::string& file = files[i];
       o.file = file == options.stdin_copy ? "-" : file;
@@ -178,7 +185,8 @@ std::vector<FileOutcome> RunBatch(const std::vector<std::string>& files,
         Record(*result, o);
         o.json_path = options.json_paths[i];
         o.status = WriteOutputs(file, o.file, *result, options, o);
-        o.write_failed = o.status.code() == absl::StatusCode::kFailedPrecondition;
+        o.write_failed =
+            o.status.code() == absl::StatusCode::kFailedPrecondition;
       } else {
         o.status = result.status();
       }
@@ -189,8 +197,9 @@ std::vector<FileOutcome> RunBatch(const std::vector<std::string>& files,
       const std::string retries =
           o.attempts > 1 ? absl::StrCat(", ", o.attempts, " attempts") : "";
       if (o.status.ok()) {
-        std::printf("%s -> %s (%.2f s%s)\n", SummaryLine(o.file, *result).c_str(),
-                    o.json_path.c_str(), o.seconds, retries.c_str());
+        std::printf("%s -> %s (%.2f s%s)\n",
+                    SummaryLine(o.file, *result).c_str(), o.json_path.c_str(),
+                    o.seconds, retries.c_str());
       } else {
         std::printf("%s: FAILED %s%s\n", o.file.c_str(),
                     o.status.ToString().c_str(), retries.c_str());
@@ -198,8 +207,8 @@ std::vector<FileOutcome> RunBatch(const std::vector<std::string>& files,
       std::fflush(stdout);
     }
   };
-  const int threads =
-      std::clamp<int>(options.jobs, 1, static_cast<int>(std::max<size_t>(files.size(), 1)));
+  const int threads = std::clamp<int>(
+      options.jobs, 1, static_cast<int>(std::max<size_t>(files.size(), 1)));
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
@@ -209,22 +218,23 @@ std::vector<FileOutcome> RunBatch(const std::vector<std::string>& files,
 
 std::string OutcomeStatusName(const FileOutcome& o) {
   if (o.status.ok()) return "OK";
-  return o.write_failed ? "WRITE_FAILED" : absl::StatusCodeToString(o.status.code());
+  return o.write_failed ? "WRITE_FAILED"
+                        : absl::StatusCodeToString(o.status.code());
 }
 
 std::string FormatOutcomeTable(const std::vector<FileOutcome>& outcomes) {
   size_t width = 4;
   for (const FileOutcome& o : outcomes) width = std::max(width, o.file.size());
-  std::string table = absl::StrFormat(
-      "%-*s  %-19s %10s %10s %8s %8s %7s %7s %8s %8s\n", width, "file", "status",
-      "vertices", "faces", "edges", "corners", "curves", "patches", "attempts",
-      "seconds");
+  std::string table =
+      absl::StrFormat("%-*s  %-19s %10s %10s %8s %8s %7s %7s %8s %8s\n", width,
+                      "file", "status", "vertices", "faces", "edges", "corners",
+                      "curves", "patches", "attempts", "seconds");
   for (const FileOutcome& o : outcomes) {
     const std::string status = OutcomeStatusName(o);
-    table += absl::StrFormat("%-*s  %-19s %10d %10d %8d %8d %7d %7d %8d %8.2f\n",
-                             width, o.file, status, o.vertices, o.faces,
-                             o.feature_edges, o.feature_vertices, o.curves,
-                             o.patches, o.attempts, o.seconds);
+    table += absl::StrFormat(
+        "%-*s  %-19s %10d %10d %8d %8d %7d %7d %8d %8.2f\n", width, o.file,
+        status, o.vertices, o.faces, o.feature_edges, o.feature_vertices,
+        o.curves, o.patches, o.attempts, o.seconds);
   }
   return table;
 }

@@ -22,7 +22,7 @@ struct BatchOptions {
   DetectCall call;  // Parameters apply to both modes; the rest to remote.
   RetryPolicy retry;
   DracoEncodeOptions encode;
-  int jobs = 1;             // Files in flight at once.
+  int jobs = 1;  // Files in flight at once.
   // One JSON path per input (PlanJsonPaths: distinct, folders checked).
   std::vector<std::string> json_paths;
   ResultJsonOptions json;

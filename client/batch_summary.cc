@@ -44,36 +44,60 @@ std::string BatchSummaryJson(const std::vector<FileOutcome>& outcomes) {
   w.BeginArray();
   for (const FileOutcome& o : outcomes) {
     w.BeginObject();
-    w.Key("file"); w.String(o.file);
-    w.Key("status"); w.String(OutcomeStatusName(o));
-    w.Key("message"); w.String(o.status.message());
-    w.Key("vertices"); w.Int(o.vertices);
-    w.Key("faces"); w.Int(o.faces);
-    w.Key("feature_edges"); w.Int(o.feature_edges);
-    w.Key("feature_vertices"); w.Int(o.feature_vertices);
-    w.Key("curves"); w.Int(o.curves);
-    w.Key("patches"); w.Int(o.patches);
-    w.Key("attempts"); w.Int(o.attempts);
-    w.Key("seconds"); w.Double(o.seconds);
-    w.Key("json"); w.String(o.json_path);
-    w.Key("request_id"); w.String(o.request_id);
+    w.Key("file");
+    w.String(o.file);
+    w.Key("status");
+    w.String(OutcomeStatusName(o));
+    w.Key("message");
+    w.String(o.status.message());
+    w.Key("vertices");
+    w.Int(o.vertices);
+    w.Key("faces");
+    w.Int(o.faces);
+    w.Key("feature_edges");
+    w.Int(o.feature_edges);
+    w.Key("feature_vertices");
+    w.Int(o.feature_vertices);
+    w.Key("curves");
+    w.Int(o.curves);
+    w.Key("patches");
+    w.Int(o.patches);
+    w.Key("attempts");
+    w.Int(o.attempts);
+    w.Key("seconds");
+    w.Double(o.seconds);
+    w.Key("json");
+    w.String(o.json_path);
+    w.Key("request_id");
+    w.String(o.request_id);
     w.EndObject();
   }
   w.EndArray();
   const BatchTotals t = SumOutcomes(outcomes);
   w.Key("totals");
   w.BeginObject();
-  w.Key("files"); w.Int(t.files);
-  w.Key("ok"); w.Int(t.files_ok);
-  w.Key("failed"); w.Int(t.files - t.files_ok);
-  w.Key("vertices"); w.Int(t.vertices);
-  w.Key("faces"); w.Int(t.faces);
-  w.Key("feature_edges"); w.Int(t.feature_edges);
-  w.Key("feature_vertices"); w.Int(t.feature_vertices);
-  w.Key("curves"); w.Int(t.curves);
-  w.Key("patches"); w.Int(t.patches);
-  w.Key("attempts"); w.Int(t.attempts);
-  w.Key("seconds"); w.Double(t.seconds);
+  w.Key("files");
+  w.Int(t.files);
+  w.Key("ok");
+  w.Int(t.files_ok);
+  w.Key("failed");
+  w.Int(t.files - t.files_ok);
+  w.Key("vertices");
+  w.Int(t.vertices);
+  w.Key("faces");
+  w.Int(t.faces);
+  w.Key("feature_edges");
+  w.Int(t.feature_edges);
+  w.Key("feature_vertices");
+  w.Int(t.feature_vertices);
+  w.Key("curves");
+  w.Int(t.curves);
+  w.Key("patches");
+  w.Int(t.patches);
+  w.Key("attempts");
+  w.Int(t.attempts);
+  w.Key("seconds");
+  w.Double(t.seconds);
   w.EndObject();
   w.EndObject();
   return w.text() + "\n";
@@ -86,9 +110,9 @@ std::string BatchSummaryCsv(const std::vector<FileOutcome>& outcomes) {
   for (const FileOutcome& o : outcomes) {
     absl::StrAppend(&out, CsvField(o.file), ",", OutcomeStatusName(o), ",",
                     CsvField(o.status.message()), ",", o.vertices, ",", o.faces,
-                    ",", o.feature_edges, ",", o.feature_vertices, ",", o.curves,
-                    ",", o.patches, ",", o.attempts, ",", JsonNumber(o.seconds),
-                    ",", CsvField(o.json_path), "\n");
+                    ",", o.feature_edges, ",", o.feature_vertices, ",",
+                    o.curves, ",", o.patches, ",", o.attempts, ",",
+                    JsonNumber(o.seconds), ",", CsvField(o.json_path), "\n");
   }
   const BatchTotals t = SumOutcomes(outcomes);
   absl::StrAppend(&out, "TOTAL,", t.files_ok, " of ", t.files, " OK,,",

@@ -32,7 +32,8 @@ absl::Status ApplyFlag(absl::string_view arg, int argc, char** argv, int* i,
   }
   absl::CommandLineFlag* flag = absl::FindCommandLineFlag(name);
   std::string value;
-  if (flag == nullptr && absl::StartsWith(name, "no") && eq == absl::string_view::npos) {
+  if (flag == nullptr && absl::StartsWith(name, "no") &&
+      eq == absl::string_view::npos) {
     flag = absl::FindCommandLineFlag(name.substr(2));
     if (flag == nullptr || !flag->IsOfType<bool>()) flag = nullptr;
     value = "false";
@@ -42,7 +43,8 @@ absl::Status ApplyFlag(absl::string_view arg, int argc, char** argv, int* i,
     value = "true";
   } else if (flag != nullptr) {
     if (*i + 1 >= argc) {
-      return absl::InvalidArgumentError(absl::StrCat("--", name, " needs a value"));
+      return absl::InvalidArgumentError(
+          absl::StrCat("--", name, " needs a value"));
     }
     value = argv[++*i];
   }
@@ -73,7 +75,8 @@ absl::StatusOr<CliArgs> ParseCliArgs(int argc, char** argv) {
       flags_done = true;
       continue;
     }
-    const absl::string_view body = arg.substr(absl::StartsWith(arg, "--") ? 2 : 1);
+    const absl::string_view body =
+        arg.substr(absl::StartsWith(arg, "--") ? 2 : 1);
     absl::Status applied = ApplyFlag(body, argc, argv, &i, &out);
     if (!applied.ok()) return applied;
   }
@@ -92,7 +95,8 @@ std::string FormatCommandHelp(const std::string& usage,
     if (!def.empty()) absl::StrAppend(&line, "  (default ", def, ")");
     absl::StrAppend(&out, line, "\n");
     std::string text = "      ";
-    for (absl::string_view word : absl::StrSplit(flag->Help(), ' ', absl::SkipEmpty())) {
+    for (absl::string_view word :
+         absl::StrSplit(flag->Help(), ' ', absl::SkipEmpty())) {
       if (text.size() + word.size() > 78 && text.size() > 6) {
         absl::StrAppend(&out, text, "\n");
         text = "      ";

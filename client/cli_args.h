@@ -11,8 +11,8 @@ namespace ridgeline {
 // The command line after flags were applied to their absl flags.
 struct CliArgs {
   std::vector<std::string> positional;  // Command first, then operands.
-  bool help = false;     // --help, -h or --helpfull anywhere.
-  bool version = false;  // --version anywhere.
+  bool help = false;                    // --help, -h or --helpfull anywhere.
+  bool version = false;                 // --version anywhere.
 };
 
 // Applies every flag in argv[1..] to the registered absl flags; what is

@@ -16,11 +16,16 @@ namespace {
 // The wire's CornerKind numbers (feature_service.proto), 0 = no corner.
 int KindCode(CornerKind kind) {
   switch (kind) {
-    case CornerKind::kTip: return 1;
-    case CornerKind::kTerminus: return 2;
-    case CornerKind::kTurn: return 3;
-    case CornerKind::kJunction: return 4;
-    case CornerKind::kOpenEnd: return 5;
+    case CornerKind::kTip:
+      return 1;
+    case CornerKind::kTerminus:
+      return 2;
+    case CornerKind::kTurn:
+      return 3;
+    case CornerKind::kJunction:
+      return 4;
+    case CornerKind::kOpenEnd:
+      return 5;
   }
   return 0;
 }
@@ -36,7 +41,8 @@ void DataArray(const char* type, const char* name, const std::vector<T>& values,
   absl::StrAppend(out, "<DataArray type=\"", type, "\" Name=\"", name,
                   "\" format=\"ascii\">\n");
   for (size_t i = 0; i < values.size(); ++i) {
-    absl::StrAppend(out, values[i], (i % 16 == 15 || i + 1 == values.size()) ? "\n" : " ");
+    absl::StrAppend(out, values[i],
+                    (i % 16 == 15 || i + 1 == values.size()) ? "\n" : " ");
   }
   absl::StrAppend(out, "</DataArray>\n");
 }
@@ -54,7 +60,8 @@ void CellSection(const char* tag, const std::vector<int64_t>& connectivity,
                  int size, std::string* out) {
   if (connectivity.empty()) return;
   std::vector<int64_t> offsets;
-  for (size_t k = size; k <= connectivity.size(); k += size) offsets.push_back(k);
+  for (size_t k = size; k <= connectivity.size(); k += size)
+    offsets.push_back(k);
   absl::StrAppend(out, "<", tag, ">\n");
   DataArray("Int64", "connectivity", connectivity, out);
   DataArray("Int64", "offsets", offsets, out);
@@ -74,7 +81,8 @@ std::map<uint32_t, int64_t> UsedVertices(const DetectionResult& result) {
 }
 
 int32_t EdgeCurve(const DetectionResult& result, size_t i) {
-  return i < result.feature_edge_curves.size() ? result.feature_edge_curves[i] : -1;
+  return i < result.feature_edge_curves.size() ? result.feature_edge_curves[i]
+                                               : -1;
 }
 
 }  // namespace
@@ -82,7 +90,8 @@ int32_t EdgeCurve(const DetectionResult& result, size_t i) {
 absl::StatusOr<std::vector<ExportFormat>> ParseExportFormats(
     const std::string& list) {
   std::vector<ExportFormat> formats;
-  for (absl::string_view name : absl::StrSplit(list, ',', absl::SkipWhitespace())) {
+  for (absl::string_view name :
+       absl::StrSplit(list, ',', absl::SkipWhitespace())) {
     ExportFormat f;
     if (name == "vtp") {
       f = ExportFormat::kVtp;
@@ -119,9 +128,10 @@ std::string ToVtp(const MeshArrays& mesh, const DetectionResult& result) {
       "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
       "header_type=\"UInt64\">\n<PolyData>\n<Piece NumberOfPoints=\"",
       mesh.positions.size(), "\" NumberOfVerts=\"", n_verts,
-      "\" NumberOfLines=\"", n_lines, "\" NumberOfStrips=\"0\" NumberOfPolys=\"",
-      n_polys, "\">\n");
-  std::vector<int32_t> kind(mesh.positions.size(), 0), rank(mesh.positions.size(), 0);
+      "\" NumberOfLines=\"", n_lines,
+      "\" NumberOfStrips=\"0\" NumberOfPolys=\"", n_polys, "\">\n");
+  std::vector<int32_t> kind(mesh.positions.size(), 0),
+      rank(mesh.positions.size(), 0);
   for (const Corner& c : result.corners) {
     kind[c.vertex] = KindCode(c.kind);
     rank[c.vertex] = c.rank;
@@ -132,7 +142,9 @@ std::string ToVtp(const MeshArrays& mesh, const DetectionResult& result) {
   absl::StrAppend(&out, "</PointData>\n<CellData>\n");
   std::vector<int32_t> patch(n_verts + n_lines, -1), curve(n_verts, -1);
   for (size_t f = 0; f < n_polys; ++f) {
-    patch.push_back(f < result.patches.face_patch.size() ? result.patches.face_patch[f] : -1);
+    patch.push_back(f < result.patches.face_patch.size()
+                        ? result.patches.face_patch[f]
+                        : -1);
   }
   std::vector<double> angle(n_verts, 0);
   for (size_t i = 0; i < n_lines; ++i) {
@@ -144,8 +156,9 @@ std::string ToVtp(const MeshArrays& mesh, const DetectionResult& result) {
   DataArray("Int32", "patch", patch, &out);
   DataArray("Int32", "curve", curve, &out);
   DoubleArray("face_angle_deg", angle, &out);
-  absl::StrAppend(&out, "</CellData>\n<Points>\n<DataArray type=\"Float64\" "
-                        "NumberOfComponents=\"3\" format=\"ascii\">\n");
+  absl::StrAppend(&out,
+                  "</CellData>\n<Points>\n<DataArray type=\"Float64\" "
+                  "NumberOfComponents=\"3\" format=\"ascii\">\n");
   for (const auto& p : mesh.positions) AppendPoint(p, &out);
   absl::StrAppend(&out, "</DataArray>\n</Points>\n");
   std::vector<int64_t> cells;
@@ -158,7 +171,8 @@ std::string ToVtp(const MeshArrays& mesh, const DetectionResult& result) {
   }
   CellSection("Lines", cells, 2, &out);
   cells.clear();
-  for (const auto& t : mesh.triangles) cells.insert(cells.end(), t.begin(), t.end());
+  for (const auto& t : mesh.triangles)
+    cells.insert(cells.end(), t.begin(), t.end());
   CellSection("Polys", cells, 3, &out);
   absl::StrAppend(&out, "</Piece>\n</PolyData>\n</VTKFile>\n");
   return out;
@@ -170,13 +184,15 @@ std::string ToPly(const MeshArrays& mesh, const DetectionResult& result) {
       "ply\nformat ascii 1.0\ncomment Ridgeline feature edges\nelement vertex ",
       used.size(),
       "\nproperty double x\nproperty double y\nproperty double z\n"
-      "element edge ", result.edges.size(),
+      "element edge ",
+      result.edges.size(),
       "\nproperty int vertex1\nproperty int vertex2\nproperty int curve\n"
       "end_header\n");
   for (const auto& [v, index] : used) AppendPoint(mesh.positions[v], &out);
   for (size_t i = 0; i < result.edges.size(); ++i) {
     absl::StrAppend(&out, used.at(result.edges[i].v0), " ",
-                    used.at(result.edges[i].v1), " ", EdgeCurve(result, i), "\n");
+                    used.at(result.edges[i].v1), " ", EdgeCurve(result, i),
+                    "\n");
   }
   return out;
 }
@@ -194,7 +210,8 @@ std::string ToObj(const MeshArrays& mesh, const DetectionResult& result) {
     if (curve.vertices.size() < 2) continue;
     absl::StrAppend(&out, "o curve_", c, "\nl");
     for (uint32_t v : curve.vertices) absl::StrAppend(&out, " ", number(v));
-    if (curve.closed) absl::StrAppend(&out, " ", number(curve.vertices.front()));
+    if (curve.closed)
+      absl::StrAppend(&out, " ", number(curve.vertices.front()));
     absl::StrAppend(&out, "\n");
   }
   bool header = false;

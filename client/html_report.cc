@@ -24,8 +24,8 @@ img { display: block; width: 160px; }
 )";
 
 std::string Escape(absl::string_view text) {
-  return absl::StrReplaceAll(text, {{"&", "&amp;"}, {"<", "&lt;"}, {">", "&gt;"},
-                                    {"\"", "&quot;"}});
+  return absl::StrReplaceAll(
+      text, {{"&", "&amp;"}, {"<", "&lt;"}, {">", "&gt;"}, {"\"", "&quot;"}});
 }
 
 std::string Cell(const std::string& cls, const std::string& html) {
@@ -41,28 +41,34 @@ std::string Row(const FileOutcome& o) {
                          "\" src=\"data:image/png;base64,",
                          absl::Base64Escape(o.thumbnail_png), "\">");
   std::string status = Escape(OutcomeStatusName(o));
-  if (!o.status.ok()) absl::StrAppend(&status, "<br>", Escape(o.status.message()));
+  if (!o.status.ok())
+    absl::StrAppend(&status, "<br>", Escape(o.status.message()));
   return absl::StrCat(
-      "<tr class=\"", o.status.ok() ? "ok" : "failed", "\">", Cell("file", Escape(o.file)),
-      Cell("picture", picture), Cell("status", status), Cell("", absl::StrCat(o.vertices)),
+      "<tr class=\"", o.status.ok() ? "ok" : "failed", "\">",
+      Cell("file", Escape(o.file)), Cell("picture", picture),
+      Cell("status", status), Cell("", absl::StrCat(o.vertices)),
       Cell("", absl::StrCat(o.faces)), Cell("", absl::StrCat(o.feature_edges)),
-      Cell("", absl::StrCat(o.feature_vertices)), Cell("", absl::StrCat(o.curves)),
-      Cell("", absl::StrCat(o.patches)),
-      Cell("intake", o.status.ok() ? Escape(IntakeFindings(o.intake)) : "&ndash;"),
-      Cell("", absl::StrCat(o.attempts)), Cell("", absl::StrFormat("%.2f", o.seconds)),
-      "</tr>\n");
+      Cell("", absl::StrCat(o.feature_vertices)),
+      Cell("", absl::StrCat(o.curves)), Cell("", absl::StrCat(o.patches)),
+      Cell("intake",
+           o.status.ok() ? Escape(IntakeFindings(o.intake)) : "&ndash;"),
+      Cell("", absl::StrCat(o.attempts)),
+      Cell("", absl::StrFormat("%.2f", o.seconds)), "</tr>\n");
 }
 
 std::string TotalsRow(const std::vector<FileOutcome>& outcomes) {
   const BatchTotals t = SumOutcomes(outcomes);
   return absl::StrCat(
-      "<tr>", Cell("file", absl::StrCat("Total: ", t.files, " files")), Cell("", ""),
-      Cell("status", absl::StrCat(t.files_ok, " OK, ", t.files - t.files_ok, " failed")),
+      "<tr>", Cell("file", absl::StrCat("Total: ", t.files, " files")),
+      Cell("", ""),
+      Cell("status",
+           absl::StrCat(t.files_ok, " OK, ", t.files - t.files_ok, " failed")),
       Cell("", absl::StrCat(t.vertices)), Cell("", absl::StrCat(t.faces)),
-      Cell("", absl::StrCat(t.feature_edges)), Cell("", absl::StrCat(t.feature_vertices)),
-      Cell("", absl::StrCat(t.curves)), Cell("", absl::StrCat(t.patches)), Cell("", ""),
-      Cell("", absl::StrCat(t.attempts)), Cell("", absl::StrFormat("%.2f", t.seconds)),
-      "</tr>\n");
+      Cell("", absl::StrCat(t.feature_edges)),
+      Cell("", absl::StrCat(t.feature_vertices)),
+      Cell("", absl::StrCat(t.curves)), Cell("", absl::StrCat(t.patches)),
+      Cell("", ""), Cell("", absl::StrCat(t.attempts)),
+      Cell("", absl::StrFormat("%.2f", t.seconds)), "</tr>\n");
 }
 
 }  // namespace
@@ -88,11 +94,15 @@ std::string IntakeFindings(const IntakeReport& r) {
 std::string BatchReportHtml(const std::vector<FileOutcome>& outcomes) {
   std::string html = absl::StrCat(
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-      "<title>Ridgeline batch report</title>\n<style>", kStyle,
+      "<title>Ridgeline batch report</title>\n<style>",
+      kStyle,
       "</style>\n</head>\n<body>\n<h1>Ridgeline batch report</h1>\n"
       "<table id=\"results\">\n<thead><tr><th class=\"left\">file</th>"
-      "<th>picture</th><th class=\"left\">status</th><th>vertices</th><th>faces</th><th>feature edges</th>"
-      "<th>corners</th><th>curves</th><th>patches</th><th class=\"left\">intake</th>"
+      "<th>picture</th><th "
+      "class=\"left\">status</th><th>vertices</th><th>faces</th><th>feature "
+      "edges</th>"
+      "<th>corners</th><th>curves</th><th>patches</th><th "
+      "class=\"left\">intake</th>"
       "<th>attempts</th><th>seconds</th></tr></thead>\n<tbody>\n");
   for (const FileOutcome& o : outcomes) absl::StrAppend(&html, Row(o));
   absl::StrAppend(&html, "</tbody>\n<tfoot>\n", TotalsRow(outcomes),

@@ -38,10 +38,11 @@ absl::StatusOr<std::vector<std::string>> PlanJsonPaths(
                         : out_file);
     auto [it, added] = first_input.emplace(paths.back(), i);
     if (!added) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          files[it->second], " and ", files[i], " would both write ",
-          paths.back(), ": give inputs distinct file names, or run them "
-          "with different --out_dir"));
+      return absl::InvalidArgumentError(
+          absl::StrCat(files[it->second], " and ", files[i],
+                       " would both write ", paths.back(),
+                       ": give inputs distinct file names, or run them "
+                       "with different --out_dir"));
     }
   }
   return paths;
@@ -72,7 +73,8 @@ absl::Status WriteOutputFile(const std::string& path, const std::string& text) {
     return absl::FailedPreconditionError(
         absl::StrCat("cannot write ", path, ": ", std::strerror(errno)));
   }
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const bool written =
+      std::fwrite(text.data(), 1, text.size(), f) == text.size();
   const int saved = errno;
   const bool closed = std::fclose(f) == 0;
   if (!written || !closed) {

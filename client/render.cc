@@ -24,7 +24,9 @@ Vec3 Cross(const Vec3& a, const Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
           a[0] * b[1] - a[1] * b[0]};
 }
-double Dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double Dot(const Vec3& a, const Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 Vec3 Normalized(const Vec3& v) {
   const double n = std::sqrt(Dot(v, v));
   return n > 0 ? Vec3{v[0] / n, v[1] / n, v[2] / n} : Vec3{0, 0, 1};
@@ -38,10 +40,19 @@ struct Camera {
 Camera CameraFor(RenderView view) {
   Vec3 toward, world_up = {0, 0, 1};
   switch (view) {
-    case RenderView::kIso: toward = Normalized({1, -1.3, 0.9}); break;
-    case RenderView::kTop: toward = {0, 0, 1}; world_up = {0, 1, 0}; break;
-    case RenderView::kFront: toward = {0, -1, 0}; break;
-    case RenderView::kSide: toward = {1, 0, 0}; break;
+    case RenderView::kIso:
+      toward = Normalized({1, -1.3, 0.9});
+      break;
+    case RenderView::kTop:
+      toward = {0, 0, 1};
+      world_up = {0, 1, 0};
+      break;
+    case RenderView::kFront:
+      toward = {0, -1, 0};
+      break;
+    case RenderView::kSide:
+      toward = {1, 0, 0};
+      break;
   }
   const Vec3 right = Normalized(Cross(world_up, toward));
   return {right, Cross(toward, right), toward};
@@ -55,21 +66,29 @@ Rgb Hsv(double hue, double s, double v) {
   const double f = h - std::floor(h);
   const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
   switch (i) {
-    case 0: return {v, t, p};
-    case 1: return {q, v, p};
-    case 2: return {p, v, t};
-    case 3: return {p, q, v};
-    case 4: return {t, p, v};
-    default: return {v, p, q};
+    case 0:
+      return {v, t, p};
+    case 1:
+      return {q, v, p};
+    case 2:
+      return {p, v, t};
+    case 3:
+      return {p, q, v};
+    case 4:
+      return {t, p, v};
+    default:
+      return {v, p, q};
   }
 }
 
 // Golden-angle hues keep neighbouring indices far apart in colour.
 Rgb CurveColour(int32_t curve) {
-  return curve < 0 ? Rgb{0.1, 0.1, 0.1} : Hsv(0.02 + 0.618034 * curve, 0.9, 0.85);
+  return curve < 0 ? Rgb{0.1, 0.1, 0.1}
+                   : Hsv(0.02 + 0.618034 * curve, 0.9, 0.85);
 }
 Rgb PatchTint(int32_t patch) {
-  return patch < 0 ? Rgb{0.8, 0.8, 0.8} : Hsv(0.55 + 0.618034 * patch, 0.28, 0.97);
+  return patch < 0 ? Rgb{0.8, 0.8, 0.8}
+                   : Hsv(0.55 + 0.618034 * patch, 0.28, 0.97);
 }
 
 struct CornerStyle {
@@ -79,11 +98,16 @@ struct CornerStyle {
 
 CornerStyle StyleOf(CornerKind kind) {
   switch (kind) {
-    case CornerKind::kJunction: return {"junction", {0.85, 0.1, 0.1}};
-    case CornerKind::kTurn: return {"turn", {0.1, 0.35, 0.9}};
-    case CornerKind::kTerminus: return {"terminus", {0.1, 0.65, 0.2}};
-    case CornerKind::kTip: return {"tip", {0.6, 0.1, 0.75}};
-    case CornerKind::kOpenEnd: return {"open end", {1, 1, 1}};
+    case CornerKind::kJunction:
+      return {"junction", {0.85, 0.1, 0.1}};
+    case CornerKind::kTurn:
+      return {"turn", {0.1, 0.35, 0.9}};
+    case CornerKind::kTerminus:
+      return {"terminus", {0.1, 0.65, 0.2}};
+    case CornerKind::kTip:
+      return {"tip", {0.6, 0.1, 0.75}};
+    case CornerKind::kOpenEnd:
+      return {"open end", {1, 1, 1}};
   }
   return {"?", {0, 0, 0}};
 }
@@ -91,7 +115,9 @@ CornerStyle StyleOf(CornerKind kind) {
 void Marker(cairo_t* cr, CornerKind kind, double x, double y, double r) {
   cairo_new_path(cr);  // Text leaves a current point an arc would join.
   switch (kind) {
-    case CornerKind::kTurn: cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r); break;
+    case CornerKind::kTurn:
+      cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
+      break;
     case CornerKind::kTerminus:
       cairo_move_to(cr, x, y - 1.2 * r);
       cairo_line_to(cr, x + 1.1 * r, y + 0.8 * r);
@@ -105,7 +131,9 @@ void Marker(cairo_t* cr, CornerKind kind, double x, double y, double r) {
       cairo_line_to(cr, x - 1.3 * r, y);
       cairo_close_path(cr);
       break;
-    default: cairo_arc(cr, x, y, r, 0, 2 * M_PI); break;
+    default:
+      cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+      break;
   }
   const Rgb fill = StyleOf(kind).fill;
   cairo_set_source_rgb(cr, fill[0], fill[1], fill[2]);
@@ -152,9 +180,8 @@ class PanelPainter {
 
   void Paint(cairo_t* cr) const {
     std::vector<Item> items = Items();
-    std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
-      return a.depth < b.depth;
-    });
+    std::sort(items.begin(), items.end(),
+              [](const Item& a, const Item& b) { return a.depth < b.depth; });
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     for (const Item& item : items) {
@@ -168,7 +195,9 @@ class PanelPainter {
   Vec3 Sub(const Vec3& p) const {
     return {p[0] - center_[0], p[1] - center_[1], p[2] - center_[2]};
   }
-  double Depth(uint32_t v) const { return Dot(Sub(mesh_.positions[v]), camera_.toward); }
+  double Depth(uint32_t v) const {
+    return Dot(Sub(mesh_.positions[v]), camera_.toward);
+  }
   void Project(uint32_t v, double* x, double* y) const {
     const Vec3 p = Sub(mesh_.positions[v]);
     *x = cx_ + scale_ * Dot(p, camera_.right);
@@ -182,14 +211,17 @@ class PanelPainter {
     const double bias = 0.01 * radius_;
     for (uint32_t f = 0; f < mesh_.triangles.size(); ++f) {
       const auto& t = mesh_.triangles[f];
-      items.push_back({(Depth(t[0]) + Depth(t[1]) + Depth(t[2])) / 3, Item::kFace, f});
+      items.push_back(
+          {(Depth(t[0]) + Depth(t[1]) + Depth(t[2])) / 3, Item::kFace, f});
     }
     for (uint32_t e = 0; e < result_.edges.size(); ++e) {
-      const double d = std::max(Depth(result_.edges[e].v0), Depth(result_.edges[e].v1));
+      const double d =
+          std::max(Depth(result_.edges[e].v0), Depth(result_.edges[e].v1));
       items.push_back({d + bias, Item::kEdge, e});
     }
     for (uint32_t c = 0; c < result_.corners.size(); ++c) {
-      items.push_back({Depth(result_.corners[c].vertex) + 2 * bias, Item::kCorner, c});
+      items.push_back(
+          {Depth(result_.corners[c].vertex) + 2 * bias, Item::kCorner, c});
     }
     return items;
   }
@@ -201,12 +233,14 @@ class PanelPainter {
     const Vec3& c = mesh_.positions[t[2]];
     const Vec3 n = Normalized(Cross({b[0] - a[0], b[1] - a[1], b[2] - a[2]},
                                     {c[0] - a[0], c[1] - a[1], c[2] - a[2]}));
-    const Vec3 light = Normalized({camera_.toward[0] + 0.4 * camera_.right[0] + 0.6 * camera_.up[0],
-                                   camera_.toward[1] + 0.4 * camera_.right[1] + 0.6 * camera_.up[1],
-                                   camera_.toward[2] + 0.4 * camera_.right[2] + 0.6 * camera_.up[2]});
+    const Vec3 light = Normalized(
+        {camera_.toward[0] + 0.4 * camera_.right[0] + 0.6 * camera_.up[0],
+         camera_.toward[1] + 0.4 * camera_.right[1] + 0.6 * camera_.up[1],
+         camera_.toward[2] + 0.4 * camera_.right[2] + 0.6 * camera_.up[2]});
     const double shade = 0.4 + 0.6 * std::fabs(Dot(n, light));
-    const int32_t patch =
-        f < result_.patches.face_patch.size() ? result_.patches.face_patch[f] : -1;
+    const int32_t patch = f < result_.patches.face_patch.size()
+                              ? result_.patches.face_patch[f]
+                              : -1;
     const Rgb tint = PatchTint(patch);
     double x, y;
     for (int k = 0; k < 3; ++k) {
@@ -223,8 +257,9 @@ class PanelPainter {
   }
 
   void DrawEdge(cairo_t* cr, uint32_t e) const {
-    const int32_t curve =
-        e < result_.feature_edge_curves.size() ? result_.feature_edge_curves[e] : -1;
+    const int32_t curve = e < result_.feature_edge_curves.size()
+                              ? result_.feature_edge_curves[e]
+                              : -1;
     const Rgb colour = CurveColour(curve);
     double x, y;
     Project(result_.edges[e].v0, &x, &y);
@@ -272,10 +307,12 @@ void PaintLegend(cairo_t* cr, const DetectionResult& result,
   for (const Corner& c : result.corners) ++kinds[c.kind];
   double x = 16;
   const double y = top + kLegendRowPixels + 12;
-  for (CornerKind kind : {CornerKind::kJunction, CornerKind::kTurn, CornerKind::kTerminus,
-                          CornerKind::kTip, CornerKind::kOpenEnd}) {
+  for (CornerKind kind :
+       {CornerKind::kJunction, CornerKind::kTurn, CornerKind::kTerminus,
+        CornerKind::kTip, CornerKind::kOpenEnd}) {
     Marker(cr, kind, x, y - 4, 5);
-    const std::string label = absl::StrCat(StyleOf(kind).label, " ", kinds[kind]);
+    const std::string label =
+        absl::StrCat(StyleOf(kind).label, " ", kinds[kind]);
     Text(cr, x + 10, y, label);
     cairo_text_extents_t extents;
     cairo_text_extents(cr, label.c_str(), &extents);
@@ -283,13 +320,14 @@ void PaintLegend(cairo_t* cr, const DetectionResult& result,
   }
 }
 
-void PaintAll(cairo_t* cr, const MeshArrays& mesh, const DetectionResult& result,
-              const RenderOptions& options) {
+void PaintAll(cairo_t* cr, const MeshArrays& mesh,
+              const DetectionResult& result, const RenderOptions& options) {
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   const double size = options.panel_pixels;
   for (size_t i = 0; i < options.views.size(); ++i) {
-    PanelPainter(mesh, result, CameraFor(options.views[i]), i * size, size).Paint(cr);
+    PanelPainter(mesh, result, CameraFor(options.views[i]), i * size, size)
+        .Paint(cr);
   }
   if (options.legend) PaintLegend(cr, result, options, size);
 }
@@ -303,32 +341,45 @@ int Height(const RenderOptions& o) {
 
 cairo_status_t AppendBytes(void* closure, const unsigned char* data,
                            unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  static_cast<std::string*>(closure)->append(
+      reinterpret_cast<const char*>(data), length);
   return CAIRO_STATUS_SUCCESS;
 }
 
 absl::Status Check(const MeshArrays& mesh, const RenderOptions& options) {
-  if (options.views.empty()) return absl::InvalidArgumentError("no views to render");
+  if (options.views.empty())
+    return absl::InvalidArgumentError("no views to render");
   if (options.panel_pixels < 32 || options.panel_pixels > 4096) {
-    return absl::InvalidArgumentError("panel size must be in [32, 4096] pixels");
+    return absl::InvalidArgumentError(
+        "panel size must be in [32, 4096] pixels");
   }
-  if (mesh.positions.empty()) return absl::InvalidArgumentError("the mesh has no vertices");
+  if (mesh.positions.empty())
+    return absl::InvalidArgumentError("the mesh has no vertices");
   return absl::OkStatus();
 }
 
 }  // namespace
 
-absl::StatusOr<std::vector<RenderView>> ParseRenderViews(const std::string& list) {
+absl::StatusOr<std::vector<RenderView>> ParseRenderViews(
+    const std::string& list) {
   std::vector<RenderView> views;
-  for (absl::string_view name : absl::StrSplit(list, ',', absl::SkipWhitespace())) {
-    if (name == "iso") views.push_back(RenderView::kIso);
-    else if (name == "top") views.push_back(RenderView::kTop);
-    else if (name == "front") views.push_back(RenderView::kFront);
-    else if (name == "side") views.push_back(RenderView::kSide);
-    else return absl::InvalidArgumentError(absl::StrCat(
-        "--views: unknown view \"", name, "\" (known: iso, top, front, side)"));
+  for (absl::string_view name :
+       absl::StrSplit(list, ',', absl::SkipWhitespace())) {
+    if (name == "iso")
+      views.push_back(RenderView::kIso);
+    else if (name == "top")
+      views.push_back(RenderView::kTop);
+    else if (name == "front")
+      views.push_back(RenderView::kFront);
+    else if (name == "side")
+      views.push_back(RenderView::kSide);
+    else
+      return absl::InvalidArgumentError(
+          absl::StrCat("--views: unknown view \"", name,
+                       "\" (known: iso, top, front, side)"));
   }
-  if (views.empty()) return absl::InvalidArgumentError("--views: no view given");
+  if (views.empty())
+    return absl::InvalidArgumentError("--views: no view given");
   return views;
 }
 
@@ -336,43 +387,50 @@ absl::StatusOr<std::string> RenderPng(const MeshArrays& mesh,
                                       const DetectionResult& result,
                                       const RenderOptions& options) {
   if (absl::Status ok = Check(mesh, options); !ok.ok()) return ok;
-  cairo_surface_t* surface =
-      cairo_image_surface_create(CAIRO_FORMAT_RGB24, Width(options), Height(options));
+  cairo_surface_t* surface = cairo_image_surface_create(
+      CAIRO_FORMAT_RGB24, Width(options), Height(options));
   cairo_t* cr = cairo_create(surface);
   PaintAll(cr, mesh, result, options);
   cairo_destroy(cr);
   std::string png;
-  const cairo_status_t status = cairo_surface_write_to_png_stream(surface, AppendBytes, &png);
+  const cairo_status_t status =
+      cairo_surface_write_to_png_stream(surface, AppendBytes, &png);
   cairo_surface_destroy(surface);
   if (status != CAIRO_STATUS_SUCCESS) {
-    return absl::InternalError(absl::StrCat("cairo: ", cairo_status_to_string(status)));
+    return absl::InternalError(
+        absl::StrCat("cairo: ", cairo_status_to_string(status)));
   }
   return png;
 }
 
 absl::Status RenderToFile(const MeshArrays& mesh, const DetectionResult& result,
-                          const RenderOptions& options, const std::string& path) {
+                          const RenderOptions& options,
+                          const std::string& path) {
   if (absl::Status ok = Check(mesh, options); !ok.ok()) return ok;
   cairo_surface_t* surface = nullptr;
   if (absl::EndsWith(path, ".svg")) {
-    surface = cairo_svg_surface_create(path.c_str(), Width(options), Height(options));
+    surface =
+        cairo_svg_surface_create(path.c_str(), Width(options), Height(options));
   } else if (absl::EndsWith(path, ".png")) {
-    surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, Width(options), Height(options));
+    surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, Width(options),
+                                         Height(options));
   } else {
-    return absl::InvalidArgumentError(absl::StrCat(path, ": render writes .png or .svg"));
+    return absl::InvalidArgumentError(
+        absl::StrCat(path, ": render writes .png or .svg"));
   }
   cairo_t* cr = cairo_create(surface);
   PaintAll(cr, mesh, result, options);
   cairo_destroy(cr);
-  cairo_status_t status = absl::EndsWith(path, ".png")
-                              ? cairo_surface_write_to_png(surface, path.c_str())
-                              : CAIRO_STATUS_SUCCESS;
+  cairo_status_t status =
+      absl::EndsWith(path, ".png")
+          ? cairo_surface_write_to_png(surface, path.c_str())
+          : CAIRO_STATUS_SUCCESS;
   cairo_surface_finish(surface);
   if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
   if (status != CAIRO_STATUS_SUCCESS) {
-    return absl::FailedPreconditionError(
-        absl::StrCat("cannot write ", path, ": ", cairo_status_to_string(status)));
+    return absl::FailedPreconditionError(absl::StrCat(
+        "cannot write ", path, ": ", cairo_status_to_string(status)));
   }
   return absl::OkStatus();
 }

@@ -17,7 +17,8 @@ enum class RenderView { kIso, kTop, kFront, kSide };
 
 // "iso,top,front,side" (any subset, in order) -> views; InvalidArgument
 // naming an unknown entry or an empty list.
-absl::StatusOr<std::vector<RenderView>> ParseRenderViews(const std::string& list);
+absl::StatusOr<std::vector<RenderView>> ParseRenderViews(
+    const std::string& list);
 
 struct RenderOptions {
   std::vector<RenderView> views = {RenderView::kIso};
@@ -41,7 +42,8 @@ absl::StatusOr<std::string> RenderPng(const MeshArrays& mesh,
 // To `path`: PNG or SVG by its extension (.png / .svg). InvalidArgument
 // for another extension; FailedPrecondition when it cannot be written.
 absl::Status RenderToFile(const MeshArrays& mesh, const DetectionResult& result,
-                          const RenderOptions& options, const std::string& path);
+                          const RenderOptions& options,
+                          const std::string& path);
 
 }  // namespace ridgeline
 

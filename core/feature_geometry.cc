@@ -12,12 +12,16 @@ namespace {
 
 using Vec3 = std::array<double, 3>;
 
-Vec3 Sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 Sub(const Vec3& a, const Vec3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 Vec3 Cross(const Vec3& u, const Vec3& v) {
   return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
           u[0] * v[1] - u[1] * v[0]};
 }
-double Dot(const Vec3& u, const Vec3& v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; }
+double Dot(const Vec3& u, const Vec3& v) {
+  return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+}
 
 // Six times the signed volume the faces enclose (meaningful when closed).
 double SignedVolume6(const MeshArrays& mesh) {
@@ -38,17 +42,16 @@ std::vector<int> EdgeSigns(const MeshArrays& mesh,
   for (size_t i = 0; i < keys.size(); ++i) {
     std::array<uint32_t, 3> faces;
     int count = 0;
-    around.ForEachFaceOnEdge(
-        static_cast<uint32_t>(keys[i] >> 32), static_cast<uint32_t>(keys[i]),
-        [&](uint32_t f) {
-          if (count < 3) faces[count++] = f;
-        });
+    around.ForEachFaceOnEdge(static_cast<uint32_t>(keys[i] >> 32),
+                             static_cast<uint32_t>(keys[i]), [&](uint32_t f) {
+                               if (count < 3) faces[count++] = f;
+                             });
     if (count != 2) continue;
     const auto& t1 = mesh.triangles[faces[0]];
     const auto& t2 = mesh.triangles[faces[1]];
     const Vec3& a = mesh.positions[t1[0]];
-    const Vec3 normal = Cross(Sub(mesh.positions[t1[1]], a),
-                              Sub(mesh.positions[t1[2]], a));
+    const Vec3 normal =
+        Cross(Sub(mesh.positions[t1[1]], a), Sub(mesh.positions[t1[2]], a));
     uint32_t far = t2[0];
     for (uint32_t v : t2) {
       if (v != t1[0] && v != t1[1] && v != t1[2]) far = v;
@@ -60,7 +63,8 @@ std::vector<int> EdgeSigns(const MeshArrays& mesh,
 }
 
 double Distance(const MeshArrays& mesh, uint64_t key) {
-  const Vec3 d = Sub(mesh.positions[key >> 32], mesh.positions[key & 0xffffffffu]);
+  const Vec3 d =
+      Sub(mesh.positions[key >> 32], mesh.positions[key & 0xffffffffu]);
   return std::sqrt(Dot(d, d));
 }
 
@@ -68,9 +72,12 @@ double Distance(const MeshArrays& mesh, uint64_t key) {
 
 const char* CurveSignName(CurveSign sign) {
   switch (sign) {
-    case CurveSign::kNone: return "none";
-    case CurveSign::kConvex: return "convex";
-    case CurveSign::kConcave: return "concave";
+    case CurveSign::kNone:
+      return "none";
+    case CurveSign::kConvex:
+      return "convex";
+    case CurveSign::kConcave:
+      return "concave";
   }
   return "none";
 }

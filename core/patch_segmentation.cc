@@ -93,8 +93,9 @@ void SortUnique(std::vector<uint32_t>& v) {
 
 // Each curve's patches and each patch's curves, from the faces on the
 // curves' edges.
-void LinkCurves(const std::vector<FeatureCurve>& curves, const VertexFaces& around,
-                const std::vector<int64_t>& rep, PatchGraph& graph) {
+void LinkCurves(const std::vector<FeatureCurve>& curves,
+                const VertexFaces& around, const std::vector<int64_t>& rep,
+                PatchGraph& graph) {
   graph.curve_patches.assign(curves.size(), {});
   for (uint32_t c = 0; c < curves.size(); ++c) {
     std::vector<uint32_t>& sides = graph.curve_patches[c];
@@ -134,8 +135,10 @@ void LinkCorners(const MeshArrays& mesh, const std::vector<Corner>& corners,
 std::vector<uint64_t> CurveEdgeKeys(const FeatureCurve& curve) {
   std::vector<uint64_t> keys;
   const std::vector<uint32_t>& v = curve.vertices;
-  for (size_t i = 0; i + 1 < v.size(); ++i) keys.push_back(EdgeKey(v[i], v[i + 1]));
-  if (curve.closed && v.size() > 2) keys.push_back(EdgeKey(v.back(), v.front()));
+  for (size_t i = 0; i + 1 < v.size(); ++i)
+    keys.push_back(EdgeKey(v[i], v[i + 1]));
+  if (curve.closed && v.size() > 2)
+    keys.push_back(EdgeKey(v.back(), v.front()));
   return keys;
 }
 
@@ -162,7 +165,8 @@ PatchGraph SegmentPatches(const MeshArrays& mesh,
   const std::vector<int64_t> rep = RepresentedFace(mesh, around);
   std::vector<uint64_t> cuts;
   cuts.reserve(feature_edges.size());
-  for (const FeatureEdge& e : feature_edges) cuts.push_back(EdgeKey(e.v0, e.v1));
+  for (const FeatureEdge& e : feature_edges)
+    cuts.push_back(EdgeKey(e.v0, e.v1));
   std::sort(cuts.begin(), cuts.end());
 
   // Each edge is looked at from its faces; joining twice is harmless.
@@ -177,7 +181,8 @@ PatchGraph SegmentPatches(const MeshArrays& mesh,
       around.ForEachFaceOnEdge(a, b, [&](uint32_t g) {
         if (rep[g] == g && count < 3) on_edge[count++] = g;
       });
-      if (count == 2 && !std::binary_search(cuts.begin(), cuts.end(), EdgeKey(a, b))) {
+      if (count == 2 &&
+          !std::binary_search(cuts.begin(), cuts.end(), EdgeKey(a, b))) {
         sets.Join(on_edge[0], on_edge[1]);
       }
     }
@@ -196,7 +201,8 @@ PatchGraph SegmentPatches(const MeshArrays& mesh,
     }
   }
   for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-    if (rep[f] >= 0 && rep[f] != f) graph.face_patch[f] = graph.face_patch[rep[f]];
+    if (rep[f] >= 0 && rep[f] != f)
+      graph.face_patch[f] = graph.face_patch[rep[f]];
     const int32_t p = graph.face_patch[f];
     if (p < 0) continue;
     ++graph.patches[p].faces;

@@ -52,7 +52,9 @@ class VertexFaces {
   }
   // The faces holding v, ascending.
   const uint32_t* begin(uint32_t v) const { return faces_.data() + start_[v]; }
-  const uint32_t* end(uint32_t v) const { return faces_.data() + start_[v + 1]; }
+  const uint32_t* end(uint32_t v) const {
+    return faces_.data() + start_[v + 1];
+  }
 
  private:
   const MeshArrays& mesh_;

@@ -57,10 +57,12 @@ std::string CopyMesh(const std::string& dir, const std::string& name,
 
 TEST(CliTest, HelpExitsZeroWithRealUsage) {
   for (const std::vector<std::string>& args :
-       std::vector<std::vector<std::string>>{{"--help"}, {"-h"}, {"--helpfull"}, {"help"}}) {
+       std::vector<std::vector<std::string>>{
+           {"--help"}, {"-h"}, {"--helpfull"}, {"help"}}) {
     const CliRun r = Cli(args);
     EXPECT_EQ(r.code, 0) << args[0];
-    EXPECT_THAT(r.out, HasSubstr("ridgeline detect --server HOST:PORT")) << args[0];
+    EXPECT_THAT(r.out, HasSubstr("ridgeline detect --server HOST:PORT"))
+        << args[0];
     EXPECT_THAT(r.out + r.err, Not(HasSubstr("No flags matched")));
   }
   for (const char* command : {"detect", "match", "health"}) {
@@ -69,7 +71,8 @@ TEST(CliTest, HelpExitsZeroWithRealUsage) {
     EXPECT_THAT(help.out, HasSubstr("--server=VALUE")) << command;
     EXPECT_EQ(Cli({command, "--help"}).out, help.out) << command;
   }
-  EXPECT_THAT(Cli({"help", "detect"}).out, HasSubstr("--out_dir=VALUE  (default .)"));
+  EXPECT_THAT(Cli({"help", "detect"}).out,
+              HasSubstr("--out_dir=VALUE  (default .)"));
   EXPECT_EQ(Cli({"help", "nonsense"}).code, 2);
 }
 
@@ -91,7 +94,9 @@ TEST(CliTest, UsageErrorsExitTwo) {
   EXPECT_EQ(Cli({"frobnicate"}).code, 2);
   EXPECT_EQ(Cli({"match", "--local", "a.off"}).code, 2);
   // A failed mesh is not a usage error.
-  EXPECT_EQ(Cli({"detect", "--local", "--progress=false", "/nonexistent.off"}).code, 1);
+  EXPECT_EQ(
+      Cli({"detect", "--local", "--progress=false", "/nonexistent.off"}).code,
+      1);
 }
 
 TEST(CliTest, MatchLocalIsASwitchThatLeavesOutputAlone) {
@@ -108,22 +113,26 @@ TEST(CliTest, SameStemInputsAreRefusedBeforeAnyWork) {
   mkdir((dir + "/b").c_str(), 0755);
   const std::string a = CopyMesh(dir, "a/part.off");
   const std::string b = CopyMesh(dir, "b/part.off", "fandisk.off");
-  const CliRun r = Cli({"detect", "--local", "--jobs=2", "--out_dir", dir + "/out", a, b});
+  const CliRun r =
+      Cli({"detect", "--local", "--jobs=2", "--out_dir", dir + "/out", a, b});
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.err, HasSubstr(a + " and " + b + " would both write"));
   EXPECT_FALSE(Exists(dir + "/out/part.json"));
   EXPECT_EQ(r.out, "");  // Nothing was detected.
-  EXPECT_EQ(Cli({"detect", "--local", "--out_dir", dir + "/out", a, a}).code, 2);
+  EXPECT_EQ(Cli({"detect", "--local", "--out_dir", dir + "/out", a, a}).code,
+            2);
 }
 
 TEST(CliTest, OutputFolderIsMadeOrRefusedBeforeAnyWork) {
   const std::string dir = MakeTempDir("ridgeline_cli_folder_");
   const std::string mesh = CopyMesh(dir, "part.off");
-  const CliRun made = Cli({"detect", "--local", "--out_dir", dir + "/new/deeper", mesh});
+  const CliRun made =
+      Cli({"detect", "--local", "--out_dir", dir + "/new/deeper", mesh});
   EXPECT_EQ(made.code, 0) << made.err;
   EXPECT_TRUE(Exists(dir + "/new/deeper/part.json"));
   // A folder under a regular file can never be made.
-  const CliRun refused = Cli({"detect", "--local", "--out_dir", mesh + "/out", mesh});
+  const CliRun refused =
+      Cli({"detect", "--local", "--out_dir", mesh + "/out", mesh});
   EXPECT_EQ(refused.code, 3);
   EXPECT_THAT(refused.err, HasSubstr("cannot create output folder"));
   EXPECT_EQ(refused.out, "");
@@ -135,9 +144,10 @@ TEST(CliTest, LocalWriteFailureIsNotRetryableAndExitsThree) {
   const std::string mesh = CopyMesh(dir, "part.off");
   mkdir((dir + "/taken.json").c_str(), 0755);  // -o names a folder.
   const CliRun r = Cli({"detect", "--local", "--progress=false", mesh, "-o",
-                     dir + "/taken.json"});
+                        dir + "/taken.json"});
   EXPECT_EQ(r.code, 3);
-  EXPECT_THAT(r.out, HasSubstr("FAILED_PRECONDITION: cannot write " + dir + "/taken.json"));
+  EXPECT_THAT(r.out, HasSubstr("FAILED_PRECONDITION: cannot write " + dir +
+                               "/taken.json"));
   EXPECT_THAT(r.out, HasSubstr("WRITE_FAILED"));
   EXPECT_THAT(r.out, Not(HasSubstr("UNAVAILABLE")));
 }
@@ -154,8 +164,12 @@ TEST(CliTest, DashReadsStandardInputWithItsFormat) {
   EXPECT_EQ(code, 0) << err;
   const std::string json = ReadAll(dir + "/in.json");
   EXPECT_THAT(json, HasSubstr("\"file\": \"-\""));
-  EXPECT_THAT(json, HasSubstr(absl::BytesToHexString(Sha256Digest(ReadAll(mesh)))));
-  ASSERT_EQ(Cli({"detect", "--local", "--timings=false", mesh, "-o", dir + "/file.json"}).code, 0);
+  EXPECT_THAT(json,
+              HasSubstr(absl::BytesToHexString(Sha256Digest(ReadAll(mesh)))));
+  ASSERT_EQ(Cli({"detect", "--local", "--timings=false", mesh, "-o",
+                 dir + "/file.json"})
+                .code,
+            0);
   std::string from_file = ReadAll(dir + "/file.json");
   from_file.replace(from_file.find(mesh), mesh.size(), "-");
   EXPECT_EQ(json, from_file);
@@ -170,15 +184,20 @@ TEST(CliTest, UnsupportedTypeMessageListsDraco) {
   std::ofstream(path) << "not a mesh\n";
   const CliRun r = Cli({"detect", "--local", "--progress=false", path});
   EXPECT_EQ(r.code, 1);
-  EXPECT_THAT(r.out, HasSubstr("unsupported file type 'txt' (read: .obj, .off, .ply, .stl, .drc"));
+  EXPECT_THAT(
+      r.out,
+      HasSubstr(
+          "unsupported file type 'txt' (read: .obj, .off, .ply, .stl, .drc"));
 }
 
 TEST(CliTest, RetriesAreReportedAndADeadServerFailsFast) {
   const std::string dir = MakeTempDir("ridgeline_cli_retry_");
-  std::vector<std::string> args = {"detect", "--server", "127.0.0.1:1",
-                                   "--retries=2", "--progress=false",
-                                   "--summary", dir + "/s.json", "--out_dir", dir};
-  for (const char* name : {"a.off", "b.off", "c.off"}) args.push_back(CopyMesh(dir, name));
+  std::vector<std::string> args = {
+      "detect",        "--server",         "127.0.0.1:1",
+      "--retries=2",   "--progress=false", "--summary",
+      dir + "/s.json", "--out_dir",        dir};
+  for (const char* name : {"a.off", "b.off", "c.off"})
+    args.push_back(CopyMesh(dir, name));
   const CliRun r = Cli(args);
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.err, HasSubstr("attempt 1 failed (UNAVAILABLE"));
@@ -188,7 +207,7 @@ TEST(CliTest, RetriesAreReportedAndADeadServerFailsFast) {
   const std::string summary = ReadAll(dir + "/s.json");
   // The first file used its retries; the others tried once each.
   EXPECT_THAT(summary, HasSubstr("\"attempts\": 5"));  // The total.
-  EXPECT_THAT(r.out, HasSubstr("attempts"));            // The table's column.
+  EXPECT_THAT(r.out, HasSubstr("attempts"));           // The table's column.
 }
 
 TEST(CliTest, ResultsCarryTheirSourceAndTheServerSeesTheRequestId) {
@@ -196,22 +215,27 @@ TEST(CliTest, ResultsCarryTheirSourceAndTheServerSeesTheRequestId) {
   ASSERT_TRUE(server.ok()) << server.status();
   const std::string dir = MakeTempDir("ridgeline_cli_source_");
   const std::string mesh = CopyMesh(dir, "part.off");
-  const CliRun r = Cli({"detect", "--server", server->target(), "--progress=false",
-                     mesh, "-o", dir + "/r.json"});
+  const CliRun r = Cli({"detect", "--server", server->target(),
+                        "--progress=false", mesh, "-o", dir + "/r.json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string json = ReadAll(dir + "/r.json");
-  EXPECT_THAT(json, HasSubstr(absl::StrCat("\"ridgeline_version\": \"", RIDGELINE_VERSION)));
-  EXPECT_THAT(json, HasSubstr(absl::BytesToHexString(Sha256Digest(ReadAll(mesh)))));
+  EXPECT_THAT(json, HasSubstr(absl::StrCat("\"ridgeline_version\": \"",
+                                           RIDGELINE_VERSION)));
+  EXPECT_THAT(json,
+              HasSubstr(absl::BytesToHexString(Sha256Digest(ReadAll(mesh)))));
   const size_t at = json.find("\"request_id\": \"part.off-");
   ASSERT_NE(at, std::string::npos);
-  const std::string id = json.substr(at + 15, std::string("part.off-12345678").size());
+  const std::string id =
+      json.substr(at + 15, std::string("part.off-12345678").size());
   EXPECT_THAT(server->Log(), HasSubstr(id));
   EXPECT_THAT(json, HasSubstr("\"patches\": {"));
   // match names its calls the same way.
   const std::string pair = CopyMesh(dir, "pair.off");
   EXPECT_THAT(server->Log(), Not(HasSubstr("pair.off")));
   ASSERT_EQ(Cli({"match", pair, pair, "--server", server->target(), "-o",
-                 dir + "/m.json"}).code, 0);
+                 dir + "/m.json"})
+                .code,
+            0);
   EXPECT_THAT(server->Log(), HasSubstr("request_id=\"pair.off-"));
 }
 
@@ -221,7 +245,7 @@ TEST(CliTest, SummaryHasRowsAndTotalsInJsonAndCsv) {
   const std::string missing = dir + "/missing.off";
   for (const char* name : {"s.json", "s.csv"}) {
     const CliRun r = Cli({"detect", "--local", "--progress=false", "--summary",
-                       dir + "/sum/" + name, "--out_dir", dir, a, missing});
+                          dir + "/sum/" + name, "--out_dir", dir, a, missing});
     EXPECT_EQ(r.code, 1);
   }
   const std::string json = ReadAll(dir + "/sum/s.json");
@@ -239,16 +263,22 @@ TEST(CliTest, SummaryHasRowsAndTotalsInJsonAndCsv) {
 TEST(CliTest, RenderDrawsAMeshAndRefusesAResultOfAnotherMesh) {
   const std::string dir = MakeTempDir("ridgeline_cli_render_");
   const std::string mesh = CopyMesh(dir, "part.off");
-  const CliRun drawn = Cli({"render", mesh, "-o", dir + "/pics/part.png", "--views", "iso,top"});
+  const CliRun drawn =
+      Cli({"render", mesh, "-o", dir + "/pics/part.png", "--views", "iso,top"});
   EXPECT_EQ(drawn.code, 0) << drawn.err;
   EXPECT_EQ(ReadAll(dir + "/pics/part.png").substr(1, 3), "PNG");
   const std::string other = CopyMesh(dir, "other.off", "fandisk.off");
-  ASSERT_EQ(Cli({"detect", "--local", "--progress=false", other, "-o", dir + "/other.json"}).code, 0);
-  const CliRun wrong = Cli({"render", mesh, "--result", dir + "/other.json", "-o", dir + "/x.png"});
+  ASSERT_EQ(Cli({"detect", "--local", "--progress=false", other, "-o",
+                 dir + "/other.json"})
+                .code,
+            0);
+  const CliRun wrong = Cli(
+      {"render", mesh, "--result", dir + "/other.json", "-o", dir + "/x.png"});
   EXPECT_EQ(wrong.code, 1);
   EXPECT_THAT(wrong.err, HasSubstr("not for this mesh"));
   EXPECT_EQ(Cli({"render", mesh, "-o", dir + "/x.gif"}).code, 2);
-  EXPECT_EQ(Cli({"render", mesh, "-o", dir + "/x.png", "--views", "up"}).code, 2);
+  EXPECT_EQ(Cli({"render", mesh, "-o", dir + "/x.png", "--views", "up"}).code,
+            2);
 }
 
 }  // namespace

@@ -23,8 +23,10 @@ struct Pixels {
   explicit Pixels(const std::string& png) : state(&png, &at) {
     surface = cairo_image_surface_create_from_png_stream(
         [](void* closure, unsigned char* data, unsigned int length) {
-          auto* state = static_cast<std::pair<const std::string*, size_t*>*>(closure);
-          if (*state->second + length > state->first->size()) return CAIRO_STATUS_READ_ERROR;
+          auto* state =
+              static_cast<std::pair<const std::string*, size_t*>*>(closure);
+          if (*state->second + length > state->first->size())
+            return CAIRO_STATUS_READ_ERROR;
           std::copy_n(state->first->data() + *state->second, length, data);
           *state->second += length;
           return CAIRO_STATUS_SUCCESS;
@@ -56,7 +58,7 @@ TEST(RenderTest, TopViewOfACubeShowsItsTopPatchCurvesAndCorners) {
   Pixels image(*png);
   ASSERT_EQ(cairo_surface_status(image.surface), CAIRO_STATUS_SUCCESS);
   EXPECT_EQ(image.width(), 200);
-  EXPECT_GT(image.height(), 200);  // The legend.
+  EXPECT_GT(image.height(), 200);        // The legend.
   EXPECT_EQ(image.At(2, 2), 0xffffffu);  // Background.
   // The top face fills the middle: a tint, neither white nor grey.
   const uint32_t middle = image.At(100, 100);

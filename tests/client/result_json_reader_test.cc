@@ -51,14 +51,19 @@ TEST(ResultJsonReaderTest, ReadsBackWhatDetectWrote) {
 TEST(ResultJsonReaderTest, NamesWhatIsWrong) {
   EXPECT_EQ(ReadResultJson(testing::TempDir() + "/none.json").status().code(),
             absl::StatusCode::kNotFound);
-  absl::StatusOr<DetectionResult> garbage = ReadResultJson(Write("g.json", "{\"mesh\": 3"));
+  absl::StatusOr<DetectionResult> garbage =
+      ReadResultJson(Write("g.json", "{\"mesh\": 3"));
   EXPECT_EQ(garbage.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(std::string(garbage.status().message()), ::testing::HasSubstr("not a Ridgeline result"));
+  EXPECT_THAT(std::string(garbage.status().message()),
+              ::testing::HasSubstr("not a Ridgeline result"));
   const std::string out_of_range =
       "{\"mesh\": {\"vertices\": 2, \"faces\": 0}, \"feature_edges\": [[0, 5]],"
-      " \"feature_edge_angles_deg\": [90], \"feature_vertices\": [], \"curves\": []}";
-  absl::StatusOr<DetectionResult> bad = ReadResultJson(Write("b.json", out_of_range));
-  EXPECT_THAT(std::string(bad.status().message()), ::testing::HasSubstr("out of range"));
+      " \"feature_edge_angles_deg\": [90], \"feature_vertices\": [], "
+      "\"curves\": []}";
+  absl::StatusOr<DetectionResult> bad =
+      ReadResultJson(Write("b.json", out_of_range));
+  EXPECT_THAT(std::string(bad.status().message()),
+              ::testing::HasSubstr("out of range"));
 }
 
 }  // namespace

@@ -111,7 +111,8 @@ TEST(PatchSegmentationTest, RepeatedAndDuplicateFacesFollowIntake) {
 
 // The detector's patches are the truth's, face for face, wherever its
 // curves are exact.
-void ExpectTruePartition(const MeshArrays& mesh, const std::set<VertexPair>& truth,
+void ExpectTruePartition(const MeshArrays& mesh,
+                         const std::set<VertexPair>& truth,
                          const std::string& name, size_t expected_patches) {
   absl::StatusOr<DetectionResult> r = DetectFeatures(mesh, {});
   ASSERT_TRUE(r.ok()) << name << ": " << r.status();
@@ -138,7 +139,8 @@ void ExpectTruePartitionOnAbc(const std::string& name, AbcEdgeSource source) {
   absl::StatusOr<AbcGroundTruth> gt =
       ReadAbcGroundTruth(base + ".yml", base + ".fea", source, *mesh);
   ASSERT_TRUE(gt.ok()) << gt.status();
-  const PatchGraph want = SegmentPatches(*mesh, TruthEdges(gt->truth.edges), {}, {});
+  const PatchGraph want =
+      SegmentPatches(*mesh, TruthEdges(gt->truth.edges), {}, {});
   absl::StatusOr<DetectionResult> r = DetectFeatures(*mesh, {});
   ASSERT_TRUE(r.ok()) << r.status();
   EXPECT_GT(want.patches.size(), 1u) << name;
@@ -163,7 +165,8 @@ TEST(FeatureGeometryTest, CubeCurvesAreConvexWithTheirLengths) {
     EXPECT_NEAR(g.length, 2.0, 1e-12);
   }
   for (size_t i = 0; i < r->corners.size(); ++i) {
-    for (double x : r->corner_positions[i]) EXPECT_NEAR(std::fabs(x), 1.0, 1e-12);
+    for (double x : r->corner_positions[i])
+      EXPECT_NEAR(std::fabs(x), 1.0, 1e-12);
   }
   for (int32_t c : r->feature_edge_curves) EXPECT_GE(c, 0);
   // Every cube patch is bounded by 4 curves and has 4 corners.
@@ -178,7 +181,8 @@ TEST(FeatureGeometryTest, InwardOrientationKeepsTheSign) {
   for (auto& t : cube.mesh.triangles) std::swap(t[1], t[2]);
   absl::StatusOr<DetectionResult> r = DetectFeatures(cube.mesh, {});
   ASSERT_TRUE(r.ok()) << r.status();
-  for (const CurveGeometry& g : r->curve_geometry) EXPECT_EQ(g.sign, CurveSign::kConvex);
+  for (const CurveGeometry& g : r->curve_geometry)
+    EXPECT_EQ(g.sign, CurveSign::kConvex);
 }
 
 TEST(FeatureGeometryTest, BaseOfAStandingCylinderIsConcave) {
@@ -186,8 +190,10 @@ TEST(FeatureGeometryTest, BaseOfAStandingCylinderIsConcave) {
   absl::StatusOr<DetectionResult> r = DetectFeatures(tower.mesh, {});
   ASSERT_TRUE(r.ok()) << r.status();
   int concave = 0;
-  for (const CurveGeometry& g : r->curve_geometry) concave += g.sign == CurveSign::kConcave;
-  EXPECT_EQ(concave, 1);  // The base loop; the 12 box edges and the rim are ridges.
+  for (const CurveGeometry& g : r->curve_geometry)
+    concave += g.sign == CurveSign::kConcave;
+  EXPECT_EQ(concave,
+            1);  // The base loop; the 12 box edges and the rim are ridges.
 }
 
 }  // namespace
