@@ -14,6 +14,7 @@ add_library(ridgeline_core
   edge_contrast.cc
   edge_strength.cc
   falseness.cc
+  feature_geometry.cc
   feature_matching.cc
   feature_topology.cc
   line_smoothing.cc
@@ -28,6 +29,7 @@ add_library(ridgeline_core
   stl_reader.cc
   text_cursor.cc
   mesh_intake.cc
+  patch_segmentation.cc
   polyline.cc
   stage_clock.cc
   topology_to_input.cc

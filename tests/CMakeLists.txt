@@ -26,7 +26,7 @@ function(ridgeline_add_test name)
   endif()
 endfunction()
 
-foreach(area fixtures core server service)
+foreach(area fixtures core server service client)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
