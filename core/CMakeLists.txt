@@ -14,13 +14,22 @@ add_library(ridgeline_core
   edge_contrast.cc
   edge_strength.cc
   falseness.cc
+  feature_geometry.cc
   feature_matching.cc
   feature_topology.cc
   line_smoothing.cc
+  locality_order.cc
   matching_mesh.cc
   measures.cc
   mesh_file_reader.cc
+  obj_reader.cc
+  off_reader.cc
+  ply_header.cc
+  ply_reader.cc
+  stl_reader.cc
+  text_cursor.cc
   mesh_intake.cc
+  patch_segmentation.cc
   polyline.cc
   stage_clock.cc
   topology_to_input.cc
@@ -33,10 +42,15 @@ target_compile_definitions(ridgeline_core PUBLIC _USE_MATH_DEFINES)
 target_link_libraries(ridgeline_core
   PUBLIC
     OpenMeshCore
+    absl::flat_hash_map
     absl::status
     absl::statusor
     absl::strings
     absl::time
     Threads::Threads
 )
+# fast_float (header-only): correctly rounded text -> double, far faster
+# than strtod and locale-free.
+find_package(FastFloat CONFIG REQUIRED)
+target_link_libraries(ridgeline_core PRIVATE FastFloat::fast_float)
 ridgeline_strict_warnings(ridgeline_core)

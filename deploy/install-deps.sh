@@ -14,6 +14,8 @@ packages=(
   libssl-dev
   # Core libraries.
   libabsl-dev libopenmesh-dev
+  # Mesh file readers: correctly rounded text -> double (header-only).
+  libfast-float-dev
   # Mesh transport: the library and Debian's own encoder/decoder tools,
   # which the tests use as an independent Draco producer.
   libdraco-dev draco
@@ -28,6 +30,12 @@ packages=(
   openssl
   # The Kubernetes manifests' offline check (deploy/k8s/check-manifests.py).
   python3-yaml
+  # Pictures (ridgeline render, report thumbnails) and their legend's font;
+  # reading results back for render --result.
+  libcairo2-dev fonts-dejavu-core nlohmann-json3-dev
+  # Tests of what users take away: VTK's own reader for the .vtp export,
+  # a real headless browser for the HTML report.
+  python3-vtk9 chromium
 )
 # kubectl renders the manifests (kubectl kustomize) in that check: any
 # kubectl already on PATH will do, else Debian's.
