@@ -8,6 +8,13 @@
 
 namespace ridgeline {
 
+// The work one WeldVertices call did, for proving its cost on adversarial
+// inputs without timing it.
+struct WeldCost {
+  int64_t key_comparisons = 0;  // Cell-key comparisons (sort and lookups).
+  int64_t distance_tests = 0;   // Candidate representatives measured.
+};
+
 // Merges vertices that lie within a tolerance of each other, for triangle
 // soups (STL) whose shared corners were written with float noise: without it
 // every crack between them would be a boundary, hence a feature (SOURCES.md,
@@ -23,9 +30,11 @@ namespace ridgeline {
 //
 // Returns old vertex id -> new vertex id (size = old vertex count).
 // Precondition: finite coordinates (intake rejects the others later; a
-// non-finite vertex here is never merged). Cost: O(n) expected, a hash grid
-// with cells one tolerance wide.
-std::vector<uint32_t> WeldVertices(MeshArrays& mesh, double tolerance_rel);
+// non-finite vertex here is never merged). Cost: O(n log n) whatever the
+// coordinates (a sorted grid with cells one tolerance wide: no hash an
+// input could flood); `cost`, if set, counts the work done.
+std::vector<uint32_t> WeldVertices(MeshArrays& mesh, double tolerance_rel,
+                                   WeldCost* cost = nullptr);
 
 }  // namespace ridgeline
 

@@ -9,12 +9,13 @@
 #include <map>
 #include <memory>
 #include <new>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "core/status_macros.h"
+#include "core/vertex_weld.h"
+#include "proto/draco_header.h"
 #include "draco/attributes/geometry_attribute.h"
 #include "draco/attributes/point_attribute.h"
 #include "draco/compression/decode.h"
@@ -94,14 +95,6 @@ PositionBits BitsOf(const std::array<double, 3>& p) {
   return bits;
 }
 
-struct PositionBitsHash {
-  size_t operator()(const PositionBits& b) const {
-    uint64_t h = 1469598103934665603ull;
-    for (uint64_t word : b) h = (h ^ word) * 1099511628211ull;
-    return static_cast<size_t>(h ^ (h >> 29));
-  }
-};
-
 // The six ways to order a triangle's corners: input corner i is decoded
 // corner kCornerOrders[p][i].
 constexpr int kCornerOrders[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1},
@@ -170,20 +163,9 @@ absl::Status RestoreFaceOrder(const draco::GeometryMetadata& metadata,
 }
 
 absl::StatusOr<MeshArrays> DecodeChecked(absl::string_view buffer) {
-  draco::DecoderBuffer type_buffer;
-  type_buffer.Init(buffer.data(), buffer.size());
-  auto type_or = draco::Decoder::GetEncodedGeometryType(&type_buffer);
-  if (!type_or.ok()) {
-    return FromDraco(type_or.status(), "not a Draco buffer");
-  }
-  if (type_or.value() == draco::POINT_CLOUD) {
-    return absl::InvalidArgumentError(
-        "the Draco buffer holds a point cloud; a triangle mesh is required");
-  }
-  if (type_or.value() != draco::TRIANGULAR_MESH) {
-    return absl::InvalidArgumentError(
-        "the Draco buffer holds no triangle mesh");
-  }
+  // Draco sizes its arrays from these counts before reading any data: a
+  // short buffer must not make it allocate gigabytes.
+  RIDGELINE_RETURN_IF_ERROR(ReadDracoDeclaredCounts(buffer).status());
 
   draco::DecoderBuffer mesh_buffer;
   mesh_buffer.Init(buffer.data(), buffer.size());
@@ -313,14 +295,9 @@ absl::StatusOr<MeshArrays> DecodeChecked(absl::string_view buffer) {
     // A foreign encoder: Draco splits a vertex into several points at
     // attribute seams (normals, texture coordinates); identical positions
     // are one vertex again.
-    std::unordered_map<PositionBits, uint32_t, PositionBitsHash> vertex_at;
-    vertex_at.reserve(points);
-    for (uint32_t p = 0; p < points; ++p) {
-      auto [it, inserted] = vertex_at.emplace(
-          BitsOf(point_xyz[p]), static_cast<uint32_t>(arrays.positions.size()));
-      if (inserted) arrays.positions.push_back(point_xyz[p]);
-      vertex_of_point[p] = it->second;
-    }
+    // A sort, not a hash: no choice of positions makes it slow.
+    arrays.positions = std::move(point_xyz);
+    vertex_of_point = WeldVertices(arrays, 0);
   }
 
   arrays.triangles.resize(mesh.num_faces());
@@ -346,23 +323,31 @@ absl::StatusOr<std::string> EncodeOnce(const MeshArrays& mesh,
                                        const std::vector<int32_t>& face_order,
                                        const std::vector<int32_t>& extra_faces) {
   const size_t n = mesh.positions.size();
-  std::vector<bool> referenced(n, false);
+  // Only vertices some face uses become points: Draco refuses a
+  // sequential mesh with more points than corners, and edgebreaker would
+  // drop them anyway. The others travel in the metadata.
+  constexpr uint32_t kNoPoint = std::numeric_limits<uint32_t>::max();
+  std::vector<uint32_t> point_of(n, kNoPoint);
   for (const auto& t : mesh.triangles) {
-    for (uint32_t v : t) referenced[v] = true;
+    for (uint32_t v : t) point_of[v] = 0;
+  }
+  uint32_t points = 0;
+  for (uint32_t& p : point_of) {
+    if (p != kNoPoint) p = points++;
   }
 
   draco::Mesh out;
-  out.set_num_points(static_cast<uint32_t>(n));
+  out.set_num_points(points);
   const bool lossless = !options.quantization_bits.has_value();
   draco::GeometryAttribute position_spec;
   position_spec.Init(draco::GeometryAttribute::POSITION, nullptr, 3,
                      lossless ? draco::DT_FLOAT64 : draco::DT_FLOAT32, false,
                      lossless ? sizeof(double) * 3 : sizeof(float) * 3, 0);
-  const int position_id = out.AddAttribute(position_spec, true, n);
+  const int position_id = out.AddAttribute(position_spec, true, points);
   draco::GeometryAttribute id_spec;
   id_spec.Init(draco::GeometryAttribute::GENERIC, nullptr, 1, draco::DT_UINT32,
                false, sizeof(uint32_t), 0);
-  const int id_id = out.AddAttribute(id_spec, true, n);
+  const int id_id = out.AddAttribute(id_spec, true, points);
   if (position_id < 0 || id_id < 0) {
     return absl::InternalError("Draco refused the mesh's attributes");
   }
@@ -372,19 +357,21 @@ absl::StatusOr<std::string> EncodeOnce(const MeshArrays& mesh,
   std::vector<double> loose_xyz;
   for (uint32_t i = 0; i < n; ++i) {
     const std::array<double, 3>& p = mesh.positions[i];
+    if (point_of[i] == kNoPoint) {
+      loose_ids.push_back(static_cast<int32_t>(i));
+      loose_xyz.insert(loose_xyz.end(), p.begin(), p.end());
+      continue;
+    }
+    const draco::AttributeValueIndex value(point_of[i]);
     if (lossless) {
-      position->SetAttributeValue(draco::AttributeValueIndex(i), p.data());
+      position->SetAttributeValue(value, p.data());
     } else {
       const std::array<float, 3> pf = {static_cast<float>(p[0]),
                                        static_cast<float>(p[1]),
                                        static_cast<float>(p[2])};
-      position->SetAttributeValue(draco::AttributeValueIndex(i), pf.data());
+      position->SetAttributeValue(value, pf.data());
     }
-    ids->SetAttributeValue(draco::AttributeValueIndex(i), &i);
-    if (!referenced[i]) {
-      loose_ids.push_back(static_cast<int32_t>(i));
-      loose_xyz.insert(loose_xyz.end(), p.begin(), p.end());
-    }
+    ids->SetAttributeValue(value, &i);
   }
   auto id_metadata = std::make_unique<draco::AttributeMetadata>();
   id_metadata->AddEntryString("name", kVertexIdName);
@@ -405,8 +392,9 @@ absl::StatusOr<std::string> EncodeOnce(const MeshArrays& mesh,
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     const std::array<uint32_t, 3>& t = mesh.triangles[f];
     out.SetFace(draco::FaceIndex(static_cast<uint32_t>(f)),
-                {draco::PointIndex(t[0]), draco::PointIndex(t[1]),
-                 draco::PointIndex(t[2])});
+                {draco::PointIndex(point_of[t[0]]),
+                 draco::PointIndex(point_of[t[1]]),
+                 draco::PointIndex(point_of[t[2]])});
   }
 
   draco::Encoder encoder;

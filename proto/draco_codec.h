@@ -51,11 +51,15 @@ absl::StatusOr<std::string> EncodeDracoMesh(const MeshArrays& mesh,
 // out-of-range indices. Positions are not checked for NaN/Inf (the core
 // reports those, naming the vertex).
 //
+// The counts the header declares are checked against the buffer's size
+// before Draco allocates anything (ReadDracoDeclaredCounts).
+//
 // Errors (all InvalidArgument, naming the problem): not a Draco buffer,
-// truncated or corrupted data, a point cloud where a mesh is required, no
+// counts no buffer of its size holds, truncated or corrupted data, a point cloud where a mesh is required, no
 // position attribute, an index or mapping out of range, a vertex id out of
 // range or carrying two different positions, a vertex with no position.
-// Cost: O(n) plus Draco's decoding time.
+// Cost: O(n log n) (the weld sorts) plus Draco's decoding time; memory
+// O(buffer size) before the counts are known.
 absl::StatusOr<MeshArrays> DecodeDracoMesh(absl::string_view buffer);
 
 }  // namespace ridgeline

@@ -3,6 +3,7 @@
 add_library(ridgeline_server_lib
   bearer_auth.cc
   call_admission.cc
+  call_time_bounds.cc
   detect_job.cc
   detect_reactor.cc
   feature_service.cc

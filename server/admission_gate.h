@@ -2,6 +2,7 @@
 #define RIDGELINE_SERVER_ADMISSION_GATE_H_
 
 #include <atomic>
+#include <cstdint>
 #include <mutex>
 
 namespace ridgeline {
@@ -18,6 +19,7 @@ class AdmissionGate {
     std::lock_guard<std::mutex> lock(mu_);
     if (in_flight_ >= capacity_) return false;
     ++in_flight_;
+    ++admitted_;
     return true;
   }
   void Leave() {
@@ -25,6 +27,11 @@ class AdmissionGate {
     --in_flight_;
   }
   int capacity() const { return capacity_; }
+  // Requests admitted since construction.
+  int64_t admitted() const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return admitted_;
+  }
   int in_flight() const {
     std::lock_guard<std::mutex> lock(mu_);
     return in_flight_;
@@ -34,6 +41,7 @@ class AdmissionGate {
   const int capacity_;
   mutable std::mutex mu_;
   int in_flight_ = 0;
+  int64_t admitted_ = 0;
 };
 
 // One request's place in an AdmissionGate. Release() gives it back once,

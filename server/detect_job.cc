@@ -6,9 +6,35 @@
 #include "absl/time/clock.h"
 #include "core/status_macros.h"
 #include "proto/draco_codec.h"
+#include "proto/draco_header.h"
 #include "proto/sha256.h"
 
 namespace ridgeline {
+namespace {
+
+// Refuses, before Draco allocates anything, a buffer whose declared counts
+// exceed the caps. A vertex on attribute seams is several points (at most
+// one per corner) and unreferenced vertices are points too, hence the
+// points bound.
+absl::Status CheckDeclaredCounts(const DracoDeclaredCounts& declared,
+                                 const MeshLimits& limits) {
+  if (declared.faces > static_cast<uint64_t>(limits.max_faces)) {
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "the mesh declares ", declared.faces,
+        " faces; this server accepts at most ", limits.max_faces,
+        " (--max_faces)"));
+  }
+  const uint64_t max_points = 3 * static_cast<uint64_t>(limits.max_faces) +
+                              static_cast<uint64_t>(limits.max_vertices);
+  if (declared.points > max_points) {
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "the mesh declares ", declared.points, " points; this server accepts ",
+        "at most ", max_points, " (3 x --max_faces + --max_vertices)"));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
 
 absl::StatusOr<MeshArrays> DecodeUploadedMesh(const std::string& encoded,
                                               const std::string& sha256,
@@ -19,6 +45,9 @@ absl::StatusOr<MeshArrays> DecodeUploadedMesh(const std::string& encoded,
         "the mesh bytes do not match the header's sha256");
   }
   const absl::Time decode_start = absl::Now();
+  RIDGELINE_ASSIGN_OR_RETURN(const DracoDeclaredCounts declared,
+                             ReadDracoDeclaredCounts(encoded));
+  RIDGELINE_RETURN_IF_ERROR(CheckDeclaredCounts(declared, limits));
   RIDGELINE_ASSIGN_OR_RETURN(MeshArrays mesh, DecodeDracoMesh(encoded));
   *decode_seconds = absl::ToDoubleSeconds(absl::Now() - decode_start);
   if (static_cast<int64_t>(mesh.positions.size()) > limits.max_vertices) {

@@ -17,6 +17,7 @@
 #include "server/admission_gate.h"
 #include "server/detect_reactor.h"
 #include "server/live_call.h"
+#include "server/malloc_policy.h"
 #include "server/match_reactor.h"
 #include "server/worker_pool.h"
 
@@ -80,6 +81,9 @@ class ServiceCore {
 
  private:
   void WatchDeadlines();
+  // Gives freed memory back once no request has run for a moment (the
+  // malloc policy keeps it otherwise; server/malloc_policy.h).
+  void TrimWhenIdle(absl::Time now);
 
   std::atomic<uint64_t> next_id_{1};
   std::mutex live_mu_;
@@ -88,6 +92,8 @@ class ServiceCore {
   std::mutex watch_mu_;
   std::condition_variable watch_cv_;
   bool stop_watch_ = false;
+  int64_t admitted_at_trim_ = 0;
+  absl::Time last_busy_ = absl::InfinitePast();
 };
 
 template <typename F>
@@ -113,8 +119,23 @@ void ServiceCore::WatchDeadlines() {
     lock.unlock();
     const absl::Time now = absl::Now();
     ForEachLive([now](LiveCall* r) { r->CheckDeadline(now); });
+    TrimWhenIdle(now);
     lock.lock();
   }
+}
+
+void ServiceCore::TrimWhenIdle(absl::Time now) {
+  constexpr absl::Duration kIdleBeforeTrim = absl::Seconds(1);
+  if (gate.in_flight() > 0) {
+    last_busy_ = now;
+    return;
+  }
+  const int64_t admitted = gate.admitted();
+  if (admitted == admitted_at_trim_ || now - last_busy_ < kIdleBeforeTrim) {
+    return;
+  }
+  ReleaseFreeMemory();
+  admitted_at_trim_ = admitted;
 }
 
 FeatureService::FeatureService(const ServerOptions& options)

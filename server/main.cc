@@ -41,6 +41,14 @@ ABSL_FLAG(absl::Duration, max_request_duration, absl::Minutes(10),
 ABSL_FLAG(absl::Duration, drain_grace, absl::Seconds(20),
           "On SIGTERM, how long running requests may go on before they are "
           "cancelled.");
+ABSL_FLAG(absl::Duration, upload_idle_timeout, absl::Seconds(30),
+          "An upload that sends nothing for this long ends "
+          "(DEADLINE_EXCEEDED).");
+ABSL_FLAG(int64_t, min_upload_rate, 16 << 10,
+          "Past the first --upload_idle_timeout, an upload must average at "
+          "least this many bytes per second (DEADLINE_EXCEEDED otherwise).");
+ABSL_FLAG(absl::Duration, write_timeout, absl::Seconds(30),
+          "A client that takes no response for this long is cancelled.");
 ABSL_FLAG(std::string, tls_cert, "",
           "PEM certificate chain; with --tls_key, serve TLS only.");
 ABSL_FLAG(std::string, tls_key, "", "PEM private key for --tls_cert.");
@@ -72,6 +80,16 @@ absl::StatusOr<ridgeline::ServerOptions> OptionsFromFlags() {
   o.max_faces = absl::GetFlag(FLAGS_max_faces);
   o.max_request_duration = absl::GetFlag(FLAGS_max_request_duration);
   o.drain_grace = absl::GetFlag(FLAGS_drain_grace);
+  o.upload_idle_timeout = absl::GetFlag(FLAGS_upload_idle_timeout);
+  o.min_upload_bytes_per_second = absl::GetFlag(FLAGS_min_upload_rate);
+  o.write_timeout = absl::GetFlag(FLAGS_write_timeout);
+  if (o.upload_idle_timeout <= absl::ZeroDuration() ||
+      o.min_upload_bytes_per_second < 0 ||
+      o.write_timeout <= absl::ZeroDuration()) {
+    return absl::InvalidArgumentError(
+        "--upload_idle_timeout and --write_timeout must be positive, "
+        "--min_upload_rate at least 0");
+  }
   if (o.port < 0 || o.port > 65535 || o.workers < 0 || o.queue_length < 0 ||
       o.max_upload_bytes <= 0 || o.max_vertices <= 0 || o.max_faces <= 0 ||
       o.max_request_duration <= absl::ZeroDuration() ||

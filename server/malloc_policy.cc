@@ -18,4 +18,10 @@ void TuneMallocForDetection() {
 #endif
 }
 
+void ReleaseFreeMemory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
+
 }  // namespace ridgeline

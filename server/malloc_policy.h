@@ -14,13 +14,19 @@ namespace ridgeline {
 // touches; on this kind of VM that was 2.5-3x the in-process time of a
 // 1M-triangle request (ridgeline-bench, rpc / in-proc) and made 4M triangles
 // cost 6x 1M instead of 4x. Kept memory is reused without faults. The cost:
-// the process holds on to its largest request's peak (which it needed
-// anyway). Workers are few (one per core), so one arena's lock is
+// the process would hold on to its largest request's peak, so the service
+// calls ReleaseFreeMemory once it has been idle for a moment: back-to-back
+// requests keep the win, an idle server gives the memory back. Workers are few (one per core), so one arena's lock is
 // negligible next to detection.
 //
 // Call first thing in main(), before any thread starts. Linux/glibc only; a
 // no-op elsewhere.
 void TuneMallocForDetection();
+
+// Returns the heap's free pages to the system (glibc's malloc_trim): the
+// RSS falls back to what is in use. Cost: proportional to the heap; call
+// when no request is running. A no-op off glibc.
+void ReleaseFreeMemory();
 
 }  // namespace ridgeline
 

@@ -17,6 +17,8 @@ namespace ridgeline {
 namespace {
 
 constexpr char kServiceName[] = "ridgeline.v1.FeatureService";
+// 4 MiB of chunk plus room for the message's tag and length fields.
+constexpr int kMaxRequestMessageBytes = (4 << 20) + 64;
 
 std::shared_ptr<grpc::ServerCredentials> Credentials(
     const ServerOptions& options) {
@@ -47,6 +49,12 @@ absl::StatusOr<std::unique_ptr<RidgelineServer>> RidgelineServer::Start(
                                ? absl::StrCat("[", options.address, "]")
                                : options.address;
   const std::string address = absl::StrCat(host, ":", options.port);
+  // gRPC sets SO_REUSEPORT by default: a second server on a used port
+  // would start and silently share it.
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
+  // A chunk of exactly kMaxChunkBytes (the proto's "at most 4 MiB") plus
+  // its field framing must fit gRPC's message limit.
+  builder.SetMaxReceiveMessageSize(kMaxRequestMessageBytes);
   builder.AddListeningPort(address, Credentials(options), &server->port_);
   builder.RegisterService(server->service_.get());
   server->server_ = builder.BuildAndStart();

@@ -35,6 +35,14 @@ struct ServerOptions {
   // On SIGTERM: running requests get this long before they are cancelled.
   absl::Duration drain_grace = absl::Seconds(20);
 
+  // Bounds on a call's phases (server/call_time_bounds.h): an upload
+  // silent this long ends; past that, it must average this rate; a
+  // response write the client does not take within `write_timeout` cancels
+  // the call.
+  absl::Duration upload_idle_timeout = absl::Seconds(30);
+  int64_t min_upload_bytes_per_second = 16 << 10;
+  absl::Duration write_timeout = absl::Seconds(30);
+
   std::optional<TlsConfig> tls;
   // Set: every Detect and Match needs `authorization: Bearer <token>` with
   // this token.

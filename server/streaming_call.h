@@ -2,10 +2,12 @@
 #define RIDGELINE_SERVER_STREAMING_CALL_H_
 
 #include <atomic>
+#include <chrono>
 #include <deque>
 #include <exception>
 #include <mutex>
 #include <new>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -19,6 +21,7 @@
 #include "proto/grpc_status.h"
 #include "ridgeline/v1/feature_service.pb.h"
 #include "server/call_admission.h"
+#include "server/call_time_bounds.h"
 #include "server/live_call.h"
 #include "server/request_log.h"
 
@@ -37,6 +40,10 @@ namespace ridgeline {
 // that points at it. The phase and the finish are decided under one lock
 // (FinishIfReceiving), so the two can never both happen.
 //
+// What the log says is what the client got: when the client cancels, its
+// deadline passes, the server shuts down or a response write fails, the
+// status the client saw (lost_) replaces the one the job returned.
+//
 // Threads: gRPC's callbacks, one worker, the watchdog and the drain. mu_
 // guards the phase, the upload, the outbox and the finish flags; gRPC is
 // never called with mu_ held (it may run callbacks inline).
@@ -50,6 +57,10 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
     {
       std::lock_guard<std::mutex> lock(mu_);
       if (finish_requested_ || phase_ != Phase::kReceiving) return;
+      if (ok) {
+        bounds_.OnMessage(static_cast<int64_t>(request_.ByteSizeLong()),
+                          absl::Now());
+      }
       if (!ok) {
         // The client closed its side (or the call died: OnCancel handles).
         if (context_->IsCancelled()) return;
@@ -83,9 +94,20 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
     {
       std::lock_guard<std::mutex> lock(mu_);
       outbox_.pop_front();
-      if (!ok) outbox_.clear();  // The client is gone; OnCancel stops work.
+      bounds_.OnWriteDone();
+      if (!ok) {
+        outbox_.clear();  // The client is gone; OnCancel stops work.
+        NoteLost(services_.draining->load()
+                     ? grpc::Status(grpc::StatusCode::UNAVAILABLE,
+                                    "the server shut down before the "
+                                    "responses were sent")
+                     : grpc::Status(grpc::StatusCode::CANCELLED,
+                                    "the client went away before reading "
+                                    "its responses"));
+      }
       if (!outbox_.empty()) {
         next = &outbox_.front();
+        bounds_.OnWriteStarted(absl::Now());
       } else {
         writing_ = false;
         finish = finish_requested_ && !finished_;
@@ -101,6 +123,10 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
 
   void OnCancel() override {
     stop_.RequestStop();
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      NoteLost(CancelSeenByClient());
+    }
     // A worker that owns the call finishes it itself, promptly, since the
     // stop token fired.
     FinishIfReceiving(grpc::Status(grpc::StatusCode::CANCELLED,
@@ -108,6 +134,8 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
   }
 
   void OnDone() override {
+    // The context dies after OnDone: wait out a watchdog's TryCancel.
+    { std::lock_guard<std::recursive_mutex> lock(cancel_mu_); }
     services_.unregister_call(this);
     slot_.Release();
     Unref();
@@ -119,14 +147,37 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
     if (refs_.fetch_sub(1) == 1) delete this;
   }
 
-  // Ends an upload that outlived its deadline (a job's own stop token
-  // watches the deadline while it runs).
+  // Ends an upload past its deadline or its idle / rate bounds (a job's
+  // own stop token watches the deadline while it runs), and cancels a call
+  // whose client has not taken a response for --write_timeout.
   void CheckDeadline(absl::Time now) override {
-    if (now < stop_.deadline()) return;
-    FinishIfReceiving(grpc::Status(
-        grpc::StatusCode::DEADLINE_EXCEEDED,
-        "the upload did not complete before the call's deadline or the "
-        "server's maximum request duration"));
+    absl::Status upload;
+    absl::Status write;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (finished_) return;
+      if (phase_ == Phase::kReceiving) {
+        upload = bounds_.CheckUpload(now);
+      } else if (!lost_.has_value()) {
+        write = bounds_.CheckWrite(now);
+        if (!write.ok()) NoteLost(ToGrpcStatus(write));
+      }
+    }
+    if (now >= stop_.deadline()) {
+      FinishIfReceiving(grpc::Status(
+          grpc::StatusCode::DEADLINE_EXCEEDED,
+          "the upload did not complete before the call's deadline or the "
+          "server's maximum request duration"));
+    } else if (!upload.ok()) {
+      FinishIfReceiving(ToGrpcStatus(upload));
+    }
+    if (!write.ok()) {
+      // The pending write then fails (OnWriteDone), the job stops (OnCancel)
+      // and the call finishes, releasing its slot and its responses.
+      stop_.RequestStop();
+      std::lock_guard<std::recursive_mutex> lock(cancel_mu_);
+      context_->TryCancel();
+    }
   }
 
   // Draining past its grace period.
@@ -144,7 +195,8 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
         services_(services),
         start_(absl::Now()),
         stop_(CallDeadline(context, start_,
-                           services.options->max_request_duration)) {
+                           services.options->max_request_duration)),
+        bounds_(*services.options, start_) {
     log_.event = event;
     log_.peer = context->peer();
   }
@@ -195,6 +247,7 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
       outbox_.push_back(std::move(response));
       if (writing_) return;
       writing_ = true;
+      bounds_.OnWriteStarted(absl::Now());
       next = &outbox_.front();
     }
     this->StartWrite(next);
@@ -252,6 +305,11 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
       TakeJob();
     }
     grpc::Status status;
+    if (absl::Status before = stop_.Check(); !before.ok()) {
+      status = NotStartedStatus(before);
+      RequestFinish(status);  // `this` may be gone after this line.
+      return;
+    }
     try {
       RunControl control;
       control.stop = &stop_;
@@ -286,6 +344,44 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
     FinishNow();
   }
 
+  // Why a job that never ran ends, in the client's terms.
+  grpc::Status NotStartedStatus(const absl::Status& stopped) const {
+    if (stopped.code() == absl::StatusCode::kDeadlineExceeded) {
+      return grpc::Status(grpc::StatusCode::DEADLINE_EXCEEDED,
+                          "the call's deadline passed while it waited for a "
+                          "worker");
+    }
+    if (services_.draining->load()) {
+      return grpc::Status(grpc::StatusCode::UNAVAILABLE,
+                          "the server shut down before this request started; "
+                          "retry elsewhere");
+    }
+    return grpc::Status(grpc::StatusCode::CANCELLED,
+                        "the call was cancelled before it started");
+  }
+
+  // The status a client sees when its call is cancelled under it.
+  grpc::Status CancelSeenByClient() const {
+    if (services_.draining->load()) {
+      return grpc::Status(grpc::StatusCode::UNAVAILABLE,
+                          "the server shut down before the call finished");
+    }
+    const auto deadline = context_->deadline();
+    if (deadline != std::chrono::system_clock::time_point::max() &&
+        std::chrono::system_clock::now() >= deadline) {
+      return grpc::Status(grpc::StatusCode::DEADLINE_EXCEEDED,
+                          "the call's deadline passed");
+    }
+    return grpc::Status(grpc::StatusCode::CANCELLED,
+                        "the client cancelled the call");
+  }
+
+  // Records, once, that the client will not see the status this call would
+  // finish with, but `seen`. Under mu_.
+  void NoteLost(grpc::Status seen) {
+    if (!finished_ && !lost_.has_value()) lost_ = std::move(seen);
+  }
+
   // Finishes once, after the queued responses are written.
   void RequestFinish(grpc::Status status) {
     {
@@ -302,9 +398,11 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
   void FinishNow() {
     log_.finished = absl::Now();
     log_.total_seconds = absl::ToDoubleSeconds(log_.finished - start_);
+    // lost_ is settled: finished_ was set under mu_ before this call.
+    const grpc::Status& seen = lost_.has_value() ? *lost_ : final_status_;
     log_.status = absl::StatusCodeToString(
-        static_cast<absl::StatusCode>(final_status_.error_code()));
-    log_.message = final_status_.error_message();
+        static_cast<absl::StatusCode>(seen.error_code()));
+    log_.message = seen.error_message();
     WriteRequestLog(log_);
     slot_.Release();
     this->Finish(final_status_);
@@ -327,6 +425,9 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
   bool finish_requested_ = false;
   bool finished_ = false;
   grpc::Status final_status_;
+  std::optional<grpc::Status> lost_;  // What the client saw instead.
+  CallTimeBounds bounds_;
+  std::recursive_mutex cancel_mu_;  // Keeps context_ alive for TryCancel.
 };
 
 }  // namespace ridgeline

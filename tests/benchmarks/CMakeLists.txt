@@ -32,3 +32,9 @@ add_custom_target(bench
   VERBATIM
   USES_TERMINAL
   COMMENT "Running ridgeline-bench (a few minutes)")
+
+# ridgeline-attack-probe: the cost of each hostile input, measured.
+add_executable(ridgeline-attack-probe attack_probe.cc)
+target_link_libraries(ridgeline-attack-probe PRIVATE
+  ridgeline_core ridgeline_wire ridgeline_server_lib absl::time)
+ridgeline_strict_warnings(ridgeline-attack-probe)

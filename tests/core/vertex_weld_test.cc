@@ -1,6 +1,8 @@
 #include "core/vertex_weld.h"
 
+#include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "gmock/gmock.h"
@@ -60,6 +62,67 @@ TEST(VertexWeldTest, OutOfRangeIndicesStayOutOfRange) {
   WeldVertices(m, 0);
   EXPECT_EQ(m.positions.size(), 2u);
   EXPECT_GE(m.triangles[0][2], 2u);
+}
+
+
+uint64_t Bits(double x) {
+  uint64_t b;
+  std::memcpy(&b, &x, sizeof(b));
+  return b;
+}
+
+// n distinct finite points whose bit patterns all share one value of the
+// FNV-style hash a weld by bit-identical positions once used (so an
+// unordered_map keyed by it put them all in one bucket: quadratic).
+std::vector<std::array<double, 3>> OneBucketFlood(int n) {
+  constexpr uint64_t kPrime = 1099511628211ull;
+  std::vector<std::array<double, 3>> points;
+  for (uint64_t i = 0; static_cast<int>(points.size()) < n; ++i) {
+    const double x = static_cast<double>(i), y = 0.5;
+    const uint64_t h2 =
+        (((1469598103934665603ull ^ Bits(x)) * kPrime) ^ Bits(y)) * kPrime;
+    // z makes the last step's input the same constant for every point.
+    const uint64_t z_bits = h2 ^ 0x3ff0000000000000ull;
+    double z;
+    std::memcpy(&z, &z_bits, sizeof(z));
+    if (std::isfinite(z)) points.push_back({x, y, z});
+  }
+  return points;
+}
+
+// Comparisons a sort and lookups of n keys may make: a small multiple of
+// n log2 n. A hash flood or any quadratic scan is far above it.
+int64_t NLogNBudget(int64_t n, int64_t lookups_per_point) {
+  const int64_t log2n = static_cast<int64_t>(std::ceil(std::log2(n))) + 1;
+  return 3 * n * log2n + lookups_per_point * n * log2n;
+}
+
+TEST(VertexWeldTest, HashFloodedPositionsCostNLogNExact) {
+  constexpr int kPoints = 80'000;
+  MeshArrays m;
+  m.positions = OneBucketFlood(kPoints);
+  WeldCost cost;
+  WeldVertices(m, 0, &cost);
+  EXPECT_EQ(m.positions.size(), static_cast<size_t>(kPoints));
+  EXPECT_LE(cost.key_comparisons, NLogNBudget(kPoints, 0));
+  EXPECT_EQ(cost.distance_tests, 0);
+}
+
+TEST(VertexWeldTest, DenseClustersCostNLogNWithTolerance) {
+  // 40k points packed into a few cells of one tolerance: each joins a
+  // representative after measuring a handful of them.
+  constexpr int kPoints = 40'000;
+  MeshArrays m;
+  for (int i = 0; i < kPoints; ++i) {
+    const double t = 1e-3 * (i % 997) / 997.0;
+    m.positions.push_back({t, 1e-3 * (i % 13) / 13.0, 1e-3 * (i % 7) / 7.0});
+  }
+  m.positions.push_back({1, 1, 1});  // Extent 1: tolerance 1e-3.
+  WeldCost cost;
+  WeldVertices(m, 1e-3, &cost);
+  EXPECT_LT(m.positions.size(), 100u);
+  EXPECT_LE(cost.key_comparisons, NLogNBudget(kPoints + 1, 27));
+  EXPECT_LE(cost.distance_tests, int64_t{27} * 8 * (kPoints + 1));
 }
 
 }  // namespace

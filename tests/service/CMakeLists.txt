@@ -77,3 +77,8 @@ ridgeline_add_test(match_conversion_test SOURCES match_conversion_test.cc
 ridgeline_add_test(match_service_test SOURCES match_service_test.cc
   LIBS ridgeline_client_lib ridgeline_server_process ridgeline_test_fixtures)
 add_dependencies(match_service_test ridgeline-server ridgeline)
+
+ridgeline_add_test(service_hardening_test SOURCES service_hardening_test.cc
+  LIBS ridgeline_client_lib ridgeline_raw_detect ridgeline_server_process
+       ridgeline_test_fixtures absl::synchronization)
+add_dependencies(service_hardening_test ridgeline-server)

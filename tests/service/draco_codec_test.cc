@@ -19,6 +19,8 @@
 #include "draco/point_cloud/point_cloud.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "proto/draco_header.h"
+#include "tests/service/draco_bombs.h"
 
 namespace ridgeline {
 namespace {
@@ -95,6 +97,18 @@ TEST_P(LosslessRoundTripTest, KeepsDegenerateAndDuplicateFaces) {
   ASSERT_TRUE(out.ok()) << out.status();
   EXPECT_EQ(out->triangles, in.triangles);
   EXPECT_EQ(out->positions, in.positions);
+}
+
+TEST_P(LosslessRoundTripTest, KeepsManyUnreferencedVertices) {
+  // Far more points than 3 x faces: most vertices are in no face.
+  MeshArrays in = Grid(2, 2);
+  for (int i = 0; i < 100; ++i) in.positions.push_back({1.0 * i, 2.0, 3.0});
+  DracoEncodeOptions options;
+  options.method = GetParam();
+  absl::StatusOr<MeshArrays> out = DecodeDracoMesh(EncodeOrDie(in, options));
+  ASSERT_TRUE(out.ok()) << out.status();
+  EXPECT_EQ(out->positions, in.positions);
+  EXPECT_EQ(out->triangles, in.triangles);
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, LosslessRoundTripTest,
@@ -318,6 +332,46 @@ TEST(DracoCodecTest, AcceptsAMeshFromDebiansDracoEncoder) {
   EXPECT_EQ(out->triangles.size(), grid.triangles.size());
   std::remove(obj.c_str());
   std::remove(drc.c_str());
+}
+
+TEST(DracoHeaderTest, ReadsTheCountsOfRealBuffers) {
+  const MeshArrays in = Grid(20, 20);
+  for (DracoMethod method :
+       {DracoMethod::kEdgebreaker, DracoMethod::kSequential}) {
+    DracoEncodeOptions options;
+    options.method = method;
+    absl::StatusOr<DracoDeclaredCounts> counts =
+        ReadDracoDeclaredCounts(EncodeOrDie(in, options));
+    ASSERT_TRUE(counts.ok()) << counts.status();
+    EXPECT_EQ(counts->faces, in.triangles.size());
+    EXPECT_GE(counts->points, in.positions.size());
+  }
+}
+
+TEST(DracoHeaderTest, RefusesCountsNoBufferOfItsSizeCanHold) {
+  for (const std::string& bomb :
+       {EdgebreakerBomb(40'000'000), SequentialBomb(0x7fffffff),
+        EdgebreakerBomb(0x55555555)}) {
+    const absl::Status s = DecodeDracoMesh(bomb).status();
+    EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_THAT(s.message(), HasSubstr("bytes can encode"));
+  }
+  // Plausible counts, missing data: Draco's own error, no allocation to
+  // speak of.
+  EXPECT_EQ(DecodeDracoMesh(EdgebreakerBomb(1000)).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+TEST(DracoHeaderTest, NamesTruncationAndForeignData) {
+  const std::string header = DracoMeshHeader(1);
+  EXPECT_THAT(ReadDracoDeclaredCounts(header).status().message(),
+              HasSubstr("truncated"));
+  EXPECT_THAT(ReadDracoDeclaredCounts("PLY\n").status().message(),
+              HasSubstr("not a Draco buffer"));
+  std::string unknown = DracoMeshHeader(7);
+  unknown.append(8, '\0');
+  EXPECT_THAT(ReadDracoDeclaredCounts(unknown).status().message(),
+              HasSubstr("unknown connectivity coding 7"));
 }
 
 }  // namespace
