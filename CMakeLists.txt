@@ -10,6 +10,14 @@ endif()
 
 option(RIDGELINE_BUILD_TESTS "Build the test suite" ON)
 option(RIDGELINE_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# CI's second build (tests/fuzz/run-ci.sh): clang with ASan+UBSan on every
+# target and libFuzzer coverage, plus the fuzzer binaries.
+option(RIDGELINE_FUZZ "Sanitized build with the libFuzzer targets (clang)" OFF)
+if(RIDGELINE_FUZZ)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Every dependency comes from Debian 12 packages (deploy/install-deps.sh).
 find_package(absl CONFIG REQUIRED)

@@ -19,6 +19,8 @@ packages=(
   libdraco-dev draco
   # Tests and benchmarks.
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  # CI's sanitizer and fuzzing pass (tests/fuzz/run-ci.sh).
+  clang-14 libfuzzer-14-dev
   # The second, independent client in the tests (run with /usr/bin/python3).
   python3 python3-grpcio python3-protobuf
   # Certificates for the TLS and mTLS tests.

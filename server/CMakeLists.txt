@@ -6,6 +6,7 @@ add_library(ridgeline_server_lib
   call_time_bounds.cc
   detect_job.cc
   detect_reactor.cc
+  detect_upload.cc
   feature_service.cc
   malloc_policy.cc
   match_job.cc

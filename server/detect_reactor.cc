@@ -15,6 +15,7 @@
 #include "proto/wire_conversion.h"
 #include "server/call_admission.h"
 #include "server/detect_job.h"
+#include "server/detect_upload.h"
 #include "server/streaming_call.h"
 
 namespace ridgeline {
@@ -25,7 +26,8 @@ class DetectReactor final
  public:
   DetectReactor(grpc::CallbackServerContext* context,
                 const CallServices& services)
-      : StreamingCall(context, services, "detect") {
+      : StreamingCall(context, services, "detect"),
+        upload_(services.options->max_upload_bytes) {
     Start();
   }
 
@@ -33,72 +35,23 @@ class DetectReactor final
   ~DetectReactor() override = default;
 
   absl::Status Accept(const v1::DetectRequest& request) override {
-    switch (request.kind_case()) {
-      case v1::DetectRequest::kHeader: {
-        const v1::DetectHeader& h = request.header();
-        RIDGELINE_RETURN_IF_ERROR(
-            AcceptHeaderBasics(have_header_, h.request_id(), h.encoding()));
-        if (h.total_bytes() == 0) {
-          return absl::InvalidArgumentError("total_bytes must be positive");
-        }
-        if (h.total_bytes() >
-            static_cast<uint64_t>(options().max_upload_bytes)) {
-          return absl::ResourceExhaustedError(absl::StrCat(
-              "the mesh is ", h.total_bytes(),
-              " bytes; this server accepts at most ",
-              options().max_upload_bytes, " (--max_upload_bytes)"));
-        }
-        if (!h.sha256().empty() && h.sha256().size() != 32) {
-          return absl::InvalidArgumentError(absl::StrCat(
-              "sha256 must be empty or 32 raw bytes, got ", h.sha256().size()));
-        }
-        // Bad parameters cost no upload.
-        RIDGELINE_RETURN_IF_ERROR(
-            ValidateDetectOptions(OptionsFromProto(h.parameters())));
-        header_ = h;
-        have_header_ = true;
-        // Grown as chunks arrive, so a header alone cannot claim memory.
-        buffer_.reserve(
-            std::min<uint64_t>(h.total_bytes(), kInitialBufferBytes));
-        return absl::OkStatus();
-      }
-      case v1::DetectRequest::kChunk: {
-        if (!have_header_) {
-          return absl::InvalidArgumentError(
-              "the first message must be a header");
-        }
-        const std::string& chunk = request.chunk();
-        if (chunk.size() > header_.total_bytes() - buffer_.size()) {
-          return absl::InvalidArgumentError(
-              absl::StrCat("the chunks exceed the ", header_.total_bytes(),
-                           " bytes the header declared"));
-        }
-        buffer_ += chunk;
-        log_.received_bytes = static_cast<int64_t>(buffer_.size());
-        return absl::OkStatus();
-      }
-      default:
-        return absl::InvalidArgumentError("an empty request message");
+    if (request.has_header()) {
+      // The header checks every rpc shares come first, as for Match.
+      const v1::DetectHeader& h = request.header();
+      RIDGELINE_RETURN_IF_ERROR(AcceptHeaderBasics(
+          upload_.have_header(), h.request_id(), h.encoding()));
     }
-  }
-
-  absl::Status UploadComplete() override {
-    if (!have_header_) {
-      return absl::InvalidArgumentError(
-          "the request stream ended without a header");
-    }
-    if (buffer_.size() < header_.total_bytes()) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "truncated upload: received ", buffer_.size(), " of the ",
-          header_.total_bytes(), " bytes the header declared"));
-    }
+    RIDGELINE_RETURN_IF_ERROR(upload_.Accept(request));
+    log_.received_bytes = static_cast<int64_t>(upload_.buffer().size());
     return absl::OkStatus();
   }
 
+  absl::Status UploadComplete() override { return upload_.Complete(); }
+
   void TakeJob() override {
-    job_.encoded = std::move(buffer_);
-    job_.sha256 = header_.sha256();
-    job_.options = OptionsFromProto(header_.parameters());
+    job_.sha256 = upload_.header().sha256();
+    job_.options = OptionsFromProto(upload_.header().parameters());
+    job_.encoded = upload_.TakeBuffer();
   }
 
   grpc::Status RunJob(const RunControl& control) override {
@@ -121,9 +74,7 @@ class DetectReactor final
   }
 
   // The upload, under the base's lock until TakeJob; then the job's.
-  bool have_header_ = false;
-  v1::DetectHeader header_;
-  std::string buffer_;
+  DetectUpload upload_;
   DetectJob job_;
 };
 

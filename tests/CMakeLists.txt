@@ -18,7 +18,7 @@ function(ridgeline_add_test name)
   endif()
 endfunction()
 
-foreach(area fixtures core service)
+foreach(area fixtures core service fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
