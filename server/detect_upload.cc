@@ -11,6 +11,17 @@
 
 namespace ridgeline {
 
+void AppendChunk(const std::string& chunk, uint64_t total_bytes,
+                 std::string* buffer) {
+  const uint64_t needed = buffer->size() + chunk.size();
+  if (needed > buffer->capacity()) {
+    const uint64_t doubled = 2 * static_cast<uint64_t>(buffer->capacity());
+    uint64_t next = doubled >= total_bytes / 2 ? total_bytes : doubled;
+    buffer->reserve(std::max(next, needed));
+  }
+  buffer->append(chunk);
+}
+
 absl::Status DetectUpload::AcceptHeader(const v1::DetectHeader& h) {
   if (h.total_bytes() == 0) {
     return absl::InvalidArgumentError("total_bytes must be positive");
@@ -50,7 +61,7 @@ absl::Status DetectUpload::Accept(const v1::DetectRequest& request) {
             absl::StrCat("the chunks exceed the ", header_.total_bytes(),
                          " bytes the header declared"));
       }
-      buffer_ += chunk;
+      AppendChunk(chunk, header_.total_bytes(), &buffer_);
       return absl::OkStatus();
     }
     default:

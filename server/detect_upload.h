@@ -9,6 +9,13 @@
 
 namespace ridgeline {
 
+// Appends `chunk` to an upload of `total_bytes` (the caller checked it
+// fits). Capacity doubles, but jumps to exactly `total_bytes` once a
+// quarter is in, so a buffer never holds more than 1.5 x total_bytes,
+// reallocation included (std::string's own growth peaks near 3x).
+void AppendChunk(const std::string& chunk, uint64_t total_bytes,
+                 std::string* buffer);
+
 // The request-stream state machine of one Detect call, apart from gRPC:
 // one header (checked for size, digest length and parameters before any
 // chunk is taken), then chunks adding up to exactly header.total_bytes.

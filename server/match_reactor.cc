@@ -14,6 +14,7 @@
 #include "proto/match_conversion.h"
 #include "proto/wire_conversion.h"
 #include "server/call_admission.h"
+#include "server/detect_upload.h"
 #include "server/match_job.h"
 #include "server/streaming_call.h"
 
@@ -76,7 +77,7 @@ class MatchReactor final
           absl::StrCat("mesh ", name, ": the chunks exceed the ",
                        u.header.total_bytes(), " bytes the header declared"));
     }
-    u.buffer += chunk;
+    AppendChunk(chunk, u.header.total_bytes(), &u.buffer);
     log_.received_bytes =
         static_cast<int64_t>(a_.buffer.size() + b_.buffer.size());
     return absl::OkStatus();

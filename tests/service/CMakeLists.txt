@@ -82,3 +82,10 @@ ridgeline_add_test(service_hardening_test SOURCES service_hardening_test.cc
   LIBS ridgeline_client_lib ridgeline_raw_detect ridgeline_server_process
        ridgeline_test_fixtures absl::synchronization)
 add_dependencies(service_hardening_test ridgeline-server)
+ridgeline_add_test(detect_upload_test SOURCES detect_upload_test.cc
+  LIBS ridgeline_server_lib)
+
+ridgeline_add_test(service_soak_test SOURCES service_soak_test.cc
+  LIBS ridgeline_raw_detect ridgeline_server_process ridgeline_test_fixtures
+  PROPERTIES TIMEOUT 120)
+add_dependencies(service_soak_test ridgeline-server)
