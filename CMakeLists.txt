@@ -25,8 +25,15 @@ find_package(OpenMesh CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 # Warnings as errors on our own targets only; generated code gets warnings off.
+# The sanitizer build (clang) warns but does not fail: gcc's -Werror build is
+# the gate, and clang knows neither gcc's pragmas nor all of its warnings.
 function(ridgeline_strict_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  if(RIDGELINE_FUZZ)
+    target_compile_options(${target} PRIVATE -Wall -Wextra
+                           -Wno-unknown-warning-option)
+  else()
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  endif()
 endfunction()
 
 add_subdirectory(core)

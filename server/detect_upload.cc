@@ -15,9 +15,7 @@ void AppendChunk(const std::string& chunk, uint64_t total_bytes,
                  std::string* buffer) {
   const uint64_t needed = buffer->size() + chunk.size();
   if (needed > buffer->capacity()) {
-    const uint64_t doubled = 2 * static_cast<uint64_t>(buffer->capacity());
-    uint64_t next = doubled >= total_bytes / 2 ? total_bytes : doubled;
-    buffer->reserve(std::max(next, needed));
+    buffer->reserve(std::max<uint64_t>(total_bytes, needed));
   }
   buffer->append(chunk);
 }

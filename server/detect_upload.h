@@ -10,9 +10,11 @@
 namespace ridgeline {
 
 // Appends `chunk` to an upload of `total_bytes` (the caller checked it
-// fits). Capacity doubles, but jumps to exactly `total_bytes` once a
-// quarter is in, so a buffer never holds more than 1.5 x total_bytes,
-// reallocation included (std::string's own growth peaks near 3x).
+// fits). Once the buffer's first reservation (kInitialBufferBytes, made at
+// the header) is full, it reserves exactly `total_bytes`: pages become
+// resident only as chunks fill them, so the upload's RSS is what arrived
+// plus that first block. Doubling instead peaks near 2x, since the malloc
+// policy keeps every outgrown block resident.
 void AppendChunk(const std::string& chunk, uint64_t total_bytes,
                  std::string* buffer);
 

@@ -10,7 +10,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-TEST(AppendChunkTest, CapacityStaysWithinOneAndAHalfTimesTheTotal) {
+TEST(AppendChunkTest, GrowsOnceToExactlyTheTotal) {
   constexpr uint64_t kTotal = (129u << 20) + 12345;
   std::string buffer;
   buffer.reserve(4 << 20);
@@ -28,7 +28,7 @@ TEST(AppendChunkTest, CapacityStaysWithinOneAndAHalfTimesTheTotal) {
   }
   EXPECT_EQ(buffer.size(), kTotal);
   EXPECT_EQ(buffer.capacity(), kTotal);
-  EXPECT_LE(largest, kTotal + kTotal / 2);
+  EXPECT_LE(largest, kTotal + (4 << 20));
 }
 
 v1::DetectRequest HeaderOf(uint64_t total) {
