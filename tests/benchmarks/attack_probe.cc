@@ -14,13 +14,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <string>
 
 #include "absl/time/clock.h"
 #include "core/vertex_weld.h"
 #include "proto/draco_header.h"
 #include "server/detect_job.h"
+#include "tests/fixtures/hash_flood.h"
 #include "tests/service/draco_bombs.h"
 
 namespace ridgeline {
@@ -56,20 +56,8 @@ int Bomb() {
 
 int Weld() {
   constexpr int kPoints = 80'000;
-  constexpr uint64_t kPrime = 1099511628211ull;
   MeshArrays mesh;
-  for (uint64_t i = 0; static_cast<int>(mesh.positions.size()) < kPoints;
-       ++i) {
-    const double x = static_cast<double>(i), y = 0.5;
-    uint64_t bx, by;
-    std::memcpy(&bx, &x, 8);
-    std::memcpy(&by, &y, 8);
-    const uint64_t h2 = (((1469598103934665603ull ^ bx) * kPrime) ^ by) * kPrime;
-    const uint64_t z_bits = h2 ^ 0x3ff0000000000000ull;
-    double z;
-    std::memcpy(&z, &z_bits, 8);
-    if (std::isfinite(z)) mesh.positions.push_back({x, y, z});
-  }
+  mesh.positions = OneBucketFlood(kPoints);
   const absl::Time start = absl::Now();
   WeldCost cost;
   WeldVertices(mesh, 0, &cost);

@@ -2,11 +2,11 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "tests/fixtures/hash_flood.h"
 
 namespace ridgeline {
 namespace {
@@ -64,31 +64,6 @@ TEST(VertexWeldTest, OutOfRangeIndicesStayOutOfRange) {
   EXPECT_GE(m.triangles[0][2], 2u);
 }
 
-
-uint64_t Bits(double x) {
-  uint64_t b;
-  std::memcpy(&b, &x, sizeof(b));
-  return b;
-}
-
-// n distinct finite points whose bit patterns all share one value of the
-// FNV-style hash a weld by bit-identical positions once used (so an
-// unordered_map keyed by it put them all in one bucket: quadratic).
-std::vector<std::array<double, 3>> OneBucketFlood(int n) {
-  constexpr uint64_t kPrime = 1099511628211ull;
-  std::vector<std::array<double, 3>> points;
-  for (uint64_t i = 0; static_cast<int>(points.size()) < n; ++i) {
-    const double x = static_cast<double>(i), y = 0.5;
-    const uint64_t h2 =
-        (((1469598103934665603ull ^ Bits(x)) * kPrime) ^ Bits(y)) * kPrime;
-    // z makes the last step's input the same constant for every point.
-    const uint64_t z_bits = h2 ^ 0x3ff0000000000000ull;
-    double z;
-    std::memcpy(&z, &z_bits, sizeof(z));
-    if (std::isfinite(z)) points.push_back({x, y, z});
-  }
-  return points;
-}
 
 // Comparisons a sort and lookups of n keys may make: a small multiple of
 // n log2 n. A hash flood or any quadratic scan is far above it.
