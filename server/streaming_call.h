@@ -97,7 +97,7 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
       bounds_.OnWriteDone();
       if (!ok) {
         outbox_.clear();  // The client is gone; OnCancel stops work.
-        NoteLost(services_.draining->load()
+        NoteLost(stopped_by_server_.load()
                      ? grpc::Status(grpc::StatusCode::UNAVAILABLE,
                                     "the server shut down before the "
                                     "responses were sent")
@@ -182,6 +182,7 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
 
   // Draining past its grace period.
   void Stop() override {
+    stopped_by_server_.store(true);
     stop_.RequestStop();
     FinishIfReceiving(grpc::Status(grpc::StatusCode::UNAVAILABLE,
                                    "the server is shutting down"));
@@ -278,7 +279,7 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
   grpc::Status FailedJobStatus(const absl::Status& status,
                                const char* job) const {
     if (status.code() == absl::StatusCode::kCancelled &&
-        services_.draining->load()) {
+        stopped_by_server_.load()) {
       return grpc::Status(
           grpc::StatusCode::UNAVAILABLE,
           absl::StrCat("the server shut down during the ", job));
@@ -351,7 +352,7 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
                           "the call's deadline passed while it waited for a "
                           "worker");
     }
-    if (services_.draining->load()) {
+    if (stopped_by_server_.load()) {
       return grpc::Status(grpc::StatusCode::UNAVAILABLE,
                           "the server shut down before this request started; "
                           "retry elsewhere");
@@ -362,7 +363,7 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
 
   // The status a client sees when its call is cancelled under it.
   grpc::Status CancelSeenByClient() const {
-    if (services_.draining->load()) {
+    if (stopped_by_server_.load()) {
       return grpc::Status(grpc::StatusCode::UNAVAILABLE,
                           "the server shut down before the call finished");
     }
@@ -414,6 +415,9 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
   StopToken stop_;
   std::atomic<int> refs_{1};  // gRPC's, dropped in OnDone.
   std::atomic<bool> started_{false};
+  // Stop() ran: the drain, past its grace, ends this call (then shuts the
+  // server down, which cancels what is left: the client sees UNAVAILABLE).
+  std::atomic<bool> stopped_by_server_{false};
   AdmissionSlot slot_;
   absl::Time queued_at_;
 

@@ -158,9 +158,11 @@ TEST(ServiceHardeningTest, AClientThatDoesNotReadIsCancelled) {
       {"--workers=1", "--queue_length=0", "--write_timeout=1s"});
   ASSERT_TRUE(server.ok()) << server.status();
   auto stub = v1::FeatureService::NewStub(SmallWindowChannel(server->target()));
+  const std::vector<v1::DetectRequest> requests =
+      Named(Requests(LargeMesh(), 1 << 20), "deaf");
   grpc::ClientContext context;
   auto stream = stub->Detect(&context);
-  for (const auto& r : Named(Requests(LargeMesh(), 1 << 20), "deaf")) {
+  for (const auto& r : requests) {
     ASSERT_TRUE(stream->Write(r));
   }
   stream->WritesDone();
