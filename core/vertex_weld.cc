@@ -39,9 +39,8 @@ class CellIndex {
     for (uint32_t v = 0; v < keys.size(); ++v) {
       if (finite[v]) order.push_back(v);
     }
-    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-      return Less(keys[a], keys[b]);
-    });
+    std::sort(order.begin(), order.end(),
+              [&](uint32_t a, uint32_t b) { return Less(keys[a], keys[b]); });
     cell_of_.assign(keys.size(), kNone);
     for (uint32_t v : order) {
       if (cells_.empty() || cells_.back() != keys[v]) cells_.push_back(keys[v]);
@@ -137,7 +136,8 @@ std::vector<uint32_t> WeldVertices(MeshArrays& mesh, double tolerance_rel,
       if (!here.empty()) found = here.front();
     } else if (finite[v]) {
       for (int d = 0; d < 27; ++d) {
-        const CellKey near = {keys[v][0] + d % 3 - 1, keys[v][1] + d / 3 % 3 - 1,
+        const CellKey near = {keys[v][0] + d % 3 - 1,
+                              keys[v][1] + d / 3 % 3 - 1,
                               keys[v][2] + d / 9 - 1};
         const uint32_t cell = index.Find(near);
         if (cell == kNone) continue;

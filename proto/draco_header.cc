@@ -68,8 +68,7 @@ absl::Status CheckPlausible(const DracoDeclaredCounts& counts,
   if (counts.faces <= most && counts.points <= most) return absl::OkStatus();
   return absl::InvalidArgumentError(absl::StrCat(
       "malformed Draco mesh: its header declares ", counts.faces, " faces and ",
-      counts.points, " points, more than ", buffer_bytes,
-      " bytes can encode"));
+      counts.points, " points, more than ", buffer_bytes, " bytes can encode"));
 }
 
 }  // namespace
@@ -86,8 +85,7 @@ absl::StatusOr<DracoDeclaredCounts> ReadDracoDeclaredCounts(
   if (!in.Decode(&header.version_major) || !in.Decode(&header.version_minor) ||
       !in.Decode(&header.encoder_type) || !in.Decode(&header.encoder_method) ||
       !in.Decode(&header.flags)) {
-    return absl::InvalidArgumentError(
-        "malformed Draco mesh: truncated header");
+    return absl::InvalidArgumentError("malformed Draco mesh: truncated header");
   }
   if (header.encoder_type != draco::TRIANGULAR_MESH) {
     return absl::InvalidArgumentError(

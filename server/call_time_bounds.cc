@@ -37,9 +37,8 @@ absl::Status CallTimeBounds::CheckUpload(absl::Time now) const {
     return absl::DeadlineExceededError(absl::StrCat(
         "the upload is too slow: ", received_bytes_, " bytes in ",
         absl::FormatDuration(absl::Trunc(now - start_, absl::Milliseconds(1))),
-        ", below ", min_bytes_per_second_,
-        " bytes/s after the first ", absl::FormatDuration(idle_timeout_),
-        " (--min_upload_rate)"));
+        ", below ", min_bytes_per_second_, " bytes/s after the first ",
+        absl::FormatDuration(idle_timeout_), " (--min_upload_rate)"));
   }
   return absl::OkStatus();
 }

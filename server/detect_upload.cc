@@ -73,9 +73,9 @@ absl::Status DetectUpload::Complete() const {
         "the request stream ended without a header");
   }
   if (buffer_.size() < header_.total_bytes()) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "truncated upload: received ", buffer_.size(), " of the ",
-        header_.total_bytes(), " bytes the header declared"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("truncated upload: received ", buffer_.size(), " of the ",
+                     header_.total_bytes(), " bytes the header declared"));
   }
   return absl::OkStatus();
 }

@@ -25,9 +25,9 @@ int Replay(const char* dir, int (*target)(const uint8_t*, size_t)) {
     bytes << in.rdbuf();
     const std::string input = bytes.str();
     SCOPED_TRACE(entry.path().string());
-    EXPECT_EQ(target(reinterpret_cast<const uint8_t*>(input.data()),
-                     input.size()),
-              0);
+    EXPECT_EQ(
+        target(reinterpret_cast<const uint8_t*>(input.data()), input.size()),
+        0);
     ++count;
   }
   return count;

@@ -26,16 +26,20 @@ void Write(const fs::path& path, const std::string& bytes) {
 
 std::string Obj(const MeshArrays& m) {
   std::ostringstream out;
-  for (const auto& p : m.positions) out << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
-  for (const auto& t : m.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  for (const auto& p : m.positions)
+    out << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for (const auto& t : m.triangles)
+    out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
   return out.str();
 }
 
 std::string Off(const MeshArrays& m) {
   std::ostringstream out;
   out << "OFF\n" << m.positions.size() << " " << m.triangles.size() << " 0\n";
-  for (const auto& p : m.positions) out << p[0] << " " << p[1] << " " << p[2] << "\n";
-  for (const auto& t : m.triangles) out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  for (const auto& p : m.positions)
+    out << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for (const auto& t : m.triangles)
+    out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
   return out.str();
 }
 
@@ -45,8 +49,10 @@ std::string Ply(const MeshArrays& m) {
       << "\nproperty float x\nproperty float y\nproperty float z\n"
       << "element face " << m.triangles.size()
       << "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const auto& p : m.positions) out << p[0] << " " << p[1] << " " << p[2] << "\n";
-  for (const auto& t : m.triangles) out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  for (const auto& p : m.positions)
+    out << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for (const auto& t : m.triangles)
+    out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
   return out.str();
 }
 
@@ -82,8 +88,10 @@ int Main(const fs::path& out_dir) {
     fs::create_directories(out_dir / sub);
   }
   std::vector<std::pair<std::string, MeshArrays>> meshes = {
-      {"cube", Cube(2).mesh}, {"sphere", Sphere(8).mesh},
-      {"tube", OpenTube(6).mesh}, {"torus", Torus(6).mesh}};
+      {"cube", Cube(2).mesh},
+      {"sphere", Sphere(8).mesh},
+      {"tube", OpenTube(6).mesh},
+      {"torus", Torus(6).mesh}};
   const fs::path data = RIDGELINE_TEST_DATA_DIR;
   for (const char* name : {"abc_00000006_onshape_meters.stl", "block.off"}) {
     absl::StatusOr<MeshArrays> m = ReadMeshFile((data / name).string());
@@ -91,16 +99,17 @@ int Main(const fs::path& out_dir) {
   }
   int written = 0;
   for (const auto& [name, mesh] : meshes) {
-    for (DracoMethod method : {DracoMethod::kEdgebreaker, DracoMethod::kSequential}) {
+    for (DracoMethod method :
+         {DracoMethod::kEdgebreaker, DracoMethod::kSequential}) {
       for (int bits : {0, 11}) {
         DracoEncodeOptions options;
         options.method = method;
         if (bits > 0) options.quantization_bits = bits;
         absl::StatusOr<std::string> encoded = EncodeDracoMesh(mesh, options);
         if (!encoded.ok()) continue;
-        const std::string stem = name + "_" +
-            (method == DracoMethod::kEdgebreaker ? "eb" : "seq") + "_q" +
-            std::to_string(bits);
+        const std::string stem =
+            name + "_" + (method == DracoMethod::kEdgebreaker ? "eb" : "seq") +
+            "_q" + std::to_string(bits);
         Write(out_dir / "draco" / (stem + ".drc"), *encoded);
         if (encoded->size() < 0xffff) {
           Write(out_dir / "upload" / stem, UploadStream(*encoded));

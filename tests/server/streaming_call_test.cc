@@ -432,6 +432,7 @@ TEST_F(StreamingCallTest, EndOfStreamWithoutHeaderIsRefused) {
 TEST_F(StreamingCallTest, JobCancelledByTheDrainIsUnavailable) {
   TestCall* call = StartCall([this](TestCall& c, const RunControl&) {
     draining_ = true;
+    c.Stop();  // The drain, past its grace, stops the running job.
     return c.FailedJobStatus(absl::CancelledError("stopped"), "detection");
   });
   stream_.Deliver(Header());

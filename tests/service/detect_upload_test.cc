@@ -17,8 +17,8 @@ TEST(AppendChunkTest, GrowsOnceToExactlyTheTotal) {
   const std::string chunk(1 << 20, 'x');
   uint64_t largest = 0;
   while (buffer.size() < kTotal) {
-    const std::string piece =
-        chunk.substr(0, std::min<uint64_t>(chunk.size(), kTotal - buffer.size()));
+    const std::string piece = chunk.substr(
+        0, std::min<uint64_t>(chunk.size(), kTotal - buffer.size()));
     const uint64_t before = buffer.capacity();
     AppendChunk(piece, kTotal, &buffer);
     // While reallocating, the old and the new block coexist.

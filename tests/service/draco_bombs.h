@@ -28,12 +28,12 @@ inline std::string DracoMeshHeader(uint8_t method) {
 // about 24 bytes per declared face before it finds the data missing.
 inline std::string EdgebreakerBomb(uint32_t faces) {
   std::string out = DracoMeshHeader(1);
-  out.push_back(0);  // Standard traversal.
+  out.push_back(0);           // Standard traversal.
   AppendVarint(faces, &out);  // Vertices.
   AppendVarint(faces, &out);  // Faces.
-  out.push_back(0);  // No attribute data.
+  out.push_back(0);           // No attribute data.
   AppendVarint(faces, &out);  // Symbols.
-  AppendVarint(0, &out);  // Split symbols.
+  AppendVarint(0, &out);      // Split symbols.
   return out;
 }
 

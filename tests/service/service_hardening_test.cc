@@ -109,16 +109,16 @@ TEST(ServiceHardeningTest, AnIdleUploadReleasesItsSlot) {
       RawDetect(channel, {Named(Requests(SmallMesh()), "idle")[0]}, open);
   EXPECT_EQ(idle.status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED);
   EXPECT_THAT(idle.status.error_message(), HasSubstr("--upload_idle_timeout"));
-  EXPECT_THAT(AwaitLogLine(*server, "idle"), HasSubstr("status=DEADLINE_EXCEEDED"));
+  EXPECT_THAT(AwaitLogLine(*server, "idle"),
+              HasSubstr("status=DEADLINE_EXCEEDED"));
   EXPECT_EQ(RawDetect(channel, Requests(SmallMesh())).status.error_code(),
             grpc::StatusCode::OK);
 }
 
 TEST(ServiceHardeningTest, ASlowDripReleasesItsSlot) {
-  absl::StatusOr<ServerProcess> server =
-      ServerProcess::Start({"--workers=1", "--queue_length=0",
-                            "--upload_idle_timeout=1s",
-                            "--min_upload_rate=100000"});
+  absl::StatusOr<ServerProcess> server = ServerProcess::Start(
+      {"--workers=1", "--queue_length=0", "--upload_idle_timeout=1s",
+       "--min_upload_rate=100000"});
   ASSERT_TRUE(server.ok()) << server.status();
   auto channel = PlainChannel(server->target());
   auto stub = v1::FeatureService::NewStub(channel);

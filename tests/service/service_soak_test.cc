@@ -40,9 +40,8 @@ constexpr int kClients = 6;  // Below the capacity of 2 workers + 6 queued.
 constexpr int64_t kMaxUploadBytes = 8 << 20;
 
 enum class Kind { kGood, kMalformed, kBomb, kOversized, kCancelled, kStalled };
-constexpr Kind kKinds[] = {Kind::kGood,      Kind::kMalformed,
-                           Kind::kGood,      Kind::kBomb,
-                           Kind::kGood,      Kind::kOversized,
+constexpr Kind kKinds[] = {Kind::kGood,      Kind::kMalformed, Kind::kGood,
+                           Kind::kBomb,      Kind::kGood,      Kind::kOversized,
                            Kind::kCancelled, Kind::kStalled};
 
 struct Outcome {
@@ -160,7 +159,8 @@ TEST(ServiceSoakTest, MixedHostileLoadLosesNothing) {
   const absl::Duration length = absl::Seconds(env ? std::atoi(env) : 20);
   absl::StatusOr<ServerProcess> server = ServerProcess::Start(
       {"--workers=2", "--queue_length=6", "--upload_idle_timeout=1s",
-       "--write_timeout=5s", absl::StrCat("--max_upload_bytes=", kMaxUploadBytes)});
+       "--write_timeout=5s",
+       absl::StrCat("--max_upload_bytes=", kMaxUploadBytes)});
   ASSERT_TRUE(server.ok()) << server.status();
   Soak soak(server->target());
   std::mutex mu;
@@ -176,8 +176,7 @@ TEST(ServiceSoakTest, MixedHostileLoadLosesNothing) {
         const absl::Time start = absl::Now();
         const grpc::StatusCode code = soak.Run(kind, id, &rng);
         std::lock_guard<std::mutex> lock(mu);
-        outcomes[id] = {kind, code,
-                        absl::ToDoubleSeconds(absl::Now() - start)};
+        outcomes[id] = {kind, code, absl::ToDoubleSeconds(absl::Now() - start)};
       }
     });
   }
