@@ -35,13 +35,7 @@ declare -A seeds=([draco_decode_fuzzer]=draco [mesh_reader_fuzzer]=reader
                   [detect_upload_fuzzer]=upload)
 for f in "${fuzzers[@]}"; do
   echo "== fuzzing: $f for ${seconds}s"
-  extra=()
-  # The readers loop over declared counts (tests/fuzz/findings/README.md):
-  # until that is fixed, their timeouts are reported but not fatal.
-  if [ "$f" = mesh_reader_fuzzer ]; then
-    extra=(-fork=1 -ignore_timeouts=1)
-  fi
-  "$build/tests/fuzz/$f" "${extra[@]}" -max_total_time="$seconds" \
+  "$build/tests/fuzz/$f" -max_total_time="$seconds" \
     -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
     -artifact_prefix="$build/$f-" -print_final_stats=1 \
     "$corpus/${seeds[$f]}" 2>&1 | tail -n 12
