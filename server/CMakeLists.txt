@@ -5,8 +5,10 @@ find_package(prometheus-cpp CONFIG REQUIRED)
 add_library(ridgeline_server_lib
   bearer_auth.cc
   call_admission.cc
+  call_time_bounds.cc
   detect_job.cc
   detect_reactor.cc
+  detect_upload.cc
   feature_service.cc
   logging.cc
   malloc_policy.cc

@@ -49,6 +49,13 @@ struct ServerOptions {
   // image's HEALTHCHECK when the main port is TLS); -1: none, 0: the OS
   // picks.
   int health_port = -1;
+  // Bounds on a call's phases (server/call_time_bounds.h): an upload
+  // silent this long ends; past that, it must average this rate; a
+  // response write the client does not take within `write_timeout` cancels
+  // the call.
+  absl::Duration upload_idle_timeout = absl::Seconds(30);
+  int64_t min_upload_bytes_per_second = 16 << 10;
+  absl::Duration write_timeout = absl::Seconds(30);
 
   std::optional<TlsConfig> tls;
   // Set: every Detect and Match needs `authorization: Bearer <token>` with
