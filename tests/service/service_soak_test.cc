@@ -192,7 +192,9 @@ TEST(ServiceSoakTest, MixedHostileLoadLosesNothing) {
     const auto it = logged.find(id);
     // A cancel can beat the header to the server: then no line is right.
     if (outcome.kind == Kind::kCancelled && it == logged.end()) continue;
-    ASSERT_NE(it, logged.end()) << id;
+    ASSERT_NE(it, logged.end())
+        << id << " (kind " << static_cast<int>(outcome.kind) << ", client got "
+        << outcome.code << ")";
     ASSERT_EQ(it->second.size(), 1u) << id;
     EXPECT_EQ(it->second[0], absl::StatusCodeToString(
                                  static_cast<absl::StatusCode>(outcome.code)))
