@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace ridgeline {
 namespace {
@@ -11,10 +12,15 @@ using HalfedgeHandle = TriMesh::HalfedgeHandle;
 
 constexpr double kRadPerDeg = M_PI / 180.0;
 constexpr size_t kCheckEvery = 1 << 14;
+// See MarkSteadyMiddles.
+constexpr double kBeyondFactor = 1.5;
 
 struct Neighbour {
   int edge = -1;
   double angle = 0;
+  // Distance from e's line to the far corner of the side's face: the width
+  // of the facet band between e and its neighbour.
+  double width = 0;
 };
 
 // The strongest near-parallel edge across face `inside` (a halfedge of e
@@ -38,10 +44,15 @@ Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
   consider(n1);
   consider(n2);
   const auto opposite_vertex = mesh.to_vertex_handle(n1);
+  const double width = OpenMesh::cross(mesh.point(opposite_vertex) -
+                                   mesh.point(mesh.from_vertex_handle(inside)),
+                               dir)
+                   .norm();
   for (auto g : mesh.voh_range(opposite_vertex)) {
     if (g == n2 || mesh.opposite_halfedge_handle(g) == n1) continue;
     consider(g);
   }
+  best.width = width;
   return best;
 }
 
@@ -66,6 +77,73 @@ bool ContinuesStraight(const TriMesh& mesh, const std::vector<double>& angle,
     }
   }
   return false;
+}
+
+// Distance from the line through edge e to the midpoint of edge g.
+double LineDistance(const TriMesh& mesh, int e, int g) {
+  const auto he = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+  const auto hg = mesh.halfedge_handle(TriMesh::EdgeHandle(g), 0);
+  const Vec3& p = mesh.point(mesh.from_vertex_handle(he));
+  const Vec3 dir = mesh.point(mesh.to_vertex_handle(he)) - p;
+  const Vec3 mid = 0.5 * (mesh.point(mesh.from_vertex_handle(hg)) +
+                          mesh.point(mesh.to_vertex_handle(hg)));
+  const double len = dir.norm();
+  return len > 0 ? OpenMesh::cross(mid - p, dir).norm() / len : 0;
+}
+
+// Raises each middle (smooth == 2) that turns steadily to 3: one below
+// kOpenRunMaxDeg, or one of three middles in a row across (itself, a middle
+// beside it, and a middle beyond that or on its other side). Four parallel
+// 45-degree lines (a ring's outer chamfer, its narrow top and its inner
+// chamfer) have two middles side by side; a coarse hexagonal or octagonal
+// cylinder has all its lines, and keeps three in a row where noise spoils
+// one.
+template <typename Candidate>
+void MarkSteadyMiddles(const TriMesh& mesh,
+                       const std::vector<Candidate>& candidates,
+                       const std::vector<double>& angle,
+                       std::vector<uint8_t>& smooth) {
+  const double steep = kOpenRunMaxDeg * kRadPerDeg;
+  // (edge, candidate position) of the steep middles, sorted by edge.
+  std::vector<std::pair<int, int>> steep_middles;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const Candidate& c = candidates[i];
+    if (smooth[c.edge] != 2) continue;
+    if (angle[c.edge] < steep) {
+      smooth[c.edge] = 3;
+    } else {
+      steep_middles.emplace_back(c.edge, static_cast<int>(i));
+    }
+  }
+  std::sort(steep_middles.begin(), steep_middles.end());
+  auto middle = [&](int g) -> const Candidate* {
+    if (g < 0 || smooth[g] < 2) return nullptr;
+    if (angle[g] < steep) return nullptr;  // Not in steep_middles.
+    auto it = std::lower_bound(steep_middles.begin(), steep_middles.end(),
+                               std::pair<int, int>{g, -1});
+    if (it == steep_middles.end() || it->first != g) return nullptr;
+    return &candidates[it->second];
+  };
+  std::vector<int> raise;
+  for (const auto& [edge, at] : steep_middles) {
+    const Candidate& c = candidates[at];
+    const Candidate* beside[2] = {middle(c.side[0]), middle(c.side[1])};
+    bool steady = beside[0] != nullptr && beside[1] != nullptr;
+    for (const Candidate* b : beside) {
+      if (steady || b == nullptr) continue;
+      // Beyond b: farther from e's line than b (an edge next to e on e's
+      // own line may be b's neighbour too).
+      const double b_distance = LineDistance(mesh, edge, b->edge);
+      for (int g : b->side) {
+        if (middle(g) != nullptr &&
+            LineDistance(mesh, edge, g) > kBeyondFactor * b_distance) {
+          steady = true;
+        }
+      }
+    }
+    if (steady) raise.push_back(edge);
+  }
+  for (int e : raise) smooth[e] = 3;
 }
 
 }  // namespace
@@ -140,19 +218,32 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
         c.side[k] = side[k].edge;
       }
     }
+    // A middle turns like its neighbours *and* sits between bands of about
+    // one width: a chamfer line has the narrow chamfer on one side and a
+    // whole flat face on the other, whose far side may well be a parallel
+    // chamfer of the same angle.
+    if (c.side[0] >= 0 && c.side[1] >= 0 &&
+        !(std::max(side[0].width, side[1].width) <=
+          kBandWidthRatio * std::min(side[0].width, side[1].width))) {
+      c.side[side[0].width > side[1].width ? 0 : 1] = -1;
+    }
     if (c.side[0] >= 0 || c.side[1] >= 0) candidates.push_back(c);
   }
-  // Middles first, then the ends of their runs.
+  // Middles first; a steep middle (kOpenRunMaxDeg or more) only in a run of
+  // at least kSteepRunMiddles middles; then the ends of the runs.
   for (const Candidate& c : candidates) {
     if (c.side[0] >= 0 && c.side[1] >= 0) smooth[c.edge] = 2;
   }
+  MarkSteadyMiddles(mesh, candidates, angle, smooth);
   for (const Candidate& c : candidates) {
     for (int g : c.side) {
-      if (g >= 0 && smooth[g] == 2 && smooth[c.edge] == 0) smooth[c.edge] = 1;
+      if (g >= 0 && smooth[g] == 3 && smooth[c.edge] < 3) smooth[c.edge] = 1;
     }
   }
   for (const Candidate& c : candidates) {
-    if (smooth[c.edge] != 0) out.smooth_turning.push_back(c.edge);
+    if (smooth[c.edge] == 1 || smooth[c.edge] == 3) {
+      out.smooth_turning.push_back(c.edge);
+    }
   }
   return out;
 }

@@ -22,17 +22,26 @@ namespace ridgeline {
 // kAcrossMaxDeg of parallel to e; the one of largest face angle speaks for
 // that side (none: that side is flat).
 //
-// Smooth-turning (issue 3: "coarse cylinders whose facets meet at 30-60
-// degrees are NOT features"). A crease concentrates the turning of the
-// normal in one edge; a cylinder, cone or fillet cut into a few facets
-// turns it in equal steps, so each facet edge has across it, on each side,
-// a parallel edge of about the same face angle bending the same way. An
-// edge is smooth-turning when it is in a run of at least three: it has a
-// similar neighbour on both sides (a run's middle), or is the similar
-// neighbour of a middle (a run's end). Similar: face angles within a factor
-// kSimilarRatio, both below kSmoothMaxDeg (a box's 90-degree edges are never
-// taken for a 4-sided cylinder), same convexity. Runs of two are kept: a
-// chamfer between two planes is two parallel edges and is real.
+// Smooth-turning. A crease concentrates the turning of the normal in one
+// edge; a cylinder, cone or fillet cut into a few facets turns it in equal
+// steps over bands of equal width, so each facet edge has across it, on
+// each side, a parallel edge of about the same face angle bending the same
+// way, one band away. An edge is a run's middle when it has such a similar
+// neighbour on both sides and the two bands' widths (the distance from the
+// edge's line to the far corner of each side's face) are within
+// kBandWidthRatio of each other: a chamfer line has the narrow chamfer on
+// one side and a whole flat face on the other, whose far side may well be
+// a parallel chamfer of the same angle (a plate chamfered all round). A
+// middle steeper than kOpenRunMaxDeg (a faceting finer than any CAD export
+// makes at 20 degrees of deflection) must also be one of three middles in
+// a row across: a ring's outer chamfer, narrow top and inner chamfer are
+// four 45-degree lines with only two middles, a coarse hexagonal cylinder
+// has nothing but middles. Smooth-turning edges are the steady middles and
+// the similar neighbours of steady middles (a run's ends). Similar: face
+// angles within a factor kSimilarRatio, both below kSmoothMaxDeg (a box's
+// 90-degree edges are never taken for a 4-sided cylinder), same convexity.
+// Runs of two are kept: a chamfer between two planes is two parallel edges
+// and is real.
 //
 // Crisp (shallow creases: a 10-25 degree chamfer is never theta_u-strong,
 // so the paper never seeds it). An edge with m <= A(e) < theta_u is crisp
@@ -55,6 +64,8 @@ struct EdgeContrast {
 
 inline constexpr double kAcrossMaxDeg = 40.0;
 inline constexpr double kSimilarRatio = 2.0;
+inline constexpr double kBandWidthRatio = 2.0;
+inline constexpr double kOpenRunMaxDeg = 32.0;
 inline constexpr double kSmoothMaxDeg = 72.0;
 inline constexpr double kCrispMinDeg = 8.0;
 inline constexpr double kAlongMaxDeg = 20.0;

@@ -65,6 +65,24 @@ TEST(EdgeContrastTest, OneChamferedCornerIsARunOfTwoAndKept) {
   EXPECT_TRUE(c.contrast.smooth_turning.empty());
 }
 
+TEST(EdgeContrastTest, ChamfersBothSidesOfAWideFaceAreKept) {
+  // A plate 3 wide with 45-degree chamfers along both top edges: each
+  // chamfer line has a chamfer line of the same angle across the whole top
+  // face, which is no narrow facet band of a cylinder.
+  const Classified c = Classify(Prism(
+      {{0, 0}, {3, 0}, {3, 0.2}, {2.95, 0.25}, {0.05, 0.25}, {0, 0.2}}, 1.0));
+  EXPECT_TRUE(c.contrast.smooth_turning.empty());
+}
+
+TEST(EdgeContrastTest, ChamferTopChamferOfANarrowRingIsKept) {
+  // A ring's outer chamfer, narrow top and inner chamfer: four parallel
+  // 45-degree lines over bands of about one width, as a coarse 8-sided
+  // cylinder would have, but only two middles side by side.
+  const Classified c = Classify(Prism(
+      {{0, 0}, {0.3, 0}, {0.3, 0.9}, {0.2, 1}, {0.1, 1}, {0, 0.9}}, 1.0));
+  EXPECT_TRUE(c.contrast.smooth_turning.empty());
+}
+
 TEST(EdgeContrastTest, BoxEdgesAreNeitherSmoothNorCrisp) {
   const Classified c = Classify(Cube(1));
   EXPECT_TRUE(c.contrast.crisp.empty());
