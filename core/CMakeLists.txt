@@ -13,6 +13,8 @@ add_library(ridgeline_core
   feature_matching.cc
   feature_topology.cc
   line_smoothing.cc
+  local_noise.cc
+  hub_index.cc
   measures.cc
   mesh_file_reader.cc
   mesh_intake.cc

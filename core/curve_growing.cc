@@ -27,6 +27,16 @@ GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
                      const UrlThresholds& thresholds, int seed,
                      std::vector<uint8_t>& visited,
                      absl::FunctionRef<bool(int vertex)> known_or_strong) {
+  return GrowCurve(
+      mesh, face_angle, [&](int) { return thresholds; }, seed, visited,
+      known_or_strong);
+}
+
+GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
+                     ThresholdsAt thresholds, int seed,
+                     std::vector<uint8_t>& visited,
+                     absl::FunctionRef<bool(int vertex)> known_or_strong,
+                     HubIndex* hubs) {
   GrownCurve curve;
   std::deque<int> vertices;
   std::deque<int> edges;
@@ -40,9 +50,9 @@ GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
   // stops; `at_back` says which end of the deques to extend.
   auto grow = [&](TriMesh::HalfedgeHandle arriving, bool at_back) {
     while (true) {
-      const auto next =
-          UrlStrongestEdge(mesh, face_angle, thresholds, arriving,
-                           known_or_strong);
+      const auto next = UrlStrongestEdge(
+          mesh, face_angle, thresholds(mesh.to_vertex_handle(arriving).idx()),
+          arriving, known_or_strong, hubs);
       if (!next.has_value()) return;
       const int e = mesh.edge_handle(next->leaving).idx();
       if (visited[e]) return;

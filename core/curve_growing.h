@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "absl/functional/function_ref.h"
+#include "core/hub_index.h"
 #include "core/tri_mesh.h"
 #include "core/url_thresholds.h"
 
@@ -40,6 +41,16 @@ GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
                      const UrlThresholds& thresholds, int seed,
                      std::vector<uint8_t>& visited,
                      absl::FunctionRef<bool(int vertex)> known_or_strong);
+
+// The same with thresholds that depend on the vertex the curve arrives at
+// (LocalNoise: noisy ground grows by other rules than clean ground).
+using ThresholdsAt = absl::FunctionRef<UrlThresholds(int vertex)>;
+// `hubs` (may be null) indexes the hubs of `face_angle` (edge_strength.h).
+GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
+                     ThresholdsAt thresholds, int seed,
+                     std::vector<uint8_t>& visited,
+                     absl::FunctionRef<bool(int vertex)> known_or_strong,
+                     HubIndex* hubs = nullptr);
 
 }  // namespace ridgeline
 

@@ -13,6 +13,7 @@
 #include "core/falseness.h"
 #include "core/feature_topology.h"
 #include "core/line_smoothing.h"
+#include "core/local_noise.h"
 #include "core/measures.h"
 #include "core/mesh_intake.h"
 #include "core/status_macros.h"
@@ -156,24 +157,34 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   // output, so no true angle is lost), and crisp shallow creases seed
   // curves as theta_u-strong edges do. Output keeps the true face angle.
   LineAverage line;
-  UrlThresholds grow_face = t.face_angle;
-  const bool noisy =
-      t.adaptive_rules && MedianInteriorFaceAngle(measures.face_angle) >=
-                              kNoisyMedianDeg * kRadPerDeg;
+  LocalNoise noise;
+  if (t.adaptive_rules) {
+    RIDGELINE_RETURN_IF_ERROR(clock.Start("local_noise", 0.35));
+    RIDGELINE_ASSIGN_OR_RETURN(noise,
+                               FindLocalNoise(mesh, measures, control.stop));
+  }
+  const bool noisy = noise.noisy_edges > 0;
   if (noisy) {
     RIDGELINE_RETURN_IF_ERROR(clock.Start("line_average", 0.4));
     RIDGELINE_ASSIGN_OR_RETURN(
         line, AverageAlongLines(mesh, measures, t.face_angle.upper_rad,
-                                control.stop));
+                                control.stop, noise.noisy_edge));
     result.stats.line_averaged_edges = line.averaged_edges;
-    grow_face.ratio = std::min(grow_face.ratio, kNoisyGrowRatio);
-    grow_face.lower_rad = std::max(
-        grow_face.lower_rad,
-        kNoisyGrowLowerFactor * MedianInteriorFaceAngle(line.crease_angle));
-    grow_face.straight_rad = kLineStraightMaxDeg * kRadPerDeg;
   }
   std::vector<double>& crease_angle =
       noisy ? line.crease_angle : measures.face_angle;
+  // Curves arriving on noisy ground grow by the noisy rules
+  // (line_smoothing.h).
+  auto grow_thresholds = [&](int v) {
+    UrlThresholds g = t.face_angle;
+    if (!noisy || !noise.noisy_vertex[v]) return g;
+    g.ratio = std::min(g.ratio, kNoisyGrowRatio);
+    g.lower_rad =
+        std::max(g.lower_rad, kNoisyGrowLowerFactor *
+                                  LocalNoiseLevel(mesh, crease_angle, v));
+    g.straight_rad = kLineStraightMaxDeg * kRadPerDeg;
+    return g;
+  };
   EdgeContrast contrast;
   if (t.adaptive_rules) {
     RIDGELINE_RETURN_IF_ERROR(clock.Start("edge_contrast", 0.5));
@@ -181,7 +192,7 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
         contrast,
         ClassifyEdgeContrast(mesh, measures, crease_angle, t.face_angle,
                              control.stop, noisy ? &line.convexity : nullptr,
-                             noisy ? kNoisyCrispMinDeg : kCrispMinDeg));
+                             noisy ? &noise.noisy_edge : nullptr));
     for (int e : contrast.smooth_turning) crease_angle[e] = 0;
   }
   const int neighbourhood = t.adaptive_rules ? kCurveNeighbourhood : 1;
@@ -194,6 +205,7 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   const std::vector<int> seeds =
       SortedSeeds(crease_angle, t.face_angle.upper_rad, contrast.crisp);
   result.stats.strong_edges = static_cast<int64_t>(seeds.size());
+  HubIndex hubs(mesh, crease_angle);
   std::vector<uint8_t> visited(mesh.n_edges(), 0);
   std::vector<uint8_t> feature(mesh.n_edges(), 0);
   std::vector<uint8_t> known(mesh.n_vertices(), 0);
@@ -243,8 +255,9 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
     }
     if (visited[seeds[i]]) continue;
     ++result.stats.seeds;
-    const GrownCurve gamma = GrowCurve(mesh, crease_angle, grow_face, seeds[i],
-                                       visited, known_or_strong);
+    const GrownCurve gamma = GrowCurve(mesh, crease_angle, grow_thresholds,
+                                       seeds[i], visited, known_or_strong,
+                                       &hubs);
     if (gamma.edges.size() > 1) ++result.stats.curves_grown;
     result.stats.relaxed_steps += gamma.relaxed_steps;
     std::vector<Subcurve> pieces =

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "core/local_noise.h"
+
 namespace ridgeline {
 namespace {
 
@@ -152,12 +154,20 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const TriMesh& mesh, const MeshMeasures& m,
     const std::vector<double>& angle, const UrlThresholds& face,
     const StopToken* stop, const std::vector<int8_t>* convexity,
-    double crisp_min_deg) {
+    const std::vector<uint8_t>* noisy_edge) {
   const size_t n_edges = mesh.n_edges();
   const double max_rad = kSmoothMaxDeg * kRadPerDeg;
-  const double crisp_min =
-      std::max(crisp_min_deg * kRadPerDeg,
-               kCrispNoiseFactor * MedianInteriorFaceAngle(angle));
+  // The crisp floor: kCrispMinDeg, kNoisyCrispMinDeg on a noisy edge, and
+  // at least kCrispNoiseFactor times the median angle around either end
+  // (the level of whatever noise is there).
+  auto crisp_min = [&](int e, HalfedgeHandle h) {
+    const bool noisy = noisy_edge != nullptr && (*noisy_edge)[e];
+    const double level = std::max(
+        LocalNoiseLevel(mesh, angle, mesh.from_vertex_handle(h).idx()),
+        LocalNoiseLevel(mesh, angle, mesh.to_vertex_handle(h).idx()));
+    return std::max((noisy ? kNoisyCrispMinDeg : kCrispMinDeg) * kRadPerDeg,
+                    kCrispNoiseFactor * level);
+  };
   const double min_cos = std::cos(kAcrossMaxDeg * kRadPerDeg);
   EdgeContrast out;
   std::vector<uint8_t> smooth(n_edges, 0);
@@ -188,7 +198,9 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
       continue;
     }
     const bool may_smooth = a < max_rad;
-    const bool may_crisp = a >= crisp_min && a < face.upper_rad;
+    const bool may_crisp = a >= kCrispMinDeg * kRadPerDeg &&
+                           a < face.upper_rad &&
+                           a >= crisp_min(static_cast<int>(e), h0);
     if (!may_smooth && !may_crisp) continue;
     Vec3 dir = mesh.point(mesh.to_vertex_handle(h0)) -
                mesh.point(mesh.from_vertex_handle(h0));

@@ -8,6 +8,7 @@
 #include "core/measures.h"
 #include "core/stop_token.h"
 #include "core/tri_mesh.h"
+#include "core/line_smoothing.h"
 #include "core/url_thresholds.h"
 
 namespace ridgeline {
@@ -49,14 +50,13 @@ namespace ridgeline {
 // unless that side's neighbour is theta_u-strong itself (the other edge of
 // a one-facet chamfer). Noise and the irregular facets of a smooth curved
 // surface have neighbours of comparable angle and are mostly not crisp; the
-// floor m = max(kCrispMinDeg, kCrispNoiseFactor * median interior face
-// angle) rises with the mesh's own noise (a clean CAD mesh has a median of
-// about 0; 5% vertex noise gives about 5 degrees), so that a noisy mesh's
-// chance crisp edges are not taken for creases (MedianInteriorFaceAngle,
-// measures.h). And a crisp
-// edge continues, at one end at least, within kAlongMaxDeg of straight into
-// an edge of similar face angle: a crease is a line, where the stray facet
-// edges of an irregularly cut small cylinder (abc_00007974_5) are not.
+// floor is kCrispMinDeg, and on a noisy edge (LocalNoise) kNoisyCrispMinDeg
+// and at least kCrispNoiseFactor times the median angle at either end
+// (LocalMedianAngle), so that noise's chance crisp edges are not taken for
+// creases. And a crisp edge continues, at one end at least, within
+// kAlongMaxDeg of straight into an edge of similar face angle: a crease is
+// a line, where the stray facet edges of an irregularly cut small cylinder
+// (abc_00007974_5) are not.
 struct EdgeContrast {
   std::vector<int> smooth_turning;  // Smooth-turning edge indices, ascending.
   std::vector<int> crisp;           // Crisp edge indices, ascending.
@@ -64,7 +64,7 @@ struct EdgeContrast {
 
 inline constexpr double kAcrossMaxDeg = 40.0;
 inline constexpr double kSimilarRatio = 2.0;
-inline constexpr double kBandWidthRatio = 2.0;
+inline constexpr double kBandWidthRatio = 3.0;
 inline constexpr double kOpenRunMaxDeg = 32.0;
 inline constexpr double kSmoothMaxDeg = 72.0;
 inline constexpr double kCrispMinDeg = 8.0;
@@ -76,10 +76,9 @@ inline constexpr double kCrispNoiseFactor = 2.5;
 // MeshMeasures::face_angle, or on a noisy mesh LineAverage::crease_angle
 // (line_smoothing.h); "face angle" above means it. `convexity` (by edge index;
 // null: from the geometry, EdgeConvexity) is the sign each edge bends by: on a
-// noisy mesh the raw sign of a 5-degree facet edge is a coin toss, and the sign
-// of its line average (LineAverage::convexity) is not. `crisp_min_deg` is
-// the crisp floor's fixed part (kCrispMinDeg; on a noisy mesh,
-// kNoisyCrispMinDeg).
+// noisy edge the raw sign of a 5-degree facet edge is a coin toss, and the sign
+// of its line average (LineAverage::convexity) is not. `noisy_edge` (by edge
+// index; null: none) is LocalNoise::noisy_edge.
 // Errors: Cancelled / DeadlineExceeded from `stop`. Cost: an O(n) scan plus
 // O(valence) per examined edge.
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
@@ -87,7 +86,7 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const std::vector<double>& angle, const UrlThresholds& face,
     const StopToken* stop = nullptr,
     const std::vector<int8_t>* convexity = nullptr,
-    double crisp_min_deg = kCrispMinDeg);
+    const std::vector<uint8_t>* noisy_edge = nullptr);
 
 }  // namespace ridgeline
 

@@ -12,6 +12,32 @@ bool Better(const TriMesh& mesh, double key_a, TriMesh::HalfedgeHandle a,
   return mesh.edge_handle(a).idx() < mesh.edge_handle(b).idx();
 }
 
+// UrlStrongestEdge at a hub, from the hub's index: the same rules, read
+// from the two largest weighted angles and the largest face angle.
+std::optional<StrongestEdge> AtHub(
+    const TriMesh& mesh, const std::vector<double>& face_angle,
+    const UrlThresholds& thresholds, TriMesh::HalfedgeHandle arriving,
+    absl::FunctionRef<bool(int vertex)> far_end_ok, HubIndex& hubs) {
+  const HubBest hub = hubs.Query(arriving, thresholds.ratio);
+  auto passes = [&](const HubBest& b) {
+    const double edge_angle = std::acos(b.best_cos);
+    const double a = face_angle[mesh.edge_handle(b.best).idx()];
+    return (edge_angle <= thresholds.straight_rad || a >= edge_angle) &&
+           b.best_weighted >= thresholds.lower_rad;
+  };
+  if (!hub.best.is_valid()) return std::nullopt;
+  if (hub.strong && passes(hub)) return StrongestEdge{hub.best, false};
+  if (hub.largest.is_valid() &&
+      face_angle[mesh.edge_handle(hub.largest).idx()] >= thresholds.upper_rad) {
+    return StrongestEdge{hub.largest, false};
+  }
+  const HubBest exact = hub.strong ? hub : hubs.Query(arriving, 0);
+  if (passes(exact) && far_end_ok(mesh.to_vertex_handle(exact.best).idx())) {
+    return StrongestEdge{exact.best, true};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::vector<EdgeCandidate> EdgeCandidates(const TriMesh& mesh,
@@ -50,9 +76,14 @@ bool IsRThetaStrong(const std::vector<EdgeCandidate>& candidates, size_t g,
 std::optional<StrongestEdge> UrlStrongestEdge(
     const TriMesh& mesh, const std::vector<double>& face_angle,
     const UrlThresholds& thresholds, TriMesh::HalfedgeHandle arriving,
-    absl::FunctionRef<bool(int vertex)> far_end_ok) {
+    absl::FunctionRef<bool(int vertex)> far_end_ok, HubIndex* hubs) {
+  if (hubs != nullptr &&
+      HubIndex::IsHub(mesh, mesh.to_vertex_handle(arriving))) {
+    return AtHub(mesh, face_angle, thresholds, arriving, far_end_ok, *hubs);
+  }
   const std::vector<EdgeCandidate> candidates =
       EdgeCandidates(mesh, face_angle, arriving);
+  if (hubs != nullptr) hubs->Count(static_cast<int64_t>(candidates.size()));
   if (candidates.empty()) return std::nullopt;
 
   // The largest weighted face angle is the only one that can be r-strong

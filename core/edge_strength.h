@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "absl/functional/function_ref.h"
+#include "core/hub_index.h"
 #include "core/measures.h"
 #include "core/tri_mesh.h"
 #include "core/url_thresholds.h"
@@ -51,11 +52,13 @@ struct StrongestEdge {
 // candidate g with s(g, e, 1, theta_l) provided `far_end_ok(w)` holds for
 // g's far end w (w is on a known feature or strong in angle defect); else
 // none. Ties go to the smaller edge index, so the answer does not depend on
-// circulation order. O(valence).
+// circulation order. O(valence); at a hub (HubIndex::IsHub) with `hubs`
+// given, about O(log valence) after the hub's first visit, and the work done
+// is counted in `hubs` either way.
 std::optional<StrongestEdge> UrlStrongestEdge(
     const TriMesh& mesh, const std::vector<double>& face_angle,
     const UrlThresholds& thresholds, TriMesh::HalfedgeHandle arriving,
-    absl::FunctionRef<bool(int vertex)> far_end_ok);
+    absl::FunctionRef<bool(int vertex)> far_end_ok, HubIndex* hubs = nullptr);
 
 }  // namespace ridgeline
 

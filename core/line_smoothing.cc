@@ -16,9 +16,9 @@ namespace {
 // edge directions computed once: each vertex compares its incoming and
 // outgoing edges pairwise (valence^2 dot products), far cheaper than a
 // TurningCosine per candidate per walk step.
-absl::StatusOr<std::vector<int>> StraightOnTable(const TriMesh& mesh,
-                                                 double min_cos,
-                                                 const StopToken* stop) {
+absl::StatusOr<std::vector<int>> StraightOnTable(
+    const TriMesh& mesh, double min_cos, const std::vector<uint8_t>& at,
+    const StopToken* stop) {
   using Vec3 = OpenMesh::Vec3d;
   const size_t n_edges = mesh.n_edges();
   std::vector<Vec3> unit(n_edges);  // From halfedge 0's from- to to-vertex.
@@ -45,6 +45,7 @@ absl::StatusOr<std::vector<int>> StraightOnTable(const TriMesh& mesh,
       RunInHalves(mesh.n_vertices(), stop, [&](size_t begin, size_t end, int) {
         std::vector<Out> out;
         for (size_t v = begin; v < end; ++v) {
+          if (!at.empty() && !at[v]) continue;
           out.clear();
           for (auto g :
                mesh.voh_range(TriMesh::VertexHandle(static_cast<int>(v)))) {
@@ -79,12 +80,32 @@ absl::StatusOr<std::vector<int>> StraightOnTable(const TriMesh& mesh,
   return straight;
 }
 
+// The vertices a walk of kLineSteps from an edge of `only` may pass: the
+// edges' ends and their neighbours. Empty `only`: every vertex (empty).
+std::vector<uint8_t> WalkVertices(const TriMesh& mesh,
+                                  const std::vector<uint8_t>& only) {
+  std::vector<uint8_t> at;
+  if (only.empty()) return at;
+  at.assign(mesh.n_vertices(), 0);
+  std::vector<uint8_t> end(mesh.n_vertices(), 0);
+  for (auto e : mesh.edges()) {
+    if (!only[e.idx()]) continue;
+    end[e.v0().idx()] = 1;
+    end[e.v1().idx()] = 1;
+  }
+  for (auto v : mesh.vertices()) {
+    if (!end[v.idx()]) continue;
+    at[v.idx()] = 1;
+    for (auto u : v.vertices()) at[u.idx()] = 1;
+  }
+  return at;
+}
+
 }  // namespace
 
-absl::StatusOr<LineAverage> AverageAlongLines(const TriMesh& mesh,
-                                              const MeshMeasures& m,
-                                              double upper_rad,
-                                              const StopToken* stop) {
+absl::StatusOr<LineAverage> AverageAlongLines(
+    const TriMesh& mesh, const MeshMeasures& m, double upper_rad,
+    const StopToken* stop, const std::vector<uint8_t>& only) {
   const size_t n = mesh.n_edges();
   LineAverage out;
   out.convexity.resize(n);
@@ -100,7 +121,7 @@ absl::StatusOr<LineAverage> AverageAlongLines(const TriMesh& mesh,
   RIDGELINE_ASSIGN_OR_RETURN(
       const std::vector<int> straight,
       StraightOnTable(mesh, std::cos(kLineStraightMaxDeg * M_PI / 180.0),
-                      stop));
+                      WalkVertices(mesh, only), stop));
   out.crease_angle = m.face_angle;
   constexpr double kWindow = 2 * kLineSteps + 1;
   int64_t averaged[2] = {0, 0};
@@ -108,6 +129,7 @@ absl::StatusOr<LineAverage> AverageAlongLines(const TriMesh& mesh,
       RunInHalves(n, stop, [&](size_t begin, size_t end, int half) {
         for (size_t e = begin; e < end; ++e) {
           if (m.face_angle[e] >= upper_rad) continue;
+          if (!only.empty() && !only[e]) continue;
           const auto h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
           double sum = signed_angle[e];
           for (auto start : {h0, mesh.opposite_halfedge_handle(h0)}) {

@@ -35,26 +35,27 @@ namespace ridgeline {
 // no help, and averaging it with its flat continuation past a corner would
 // only blur it. Boundary and non-manifold edges keep pi.
 //
-// When. Only on a noisy mesh, one whose MedianInteriorFaceAngle is at least
-// kNoisyMedianDeg: on a clean CAD mesh (median about 0) the averaging would
-// only shorten shallow creases at their ends, and the detector runs as
-// without this stage, bit for bit. On a noisy mesh the detector also
-// - grows curves with face-angle ratio kNoisyGrowRatio instead of r: the
-//   averaged angles of the rivals at a crease's vertex are smaller than on
-//   a clean mesh, but not 0;
-// - with theta_l at least kNoisyGrowLowerFactor times the median averaged
-//   angle: the smaller ratio alone lets curves wander along the lines of a
-//   noisy sphere or torus, whose averages keep the curvature's sign;
+// Where. Only on noisy edges (LocalNoise::noisy_edge, local_noise.h): on
+// clean ground (a clean CAD mesh has none) the averaging would only shorten
+// shallow creases at their ends, and a mesh without noisy edges runs as
+// without this stage, bit for bit. On noisy ground the detector also
+// - grows curves arriving at a noisy vertex with face-angle ratio
+//   kNoisyGrowRatio instead of r: the averaged angles of the rivals at a
+//   crease's vertex are smaller than on a clean mesh, but not 0;
+// - with theta_l at least kNoisyGrowLowerFactor times the noise level there
+//   (LocalNoiseLevel): the smaller ratio alone lets curves wander along
+//   the lines of a noisy sphere or torus, whose averages keep the
+//   curvature's sign;
 // - takes a turn of up to kLineStraightMaxDeg as going straight on
 //   (UrlThresholds::straight_rad): noise moves a crease's vertices off its
 //   line, and the paper's A(g) >= B(g, e) stopped an 18-degree crease at
 //   the first vertex where it zig-zags by 13;
-// - takes crisp edges (edge_contrast.h) only from kNoisyCrispMinDeg: the
-//   line averages of a finely faceted hole's walls reach 8-13 degrees, and
-//   one such seed between the two rims is a false curve, while a shallow
-//   chamfer needs only one seed on its line and growing does the rest.
+// - takes noisy crisp edges (edge_contrast.h) only from kNoisyCrispMinDeg:
+//   the line averages of a finely faceted hole's walls reach 8-13 degrees,
+//   and one such seed between the two rims is a false curve, while a
+//   shallow chamfer needs only one seed on its line and growing does the
+//   rest.
 // A 10-degree chamfer under 5% noise is still lost.
-inline constexpr double kNoisyMedianDeg = 3.0;
 inline constexpr int kLineSteps = 2;
 inline constexpr double kLineStraightMaxDeg = 15.0;
 inline constexpr double kNoisyGrowRatio = 2.0;
@@ -76,10 +77,13 @@ struct LineAverage {
 // then O(1) per walk step; each pass runs in two fixed halves on two
 // threads for large meshes (RunInHalves: deterministic). About 2x the
 // measures pass. Errors: Cancelled / DeadlineExceeded from `stop`.
-absl::StatusOr<LineAverage> AverageAlongLines(const TriMesh& mesh,
-                                              const MeshMeasures& measures,
-                                              double upper_rad,
-                                              const StopToken* stop = nullptr);
+// `only` (by edge index; empty: every edge) limits the averaging to the
+// edges it marks (LocalNoise::noisy_edge); the others keep their face angle
+// and EdgeConvexity, and the table covers only the vertices their walks
+// pass.
+absl::StatusOr<LineAverage> AverageAlongLines(
+    const TriMesh& mesh, const MeshMeasures& measures, double upper_rad,
+    const StopToken* stop = nullptr, const std::vector<uint8_t>& only = {});
 
 }  // namespace ridgeline
 

@@ -38,20 +38,6 @@ int EdgeConvexity(const TriMesh& mesh, const MeshMeasures& m, int edge) {
   return s < 0 ? 1 : (s > 0 ? -1 : 0);
 }
 
-double MedianInteriorFaceAngle(const std::vector<double>& face_angle) {
-  const size_t n = face_angle.size();
-  const size_t stride = std::max<size_t>(1, n / kMedianSamples);
-  std::vector<double> sample;
-  sample.reserve(std::min(n, kMedianSamples + 1));
-  for (size_t e = 0; e < n; e += stride) {
-    if (face_angle[e] < M_PI) sample.push_back(face_angle[e]);
-  }
-  if (sample.empty()) return 0;
-  std::nth_element(sample.begin(), sample.begin() + sample.size() / 2,
-                   sample.end());
-  return sample[sample.size() / 2];
-}
-
 double TurningAngle(const Vec3& u, const Vec3& v, const Vec3& w) {
   const Vec3 in = v - u;
   const Vec3 out = w - v;

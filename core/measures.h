@@ -66,14 +66,6 @@ double TurningCosine(const OpenMesh::Vec3d& u, const OpenMesh::Vec3d& v,
 // of the face on the other side. O(1).
 int EdgeConvexity(const TriMesh& mesh, const MeshMeasures& measures, int edge);
 
-// The median of `face_angle` over interior edges (< pi), taken over every
-// k-th edge with k fixed by the edge count so that at most about
-// kMedianSamples are read: deterministic, and O(kMedianSamples) whatever
-// the mesh size. 0 for a mesh without interior edges. A clean CAD mesh has
-// about 0 (most edges lie in flat or gently curved patches); 5% vertex
-// noise gives about 6 degrees.
-inline constexpr size_t kMedianSamples = 1 << 16;
-double MedianInteriorFaceAngle(const std::vector<double>& face_angle);
 
 }  // namespace ridgeline
 

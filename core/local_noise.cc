@@ -1,0 +1,140 @@
+#include "core/local_noise.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/run_in_halves.h"
+#include "core/status_macros.h"
+
+namespace ridgeline {
+namespace {
+
+// Edges flatter than this take no part in the alternation: a clean
+// export's flat fans read float noise of about 1e-5 rad.
+constexpr double kFlatRad = 0.5 * M_PI / 180.0;
+
+}  // namespace
+
+absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
+                                          const MeshMeasures& m,
+                                          const StopToken* stop) {
+  const size_t n_vertices = mesh.n_vertices();
+  const double min_alternation = kNoiseAlternationDeg * M_PI / 180.0;
+  const double max_noise = kNoiseMaxDeg * M_PI / 180.0;
+  // Per vertex: the summed face angles of its convex and concave edges
+  // below kNoiseMaxDeg, and how many edges are below it.
+  struct Sums {
+    double convex = 0, concave = 0;
+    int interior = 0;
+    int bent = 0;  // Of those, edges at kFlatRad or more.
+  };
+  std::vector<Sums> own(n_vertices);
+  RIDGELINE_RETURN_IF_ERROR(
+      RunInHalves(n_vertices, stop, [&](size_t begin, size_t end, int) {
+        for (size_t v = begin; v < end; ++v) {
+          Sums& sums = own[v];
+          for (auto h : mesh.voh_range(TriMesh::VertexHandle(v))) {
+            const int e = mesh.edge_handle(h).idx();
+            const double a = m.face_angle[e];
+            // Sharp edges are what the noise is judged beside, not noise.
+            if (a >= max_noise) continue;
+            ++sums.interior;
+            if (a < kFlatRad) continue;
+            ++sums.bent;
+            const int sign = EdgeConvexity(mesh, m, e);
+            if (sign > 0) sums.convex += a;
+            if (sign < 0) sums.concave += a;
+          }
+        }
+      }));
+  // Over the vertex and its neighbours: some 40 edges on a regular mesh, so
+  // that six edges' chance balance decides nothing.
+  auto balanced = [&](const Sums& s) {
+    return s.interior > 0 &&
+           std::min(s.convex, s.concave) >=
+               kNoiseBalance * std::max(s.convex, s.concave) &&
+           s.convex + s.concave >= min_alternation * s.interior &&
+           s.bent >= kNoiseBentFraction * s.interior;
+  };
+  std::vector<uint8_t> alternating(n_vertices, 0);
+  RIDGELINE_RETURN_IF_ERROR(
+      RunInHalves(n_vertices, stop, [&](size_t begin, size_t end, int) {
+        for (size_t v = begin; v < end; ++v) {
+          Sums s = own[v];
+          int count = 1, own_balanced = balanced(own[v]);
+          for (auto u : mesh.vv_range(TriMesh::VertexHandle(v))) {
+            const Sums& o = own[u.idx()];
+            s.convex += o.convex;
+            s.concave += o.concave;
+            s.interior += o.interior;
+            s.bent += o.bent;
+            ++count;
+            own_balanced += balanced(o);
+          }
+          alternating[v] = balanced(s) && 4 * own_balanced >= count;
+        }
+      }));
+  LocalNoise out;
+  out.noisy_vertex.assign(n_vertices, 0);
+  RIDGELINE_RETURN_IF_ERROR(
+      RunInHalves(n_vertices, stop, [&](size_t begin, size_t end, int) {
+        for (size_t v = begin; v < end; ++v) {
+          // A crease through noise bends one way, so its own vertices may
+          // not alternate; the noise on both sides of it does.
+          int ring = 0, with = 0;
+          for (auto u : mesh.vv_range(TriMesh::VertexHandle(v))) {
+            ++ring;
+            with += alternating[u.idx()];
+          }
+          out.noisy_vertex[v] =
+              alternating[v] || (ring > 0 && 2 * with >= ring);
+        }
+      }));
+  out.noisy_edge.assign(mesh.n_edges(), 0);
+  for (size_t v = 0; v < n_vertices; ++v) out.noisy_vertices += out.noisy_vertex[v];
+  if (out.noisy_vertices == 0) return out;
+  for (auto e : mesh.edges()) {
+    const auto h = mesh.halfedge_handle(e, 0);
+    if (out.noisy_vertex[mesh.from_vertex_handle(h).idx()] ||
+        out.noisy_vertex[mesh.to_vertex_handle(h).idx()]) {
+      out.noisy_edge[e.idx()] = 1;
+      ++out.noisy_edges;
+    }
+  }
+  return out;
+}
+
+double LocalMedianAngle(const TriMesh& mesh, const std::vector<double>& angle,
+                        int vertex) {
+  double values[64];
+  std::vector<double> more;
+  size_t n = 0;
+  for (auto h : mesh.voh_range(TriMesh::VertexHandle(vertex))) {
+    const double a = angle[mesh.edge_handle(h).idx()];
+    if (a >= M_PI) continue;
+    if (n < 64) {
+      values[n] = a;
+    } else {
+      if (more.empty()) more.assign(values, values + 64);
+      more.push_back(a);
+    }
+    ++n;
+  }
+  if (n == 0) return 0;
+  double* data = more.empty() ? values : more.data();
+  std::nth_element(data, data + (n - 1) / 2, data + n);
+  return data[(n - 1) / 2];
+}
+
+double LocalNoiseLevel(const TriMesh& mesh, const std::vector<double>& angle,
+                       int vertex) {
+  double level = LocalMedianAngle(mesh, angle, vertex);
+  int seen = 0;
+  for (auto u : mesh.vv_range(TriMesh::VertexHandle(vertex))) {
+    if (seen++ == kLevelNeighbours) break;
+    level = std::min(level, LocalMedianAngle(mesh, angle, u.idx()));
+  }
+  return level;
+}
+
+}  // namespace ridgeline

@@ -1,0 +1,67 @@
+#ifndef RIDGELINE_CORE_LOCAL_NOISE_H_
+#define RIDGELINE_CORE_LOCAL_NOISE_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/measures.h"
+#include "core/stop_token.h"
+#include "core/tri_mesh.h"
+
+namespace ridgeline {
+
+// Where the mesh is noisy, judged from each vertex's own neighbourhood
+// (docs/DETECTOR.md, "Local noise"): no mesh-wide statistic decides it, so
+// a crisp chamfer keeps its clean-mesh rules however coarse or noisy other
+// parts of the mesh are.
+//
+// Noise tilts facets at random, so the small edges near a noisy vertex bend
+// both ways, and almost none is flat. Over a vertex and its neighbours, sum
+// the face angles of the edges below kNoiseMaxDeg (sharp edges are what
+// noise is judged beside, not noise) by convexity (EdgeConvexity) into P
+// and N, and count them. The neighbourhood alternates when min(P, N) >=
+// kNoiseBalance * max(P, N), (P + N) / count >= kNoiseAlternationDeg, and
+// at least kNoiseBentFraction of them are bent (kFlatRad or more), and when
+// a quarter of those vertices alternate on their own edges too. A clean
+// export's planar fans and planar strip quads read 0 (float noise of far
+// less than a degree), a strip of a cylinder, a cone or a crease bends one
+// way only, and a narrow face between a convex and a concave strip is
+// mostly flat. A vertex is noisy when its neighbourhood alternates or half
+// of its neighbours' do (a crease through noise bends one way, the noise
+// on both sides of it does not); an edge is noisy when either end is.
+inline constexpr double kNoiseAlternationDeg = 1.0;
+inline constexpr double kNoiseBalance = 0.25;
+inline constexpr double kNoiseBentFraction = 0.6;
+inline constexpr double kNoiseMaxDeg = 20.0;
+
+struct LocalNoise {
+  std::vector<uint8_t> noisy_vertex;  // By vertex index, 0 / 1.
+  std::vector<uint8_t> noisy_edge;    // By edge index, 0 / 1.
+  int64_t noisy_vertices = 0;
+  int64_t noisy_edges = 0;
+};
+
+// Cost: O(n) over the halfedges, with one EdgeConvexity per edge that is
+// not flat, in two fixed halves on two threads (deterministic).
+// Errors: Cancelled / DeadlineExceeded from `stop`.
+absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
+                                          const MeshMeasures& measures,
+                                          const StopToken* stop = nullptr);
+
+// The median of `angle` (by edge index) over the interior edges at
+// `vertex`, the lower one of an even count; 0 without any. O(valence).
+double LocalMedianAngle(const TriMesh& mesh, const std::vector<double>& angle,
+                        int vertex);
+
+// The noise's own level near `vertex`: the least LocalMedianAngle over (at
+// most kLevelNeighbours of) its neighbours. A vertex on a crease has the
+// crease's edges in its own star; some neighbour off the crease has none.
+// O(kLevelNeighbours * valence).
+inline constexpr int kLevelNeighbours = 16;
+double LocalNoiseLevel(const TriMesh& mesh, const std::vector<double>& angle,
+                       int vertex);
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_LOCAL_NOISE_H_

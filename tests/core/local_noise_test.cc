@@ -1,0 +1,105 @@
+// GCC 12 flags OpenMesh's property push_back (a default-constructed Vec3d)
+// as maybe-uninitialized once add_vertex is inlined; it must be silenced
+// before OpenMesh is included.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "core/local_noise.h"
+
+#include <cmath>
+#include <cstdint>
+
+#include "gtest/gtest.h"
+#include "tests/core/test_meshes.h"
+
+namespace ridgeline {
+namespace {
+
+using ::ridgeline::testing::Cube;
+using ::ridgeline::testing::Prism;
+using ::ridgeline::testing::RegularPolygon;
+using ::ridgeline::testing::ToTriMesh;
+
+// A deterministic offset in [-1, 1] for vertex i and axis k.
+double Jitter(size_t i, int k) {
+  uint64_t x = (i + 1) * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(k) * 0xBF58476D1CE4E5B9ull;
+  x ^= x >> 31;
+  x *= 0x94D049BB133111EBull;
+  x ^= x >> 29;
+  return static_cast<double>(x % 2001) / 1000.0 - 1.0;
+}
+
+// The 8 x 8 grid cube with every vertex above z = `above` moved by up to
+// 5% of the grid step on each axis.
+MeshArrays CubeNoisyAbove(double above) {
+  MeshArrays m = Cube(8);
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    if (m.positions[i][2] <= above) continue;
+    for (int k = 0; k < 3; ++k) m.positions[i][k] += 0.05 / 8 * Jitter(i, k);
+  }
+  return m;
+}
+
+LocalNoise Find(const TriMesh& mesh) {
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  return FindLocalNoise(mesh, m).value();
+}
+
+TEST(LocalNoiseTest, CleanMeshesHaveNone) {
+  for (const MeshArrays& arrays :
+       {Cube(8), Prism(RegularPolygon(24), 2.0),
+        // A ring's profile: outer chamfer, narrow top, inner chamfer.
+        Prism({{0, 0}, {0.3, 0}, {0.3, 0.9}, {0.2, 1}, {0.1, 1}, {0, 0.9}},
+              1.0)}) {
+    const TriMesh mesh = ToTriMesh(arrays);
+    EXPECT_EQ(Find(mesh).noisy_vertices, 0);
+  }
+}
+
+TEST(LocalNoiseTest, NoiseIsFoundWhereItIsAndOnlyThere) {
+  const TriMesh mesh = ToTriMesh(CubeNoisyAbove(0.5));
+  const LocalNoise noise = Find(mesh);
+  int low = 0, low_noisy = 0, high = 0, high_noisy = 0;
+  for (auto v : mesh.vertices()) {
+    const double z = mesh.point(v)[2];
+    if (z < 0.3) {
+      ++low;
+      low_noisy += noise.noisy_vertex[v.idx()];
+    } else if (z > 0.7) {
+      ++high;
+      high_noisy += noise.noisy_vertex[v.idx()];
+    }
+  }
+  EXPECT_EQ(low_noisy, 0) << "of " << low;
+  EXPECT_GE(high_noisy, 0.7 * high);
+  for (auto e : mesh.edges()) {
+    const bool end_noisy = noise.noisy_vertex[e.v0().idx()] ||
+                           noise.noisy_vertex[e.v1().idx()];
+    EXPECT_EQ(noise.noisy_edge[e.idx()] == 1, end_noisy);
+  }
+}
+
+TEST(LocalNoiseTest, LocalMedianIsTheLowerMedianOfTheStar) {
+  // A cube corner's star in Cube(1) has 90-degree ridges and flat
+  // diagonals.
+  const TriMesh mesh = ToTriMesh(Cube(1));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  for (auto v : mesh.vertices()) {
+    int ridges = 0, flats = 0;
+    for (auto e : v.edges()) {
+      (m.face_angle[e.idx()] > 1 ? ridges : flats) += 1;
+    }
+    const double median = LocalMedianAngle(mesh, m.face_angle, v.idx());
+    EXPECT_NEAR(median, flats >= ridges ? 0 : M_PI / 2, 1e-9) << v.idx();
+  }
+}
+
+TEST(LocalNoiseTest, StopsWhenAsked) {
+  const TriMesh mesh = ToTriMesh(Cube(2));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  StopToken stop;
+  stop.RequestStop();
+  EXPECT_EQ(FindLocalNoise(mesh, m, &stop).status().code(),
+            absl::StatusCode::kCancelled);
+}
+
+}  // namespace
+}  // namespace ridgeline
