@@ -21,3 +21,8 @@ ridgeline_add_test(feature_matching_test SOURCES feature_matching_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(local_noise_test SOURCES local_noise_test.cc LIBS ridgeline_core)
 ridgeline_add_test(hub_index_test SOURCES hub_index_test.cc LIBS ridgeline_core)
+ridgeline_add_test(polyline_test SOURCES polyline_test.cc LIBS ridgeline_core)
+ridgeline_add_test(curve_correspondence_test SOURCES curve_correspondence_test.cc
+  LIBS ridgeline_core)
+ridgeline_add_test(stage_clock_test SOURCES stage_clock_test.cc LIBS ridgeline_core)
+ridgeline_add_test(corner_matching_test SOURCES corner_matching_test.cc LIBS ridgeline_core)
