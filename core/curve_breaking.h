@@ -10,8 +10,8 @@
 
 namespace ridgeline {
 
-// One piece of a grown curve between strong vertices (the paper's Figure 7,
-// line 8). Same layout as GrownCurve: vertices.size() == edges.size() + 1,
+// One piece of a grown curve between strong vertices (docs/DETECTOR.md,
+// "The algorithm"). Same layout as GrownCurve: vertices.size() == edges.size() + 1,
 // and a closed subcurve (a loop with no strong vertex) repeats its first
 // vertex at the end.
 struct Subcurve {

@@ -11,8 +11,8 @@
 
 namespace ridgeline {
 
-// Curve growing, steps 2-3 and 5-7 of the paper's Figure 7 (ALGORITHM.md,
-// "The algorithm").
+// Curve growing: seeds in decreasing strength, each grown at both ends by
+// url-strongest edges (docs/DETECTOR.md, "The algorithm").
 
 // The seeds: indices of the theta_u-strong edges (A(e) >= `upper_rad`) and
 // of `extra` (crisp shallow creases, edge_contrast.h; not in the paper),

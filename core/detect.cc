@@ -105,7 +105,7 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   result.intake = intake.report;
   const TriMesh& mesh = intake.mesh;
 
-  // Figure 7, step 1: the one O(n) pass.
+  // The one O(n) pass (docs/DETECTOR.md, "The algorithm").
   RIDGELINE_RETURN_IF_ERROR(clock.Start("measures", 0.2));
   RIDGELINE_ASSIGN_OR_RETURN(
       MeshMeasures measures,
@@ -182,7 +182,7 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
     return known[v] != 0 || defect_strength.IsStrong(v);
   };
   // Boundary and non-manifold edges are features by definition
-  // (ALGORITHM.md, "Input assumptions"): the filtration rules may not drop
+  // (docs/DETECTOR.md, "Definitions"): the filtration rules may not drop
   // them, though they still take part in growing and breaking.
   auto by_definition = [&](int e) {
     return !mesh.face_handle(mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0))

@@ -24,8 +24,10 @@ struct RunControl {
   ProgressCallback progress;
 };
 
-// Finds the features of `mesh` (Jiao & Heath, Figure 7): intake, measures,
-// url-strong curve growing, breaking, filtration, ranks and merging.
+// Finds the features of `mesh` (Jiao & Heath; the stages of
+// docs/DETECTOR.md, "The algorithm"): intake, measures, Ridgeline's local
+// noise, line averaging and edge contrast, url-strong curve growing,
+// breaking, filtration, ranks and merging.
 // Results are in the caller's vertex ids.
 //
 // Errors: InvalidArgument for bad options (naming the field) or a bad mesh

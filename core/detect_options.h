@@ -5,8 +5,8 @@
 
 namespace ridgeline {
 
-// The ten parameters of Jiao & Heath's url-thresholding (ALGORITHM.md,
-// "Parameters"). Angles are in degrees here because callers and the paper
+// The ten parameters of Jiao & Heath's url-thresholding (docs/DETECTOR.md,
+// "Definitions"). Angles are in degrees here because callers and the paper
 // think in degrees; the detector converts once. The defaults below are the
 // ones every request gets unless it sets a field; this struct is the one
 // place they live.
@@ -15,9 +15,8 @@ namespace ridgeline {
 // paper's exactly): edge_angle_lower_deg is 30, not 15 (noise, see the
 // field), and adaptive_rules (not one of the paper's ten) is on, which
 // switches on the rules for coarse and noisy CAD tessellations listed at
-// the field. The other nine values are the paper's. On the accuracy suite
-// (ridgeline-accuracy) the defaults reach CAD pooled edge F1 0.984 and exact
-// topology on 93% of cases; Paper() reaches 0.933 and 50%.
+// the field. The other nine values are the paper's. docs/DETECTOR.md,
+// "Departures from the paper", says what each rule does and why.
 struct DetectOptions {
   // Face angle A(e) between the two facet normals of an edge.
   double face_angle_upper_deg = 40.0;  // theta_u: strong on its own.
@@ -32,7 +31,7 @@ struct DetectOptions {
   // Edge (turning) angle at a vertex inside a curve.
   double edge_angle_upper_deg = 80.0;
   // 30, not the paper's 15: moving vertices by 5% of the edge length (the
-  // noisy fixtures, issue 3) makes a smooth circle's turning angles reach
+  // noisy fixtures) makes a smooth circle's turning angles reach
   // 20-25 degrees, and the relative rule then calls those vertices turns;
   // Paper() keeps 15.
   double edge_angle_lower_deg = 30.0;

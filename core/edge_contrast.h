@@ -15,8 +15,9 @@ namespace ridgeline {
 
 // How an edge's face angle compares with the edges *across* it: Ridgeline's
 // addition to the paper, used with DetectOptions::adaptive_rules (the paper
-// and ALGORITHM.md judge an edge only against the edges continuing a curve
-// through its ends, never against its parallel neighbours).
+// judges an edge only against the edges continuing a curve through its
+// ends, never against its parallel neighbours; docs/DETECTOR.md, "Edge
+// contrast").
 //
 // Across neighbours of e on the side of face f: the edges of f other than
 // e, and the edges at f's vertex opposite e that are not in f, within

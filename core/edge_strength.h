@@ -12,8 +12,8 @@
 
 namespace ridgeline {
 
-// url-strongness of edges (ALGORITHM.md, "Strongness of edges"; paper,
-// "Strong Edges"). Throughout, e is the edge a curve arrives by at vertex
+// url-strongness of edges (docs/DETECTOR.md, "Definitions"; the
+// paper's "Strong Edges"). Throughout, e is the edge a curve arrives by at vertex
 // v = e ∩ g, given as the halfedge `arriving` (its to-vertex is v), and each
 // candidate g is an outgoing halfedge of v other than e's twin. All angles
 // are radians; `face_angle` is MeshMeasures::face_angle.
@@ -48,7 +48,7 @@ struct StrongestEdge {
 
 // The url-strongest edge w.r.t. e at v: the r-theta_l-strong candidate if
 // there is one; else the theta_u-strong candidate with the largest face
-// angle; else, by the relaxed step of the paper's Figure 7 (line 5), the
+// angle; else, by the paper's relaxed step, the
 // candidate g with s(g, e, 1, theta_l) provided `far_end_ok(w)` holds for
 // g's far end w (w is on a known feature or strong in angle defect); else
 // none. Ties go to the smaller edge index, so the answer does not depend on

@@ -10,8 +10,8 @@
 
 namespace ridgeline {
 
-// The filtration rules for false strong subcurves (ALGORITHM.md,
-// "Filtration"; paper, "Filtration Rules"). `known` is by vertex index: 1
+// The filtration rules for false strong subcurves (docs/DETECTOR.md,
+// "Definitions"; the paper's "Filtration Rules"). `known` is by vertex index: 1
 // for a vertex on an edge already asserted as a feature.
 
 // Short-falseness: with b the number of the ends p, q not strong in angle
@@ -19,7 +19,8 @@ namespace ridgeline {
 // feature and s has fewer than b * l edges. A closed subcurve has no ends
 // and is never short-false. O(1) plus two defect tests.
 //
-// Departure from ALGORITHM.md: an end that is a corner on the curves' own
+// Departure from the paper (docs/DETECTOR.md, "Filtration and
+// breaking"): an end that is a corner on the curves' own
 // evidence (Subcurve::corner_front / corner_back: the grown curve turned by
 // at least theta_u there, or three pieces meet there) counts as strong too.
 // The paper only asks the angle defect, but a corner where a short ridge
@@ -37,7 +38,8 @@ bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
 // edge) to one. A closed subcurve has no ends, so only the second condition
 // applies.
 //
-// Departure from ALGORITHM.md: s is kept all the same when it is about as
+// Departure from the paper (docs/DETECTOR.md, "Filtration and
+// breaking"): s is kept all the same when it is about as
 // strong as the known features beside it (mean face angle at least
 // kParallelStrengthRatio times theirs). The rule exists to delete the
 // weaker of two parallel curves (boundary layers beside a ridge); two

@@ -105,8 +105,8 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
       c.rank = rank[v];
       c.kind = CornerKind::kJunction;
     } else {
-      // Step 6 merges unless v is strong in the merged curve; ALGORITHM.md's
-      // "Outputs" also names angle defect for turns, but a vertex merged
+      // Step 6 merges unless v is strong in the merged curve; the paper's
+      // outputs also name angle defect for turns, but a vertex merged
       // away is no curve's end, so edge angle alone decides (a coarse
       // circle's vertices have large defects and are no corners).
       const bool is_false = !false_corner.empty() && false_corner[v];

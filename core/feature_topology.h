@@ -32,12 +32,12 @@ struct FeatureTopology {
   int64_t merges = 0;  // Subcurve ends joined at a weak rank-2 vertex.
 };
 
-// Step 6 of the paper's Figure 7 and ALGORITHM.md "Outputs": ranks from the
+// The paper's outputs (docs/DETECTOR.md, "Definitions", "Topology"): ranks from the
 // asserted feature edges, curves broken at rank >= 3 and merged at rank-2
 // vertices unless the vertex is strong in the merged curve (IsStrongInCurve
 // with `edge_angle`, neighbours that end the merged curve counting pi; with
 // `adaptive_rules` false, over one neighbour either side and also breaking
-// where the vertex is strong in angle defect, as ALGORITHM.md "Outputs"
+// where the vertex is strong in angle defect, as the paper
 // reads); then corners by kind: tip (rank 0 and strong in angle defect;
 // with `adaptive_rules`, |d| >= theta_u itself, see the source), terminus (rank 1, strong), open end (rank 1, weak; rank
 // -1), turn (a rank-2 vertex where the curve breaks), junction (rank >= 3).

@@ -10,8 +10,8 @@
 
 namespace ridgeline {
 
-// The per-element measures every later stage reads (ALGORITHM.md,
-// "Measures"; paper, "Strong Edges" and "Strong Vertices"), computed once.
+// The per-element measures every later stage reads (docs/DETECTOR.md,
+// "Definitions"; the paper's "Strong Edges" and "Strong Vertices"), computed once.
 struct MeshMeasures {
   // Unit outward normal by face index. A face without area (collinear or
   // coincident corners) borrows the normal of its first neighbour that has
@@ -53,7 +53,7 @@ absl::StatusOr<MeshMeasures> ComputeMeasures(
 
 // The turning angle B(e, g) in [0, pi] of the path u -> v -> w, where
 // e = (u, v) arrives at v and g = (v, w) leaves it: 0 = straight on, pi =
-// doubling back (ALGORITHM.md, "Edge angle"). Zero-length edges turn by 0.
+// doubling back (docs/DETECTOR.md, "Definitions"). Zero-length edges turn by 0.
 double TurningAngle(const OpenMesh::Vec3d& u, const OpenMesh::Vec3d& v,
                     const OpenMesh::Vec3d& w);
 

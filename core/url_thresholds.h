@@ -5,7 +5,7 @@
 
 namespace ridgeline {
 
-// One group of Jiao & Heath's url-thresholds (ALGORITHM.md, "Parameters"), in
+// One group of Jiao & Heath's url-thresholds (docs/DETECTOR.md, "Definitions"), in
 // radians: the detector's own units. DetectOptions carries degrees for
 // callers; ToDetectorThresholds converts once per detection.
 struct UrlThresholds {

@@ -9,8 +9,8 @@
 
 namespace ridgeline {
 
-// Strongness of vertices (ALGORITHM.md, "Strongness of vertices"; paper,
-// "Strong Vertices"), in two independent senses.
+// Strongness of vertices (docs/DETECTOR.md, "Definitions"; the
+// paper's "Strong Vertices"), in two independent senses.
 
 // Strong in angle defect: |d(v)| >= theta_u, or |d(v)| >= theta_l and
 // |d(v)| >= r * |d(u)| for every vertex u of v's one-ring. `defect` is
@@ -35,7 +35,7 @@ class AngleDefectStrength {
 
 // Edge angles along a chain of vertex ids: the turning angle at each vertex
 // between its two chain edges, in radians; pi at the two ends of an open
-// chain (ALGORITHM.md). A closed chain lists each vertex once (its closing
+// chain. A closed chain lists each vertex once (its closing
 // edge is back() -> front()) and has no ends. O(length).
 std::vector<double> ChainEdgeAngles(const TriMesh& mesh,
                                     const std::vector<int>& vertices,
@@ -43,11 +43,12 @@ std::vector<double> ChainEdgeAngles(const TriMesh& mesh,
 
 // Strong in the curve at position i of `edge_angles` (from ChainEdgeAngles):
 // its edge angle >= theta_u, or >= theta_l and >= r times the edge angle at
-// each neighbouring position. ALGORITHM.md reads the paper's "and" between
-// the two as "or", as for edges. Neighbours wrap around on a closed chain;
+// each neighbouring position: the paper's "and" between the two read as
+// "or", as for edges. Neighbours wrap around on a closed chain;
 // an open chain's ends (pi) are always strong.
 //
-// Departure from ALGORITHM.md: "neighbouring" is the two positions on each
+// Departure from the paper (docs/DETECTOR.md, "Filtration and
+// breaking"): "neighbouring" is the two positions on each
 // side (kCurveNeighbourhood), not one. Noise of a few percent of the edge
 // length makes a smooth circle's turning angles alternate (15 +- 6 degrees
 // on 24 segments), and against its two nearest neighbours alone a vertex

@@ -159,6 +159,27 @@ TEST(DetectFeaturesTest, ReportsStagesProgressAndStats) {
   EXPECT_EQ(r->options, DetectOptions{});
 }
 
+// Paper() is the paper's algorithm: none of Ridgeline's stages runs, and
+// the defaults run all of them, in docs/DETECTOR.md's order.
+TEST(DetectFeaturesTest, PaperRunsOnlyThePapersStages) {
+  auto stage_names = [](const DetectionResult& r) {
+    std::vector<std::string> names;
+    for (const StageTiming& t : r.timings) names.emplace_back(t.stage);
+    return names;
+  };
+  const auto paper = DetectFeatures(Cube(3), DetectOptions::Paper());
+  ASSERT_TRUE(paper.ok());
+  EXPECT_EQ(stage_names(*paper),
+            (std::vector<std::string>{"intake", "measures", "curves",
+                                      "topology", "output"}));
+  const auto defaults = DetectFeatures(Cube(3), DetectOptions{});
+  ASSERT_TRUE(defaults.ok());
+  EXPECT_EQ(stage_names(*defaults),
+            (std::vector<std::string>{"intake", "measures", "local_noise",
+                                      "edge_contrast", "curves", "topology",
+                                      "output"}));
+}
+
 TEST(DetectFeaturesTest, StopTokenCancelsAndDeadlineExpires) {
   StopToken stop;
   stop.RequestStop();
