@@ -159,8 +159,9 @@ TEST(DetectFeaturesTest, ReportsStagesProgressAndStats) {
   EXPECT_EQ(r->options, DetectOptions{});
 }
 
-// Paper() is the paper's algorithm: none of Ridgeline's stages runs, and
-// the defaults run all of them, in docs/DETECTOR.md's order.
+// Paper() is the paper's algorithm: none of Ridgeline's detection stages
+// runs, and the defaults run all of them, in docs/DETECTOR.md's order
+// (patches describes the result afterwards).
 TEST(DetectFeaturesTest, PaperRunsOnlyThePapersStages) {
   auto stage_names = [](const DetectionResult& r) {
     std::vector<std::string> names;
@@ -171,13 +172,13 @@ TEST(DetectFeaturesTest, PaperRunsOnlyThePapersStages) {
   ASSERT_TRUE(paper.ok());
   EXPECT_EQ(stage_names(*paper),
             (std::vector<std::string>{"intake", "measures", "curves",
-                                      "topology", "output"}));
+                                      "topology", "output", "patches"}));
   const auto defaults = DetectFeatures(Cube(3), DetectOptions{});
   ASSERT_TRUE(defaults.ok());
   EXPECT_EQ(stage_names(*defaults),
             (std::vector<std::string>{"intake", "measures", "local_noise",
                                       "edge_contrast", "curves", "topology",
-                                      "output"}));
+                                      "output", "patches"}));
 }
 
 TEST(DetectFeaturesTest, StopTokenCancelsAndDeadlineExpires) {
