@@ -10,6 +10,14 @@ endif()
 
 option(RIDGELINE_BUILD_TESTS "Build the test suite" ON)
 option(RIDGELINE_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# CI's second build (tests/fuzz/run-ci.sh): clang with ASan+UBSan on every
+# target and libFuzzer coverage, plus the fuzzer binaries.
+option(RIDGELINE_FUZZ "Sanitized build with the libFuzzer targets (clang)" OFF)
+if(RIDGELINE_FUZZ)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Every dependency comes from Debian 12 packages (deploy/install-deps.sh).
 find_package(absl CONFIG REQUIRED)
@@ -17,8 +25,15 @@ find_package(OpenMesh CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 # Warnings as errors on our own targets only; generated code gets warnings off.
+# The sanitizer build (clang) warns but does not fail: gcc's -Werror build is
+# the gate, and clang knows neither gcc's pragmas nor all of its warnings.
 function(ridgeline_strict_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  if(RIDGELINE_FUZZ)
+    target_compile_options(${target} PRIVATE -Wall -Wextra
+                           -Wno-unknown-warning-option)
+  else()
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  endif()
 endfunction()
 
 add_subdirectory(core)

@@ -19,12 +19,19 @@ packages=(
   # Mesh transport: the library and Debian's own encoder/decoder tools,
   # which the tests use as an independent Draco producer.
   libdraco-dev draco
+  # Prometheus metrics endpoint (prometheus-cpp with its civetweb exposer).
+  prometheus-cpp-dev
   # Tests and benchmarks.
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  # CI's sanitizer and fuzzing pass (tests/fuzz/run-ci.sh).
+  clang-14 libfuzzer-14-dev
   # The second, independent client in the tests (run with /usr/bin/python3).
-  python3 python3-grpcio python3-protobuf
+  # It and the Python client package (client/python) use numpy for results.
+  python3 python3-grpcio python3-protobuf python3-numpy
   # Certificates for the TLS and mTLS tests.
   openssl
+  # The Kubernetes manifests' offline check (deploy/k8s/check-manifests.py).
+  python3-yaml
   # Pictures (ridgeline render, report thumbnails) and their legend's font;
   # reading results back for render --result.
   libcairo2-dev fonts-dejavu-core nlohmann-json3-dev
@@ -32,6 +39,9 @@ packages=(
   # a real headless browser for the HTML report.
   python3-vtk9 chromium
 )
+# kubectl renders the manifests (kubectl kustomize) in that check: any
+# kubectl already on PATH will do, else Debian's.
+command -v kubectl >/dev/null || packages+=(kubernetes-client)
 
 if [ "$(id -u)" -ne 0 ]; then
   echo "install-deps.sh: run as root (it calls apt-get)" >&2

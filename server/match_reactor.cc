@@ -14,6 +14,7 @@
 #include "proto/match_conversion.h"
 #include "proto/wire_conversion.h"
 #include "server/call_admission.h"
+#include "server/detect_upload.h"
 #include "server/match_job.h"
 #include "server/streaming_call.h"
 
@@ -76,7 +77,7 @@ class MatchReactor final
           absl::StrCat("mesh ", name, ": the chunks exceed the ",
                        u.header.total_bytes(), " bytes the header declared"));
     }
-    u.buffer += chunk;
+    AppendChunk(chunk, u.header.total_bytes(), &u.buffer);
     log_.received_bytes =
         static_cast<int64_t>(a_.buffer.size() + b_.buffer.size());
     return absl::OkStatus();
@@ -95,6 +96,8 @@ class MatchReactor final
         // Bad parameters cost no upload.
         RIDGELINE_RETURN_IF_ERROR(
             ValidateMatchOptions(MatchOptionsFromProto(h.parameters())));
+        RIDGELINE_RETURN_IF_ERROR(ReserveUpload(h.mesh_a().total_bytes() +
+                                                h.mesh_b().total_bytes()));
         header_ = h;
         have_header_ = true;
         a_.header = h.mesh_a();
@@ -144,8 +147,8 @@ class MatchReactor final
 
   grpc::Status RunJob(const RunControl& control) override {
     const absl::Time began = absl::Now();
-    absl::StatusOr<MatchReport> report = RunMatchJob(
-        job_, MeshLimits{options().max_vertices, options().max_faces}, control);
+    absl::StatusOr<MatchReport> report =
+        RunMatchJob(job_, mesh_limits(), control);
     log_.work_seconds = absl::ToDoubleSeconds(absl::Now() - began);
     if (!report.ok()) return FailedJobStatus(report.status(), "matching");
     log_.vertices = report->detection_a.vertices + report->detection_b.vertices;

@@ -1,12 +1,13 @@
 #include "server/ridgeline_server.h"
 
 #include <chrono>
+#include <exception>
 #include <string>
 #include <thread>
 #include <utility>
 
-#include "absl/strings/str_cat.h"
 #include "absl/strings/match.h"
+#include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "grpcpp/ext/proto_server_reflection_plugin.h"
 #include "grpcpp/health_check_service_interface.h"
@@ -17,6 +18,8 @@ namespace ridgeline {
 namespace {
 
 constexpr char kServiceName[] = "ridgeline.v1.FeatureService";
+// 4 MiB of chunk plus room for the message's tag and length fields.
+constexpr int kMaxRequestMessageBytes = (4 << 20) + 64;
 
 std::shared_ptr<grpc::ServerCredentials> Credentials(
     const ServerOptions& options) {
@@ -31,6 +34,43 @@ std::shared_ptr<grpc::ServerCredentials> Credentials(
   return grpc::SslServerCredentials(ssl);
 }
 
+std::string HostPort(const std::string& address, int port) {
+  const std::string host =
+      absl::StrContains(address, ':') && !absl::StartsWith(address, "[")
+          ? absl::StrCat("[", address, "]")
+          : address;
+  return absl::StrCat(host, ":", port);
+}
+
+// A second gRPC server with only grpc.health.v1.Health (EnableDefault-
+// HealthCheckService is on), always plaintext: Kubernetes' gRPC probes and
+// the image's HEALTHCHECK cannot speak TLS.
+std::unique_ptr<grpc::Server> StartHealthServer(const std::string& address,
+                                                int* port) {
+  grpc::ServerBuilder builder;
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
+  builder.AddListeningPort(address, grpc::InsecureServerCredentials(), port);
+  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+  if (server == nullptr || *port == 0) return nullptr;
+  server->GetHealthCheckService()->SetServingStatus(kServiceName, true);
+  return server;
+}
+
+// Serves /metrics over HTTP with civetweb (prometheus-cpp's exposer).
+absl::StatusOr<std::unique_ptr<prometheus::Exposer>> StartExposer(
+    const std::string& address, FeatureService& service) {
+  std::unique_ptr<prometheus::Exposer> exposer;
+  try {
+    exposer = std::make_unique<prometheus::Exposer>(address, 1);
+  } catch (const std::exception& e) {
+    return absl::UnavailableError(
+        absl::StrCat("could not serve metrics on ", address, ": ", e.what()));
+  }
+  exposer->RegisterCollectable(service.metrics().registry());
+  exposer->RegisterCollectable(service.metrics().gauges());
+  return exposer;
+}
+
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<RidgelineServer>> RidgelineServer::Start(
@@ -42,19 +82,37 @@ absl::StatusOr<std::unique_ptr<RidgelineServer>> RidgelineServer::Start(
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
-  const std::string host = absl::StrContains(options.address, ':') &&
-                                   !absl::StartsWith(options.address, "[")
-                               ? absl::StrCat("[", options.address, "]")
-                               : options.address;
-  const std::string address = absl::StrCat(host, ":", options.port);
+  const std::string address = HostPort(options.address, options.port);
+  // gRPC sets SO_REUSEPORT by default: a second server on a used port
+  // would start and silently share it.
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
+  // A chunk of exactly kMaxChunkBytes (the proto's "at most 4 MiB") plus
+  // its field framing must fit gRPC's message limit.
+  builder.SetMaxReceiveMessageSize(kMaxRequestMessageBytes);
   builder.AddListeningPort(address, Credentials(options), &server->port_);
   builder.RegisterService(server->service_.get());
   server->server_ = builder.BuildAndStart();
   if (server->server_ == nullptr || server->port_ == 0) {
-    return absl::UnavailableError(absl::StrCat("could not listen on ", address));
+    return absl::UnavailableError(
+        absl::StrCat("could not listen on ", address));
   }
   server->server_->GetHealthCheckService()->SetServingStatus(kServiceName,
                                                              true);
+  if (options.health_port >= 0) {
+    const std::string health = HostPort(options.address, options.health_port);
+    server->health_server_ = StartHealthServer(health, &server->health_port_);
+    if (server->health_server_ == nullptr) {
+      return absl::UnavailableError(
+          absl::StrCat("could not listen on ", health));
+    }
+  }
+  if (options.metrics_port >= 0) {
+    absl::StatusOr<std::unique_ptr<prometheus::Exposer>> exposer = StartExposer(
+        HostPort(options.address, options.metrics_port), *server->service_);
+    if (!exposer.ok()) return exposer.status();
+    server->exposer_ = *std::move(exposer);
+    server->metrics_port_ = server->exposer_->GetListeningPorts().at(0);
+  }
   return server;
 }
 
@@ -64,6 +122,9 @@ void RidgelineServer::Drain() {
   if (drained_) return;
   drained_ = true;
   server_->GetHealthCheckService()->SetServingStatus(false);
+  if (health_server_ != nullptr) {
+    health_server_->GetHealthCheckService()->SetServingStatus(false);
+  }
   service_->BeginDrain();
   const absl::Time give_up = absl::Now() + options_.drain_grace;
   while (service_->InFlight() > 0 && absl::Now() < give_up) {
@@ -79,6 +140,11 @@ void RidgelineServer::Drain() {
   }
   server_->Shutdown(std::chrono::system_clock::now());
   server_->Wait();
+  if (health_server_ != nullptr) {
+    health_server_->Shutdown(std::chrono::system_clock::now());
+    health_server_->Wait();
+  }
+  exposer_.reset();  // Before the metrics it serves.
   service_.reset();  // Joins the workers.
 }
 

@@ -46,3 +46,9 @@ target_compile_definitions(ridgeline-file-bench PRIVATE
   RIDGELINE_CLI="$<TARGET_FILE:ridgeline>")
 add_dependencies(ridgeline-file-bench ridgeline)
 ridgeline_strict_warnings(ridgeline-file-bench)
+
+# ridgeline-attack-probe: the cost of each hostile input, measured.
+add_executable(ridgeline-attack-probe attack_probe.cc)
+target_link_libraries(ridgeline-attack-probe PRIVATE
+  ridgeline_core ridgeline_wire ridgeline_server_lib absl::time)
+ridgeline_strict_warnings(ridgeline-attack-probe)

@@ -77,3 +77,56 @@ ridgeline_add_test(match_conversion_test SOURCES match_conversion_test.cc
 ridgeline_add_test(match_service_test SOURCES match_service_test.cc
   LIBS ridgeline_client_lib ridgeline_server_process ridgeline_test_fixtures)
 add_dependencies(match_service_test ridgeline-server ridgeline)
+
+# Operations: cgroup limits, the memory budget, metrics, logs, environment.
+ridgeline_add_test(resources_test SOURCES resources_test.cc LIBS ridgeline_server_lib)
+ridgeline_add_test(memory_budget_test SOURCES memory_budget_test.cc
+  LIBS ridgeline_server_lib)
+ridgeline_add_test(service_operations_test SOURCES service_operations_test.cc
+  LIBS ridgeline_raw_detect ridgeline_server_process ridgeline_test_fixtures)
+add_dependencies(service_operations_test ridgeline-server)
+
+# The Kubernetes manifests and compose files, rendered and checked offline.
+find_program(RIDGELINE_KUBECTL kubectl)
+if(RIDGELINE_KUBECTL AND EXISTS ${RIDGELINE_SYSTEM_PYTHON})
+  add_test(NAME k8s_manifests_test
+    COMMAND ${RIDGELINE_SYSTEM_PYTHON}
+            ${PROJECT_SOURCE_DIR}/deploy/k8s/check-manifests.py ${RIDGELINE_KUBECTL})
+  set_tests_properties(k8s_manifests_test PROPERTIES TIMEOUT 60)
+endif()
+
+# The Python client package (client/python) against a real server, its
+# stubs from the directory above.
+if(RIDGELINE_GRPC_PYTHON_PLUGIN AND EXISTS ${RIDGELINE_SYSTEM_PYTHON})
+  add_test(NAME python_package_test
+    COMMAND ${CMAKE_COMMAND} -E env
+            PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${py_out}
+            ${RIDGELINE_SYSTEM_PYTHON}
+            ${PROJECT_SOURCE_DIR}/client/python/tests/test_ridgeline.py
+            $<TARGET_FILE:ridgeline-server> $<TARGET_FILE:ridgeline>
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_package_test PROPERTIES TIMEOUT 120)
+endif()
+
+# Scale-out: a batch spread over 3 real servers (comma list and DNS), one
+# killed mid-batch (tests/benchmarks/scale_out.py; without --check it is the
+# throughput benchmark).
+if(EXISTS ${RIDGELINE_SYSTEM_PYTHON})
+  add_test(NAME scale_out_test
+    COMMAND ${RIDGELINE_SYSTEM_PYTHON}
+            ${PROJECT_SOURCE_DIR}/tests/benchmarks/scale_out.py
+            $<TARGET_FILE:ridgeline-server> $<TARGET_FILE:ridgeline>
+            ${PROJECT_SOURCE_DIR} --check)
+  set_tests_properties(scale_out_test PROPERTIES TIMEOUT 300)
+endif()
+ridgeline_add_test(service_hardening_test SOURCES service_hardening_test.cc
+  LIBS ridgeline_client_lib ridgeline_raw_detect ridgeline_server_process
+       ridgeline_test_fixtures absl::synchronization)
+add_dependencies(service_hardening_test ridgeline-server)
+ridgeline_add_test(detect_upload_test SOURCES detect_upload_test.cc
+  LIBS ridgeline_server_lib)
+
+ridgeline_add_test(service_soak_test SOURCES service_soak_test.cc
+  LIBS ridgeline_raw_detect ridgeline_server_process ridgeline_test_fixtures
+  PROPERTIES TIMEOUT 120)
+add_dependencies(service_soak_test ridgeline-server)
