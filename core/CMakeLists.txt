@@ -18,6 +18,8 @@ add_library(ridgeline_core
   feature_matching.cc
   feature_topology.cc
   line_smoothing.cc
+  local_noise.cc
+  hub_index.cc
   locality_order.cc
   matching_mesh.cc
   measures.cc

@@ -8,31 +8,42 @@
 #include "core/measures.h"
 #include "core/stop_token.h"
 #include "core/tri_mesh.h"
+#include "core/line_smoothing.h"
 #include "core/url_thresholds.h"
 
 namespace ridgeline {
 
 // How an edge's face angle compares with the edges *across* it: Ridgeline's
 // addition to the paper, used with DetectOptions::adaptive_rules (the paper
-// and ALGORITHM.md judge an edge only against the edges continuing a curve
-// through its ends, never against its parallel neighbours).
+// judges an edge only against the edges continuing a curve through its
+// ends, never against its parallel neighbours; docs/DETECTOR.md, "Edge
+// contrast").
 //
 // Across neighbours of e on the side of face f: the edges of f other than
 // e, and the edges at f's vertex opposite e that are not in f, within
 // kAcrossMaxDeg of parallel to e; the one of largest face angle speaks for
 // that side (none: that side is flat).
 //
-// Smooth-turning (issue 3: "coarse cylinders whose facets meet at 30-60
-// degrees are NOT features"). A crease concentrates the turning of the
-// normal in one edge; a cylinder, cone or fillet cut into a few facets
-// turns it in equal steps, so each facet edge has across it, on each side,
-// a parallel edge of about the same face angle bending the same way. An
-// edge is smooth-turning when it is in a run of at least three: it has a
-// similar neighbour on both sides (a run's middle), or is the similar
-// neighbour of a middle (a run's end). Similar: face angles within a factor
-// kSimilarRatio, both below kSmoothMaxDeg (a box's 90-degree edges are never
-// taken for a 4-sided cylinder), same convexity. Runs of two are kept: a
-// chamfer between two planes is two parallel edges and is real.
+// Smooth-turning. A crease concentrates the turning of the normal in one
+// edge; a cylinder, cone or fillet cut into a few facets turns it in equal
+// steps over bands of equal width, so each facet edge has across it, on
+// each side, a parallel edge of about the same face angle bending the same
+// way, one band away. An edge is a run's middle when it has such a similar
+// neighbour on both sides and the two bands' widths (the distance from the
+// edge's line to the far corner of each side's face) are within
+// kBandWidthRatio of each other: a chamfer line has the narrow chamfer on
+// one side and a whole flat face on the other, whose far side may well be
+// a parallel chamfer of the same angle (a plate chamfered all round). A
+// middle steeper than kOpenRunMaxDeg (a faceting finer than any CAD export
+// makes at 20 degrees of deflection) must also be one of three middles in
+// a row across: a ring's outer chamfer, narrow top and inner chamfer are
+// four 45-degree lines with only two middles, a coarse hexagonal cylinder
+// has nothing but middles. Smooth-turning edges are the steady middles and
+// the similar neighbours of steady middles (a run's ends). Similar: face
+// angles within a factor kSimilarRatio, both below kSmoothMaxDeg (a box's
+// 90-degree edges are never taken for a 4-sided cylinder), same convexity.
+// Runs of two are kept: a chamfer between two planes is two parallel edges
+// and is real.
 //
 // Crisp (shallow creases: a 10-25 degree chamfer is never theta_u-strong,
 // so the paper never seeds it). An edge with m <= A(e) < theta_u is crisp
@@ -40,14 +51,13 @@ namespace ridgeline {
 // unless that side's neighbour is theta_u-strong itself (the other edge of
 // a one-facet chamfer). Noise and the irregular facets of a smooth curved
 // surface have neighbours of comparable angle and are mostly not crisp; the
-// floor m = max(kCrispMinDeg, kCrispNoiseFactor * median interior face
-// angle) rises with the mesh's own noise (a clean CAD mesh has a median of
-// about 0; 5% vertex noise gives about 5 degrees), so that a noisy mesh's
-// chance crisp edges are not taken for creases (MedianInteriorFaceAngle,
-// measures.h). And a crisp
-// edge continues, at one end at least, within kAlongMaxDeg of straight into
-// an edge of similar face angle: a crease is a line, where the stray facet
-// edges of an irregularly cut small cylinder (abc_00007974_5) are not.
+// floor is kCrispMinDeg, and on a noisy edge (LocalNoise) kNoisyCrispMinDeg
+// and at least kCrispNoiseFactor times the median angle at either end
+// (LocalMedianAngle), so that noise's chance crisp edges are not taken for
+// creases. And a crisp edge continues, at one end at least, within
+// kAlongMaxDeg of straight into an edge of similar face angle: a crease is
+// a line, where the stray facet edges of an irregularly cut small cylinder
+// (abc_00007974_5) are not.
 struct EdgeContrast {
   std::vector<int> smooth_turning;  // Smooth-turning edge indices, ascending.
   std::vector<int> crisp;           // Crisp edge indices, ascending.
@@ -55,6 +65,8 @@ struct EdgeContrast {
 
 inline constexpr double kAcrossMaxDeg = 40.0;
 inline constexpr double kSimilarRatio = 2.0;
+inline constexpr double kBandWidthRatio = 3.0;
+inline constexpr double kOpenRunMaxDeg = 32.0;
 inline constexpr double kSmoothMaxDeg = 72.0;
 inline constexpr double kCrispMinDeg = 8.0;
 inline constexpr double kAlongMaxDeg = 20.0;
@@ -65,10 +77,9 @@ inline constexpr double kCrispNoiseFactor = 2.5;
 // MeshMeasures::face_angle, or on a noisy mesh LineAverage::crease_angle
 // (line_smoothing.h); "face angle" above means it. `convexity` (by edge index;
 // null: from the geometry, EdgeConvexity) is the sign each edge bends by: on a
-// noisy mesh the raw sign of a 5-degree facet edge is a coin toss, and the sign
-// of its line average (LineAverage::convexity) is not. `crisp_min_deg` is
-// the crisp floor's fixed part (kCrispMinDeg; on a noisy mesh,
-// kNoisyCrispMinDeg).
+// noisy edge the raw sign of a 5-degree facet edge is a coin toss, and the sign
+// of its line average (LineAverage::convexity) is not. `noisy_edge` (by edge
+// index; null: none) is LocalNoise::noisy_edge.
 // Errors: Cancelled / DeadlineExceeded from `stop`. Cost: an O(n) scan plus
 // O(valence) per examined edge.
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
@@ -76,7 +87,7 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const std::vector<double>& angle, const UrlThresholds& face,
     const StopToken* stop = nullptr,
     const std::vector<int8_t>* convexity = nullptr,
-    double crisp_min_deg = kCrispMinDeg);
+    const std::vector<uint8_t>* noisy_edge = nullptr);
 
 }  // namespace ridgeline
 
