@@ -12,7 +12,7 @@
 
 namespace ridgeline {
 
-// Kinds of 0-feature (corner), by rank (ALGORITHM.md, "Outputs").
+// Kinds of 0-feature (corner), by rank (docs/DETECTOR.md, "Definitions").
 enum class CornerKind {
   kTip,       // rank 0: strong in angle defect, no incident feature edge.
   kTerminus,  // rank 1: a curve end that is strong in angle defect.

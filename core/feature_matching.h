@@ -14,8 +14,8 @@
 
 namespace ridgeline {
 
-// Feature matching between two meshes of one surface (paper, "Application";
-// ALGORITHM.md, "Feature matching"): a coarse and a fine mesh, two mesh
+// Feature matching between two meshes of one surface (the paper's "Application"
+// section): a coarse and a fine mesh, two mesh
 // generators' output, a mesh before and after remeshing. Positions of both
 // meshes are in one frame and one length unit (scale one first if they are
 // not); nothing here is rotation- or scale-dependent otherwise.

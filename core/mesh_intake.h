@@ -33,7 +33,7 @@ struct IntakeMesh {
   // |(b-a) x (c-a)| <= kZeroAreaRel * (longest edge)^2. Their own normal is
   // noise or a zero vector and must never be normalized.
   std::vector<bool> zero_area_face;  // By face index.
-  // THE ZERO-AREA RULE (ALGORITHM.md, "Input assumptions"): measures take the
+  // THE ZERO-AREA RULE: measures take the
   // normal of face f from face normal_source_face[f]. It is f itself for a
   // face with area; for a zero-area face it is the nearest face with area,
   // found by a breadth-first walk across interior edges from all faces with

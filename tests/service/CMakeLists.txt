@@ -126,7 +126,9 @@ add_dependencies(service_hardening_test ridgeline-server)
 ridgeline_add_test(detect_upload_test SOURCES detect_upload_test.cc
   LIBS ridgeline_server_lib)
 
+# Alone: it measures its own server's latency and RSS, and other tests'
+# servers starving it of the 2 cores only make its verdicts noisier.
 ridgeline_add_test(service_soak_test SOURCES service_soak_test.cc
   LIBS ridgeline_raw_detect ridgeline_server_process ridgeline_test_fixtures
-  PROPERTIES TIMEOUT 120)
+  PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_dependencies(service_soak_test ridgeline-server)
