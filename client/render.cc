@@ -143,6 +143,28 @@ void Marker(cairo_t* cr, CornerKind kind, double x, double y, double r) {
   cairo_stroke(cr);
 }
 
+// +1 when `mesh` is closed (every edge in exactly two faces) and its faces
+// turn outward, -1 when closed and inward, 0 otherwise. On a closed mesh
+// the faces turned away from the viewer are hidden behind the others, and
+// drawing them anyway lets the long slivers of CAD exports, sorted by
+// their centres, paint over the faces in front.
+int ClosedOrientation(const MeshArrays& mesh) {
+  std::map<std::pair<uint32_t, uint32_t>, int> uses;
+  double volume = 0;
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = t[k], b = t[(k + 1) % 3];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+    volume += Dot(mesh.positions[t[0]],
+                  Cross(mesh.positions[t[1]], mesh.positions[t[2]]));
+  }
+  for (const auto& [edge, count] : uses) {
+    if (count != 2) return 0;
+  }
+  return volume > 0 ? 1 : volume < 0 ? -1 : 0;
+}
+
 // What the painter draws, back to front.
 struct Item {
   double depth;
@@ -176,6 +198,7 @@ class PanelPainter {
     marker_radius_ = std::max(1.8, size / 114);
     cx_ = x0 + size / 2;
     cy_ = size / 2;
+    orientation_ = ClosedOrientation(mesh);
   }
 
   void Paint(cairo_t* cr) const {
@@ -204,6 +227,16 @@ class PanelPainter {
     *y = cy_ - scale_ * Dot(p, camera_.up);
   }
 
+  // The sign of face `t`'s normal along the direction toward the viewer.
+  double FacingViewer(const std::array<uint32_t, 3>& t) const {
+    const Vec3& a = mesh_.positions[t[0]];
+    const Vec3& b = mesh_.positions[t[1]];
+    const Vec3& c = mesh_.positions[t[2]];
+    return Dot(Cross({b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+                     {c[0] - a[0], c[1] - a[1], c[2] - a[2]}),
+               camera_.toward);
+  }
+
   std::vector<Item> Items() const {
     std::vector<Item> items;
     // Lines and markers lie on the surface: a small bias toward the viewer
@@ -211,6 +244,7 @@ class PanelPainter {
     const double bias = 0.01 * radius_;
     for (uint32_t f = 0; f < mesh_.triangles.size(); ++f) {
       const auto& t = mesh_.triangles[f];
+      if (orientation_ != 0 && orientation_ * FacingViewer(t) < 0) continue;
       items.push_back(
           {(Depth(t[0]) + Depth(t[1]) + Depth(t[2])) / 3, Item::kFace, f});
     }
@@ -282,6 +316,7 @@ class PanelPainter {
   const Camera camera_;
   Vec3 center_;
   double radius_ = 1, scale_ = 1, cx_ = 0, cy_ = 0;
+  int orientation_ = 0;  // ClosedOrientation of the mesh.
   double line_width_ = 2.4, marker_radius_ = 4.5;
 };
 
