@@ -50,7 +50,10 @@ TEST(GrpcStatusTest, UnknownNumbersBecomeUnknown) {
   const absl::Status odd(static_cast<absl::StatusCode>(99), "odd");
   EXPECT_EQ(ToGrpcStatus(odd).error_code(), grpc::StatusCode::UNKNOWN);
   EXPECT_EQ(ToGrpcStatus(odd).error_message(), "odd");
-  const grpc::Status g(static_cast<grpc::StatusCode>(77), "odd");
+  // grpc::StatusCode has no fixed underlying type: its values run 0..31
+  // (the bits of its largest, 16), so 30 is a defined but unnamed code
+  // where 77 would be undefined behaviour (UBSan says so).
+  const grpc::Status g(static_cast<grpc::StatusCode>(30), "odd");
   EXPECT_EQ(FromGrpcStatus(g).code(), absl::StatusCode::kUnknown);
 }
 
