@@ -205,7 +205,9 @@ TEST(ServiceHardeningTest, QueuedJobsAreToldTheyNeverStarted) {
   DracoEncodeOptions options;
   options.method = DracoMethod::kSequential;
   options.quantization_bits = 16;
-  const std::string busy = *EncodeDracoMesh(Cube(200).mesh, options);
+  // Large enough that its detection outlasts the queued upload and the
+  // signal by a wide margin on an idle machine too (Cube(200) did not).
+  const std::string busy = *EncodeDracoMesh(Cube(300).mesh, options);
   absl::Notification in_core;
   auto running = std::async(std::launch::async, [&] {
     DetectCall call;
@@ -220,7 +222,7 @@ TEST(ServiceHardeningTest, QueuedJobsAreToldTheyNeverStarted) {
     return RawDetect(PlainChannel(server->target()),
                      Named(Requests(SmallMesh()), "queued"));
   });
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
   server->SendSignal(SIGTERM);
   const RawOutcome waited = queued.get();
   EXPECT_EQ(running.get().status().code(), absl::StatusCode::kUnavailable);
