@@ -153,10 +153,10 @@ constexpr char kUsage[] =
 
 const std::vector<std::string>& DetectionFlags() {
   static const auto* flags = new std::vector<std::string>{
-      "face_angle_upper_deg",  "face_angle_lower_deg",  "face_angle_ratio",
+      "face_angle_upper_deg",   "face_angle_lower_deg",   "face_angle_ratio",
       "angle_defect_upper_deg", "angle_defect_lower_deg", "angle_defect_ratio",
-      "edge_angle_upper_deg",  "edge_angle_lower_deg",  "edge_angle_ratio",
-      "short_length_edges",    "adaptive_rules"};
+      "edge_angle_upper_deg",   "edge_angle_lower_deg",   "edge_angle_ratio",
+      "short_length_edges",     "adaptive_rules"};
   return *flags;
 }
 
@@ -173,16 +173,24 @@ int Help(const std::string& command) {
         "ridgeline detect --local [flags] FILES...\n"
         "Detects the features of each mesh and writes <out_dir>/<stem>.json\n"
         "(or -o for one input); see client/JSON_SCHEMA.md.";
-    flags = {"local", "o", "out_dir", "jobs", "retries", "input_format",
-             "export", "summary", "report", "quantization_bits", "encoding", "chunk_kib",
-             "timings", "progress"};
+    flags = {
+        "local",        "o",         "out_dir", "jobs",    "retries",
+        "input_format", "export",    "summary", "report",  "quantization_bits",
+        "encoding",     "chunk_kib", "timings", "progress"};
     flags.insert(flags.end(), kConnectionFlags.begin(), kConnectionFlags.end());
   } else if (command == "match") {
     usage =
         "ridgeline match A B [--local | --server HOST:PORT] [-o OUT.json]\n"
         "Detects both meshes' features and matches them.";
-    flags = {"local", "o", "corner_tolerance_rel", "curve_tolerance_rel",
-             "scale_b", "quantization_bits", "encoding", "chunk_kib", "timings"};
+    flags = {"local",
+             "o",
+             "corner_tolerance_rel",
+             "curve_tolerance_rel",
+             "scale_b",
+             "quantization_bits",
+             "encoding",
+             "chunk_kib",
+             "timings"};
     flags.insert(flags.end(), kConnectionFlags.begin(), kConnectionFlags.end());
   } else if (command == "render") {
     usage =
@@ -225,22 +233,33 @@ int Fail(const std::string& message) {
 }
 
 int FailWrite(const absl::Status& status) {
-  std::fprintf(stderr, "ridgeline: %s\n", std::string(status.message()).c_str());
+  std::fprintf(stderr, "ridgeline: %s\n",
+               std::string(status.message()).c_str());
   return kExitWriteFailed;
 }
 
 ridgeline::v1::DetectParameters ParametersFromFlags() {
   ridgeline::v1::DetectParameters p;
-  if (auto v = absl::GetFlag(FLAGS_face_angle_upper_deg)) p.set_face_angle_upper_deg(*v);
-  if (auto v = absl::GetFlag(FLAGS_face_angle_lower_deg)) p.set_face_angle_lower_deg(*v);
-  if (auto v = absl::GetFlag(FLAGS_face_angle_ratio)) p.set_face_angle_ratio(*v);
-  if (auto v = absl::GetFlag(FLAGS_angle_defect_upper_deg)) p.set_angle_defect_upper_deg(*v);
-  if (auto v = absl::GetFlag(FLAGS_angle_defect_lower_deg)) p.set_angle_defect_lower_deg(*v);
-  if (auto v = absl::GetFlag(FLAGS_angle_defect_ratio)) p.set_angle_defect_ratio(*v);
-  if (auto v = absl::GetFlag(FLAGS_edge_angle_upper_deg)) p.set_edge_angle_upper_deg(*v);
-  if (auto v = absl::GetFlag(FLAGS_edge_angle_lower_deg)) p.set_edge_angle_lower_deg(*v);
-  if (auto v = absl::GetFlag(FLAGS_edge_angle_ratio)) p.set_edge_angle_ratio(*v);
-  if (auto v = absl::GetFlag(FLAGS_short_length_edges)) p.set_short_length_edges(*v);
+  if (auto v = absl::GetFlag(FLAGS_face_angle_upper_deg))
+    p.set_face_angle_upper_deg(*v);
+  if (auto v = absl::GetFlag(FLAGS_face_angle_lower_deg))
+    p.set_face_angle_lower_deg(*v);
+  if (auto v = absl::GetFlag(FLAGS_face_angle_ratio))
+    p.set_face_angle_ratio(*v);
+  if (auto v = absl::GetFlag(FLAGS_angle_defect_upper_deg))
+    p.set_angle_defect_upper_deg(*v);
+  if (auto v = absl::GetFlag(FLAGS_angle_defect_lower_deg))
+    p.set_angle_defect_lower_deg(*v);
+  if (auto v = absl::GetFlag(FLAGS_angle_defect_ratio))
+    p.set_angle_defect_ratio(*v);
+  if (auto v = absl::GetFlag(FLAGS_edge_angle_upper_deg))
+    p.set_edge_angle_upper_deg(*v);
+  if (auto v = absl::GetFlag(FLAGS_edge_angle_lower_deg))
+    p.set_edge_angle_lower_deg(*v);
+  if (auto v = absl::GetFlag(FLAGS_edge_angle_ratio))
+    p.set_edge_angle_ratio(*v);
+  if (auto v = absl::GetFlag(FLAGS_short_length_edges))
+    p.set_short_length_edges(*v);
   if (auto v = absl::GetFlag(FLAGS_adaptive_rules)) p.set_adaptive_rules(*v);
   return p;
 }
@@ -248,7 +267,8 @@ ridgeline::v1::DetectParameters ParametersFromFlags() {
 absl::StatusOr<std::unique_ptr<ridgeline::FeatureClient>> ClientFromFlags() {
   ridgeline::ConnectionOptions c;
   c.target = absl::GetFlag(FLAGS_server);
-  if (c.target.empty()) return absl::InvalidArgumentError("--server is required");
+  if (c.target.empty())
+    return absl::InvalidArgumentError("--server is required");
   const std::string ca = absl::GetFlag(FLAGS_ca);
   const std::string cert = absl::GetFlag(FLAGS_cert);
   const std::string key = absl::GetFlag(FLAGS_key);
@@ -256,9 +276,9 @@ absl::StatusOr<std::unique_ptr<ridgeline::FeatureClient>> ClientFromFlags() {
   if (cert.empty() != key.empty()) {
     return absl::InvalidArgumentError("--cert and --key go together");
   }
-  for (const auto& [path, out] : {std::pair{ca, &c.ca_pem},
-                                  std::pair{cert, &c.cert_pem},
-                                  std::pair{key, &c.key_pem}}) {
+  for (const auto& [path, out] :
+       {std::pair{ca, &c.ca_pem}, std::pair{cert, &c.cert_pem},
+        std::pair{key, &c.key_pem}}) {
     if (path.empty()) continue;
     absl::StatusOr<std::string> text = ReadText(path);
     if (!text.ok()) return text.status();
@@ -297,8 +317,9 @@ int PlanDetect(const std::vector<std::string>& files,
       static_cast<int>(std::count(files.begin(), files.end(), "-"));
   if (stdin_inputs > 1) return Fail("'-' (standard input) can be given once");
   if (stdin_inputs == 1 && absl::GetFlag(FLAGS_input_format).empty()) {
-    return Fail("'-' reads standard input: give its format with "
-                "--input_format=obj|off|ply|stl|drc");
+    return Fail(
+        "'-' reads standard input: give its format with "
+        "--input_format=obj|off|ply|stl|drc");
   }
   const std::string out_file = absl::GetFlag(FLAGS_o);
   const std::string out_dir = absl::GetFlag(FLAGS_out_dir);
@@ -324,7 +345,8 @@ int PlanDetect(const std::vector<std::string>& files,
   }
   const std::string report = absl::GetFlag(FLAGS_report);
   if (!report.empty()) {
-    if (!absl::EndsWith(report, ".html")) return Fail("--report must name an .html file");
+    if (!absl::EndsWith(report, ".html"))
+      return Fail("--report must name an .html file");
     folders.push_back(ridgeline::FolderOf(report));
     options.thumbnails = true;
   }
@@ -342,7 +364,8 @@ int Detect(std::vector<std::string> files) {
   if (local && !absl::GetFlag(FLAGS_server).empty()) {
     return Fail("give --server or --local, not both");
   }
-  if (const int planned = PlanDetect(files, options); planned != 0) return planned;
+  if (const int planned = PlanDetect(files, options); planned != 0)
+    return planned;
   if (!local) {
     absl::StatusOr<std::unique_ptr<ridgeline::FeatureClient>> made =
         ClientFromFlags();
@@ -354,7 +377,8 @@ int Detect(std::vector<std::string> files) {
   options.call.parameters = ParametersFromFlags();
   options.call.deadline = absl::GetFlag(FLAGS_deadline);
   const int chunk_kib = absl::GetFlag(FLAGS_chunk_kib);
-  if (chunk_kib < 1 || chunk_kib > 3072) return Fail("--chunk_kib must be in [1, 3072]");
+  if (chunk_kib < 1 || chunk_kib > 3072)
+    return Fail("--chunk_kib must be in [1, 3072]");
   options.call.chunk_bytes = static_cast<size_t>(chunk_kib) * 1024;
   options.retry.max_attempts = 1 + std::max(0, absl::GetFlag(FLAGS_retries));
   const std::string encoding = absl::GetFlag(FLAGS_encoding);
@@ -400,8 +424,8 @@ int Detect(std::vector<std::string> files) {
   }
   const std::string report = absl::GetFlag(FLAGS_report);
   if (!report.empty()) {
-    absl::Status written =
-        ridgeline::WriteOutputFile(report, ridgeline::BatchReportHtml(outcomes));
+    absl::Status written = ridgeline::WriteOutputFile(
+        report, ridgeline::BatchReportHtml(outcomes));
     if (!written.ok()) return FailWrite(written);
   }
   if (write_failed) return kExitWriteFailed;
@@ -436,7 +460,8 @@ int Match(const std::vector<std::string>& files) {
   }
   options.call.deadline = absl::GetFlag(FLAGS_deadline);
   const int chunk_kib = absl::GetFlag(FLAGS_chunk_kib);
-  if (chunk_kib < 1 || chunk_kib > 3072) return Fail("--chunk_kib must be in [1, 3072]");
+  if (chunk_kib < 1 || chunk_kib > 3072)
+    return Fail("--chunk_kib must be in [1, 3072]");
   options.call.chunk_bytes = static_cast<size_t>(chunk_kib) * 1024;
   const std::string encoding = absl::GetFlag(FLAGS_encoding);
   if (encoding == "edgebreaker") {
@@ -450,7 +475,8 @@ int Match(const std::vector<std::string>& files) {
   options.scale_b = absl::GetFlag(FLAGS_scale_b);
   const std::string out = absl::GetFlag(FLAGS_o);
   if (!out.empty()) {
-    absl::Status ready = ridgeline::PrepareOutputFolder(ridgeline::FolderOf(out));
+    absl::Status ready =
+        ridgeline::PrepareOutputFolder(ridgeline::FolderOf(out));
     if (!ready.ok()) return FailWrite(ready);
   }
 
@@ -471,15 +497,15 @@ int Match(const std::vector<std::string>& files) {
     if (!written.ok()) return FailWrite(written);
   }
   const ridgeline::MatchResult& m = report->match;
-  std::fprintf(stderr,
-               "matched %zu of %zu/%zu corners and %zu of %zu/%zu curves; "
-               "unmatched: a %zu corners %zu curves, b %zu corners %zu curves\n",
-               m.corners.size(), report->detection_a.corners.size(),
-               report->detection_b.corners.size(), m.curves.size(),
-               report->detection_a.curves.size(),
-               report->detection_b.curves.size(), m.a.unmatched_corners.size(),
-               m.a.unmatched_curves.size(), m.b.unmatched_corners.size(),
-               m.b.unmatched_curves.size());
+  std::fprintf(
+      stderr,
+      "matched %zu of %zu/%zu corners and %zu of %zu/%zu curves; "
+      "unmatched: a %zu corners %zu curves, b %zu corners %zu curves\n",
+      m.corners.size(), report->detection_a.corners.size(),
+      report->detection_b.corners.size(), m.curves.size(),
+      report->detection_a.curves.size(), report->detection_b.curves.size(),
+      m.a.unmatched_corners.size(), m.a.unmatched_curves.size(),
+      m.b.unmatched_corners.size(), m.b.unmatched_curves.size());
   return 0;
 }
 
@@ -523,11 +549,13 @@ int Render(const std::vector<std::string>& files) {
   options.title = files[0].substr(files[0].find_last_of('/') + 1);
   absl::Status ready = ridgeline::PrepareOutputFolder(ridgeline::FolderOf(out));
   if (!ready.ok()) return FailWrite(ready);
-  absl::StatusOr<ridgeline::MeshArrays> mesh = ridgeline::LoadMeshArrays(files[0]);
+  absl::StatusOr<ridgeline::MeshArrays> mesh =
+      ridgeline::LoadMeshArrays(files[0]);
   absl::StatusOr<ridgeline::DetectionResult> result =
       mesh.ok() ? ResultToRender(*mesh) : mesh.status();
   if (!result.ok()) {
-    std::fprintf(stderr, "ridgeline: render: %s\n", result.status().ToString().c_str());
+    std::fprintf(stderr, "ridgeline: render: %s\n",
+                 result.status().ToString().c_str());
     return kExitMeshFailed;
   }
   absl::Status drawn = ridgeline::RenderToFile(*mesh, *result, options, out);

@@ -9,8 +9,10 @@ void WriteTimings(const std::vector<StageTiming>& timings, JsonWriter* w) {
   w->BeginArray();
   for (const StageTiming& t : timings) {
     w->BeginObject();
-    w->Key("stage"); w->String(t.stage);
-    w->Key("seconds"); w->Double(t.seconds);
+    w->Key("stage");
+    w->String(t.stage);
+    w->Key("seconds");
+    w->Double(t.seconds);
     w->EndObject();
   }
   w->EndArray();
@@ -21,13 +23,18 @@ void WriteTimings(const std::vector<StageTiming>& timings, JsonWriter* w) {
 void WriteDetection(const DetectionResult& d, const ResultJsonOptions& options,
                     JsonWriter* w) {
   w->BeginObject();
-  w->Key("vertices"); w->Int(d.vertices);
-  w->Key("faces"); w->Int(d.faces);
+  w->Key("vertices");
+  w->Int(d.vertices);
+  w->Key("faces");
+  w->Int(d.faces);
   w->Key("parameters");
   WriteParameters(d.options, w);
-  w->Key("feature_edges"); w->Int(static_cast<int64_t>(d.edges.size()));
-  w->Key("feature_vertices"); w->Int(static_cast<int64_t>(d.corners.size()));
-  w->Key("curves"); w->Int(static_cast<int64_t>(d.curves.size()));
+  w->Key("feature_edges");
+  w->Int(static_cast<int64_t>(d.edges.size()));
+  w->Key("feature_vertices");
+  w->Int(static_cast<int64_t>(d.corners.size()));
+  w->Key("curves");
+  w->Int(static_cast<int64_t>(d.curves.size()));
   w->Key("intake");
   WriteIntake(d.intake, w);
   w->Key("stats");
@@ -44,7 +51,8 @@ void WriteCurveBody(const FeatureCurve& c, JsonWriter* w) {
   w->BeginArray();
   for (uint32_t v : c.vertices) w->Int(v);
   w->EndArray();
-  w->Key("closed"); w->Bool(c.closed);
+  w->Key("closed");
+  w->Bool(c.closed);
 }
 
 void WriteSide(const MatchSide& s, JsonWriter* w) {
@@ -53,9 +61,12 @@ void WriteSide(const MatchSide& s, JsonWriter* w) {
   w->BeginArray();
   for (const Corner& c : s.corners) {
     w->BeginObject();
-    w->Key("vertex"); w->Int(c.vertex);
-    w->Key("rank"); w->Int(c.rank);
-    w->Key("kind"); w->String(CornerKindName(c.kind));
+    w->Key("vertex");
+    w->Int(c.vertex);
+    w->Key("rank");
+    w->Int(c.rank);
+    w->Key("kind");
+    w->String(CornerKindName(c.kind));
     w->EndObject();
   }
   w->EndArray();
@@ -65,9 +76,15 @@ void WriteSide(const MatchSide& s, JsonWriter* w) {
     w->BeginObject();
     WriteCurveBody(c, w);
     w->Key("front_corner");
-    if (c.front_corner) w->Int(*c.front_corner); else w->Null();
+    if (c.front_corner)
+      w->Int(*c.front_corner);
+    else
+      w->Null();
     w->Key("back_corner");
-    if (c.back_corner) w->Int(*c.back_corner); else w->Null();
+    if (c.back_corner)
+      w->Int(*c.back_corner);
+    else
+      w->Null();
     w->EndObject();
   }
   w->EndArray();
@@ -75,11 +92,16 @@ void WriteSide(const MatchSide& s, JsonWriter* w) {
   w->BeginArray();
   for (const UnmatchedCorner& u : s.unmatched_corners) {
     w->BeginObject();
-    w->Key("vertex"); w->Int(u.vertex);
-    w->Key("rank"); w->Int(u.rank);
-    w->Key("kind"); w->String(CornerKindName(u.kind));
-    w->Key("reason"); w->String(UnmatchedReasonName(u.reason));
-    w->Key("removed"); w->Bool(u.removed);
+    w->Key("vertex");
+    w->Int(u.vertex);
+    w->Key("rank");
+    w->Int(u.rank);
+    w->Key("kind");
+    w->String(CornerKindName(u.kind));
+    w->Key("reason");
+    w->String(UnmatchedReasonName(u.reason));
+    w->Key("removed");
+    w->Bool(u.removed);
     w->EndObject();
   }
   w->EndArray();
@@ -88,16 +110,25 @@ void WriteSide(const MatchSide& s, JsonWriter* w) {
   for (const UnmatchedCurve& u : s.unmatched_curves) {
     w->BeginObject();
     WriteCurveBody(u.curve, w);
-    w->Key("reason"); w->String(UnmatchedReasonName(u.reason));
-    w->Key("removed"); w->Bool(u.removed);
+    w->Key("reason");
+    w->String(UnmatchedReasonName(u.reason));
+    w->Key("removed");
+    w->Bool(u.removed);
     w->Key("index");
-    if (u.index) w->Int(*u.index); else w->Null();
+    if (u.index)
+      w->Int(*u.index);
+    else
+      w->Null();
     w->Key("distance");
-    if (u.distance) w->Double(*u.distance); else w->Null();
+    if (u.distance)
+      w->Double(*u.distance);
+    else
+      w->Null();
     w->EndObject();
   }
   w->EndArray();
-  w->Key("removed_edges"); w->Int(s.removed_edges);
+  w->Key("removed_edges");
+  w->Int(s.removed_edges);
   w->EndObject();
 }
 
@@ -128,8 +159,10 @@ std::string MatchReportToJson(const MatchReport& report,
   WriteDetection(report.detection_b, options, &w);
   w.Key("match_parameters");
   w.BeginObject();
-  w.Key("corner_tolerance_rel"); w.Double(m.options.corner_tolerance_rel);
-  w.Key("curve_tolerance_rel"); w.Double(m.options.curve_tolerance_rel);
+  w.Key("corner_tolerance_rel");
+  w.Double(m.options.corner_tolerance_rel);
+  w.Key("curve_tolerance_rel");
+  w.Double(m.options.curve_tolerance_rel);
   w.EndObject();
   w.Key("a");
   WriteSide(m.a, &w);
@@ -139,9 +172,12 @@ std::string MatchReportToJson(const MatchReport& report,
   w.BeginArray();
   for (const MatchedCorner& c : m.corners) {
     w.BeginObject();
-    w.Key("a"); w.Int(c.vertex_a);
-    w.Key("b"); w.Int(c.vertex_b);
-    w.Key("distance"); w.Double(c.distance);
+    w.Key("a");
+    w.Int(c.vertex_a);
+    w.Key("b");
+    w.Int(c.vertex_b);
+    w.Key("distance");
+    w.Double(c.distance);
     w.EndObject();
   }
   w.EndArray();
@@ -149,12 +185,18 @@ std::string MatchReportToJson(const MatchReport& report,
   w.BeginArray();
   for (const MatchedCurve& c : m.curves) {
     w.BeginObject();
-    w.Key("a"); w.Int(c.curve_a);
-    w.Key("b"); w.Int(c.curve_b);
-    w.Key("reversed"); w.Bool(c.reversed);
-    w.Key("distance"); w.Double(c.distance);
-    w.Key("length_a"); w.Double(c.length_a);
-    w.Key("length_b"); w.Double(c.length_b);
+    w.Key("a");
+    w.Int(c.curve_a);
+    w.Key("b");
+    w.Int(c.curve_b);
+    w.Key("reversed");
+    w.Bool(c.reversed);
+    w.Key("distance");
+    w.Double(c.distance);
+    w.Key("length_a");
+    w.Double(c.length_a);
+    w.Key("length_b");
+    w.Double(c.length_b);
     w.Key("a_on_b");
     WritePoints(c.a_on_b, &w);
     w.Key("b_on_a");
@@ -164,8 +206,10 @@ std::string MatchReportToJson(const MatchReport& report,
   w.EndArray();
   w.Key("stats");
   w.BeginObject();
-  w.Key("corner_rounds"); w.Int(m.stats.corner_rounds);
-  w.Key("curve_rounds"); w.Int(m.stats.curve_rounds);
+  w.Key("corner_rounds");
+  w.Int(m.stats.corner_rounds);
+  w.Key("curve_rounds");
+  w.Int(m.stats.curve_rounds);
   w.EndObject();
   if (options.include_timings) {
     w.Key("timings");

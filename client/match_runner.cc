@@ -15,9 +15,8 @@ absl::StatusOr<MatchReport> RunMatchFiles(const std::string& path_a,
                                           const std::string& path_b,
                                           const MatchRunOptions& options) {
   if (!std::isfinite(options.scale_b) || !(options.scale_b > 0)) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("the scale of mesh b must be finite and > 0, got ",
-                     options.scale_b));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "the scale of mesh b must be finite and > 0, got ", options.scale_b));
   }
   const bool scaled = options.scale_b != 1.0;
   if (options.client == nullptr || scaled) {
@@ -34,10 +33,10 @@ absl::StatusOr<MatchReport> RunMatchFiles(const std::string& path_a,
                                 f);
         };
       }
-      return DetectAndMatch(a, OptionsFromProto(options.call.parameters_a), b,
-                            OptionsFromProto(options.call.parameters_b),
-                            MatchOptionsFromProto(options.call.match_parameters),
-                            control);
+      return DetectAndMatch(
+          a, OptionsFromProto(options.call.parameters_a), b,
+          OptionsFromProto(options.call.parameters_b),
+          MatchOptionsFromProto(options.call.match_parameters), control);
     }
     // Remote with a scale: send the scaled arrays (a .drc A keeps its bytes).
     RIDGELINE_ASSIGN_OR_RETURN(std::string encoded_a,

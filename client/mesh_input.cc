@@ -27,7 +27,8 @@ absl::StatusOr<std::string> ReadBytes(const std::string& path) {
 
 absl::Status Annotate(const absl::Status& status, const std::string& path) {
   if (absl::StrContains(status.message(), path)) return status;
-  return absl::Status(status.code(), absl::StrCat(path, ": ", status.message()));
+  return absl::Status(status.code(),
+                      absl::StrCat(path, ": ", status.message()));
 }
 
 constexpr const char* kInputTypes[] = {"obj", "off", "ply", "stl", "drc"};
@@ -62,14 +63,16 @@ absl::StatusOr<std::string> CopyStdinToFile(const std::string& format) {
   std::string dir = absl::StrCat(tmp != nullptr && *tmp ? tmp : "/tmp",
                                  "/ridgeline-stdin-XXXXXX");
   if (mkdtemp(dir.data()) == nullptr) {
-    return absl::FailedPreconditionError("cannot make a folder for stdin's copy");
+    return absl::FailedPreconditionError(
+        "cannot make a folder for stdin's copy");
   }
   const std::string path = absl::StrCat(dir, "/stdin.", type);
   std::ofstream out(path, std::ios::binary);
   out << std::cin.rdbuf();
   out.close();
   if (!out) {
-    return absl::FailedPreconditionError(absl::StrCat("cannot copy stdin to ", path));
+    return absl::FailedPreconditionError(
+        absl::StrCat("cannot copy stdin to ", path));
   }
   return path;
 }

@@ -14,11 +14,15 @@ void WriteIndexList(const std::vector<uint32_t>& ids, JsonWriter* w) {
 void WriteSource(const ResultSource& s, bool include_request_id,
                  JsonWriter* w) {
   w->BeginObject();
-  w->Key("file"); w->String(s.file);
-  w->Key("sha256"); w->String(s.sha256_hex);
-  w->Key("ridgeline_version"); w->String(RidgelineVersion());
+  w->Key("file");
+  w->String(s.file);
+  w->Key("sha256");
+  w->String(s.sha256_hex);
+  w->Key("ridgeline_version");
+  w->String(RidgelineVersion());
   if (include_request_id) {
-    w->Key("request_id"); w->String(s.request_id);
+    w->Key("request_id");
+    w->String(s.request_id);
   }
   w->EndObject();
 }
@@ -28,9 +32,12 @@ void WriteCorners(const DetectionResult& result, JsonWriter* w) {
   for (size_t i = 0; i < result.corners.size(); ++i) {
     const Corner& c = result.corners[i];
     w->BeginObject();
-    w->Key("vertex"); w->Int(c.vertex);
-    w->Key("rank"); w->Int(c.rank);
-    w->Key("kind"); w->String(CornerKindName(c.kind));
+    w->Key("vertex");
+    w->Int(c.vertex);
+    w->Key("rank");
+    w->Int(c.rank);
+    w->Key("kind");
+    w->String(CornerKindName(c.kind));
     if (i < result.corner_positions.size()) {
       w->Key("position");
       w->BeginArray();
@@ -49,14 +56,23 @@ void WriteCurves(const DetectionResult& result, JsonWriter* w) {
     w->BeginObject();
     w->Key("vertices");
     WriteIndexList(c.vertices, w);
-    w->Key("closed"); w->Bool(c.closed);
+    w->Key("closed");
+    w->Bool(c.closed);
     w->Key("front_corner");
-    if (c.front_corner) w->Int(*c.front_corner); else w->Null();
+    if (c.front_corner)
+      w->Int(*c.front_corner);
+    else
+      w->Null();
     w->Key("back_corner");
-    if (c.back_corner) w->Int(*c.back_corner); else w->Null();
+    if (c.back_corner)
+      w->Int(*c.back_corner);
+    else
+      w->Null();
     if (i < result.curve_geometry.size()) {
-      w->Key("length"); w->Double(result.curve_geometry[i].length);
-      w->Key("sign"); w->String(CurveSignName(result.curve_geometry[i].sign));
+      w->Key("length");
+      w->Double(result.curve_geometry[i].length);
+      w->Key("sign");
+      w->String(CurveSignName(result.curve_geometry[i].sign));
     }
     if (i < result.patches.curve_patches.size()) {
       w->Key("patches");
@@ -77,8 +93,10 @@ void WritePatches(const PatchGraph& graph, JsonWriter* w) {
   w->BeginArray();
   for (const Patch& p : graph.patches) {
     w->BeginObject();
-    w->Key("faces"); w->Int(p.faces);
-    w->Key("area"); w->Double(p.area);
+    w->Key("faces");
+    w->Int(p.faces);
+    w->Key("area");
+    w->Double(p.area);
     w->Key("curves");
     WriteIndexList(p.curves, w);
     w->Key("corners");
@@ -95,56 +113,96 @@ const char* RidgelineVersion() { return RIDGELINE_VERSION; }
 
 void WriteParameters(const DetectOptions& o, JsonWriter* w) {
   w->BeginObject();
-  w->Key("face_angle_upper_deg"); w->Double(o.face_angle_upper_deg);
-  w->Key("face_angle_lower_deg"); w->Double(o.face_angle_lower_deg);
-  w->Key("face_angle_ratio"); w->Double(o.face_angle_ratio);
-  w->Key("angle_defect_upper_deg"); w->Double(o.angle_defect_upper_deg);
-  w->Key("angle_defect_lower_deg"); w->Double(o.angle_defect_lower_deg);
-  w->Key("angle_defect_ratio"); w->Double(o.angle_defect_ratio);
-  w->Key("edge_angle_upper_deg"); w->Double(o.edge_angle_upper_deg);
-  w->Key("edge_angle_lower_deg"); w->Double(o.edge_angle_lower_deg);
-  w->Key("edge_angle_ratio"); w->Double(o.edge_angle_ratio);
-  w->Key("short_length_edges"); w->Int(o.short_length_edges);
-  w->Key("adaptive_rules"); w->Bool(o.adaptive_rules);
+  w->Key("face_angle_upper_deg");
+  w->Double(o.face_angle_upper_deg);
+  w->Key("face_angle_lower_deg");
+  w->Double(o.face_angle_lower_deg);
+  w->Key("face_angle_ratio");
+  w->Double(o.face_angle_ratio);
+  w->Key("angle_defect_upper_deg");
+  w->Double(o.angle_defect_upper_deg);
+  w->Key("angle_defect_lower_deg");
+  w->Double(o.angle_defect_lower_deg);
+  w->Key("angle_defect_ratio");
+  w->Double(o.angle_defect_ratio);
+  w->Key("edge_angle_upper_deg");
+  w->Double(o.edge_angle_upper_deg);
+  w->Key("edge_angle_lower_deg");
+  w->Double(o.edge_angle_lower_deg);
+  w->Key("edge_angle_ratio");
+  w->Double(o.edge_angle_ratio);
+  w->Key("short_length_edges");
+  w->Int(o.short_length_edges);
+  w->Key("adaptive_rules");
+  w->Bool(o.adaptive_rules);
   w->EndObject();
 }
 
 void WriteIntake(const IntakeReport& r, JsonWriter* w) {
   w->BeginObject();
-  w->Key("input_vertices"); w->Int(r.input_vertices);
-  w->Key("input_faces"); w->Int(r.input_faces);
-  w->Key("unreferenced_vertices"); w->Int(r.unreferenced_vertices);
-  w->Key("repeated_index_faces"); w->Int(r.repeated_index_faces);
-  w->Key("first_repeated_index_face"); w->Int(r.first_repeated_index_face);
-  w->Key("zero_area_faces"); w->Int(r.zero_area_faces);
-  w->Key("first_zero_area_face"); w->Int(r.first_zero_area_face);
-  w->Key("duplicate_faces"); w->Int(r.duplicate_faces);
-  w->Key("first_duplicate_face"); w->Int(r.first_duplicate_face);
-  w->Key("flipped_faces"); w->Int(r.flipped_faces);
-  w->Key("non_orientable_components"); w->Int(r.non_orientable_components);
-  w->Key("orientation_cut_edges"); w->Int(r.orientation_cut_edges);
-  w->Key("non_manifold_edges"); w->Int(r.non_manifold_edges);
-  w->Key("non_manifold_vertices"); w->Int(r.non_manifold_vertices);
-  w->Key("split_vertex_copies"); w->Int(r.split_vertex_copies);
-  w->Key("boundary_edges"); w->Int(r.boundary_edges);
-  w->Key("components"); w->Int(r.components);
-  w->Key("mesh_vertices"); w->Int(r.mesh_vertices);
-  w->Key("mesh_faces"); w->Int(r.mesh_faces);
+  w->Key("input_vertices");
+  w->Int(r.input_vertices);
+  w->Key("input_faces");
+  w->Int(r.input_faces);
+  w->Key("unreferenced_vertices");
+  w->Int(r.unreferenced_vertices);
+  w->Key("repeated_index_faces");
+  w->Int(r.repeated_index_faces);
+  w->Key("first_repeated_index_face");
+  w->Int(r.first_repeated_index_face);
+  w->Key("zero_area_faces");
+  w->Int(r.zero_area_faces);
+  w->Key("first_zero_area_face");
+  w->Int(r.first_zero_area_face);
+  w->Key("duplicate_faces");
+  w->Int(r.duplicate_faces);
+  w->Key("first_duplicate_face");
+  w->Int(r.first_duplicate_face);
+  w->Key("flipped_faces");
+  w->Int(r.flipped_faces);
+  w->Key("non_orientable_components");
+  w->Int(r.non_orientable_components);
+  w->Key("orientation_cut_edges");
+  w->Int(r.orientation_cut_edges);
+  w->Key("non_manifold_edges");
+  w->Int(r.non_manifold_edges);
+  w->Key("non_manifold_vertices");
+  w->Int(r.non_manifold_vertices);
+  w->Key("split_vertex_copies");
+  w->Int(r.split_vertex_copies);
+  w->Key("boundary_edges");
+  w->Int(r.boundary_edges);
+  w->Key("components");
+  w->Int(r.components);
+  w->Key("mesh_vertices");
+  w->Int(r.mesh_vertices);
+  w->Key("mesh_faces");
+  w->Int(r.mesh_faces);
   w->EndObject();
 }
 
 void WriteStats(const DetectStats& s, JsonWriter* w) {
   w->BeginObject();
-  w->Key("strong_edges"); w->Int(s.strong_edges);
-  w->Key("seeds"); w->Int(s.seeds);
-  w->Key("curves_grown"); w->Int(s.curves_grown);
-  w->Key("relaxed_steps"); w->Int(s.relaxed_steps);
-  w->Key("subcurves"); w->Int(s.subcurves);
-  w->Key("dropped_short"); w->Int(s.dropped_short);
-  w->Key("dropped_long"); w->Int(s.dropped_long);
-  w->Key("asserted_subcurves"); w->Int(s.asserted_subcurves);
-  w->Key("merges"); w->Int(s.merges);
-  w->Key("line_averaged_edges"); w->Int(s.line_averaged_edges);
+  w->Key("strong_edges");
+  w->Int(s.strong_edges);
+  w->Key("seeds");
+  w->Int(s.seeds);
+  w->Key("curves_grown");
+  w->Int(s.curves_grown);
+  w->Key("relaxed_steps");
+  w->Int(s.relaxed_steps);
+  w->Key("subcurves");
+  w->Int(s.subcurves);
+  w->Key("dropped_short");
+  w->Int(s.dropped_short);
+  w->Key("dropped_long");
+  w->Int(s.dropped_long);
+  w->Key("asserted_subcurves");
+  w->Int(s.asserted_subcurves);
+  w->Key("merges");
+  w->Int(s.merges);
+  w->Key("line_averaged_edges");
+  w->Int(s.line_averaged_edges);
   w->EndObject();
 }
 
@@ -158,8 +216,10 @@ std::string DetectionResultToJson(const DetectionResult& result,
   }
   w.Key("mesh");
   w.BeginObject();
-  w.Key("vertices"); w.Int(result.vertices);
-  w.Key("faces"); w.Int(result.faces);
+  w.Key("vertices");
+  w.Int(result.vertices);
+  w.Key("faces");
+  w.Int(result.faces);
   w.EndObject();
   w.Key("parameters");
   WriteParameters(result.options, &w);
@@ -198,8 +258,10 @@ std::string DetectionResultToJson(const DetectionResult& result,
     w.BeginArray();
     for (const StageTiming& t : result.timings) {
       w.BeginObject();
-      w.Key("stage"); w.String(t.stage);
-      w.Key("seconds"); w.Double(t.seconds);
+      w.Key("stage");
+      w.String(t.stage);
+      w.Key("seconds");
+      w.Double(t.seconds);
       w.EndObject();
     }
     w.EndArray();

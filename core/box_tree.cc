@@ -147,8 +147,8 @@ void BoxTree::Nearest(int node, const std::array<double, 3>& p,
       const int item = order_[i];
       if (DistanceToBox(p, boxes_[item]) > best.distance) continue;
       const double d = distance(item);
-      if (d < best.distance || (d == best.distance && best.item >= 0 &&
-                                item < best.item) ||
+      if (d < best.distance ||
+          (d == best.distance && best.item >= 0 && item < best.item) ||
           (best.item < 0 && d < std::numeric_limits<double>::infinity())) {
         best = Hit{item, d};
       }

@@ -54,8 +54,9 @@ class BoxTree {
     int item = -1;
     double distance = 0;
   };
-  std::optional<Hit> Nearest(const std::array<double, 3>& p,
-                             absl::FunctionRef<double(int item)> distance) const;
+  std::optional<Hit> Nearest(
+      const std::array<double, 3>& p,
+      absl::FunctionRef<double(int item)> distance) const;
 
  private:
   struct Node {

@@ -11,11 +11,10 @@ std::vector<Subcurve> BreakAtStrongVertices(const TriMesh& mesh,
   const size_t n_edges = curve.edges.size();
   // The chain without a closed curve's repeated last vertex: position i is
   // the vertex where edges[i-1] and edges[i] meet.
-  std::vector<int> chain(curve.vertices.begin(),
-                         curve.vertices.begin() +
-                             (curve.closed ? n_edges : n_edges + 1));
-  const std::vector<double> angles =
-      ChainEdgeAngles(mesh, chain, curve.closed);
+  std::vector<int> chain(
+      curve.vertices.begin(),
+      curve.vertices.begin() + (curve.closed ? n_edges : n_edges + 1));
+  const std::vector<double> angles = ChainEdgeAngles(mesh, chain, curve.closed);
   std::vector<size_t> cuts;
   for (size_t i = 0; i < chain.size(); ++i) {
     if (!curve.closed && (i == 0 || i + 1 == chain.size())) continue;

@@ -11,8 +11,8 @@
 namespace ridgeline {
 
 // One piece of a grown curve between strong vertices (docs/DETECTOR.md,
-// "The algorithm"). Same layout as GrownCurve: vertices.size() == edges.size() + 1,
-// and a closed subcurve (a loop with no strong vertex) repeats its first
+// "The algorithm"). Same layout as GrownCurve: vertices.size() == edges.size()
+// + 1, and a closed subcurve (a loop with no strong vertex) repeats its first
 // vertex at the end.
 struct Subcurve {
   std::vector<int> vertices;
@@ -34,8 +34,7 @@ struct Subcurve {
 // with k strong vertices becomes k open subcurves. O(length).
 std::vector<Subcurve> BreakAtStrongVertices(
     const TriMesh& mesh, const GrownCurve& curve,
-    const UrlThresholds& edge_angle,
-    int neighbourhood = kCurveNeighbourhood);
+    const UrlThresholds& edge_angle, int neighbourhood = kCurveNeighbourhood);
 
 }  // namespace ridgeline
 

@@ -222,9 +222,9 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
     }
     if (visited[seeds[i]]) continue;
     ++result.stats.seeds;
-    const GrownCurve gamma = GrowCurve(mesh, crease_angle, grow_thresholds,
-                                       seeds[i], visited, known_or_strong,
-                                       &hubs);
+    const GrownCurve gamma =
+        GrowCurve(mesh, crease_angle, grow_thresholds, seeds[i], visited,
+                  known_or_strong, &hubs);
     if (gamma.edges.size() > 1) ++result.stats.curves_grown;
     result.stats.relaxed_steps += gamma.relaxed_steps;
     std::vector<Subcurve> pieces =

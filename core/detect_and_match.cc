@@ -17,11 +17,11 @@ RunControl Part(const RunControl& control, const char* prefix, double from,
   part.stop = control.stop;
   if (control.progress) {
     part.progress = [&control, prefix, from, span](std::string_view stage,
-                                                  double fraction) {
+                                                   double fraction) {
       control.progress(
           absl::StrCat(prefix, "/",
                        absl::string_view(stage.data(), stage.size())),
-                       from + span * fraction);
+          from + span * fraction);
     };
   }
   return part;

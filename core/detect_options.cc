@@ -25,8 +25,8 @@ absl::Status ValidateGroup(const char* group, double upper_deg,
                      upper_name, " (", upper_deg, ")"));
   }
   if (!std::isfinite(ratio) || ratio < 1) {
-    return absl::InvalidArgumentError(
-        absl::StrCat(group, "_ratio must be a finite number >= 1, got ", ratio));
+    return absl::InvalidArgumentError(absl::StrCat(
+        group, "_ratio must be a finite number >= 1, got ", ratio));
   }
   return absl::OkStatus();
 }
@@ -64,9 +64,9 @@ bool operator==(const DetectOptions& a, const DetectOptions& b) {
 }
 
 absl::Status ValidateDetectOptions(const DetectOptions& options) {
-  if (auto s = ValidateGroup("face_angle", options.face_angle_upper_deg,
-                             options.face_angle_lower_deg,
-                             options.face_angle_ratio);
+  if (auto s =
+          ValidateGroup("face_angle", options.face_angle_upper_deg,
+                        options.face_angle_lower_deg, options.face_angle_ratio);
       !s.ok()) {
     return s;
   }
@@ -76,16 +76,15 @@ absl::Status ValidateDetectOptions(const DetectOptions& options) {
       !s.ok()) {
     return s;
   }
-  if (auto s = ValidateGroup("edge_angle", options.edge_angle_upper_deg,
-                             options.edge_angle_lower_deg,
-                             options.edge_angle_ratio);
+  if (auto s =
+          ValidateGroup("edge_angle", options.edge_angle_upper_deg,
+                        options.edge_angle_lower_deg, options.edge_angle_ratio);
       !s.ok()) {
     return s;
   }
   if (options.short_length_edges < 0) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("short_length_edges must be >= 0, got ",
-                     options.short_length_edges));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "short_length_edges must be >= 0, got ", options.short_length_edges));
   }
   return absl::OkStatus();
 }

@@ -51,10 +51,10 @@ struct FeatureCurve {
 
 // One patch of the segmentation (core/patch_segmentation.h).
 struct Patch {
-  int64_t faces = 0;               // Input faces with this patch id.
-  double area = 0;                 // Their total area, length units squared.
-  std::vector<uint32_t> curves;    // Indices into curves bounding it, sorted.
-  std::vector<uint32_t> corners;   // Indices into corners on it, sorted.
+  int64_t faces = 0;              // Input faces with this patch id.
+  double area = 0;                // Their total area, length units squared.
+  std::vector<uint32_t> curves;   // Indices into curves bounding it, sorted.
+  std::vector<uint32_t> corners;  // Indices into corners on it, sorted.
 };
 
 // The surface split by the feature curves, and who touches whom.
@@ -89,15 +89,15 @@ struct CurveGeometry {
 
 // Why the result is what it is: counts from each stage.
 struct DetectStats {
-  int64_t strong_edges = 0;        // theta_u-strong edges (the seeds' pool).
-  int64_t seeds = 0;               // Seeds that started a new curve.
+  int64_t strong_edges = 0;  // theta_u-strong edges (the seeds' pool).
+  int64_t seeds = 0;         // Seeds that started a new curve.
   int64_t curves_grown = 0;
-  int64_t relaxed_steps = 0;       // Edges added by the gap-filling step.
-  int64_t subcurves = 0;           // After breaking at strong vertices.
-  int64_t dropped_short = 0;       // Subcurves rejected by short-falseness.
-  int64_t dropped_long = 0;        // Subcurves rejected by long-falseness.
+  int64_t relaxed_steps = 0;  // Edges added by the gap-filling step.
+  int64_t subcurves = 0;      // After breaking at strong vertices.
+  int64_t dropped_short = 0;  // Subcurves rejected by short-falseness.
+  int64_t dropped_long = 0;   // Subcurves rejected by long-falseness.
   int64_t asserted_subcurves = 0;
-  int64_t merges = 0;              // Rank-2 merges in the final step.
+  int64_t merges = 0;  // Rank-2 merges in the final step.
   // Edges judged by their angle averaged along a line (line_smoothing.h):
   // 0 on a clean mesh, where that stage does not run.
   int64_t line_averaged_edges = 0;

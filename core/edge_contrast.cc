@@ -46,10 +46,11 @@ Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
   consider(n1);
   consider(n2);
   const auto opposite_vertex = mesh.to_vertex_handle(n1);
-  const double width = OpenMesh::cross(mesh.point(opposite_vertex) -
-                                   mesh.point(mesh.from_vertex_handle(inside)),
-                               dir)
-                   .norm();
+  const double width =
+      OpenMesh::cross(mesh.point(opposite_vertex) -
+                          mesh.point(mesh.from_vertex_handle(inside)),
+                      dir)
+          .norm();
   for (auto g : mesh.voh_range(opposite_vertex)) {
     if (g == n2 || mesh.opposite_halfedge_handle(g) == n1) continue;
     consider(g);
@@ -162,9 +163,9 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
   // (the level of whatever noise is there).
   auto crisp_min = [&](int e, HalfedgeHandle h) {
     const bool noisy = noisy_edge != nullptr && (*noisy_edge)[e];
-    const double level = std::max(
-        LocalNoiseLevel(mesh, angle, mesh.from_vertex_handle(h).idx()),
-        LocalNoiseLevel(mesh, angle, mesh.to_vertex_handle(h).idx()));
+    const double level =
+        std::max(LocalNoiseLevel(mesh, angle, mesh.from_vertex_handle(h).idx()),
+                 LocalNoiseLevel(mesh, angle, mesh.to_vertex_handle(h).idx()));
     return std::max((noisy ? kNoisyCrispMinDeg : kCrispMinDeg) * kRadPerDeg,
                     kCrispNoiseFactor * level);
   };

@@ -5,10 +5,10 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "core/line_smoothing.h"
 #include "core/measures.h"
 #include "core/stop_token.h"
 #include "core/tri_mesh.h"
-#include "core/line_smoothing.h"
 #include "core/url_thresholds.h"
 
 namespace ridgeline {

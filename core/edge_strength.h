@@ -13,9 +13,9 @@
 namespace ridgeline {
 
 // url-strongness of edges (docs/DETECTOR.md, "Definitions"; the
-// paper's "Strong Edges"). Throughout, e is the edge a curve arrives by at vertex
-// v = e ∩ g, given as the halfedge `arriving` (its to-vertex is v), and each
-// candidate g is an outgoing halfedge of v other than e's twin. All angles
+// paper's "Strong Edges"). Throughout, e is the edge a curve arrives by at
+// vertex v = e ∩ g, given as the halfedge `arriving` (its to-vertex is v), and
+// each candidate g is an outgoing halfedge of v other than e's twin. All angles
 // are radians; `face_angle` is MeshMeasures::face_angle.
 
 // One candidate continuation g of a curve at v, with its measures w.r.t. e.

@@ -96,8 +96,8 @@ struct CurvePoint {
 // curve runs past the other's end (an open end detected
 // farther along in one mesh), its extra vertices map to the other's end.
 struct MatchedCurve {
-  uint32_t curve_a = 0;  // Index into MatchResult::a.curves.
-  uint32_t curve_b = 0;  // Index into MatchResult::b.curves.
+  uint32_t curve_a = 0;   // Index into MatchResult::a.curves.
+  uint32_t curve_b = 0;   // Index into MatchResult::b.curves.
   bool reversed = false;  // b runs against a.
   double distance = 0;    // |p - q|_inf of the matching test, length units.
   double length_a = 0;    // Arc lengths of the two chains, length units.
@@ -120,9 +120,9 @@ struct UnmatchedCorner {
 struct UnmatchedCurve {
   FeatureCurve curve;  // Its chain when judged (end corners not set).
   UnmatchedReason reason = UnmatchedReason::kNoCurveWithinTolerance;
-  bool removed = false;                // Removed as a false feature.
-  std::optional<uint32_t> index;       // Into the side's curves if kept.
-  std::optional<double> distance;      // |p - q|_inf, when a curve was found.
+  bool removed = false;            // Removed as a false feature.
+  std::optional<uint32_t> index;   // Into the side's curves if kept.
+  std::optional<double> distance;  // |p - q|_inf, when a curve was found.
 };
 
 // One mesh's features after matching.
@@ -137,8 +137,8 @@ struct MatchSide {
 };
 
 struct MatchStats {
-  int64_t corner_rounds = 0;   // Merges redone after removing 0-features.
-  int64_t curve_rounds = 0;    // Matching passes (one per removed curve + 1).
+  int64_t corner_rounds = 0;  // Merges redone after removing 0-features.
+  int64_t curve_rounds = 0;   // Matching passes (one per removed curve + 1).
 };
 
 struct MatchResult {

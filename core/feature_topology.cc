@@ -30,8 +30,8 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
   for (int e : feature_edges) {
     is_feature[e] = 1;
     const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
-    for (int v : {mesh.from_vertex_handle(h).idx(),
-                  mesh.to_vertex_handle(h).idx()}) {
+    for (int v :
+         {mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx()}) {
       if (rank[v]++ == 0) feature_vertices.push_back(v);
     }
   }
@@ -69,7 +69,8 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
     // measure the outermost turns), stopping where the curve ends.
     const int far = reach + 1;
     std::vector<int> left{v}, right{v};
-    for (auto [side, first] : {std::pair{&left, nb[0]}, std::pair{&right, nb[1]}}) {
+    for (auto [side, first] :
+         {std::pair{&left, nb[0]}, std::pair{&right, nb[1]}}) {
       int prev = v, cur = first;
       side->push_back(cur);
       while (static_cast<int>(side->size()) <= far && rank[cur] == 2 &&
@@ -128,8 +129,8 @@ FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
   // centre with 48 spokes, moved by 5% of the spoke, reads -24 degrees
   // against a ring of at most 6), and a lone vertex, unlike a curve's end,
   // has nothing else to vouch for it.
-  const double tip_min =
-      adaptive_rules ? angle_defect_group.upper_rad : angle_defect_group.lower_rad;
+  const double tip_min = adaptive_rules ? angle_defect_group.upper_rad
+                                        : angle_defect_group.lower_rad;
   for (size_t v = 0; v < n_vertices; ++v) {
     if (rank[v] != 0 || std::fabs(angle_defect[v]) < tip_min) continue;
     if (!false_corner.empty() && false_corner[v]) continue;

@@ -32,15 +32,16 @@ struct FeatureTopology {
   int64_t merges = 0;  // Subcurve ends joined at a weak rank-2 vertex.
 };
 
-// The paper's outputs (docs/DETECTOR.md, "Definitions", "Topology"): ranks from the
-// asserted feature edges, curves broken at rank >= 3 and merged at rank-2
+// The paper's outputs (docs/DETECTOR.md, "Definitions", "Topology"): ranks from
+// the asserted feature edges, curves broken at rank >= 3 and merged at rank-2
 // vertices unless the vertex is strong in the merged curve (IsStrongInCurve
 // with `edge_angle`, neighbours that end the merged curve counting pi; with
 // `adaptive_rules` false, over one neighbour either side and also breaking
 // where the vertex is strong in angle defect, as the paper
 // reads); then corners by kind: tip (rank 0 and strong in angle defect;
-// with `adaptive_rules`, |d| >= theta_u itself, see the source), terminus (rank 1, strong), open end (rank 1, weak; rank
-// -1), turn (a rank-2 vertex where the curve breaks), junction (rank >= 3).
+// with `adaptive_rules`, |d| >= theta_u itself, see the source), terminus (rank
+// 1, strong), open end (rank 1, weak; rank -1), turn (a rank-2 vertex where the
+// curve breaks), junction (rank >= 3).
 //
 // `feature_edges` are edge indices (any order, no repeats); `subcurve_end`
 // (by vertex; may be empty) marks ends of asserted subcurves, to count the
@@ -51,15 +52,13 @@ struct FeatureTopology {
 // and >= 3 end curves whatever it says.
 // Cost: O(n) for the tip scan (one compare per vertex) plus O(m) for m
 // feature edges.
-FeatureTopology BuildFeatureTopology(const TriMesh& mesh,
-                                     const std::vector<int>& feature_edges,
-                                     const std::vector<double>& angle_defect,
-                                     AngleDefectStrength& defect_strength,
-                                     const UrlThresholds& angle_defect_group,
-                                     const UrlThresholds& edge_angle,
-                                     const std::vector<uint8_t>& subcurve_end,
-                                     bool adaptive_rules = true,
-                                     const std::vector<uint8_t>& false_corner = {});
+FeatureTopology BuildFeatureTopology(
+    const TriMesh& mesh, const std::vector<int>& feature_edges,
+    const std::vector<double>& angle_defect,
+    AngleDefectStrength& defect_strength,
+    const UrlThresholds& angle_defect_group, const UrlThresholds& edge_angle,
+    const std::vector<uint8_t>& subcurve_end, bool adaptive_rules = true,
+    const std::vector<uint8_t>& false_corner = {});
 
 }  // namespace ridgeline
 

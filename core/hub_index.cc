@@ -83,14 +83,16 @@ const HubIndex::Tree& HubIndex::TreeAt(int vertex) {
     tree->items.push_back(item);
   }
   evaluations_ += static_cast<int64_t>(tree->items.size());
-  if (!tree->items.empty()) tree->Build(0, static_cast<int>(tree->items.size()));
+  if (!tree->items.empty())
+    tree->Build(0, static_cast<int>(tree->items.size()));
   tree->by_angle.resize(tree->items.size());
   for (size_t i = 0; i < tree->by_angle.size(); ++i) {
     tree->by_angle[i] = static_cast<int>(i);
   }
   const std::vector<Tree::Item>& items = tree->items;
   std::sort(tree->by_angle.begin(), tree->by_angle.end(), [&](int a, int b) {
-    if (items[a].angle != items[b].angle) return items[a].angle > items[b].angle;
+    if (items[a].angle != items[b].angle)
+      return items[a].angle > items[b].angle;
     return items[a].edge < items[b].edge;
   });
   it->second = std::move(tree);

@@ -16,9 +16,10 @@ namespace {
 // edge directions computed once: each vertex compares its incoming and
 // outgoing edges pairwise (valence^2 dot products), far cheaper than a
 // TurningCosine per candidate per walk step.
-absl::StatusOr<std::vector<int>> StraightOnTable(
-    const TriMesh& mesh, double min_cos, const std::vector<uint8_t>& at,
-    const StopToken* stop) {
+absl::StatusOr<std::vector<int>> StraightOnTable(const TriMesh& mesh,
+                                                 double min_cos,
+                                                 const std::vector<uint8_t>& at,
+                                                 const StopToken* stop) {
   using Vec3 = OpenMesh::Vec3d;
   const size_t n_edges = mesh.n_edges();
   std::vector<Vec3> unit(n_edges);  // From halfedge 0's from- to to-vertex.

@@ -91,7 +91,8 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
         }
       }));
   out.noisy_edge.assign(mesh.n_edges(), 0);
-  for (size_t v = 0; v < n_vertices; ++v) out.noisy_vertices += out.noisy_vertex[v];
+  for (size_t v = 0; v < n_vertices; ++v)
+    out.noisy_vertices += out.noisy_vertex[v];
   if (out.noisy_vertices == 0) return out;
   for (auto e : mesh.edges()) {
     const auto h = mesh.halfedge_handle(e, 0);

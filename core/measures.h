@@ -11,7 +11,8 @@
 namespace ridgeline {
 
 // The per-element measures every later stage reads (docs/DETECTOR.md,
-// "Definitions"; the paper's "Strong Edges" and "Strong Vertices"), computed once.
+// "Definitions"; the paper's "Strong Edges" and "Strong Vertices"), computed
+// once.
 struct MeshMeasures {
   // Unit outward normal by face index. A face without area (collinear or
   // coincident corners) borrows the normal of its first neighbour that has
@@ -26,8 +27,8 @@ struct MeshMeasures {
   // vertex index; b = 1 on boundary vertices, 2 elsewhere. An isolated
   // vertex (no face) has d = 0.
   std::vector<double> angle_defect;
-  int64_t zero_area_faces = 0;     // Faces whose own normal is undefined.
-  int64_t borrowed_normals = 0;    // Of those, how many borrowed one.
+  int64_t zero_area_faces = 0;   // Faces whose own normal is undefined.
+  int64_t borrowed_normals = 0;  // Of those, how many borrowed one.
 };
 
 // Computes face normals, face angles and angle defects of `mesh` in three
@@ -65,7 +66,6 @@ double TurningCosine(const OpenMesh::Vec3d& u, const OpenMesh::Vec3d& v,
 // far vertex of the face on one side of `edge` lies relative to the plane
 // of the face on the other side. O(1).
 int EdgeConvexity(const TriMesh& mesh, const MeshMeasures& measures, int edge);
-
 
 }  // namespace ridgeline
 

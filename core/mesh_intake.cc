@@ -118,10 +118,9 @@ bool IsZeroArea(const MeshArrays& arrays, const std::array<uint32_t, 3>& t,
   const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
                        u[0] * w[1] - u[1] * w[0]};
   const double area2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-  const double longest2 =
-      std::max({u[0] * u[0] + u[1] * u[1] + u[2] * u[2],
-                w[0] * w[0] + w[1] * w[1] + w[2] * w[2],
-                x[0] * x[0] + x[1] * x[1] + x[2] * x[2]});
+  const double longest2 = std::max({u[0] * u[0] + u[1] * u[1] + u[2] * u[2],
+                                    w[0] * w[0] + w[1] * w[1] + w[2] * w[2],
+                                    x[0] * x[0] + x[1] * x[1] + x[2] * x[2]});
   // |n| <= k * L^2, squared on both sides to avoid square roots.
   return area2 <= kZeroAreaRel * kZeroAreaRel * longest2 * longest2;
 }
@@ -195,8 +194,8 @@ absl::Status DropDegenerateAndDuplicates(const MeshArrays& arrays,
   // The buckets are independent: each half of the vertices sorts its own,
   // and the halves' duplicates are taken in vertex order.
   std::array<std::vector<uint32_t>, 2> found;
-  RIDGELINE_RETURN_IF_ERROR(InTwoHalves(
-      nv, [&](size_t first, size_t last, int half) -> absl::Status {
+  RIDGELINE_RETURN_IF_ERROR(
+      InTwoHalves(nv, [&](size_t first, size_t last, int half) -> absl::Status {
         for (size_t v = first; v < last; ++v) {
           RIDGELINE_RETURN_IF_ERROR(Poll(stop, v));
           const uint32_t begin = offsets[v], end = offsets[v + 1];
@@ -268,8 +267,8 @@ absl::Status BuildEdgeTable(const MeshArrays& arrays,
   // Each corner is in exactly one bucket, so the two halves of the vertices
   // write disjoint entries of partner and non_manifold.
   std::array<int64_t, 2> non_manifold_edges = {0, 0};
-  RIDGELINE_RETURN_IF_ERROR(InTwoHalves(
-      nv, [&](size_t first, size_t last, int half) -> absl::Status {
+  RIDGELINE_RETURN_IF_ERROR(
+      InTwoHalves(nv, [&](size_t first, size_t last, int half) -> absl::Status {
         for (size_t v = first; v < last; ++v) {
           RIDGELINE_RETURN_IF_ERROR(Poll(stop, v));
           const uint32_t begin = offsets[v], end = offsets[v + 1];
@@ -453,7 +452,8 @@ absl::Status ConnectDirectly(const std::vector<uint32_t>& faces,
             HalfedgeHandle(static_cast<int>(partner[p])));
       } else {
         if (next_edge == n_edges) {
-          return absl::InternalError("intake: edge count disagrees with the mesh");
+          return absl::InternalError(
+              "intake: edge count disagrees with the mesh");
         }
         h[k] = make_edge(from, to);
         if (joined) partner[c] = static_cast<uint32_t>(h[k].idx());
@@ -483,14 +483,16 @@ absl::Status ConnectDirectly(const std::vector<uint32_t>& faces,
   for (int i = 0; i < halfedges; ++i) {
     const HalfedgeHandle h(i);
     if (mesh.face_handle(h).is_valid()) continue;
-    const VertexHandle from = mesh.to_vertex_handle(mesh.opposite_halfedge_handle(h));
+    const VertexHandle from =
+        mesh.to_vertex_handle(mesh.opposite_halfedge_handle(h));
     boundary_out[from.idx()] = h;
     mesh.set_halfedge_handle(from, h);
   }
   for (int i = 0; i < halfedges; ++i) {
     const HalfedgeHandle h(i);
     if (mesh.face_handle(h).is_valid()) continue;
-    mesh.set_next_halfedge_handle(h, boundary_out[mesh.to_vertex_handle(h).idx()]);
+    mesh.set_next_halfedge_handle(h,
+                                  boundary_out[mesh.to_vertex_handle(h).idx()]);
   }
   return absl::OkStatus();
 }
@@ -508,7 +510,8 @@ absl::Status AddFaces(const std::vector<uint32_t>& corner_vertex,
     const uint32_t f = out.input_face[i];
     std::array<OpenMesh::VertexHandle, 3> vh;
     for (int k = 0; k < 3; ++k) {
-      vh[k] = OpenMesh::VertexHandle(static_cast<int>(corner_vertex[3 * f + k]));
+      vh[k] =
+          OpenMesh::VertexHandle(static_cast<int>(corner_vertex[3 * f + k]));
     }
     if (orientation.flip[f]) std::swap(vh[1], vh[2]);
     OpenMesh::FaceHandle fh = mesh.add_face(vh[0], vh[1], vh[2]);
@@ -529,7 +532,8 @@ absl::Status AddFaces(const std::vector<uint32_t>& corner_vertex,
 // The whole construction on validated arrays, into `out` (OpenMesh meshes
 // cannot be moved, only copied, so the result is built where it will be
 // returned). Mesh points are the positions minus `origin`.
-absl::Status BuildInto(const MeshArrays& arrays, const std::array<double, 3>& origin,
+absl::Status BuildInto(const MeshArrays& arrays,
+                       const std::array<double, 3>& origin,
                        const StopToken* stop, IntakeMesh& out) {
   if (stop != nullptr) RIDGELINE_RETURN_IF_ERROR(stop->Check());
   const size_t nv = arrays.positions.size();
@@ -581,7 +585,8 @@ absl::Status BuildInto(const MeshArrays& arrays, const std::array<double, 3>& or
   for (const auto& t : arrays.triangles) {
     for (uint32_t v : t) referenced[v] = 1;
   }
-  for (size_t v = 0; v < nv; ++v) report.unreferenced_vertices += !referenced[v];
+  for (size_t v = 0; v < nv; ++v)
+    report.unreferenced_vertices += !referenced[v];
 
   // One mesh vertex per fan, numbered in input vertex order and, within a
   // vertex, in order of the fans' first faces. The union-find's own array
@@ -647,7 +652,8 @@ absl::Status BuildInto(const MeshArrays& arrays, const std::array<double, 3>& or
       const auto& tg = arrays.triangles[g];
       for (uint32_t corner : {c, 3 * f + (c % 3 + 1) % 3}) {
         const uint32_t v = arrays.triangles[f][corner % 3];
-        copies.Union(corner_vertex[corner], corner_vertex[3 * g + CornerOf(tg, v)]);
+        copies.Union(corner_vertex[corner],
+                     corner_vertex[3 * g + CornerOf(tg, v)]);
       }
     }
     for (size_t v = 0; v < nv; ++v) {
@@ -679,8 +685,9 @@ absl::Status BuildInto(const MeshArrays& arrays, const std::array<double, 3>& or
   mesh.resize(out.input_vertex.size(), 0, 0);
   for (size_t v = 0; v < out.input_vertex.size(); ++v) {
     const auto& p = arrays.positions[out.input_vertex[v]];
-    mesh.set_point(OpenMesh::VertexHandle(static_cast<int>(v)),
-                   TriMesh::Point(p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]));
+    mesh.set_point(
+        OpenMesh::VertexHandle(static_cast<int>(v)),
+        TriMesh::Point(p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]));
   }
   out.input_face.reserve(live_faces);
   out.zero_area_face.reserve(live_faces);
@@ -713,12 +720,13 @@ absl::Status BuildInto(const MeshArrays& arrays, const std::array<double, 3>& or
         const uint32_t a = arrays.triangles[f][k];
         const uint32_t b = arrays.triangles[f][(k + 1) % 3];
         for (auto heh : mesh.fh_range(fh)) {
-          const uint32_t from =
-              out.input_vertex[static_cast<size_t>(mesh.from_vertex_handle(heh).idx())];
-          const uint32_t to =
-              out.input_vertex[static_cast<size_t>(mesh.to_vertex_handle(heh).idx())];
+          const uint32_t from = out.input_vertex[static_cast<size_t>(
+              mesh.from_vertex_handle(heh).idx())];
+          const uint32_t to = out.input_vertex[static_cast<size_t>(
+              mesh.to_vertex_handle(heh).idx())];
           if ((from == a && to == b) || (from == b && to == a)) {
-            out.non_manifold_edge[static_cast<size_t>(mesh.edge_handle(heh).idx())] = true;
+            out.non_manifold_edge[static_cast<size_t>(
+                mesh.edge_handle(heh).idx())] = true;
           }
         }
       }
@@ -735,7 +743,8 @@ absl::Status BuildInto(const MeshArrays& arrays, const std::array<double, 3>& or
 
 // After building on renumbered arrays: ids back to the caller's, and the
 // report's first_* faces recomputed in the caller's face order.
-void MapBack(const MeshArrays& arrays, const LocalityOrder& order, IntakeMesh& out) {
+void MapBack(const MeshArrays& arrays, const LocalityOrder& order,
+             IntakeMesh& out) {
   for (uint32_t& v : out.input_vertex) v = order.vertex_of[v];
   for (uint32_t& f : out.input_face) f = order.face_of[f];
   IntakeReport& report = out.report;
@@ -752,12 +761,13 @@ void MapBack(const MeshArrays& arrays, const LocalityOrder& order, IntakeMesh& o
     bool& found = repeated ? repeated_found : duplicate_found;
     if (found) continue;
     found = true;
-    (repeated ? report.first_repeated_index_face : report.first_duplicate_face) =
-        static_cast<int64_t>(f);
+    (repeated ? report.first_repeated_index_face
+              : report.first_duplicate_face) = static_cast<int64_t>(f);
   }
   int64_t first_zero = std::numeric_limits<int64_t>::max();
   for (size_t mf = 0; mf < out.zero_area_face.size(); ++mf) {
-    if (out.zero_area_face[mf]) first_zero = std::min<int64_t>(first_zero, out.input_face[mf]);
+    if (out.zero_area_face[mf])
+      first_zero = std::min<int64_t>(first_zero, out.input_face[mf]);
   }
   report.first_zero_area_face = report.zero_area_faces > 0 ? first_zero : 0;
 }

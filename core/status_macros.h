@@ -8,9 +8,9 @@
 // only copies.
 
 // Returns from the enclosing function if `expr` (an absl::Status) is not OK.
-#define RIDGELINE_RETURN_IF_ERROR(expr)                  \
-  do {                                                   \
-    const ::absl::Status ridgeline_status_ = (expr);     \
+#define RIDGELINE_RETURN_IF_ERROR(expr)                    \
+  do {                                                     \
+    const ::absl::Status ridgeline_status_ = (expr);       \
     if (!ridgeline_status_.ok()) return ridgeline_status_; \
   } while (false)
 

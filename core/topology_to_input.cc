@@ -37,10 +37,10 @@ void TopologyToInput(const IntakeMesh& intake, const FeatureTopology& topology,
               return std::tie(x.vertex, y.rank) < std::tie(y.vertex, x.rank);
             });
   corners.erase(std::unique(corners.begin(), corners.end(),
-                                   [](const Corner& x, const Corner& y) {
-                                     return x.vertex == y.vertex;
-                                   }),
-                       corners.end());
+                            [](const Corner& x, const Corner& y) {
+                              return x.vertex == y.vertex;
+                            }),
+                corners.end());
 
   for (const MeshCurve& mc : topology.curves) {
     FeatureCurve curve;
@@ -55,12 +55,11 @@ void TopologyToInput(const IntakeMesh& intake, const FeatureTopology& topology,
                      std::tie(y.vertices, y.closed);
             });
   curves.erase(std::unique(curves.begin(), curves.end(),
-                                  [](const FeatureCurve& x,
-                                     const FeatureCurve& y) {
-                                    return x.vertices == y.vertices &&
-                                           x.closed == y.closed;
-                                  }),
-                      curves.end());
+                           [](const FeatureCurve& x, const FeatureCurve& y) {
+                             return x.vertices == y.vertices &&
+                                    x.closed == y.closed;
+                           }),
+               curves.end());
   auto corner_index = [&](uint32_t v) -> std::optional<uint32_t> {
     auto it = std::lower_bound(
         corners.begin(), corners.end(), v,

@@ -5,8 +5,8 @@
 
 namespace ridgeline {
 
-// One group of Jiao & Heath's url-thresholds (docs/DETECTOR.md, "Definitions"), in
-// radians: the detector's own units. DetectOptions carries degrees for
+// One group of Jiao & Heath's url-thresholds (docs/DETECTOR.md, "Definitions"),
+// in radians: the detector's own units. DetectOptions carries degrees for
 // callers; ToDetectorThresholds converts once per detection.
 struct UrlThresholds {
   double upper_rad = 0;  // theta_u: strong on its own.

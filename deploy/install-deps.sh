@@ -25,6 +25,8 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # CI's sanitizer and fuzzing pass (tests/fuzz/run-ci.sh).
   clang-14 libfuzzer-14-dev
+  # The format check in CI (deploy/check-format.sh).
+  clang-format-14
   # The second, independent client in the tests (run with /usr/bin/python3).
   # It and the Python client package (client/python) use numpy for results.
   python3 python3-grpcio python3-protobuf python3-numpy

@@ -15,7 +15,6 @@
 #include "absl/strings/str_cat.h"
 #include "core/status_macros.h"
 #include "core/vertex_weld.h"
-#include "proto/draco_header.h"
 #include "draco/attributes/geometry_attribute.h"
 #include "draco/attributes/point_attribute.h"
 #include "draco/compression/decode.h"
@@ -25,6 +24,7 @@
 #include "draco/core/encoder_buffer.h"
 #include "draco/mesh/mesh.h"
 #include "draco/metadata/geometry_metadata.h"
+#include "proto/draco_header.h"
 
 namespace ridgeline {
 namespace {
@@ -54,9 +54,8 @@ bool AttributeStorageIsSound(const draco::PointAttribute& attribute,
   const draco::DataBuffer* buffer = attribute.buffer();
   if (buffer == nullptr) return false;
   if (attribute.num_components() != components) return false;
-  const int64_t value_bytes =
-      static_cast<int64_t>(components) *
-      draco::DataTypeLength(attribute.data_type());
+  const int64_t value_bytes = static_cast<int64_t>(components) *
+                              draco::DataTypeLength(attribute.data_type());
   if (value_bytes <= 0 || attribute.byte_stride() < value_bytes) return false;
   const int64_t needed =
       attribute.byte_offset() +
@@ -72,16 +71,16 @@ absl::Status CheckMapping(const draco::Mesh& mesh,
   const uint32_t points = mesh.num_points();
   if (!attribute.is_mapping_identity() &&
       attribute.indices_map_size() < points) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "corrupted Draco mesh: the ", name, " attribute maps ",
-        attribute.indices_map_size(), " of ", points, " points"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("corrupted Draco mesh: the ", name, " attribute maps ",
+                     attribute.indices_map_size(), " of ", points, " points"));
   }
   for (uint32_t p = 0; p < points; ++p) {
     const uint32_t value = attribute.mapped_index(draco::PointIndex(p)).value();
     if (value >= attribute.size()) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "corrupted Draco mesh: point ", p, " maps to ", name, " value ",
-          value, " of ", attribute.size()));
+      return absl::InvalidArgumentError(
+          absl::StrCat("corrupted Draco mesh: point ", p, " maps to ", name,
+                       " value ", value, " of ", attribute.size()));
     }
   }
   return absl::OkStatus();
@@ -115,9 +114,9 @@ absl::Status RestoreFaceOrder(const draco::GeometryMetadata& metadata,
         "the Draco mesh lists extra faces but no face order");
   }
   if (order.size() != decoded || extra.size() % 4 != 0) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "the Draco mesh's face order covers ", order.size(), " of ", decoded,
-        " faces"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("the Draco mesh's face order covers ", order.size(),
+                     " of ", decoded, " faces"));
   }
   const size_t total = decoded + extra.size() / 4;
   const uint32_t vertices = static_cast<uint32_t>(arrays->positions.size());
@@ -128,8 +127,8 @@ absl::Status RestoreFaceOrder(const draco::GeometryMetadata& metadata,
     const uint32_t f = code >> 3;
     const uint32_t p = code & 7;
     if (order[k] < 0 || f >= total || p >= 6 || filled[f]) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "the Draco mesh's face order entry ", k, " is invalid"));
+      return absl::InvalidArgumentError(
+          absl::StrCat("the Draco mesh's face order entry ", k, " is invalid"));
     }
     for (int i = 0; i < 3; ++i) {
       faces[f][i] = arrays->triangles[k][kCornerOrders[p][i]];
@@ -194,9 +193,9 @@ absl::StatusOr<MeshArrays> DecodeChecked(absl::string_view buffer) {
     const draco::Mesh::Face& face = mesh.face(draco::FaceIndex(f));
     for (int c = 0; c < 3; ++c) {
       if (face[c].value() >= points) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            "corrupted Draco mesh: face ", f, " uses point ", face[c].value(),
-            " of ", points));
+        return absl::InvalidArgumentError(
+            absl::StrCat("corrupted Draco mesh: face ", f, " uses point ",
+                         face[c].value(), " of ", points));
       }
     }
   }
@@ -227,9 +226,9 @@ absl::StatusOr<MeshArrays> DecodeChecked(absl::string_view buffer) {
     }
     if (ids == nullptr || ids->data_type() != draco::DT_UINT32 ||
         !AttributeStorageIsSound(*ids, 1)) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "the Draco mesh's ", kVertexIdName,
-          " attribute is not one uint32 per value"));
+      return absl::InvalidArgumentError(
+          absl::StrCat("the Draco mesh's ", kVertexIdName,
+                       " attribute is not one uint32 per value"));
     }
     if (absl::Status s = CheckMapping(mesh, *ids, kVertexIdName); !s.ok()) {
       return s;
@@ -256,31 +255,33 @@ absl::StatusOr<MeshArrays> DecodeChecked(absl::string_view buffer) {
                          " but the mesh declares ", count, " vertices"));
       }
       if (placed[id] && BitsOf(arrays.positions[id]) != BitsOf(point_xyz[p])) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            "vertex id ", id, " is carried by Draco points with different "
-            "positions"));
+        return absl::InvalidArgumentError(
+            absl::StrCat("vertex id ", id,
+                         " is carried by Draco points with different "
+                         "positions"));
       }
       arrays.positions[id] = point_xyz[p];
       placed[id] = true;
       vertex_of_point[p] = id;
     }
     if (loose_xyz.size() != 3 * loose_ids.size()) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "the Draco mesh's ", kLooseIdsKey, " and ", kLoosePositionsKey,
-          " metadata disagree in length"));
+      return absl::InvalidArgumentError(
+          absl::StrCat("the Draco mesh's ", kLooseIdsKey, " and ",
+                       kLoosePositionsKey, " metadata disagree in length"));
     }
     for (size_t i = 0; i < loose_ids.size(); ++i) {
       const int32_t id = loose_ids[i];
       const std::array<double, 3> xyz = {loose_xyz[3 * i], loose_xyz[3 * i + 1],
                                          loose_xyz[3 * i + 2]};
       if (id < 0 || id >= count) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            "the Draco mesh's unreferenced vertex id ", id, " is out of range"));
+        return absl::InvalidArgumentError(
+            absl::StrCat("the Draco mesh's unreferenced vertex id ", id,
+                         " is out of range"));
       }
       // Sequential coding keeps unreferenced points, so both may be present.
       if (placed[id] && BitsOf(arrays.positions[id]) != BitsOf(xyz)) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            "the Draco mesh gives two positions for vertex ", id));
+        return absl::InvalidArgumentError(
+            absl::StrCat("the Draco mesh gives two positions for vertex ", id));
       }
       arrays.positions[id] = xyz;
       placed[id] = true;
@@ -318,10 +319,10 @@ absl::StatusOr<MeshArrays> DecodeChecked(absl::string_view buffer) {
 
 // One Draco encoding of `mesh`, with `face_order` / `extra_faces` metadata
 // when non-empty. Inputs are already checked.
-absl::StatusOr<std::string> EncodeOnce(const MeshArrays& mesh,
-                                       const DracoEncodeOptions& options,
-                                       const std::vector<int32_t>& face_order,
-                                       const std::vector<int32_t>& extra_faces) {
+absl::StatusOr<std::string> EncodeOnce(
+    const MeshArrays& mesh, const DracoEncodeOptions& options,
+    const std::vector<int32_t>& face_order,
+    const std::vector<int32_t>& extra_faces) {
   const size_t n = mesh.positions.size();
   // Only vertices some face uses become points: Draco refuses a
   // sequential mesh with more points than corners, and edgebreaker would
@@ -391,10 +392,10 @@ absl::StatusOr<std::string> EncodeOnce(const MeshArrays& mesh,
   out.SetNumFaces(mesh.triangles.size());
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     const std::array<uint32_t, 3>& t = mesh.triangles[f];
-    out.SetFace(draco::FaceIndex(static_cast<uint32_t>(f)),
-                {draco::PointIndex(point_of[t[0]]),
-                 draco::PointIndex(point_of[t[1]]),
-                 draco::PointIndex(point_of[t[2]])});
+    out.SetFace(
+        draco::FaceIndex(static_cast<uint32_t>(f)),
+        {draco::PointIndex(point_of[t[0]]), draco::PointIndex(point_of[t[1]]),
+         draco::PointIndex(point_of[t[2]])});
   }
 
   draco::Encoder encoder;
@@ -414,7 +415,6 @@ absl::StatusOr<std::string> EncodeOnce(const MeshArrays& mesh,
   }
   return std::string(buffer.data(), buffer.size());
 }
-
 
 // Draco may reorder faces, rotate their corners and drop degenerate ones.
 // Matching the decoded faces back to the input (by vertex set, in order for
@@ -438,8 +438,8 @@ absl::Status FaceOrderFor(const MeshArrays& input, const MeshArrays& decoded,
     std::sort(key.begin(), key.end());
     auto it = by_vertex_set.find(key);
     if (it == by_vertex_set.end() || it->second.empty()) {
-      return absl::InternalError(
-          absl::StrCat("Draco produced face ", k, ", which is not in the input"));
+      return absl::InternalError(absl::StrCat("Draco produced face ", k,
+                                              ", which is not in the input"));
     }
     const uint32_t f = it->second.front();
     it->second.pop_front();
@@ -490,9 +490,9 @@ absl::StatusOr<std::string> EncodeDracoMesh(const MeshArrays& mesh,
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     for (uint32_t v : mesh.triangles[f]) {
       if (v >= n) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            "face ", f, " has vertex index ", v, " but there are ", n,
-            " vertices"));
+        return absl::InvalidArgumentError(
+            absl::StrCat("face ", f, " has vertex index ", v, " but there are ",
+                         n, " vertices"));
       }
       referenced[v] = true;
     }

@@ -3,9 +3,9 @@
 
 #include <optional>
 #include <string>
-#include "absl/strings/string_view.h"
 
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 #include "core/mesh_arrays.h"
 
 namespace ridgeline {
@@ -55,11 +55,11 @@ absl::StatusOr<std::string> EncodeDracoMesh(const MeshArrays& mesh,
 // before Draco allocates anything (ReadDracoDeclaredCounts).
 //
 // Errors (all InvalidArgument, naming the problem): not a Draco buffer,
-// counts no buffer of its size holds, truncated or corrupted data, a point cloud where a mesh is required, no
-// position attribute, an index or mapping out of range, a vertex id out of
-// range or carrying two different positions, a vertex with no position.
-// Cost: O(n log n) (the weld sorts) plus Draco's decoding time; memory
-// O(buffer size) before the counts are known.
+// counts no buffer of its size holds, truncated or corrupted data, a point
+// cloud where a mesh is required, no position attribute, an index or mapping
+// out of range, a vertex id out of range or carrying two different positions, a
+// vertex with no position. Cost: O(n log n) (the weld sorts) plus Draco's
+// decoding time; memory O(buffer size) before the counts are known.
 absl::StatusOr<MeshArrays> DecodeDracoMesh(absl::string_view buffer);
 
 }  // namespace ridgeline

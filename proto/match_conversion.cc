@@ -148,8 +148,7 @@ void AppendCurve(const v1::FeatureCurve& p, bool& open,
                  std::vector<FeatureCurve>& list) {
   if (!open) list.emplace_back();
   FeatureCurve& c = list.back();
-  c.vertices.insert(c.vertices.end(), p.vertices().begin(),
-                    p.vertices().end());
+  c.vertices.insert(c.vertices.end(), p.vertices().begin(), p.vertices().end());
   open = p.continued();
   if (!open) {
     c.closed = p.closed();

@@ -14,7 +14,8 @@ namespace {
 constexpr size_t kEdgeBytes = 2 + 2 * 6 + 9;
 constexpr size_t kCornerBytes = 2 + 6 + 11 + 2;
 // Including the last part's length, sign and (typically two) patches.
-constexpr size_t kCurveOverheadBytes = 2 + 6 + 2 + 2 * 6 + 2 + 6 + 9 + 2 + 2 + 4 * 5;
+constexpr size_t kCurveOverheadBytes =
+    2 + 6 + 2 + 2 * 6 + 2 + 6 + 9 + 2 + 2 + 4 * 5;
 constexpr size_t kCurveVertexBytes = 5;
 constexpr size_t kGeometryBytes = 3 * 9 + 4;  // Positions or length + sign.
 constexpr size_t kFacePatchBytes = 5;
@@ -23,39 +24,55 @@ constexpr size_t kIndexBytes = 5;
 
 v1::CurveSign SignToProto(CurveSign sign) {
   switch (sign) {
-    case CurveSign::kConvex: return v1::CURVE_SIGN_CONVEX;
-    case CurveSign::kConcave: return v1::CURVE_SIGN_CONCAVE;
-    case CurveSign::kNone: break;
+    case CurveSign::kConvex:
+      return v1::CURVE_SIGN_CONVEX;
+    case CurveSign::kConcave:
+      return v1::CURVE_SIGN_CONCAVE;
+    case CurveSign::kNone:
+      break;
   }
   return v1::CURVE_SIGN_UNSPECIFIED;
 }
 
 CurveSign SignFromProto(v1::CurveSign sign) {
   switch (sign) {
-    case v1::CURVE_SIGN_CONVEX: return CurveSign::kConvex;
-    case v1::CURVE_SIGN_CONCAVE: return CurveSign::kConcave;
-    default: return CurveSign::kNone;
+    case v1::CURVE_SIGN_CONVEX:
+      return CurveSign::kConvex;
+    case v1::CURVE_SIGN_CONCAVE:
+      return CurveSign::kConcave;
+    default:
+      return CurveSign::kNone;
   }
 }
 
 v1::CornerKind KindToProto(CornerKind kind) {
   switch (kind) {
-    case CornerKind::kTip: return v1::CORNER_KIND_TIP;
-    case CornerKind::kTerminus: return v1::CORNER_KIND_TERMINUS;
-    case CornerKind::kTurn: return v1::CORNER_KIND_TURN;
-    case CornerKind::kJunction: return v1::CORNER_KIND_JUNCTION;
-    case CornerKind::kOpenEnd: return v1::CORNER_KIND_OPEN_END;
+    case CornerKind::kTip:
+      return v1::CORNER_KIND_TIP;
+    case CornerKind::kTerminus:
+      return v1::CORNER_KIND_TERMINUS;
+    case CornerKind::kTurn:
+      return v1::CORNER_KIND_TURN;
+    case CornerKind::kJunction:
+      return v1::CORNER_KIND_JUNCTION;
+    case CornerKind::kOpenEnd:
+      return v1::CORNER_KIND_OPEN_END;
   }
   return v1::CORNER_KIND_UNSPECIFIED;
 }
 
 absl::StatusOr<CornerKind> KindFromProto(v1::CornerKind kind) {
   switch (kind) {
-    case v1::CORNER_KIND_TIP: return CornerKind::kTip;
-    case v1::CORNER_KIND_TERMINUS: return CornerKind::kTerminus;
-    case v1::CORNER_KIND_TURN: return CornerKind::kTurn;
-    case v1::CORNER_KIND_JUNCTION: return CornerKind::kJunction;
-    case v1::CORNER_KIND_OPEN_END: return CornerKind::kOpenEnd;
+    case v1::CORNER_KIND_TIP:
+      return CornerKind::kTip;
+    case v1::CORNER_KIND_TERMINUS:
+      return CornerKind::kTerminus;
+    case v1::CORNER_KIND_TURN:
+      return CornerKind::kTurn;
+    case v1::CORNER_KIND_JUNCTION:
+      return CornerKind::kJunction;
+    case v1::CORNER_KIND_OPEN_END:
+      return CornerKind::kOpenEnd;
     default:
       return absl::InvalidArgumentError(
           absl::StrCat("unknown corner kind ", static_cast<int>(kind)));
@@ -188,7 +205,8 @@ void AddCurves(const DetectionResult& result, BatchCutter& cutter) {
     size_t next = 0;
     do {
       // A part shorter than this is not worth its overhead: start a batch.
-      constexpr size_t kMinPartBytes = kCurveOverheadBytes + 16 * kCurveVertexBytes;
+      constexpr size_t kMinPartBytes =
+          kCurveOverheadBytes + 16 * kCurveVertexBytes;
       if (cutter.space() < kMinPartBytes) cutter.StartNew();
       const size_t take =
           std::min((cutter.space() - kCurveOverheadBytes) / kCurveVertexBytes,
@@ -246,14 +264,20 @@ absl::StatusOr<CornerKind> CornerKindFromProto(v1::CornerKind kind) {
 
 DetectOptions OptionsFromProto(const v1::DetectParameters& p) {
   DetectOptions o;
-  if (p.has_face_angle_upper_deg()) o.face_angle_upper_deg = p.face_angle_upper_deg();
-  if (p.has_face_angle_lower_deg()) o.face_angle_lower_deg = p.face_angle_lower_deg();
+  if (p.has_face_angle_upper_deg())
+    o.face_angle_upper_deg = p.face_angle_upper_deg();
+  if (p.has_face_angle_lower_deg())
+    o.face_angle_lower_deg = p.face_angle_lower_deg();
   if (p.has_face_angle_ratio()) o.face_angle_ratio = p.face_angle_ratio();
-  if (p.has_angle_defect_upper_deg()) o.angle_defect_upper_deg = p.angle_defect_upper_deg();
-  if (p.has_angle_defect_lower_deg()) o.angle_defect_lower_deg = p.angle_defect_lower_deg();
+  if (p.has_angle_defect_upper_deg())
+    o.angle_defect_upper_deg = p.angle_defect_upper_deg();
+  if (p.has_angle_defect_lower_deg())
+    o.angle_defect_lower_deg = p.angle_defect_lower_deg();
   if (p.has_angle_defect_ratio()) o.angle_defect_ratio = p.angle_defect_ratio();
-  if (p.has_edge_angle_upper_deg()) o.edge_angle_upper_deg = p.edge_angle_upper_deg();
-  if (p.has_edge_angle_lower_deg()) o.edge_angle_lower_deg = p.edge_angle_lower_deg();
+  if (p.has_edge_angle_upper_deg())
+    o.edge_angle_upper_deg = p.edge_angle_upper_deg();
+  if (p.has_edge_angle_lower_deg())
+    o.edge_angle_lower_deg = p.edge_angle_lower_deg();
   if (p.has_edge_angle_ratio()) o.edge_angle_ratio = p.edge_angle_ratio();
   if (p.has_short_length_edges()) o.short_length_edges = p.short_length_edges();
   if (p.has_adaptive_rules()) o.adaptive_rules = p.adaptive_rules();
@@ -276,9 +300,10 @@ v1::DetectParameters OptionsToProto(const DetectOptions& o) {
   return p;
 }
 
-std::vector<v1::DetectResponse> ResultToResponses(
-    const DetectionResult& result, absl::string_view request_id,
-    int64_t received_bytes, size_t max_batch_bytes) {
+std::vector<v1::DetectResponse> ResultToResponses(const DetectionResult& result,
+                                                  absl::string_view request_id,
+                                                  int64_t received_bytes,
+                                                  size_t max_batch_bytes) {
   std::vector<v1::DetectResponse> out;
   // A budget below one curve part's overhead could never make progress.
   max_batch_bytes = std::max<size_t>(max_batch_bytes, 4 * kCurveOverheadBytes);
@@ -340,8 +365,8 @@ absl::Status ResultAssembler::Add(const v1::DetectResponse& response) {
       return absl::OkStatus();
     case v1::DetectResponse::kBatch: {
       const v1::ResultBatch& b = response.batch();
-      if (curve_open_ && (b.feature_edges_size() > 0 ||
-                          b.feature_vertices_size() > 0)) {
+      if (curve_open_ &&
+          (b.feature_edges_size() > 0 || b.feature_vertices_size() > 0)) {
         return absl::InvalidArgumentError(
             "a continued curve was interrupted by other results");
       }

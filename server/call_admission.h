@@ -1,10 +1,10 @@
 #ifndef RIDGELINE_SERVER_CALL_ADMISSION_H_
 #define RIDGELINE_SERVER_CALL_ADMISSION_H_
 
+#include <grpcpp/grpcpp.h>
+
 #include <cstddef>
 #include <cstdint>
-
-#include <grpcpp/grpcpp.h>
 
 #include "absl/status/status.h"
 #include "absl/strings/string_view.h"

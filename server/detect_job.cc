@@ -19,10 +19,10 @@ namespace {
 absl::Status CheckDeclaredCounts(const DracoDeclaredCounts& declared,
                                  const MeshLimits& limits) {
   if (declared.faces > static_cast<uint64_t>(limits.max_faces)) {
-    return absl::ResourceExhaustedError(absl::StrCat(
-        "the mesh declares ", declared.faces,
-        " faces; this server accepts at most ", limits.max_faces,
-        " (--max_faces)"));
+    return absl::ResourceExhaustedError(
+        absl::StrCat("the mesh declares ", declared.faces,
+                     " faces; this server accepts at most ", limits.max_faces,
+                     " (--max_faces)"));
   }
   const uint64_t max_points = 3 * static_cast<uint64_t>(limits.max_faces) +
                               static_cast<uint64_t>(limits.max_vertices);
@@ -51,16 +51,16 @@ absl::StatusOr<MeshArrays> DecodeUploadedMesh(const std::string& encoded,
   RIDGELINE_ASSIGN_OR_RETURN(MeshArrays mesh, DecodeDracoMesh(encoded));
   *decode_seconds = absl::ToDoubleSeconds(absl::Now() - decode_start);
   if (static_cast<int64_t>(mesh.positions.size()) > limits.max_vertices) {
-    return absl::ResourceExhaustedError(absl::StrCat(
-        "the mesh has ", mesh.positions.size(),
-        " vertices; this server accepts at most ", limits.max_vertices,
-        " (--max_vertices)"));
+    return absl::ResourceExhaustedError(
+        absl::StrCat("the mesh has ", mesh.positions.size(),
+                     " vertices; this server accepts at most ",
+                     limits.max_vertices, " (--max_vertices)"));
   }
   if (static_cast<int64_t>(mesh.triangles.size()) > limits.max_faces) {
-    return absl::ResourceExhaustedError(absl::StrCat(
-        "the mesh has ", mesh.triangles.size(),
-        " faces; this server accepts at most ", limits.max_faces,
-        " (--max_faces)"));
+    return absl::ResourceExhaustedError(
+        absl::StrCat("the mesh has ", mesh.triangles.size(),
+                     " faces; this server accepts at most ", limits.max_faces,
+                     " (--max_faces)"));
   }
   return mesh;
 }

@@ -16,8 +16,8 @@ namespace ridgeline {
 // cost 6x 1M instead of 4x. Kept memory is reused without faults. The cost:
 // the process would hold on to its largest request's peak, so the service
 // calls ReleaseFreeMemory once it has been idle for a moment: back-to-back
-// requests keep the win, an idle server gives the memory back. Workers are few (one per core), so one arena's lock is
-// negligible next to detection.
+// requests keep the win, an idle server gives the memory back. Workers are few
+// (one per core), so one arena's lock is negligible next to detection.
 //
 // Call first thing in main(), before any thread starts. Linux/glibc only; a
 // no-op elsewhere.

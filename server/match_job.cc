@@ -42,9 +42,8 @@ absl::StatusOr<MatchReport> RunMatchJob(const MatchJob& job,
           static_cast<int64_t>(a->positions.size() + b->positions.size()),
           static_cast<int64_t>(a->triangles.size() + b->triangles.size())));
   RIDGELINE_ASSIGN_OR_RETURN(
-      MatchReport report,
-      DetectAndMatch(*a, job.a.options, *b, job.b.options, job.options,
-                     control));
+      MatchReport report, DetectAndMatch(*a, job.a.options, *b, job.b.options,
+                                         job.options, control));
   report.detection_a.timings.insert(report.detection_a.timings.begin(),
                                     StageTiming{"decode", seconds_a});
   report.detection_b.timings.insert(report.detection_b.timings.begin(),

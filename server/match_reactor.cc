@@ -96,8 +96,8 @@ class MatchReactor final
         // Bad parameters cost no upload.
         RIDGELINE_RETURN_IF_ERROR(
             ValidateMatchOptions(MatchOptionsFromProto(h.parameters())));
-        RIDGELINE_RETURN_IF_ERROR(ReserveUpload(h.mesh_a().total_bytes() +
-                                                h.mesh_b().total_bytes()));
+        RIDGELINE_RETURN_IF_ERROR(
+            ReserveUpload(h.mesh_a().total_bytes() + h.mesh_b().total_bytes()));
         header_ = h;
         have_header_ = true;
         a_.header = h.mesh_a();

@@ -3,7 +3,6 @@
 
 #include <cstdint>
 #include <string>
-
 #include <vector>
 
 #include "absl/time/time.h"
@@ -22,10 +21,10 @@ struct RequestLogEntry {
   int64_t faces = -1;
   int64_t feature_edges = -1;  // -1: no result.
   int64_t curves = -1;
-  double queue_seconds = 0;   // Admitted, fully received -> on a worker.
-  double work_seconds = 0;    // On the worker: decode + detection.
-  double total_seconds = 0;   // Call start -> finish.
-  std::string status;         // Canonical code name, e.g. "OK".
+  double queue_seconds = 0;  // Admitted, fully received -> on a worker.
+  double work_seconds = 0;   // On the worker: decode + detection.
+  double total_seconds = 0;  // Call start -> finish.
+  std::string status;        // Canonical code name, e.g. "OK".
   std::string message;
   // Detection stages in order (a Detect's "decode" first), for metrics.
   std::vector<StageTiming> stages;

@@ -21,8 +21,8 @@
 #include "proto/grpc_status.h"
 #include "ridgeline/v1/feature_service.pb.h"
 #include "server/call_admission.h"
-#include "server/detect_job.h"
 #include "server/call_time_bounds.h"
+#include "server/detect_job.h"
 #include "server/live_call.h"
 #include "server/memory_budget.h"
 #include "server/request_log.h"
@@ -299,8 +299,8 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
   // call finishes; ResourceExhausted (naming --memory_budget) if they do
   // not fit. Once per call, under mu_, from Accept.
   absl::Status ReserveUpload(uint64_t bytes) {
-    absl::StatusOr<MemoryReservation> held = services_.memory->Reserve(
-        static_cast<int64_t>(bytes), "the upload");
+    absl::StatusOr<MemoryReservation> held =
+        services_.memory->Reserve(static_cast<int64_t>(bytes), "the upload");
     if (!held.ok()) return held.status();
     upload_memory_ = *std::move(held);
     return absl::OkStatus();

@@ -45,17 +45,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <iterator>
 #include <functional>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "absl/strings/match.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
-#include "absl/strings/match.h"
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
 #include "client/feature_client.h"
@@ -102,12 +102,10 @@ std::vector<BenchMesh> Meshes(bool quick) {
   meshes.push_back({"cad 1M", [] { return BoxWithCylinder(816).mesh; }});
   // The same with 5% vertex noise: the noisy path (line averaging,
   // core/line_smoothing.h) and its cost against the same measures pass.
-  meshes.push_back({"cad 1M noisy",
-                    [] {
-                      return WithNormalNoise(BoxWithCylinder(816), 0.05, 1)
-                          .mesh;
-                    },
-                    /*rpc=*/false});
+  meshes.push_back(
+      {"cad 1M noisy",
+       [] { return WithNormalNoise(BoxWithCylinder(816), 0.05, 1).mesh; },
+       /*rpc=*/false});
   // The 1M mesh with vertex and face ids shuffled: intake renumbers it for
   // locality (core/locality_order.h); every stage should cost the same.
   meshes.push_back({"cad 1M shuffled",
@@ -133,8 +131,6 @@ double ProcessCpuSeconds() {
          1e-6 * static_cast<double>(usage.ru_utime.tv_usec +
                                     usage.ru_stime.tv_usec);
 }
-
-
 
 std::unique_ptr<FeatureClient> ConnectTo(const std::string& target) {
   ConnectionOptions options;
@@ -336,8 +332,7 @@ double SingleThreadRate(const DetectJob& job, absl::Duration duration) {
     OrDie(RunDetectJob(job, kLimits, {}), "job");
     ++done;
   }
-  return static_cast<double>(done) /
-         absl::ToDoubleSeconds(absl::Now() - start);
+  return static_cast<double>(done) / absl::ToDoubleSeconds(absl::Now() - start);
 }
 
 std::string Ms(double seconds) {
@@ -369,8 +364,8 @@ int Run(int reps, bool quick, int only) {
   for (size_t i = 0; i < meshes.size(); ++i) {
     std::fprintf(stderr, "timing %s (%d repetitions)...\n",
                  meshes[i].name.c_str(), reps);
-    rows.push_back(TimeMesh(meshes[i], static_cast<int>(i), reps,
-                            client.get()));
+    rows.push_back(
+        TimeMesh(meshes[i], static_cast<int>(i), reps, client.get()));
   }
 
   std::fprintf(stderr, "small-mesh throughput...\n");

@@ -65,9 +65,8 @@ TEST(BoxTreeTest, EmptyTreeAndExcludedItems) {
   EXPECT_FALSE(empty.Nearest({0, 0, 0}, [](int) { return 0.0; }).has_value());
   const BoxTree two({Box3::Point({0, 0, 0}), Box3::Point({1, 0, 0})});
   // Item 0 excluded by an infinite distance: the other one is found.
-  const auto hit = two.Nearest({0, 0, 0}, [](int i) {
-    return i == 0 ? INFINITY : 1.0;
-  });
+  const auto hit =
+      two.Nearest({0, 0, 0}, [](int i) { return i == 0 ? INFINITY : 1.0; });
   ASSERT_TRUE(hit.has_value());
   EXPECT_EQ(hit->item, 1);
 }

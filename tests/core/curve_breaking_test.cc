@@ -34,7 +34,8 @@ GrownCurve Chain(const TriMesh& mesh, const std::vector<int>& vertices) {
 
 TEST(BreakAtStrongVerticesTest, SquareRimBreaksAtItsFourCorners) {
   // The rim of a 2 x 2 grid: 8 edges, turning 90 degrees at 4 corners.
-  const TriMesh mesh = ToTriMesh(HeightField([](double, double) { return 0.0; }, 2));
+  const TriMesh mesh =
+      ToTriMesh(HeightField([](double, double) { return 0.0; }, 2));
   // Grid ids j * 3 + i; rim in order, starting mid-side so that no corner
   // is at the chain's start.
   const GrownCurve rim = Chain(mesh, {1, 2, 5, 8, 7, 6, 3, 0, 1});
@@ -66,10 +67,11 @@ TEST(BreakAtStrongVerticesTest, SmoothLoopStaysOneClosedSubcurve) {
 }
 
 TEST(BreakAtStrongVerticesTest, OpenChainKeepsItsEndsAndBreaksInside) {
-  const TriMesh mesh = ToTriMesh(HeightField([](double, double) { return 0.0; }, 3));
+  const TriMesh mesh =
+      ToTriMesh(HeightField([](double, double) { return 0.0; }, 3));
   // ids j * 4 + i: along the bottom row, then up the right side.
-  const std::vector<Subcurve> s = BreakAtStrongVertices(
-      mesh, Chain(mesh, {0, 1, 2, 3, 7, 11}), kEdgeAngle);
+  const std::vector<Subcurve> s =
+      BreakAtStrongVertices(mesh, Chain(mesh, {0, 1, 2, 3, 7, 11}), kEdgeAngle);
   ASSERT_EQ(s.size(), 2u);
   EXPECT_THAT(s[0].vertices, ElementsAre(0, 1, 2, 3));
   EXPECT_THAT(s[1].vertices, ElementsAre(3, 7, 11));

@@ -31,8 +31,8 @@ TEST(SortedSeedsTest, LargestFirstTiesBySmallerIndex) {
 TEST(GrowCurveTest, FollowsACreaseFromEndToEnd) {
   // z = 0.7 |x|: a 70-degree crease along x = 0 across the whole grid.
   const int n = 8;
-  const TriMesh mesh =
-      ToTriMesh(HeightField([](double x, double) { return 0.7 * std::fabs(x); }, n));
+  const TriMesh mesh = ToTriMesh(
+      HeightField([](double x, double) { return 0.7 * std::fabs(x); }, n));
   const auto m = ComputeMeasures(mesh, {});
   ASSERT_TRUE(m.ok());
   std::vector<int> crease;
@@ -41,8 +41,8 @@ TEST(GrowCurveTest, FollowsACreaseFromEndToEnd) {
   }
   ASSERT_EQ(crease.size(), static_cast<size_t>(n));
   std::vector<uint8_t> visited(mesh.n_edges(), 0);
-  const GrownCurve c = GrowCurve(mesh, m->face_angle, kFace, crease[0],
-                                 visited, [](int) { return false; });
+  const GrownCurve c = GrowCurve(mesh, m->face_angle, kFace, crease[0], visited,
+                                 [](int) { return false; });
   // The crease, then on along the rim: both rim directions at the crease's
   // ends are 180-degree boundary edges, url-strongest by face angle.
   std::set<int> got(c.edges.begin(), c.edges.end());
@@ -92,8 +92,8 @@ TEST(GrowCurveTest, RelaxedStepBridgesAGapToAKnownFeature) {
   // most 2.8) but not by r = 4, so only the relaxed step may take it, and
   // only when its far end is known or strong.
   const int n = 8;
-  const TriMesh mesh =
-      ToTriMesh(HeightField([](double x, double) { return 0.7 * std::fabs(x); }, n));
+  const TriMesh mesh = ToTriMesh(
+      HeightField([](double x, double) { return 0.7 * std::fabs(x); }, n));
   auto m = ComputeMeasures(mesh, {});
   ASSERT_TRUE(m.ok());
   std::vector<double> angle = m->face_angle;
@@ -110,12 +110,12 @@ TEST(GrowCurveTest, RelaxedStepBridgesAGapToAKnownFeature) {
   }
   const int start = testing::EdgeBetween(mesh, vid(mid, 3), vid(mid, 4));
   std::vector<uint8_t> visited(mesh.n_edges(), 0);
-  const GrownCurve strict = GrowCurve(mesh, angle, kFace, start, visited,
-                                      [](int) { return false; });
+  const GrownCurve strict =
+      GrowCurve(mesh, angle, kFace, start, visited, [](int) { return false; });
   EXPECT_EQ(std::count(strict.edges.begin(), strict.edges.end(), weak), 0);
   std::fill(visited.begin(), visited.end(), 0);
-  const GrownCurve relaxed = GrowCurve(mesh, angle, kFace, start, visited,
-                                       [](int) { return true; });
+  const GrownCurve relaxed =
+      GrowCurve(mesh, angle, kFace, start, visited, [](int) { return true; });
   EXPECT_EQ(std::count(relaxed.edges.begin(), relaxed.edges.end(), weak), 1);
   EXPECT_GE(relaxed.relaxed_steps, 1);
 }

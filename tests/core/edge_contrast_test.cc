@@ -34,7 +34,9 @@ Classified Classify(const MeshArrays& arrays) {
   Classified c;
   c.mesh = ToTriMesh(arrays);
   c.measures = ComputeMeasures(c.mesh, {}).value();
-  c.contrast = ClassifyEdgeContrast(c.mesh, c.measures, c.measures.face_angle, kFace).value();
+  c.contrast =
+      ClassifyEdgeContrast(c.mesh, c.measures, c.measures.face_angle, kFace)
+          .value();
   return c;
 }
 
@@ -60,8 +62,8 @@ TEST(EdgeContrastTest, CoarseCylinderFacetEdgesAreSmoothTurningRimsAreNot) {
 TEST(EdgeContrastTest, OneChamferedCornerIsARunOfTwoAndKept) {
   // The unit square with its (1, 1) corner cut at 45 degrees: the cut's
   // two vertical edges turn 45 degrees each, the same way, one face apart.
-  const Classified c = Classify(
-      Prism({{0, 0}, {1, 0}, {1, 0.7}, {0.7, 1}, {0, 1}}, 1.0));
+  const Classified c =
+      Classify(Prism({{0, 0}, {1, 0}, {1, 0.7}, {0.7, 1}, {0, 1}}, 1.0));
   EXPECT_TRUE(c.contrast.smooth_turning.empty());
 }
 
@@ -78,8 +80,8 @@ TEST(EdgeContrastTest, ChamferTopChamferOfANarrowRingIsKept) {
   // A ring's outer chamfer, narrow top and inner chamfer: four parallel
   // 45-degree lines over bands of about one width, as a coarse 8-sided
   // cylinder would have, but only two middles side by side.
-  const Classified c = Classify(Prism(
-      {{0, 0}, {0.3, 0}, {0.3, 0.9}, {0.2, 1}, {0.1, 1}, {0, 0.9}}, 1.0));
+  const Classified c = Classify(
+      Prism({{0, 0}, {0.3, 0}, {0.3, 0.9}, {0.2, 1}, {0.1, 1}, {0, 0.9}}, 1.0));
   EXPECT_TRUE(c.contrast.smooth_turning.empty());
 }
 
@@ -118,9 +120,11 @@ TEST(EdgeContrastTest, StopsWhenAsked) {
   const Classified c = Classify(Cube(2));
   StopToken stop;
   stop.RequestStop();
-  EXPECT_EQ(
-      ClassifyEdgeContrast(c.mesh, c.measures, c.measures.face_angle, kFace, &stop).status().code(),
-      absl::StatusCode::kCancelled);
+  EXPECT_EQ(ClassifyEdgeContrast(c.mesh, c.measures, c.measures.face_angle,
+                                 kFace, &stop)
+                .status()
+                .code(),
+            absl::StatusCode::kCancelled);
 }
 
 }  // namespace

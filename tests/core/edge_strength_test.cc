@@ -28,8 +28,8 @@ class HexFanTest : public ::testing::Test {
  protected:
   HexFanTest() : mesh_(ToTriMesh(Disk(6))), angle_(mesh_.n_edges(), 0.0) {
     thresholds_ = UrlThresholds{40 * kDeg, 5 * kDeg, 4};
-    arriving_ = mesh_.find_halfedge(TriMesh::VertexHandle(1),
-                                    TriMesh::VertexHandle(0));
+    arriving_ =
+        mesh_.find_halfedge(TriMesh::VertexHandle(1), TriMesh::VertexHandle(0));
   }
   int Spoke(int k) const { return EdgeBetween(mesh_, 0, k); }
   void SetSpoke(int k, double deg) { angle_[Spoke(k)] = deg * kDeg; }
@@ -70,7 +70,7 @@ TEST_F(HexFanTest, StraightContinuationFarAboveRivalsIsRThetaStrong) {
 }
 
 TEST_F(HexFanTest, WeakButDominantEdgeIsRThetaStrong) {
-  SetSpoke(4, 8);                          // Below theta_u, above theta_l.
+  SetSpoke(4, 8);                             // Below theta_u, above theta_l.
   for (int k : {2, 3, 5, 6}) SetSpoke(k, 3);  // w = 1.5 < 8 / 4.
   const auto c = EdgeCandidates(mesh_, angle_, arriving_);
   for (size_t i = 0; i < c.size(); ++i) {

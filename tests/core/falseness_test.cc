@@ -63,8 +63,8 @@ class FalsenessTest : public ::testing::Test {
 TEST_F(FalsenessTest, ThreeEdgesWithWeakUnknownEndsAreShortFalse) {
   const Subcurve s = Row(mesh_, 5, 3, 6);
   AngleDefectStrength strength = Strength();
-  EXPECT_TRUE(IsShortFalse(s, known_, strength, 6));    // 3 < 2 * 6.
-  EXPECT_FALSE(IsShortFalse(s, known_, strength, 1));   // 3 >= 2 * 1.
+  EXPECT_TRUE(IsShortFalse(s, known_, strength, 6));   // 3 < 2 * 6.
+  EXPECT_FALSE(IsShortFalse(s, known_, strength, 1));  // 3 >= 2 * 1.
 }
 
 TEST_F(FalsenessTest, StrongEndsAndKnownEndsSaveShortSubcurves) {
@@ -101,9 +101,11 @@ TEST_F(FalsenessTest, CurveAlongsideAKnownFeatureIsLongFalse) {
   SetAngle(Row(mesh_, 5, 1, 9), 20);
   SetAngle(Row(mesh_, 6, 1, 9), 20);
   AngleDefectStrength strength = Strength();
-  EXPECT_TRUE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength, angle_, feature_));
+  EXPECT_TRUE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength, angle_,
+                          feature_));
   // Two rows away: not every vertex touches the feature.
-  EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 6, 1, 9), known_, strength, angle_, feature_));
+  EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 6, 1, 9), known_, strength, angle_,
+                           feature_));
 }
 
 TEST_F(FalsenessTest, EquallySharpParallelCurveIsAThinWallAndKept) {
@@ -121,12 +123,14 @@ TEST_F(FalsenessTest, KnownOrStrongEndKeepsAParallelCurve) {
   known_[Id(9, 5)] = 1;
   {
     AngleDefectStrength strength = Strength();
-    EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength, angle_, feature_));
+    EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength,
+                             angle_, feature_));
   }
   known_[Id(9, 5)] = 0;
   defect_[Id(1, 5)] = 90 * kDeg;
   AngleDefectStrength strength = Strength();
-  EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength, angle_, feature_));
+  EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength, angle_,
+                           feature_));
 }
 
 TEST_F(FalsenessTest, ClosedLoopIsKeptUnlessItHugsAKnownFeature) {

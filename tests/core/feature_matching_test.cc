@@ -165,16 +165,16 @@ Fixture Polyhedron(const std::string& name,
 Fixture ChamferCube(bool chamfer, double leg, int n) {
   const double d = chamfer ? leg : 0;
   std::vector<std::vector<Point>> faces = {
-      {{-1, -1 + d, 1}, {1, -1 + d, 1}, {1, 1, 1}, {-1, 1, 1}},        // top
-      {{-1, -1, -1}, {1, -1, -1}, {1, -1, 1 - d}, {-1, -1, 1 - d}},    // front
-      {{-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}},                // back
-      {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}},            // bottom
+      {{-1, -1 + d, 1}, {1, -1 + d, 1}, {1, 1, 1}, {-1, 1, 1}},      // top
+      {{-1, -1, -1}, {1, -1, -1}, {1, -1, 1 - d}, {-1, -1, 1 - d}},  // front
+      {{-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}},              // back
+      {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}},          // bottom
   };
   std::vector<Point> right = {{1, -1, -1}, {1, 1, -1}, {1, 1, 1}};
   std::vector<Point> left = {{-1, -1, -1}, {-1, 1, -1}, {-1, 1, 1}};
   if (chamfer) {
-    faces.push_back({{-1, -1, 1 - d}, {1, -1, 1 - d}, {1, -1 + d, 1},
-                     {-1, -1 + d, 1}});
+    faces.push_back(
+        {{-1, -1, 1 - d}, {1, -1, 1 - d}, {1, -1 + d, 1}, {-1, -1 + d, 1}});
     right.insert(right.end(), {{1, -1 + d, 1}, {1, -1, 1 - d}});
     left.insert(left.end(), {{-1, -1 + d, 1}, {-1, -1, 1 - d}});
   } else {
@@ -212,8 +212,8 @@ std::vector<VertexPair> ChainEdges(const FeatureCurve& c) {
 double LongestTruthEdge(const Fixture& f) {
   double h = 0;
   for (const VertexPair& e : f.truth.edges) {
-    h = std::max(h, Distance(f.mesh.positions[e.first],
-                             f.mesh.positions[e.second]));
+    h = std::max(
+        h, Distance(f.mesh.positions[e.first], f.mesh.positions[e.second]));
   }
   return h;
 }
@@ -249,9 +249,9 @@ void ExpectPerfectMatch(const Fixture& fa, const Fixture& fb,
     const bool tb = fb.truth.corners.count(c.vertex_b) > 0;
     EXPECT_EQ(ta, tb) << c.vertex_a << " ~ " << c.vertex_b;
     true_corners += ta;
-    EXPECT_LE(Distance(fa.mesh.positions[c.vertex_a],
-                       fb.mesh.positions[c.vertex_b]),
-              corner_distance);
+    EXPECT_LE(
+        Distance(fa.mesh.positions[c.vertex_a], fb.mesh.positions[c.vertex_b]),
+        corner_distance);
   }
   EXPECT_EQ(true_corners, fa.truth.corners.size());
   EXPECT_EQ(fa.truth.corners.size(), fb.truth.corners.size());
@@ -263,8 +263,10 @@ void ExpectPerfectMatch(const Fixture& fa, const Fixture& fb,
   for (const MatchedCurve& c : m.curves) {
     const FeatureCurve& ca = m.a.curves[c.curve_a];
     const FeatureCurve& cb = m.b.curves[c.curve_b];
-    for (const VertexPair& e : ChainEdges(ca)) EXPECT_TRUE(fa.truth.edges.count(e));
-    for (const VertexPair& e : ChainEdges(cb)) EXPECT_TRUE(fb.truth.edges.count(e));
+    for (const VertexPair& e : ChainEdges(ca))
+      EXPECT_TRUE(fa.truth.edges.count(e));
+    for (const VertexPair& e : ChainEdges(cb))
+      EXPECT_TRUE(fb.truth.edges.count(e));
     EXPECT_EQ(ca.closed, cb.closed);
     EXPECT_NEAR(c.length_a, c.length_b, h);
     ASSERT_EQ(c.a_on_b.size(), ca.vertices.size());
@@ -354,7 +356,8 @@ TEST(FeatureMatchingTest, OpenEndedCreaseMatchesWithClampedCorrespondence) {
     for (const CurvePoint& p : c.a_on_b) {
       ASSERT_TRUE(at.count(p.edge_from) && at.count(p.edge_to));
       pos.push_back(at[p.edge_from] +
-                    p.t * (static_cast<double>(at[p.edge_to]) - at[p.edge_from]));
+                    p.t *
+                        (static_cast<double>(at[p.edge_to]) - at[p.edge_from]));
     }
     if (c.reversed) std::reverse(pos.begin(), pos.end());
     EXPECT_TRUE(std::is_sorted(pos.begin(), pos.end()));
@@ -511,13 +514,16 @@ TEST(FeatureMatchingTest, ErrorsAndStop) {
   // A detection of another mesh.
   r = MatchFeatures(f.mesh, dg, g.mesh, dg, MatchOptions{});
   EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(std::string(r.status().message()), ::testing::HasSubstr("detection a"));
+  EXPECT_THAT(std::string(r.status().message()),
+              ::testing::HasSubstr("detection a"));
   // A feature edge that is no edge of the mesh.
   DetectionResult forged = dg;
-  forged.edges.push_back(FeatureEdge{0, static_cast<uint32_t>(dg.vertices - 1), 90});
+  forged.edges.push_back(
+      FeatureEdge{0, static_cast<uint32_t>(dg.vertices - 1), 90});
   r = MatchFeatures(f.mesh, df, g.mesh, forged, MatchOptions{});
   EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(std::string(r.status().message()), ::testing::HasSubstr("not an edge of mesh b"));
+  EXPECT_THAT(std::string(r.status().message()),
+              ::testing::HasSubstr("not an edge of mesh b"));
 
   StopToken stop;
   stop.RequestStop();
@@ -561,11 +567,13 @@ TEST(FeatureMatchingTest, EveryRealMeshMatchesItselfCompletely) {
       EXPECT_EQ(c.distance, 0);
     }
     for (const MatchedCurve& c : r->curves) {
-      EXPECT_EQ(r->a.curves[c.curve_a].vertices, r->b.curves[c.curve_b].vertices);
+      EXPECT_EQ(r->a.curves[c.curve_a].vertices,
+                r->b.curves[c.curve_b].vertices);
       // Zero but for double rounding (coordinates are read as the decimal
       // text's nearest doubles, not float-exact).
       EXPECT_LE(c.distance, 1e-12 * c.length_a);
-      for (const CurvePoint& p : c.a_on_b) EXPECT_LT(p.distance, 1e-9 * c.length_a);
+      for (const CurvePoint& p : c.a_on_b)
+        EXPECT_LT(p.distance, 1e-9 * c.length_a);
     }
   }
 }
@@ -610,7 +618,8 @@ TEST(FeatureMatchingTest, AbcModelAgainstItsOnshapeExport) {
   EXPECT_GE(m.curves.size(), 0.9 * da->curves.size());
   EXPECT_GE(m.curves.size(), 0.9 * db->curves.size());
   double h = 0;
-  for (const auto& [mesh, d] : {std::pair{&*obj, &*da}, std::pair{&*stl, &*db}}) {
+  for (const auto& [mesh, d] :
+       {std::pair{&*obj, &*da}, std::pair{&*stl, &*db}}) {
     for (const FeatureEdge& e : d->edges) {
       h = std::max(h, Distance(mesh->positions[e.v0], mesh->positions[e.v1]));
     }
@@ -619,10 +628,12 @@ TEST(FeatureMatchingTest, AbcModelAgainstItsOnshapeExport) {
   for (const MatchedCurve& c : m.curves) {
     for (const CurvePoint& p : c.a_on_b) worst = std::max(worst, p.distance);
     for (const CurvePoint& p : c.b_on_a) worst = std::max(worst, p.distance);
-    EXPECT_NEAR(c.length_a, c.length_b, 0.05 * std::max(c.length_a, c.length_b) + h);
+    EXPECT_NEAR(c.length_a, c.length_b,
+                0.05 * std::max(c.length_a, c.length_b) + h);
   }
   for (const MatchedCorner& c : m.corners) EXPECT_LT(c.distance, 1e-3 * h);
-  std::printf("  worst correspondence %.4g, longest feature edge %.4g\n", worst, h);
+  std::printf("  worst correspondence %.4g, longest feature edge %.4g\n", worst,
+              h);
   EXPECT_LE(worst, h);
 }
 

@@ -105,7 +105,8 @@ TEST(FeatureTopologyTest, PathEndingInFlatSurfaceHasOpenEnds) {
 }
 
 TEST(FeatureTopologyTest, ConeApexIsATipAndTheRimALoop) {
-  const TriMesh mesh = ToTriMesh(Cone(32, std::sqrt(3.0)));  // 30 deg half angle.
+  const TriMesh mesh =
+      ToTriMesh(Cone(32, std::sqrt(3.0)));  // 30 deg half angle.
   const FeatureTopology t = TopologyOfSharpEdges(mesh);
   ASSERT_EQ(t.corners.size(), 1u);
   EXPECT_EQ(t.corners[0].vertex, 0);

@@ -30,7 +30,8 @@ MeshArrays Fan(int spokes, double height, bool varied) {
   m.positions.push_back({0, 0, 0});
   for (int i = 0; i < spokes; ++i) {
     const double t = 2 * M_PI * i / spokes;
-    const double z = (i % 2 == 0 ? height : -height) * (varied ? 1 + (i % 7) / 10.0 : 1.0);
+    const double z =
+        (i % 2 == 0 ? height : -height) * (varied ? 1 + (i % 7) / 10.0 : 1.0);
     m.positions.push_back({std::cos(t), std::sin(t), z});
   }
   for (int i = 0; i < spokes; ++i) {
@@ -45,13 +46,14 @@ TEST(HubIndexTest, AnswersAsTheScanDoes) {
   const MeshMeasures m = ComputeMeasures(mesh, {}).value();
   ASSERT_TRUE(HubIndex::IsHub(mesh, TriMesh::VertexHandle(0)));
   HubIndex hubs(mesh, m.face_angle);
-  for (const UrlThresholds& t :
-       {UrlThresholds{40 * kDeg, 5 * kDeg, 4}, UrlThresholds{181 * kDeg, 1 * kDeg, 1},
-        UrlThresholds{181 * kDeg, 1 * kDeg, 1.001}}) {
+  for (const UrlThresholds& t : {UrlThresholds{40 * kDeg, 5 * kDeg, 4},
+                                 UrlThresholds{181 * kDeg, 1 * kDeg, 1},
+                                 UrlThresholds{181 * kDeg, 1 * kDeg, 1.001}}) {
     for (auto h : mesh.vih_range(TriMesh::VertexHandle(0))) {
       auto any = [](int) { return true; };
       const auto scan = UrlStrongestEdge(mesh, m.face_angle, t, h, any);
-      const auto indexed = UrlStrongestEdge(mesh, m.face_angle, t, h, any, &hubs);
+      const auto indexed =
+          UrlStrongestEdge(mesh, m.face_angle, t, h, any, &hubs);
       ASSERT_EQ(scan.has_value(), indexed.has_value()) << h.idx();
       if (!scan.has_value()) continue;
       EXPECT_EQ(scan->leaving, indexed->leaving) << h.idx();

@@ -20,7 +20,8 @@ using ::ridgeline::testing::ToTriMesh;
 
 // A deterministic offset in [-1, 1] for vertex i and axis k.
 double Jitter(size_t i, int k) {
-  uint64_t x = (i + 1) * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(k) * 0xBF58476D1CE4E5B9ull;
+  uint64_t x = (i + 1) * 0x9E3779B97F4A7C15ull +
+               static_cast<uint64_t>(k) * 0xBF58476D1CE4E5B9ull;
   x ^= x >> 31;
   x *= 0x94D049BB133111EBull;
   x ^= x >> 29;
@@ -71,8 +72,8 @@ TEST(LocalNoiseTest, NoiseIsFoundWhereItIsAndOnlyThere) {
   EXPECT_EQ(low_noisy, 0) << "of " << low;
   EXPECT_GE(high_noisy, 0.7 * high);
   for (auto e : mesh.edges()) {
-    const bool end_noisy = noise.noisy_vertex[e.v0().idx()] ||
-                           noise.noisy_vertex[e.v1().idx()];
+    const bool end_noisy =
+        noise.noisy_vertex[e.v0().idx()] || noise.noisy_vertex[e.v1().idx()];
     EXPECT_EQ(noise.noisy_edge[e.idx()] == 1, end_noisy);
   }
 }

@@ -98,11 +98,14 @@ TEST(MeasuresTest, ZeroAreaFaceBorrowsANormalAndNothingIsNaN) {
   // A unit square split at the midpoint of its bottom edge, with a sliver
   // (0,0)-(0.5,0)-(1,0) below it: collinear corners, zero area.
   MeshArrays a;
-  a.positions = {{0, 0, 0}, {0.5, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                 {0.5, -1, 0.5}};
-  a.triangles = {{0, 1, 4}, {1, 3, 4}, {1, 2, 3},
+  a.positions = {{0, 0, 0}, {0.5, 0, 0}, {1, 0, 0},
+                 {1, 1, 0}, {0, 1, 0},   {0.5, -1, 0.5}};
+  a.triangles = {{0, 1, 4},
+                 {1, 3, 4},
+                 {1, 2, 3},
                  // The sliver, glued to edges 0-1 and 1-2 from below via 5.
-                 {0, 5, 2}, {0, 2, 1}};
+                 {0, 5, 2},
+                 {0, 2, 1}};
   const TriMesh mesh = ToTriMesh(a);
   ASSERT_EQ(mesh.n_faces(), 5u);
   const auto m = ComputeMeasures(mesh, {});

@@ -21,19 +21,20 @@ struct Expected {
 };
 
 TEST(MeshIntakeRealTest, CleanMeshesMatchSources) {
-  for (const Expected& e : {Expected{"fandisk.off", 6475, 12946, 0},
-                            Expected{"block.off", 2132, 4272, 0},
-                            Expected{"casting.off", 5096, 10224, 0},
-                            Expected{"rocker-arm.off", 10044, 20088, 0},
-                            Expected{"abc_00000006.obj", 16332, 32664, 0},
-                            Expected{"abc_00000006_onshape_meters.stl", 516, 1032, 0},
-                            Expected{"abc_00007974_5.obj", 7845, 15702, 0},
-                            Expected{"featuretype.stl", 1722, 3476, 0},
-                            Expected{"1002_tray_bottom.stl", 2216, 4520, 0},
-                            Expected{"sphere.off", 16070, 32136, 0},
-                            Expected{"spot.obj", 11533, 23062, 0},
-                            Expected{"hemisphere.off", 1861, 3600, 120},
-                            Expected{"plane_holes.obj", 8519, 16747, 341}}) {
+  for (const Expected& e :
+       {Expected{"fandisk.off", 6475, 12946, 0},
+        Expected{"block.off", 2132, 4272, 0},
+        Expected{"casting.off", 5096, 10224, 0},
+        Expected{"rocker-arm.off", 10044, 20088, 0},
+        Expected{"abc_00000006.obj", 16332, 32664, 0},
+        Expected{"abc_00000006_onshape_meters.stl", 516, 1032, 0},
+        Expected{"abc_00007974_5.obj", 7845, 15702, 0},
+        Expected{"featuretype.stl", 1722, 3476, 0},
+        Expected{"1002_tray_bottom.stl", 2216, 4520, 0},
+        Expected{"sphere.off", 16070, 32136, 0},
+        Expected{"spot.obj", 11533, 23062, 0},
+        Expected{"hemisphere.off", 1861, 3600, 120},
+        Expected{"plane_holes.obj", 8519, 16747, 341}}) {
     SCOPED_TRACE(e.file);
     auto arrays = ReadMeshFile(kData + "/" + e.file);
     ASSERT_TRUE(arrays.ok()) << arrays.status();

@@ -50,8 +50,8 @@ double SignedVolume(const TriMesh& mesh) {
 MeshArrays Cube() {
   MeshArrays m;
   for (int i = 0; i < 8; ++i) {
-    m.positions.push_back({double(i & 1), double((i >> 1) & 1),
-                           double((i >> 2) & 1)});
+    m.positions.push_back(
+        {double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
   }
   m.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6},
                  {0, 1, 5}, {0, 5, 4}, {2, 6, 7}, {2, 7, 3},
@@ -87,14 +87,17 @@ bool SameCycle(const std::array<uint32_t, 3>& a,
 void ExpectValidConnectivity(const TriMesh& mesh) {
   for (auto h : mesh.halfedges()) {
     ASSERT_EQ(mesh.next_halfedge_handle(mesh.prev_halfedge_handle(h)), h);
-    ASSERT_EQ(mesh.opposite_halfedge_handle(mesh.opposite_halfedge_handle(h)), h);
+    ASSERT_EQ(mesh.opposite_halfedge_handle(mesh.opposite_halfedge_handle(h)),
+              h);
     ASSERT_EQ(mesh.from_vertex_handle(mesh.next_halfedge_handle(h)),
               mesh.to_vertex_handle(h));
     ASSERT_NE(mesh.from_vertex_handle(h), mesh.to_vertex_handle(h));
     if (mesh.is_boundary(h)) continue;
-    ASSERT_EQ(mesh.face_handle(mesh.next_halfedge_handle(h)), mesh.face_handle(h));
-    ASSERT_EQ(mesh.next_halfedge_handle(mesh.next_halfedge_handle(
-                  mesh.next_halfedge_handle(h))), h);
+    ASSERT_EQ(mesh.face_handle(mesh.next_halfedge_handle(h)),
+              mesh.face_handle(h));
+    ASSERT_EQ(mesh.next_halfedge_handle(
+                  mesh.next_halfedge_handle(mesh.next_halfedge_handle(h))),
+              h);
   }
   std::vector<int> corners(mesh.n_vertices(), 0);
   for (auto f : mesh.faces()) {
@@ -129,7 +132,8 @@ void ExpectMapsBack(const MeshArrays& arrays, const IntakeMesh& in) {
   const std::array<double, 3> c = BoundingBoxCentre(arrays);
   for (auto v : in.mesh.vertices()) {
     const auto& p = arrays.positions[in.input_vertex[v.idx()]];
-    EXPECT_EQ(in.mesh.point(v), TriMesh::Point(p[0] - c[0], p[1] - c[1], p[2] - c[2]));
+    EXPECT_EQ(in.mesh.point(v),
+              TriMesh::Point(p[0] - c[0], p[1] - c[1], p[2] - c[2]));
   }
   for (auto f : in.mesh.faces()) {
     std::array<uint32_t, 3> t = arrays.triangles[in.input_face[f.idx()]];
@@ -251,10 +255,10 @@ TEST(MeshIntakeTest, AComponentWithNoAreaKeepsItsOwnFaces) {
 
 TEST(MeshIntakeTest, DuplicateFacesInEitherOrientationAreCounted) {
   MeshArrays arrays = Tetrahedron();
-  arrays.triangles.push_back(arrays.triangles[1]);        // Same order.
-  arrays.triangles.push_back({arrays.triangles[2][1],     // Rotated.
+  arrays.triangles.push_back(arrays.triangles[1]);     // Same order.
+  arrays.triangles.push_back({arrays.triangles[2][1],  // Rotated.
                               arrays.triangles[2][2], arrays.triangles[2][0]});
-  arrays.triangles.push_back({arrays.triangles[3][0],     // Reversed.
+  arrays.triangles.push_back({arrays.triangles[3][0],  // Reversed.
                               arrays.triangles[3][2], arrays.triangles[3][1]});
   auto in = BuildIntakeMesh(arrays);
   ASSERT_TRUE(in.ok()) << in.status();
@@ -271,7 +275,8 @@ TEST(MeshIntakeTest, TwelveOppositeDuplicatesLikeCrank) {
   // the end, as in crank.off: only the first copies are represented.
   MeshArrays arrays;
   for (int j = 0; j <= 5; ++j) {
-    for (int i = 0; i <= 5; ++i) arrays.positions.push_back({double(i), double(j), 0});
+    for (int i = 0; i <= 5; ++i)
+      arrays.positions.push_back({double(i), double(j), 0});
   }
   for (uint32_t j = 0; j < 5; ++j) {
     for (uint32_t i = 0; i < 5; ++i) {

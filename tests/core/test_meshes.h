@@ -34,9 +34,11 @@ inline MeshArrays Cube(int n) {
   MeshArrays m;
   std::map<std::array<int, 3>, uint32_t> index;
   auto vertex = [&](std::array<int, 3> g) {
-    auto [it, added] = index.emplace(g, static_cast<uint32_t>(m.positions.size()));
+    auto [it, added] =
+        index.emplace(g, static_cast<uint32_t>(m.positions.size()));
     if (added) {
-      m.positions.push_back({g[0] / double(n), g[1] / double(n), g[2] / double(n)});
+      m.positions.push_back(
+          {g[0] / double(n), g[1] / double(n), g[2] / double(n)});
     }
     return it->second;
   };
@@ -78,7 +80,9 @@ inline MeshArrays HeightField(const std::function<double(double, double)>& f,
       m.positions.push_back({x, y, f(x, y)});
     }
   }
-  auto id = [&](int i, int j) { return static_cast<uint32_t>(j * (n + 1) + i); };
+  auto id = [&](int i, int j) {
+    return static_cast<uint32_t>(j * (n + 1) + i);
+  };
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
@@ -193,8 +197,8 @@ inline std::vector<std::array<double, 2>> RegularPolygon(int k) {
 
 // The index of the edge between mesh vertices a and b (-1 if none).
 inline int EdgeBetween(const TriMesh& mesh, int a, int b) {
-  const auto h = mesh.find_halfedge(TriMesh::VertexHandle(a),
-                                    TriMesh::VertexHandle(b));
+  const auto h =
+      mesh.find_halfedge(TriMesh::VertexHandle(a), TriMesh::VertexHandle(b));
   return h.is_valid() ? mesh.edge_handle(h).idx() : -1;
 }
 

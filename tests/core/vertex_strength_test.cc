@@ -34,7 +34,8 @@ TEST(AngleDefectStrengthTest, CubeCornersAreStrongFaceVerticesAreNot) {
 }
 
 TEST(AngleDefectStrengthTest, RelativeRuleNeedsRTimesEveryNeighbour) {
-  const TriMesh mesh = ToTriMesh(HeightField([](double, double) { return 0.0; }, 4));
+  const TriMesh mesh =
+      ToTriMesh(HeightField([](double, double) { return 0.0; }, 4));
   const int centre = 2 * 5 + 2;
   std::vector<double> defect(mesh.n_vertices(), 5 * kDeg);
   defect[centre] = 25 * kDeg;  // >= theta_l and >= 3 * 5.
@@ -62,8 +63,8 @@ TEST(ChainEdgeAnglesTest, OpenEndsArePiClosedChainsWrap) {
 }
 
 TEST(IsStrongInCurveTest, UpperOrRelativeToNeighbours) {
-  const std::vector<double> a = {M_PI, 0.05, 0.1, 0.5, 0.1, 0.05,
-                                 90 * kDeg, 0.3, M_PI};
+  const std::vector<double> a = {M_PI, 0.05,      0.1, 0.5, 0.1,
+                                 0.05, 90 * kDeg, 0.3, M_PI};
   EXPECT_FALSE(IsStrongInCurve(a, 1, false, kEdgeAngle));  // Below theta_l.
   // 0.5 >= 2 x each of the two positions either side.
   EXPECT_TRUE(IsStrongInCurve(a, 3, false, kEdgeAngle));

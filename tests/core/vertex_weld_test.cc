@@ -26,7 +26,10 @@ TEST(VertexWeldTest, ZeroToleranceMergesBitIdenticalOnly) {
 TEST(VertexWeldTest, ToleranceIsRelativeToTheExtent) {
   MeshArrays m;
   // Extent 1000: tolerance 1e-9 * 1000 = 1e-6.
-  m.positions = {{0, 0, 0}, {1000, 0, 0}, {0, 0.5e-6, 0}, {0, 0, 2e-6},
+  m.positions = {{0, 0, 0},
+                 {1000, 0, 0},
+                 {0, 0.5e-6, 0},
+                 {0, 0, 2e-6},
                  {1000, 0, -0.9e-6}};
   m.triangles = {{0, 1, 2}, {3, 4, 2}};
   const std::vector<uint32_t> map = WeldVertices(m, 1e-9);
@@ -63,7 +66,6 @@ TEST(VertexWeldTest, OutOfRangeIndicesStayOutOfRange) {
   EXPECT_EQ(m.positions.size(), 2u);
   EXPECT_GE(m.triangles[0][2], 2u);
 }
-
 
 // Comparisons a sort and lookups of n keys may make: a small multiple of
 // n log2 n. A hash flood or any quadratic scan is far above it.

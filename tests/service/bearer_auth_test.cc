@@ -11,14 +11,16 @@ namespace {
 using Metadata = std::multimap<grpc::string_ref, grpc::string_ref>;
 
 TEST(BearerAuthTest, AcceptsOnlyTheExactBearerToken) {
-  EXPECT_TRUE(CheckBearerToken(Metadata{{"authorization", "Bearer tok"}}, "tok").ok());
+  EXPECT_TRUE(
+      CheckBearerToken(Metadata{{"authorization", "Bearer tok"}}, "tok").ok());
   for (const Metadata& bad :
        {Metadata{}, Metadata{{"authorization", "Bearer tok2"}},
         Metadata{{"authorization", "Bearer to"}},
         Metadata{{"authorization", "Basic tok"}},
         Metadata{{"authorization", "bearer tok"}},
         Metadata{{"authorization", "Bearer "}},
-        Metadata{{"authorization", "Bearer tok"}, {"authorization", "Bearer tok"}},
+        Metadata{{"authorization", "Bearer tok"},
+                 {"authorization", "Bearer tok"}},
         Metadata{{"x-token", "tok"}}}) {
     const absl::Status status = CheckBearerToken(bad, "tok");
     EXPECT_EQ(status.code(), absl::StatusCode::kUnauthenticated);

@@ -37,7 +37,9 @@ MeshArrays Grid(int w, int h) {
           {x * 0.1 + 1e-9 * y, y * 0.1, std::sin(x * 0.7) * std::cos(y * 0.3)});
     }
   }
-  auto id = [w](int x, int y) { return static_cast<uint32_t>(y * (w + 1) + x); };
+  auto id = [w](int x, int y) {
+    return static_cast<uint32_t>(y * (w + 1) + x);
+  };
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       m.triangles.push_back({id(x, y), id(x + 1, y), id(x + 1, y + 1)});
@@ -90,7 +92,7 @@ TEST_P(LosslessRoundTripTest, KeepsDegenerateAndDuplicateFaces) {
   in.triangles.insert(in.triangles.begin() + 3, {2, 2, 7});  // Repeated index.
   in.triangles.push_back(in.triangles[10]);                  // Duplicate.
   in.triangles.push_back({in.triangles[11][0], in.triangles[11][2],
-                          in.triangles[11][1]});             // Flipped copy.
+                          in.triangles[11][1]});  // Flipped copy.
   DracoEncodeOptions options;
   options.method = GetParam();
   absl::StatusOr<MeshArrays> out = DecodeDracoMesh(EncodeOrDie(in, options));
@@ -117,7 +119,8 @@ INSTANTIATE_TEST_SUITE_P(Methods, LosslessRoundTripTest,
 
 TEST(DracoCodecTest, QuantizedKeepsIdsWithinTheQuantum) {
   const MeshArrays in = Grid(20, 20);
-  for (DracoMethod method : {DracoMethod::kEdgebreaker, DracoMethod::kSequential}) {
+  for (DracoMethod method :
+       {DracoMethod::kEdgebreaker, DracoMethod::kSequential}) {
     DracoEncodeOptions options;
     options.method = method;
     options.quantization_bits = 14;
@@ -152,8 +155,7 @@ TEST(DracoCodecTest, RejectsBadEncodeInput) {
 
 // A mesh as Draco's own loaders build it: a per-corner attribute (texture
 // coordinates here) splits vertices into several points along seams.
-std::unique_ptr<draco::Mesh> SeamedGrid(const MeshArrays& grid,
-                                        bool with_ids,
+std::unique_ptr<draco::Mesh> SeamedGrid(const MeshArrays& grid, bool with_ids,
                                         int32_t declared_vertices = -1) {
   auto owned = std::make_unique<draco::Mesh>();
   draco::Mesh& mesh = *owned;
@@ -178,7 +180,8 @@ std::unique_ptr<draco::Mesh> SeamedGrid(const MeshArrays& grid,
              false, sizeof(uint32_t), 0);
     id_id = mesh.AddAttribute(ids, false, grid.positions.size());
     for (uint32_t v = 0; v < grid.positions.size(); ++v) {
-      mesh.attribute(id_id)->SetAttributeValue(draco::AttributeValueIndex(v), &v);
+      mesh.attribute(id_id)->SetAttributeValue(draco::AttributeValueIndex(v),
+                                               &v);
     }
     auto metadata = std::make_unique<draco::AttributeMetadata>();
     metadata->AddEntryString("name", "ridgeline_vertex_id");
@@ -201,8 +204,8 @@ std::unique_ptr<draco::Mesh> SeamedGrid(const MeshArrays& grid,
       }
       const std::array<float, 2> coord = {static_cast<float>(f),
                                           static_cast<float>(c)};
-      mesh.attribute(uv_id)->SetAttributeValue(draco::AttributeValueIndex(3 * f + c),
-                                               coord.data());
+      mesh.attribute(uv_id)->SetAttributeValue(
+          draco::AttributeValueIndex(3 * f + c), coord.data());
     }
     mesh.AddFace(face);
   }
@@ -223,8 +226,8 @@ TEST(DracoCodecTest, WeldsSeamDuplicatedPoints) {
   for (bool with_ids : {true, false}) {
     for (int method :
          {draco::MESH_EDGEBREAKER_ENCODING, draco::MESH_SEQUENTIAL_ENCODING}) {
-      absl::StatusOr<MeshArrays> out =
-          DecodeDracoMesh(EncodeDracoObject(*SeamedGrid(grid, with_ids), method));
+      absl::StatusOr<MeshArrays> out = DecodeDracoMesh(
+          EncodeDracoObject(*SeamedGrid(grid, with_ids), method));
       ASSERT_TRUE(out.ok()) << out.status();
       EXPECT_EQ(out->positions.size(), grid.positions.size())
           << "ids " << with_ids << " method " << method;
@@ -255,7 +258,8 @@ TEST(DracoCodecTest, RejectsAPointCloud) {
   const int id = cloud.AddAttribute(pos, true, 3);
   for (uint32_t i = 0; i < 3; ++i) {
     const std::array<float, 3> p = {1.0f * i, 2.0f, 3.0f};
-    cloud.attribute(id)->SetAttributeValue(draco::AttributeValueIndex(i), p.data());
+    cloud.attribute(id)->SetAttributeValue(draco::AttributeValueIndex(i),
+                                           p.data());
   }
   draco::Encoder encoder;
   draco::EncoderBuffer buffer;
@@ -288,7 +292,8 @@ TEST(DracoCodecTest, SurvivesRandomTruncatedAndCorruptedBuffers) {
     ExpectSafe("DRACO" + junk);
   }
   EXPECT_FALSE(DecodeDracoMesh("").ok());
-  for (DracoMethod method : {DracoMethod::kEdgebreaker, DracoMethod::kSequential}) {
+  for (DracoMethod method :
+       {DracoMethod::kEdgebreaker, DracoMethod::kSequential}) {
     DracoEncodeOptions options;
     options.method = method;
     const std::string good = EncodeOrDie(Grid(8, 8), options);

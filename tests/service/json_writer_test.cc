@@ -57,7 +57,8 @@ TEST(JsonWriterTest, NestsWithCommas) {
   w.Key("d");
   w.String("x");
   w.EndObject();
-  EXPECT_EQ(w.text(), "{\"a\":[1, -2],\"b\":{},\"c\":[[true, null]],\"d\":\"x\"}");
+  EXPECT_EQ(w.text(),
+            "{\"a\":[1, -2],\"b\":{},\"c\":[[true, null]],\"d\":\"x\"}");
 }
 
 TEST(ResultJsonTest, WritesTheDocumentedKeys) {

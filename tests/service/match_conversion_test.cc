@@ -55,8 +55,8 @@ void ExpectSame(const MatchReport& x, const MatchReport& y) {
 
 TEST(MatchConversionTest, TinyBatchesRoundTrip) {
   const Fixture fa = PlateWithHole(64), fb = BoxWithCylinder(64);
-  for (const auto& [ma, mb] : {std::pair{&fa.mesh, &fa.mesh},
-                               std::pair{&fa.mesh, &fb.mesh}}) {
+  for (const auto& [ma, mb] :
+       {std::pair{&fa.mesh, &fa.mesh}, std::pair{&fa.mesh, &fb.mesh}}) {
     absl::StatusOr<MatchReport> report = DetectAndMatch(
         *ma, DetectOptions{}, *mb, DetectOptions{}, MatchOptions{});
     ASSERT_TRUE(report.ok()) << report.status();
@@ -65,7 +65,8 @@ TEST(MatchConversionTest, TinyBatchesRoundTrip) {
           MatchReportToResponses(*report, "id", 10, 20, budget);
       bool continued = false;
       for (const auto& r : stream) {
-        for (const auto& c : r.batch().matched_curves()) continued |= c.continued();
+        for (const auto& c : r.batch().matched_curves())
+          continued |= c.continued();
       }
       if (budget == 1) {
         EXPECT_TRUE(continued);
@@ -80,9 +81,9 @@ TEST(MatchConversionTest, TinyBatchesRoundTrip) {
 }
 
 TEST(MatchConversionTest, ProtocolBreaksAreInvalidArgument) {
-  absl::StatusOr<MatchReport> report = DetectAndMatch(
-      Cube(2).mesh, DetectOptions{}, Cube(3).mesh, DetectOptions{},
-      MatchOptions{});
+  absl::StatusOr<MatchReport> report =
+      DetectAndMatch(Cube(2).mesh, DetectOptions{}, Cube(3).mesh,
+                     DetectOptions{}, MatchOptions{});
   ASSERT_TRUE(report.ok());
   std::vector<v1::MatchResponse> stream =
       MatchReportToResponses(*report, "id", 1, 1);

@@ -96,8 +96,10 @@ TEST_F(MatchServiceTest, RemoteEqualsLocal) {
       {BoxWithCylinder(32), Cube(4)},  // Mostly unmatched: removals, reasons.
   };
   for (const Pair& p : pairs) {
-    for (DracoMethod method : {DracoMethod::kSequential, DracoMethod::kEdgebreaker}) {
-      for (std::optional<int> bits : {std::optional<int>(), std::optional<int>(14)}) {
+    for (DracoMethod method :
+         {DracoMethod::kSequential, DracoMethod::kEdgebreaker}) {
+      for (std::optional<int> bits :
+           {std::optional<int>(), std::optional<int>(14)}) {
         SCOPED_TRACE(p.a.name + " vs " + p.b.name);
         const std::string a = Encode(p.a.mesh, method, bits);
         const std::string b = Encode(p.b.mesh, method, bits);
@@ -109,9 +111,9 @@ TEST_F(MatchServiceTest, RemoteEqualsLocal) {
         // Ids are the input's whatever the coding: lossless edgebreaker gives
         // exactly the in-process result on the original arrays.
         if (!bits) {
-          absl::StatusOr<MatchReport> original = DetectAndMatch(
-              p.a.mesh, DetectOptions{}, p.b.mesh, DetectOptions{},
-              MatchOptions{});
+          absl::StatusOr<MatchReport> original =
+              DetectAndMatch(p.a.mesh, DetectOptions{}, p.b.mesh,
+                             DetectOptions{}, MatchOptions{});
           ASSERT_TRUE(original.ok());
           EXPECT_EQ(NoTimings(*remote), NoTimings(*original));
         }
@@ -191,55 +193,77 @@ TEST_F(MatchServiceTest, BadInputGetsItsExactCode) {
     std::string message_part;
   };
   std::vector<Case> cases;
-  cases.push_back({"no header", {ChunkA(a)}, grpc::StatusCode::INVALID_ARGUMENT,
+  cases.push_back({"no header",
+                   {ChunkA(a)},
+                   grpc::StatusCode::INVALID_ARGUMENT,
                    "first message must be a header"});
-  cases.push_back({"truncated b", {Header(a, b), ChunkA(a), ChunkB(b.substr(0, 10))},
-                   grpc::StatusCode::INVALID_ARGUMENT, "mesh b: truncated upload"});
-  cases.push_back({"past a's size", {Header(a, b), ChunkA(a), ChunkA("x")},
-                   grpc::StatusCode::INVALID_ARGUMENT, "mesh a: the chunks exceed"});
+  cases.push_back({"truncated b",
+                   {Header(a, b), ChunkA(a), ChunkB(b.substr(0, 10))},
+                   grpc::StatusCode::INVALID_ARGUMENT,
+                   "mesh b: truncated upload"});
+  cases.push_back({"past a's size",
+                   {Header(a, b), ChunkA(a), ChunkA("x")},
+                   grpc::StatusCode::INVALID_ARGUMENT,
+                   "mesh a: the chunks exceed"});
   {
     v1::MatchRequest h = Header(a, garbage);
     h.mutable_header()->mutable_mesh_b()->clear_sha256();
-    cases.push_back({"random bytes for b", {h, ChunkA(a), ChunkB(garbage)},
-                     grpc::StatusCode::INVALID_ARGUMENT, "mesh b: "});
+    cases.push_back({"random bytes for b",
+                     {h, ChunkA(a), ChunkB(garbage)},
+                     grpc::StatusCode::INVALID_ARGUMENT,
+                     "mesh b: "});
   }
   {
     v1::MatchRequest h = Header(a, b);
     h.mutable_header()->mutable_mesh_a()->set_sha256(Sha256Digest(b));
-    cases.push_back({"sha mismatch on a", {h, ChunkA(a), ChunkB(b)},
-                     grpc::StatusCode::INVALID_ARGUMENT, "mesh a: the mesh bytes"});
+    cases.push_back({"sha mismatch on a",
+                     {h, ChunkA(a), ChunkB(b)},
+                     grpc::StatusCode::INVALID_ARGUMENT,
+                     "mesh a: the mesh bytes"});
   }
   {
     v1::MatchRequest h = Header(a, b);
     h.mutable_header()->mutable_mesh_b()->set_total_bytes(kMaxUploadBytes + 1);
-    cases.push_back({"oversize b", {h}, grpc::StatusCode::RESOURCE_EXHAUSTED,
+    cases.push_back({"oversize b",
+                     {h},
+                     grpc::StatusCode::RESOURCE_EXHAUSTED,
                      "--max_upload_bytes"});
   }
   {
     v1::MatchRequest h = Header(a, b);
     h.mutable_header()->mutable_parameters()->set_curve_tolerance_rel(-1);
-    cases.push_back({"bad match parameter", {h, ChunkA(a), ChunkB(b)},
-                     grpc::StatusCode::INVALID_ARGUMENT, "curve_tolerance_rel"});
+    cases.push_back({"bad match parameter",
+                     {h, ChunkA(a), ChunkB(b)},
+                     grpc::StatusCode::INVALID_ARGUMENT,
+                     "curve_tolerance_rel"});
   }
   {
     v1::MatchRequest h = Header(a, b);
-    h.mutable_header()->mutable_mesh_a()->mutable_parameters()
+    h.mutable_header()
+        ->mutable_mesh_a()
+        ->mutable_parameters()
         ->set_face_angle_lower_deg(90);
-    cases.push_back({"bad detection parameter", {h, ChunkA(a), ChunkB(b)},
-                     grpc::StatusCode::INVALID_ARGUMENT, "mesh a: "});
+    cases.push_back({"bad detection parameter",
+                     {h, ChunkA(a), ChunkB(b)},
+                     grpc::StatusCode::INVALID_ARGUMENT,
+                     "mesh a: "});
   }
   {
     v1::MatchRequest h = Header(a, b);
     h.mutable_header()->set_encoding(v1::MESH_ENCODING_UNSPECIFIED);
-    cases.push_back({"no encoding", {h, ChunkA(a), ChunkB(b)},
-                     grpc::StatusCode::INVALID_ARGUMENT, "unsupported encoding"});
+    cases.push_back({"no encoding",
+                     {h, ChunkA(a), ChunkB(b)},
+                     grpc::StatusCode::INVALID_ARGUMENT,
+                     "unsupported encoding"});
   }
   {
     const std::string big =
         Encode(Cube(60).mesh, DracoMethod::kSequential);  // 21602 vertices.
     ASSERT_LT(static_cast<int64_t>(big.size()), kMaxUploadBytes);
-    cases.push_back({"b over the vertex cap", {Header(a, big), ChunkA(a), ChunkB(big)},
-                     grpc::StatusCode::RESOURCE_EXHAUSTED, "mesh b: "});
+    cases.push_back({"b over the vertex cap",
+                     {Header(a, big), ChunkA(a), ChunkB(big)},
+                     grpc::StatusCode::RESOURCE_EXHAUSTED,
+                     "mesh b: "});
   }
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -248,9 +272,9 @@ TEST_F(MatchServiceTest, BadInputGetsItsExactCode) {
     EXPECT_THAT(s.error_message(), HasSubstr(c.message_part));
   }
   // The server is still fine, and a good Match (interleaved chunks) works.
-  const grpc::Status good = RawMatch(
-      server_->target(), {Header(a, b), ChunkB(b.substr(0, 100)),
-                          ChunkA(a), ChunkB(b.substr(100))});
+  const grpc::Status good =
+      RawMatch(server_->target(), {Header(a, b), ChunkB(b.substr(0, 100)),
+                                   ChunkA(a), ChunkB(b.substr(100))});
   EXPECT_TRUE(good.ok()) << good.error_message();
   EXPECT_THAT(server_->Log(), HasSubstr("event=match"));
 }
@@ -260,9 +284,9 @@ TEST(MatchServiceAuthTest, MatchWithoutTheTokenIsUnauthenticated) {
   const std::string dir = MakeTempDir("match_token");
   const std::string token_file = dir + "/token";
   std::string ignored;
-  ASSERT_EQ(RunProcess({"/bin/sh", "-c", "printf s3cret > " + token_file},
-                       &ignored),
-            0);
+  ASSERT_EQ(
+      RunProcess({"/bin/sh", "-c", "printf s3cret > " + token_file}, &ignored),
+      0);
   absl::StatusOr<ServerProcess> server =
       ServerProcess::Start({"--token_file=" + token_file});
   ASSERT_TRUE(server.ok()) << server.status();
@@ -291,11 +315,11 @@ TEST_F(MatchServiceTest, CliRemoteEqualsLocal) {
             0)
       << err;
   EXPECT_THAT(err, HasSubstr("matched"));
-  ASSERT_EQ(RunProcess({ClientBinary(), "match", a, b, "--scale-b=1000",
-                        "--server", server_->target(), "--timings=false", "-o",
-                        dir + "/r.json"},
-                       &out, &err),
-            0)
+  ASSERT_EQ(
+      RunProcess({ClientBinary(), "match", a, b, "--scale-b=1000", "--server",
+                  server_->target(), "--timings=false", "-o", dir + "/r.json"},
+                 &out, &err),
+      0)
       << err;
   std::string local, remote;
   ASSERT_EQ(RunProcess({"/bin/cat", dir + "/l.json"}, &local), 0);

@@ -19,10 +19,12 @@ TEST(RequestLogTest, OneEscapedLine) {
   const std::string line = FormatRequestLog(e);
   EXPECT_EQ(line.find('\n'), line.size() - 1);
   EXPECT_THAT(line, ::testing::StartsWith("ts=2026-12-13T"));
-  EXPECT_THAT(line, ::testing::HasSubstr("request_id=\"id \\\"quoted\\\"\\x0anext\""));
+  EXPECT_THAT(
+      line, ::testing::HasSubstr("request_id=\"id \\\"quoted\\\"\\x0anext\""));
   EXPECT_THAT(line, ::testing::HasSubstr(" bytes=42 vertices=8 queue_ms="));
   EXPECT_THAT(line, ::testing::Not(::testing::HasSubstr("faces=")));
-  EXPECT_THAT(line, ::testing::HasSubstr("status=INVALID_ARGUMENT message=\"bad\\\\thing\"\n"));
+  EXPECT_THAT(line, ::testing::HasSubstr(
+                        "status=INVALID_ARGUMENT message=\"bad\\\\thing\"\n"));
 }
 
 }  // namespace

@@ -11,9 +11,9 @@
 #include <sstream>
 #include <thread>
 
+#include "absl/strings/ascii.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
-#include "absl/strings/ascii.h"
 #include "gtest/gtest.h"
 
 namespace ridgeline {
@@ -28,7 +28,8 @@ std::string ReadAll(const std::string& path) {
 
 std::vector<char*> Argv(const std::vector<std::string>& args) {
   std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  for (const std::string& a : args)
+    argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   return argv;
 }
@@ -71,10 +72,12 @@ absl::StatusOr<ServerProcess> ServerProcess::Start(
     _exit(127);
   }
   server.pid_ = pid;
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  const auto give_up =
+      std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (std::chrono::steady_clock::now() < give_up) {
     int port = 0;
-    if (absl::SimpleAtoi(absl::StripAsciiWhitespace(ReadAll(port_file)), &port) &&
+    if (absl::SimpleAtoi(absl::StripAsciiWhitespace(ReadAll(port_file)),
+                         &port) &&
         port > 0) {
       server.port_ = port;
       return server;
@@ -113,9 +116,9 @@ void ServerProcess::SendSignal(int signal_number) {
 
 int ServerProcess::WaitForExit(double timeout_seconds) {
   if (pid_ <= 0) return -1;
-  const auto give_up = std::chrono::steady_clock::now() +
-                       std::chrono::milliseconds(
-                           static_cast<int64_t>(timeout_seconds * 1000));
+  const auto give_up =
+      std::chrono::steady_clock::now() +
+      std::chrono::milliseconds(static_cast<int64_t>(timeout_seconds * 1000));
   int status = 0;
   while (std::chrono::steady_clock::now() < give_up) {
     if (waitpid(pid_, &status, WNOHANG) == pid_) {

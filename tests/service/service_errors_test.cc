@@ -118,7 +118,9 @@ TEST(ServiceErrorsTest, EachBadInputGetsItsCodeWhileAGoodRequestSucceeds) {
     cases.push_back({"header missing", r, grpc::StatusCode::INVALID_ARGUMENT,
                      "first message must be a header"});
   }
-  cases.push_back({"empty stream", {}, grpc::StatusCode::INVALID_ARGUMENT,
+  cases.push_back({"empty stream",
+                   {},
+                   grpc::StatusCode::INVALID_ARGUMENT,
                    "without a header"});
   {
     std::vector<v1::DetectRequest> r = Requests(small);
@@ -159,8 +161,8 @@ TEST(ServiceErrorsTest, EachBadInputGetsItsCodeWhileAGoodRequestSucceeds) {
     std::string sha = r[0].header().sha256();
     sha[0] ^= 1;
     r[0].mutable_header()->set_sha256(sha);
-    cases.push_back({"sha256 mismatch", r, grpc::StatusCode::INVALID_ARGUMENT,
-                     "sha256"});
+    cases.push_back(
+        {"sha256 mismatch", r, grpc::StatusCode::INVALID_ARGUMENT, "sha256"});
     r = Requests(small);
     r[0].mutable_header()->set_sha256("short");
     cases.push_back({"sha256 of the wrong size", r,
@@ -173,8 +175,8 @@ TEST(ServiceErrorsTest, EachBadInputGetsItsCodeWhileAGoodRequestSucceeds) {
                      "second header"});
     r = Requests(small);
     r[0].mutable_header()->set_encoding(v1::MESH_ENCODING_UNSPECIFIED);
-    cases.push_back({"no encoding", r, grpc::StatusCode::INVALID_ARGUMENT,
-                     "encoding"});
+    cases.push_back(
+        {"no encoding", r, grpc::StatusCode::INVALID_ARGUMENT, "encoding"});
     r = Requests(small);
     r[0].mutable_header()->set_request_id(std::string(200, 'x'));
     cases.push_back({"request id too long", r,
@@ -191,7 +193,8 @@ TEST(ServiceErrorsTest, EachBadInputGetsItsCodeWhileAGoodRequestSucceeds) {
     ++sent;
     EXPECT_EQ(out.status.error_code(), c.code)
         << c.name << ": " << out.status.error_message();
-    EXPECT_THAT(out.status.error_message(), HasSubstr(c.message_part)) << c.name;
+    EXPECT_THAT(out.status.error_message(), HasSubstr(c.message_part))
+        << c.name;
     // A size limit is not worth retrying: no retry hint.
     EXPECT_EQ(out.trailers.count("retry-after-ms"), 0u) << c.name;
   }

@@ -52,7 +52,8 @@ std::unique_ptr<FeatureClient> ClientFor(const ServerProcess& server) {
 }
 
 // The log line of `request_id`, or "".
-std::string LogLine(const ServerProcess& server, const std::string& request_id) {
+std::string LogLine(const ServerProcess& server,
+                    const std::string& request_id) {
   for (absl::string_view line : absl::StrSplit(server.Log(), '\n')) {
     if (absl::StrContains(line, "request_id=\"" + request_id + "\"")) {
       return std::string(line);
@@ -109,8 +110,7 @@ TEST(ServiceLifecycleTest, OverloadIsRefusedAtOnceWithARetryHint) {
   // Release(), so a queued call could only end by its own deadline.
   RawOptions bounded;
   bounded.deadline = absl::Seconds(30);
-  const RawOutcome refused =
-      RawDetect(channel, Requests(SmallMesh()), bounded);
+  const RawOutcome refused = RawDetect(channel, Requests(SmallMesh()), bounded);
   EXPECT_EQ(refused.status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED)
       << refused.status.error_message();
   EXPECT_THAT(refused.status.error_message(), HasSubstr("capacity"));
@@ -173,7 +173,8 @@ TEST(ServiceLifecycleTest, DeadlinesEndUploadsAndDetections) {
             grpc::StatusCode::OK);
 
   EXPECT_EQ(server->Terminate(), 0);
-  EXPECT_THAT(LogLine(*server, "stalled"), HasSubstr("status=DEADLINE_EXCEEDED"));
+  EXPECT_THAT(LogLine(*server, "stalled"),
+              HasSubstr("status=DEADLINE_EXCEEDED"));
   EXPECT_THAT(LogLine(*server, "too-slow"),
               AnyOf(HasSubstr("status=DEADLINE_EXCEEDED"),
                     HasSubstr("status=CANCELLED")));
@@ -197,7 +198,8 @@ TEST(ServiceLifecycleTest, CancelMidDetectionFreesTheWorker) {
     v1::DetectResponse response;
     bool in_core = false;
     while (!in_core && stream->Read(&response)) {
-      in_core = response.has_progress() && response.progress().stage() != "decode";
+      in_core =
+          response.has_progress() && response.progress().stage() != "decode";
     }
     ASSERT_TRUE(in_core);
     context.TryCancel();

@@ -33,8 +33,9 @@ TEST(ServiceRoundTripTest, HealthAndDetectMatchTheCoreInProcess) {
   absl::StatusOr<std::string> health = (*client)->Health("", absl::Seconds(10));
   ASSERT_TRUE(health.ok()) << health.status();
   EXPECT_EQ(*health, "SERVING");
-  EXPECT_EQ(*(*client)->Health("ridgeline.v1.FeatureService", absl::Seconds(10)),
-            "SERVING");
+  EXPECT_EQ(
+      *(*client)->Health("ridgeline.v1.FeatureService", absl::Seconds(10)),
+      "SERVING");
 
   const Fixture cube = Cube(4);
   absl::StatusOr<std::string> encoded = EncodeDracoMesh(cube.mesh, {});
@@ -98,10 +99,11 @@ TEST(ServiceRoundTripTest, RemoteEqualsLocalOnEveryFixture) {
     ASSERT_TRUE(local.ok()) << fixture.name << ": " << local.status();
     for (DracoMethod method :
          {DracoMethod::kEdgebreaker, DracoMethod::kSequential}) {
-      for (std::optional<int> bits : {std::optional<int>(), std::optional<int>(14)}) {
-        SCOPED_TRACE(fixture.name + (method == DracoMethod::kSequential
-                                         ? " sequential"
-                                         : " edgebreaker") +
+      for (std::optional<int> bits :
+           {std::optional<int>(), std::optional<int>(14)}) {
+        SCOPED_TRACE(fixture.name +
+                     (method == DracoMethod::kSequential ? " sequential"
+                                                         : " edgebreaker") +
                      (bits ? " quantized" : " lossless"));
         DracoEncodeOptions options;
         options.method = method;

@@ -33,20 +33,25 @@ class Certificates {
  public:
   Certificates() : dir_(MakeTempDir("ridgeline_tls_")) {
     const std::string d = dir_;
-    const std::string key = "-newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes";
+    const std::string key =
+        "-newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes";
     std::ofstream(d + "/server.ext")
         << "subjectAltName=DNS:localhost,IP:127.0.0.1\n"
            "extendedKeyUsage=serverAuth\n";
     std::ofstream(d + "/client.ext") << "extendedKeyUsage=clientAuth\n";
     const std::string script =
-        "cd " + d + " && (" +
-        "openssl req -x509 " + key + " -keyout ca.key -out ca.pem -days 2 "
+        "cd " + d + " && (" + "openssl req -x509 " + key +
+        " -keyout ca.key -out ca.pem -days 2 "
         "-subj /CN=RidgelineTestCA && "
-        "openssl req " + key + " -keyout server.key -out server.csr "
+        "openssl req " +
+        key +
+        " -keyout server.key -out server.csr "
         "-subj /CN=localhost && "
         "openssl x509 -req -in server.csr -CA ca.pem -CAkey ca.key "
         "-CAcreateserial -out server.pem -days 2 -extfile server.ext && "
-        "openssl req " + key + " -keyout client.key -out client.csr "
+        "openssl req " +
+        key +
+        " -keyout client.key -out client.csr "
         "-subj /CN=client && "
         "openssl x509 -req -in client.csr -CA ca.pem -CAkey ca.key "
         "-CAcreateserial -out client.pem -days 2 -extfile client.ext && "
@@ -74,10 +79,10 @@ absl::StatusOr<DetectionResult> DetectSmall(const ConnectionOptions& c) {
 TEST(ServiceSecurityTest, TlsWithBearerToken) {
   Certificates certs;
   ASSERT_TRUE(certs.ok()) << certs.pem("openssl.log");
-  absl::StatusOr<ServerProcess> server = ServerProcess::Start(
-      {"--tls_cert=" + certs.path("server.pem"),
-       "--tls_key=" + certs.path("server.key"),
-       "--token_file=" + certs.path("token")});
+  absl::StatusOr<ServerProcess> server =
+      ServerProcess::Start({"--tls_cert=" + certs.path("server.pem"),
+                            "--tls_key=" + certs.path("server.key"),
+                            "--token_file=" + certs.path("token")});
   ASSERT_TRUE(server.ok()) << server.status();
 
   ConnectionOptions c;
@@ -109,11 +114,12 @@ TEST(ServiceSecurityTest, TlsWithBearerToken) {
   EXPECT_THAT(out, HasSubstr("SERVING"));
   const std::string drc = certs.path("cube.drc");
   std::ofstream(drc, std::ios::binary) << *EncodeDracoMesh(Cube(3).mesh, {});
-  EXPECT_EQ(RunProcess({ClientBinary(), "detect", "--server", server->target(),
-                        "--tls", "--ca", certs.path("ca.pem"), "--token-file",
-                        certs.path("token"), "-o", certs.path("cube.json"), drc},
-                       &out),
-            0)
+  EXPECT_EQ(
+      RunProcess({ClientBinary(), "detect", "--server", server->target(),
+                  "--tls", "--ca", certs.path("ca.pem"), "--token-file",
+                  certs.path("token"), "-o", certs.path("cube.json"), drc},
+                 &out),
+      0)
       << out;
   EXPECT_THAT(ReadAll(certs.path("cube.json")), HasSubstr("\"feature_edges\""));
 
@@ -130,10 +136,10 @@ TEST(ServiceSecurityTest, TlsWithBearerToken) {
 TEST(ServiceSecurityTest, MutualTlsRequiresAClientCertificate) {
   Certificates certs;
   ASSERT_TRUE(certs.ok()) << certs.pem("openssl.log");
-  absl::StatusOr<ServerProcess> server = ServerProcess::Start(
-      {"--tls_cert=" + certs.path("server.pem"),
-       "--tls_key=" + certs.path("server.key"),
-       "--client_ca=" + certs.path("ca.pem")});
+  absl::StatusOr<ServerProcess> server =
+      ServerProcess::Start({"--tls_cert=" + certs.path("server.pem"),
+                            "--tls_key=" + certs.path("server.key"),
+                            "--client_ca=" + certs.path("ca.pem")});
   ASSERT_TRUE(server.ok()) << server.status();
 
   ConnectionOptions c;
@@ -146,12 +152,12 @@ TEST(ServiceSecurityTest, MutualTlsRequiresAClientCertificate) {
   absl::StatusOr<DetectionResult> ok = DetectSmall(c);
   EXPECT_TRUE(ok.ok()) << ok.status();
   std::string out;
-  EXPECT_EQ(RunProcess({ClientBinary(), "health", "--server", server->target(),
-                        "--ca", certs.path("ca.pem"), "--cert",
-                        certs.path("client.pem"), "--key",
-                        certs.path("client.key")},
-                       &out),
-            0)
+  EXPECT_EQ(
+      RunProcess({ClientBinary(), "health", "--server", server->target(),
+                  "--ca", certs.path("ca.pem"), "--cert",
+                  certs.path("client.pem"), "--key", certs.path("client.key")},
+                 &out),
+      0)
       << out;
   EXPECT_EQ(server->Terminate(), 0);
 }

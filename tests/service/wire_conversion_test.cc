@@ -105,7 +105,8 @@ DetectionResult DescribedResult() {
     r.feature_edge_curves.push_back(static_cast<int32_t>(i % 4) - 1);
   }
   for (int64_t f = 0; f < r.faces; ++f) {
-    r.patches.face_patch.push_back(f % 7 == 6 ? -1 : static_cast<int32_t>(f % 3));
+    r.patches.face_patch.push_back(f % 7 == 6 ? -1
+                                              : static_cast<int32_t>(f % 3));
   }
   for (int p = 0; p < 3; ++p) {
     r.patches.patches.push_back({100 + p, 2.5 * p, {0, 1}, {3, 4, 5}});
@@ -125,7 +126,8 @@ TEST(WireConversionTest, GeometryAndPatchesSurviveTheStream) {
       EXPECT_LE(r.ByteSizeLong(), budget + 64) << "budget " << budget;
     }
     ResultAssembler assembler;
-    for (const v1::DetectResponse& r : stream) ASSERT_TRUE(assembler.Add(r).ok());
+    for (const v1::DetectResponse& r : stream)
+      ASSERT_TRUE(assembler.Add(r).ok());
     absl::StatusOr<DetectionResult> out = std::move(assembler).Finish();
     ASSERT_TRUE(out.ok()) << out.status();
     ExpectSameResult(in, *out);
@@ -139,7 +141,8 @@ TEST(WireConversionTest, GeometryAndPatchesSurviveTheStream) {
     ASSERT_EQ(out->patches.patches.size(), 3u);
     EXPECT_EQ(out->patches.patches[2].faces, 102);
     EXPECT_EQ(out->patches.patches[2].area, 5.0);
-    EXPECT_EQ(out->patches.patches[2].corners, (std::vector<uint32_t>{3, 4, 5}));
+    EXPECT_EQ(out->patches.patches[2].corners,
+              (std::vector<uint32_t>{3, 4, 5}));
   }
 }
 
@@ -152,7 +155,8 @@ TEST(WireConversionTest, AssemblerRejectsPatchIdsOutOfRange) {
   }
   absl::StatusOr<DetectionResult> out = std::move(assembler).Finish();
   EXPECT_EQ(out.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(std::string(out.status().message()), ::testing::HasSubstr("patch id 3"));
+  EXPECT_THAT(std::string(out.status().message()),
+              ::testing::HasSubstr("patch id 3"));
 }
 
 TEST(WireConversionTest, AssemblerRejectsBrokenStreams) {
@@ -167,7 +171,8 @@ TEST(WireConversionTest, AssemblerRejectsBrokenStreams) {
   }
   {
     ResultAssembler dropped_batch;
-    for (size_t i = 1; i < stream.size(); ++i) (void)dropped_batch.Add(stream[i]);
+    for (size_t i = 1; i < stream.size(); ++i)
+      (void)dropped_batch.Add(stream[i]);
     EXPECT_FALSE(std::move(dropped_batch).Finish().ok());
   }
   {
