@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <utility>
 
 #include "core/local_noise.h"
@@ -11,6 +12,7 @@ namespace {
 
 using Vec3 = OpenMesh::Vec3d;
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
+using VertexHandle = TriMesh::VertexHandle;
 
 constexpr double kRadPerDeg = M_PI / 180.0;
 constexpr size_t kCheckEvery = 1 << 14;
@@ -20,43 +22,119 @@ constexpr double kBeyondFactor = 1.5;
 struct Neighbour {
   int edge = -1;
   double angle = 0;
-  // Distance from e's line to the far corner of the side's face: the width
-  // of the facet band between e and its neighbour.
+  // Distance from e's line to the neighbour: the width of the band between
+  // them. Without a neighbour, how far the side was seen to stay flat.
   double width = 0;
 };
 
-// The strongest near-parallel edge across face `inside` (a halfedge of e
-// whose face is that side), see the header.
-Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
-                 HalfedgeHandle inside, const Vec3& dir, double min_cos) {
+double Length(const TriMesh& mesh, HalfedgeHandle h) {
+  return (mesh.point(mesh.to_vertex_handle(h)) -
+          mesh.point(mesh.from_vertex_handle(h)))
+      .norm();
+}
+
+// Is the edge of `g` within the across cone (cosine `min_cos`) of parallel
+// to the unit direction `dir`?
+bool NearParallel(const TriMesh& mesh, HalfedgeHandle g, const Vec3& dir,
+                  double min_cos) {
+  const Vec3 d = mesh.point(mesh.to_vertex_handle(g)) -
+                 mesh.point(mesh.from_vertex_handle(g));
+  const double len = d.norm();
+  return len > 0 && std::fabs(OpenMesh::dot(d, dir)) >= min_cos * len;
+}
+
+// The strongest near-parallel edge among the other edges of the face of
+// `inside` (a halfedge of e whose face is that side) and the edges at its
+// vertex opposite e. A vertex of valence above kMaxScanValence (a sliver
+// fan's hub) is not scanned: every edge of its fan would scan it again, and
+// AcrossBand crosses the fan by geometry instead.
+Neighbour AcrossFace(const TriMesh& mesh, const std::vector<double>& angle,
+                     HalfedgeHandle inside, const Vec3& dir, double min_cos) {
   Neighbour best;
-  const int e = mesh.edge_handle(inside).idx();
   auto consider = [&](HalfedgeHandle g) {
+    if (!NearParallel(mesh, g, dir, min_cos)) return;
     const int ge = mesh.edge_handle(g).idx();
-    if (ge == e) return;
-    const Vec3 d = mesh.point(mesh.to_vertex_handle(g)) -
-                   mesh.point(mesh.from_vertex_handle(g));
-    const double len = d.norm();
-    if (!(len > 0) || std::fabs(OpenMesh::dot(d, dir)) < min_cos * len) return;
-    const double a = angle[ge];
-    if (best.edge < 0 || a > best.angle) best = Neighbour{ge, a};
+    if (best.edge < 0 || angle[ge] > best.angle) best = {ge, angle[ge], 0};
   };
   const HalfedgeHandle n1 = mesh.next_halfedge_handle(inside);
   const HalfedgeHandle n2 = mesh.next_halfedge_handle(n1);
   consider(n1);
   consider(n2);
-  const auto opposite_vertex = mesh.to_vertex_handle(n1);
-  const double width =
-      OpenMesh::cross(mesh.point(opposite_vertex) -
-                          mesh.point(mesh.from_vertex_handle(inside)),
-                      dir)
-          .norm();
-  for (auto g : mesh.voh_range(opposite_vertex)) {
-    if (g == n2 || mesh.opposite_halfedge_handle(g) == n1) continue;
-    consider(g);
+  const VertexHandle opposite_vertex = mesh.to_vertex_handle(n1);
+  int valence = 0;
+  for (auto g = mesh.cvoh_begin(opposite_vertex);
+       g.is_valid() && valence <= kMaxScanValence; ++g) {
+    ++valence;
   }
-  best.width = width;
+  if (valence <= kMaxScanValence) {
+    for (auto g : mesh.voh_range(opposite_vertex)) {
+      if (g == n2 || mesh.opposite_halfedge_handle(g) == n1) continue;
+      consider(g);
+    }
+  }
+  best.width = OpenMesh::cross(mesh.point(opposite_vertex) -
+                                   mesh.point(mesh.from_vertex_handle(inside)),
+                               dir)
+                   .norm();
   return best;
+}
+
+// Walks the section of the surface by the plane through e's midpoint normal
+// to e, from e into the face of `inside` and on across every edge it
+// crosses that is flatter than `flat`, to the first edge that bends: the
+// neighbour, when it is near-parallel to e. A vertex on the plane itself
+// counts as beyond it, so the walk is defined however the faces are cut.
+// At most kMaxBandFaces faces.
+Neighbour AcrossBand(const TriMesh& mesh, const std::vector<double>& angle,
+                     HalfedgeHandle inside, const Vec3& dir, double min_cos,
+                     double flat) {
+  const Vec3& start = mesh.point(mesh.from_vertex_handle(inside));
+  const Vec3 mid = 0.5 * (start + mesh.point(mesh.to_vertex_handle(inside)));
+  auto offset = [&](VertexHandle v) {
+    return OpenMesh::dot(mesh.point(v) - mid, dir);
+  };
+  Neighbour reached;
+  HalfedgeHandle h = inside;
+  for (int step = 0; step < kMaxBandFaces; ++step) {
+    const HalfedgeHandle n1 = mesh.next_halfedge_handle(h);
+    const bool first_beyond = offset(mesh.from_vertex_handle(h)) >= 0;
+    const bool opposite_beyond = offset(mesh.to_vertex_handle(n1)) >= 0;
+    const HalfedgeHandle exit =
+        opposite_beyond == first_beyond ? n1 : mesh.next_halfedge_handle(n1);
+    const VertexHandle p = mesh.from_vertex_handle(exit);
+    const VertexHandle q = mesh.to_vertex_handle(exit);
+    const double sp = offset(p), sq = offset(q);  // Opposite signs.
+    const Vec3 crossing =
+        mesh.point(p) + (sp / (sp - sq)) * (mesh.point(q) - mesh.point(p));
+    reached.width = OpenMesh::cross(crossing - start, dir).norm();
+    const HalfedgeHandle beyond = mesh.opposite_halfedge_handle(exit);
+    if (!mesh.face_handle(beyond).is_valid()) return reached;
+    const int g = mesh.edge_handle(exit).idx();
+    if (angle[g] >= flat) {
+      if (!NearParallel(mesh, exit, dir, min_cos)) return reached;
+      return Neighbour{g, angle[g], reached.width};
+    }
+    h = beyond;
+  }
+  return reached;
+}
+
+// The side of e on the face of `inside` (header): the stronger of what the
+// face shows and what lies beyond the flat band across it.
+Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
+                 HalfedgeHandle inside, const Vec3& dir, double min_cos,
+                 double a) {
+  const Neighbour face = AcrossFace(mesh, angle, inside, dir, min_cos);
+  const double flat =
+      std::min(kFlatBandFraction * a, kFlatBandMaxDeg * kRadPerDeg);
+  const Neighbour band = AcrossBand(mesh, angle, inside, dir, min_cos, flat);
+  if (band.edge >= 0 && (face.edge < 0 || band.angle > face.angle)) {
+    return band;
+  }
+  if (face.edge >= 0 && face.angle >= flat) {
+    return Neighbour{face.edge, face.angle, std::max(face.width, band.width)};
+  }
+  return Neighbour{-1, 0, std::max(face.width, band.width)};
 }
 
 // Does the edge of `h` (face angle a) continue nearly straight, at either
@@ -94,60 +172,251 @@ double LineDistance(const TriMesh& mesh, int e, int g) {
   return len > 0 ? OpenMesh::cross(mid - p, dir).norm() / len : 0;
 }
 
+// An edge with a similar neighbour, which side(s) it is on, and the wider
+// of its two bands.
+struct Candidate {
+  int edge;
+  int side[2];
+  double width;
+};
+
+// The length of the straight line each steep middle lies on: steep middles
+// meeting at a vertex and continuing each other within kAlongMaxDeg of
+// straight are one line (union-find). A vertex where more than
+// kMaxScanValence steep middles meet joins none of them. By position in
+// `steep` (edge indices, ascending).
+std::vector<double> SteepLineLengths(const TriMesh& mesh,
+                                     const std::vector<int>& steep) {
+  std::vector<int> parent(steep.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::vector<std::pair<int, int>> at;  // (vertex, position in steep).
+  for (size_t i = 0; i < steep.size(); ++i) {
+    const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(steep[i]), 0);
+    at.emplace_back(mesh.from_vertex_handle(h).idx(), static_cast<int>(i));
+    at.emplace_back(mesh.to_vertex_handle(h).idx(), static_cast<int>(i));
+  }
+  std::sort(at.begin(), at.end());
+  const double min_cos = std::cos(kAlongMaxDeg * kRadPerDeg);
+  for (size_t b = 0, end; b < at.size(); b = end) {
+    for (end = b; end < at.size() && at[end].first == at[b].first;) ++end;
+    if (end - b > static_cast<size_t>(kMaxScanValence)) continue;
+    const VertexHandle v(at[b].first);
+    auto far_end = [&](int i) {
+      const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(steep[i]), 0);
+      const VertexHandle u = mesh.from_vertex_handle(h);
+      return mesh.point(u == v ? mesh.to_vertex_handle(h) : u);
+    };
+    for (size_t i = b; i < end; ++i) {
+      for (size_t j = i + 1; j < end; ++j) {
+        if (TurningCosine(far_end(at[i].second), mesh.point(v),
+                          far_end(at[j].second)) >= min_cos) {
+          parent[root(at[i].second)] = root(at[j].second);
+        }
+      }
+    }
+  }
+  std::vector<double> line(steep.size(), 0);
+  for (size_t i = 0; i < steep.size(); ++i) {
+    line[root(static_cast<int>(i))] +=
+        Length(mesh, mesh.halfedge_handle(TriMesh::EdgeHandle(steep[i]), 0));
+  }
+  for (size_t i = 0; i < steep.size(); ++i) {
+    line[i] = line[root(static_cast<int>(i))];
+  }
+  return line;
+}
+
 // Raises each middle (smooth == 2) that turns steadily to 3: one below
-// kOpenRunMaxDeg, or one of three middles in a row across (itself, a middle
-// beside it, and a middle beyond that or on its other side). Four parallel
-// 45-degree lines (a ring's outer chamfer, its narrow top and its inner
-// chamfer) have two middles side by side; a coarse hexagonal or octagonal
-// cylinder has all its lines, and keeps three in a row where noise spoils
-// one.
-template <typename Candidate>
+// kOpenRunMaxDeg, or a strip (its line at least kStripAspect times as long
+// as its bands are wide) that is one of three strip middles in a row across
+// (itself, a middle beside it, and a middle beyond that or on its other
+// side). Four parallel 45-degree lines (a ring's outer chamfer, its narrow
+// top and its inner chamfer) have two middles side by side; a coarse
+// hexagonal or octagonal cylinder has all its lines, and keeps three in a
+// row where noise spoils one; a hexagonal nut's corners are shorter than
+// its faces are wide. `candidates` ascend by edge.
 void MarkSteadyMiddles(const TriMesh& mesh,
                        const std::vector<Candidate>& candidates,
                        const std::vector<double>& angle,
                        std::vector<uint8_t>& smooth) {
   const double steep = kOpenRunMaxDeg * kRadPerDeg;
-  // (edge, candidate position) of the steep middles, sorted by edge.
-  std::vector<std::pair<int, int>> steep_middles;
-  for (size_t i = 0; i < candidates.size(); ++i) {
-    const Candidate& c = candidates[i];
-    if (smooth[c.edge] != 2) continue;
-    if (angle[c.edge] < steep) {
+  // The steep candidates, ascending by edge.
+  std::vector<const Candidate*> steep_candidates;
+  std::vector<int> steep_edges;
+  for (const Candidate& c : candidates) {
+    if (angle[c.edge] >= steep) {
+      steep_candidates.push_back(&c);
+      steep_edges.push_back(c.edge);
+    } else if (smooth[c.edge] == 2) {
       smooth[c.edge] = 3;
-    } else {
-      steep_middles.emplace_back(c.edge, static_cast<int>(i));
     }
   }
-  std::sort(steep_middles.begin(), steep_middles.end());
+  const std::vector<double> line = SteepLineLengths(mesh, steep_edges);
   auto middle = [&](int g) -> const Candidate* {
-    if (g < 0 || smooth[g] < 2) return nullptr;
-    if (angle[g] < steep) return nullptr;  // Not in steep_middles.
-    auto it = std::lower_bound(steep_middles.begin(), steep_middles.end(),
-                               std::pair<int, int>{g, -1});
-    if (it == steep_middles.end() || it->first != g) return nullptr;
-    return &candidates[it->second];
+    if (g < 0 || smooth[g] != 2) return nullptr;
+    auto it = std::lower_bound(steep_edges.begin(), steep_edges.end(), g);
+    if (it == steep_edges.end() || *it != g) return nullptr;
+    const size_t i = it - steep_edges.begin();
+    const Candidate* c = steep_candidates[i];
+    return line[i] >= kStripAspect * c->width ? c : nullptr;
   };
   std::vector<int> raise;
-  for (const auto& [edge, at] : steep_middles) {
-    const Candidate& c = candidates[at];
-    const Candidate* beside[2] = {middle(c.side[0]), middle(c.side[1])};
+  for (const Candidate* c : steep_candidates) {
+    if (middle(c->edge) == nullptr) continue;
+    const Candidate* beside[2] = {middle(c->side[0]), middle(c->side[1])};
     bool steady = beside[0] != nullptr && beside[1] != nullptr;
     for (const Candidate* b : beside) {
       if (steady || b == nullptr) continue;
       // Beyond b: farther from e's line than b (an edge next to e on e's
       // own line may be b's neighbour too).
-      const double b_distance = LineDistance(mesh, edge, b->edge);
+      const double b_distance = LineDistance(mesh, c->edge, b->edge);
       for (int g : b->side) {
         if (middle(g) != nullptr &&
-            LineDistance(mesh, edge, g) > kBeyondFactor * b_distance) {
+            LineDistance(mesh, c->edge, g) > kBeyondFactor * b_distance) {
           steady = true;
         }
       }
     }
-    if (steady) raise.push_back(edge);
+    if (steady) raise.push_back(c->edge);
   }
   for (int e : raise) smooth[e] = 3;
 }
+
+// Smooth-turning edges (header) from the candidates, ascending by edge:
+// the steady middles and the candidates beside one.
+std::vector<int> SmoothTurning(const TriMesh& mesh,
+                               const std::vector<Candidate>& candidates,
+                               const std::vector<double>& angle) {
+  std::vector<uint8_t> smooth(mesh.n_edges(), 0);
+  for (const Candidate& c : candidates) {
+    if (c.side[0] >= 0 && c.side[1] >= 0) smooth[c.edge] = 2;
+  }
+  MarkSteadyMiddles(mesh, candidates, angle, smooth);
+  std::vector<int> out;
+  for (const Candidate& c : candidates) {
+    bool beside_steady = smooth[c.edge] == 3;
+    for (int g : c.side) beside_steady |= g >= 0 && smooth[g] == 3;
+    if (beside_steady) out.push_back(c.edge);
+  }
+  return out;
+}
+
+// The per-edge rules of ClassifyEdgeContrast, over one mesh.
+class EdgeJudge {
+ public:
+  EdgeJudge(const TriMesh& mesh, const MeshMeasures& m,
+            const std::vector<double>& angle, const UrlThresholds& face,
+            const std::vector<int8_t>* convexity,
+            const std::vector<uint8_t>* noisy_edge)
+      : mesh_(mesh),
+        m_(m),
+        angle_(angle),
+        face_(face),
+        convexity_(convexity),
+        noisy_edge_(noisy_edge),
+        min_cos_(std::cos(kAcrossMaxDeg * kRadPerDeg)) {}
+
+  // Judges edge e: appends it to `crisp` or `candidates` where it is one.
+  void Judge(int e, std::vector<int>& crisp,
+             std::vector<Candidate>& candidates) const {
+    const double a = angle_[e];
+    if (a < face_.lower_rad || a >= M_PI) return;
+    const auto h0 = mesh_.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    const auto h1 = mesh_.opposite_halfedge_handle(h0);
+    if (!mesh_.face_handle(h0).is_valid() ||
+        !mesh_.face_handle(h1).is_valid()) {
+      return;
+    }
+    const bool may_smooth = a < kSmoothMaxDeg * kRadPerDeg;
+    const bool may_crisp = a >= kCrispMinDeg * kRadPerDeg &&
+                           a < face_.upper_rad && a >= CrispFloor(e, h0);
+    if (!may_smooth && !may_crisp) return;
+    const double len = Length(mesh_, h0);
+    if (!(len > 0)) return;
+    const Vec3 dir = (mesh_.point(mesh_.to_vertex_handle(h0)) -
+                      mesh_.point(mesh_.from_vertex_handle(h0))) /
+                     len;
+    const Neighbour side[2] = {Across(mesh_, angle_, h0, dir, min_cos_, a),
+                               Across(mesh_, angle_, h1, dir, min_cos_, a)};
+    if (may_crisp && StandsOut(a, side) &&
+        ContinuesStraight(mesh_, angle_, h0, a)) {
+      crisp.push_back(e);
+    }
+    if (may_smooth) AddCandidate(e, side, candidates);
+  }
+
+ private:
+  int Convexity(int e) const {
+    return convexity_ != nullptr ? (*convexity_)[e]
+                                 : EdgeConvexity(mesh_, m_, e);
+  }
+
+  // kCrispMinDeg (kNoisyCrispMinDeg on a noisy edge), and at least
+  // kCrispNoiseFactor times the noise level around either end.
+  double CrispFloor(int e, HalfedgeHandle h) const {
+    const bool noisy = noisy_edge_ != nullptr && (*noisy_edge_)[e];
+    const double level = std::max(
+        LocalNoiseLevel(mesh_, angle_, mesh_.from_vertex_handle(h).idx()),
+        LocalNoiseLevel(mesh_, angle_, mesh_.to_vertex_handle(h).idx()));
+    return std::max((noisy ? kNoisyCrispMinDeg : kCrispMinDeg) * kRadPerDeg,
+                    kCrispNoiseFactor * level);
+  }
+
+  // Crisp's contrast test: no side turns more than a / r, unless its
+  // neighbour is theta_u-strong itself or lies across a band more than
+  // kBandWidthRatio times as wide as the other side's (a chamfer line with
+  // the chamfer's other line close on one side and a like chamfer across the
+  // whole top face on the other).
+  bool StandsOut(double a, const Neighbour (&side)[2]) const {
+    for (int k = 0; k < 2; ++k) {
+      const Neighbour& n = side[k];
+      if (n.edge < 0 || n.angle * face_.ratio <= a ||
+          n.angle >= face_.upper_rad) {
+        continue;
+      }
+      if (n.width <= kBandWidthRatio * side[1 - k].width) return false;
+    }
+    return true;
+  }
+
+  // A candidate has a similar neighbour (face angles within kSimilarRatio,
+  // below kSmoothMaxDeg, the same convexity). A middle, with one on both
+  // sides, must also sit between bands of about one width: a chamfer line
+  // has the narrow chamfer on one side and a whole flat face on the other,
+  // whose far side may well be a parallel chamfer of the same angle.
+  void AddCandidate(int e, const Neighbour (&side)[2],
+                    std::vector<Candidate>& candidates) const {
+    const int convex = Convexity(e);
+    if (convex == 0) return;
+    const double a = angle_[e], max_rad = kSmoothMaxDeg * kRadPerDeg;
+    Candidate c{e, {-1, -1}, std::max(side[0].width, side[1].width)};
+    for (int k = 0; k < 2; ++k) {
+      const double b = side[k].angle;
+      if (side[k].edge >= 0 && b < max_rad && b * kSimilarRatio >= a &&
+          a * kSimilarRatio >= b && Convexity(side[k].edge) == convex) {
+        c.side[k] = side[k].edge;
+      }
+    }
+    if (c.side[0] >= 0 && c.side[1] >= 0 &&
+        !(std::max(side[0].width, side[1].width) <=
+          kBandWidthRatio * std::min(side[0].width, side[1].width))) {
+      c.side[side[0].width > side[1].width ? 0 : 1] = -1;
+    }
+    if (c.side[0] >= 0 || c.side[1] >= 0) candidates.push_back(c);
+  }
+
+  const TriMesh& mesh_;
+  const MeshMeasures& m_;
+  const std::vector<double>& angle_;
+  const UrlThresholds& face_;
+  const std::vector<int8_t>* convexity_;
+  const std::vector<uint8_t>* noisy_edge_;
+  const double min_cos_;
+};
 
 }  // namespace
 
@@ -156,108 +425,16 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const std::vector<double>& angle, const UrlThresholds& face,
     const StopToken* stop, const std::vector<int8_t>* convexity,
     const std::vector<uint8_t>* noisy_edge) {
-  const size_t n_edges = mesh.n_edges();
-  const double max_rad = kSmoothMaxDeg * kRadPerDeg;
-  // The crisp floor: kCrispMinDeg, kNoisyCrispMinDeg on a noisy edge, and
-  // at least kCrispNoiseFactor times the median angle around either end
-  // (the level of whatever noise is there).
-  auto crisp_min = [&](int e, HalfedgeHandle h) {
-    const bool noisy = noisy_edge != nullptr && (*noisy_edge)[e];
-    const double level =
-        std::max(LocalNoiseLevel(mesh, angle, mesh.from_vertex_handle(h).idx()),
-                 LocalNoiseLevel(mesh, angle, mesh.to_vertex_handle(h).idx()));
-    return std::max((noisy ? kNoisyCrispMinDeg : kCrispMinDeg) * kRadPerDeg,
-                    kCrispNoiseFactor * level);
-  };
-  const double min_cos = std::cos(kAcrossMaxDeg * kRadPerDeg);
+  const EdgeJudge judge(mesh, m, angle, face, convexity, noisy_edge);
   EdgeContrast out;
-  std::vector<uint8_t> smooth(n_edges, 0);
-
-  auto convex_of = [&](int e) -> int {
-    return convexity != nullptr ? (*convexity)[e] : EdgeConvexity(mesh, m, e);
-  };
-  auto similar = [&](int e, int g, int convex_e) {
-    const double a = angle[e], b = angle[g];
-    return b < max_rad && b * kSimilarRatio >= a && a * kSimilarRatio >= b &&
-           convex_of(g) == convex_e;
-  };
-  // Edges with a similar neighbour, and which side(s) it is on.
-  struct Candidate {
-    int edge;
-    int side[2];
-  };
   std::vector<Candidate> candidates;
-  for (size_t e = 0; e < n_edges; ++e) {
+  for (size_t e = 0; e < mesh.n_edges(); ++e) {
     if (e % kCheckEvery == 0 && stop != nullptr) {
       if (absl::Status s = stop->Check(); !s.ok()) return s;
     }
-    const double a = angle[e];
-    if (a < face.lower_rad || a >= M_PI) continue;
-    const auto h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
-    const auto h1 = mesh.opposite_halfedge_handle(h0);
-    if (!mesh.face_handle(h0).is_valid() || !mesh.face_handle(h1).is_valid()) {
-      continue;
-    }
-    const bool may_smooth = a < max_rad;
-    const bool may_crisp = a >= kCrispMinDeg * kRadPerDeg &&
-                           a < face.upper_rad &&
-                           a >= crisp_min(static_cast<int>(e), h0);
-    if (!may_smooth && !may_crisp) continue;
-    Vec3 dir = mesh.point(mesh.to_vertex_handle(h0)) -
-               mesh.point(mesh.from_vertex_handle(h0));
-    const double len = dir.norm();
-    if (!(len > 0)) continue;
-    dir /= len;
-    const Neighbour side[2] = {Across(mesh, angle, h0, dir, min_cos),
-                               Across(mesh, angle, h1, dir, min_cos)};
-    if (may_crisp) {
-      bool crisp = true;
-      for (const Neighbour& n : side) {
-        if (n.edge >= 0 && n.angle * face.ratio > a &&
-            n.angle < face.upper_rad) {
-          crisp = false;
-        }
-      }
-      if (crisp && ContinuesStraight(mesh, angle, h0, a)) {
-        out.crisp.push_back(static_cast<int>(e));
-      }
-    }
-    if (!may_smooth) continue;
-    const int convex = convex_of(static_cast<int>(e));
-    if (convex == 0) continue;
-    Candidate c{static_cast<int>(e), {-1, -1}};
-    for (int k = 0; k < 2; ++k) {
-      if (side[k].edge >= 0 && similar(c.edge, side[k].edge, convex)) {
-        c.side[k] = side[k].edge;
-      }
-    }
-    // A middle turns like its neighbours *and* sits between bands of about
-    // one width: a chamfer line has the narrow chamfer on one side and a
-    // whole flat face on the other, whose far side may well be a parallel
-    // chamfer of the same angle.
-    if (c.side[0] >= 0 && c.side[1] >= 0 &&
-        !(std::max(side[0].width, side[1].width) <=
-          kBandWidthRatio * std::min(side[0].width, side[1].width))) {
-      c.side[side[0].width > side[1].width ? 0 : 1] = -1;
-    }
-    if (c.side[0] >= 0 || c.side[1] >= 0) candidates.push_back(c);
+    judge.Judge(static_cast<int>(e), out.crisp, candidates);
   }
-  // Middles first; a steep middle (kOpenRunMaxDeg or more) only in a run of
-  // at least kSteepRunMiddles middles; then the ends of the runs.
-  for (const Candidate& c : candidates) {
-    if (c.side[0] >= 0 && c.side[1] >= 0) smooth[c.edge] = 2;
-  }
-  MarkSteadyMiddles(mesh, candidates, angle, smooth);
-  for (const Candidate& c : candidates) {
-    for (int g : c.side) {
-      if (g >= 0 && smooth[g] == 3 && smooth[c.edge] < 3) smooth[c.edge] = 1;
-    }
-  }
-  for (const Candidate& c : candidates) {
-    if (smooth[c.edge] == 1 || smooth[c.edge] == 3) {
-      out.smooth_turning.push_back(c.edge);
-    }
-  }
+  out.smooth_turning = SmoothTurning(mesh, candidates, angle);
   return out;
 }
 

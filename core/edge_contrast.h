@@ -20,39 +20,51 @@ namespace ridgeline {
 // contrast").
 //
 // Across neighbours of e on the side of face f: the edges of f other than
-// e, and the edges at f's vertex opposite e that are not in f, within
-// kAcrossMaxDeg of parallel to e; the one of largest face angle speaks for
-// that side (none: that side is flat).
+// e and the edges at f's vertex opposite e (unless it is a hub of valence
+// above kMaxScanValence), and beyond a flat band: the section of the
+// surface by the plane through e's midpoint normal to e is walked from e
+// across f and on across every edge flatter than kFlatBandFraction of A(e)
+// (at most kFlatBandMaxDeg), up to kMaxBandFaces faces, to the first edge
+// that bends. Of those within kAcrossMaxDeg of parallel to e, the one of
+// largest face angle speaks for that side (none: that side is flat). So a
+// facet line is judged against the next facet line whether the band
+// between them is one strip of two triangles, a fan of slivers or the same
+// strip split 1-to-4 (a flat line between). A side's width: the distance
+// from e's line to the neighbour, or as far as the side was seen flat.
 //
 // Smooth-turning. A crease concentrates the turning of the normal in one
 // edge; a cylinder, cone or fillet cut into a few facets turns it in equal
 // steps over bands of equal width, so each facet edge has across it, on
 // each side, a parallel edge of about the same face angle bending the same
 // way, one band away. An edge is a run's middle when it has such a similar
-// neighbour on both sides and the two bands' widths (the distance from the
-// edge's line to the far corner of each side's face) are within
+// neighbour on both sides and the two bands' widths are within
 // kBandWidthRatio of each other: a chamfer line has the narrow chamfer on
 // one side and a whole flat face on the other, whose far side may well be
 // a parallel chamfer of the same angle (a plate chamfered all round). A
 // middle steeper than kOpenRunMaxDeg (a faceting finer than any CAD export
-// makes at 20 degrees of deflection) must also be one of three middles in
-// a row across: a ring's outer chamfer, narrow top and inner chamfer are
-// four 45-degree lines with only two middles, a coarse hexagonal cylinder
-// has nothing but middles. Smooth-turning edges are the steady middles and
-// the similar neighbours of steady middles (a run's ends). Similar: face
-// angles within a factor kSimilarRatio, both below kSmoothMaxDeg (a box's
-// 90-degree edges are never taken for a 4-sided cylinder), same convexity.
-// Runs of two are kept: a chamfer between two planes is two parallel edges
-// and is real.
+// makes at 20 degrees of deflection) must also be a strip, its straight
+// line (steep candidates continuing each other within kAlongMaxDeg) at
+// least kStripAspect times as long as its wider band, and one of three
+// strip middles in a row across: a ring's outer chamfer, narrow top and
+// inner chamfer are four 45-degree lines with only two middles, a coarse
+// hexagonal cylinder has nothing but middles, a hexagonal nut's corners
+// are shorter than its faces are wide. Smooth-turning edges are the steady
+// middles and the similar neighbours of steady middles (a run's ends).
+// Similar: face angles within a factor kSimilarRatio, both below
+// kSmoothMaxDeg (a box's 90-degree edges are never taken for a 4-sided
+// cylinder), same convexity. Runs of two are kept: a chamfer between two
+// planes is two parallel edges and is real.
 //
 // Crisp (shallow creases: a 10-25 degree chamfer is never theta_u-strong,
 // so the paper never seeds it). An edge with m <= A(e) < theta_u is crisp
 // when neither side turns more than A(e) / r (r = the face-angle ratio)
 // unless that side's neighbour is theta_u-strong itself (the other edge of
-// a one-facet chamfer). Noise and the irregular facets of a smooth curved
-// surface have neighbours of comparable angle and are mostly not crisp; the
-// floor is kCrispMinDeg, and on a noisy edge (LocalNoise) kNoisyCrispMinDeg
-// and at least kCrispNoiseFactor times the median angle at either end
+// a one-facet chamfer) or lies more than kBandWidthRatio times as far as
+// the other side reaches (a like chamfer across the whole top face). Noise
+// and the irregular facets of a smooth curved surface have neighbours of
+// comparable angle close by and are mostly not crisp; the floor is
+// kCrispMinDeg, and on a noisy edge (LocalNoise) kNoisyCrispMinDeg and at
+// least kCrispNoiseFactor times the median angle at either end
 // (LocalMedianAngle), so that noise's chance crisp edges are not taken for
 // creases. And a crisp edge continues, at one end at least, within
 // kAlongMaxDeg of straight into an edge of similar face angle: a crease is
@@ -71,6 +83,11 @@ inline constexpr double kSmoothMaxDeg = 72.0;
 inline constexpr double kCrispMinDeg = 8.0;
 inline constexpr double kAlongMaxDeg = 20.0;
 inline constexpr double kCrispNoiseFactor = 2.5;
+inline constexpr double kFlatBandFraction = 0.25;
+inline constexpr double kFlatBandMaxDeg = 1.0;
+inline constexpr int kMaxBandFaces = 64;
+inline constexpr int kMaxScanValence = 16;
+inline constexpr double kStripAspect = 1.0;
 
 // Only edges with theta_l <= A(e) are examined; boundary edges never are.
 // `angle` (by edge index) is the crease angle the detector works with:
@@ -80,8 +97,10 @@ inline constexpr double kCrispNoiseFactor = 2.5;
 // noisy edge the raw sign of a 5-degree facet edge is a coin toss, and the sign
 // of its line average (LineAverage::convexity) is not. `noisy_edge` (by edge
 // index; null: none) is LocalNoise::noisy_edge.
-// Errors: Cancelled / DeadlineExceeded from `stop`. Cost: an O(n) scan plus
-// O(valence) per examined edge.
+// Errors: Cancelled / DeadlineExceeded from `stop`. Cost: an O(n) scan; per
+// examined edge, the across search is bounded (kMaxScanValence edges,
+// kMaxBandFaces faces) and the crisp rules are O(valence) at its two ends
+// (ContinuesStraight, LocalNoiseLevel); a sort of the steep candidates.
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& angle, const UrlThresholds& face,

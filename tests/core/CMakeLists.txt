@@ -16,7 +16,7 @@ ridgeline_add_test(accuracy_test ONE_PROCESS SOURCES accuracy_test.cc LIBS ridge
 ridgeline_add_test(invariance_test SOURCES invariance_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(input_order_and_origin_test SOURCES input_order_and_origin_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(mesh_intake_real_test SOURCES mesh_intake_real_test.cc LIBS ridgeline_core)
-ridgeline_add_test(edge_contrast_test SOURCES edge_contrast_test.cc LIBS ridgeline_core)
+ridgeline_add_test(edge_contrast_test SOURCES edge_contrast_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(line_smoothing_test SOURCES line_smoothing_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(box_tree_test SOURCES box_tree_test.cc LIBS ridgeline_core)

@@ -123,20 +123,21 @@ TEST_F(AccuracyTest, HalfNoisyFamily) {
 TEST_F(AccuracyTest, ExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExport);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
-  // Ratchet: the detector branch reads F1 0.987, topology 15 of 21.
-  EXPECT_GE(f.detector.pooled.F1(), 0.987);  // Ratchet; target 0.99.
-  EXPECT_GE(f.detector.topology_exact, 15);  // Ratchet; target 0.80 x 21.
+  // Ratchet: F1 0.988, topology 16 of 21.
+  EXPECT_GE(f.detector.pooled.F1(), 0.988);  // Ratchet; target 0.99.
+  EXPECT_GE(f.detector.topology_exact, 16);  // Ratchet; target 0.80 x 21.
 }
 
 // The export family split 1-to-4 at edge midpoints: the same surfaces, so
-// the same targets (F1 >= 0.99, topology >= 0.80). Ratchet: main finds
-// every crease (recall 1.000) but turns the facet lines of cylinders and
-// fillets into features: precision 0.676, F1 0.806, topology 7 of 21.
+// the same targets (F1 >= 0.99, topology >= 0.80), and the same answers as
+// unsplit: recall follows the export family's (the same chamfer loops are
+// lost split or not). Ratchet: F1 0.992, topology 19 of 21 (main turned the
+// facet lines of cylinders and fillets into features: F1 0.806, 7 of 21).
 TEST_F(AccuracyTest, SubdividedExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExportX4);
-  EXPECT_GE(f.detector.pooled.Recall(), 0.99);
-  EXPECT_GE(f.detector.pooled.F1(), 0.806);  // Ratchet; target 0.99.
-  EXPECT_GE(f.detector.topology_exact, 7);   // Ratchet; target 0.80 x 21.
+  EXPECT_GE(f.detector.pooled.Precision(), 0.99);
+  EXPECT_GE(f.detector.pooled.F1(), 0.991);  // Ratchet; target 0.99.
+  EXPECT_GE(f.detector.topology_exact, 19);  // Ratchet; target 0.80 x 21.
 }
 
 // Real CAD exports (trimesh's models, truth: their creases, see

@@ -11,6 +11,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/core/test_meshes.h"
+#include "tests/fixtures/fixture_transforms.h"
 
 namespace ridgeline {
 namespace {
@@ -40,6 +41,14 @@ Classified Classify(const MeshArrays& arrays) {
   return c;
 }
 
+MeshArrays Subdivided(const MeshArrays& arrays) {
+  return MidpointSubdivide(arrays).mesh;
+}
+
+std::set<int> SmoothSet(const Classified& c) {
+  return {c.contrast.smooth_turning.begin(), c.contrast.smooth_turning.end()};
+}
+
 // Vertical (side) edges of a prism: both ends at the same x, y.
 bool IsVertical(const TriMesh& mesh, OpenMesh::SmartEdgeHandle e) {
   const auto p = mesh.point(e.v0()), q = mesh.point(e.v1());
@@ -56,6 +65,33 @@ TEST(EdgeContrastTest, CoarseCylinderFacetEdgesAreSmoothTurningRimsAreNot) {
           << "k " << k << " edge " << e.idx();
     }
     EXPECT_EQ(smooth.size(), static_cast<size_t>(k));
+  }
+}
+
+TEST(EdgeContrastTest, SubdividedCylinderFacetLinesStaySmoothTurning) {
+  // Split 1-to-4, each facet line is two halves with a flat band of split
+  // triangles between it and the next line: judged across the band, by
+  // geometry, the lines still turn steadily.
+  for (int k : {6, 8, 12, 16}) {
+    const Classified c = Classify(Subdivided(Prism(RegularPolygon(k), 2.0)));
+    const std::set<int> smooth = SmoothSet(c);
+    for (auto e : c.mesh.edges()) {
+      const bool facet_line =
+          IsVertical(c.mesh, e) &&
+          std::hypot(c.mesh.point(e.v0())[0], c.mesh.point(e.v0())[1]) > 0.999;
+      EXPECT_EQ(smooth.count(e.idx()) == 1, facet_line)
+          << "k " << k << " edge " << e.idx();
+    }
+    EXPECT_EQ(smooth.size(), static_cast<size_t>(2 * k)) << "k " << k;
+  }
+}
+
+TEST(EdgeContrastTest, ShortHexagonalPrismIsAPartNotACylinder) {
+  // A hexagonal nut: its corners are shorter than its faces are wide; a
+  // facet strip of a coarse cylinder is longer than it is wide.
+  for (const MeshArrays& nut : {Prism(RegularPolygon(6), 0.4),
+                                Subdivided(Prism(RegularPolygon(6), 0.4))}) {
+    EXPECT_TRUE(Classify(nut).contrast.smooth_turning.empty());
   }
 }
 
@@ -76,13 +112,20 @@ TEST(EdgeContrastTest, ChamfersBothSidesOfAWideFaceAreKept) {
   EXPECT_TRUE(c.contrast.smooth_turning.empty());
 }
 
+TEST(EdgeContrastTest, ChamfersBothSidesOfAWideFaceAreKeptSubdivided) {
+  const Classified c = Classify(Subdivided(Prism(
+      {{0, 0}, {3, 0}, {3, 0.2}, {2.95, 0.25}, {0.05, 0.25}, {0, 0.2}}, 1.0)));
+  EXPECT_TRUE(c.contrast.smooth_turning.empty());
+}
+
 TEST(EdgeContrastTest, ChamferTopChamferOfANarrowRingIsKept) {
   // A ring's outer chamfer, narrow top and inner chamfer: four parallel
   // 45-degree lines over bands of about one width, as a coarse 8-sided
   // cylinder would have, but only two middles side by side.
-  const Classified c = Classify(
-      Prism({{0, 0}, {0.3, 0}, {0.3, 0.9}, {0.2, 1}, {0.1, 1}, {0, 0.9}}, 1.0));
-  EXPECT_TRUE(c.contrast.smooth_turning.empty());
+  const MeshArrays ring =
+      Prism({{0, 0}, {0.3, 0}, {0.3, 0.9}, {0.2, 1}, {0.1, 1}, {0, 0.9}}, 1.0);
+  EXPECT_TRUE(Classify(ring).contrast.smooth_turning.empty());
+  EXPECT_TRUE(Classify(Subdivided(ring)).contrast.smooth_turning.empty());
 }
 
 TEST(EdgeContrastTest, BoxEdgesAreNeitherSmoothNorCrisp) {
@@ -105,6 +148,37 @@ TEST(EdgeContrastTest, ShallowCreaseBetweenFlatsIsCrisp) {
   }
 }
 
+TEST(EdgeContrastTest, SubdividedShallowCreaseStaysCrisp) {
+  const int n = 8;
+  const Classified c = Classify(Subdivided(
+      HeightField([](double x, double) { return 0.09 * std::fabs(x); }, n)));
+  EXPECT_EQ(c.contrast.crisp.size(), static_cast<size_t>(2 * n));
+  for (int e : c.contrast.crisp) {
+    const auto eh = OpenMesh::make_smart(TriMesh::EdgeHandle(e), c.mesh);
+    EXPECT_EQ(c.mesh.point(eh.v0())[0], 0);
+    EXPECT_EQ(c.mesh.point(eh.v1())[0], 0);
+  }
+}
+
+TEST(EdgeContrastTest, ShallowChamfersAcrossAWideFaceAreCrisp) {
+  // A plate 3 wide with 10-degree chamfers 0.25 wide along both top edges,
+  // split 1-to-4 (a crisp line continues straight into its other half).
+  // Each chamfer's top line has a like line across the whole top face, ten
+  // times as far as its own chamfer's other line: no noise beside it.
+  const double drop = 0.25 * std::tan(10 * kDeg);
+  const Classified c = Classify(Subdivided(Prism({{0, 0},
+                                                  {3, 0},
+                                                  {3, 0.3 - drop},
+                                                  {2.75, 0.3},
+                                                  {0.25, 0.3},
+                                                  {0, 0.3 - drop}},
+                                                 1.0)));
+  ASSERT_EQ(c.contrast.crisp.size(), 4u);
+  for (int e : c.contrast.crisp) {
+    EXPECT_NEAR(c.measures.face_angle[e], 10 * kDeg, 1e-9);
+  }
+}
+
 TEST(EdgeContrastTest, ShallowFoldsSideBySideAreNotCrisp) {
   // z = 0.09 |x| + 0.09 |x - 0.25|: two 10-degree creases one grid step
   // apart; each has the other across it, as noise would.
@@ -114,6 +188,13 @@ TEST(EdgeContrastTest, ShallowFoldsSideBySideAreNotCrisp) {
       },
       8));
   EXPECT_TRUE(c.contrast.crisp.empty());
+  // Split 1-to-4, a flat band lies between them.
+  const Classified split = Classify(Subdivided(HeightField(
+      [](double x, double) {
+        return 0.09 * std::fabs(x) + 0.09 * std::fabs(x - 0.25);
+      },
+      8)));
+  EXPECT_TRUE(split.contrast.crisp.empty());
 }
 
 TEST(EdgeContrastTest, StopsWhenAsked) {

@@ -9,7 +9,7 @@
 //   in double precision: vertex/face order, rotation with a 1e5 offset and
 //   scale 1e-3 / 1e3 change at most 0.1% of the feature edges; 1-to-4
 //   midpoint subdivision keeps >= 99% of them as both halves and adds
-//   <= 1% (a ratchet today: see SubdivisionAddsLittle).
+//   <= 1%.
 
 #include <iostream>
 #include <map>
@@ -194,18 +194,20 @@ TEST_F(InvarianceFiguresTest, SubdivisionKeepsBothHalves) {
   }
 }
 
-// Target: 1-to-4 subdivision adds <= 1% of the (halved) feature edges.
-// Ratchet: main adds 8018 half-edges to 2 x 4213 (0.95 pooled): facet lines
-// of cylinders and fillets become features, and lost chamfers come back
-// (the ring: 0 edges before, 768 after).
-TEST_F(InvarianceFiguresTest, SubdivisionAddsLittle) {
+// Target: 1-to-4 subdivision adds <= 1% of the (halved) feature edges, on
+// every mesh and pooled. The facet lines of subdivided cylinders and
+// fillets are judged across the flat band between them (edge_contrast.h),
+// so they stay non-features.
+TEST_F(InvarianceFiguresTest, SubdivisionAddsAtMostOnePercent) {
   int64_t reference = 0, added = 0;
   for (const InvarianceFigures& f : *figures_) {
+    SCOPED_TRACE(f.name);
+    EXPECT_LE(f.subdivision.AddedFraction(), 0.01);
     reference += f.subdivision.reference_edges;
     added += f.subdivision.added_edges;
   }
   ASSERT_GT(reference, 0);
-  EXPECT_LE(double(added) / (2 * reference), 0.96);  // Ratchet; target 0.01.
+  EXPECT_LE(double(added) / (2 * reference), 0.01);
 }
 
 }  // namespace
