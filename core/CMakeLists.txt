@@ -1,9 +1,11 @@
 # ridgeline_core: the detector. OpenMesh + Abseil only: no gRPC, protobuf or
 # Draco may appear here (adapters live in proto/, server/, client/).
 add_library(ridgeline_core
+  asserted_features.cc
   box_tree.cc
   corner_matching.cc
   curve_breaking.cc
+  curve_detection.cc
   curve_correspondence.cc
   curve_growing.cc
   curve_index.cc
@@ -24,6 +26,7 @@ add_library(ridgeline_core
   matching_mesh.cc
   measures.cc
   mesh_file_reader.cc
+  noisy_growing.cc
   obj_reader.cc
   off_reader.cc
   ply_header.cc
@@ -33,8 +36,11 @@ add_library(ridgeline_core
   mesh_intake.cc
   patch_segmentation.cc
   polyline.cc
+  second_look.cc
+  smooth_turning.cc
   stage_clock.cc
   topology_to_input.cc
+  turn_corners.cc
   url_thresholds.cc
   vertex_strength.cc
   vertex_weld.cc

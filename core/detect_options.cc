@@ -33,6 +33,35 @@ absl::Status ValidateGroup(const char* group, double upper_deg,
 
 }  // namespace
 
+DetectOptions::Rules DetectOptions::RulesOff() {
+  Rules off;
+  off.local_noise = false;
+  off.line_averaging = false;
+  off.noisy_growing = false;
+  off.noisy_crisp_floor = false;
+  off.smooth_turning = false;
+  off.crisp_seeds = false;
+  off.wide_curve_strength = false;
+  off.turn_corners = false;
+  off.parallel_curves = false;
+  off.second_look = false;
+  off.topology_rules = false;
+  return off;
+}
+
+bool operator==(const DetectOptions::Rules& a, const DetectOptions::Rules& b) {
+  return a.local_noise == b.local_noise &&
+         a.line_averaging == b.line_averaging &&
+         a.noisy_growing == b.noisy_growing &&
+         a.noisy_crisp_floor == b.noisy_crisp_floor &&
+         a.smooth_turning == b.smooth_turning &&
+         a.crisp_seeds == b.crisp_seeds &&
+         a.wide_curve_strength == b.wide_curve_strength &&
+         a.turn_corners == b.turn_corners &&
+         a.parallel_curves == b.parallel_curves &&
+         a.second_look == b.second_look && a.topology_rules == b.topology_rules;
+}
+
 DetectOptions DetectOptions::Paper() {
   DetectOptions paper;
   paper.face_angle_upper_deg = 40.0;
@@ -46,6 +75,7 @@ DetectOptions DetectOptions::Paper() {
   paper.edge_angle_ratio = 2.0;
   paper.short_length_edges = 6;
   paper.adaptive_rules = false;
+  paper.rules = RulesOff();
   return paper;
 }
 
@@ -60,7 +90,8 @@ bool operator==(const DetectOptions& a, const DetectOptions& b) {
          a.edge_angle_lower_deg == b.edge_angle_lower_deg &&
          a.edge_angle_ratio == b.edge_angle_ratio &&
          a.short_length_edges == b.short_length_edges &&
-         a.adaptive_rules == b.adaptive_rules;
+         a.adaptive_rules == b.adaptive_rules && a.rules == b.rules &&
+         a.hub_index == b.hub_index;
 }
 
 absl::Status ValidateDetectOptions(const DetectOptions& options) {

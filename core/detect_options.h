@@ -13,10 +13,11 @@ namespace ridgeline {
 //
 // Where Ridgeline's defaults depart from the paper's (Paper() keeps the
 // paper's exactly): edge_angle_lower_deg is 30, not 15 (noise, see the
-// field), and adaptive_rules (not one of the paper's ten) is on, which
-// switches on the rules for coarse and noisy CAD tessellations listed at
-// the field. The other nine values are the paper's. docs/DETECTOR.md,
-// "Departures from the paper", says what each rule does and why.
+// field), and adaptive_rules with every one of `rules` (not among the
+// paper's ten) is on: the rules for coarse and noisy CAD tessellations
+// listed at the fields. The other nine values are the paper's.
+// docs/DETECTOR.md, "Departures from the paper", says what each rule does and
+// why.
 struct DetectOptions {
   // Face angle A(e) between the two facet normals of an edge.
   double face_angle_upper_deg = 40.0;  // theta_u: strong on its own.
@@ -40,21 +41,65 @@ struct DetectOptions {
   // l: a subcurve with fewer than b*l edges may be short-false.
   int short_length_edges = 6;
 
-  // Ridgeline's departures from the paper for real CAD meshes (each is
-  // described where it is made; false gives the paper's algorithm exactly):
-  // on a noisy mesh edges are judged by their angle averaged along straight
-  // lines (core/line_smoothing.h); facet edges of coarsely tessellated
-  // smooth surfaces are not features, and crisp shallow creases (10-25
-  // degree chamfers, never theta_u-strong) seed curves too
-  // (core/edge_contrast.h); an end where the curve turns sharply is a
-  // corner for short-falseness, equally sharp parallel curves are both kept
-  // (core/falseness.h); strong-in-curve looks two vertices either side
-  // (core/vertex_strength.h); rank-2 turns are decided by edge angle alone
-  // (core/feature_topology.h). Not in the paper's table of ten.
+  // Ridgeline's departures from the paper for real CAD meshes, all at once:
+  // false gives the paper's algorithm exactly, whatever `rules` says. Not
+  // in the paper's table of ten.
   bool adaptive_rules = true;
 
-  // The paper's values exactly, as a named preset.
+  // Each of Ridgeline's rules on its own (docs/DETECTOR.md, "Departures
+  // from the paper", says what each does and why, and which stage and file
+  // runs it). A rule runs when adaptive_rules and its field are both true.
+  struct Rules {
+    // Noise judged per vertex from its neighbourhood (core/local_noise.h).
+    // Off: no edge is noisy, so the three noisy rules below have nothing
+    // to act on.
+    bool local_noise = true;
+    // Noisy edges judged by their angle averaged along straight lines
+    // (core/line_smoothing.h).
+    bool line_averaging = true;
+    // Curves arriving at a noisy vertex grow by the noisy rules
+    // (core/noisy_growing.h).
+    bool noisy_growing = true;
+    // Crisp edges on noisy ground need kNoisyCrispMinDeg and a multiple of
+    // the local median angle (core/edge_contrast.h).
+    bool noisy_crisp_floor = true;
+    // Facet lines of coarse cylinders, cones and fillets are flat
+    // (core/edge_contrast.h, core/smooth_turning.h).
+    bool smooth_turning = true;
+    // Crisp shallow creases seed curves as theta_u-strong edges do
+    // (core/edge_contrast.h, core/curve_growing.h).
+    bool crisp_seeds = true;
+    // Strong in a curve looks two positions either side, not one, when
+    // curves are broken (core/vertex_strength.h).
+    bool wide_curve_strength = true;
+    // A curve end where the grown curve turns sharply, with some angle
+    // defect behind it, counts as strong for short-falseness
+    // (core/turn_corners.h, core/falseness.h).
+    bool turn_corners = true;
+    // Equally sharp parallel curves are both kept by long-falseness
+    // (core/falseness.h).
+    bool parallel_curves = true;
+    // Short pieces dropped before the curves ending at them were known are
+    // judged again (core/second_look.h).
+    bool second_look = true;
+    // Rank-2 turns by edge angle alone, tips by theta_u, strength in the
+    // merged curve two positions either side (core/feature_topology.h).
+    bool topology_rules = true;
+
+    friend bool operator==(const Rules& a, const Rules& b);
+  };
+  Rules rules;
+
+  // Speed only, not a rule: curves arriving at a vertex of valence >= 64
+  // find their continuation through a direction tree (core/hub_index.h)
+  // instead of a scan of the star. Results are identical either way
+  // (tests/core/detect_test.cc), so Paper() keeps it.
+  bool hub_index = true;
+
+  // The paper's values exactly, every rule off, as a named preset.
   static DetectOptions Paper();
+  // Every field of Rules false.
+  static Rules RulesOff();
 
   friend bool operator==(const DetectOptions& a, const DetectOptions& b);
 };

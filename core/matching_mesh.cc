@@ -121,7 +121,7 @@ void MatchingMesh::RebuildTopology() {
   const FeatureTopology topology = BuildFeatureTopology(
       intake_->mesh, edges, measures_.angle_defect, *defect_strength_,
       thresholds_.angle_defect, thresholds_.edge_angle, {},
-      thresholds_.adaptive_rules, false_corner_);
+      thresholds_.rules.topology_rules, false_corner_);
   TopologyToInput(*intake_, topology, corners_, curves_);
 }
 

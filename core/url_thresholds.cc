@@ -22,6 +22,8 @@ DetectorThresholds ToDetectorThresholds(const DetectOptions& options) {
                        options.edge_angle_lower_deg, options.edge_angle_ratio);
   t.short_length_edges = options.short_length_edges;
   t.adaptive_rules = options.adaptive_rules;
+  t.rules = options.adaptive_rules ? options.rules : DetectOptions::RulesOff();
+  t.hub_index = options.hub_index;
   return t;
 }
 

@@ -26,6 +26,10 @@ struct DetectorThresholds {
   UrlThresholds edge_angle;    // Vertices inside a curve, by turning angle.
   int short_length_edges = 6;  // l of the short-falseness rule.
   bool adaptive_rules = true;  // DetectOptions::adaptive_rules.
+  // The rules that run: DetectOptions::rules, all off without
+  // adaptive_rules.
+  DetectOptions::Rules rules;
+  bool hub_index = true;  // DetectOptions::hub_index.
 };
 
 // Converts validated options (see ValidateDetectOptions) to radians.

@@ -1,6 +1,7 @@
 #include "core/detect_options.h"
 
 #include <limits>
+#include <vector>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -28,6 +29,33 @@ TEST(DetectOptionsTest, PaperPresetHasThePapersValues) {
   EXPECT_EQ(paper.edge_angle_ratio, 2);
   EXPECT_EQ(paper.short_length_edges, 6);
   EXPECT_FALSE(paper.adaptive_rules);
+  EXPECT_EQ(paper.rules, DetectOptions::RulesOff());
+  // Speed only: results are the same either way (detect_test).
+  EXPECT_TRUE(paper.hub_index);
+}
+
+// Every rule is on by default and off in RulesOff(), field by field: a
+// field added to Rules but forgotten in RulesOff() or operator== fails
+// here.
+TEST(DetectOptionsTest, EveryRuleIsOnByDefaultAndOffInRulesOff) {
+  using Rules = DetectOptions::Rules;
+  const std::vector<bool Rules::*> fields = {
+      &Rules::local_noise,         &Rules::line_averaging,
+      &Rules::noisy_growing,       &Rules::noisy_crisp_floor,
+      &Rules::smooth_turning,      &Rules::crisp_seeds,
+      &Rules::wide_curve_strength, &Rules::turn_corners,
+      &Rules::parallel_curves,     &Rules::second_look,
+      &Rules::topology_rules};
+  EXPECT_EQ(sizeof(Rules), fields.size() * sizeof(bool));
+  const Rules on;
+  const Rules off = DetectOptions::RulesOff();
+  for (bool Rules::*field : fields) {
+    EXPECT_TRUE(on.*field);
+    EXPECT_FALSE(off.*field);
+    Rules one_off = on;
+    one_off.*field = false;
+    EXPECT_FALSE(one_off == on);
+  }
 }
 
 TEST(DetectOptionsTest, DefaultsAreThePapersTenPlusRidgelinesRules) {
@@ -36,6 +64,8 @@ TEST(DetectOptionsTest, DefaultsAreThePapersTenPlusRidgelinesRules) {
   EXPECT_EQ(defaults.edge_angle_lower_deg, 30);  // Noise; see the header.
   defaults.adaptive_rules = false;
   defaults.edge_angle_lower_deg = 15;
+  EXPECT_FALSE(defaults == DetectOptions::Paper());
+  defaults.rules = DetectOptions::RulesOff();
   EXPECT_EQ(defaults, DetectOptions::Paper());
 }
 

@@ -177,8 +177,8 @@ TEST(DetectFeaturesTest, PaperRunsOnlyThePapersStages) {
   ASSERT_TRUE(defaults.ok());
   EXPECT_EQ(stage_names(*defaults),
             (std::vector<std::string>{"intake", "measures", "local_noise",
-                                      "edge_contrast", "curves", "topology",
-                                      "output", "patches"}));
+                                      "edge_contrast", "curves", "second_look",
+                                      "topology", "output", "patches"}));
 }
 
 TEST(DetectFeaturesTest, StopTokenCancelsAndDeadlineExpires) {

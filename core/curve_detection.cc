@@ -1,0 +1,88 @@
+#include "core/curve_detection.h"
+
+#include "core/curve_breaking.h"
+#include "core/curve_growing.h"
+#include "core/falseness.h"
+#include "core/status_macros.h"
+#include "core/turn_corners.h"
+
+namespace ridgeline {
+namespace {
+
+// Figure 7, lines 9-11, for the pieces of one grown curve: every piece is
+// judged against the features known before the curve, so the verdicts do
+// not depend on the order of its pieces.
+void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
+                     AssertedFeatures& features, SecondLook* second_look,
+                     DetectStats& stats) {
+  const DetectorThresholds& t = in.thresholds;
+  static const std::vector<uint8_t> kNoFeatures;
+  const std::vector<uint8_t>& beside =
+      t.rules.parallel_curves ? features.feature() : kNoFeatures;
+  std::vector<const Subcurve*> kept;
+  for (const Subcurve& s : pieces) {
+    if (IsShortFalse(s, features.known(), in.defect_strength,
+                     t.short_length_edges)) {
+      ++stats.dropped_short;
+      if (second_look != nullptr) second_look->Keep(s);
+    } else if (IsLongFalse(in.mesh, s, features.known(), in.defect_strength,
+                           in.crease_angle, beside)) {
+      ++stats.dropped_long;
+    } else {
+      kept.push_back(&s);
+      continue;
+    }
+    for (int e : s.edges) {
+      if (features.IsFeatureByDefinition(e)) features.AssertEdge(e);
+    }
+  }
+  for (const Subcurve* s : kept) features.AssertSubcurve(*s);
+}
+
+// Figure 7, lines 3-11, for one seed.
+void DetectCurveAt(const CurveInputs& in, int seed,
+                   std::vector<uint8_t>& visited, AssertedFeatures& features,
+                   SecondLook* second_look, DetectStats& stats) {
+  const DetectorThresholds& t = in.thresholds;
+  auto known_or_strong = [&](int v) {
+    return features.known()[v] != 0 || in.defect_strength.IsStrong(v);
+  };
+  auto thresholds_at = [&](int v) { return in.growing.At(v); };
+  const GrownCurve gamma = GrowCurve(in.mesh, in.crease_angle, thresholds_at,
+                                     seed, visited, known_or_strong, in.hubs);
+  if (gamma.edges.size() > 1) ++stats.curves_grown;
+  stats.relaxed_steps += gamma.relaxed_steps;
+  std::vector<Subcurve> pieces = BreakAtStrongVertices(
+      in.mesh, gamma, t.edge_angle,
+      t.rules.wide_curve_strength ? kCurveNeighbourhood : 1);
+  if (t.rules.turn_corners) {
+    KeepTurnCornersWithDefect(in.angle_defect, t.angle_defect.lower_rad,
+                              pieces);
+  } else {
+    ClearTurnCorners(pieces);
+  }
+  if (second_look != nullptr) second_look->CountCurveEnds(pieces);
+  stats.subcurves += static_cast<int64_t>(pieces.size());
+  FilterAndAssert(in, pieces, features, second_look, stats);
+}
+
+}  // namespace
+
+absl::Status DetectCurves(const CurveInputs& in, const std::vector<int>& seeds,
+                          const StageClock& clock, AssertedFeatures& features,
+                          SecondLook* second_look, DetectStats& stats) {
+  std::vector<uint8_t> visited(in.mesh.n_edges(), 0);
+  for (size_t i = 0; i < seeds.size(); ++i) {
+    if (i % kSeedsPerCheck == 0 && i > 0) {
+      RIDGELINE_RETURN_IF_ERROR(clock.Check());
+      clock.Progress("curves", 0.6 + 0.3 * static_cast<double>(i) /
+                                         static_cast<double>(seeds.size()));
+    }
+    if (visited[seeds[i]]) continue;
+    ++stats.seeds;
+    DetectCurveAt(in, seeds[i], visited, features, second_look, stats);
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace ridgeline

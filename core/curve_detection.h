@@ -1,0 +1,56 @@
+#ifndef RIDGELINE_CORE_CURVE_DETECTION_H_
+#define RIDGELINE_CORE_CURVE_DETECTION_H_
+
+#include <vector>
+
+#include "absl/status/status.h"
+#include "core/asserted_features.h"
+#include "core/detection_result.h"
+#include "core/hub_index.h"
+#include "core/noisy_growing.h"
+#include "core/second_look.h"
+#include "core/stage_clock.h"
+#include "core/tri_mesh.h"
+#include "core/url_thresholds.h"
+#include "core/vertex_strength.h"
+
+namespace ridgeline {
+
+// What every curve of one detection is grown, broken and judged with. All
+// references must outlive the detection of curves.
+struct CurveInputs {
+  const TriMesh& mesh;
+  // The angle the curves see, by edge index (docs/DETECTOR.md, "The
+  // algorithm": the face angle, or its line average on noisy edges, 0 on
+  // smooth-turning facet lines).
+  const std::vector<double>& crease_angle;
+  const std::vector<double>& angle_defect;  // MeshMeasures::angle_defect.
+  // Thresholds and the rules that run (DetectorThresholds::rules).
+  const DetectorThresholds& thresholds;
+  const GrowingThresholds& growing;  // Face-angle thresholds by vertex.
+  AngleDefectStrength& defect_strength;
+  HubIndex* hubs;  // Null: scan every star (DetectOptions::hub_index).
+};
+
+// The paper's Figure 7, lines 1-12 (docs/DETECTOR.md, "The algorithm"):
+// for each seed in `seeds` (SortedSeeds: decreasing strength) not yet
+// visited, grow a curve at both ends by url-strongest edges, break it at the
+// vertices strong in it, and assert into `features` each piece that is
+// neither short- nor long-false, judged against the features known before
+// the curve. Boundary and non-manifold edges of dropped pieces are asserted
+// all the same (features by definition). Ridgeline's rules among these
+// steps run as `in.thresholds.rules` says (wide_curve_strength,
+// turn_corners, parallel_curves); `second_look` (null: that rule off)
+// collects what the second look needs. Counts go to `stats`; progress and
+// stop checks go through `clock` every kSeedsPerCheck seeds, within the
+// running stage.
+// Errors: Cancelled / DeadlineExceeded. Cost: O(m log m) for the sort
+// done by the caller, then O(curve length * valence) per curve.
+inline constexpr size_t kSeedsPerCheck = 1024;
+absl::Status DetectCurves(const CurveInputs& in, const std::vector<int>& seeds,
+                          const StageClock& clock, AssertedFeatures& features,
+                          SecondLook* second_look, DetectStats& stats);
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_CURVE_DETECTION_H_
