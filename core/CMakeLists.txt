@@ -33,6 +33,7 @@ add_library(ridgeline_core
   mesh_intake.cc
   patch_segmentation.cc
   polyline.cc
+  prepared_mesh.cc
   stage_clock.cc
   topology_to_input.cc
   url_thresholds.cc

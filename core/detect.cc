@@ -17,6 +17,7 @@
 #include "core/local_noise.h"
 #include "core/measures.h"
 #include "core/mesh_intake.h"
+#include "core/prepared_mesh.h"
 #include "core/stage_clock.h"
 #include "core/status_macros.h"
 #include "core/topology_to_input.h"
@@ -86,32 +87,27 @@ const char* CornerKindName(CornerKind kind) {
   return "unknown";
 }
 
-absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
+namespace {
+
+// The stages after the preparation. `measures` are prepared.measures (the
+// one O(n) pass, docs/DETECTOR.md, "The algorithm"), detection's own copy:
+// it overwrites crease angles in place.
+absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
+                                               MeshMeasures measures,
                                                const DetectOptions& options,
                                                const RunControl& control) {
   RIDGELINE_RETURN_IF_ERROR(ValidateDetectOptions(options));
   DetectorThresholds t = ToDetectorThresholds(options);
+  const MeshArrays& arrays = *prepared.arrays;
   DetectionResult result;
   result.vertices = static_cast<int64_t>(arrays.positions.size());
   result.faces = static_cast<int64_t>(arrays.triangles.size());
   result.options = options;
+  result.timings = prepared.timings;
   StageClock clock(control, result.timings);
-
-  RIDGELINE_RETURN_IF_ERROR(clock.Start("intake", 0.0));
-  // Used in place: moving an IntakeMesh out of its StatusOr would copy the
-  // whole OpenMesh mesh (see core/mesh_intake.h).
-  absl::StatusOr<IntakeMesh> built = BuildIntakeMesh(arrays, control.stop);
-  if (!built.ok()) return built.status();
-  const IntakeMesh& intake = *built;
+  const IntakeMesh& intake = *prepared.intake;
   result.intake = intake.report;
   const TriMesh& mesh = intake.mesh;
-
-  // The one O(n) pass (docs/DETECTOR.md, "The algorithm").
-  RIDGELINE_RETURN_IF_ERROR(clock.Start("measures", 0.2));
-  RIDGELINE_ASSIGN_OR_RETURN(
-      MeshMeasures measures,
-      ComputeMeasures(mesh, intake.non_manifold_edge, intake.normal_source_face,
-                      control.stop));
 
   // Ridgeline's additions (adaptive_rules). On a noisy mesh
   // (line_smoothing.h) every later stage judges edges by their crease angle
@@ -328,6 +324,26 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   clock.Close();
   clock.Progress("done", 1.0);
   return result;
+}
+
+}  // namespace
+
+absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
+                                               const DetectOptions& options,
+                                               const RunControl& control) {
+  // Bad options cost no intake.
+  RIDGELINE_RETURN_IF_ERROR(ValidateDetectOptions(options));
+  RIDGELINE_ASSIGN_OR_RETURN(PreparedMesh prepared,
+                             PrepareMesh(arrays, control));
+  // The measures are detection's own here: no copy.
+  MeshMeasures measures = std::move(prepared.measures);
+  return DetectPrepared(prepared, std::move(measures), options, control);
+}
+
+absl::StatusOr<DetectionResult> DetectFeatures(const PreparedMesh& prepared,
+                                               const DetectOptions& options,
+                                               const RunControl& control) {
+  return DetectPrepared(prepared, prepared.measures, options, control);
 }
 
 }  // namespace ridgeline

@@ -12,6 +12,8 @@
 
 namespace ridgeline {
 
+struct PreparedMesh;  // core/prepared_mesh.h
+
 // Called from the detecting thread as stages start and advance; `fraction`
 // is the whole detection's progress in [0, 1]. Must be cheap and must not
 // throw.
@@ -36,6 +38,16 @@ struct RunControl {
 // fires. Deterministic: the same input gives the same output.
 // Cost: O(n + m log m) for n mesh elements and m strong edges.
 absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& mesh,
+                                               const DetectOptions& options,
+                                               const RunControl& control = {});
+
+// The same on a mesh already prepared (core/prepared_mesh.h), for a caller
+// that reads it again (matching): no second intake or measures. The result
+// is the one DetectFeatures(*mesh.arrays) gives, its timings starting with
+// the preparation's; progress starts after them. Cost: as above without the
+// preparation, plus one copy of the face angles and normals (detection
+// overwrites its own crease angles).
+absl::StatusOr<DetectionResult> DetectFeatures(const PreparedMesh& mesh,
                                                const DetectOptions& options,
                                                const RunControl& control = {});
 

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "core/prepared_mesh.h"
 #include "core/status_macros.h"
 
 namespace ridgeline {
@@ -27,13 +28,22 @@ RunControl Part(const RunControl& control, const char* prefix, double from,
   return part;
 }
 
-absl::Status Named(const char* name, const absl::Status& status) {
-  if (status.code() == absl::StatusCode::kCancelled ||
-      status.code() == absl::StatusCode::kDeadlineExceeded) {
-    return status;
-  }
-  return absl::Status(status.code(),
-                      absl::StrCat("mesh ", name, ": ", status.message()));
+// One side: its mesh prepared (and returned, for matching) and detected
+// into `detection`, errors naming the side.
+absl::StatusOr<PreparedMesh> DetectSide(const MeshArrays& arrays,
+                                        const DetectOptions& options,
+                                        const RunControl& control,
+                                        const char* name,
+                                        DetectionResult& detection) {
+  // Bad options cost no intake.
+  RIDGELINE_RETURN_IF_ERROR(NameMesh(name, ValidateDetectOptions(options)));
+  absl::StatusOr<PreparedMesh> mesh = PrepareMesh(arrays, control);
+  if (!mesh.ok()) return NameMesh(name, mesh.status());
+  absl::StatusOr<DetectionResult> detected =
+      DetectFeatures(*mesh, options, control);
+  if (!detected.ok()) return NameMesh(name, detected.status());
+  detection = *std::move(detected);
+  return mesh;
 }
 
 }  // namespace
@@ -47,20 +57,18 @@ absl::StatusOr<MatchReport> DetectAndMatch(const MeshArrays& mesh_a,
   // Bad match options cost no detection.
   RIDGELINE_RETURN_IF_ERROR(ValidateMatchOptions(match_options));
   MatchReport report;
-  {
-    auto a = DetectFeatures(mesh_a, options_a, Part(control, "a", 0.0, 0.4));
-    if (!a.ok()) return Named("a", a.status());
-    report.detection_a = *std::move(a);
-  }
-  {
-    auto b = DetectFeatures(mesh_b, options_b, Part(control, "b", 0.4, 0.4));
-    if (!b.ok()) return Named("b", b.status());
-    report.detection_b = *std::move(b);
-  }
+  RIDGELINE_ASSIGN_OR_RETURN(
+      const PreparedMesh a,
+      DetectSide(mesh_a, options_a, Part(control, "a", 0.0, 0.4), "a",
+                 report.detection_a));
+  RIDGELINE_ASSIGN_OR_RETURN(
+      const PreparedMesh b,
+      DetectSide(mesh_b, options_b, Part(control, "b", 0.4, 0.4), "b",
+                 report.detection_b));
   RIDGELINE_ASSIGN_OR_RETURN(
       report.match,
-      MatchFeatures(mesh_a, report.detection_a, mesh_b, report.detection_b,
-                    match_options, Part(control, "match", 0.8, 0.2)));
+      MatchFeatures(a, report.detection_a, b, report.detection_b, match_options,
+                    Part(control, "match", 0.8, 0.2)));
   return report;
 }
 

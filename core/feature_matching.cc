@@ -2,6 +2,9 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
@@ -10,6 +13,7 @@
 #include "core/curve_matching.h"
 #include "core/matching_mesh.h"
 #include "core/polyline.h"
+#include "core/prepared_mesh.h"
 #include "core/stage_clock.h"
 #include "core/status_macros.h"
 
@@ -83,25 +87,25 @@ absl::Status ValidateMatchOptions(const MatchOptions& options) {
   return positive("curve_tolerance_rel", options.curve_tolerance_rel);
 }
 
-absl::StatusOr<MatchResult> MatchFeatures(const MeshArrays& mesh_a,
-                                          const DetectionResult& detection_a,
-                                          const MeshArrays& mesh_b,
-                                          const DetectionResult& detection_b,
-                                          const MatchOptions& options,
-                                          const RunControl& control) {
+namespace {
+
+// Side s's (0 = a, 1 = b) matching state, made in the "prepare" stage.
+using MakeMatchingMesh =
+    std::function<absl::StatusOr<std::unique_ptr<MatchingMesh>>(int side)>;
+
+// MatchFeatures on the sides that `make` gives.
+absl::StatusOr<MatchResult> Match(const MatchOptions& options,
+                                  const RunControl& control,
+                                  const MakeMatchingMesh& make) {
   RIDGELINE_RETURN_IF_ERROR(ValidateMatchOptions(options));
   MatchResult result;
   result.options = options;
   StageClock clock(control, result.timings);
 
   RIDGELINE_RETURN_IF_ERROR(clock.Start("prepare", 0.0));
-  RIDGELINE_ASSIGN_OR_RETURN(
-      std::unique_ptr<MatchingMesh> a,
-      MatchingMesh::Create(mesh_a, detection_a, "a", control.stop));
+  RIDGELINE_ASSIGN_OR_RETURN(std::unique_ptr<MatchingMesh> a, make(0));
   RIDGELINE_RETURN_IF_ERROR(clock.Check());
-  RIDGELINE_ASSIGN_OR_RETURN(
-      std::unique_ptr<MatchingMesh> b,
-      MatchingMesh::Create(mesh_b, detection_b, "b", control.stop));
+  RIDGELINE_ASSIGN_OR_RETURN(std::unique_ptr<MatchingMesh> b, make(1));
   const std::array<MatchingMesh*, 2> meshes = {a.get(), b.get()};
   const std::array<MatchSide*, 2> sides = {&result.a, &result.b};
 
@@ -130,6 +134,46 @@ absl::StatusOr<MatchResult> MatchFeatures(const MeshArrays& mesh_a,
   clock.Close();
   if (control.progress) control.progress("done", 1.0);
   return result;
+}
+
+}  // namespace
+
+absl::StatusOr<MatchResult> MatchFeatures(const PreparedMesh& mesh_a,
+                                          const DetectionResult& detection_a,
+                                          const PreparedMesh& mesh_b,
+                                          const DetectionResult& detection_b,
+                                          const MatchOptions& options,
+                                          const RunControl& control) {
+  return Match(options, control, [&](int side) {
+    return side == 0 ? MatchingMesh::Create(mesh_a, detection_a, "a")
+                     : MatchingMesh::Create(mesh_b, detection_b, "b");
+  });
+}
+
+absl::StatusOr<MatchResult> MatchFeatures(const MeshArrays& mesh_a,
+                                          const DetectionResult& detection_a,
+                                          const MeshArrays& mesh_b,
+                                          const DetectionResult& detection_b,
+                                          const MatchOptions& options,
+                                          const RunControl& control) {
+  const std::array<const MeshArrays*, 2> arrays = {&mesh_a, &mesh_b};
+  const std::array<const DetectionResult*, 2> detections = {&detection_a,
+                                                            &detection_b};
+  // Each mesh is prepared in the "prepare" stage, just before its side is
+  // made, and outlives the matching.
+  std::array<std::optional<PreparedMesh>, 2> prepared;
+  RunControl stop_only;
+  stop_only.stop = control.stop;
+  return Match(options, control,
+               [&](int side) -> absl::StatusOr<std::unique_ptr<MatchingMesh>> {
+                 const char* name = side == 0 ? "a" : "b";
+                 absl::StatusOr<PreparedMesh> mesh =
+                     PrepareMesh(*arrays[side], stop_only);
+                 if (!mesh.ok()) return NameMesh(name, mesh.status());
+                 prepared[side] = *std::move(mesh);
+                 return MatchingMesh::Create(*prepared[side], *detections[side],
+                                             name);
+               });
 }
 
 }  // namespace ridgeline

@@ -11,6 +11,7 @@
 #include "core/detect.h"
 #include "core/detection_result.h"
 #include "core/mesh_arrays.h"
+#include "core/prepared_mesh.h"
 
 namespace ridgeline {
 
@@ -178,13 +179,23 @@ struct MatchResult {
 // feature edge that is no mesh edge), and intake's errors for the meshes;
 // Cancelled / DeadlineExceeded from `control.stop`, checked between stages
 // and passes. Deterministic.
-// Cost: O(n) to rebuild each mesh's intake and measures (as much as one
-// detection: crank.off, 100k faces, 0.36 s for both), plus O(k log k) per
-// pass for k feature elements (0.05 s for its 1,900 curves), with one pass
-// per false curve and an O(n) topology redo after each (usually few).
+// Cost: O(n) to prepare each mesh (PrepareMesh: intake and measures, about
+// half a detection), plus O(k log k) per pass for k feature elements, with
+// one pass per false curve and an O(n) topology redo after each (usually
+// few).
 absl::StatusOr<MatchResult> MatchFeatures(const MeshArrays& mesh_a,
                                           const DetectionResult& detection_a,
                                           const MeshArrays& mesh_b,
+                                          const DetectionResult& detection_b,
+                                          const MatchOptions& options,
+                                          const RunControl& control = {});
+
+// The same on meshes already prepared (core/prepared_mesh.h), the ones the
+// detections were made from: no intake or measures again. Errors: as above
+// but for intake's. Cost: as above without the preparation.
+absl::StatusOr<MatchResult> MatchFeatures(const PreparedMesh& mesh_a,
+                                          const DetectionResult& detection_a,
+                                          const PreparedMesh& mesh_b,
                                           const DetectionResult& detection_b,
                                           const MatchOptions& options,
                                           const RunControl& control = {});

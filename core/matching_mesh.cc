@@ -20,39 +20,31 @@ uint64_t PairKey(uint32_t u, uint32_t v) {
 
 }  // namespace
 
-MatchingMesh::MatchingMesh(const MeshArrays& arrays,
-                           const DetectionResult& detection, const char* name,
-                           const StopToken* stop)
-    : arrays_(arrays),
+MatchingMesh::MatchingMesh(const PreparedMesh& mesh,
+                           const DetectionResult& detection, const char* name)
+    : arrays_(*mesh.arrays),
       detection_(detection),
       name_(name),
-      intake_(BuildIntakeMesh(arrays, stop)) {}
+      intake_(*mesh.intake),
+      measures_(mesh.measures) {}
 
 absl::StatusOr<std::unique_ptr<MatchingMesh>> MatchingMesh::Create(
-    const MeshArrays& arrays, const DetectionResult& detection,
-    const char* name, const StopToken* stop) {
-  std::unique_ptr<MatchingMesh> mesh(
-      new MatchingMesh(arrays, detection, name, stop));
-  RIDGELINE_RETURN_IF_ERROR(mesh->Prepare(stop));
-  return mesh;
+    const PreparedMesh& mesh, const DetectionResult& detection,
+    const char* name) {
+  std::unique_ptr<MatchingMesh> matching(
+      new MatchingMesh(mesh, detection, name));
+  RIDGELINE_RETURN_IF_ERROR(matching->Prepare());
+  return matching;
 }
 
-absl::Status MatchingMesh::Prepare(const StopToken* stop) {
-  if (!intake_.ok()) {
-    return absl::Status(
-        intake_.status().code(),
-        absl::StrCat("mesh ", name_, ": ", intake_.status().message()));
-  }
+absl::Status MatchingMesh::Prepare() {
   RIDGELINE_RETURN_IF_ERROR(CheckDetectionCounts());
   if (absl::Status s = ValidateDetectOptions(detection_.options); !s.ok()) {
     return absl::InvalidArgumentError(
         absl::StrCat("detection ", name_, ": ", s.message()));
   }
   thresholds_ = ToDetectorThresholds(detection_.options);
-  const TriMesh& mesh = intake_->mesh;
-  RIDGELINE_ASSIGN_OR_RETURN(
-      measures_, ComputeMeasures(mesh, intake_->non_manifold_edge,
-                                 intake_->normal_source_face, stop));
+  const TriMesh& mesh = intake_.mesh;
   defect_strength_ = std::make_unique<AngleDefectStrength>(
       mesh, measures_.angle_defect, thresholds_.angle_defect);
   IndexMeshEdges();
@@ -74,8 +66,8 @@ absl::Status MatchingMesh::CheckDetectionCounts() const {
 }
 
 void MatchingMesh::IndexMeshEdges() {
-  const TriMesh& mesh = intake_->mesh;
-  const std::vector<uint32_t>& id = intake_->input_vertex;
+  const TriMesh& mesh = intake_.mesh;
+  const std::vector<uint32_t>& id = intake_.input_vertex;
   local_length_.assign(arrays_.positions.size(), kInfiniteDistance);
   pair_edges_.reserve(mesh.n_edges());
   for (const auto e : mesh.edges()) {
@@ -94,7 +86,7 @@ void MatchingMesh::IndexMeshEdges() {
 }
 
 absl::Status MatchingMesh::LoadFeatureEdges() {
-  feature_.assign(intake_->mesh.n_edges(), 0);
+  feature_.assign(intake_.mesh.n_edges(), 0);
   for (const FeatureEdge& fe : detection_.edges) {
     if (fe.v0 >= arrays_.positions.size() ||
         fe.v1 >= arrays_.positions.size()) {
@@ -119,16 +111,16 @@ void MatchingMesh::RebuildTopology() {
     if (feature_[e]) edges.push_back(static_cast<int>(e));
   }
   const FeatureTopology topology = BuildFeatureTopology(
-      intake_->mesh, edges, measures_.angle_defect, *defect_strength_,
+      intake_.mesh, edges, measures_.angle_defect, *defect_strength_,
       thresholds_.angle_defect, thresholds_.edge_angle, {},
       thresholds_.adaptive_rules, false_corner_);
-  TopologyToInput(*intake_, topology, corners_, curves_);
+  TopologyToInput(intake_, topology, corners_, curves_);
 }
 
 void MatchingMesh::MarkFalseCorners(const std::vector<uint32_t>& vertices) {
   std::vector<uint8_t> flag(arrays_.positions.size(), 0);
   for (uint32_t v : vertices) flag[v] = 1;
-  const std::vector<uint32_t>& id = intake_->input_vertex;
+  const std::vector<uint32_t>& id = intake_.input_vertex;
   for (size_t v = 0; v < id.size(); ++v) {
     if (flag[id[v]]) false_corner_[v] = 1;
   }

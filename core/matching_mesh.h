@@ -11,7 +11,7 @@
 #include "core/measures.h"
 #include "core/mesh_arrays.h"
 #include "core/mesh_intake.h"
-#include "core/stop_token.h"
+#include "core/prepared_mesh.h"
 #include "core/url_thresholds.h"
 #include "core/vec3.h"
 #include "core/vertex_strength.h"
@@ -19,24 +19,22 @@
 namespace ridgeline {
 
 // One mesh's working state while its features are matched against another
-// mesh's: the half-edge mesh and measures rebuilt from the arrays, the
-// feature edges of its detection, and the corners and curves that matching
-// redoes each time it finds features false. Everything it hands out is in
-// input vertex ids. Not copyable or movable (the measures and the corner
-// strength refer into the mesh).
+// mesh's: its prepared mesh (the one detection read), the feature edges of
+// its detection, and the corners and curves that matching redoes each time
+// it finds features false. Everything it hands out is in input vertex ids.
+// Not copyable or movable (the corner strength refers into the mesh).
 class MatchingMesh {
  public:
-  // Builds the intake and measures of `arrays` and the first topology from
-  // `detection`'s feature edges and parameters. `name` ("a", "b") prefixes
-  // error messages. Both references must outlive the result.
-  // Errors: intake's (prefixed "mesh NAME: "); InvalidArgument for a
-  // detection that is not of these arrays (other vertex or face counts, bad
-  // options, a feature edge out of range or not an edge of the mesh);
-  // Cancelled / DeadlineExceeded from `stop`. Cost: O(n) as intake and
-  // measures, plus one topology build.
+  // The first topology of `mesh` from `detection`'s feature edges and
+  // parameters. `name` ("a", "b") prefixes error messages. Both references
+  // must outlive the result.
+  // Errors: InvalidArgument for a detection that is not of this mesh (other
+  // vertex or face counts, bad options, a feature edge out of range or not
+  // an edge of the mesh). Cost: O(n log n) to index the edges, plus one
+  // topology build.
   static absl::StatusOr<std::unique_ptr<MatchingMesh>> Create(
-      const MeshArrays& arrays, const DetectionResult& detection,
-      const char* name, const StopToken* stop);
+      const PreparedMesh& mesh, const DetectionResult& detection,
+      const char* name);
 
   MatchingMesh(const MatchingMesh&) = delete;
   MatchingMesh& operator=(const MatchingMesh&) = delete;
@@ -66,10 +64,10 @@ class MatchingMesh {
   double local_length(uint32_t v) const { return local_length_[v]; }
 
  private:
-  MatchingMesh(const MeshArrays& arrays, const DetectionResult& detection,
-               const char* name, const StopToken* stop);
+  MatchingMesh(const PreparedMesh& mesh, const DetectionResult& detection,
+               const char* name);
 
-  absl::Status Prepare(const StopToken* stop);
+  absl::Status Prepare();
   absl::Status CheckDetectionCounts() const;
   void IndexMeshEdges();
   absl::Status LoadFeatureEdges();
@@ -80,9 +78,8 @@ class MatchingMesh {
   const MeshArrays& arrays_;
   const DetectionResult& detection_;
   const char* name_;
-  // Kept in its StatusOr: the mesh is used in place (see IntakeMesh).
-  absl::StatusOr<IntakeMesh> intake_;
-  MeshMeasures measures_;
+  const IntakeMesh& intake_;
+  const MeshMeasures& measures_;
   DetectorThresholds thresholds_;
   std::unique_ptr<AngleDefectStrength> defect_strength_;
   // (input vertex pair key, mesh edge), sorted: the way from input ids to

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <thread>
 #include <tuple>
@@ -798,6 +799,13 @@ absl::StatusOr<IntakeMesh> BuildIntakeMesh(const MeshArrays& arrays,
   absl::Status status = BuildValidated(arrays, stop, *result);
   if (!status.ok()) result = std::move(status);
   return result;  // The one return: named return value optimization.
+}
+
+absl::StatusOr<std::unique_ptr<IntakeMesh>> BuildIntakeMeshOnHeap(
+    const MeshArrays& arrays, const StopToken* stop) {
+  auto mesh = std::make_unique<IntakeMesh>();
+  RIDGELINE_RETURN_IF_ERROR(BuildValidated(arrays, stop, *mesh));
+  return mesh;
 }
 
 }  // namespace ridgeline

@@ -2,6 +2,7 @@
 #define RIDGELINE_CORE_MESH_INTAKE_H_
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -14,8 +15,10 @@ namespace ridgeline {
 
 // The mesh the detector works on, and the way back to the caller's ids.
 // Expensive to copy, and OpenMesh meshes have no move constructor (a "move"
-// copies): keep the StatusOr that BuildIntakeMesh returns and use it in
-// place (`auto intake = BuildIntakeMesh(a); ... intake->mesh`), never
+// copies): detection and matching hold it through PreparedMesh
+// (core/prepared_mesh.h), which keeps it on the heap. A caller of
+// BuildIntakeMesh keeps the StatusOr and uses it in place
+// (`auto intake = BuildIntakeMesh(a); ... intake->mesh`), never
 // `IntakeMesh m = *std::move(intake)`.
 struct IntakeMesh {
   TriMesh mesh;
@@ -103,6 +106,10 @@ inline constexpr double kZeroAreaRel = 1e-12;
 // faults on fresh memory dominate.
 absl::StatusOr<IntakeMesh> BuildIntakeMesh(const MeshArrays& arrays,
                                            const StopToken* stop = nullptr);
+
+// The same, on the heap: cheap to move (PreparedMesh holds it so).
+absl::StatusOr<std::unique_ptr<IntakeMesh>> BuildIntakeMeshOnHeap(
+    const MeshArrays& arrays, const StopToken* stop = nullptr);
 
 }  // namespace ridgeline
 

@@ -31,3 +31,5 @@ ridgeline_add_test(curve_correspondence_test SOURCES curve_correspondence_test.c
   LIBS ridgeline_core)
 ridgeline_add_test(stage_clock_test SOURCES stage_clock_test.cc LIBS ridgeline_core)
 ridgeline_add_test(corner_matching_test SOURCES corner_matching_test.cc LIBS ridgeline_core)
+ridgeline_add_test(prepared_mesh_test SOURCES prepared_mesh_test.cc
+  LIBS ridgeline_test_fixtures)
