@@ -34,6 +34,11 @@ add_library(ridgeline_core
   stl_reader.cc
   text_cursor.cc
   mesh_intake.cc
+  intake_edges.cc
+  intake_faces.cc
+  intake_fans.cc
+  intake_halfedges.cc
+  intake_orientation.cc
   patch_segmentation.cc
   polyline.cc
   prepared_mesh.cc

@@ -2,6 +2,7 @@
 #define RIDGELINE_CORE_STOP_TOKEN_H_
 
 #include <atomic>
+#include <cstddef>
 
 #include "absl/status/status.h"
 #include "absl/time/clock.h"
@@ -46,6 +47,18 @@ class StopToken {
 // `stop->Check()`, or OK when there is no token.
 inline absl::Status CheckStop(const StopToken* stop) {
   return stop != nullptr ? stop->Check() : absl::OkStatus();
+}
+
+// How many cheap (O(1)) loop steps run between two stop checks. A check is
+// a relaxed load, plus a clock read with a deadline: once in 16k steps it
+// costs nothing, and 16k such steps take far under a millisecond. A loop
+// whose steps are heavy counts its own unit instead (seeds, curve pairs).
+inline constexpr size_t kStopPollCheapSteps = size_t{1} << 14;
+
+// For a loop of O(1) steps: `stop`'s verdict at every kStopPollCheapSteps-th
+// step i (i = 0 included); OK at the others and without a token.
+inline absl::Status PollStop(const StopToken* stop, size_t i) {
+  return i % kStopPollCheapSteps == 0 ? CheckStop(stop) : absl::OkStatus();
 }
 
 }  // namespace ridgeline

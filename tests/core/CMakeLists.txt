@@ -33,3 +33,5 @@ ridgeline_add_test(stage_clock_test SOURCES stage_clock_test.cc LIBS ridgeline_c
 ridgeline_add_test(corner_matching_test SOURCES corner_matching_test.cc LIBS ridgeline_core)
 ridgeline_add_test(prepared_mesh_test SOURCES prepared_mesh_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(disjoint_sets_test SOURCES disjoint_sets_test.cc LIBS ridgeline_core)
+ridgeline_add_test(stop_token_test SOURCES stop_token_test.cc LIBS ridgeline_core)
