@@ -14,7 +14,9 @@ add_library(ridgeline_server_lib
   malloc_policy.cc
   match_job.cc
   match_reactor.cc
+  match_upload.cc
   memory_budget.cc
+  mesh_upload.cc
   metrics.cc
   request_log.cc
   resources.cc

@@ -1,19 +1,15 @@
 #include "server/detect_reactor.h"
 
-#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <utility>
 
 #include "absl/status/status.h"
-#include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "absl/time/time.h"
 #include "core/detect.h"
-#include "core/status_macros.h"
 #include "proto/grpc_status.h"
 #include "proto/wire_conversion.h"
-#include "server/call_admission.h"
 #include "server/detect_job.h"
 #include "server/detect_upload.h"
 #include "server/streaming_call.h"
@@ -35,28 +31,12 @@ class DetectReactor final
   ~DetectReactor() override = default;
 
   absl::Status Accept(const v1::DetectRequest& request) override {
-    if (request.has_header()) {
-      // The header checks every rpc shares come first, as for Match.
-      const v1::DetectHeader& h = request.header();
-      RIDGELINE_RETURN_IF_ERROR(AcceptHeaderBasics(
-          upload_.have_header(), h.request_id(), h.encoding()));
-    }
-    RIDGELINE_RETURN_IF_ERROR(upload_.Accept(request));
-    if (request.has_header()) {
-      // Held against the memory budget from the header on.
-      RIDGELINE_RETURN_IF_ERROR(ReserveUpload(request.header().total_bytes()));
-    }
-    log_.received_bytes = static_cast<int64_t>(upload_.buffer().size());
-    return absl::OkStatus();
+    return AcceptIntoUpload(upload_, request);
   }
 
   absl::Status UploadComplete() override { return upload_.Complete(); }
 
-  void TakeJob() override {
-    job_.sha256 = upload_.header().sha256();
-    job_.options = OptionsFromProto(upload_.header().parameters());
-    job_.encoded = upload_.TakeBuffer();
-  }
+  void TakeJob() override { job_ = upload_.TakeJob(); }
 
   grpc::Status RunJob(const RunControl& control) override {
     const absl::Time began = absl::Now();

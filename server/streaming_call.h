@@ -275,6 +275,28 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
     return absl::OkStatus();
   }
 
+  // Accept for an rpc whose request stream is `upload` (DetectUpload,
+  // MatchUpload): the shared header checks, then the upload's own, then
+  // the declared bytes held against the memory budget from the header on.
+  // Under mu_.
+  template <typename Upload>
+  absl::Status AcceptIntoUpload(Upload& upload, const Request& request) {
+    if (request.has_header()) {
+      absl::Status basics = AcceptHeaderBasics(upload.have_header(),
+                                               request.header().request_id(),
+                                               request.header().encoding());
+      if (!basics.ok()) return basics;
+    }
+    if (absl::Status s = upload.Accept(request); !s.ok()) return s;
+    if (request.has_header()) {
+      if (absl::Status s = ReserveUpload(upload.declared_bytes()); !s.ok()) {
+        return s;
+      }
+    }
+    log_.received_bytes = static_cast<int64_t>(upload.received_bytes());
+    return absl::OkStatus();
+  }
+
   // A failed job's final status: a cancel the drain caused is UNAVAILABLE
   // (the client may retry elsewhere), anything else what the job said.
   // `job` names it for the message ("detection", "matching").

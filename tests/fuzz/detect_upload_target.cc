@@ -41,7 +41,7 @@ int FuzzDetectUpload(const uint8_t* data, size_t size) {
     if (!upload.Accept(message).ok()) return 0;
     // The invariant the server's memory bound rests on.
     if (upload.have_header() &&
-        upload.buffer().size() > upload.header().total_bytes()) {
+        upload.mesh().buffer().size() > upload.mesh().total_bytes()) {
       __builtin_trap();
     }
   }

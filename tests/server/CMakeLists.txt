@@ -7,3 +7,9 @@ ridgeline_add_test(admission_gate_test SOURCES admission_gate_test.cc
   LIBS ridgeline_server_lib)
 ridgeline_add_test(streaming_call_test SOURCES streaming_call_test.cc
   LIBS ridgeline_server_lib absl::synchronization)
+# The upload state machines, apart from gRPC: one mesh's buffer and checks
+# (MeshUpload), and Match's two-mesh request stream built on it.
+ridgeline_add_test(mesh_upload_test SOURCES mesh_upload_test.cc
+  LIBS ridgeline_server_lib)
+ridgeline_add_test(match_upload_test SOURCES match_upload_test.cc
+  LIBS ridgeline_server_lib)

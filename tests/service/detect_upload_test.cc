@@ -56,7 +56,7 @@ TEST(DetectUploadTest, TakesOneHeaderThenExactlyTheDeclaredBytes) {
               HasSubstr("exceed the 5 bytes"));
   ASSERT_TRUE(upload.Accept(ChunkOf("de")).ok());
   EXPECT_TRUE(upload.Complete().ok());
-  EXPECT_EQ(upload.TakeBuffer(), "abcde");
+  EXPECT_EQ(upload.TakeJob().encoded, "abcde");
 }
 
 TEST(DetectUploadTest, RefusesOversizedAndEmptyRequests) {
