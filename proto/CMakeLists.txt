@@ -3,6 +3,7 @@
 # both link it; core never does.
 add_library(ridgeline_wire
   draco_codec.cc
+  draco_decode.cc
   draco_header.cc
   grpc_status.cc
   match_conversion.cc

@@ -177,24 +177,10 @@ v1::MatchParameters MatchOptionsToProto(const MatchOptions& o) {
   return p;
 }
 
-std::vector<v1::MatchResponse> MatchReportToResponses(
-    const MatchReport& report, absl::string_view request_id,
-    int64_t received_bytes_a, int64_t received_bytes_b,
-    size_t max_batch_bytes) {
-  std::vector<v1::MatchResponse> out;
-  for (v1::DetectResponse& r : ResultToResponses(
-           report.detection_a, request_id, received_bytes_a, max_batch_bytes)) {
-    *out.emplace_back().mutable_detection_a() = std::move(r);
-  }
-  for (v1::DetectResponse& r : ResultToResponses(
-           report.detection_b, request_id, received_bytes_b, max_batch_bytes)) {
-    *out.emplace_back().mutable_detection_b() = std::move(r);
-  }
-  const MatchResult& m = report.match;
-  max_batch_bytes = std::max<size_t>(
-      max_batch_bytes,
-      2 * (kMatchedCurveOverheadBytes + kMinPartElements * kCurvePointBytes));
-  Cutter cutter(max_batch_bytes, &out);
+namespace {
+
+// Each side's detected corners and curves, A then B.
+void EmitSideFeatures(Cutter& cutter, const MatchResult& m) {
   const MatchSide* sides[2] = {&m.a, &m.b};
   for (int s = 0; s < 2; ++s) {
     for (const Corner& c : sides[s]->corners) {
@@ -207,6 +193,11 @@ std::vector<v1::MatchResponse> MatchReportToResponses(
       });
     }
   }
+}
+
+// The unmatched corners of A, then of B, then the unmatched curves.
+void EmitUnmatched(Cutter& cutter, const MatchResult& m) {
+  const MatchSide* sides[2] = {&m.a, &m.b};
   for (int s = 0; s < 2; ++s) {
     for (const UnmatchedCorner& u : sides[s]->unmatched_corners) {
       v1::UnmatchedCorner* p =
@@ -233,42 +224,42 @@ std::vector<v1::MatchResponse> MatchReportToResponses(
                 });
     }
   }
-  for (const MatchedCorner& c : m.corners) {
-    v1::MatchedCorner* p =
-        cutter.Room(kMatchedCornerBytes)->add_matched_corners();
-    p->set_vertex_a(c.vertex_a);
-    p->set_vertex_b(c.vertex_b);
-    p->set_distance(c.distance);
-  }
-  for (const MatchedCurve& c : m.curves) {
-    // The two lists as one sequence: a_on_b, then b_on_a.
-    const size_t total = c.a_on_b.size() + c.b_on_a.size();
-    size_t next = 0;
-    do {
-      const size_t take = cutter.Fit(kMatchedCurveOverheadBytes,
-                                     kCurvePointBytes, total - next);
-      v1::MatchedCurve* p =
-          cutter.Room(kMatchedCurveOverheadBytes + take * kCurvePointBytes)
-              ->add_matched_curves();
-      p->set_curve_a(c.curve_a);
-      p->set_curve_b(c.curve_b);
-      p->set_reversed(c.reversed);
-      p->set_distance(c.distance);
-      p->set_length_a(c.length_a);
-      p->set_length_b(c.length_b);
-      for (size_t k = next; k < next + take; ++k) {
-        if (k < c.a_on_b.size()) {
-          PointToProto(c.a_on_b[k], p->add_a_on_b());
-        } else {
-          PointToProto(c.b_on_a[k - c.a_on_b.size()], p->add_b_on_a());
-        }
-      }
-      next += take;
-      p->set_continued(next < total);
-    } while (next < total);
-  }
+}
 
-  v1::MatchSummary* s = out.emplace_back().mutable_summary();
+// One matched curve in parts: its two point lists as one sequence, a_on_b
+// then b_on_a, each part as many points as fit.
+void EmitMatchedCurve(Cutter& cutter, const MatchedCurve& c) {
+  const size_t total = c.a_on_b.size() + c.b_on_a.size();
+  size_t next = 0;
+  do {
+    const size_t take =
+        cutter.Fit(kMatchedCurveOverheadBytes, kCurvePointBytes, total - next);
+    v1::MatchedCurve* p =
+        cutter.Room(kMatchedCurveOverheadBytes + take * kCurvePointBytes)
+            ->add_matched_curves();
+    p->set_curve_a(c.curve_a);
+    p->set_curve_b(c.curve_b);
+    p->set_reversed(c.reversed);
+    p->set_distance(c.distance);
+    p->set_length_a(c.length_a);
+    p->set_length_b(c.length_b);
+    for (size_t k = next; k < next + take; ++k) {
+      if (k < c.a_on_b.size()) {
+        PointToProto(c.a_on_b[k], p->add_a_on_b());
+      } else {
+        PointToProto(c.b_on_a[k - c.a_on_b.size()], p->add_b_on_a());
+      }
+    }
+    next += take;
+    p->set_continued(next < total);
+  } while (next < total);
+}
+
+// The summary closing the stream: every list's count, the stats, timings
+// and the bytes received of each mesh.
+void FillSummary(const MatchResult& m, absl::string_view request_id,
+                 int64_t received_bytes_a, int64_t received_bytes_b,
+                 v1::MatchSummary* s) {
   s->set_request_id(std::string(request_id));
   *s->mutable_parameters() = MatchOptionsToProto(m.options);
   s->set_corner_count_a(static_cast<int64_t>(m.a.corners.size()));
@@ -293,7 +284,122 @@ std::vector<v1::MatchResponse> MatchReportToResponses(
   }
   s->set_received_bytes_a(received_bytes_a);
   s->set_received_bytes_b(received_bytes_b);
+}
+
+}  // namespace
+
+std::vector<v1::MatchResponse> MatchReportToResponses(
+    const MatchReport& report, absl::string_view request_id,
+    int64_t received_bytes_a, int64_t received_bytes_b,
+    size_t max_batch_bytes) {
+  std::vector<v1::MatchResponse> out;
+  for (v1::DetectResponse& r : ResultToResponses(
+           report.detection_a, request_id, received_bytes_a, max_batch_bytes)) {
+    *out.emplace_back().mutable_detection_a() = std::move(r);
+  }
+  for (v1::DetectResponse& r : ResultToResponses(
+           report.detection_b, request_id, received_bytes_b, max_batch_bytes)) {
+    *out.emplace_back().mutable_detection_b() = std::move(r);
+  }
+  const MatchResult& m = report.match;
+  max_batch_bytes = std::max<size_t>(
+      max_batch_bytes,
+      2 * (kMatchedCurveOverheadBytes + kMinPartElements * kCurvePointBytes));
+  Cutter cutter(max_batch_bytes, &out);
+  EmitSideFeatures(cutter, m);
+  EmitUnmatched(cutter, m);
+  for (const MatchedCorner& c : m.corners) {
+    v1::MatchedCorner* p =
+        cutter.Room(kMatchedCornerBytes)->add_matched_corners();
+    p->set_vertex_a(c.vertex_a);
+    p->set_vertex_b(c.vertex_b);
+    p->set_distance(c.distance);
+  }
+  for (const MatchedCurve& c : m.curves) EmitMatchedCurve(cutter, c);
+  FillSummary(m, request_id, received_bytes_a, received_bytes_b,
+              out.emplace_back().mutable_summary());
   return out;
+}
+
+absl::Status MatchAssembler::AddUnmatchedCorner(const v1::UnmatchedCorner& p) {
+  if (p.side() != v1::MATCH_SIDE_A && p.side() != v1::MATCH_SIDE_B) {
+    return absl::InvalidArgumentError("an unmatched corner has no side");
+  }
+  RIDGELINE_ASSIGN_OR_RETURN(CornerKind kind, CornerKindFromProto(p.kind()));
+  RIDGELINE_ASSIGN_OR_RETURN(UnmatchedReason reason,
+                             ReasonFromProto(p.reason()));
+  MatchSide& side = p.side() == v1::MATCH_SIDE_A ? match_.a : match_.b;
+  side.unmatched_corners.push_back(
+      UnmatchedCorner{p.vertex(), p.rank(), kind, reason, p.removed()});
+  return absl::OkStatus();
+}
+
+absl::Status MatchAssembler::AddUnmatchedCurve(const v1::UnmatchedCurve& p) {
+  if (p.side() != v1::MATCH_SIDE_A && p.side() != v1::MATCH_SIDE_B) {
+    return absl::InvalidArgumentError("an unmatched curve has no side");
+  }
+  RIDGELINE_ASSIGN_OR_RETURN(UnmatchedReason reason,
+                             ReasonFromProto(p.reason()));
+  MatchSide& side = p.side() == v1::MATCH_SIDE_A ? match_.a : match_.b;
+  const bool continuing = unmatched_open_;
+  if (!continuing) side.unmatched_curves.emplace_back();
+  UnmatchedCurve& u = side.unmatched_curves.back();
+  u.reason = reason;
+  u.removed = p.removed();
+  if (p.has_index()) u.index = p.index();
+  if (p.has_distance()) u.distance = p.distance();
+  std::vector<FeatureCurve> one{std::move(u.curve)};
+  bool open = continuing;
+  AppendCurve(p.curve(), open, one);
+  u.curve = std::move(one.back());
+  unmatched_open_ = open;
+  return absl::OkStatus();
+}
+
+void MatchAssembler::AddMatchedCurve(const v1::MatchedCurve& p) {
+  if (!matched_open_) {
+    MatchedCurve c;
+    c.curve_a = p.curve_a();
+    c.curve_b = p.curve_b();
+    c.reversed = p.reversed();
+    c.distance = p.distance();
+    c.length_a = p.length_a();
+    c.length_b = p.length_b();
+    match_.curves.push_back(std::move(c));
+  }
+  MatchedCurve& c = match_.curves.back();
+  for (const auto& q : p.a_on_b()) c.a_on_b.push_back(PointFromProto(q));
+  for (const auto& q : p.b_on_a()) c.b_on_a.push_back(PointFromProto(q));
+  matched_open_ = p.continued();
+}
+
+absl::Status MatchAssembler::AddBatch(const v1::MatchBatch& b) {
+  for (const auto& p : b.corners_a()) {
+    RIDGELINE_ASSIGN_OR_RETURN(Corner c, CornerFromProto(p));
+    match_.a.corners.push_back(c);
+  }
+  for (const auto& p : b.curves_a()) {
+    AppendCurve(p, curve_a_open_, match_.a.curves);
+  }
+  for (const auto& p : b.corners_b()) {
+    RIDGELINE_ASSIGN_OR_RETURN(Corner c, CornerFromProto(p));
+    match_.b.corners.push_back(c);
+  }
+  for (const auto& p : b.curves_b()) {
+    AppendCurve(p, curve_b_open_, match_.b.curves);
+  }
+  for (const auto& p : b.unmatched_corners()) {
+    RIDGELINE_RETURN_IF_ERROR(AddUnmatchedCorner(p));
+  }
+  for (const auto& p : b.unmatched_curves()) {
+    RIDGELINE_RETURN_IF_ERROR(AddUnmatchedCurve(p));
+  }
+  for (const auto& p : b.matched_corners()) {
+    match_.corners.push_back(
+        MatchedCorner{p.vertex_a(), p.vertex_b(), p.distance()});
+  }
+  for (const auto& p : b.matched_curves()) AddMatchedCurve(p);
+  return absl::OkStatus();
 }
 
 absl::Status MatchAssembler::Add(const v1::MatchResponse& response) {
@@ -307,76 +413,8 @@ absl::Status MatchAssembler::Add(const v1::MatchResponse& response) {
       return detection_a_.Add(response.detection_a());
     case v1::MatchResponse::kDetectionB:
       return detection_b_.Add(response.detection_b());
-    case v1::MatchResponse::kBatch: {
-      const v1::MatchBatch& b = response.batch();
-      for (const auto& p : b.corners_a()) {
-        RIDGELINE_ASSIGN_OR_RETURN(Corner c, CornerFromProto(p));
-        match_.a.corners.push_back(c);
-      }
-      for (const auto& p : b.curves_a()) {
-        AppendCurve(p, curve_a_open_, match_.a.curves);
-      }
-      for (const auto& p : b.corners_b()) {
-        RIDGELINE_ASSIGN_OR_RETURN(Corner c, CornerFromProto(p));
-        match_.b.corners.push_back(c);
-      }
-      for (const auto& p : b.curves_b()) {
-        AppendCurve(p, curve_b_open_, match_.b.curves);
-      }
-      for (const auto& p : b.unmatched_corners()) {
-        if (p.side() != v1::MATCH_SIDE_A && p.side() != v1::MATCH_SIDE_B) {
-          return absl::InvalidArgumentError("an unmatched corner has no side");
-        }
-        RIDGELINE_ASSIGN_OR_RETURN(CornerKind kind,
-                                   CornerKindFromProto(p.kind()));
-        RIDGELINE_ASSIGN_OR_RETURN(UnmatchedReason reason,
-                                   ReasonFromProto(p.reason()));
-        MatchSide& side = p.side() == v1::MATCH_SIDE_A ? match_.a : match_.b;
-        side.unmatched_corners.push_back(
-            UnmatchedCorner{p.vertex(), p.rank(), kind, reason, p.removed()});
-      }
-      for (const auto& p : b.unmatched_curves()) {
-        if (p.side() != v1::MATCH_SIDE_A && p.side() != v1::MATCH_SIDE_B) {
-          return absl::InvalidArgumentError("an unmatched curve has no side");
-        }
-        RIDGELINE_ASSIGN_OR_RETURN(UnmatchedReason reason,
-                                   ReasonFromProto(p.reason()));
-        MatchSide& side = p.side() == v1::MATCH_SIDE_A ? match_.a : match_.b;
-        const bool continuing = unmatched_open_;
-        if (!continuing) side.unmatched_curves.emplace_back();
-        UnmatchedCurve& u = side.unmatched_curves.back();
-        u.reason = reason;
-        u.removed = p.removed();
-        if (p.has_index()) u.index = p.index();
-        if (p.has_distance()) u.distance = p.distance();
-        std::vector<FeatureCurve> one{std::move(u.curve)};
-        bool open = continuing;
-        AppendCurve(p.curve(), open, one);
-        u.curve = std::move(one.back());
-        unmatched_open_ = open;
-      }
-      for (const auto& p : b.matched_corners()) {
-        match_.corners.push_back(
-            MatchedCorner{p.vertex_a(), p.vertex_b(), p.distance()});
-      }
-      for (const auto& p : b.matched_curves()) {
-        if (!matched_open_) {
-          MatchedCurve c;
-          c.curve_a = p.curve_a();
-          c.curve_b = p.curve_b();
-          c.reversed = p.reversed();
-          c.distance = p.distance();
-          c.length_a = p.length_a();
-          c.length_b = p.length_b();
-          match_.curves.push_back(std::move(c));
-        }
-        MatchedCurve& c = match_.curves.back();
-        for (const auto& q : p.a_on_b()) c.a_on_b.push_back(PointFromProto(q));
-        for (const auto& q : p.b_on_a()) c.b_on_a.push_back(PointFromProto(q));
-        matched_open_ = p.continued();
-      }
-      return absl::OkStatus();
-    }
+    case v1::MatchResponse::kBatch:
+      return AddBatch(response.batch());
     case v1::MatchResponse::kSummary: {
       if (curve_a_open_ || curve_b_open_ || unmatched_open_ || matched_open_) {
         return absl::InvalidArgumentError(

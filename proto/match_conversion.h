@@ -44,6 +44,13 @@ class MatchAssembler {
   absl::StatusOr<MatchReport> Finish() &&;
 
  private:
+  // One batch's items, each appended to its list (or to the list's last
+  // item when that one was continued).
+  absl::Status AddBatch(const v1::MatchBatch& batch);
+  absl::Status AddUnmatchedCorner(const v1::UnmatchedCorner& corner);
+  absl::Status AddUnmatchedCurve(const v1::UnmatchedCurve& curve);
+  void AddMatchedCurve(const v1::MatchedCurve& curve);
+
   ResultAssembler detection_a_;
   ResultAssembler detection_b_;
   MatchResult match_;
