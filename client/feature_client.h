@@ -32,27 +32,27 @@ struct ConnectionOptions {
   std::string token;  // Sent as `authorization: Bearer <token>` if set.
 };
 
-// One Detect call's settings.
-struct DetectCall {
-  v1::DetectParameters parameters;
+// What every call (Detect, Match) is sent with, apart from its mesh
+// parameters.
+struct CallSettings {
   std::string request_id;                  // Empty: the server makes one up.
   std::optional<absl::Duration> deadline;  // Per attempt.
   size_t chunk_bytes = 256 * 1024;         // 64 KiB .. 1 MiB is efficient.
-  bool send_sha256 = true;
+  bool send_sha256 = true;  // Declare each mesh's digest in the header.
   // Called from the calling thread with the server's progress reports.
   std::function<void(absl::string_view stage, double fraction)> progress;
 };
 
+// One Detect call's settings.
+struct DetectCall : CallSettings {
+  v1::DetectParameters parameters;
+};
+
 // One Match call's settings (feature_service.proto, rpc Match).
-struct MatchCall {
+struct MatchCall : CallSettings {
   v1::DetectParameters parameters_a;  // Detection parameters of mesh A.
   v1::DetectParameters parameters_b;  // ... and of mesh B.
   v1::MatchParameters match_parameters;
-  std::string request_id;  // Empty: the server makes one up.
-  std::optional<absl::Duration> deadline;
-  size_t chunk_bytes = 256 * 1024;
-  bool send_sha256 = true;
-  std::function<void(absl::string_view stage, double fraction)> progress;
 };
 
 // Retry with exponential backoff (and jitter) on UNAVAILABLE and on

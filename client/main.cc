@@ -293,6 +293,37 @@ absl::StatusOr<std::unique_ptr<ridgeline::FeatureClient>> ClientFromFlags() {
   return ridgeline::FeatureClient::Connect(c);
 }
 
+// The call settings `detect` and `match` share, from their flags: a client
+// of --server unless `local`, the deadline and chunk size of each call, and
+// how non-.drc meshes are encoded to send. Returns 0, or the exit code of
+// the usage error it printed.
+int CallSettingsFromFlags(bool local,
+                          std::unique_ptr<ridgeline::FeatureClient>* client,
+                          ridgeline::CallSettings* call,
+                          ridgeline::DracoEncodeOptions* encode) {
+  if (!local) {
+    absl::StatusOr<std::unique_ptr<ridgeline::FeatureClient>> made =
+        ClientFromFlags();
+    if (!made.ok()) return Fail(made.status().ToString());
+    *client = std::move(*made);
+  }
+  call->deadline = absl::GetFlag(FLAGS_deadline);
+  const int chunk_kib = absl::GetFlag(FLAGS_chunk_kib);
+  if (chunk_kib < 1 || chunk_kib > 3072)
+    return Fail("--chunk_kib must be in [1, 3072]");
+  call->chunk_bytes = static_cast<size_t>(chunk_kib) * 1024;
+  const std::string encoding = absl::GetFlag(FLAGS_encoding);
+  if (encoding == "edgebreaker") {
+    encode->method = ridgeline::DracoMethod::kEdgebreaker;
+  } else if (encoding == "sequential") {
+    encode->method = ridgeline::DracoMethod::kSequential;
+  } else {
+    return Fail("--encoding must be edgebreaker or sequential");
+  }
+  encode->quantization_bits = absl::GetFlag(FLAGS_quantization_bits);
+  return 0;
+}
+
 int Health() {
   absl::StatusOr<std::unique_ptr<ridgeline::FeatureClient>> client =
       ClientFromFlags();
@@ -366,30 +397,15 @@ int Detect(std::vector<std::string> files) {
   }
   if (const int planned = PlanDetect(files, options); planned != 0)
     return planned;
-  if (!local) {
-    absl::StatusOr<std::unique_ptr<ridgeline::FeatureClient>> made =
-        ClientFromFlags();
-    if (!made.ok()) return Fail(made.status().ToString());
-    client = std::move(*made);
-    options.client = client.get();
+  if (const int refused =
+          CallSettingsFromFlags(local, &client, &options.call, &options.encode);
+      refused != 0) {
+    return refused;
   }
+  options.client = client.get();
   options.jobs = absl::GetFlag(FLAGS_jobs);
   options.call.parameters = ParametersFromFlags();
-  options.call.deadline = absl::GetFlag(FLAGS_deadline);
-  const int chunk_kib = absl::GetFlag(FLAGS_chunk_kib);
-  if (chunk_kib < 1 || chunk_kib > 3072)
-    return Fail("--chunk_kib must be in [1, 3072]");
-  options.call.chunk_bytes = static_cast<size_t>(chunk_kib) * 1024;
   options.retry.max_attempts = 1 + std::max(0, absl::GetFlag(FLAGS_retries));
-  const std::string encoding = absl::GetFlag(FLAGS_encoding);
-  if (encoding == "edgebreaker") {
-    options.encode.method = ridgeline::DracoMethod::kEdgebreaker;
-  } else if (encoding == "sequential") {
-    options.encode.method = ridgeline::DracoMethod::kSequential;
-  } else {
-    return Fail("--encoding must be edgebreaker or sequential");
-  }
-  options.encode.quantization_bits = absl::GetFlag(FLAGS_quantization_bits);
   options.json.include_timings = absl::GetFlag(FLAGS_timings);
   auto stdin_at = std::find(files.begin(), files.end(), "-");
   if (stdin_at != files.end()) {
@@ -441,13 +457,12 @@ int Match(const std::vector<std::string>& files) {
   if (local == !absl::GetFlag(FLAGS_server).empty()) {
     return Fail("match needs --local or --server (one of them)");
   }
-  if (!local) {
-    absl::StatusOr<std::unique_ptr<ridgeline::FeatureClient>> made =
-        ClientFromFlags();
-    if (!made.ok()) return Fail(made.status().ToString());
-    client = std::move(*made);
-    options.client = client.get();
+  if (const int refused =
+          CallSettingsFromFlags(local, &client, &options.call, &options.encode);
+      refused != 0) {
+    return refused;
   }
+  options.client = client.get();
   // The server logs it: a match can be joined to its files.
   options.call.request_id = ridgeline::MakeRequestId(files[0]);
   options.call.parameters_a = ParametersFromFlags();
@@ -458,20 +473,6 @@ int Match(const std::vector<std::string>& files) {
   if (auto v = absl::GetFlag(FLAGS_curve_tolerance_rel)) {
     options.call.match_parameters.set_curve_tolerance_rel(*v);
   }
-  options.call.deadline = absl::GetFlag(FLAGS_deadline);
-  const int chunk_kib = absl::GetFlag(FLAGS_chunk_kib);
-  if (chunk_kib < 1 || chunk_kib > 3072)
-    return Fail("--chunk_kib must be in [1, 3072]");
-  options.call.chunk_bytes = static_cast<size_t>(chunk_kib) * 1024;
-  const std::string encoding = absl::GetFlag(FLAGS_encoding);
-  if (encoding == "edgebreaker") {
-    options.encode.method = ridgeline::DracoMethod::kEdgebreaker;
-  } else if (encoding == "sequential") {
-    options.encode.method = ridgeline::DracoMethod::kSequential;
-  } else {
-    return Fail("--encoding must be edgebreaker or sequential");
-  }
-  options.encode.quantization_bits = absl::GetFlag(FLAGS_quantization_bits);
   options.scale_b = absl::GetFlag(FLAGS_scale_b);
   const std::string out = absl::GetFlag(FLAGS_o);
   if (!out.empty()) {
@@ -496,16 +497,7 @@ int Match(const std::vector<std::string>& files) {
     absl::Status written = ridgeline::WriteOutputFile(out, text);
     if (!written.ok()) return FailWrite(written);
   }
-  const ridgeline::MatchResult& m = report->match;
-  std::fprintf(
-      stderr,
-      "matched %zu of %zu/%zu corners and %zu of %zu/%zu curves; "
-      "unmatched: a %zu corners %zu curves, b %zu corners %zu curves\n",
-      m.corners.size(), report->detection_a.corners.size(),
-      report->detection_b.corners.size(), m.curves.size(),
-      report->detection_a.curves.size(), report->detection_b.curves.size(),
-      m.a.unmatched_corners.size(), m.a.unmatched_curves.size(),
-      m.b.unmatched_corners.size(), m.b.unmatched_curves.size());
+  std::fprintf(stderr, "%s\n", ridgeline::MatchSummaryLine(*report).c_str());
   return 0;
 }
 

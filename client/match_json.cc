@@ -1,5 +1,6 @@
 #include "client/match_json.h"
 
+#include "absl/strings/str_format.h"
 #include "client/json_writer.h"
 
 namespace ridgeline {
@@ -217,6 +218,18 @@ std::string MatchReportToJson(const MatchReport& report,
   }
   w.EndObject();
   return w.text() + "\n";
+}
+
+std::string MatchSummaryLine(const MatchReport& report) {
+  const MatchResult& m = report.match;
+  return absl::StrFormat(
+      "matched %zu of %zu/%zu corners and %zu of %zu/%zu curves; "
+      "unmatched: a %zu corners %zu curves, b %zu corners %zu curves",
+      m.corners.size(), report.detection_a.corners.size(),
+      report.detection_b.corners.size(), m.curves.size(),
+      report.detection_a.curves.size(), report.detection_b.curves.size(),
+      m.a.unmatched_corners.size(), m.a.unmatched_curves.size(),
+      m.b.unmatched_corners.size(), m.b.unmatched_curves.size());
 }
 
 }  // namespace ridgeline

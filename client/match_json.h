@@ -15,6 +15,10 @@ namespace ridgeline {
 std::string MatchReportToJson(const MatchReport& report,
                               const ResultJsonOptions& options = {});
 
+// One line for a person (no newline): how many corners and curves matched
+// of each side's, and how many stayed unmatched on each side.
+std::string MatchSummaryLine(const MatchReport& report);
+
 }  // namespace ridgeline
 
 #endif  // RIDGELINE_CLIENT_MATCH_JSON_H_
