@@ -112,6 +112,47 @@ absl::Status ApplyEnvironment() {
   return absl::OkStatus();
 }
 
+// TLS (--tls_cert, --tls_key, --client_ca) and the bearer token
+// (--token_file), read from their files into `*o`.
+absl::Status SecurityFromFlags(ridgeline::ServerOptions* o) {
+  const std::string cert = absl::GetFlag(FLAGS_tls_cert);
+  const std::string key = absl::GetFlag(FLAGS_tls_key);
+  const std::string ca = absl::GetFlag(FLAGS_client_ca);
+  if (cert.empty() != key.empty()) {
+    return absl::InvalidArgumentError("--tls_cert and --tls_key go together");
+  }
+  if (!ca.empty() && cert.empty()) {
+    return absl::InvalidArgumentError("--client_ca needs --tls_cert/--tls_key");
+  }
+  if (!cert.empty()) {
+    ridgeline::TlsConfig tls;
+    absl::StatusOr<std::string> c = ReadFile(cert);
+    if (!c.ok()) return c.status();
+    absl::StatusOr<std::string> k = ReadFile(key);
+    if (!k.ok()) return k.status();
+    tls.cert_chain_pem = *c;
+    tls.private_key_pem = *k;
+    if (!ca.empty()) {
+      absl::StatusOr<std::string> a = ReadFile(ca);
+      if (!a.ok()) return a.status();
+      tls.client_ca_pem = *a;
+    }
+    o->tls = tls;
+  }
+  const std::string token_file = absl::GetFlag(FLAGS_token_file);
+  if (!token_file.empty()) {
+    absl::StatusOr<std::string> token = ReadFile(token_file);
+    if (!token.ok()) return token.status();
+    const std::string trimmed(absl::StripAsciiWhitespace(*token));
+    if (trimmed.empty()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("the token file ", token_file, " is empty"));
+    }
+    o->bearer_token = trimmed;
+  }
+  return absl::OkStatus();
+}
+
 absl::StatusOr<ridgeline::ServerOptions> OptionsFromFlags() {
   ridgeline::ServerOptions o;
   o.address = absl::GetFlag(FLAGS_address);
@@ -157,41 +198,7 @@ absl::StatusOr<ridgeline::ServerOptions> OptionsFromFlags() {
         "--port must be in [0, 65535], counts and limits positive, "
         "durations positive");
   }
-  const std::string cert = absl::GetFlag(FLAGS_tls_cert);
-  const std::string key = absl::GetFlag(FLAGS_tls_key);
-  const std::string ca = absl::GetFlag(FLAGS_client_ca);
-  if (cert.empty() != key.empty()) {
-    return absl::InvalidArgumentError("--tls_cert and --tls_key go together");
-  }
-  if (!ca.empty() && cert.empty()) {
-    return absl::InvalidArgumentError("--client_ca needs --tls_cert/--tls_key");
-  }
-  if (!cert.empty()) {
-    ridgeline::TlsConfig tls;
-    absl::StatusOr<std::string> c = ReadFile(cert);
-    if (!c.ok()) return c.status();
-    absl::StatusOr<std::string> k = ReadFile(key);
-    if (!k.ok()) return k.status();
-    tls.cert_chain_pem = *c;
-    tls.private_key_pem = *k;
-    if (!ca.empty()) {
-      absl::StatusOr<std::string> a = ReadFile(ca);
-      if (!a.ok()) return a.status();
-      tls.client_ca_pem = *a;
-    }
-    o.tls = tls;
-  }
-  const std::string token_file = absl::GetFlag(FLAGS_token_file);
-  if (!token_file.empty()) {
-    absl::StatusOr<std::string> token = ReadFile(token_file);
-    if (!token.ok()) return token.status();
-    const std::string trimmed(absl::StripAsciiWhitespace(*token));
-    if (trimmed.empty()) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("the token file ", token_file, " is empty"));
-    }
-    o.bearer_token = trimmed;
-  }
+  if (absl::Status s = SecurityFromFlags(&o); !s.ok()) return s;
   return o;
 }
 
