@@ -18,6 +18,36 @@ std::string CsvField(absl::string_view text) {
   return absl::StrCat("\"", absl::StrReplaceAll(text, {{"\"", "\"\""}}), "\"");
 }
 
+// The counts a file's row and the totals share, in the order both print
+// them: a FileOutcome's or the BatchTotals' (the same field names).
+template <typename Counts>
+void WriteCounts(const Counts& c, JsonWriter& w) {
+  w.Key("vertices");
+  w.Int(c.vertices);
+  w.Key("faces");
+  w.Int(c.faces);
+  w.Key("feature_edges");
+  w.Int(c.feature_edges);
+  w.Key("feature_vertices");
+  w.Int(c.feature_vertices);
+  w.Key("curves");
+  w.Int(c.curves);
+  w.Key("patches");
+  w.Int(c.patches);
+  w.Key("attempts");
+  w.Int(c.attempts);
+  w.Key("seconds");
+  w.Double(c.seconds);
+}
+
+// The same counts as CSV fields, comma-separated.
+template <typename Counts>
+std::string CsvCounts(const Counts& c) {
+  return absl::StrCat(c.vertices, ",", c.faces, ",", c.feature_edges, ",",
+                      c.feature_vertices, ",", c.curves, ",", c.patches, ",",
+                      c.attempts, ",", JsonNumber(c.seconds));
+}
+
 }  // namespace
 
 BatchTotals SumOutcomes(const std::vector<FileOutcome>& outcomes) {
@@ -50,22 +80,7 @@ std::string BatchSummaryJson(const std::vector<FileOutcome>& outcomes) {
     w.String(OutcomeStatusName(o));
     w.Key("message");
     w.String(o.status.message());
-    w.Key("vertices");
-    w.Int(o.vertices);
-    w.Key("faces");
-    w.Int(o.faces);
-    w.Key("feature_edges");
-    w.Int(o.feature_edges);
-    w.Key("feature_vertices");
-    w.Int(o.feature_vertices);
-    w.Key("curves");
-    w.Int(o.curves);
-    w.Key("patches");
-    w.Int(o.patches);
-    w.Key("attempts");
-    w.Int(o.attempts);
-    w.Key("seconds");
-    w.Double(o.seconds);
+    WriteCounts(o, w);
     w.Key("json");
     w.String(o.json_path);
     w.Key("request_id");
@@ -82,22 +97,7 @@ std::string BatchSummaryJson(const std::vector<FileOutcome>& outcomes) {
   w.Int(t.files_ok);
   w.Key("failed");
   w.Int(t.files - t.files_ok);
-  w.Key("vertices");
-  w.Int(t.vertices);
-  w.Key("faces");
-  w.Int(t.faces);
-  w.Key("feature_edges");
-  w.Int(t.feature_edges);
-  w.Key("feature_vertices");
-  w.Int(t.feature_vertices);
-  w.Key("curves");
-  w.Int(t.curves);
-  w.Key("patches");
-  w.Int(t.patches);
-  w.Key("attempts");
-  w.Int(t.attempts);
-  w.Key("seconds");
-  w.Double(t.seconds);
+  WriteCounts(t, w);
   w.EndObject();
   w.EndObject();
   return w.text() + "\n";
@@ -109,16 +109,12 @@ std::string BatchSummaryCsv(const std::vector<FileOutcome>& outcomes) {
       "curves,patches,attempts,seconds,json\n";
   for (const FileOutcome& o : outcomes) {
     absl::StrAppend(&out, CsvField(o.file), ",", OutcomeStatusName(o), ",",
-                    CsvField(o.status.message()), ",", o.vertices, ",", o.faces,
-                    ",", o.feature_edges, ",", o.feature_vertices, ",",
-                    o.curves, ",", o.patches, ",", o.attempts, ",",
-                    JsonNumber(o.seconds), ",", CsvField(o.json_path), "\n");
+                    CsvField(o.status.message()), ",", CsvCounts(o), ",",
+                    CsvField(o.json_path), "\n");
   }
   const BatchTotals t = SumOutcomes(outcomes);
   absl::StrAppend(&out, "TOTAL,", t.files_ok, " of ", t.files, " OK,,",
-                  t.vertices, ",", t.faces, ",", t.feature_edges, ",",
-                  t.feature_vertices, ",", t.curves, ",", t.patches, ",",
-                  t.attempts, ",", JsonNumber(t.seconds), ",\n");
+                  CsvCounts(t), ",\n");
   return out;
 }
 
