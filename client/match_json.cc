@@ -6,19 +6,6 @@
 namespace ridgeline {
 namespace {
 
-void WriteTimings(const std::vector<StageTiming>& timings, JsonWriter* w) {
-  w->BeginArray();
-  for (const StageTiming& t : timings) {
-    w->BeginObject();
-    w->Key("stage");
-    w->String(t.stage);
-    w->Key("seconds");
-    w->Double(t.seconds);
-    w->EndObject();
-  }
-  w->EndArray();
-}
-
 // One mesh's detection, summarized (its features after matching are in the
 // side objects).
 void WriteDetection(const DetectionResult& d, const ResultJsonOptions& options,

@@ -206,6 +206,19 @@ void WriteStats(const DetectStats& s, JsonWriter* w) {
   w->EndObject();
 }
 
+void WriteTimings(const std::vector<StageTiming>& timings, JsonWriter* w) {
+  w->BeginArray();
+  for (const StageTiming& t : timings) {
+    w->BeginObject();
+    w->Key("stage");
+    w->String(t.stage);
+    w->Key("seconds");
+    w->Double(t.seconds);
+    w->EndObject();
+  }
+  w->EndArray();
+}
+
 std::string DetectionResultToJson(const DetectionResult& result,
                                   const ResultJsonOptions& options) {
   JsonWriter w;
@@ -255,16 +268,7 @@ std::string DetectionResultToJson(const DetectionResult& result,
   WriteStats(result.stats, &w);
   if (options.include_timings) {
     w.Key("timings");
-    w.BeginArray();
-    for (const StageTiming& t : result.timings) {
-      w.BeginObject();
-      w.Key("stage");
-      w.String(t.stage);
-      w.Key("seconds");
-      w.Double(t.seconds);
-      w.EndObject();
-    }
-    w.EndArray();
+    WriteTimings(result.timings, &w);
   }
   w.EndObject();
   return w.text() + "\n";

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "client/json_writer.h"
 #include "core/detection_result.h"
@@ -33,10 +34,12 @@ std::string DetectionResultToJson(const DetectionResult& result,
                                   const ResultJsonOptions& options = {});
 
 // The pieces of that document, for other documents that embed them (the
-// match JSON): `parameters`, `intake` and `stats` objects.
+// match JSON): `parameters`, `intake` and `stats` objects, and the
+// `timings` array.
 void WriteParameters(const DetectOptions& options, JsonWriter* w);
 void WriteIntake(const IntakeReport& report, JsonWriter* w);
 void WriteStats(const DetectStats& stats, JsonWriter* w);
+void WriteTimings(const std::vector<StageTiming>& timings, JsonWriter* w);
 
 }  // namespace ridgeline
 
