@@ -13,3 +13,5 @@ ridgeline_add_test(mesh_upload_test SOURCES mesh_upload_test.cc
   LIBS ridgeline_server_lib)
 ridgeline_add_test(match_upload_test SOURCES match_upload_test.cc
   LIBS ridgeline_server_lib)
+ridgeline_add_test(upload_call_test SOURCES upload_call_test.cc
+  LIBS ridgeline_server_lib absl::synchronization)

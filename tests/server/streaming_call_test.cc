@@ -1,7 +1,7 @@
 // StreamingCall driven without a network: a fake stream stands in for
-// gRPC's side of the call (grpc::ServerCallbackReaderWriter is gRPC's own
-// seam for that), and the test plays gRPC, completing reads and writes.
-// The worker pool and the admission gate are the real ones.
+// gRPC's side of the call (tests/server/fake_stream.h), and the test plays
+// gRPC, completing reads and writes. The worker pool and the admission
+// gate are the real ones.
 #include "server/streaming_call.h"
 
 #include <chrono>
@@ -20,103 +20,13 @@
 #include "absl/time/time.h"
 #include "core/status_macros.h"
 #include "gtest/gtest.h"
+#include "tests/server/fake_stream.h"
 
 namespace ridgeline {
 namespace {
 
 using Request = v1::DetectRequest;
 using Response = v1::DetectResponse;
-
-// Long enough never to be reached when the call works; a broken call ends
-// its wait this way and the test fails instead of hanging.
-constexpr auto kHangGuard = std::chrono::seconds(50);
-
-class FakeStream : public grpc::ServerCallbackReaderWriter<Request, Response> {
- public:
-  void Bind(grpc::ServerBidiReactor<Request, Response>* reactor) {
-    reactor_ = reactor;
-    BindReactor(reactor);
-  }
-
-  // gRPC's part: a message arrives for the pending read.
-  void Deliver(const Request& message) {
-    Request* target = nullptr;
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      ASSERT_NE(read_target_, nullptr) << "no read pending";
-      target = std::exchange(read_target_, nullptr);
-    }
-    *target = message;
-    reactor_->OnReadDone(true);
-  }
-  // gRPC's part: the client closed its side.
-  void EndOfStream() {
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      ASSERT_NE(read_target_, nullptr) << "no read pending";
-      read_target_ = nullptr;
-    }
-    reactor_->OnReadDone(false);
-  }
-  // gRPC's part: the oldest write went out (or failed).
-  void CompleteWrite(bool ok = true) { reactor_->OnWriteDone(ok); }
-
-  // Waits until `count` writes were started; returns them all.
-  std::vector<Response> WaitForWrites(size_t count) {
-    std::unique_lock<std::mutex> lock(mu_);
-    cv_.wait_for(lock, kHangGuard, [&] { return writes_.size() >= count; });
-    return writes_;
-  }
-  // Waits for the call's Finish; nullopt if it never came.
-  std::optional<grpc::Status> WaitForFinish() {
-    std::unique_lock<std::mutex> lock(mu_);
-    cv_.wait_for(lock, kHangGuard, [&] { return status_.has_value(); });
-    return status_;
-  }
-  bool read_pending() {
-    std::lock_guard<std::mutex> lock(mu_);
-    return read_target_ != nullptr;
-  }
-  bool finished() {
-    std::lock_guard<std::mutex> lock(mu_);
-    return status_.has_value();
-  }
-
-  void Finish(grpc::Status s) override {
-    std::lock_guard<std::mutex> lock(mu_);
-    EXPECT_FALSE(status_.has_value()) << "finished twice";
-    status_ = std::move(s);
-    cv_.notify_all();
-  }
-  void SendInitialMetadata() override {}
-  void Read(Request* message) override {
-    std::lock_guard<std::mutex> lock(mu_);
-    EXPECT_EQ(read_target_, nullptr) << "two reads pending";
-    read_target_ = message;
-  }
-  void Write(const Response* message, grpc::WriteOptions) override {
-    std::lock_guard<std::mutex> lock(mu_);
-    EXPECT_FALSE(status_.has_value()) << "write after finish";
-    writes_.push_back(*message);
-    cv_.notify_all();
-  }
-  void WriteAndFinish(const Response* message, grpc::WriteOptions options,
-                      grpc::Status s) override {
-    Write(message, options);
-    Finish(std::move(s));
-  }
-
- private:
-  grpc::internal::ServerReactor* reactor() override { return reactor_; }
-  void CallOnDone() override {}
-
-  grpc::ServerBidiReactor<Request, Response>* reactor_ = nullptr;
-  std::mutex mu_;
-  std::condition_variable cv_;
-  Request* read_target_ = nullptr;
-  std::vector<Response> writes_;
-  std::optional<grpc::Status> status_;
-};
 
 // A minimal rpc on StreamingCall: a header (checked by the shared header
 // rules), then chunks; the job is the test's.
