@@ -356,6 +356,70 @@ std::vector<v1::DetectResponse> ResultToResponses(const DetectionResult& result,
   return out;
 }
 
+void ResultAssembler::AddCurvePart(const v1::FeatureCurve& c) {
+  if (!curve_open_) result_.curves.emplace_back();
+  FeatureCurve& curve = result_.curves.back();
+  curve.vertices.insert(curve.vertices.end(), c.vertices().begin(),
+                        c.vertices().end());
+  curve_open_ = c.continued();
+  if (!curve_open_) {
+    curve.closed = c.closed();
+    if (c.has_front_corner()) curve.front_corner = c.front_corner();
+    if (c.has_back_corner()) curve.back_corner = c.back_corner();
+    result_.curve_geometry.push_back({c.length(), SignFromProto(c.sign())});
+    result_.patches.curve_patches.emplace_back(c.patches().begin(),
+                                               c.patches().end());
+  }
+}
+
+absl::Status ResultAssembler::AddBatch(const v1::ResultBatch& b) {
+  if (curve_open_ &&
+      (b.feature_edges_size() > 0 || b.feature_vertices_size() > 0)) {
+    return absl::InvalidArgumentError(
+        "a continued curve was interrupted by other results");
+  }
+  for (const v1::FeatureEdge& e : b.feature_edges()) {
+    result_.edges.push_back({e.v0(), e.v1(), e.face_angle_deg()});
+    result_.feature_edge_curves.push_back(e.curve());
+  }
+  for (const v1::FeatureVertex& c : b.feature_vertices()) {
+    absl::StatusOr<CornerKind> kind = KindFromProto(c.kind());
+    if (!kind.ok()) return kind.status();
+    result_.corners.push_back({c.vertex(), c.rank(), *kind});
+    result_.corner_positions.push_back({c.x(), c.y(), c.z()});
+  }
+  for (const v1::FeatureCurve& c : b.curves()) AddCurvePart(c);
+  if (curve_open_ && (b.face_patch_size() > 0 || b.patches_size() > 0)) {
+    return absl::InvalidArgumentError(
+        "a continued curve was interrupted by patches");
+  }
+  AddPatchBatch(b);
+  return absl::OkStatus();
+}
+
+absl::Status ResultAssembler::AddSummary(const v1::DetectSummary& s) {
+  if (curve_open_) {
+    return absl::InvalidArgumentError(
+        "the summary arrived while a curve was still continued");
+  }
+  have_summary_ = true;
+  request_id_ = s.request_id();
+  result_.vertices = s.vertices();
+  result_.faces = s.faces();
+  result_.options = OptionsFromProto(s.parameters());
+  result_.intake = IntakeFromProto(s.intake());
+  result_.stats = StatsFromProto(s.stats());
+  for (const v1::StageTiming& t : s.timings()) {
+    result_.timings.push_back({t.stage(), t.seconds()});
+  }
+  expected_edges_ = s.feature_edge_count();
+  expected_corners_ = s.feature_vertex_count();
+  expected_curves_ = s.curve_count();
+  expected_patches_ = s.patch_count();
+  expected_face_patches_ = s.face_patch_count();
+  return absl::OkStatus();
+}
+
 absl::Status ResultAssembler::Add(const v1::DetectResponse& response) {
   if (have_summary_) {
     return absl::InvalidArgumentError("a response followed the summary");
@@ -363,69 +427,10 @@ absl::Status ResultAssembler::Add(const v1::DetectResponse& response) {
   switch (response.kind_case()) {
     case v1::DetectResponse::kProgress:
       return absl::OkStatus();
-    case v1::DetectResponse::kBatch: {
-      const v1::ResultBatch& b = response.batch();
-      if (curve_open_ &&
-          (b.feature_edges_size() > 0 || b.feature_vertices_size() > 0)) {
-        return absl::InvalidArgumentError(
-            "a continued curve was interrupted by other results");
-      }
-      for (const v1::FeatureEdge& e : b.feature_edges()) {
-        result_.edges.push_back({e.v0(), e.v1(), e.face_angle_deg()});
-        result_.feature_edge_curves.push_back(e.curve());
-      }
-      for (const v1::FeatureVertex& c : b.feature_vertices()) {
-        absl::StatusOr<CornerKind> kind = KindFromProto(c.kind());
-        if (!kind.ok()) return kind.status();
-        result_.corners.push_back({c.vertex(), c.rank(), *kind});
-        result_.corner_positions.push_back({c.x(), c.y(), c.z()});
-      }
-      for (const v1::FeatureCurve& c : b.curves()) {
-        if (!curve_open_) result_.curves.emplace_back();
-        FeatureCurve& curve = result_.curves.back();
-        curve.vertices.insert(curve.vertices.end(), c.vertices().begin(),
-                              c.vertices().end());
-        curve_open_ = c.continued();
-        if (!curve_open_) {
-          curve.closed = c.closed();
-          if (c.has_front_corner()) curve.front_corner = c.front_corner();
-          if (c.has_back_corner()) curve.back_corner = c.back_corner();
-          result_.curve_geometry.push_back(
-              {c.length(), SignFromProto(c.sign())});
-          result_.patches.curve_patches.emplace_back(c.patches().begin(),
-                                                     c.patches().end());
-        }
-      }
-      if (curve_open_ && (b.face_patch_size() > 0 || b.patches_size() > 0)) {
-        return absl::InvalidArgumentError(
-            "a continued curve was interrupted by patches");
-      }
-      AddPatchBatch(b);
-      return absl::OkStatus();
-    }
-    case v1::DetectResponse::kSummary: {
-      if (curve_open_) {
-        return absl::InvalidArgumentError(
-            "the summary arrived while a curve was still continued");
-      }
-      const v1::DetectSummary& s = response.summary();
-      have_summary_ = true;
-      request_id_ = s.request_id();
-      result_.vertices = s.vertices();
-      result_.faces = s.faces();
-      result_.options = OptionsFromProto(s.parameters());
-      result_.intake = IntakeFromProto(s.intake());
-      result_.stats = StatsFromProto(s.stats());
-      for (const v1::StageTiming& t : s.timings()) {
-        result_.timings.push_back({t.stage(), t.seconds()});
-      }
-      expected_edges_ = s.feature_edge_count();
-      expected_corners_ = s.feature_vertex_count();
-      expected_curves_ = s.curve_count();
-      expected_patches_ = s.patch_count();
-      expected_face_patches_ = s.face_patch_count();
-      return absl::OkStatus();
-    }
+    case v1::DetectResponse::kBatch:
+      return AddBatch(response.batch());
+    case v1::DetectResponse::kSummary:
+      return AddSummary(response.summary());
     default:
       return absl::InvalidArgumentError("an empty response message");
   }

@@ -60,7 +60,11 @@ class ResultAssembler {
   int64_t expected_patches_ = 0;
   int64_t expected_face_patches_ = 0;
 
+  absl::Status AddBatch(const v1::ResultBatch& batch);
+  // One curve message: a new curve, or the continuation of the last.
+  void AddCurvePart(const v1::FeatureCurve& curve);
   void AddPatchBatch(const v1::ResultBatch& batch);
+  absl::Status AddSummary(const v1::DetectSummary& summary);
 };
 
 }  // namespace ridgeline
