@@ -26,7 +26,24 @@ function(ridgeline_add_test name)
   endif()
 endfunction()
 
-foreach(area fixtures core server service client fuzz)
+# The system Python (Debian's python3-grpcio, python3-vtk9) runs the Python
+# tests; the Python stubs of the wire protocol, generated in tests/proto,
+# land in RIDGELINE_PYTHON_STUBS_DIR for the tests in tests/server and
+# tests/client.
+set(RIDGELINE_SYSTEM_PYTHON /usr/bin/python3 CACHE FILEPATH
+    "The Python whose grpcio is Debian's python3-grpcio")
+find_program(RIDGELINE_GRPC_PYTHON_PLUGIN grpc_python_plugin)
+set(RIDGELINE_PYTHON_STUBS_DIR ${CMAKE_CURRENT_BINARY_DIR}/python)
+if(RIDGELINE_GRPC_PYTHON_PLUGIN AND EXISTS ${RIDGELINE_SYSTEM_PYTHON})
+  set(RIDGELINE_PYTHON_STUBS ON)
+else()
+  set(RIDGELINE_PYTHON_STUBS OFF)
+endif()
+
+# One directory per part of the tree they test: tests/core for core/,
+# tests/proto for the wire library, tests/server and tests/client for the
+# two programs (their parts in process, and real processes end to end).
+foreach(area fixtures core proto server client fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -7,7 +7,7 @@
 //   ridgeline-attack-probe weld   # 80k distinct positions sharing one
 //                                 # value of the old position hash
 // Prints the outcome, wall time and peak RSS growth. Measures; asserts
-// nothing (tests/service/service_hardening_test.cc and
+// nothing (tests/server/service_hardening_test.cc and
 // tests/core/vertex_weld_test.cc prove the behaviour).
 #include <sys/resource.h>
 
@@ -21,7 +21,7 @@
 #include "proto/draco_header.h"
 #include "server/detect_job.h"
 #include "tests/fixtures/hash_flood.h"
-#include "tests/service/draco_bombs.h"
+#include "tests/proto/draco_bombs.h"
 
 namespace ridgeline {
 namespace {

@@ -2,7 +2,7 @@
 """Peak RSS a large upload costs the server (server/CONFIGURATION.md).
 
   /usr/bin/python3 tests/benchmarks/upload_rss.py build/server/ridgeline-server \
-      build/tests/service/python [MIB]
+      build/tests/python [MIB]
 
 Starts the server on a free loopback port, uploads MIB (default 129) MiB
 of non-Draco bytes in 1 MiB chunks (the upload completes; the decode

@@ -13,7 +13,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "proto/sha256.h"
-#include "tests/service/server_process.h"
+#include "tests/server/server_process.h"
 
 namespace ridgeline {
 namespace {

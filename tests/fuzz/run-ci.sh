@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # CI's sanitizer and fuzzing pass (after the ordinary build and tests):
 # builds with Debian's clang-14, ASan+UBSan and libFuzzer coverage
-# (RIDGELINE_FUZZ=ON), runs the core and wire tests and the fuzz
-# regressions under the sanitizers (accuracy_test, the slow end-to-end
-# accuracy suite, runs only in the ordinary build), then each fuzz target for
-# FUZZ_SECONDS (default 45) from the seed corpora. Any sanitizer report,
+# (RIDGELINE_FUZZ=ON), runs the core and wire tests (every test that
+# tests/core/CMakeLists.txt and tests/proto/CMakeLists.txt register) and
+# the fuzz regressions under the sanitizers (accuracy_test, the slow
+# end-to-end accuracy suite, runs only in the ordinary build), then each
+# fuzz target for FUZZ_SECONDS (default 45) from the seed corpora. Any sanitizer report,
 # test failure or fuzz crash exits non-zero.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -15,15 +16,14 @@ CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIDGELINE_FUZZ=ON \
   -DRIDGELINE_BUILD_BENCHMARKS=OFF ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER=$CMAKE_CXX_COMPILER_LAUNCHER}
 fuzzers=(draco_decode_fuzzer mesh_reader_fuzzer detect_upload_fuzzer)
-wire_tests=(draco_codec_test wire_conversion_test match_conversion_test
-            grpc_status_test)
+wire_tests=$(sed -n 's/^ridgeline_add_test(\([a-z_]*\).*/\1/p' tests/proto/CMakeLists.txt)
 core_tests=$(sed -n 's/^ridgeline_add_test(\([a-z_]*\).*/\1/p' tests/core/CMakeLists.txt | grep -v accuracy_test)
 cmake --build "$build" -j2 --target "${fuzzers[@]}" ridgeline-fuzz-seeds \
-  fuzz_regression_test "${wire_tests[@]}" $core_tests
+  fuzz_regression_test $wire_tests $core_tests
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-for t in $core_tests "${wire_tests[@]}" fuzz_regression_test; do
+for t in $core_tests $wire_tests fuzz_regression_test; do
   bin=$(find "$build/tests" -type f -name "$t" -perm -u+x | head -1)
   echo "== sanitized: $t"
   "$bin" --gtest_brief=1

@@ -19,7 +19,7 @@
 #include "proto/sha256.h"
 #include "ridgeline/v1/feature_service.grpc.pb.h"
 #include "tests/fixtures/analytic_fixtures.h"
-#include "tests/service/server_process.h"
+#include "tests/server/server_process.h"
 
 namespace ridgeline {
 namespace {

@@ -20,7 +20,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "proto/draco_header.h"
-#include "tests/service/draco_bombs.h"
+#include "tests/proto/draco_bombs.h"
 
 namespace ridgeline {
 namespace {

@@ -16,7 +16,7 @@
 #include "gtest/gtest.h"
 #include "proto/draco_codec.h"
 #include "tests/fixtures/analytic_fixtures.h"
-#include "tests/service/server_process.h"
+#include "tests/server/server_process.h"
 
 namespace ridgeline {
 namespace {

@@ -1,5 +1,5 @@
-#ifndef RIDGELINE_TESTS_SERVICE_DRACO_BOMBS_H_
-#define RIDGELINE_TESTS_SERVICE_DRACO_BOMBS_H_
+#ifndef RIDGELINE_TESTS_PROTO_DRACO_BOMBS_H_
+#define RIDGELINE_TESTS_PROTO_DRACO_BOMBS_H_
 
 #include <cstdint>
 #include <string>
@@ -49,4 +49,4 @@ inline std::string SequentialBomb(uint32_t points) {
 
 }  // namespace ridgeline
 
-#endif  // RIDGELINE_TESTS_SERVICE_DRACO_BOMBS_H_
+#endif  // RIDGELINE_TESTS_PROTO_DRACO_BOMBS_H_

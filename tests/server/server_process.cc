@@ -1,4 +1,4 @@
-#include "tests/service/server_process.h"
+#include "tests/server/server_process.h"
 
 #include <fcntl.h>
 #include <signal.h>

@@ -1,5 +1,5 @@
-#ifndef RIDGELINE_TESTS_SERVICE_SERVER_PROCESS_H_
-#define RIDGELINE_TESTS_SERVICE_SERVER_PROCESS_H_
+#ifndef RIDGELINE_TESTS_SERVER_SERVER_PROCESS_H_
+#define RIDGELINE_TESTS_SERVER_SERVER_PROCESS_H_
 
 #include <sys/types.h>
 
@@ -63,4 +63,4 @@ int RunProcess(const std::vector<std::string>& argv, std::string* out,
 
 }  // namespace ridgeline
 
-#endif  // RIDGELINE_TESTS_SERVICE_SERVER_PROCESS_H_
+#endif  // RIDGELINE_TESTS_SERVER_SERVER_PROCESS_H_

@@ -1,4 +1,4 @@
-#include "tests/service/raw_detect.h"
+#include "tests/server/raw_detect.h"
 
 #include "absl/time/clock.h"
 #include "grpcpp/client_context.h"

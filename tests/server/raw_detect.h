@@ -1,5 +1,5 @@
-#ifndef RIDGELINE_TESTS_SERVICE_RAW_DETECT_H_
-#define RIDGELINE_TESTS_SERVICE_RAW_DETECT_H_
+#ifndef RIDGELINE_TESTS_SERVER_RAW_DETECT_H_
+#define RIDGELINE_TESTS_SERVER_RAW_DETECT_H_
 
 #include <map>
 #include <memory>
@@ -44,4 +44,4 @@ std::vector<v1::DetectRequest> Requests(const std::string& encoded,
 
 }  // namespace ridgeline
 
-#endif  // RIDGELINE_TESTS_SERVICE_RAW_DETECT_H_
+#endif  // RIDGELINE_TESTS_SERVER_RAW_DETECT_H_

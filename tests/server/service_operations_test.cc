@@ -24,8 +24,8 @@
 #include "gtest/gtest.h"
 #include "proto/draco_codec.h"
 #include "tests/fixtures/analytic_fixtures.h"
-#include "tests/service/raw_detect.h"
-#include "tests/service/server_process.h"
+#include "tests/server/raw_detect.h"
+#include "tests/server/server_process.h"
 
 namespace ridgeline {
 namespace {

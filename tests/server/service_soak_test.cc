@@ -29,9 +29,9 @@
 #include "proto/draco_codec.h"
 #include "ridgeline/v1/feature_service.grpc.pb.h"
 #include "tests/fixtures/analytic_fixtures.h"
-#include "tests/service/draco_bombs.h"
-#include "tests/service/raw_detect.h"
-#include "tests/service/server_process.h"
+#include "tests/proto/draco_bombs.h"
+#include "tests/server/raw_detect.h"
+#include "tests/server/server_process.h"
 
 namespace ridgeline {
 namespace {
