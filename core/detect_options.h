@@ -41,7 +41,8 @@ struct DetectOptions {
   int short_length_edges = 6;
 
   // Ridgeline's departures from the paper for real CAD meshes (each is
-  // described where it is made; false gives the paper's algorithm exactly):
+  // described where it is made; false switches them all off, and Paper()
+  // is that with the paper's edge_angle_lower_deg as well):
   // on a noisy mesh edges are judged by their angle averaged along straight
   // lines (core/line_smoothing.h); facet edges of coarsely tessellated
   // smooth surfaces are not features, and crisp shallow creases (10-25

@@ -14,7 +14,7 @@ namespace ridgeline {
 // STL soups are welded at this fraction of their largest bounding-box
 // extent after the exact weld of identical corners: CAD exporters write
 // shared corners with float noise (featuretype.stl is closed only after such
-// a weld, SOURCES.md). 1e-6 is about eight float ulps at the extent's
+// a weld, tests/data/README.md). 1e-6 is about eight float ulps at the extent's
 // magnitude: far below any real feature, above the noise.
 inline constexpr double kStlWeldToleranceRel = 1e-6;
 

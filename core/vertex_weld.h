@@ -17,8 +17,8 @@ struct WeldCost {
 
 // Merges vertices that lie within a tolerance of each other, for triangle
 // soups (STL) whose shared corners were written with float noise: without it
-// every crack between them would be a boundary, hence a feature (SOURCES.md,
-// featuretype.stl needs 1e-9 x its bounding box).
+// every crack between them would be a boundary, hence a feature
+// (tests/data/README.md: featuretype.stl needs 1e-9 x its bounding box).
 //
 // tolerance = tolerance_rel * (largest bounding-box extent of the positions);
 // tolerance_rel = 0 merges bit-identical coordinates only. Vertices are taken

@@ -1,6 +1,6 @@
 # Test binaries, one per stage or component, each registered with CTest.
-# Tests never read ../shared: data they need is in tests/data (with its
-# attribution) or built in code by tests/fixtures.
+# Tests read no data from outside the repository: what they need is in
+# tests/data (with its attribution) or built in code by tests/fixtures.
 
 # ridgeline_add_test(NAME SOURCES a.cc b.cc LIBS lib1 lib2 [PROPERTIES ...])
 # ONE_PROCESS: run the binary as one CTest test instead of one process per

@@ -1,5 +1,5 @@
 # ridgeline-bench: one binary that times every layer on the same meshes in
-# one run and prints the table of issue 5 (ratios against the measures pass
+# one run and prints one table (ratios against the measures pass
 # measured in the same run, medians of several repetitions). Speed is only
 # ever measured here, never asserted in a test.
 add_executable(ridgeline-bench ridgeline_bench.cc)

@@ -1,5 +1,5 @@
 // ridgeline-bench: times every layer of Ridgeline on the same meshes in one
-// run and prints one table (issue 5). Every figure is the median of several
+// run and prints one table. Every figure is the median of several
 // repetitions; every ratio is against a baseline measured in this run on
 // this machine, so the ratios mean something on any machine.
 //
@@ -429,7 +429,7 @@ int Run(int reps, bool quick, int only) {
     if (r.name == "cad 1M") one = &r;
     if (r.name == "cad 4M") four = &r;
   }
-  std::printf("\ntargets (issue 5):\n");
+  std::printf("\ntargets:\n");
   if (one != nullptr) {
     for (const Row* r : {one, four}) {
       if (r == nullptr) continue;

@@ -1,5 +1,5 @@
-// Intake on the real meshes of tests/data: the figures SOURCES.md gives for
-// them, recomputed through ReadMeshFile + BuildIntakeMesh.
+// Intake on the real meshes of tests/data: the figures tests/data/README.md
+// gives for them, recomputed through ReadMeshFile + BuildIntakeMesh.
 
 #include <string>
 
@@ -68,7 +68,7 @@ TEST(MeshIntakeRealTest, FeaturetypeIsClosedOnlyAfterTheWeld) {
 // crank.off: 12 pairs of opposite duplicate facets, each pair hinged on two
 // surface edges. The later copies are not represented; each kept copy
 // leaves its two hinge edges with three faces (24 non-manifold edges, as
-// SOURCES.md counts them) and becomes a loose triangle of its own.
+// tests/data/README.md counts them) and becomes a loose triangle of its own.
 TEST(MeshIntakeRealTest, CrankDuplicatesAndNonManifoldEdges) {
   auto arrays = ReadMeshFile(kData + "/crank.off");
   ASSERT_TRUE(arrays.ok()) << arrays.status();

@@ -206,7 +206,7 @@ TEST(ServiceSoakTest, MixedHostileLoadLosesNothing) {
   }
   EXPECT_GT(counts[Kind::kGood], 0);
   EXPECT_GT(counts[Kind::kStalled], 0);
-  // CONFIGURATION.md: base + capacity x (1.5 x max_upload_bytes + 4 MiB)
+  // server/CONFIGURATION.md: base + capacity x (1.5 x max_upload_bytes + 4 MiB)
   // + workers x detection of the largest mesh (Cube(40): ~20 MiB).
   const double bound_mib = 120 + 8 * (1.5 * 8 + 4) + 2 * 20;
   EXPECT_LT(peak_mib, bound_mib);
