@@ -1,9 +1,12 @@
+// MatchFeatures on meshes built in code with exact truth: one shape at two
+// resolutions, two tessellations, noise, an open-ended crease, a missing
+// chamfer, turns only one mesh has, determinism and errors. Real meshes:
+// feature_matching_real_test.cc.
 #include "core/feature_matching.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <set>
 #include <string>
@@ -11,180 +14,17 @@
 #include <vector>
 
 #include "core/detect.h"
-#include "core/mesh_file_reader.h"
-#include "core/vertex_weld.h"
+#include "core/vec3.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/fixtures/fixture_transforms.h"
+#include "tests/fixtures/matching_fixtures.h"
 
 namespace ridgeline {
 namespace {
 
-using Point = std::array<double, 3>;
-
-double Distance(const Point& a, const Point& b) {
-  return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-}
-
-// Another tessellation of the same surface: every edge inside one flat
-// piece of a patch (its two triangles coplanar, the quad they form convex)
-// is flipped, each triangle at most once. Truth edges are never flipped,
-// so the fixture's truth still holds.
-Fixture FlipDiagonals(Fixture f) {
-  MeshArrays& m = f.mesh;
-  std::map<VertexPair, std::vector<size_t>> faces_of;
-  for (size_t t = 0; t < m.triangles.size(); ++t) {
-    for (int k = 0; k < 3; ++k) {
-      faces_of[MakePair(m.triangles[t][k], m.triangles[t][(k + 1) % 3])]
-          .push_back(t);
-    }
-  }
-  auto normal = [&](uint32_t a, uint32_t b, uint32_t c) {
-    const Point& p = m.positions[a];
-    const Point& q = m.positions[b];
-    const Point& r = m.positions[c];
-    const Point u{q[0] - p[0], q[1] - p[1], q[2] - p[2]};
-    const Point v{r[0] - p[0], r[1] - p[1], r[2] - p[2]};
-    Point n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-            u[0] * v[1] - u[1] * v[0]};
-    const double len = std::hypot(n[0], n[1], n[2]);
-    for (double& x : n) x /= len;
-    return n;
-  };
-  auto dot = [](const Point& a, const Point& b) {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  };
-  std::vector<uint8_t> changed(m.triangles.size(), 0);
-  for (const auto& [edge, faces] : faces_of) {
-    if (faces.size() != 2 || f.truth.edges.count(edge)) continue;
-    const size_t t0 = faces[0], t1 = faces[1];
-    if (changed[t0] || changed[t1]) continue;
-    // t0 = (a, b, c) with edge a->b, t1 = (b, a, d).
-    auto rotate_to = [&](size_t t, uint32_t first) {
-      std::array<uint32_t, 3> r = m.triangles[t];
-      while (r[0] != first) r = {r[1], r[2], r[0]};
-      return r;
-    };
-    std::array<uint32_t, 3> x = rotate_to(t0, edge.first);
-    if (x[1] != edge.second) x = rotate_to(t0, edge.second);
-    const uint32_t a = x[0], b = x[1], c = x[2];
-    const std::array<uint32_t, 3> y = rotate_to(t1, b);
-    if (y[1] != a) continue;
-    const uint32_t d = y[2];
-    if (faces_of.count(MakePair(c, d))) continue;
-    const Point n0 = normal(a, b, c);
-    if (dot(n0, normal(b, a, d)) < 1 - 1e-12) continue;
-    const Point n2 = normal(a, d, c), n3 = normal(d, b, c);
-    if (dot(n0, n2) < 1 - 1e-9 || dot(n0, n3) < 1 - 1e-9) continue;
-    m.triangles[t0] = {a, d, c};
-    m.triangles[t1] = {d, b, c};
-    changed[t0] = changed[t1] = 1;
-  }
-  f.name += "_flipped";
-  return f;
-}
-
-// A convex polyhedron given by its planar faces (convex polygons), each
-// fanned from its centroid and every fan triangle cut into n^2, so every
-// polygon edge gets n equal segments and neighbouring faces agree. Truth:
-// edges between two polygons; corners: polygon vertices where >= 3 meet.
-Fixture Polyhedron(const std::string& name,
-                   const std::vector<std::vector<Point>>& polygons, int n) {
-  MeshArrays soup;
-  std::vector<int> patch;
-  for (size_t f = 0; f < polygons.size(); ++f) {
-    const std::vector<Point>& poly = polygons[f];
-    Point c{0, 0, 0};
-    for (const Point& p : poly) {
-      for (int k = 0; k < 3; ++k) c[k] += p[k] / poly.size();
-    }
-    // Orient outward (the shapes are convex about the origin).
-    Point nrm{0, 0, 0};
-    for (size_t i = 0; i < poly.size(); ++i) {
-      const Point& p = poly[i];
-      const Point& q = poly[(i + 1) % poly.size()];
-      nrm[0] += (p[1] - q[1]) * (p[2] + q[2]);
-      nrm[1] += (p[2] - q[2]) * (p[0] + q[0]);
-      nrm[2] += (p[0] - q[0]) * (p[1] + q[1]);
-    }
-    const bool flip = nrm[0] * c[0] + nrm[1] * c[1] + nrm[2] * c[2] < 0;
-    for (size_t i = 0; i < poly.size(); ++i) {
-      const Point& p = poly[i];
-      const Point& q = poly[(i + 1) % poly.size()];
-      auto at = [&](int r, int s) {  // r + s <= n; r along p, s along q.
-        Point x;
-        for (int k = 0; k < 3; ++k) {
-          x[k] = c[k] + (p[k] - c[k]) * r / n + (q[k] - c[k]) * s / n;
-        }
-        return x;
-      };
-      auto tri = [&](const Point& u, const Point& v, const Point& w) {
-        const uint32_t base = static_cast<uint32_t>(soup.positions.size());
-        soup.positions.push_back(u);
-        soup.positions.push_back(flip ? w : v);
-        soup.positions.push_back(flip ? v : w);
-        soup.triangles.push_back({base, base + 1, base + 2});
-        patch.push_back(static_cast<int>(f));
-      };
-      for (int r = 0; r < n; ++r) {
-        for (int s = 0; r + s < n; ++s) {
-          tri(at(r, s), at(r + 1, s), at(r, s + 1));
-          if (r + s + 1 < n) tri(at(r + 1, s), at(r + 1, s + 1), at(r, s + 1));
-        }
-      }
-    }
-  }
-  WeldVertices(soup, 1e-9);
-  Fixture fx;
-  fx.name = name;
-  fx.shape = name;
-  fx.mesh = soup;
-  std::map<VertexPair, std::set<int>> patches;
-  for (size_t t = 0; t < soup.triangles.size(); ++t) {
-    for (int k = 0; k < 3; ++k) {
-      patches[MakePair(soup.triangles[t][k], soup.triangles[t][(k + 1) % 3])]
-          .insert(patch[t]);
-    }
-  }
-  std::map<uint32_t, int> rank;
-  for (const auto& [edge, ps] : patches) {
-    if (ps.size() < 2) continue;
-    fx.truth.edges.insert(edge);
-    ++rank[edge.first];
-    ++rank[edge.second];
-  }
-  for (const auto& [v, r] : rank) {
-    if (r >= 3) fx.truth.corners[v] = r;
-  }
-  return fx;
-}
-
-// The cube [-1,1]^3, optionally with its edge y = -1, z = 1 chamfered by
-// legs of `leg` (a 45-degree bevel).
-Fixture ChamferCube(bool chamfer, double leg, int n) {
-  const double d = chamfer ? leg : 0;
-  std::vector<std::vector<Point>> faces = {
-      {{-1, -1 + d, 1}, {1, -1 + d, 1}, {1, 1, 1}, {-1, 1, 1}},      // top
-      {{-1, -1, -1}, {1, -1, -1}, {1, -1, 1 - d}, {-1, -1, 1 - d}},  // front
-      {{-1, 1, -1}, {1, 1, -1}, {1, 1, 1}, {-1, 1, 1}},              // back
-      {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}},          // bottom
-  };
-  std::vector<Point> right = {{1, -1, -1}, {1, 1, -1}, {1, 1, 1}};
-  std::vector<Point> left = {{-1, -1, -1}, {-1, 1, -1}, {-1, 1, 1}};
-  if (chamfer) {
-    faces.push_back(
-        {{-1, -1, 1 - d}, {1, -1, 1 - d}, {1, -1 + d, 1}, {-1, -1 + d, 1}});
-    right.insert(right.end(), {{1, -1 + d, 1}, {1, -1, 1 - d}});
-    left.insert(left.end(), {{-1, -1 + d, 1}, {-1, -1, 1 - d}});
-  } else {
-    right.push_back({1, -1, 1});
-    left.push_back({-1, -1, 1});
-  }
-  faces.push_back(right);
-  faces.push_back(left);
-  return Polyhedron(chamfer ? "chamfer_cube" : "plain_cube", faces, n);
-}
+using Point = FixturePoint;
 
 DetectionResult Detect(const Fixture& f) {
   auto r = DetectFeatures(f.mesh, DetectOptions{});
@@ -539,102 +379,6 @@ TEST(FeatureMatchingTest, ErrorsAndStop) {
                 .status()
                 .code(),
             absl::StatusCode::kDeadlineExceeded);
-}
-
-// Invariant on real meshes: a mesh matched with itself pairs every feature
-// with itself, at distance 0, including overlapping curves (crank.off's
-// split non-manifold edges put one edge in two curves).
-TEST(FeatureMatchingTest, EveryRealMeshMatchesItselfCompletely) {
-  const std::string data = RIDGELINE_TEST_DATA_DIR;
-  for (const char* name :
-       {"fandisk.off", "crank.off", "block.off", "casting.off",
-        "rocker-arm.off", "abc_00007974_5.obj", "plane_holes.obj",
-        "1002_tray_bottom.stl", "featuretype.stl"}) {
-    SCOPED_TRACE(name);
-    auto mesh = ReadMeshFile(data + "/" + name);
-    ASSERT_TRUE(mesh.ok()) << mesh.status();
-    auto d = DetectFeatures(*mesh, DetectOptions{});
-    ASSERT_TRUE(d.ok()) << d.status();
-    auto r = MatchFeatures(*mesh, *d, *mesh, *d, MatchOptions{});
-    ASSERT_TRUE(r.ok()) << r.status();
-    EXPECT_THAT(r->a.unmatched_corners, ::testing::IsEmpty());
-    EXPECT_THAT(r->a.unmatched_curves, ::testing::IsEmpty());
-    EXPECT_THAT(r->b.unmatched_curves, ::testing::IsEmpty());
-    EXPECT_EQ(r->corners.size(), d->corners.size());
-    ASSERT_EQ(r->curves.size(), d->curves.size());
-    for (const MatchedCorner& c : r->corners) {
-      EXPECT_EQ(c.vertex_a, c.vertex_b);
-      EXPECT_EQ(c.distance, 0);
-    }
-    for (const MatchedCurve& c : r->curves) {
-      EXPECT_EQ(r->a.curves[c.curve_a].vertices,
-                r->b.curves[c.curve_b].vertices);
-      // Zero but for double rounding (coordinates are read as the decimal
-      // text's nearest doubles, not float-exact).
-      EXPECT_LE(c.distance, 1e-12 * c.length_a);
-      for (const CurvePoint& p : c.a_on_b)
-        EXPECT_LT(p.distance, 1e-9 * c.length_a);
-    }
-  }
-}
-
-// The ABC model 00000006 as NH-Rep's OBJ and as Onshape's STL export (in
-// metres, another tessellation): scale the STL by 1000 and match.
-TEST(FeatureMatchingTest, AbcModelAgainstItsOnshapeExport) {
-  const std::string data = RIDGELINE_TEST_DATA_DIR;
-  auto obj = ReadMeshFile(data + "/abc_00000006.obj");
-  auto stl = ReadMeshFile(data + "/abc_00000006_onshape_meters.stl");
-  ASSERT_TRUE(obj.ok()) << obj.status();
-  ASSERT_TRUE(stl.ok()) << stl.status();
-  for (auto& p : stl->positions) {
-    for (double& x : p) x *= 1000;
-  }
-  auto da = DetectFeatures(*obj, DetectOptions{});
-  auto db = DetectFeatures(*stl, DetectOptions{});
-  ASSERT_TRUE(da.ok() && db.ok());
-  auto r = MatchFeatures(*obj, *da, *stl, *db, MatchOptions{});
-  ASSERT_TRUE(r.ok()) << r.status();
-  const MatchResult& m = *r;
-  std::printf(
-      "abc_00000006: obj %zu corners %zu curves, stl %zu corners %zu curves;"
-      " matched %zu corners, %zu curves; removed curves obj %zu stl %zu;"
-      " unmatched corners obj %zu stl %zu\n",
-      da->corners.size(), da->curves.size(), db->corners.size(),
-      db->curves.size(), m.corners.size(), m.curves.size(),
-      m.a.unmatched_curves.size(), m.b.unmatched_curves.size(),
-      m.a.unmatched_corners.size(), m.b.unmatched_corners.size());
-  for (const auto* side : {&m.a, &m.b}) {
-    for (const UnmatchedCurve& u : side->unmatched_curves) {
-      std::printf("  %s curve of %zu vertices: %s%s\n",
-                  side == &m.a ? "obj" : "stl", u.curve.vertices.size(),
-                  UnmatchedReasonName(u.reason), u.removed ? " (removed)" : "");
-    }
-  }
-  // Robust under detector tuning: nearly everything pairs up (today: all
-  // 18 corners and all 32 curves of each, nothing removed), and every
-  // correspondence lands within the longer mesh's longest feature edge.
-  EXPECT_GE(m.corners.size(), 0.9 * da->corners.size());
-  EXPECT_GE(m.corners.size(), 0.9 * db->corners.size());
-  EXPECT_GE(m.curves.size(), 0.9 * da->curves.size());
-  EXPECT_GE(m.curves.size(), 0.9 * db->curves.size());
-  double h = 0;
-  for (const auto& [mesh, d] :
-       {std::pair{&*obj, &*da}, std::pair{&*stl, &*db}}) {
-    for (const FeatureEdge& e : d->edges) {
-      h = std::max(h, Distance(mesh->positions[e.v0], mesh->positions[e.v1]));
-    }
-  }
-  double worst = 0;
-  for (const MatchedCurve& c : m.curves) {
-    for (const CurvePoint& p : c.a_on_b) worst = std::max(worst, p.distance);
-    for (const CurvePoint& p : c.b_on_a) worst = std::max(worst, p.distance);
-    EXPECT_NEAR(c.length_a, c.length_b,
-                0.05 * std::max(c.length_a, c.length_b) + h);
-  }
-  for (const MatchedCorner& c : m.corners) EXPECT_LT(c.distance, 1e-3 * h);
-  std::printf("  worst correspondence %.4g, longest feature edge %.4g\n", worst,
-              h);
-  EXPECT_LE(worst, h);
 }
 
 }  // namespace
