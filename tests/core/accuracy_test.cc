@@ -36,8 +36,12 @@ class AccuracyTest : public ::testing::Test {
     report_ = nullptr;
     families_ = nullptr;
   }
+  // The family's figures; fails the calling test when the family has no
+  // case, so no target below can hold over an empty group.
   static FamilyFigures Family(CaseFamily family) {
-    return FamilyOf(*families_, family);
+    const FamilyFigures figures = FamilyOf(*families_, family);
+    EXPECT_GT(figures.cases, 0) << CaseFamilyName(family) << " has no case";
+    return figures;
   }
   static SuiteReport* report_;
   static std::vector<FamilyFigures>* families_;
@@ -47,6 +51,7 @@ SuiteReport* AccuracyTest::report_ = nullptr;
 std::vector<FamilyFigures>* AccuracyTest::families_ = nullptr;
 
 TEST_F(AccuracyTest, EveryCaseRuns) {
+  ASSERT_THAT(report_->cases, ::testing::Not(::testing::IsEmpty()));
   for (const CaseResult& r : report_->cases) {
     EXPECT_TRUE(r.status.ok()) << r.name << ": " << r.status;
   }
@@ -148,10 +153,13 @@ TEST_F(AccuracyTest, RealExportFamily) {
   EXPECT_EQ(f.cases, 5);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
   EXPECT_GE(f.detector.pooled.F1(), 0.98);
+  int idler_risers = 0;
   for (const CaseResult& r : report_->cases) {
     if (r.name != "idler_riser.stl") continue;
+    ++idler_risers;
     EXPECT_EQ(r.score.edges.Recall(), 1.0);  // Every chamfer.
   }
+  EXPECT_EQ(idler_risers, 1);
 }
 
 // Target: pooled edge F1 >= 0.98 on every CAD family (ABC: ratchet, main
@@ -172,11 +180,14 @@ TEST_F(AccuracyTest, NoisyPathOnCleanExports) {
 }
 
 TEST_F(AccuracyTest, NoFalseEdgesOnSmoothControls) {
+  int smooth_controls = 0;
   for (const CaseResult& r : report_->cases) {
     if (r.group != CaseGroup::kSmooth) continue;
+    ++smooth_controls;
     EXPECT_EQ(r.score.edges.false_positives, 0) << r.name;
     EXPECT_EQ(r.score.edges.false_negatives, 0) << r.name << " (boundary)";
   }
+  EXPECT_GE(smooth_controls, 3);
 }
 
 // Better than what a user gets from CGAL's detect_sharp_edges at 40

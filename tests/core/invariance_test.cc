@@ -15,6 +15,7 @@
 #include <map>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "absl/strings/match.h"
@@ -113,7 +114,9 @@ void ExpectSameTopology(const MeshArrays& coarse, const MeshArrays& fine) {
 }
 
 TEST(ReliabilityTest, TwoResolutionsGiveTheSameTopology) {
-  for (const auto& [coarse, fine] : ReliabilityPairs()) {
+  const std::vector<std::pair<Fixture, Fixture>> pairs = ReliabilityPairs();
+  ASSERT_THAT(pairs, ::testing::Not(::testing::IsEmpty()));
+  for (const auto& [coarse, fine] : pairs) {
     SCOPED_TRACE(coarse.name + " vs " + fine.name);
     ExpectSameTopology(coarse.mesh, fine.mesh);
   }
@@ -177,6 +180,7 @@ TEST_F(InvarianceFiguresTest, RealMeshesAreIncluded) {
 // Target: order, rotation with a 1e5 offset and scale change at most 0.1%
 // of the feature edges. Met on main for meshes given in double.
 TEST_F(InvarianceFiguresTest, OrderMotionAndScaleChangeAtMostATenthOfAPercent) {
+  ASSERT_THAT(*figures_, ::testing::Not(::testing::IsEmpty()));
   for (const InvarianceFigures& f : *figures_) {
     SCOPED_TRACE(f.name);
     EXPECT_LE(f.order.Fraction(), 1e-3);
@@ -188,6 +192,7 @@ TEST_F(InvarianceFiguresTest, OrderMotionAndScaleChangeAtMostATenthOfAPercent) {
 // Target: 1-to-4 subdivision keeps >= 99% of the feature edges as both
 // halves. Met on main (1.000 on every mesh).
 TEST_F(InvarianceFiguresTest, SubdivisionKeepsBothHalves) {
+  ASSERT_THAT(*figures_, ::testing::Not(::testing::IsEmpty()));
   for (const InvarianceFigures& f : *figures_) {
     SCOPED_TRACE(f.name);
     EXPECT_GE(f.subdivision.KeptFraction(), 0.99);
