@@ -6,21 +6,17 @@
 
 #include <cmath>
 
+#include "core/angles.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
 
-using ::ridgeline::testing::Disk;
-using ::ridgeline::testing::EdgeBetween;
-using ::ridgeline::testing::HeightField;
-using ::ridgeline::testing::ToTriMesh;
 using ::testing::ElementsAre;
 
-constexpr double kDeg = M_PI / 180;
-const UrlThresholds kEdgeAngle{80 * kDeg, 15 * kDeg, 2};
+const UrlThresholds kEdgeAngle{80 * kRadPerDeg, 15 * kRadPerDeg, 2};
 
 GrownCurve Chain(const TriMesh& mesh, const std::vector<int>& vertices) {
   GrownCurve c;
@@ -35,7 +31,7 @@ GrownCurve Chain(const TriMesh& mesh, const std::vector<int>& vertices) {
 TEST(BreakAtStrongVerticesTest, SquareRimBreaksAtItsFourCorners) {
   // The rim of a 2 x 2 grid: 8 edges, turning 90 degrees at 4 corners.
   const TriMesh mesh =
-      ToTriMesh(HeightField([](double, double) { return 0.0; }, 2));
+      ToTriMesh(HeightFieldMesh([](double, double) { return 0.0; }, 2));
   // Grid ids j * 3 + i; rim in order, starting mid-side so that no corner
   // is at the chain's start.
   const GrownCurve rim = Chain(mesh, {1, 2, 5, 8, 7, 6, 3, 0, 1});
@@ -54,7 +50,7 @@ TEST(BreakAtStrongVerticesTest, SquareRimBreaksAtItsFourCorners) {
 }
 
 TEST(BreakAtStrongVerticesTest, SmoothLoopStaysOneClosedSubcurve) {
-  const TriMesh mesh = ToTriMesh(Disk(16));  // Turns 22.5 deg everywhere.
+  const TriMesh mesh = ToTriMesh(DiskMesh(16));  // Turns 22.5 deg everywhere.
   std::vector<int> loop;
   for (int i = 1; i <= 16; ++i) loop.push_back(i);
   loop.push_back(1);
@@ -68,7 +64,7 @@ TEST(BreakAtStrongVerticesTest, SmoothLoopStaysOneClosedSubcurve) {
 
 TEST(BreakAtStrongVerticesTest, OpenChainKeepsItsEndsAndBreaksInside) {
   const TriMesh mesh =
-      ToTriMesh(HeightField([](double, double) { return 0.0; }, 3));
+      ToTriMesh(HeightFieldMesh([](double, double) { return 0.0; }, 3));
   // ids j * 4 + i: along the bottom row, then up the right side.
   const std::vector<Subcurve> s =
       BreakAtStrongVertices(mesh, Chain(mesh, {0, 1, 2, 3, 7, 11}), kEdgeAngle);

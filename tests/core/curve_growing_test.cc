@@ -7,21 +7,18 @@
 #include <cmath>
 #include <set>
 
+#include "core/angles.h"
 #include "core/measures.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
 
-using ::ridgeline::testing::Cube;
-using ::ridgeline::testing::HeightField;
-using ::ridgeline::testing::ToTriMesh;
 using ::testing::ElementsAre;
 
-constexpr double kDeg = M_PI / 180;
-const UrlThresholds kFace{40 * kDeg, 5 * kDeg, 4};
+const UrlThresholds kFace{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
 
 TEST(SortedSeedsTest, LargestFirstTiesBySmallerIndex) {
   EXPECT_THAT(SortedSeeds({0.5, 1.0, 0.5, 0.1, 0.3}, 0.3),
@@ -32,7 +29,7 @@ TEST(GrowCurveTest, FollowsACreaseFromEndToEnd) {
   // z = 0.7 |x|: a 70-degree crease along x = 0 across the whole grid.
   const int n = 8;
   const TriMesh mesh = ToTriMesh(
-      HeightField([](double x, double) { return 0.7 * std::fabs(x); }, n));
+      HeightFieldMesh([](double x, double) { return 0.7 * std::fabs(x); }, n));
   const auto m = ComputeMeasures(mesh, {});
   ASSERT_TRUE(m.ok());
   std::vector<int> crease;
@@ -62,7 +59,7 @@ TEST(GrowCurveTest, FollowsACreaseFromEndToEnd) {
 }
 
 TEST(GrowCurveTest, StopsAtVisitedEdgesAndClosesLoops) {
-  const TriMesh mesh = ToTriMesh(Cube(3));
+  const TriMesh mesh = ToTriMesh(CubeMesh(3));
   const auto m = ComputeMeasures(mesh, {});
   ASSERT_TRUE(m.ok());
   const std::vector<int> seeds = SortedSeeds(m->face_angle, kFace.upper_rad);
@@ -93,7 +90,7 @@ TEST(GrowCurveTest, RelaxedStepBridgesAGapToAKnownFeature) {
   // only when its far end is known or strong.
   const int n = 8;
   const TriMesh mesh = ToTriMesh(
-      HeightField([](double x, double) { return 0.7 * std::fabs(x); }, n));
+      HeightFieldMesh([](double x, double) { return 0.7 * std::fabs(x); }, n));
   auto m = ComputeMeasures(mesh, {});
   ASSERT_TRUE(m.ok());
   std::vector<double> angle = m->face_angle;
@@ -101,14 +98,14 @@ TEST(GrowCurveTest, RelaxedStepBridgesAGapToAKnownFeature) {
   // lower end a rival weighted angle, so no candidate is 4x the others.
   const int mid = n / 2;  // Grid column of x = 0.
   auto vid = [&](int i, int j) { return j * (n + 1) + i; };
-  const int weak = testing::EdgeBetween(mesh, vid(mid, 4), vid(mid, 5));
+  const int weak = EdgeBetween(mesh, vid(mid, 4), vid(mid, 5));
   ASSERT_GE(weak, 0);
-  angle[weak] = 8 * kDeg;
+  angle[weak] = 8 * kRadPerDeg;
   for (auto h : mesh.voh_range(TriMesh::VertexHandle(vid(mid, 4)))) {
     const int e = mesh.edge_handle(h).idx();
-    if (e != weak && angle[e] < 1e-9) angle[e] = 4 * kDeg;
+    if (e != weak && angle[e] < 1e-9) angle[e] = 4 * kRadPerDeg;
   }
-  const int start = testing::EdgeBetween(mesh, vid(mid, 3), vid(mid, 4));
+  const int start = EdgeBetween(mesh, vid(mid, 3), vid(mid, 4));
   std::vector<uint8_t> visited(mesh.n_edges(), 0);
   const GrownCurve strict =
       GrowCurve(mesh, angle, kFace, start, visited, [](int) { return false; });

@@ -5,22 +5,17 @@
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
+#include "tests/fixtures/detection_expectations.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
 
-using ::ridgeline::testing::Cone;
-using ::ridgeline::testing::Cube;
-using ::ridgeline::testing::HeightField;
-using ::ridgeline::testing::Prism;
-using ::ridgeline::testing::RegularPolygon;
-using ::ridgeline::testing::Sphere;
 using ::testing::HasSubstr;
 
 TEST(DetectFeaturesTest, CubeHasTwelveRidgesAndEightJunctions) {
   for (int n : {1, 4}) {
-    const auto r = DetectFeatures(Cube(n), DetectOptions{});
+    const auto r = DetectFeatures(CubeMesh(n), DetectOptions{});
     ASSERT_TRUE(r.ok()) << r.status();
     EXPECT_EQ(r->edges.size(), static_cast<size_t>(12 * n));
     for (const FeatureEdge& e : r->edges) {
@@ -45,7 +40,7 @@ TEST(DetectFeaturesTest, CubeHasTwelveRidgesAndEightJunctions) {
 
 TEST(DetectFeaturesTest, SmoothSphereHasNothing) {
   for (auto [rings, segments] : {std::pair{8, 16}, std::pair{24, 48}}) {
-    const auto r = DetectFeatures(Sphere(rings, segments), DetectOptions{});
+    const auto r = DetectFeatures(SphereMesh(rings, segments), DetectOptions{});
     ASSERT_TRUE(r.ok()) << r.status();
     EXPECT_TRUE(r->edges.empty()) << rings;
     EXPECT_TRUE(r->corners.empty()) << rings;
@@ -54,7 +49,7 @@ TEST(DetectFeaturesTest, SmoothSphereHasNothing) {
 }
 
 TEST(DetectFeaturesTest, ConeHasATipAndARimLoop) {
-  const auto r = DetectFeatures(Cone(48, std::sqrt(3.0)), DetectOptions{});
+  const auto r = DetectFeatures(ConeMesh(48, std::sqrt(3.0)), DetectOptions{});
   ASSERT_TRUE(r.ok()) << r.status();
   EXPECT_EQ(r->edges.size(), 48u);
   ASSERT_EQ(r->corners.size(), 1u);
@@ -68,7 +63,7 @@ TEST(DetectFeaturesTest, ConeHasATipAndARimLoop) {
 // along x = 0, y > 0, but is at the origin: the crease fades out there.
 TEST(DetectFeaturesTest, PapersHeightFieldGivesAnOpenEndedCurve) {
   const int n = 40;
-  MeshArrays mesh = HeightField(
+  MeshArrays mesh = HeightFieldMesh(
       [](double x, double y) {
         const double p = std::max(0.0, y);
         return y * y + std::fabs(x) * p * p;
@@ -96,24 +91,15 @@ TEST(DetectFeaturesTest, PapersHeightFieldGivesAnOpenEndedCurve) {
 }
 
 TEST(DetectFeaturesTest, SameInputSameOutput) {
-  const MeshArrays mesh = Cube(6);
+  const MeshArrays mesh = CubeMesh(6);
   const auto a = DetectFeatures(mesh, DetectOptions{});
   const auto b = DetectFeatures(mesh, DetectOptions{});
   ASSERT_TRUE(a.ok() && b.ok());
-  ASSERT_EQ(a->edges.size(), b->edges.size());
-  for (size_t i = 0; i < a->edges.size(); ++i) {
-    EXPECT_EQ(a->edges[i].v0, b->edges[i].v0);
-    EXPECT_EQ(a->edges[i].v1, b->edges[i].v1);
-    EXPECT_EQ(a->edges[i].face_angle_deg, b->edges[i].face_angle_deg);
-  }
-  ASSERT_EQ(a->curves.size(), b->curves.size());
-  for (size_t i = 0; i < a->curves.size(); ++i) {
-    EXPECT_EQ(a->curves[i].vertices, b->curves[i].vertices);
-  }
+  ExpectSameDetection(*a, *b);
 }
 
 TEST(DetectFeaturesTest, ScaleAndRigidMotionChangeNothing) {
-  const MeshArrays mesh = Cube(5);
+  const MeshArrays mesh = CubeMesh(5);
   const auto base = DetectFeatures(mesh, DetectOptions{});
   ASSERT_TRUE(base.ok());
   for (double scale : {1e-3, 1e3}) {
@@ -146,7 +132,7 @@ TEST(DetectFeaturesTest, ReportsStagesProgressAndStats) {
     monotone = monotone && fraction >= last;
     last = fraction;
   };
-  const auto r = DetectFeatures(Cube(3), DetectOptions{}, control);
+  const auto r = DetectFeatures(CubeMesh(3), DetectOptions{}, control);
   ASSERT_TRUE(r.ok());
   EXPECT_TRUE(monotone);
   EXPECT_EQ(last, 1.0);
@@ -168,12 +154,12 @@ TEST(DetectFeaturesTest, PaperRunsOnlyThePapersStages) {
     for (const StageTiming& t : r.timings) names.emplace_back(t.stage);
     return names;
   };
-  const auto paper = DetectFeatures(Cube(3), DetectOptions::Paper());
+  const auto paper = DetectFeatures(CubeMesh(3), DetectOptions::Paper());
   ASSERT_TRUE(paper.ok());
   EXPECT_EQ(stage_names(*paper),
             (std::vector<std::string>{"intake", "measures", "curves",
                                       "topology", "output", "patches"}));
-  const auto defaults = DetectFeatures(Cube(3), DetectOptions{});
+  const auto defaults = DetectFeatures(CubeMesh(3), DetectOptions{});
   ASSERT_TRUE(defaults.ok());
   EXPECT_EQ(stage_names(*defaults),
             (std::vector<std::string>{"intake", "measures", "local_noise",
@@ -186,21 +172,23 @@ TEST(DetectFeaturesTest, StopTokenCancelsAndDeadlineExpires) {
   stop.RequestStop();
   RunControl control;
   control.stop = &stop;
-  EXPECT_EQ(DetectFeatures(Cube(2), DetectOptions{}, control).status().code(),
-            absl::StatusCode::kCancelled);
+  EXPECT_EQ(
+      DetectFeatures(CubeMesh(2), DetectOptions{}, control).status().code(),
+      absl::StatusCode::kCancelled);
   StopToken late(absl::Now() - absl::Seconds(1));
   control.stop = &late;
-  EXPECT_EQ(DetectFeatures(Cube(2), DetectOptions{}, control).status().code(),
-            absl::StatusCode::kDeadlineExceeded);
+  EXPECT_EQ(
+      DetectFeatures(CubeMesh(2), DetectOptions{}, control).status().code(),
+      absl::StatusCode::kDeadlineExceeded);
 }
 
 TEST(DetectFeaturesTest, BadOptionsAndBadMeshesAreInvalidArgument) {
   DetectOptions bad;
   bad.face_angle_ratio = 0.5;
-  auto r = DetectFeatures(Cube(1), bad);
+  auto r = DetectFeatures(CubeMesh(1), bad);
   EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(r.status().message(), HasSubstr("face_angle_ratio"));
-  MeshArrays nan = Cube(1);
+  MeshArrays nan = CubeMesh(1);
   nan.positions[3][1] = std::nan("");
   EXPECT_EQ(DetectFeatures(nan, DetectOptions{}).status().code(),
             absl::StatusCode::kInvalidArgument);
@@ -214,7 +202,7 @@ TEST(DetectFeaturesTest, BadOptionsAndBadMeshesAreInvalidArgument) {
 // rim instead: every vertex of the second rim is next to the first, so it
 // is long-false (the thin-wall case), and only 6 of the 12 rim edges stay.
 TEST(DetectFeaturesTest, CoarseCylinderFacetsAreNotRidgesByDefault) {
-  const MeshArrays cylinder = Prism(RegularPolygon(6), 2.0);
+  const MeshArrays cylinder = PrismMesh(RegularPolygon(6), 2.0);
   const auto ours = DetectFeatures(cylinder, DetectOptions{});
   ASSERT_TRUE(ours.ok());
   EXPECT_EQ(ours->edges.size(), 12u);

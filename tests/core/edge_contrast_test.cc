@@ -8,21 +8,15 @@
 #include <cmath>
 #include <set>
 
+#include "core/angles.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
 
-using ::ridgeline::testing::Cube;
-using ::ridgeline::testing::HeightField;
-using ::ridgeline::testing::Prism;
-using ::ridgeline::testing::RegularPolygon;
-using ::ridgeline::testing::ToTriMesh;
-
-constexpr double kDeg = M_PI / 180;
-const UrlThresholds kFace{40 * kDeg, 5 * kDeg, 4};
+const UrlThresholds kFace{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
 
 struct Classified {
   TriMesh mesh;
@@ -48,7 +42,7 @@ bool IsVertical(const TriMesh& mesh, OpenMesh::SmartEdgeHandle e) {
 
 TEST(EdgeContrastTest, CoarseCylinderFacetEdgesAreSmoothTurningRimsAreNot) {
   for (int k : {6, 8, 12}) {
-    const Classified c = Classify(Prism(RegularPolygon(k), 2.0));
+    const Classified c = Classify(PrismMesh(RegularPolygon(k), 2.0));
     const std::set<int> smooth(c.contrast.smooth_turning.begin(),
                                c.contrast.smooth_turning.end());
     for (auto e : c.mesh.edges()) {
@@ -63,7 +57,7 @@ TEST(EdgeContrastTest, OneChamferedCornerIsARunOfTwoAndKept) {
   // The unit square with its (1, 1) corner cut at 45 degrees: the cut's
   // two vertical edges turn 45 degrees each, the same way, one face apart.
   const Classified c =
-      Classify(Prism({{0, 0}, {1, 0}, {1, 0.7}, {0.7, 1}, {0, 1}}, 1.0));
+      Classify(PrismMesh({{0, 0}, {1, 0}, {1, 0.7}, {0.7, 1}, {0, 1}}, 1.0));
   EXPECT_TRUE(c.contrast.smooth_turning.empty());
 }
 
@@ -71,7 +65,7 @@ TEST(EdgeContrastTest, ChamfersBothSidesOfAWideFaceAreKept) {
   // A plate 3 wide with 45-degree chamfers along both top edges: each
   // chamfer line has a chamfer line of the same angle across the whole top
   // face, which is no narrow facet band of a cylinder.
-  const Classified c = Classify(Prism(
+  const Classified c = Classify(PrismMesh(
       {{0, 0}, {3, 0}, {3, 0.2}, {2.95, 0.25}, {0.05, 0.25}, {0, 0.2}}, 1.0));
   EXPECT_TRUE(c.contrast.smooth_turning.empty());
 }
@@ -80,13 +74,13 @@ TEST(EdgeContrastTest, ChamferTopChamferOfANarrowRingIsKept) {
   // A ring's outer chamfer, narrow top and inner chamfer: four parallel
   // 45-degree lines over bands of about one width, as a coarse 8-sided
   // cylinder would have, but only two middles side by side.
-  const Classified c = Classify(
-      Prism({{0, 0}, {0.3, 0}, {0.3, 0.9}, {0.2, 1}, {0.1, 1}, {0, 0.9}}, 1.0));
+  const Classified c = Classify(PrismMesh(
+      {{0, 0}, {0.3, 0}, {0.3, 0.9}, {0.2, 1}, {0.1, 1}, {0, 0.9}}, 1.0));
   EXPECT_TRUE(c.contrast.smooth_turning.empty());
 }
 
 TEST(EdgeContrastTest, BoxEdgesAreNeitherSmoothNorCrisp) {
-  const Classified c = Classify(Cube(1));
+  const Classified c = Classify(CubeMesh(1));
   EXPECT_TRUE(c.contrast.crisp.empty());
   EXPECT_TRUE(c.contrast.smooth_turning.empty());
 }
@@ -95,7 +89,7 @@ TEST(EdgeContrastTest, ShallowCreaseBetweenFlatsIsCrisp) {
   // z = 0.09 |x|: a 10.3-degree crease along x = 0, flat on both sides.
   const int n = 8;
   const Classified c = Classify(
-      HeightField([](double x, double) { return 0.09 * std::fabs(x); }, n));
+      HeightFieldMesh([](double x, double) { return 0.09 * std::fabs(x); }, n));
   ASSERT_EQ(c.contrast.crisp.size(), static_cast<size_t>(n));
   for (int e : c.contrast.crisp) {
     const auto eh = OpenMesh::make_smart(TriMesh::EdgeHandle(e), c.mesh);
@@ -108,7 +102,7 @@ TEST(EdgeContrastTest, ShallowCreaseBetweenFlatsIsCrisp) {
 TEST(EdgeContrastTest, ShallowFoldsSideBySideAreNotCrisp) {
   // z = 0.09 |x| + 0.09 |x - 0.25|: two 10-degree creases one grid step
   // apart; each has the other across it, as noise would.
-  const Classified c = Classify(HeightField(
+  const Classified c = Classify(HeightFieldMesh(
       [](double x, double) {
         return 0.09 * std::fabs(x) + 0.09 * std::fabs(x - 0.25);
       },
@@ -117,7 +111,7 @@ TEST(EdgeContrastTest, ShallowFoldsSideBySideAreNotCrisp) {
 }
 
 TEST(EdgeContrastTest, StopsWhenAsked) {
-  const Classified c = Classify(Cube(2));
+  const Classified c = Classify(CubeMesh(2));
   StopToken stop;
   stop.RequestStop();
   EXPECT_EQ(ClassifyEdgeContrast(c.mesh, c.measures, c.measures.face_angle,

@@ -6,18 +6,13 @@
 
 #include <cmath>
 
+#include "core/angles.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
-
-using ::ridgeline::testing::Disk;
-using ::ridgeline::testing::EdgeBetween;
-using ::ridgeline::testing::ToTriMesh;
-
-constexpr double kDeg = M_PI / 180;
 
 // A flat hexagonal fan: centre 0, rim 1..6 at 0, 60, ..., 300 degrees. A
 // curve arrives at the centre along spoke 1 (heading west); spoke k leaves
@@ -26,13 +21,13 @@ constexpr double kDeg = M_PI / 180;
 // strongness rules only read A(e) and the geometry of the directions.
 class HexFanTest : public ::testing::Test {
  protected:
-  HexFanTest() : mesh_(ToTriMesh(Disk(6))), angle_(mesh_.n_edges(), 0.0) {
-    thresholds_ = UrlThresholds{40 * kDeg, 5 * kDeg, 4};
+  HexFanTest() : mesh_(ToTriMesh(DiskMesh(6))), angle_(mesh_.n_edges(), 0.0) {
+    thresholds_ = UrlThresholds{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
     arriving_ =
         mesh_.find_halfedge(TriMesh::VertexHandle(1), TriMesh::VertexHandle(0));
   }
   int Spoke(int k) const { return EdgeBetween(mesh_, 0, k); }
-  void SetSpoke(int k, double deg) { angle_[Spoke(k)] = deg * kDeg; }
+  void SetSpoke(int k, double deg) { angle_[Spoke(k)] = deg * kRadPerDeg; }
   std::optional<StrongestEdge> Strongest(bool far_end_ok) const {
     return UrlStrongestEdge(mesh_, angle_, thresholds_, arriving_,
                             [&](int) { return far_end_ok; });
@@ -54,8 +49,9 @@ TEST_F(HexFanTest, CandidatesCarryTurningAndWeightedAngles) {
   for (const EdgeCandidate& x : c) {
     const int w = mesh_.to_vertex_handle(x.leaving).idx();
     const double turn = w == 4 ? 0 : (w == 3 || w == 5) ? 60 : 120;
-    EXPECT_NEAR(x.edge_angle, turn * kDeg, 1e-12);
-    EXPECT_NEAR(x.weighted, std::fabs(std::cos(turn * kDeg)) * 10 * kDeg,
+    EXPECT_NEAR(x.edge_angle, turn * kRadPerDeg, 1e-12);
+    EXPECT_NEAR(x.weighted,
+                std::fabs(std::cos(turn * kRadPerDeg)) * 10 * kRadPerDeg,
                 1e-12);
   }
 }
@@ -75,7 +71,7 @@ TEST_F(HexFanTest, WeakButDominantEdgeIsRThetaStrong) {
   const auto c = EdgeCandidates(mesh_, angle_, arriving_);
   for (size_t i = 0; i < c.size(); ++i) {
     const bool straight = mesh_.to_vertex_handle(c[i].leaving).idx() == 4;
-    EXPECT_EQ(IsRThetaStrong(c, i, 4, 5 * kDeg), straight);
+    EXPECT_EQ(IsRThetaStrong(c, i, 4, 5 * kRadPerDeg), straight);
   }
   const auto s = Strongest(false);
   ASSERT_TRUE(s.has_value());
@@ -86,18 +82,18 @@ TEST_F(HexFanTest, WeakButDominantEdgeIsRThetaStrong) {
 // fails the paper's A(g) >= B(g, e) unless the turn counts as straight on.
 TEST(IsRThetaStrongTest, SmallTurnsCountAsStraightOnlyUpToStraightRad) {
   std::vector<EdgeCandidate> c(2);
-  c[0].face_angle = 10 * kDeg;
-  c[0].edge_angle = 13 * kDeg;
+  c[0].face_angle = 10 * kRadPerDeg;
+  c[0].edge_angle = 13 * kRadPerDeg;
   c[0].weighted = std::cos(c[0].edge_angle) * c[0].face_angle;
-  c[1].face_angle = 2 * kDeg;
-  c[1].edge_angle = 60 * kDeg;
+  c[1].face_angle = 2 * kRadPerDeg;
+  c[1].edge_angle = 60 * kRadPerDeg;
   c[1].weighted = std::cos(c[1].edge_angle) * c[1].face_angle;
-  EXPECT_FALSE(IsRThetaStrong(c, 0, 4, 5 * kDeg));
-  EXPECT_FALSE(IsRThetaStrong(c, 0, 4, 5 * kDeg, 10 * kDeg));
-  EXPECT_TRUE(IsRThetaStrong(c, 0, 4, 5 * kDeg, 15 * kDeg));
+  EXPECT_FALSE(IsRThetaStrong(c, 0, 4, 5 * kRadPerDeg));
+  EXPECT_FALSE(IsRThetaStrong(c, 0, 4, 5 * kRadPerDeg, 10 * kRadPerDeg));
+  EXPECT_TRUE(IsRThetaStrong(c, 0, 4, 5 * kRadPerDeg, 15 * kRadPerDeg));
   // The exemption is for the turn only: theta and the ratio still hold.
-  EXPECT_FALSE(IsRThetaStrong(c, 0, 4, 12 * kDeg, 15 * kDeg));
-  EXPECT_FALSE(IsRThetaStrong(c, 0, 20, 5 * kDeg, 15 * kDeg));
+  EXPECT_FALSE(IsRThetaStrong(c, 0, 4, 12 * kRadPerDeg, 15 * kRadPerDeg));
+  EXPECT_FALSE(IsRThetaStrong(c, 0, 20, 5 * kRadPerDeg, 15 * kRadPerDeg));
 }
 
 TEST_F(HexFanTest, RatioNotMetFallsBackToRelaxedStepOnlyNearKnownFeature) {
@@ -131,7 +127,7 @@ TEST_F(HexFanTest, FaceAngleBelowTurningAngleIsNotRThetaStrong) {
   SetSpoke(3, 20);  // B = 60 > A = 20, though w = 10 dominates.
   const auto c = EdgeCandidates(mesh_, angle_, arriving_);
   for (size_t i = 0; i < c.size(); ++i) {
-    EXPECT_FALSE(IsRThetaStrong(c, i, 4, 5 * kDeg));
+    EXPECT_FALSE(IsRThetaStrong(c, i, 4, 5 * kRadPerDeg));
   }
   EXPECT_FALSE(Strongest(true).has_value());
 }

@@ -6,19 +6,15 @@
 
 #include <cmath>
 
+#include "core/angles.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
 
-using ::ridgeline::testing::EdgeBetween;
-using ::ridgeline::testing::HeightField;
-using ::ridgeline::testing::ToTriMesh;
-
-constexpr double kDeg = M_PI / 180;
-const UrlThresholds kDefect{80 * kDeg, 20 * kDeg, 3};
+const UrlThresholds kDefect{80 * kRadPerDeg, 20 * kRadPerDeg, 3};
 constexpr int kN = 10;  // A flat 10 x 10 grid: ids j * 11 + i.
 
 int Id(int i, int j) { return j * (kN + 1) + i; }
@@ -35,7 +31,8 @@ Subcurve Row(const TriMesh& mesh, int j, int i0, int i1) {
 class FalsenessTest : public ::testing::Test {
  protected:
   FalsenessTest()
-      : mesh_(ToTriMesh(HeightField([](double, double) { return 0.0; }, kN))),
+      : mesh_(
+            ToTriMesh(HeightFieldMesh([](double, double) { return 0.0; }, kN))),
         defect_(mesh_.n_vertices(), 0.0),
         known_(mesh_.n_vertices(), 0),
         angle_(mesh_.n_edges(), 0.0),
@@ -44,11 +41,11 @@ class FalsenessTest : public ::testing::Test {
   void Known(int a, int b, double deg) {
     const int e = EdgeBetween(mesh_, a, b);
     feature_[e] = 1;
-    angle_[e] = deg * kDeg;
+    angle_[e] = deg * kRadPerDeg;
     known_[a] = known_[b] = 1;
   }
   void SetAngle(const Subcurve& s, double deg) {
-    for (int e : s.edges) angle_[e] = deg * kDeg;
+    for (int e : s.edges) angle_[e] = deg * kRadPerDeg;
   }
   AngleDefectStrength Strength() {
     return AngleDefectStrength(mesh_, defect_, kDefect);
@@ -69,13 +66,13 @@ TEST_F(FalsenessTest, ThreeEdgesWithWeakUnknownEndsAreShortFalse) {
 
 TEST_F(FalsenessTest, StrongEndsAndKnownEndsSaveShortSubcurves) {
   const Subcurve s = Row(mesh_, 5, 3, 6);
-  defect_[Id(3, 5)] = 90 * kDeg;  // One strong end: b = 1, 3 < 6 still.
+  defect_[Id(3, 5)] = 90 * kRadPerDeg;  // One strong end: b = 1, 3 < 6 still.
   {
     AngleDefectStrength strength = Strength();
     EXPECT_TRUE(IsShortFalse(s, known_, strength, 6));
     EXPECT_FALSE(IsShortFalse(s, known_, strength, 3));
   }
-  defect_[Id(6, 5)] = 90 * kDeg;  // Both strong: b = 0.
+  defect_[Id(6, 5)] = 90 * kRadPerDeg;  // Both strong: b = 0.
   {
     AngleDefectStrength strength = Strength();
     EXPECT_FALSE(IsShortFalse(s, known_, strength, 6));
@@ -127,7 +124,7 @@ TEST_F(FalsenessTest, KnownOrStrongEndKeepsAParallelCurve) {
                              angle_, feature_));
   }
   known_[Id(9, 5)] = 0;
-  defect_[Id(1, 5)] = 90 * kDeg;
+  defect_[Id(1, 5)] = 90 * kRadPerDeg;
   AngleDefectStrength strength = Strength();
   EXPECT_FALSE(IsLongFalse(mesh_, Row(mesh_, 5, 1, 9), known_, strength, angle_,
                            feature_));
@@ -159,7 +156,7 @@ TEST_F(FalsenessTest, ClosedLoopIsKeptUnlessItHugsAKnownFeature) {
     Known(Id(2, k), Id(2, k + 1), 90);
     Known(Id(7, k), Id(7, k + 1), 90);
   }
-  for (int e : loop.edges) angle_[e] = 20 * kDeg;
+  for (int e : loop.edges) angle_[e] = 20 * kRadPerDeg;
   AngleDefectStrength strength = Strength();
   EXPECT_TRUE(IsLongFalse(mesh_, loop, known_, strength, angle_, feature_));
 }

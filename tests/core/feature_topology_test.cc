@@ -6,25 +6,19 @@
 
 #include <cmath>
 
+#include "core/angles.h"
 #include "core/measures.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
 
-using ::ridgeline::testing::Cone;
-using ::ridgeline::testing::Cube;
-using ::ridgeline::testing::Disk;
-using ::ridgeline::testing::EdgeBetween;
-using ::ridgeline::testing::HeightField;
-using ::ridgeline::testing::ToTriMesh;
 using ::testing::ElementsAre;
 
-constexpr double kDeg = M_PI / 180;
-const UrlThresholds kDefect{80 * kDeg, 20 * kDeg, 3};
-const UrlThresholds kEdgeAngle{80 * kDeg, 15 * kDeg, 2};
+const UrlThresholds kDefect{80 * kRadPerDeg, 20 * kRadPerDeg, 3};
+const UrlThresholds kEdgeAngle{80 * kRadPerDeg, 15 * kRadPerDeg, 2};
 
 // Runs the stage with every edge of face angle >= 40 deg as a feature.
 FeatureTopology TopologyOfSharpEdges(const TriMesh& mesh,
@@ -32,7 +26,8 @@ FeatureTopology TopologyOfSharpEdges(const TriMesh& mesh,
   const auto m = ComputeMeasures(mesh, {});
   std::vector<int> edges;
   for (size_t e = 0; e < mesh.n_edges(); ++e) {
-    if (m->face_angle[e] >= 40 * kDeg) edges.push_back(static_cast<int>(e));
+    if (m->face_angle[e] >= 40 * kRadPerDeg)
+      edges.push_back(static_cast<int>(e));
   }
   AngleDefectStrength strength(mesh, m->angle_defect, kDefect);
   return BuildFeatureTopology(mesh, edges, m->angle_defect, strength, kDefect,
@@ -40,7 +35,7 @@ FeatureTopology TopologyOfSharpEdges(const TriMesh& mesh,
 }
 
 TEST(FeatureTopologyTest, CubeHasTwelveLinksAndEightRankThreeJunctions) {
-  const TriMesh mesh = ToTriMesh(Cube(3));
+  const TriMesh mesh = ToTriMesh(CubeMesh(3));
   const FeatureTopology t = TopologyOfSharpEdges(mesh);
   ASSERT_EQ(t.corners.size(), 8u);
   for (const MeshCorner& c : t.corners) {
@@ -55,7 +50,7 @@ TEST(FeatureTopologyTest, CubeHasTwelveLinksAndEightRankThreeJunctions) {
 }
 
 TEST(FeatureTopologyTest, SmoothLoopIsOneClosedCurveWithNoCorner) {
-  const TriMesh mesh = ToTriMesh(Disk(16));
+  const TriMesh mesh = ToTriMesh(DiskMesh(16));
   std::vector<uint8_t> ends(mesh.n_vertices(), 0);
   ends[5] = 1;  // Pretend two subcurves met there: it merges.
   const FeatureTopology t = TopologyOfSharpEdges(mesh, ends);
@@ -68,7 +63,7 @@ TEST(FeatureTopologyTest, SmoothLoopIsOneClosedCurveWithNoCorner) {
 
 TEST(FeatureTopologyTest, SquareRimTurnsAtItsCorners) {
   const TriMesh mesh =
-      ToTriMesh(HeightField([](double, double) { return 0.0; }, 4));
+      ToTriMesh(HeightFieldMesh([](double, double) { return 0.0; }, 4));
   const FeatureTopology t = TopologyOfSharpEdges(mesh);
   ASSERT_EQ(t.corners.size(), 4u);
   for (const MeshCorner& c : t.corners) {
@@ -81,7 +76,7 @@ TEST(FeatureTopologyTest, SquareRimTurnsAtItsCorners) {
 
 TEST(FeatureTopologyTest, PathEndingInFlatSurfaceHasOpenEnds) {
   const TriMesh mesh =
-      ToTriMesh(HeightField([](double, double) { return 0.0; }, 6));
+      ToTriMesh(HeightFieldMesh([](double, double) { return 0.0; }, 6));
   const auto m = ComputeMeasures(mesh, {});
   auto id = [](int i, int j) { return j * 7 + i; };
   const std::vector<int> path = {EdgeBetween(mesh, id(2, 3), id(3, 3)),
@@ -106,7 +101,7 @@ TEST(FeatureTopologyTest, PathEndingInFlatSurfaceHasOpenEnds) {
 
 TEST(FeatureTopologyTest, ConeApexIsATipAndTheRimALoop) {
   const TriMesh mesh =
-      ToTriMesh(Cone(32, std::sqrt(3.0)));  // 30 deg half angle.
+      ToTriMesh(ConeMesh(32, std::sqrt(3.0)));  // 30 deg half angle.
   const FeatureTopology t = TopologyOfSharpEdges(mesh);
   ASSERT_EQ(t.corners.size(), 1u);
   EXPECT_EQ(t.corners[0].vertex, 0);

@@ -8,18 +8,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/angles.h"
 #include "core/curve_growing.h"
 #include "core/edge_strength.h"
 #include "core/measures.h"
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
-
-using ::ridgeline::testing::ToTriMesh;
-
-constexpr double kDeg = M_PI / 180;
 
 // A fan of `spokes` (even) triangles round a hub at the origin, its rim on
 // the unit circle going up and down by `height` (with `varied`, scaled by
@@ -46,9 +43,10 @@ TEST(HubIndexTest, AnswersAsTheScanDoes) {
   const MeshMeasures m = ComputeMeasures(mesh, {}).value();
   ASSERT_TRUE(HubIndex::IsHub(mesh, TriMesh::VertexHandle(0)));
   HubIndex hubs(mesh, m.face_angle);
-  for (const UrlThresholds& t : {UrlThresholds{40 * kDeg, 5 * kDeg, 4},
-                                 UrlThresholds{181 * kDeg, 1 * kDeg, 1},
-                                 UrlThresholds{181 * kDeg, 1 * kDeg, 1.001}}) {
+  for (const UrlThresholds& t :
+       {UrlThresholds{40 * kRadPerDeg, 5 * kRadPerDeg, 4},
+        UrlThresholds{181 * kRadPerDeg, 1 * kRadPerDeg, 1},
+        UrlThresholds{181 * kRadPerDeg, 1 * kRadPerDeg, 1.001}}) {
     for (auto h : mesh.vih_range(TriMesh::VertexHandle(0))) {
       auto any = [](int) { return true; };
       const auto scan = UrlStrongestEdge(mesh, m.face_angle, t, h, any);
@@ -69,7 +67,7 @@ TEST(HubIndexTest, TwentyThousandSpokesCostAboutLinearWork) {
   constexpr int kSpokes = 20000;
   const TriMesh mesh = ToTriMesh(Fan(kSpokes, 0.05, false));
   const MeshMeasures m = ComputeMeasures(mesh, {}).value();
-  const UrlThresholds t{40 * kDeg, 5 * kDeg, 4};
+  const UrlThresholds t{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
   HubIndex hubs(mesh, m.face_angle);
   std::vector<uint8_t> visited(mesh.n_edges(), 0);
   int grown = 0;

@@ -24,6 +24,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/analytic_fixtures.h"
+#include "tests/fixtures/detection_expectations.h"
 #include "tests/fixtures/feature_score.h"
 #include "tests/fixtures/fixture_transforms.h"
 #include "tests/fixtures/invariance_measures.h"
@@ -89,13 +90,7 @@ TEST(InvarianceTest, SameInputSameOutput) {
     auto a = DetectFeatures(f.mesh, DetectOptions{});
     auto b = DetectFeatures(f.mesh, DetectOptions{});
     ASSERT_TRUE(a.ok() && b.ok());
-    ASSERT_EQ(a->edges.size(), b->edges.size());
-    for (size_t i = 0; i < a->edges.size(); ++i) {
-      EXPECT_EQ(a->edges[i].v0, b->edges[i].v0);
-      EXPECT_EQ(a->edges[i].v1, b->edges[i].v1);
-      EXPECT_EQ(a->edges[i].face_angle_deg, b->edges[i].face_angle_deg);
-    }
-    EXPECT_TRUE(Detect(f.mesh) == Detect(f.mesh));
+    ExpectSameDetection(*a, *b);
   }
 }
 

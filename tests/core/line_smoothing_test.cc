@@ -8,30 +8,26 @@
 #include <cmath>
 #include <vector>
 
+#include "core/angles.h"
 #include "core/detect.h"
 #include "core/mesh_intake.h"
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/fixtures/fixture_transforms.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
 
-using ::ridgeline::testing::EdgeBetween;
-using ::ridgeline::testing::HeightField;
-using ::ridgeline::testing::ToTriMesh;
-
-constexpr double kDeg = M_PI / 180;
-constexpr double kUpper = 40 * kDeg;
+constexpr double kUpper = 40 * kRadPerDeg;
 
 // A sheet folded along x = 0 by `fold_deg`, n x n squares over [-1, 1]^2:
 // the crease is the column of vertices i = n / 2, edges j -> j + 1.
 constexpr int kN = 8;
 MeshArrays FoldedSheet(double fold_deg) {
-  const double slope = std::tan(fold_deg / 2 * kDeg);
-  return HeightField([=](double x, double) { return slope * std::fabs(x); },
-                     kN);
+  const double slope = std::tan(fold_deg / 2 * kRadPerDeg);
+  return HeightFieldMesh([=](double x, double) { return slope * std::fabs(x); },
+                         kN);
 }
 int CreaseEdge(const TriMesh& mesh, int j) {
   const int i = kN / 2;
@@ -50,13 +46,13 @@ TEST(LineSmoothingTest, CleanCreaseKeepsItsAngleAndFadesWhereItsLineEnds) {
   for (int j = 0; j < kN; ++j) {
     const int e = CreaseEdge(mesh, j);
     ASSERT_GE(e, 0);
-    EXPECT_NEAR(m.face_angle[e], 10 * kDeg, 1e-9);
+    EXPECT_NEAR(m.face_angle[e], 10 * kRadPerDeg, 1e-9);
     // The window is 2 * kLineSteps + 1 edges; the sheet's rim cuts it short
     // within kLineSteps of either end, and what is missing counts as 0.
     const int inside =
         1 + std::min(j, kLineSteps) + std::min(kN - 1 - j, kLineSteps);
-    EXPECT_NEAR(line.crease_angle[e], 10 * kDeg * inside / (2 * kLineSteps + 1),
-                1e-9)
+    EXPECT_NEAR(line.crease_angle[e],
+                10 * kRadPerDeg * inside / (2 * kLineSteps + 1), 1e-9)
         << "crease edge " << j;
     EXPECT_EQ(line.convexity[e], EdgeConvexity(mesh, m, e));
     EXPECT_NE(line.convexity[e], 0);
@@ -76,7 +72,7 @@ TEST(LineSmoothingTest, CleanCreaseKeepsItsAngleAndFadesWhereItsLineEnds) {
 TEST(LineSmoothingTest, EdgesAtOrAboveUpperKeepTheirFaceAngle) {
   const TriMesh mesh = ToTriMesh(FoldedSheet(10));
   const MeshMeasures m = ComputeMeasures(mesh, {}).value();
-  const LineAverage line = AverageAlongLines(mesh, m, 5 * kDeg).value();
+  const LineAverage line = AverageAlongLines(mesh, m, 5 * kRadPerDeg).value();
   for (int j = 0; j < kN; ++j) {
     const int e = CreaseEdge(mesh, j);
     EXPECT_EQ(line.crease_angle[e], m.face_angle[e]);

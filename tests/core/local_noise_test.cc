@@ -8,15 +8,10 @@
 #include <cstdint>
 
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
-
-using ::ridgeline::testing::Cube;
-using ::ridgeline::testing::Prism;
-using ::ridgeline::testing::RegularPolygon;
-using ::ridgeline::testing::ToTriMesh;
 
 // A deterministic offset in [-1, 1] for vertex i and axis k.
 double Jitter(size_t i, int k) {
@@ -31,7 +26,7 @@ double Jitter(size_t i, int k) {
 // The 8 x 8 grid cube with every vertex above z = `above` moved by up to
 // 5% of the grid step on each axis.
 MeshArrays CubeNoisyAbove(double above) {
-  MeshArrays m = Cube(8);
+  MeshArrays m = CubeMesh(8);
   for (size_t i = 0; i < m.positions.size(); ++i) {
     if (m.positions[i][2] <= above) continue;
     for (int k = 0; k < 3; ++k) m.positions[i][k] += 0.05 / 8 * Jitter(i, k);
@@ -46,10 +41,10 @@ LocalNoise Find(const TriMesh& mesh) {
 
 TEST(LocalNoiseTest, CleanMeshesHaveNone) {
   for (const MeshArrays& arrays :
-       {Cube(8), Prism(RegularPolygon(24), 2.0),
+       {CubeMesh(8), PrismMesh(RegularPolygon(24), 2.0),
         // A ring's profile: outer chamfer, narrow top, inner chamfer.
-        Prism({{0, 0}, {0.3, 0}, {0.3, 0.9}, {0.2, 1}, {0.1, 1}, {0, 0.9}},
-              1.0)}) {
+        PrismMesh({{0, 0}, {0.3, 0}, {0.3, 0.9}, {0.2, 1}, {0.1, 1}, {0, 0.9}},
+                  1.0)}) {
     const TriMesh mesh = ToTriMesh(arrays);
     EXPECT_EQ(Find(mesh).noisy_vertices, 0);
   }
@@ -79,9 +74,9 @@ TEST(LocalNoiseTest, NoiseIsFoundWhereItIsAndOnlyThere) {
 }
 
 TEST(LocalNoiseTest, LocalMedianIsTheLowerMedianOfTheStar) {
-  // A cube corner's star in Cube(1) has 90-degree ridges and flat
+  // A cube corner's star in CubeMesh(1) has 90-degree ridges and flat
   // diagonals.
-  const TriMesh mesh = ToTriMesh(Cube(1));
+  const TriMesh mesh = ToTriMesh(CubeMesh(1));
   const MeshMeasures m = ComputeMeasures(mesh, {}).value();
   for (auto v : mesh.vertices()) {
     int ridges = 0, flats = 0;
@@ -94,7 +89,7 @@ TEST(LocalNoiseTest, LocalMedianIsTheLowerMedianOfTheStar) {
 }
 
 TEST(LocalNoiseTest, StopsWhenAsked) {
-  const TriMesh mesh = ToTriMesh(Cube(2));
+  const TriMesh mesh = ToTriMesh(CubeMesh(2));
   const MeshMeasures m = ComputeMeasures(mesh, {}).value();
   StopToken stop;
   stop.RequestStop();

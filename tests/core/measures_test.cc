@@ -8,20 +8,16 @@
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
-
-using ::ridgeline::testing::Cube;
-using ::ridgeline::testing::Disk;
-using ::ridgeline::testing::ToTriMesh;
 
 constexpr double kEps = 1e-12;
 
 TEST(MeasuresTest, CubeFaceAnglesAreRightOnRidgesAndZeroElsewhere) {
   for (int n : {1, 3}) {
-    const TriMesh mesh = ToTriMesh(Cube(n));
+    const TriMesh mesh = ToTriMesh(CubeMesh(n));
     const auto m = ComputeMeasures(mesh, {});
     ASSERT_TRUE(m.ok()) << m.status();
     int ridge = 0;
@@ -46,7 +42,7 @@ TEST(MeasuresTest, CubeFaceAnglesAreRightOnRidgesAndZeroElsewhere) {
 }
 
 TEST(MeasuresTest, CubeDefectsArePiOverTwoAtCornersOnly) {
-  const TriMesh mesh = ToTriMesh(Cube(2));
+  const TriMesh mesh = ToTriMesh(CubeMesh(2));
   const auto m = ComputeMeasures(mesh, {});
   ASSERT_TRUE(m.ok());
   int corners = 0;
@@ -69,7 +65,7 @@ TEST(MeasuresTest, CubeDefectsArePiOverTwoAtCornersOnly) {
 }
 
 TEST(MeasuresTest, BoundaryEdgesArePiAndBoundaryDefectUsesOnePi) {
-  const TriMesh mesh = ToTriMesh(Disk(8));
+  const TriMesh mesh = ToTriMesh(DiskMesh(8));
   const auto m = ComputeMeasures(mesh, {});
   ASSERT_TRUE(m.ok());
   for (auto e : mesh.edges()) {
@@ -81,7 +77,7 @@ TEST(MeasuresTest, BoundaryEdgesArePiAndBoundaryDefectUsesOnePi) {
 }
 
 TEST(MeasuresTest, NonManifoldFlagForcesPi) {
-  const TriMesh mesh = ToTriMesh(Cube(1));
+  const TriMesh mesh = ToTriMesh(CubeMesh(1));
   std::vector<bool> flag(mesh.n_edges(), false);
   int flat = -1;
   const auto m0 = ComputeMeasures(mesh, {});
@@ -120,7 +116,7 @@ TEST(MeasuresTest, ZeroAreaFaceBorrowsANormalAndNothingIsNaN) {
 TEST(MeasuresTest, LargeMeshUsesTwoThreadsWithTheSameResult) {
   // Big enough for the parallel split; compare against the serial answer
   // computed face by face with OpenMesh's own formulas.
-  const TriMesh mesh = ToTriMesh(Cube(80));
+  const TriMesh mesh = ToTriMesh(CubeMesh(80));
   ASSERT_GT(mesh.n_faces(), 1u << 15);
   const auto m = ComputeMeasures(mesh, {});
   ASSERT_TRUE(m.ok());
@@ -135,7 +131,7 @@ TEST(MeasuresTest, LargeMeshUsesTwoThreadsWithTheSameResult) {
 }
 
 TEST(MeasuresTest, StopsWhenAsked) {
-  const TriMesh mesh = ToTriMesh(Cube(4));
+  const TriMesh mesh = ToTriMesh(CubeMesh(4));
   StopToken stop;
   stop.RequestStop();
   EXPECT_EQ(ComputeMeasures(mesh, {}, {}, &stop).status().code(),

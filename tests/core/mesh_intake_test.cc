@@ -9,6 +9,7 @@
 #include "core/locality_order.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
@@ -33,17 +34,6 @@ MeshArrays Tetrahedron() {
   MeshArrays m;
   AddTetrahedron(m, {0, 0, 0});
   return m;
-}
-
-// Signed volume (positive when outward oriented) of a closed mesh.
-double SignedVolume(const TriMesh& mesh) {
-  double volume = 0;
-  for (auto f : mesh.faces()) {
-    std::vector<TriMesh::Point> p;
-    for (auto v : mesh.fv_range(f)) p.push_back(mesh.point(v));
-    volume += OpenMesh::dot(p[0], OpenMesh::cross(p[1], p[2])) / 6;
-  }
-  return volume;
 }
 
 // The unit cube's 8 corners (index x + 2y + 4z) and 12 outward triangles.

@@ -6,25 +6,20 @@
 
 #include <cmath>
 
+#include "core/angles.h"
 #include "core/measures.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
 
-using ::ridgeline::testing::Cube;
-using ::ridgeline::testing::Disk;
-using ::ridgeline::testing::HeightField;
-using ::ridgeline::testing::ToTriMesh;
-
-constexpr double kDeg = M_PI / 180;
-const UrlThresholds kDefect{80 * kDeg, 20 * kDeg, 3};
-const UrlThresholds kEdgeAngle{80 * kDeg, 15 * kDeg, 2};
+const UrlThresholds kDefect{80 * kRadPerDeg, 20 * kRadPerDeg, 3};
+const UrlThresholds kEdgeAngle{80 * kRadPerDeg, 15 * kRadPerDeg, 2};
 
 TEST(AngleDefectStrengthTest, CubeCornersAreStrongFaceVerticesAreNot) {
-  const TriMesh mesh = ToTriMesh(Cube(2));
+  const TriMesh mesh = ToTriMesh(CubeMesh(2));
   const auto m = ComputeMeasures(mesh, {});
   ASSERT_TRUE(m.ok());
   AngleDefectStrength strength(mesh, m->angle_defect, kDefect);
@@ -35,25 +30,26 @@ TEST(AngleDefectStrengthTest, CubeCornersAreStrongFaceVerticesAreNot) {
 
 TEST(AngleDefectStrengthTest, RelativeRuleNeedsRTimesEveryNeighbour) {
   const TriMesh mesh =
-      ToTriMesh(HeightField([](double, double) { return 0.0; }, 4));
+      ToTriMesh(HeightFieldMesh([](double, double) { return 0.0; }, 4));
   const int centre = 2 * 5 + 2;
-  std::vector<double> defect(mesh.n_vertices(), 5 * kDeg);
-  defect[centre] = 25 * kDeg;  // >= theta_l and >= 3 * 5.
+  std::vector<double> defect(mesh.n_vertices(), 5 * kRadPerDeg);
+  defect[centre] = 25 * kRadPerDeg;  // >= theta_l and >= 3 * 5.
   AngleDefectStrength strong(mesh, defect, kDefect);
   EXPECT_TRUE(strong.IsStrong(centre));
   EXPECT_FALSE(strong.IsStrong(0));
 
-  defect[centre + 1] = -10 * kDeg;  // |d| of a neighbour: 25 < 3 * 10.
+  defect[centre + 1] = -10 * kRadPerDeg;  // |d| of a neighbour: 25 < 3 * 10.
   AngleDefectStrength weak(mesh, defect, kDefect);
   EXPECT_FALSE(weak.IsStrong(centre));
 
-  defect[centre] = -85 * kDeg;  // Above theta_u: strong whatever the ring.
+  defect[centre] =
+      -85 * kRadPerDeg;  // Above theta_u: strong whatever the ring.
   AngleDefectStrength upper(mesh, defect, kDefect);
   EXPECT_TRUE(upper.IsStrong(centre));
 }
 
 TEST(ChainEdgeAnglesTest, OpenEndsArePiClosedChainsWrap) {
-  const TriMesh mesh = ToTriMesh(Disk(4));  // Rim 1..4 is a square.
+  const TriMesh mesh = ToTriMesh(DiskMesh(4));  // Rim 1..4 is a square.
   const std::vector<double> closed = ChainEdgeAngles(mesh, {1, 2, 3, 4}, true);
   for (double a : closed) EXPECT_NEAR(a, M_PI / 2, 1e-12);
   const std::vector<double> open = ChainEdgeAngles(mesh, {1, 0, 3}, false);
@@ -63,8 +59,8 @@ TEST(ChainEdgeAnglesTest, OpenEndsArePiClosedChainsWrap) {
 }
 
 TEST(IsStrongInCurveTest, UpperOrRelativeToNeighbours) {
-  const std::vector<double> a = {M_PI, 0.05,      0.1, 0.5, 0.1,
-                                 0.05, 90 * kDeg, 0.3, M_PI};
+  const std::vector<double> a = {
+      M_PI, 0.05, 0.1, 0.5, 0.1, 0.05, 90 * kRadPerDeg, 0.3, M_PI};
   EXPECT_FALSE(IsStrongInCurve(a, 1, false, kEdgeAngle));  // Below theta_l.
   // 0.5 >= 2 x each of the two positions either side.
   EXPECT_TRUE(IsStrongInCurve(a, 3, false, kEdgeAngle));

@@ -5,6 +5,7 @@
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "tests/fixtures/detection_expectations.h"
 
 namespace ridgeline {
 namespace {
@@ -40,25 +41,7 @@ void ExpectSameResult(const DetectionResult& a, const DetectionResult& b) {
   EXPECT_EQ(a.vertices, b.vertices);
   EXPECT_EQ(a.faces, b.faces);
   EXPECT_TRUE(a.options == b.options);
-  ASSERT_EQ(a.edges.size(), b.edges.size());
-  for (size_t i = 0; i < a.edges.size(); ++i) {
-    EXPECT_EQ(a.edges[i].v0, b.edges[i].v0);
-    EXPECT_EQ(a.edges[i].v1, b.edges[i].v1);
-    EXPECT_EQ(a.edges[i].face_angle_deg, b.edges[i].face_angle_deg);
-  }
-  ASSERT_EQ(a.corners.size(), b.corners.size());
-  for (size_t i = 0; i < a.corners.size(); ++i) {
-    EXPECT_EQ(a.corners[i].vertex, b.corners[i].vertex);
-    EXPECT_EQ(a.corners[i].rank, b.corners[i].rank);
-    EXPECT_EQ(a.corners[i].kind, b.corners[i].kind);
-  }
-  ASSERT_EQ(a.curves.size(), b.curves.size());
-  for (size_t i = 0; i < a.curves.size(); ++i) {
-    EXPECT_EQ(a.curves[i].vertices, b.curves[i].vertices);
-    EXPECT_EQ(a.curves[i].closed, b.curves[i].closed);
-    EXPECT_EQ(a.curves[i].front_corner, b.curves[i].front_corner);
-    EXPECT_EQ(a.curves[i].back_corner, b.curves[i].back_corner);
-  }
+  ExpectSameDetection(a, b);
   EXPECT_EQ(a.intake.duplicate_faces, b.intake.duplicate_faces);
   EXPECT_EQ(a.intake.first_duplicate_face, b.intake.first_duplicate_face);
   EXPECT_EQ(a.stats.seeds, b.stats.seeds);
