@@ -10,15 +10,13 @@ features: 12 feature edges at 90 degrees, 8 rank-3 junctions, 12 curves.
 Usage: python_client_test.py SERVER_BINARY STUBS_DIR
 """
 import os
-import signal
 import subprocess
 import sys
-import tempfile
-import time
 import unittest
 
 SERVER, STUBS = sys.argv[1], sys.argv[2]
 sys.path.insert(0, STUBS)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import grpc  # noqa: E402
 import health_pb2  # noqa: E402
@@ -27,6 +25,7 @@ import reflection_pb2  # noqa: E402
 import reflection_pb2_grpc  # noqa: E402
 from ridgeline.v1 import feature_service_pb2 as pb  # noqa: E402
 from ridgeline.v1 import feature_service_pb2_grpc as pb_grpc  # noqa: E402
+from server_process import ServerProcess  # noqa: E402
 
 CUBE_OBJ = """v 0 0 0
 v 1 0 0
@@ -54,20 +53,8 @@ f 4 5 8
 class PythonClientTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.dir = tempfile.mkdtemp(prefix="ridgeline_py_")
-        port_file = os.path.join(cls.dir, "port")
-        cls.log = open(os.path.join(cls.dir, "server.log"), "w")
-        cls.server = subprocess.Popen(
-            [SERVER, "--address=127.0.0.1", "--port=0",
-             "--port_file=" + port_file, "--workers=2"],
-            stderr=cls.log)
-        deadline = time.time() + 30
-        while not os.path.exists(port_file):
-            if time.time() > deadline or cls.server.poll() is not None:
-                raise RuntimeError("the server did not start")
-            time.sleep(0.02)
-        with open(port_file) as f:
-            cls.target = "127.0.0.1:" + f.read().strip()
+        cls.server = ServerProcess(SERVER)
+        cls.dir, cls.target = cls.server.dir, cls.server.target
         cls.channel = grpc.insecure_channel(cls.target)
 
         obj = os.path.join(cls.dir, "cube.obj")
@@ -82,9 +69,7 @@ class PythonClientTest(unittest.TestCase):
     @classmethod
     def tearDownClass(cls):
         cls.channel.close()
-        cls.server.send_signal(signal.SIGTERM)
-        code = cls.server.wait(timeout=30)
-        cls.log.close()
+        code = cls.server.stop()
         assert code == 0, "server exit code %d" % code
 
     def test_health(self):

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <future>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -229,14 +230,34 @@ std::future<absl::StatusOr<DetectionResult>> StartBigDetection(
   });
 }
 
-TEST(ServiceLifecycleTest, SigtermDrainsARunningJobAndExitsZero) {
-  absl::StatusOr<ServerProcess> server =
-      ServerProcess::Start({"--workers=1", "--drain_grace=30s"});
-  ASSERT_TRUE(server.ok()) << server.status();
-  auto client = ClientFor(*server);
+// A one-worker server with `drain_grace`, and a big detection that is in
+// its core (past decode) once StartBigJob returns without a fatal failure.
+struct RunningBigJob {
+  std::optional<ServerProcess> server;
+  std::unique_ptr<FeatureClient> client;
   absl::Notification in_core;
-  auto job = StartBigDetection(client.get(), &in_core);
-  ASSERT_TRUE(in_core.WaitForNotificationWithTimeout(absl::Seconds(30)));
+  std::future<absl::StatusOr<DetectionResult>> job;
+};
+
+void StartBigJob(const std::string& drain_grace, RunningBigJob& run) {
+  // Encoded before the server starts, so that the wait below covers upload
+  // and decode only (encoding Cube(200) in this process is the slow part on
+  // a loaded machine).
+  BigMesh();
+  absl::StatusOr<ServerProcess> started =
+      ServerProcess::Start({"--workers=1", "--drain_grace=" + drain_grace});
+  ASSERT_TRUE(started.ok()) << started.status();
+  run.server.emplace(*std::move(started));
+  run.client = ClientFor(*run.server);
+  run.job = StartBigDetection(run.client.get(), &run.in_core);
+  ASSERT_TRUE(run.in_core.WaitForNotificationWithTimeout(absl::Seconds(30)));
+}
+
+TEST(ServiceLifecycleTest, SigtermDrainsARunningJobAndExitsZero) {
+  RunningBigJob run;
+  ASSERT_NO_FATAL_FAILURE(StartBigJob("30s", run));
+  ServerProcess* server = &*run.server;
+  FeatureClient* client = run.client.get();
   server->SendSignal(SIGTERM);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   // Draining: health says so and new work is refused, retryably.
@@ -248,21 +269,17 @@ TEST(ServiceLifecycleTest, SigtermDrainsARunningJobAndExitsZero) {
       RawDetect(PlainChannel(server->target()), Requests(SmallMesh()));
   EXPECT_EQ(refused.status.error_code(), grpc::StatusCode::UNAVAILABLE);
   // The running job finishes within the grace period.
-  const absl::StatusOr<DetectionResult> result = job.get();
+  const absl::StatusOr<DetectionResult> result = run.job.get();
   EXPECT_TRUE(result.ok()) << result.status();
   EXPECT_EQ(server->WaitForExit(30), 0);
 }
 
 TEST(ServiceLifecycleTest, SigtermPastTheGraceCancelsCleanly) {
-  absl::StatusOr<ServerProcess> server =
-      ServerProcess::Start({"--workers=1", "--drain_grace=0s"});
-  ASSERT_TRUE(server.ok()) << server.status();
-  auto client = ClientFor(*server);
-  absl::Notification in_core;
-  auto job = StartBigDetection(client.get(), &in_core);
-  ASSERT_TRUE(in_core.WaitForNotificationWithTimeout(absl::Seconds(30)));
+  RunningBigJob run;
+  ASSERT_NO_FATAL_FAILURE(StartBigJob("0s", run));
+  ServerProcess* server = &*run.server;
   server->SendSignal(SIGTERM);
-  const absl::StatusOr<DetectionResult> result = job.get();
+  const absl::StatusOr<DetectionResult> result = run.job.get();
   EXPECT_EQ(result.status().code(), absl::StatusCode::kUnavailable)
       << result.status();
   EXPECT_EQ(server->WaitForExit(30), 0);

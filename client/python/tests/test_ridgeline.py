@@ -13,18 +13,17 @@ import json
 import os
 import re
 import shutil
-import signal
 import subprocess
 import sys
-import tempfile
-import time
 import unittest
 
 SERVER, CLIENT, REPO = sys.argv[1], sys.argv[2], sys.argv[3]
+sys.path.insert(0, os.path.join(REPO, "tests", "server"))
 
 import grpc  # noqa: E402
 import numpy as np  # noqa: E402
 import ridgeline  # noqa: E402
+from server_process import ServerProcess  # noqa: E402
 
 FANDISK = os.path.join(REPO, "tests", "data", "fandisk.off")
 CUBE_POSITIONS = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0),
@@ -37,25 +36,12 @@ CUBE_TRIANGLES = [(0, 2, 1), (0, 3, 2), (4, 5, 6), (4, 6, 7), (0, 1, 5),
 class RidgelineClientTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.dir = tempfile.mkdtemp(prefix="ridgeline_pyclient_")
-        port_file = os.path.join(cls.dir, "port")
-        cls.log = open(os.path.join(cls.dir, "server.log"), "w")
-        cls.server = subprocess.Popen(
-            [SERVER, "--address=127.0.0.1", "--port=0", "--workers=2",
-             "--port_file=" + port_file], stderr=cls.log)
-        deadline = time.time() + 30
-        while not os.path.exists(port_file):
-            if time.time() > deadline or cls.server.poll() is not None:
-                raise RuntimeError("the server did not start")
-            time.sleep(0.02)
-        with open(port_file) as f:
-            cls.target = "127.0.0.1:" + f.read().strip()
+        cls.server = ServerProcess(SERVER, prefix="ridgeline_pyclient_")
+        cls.dir, cls.target = cls.server.dir, cls.server.target
 
     @classmethod
     def tearDownClass(cls):
-        cls.server.send_signal(signal.SIGTERM)
-        code = cls.server.wait(timeout=30)
-        cls.log.close()
+        code = cls.server.stop()
         shutil.rmtree(cls.dir, ignore_errors=True)
         assert code == 0, "server exit code %d" % code
 
