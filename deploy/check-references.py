@@ -5,7 +5,8 @@ A clone must be able to follow what the repository says: every repository
 path cited in a comment (C++, proto, Python, shell, CMake, YAML, the
 Dockerfile) or anywhere in a Markdown file must exist, and nothing may point
 outside the repository (a sibling checkout, a file that is not tracked) or
-at an issue tracker the clone does not have ("issue 12", "#12").
+at an issue tracker the clone does not have (the word issue, or a hash
+sign, followed by a number).
 
 What counts as a path: a word of the form a/b[/c...] whose first part is a
 top-level entry of the repository (core/detect.h, tests/data/fandisk.off,
