@@ -42,8 +42,9 @@ struct DetectOptions {
   int short_length_edges = 6;
 
   // Ridgeline's departures from the paper for real CAD meshes, all at once:
-  // false gives the paper's algorithm exactly, whatever `rules` says. Not
-  // in the paper's table of ten.
+  // false switches them all off, whatever `rules` says (Paper() is that
+  // with the paper's edge_angle_lower_deg as well). Not in the paper's
+  // table of ten.
   bool adaptive_rules = true;
 
   // Each of Ridgeline's rules on its own (docs/DETECTOR.md, "Departures

@@ -8,22 +8,16 @@
 #include <cmath>
 #include <set>
 
+#include "core/angles.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
 #include "tests/fixtures/fixture_transforms.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
 
-using ::ridgeline::testing::Cube;
-using ::ridgeline::testing::HeightField;
-using ::ridgeline::testing::Prism;
-using ::ridgeline::testing::RegularPolygon;
-using ::ridgeline::testing::ToTriMesh;
-
-constexpr double kDeg = M_PI / 180;
-const UrlThresholds kFace{40 * kDeg, 5 * kDeg, 4};
+const UrlThresholds kFace{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
 
 struct Classified {
   TriMesh mesh;
@@ -57,7 +51,7 @@ bool IsVertical(const TriMesh& mesh, OpenMesh::SmartEdgeHandle e) {
 
 TEST(EdgeContrastTest, CoarseCylinderFacetEdgesAreSmoothTurningRimsAreNot) {
   for (int k : {6, 8, 12}) {
-    const Classified c = Classify(Prism(RegularPolygon(k), 2.0));
+    const Classified c = Classify(PrismMesh(RegularPolygon(k), 2.0));
     const std::set<int> smooth(c.contrast.smooth_turning.begin(),
                                c.contrast.smooth_turning.end());
     for (auto e : c.mesh.edges()) {
@@ -73,7 +67,8 @@ TEST(EdgeContrastTest, SubdividedCylinderFacetLinesStaySmoothTurning) {
   // triangles between it and the next line: judged across the band, by
   // geometry, the lines still turn steadily.
   for (int k : {6, 8, 12, 16}) {
-    const Classified c = Classify(Subdivided(Prism(RegularPolygon(k), 2.0)));
+    const Classified c =
+        Classify(Subdivided(PrismMesh(RegularPolygon(k), 2.0)));
     const std::set<int> smooth = SmoothSet(c);
     for (auto e : c.mesh.edges()) {
       const bool facet_line =
@@ -89,8 +84,9 @@ TEST(EdgeContrastTest, SubdividedCylinderFacetLinesStaySmoothTurning) {
 TEST(EdgeContrastTest, ShortHexagonalPrismIsAPartNotACylinder) {
   // A hexagonal nut: its corners are shorter than its faces are wide; a
   // facet strip of a coarse cylinder is longer than it is wide.
-  for (const MeshArrays& nut : {Prism(RegularPolygon(6), 0.4),
-                                Subdivided(Prism(RegularPolygon(6), 0.4))}) {
+  for (const MeshArrays& nut :
+       {PrismMesh(RegularPolygon(6), 0.4),
+        Subdivided(PrismMesh(RegularPolygon(6), 0.4))}) {
     EXPECT_TRUE(Classify(nut).contrast.smooth_turning.empty());
   }
 }
@@ -99,7 +95,7 @@ TEST(EdgeContrastTest, OneChamferedCornerIsARunOfTwoAndKept) {
   // The unit square with its (1, 1) corner cut at 45 degrees: the cut's
   // two vertical edges turn 45 degrees each, the same way, one face apart.
   const Classified c =
-      Classify(Prism({{0, 0}, {1, 0}, {1, 0.7}, {0.7, 1}, {0, 1}}, 1.0));
+      Classify(PrismMesh({{0, 0}, {1, 0}, {1, 0.7}, {0.7, 1}, {0, 1}}, 1.0));
   EXPECT_TRUE(c.contrast.smooth_turning.empty());
 }
 
@@ -107,13 +103,13 @@ TEST(EdgeContrastTest, ChamfersBothSidesOfAWideFaceAreKept) {
   // A plate 3 wide with 45-degree chamfers along both top edges: each
   // chamfer line has a chamfer line of the same angle across the whole top
   // face, which is no narrow facet band of a cylinder.
-  const Classified c = Classify(Prism(
+  const Classified c = Classify(PrismMesh(
       {{0, 0}, {3, 0}, {3, 0.2}, {2.95, 0.25}, {0.05, 0.25}, {0, 0.2}}, 1.0));
   EXPECT_TRUE(c.contrast.smooth_turning.empty());
 }
 
 TEST(EdgeContrastTest, ChamfersBothSidesOfAWideFaceAreKeptSubdivided) {
-  const Classified c = Classify(Subdivided(Prism(
+  const Classified c = Classify(Subdivided(PrismMesh(
       {{0, 0}, {3, 0}, {3, 0.2}, {2.95, 0.25}, {0.05, 0.25}, {0, 0.2}}, 1.0)));
   EXPECT_TRUE(c.contrast.smooth_turning.empty());
 }
@@ -122,14 +118,14 @@ TEST(EdgeContrastTest, ChamferTopChamferOfANarrowRingIsKept) {
   // A ring's outer chamfer, narrow top and inner chamfer: four parallel
   // 45-degree lines over bands of about one width, as a coarse 8-sided
   // cylinder would have, but only two middles side by side.
-  const MeshArrays ring =
-      Prism({{0, 0}, {0.3, 0}, {0.3, 0.9}, {0.2, 1}, {0.1, 1}, {0, 0.9}}, 1.0);
+  const MeshArrays ring = PrismMesh(
+      {{0, 0}, {0.3, 0}, {0.3, 0.9}, {0.2, 1}, {0.1, 1}, {0, 0.9}}, 1.0);
   EXPECT_TRUE(Classify(ring).contrast.smooth_turning.empty());
   EXPECT_TRUE(Classify(Subdivided(ring)).contrast.smooth_turning.empty());
 }
 
 TEST(EdgeContrastTest, BoxEdgesAreNeitherSmoothNorCrisp) {
-  const Classified c = Classify(Cube(1));
+  const Classified c = Classify(CubeMesh(1));
   EXPECT_TRUE(c.contrast.crisp.empty());
   EXPECT_TRUE(c.contrast.smooth_turning.empty());
 }
@@ -138,7 +134,7 @@ TEST(EdgeContrastTest, ShallowCreaseBetweenFlatsIsCrisp) {
   // z = 0.09 |x|: a 10.3-degree crease along x = 0, flat on both sides.
   const int n = 8;
   const Classified c = Classify(
-      HeightField([](double x, double) { return 0.09 * std::fabs(x); }, n));
+      HeightFieldMesh([](double x, double) { return 0.09 * std::fabs(x); }, n));
   ASSERT_EQ(c.contrast.crisp.size(), static_cast<size_t>(n));
   for (int e : c.contrast.crisp) {
     const auto eh = OpenMesh::make_smart(TriMesh::EdgeHandle(e), c.mesh);
@@ -150,8 +146,8 @@ TEST(EdgeContrastTest, ShallowCreaseBetweenFlatsIsCrisp) {
 
 TEST(EdgeContrastTest, SubdividedShallowCreaseStaysCrisp) {
   const int n = 8;
-  const Classified c = Classify(Subdivided(
-      HeightField([](double x, double) { return 0.09 * std::fabs(x); }, n)));
+  const Classified c = Classify(Subdivided(HeightFieldMesh(
+      [](double x, double) { return 0.09 * std::fabs(x); }, n)));
   EXPECT_EQ(c.contrast.crisp.size(), static_cast<size_t>(2 * n));
   for (int e : c.contrast.crisp) {
     const auto eh = OpenMesh::make_smart(TriMesh::EdgeHandle(e), c.mesh);
@@ -166,13 +162,13 @@ TEST(EdgeContrastTest, ShallowChamfersAcrossAWideFaceAreCrisp) {
   // Each chamfer's top line has a like line across the whole top face, ten
   // times as far as its own chamfer's other line: no noise beside it.
   const double drop = 0.25 * std::tan(10 * kDeg);
-  const Classified c = Classify(Subdivided(Prism({{0, 0},
-                                                  {3, 0},
-                                                  {3, 0.3 - drop},
-                                                  {2.75, 0.3},
-                                                  {0.25, 0.3},
-                                                  {0, 0.3 - drop}},
-                                                 1.0)));
+  const Classified c = Classify(Subdivided(PrismMesh({{0, 0},
+                                                      {3, 0},
+                                                      {3, 0.3 - drop},
+                                                      {2.75, 0.3},
+                                                      {0.25, 0.3},
+                                                      {0, 0.3 - drop}},
+                                                     1.0)));
   ASSERT_EQ(c.contrast.crisp.size(), 4u);
   for (int e : c.contrast.crisp) {
     EXPECT_NEAR(c.measures.face_angle[e], 10 * kDeg, 1e-9);
@@ -182,14 +178,14 @@ TEST(EdgeContrastTest, ShallowChamfersAcrossAWideFaceAreCrisp) {
 TEST(EdgeContrastTest, ShallowFoldsSideBySideAreNotCrisp) {
   // z = 0.09 |x| + 0.09 |x - 0.25|: two 10-degree creases one grid step
   // apart; each has the other across it, as noise would.
-  const Classified c = Classify(HeightField(
+  const Classified c = Classify(HeightFieldMesh(
       [](double x, double) {
         return 0.09 * std::fabs(x) + 0.09 * std::fabs(x - 0.25);
       },
       8));
   EXPECT_TRUE(c.contrast.crisp.empty());
   // Split 1-to-4, a flat band lies between them.
-  const Classified split = Classify(Subdivided(HeightField(
+  const Classified split = Classify(Subdivided(HeightFieldMesh(
       [](double x, double) {
         return 0.09 * std::fabs(x) + 0.09 * std::fabs(x - 0.25);
       },
@@ -198,7 +194,7 @@ TEST(EdgeContrastTest, ShallowFoldsSideBySideAreNotCrisp) {
 }
 
 TEST(EdgeContrastTest, StopsWhenAsked) {
-  const Classified c = Classify(Cube(2));
+  const Classified c = Classify(CubeMesh(2));
   StopToken stop;
   stop.RequestStop();
   EXPECT_EQ(ClassifyEdgeContrast(c.mesh, c.measures, c.measures.face_angle,

@@ -15,6 +15,7 @@
 #include <map>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "absl/strings/match.h"
@@ -23,6 +24,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/analytic_fixtures.h"
+#include "tests/fixtures/detection_expectations.h"
 #include "tests/fixtures/feature_score.h"
 #include "tests/fixtures/fixture_transforms.h"
 #include "tests/fixtures/invariance_measures.h"
@@ -88,13 +90,7 @@ TEST(InvarianceTest, SameInputSameOutput) {
     auto a = DetectFeatures(f.mesh, DetectOptions{});
     auto b = DetectFeatures(f.mesh, DetectOptions{});
     ASSERT_TRUE(a.ok() && b.ok());
-    ASSERT_EQ(a->edges.size(), b->edges.size());
-    for (size_t i = 0; i < a->edges.size(); ++i) {
-      EXPECT_EQ(a->edges[i].v0, b->edges[i].v0);
-      EXPECT_EQ(a->edges[i].v1, b->edges[i].v1);
-      EXPECT_EQ(a->edges[i].face_angle_deg, b->edges[i].face_angle_deg);
-    }
-    EXPECT_TRUE(Detect(f.mesh) == Detect(f.mesh));
+    ExpectSameDetection(*a, *b);
   }
 }
 
@@ -113,7 +109,9 @@ void ExpectSameTopology(const MeshArrays& coarse, const MeshArrays& fine) {
 }
 
 TEST(ReliabilityTest, TwoResolutionsGiveTheSameTopology) {
-  for (const auto& [coarse, fine] : ReliabilityPairs()) {
+  const std::vector<std::pair<Fixture, Fixture>> pairs = ReliabilityPairs();
+  ASSERT_THAT(pairs, ::testing::Not(::testing::IsEmpty()));
+  for (const auto& [coarse, fine] : pairs) {
     SCOPED_TRACE(coarse.name + " vs " + fine.name);
     ExpectSameTopology(coarse.mesh, fine.mesh);
   }
@@ -177,6 +175,7 @@ TEST_F(InvarianceFiguresTest, RealMeshesAreIncluded) {
 // Target: order, rotation with a 1e5 offset and scale change at most 0.1%
 // of the feature edges. Met on main for meshes given in double.
 TEST_F(InvarianceFiguresTest, OrderMotionAndScaleChangeAtMostATenthOfAPercent) {
+  ASSERT_THAT(*figures_, ::testing::Not(::testing::IsEmpty()));
   for (const InvarianceFigures& f : *figures_) {
     SCOPED_TRACE(f.name);
     EXPECT_LE(f.order.Fraction(), 1e-3);
@@ -188,6 +187,7 @@ TEST_F(InvarianceFiguresTest, OrderMotionAndScaleChangeAtMostATenthOfAPercent) {
 // Target: 1-to-4 subdivision keeps >= 99% of the feature edges as both
 // halves. Met on main (1.000 on every mesh).
 TEST_F(InvarianceFiguresTest, SubdivisionKeepsBothHalves) {
+  ASSERT_THAT(*figures_, ::testing::Not(::testing::IsEmpty()));
   for (const InvarianceFigures& f : *figures_) {
     SCOPED_TRACE(f.name);
     EXPECT_GE(f.subdivision.KeptFraction(), 0.99);

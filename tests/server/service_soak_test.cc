@@ -29,9 +29,9 @@
 #include "proto/draco_codec.h"
 #include "ridgeline/v1/feature_service.grpc.pb.h"
 #include "tests/fixtures/analytic_fixtures.h"
-#include "tests/service/draco_bombs.h"
-#include "tests/service/raw_detect.h"
-#include "tests/service/server_process.h"
+#include "tests/proto/draco_bombs.h"
+#include "tests/server/raw_detect.h"
+#include "tests/server/server_process.h"
 
 namespace ridgeline {
 namespace {
@@ -206,7 +206,7 @@ TEST(ServiceSoakTest, MixedHostileLoadLosesNothing) {
   }
   EXPECT_GT(counts[Kind::kGood], 0);
   EXPECT_GT(counts[Kind::kStalled], 0);
-  // CONFIGURATION.md: base + capacity x (1.5 x max_upload_bytes + 4 MiB)
+  // server/CONFIGURATION.md: base + capacity x (1.5 x max_upload_bytes + 4 MiB)
   // + workers x detection of the largest mesh (Cube(40): ~20 MiB).
   const double bound_mib = 120 + 8 * (1.5 * 8 + 4) + 2 * 20;
   EXPECT_LT(peak_mib, bound_mib);
