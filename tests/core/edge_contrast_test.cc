@@ -161,7 +161,7 @@ TEST(EdgeContrastTest, ShallowChamfersAcrossAWideFaceAreCrisp) {
   // split 1-to-4 (a crisp line continues straight into its other half).
   // Each chamfer's top line has a like line across the whole top face, ten
   // times as far as its own chamfer's other line: no noise beside it.
-  const double drop = 0.25 * std::tan(10 * kDeg);
+  const double drop = 0.25 * std::tan(10 * kRadPerDeg);
   const Classified c = Classify(Subdivided(PrismMesh({{0, 0},
                                                       {3, 0},
                                                       {3, 0.3 - drop},
@@ -171,7 +171,7 @@ TEST(EdgeContrastTest, ShallowChamfersAcrossAWideFaceAreCrisp) {
                                                      1.0)));
   ASSERT_EQ(c.contrast.crisp.size(), 4u);
   for (int e : c.contrast.crisp) {
-    EXPECT_NEAR(c.measures.face_angle[e], 10 * kDeg, 1e-9);
+    EXPECT_NEAR(c.measures.face_angle[e], 10 * kRadPerDeg, 1e-9);
   }
 }
 
