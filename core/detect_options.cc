@@ -1,6 +1,7 @@
 #include "core/detect_options.h"
 
 #include <cmath>
+#include <string>
 
 #include "absl/strings/str_cat.h"
 
@@ -33,33 +34,48 @@ absl::Status ValidateGroup(const char* group, double upper_deg,
 
 }  // namespace
 
+const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
+  static const auto* fields = new std::vector<NamedRule>{
+      {"local_noise", &Rules::local_noise},
+      {"line_averaging", &Rules::line_averaging},
+      {"noisy_growing", &Rules::noisy_growing},
+      {"noisy_crisp_floor", &Rules::noisy_crisp_floor},
+      {"smooth_turning", &Rules::smooth_turning},
+      {"crisp_seeds", &Rules::crisp_seeds},
+      {"wide_curve_strength", &Rules::wide_curve_strength},
+      {"turn_corners", &Rules::turn_corners},
+      {"parallel_curves", &Rules::parallel_curves},
+      {"second_look", &Rules::second_look},
+      {"topology_rules", &Rules::topology_rules},
+  };
+  return *fields;
+}
+
 DetectOptions::Rules DetectOptions::RulesOff() {
   Rules off;
-  off.local_noise = false;
-  off.line_averaging = false;
-  off.noisy_growing = false;
-  off.noisy_crisp_floor = false;
-  off.smooth_turning = false;
-  off.crisp_seeds = false;
-  off.wide_curve_strength = false;
-  off.turn_corners = false;
-  off.parallel_curves = false;
-  off.second_look = false;
-  off.topology_rules = false;
+  for (const NamedRule& r : RuleFields()) off.*r.field = false;
   return off;
 }
 
 bool operator==(const DetectOptions::Rules& a, const DetectOptions::Rules& b) {
-  return a.local_noise == b.local_noise &&
-         a.line_averaging == b.line_averaging &&
-         a.noisy_growing == b.noisy_growing &&
-         a.noisy_crisp_floor == b.noisy_crisp_floor &&
-         a.smooth_turning == b.smooth_turning &&
-         a.crisp_seeds == b.crisp_seeds &&
-         a.wide_curve_strength == b.wide_curve_strength &&
-         a.turn_corners == b.turn_corners &&
-         a.parallel_curves == b.parallel_curves &&
-         a.second_look == b.second_look && a.topology_rules == b.topology_rules;
+  for (const DetectOptions::NamedRule& r : DetectOptions::RuleFields()) {
+    if (a.*r.field != b.*r.field) return false;
+  }
+  return true;
+}
+
+absl::Status SetRule(absl::string_view name, bool on,
+                     DetectOptions::Rules& rules) {
+  std::string known;
+  for (const DetectOptions::NamedRule& r : DetectOptions::RuleFields()) {
+    if (name == r.name) {
+      rules.*r.field = on;
+      return absl::OkStatus();
+    }
+    absl::StrAppend(&known, known.empty() ? "" : ", ", r.name);
+  }
+  return absl::InvalidArgumentError(
+      absl::StrCat("unknown detector rule \"", name, "\"; rules: ", known));
 }
 
 DetectOptions DetectOptions::Paper() {

@@ -1,7 +1,10 @@
 #ifndef RIDGELINE_CORE_DETECT_OPTIONS_H_
 #define RIDGELINE_CORE_DETECT_OPTIONS_H_
 
+#include <vector>
+
 #include "absl/status/status.h"
+#include "absl/strings/string_view.h"
 
 namespace ridgeline {
 
@@ -100,6 +103,13 @@ struct DetectOptions {
   static DetectOptions Paper();
   // Every field of Rules false.
   static Rules RulesOff();
+  // Each field of Rules with its name (the field's own, e.g.
+  // "second_look"), in declaration order.
+  struct NamedRule {
+    const char* name;
+    bool Rules::*field;
+  };
+  static const std::vector<NamedRule>& RuleFields();
 
   friend bool operator==(const DetectOptions& a, const DetectOptions& b);
 };
@@ -107,6 +117,11 @@ struct DetectOptions {
 // OK, or InvalidArgument naming the first bad field and its value. Requires
 // 0 < lower <= upper < 180 in every group, ratio >= 1 (finite), length >= 0.
 absl::Status ValidateDetectOptions(const DetectOptions& options);
+
+// Sets the rule called `name` (DetectOptions::RuleFields) to `on`, or
+// InvalidArgument naming the unknown rule and the known ones.
+absl::Status SetRule(absl::string_view name, bool on,
+                     DetectOptions::Rules& rules);
 
 }  // namespace ridgeline
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "core/angles.h"
 #include "core/local_noise.h"
 
 namespace ridgeline {
@@ -12,7 +13,6 @@ namespace {
 using Vec3 = OpenMesh::Vec3d;
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
 
-constexpr double kRadPerDeg = M_PI / 180.0;
 constexpr size_t kCheckEvery = 1 << 14;
 // See MarkSteadyMiddles.
 constexpr double kBeyondFactor = 1.5;
@@ -64,7 +64,7 @@ Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
 // edges; the stray facet edges of an irregularly cut small cylinder are not.
 bool ContinuesStraight(const TriMesh& mesh, const std::vector<double>& angle,
                        HalfedgeHandle h, double a) {
-  const double min_cos = std::cos(kAlongMaxDeg * kRadPerDeg);
+  const double min_cos = std::cos(DegToRad(kAlongMaxDeg));
   for (auto arriving : {h, mesh.opposite_halfedge_handle(h)}) {
     const auto v = mesh.to_vertex_handle(arriving);
     const Vec3& pu = mesh.point(mesh.from_vertex_handle(arriving));
@@ -106,7 +106,7 @@ void MarkSteadyMiddles(const TriMesh& mesh,
                        const std::vector<Candidate>& candidates,
                        const std::vector<double>& angle,
                        std::vector<uint8_t>& smooth) {
-  const double steep = kOpenRunMaxDeg * kRadPerDeg;
+  const double steep = DegToRad(kOpenRunMaxDeg);
   // (edge, candidate position) of the steep middles, sorted by edge.
   std::vector<std::pair<int, int>> steep_middles;
   for (size_t i = 0; i < candidates.size(); ++i) {
@@ -157,7 +157,7 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const StopToken* stop, const std::vector<int8_t>* convexity,
     const std::vector<uint8_t>* noisy_edge) {
   const size_t n_edges = mesh.n_edges();
-  const double max_rad = kSmoothMaxDeg * kRadPerDeg;
+  const double max_rad = DegToRad(kSmoothMaxDeg);
   // The crisp floor: kCrispMinDeg, kNoisyCrispMinDeg on a noisy edge, and
   // at least kCrispNoiseFactor times the median angle around either end
   // (the level of whatever noise is there).
@@ -166,10 +166,10 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const double level =
         std::max(LocalNoiseLevel(mesh, angle, mesh.from_vertex_handle(h).idx()),
                  LocalNoiseLevel(mesh, angle, mesh.to_vertex_handle(h).idx()));
-    return std::max((noisy ? kNoisyCrispMinDeg : kCrispMinDeg) * kRadPerDeg,
+    return std::max(DegToRad(noisy ? kNoisyCrispMinDeg : kCrispMinDeg),
                     kCrispNoiseFactor * level);
   };
-  const double min_cos = std::cos(kAcrossMaxDeg * kRadPerDeg);
+  const double min_cos = std::cos(DegToRad(kAcrossMaxDeg));
   EdgeContrast out;
   std::vector<uint8_t> smooth(n_edges, 0);
 
@@ -199,8 +199,7 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
       continue;
     }
     const bool may_smooth = a < max_rad;
-    const bool may_crisp = a >= kCrispMinDeg * kRadPerDeg &&
-                           a < face.upper_rad &&
+    const bool may_crisp = a >= DegToRad(kCrispMinDeg) && a < face.upper_rad &&
                            a >= crisp_min(static_cast<int>(e), h0);
     if (!may_smooth && !may_crisp) continue;
     Vec3 dir = mesh.point(mesh.to_vertex_handle(h0)) -

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/angles.h"
 #include "core/run_in_halves.h"
 #include "core/status_macros.h"
 
@@ -121,7 +122,7 @@ absl::StatusOr<LineAverage> AverageAlongLines(
       }));
   RIDGELINE_ASSIGN_OR_RETURN(
       const std::vector<int> straight,
-      StraightOnTable(mesh, std::cos(kLineStraightMaxDeg * M_PI / 180.0),
+      StraightOnTable(mesh, std::cos(DegToRad(kLineStraightMaxDeg)),
                       WalkVertices(mesh, only), stop));
   out.crease_angle = m.face_angle;
   constexpr double kWindow = 2 * kLineSteps + 1;

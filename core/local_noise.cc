@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/angles.h"
 #include "core/run_in_halves.h"
 #include "core/status_macros.h"
 
@@ -11,7 +12,7 @@ namespace {
 
 // Edges flatter than this take no part in the alternation: a clean
 // export's flat fans read float noise of about 1e-5 rad.
-constexpr double kFlatRad = 0.5 * M_PI / 180.0;
+constexpr double kFlatRad = DegToRad(0.5);
 
 }  // namespace
 
@@ -19,8 +20,8 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
                                           const MeshMeasures& m,
                                           const StopToken* stop) {
   const size_t n_vertices = mesh.n_vertices();
-  const double min_alternation = kNoiseAlternationDeg * M_PI / 180.0;
-  const double max_noise = kNoiseMaxDeg * M_PI / 180.0;
+  const double min_alternation = DegToRad(kNoiseAlternationDeg);
+  const double max_noise = DegToRad(kNoiseMaxDeg);
   // Per vertex: the summed face angles of its convex and concave edges
   // below kNoiseMaxDeg, and how many edges are below it.
   struct Sums {

@@ -34,28 +34,27 @@ TEST(DetectOptionsTest, PaperPresetHasThePapersValues) {
   EXPECT_TRUE(paper.hub_index);
 }
 
-// Every rule is on by default and off in RulesOff(), field by field: a
-// field added to Rules but forgotten in RulesOff() or operator== fails
-// here.
-TEST(DetectOptionsTest, EveryRuleIsOnByDefaultAndOffInRulesOff) {
+// Every rule is on by default and off in RulesOff(), field by field, and
+// has a name: a field added to Rules but not to RuleFields() fails here.
+TEST(DetectOptionsTest, EveryRuleIsNamedOnByDefaultAndOffInRulesOff) {
   using Rules = DetectOptions::Rules;
-  const std::vector<bool Rules::*> fields = {
-      &Rules::local_noise,         &Rules::line_averaging,
-      &Rules::noisy_growing,       &Rules::noisy_crisp_floor,
-      &Rules::smooth_turning,      &Rules::crisp_seeds,
-      &Rules::wide_curve_strength, &Rules::turn_corners,
-      &Rules::parallel_curves,     &Rules::second_look,
-      &Rules::topology_rules};
+  const auto& fields = DetectOptions::RuleFields();
   EXPECT_EQ(sizeof(Rules), fields.size() * sizeof(bool));
   const Rules on;
   const Rules off = DetectOptions::RulesOff();
-  for (bool Rules::*field : fields) {
-    EXPECT_TRUE(on.*field);
-    EXPECT_FALSE(off.*field);
+  for (const DetectOptions::NamedRule& r : fields) {
+    EXPECT_TRUE(on.*r.field) << r.name;
+    EXPECT_FALSE(off.*r.field) << r.name;
     Rules one_off = on;
-    one_off.*field = false;
-    EXPECT_FALSE(one_off == on);
+    EXPECT_TRUE(SetRule(r.name, false, one_off).ok());
+    EXPECT_FALSE(one_off.*r.field) << r.name;
+    EXPECT_FALSE(one_off == on) << r.name;
   }
+  Rules rules;
+  const absl::Status unknown = SetRule("no_such_rule", false, rules);
+  EXPECT_EQ(unknown.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(unknown.message(), HasSubstr("no_such_rule"));
+  EXPECT_THAT(unknown.message(), HasSubstr("second_look"));
 }
 
 TEST(DetectOptionsTest, DefaultsAreThePapersTenPlusRidgelinesRules) {

@@ -1,7 +1,11 @@
 #include "core/detect.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -159,26 +163,181 @@ TEST(DetectFeaturesTest, ReportsStagesProgressAndStats) {
   EXPECT_EQ(r->options, DetectOptions{});
 }
 
+std::vector<std::string> StageNames(const DetectionResult& r) {
+  std::vector<std::string> names;
+  for (const StageTiming& t : r.timings) names.emplace_back(t.stage);
+  return names;
+}
+
+std::vector<std::string> Without(std::vector<std::string> names,
+                                 const std::vector<std::string>& skipped) {
+  for (const std::string& s : skipped) {
+    names.erase(std::remove(names.begin(), names.end(), s), names.end());
+  }
+  return names;
+}
+
+// Same edges (with angles), corners and curves.
+void ExpectSameFeatures(const DetectionResult& a, const DetectionResult& b) {
+  ASSERT_EQ(a.edges.size(), b.edges.size());
+  for (size_t i = 0; i < a.edges.size(); ++i) {
+    EXPECT_EQ(a.edges[i].v0, b.edges[i].v0);
+    EXPECT_EQ(a.edges[i].v1, b.edges[i].v1);
+    EXPECT_EQ(a.edges[i].face_angle_deg, b.edges[i].face_angle_deg);
+  }
+  ASSERT_EQ(a.corners.size(), b.corners.size());
+  for (size_t i = 0; i < a.corners.size(); ++i) {
+    EXPECT_EQ(a.corners[i].vertex, b.corners[i].vertex);
+    EXPECT_EQ(a.corners[i].kind, b.corners[i].kind);
+  }
+  ASSERT_EQ(a.curves.size(), b.curves.size());
+  for (size_t i = 0; i < a.curves.size(); ++i) {
+    EXPECT_EQ(a.curves[i].vertices, b.curves[i].vertices);
+  }
+}
+
+// Cube(n) with every vertex moved by 5% of its edge length in a fixed
+// pseudo-random direction: noisy everywhere.
+MeshArrays NoisyCube(int n) {
+  MeshArrays m = Cube(n);
+  uint32_t state = 12345;
+  auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state >> 8) / (1u << 24) - 0.5;
+  };
+  for (auto& p : m.positions) {
+    for (double& c : p) c += 0.1 * next() / n;
+  }
+  return m;
+}
+
+// A cone over a 96-pointed star: its apex is a hub (valence 96 >= 64) where
+// ridges and valleys arrive.
+MeshArrays StarCone() {
+  MeshArrays m = Cone(96, 1.0);
+  for (size_t i = 1; i <= 96; i += 2) {
+    m.positions[i][0] *= 0.3;
+    m.positions[i][1] *= 0.3;
+  }
+  return m;
+}
+
+std::vector<MeshArrays> RuleMeshes() {
+  return {Cube(3),
+          NoisyCube(8),
+          Prism(RegularPolygon(6), 2.0),
+          Prism(RegularPolygon(12), 2.0),
+          StarCone(),
+          HeightField(
+              [](double x, double y) {
+                const double p = std::max(0.0, y);
+                return y * y + std::fabs(x) * p * p;
+              },
+              20, -1, 1, -1, 1)};
+}
+
 // Paper() is the paper's algorithm: none of Ridgeline's detection stages
 // runs, and the defaults run all of them, in docs/DETECTOR.md's order
-// (patches describes the result afterwards).
+// (patches describes the result afterwards). The master switch and the
+// rules one by one agree: adaptive_rules with every rule off is Paper().
 TEST(DetectFeaturesTest, PaperRunsOnlyThePapersStages) {
-  auto stage_names = [](const DetectionResult& r) {
-    std::vector<std::string> names;
-    for (const StageTiming& t : r.timings) names.emplace_back(t.stage);
-    return names;
-  };
-  const auto paper = DetectFeatures(Cube(3), DetectOptions::Paper());
-  ASSERT_TRUE(paper.ok());
-  EXPECT_EQ(stage_names(*paper),
-            (std::vector<std::string>{"intake", "measures", "curves",
-                                      "topology", "output", "patches"}));
-  const auto defaults = DetectFeatures(Cube(3), DetectOptions{});
+  const std::vector<std::string> papers = {"intake",   "measures", "curves",
+                                           "topology", "output",   "patches"};
+  const std::vector<std::string> ours = {
+      "intake", "measures",    "local_noise", "line_average", "edge_contrast",
+      "curves", "second_look", "topology",    "output",       "patches"};
+  DetectOptions all_off;
+  all_off.edge_angle_lower_deg = DetectOptions::Paper().edge_angle_lower_deg;
+  all_off.rules = DetectOptions::RulesOff();
+  ASSERT_TRUE(all_off.adaptive_rules);
+  for (const MeshArrays& mesh : RuleMeshes()) {
+    const auto paper = DetectFeatures(mesh, DetectOptions::Paper());
+    ASSERT_TRUE(paper.ok());
+    EXPECT_EQ(StageNames(*paper), papers);
+    const auto off = DetectFeatures(mesh, all_off);
+    ASSERT_TRUE(off.ok());
+    EXPECT_EQ(StageNames(*off), papers);
+    ExpectSameFeatures(*paper, *off);
+    const auto defaults = DetectFeatures(mesh, DetectOptions{});
+    ASSERT_TRUE(defaults.ok());
+    // Line averaging runs only where noise was found.
+    EXPECT_EQ(StageNames(*defaults), defaults->stats.line_averaged_edges > 0
+                                         ? ours
+                                         : Without(ours, {"line_average"}));
+  }
+  const auto noisy = DetectFeatures(NoisyCube(8), DetectOptions{});
+  ASSERT_TRUE(noisy.ok());
+  EXPECT_GT(noisy->stats.line_averaged_edges, 0);
+}
+
+// A rule with a stage of its own, turned off, is that stage skipped; the
+// others still run.
+TEST(DetectFeaturesTest, EachRuleOffSkipsItsStage) {
+  using Rules = DetectOptions::Rules;
+  const std::vector<
+      std::pair<std::vector<bool Rules::*>, std::vector<std::string>>>
+      cases = {
+          {{&Rules::local_noise}, {"local_noise", "line_average"}},
+          {{&Rules::line_averaging}, {"line_average"}},
+          {{&Rules::smooth_turning, &Rules::crisp_seeds}, {"edge_contrast"}},
+          {{&Rules::second_look}, {"second_look"}},
+      };
+  const MeshArrays mesh = NoisyCube(8);
+  const auto defaults = DetectFeatures(mesh, DetectOptions{});
   ASSERT_TRUE(defaults.ok());
-  EXPECT_EQ(stage_names(*defaults),
-            (std::vector<std::string>{"intake", "measures", "local_noise",
-                                      "edge_contrast", "curves", "second_look",
-                                      "topology", "output", "patches"}));
+  for (const auto& [fields, skipped] : cases) {
+    DetectOptions options;
+    for (bool Rules::*field : fields) options.rules.*field = false;
+    const auto r = DetectFeatures(mesh, options);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(StageNames(*r), Without(StageNames(*defaults), skipped))
+        << skipped.front();
+  }
+}
+
+// These rules are live on small meshes: turning one alone off changes the
+// features (every rule, on the accuracy suite: rules_test).
+TEST(DetectFeaturesTest, EachRuleOffChangesSomething) {
+  using Rules = DetectOptions::Rules;
+  const std::vector<MeshArrays> meshes = RuleMeshes();
+  std::vector<DetectionResult> defaults;
+  for (const MeshArrays& mesh : meshes) {
+    defaults.push_back(*DetectFeatures(mesh, DetectOptions{}));
+  }
+  auto differs = [](const DetectionResult& a, const DetectionResult& b) {
+    return a.edges.size() != b.edges.size() ||
+           a.corners.size() != b.corners.size() ||
+           a.curves.size() != b.curves.size() ||
+           a.stats.dropped_short != b.stats.dropped_short ||
+           a.stats.line_averaged_edges != b.stats.line_averaged_edges;
+  };
+  for (bool Rules::*field :
+       {&Rules::local_noise, &Rules::line_averaging, &Rules::smooth_turning}) {
+    DetectOptions options;
+    options.rules.*field = false;
+    bool changed = false;
+    for (size_t i = 0; i < meshes.size(); ++i) {
+      const auto r = DetectFeatures(meshes[i], options);
+      ASSERT_TRUE(r.ok());
+      changed = changed || differs(*r, defaults[i]);
+    }
+    EXPECT_TRUE(changed) << "rule "
+                         << (&(options.rules.*field) -
+                             &options.rules.local_noise);
+  }
+}
+
+// The hub index is speed only: the same features with and without it, on a
+// mesh whose curves arrive at a hub, with the paper's rules and ours.
+TEST(DetectFeaturesTest, HubIndexChangesNoResult) {
+  for (DetectOptions options : {DetectOptions{}, DetectOptions::Paper()}) {
+    const auto with = DetectFeatures(StarCone(), options);
+    options.hub_index = false;
+    const auto without = DetectFeatures(StarCone(), options);
+    ASSERT_TRUE(with.ok() && without.ok());
+    EXPECT_FALSE(with->edges.empty());
+    ExpectSameFeatures(*with, *without);
+  }
 }
 
 TEST(DetectFeaturesTest, StopTokenCancelsAndDeadlineExpires) {
