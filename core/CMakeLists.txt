@@ -36,6 +36,7 @@ add_library(ridgeline_core
   mesh_intake.cc
   patch_segmentation.cc
   polyline.cc
+  prepared_mesh.cc
   second_look.cc
   smooth_turning.cc
   stage_clock.cc

@@ -18,6 +18,7 @@
 #include "core/measures.h"
 #include "core/mesh_intake.h"
 #include "core/noisy_growing.h"
+#include "core/prepared_mesh.h"
 #include "core/second_look.h"
 #include "core/smooth_turning.h"
 #include "core/stage_clock.h"
@@ -164,49 +165,23 @@ DetectionResult EmptyResult(const MeshArrays& arrays,
   return result;
 }
 
-}  // namespace
-
-const char* CornerKindName(CornerKind kind) {
-  switch (kind) {
-    case CornerKind::kTip:
-      return "tip";
-    case CornerKind::kTerminus:
-      return "terminus";
-    case CornerKind::kTurn:
-      return "turn";
-    case CornerKind::kJunction:
-      return "junction";
-    case CornerKind::kOpenEnd:
-      return "open_end";
-  }
-  return "unknown";
-}
-
 // The paper's Figure 7 as stages (docs/DETECTOR.md, "The algorithm", maps
-// each to its file and option).
-absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
+// each to its file and option), after the preparation (intake and the one
+// O(n) pass, measures). `measures` are detection's own copy of
+// prepared.measures: the edge judgement overwrites crease angles in place.
+absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
+                                               MeshMeasures measures,
                                                const DetectOptions& options,
                                                const RunControl& control) {
   RIDGELINE_RETURN_IF_ERROR(ValidateDetectOptions(options));
   const DetectorThresholds t = ToDetectorThresholds(options);
+  const MeshArrays& arrays = *prepared.arrays;
   DetectionResult result = EmptyResult(arrays, options);
+  result.timings = prepared.timings;
   StageClock clock(control, result.timings);
-
-  RIDGELINE_RETURN_IF_ERROR(clock.Start("intake", 0.0));
-  // Used in place: moving an IntakeMesh out of its StatusOr would copy the
-  // whole OpenMesh mesh (see core/mesh_intake.h).
-  absl::StatusOr<IntakeMesh> built = BuildIntakeMesh(arrays, control.stop);
-  if (!built.ok()) return built.status();
-  const IntakeMesh& intake = *built;
+  const IntakeMesh& intake = *prepared.intake;
   result.intake = intake.report;
   const TriMesh& mesh = intake.mesh;
-
-  // The one O(n) pass: face angles and angle defects.
-  RIDGELINE_RETURN_IF_ERROR(clock.Start("measures", 0.2));
-  RIDGELINE_ASSIGN_OR_RETURN(
-      MeshMeasures measures,
-      ComputeMeasures(mesh, intake.non_manifold_edge, intake.normal_source_face,
-                      control.stop));
 
   // Ridgeline's rules judge the edges before any curve grows.
   RIDGELINE_ASSIGN_OR_RETURN(
@@ -238,6 +213,42 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   clock.Close();
   clock.Progress("done", 1.0);
   return result;
+}
+
+}  // namespace
+
+const char* CornerKindName(CornerKind kind) {
+  switch (kind) {
+    case CornerKind::kTip:
+      return "tip";
+    case CornerKind::kTerminus:
+      return "terminus";
+    case CornerKind::kTurn:
+      return "turn";
+    case CornerKind::kJunction:
+      return "junction";
+    case CornerKind::kOpenEnd:
+      return "open_end";
+  }
+  return "unknown";
+}
+
+absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
+                                               const DetectOptions& options,
+                                               const RunControl& control) {
+  // Bad options cost no intake.
+  RIDGELINE_RETURN_IF_ERROR(ValidateDetectOptions(options));
+  RIDGELINE_ASSIGN_OR_RETURN(PreparedMesh prepared,
+                             PrepareMesh(arrays, control));
+  // The measures are detection's own here: no copy.
+  MeshMeasures measures = std::move(prepared.measures);
+  return DetectPrepared(prepared, std::move(measures), options, control);
+}
+
+absl::StatusOr<DetectionResult> DetectFeatures(const PreparedMesh& prepared,
+                                               const DetectOptions& options,
+                                               const RunControl& control) {
+  return DetectPrepared(prepared, prepared.measures, options, control);
 }
 
 }  // namespace ridgeline
