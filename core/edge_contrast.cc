@@ -5,6 +5,7 @@
 #include <numeric>
 #include <utility>
 
+#include "core/angles.h"
 #include "core/local_noise.h"
 
 namespace ridgeline {
@@ -14,7 +15,6 @@ using Vec3 = OpenMesh::Vec3d;
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
 using VertexHandle = TriMesh::VertexHandle;
 
-constexpr double kRadPerDeg = M_PI / 180.0;
 constexpr size_t kCheckEvery = 1 << 14;
 // See MarkSteadyMiddles.
 constexpr double kBeyondFactor = 1.5;
