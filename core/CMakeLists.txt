@@ -3,6 +3,7 @@
 add_library(ridgeline_core
   box_tree.cc
   corner_matching.cc
+  crease_gaps.cc
   curve_breaking.cc
   curve_correspondence.cc
   curve_growing.cc

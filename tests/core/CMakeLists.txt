@@ -6,6 +6,7 @@ ridgeline_add_test(curve_growing_test SOURCES curve_growing_test.cc LIBS ridgeli
 ridgeline_add_test(curve_breaking_test SOURCES curve_breaking_test.cc LIBS ridgeline_core)
 ridgeline_add_test(falseness_test SOURCES falseness_test.cc LIBS ridgeline_core)
 ridgeline_add_test(feature_topology_test SOURCES feature_topology_test.cc LIBS ridgeline_core)
+ridgeline_add_test(crease_gaps_test SOURCES crease_gaps_test.cc LIBS ridgeline_core)
 ridgeline_add_test(mesh_intake_test SOURCES mesh_intake_test.cc LIBS ridgeline_core)
 ridgeline_add_test(detect_test SOURCES detect_test.cc LIBS ridgeline_core)
 ridgeline_add_test(mesh_file_reader_test SOURCES mesh_file_reader_test.cc LIBS ridgeline_core)

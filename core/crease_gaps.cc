@@ -1,0 +1,191 @@
+#include "core/crease_gaps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <tuple>
+
+#include "core/measures.h"
+
+namespace ridgeline {
+namespace {
+
+using HalfedgeHandle = TriMesh::HalfedgeHandle;
+using VertexHandle = TriMesh::VertexHandle;
+
+constexpr double kRadPerDeg = M_PI / 180.0;
+
+// An open end: its vertex, the vertex before it on its curve and the face
+// angle of the curve's last edge.
+struct OpenEnd {
+  int vertex = -1;
+  int previous = -1;
+  double angle = 0;
+};
+
+// One candidate path from an open end: its edges and its far open end.
+struct GapPath {
+  std::vector<int> edges;
+  int far_end = -1;
+};
+
+// The angle between the normals of e's two faces; -1 on a boundary edge.
+double TrueFaceAngle(const TriMesh& mesh,
+                     const std::vector<OpenMesh::Vec3d>& face_normal, int e) {
+  const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+  const auto f0 = mesh.face_handle(h);
+  const auto f1 = mesh.face_handle(mesh.opposite_halfedge_handle(h));
+  if (!f0.is_valid() || !f1.is_valid()) return -1;
+  const double c = OpenMesh::dot(face_normal[f0.idx()], face_normal[f1.idx()]);
+  return std::acos(std::clamp(c, -1.0, 1.0));
+}
+
+bool Similar(double a, double b) {
+  return a <= kGapSimilarRatio * b && b <= kGapSimilarRatio * a;
+}
+
+class GapSearch {
+ public:
+  GapSearch(const TriMesh& mesh,
+            const std::vector<OpenMesh::Vec3d>& face_normal,
+            const std::vector<uint8_t>& is_feature,
+            const std::vector<int>& rank, const std::vector<int>& end_index,
+            const std::vector<OpenEnd>& ends)
+      : mesh_(mesh),
+        face_normal_(face_normal),
+        is_feature_(is_feature),
+        rank_(rank),
+        end_index_(end_index),
+        ends_(ends) {}
+
+  // The best path from open end `from` to another open end not yet `taken`.
+  GapPath Best(const OpenEnd& from, const std::vector<uint8_t>& taken) {
+    best_ = GapPath();
+    from_ = &from;
+    taken_ = &taken;
+    path_.clear();
+    visited_.assign(1, from.vertex);
+    Extend(from.previous, from.vertex);
+    return best_;
+  }
+
+ private:
+  double Turn(int a, int b, int c) const {
+    return TurningAngle(mesh_.point(VertexHandle(a)),
+                        mesh_.point(VertexHandle(b)),
+                        mesh_.point(VertexHandle(c)));
+  }
+
+  // Depth-first over the sharp edges leaving `at` (arrived from `prev`).
+  void Extend(int prev, int at) {
+    const double max_turn = kGapMaxTurnDeg * kRadPerDeg;
+    const double min_angle = kGapMinDeg * kRadPerDeg;
+    for (auto h : mesh_.voh_range(VertexHandle(at))) {
+      const int e = mesh_.edge_handle(h).idx();
+      const int w = mesh_.to_vertex_handle(h).idx();
+      const double a = TrueFaceAngle(mesh_, face_normal_, e);
+      if (is_feature_[e] || a < min_angle || !Similar(a, from_->angle))
+        continue;
+      if (std::find(visited_.begin(), visited_.end(), w) != visited_.end()) {
+        continue;
+      }
+      if (Turn(prev, at, w) > max_turn) continue;
+      path_.push_back(e);
+      if (rank_[w] == 0 && static_cast<int>(path_.size()) < kMaxGapEdges) {
+        visited_.push_back(w);
+        Extend(at, w);
+        visited_.pop_back();
+      } else if (end_index_[w] >= 0 && !(*taken_)[end_index_[w]]) {
+        Consider(at, w);
+      }
+      path_.pop_back();
+    }
+  }
+
+  // Path_ reaches open end w from `at`: keep it if it goes on into w's curve
+  // and beats the best so far.
+  void Consider(int at, int w) {
+    const OpenEnd& to = ends_[end_index_[w]];
+    if (!Similar(to.angle, from_->angle)) return;
+    for (int e : path_) {
+      if (!Similar(TrueFaceAngle(mesh_, face_normal_, e), to.angle)) return;
+    }
+    if (Turn(at, w, to.previous) > kGapMaxTurnDeg * kRadPerDeg) return;
+    std::vector<int> sorted = path_;
+    std::sort(sorted.begin(), sorted.end());
+    const size_t length = path_.size();
+    const size_t best_length = best_.edges.size();
+    if (best_.far_end < 0 ||
+        std::tie(length, w, sorted) <
+            std::tie(best_length, best_.far_end, best_sorted_)) {
+      best_.edges = path_;
+      best_.far_end = w;
+      best_sorted_ = std::move(sorted);
+    }
+  }
+
+  const TriMesh& mesh_;
+  const std::vector<OpenMesh::Vec3d>& face_normal_;
+  const std::vector<uint8_t>& is_feature_;
+  const std::vector<int>& rank_;
+  const std::vector<int>& end_index_;
+  const std::vector<OpenEnd>& ends_;
+  const OpenEnd* from_ = nullptr;
+  const std::vector<uint8_t>* taken_ = nullptr;
+  std::vector<int> path_;
+  std::vector<int> visited_;
+  GapPath best_;
+  std::vector<int> best_sorted_;
+};
+
+}  // namespace
+
+std::vector<int> CreaseGapEdges(const TriMesh& mesh,
+                                const std::vector<OpenMesh::Vec3d>& face_normal,
+                                const std::vector<int>& feature_edges,
+                                AngleDefectStrength& defect_strength) {
+  std::vector<uint8_t> is_feature(mesh.n_edges(), 0);
+  std::vector<int> rank(mesh.n_vertices(), 0);
+  std::vector<int> other_end(mesh.n_vertices(), -1);
+  std::vector<int> last_edge(mesh.n_vertices(), -1);
+  for (int e : feature_edges) {
+    is_feature[e] = 1;
+    const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    const int a = mesh.from_vertex_handle(h).idx();
+    const int b = mesh.to_vertex_handle(h).idx();
+    ++rank[a];
+    ++rank[b];
+    other_end[a] = b;
+    other_end[b] = a;
+    last_edge[a] = last_edge[b] = e;
+  }
+  std::vector<OpenEnd> ends;
+  std::vector<int> end_index(mesh.n_vertices(), -1);
+  for (size_t v = 0; v < rank.size(); ++v) {
+    if (rank[v] != 1 || defect_strength.IsStrong(static_cast<int>(v))) {
+      continue;
+    }
+    end_index[v] = static_cast<int>(ends.size());
+    ends.push_back(OpenEnd{static_cast<int>(v), other_end[v],
+                           TrueFaceAngle(mesh, face_normal, last_edge[v])});
+  }
+  GapSearch search(mesh, face_normal, is_feature, rank, end_index, ends);
+  std::vector<uint8_t> taken(ends.size(), 0);
+  std::vector<int> out;
+  for (size_t i = 0; i < ends.size(); ++i) {
+    if (taken[i]) continue;
+    taken[i] = 1;
+    const GapPath path = search.Best(ends[i], taken);
+    if (path.far_end < 0) {
+      taken[i] = 0;
+      continue;
+    }
+    taken[end_index[path.far_end]] = 1;
+    out.insert(out.end(), path.edges.begin(), path.edges.end());
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+}  // namespace ridgeline
