@@ -1,6 +1,9 @@
 #include "core/falseness.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "core/measures.h"
 
 namespace ridgeline {
 
@@ -21,11 +24,71 @@ bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
   return static_cast<int64_t>(s.edges.size()) < weak_ends * short_length_edges;
 }
 
+namespace {
+
+using VertexHandle = TriMesh::VertexHandle;
+
+constexpr double kRadPerDeg = M_PI / 180.0;
+
+// The two known feature edges at `end` (by their far vertices) when there
+// are exactly two; false otherwise.
+bool TwoFeaturesAt(const TriMesh& mesh, int end,
+                   const std::vector<uint8_t>& feature, int far[2],
+                   int edge[2]) {
+  int k = 0;
+  for (auto h : mesh.voh_range(VertexHandle(end))) {
+    const int e = mesh.edge_handle(h).idx();
+    if (!feature[e]) continue;
+    if (k == 2) return false;
+    far[k] = mesh.to_vertex_handle(h).idx();
+    edge[k++] = e;
+  }
+  return k == 2;
+}
+
+}  // namespace
+
+bool IsRung(const TriMesh& mesh, const Subcurve& s,
+            const std::vector<double>& face_angle,
+            const std::vector<uint8_t>& feature) {
+  if (s.closed || feature.empty() ||
+      static_cast<int>(s.edges.size()) > kMaxRungEdges) {
+    return false;
+  }
+  const double max_through = kRungMaxThroughDeg * kRadPerDeg;
+  const double min_across = kRungMinAcrossDeg * kRadPerDeg;
+  double theirs = 0;
+  for (int side = 0; side < 2; ++side) {
+    const int end = side == 0 ? s.vertices.front() : s.vertices.back();
+    const int inner =
+        side == 0 ? s.vertices[1] : s.vertices[s.vertices.size() - 2];
+    int far[2], edge[2];
+    if (!TwoFeaturesAt(mesh, end, feature, far, edge)) return false;
+    const auto& p = mesh.point(VertexHandle(end));
+    if (TurningAngle(mesh.point(VertexHandle(far[0])), p,
+                     mesh.point(VertexHandle(far[1]))) > max_through) {
+      return false;
+    }
+    for (int k = 0; k < 2; ++k) {
+      const double b = TurningAngle(mesh.point(VertexHandle(inner)), p,
+                                    mesh.point(VertexHandle(far[k])));
+      if (b < min_across || b > M_PI - min_across) return false;
+      theirs += face_angle[edge[k]];
+    }
+  }
+  theirs /= 4;
+  double own = 0;
+  for (int e : s.edges) own += face_angle[e];
+  own /= static_cast<double>(s.edges.size());
+  return own < kParallelStrengthRatio * theirs;
+}
+
 bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
                  const std::vector<uint8_t>& known,
                  AngleDefectStrength& defect_strength,
                  const std::vector<double>& face_angle,
                  const std::vector<uint8_t>& feature) {
+  if (IsRung(mesh, s, face_angle, feature)) return true;
   if (!s.closed) {
     for (int end : {s.vertices.front(), s.vertices.back()}) {
       if (known[end] || defect_strength.IsStrong(end)) return false;

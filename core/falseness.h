@@ -48,12 +48,34 @@ bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
 // both are real. `face_angle` is MeshMeasures::face_angle, `feature` the
 // asserted edges by edge index; an empty `feature` gives the paper's rule.
 // O(length * valence^2).
+//
+// Departure from the paper (docs/DETECTOR.md, "Filtration and breaking"):
+// a rung (IsRung) is false too, whatever its ends.
 inline constexpr double kParallelStrengthRatio = 0.5;
 bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
                  const std::vector<uint8_t>& known,
                  AngleDefectStrength& defect_strength,
                  const std::vector<double>& face_angle,
                  const std::vector<uint8_t>& feature);
+
+// A rung: a piece of at most kMaxRungEdges edges across the narrow band
+// between two known curves, which it joins in their middles: each end has
+// exactly two known feature edges (`feature`), going on through it turning
+// by at most kRungMaxThroughDeg, and s leaves them at kRungMinAcrossDeg or
+// more on both sides; and s is weak beside them (mean face angle below
+// kParallelStrengthRatio times theirs). The paper keeps any piece between
+// two known features, but such a piece is no crease of the CAD model: it
+// is a facet edge across a narrow twisted band (a thread's crest between
+// its two flank creases), and it turns two smooth creases into chains of
+// junctions. A real crease that ends on another ends at a corner of it,
+// or is about as sharp. `face_angle` as for IsLongFalse; an empty
+// `feature` gives false. O(length + valence).
+inline constexpr int kMaxRungEdges = 3;
+inline constexpr double kRungMaxThroughDeg = 30.0;
+inline constexpr double kRungMinAcrossDeg = 45.0;
+bool IsRung(const TriMesh& mesh, const Subcurve& s,
+            const std::vector<double>& face_angle,
+            const std::vector<uint8_t>& feature);
 
 }  // namespace ridgeline
 

@@ -164,5 +164,49 @@ TEST_F(FalsenessTest, ClosedLoopIsKeptUnlessItHugsAKnownFeature) {
   EXPECT_TRUE(IsLongFalse(mesh_, loop, known_, strength, angle_, feature_));
 }
 
+// The column piece at i from row j0 to row j1.
+Subcurve Column(const TriMesh& mesh, int i, int j0, int j1) {
+  Subcurve s;
+  for (int j = j0; j <= j1; ++j) s.vertices.push_back(Id(i, j));
+  for (int j = j0; j < j1; ++j) {
+    s.edges.push_back(EdgeBetween(mesh, Id(i, j), Id(i, j + 1)));
+  }
+  return s;
+}
+
+TEST_F(FalsenessTest, WeakRungAcrossABandBetweenTwoCreasesIsFalse) {
+  // Two known 60-degree rows, 3 and 5, and a 2-edge column piece between
+  // them in their middles: a facet edge across a narrow band.
+  for (int i = 0; i < kN; ++i) {
+    Known(Id(i, 3), Id(i + 1, 3), 60);
+    Known(Id(i, 5), Id(i + 1, 5), 60);
+  }
+  const Subcurve rung = Column(mesh_, 4, 3, 5);
+  SetAngle(rung, 10);
+  AngleDefectStrength strength = Strength();
+  EXPECT_TRUE(IsRung(mesh_, rung, angle_, feature_));
+  EXPECT_TRUE(IsLongFalse(mesh_, rung, known_, strength, angle_, feature_));
+  // The paper's rule (no `feature`) keeps it: both ends are known.
+  EXPECT_FALSE(IsLongFalse(mesh_, rung, known_, strength, angle_, {}));
+  SetAngle(rung, 35);  // Over half as sharp as the rows: a real crease.
+  EXPECT_FALSE(IsRung(mesh_, rung, angle_, feature_));
+}
+
+TEST_F(FalsenessTest, PieceEndingAtACornerOrTooLongIsNoRung) {
+  for (int i = 0; i < kN; ++i) Known(Id(i, 5), Id(i + 1, 5), 60);
+  for (int i = 0; i < 4; ++i) Known(Id(i, 2), Id(i + 1, 2), 60);
+  Known(Id(4, 2), Id(4, 1), 60);  // Row 2 turns down at (4, 2): a corner.
+  Subcurve piece = Column(mesh_, 4, 2, 5);
+  SetAngle(piece, 10);
+  EXPECT_FALSE(IsRung(mesh_, piece, angle_, feature_));
+  // Row 1 straight through (4, 1), but the piece has 4 edges: too long.
+  for (int i = 0; i < kN; ++i) Known(Id(i, 1), Id(i + 1, 1), 60);
+  piece = Column(mesh_, 7, 1, 5);
+  SetAngle(piece, 10);
+  EXPECT_FALSE(IsRung(mesh_, piece, angle_, feature_));
+  // (7, 2) is on no known curve.
+  EXPECT_FALSE(IsRung(mesh_, Column(mesh_, 7, 2, 5), angle_, feature_));
+}
+
 }  // namespace
 }  // namespace ridgeline
