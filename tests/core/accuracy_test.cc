@@ -131,12 +131,13 @@ TEST_F(AccuracyTest, ExportFamily) {
 // The export family split 1-to-4 at edge midpoints: the same surfaces, so
 // the same targets (F1 >= 0.99, topology >= 0.80). Ratchet: main finds
 // every crease (recall 1.000) but turns the facet lines of cylinders and
-// fillets into features: precision 0.676, F1 0.806, topology 7 of 21.
+// fillets into features: precision 0.757, F1 0.861, topology 12 of 21 (the
+// lines between two rims, up to 3 edges long, are rungs and go).
 TEST_F(AccuracyTest, SubdividedExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExportX4);
   EXPECT_GE(f.detector.pooled.Recall(), 0.99);
-  EXPECT_GE(f.detector.pooled.F1(), 0.806);  // Ratchet; target 0.99.
-  EXPECT_GE(f.detector.topology_exact, 7);   // Ratchet; target 0.80 x 21.
+  EXPECT_GE(f.detector.pooled.F1(), 0.861);  // Ratchet; target 0.99.
+  EXPECT_GE(f.detector.topology_exact, 12);  // Ratchet; target 0.80 x 21.
 }
 
 // Real CAD exports (trimesh's models, truth: their creases, see
