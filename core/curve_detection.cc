@@ -26,7 +26,9 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
       ++stats.dropped_short;
       if (second_look != nullptr) second_look->Keep(s);
     } else if (IsLongFalse(in.mesh, s, features.known(), in.defect_strength,
-                           in.crease_angle, beside)) {
+                           in.crease_angle, beside) ||
+               (t.rules.rungs &&
+                IsRung(in.mesh, s, in.crease_angle, features.feature()))) {
       ++stats.dropped_long;
     } else {
       kept.push_back(&s);

@@ -7,6 +7,7 @@
 
 #include "core/angles.h"
 #include "core/asserted_features.h"
+#include "core/crease_gaps.h"
 #include "core/curve_detection.h"
 #include "core/curve_growing.h"
 #include "core/edge_contrast.h"
@@ -147,8 +148,8 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
     RIDGELINE_ASSIGN_OR_RETURN(
         const int64_t again,
         second_look.Run(mesh, crease, t.short_length_edges,
-                        rules.parallel_curves, defect_strength, features,
-                        control.stop));
+                        rules.parallel_curves, rules.rungs, defect_strength,
+                        features, control.stop));
     stats.dropped_short -= again;
   }
   stats.asserted_subcurves = features.asserted_subcurves();
@@ -221,6 +222,14 @@ absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
   RIDGELINE_RETURN_IF_ERROR(DetectAllCurves(intake, measures, crease, judged, t,
                                             control, clock, defect_strength,
                                             features, result.stats));
+
+  if (t.rules.crease_gaps) {
+    RIDGELINE_RETURN_IF_ERROR(clock.Start("crease_gaps", 0.91));
+    for (int e : CreaseGapEdges(mesh, measures.face_normal, features.edges(),
+                                defect_strength)) {
+      features.AssertEdge(e);
+    }
+  }
 
   // Lines 13-14: ranks, breaking at rank >= 3, merging at weak rank-2
   // vertices; corners by kind.

@@ -44,7 +44,9 @@ DetectOptions::Rules DetectOptions::RulesOff() {
   off.wide_curve_strength = false;
   off.turn_corners = false;
   off.parallel_curves = false;
+  off.rungs = false;
   off.second_look = false;
+  off.crease_gaps = false;
   off.topology_rules = false;
   return off;
 }
@@ -58,8 +60,9 @@ bool operator==(const DetectOptions::Rules& a, const DetectOptions::Rules& b) {
          a.crisp_seeds == b.crisp_seeds &&
          a.wide_curve_strength == b.wide_curve_strength &&
          a.turn_corners == b.turn_corners &&
-         a.parallel_curves == b.parallel_curves &&
-         a.second_look == b.second_look && a.topology_rules == b.topology_rules;
+         a.parallel_curves == b.parallel_curves && a.rungs == b.rungs &&
+         a.second_look == b.second_look && a.crease_gaps == b.crease_gaps &&
+         a.topology_rules == b.topology_rules;
 }
 
 DetectOptions DetectOptions::Paper() {

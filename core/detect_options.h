@@ -79,9 +79,15 @@ struct DetectOptions {
     // Equally sharp parallel curves are both kept by long-falseness
     // (core/falseness.h).
     bool parallel_curves = true;
+    // Short weak pieces joining two known curves in their middles are false
+    // (core/falseness.h, IsRung).
+    bool rungs = true;
     // Short pieces dropped before the curves ending at them were known are
     // judged again (core/second_look.h).
     bool second_look = true;
+    // Two open ends facing each other across a short path as sharp as the
+    // curves are joined (core/crease_gaps.h).
+    bool crease_gaps = true;
     // Rank-2 turns by edge angle alone, tips by theta_u, strength in the
     // merged curve two positions either side (core/feature_topology.h).
     bool topology_rules = true;

@@ -88,7 +88,6 @@ bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
                  AngleDefectStrength& defect_strength,
                  const std::vector<double>& face_angle,
                  const std::vector<uint8_t>& feature) {
-  if (IsRung(mesh, s, face_angle, feature)) return true;
   if (!s.closed) {
     for (int end : {s.vertices.front(), s.vertices.back()}) {
       if (known[end] || defect_strength.IsStrong(end)) return false;

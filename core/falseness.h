@@ -48,9 +48,6 @@ bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
 // both are real. `face_angle` is MeshMeasures::face_angle, `feature` the
 // asserted edges by edge index; an empty `feature` gives the paper's rule.
 // O(length * valence^2).
-//
-// Departure from the paper (docs/DETECTOR.md, "Filtration and breaking"):
-// a rung (IsRung) is false too, whatever its ends.
 inline constexpr double kParallelStrengthRatio = 0.5;
 bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
                  const std::vector<uint8_t>& known,
@@ -68,8 +65,9 @@ bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
 // is a facet edge across a narrow twisted band (a thread's crest between
 // its two flank creases), and it turns two smooth creases into chains of
 // junctions. A real crease that ends on another ends at a corner of it,
-// or is about as sharp. `face_angle` as for IsLongFalse; an empty
-// `feature` gives false. O(length + valence).
+// or is about as sharp. The detector drops rungs as it drops long-false
+// pieces (DetectOptions::Rules::rungs). `face_angle` as for IsLongFalse;
+// an empty `feature` gives false. O(length + valence).
 inline constexpr int kMaxRungEdges = 3;
 inline constexpr double kRungMaxThroughDeg = 30.0;
 inline constexpr double kRungMinAcrossDeg = 45.0;

@@ -26,7 +26,7 @@ void SecondLook::CountCurveEnds(const std::vector<Subcurve>& pieces) {
 bool SecondLook::Passes(const TriMesh& mesh,
                         const std::vector<double>& crease_angle,
                         int short_length_edges, bool parallel_curves,
-                        AngleDefectStrength& defect_strength,
+                        bool rungs, AngleDefectStrength& defect_strength,
                         const AssertedFeatures& features, Subcurve& s) const {
   const std::vector<uint8_t>& known = features.known();
   if (2 * static_cast<int>(s.edges.size()) < short_length_edges &&
@@ -40,13 +40,14 @@ bool SecondLook::Passes(const TriMesh& mesh,
   static const std::vector<uint8_t> kNoFeatures;
   return !IsShortFalse(s, known, defect_strength, short_length_edges) &&
          !IsLongFalse(mesh, s, known, defect_strength, crease_angle,
-                      parallel_curves ? features.feature() : kNoFeatures);
+                      parallel_curves ? features.feature() : kNoFeatures) &&
+         !(rungs && IsRung(mesh, s, crease_angle, features.feature()));
 }
 
 absl::StatusOr<int64_t> SecondLook::Run(const TriMesh& mesh,
                                         const std::vector<double>& crease_angle,
                                         int short_length_edges,
-                                        bool parallel_curves,
+                                        bool parallel_curves, bool rungs,
                                         AngleDefectStrength& defect_strength,
                                         AssertedFeatures& features,
                                         const StopToken* stop) {
@@ -57,7 +58,7 @@ absl::StatusOr<int64_t> SecondLook::Run(const TriMesh& mesh,
     for (Subcurve& s : dropped_short_) {
       if (s.edges.empty() || features.feature()[s.edges.front()]) continue;
       if (!Passes(mesh, crease_angle, short_length_edges, parallel_curves,
-                  defect_strength, features, s)) {
+                  rungs, defect_strength, features, s)) {
         continue;
       }
       features.AssertSubcurve(s);

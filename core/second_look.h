@@ -44,15 +44,15 @@ class SecondLook {
   void Keep(const Subcurve& s) { dropped_short_.push_back(s); }
 
   // Judges the kept pieces again (short- and long-falseness against
-  // `features`, `parallel_curves` as DetectOptions::Rules says) until
-  // nothing changes, asserting each that passes into `features`. Returns
+  // `features`, `parallel_curves` and `rungs` as DetectOptions::Rules says)
+  // until nothing changes, asserting each that passes into `features`. Returns
   // how many were asserted. `crease_angle` is the angle the curves see.
   // Errors: Cancelled / DeadlineExceeded from `stop`. Cost: O(kept pieces
   // * their length * valence^2) per round; rounds are few.
   absl::StatusOr<int64_t> Run(const TriMesh& mesh,
                               const std::vector<double>& crease_angle,
                               int short_length_edges, bool parallel_curves,
-                              AngleDefectStrength& defect_strength,
+                              bool rungs, AngleDefectStrength& defect_strength,
                               AssertedFeatures& features,
                               const StopToken* stop);
 
@@ -61,7 +61,7 @@ class SecondLook {
 
  private:
   bool Passes(const TriMesh& mesh, const std::vector<double>& crease_angle,
-              int short_length_edges, bool parallel_curves,
+              int short_length_edges, bool parallel_curves, bool rungs,
               AngleDefectStrength& defect_strength,
               const AssertedFeatures& features, Subcurve& s) const;
 

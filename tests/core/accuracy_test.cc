@@ -123,9 +123,10 @@ TEST_F(AccuracyTest, HalfNoisyFamily) {
 TEST_F(AccuracyTest, ExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExport);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
-  // Ratchet: the detector branch reads F1 0.987, topology 15 of 21.
-  EXPECT_GE(f.detector.pooled.F1(), 0.987);  // Ratchet; target 0.99.
-  EXPECT_GE(f.detector.topology_exact, 15);  // Ratchet; target 0.80 x 21.
+  // Ratchet: F1 0.988, topology 16 of 21 once crease gaps close the
+  // chamfer loops round rounded corners (export_block_round_c30_k3).
+  EXPECT_GE(f.detector.pooled.F1(), 0.988);  // Ratchet; target 0.99.
+  EXPECT_GE(f.detector.topology_exact, 16);  // Ratchet; target 0.80 x 21.
 }
 
 // The export family split 1-to-4 at edge midpoints: the same surfaces, so

@@ -44,7 +44,8 @@ TEST(DetectOptionsTest, EveryRuleIsOnByDefaultAndOffInRulesOff) {
       &Rules::noisy_growing,       &Rules::noisy_crisp_floor,
       &Rules::smooth_turning,      &Rules::crisp_seeds,
       &Rules::wide_curve_strength, &Rules::turn_corners,
-      &Rules::parallel_curves,     &Rules::second_look,
+      &Rules::parallel_curves,     &Rules::rungs,
+      &Rules::second_look,         &Rules::crease_gaps,
       &Rules::topology_rules};
   EXPECT_EQ(sizeof(Rules), fields.size() * sizeof(bool));
   const Rules on;

@@ -175,10 +175,11 @@ TEST(DetectFeaturesTest, PaperRunsOnlyThePapersStages) {
                                       "topology", "output", "patches"}));
   const auto defaults = DetectFeatures(Cube(3), DetectOptions{});
   ASSERT_TRUE(defaults.ok());
-  EXPECT_EQ(stage_names(*defaults),
-            (std::vector<std::string>{"intake", "measures", "local_noise",
-                                      "edge_contrast", "curves", "second_look",
-                                      "topology", "output", "patches"}));
+  EXPECT_EQ(
+      stage_names(*defaults),
+      (std::vector<std::string>{
+          "intake", "measures", "local_noise", "edge_contrast", "curves",
+          "second_look", "crease_gaps", "topology", "output", "patches"}));
 }
 
 TEST(DetectFeaturesTest, StopTokenCancelsAndDeadlineExpires) {
