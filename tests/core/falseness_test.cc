@@ -185,8 +185,9 @@ TEST_F(FalsenessTest, WeakRungAcrossABandBetweenTwoCreasesIsFalse) {
   SetAngle(rung, 10);
   AngleDefectStrength strength = Strength();
   EXPECT_TRUE(IsRung(mesh_, rung, angle_, feature_));
-  EXPECT_TRUE(IsLongFalse(mesh_, rung, known_, strength, angle_, feature_));
-  // The paper's rule (no `feature`) keeps it: both ends are known.
+  // Long-falseness alone keeps it, with or without `feature`: both ends
+  // are known. The detector asks IsRung beside it (Rules::rungs).
+  EXPECT_FALSE(IsLongFalse(mesh_, rung, known_, strength, angle_, feature_));
   EXPECT_FALSE(IsLongFalse(mesh_, rung, known_, strength, angle_, {}));
   SetAngle(rung, 35);  // Over half as sharp as the rows: a real crease.
   EXPECT_FALSE(IsRung(mesh_, rung, angle_, feature_));
