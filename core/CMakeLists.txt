@@ -4,6 +4,7 @@ add_library(ridgeline_core
   asserted_features.cc
   box_tree.cc
   corner_matching.cc
+  crease_gaps.cc
   curve_breaking.cc
   curve_detection.cc
   curve_correspondence.cc

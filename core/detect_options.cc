@@ -45,7 +45,9 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"wide_curve_strength", &Rules::wide_curve_strength},
       {"turn_corners", &Rules::turn_corners},
       {"parallel_curves", &Rules::parallel_curves},
+      {"rungs", &Rules::rungs},
       {"second_look", &Rules::second_look},
+      {"crease_gaps", &Rules::crease_gaps},
       {"topology_rules", &Rules::topology_rules},
   };
   return *fields;

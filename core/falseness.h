@@ -55,6 +55,26 @@ bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
                  const std::vector<double>& face_angle,
                  const std::vector<uint8_t>& feature);
 
+// A rung: a piece of at most kMaxRungEdges edges across the narrow band
+// between two known curves, which it joins in their middles: each end has
+// exactly two known feature edges (`feature`), going on through it turning
+// by at most kRungMaxThroughDeg, and s leaves them at kRungMinAcrossDeg or
+// more on both sides; and s is weak beside them (mean face angle below
+// kParallelStrengthRatio times theirs). The paper keeps any piece between
+// two known features, but such a piece is no crease of the CAD model: it
+// is a facet edge across a narrow twisted band (a thread's crest between
+// its two flank creases), and it turns two smooth creases into chains of
+// junctions. A real crease that ends on another ends at a corner of it,
+// or is about as sharp. The detector drops rungs as it drops long-false
+// pieces (DetectOptions::Rules::rungs). `face_angle` as for IsLongFalse;
+// an empty `feature` gives false. O(length + valence).
+inline constexpr int kMaxRungEdges = 3;
+inline constexpr double kRungMaxThroughDeg = 30.0;
+inline constexpr double kRungMinAcrossDeg = 45.0;
+bool IsRung(const TriMesh& mesh, const Subcurve& s,
+            const std::vector<double>& face_angle,
+            const std::vector<uint8_t>& feature);
+
 }  // namespace ridgeline
 
 #endif  // RIDGELINE_CORE_FALSENESS_H_
