@@ -13,24 +13,21 @@ namespace {
 // export's flat fans read float noise of about 1e-5 rad.
 constexpr double kFlatRad = 0.5 * M_PI / 180.0;
 
-}  // namespace
+// Per vertex: the summed face angles of its convex and concave edges
+// below kNoiseMaxDeg, and how many edges are below it.
+struct Sums {
+  double convex = 0, concave = 0;
+  int interior = 0;
+  int bent = 0;  // Of those, edges at kFlatRad or more.
+};
 
-absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
+absl::StatusOr<std::vector<Sums>> OwnSums(const TriMesh& mesh,
                                           const MeshMeasures& m,
                                           const StopToken* stop) {
-  const size_t n_vertices = mesh.n_vertices();
-  const double min_alternation = kNoiseAlternationDeg * M_PI / 180.0;
   const double max_noise = kNoiseMaxDeg * M_PI / 180.0;
-  // Per vertex: the summed face angles of its convex and concave edges
-  // below kNoiseMaxDeg, and how many edges are below it.
-  struct Sums {
-    double convex = 0, concave = 0;
-    int interior = 0;
-    int bent = 0;  // Of those, edges at kFlatRad or more.
-  };
-  std::vector<Sums> own(n_vertices);
+  std::vector<Sums> own(mesh.n_vertices());
   RIDGELINE_RETURN_IF_ERROR(
-      RunInHalves(n_vertices, stop, [&](size_t begin, size_t end, int) {
+      RunInHalves(own.size(), stop, [&](size_t begin, size_t end, int) {
         for (size_t v = begin; v < end; ++v) {
           Sums& sums = own[v];
           for (auto h : mesh.voh_range(TriMesh::VertexHandle(v))) {
@@ -47,6 +44,16 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
           }
         }
       }));
+  return own;
+}
+
+// By vertex: 1 where the vertex's neighbourhood alternates (the sums over
+// the vertex and its neighbours balance, and a quarter of those vertices
+// balance on their own edges too).
+absl::StatusOr<std::vector<uint8_t>> Alternating(const TriMesh& mesh,
+                                                 const std::vector<Sums>& own,
+                                                 const StopToken* stop) {
+  const double min_alternation = kNoiseAlternationDeg * M_PI / 180.0;
   // Over the vertex and its neighbours: some 40 edges on a regular mesh, so
   // that six edges' chance balance decides nothing.
   auto balanced = [&](const Sums& s) {
@@ -56,9 +63,9 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
            s.convex + s.concave >= min_alternation * s.interior &&
            s.bent >= kNoiseBentFraction * s.interior;
   };
-  std::vector<uint8_t> alternating(n_vertices, 0);
+  std::vector<uint8_t> alternating(own.size(), 0);
   RIDGELINE_RETURN_IF_ERROR(
-      RunInHalves(n_vertices, stop, [&](size_t begin, size_t end, int) {
+      RunInHalves(own.size(), stop, [&](size_t begin, size_t end, int) {
         for (size_t v = begin; v < end; ++v) {
           Sums s = own[v];
           int count = 1, own_balanced = balanced(own[v]);
@@ -74,30 +81,42 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
           alternating[v] = balanced(s) && 4 * own_balanced >= count;
         }
       }));
+  return alternating;
+}
+
+}  // namespace
+
+absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
+                                          const MeshMeasures& m,
+                                          const StopToken* stop) {
+  const size_t n_vertices = mesh.n_vertices();
+  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<Sums> own,
+                             OwnSums(mesh, m, stop));
+  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<uint8_t> alternating,
+                             Alternating(mesh, own, stop));
   LocalNoise out;
   out.noisy_vertex.assign(n_vertices, 0);
   RIDGELINE_RETURN_IF_ERROR(
       RunInHalves(n_vertices, stop, [&](size_t begin, size_t end, int) {
         for (size_t v = begin; v < end; ++v) {
-          // A crease through noise bends one way, so its own vertices may
-          // not alternate; the noise on both sides of it does.
-          int ring = 0, with = 0;
+          // A crease through noise bends one way, so its own vertices and
+          // those of a narrow chamfer beside it may not alternate; the
+          // noise either side of them does, and it moved their
+          // neighbours.
+          uint8_t noisy = alternating[v];
           for (auto u : mesh.vv_range(TriMesh::VertexHandle(v))) {
-            ++ring;
-            with += alternating[u.idx()];
+            noisy |= alternating[u.idx()];
           }
-          out.noisy_vertex[v] =
-              alternating[v] || (ring > 0 && 2 * with >= ring);
+          out.noisy_vertex[v] = noisy;
         }
       }));
   out.noisy_edge.assign(mesh.n_edges(), 0);
-  for (size_t v = 0; v < n_vertices; ++v)
+  for (size_t v = 0; v < n_vertices; ++v) {
     out.noisy_vertices += out.noisy_vertex[v];
+  }
   if (out.noisy_vertices == 0) return out;
   for (auto e : mesh.edges()) {
-    const auto h = mesh.halfedge_handle(e, 0);
-    if (out.noisy_vertex[mesh.from_vertex_handle(h).idx()] ||
-        out.noisy_vertex[mesh.to_vertex_handle(h).idx()]) {
+    if (out.noisy_vertex[e.v0().idx()] || out.noisy_vertex[e.v1().idx()]) {
       out.noisy_edge[e.idx()] = 1;
       ++out.noisy_edges;
     }

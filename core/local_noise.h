@@ -27,9 +27,12 @@ namespace ridgeline {
 // export's planar fans and planar strip quads read 0 (float noise of far
 // less than a degree), a strip of a cylinder, a cone or a crease bends one
 // way only, and a narrow face between a convex and a concave strip is
-// mostly flat. A vertex is noisy when its neighbourhood alternates or half
-// of its neighbours' do (a crease through noise bends one way, the noise
-// on both sides of it does not); an edge is noisy when either end is.
+// mostly flat. A vertex is noisy when its neighbourhood alternates or a
+// neighbour's does: a crease through noise, and a chamfer two or three
+// faces wide beside it, bend one way, while the noise on both sides of
+// them does not; a crease vertex that kept the clean rules (ratio r) among
+// noisy rivals stopped its curve there. An edge is noisy when either end
+// is.
 inline constexpr double kNoiseAlternationDeg = 1.0;
 inline constexpr double kNoiseBalance = 0.25;
 inline constexpr double kNoiseBentFraction = 0.6;

@@ -22,7 +22,8 @@ ridgeline_add_test(line_smoothing_test SOURCES line_smoothing_test.cc
 ridgeline_add_test(box_tree_test SOURCES box_tree_test.cc LIBS ridgeline_core)
 ridgeline_add_test(feature_matching_test SOURCES feature_matching_test.cc
   LIBS ridgeline_test_fixtures)
-ridgeline_add_test(local_noise_test SOURCES local_noise_test.cc LIBS ridgeline_core)
+ridgeline_add_test(local_noise_test SOURCES local_noise_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(hub_index_test SOURCES hub_index_test.cc LIBS ridgeline_core)
 ridgeline_add_test(patch_segmentation_test SOURCES patch_segmentation_test.cc
   LIBS ridgeline_test_fixtures)

@@ -77,9 +77,7 @@ TEST_F(AccuracyTest, FirstSuiteTargets) {
   ASSERT_GT(cases, 0);
   EXPECT_GE(pooled.pooled.F1(), 0.98);
   EXPECT_GE(pooled.mean_f1 / cases, 0.98);
-  // Ratchet 0.88 (target 0.9): with noise judged locally, two coarse noisy
-  // parts lose their exact topology (chamfer25_n12_noise5, cylinder_8_noise5).
-  EXPECT_GE(pooled.topology_exact, 0.88 * cases)
+  EXPECT_GE(pooled.topology_exact, 0.9 * cases)
       << pooled.topology_exact << " of " << cases;
 }
 
@@ -95,24 +93,23 @@ TEST_F(AccuracyTest, FineAndCoarseFamilies) {
 }
 
 // Target: noisy CAD meshes edge F1 >= 0.985, exact topology >= 0.80.
-// Ratchet: the detector branch reads F1 0.9756 pooled, topology 17 of 21
-// (main read 0.9804 with a mesh-wide noise switch; judged locally, the
-// noisy 25-degree chamfer loses 12 more edges and the noisy 8-sided
-// cylinder gets one false line across its cap).
+// Ratchet: F1 0.9804 pooled, topology 18 of 21, with a crease's vertices
+// in noise growing by the noisy rules (local_noise.h); the noisy 10- and
+// 18-degree chamfers on 8 x 8 faces are still lost.
 TEST_F(AccuracyTest, NoisyFamily) {
   const FamilyFigures f = Family(CaseFamily::kNoisy);
-  EXPECT_GE(f.detector.pooled.F1(), 0.975);  // Ratchet; target 0.985.
+  EXPECT_GE(f.detector.pooled.F1(), 0.980);  // Ratchet; target 0.985.
   EXPECT_GE(f.TopologyFraction(f.detector), 0.80);
 }
 
 // Noise on one half of a part only (x < 0): decisions must come from each
 // edge's surroundings, so the clean half reads as clean and the noisy half
 // as noisy. Target: as the noisy family (F1 >= 0.985, topology >= 0.80).
-// Ratchet: main reads F1 0.971, topology 3 of 6 (the global noise test
-// does not fire, and the noisy half's shallow chamfers are lost).
+// Ratchet: F1 0.9806, topology 4 of 6 (the noisy halves of the 18- and
+// 25-degree chamfers lose their lines' ends and the corners there).
 TEST_F(AccuracyTest, HalfNoisyFamily) {
   const FamilyFigures f = Family(CaseFamily::kHalfNoisy);
-  EXPECT_GE(f.detector.pooled.F1(), 0.976);  // Ratchet; target 0.985.
+  EXPECT_GE(f.detector.pooled.F1(), 0.980);  // Ratchet; target 0.985.
   EXPECT_GE(f.detector.topology_exact, 4);   // Ratchet; target 0.80 x 6.
 }
 

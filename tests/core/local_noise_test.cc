@@ -7,8 +7,11 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/mesh_intake.h"
 #include "gtest/gtest.h"
 #include "tests/core/test_meshes.h"
+#include "tests/fixtures/analytic_fixtures.h"
+#include "tests/fixtures/fixture_transforms.h"
 
 namespace ridgeline {
 namespace {
@@ -76,6 +79,31 @@ TEST(LocalNoiseTest, NoiseIsFoundWhereItIsAndOnlyThere) {
         noise.noisy_vertex[e.v0().idx()] || noise.noisy_vertex[e.v1().idx()];
     EXPECT_EQ(noise.noisy_edge[e.idx()] == 1, end_noisy);
   }
+}
+
+// Noise everywhere on a box with a 25-degree chamfer three faces wide: the
+// vertices on the chamfer's lines, whose own edges bend one way and whose
+// neighbours are half on the narrow chamfer, are noisy too, so that curves
+// arriving there grow by the noisy rules.
+TEST(LocalNoiseTest, ChamferLinesInNoiseAreNoisy) {
+  const Fixture f = WithNormalNoise(ChamferedBox(25, 12), 0.05, 7);
+  const absl::StatusOr<IntakeMesh> intake = BuildIntakeMesh(f.mesh);
+  ASSERT_TRUE(intake.ok());
+  const TriMesh& mesh = intake->mesh;
+  const LocalNoise noise = Find(mesh);
+  int on_lines = 0, noisy = 0;
+  for (auto v : mesh.vertices()) {
+    bool on_line = false;
+    for (auto u : v.vertices()) {
+      on_line |= f.truth.edges.count(MakePair(intake->input_vertex[v.idx()],
+                                              intake->input_vertex[u.idx()]));
+    }
+    if (!on_line) continue;
+    ++on_lines;
+    noisy += noise.noisy_vertex[v.idx()];
+  }
+  EXPECT_GT(on_lines, 100);
+  EXPECT_EQ(noisy, on_lines);
 }
 
 TEST(LocalNoiseTest, LocalMedianIsTheLowerMedianOfTheStar) {
