@@ -10,20 +10,17 @@
 #include "core/measures.h"
 #include "core/stop_token.h"
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
-
-using ::ridgeline::testing::Cube;
-using ::ridgeline::testing::ToTriMesh;
 
 // Figure 7, lines 1-12, on its own: a cube's seeds grow into its 12 ridges
 // (broken at the corners, where they turn by 90 degrees) and nothing else.
 class CurveDetectionTest : public ::testing::Test {
  protected:
   explicit CurveDetectionTest(int n = 3)
-      : mesh_(ToTriMesh(Cube(n))),
+      : mesh_(ToTriMesh(CubeMesh(n))),
         measures_(*ComputeMeasures(mesh_, {})),
         t_(ToDetectorThresholds(DetectOptions::Paper())),
         growing_(mesh_, measures_.face_angle, t_.face_angle, nullptr),

@@ -8,14 +8,14 @@
 
 #include "core/curve_breaking.h"
 #include "core/tri_mesh.h"
-#include "tests/core/test_meshes.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline::testing {
 
 inline constexpr int kGridN = 10;
 
 inline TriMesh FlatGrid() {
-  return ToTriMesh(HeightField([](double, double) { return 0.0; }, kGridN));
+  return ToTriMesh(HeightFieldMesh([](double, double) { return 0.0; }, kGridN));
 }
 
 // The vertex id of grid point (i, j).

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/angles.h"
 #include "core/line_smoothing.h"
 #include "core/local_noise.h"
 #include "gtest/gtest.h"
@@ -17,8 +18,7 @@ namespace {
 using ::ridgeline::testing::FlatGrid;
 using ::ridgeline::testing::GridId;
 
-constexpr double kDeg = M_PI / 180;
-const UrlThresholds kFace{40 * kDeg, 5 * kDeg, 4};
+const UrlThresholds kFace{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
 
 void ExpectSame(const UrlThresholds& a, const UrlThresholds& b) {
   EXPECT_EQ(a.upper_rad, b.upper_rad);
@@ -29,7 +29,7 @@ void ExpectSame(const UrlThresholds& a, const UrlThresholds& b) {
 
 TEST(NoisyGrowingTest, CleanGroundAndTheRuleOffKeepThePapersThresholds) {
   const TriMesh mesh = FlatGrid();
-  const std::vector<double> crease(mesh.n_edges(), 4 * kDeg);
+  const std::vector<double> crease(mesh.n_edges(), 4 * kRadPerDeg);
   std::vector<uint8_t> noisy(mesh.n_vertices(), 0);
   noisy[GridId(5, 5)] = 1;
   const GrowingThresholds local(mesh, crease, kFace, &noisy);
@@ -42,17 +42,17 @@ TEST(NoisyGrowingTest, CleanGroundAndTheRuleOffKeepThePapersThresholds) {
 // ratio falls to 2, and 15-degree turns count as straight on.
 TEST(NoisyGrowingTest, NoisyVerticesGrowByTheNoisyRules) {
   const TriMesh mesh = FlatGrid();
-  const std::vector<double> crease(mesh.n_edges(), 4 * kDeg);
+  const std::vector<double> crease(mesh.n_edges(), 4 * kRadPerDeg);
   std::vector<uint8_t> noisy(mesh.n_vertices(), 0);
   noisy[GridId(5, 5)] = 1;
   const UrlThresholds g =
       GrowingThresholds(mesh, crease, kFace, &noisy).At(GridId(5, 5));
   EXPECT_EQ(g.upper_rad, kFace.upper_rad);
   EXPECT_EQ(g.ratio, kNoisyGrowRatio);
-  EXPECT_NEAR(g.lower_rad, kNoisyGrowLowerFactor * 4 * kDeg, 1e-12);
-  EXPECT_NEAR(g.straight_rad, kLineStraightMaxDeg * kDeg, 1e-12);
+  EXPECT_NEAR(g.lower_rad, kNoisyGrowLowerFactor * 4 * kRadPerDeg, 1e-12);
+  EXPECT_NEAR(g.straight_rad, kLineStraightMaxDeg * kRadPerDeg, 1e-12);
   // Faint noise never lowers theta_l below the caller's.
-  const std::vector<double> faint(mesh.n_edges(), 0.5 * kDeg);
+  const std::vector<double> faint(mesh.n_edges(), 0.5 * kRadPerDeg);
   EXPECT_EQ(
       GrowingThresholds(mesh, faint, kFace, &noisy).At(GridId(5, 5)).lower_rad,
       kFace.lower_rad);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/angles.h"
 #include "gtest/gtest.h"
 #include "tests/core/flat_grid.h"
 
@@ -16,8 +17,7 @@ using ::ridgeline::testing::FlatGrid;
 using ::ridgeline::testing::GridId;
 using ::ridgeline::testing::GridRow;
 
-constexpr double kDeg = M_PI / 180;
-const UrlThresholds kDefect{80 * kDeg, 20 * kDeg, 3};
+const UrlThresholds kDefect{80 * kRadPerDeg, 20 * kRadPerDeg, 3};
 constexpr int kShort = 6;
 
 // A flat grid (no angle defect anywhere, nothing known): a short row is
@@ -27,7 +27,7 @@ class SecondLookTest : public ::testing::Test {
   SecondLookTest()
       : mesh_(FlatGrid()),
         defect_(mesh_.n_vertices(), 0.0),
-        crease_(mesh_.n_edges(), 30 * kDeg),
+        crease_(mesh_.n_edges(), 30 * kRadPerDeg),
         strength_(mesh_, defect_, kDefect),
         features_(mesh_, no_non_manifold_),
         look_(static_cast<int>(mesh_.n_vertices())) {}

@@ -7,15 +7,10 @@
 #include <cmath>
 
 #include "gtest/gtest.h"
-#include "tests/core/test_meshes.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
-
-using ::ridgeline::testing::Cube;
-using ::ridgeline::testing::Prism;
-using ::ridgeline::testing::RegularPolygon;
-using ::ridgeline::testing::ToTriMesh;
 
 TEST(SmoothTurningTest, FlattensExactlyTheListedEdges) {
   std::vector<double> crease = {0.5, 0.6, 0.7, 0.8};
@@ -30,7 +25,8 @@ TEST(SmoothTurningTest, FlattensExactlyTheListedEdges) {
 TEST(SmoothTurningTest, CoarseCylinderFacetLinesBecomeFlat) {
   const UrlThresholds face{40 * M_PI / 180, 5 * M_PI / 180, 4};
   for (const auto& [arrays, flat] :
-       {std::pair{Prism(RegularPolygon(12), 2.0), 12}, std::pair{Cube(2), 0}}) {
+       {std::pair{PrismMesh(RegularPolygon(12), 2.0), 12},
+        std::pair{CubeMesh(2), 0}}) {
     const TriMesh mesh = ToTriMesh(arrays);
     auto measures = ComputeMeasures(mesh, {});
     ASSERT_TRUE(measures.ok());

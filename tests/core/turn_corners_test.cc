@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/angles.h"
 #include "gtest/gtest.h"
 #include "tests/core/flat_grid.h"
 
@@ -16,15 +17,13 @@ using ::ridgeline::testing::FlatGrid;
 using ::ridgeline::testing::GridId;
 using ::ridgeline::testing::GridRow;
 
-constexpr double kDeg = M_PI / 180;
-
 // A sharp turn is a corner only with twice theta_l of defect behind it.
 TEST(TurnCornersTest, SharpTurnsNeedSomeAngleDefect) {
   const TriMesh mesh = FlatGrid();
   std::vector<double> defect(mesh.n_vertices(), 0.0);
-  const double lower = 20 * kDeg;
-  defect[GridId(2, 5)] = 39.9 * kDeg;   // Below 2 * 20: no corner.
-  defect[GridId(6, 5)] = -40.1 * kDeg;  // A saddle: |d| counts.
+  const double lower = 20 * kRadPerDeg;
+  defect[GridId(2, 5)] = 39.9 * kRadPerDeg;   // Below 2 * 20: no corner.
+  defect[GridId(6, 5)] = -40.1 * kRadPerDeg;  // A saddle: |d| counts.
   std::vector<Subcurve> pieces = {GridRow(mesh, 5, 2, 6)};
   pieces[0].corner_front = pieces[0].corner_back = true;
   KeepTurnCornersWithDefect(defect, lower, pieces);
@@ -34,9 +33,9 @@ TEST(TurnCornersTest, SharpTurnsNeedSomeAngleDefect) {
 
 TEST(TurnCornersTest, UnmarkedEndsStayUnmarked) {
   const TriMesh mesh = FlatGrid();
-  std::vector<double> defect(mesh.n_vertices(), 90 * kDeg);
+  std::vector<double> defect(mesh.n_vertices(), 90 * kRadPerDeg);
   std::vector<Subcurve> pieces = {GridRow(mesh, 5, 2, 6)};
-  KeepTurnCornersWithDefect(defect, 20 * kDeg, pieces);
+  KeepTurnCornersWithDefect(defect, 20 * kRadPerDeg, pieces);
   EXPECT_FALSE(pieces[0].corner_front || pieces[0].corner_back);
 }
 
