@@ -10,7 +10,6 @@
 namespace ridgeline {
 namespace {
 
-using ::ridgeline::testing::EdgeBetween;
 using ::ridgeline::testing::FlatGrid;
 using ::ridgeline::testing::GridId;
 using ::ridgeline::testing::GridRow;

@@ -1,12 +1,15 @@
 // Every one of Ridgeline's rules (DetectOptions::Rules) is live: on the
-// accuracy suite's meshes, turning it alone off changes some case's
-// features. A rule that changes nothing anywhere is dead code or a switch
-// that is not wired (what each rule buys: ridgeline-accuracy --rule_off).
+// accuracy suite's meshes, or else on a real CAD export outside the suite
+// (tests/data/counter.unitsmm.stl, whose threads and rims are what crease
+// gaps and rungs are for), turning it alone off changes the features. A rule
+// that changes nothing anywhere is dead code or a switch that is not wired
+// (what each rule buys: ridgeline-accuracy --rule_off).
 
 #include <string>
 #include <vector>
 
 #include "core/detect.h"
+#include "core/mesh_file_reader.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/accuracy_suite.h"
 
@@ -33,6 +36,26 @@ bool SameFeatures(const DetectionResult& a, const DetectionResult& b) {
   return true;
 }
 
+// The rules in `rules` whose turning off leaves `mesh`'s features as they
+// are with every rule on.
+std::vector<const DetectOptions::NamedRule*> RulesWithNoEffect(
+    const MeshArrays& mesh, const std::string& name,
+    const std::vector<const DetectOptions::NamedRule*>& rules) {
+  std::vector<const DetectOptions::NamedRule*> still;
+  if (rules.empty()) return still;
+  const auto defaults = DetectFeatures(mesh, DetectOptions{});
+  EXPECT_TRUE(defaults.ok()) << name << ": " << defaults.status();
+  if (!defaults.ok()) return rules;
+  for (const DetectOptions::NamedRule* r : rules) {
+    DetectOptions options;
+    options.rules.*r->field = false;
+    const auto off = DetectFeatures(mesh, options);
+    EXPECT_TRUE(off.ok()) << name << ": " << off.status();
+    if (!off.ok() || SameFeatures(*defaults, *off)) still.push_back(r);
+  }
+  return still;
+}
+
 TEST(RulesTest, EveryRuleOffChangesSomeCase) {
   auto suite = BuildAccuracySuite(RIDGELINE_TEST_DATA_DIR);
   ASSERT_TRUE(suite.ok()) << suite.status();
@@ -41,21 +64,17 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
   // Case by case, so that the test stops as soon as every rule has shown
   // that it matters.
   for (const AccuracyCase& c : *suite) {
-    if (untested.empty()) break;
-    const auto defaults = DetectFeatures(c.mesh, DetectOptions{});
-    ASSERT_TRUE(defaults.ok()) << c.name;
-    std::vector<const DetectOptions::NamedRule*> still;
-    for (const DetectOptions::NamedRule* r : untested) {
-      DetectOptions options;
-      options.rules.*r->field = false;
-      const auto off = DetectFeatures(c.mesh, options);
-      ASSERT_TRUE(off.ok()) << c.name;
-      if (SameFeatures(*defaults, *off)) still.push_back(r);
-    }
-    untested = still;
+    untested = RulesWithNoEffect(c.mesh, c.name, untested);
+  }
+  const std::string counter =
+      std::string(RIDGELINE_TEST_DATA_DIR) + "/counter.unitsmm.stl";
+  if (!untested.empty()) {
+    const auto mesh = ReadMeshFile(counter);
+    ASSERT_TRUE(mesh.ok()) << mesh.status();
+    untested = RulesWithNoEffect(*mesh, counter, untested);
   }
   for (const DetectOptions::NamedRule* r : untested) {
-    ADD_FAILURE() << r->name << " changes no case of the suite";
+    ADD_FAILURE() << r->name << " changes no case of the suite nor " << counter;
   }
 }
 

@@ -33,8 +33,8 @@ class SecondLookTest : public ::testing::Test {
         look_(static_cast<int>(mesh_.n_vertices())) {}
 
   int64_t Run(bool parallel_curves = true) {
-    auto again = look_.Run(mesh_, crease_, kShort, parallel_curves, strength_,
-                           features_, nullptr);
+    auto again = look_.Run(mesh_, crease_, kShort, parallel_curves,
+                           /*rungs=*/true, strength_, features_, nullptr);
     EXPECT_TRUE(again.ok());
     return again.value_or(-1);
   }
@@ -76,7 +76,7 @@ TEST_F(SecondLookTest, TinyPiecesNeedAKnownEnd) {
   look_.Keep(tiny);
   for (int curve = 0; curve < 3; ++curve) look_.CountCurveEnds({tiny});
   EXPECT_EQ(Run(), 0);
-  features_.AssertEdge(testing::EdgeBetween(mesh_, GridId(4, 5), GridId(4, 6)));
+  features_.AssertEdge(EdgeBetween(mesh_, GridId(4, 5), GridId(4, 6)));
   EXPECT_EQ(Run(), 1);
 }
 
