@@ -117,8 +117,9 @@ ABSL_FLAG(std::optional<double>, edge_angle_ratio, std::nullopt,
 ABSL_FLAG(std::optional<int>, short_length_edges, std::nullopt,
           "l, the short-falseness length in edges.");
 ABSL_FLAG(std::optional<bool>, adaptive_rules, std::nullopt,
-          "Ridgeline's CAD-mesh departures from the paper; "
-          "false runs the paper's algorithm exactly.");
+          "Ridgeline's CAD-mesh departures from the paper (default on); "
+          "false turns them off. The paper's own algorithm also takes "
+          "its theta_l of 15 deg: --edge_angle_lower_deg=15.");
 
 // Matching (ridgeline match); the detection flags above apply to both meshes.
 ABSL_FLAG(std::optional<double>, corner_tolerance_rel, std::nullopt,

@@ -32,7 +32,7 @@ struct RenderOptions {
 // and tinted by patch, each curve in its own colour, corners marked by
 // kind (junction disc, turn square, terminus triangle, tip diamond, open
 // end ring). `result` must come from detecting `mesh`.
-// Cost: O(F log F) for F faces; about 0.1 s per panel for 100k faces.
+// Cost: O(F log F) for F faces.
 
 // As PNG bytes (the report embeds these).
 absl::StatusOr<std::string> RenderPng(const MeshArrays& mesh,

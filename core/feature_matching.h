@@ -179,10 +179,9 @@ struct MatchResult {
 // feature edge that is no mesh edge), and intake's errors for the meshes;
 // Cancelled / DeadlineExceeded from `control.stop`, checked between stages
 // and passes. Deterministic.
-// Cost: O(n) to prepare each mesh (PrepareMesh: intake and measures, about
-// half a detection), plus O(k log k) per pass for k feature elements, with
-// one pass per false curve and an O(n) topology redo after each (usually
-// few).
+// Cost: O(n) to prepare each mesh (PrepareMesh: intake and measures), plus O(k
+// log k) per pass for k feature elements, with one pass per false curve and an
+// O(n) topology redo after each (usually few).
 absl::StatusOr<MatchResult> MatchFeatures(const MeshArrays& mesh_a,
                                           const DetectionResult& detection_a,
                                           const MeshArrays& mesh_b,

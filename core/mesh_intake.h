@@ -100,10 +100,10 @@ inline constexpr double kZeroAreaRel = 1e-12;
 // Errors: InvalidArgument naming the first vertex with a NaN/Inf coordinate,
 // the first face with an out-of-range index, or an empty face list.
 // Cancelled / DeadlineExceeded from `stop`.
-// Cost: O(n) plus sorts of each vertex's few edges and faces; about 165 ms
-// of CPU for 1M triangles with huge-page malloc
-// (GLIBC_TUNABLES=glibc.malloc.hugetlb=1), 550-650 ms without, where page
-// faults on fresh memory dominate.
+// Cost: O(n) plus sorts of each vertex's few edges and faces; page faults
+// on fresh memory dominate at 1M triangles, so huge-page malloc
+// (GLIBC_TUNABLES=glibc.malloc.hugetlb=1) makes it several times faster
+// (figures: ridgeline-file-bench).
 absl::StatusOr<IntakeMesh> BuildIntakeMesh(const MeshArrays& arrays,
                                            const StopToken* stop = nullptr);
 

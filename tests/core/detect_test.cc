@@ -163,25 +163,6 @@ std::vector<std::string> Without(std::vector<std::string> names,
   return names;
 }
 
-// Same edges (with angles), corners and curves.
-void ExpectSameFeatures(const DetectionResult& a, const DetectionResult& b) {
-  ASSERT_EQ(a.edges.size(), b.edges.size());
-  for (size_t i = 0; i < a.edges.size(); ++i) {
-    EXPECT_EQ(a.edges[i].v0, b.edges[i].v0);
-    EXPECT_EQ(a.edges[i].v1, b.edges[i].v1);
-    EXPECT_EQ(a.edges[i].face_angle_deg, b.edges[i].face_angle_deg);
-  }
-  ASSERT_EQ(a.corners.size(), b.corners.size());
-  for (size_t i = 0; i < a.corners.size(); ++i) {
-    EXPECT_EQ(a.corners[i].vertex, b.corners[i].vertex);
-    EXPECT_EQ(a.corners[i].kind, b.corners[i].kind);
-  }
-  ASSERT_EQ(a.curves.size(), b.curves.size());
-  for (size_t i = 0; i < a.curves.size(); ++i) {
-    EXPECT_EQ(a.curves[i].vertices, b.curves[i].vertices);
-  }
-}
-
 // CubeMesh(n) with every vertex moved by 5% of its edge length in a fixed
 // pseudo-random direction: noisy everywhere.
 MeshArrays NoisyCube(int n) {
@@ -244,7 +225,7 @@ TEST(DetectFeaturesTest, PaperRunsOnlyThePapersStages) {
     const auto off = DetectFeatures(mesh, all_off);
     ASSERT_TRUE(off.ok());
     EXPECT_EQ(StageNames(*off), papers);
-    ExpectSameFeatures(*paper, *off);
+    ExpectSameDetection(*paper, *off);
     const auto defaults = DetectFeatures(mesh, DetectOptions{});
     ASSERT_TRUE(defaults.ok());
     // Line averaging runs only where noise was found.
@@ -324,7 +305,7 @@ TEST(DetectFeaturesTest, HubIndexChangesNoResult) {
     const auto without = DetectFeatures(StarCone(), options);
     ASSERT_TRUE(with.ok() && without.ok());
     EXPECT_FALSE(with->edges.empty());
-    ExpectSameFeatures(*with, *without);
+    ExpectSameDetection(*with, *without);
   }
 }
 
