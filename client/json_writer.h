@@ -2,6 +2,7 @@
 #define RIDGELINE_CLIENT_JSON_WRITER_H_
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,14 @@ class JsonWriter {
   void Double(double value);
   void Bool(bool value);
   void Null();
+  // The value, or null when `value` is empty.
+  template <typename T>
+  void IntOrNull(const std::optional<T>& value) {
+    value ? Int(*value) : Null();
+  }
+  void DoubleOrNull(const std::optional<double>& value) {
+    value ? Double(*value) : Null();
+  }
 
   const std::string& text() const { return out_; }
 

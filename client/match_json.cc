@@ -64,15 +64,9 @@ void WriteSide(const MatchSide& s, JsonWriter* w) {
     w->BeginObject();
     WriteCurveBody(c, w);
     w->Key("front_corner");
-    if (c.front_corner)
-      w->Int(*c.front_corner);
-    else
-      w->Null();
+    w->IntOrNull(c.front_corner);
     w->Key("back_corner");
-    if (c.back_corner)
-      w->Int(*c.back_corner);
-    else
-      w->Null();
+    w->IntOrNull(c.back_corner);
     w->EndObject();
   }
   w->EndArray();
@@ -103,15 +97,9 @@ void WriteSide(const MatchSide& s, JsonWriter* w) {
     w->Key("removed");
     w->Bool(u.removed);
     w->Key("index");
-    if (u.index)
-      w->Int(*u.index);
-    else
-      w->Null();
+    w->IntOrNull(u.index);
     w->Key("distance");
-    if (u.distance)
-      w->Double(*u.distance);
-    else
-      w->Null();
+    w->DoubleOrNull(u.distance);
     w->EndObject();
   }
   w->EndArray();

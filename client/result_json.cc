@@ -59,15 +59,9 @@ void WriteCurves(const DetectionResult& result, JsonWriter* w) {
     w->Key("closed");
     w->Bool(c.closed);
     w->Key("front_corner");
-    if (c.front_corner)
-      w->Int(*c.front_corner);
-    else
-      w->Null();
+    w->IntOrNull(c.front_corner);
     w->Key("back_corner");
-    if (c.back_corner)
-      w->Int(*c.back_corner);
-    else
-      w->Null();
+    w->IntOrNull(c.back_corner);
     if (i < result.curve_geometry.size()) {
       w->Key("length");
       w->Double(result.curve_geometry[i].length);
