@@ -137,12 +137,14 @@ Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
   return Neighbour{-1, 0, std::max(face.width, band.width)};
 }
 
-// Does the edge of `h` (face angle a) continue nearly straight, at either
-// end, into an edge of similar face angle? A crease is a line of such
-// edges; the stray facet edges of an irregularly cut small cylinder are not.
-bool ContinuesStraight(const TriMesh& mesh, const std::vector<double>& angle,
-                       HalfedgeHandle h, double a) {
-  const double min_cos = std::cos(kAlongMaxDeg * kRadPerDeg);
+// Does the edge of `h` (face angle a) go on as a line: at either end, into
+// an edge of similar face angle nearly straight on? A crease is a line of
+// such edges; the stray facet edges of an irregularly cut small cylinder are
+// not. `stands` (by edge index): the edges that stand out (StandsOut).
+bool IsLine(const TriMesh& mesh, const std::vector<double>& angle,
+            const std::vector<uint8_t>& stands, HalfedgeHandle h, double a) {
+  static_cast<void>(stands);
+  const double straight_cos = std::cos(kAlongMaxDeg * kRadPerDeg);
   for (auto arriving : {h, mesh.opposite_halfedge_handle(h)}) {
     const auto v = mesh.to_vertex_handle(arriving);
     const Vec3& pu = mesh.point(mesh.from_vertex_handle(arriving));
@@ -152,7 +154,7 @@ bool ContinuesStraight(const TriMesh& mesh, const std::vector<double>& angle,
       const double b = angle[mesh.edge_handle(g).idx()];
       if (b * kSimilarRatio < a || a * kSimilarRatio < b) continue;
       if (TurningCosine(pu, pv, mesh.point(mesh.to_vertex_handle(g))) >=
-          min_cos) {
+          straight_cos) {
         return true;
       }
     }
@@ -178,6 +180,12 @@ struct Candidate {
   int edge;
   int side[2];
   double width;
+};
+
+// An edge that may be crisp, with what lies across it on each side.
+struct Contender {
+  int edge;
+  Neighbour side[2];
 };
 
 // The length of the straight line each steep middle lies on: steep middles
@@ -320,8 +328,9 @@ class EdgeJudge {
         noisy_edge_(noisy_edge),
         min_cos_(std::cos(kAcrossMaxDeg * kRadPerDeg)) {}
 
-  // Judges edge e: appends it to `crisp` or `candidates` where it is one.
-  void Judge(int e, std::vector<int>& crisp,
+  // Judges edge e: appends it to `contenders` (it may be crisp) or
+  // `candidates` (it may be smooth-turning) where it is one.
+  void Judge(int e, std::vector<Contender>& contenders,
              std::vector<Candidate>& candidates) const {
     const double a = angle_[e];
     if (a < face_.lower_rad || a >= M_PI) return;
@@ -342,11 +351,27 @@ class EdgeJudge {
                      len;
     const Neighbour side[2] = {Across(mesh_, angle_, h0, dir, min_cos_, a),
                                Across(mesh_, angle_, h1, dir, min_cos_, a)};
-    if (may_crisp && StandsOut(a, side) &&
-        ContinuesStraight(mesh_, angle_, h0, a)) {
-      crisp.push_back(e);
-    }
+    if (may_crisp) contenders.push_back({e, {side[0], side[1]}});
     if (may_smooth) AddCandidate(e, side, candidates);
+  }
+
+  // The crisp edges among `contenders` (ascending by edge): those that
+  // stand out (StandsOut) and go on as a line (IsLine). A second pass, since
+  // whether an edge goes on as a line may depend on whether the edge it
+  // goes on into stands out.
+  std::vector<int> Crisp(const std::vector<Contender>& contenders) const {
+    std::vector<uint8_t> stands(mesh_.n_edges(), 0);
+    for (const Contender& c : contenders) {
+      stands[c.edge] = StandsOut(angle_[c.edge], c.side);
+    }
+    std::vector<int> out;
+    for (const Contender& c : contenders) {
+      const auto h = mesh_.halfedge_handle(TriMesh::EdgeHandle(c.edge), 0);
+      if (stands[c.edge] && IsLine(mesh_, angle_, stands, h, angle_[c.edge])) {
+        out.push_back(c.edge);
+      }
+    }
+    return out;
   }
 
  private:
@@ -427,14 +452,16 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const std::vector<uint8_t>* noisy_edge) {
   const EdgeJudge judge(mesh, m, angle, face, convexity, noisy_edge);
   EdgeContrast out;
+  std::vector<Contender> contenders;
   std::vector<Candidate> candidates;
   for (size_t e = 0; e < mesh.n_edges(); ++e) {
     if (e % kCheckEvery == 0 && stop != nullptr) {
       if (absl::Status s = stop->Check(); !s.ok()) return s;
     }
-    judge.Judge(static_cast<int>(e), out.crisp, candidates);
+    judge.Judge(static_cast<int>(e), contenders, candidates);
   }
   out.smooth_turning = SmoothTurning(mesh, candidates, angle);
+  out.crisp = judge.Crisp(contenders);
   return out;
 }
 

@@ -100,7 +100,7 @@ inline constexpr double kStripAspect = 1.0;
 // Errors: Cancelled / DeadlineExceeded from `stop`. Cost: an O(n) scan; per
 // examined edge, the across search is bounded (kMaxScanValence edges,
 // kMaxBandFaces faces) and the crisp rules are O(valence) at its two ends
-// (ContinuesStraight, LocalNoiseLevel); a sort of the steep candidates.
+// (IsLine, LocalNoiseLevel); a sort of the steep candidates.
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& angle, const UrlThresholds& face,
