@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/angles.h"
 #include "core/run_in_halves.h"
@@ -103,6 +104,32 @@ std::vector<uint8_t> WalkVertices(const TriMesh& mesh,
   return at;
 }
 
+// The mean signed face angle over the window of edge e (header): e and up
+// to kLineSteps edges continuing it straight on at each end, over the full
+// window. None when the walk meets an edge at or above theta_u continuing
+// e's line: e then lies on a sharp line (line_smoothing.h) and keeps its
+// face angle.
+std::optional<double> LineMean(const TriMesh& mesh,
+                               const std::vector<double>& face_angle,
+                               const std::vector<double>& signed_angle,
+                               const std::vector<int>& straight,
+                               double upper_rad, size_t e) {
+  constexpr double kWindow = 2 * kLineSteps + 1;
+  const auto h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+  double sum = signed_angle[e];
+  for (auto start : {h0, mesh.opposite_halfedge_handle(h0)}) {
+    int h = start.idx();
+    for (int k = 0; k < kLineSteps; ++k) {
+      h = straight[h];
+      if (h < 0) break;
+      const int g = mesh.edge_handle(TriMesh::HalfedgeHandle(h)).idx();
+      if (face_angle[g] >= upper_rad) return std::nullopt;
+      sum += signed_angle[g];
+    }
+  }
+  return sum / kWindow;
+}
+
 }  // namespace
 
 absl::StatusOr<LineAverage> AverageAlongLines(
@@ -125,28 +152,17 @@ absl::StatusOr<LineAverage> AverageAlongLines(
       StraightOnTable(mesh, std::cos(DegToRad(kLineStraightMaxDeg)),
                       WalkVertices(mesh, only), stop));
   out.crease_angle = m.face_angle;
-  constexpr double kWindow = 2 * kLineSteps + 1;
   int64_t averaged[2] = {0, 0};
   RIDGELINE_RETURN_IF_ERROR(
       RunInHalves(n, stop, [&](size_t begin, size_t end, int half) {
         for (size_t e = begin; e < end; ++e) {
           if (m.face_angle[e] >= upper_rad) continue;
           if (!only.empty() && !only[e]) continue;
-          const auto h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
-          double sum = signed_angle[e];
-          for (auto start : {h0, mesh.opposite_halfedge_handle(h0)}) {
-            int h = start.idx();
-            for (int k = 0; k < kLineSteps; ++k) {
-              h = straight[h];
-              if (h < 0) break;
-              const int g = mesh.edge_handle(TriMesh::HalfedgeHandle(h)).idx();
-              if (m.face_angle[g] >= upper_rad) break;
-              sum += signed_angle[g];
-            }
-          }
-          const double mean = sum / kWindow;
-          out.crease_angle[e] = std::fabs(mean);
-          out.convexity[e] = mean > 0 ? 1 : (mean < 0 ? -1 : 0);
+          const std::optional<double> mean = LineMean(
+              mesh, m.face_angle, signed_angle, straight, upper_rad, e);
+          if (!mean.has_value()) continue;  // On a sharp line.
+          out.crease_angle[e] = std::fabs(*mean);
+          out.convexity[e] = *mean > 0 ? 1 : (*mean < 0 ? -1 : 0);
           ++averaged[half];
         }
       }));

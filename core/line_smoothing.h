@@ -33,7 +33,17 @@ namespace ridgeline {
 //
 // Edges at or above theta_u keep their face angle: a real sharp edge needs
 // no help, and averaging it with its flat continuation past a corner would
-// only blur it. Boundary and non-manifold edges keep pi.
+// only blur it. So does an edge whose walk meets such an edge continuing
+// its line (within kLineSteps): it lies on a sharp line (a coarse
+// cylinder's 45-degree facet line, a chamfer's 72-degree crease) that the
+// noise pushed below theta_u here and there, not on a shallow crease;
+// averaged, its window stops at the sharp edge and counts 0 for the rest,
+// so a 35-degree edge read 7 and one line mixed 45 and 7 degrees: the
+// smooth-turning rule found no similar neighbour on it (the noisy 8-sided
+// cylinder's facet line became a feature) and a curve along it met a gap.
+// Flat noise at 5% reaches about 20 degrees, never theta_u, so a sharp
+// edge straight on is the line's own evidence. Boundary and non-manifold
+// edges keep pi.
 //
 // Where. Only on noisy edges (LocalNoise::noisy_edge, local_noise.h): on
 // clean ground (a clean CAD mesh has none) the averaging would only shorten
@@ -69,7 +79,8 @@ struct LineAverage {
   // The sign of the mean by edge index (+1 convex, -1 concave, 0 flat);
   // EdgeConvexity for edges at or above theta_u.
   std::vector<int8_t> convexity;
-  int64_t averaged_edges = 0;  // Edges whose angle is a line mean.
+  // Edges whose angle is a line mean (not those on a sharp line).
+  int64_t averaged_edges = 0;
 };
 
 // Cost: O(n * valence^2) once, for a table of each halfedge's straight

@@ -82,10 +82,9 @@ TEST_F(AccuracyTest, FirstSuiteTargets) {
   ASSERT_GT(cases, 0);
   EXPECT_GE(pooled.pooled.F1(), 0.98);
   EXPECT_GE(pooled.mean_f1 / cases, 0.98);
-  // Ratchet 0.88 (target 0.9): 40 of 45; the noisy 10- and 18-degree
-  // chamfers and the noisy 8-sided cylinder (one facet line taken for a
-  // crease) lose their exact topology.
-  EXPECT_GE(pooled.topology_exact, 0.88 * cases)
+  // Ratchet 0.93 (target 0.9): 42 of 45; the noisy 10- and 18-degree
+  // chamfers and abc_00007974_5 lose their exact topology.
+  EXPECT_GE(pooled.topology_exact, 0.93 * cases)
       << pooled.topology_exact << " of " << cases;
 }
 
@@ -101,24 +100,26 @@ TEST_F(AccuracyTest, FineAndCoarseFamilies) {
 }
 
 // Target: noisy CAD meshes edge F1 >= 0.985, exact topology >= 0.80.
-// Ratchet: F1 0.9795 pooled, topology 17 of 21, with a crease's vertices
-// in noise growing by the noisy rules (local_noise.h); the noisy 10- and
-// 18-degree chamfers on 8 x 8 faces are still lost, and one facet line of
-// the noisy 8-sided cylinder (3 edges) is taken for a crease.
+// Ratchet: F1 0.9813 pooled, topology 19 of 21, with a crease's vertices
+// in noise growing by the noisy rules (local_noise.h) and the edges of a
+// sharp line keeping their face angle (line_smoothing.h); the noisy 10- and
+// 18-degree chamfers on 8 x 8 faces are still lost (their line averages
+// overlap flat noise's). Other noise seeds read less (--noise_seed).
 TEST_F(AccuracyTest, NoisyFamily) {
   const FamilyFigures f = Family(CaseFamily::kNoisy);
-  EXPECT_GE(f.detector.pooled.F1(), 0.979);  // Ratchet; target 0.985.
+  EXPECT_GE(f.detector.pooled.F1(), 0.981);  // Ratchet; target 0.985.
   EXPECT_GE(f.TopologyFraction(f.detector), 0.80);
+  EXPECT_GE(f.detector.topology_exact, 19);  // Ratchet.
 }
 
 // Noise on one half of a part only (x < 0): decisions must come from each
 // edge's surroundings, so the clean half reads as clean and the noisy half
 // as noisy. Target: as the noisy family (F1 >= 0.985, topology >= 0.80).
-// Ratchet: F1 0.9806, topology 4 of 6 (the noisy halves of the 18- and
+// Ratchet: F1 0.9863, topology 4 of 6 (the noisy halves of the 18- and
 // 25-degree chamfers lose their lines' ends and the corners there).
 TEST_F(AccuracyTest, HalfNoisyFamily) {
   const FamilyFigures f = Family(CaseFamily::kHalfNoisy);
-  EXPECT_GE(f.detector.pooled.F1(), 0.980);  // Ratchet; target 0.985.
+  EXPECT_GE(f.detector.pooled.F1(), 0.986);  // Target 0.985.
   EXPECT_GE(f.detector.topology_exact, 4);   // Ratchet; target 0.80 x 6.
 }
 

@@ -79,6 +79,40 @@ TEST(LineSmoothingTest, EdgesAtOrAboveUpperKeepTheirFaceAngle) {
   }
 }
 
+// A fold that is sharp (50 degrees) along most of its line and shallower
+// (about 25 degrees) in its middle rows, as noise leaves a sharp line: the
+// middle edges continue straight into theta_u-strong edges, so they lie on
+// a sharp line and keep their face angle instead of a window cut short at
+// the sharp edges (a fifth of it).
+TEST(LineSmoothingTest, EdgesOnASharpLineKeepTheirFaceAngle) {
+  const double sharp = std::tan(25 * kRadPerDeg);
+  const double shallow = std::tan(12.5 * kRadPerDeg);
+  const TriMesh mesh = ToTriMesh(HeightFieldMesh(
+      [=](double x, double y) {
+        return (std::fabs(y) < 0.3 ? shallow : sharp) * std::fabs(x);
+      },
+      kN));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  const LineAverage line = AverageAlongLines(mesh, m, kUpper).value();
+  int below_upper = 0;
+  for (int j = 0; j < kN; ++j) {
+    const int e = CreaseEdge(mesh, j);
+    ASSERT_GE(e, 0);
+    EXPECT_EQ(line.crease_angle[e], m.face_angle[e]) << "crease edge " << j;
+    EXPECT_EQ(line.convexity[e], EdgeConvexity(mesh, m, e));
+    if (m.face_angle[e] < kUpper) {
+      ++below_upper;
+      EXPECT_GT(m.face_angle[e], 20 * kRadPerDeg) << "crease edge " << j;
+    }
+  }
+  // Averaged, their windows would stop at the sharp edges and read a fifth.
+  // They do not count as averaged: besides the rim, neither the crease nor
+  // (at least) the kept edges are.
+  ASSERT_GE(below_upper, 2);
+  EXPECT_LT(line.averaged_edges,
+            static_cast<int64_t>(mesh.n_edges()) - 4 * kN - kN + below_upper);
+}
+
 // The reason for the stage: under 5% vertex noise a 25-degree chamfer's
 // edges and the flat edges overlap in face angle, and along lines they
 // separate.
