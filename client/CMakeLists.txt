@@ -10,6 +10,7 @@ add_library(ridgeline_client_lib
   batch_runner.cc
   batch_summary.cc
   cli_args.cc
+  command_help.cc
   exports.cc
   feature_client.cc
   html_report.cc

@@ -60,7 +60,9 @@ absl::StatusOr<DetectionResult> DetectOne(const std::string& file,
     control.progress = [&call](std::string_view stage, double fraction) {
       call.progress(absl::string_view(stage.data(), stage.size()), fraction);
     };
-    return DetectFeatures(*mesh, OptionsFromProto(call.parameters), control);
+    absl::StatusOr<DetectOptions> detect = OptionsFromProto(call.parameters);
+    if (!detect.ok()) return detect.status();
+    return DetectFeatures(*mesh, *detect, control);
   }
   if (display != nullptr) display->Update(label, "encode", 0);
   absl::StatusOr<std::string> encoded = LoadEncodedMesh(file, options.encode);

@@ -26,6 +26,7 @@
 #include "client/batch_runner.h"
 #include "client/batch_summary.h"
 #include "client/cli_args.h"
+#include "client/command_help.h"
 #include "client/exports.h"
 #include "client/feature_client.h"
 #include "client/html_report.h"
@@ -120,6 +121,10 @@ ABSL_FLAG(std::optional<bool>, adaptive_rules, std::nullopt,
           "Ridgeline's CAD-mesh departures from the paper (default on); "
           "false turns them off. The paper's own algorithm also takes "
           "its theta_l of 15 deg: --edge_angle_lower_deg=15.");
+ABSL_FLAG(std::vector<std::string>, rules_off, {},
+          "Ridgeline's rules to turn off one by one, comma-separated "
+          "(e.g. crease_gaps,second_look; the names are listed below); the "
+          "JSON's parameters say which rules ran.");
 
 // Matching (ridgeline match); the detection flags above apply to both meshes.
 ABSL_FLAG(std::optional<double>, corner_tolerance_rel, std::nullopt,
@@ -138,84 +143,16 @@ constexpr int kExitMeshFailed = 1;
 constexpr int kExitUsage = 2;
 constexpr int kExitWriteFailed = 3;
 
-constexpr char kUsage[] =
-    "Ridgeline feature detection client.\n"
-    "  ridgeline detect --server HOST:PORT [options] FILES...\n"
-    "  ridgeline detect --local MESH -o OUT.json\n"
-    "  ridgeline health --server HOST:PORT\n"
-    "  ridgeline match A B [--local | --server HOST:PORT] -o OUT.json\n"
-    "  ridgeline render MESH [--result R.json] -o OUT.png|OUT.svg "
-    "[--views iso,top,front,side]\n"
-    "  ridgeline help [COMMAND]    (or COMMAND --help)\n"
-    "  ridgeline --version\n"
-    "Inputs: .obj .off .ply .stl .drc, or - (stdin) with --input_format.\n"
-    "Exit codes: 0 success, 1 a mesh or the server failed, 2 usage error,\n"
-    "3 results could not be written.";
-
-const std::vector<std::string>& DetectionFlags() {
-  static const auto* flags = new std::vector<std::string>{
-      "face_angle_upper_deg",   "face_angle_lower_deg",   "face_angle_ratio",
-      "angle_defect_upper_deg", "angle_defect_lower_deg", "angle_defect_ratio",
-      "edge_angle_upper_deg",   "edge_angle_lower_deg",   "edge_angle_ratio",
-      "short_length_edges",     "adaptive_rules"};
-  return *flags;
-}
-
-const std::vector<std::string> kConnectionFlags = {
-    "server", "tls", "ca", "cert", "key", "token_file", "deadline"};
-
 // `ridgeline help COMMAND`: the usage of one command and its flags.
 int Help(const std::string& command) {
-  std::string usage;
-  std::vector<std::string> flags;
-  if (command == "detect") {
-    usage =
-        "ridgeline detect --server HOST:PORT [flags] FILES...\n"
-        "ridgeline detect --local [flags] FILES...\n"
-        "Detects the features of each mesh and writes <out_dir>/<stem>.json\n"
-        "(or -o for one input); see client/JSON_SCHEMA.md.";
-    flags = {
-        "local",        "o",         "out_dir", "jobs",    "retries",
-        "input_format", "export",    "summary", "report",  "quantization_bits",
-        "encoding",     "chunk_kib", "timings", "progress"};
-    flags.insert(flags.end(), kConnectionFlags.begin(), kConnectionFlags.end());
-  } else if (command == "match") {
-    usage =
-        "ridgeline match A B [--local | --server HOST:PORT] [-o OUT.json]\n"
-        "Detects both meshes' features and matches them.";
-    flags = {"local",
-             "o",
-             "corner_tolerance_rel",
-             "curve_tolerance_rel",
-             "scale_b",
-             "quantization_bits",
-             "encoding",
-             "chunk_kib",
-             "timings"};
-    flags.insert(flags.end(), kConnectionFlags.begin(), kConnectionFlags.end());
-  } else if (command == "render") {
-    usage =
-        "ridgeline render MESH [--result R.json] -o OUT.png|OUT.svg "
-        "[--views iso,top,front,side]\n"
-        "Draws the shaded mesh tinted by patch, each curve in its own colour\n"
-        "and the corners marked by kind, with a legend.";
-    flags = {"o", "result", "views", "size"};
-  } else if (command == "health") {
-    usage = "ridgeline health --server HOST:PORT [--service NAME]";
-    flags = kConnectionFlags;
-    flags.push_back("service");
-  } else if (command.empty() || command == "help") {
-    std::printf("%s\n", kUsage);
-    return 0;
-  } else {
-    std::fprintf(stderr, "ridgeline: no help for unknown command \"%s\"\n%s\n",
-                 command.c_str(), kUsage);
+  absl::StatusOr<std::string> help = ridgeline::CommandHelp(command);
+  if (!help.ok()) {
+    std::fprintf(stderr, "ridgeline: %s\n%s\n",
+                 std::string(help.status().message()).c_str(),
+                 ridgeline::CliUsage());
     return kExitUsage;
   }
-  if (command != "health" && command != "render") {
-    flags.insert(flags.end(), DetectionFlags().begin(), DetectionFlags().end());
-  }
-  std::printf("%s", ridgeline::FormatCommandHelp(usage, flags).c_str());
+  std::printf("%s", help->c_str());
   return 0;
 }
 
@@ -239,7 +176,9 @@ int FailWrite(const absl::Status& status) {
   return kExitWriteFailed;
 }
 
-ridgeline::v1::DetectParameters ParametersFromFlags() {
+// The detection flags as a request's parameters; InvalidArgument for a
+// --rules_off name the detector does not know (before any mesh is read).
+absl::StatusOr<ridgeline::v1::DetectParameters> ParametersFromFlags() {
   ridgeline::v1::DetectParameters p;
   if (auto v = absl::GetFlag(FLAGS_face_angle_upper_deg))
     p.set_face_angle_upper_deg(*v);
@@ -262,6 +201,13 @@ ridgeline::v1::DetectParameters ParametersFromFlags() {
   if (auto v = absl::GetFlag(FLAGS_short_length_edges))
     p.set_short_length_edges(*v);
   if (auto v = absl::GetFlag(FLAGS_adaptive_rules)) p.set_adaptive_rules(*v);
+  for (const std::string& name : absl::GetFlag(FLAGS_rules_off)) {
+    p.add_rules_off(name);
+  }
+  if (auto known = ridgeline::OptionsFromProto(p); !known.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--", known.status().message()));
+  }
   return p;
 }
 
@@ -396,6 +342,10 @@ int Detect(std::vector<std::string> files) {
   if (local && !absl::GetFlag(FLAGS_server).empty()) {
     return Fail("give --server or --local, not both");
   }
+  absl::StatusOr<ridgeline::v1::DetectParameters> parameters =
+      ParametersFromFlags();
+  if (!parameters.ok()) return Fail(std::string(parameters.status().message()));
+  options.call.parameters = *parameters;
   if (const int planned = PlanDetect(files, options); planned != 0)
     return planned;
   if (const int refused =
@@ -405,7 +355,6 @@ int Detect(std::vector<std::string> files) {
   }
   options.client = client.get();
   options.jobs = absl::GetFlag(FLAGS_jobs);
-  options.call.parameters = ParametersFromFlags();
   options.retry.max_attempts = 1 + std::max(0, absl::GetFlag(FLAGS_retries));
   options.json.include_timings = absl::GetFlag(FLAGS_timings);
   auto stdin_at = std::find(files.begin(), files.end(), "-");
@@ -466,8 +415,11 @@ int Match(const std::vector<std::string>& files) {
   options.client = client.get();
   // The server logs it: a match can be joined to its files.
   options.call.request_id = ridgeline::MakeRequestId(files[0]);
-  options.call.parameters_a = ParametersFromFlags();
-  options.call.parameters_b = ParametersFromFlags();
+  absl::StatusOr<ridgeline::v1::DetectParameters> parameters =
+      ParametersFromFlags();
+  if (!parameters.ok()) return Fail(std::string(parameters.status().message()));
+  options.call.parameters_a = *parameters;
+  options.call.parameters_b = *parameters;
   if (auto v = absl::GetFlag(FLAGS_corner_tolerance_rel)) {
     options.call.match_parameters.set_corner_tolerance_rel(*v);
   }
@@ -508,8 +460,13 @@ absl::StatusOr<ridgeline::DetectionResult> ResultToRender(
     const ridgeline::MeshArrays& mesh) {
   const std::string path = absl::GetFlag(FLAGS_result);
   if (path.empty()) {
-    return ridgeline::DetectFeatures(
-        mesh, ridgeline::OptionsFromProto(ParametersFromFlags()));
+    absl::StatusOr<ridgeline::v1::DetectParameters> parameters =
+        ParametersFromFlags();
+    if (!parameters.ok()) return parameters.status();
+    absl::StatusOr<ridgeline::DetectOptions> options =
+        ridgeline::OptionsFromProto(*parameters);
+    if (!options.ok()) return options.status();
+    return ridgeline::DetectFeatures(mesh, *options);
   }
   absl::StatusOr<ridgeline::DetectionResult> result =
       ridgeline::ReadResultJson(path);
@@ -582,7 +539,8 @@ int main(int argc, char** argv) {
   const std::vector<std::string>& positional = args->positional;
   const std::string command = positional.empty() ? "" : positional[0];
   if (args->help) return Help(command);
-  if (command.empty()) return Fail(std::string("missing command\n") + kUsage);
+  if (command.empty())
+    return Fail(std::string("missing command\n") + ridgeline::CliUsage());
   std::vector<std::string> rest(positional.begin() + 1, positional.end());
   if (command == "help") return Help(rest.empty() ? "" : rest[0]);
   if (command == "detect") return Detect(rest);
@@ -592,5 +550,6 @@ int main(int argc, char** argv) {
     if (!rest.empty()) return Fail("health takes no files");
     return Health();
   }
-  return Fail(absl::StrCat("unknown command \"", command, "\"\n", kUsage));
+  return Fail(absl::StrCat("unknown command \"", command, "\"\n",
+                           ridgeline::CliUsage()));
 }

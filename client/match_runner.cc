@@ -33,9 +33,12 @@ absl::StatusOr<MatchReport> RunMatchFiles(const std::string& path_a,
                                 f);
         };
       }
+      RIDGELINE_ASSIGN_OR_RETURN(DetectOptions options_a,
+                                 OptionsFromProto(options.call.parameters_a));
+      RIDGELINE_ASSIGN_OR_RETURN(DetectOptions options_b,
+                                 OptionsFromProto(options.call.parameters_b));
       return DetectAndMatch(
-          a, OptionsFromProto(options.call.parameters_a), b,
-          OptionsFromProto(options.call.parameters_b),
+          a, options_a, b, options_b,
           MatchOptionsFromProto(options.call.match_parameters), control);
     }
     // Remote with a scale: send the scaled arrays (a .drc A keeps its bytes).

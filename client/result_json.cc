@@ -129,6 +129,21 @@ void WriteParameters(const DetectOptions& o, JsonWriter* w) {
   w->Int(o.short_length_edges);
   w->Key("adaptive_rules");
   w->Bool(o.adaptive_rules);
+  // As the request said it (the wire's rules_off), then what it means: a
+  // rule runs when adaptive_rules and its own switch are both on.
+  w->Key("rules_off");
+  w->BeginArray();
+  for (const DetectOptions::NamedRule& r : DetectOptions::RuleFields()) {
+    if (!(o.rules.*r.field)) w->String(r.name);
+  }
+  w->EndArray();
+  w->Key("rules_run");
+  w->BeginObject();
+  for (const DetectOptions::NamedRule& r : DetectOptions::RuleFields()) {
+    w->Key(r.name);
+    w->Bool(o.adaptive_rules && o.rules.*r.field);
+  }
+  w->EndObject();
   w->EndObject();
 }
 

@@ -262,7 +262,7 @@ absl::StatusOr<CornerKind> CornerKindFromProto(v1::CornerKind kind) {
   return KindFromProto(kind);
 }
 
-DetectOptions OptionsFromProto(const v1::DetectParameters& p) {
+absl::StatusOr<DetectOptions> OptionsFromProto(const v1::DetectParameters& p) {
   DetectOptions o;
   if (p.has_face_angle_upper_deg())
     o.face_angle_upper_deg = p.face_angle_upper_deg();
@@ -281,6 +281,12 @@ DetectOptions OptionsFromProto(const v1::DetectParameters& p) {
   if (p.has_edge_angle_ratio()) o.edge_angle_ratio = p.edge_angle_ratio();
   if (p.has_short_length_edges()) o.short_length_edges = p.short_length_edges();
   if (p.has_adaptive_rules()) o.adaptive_rules = p.adaptive_rules();
+  for (const std::string& name : p.rules_off()) {
+    if (absl::Status s = SetRule(name, false, o.rules); !s.ok()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("rules_off: ", s.message()));
+    }
+  }
   return o;
 }
 
@@ -297,6 +303,9 @@ v1::DetectParameters OptionsToProto(const DetectOptions& o) {
   p.set_edge_angle_ratio(o.edge_angle_ratio);
   p.set_short_length_edges(o.short_length_edges);
   p.set_adaptive_rules(o.adaptive_rules);
+  for (const DetectOptions::NamedRule& r : DetectOptions::RuleFields()) {
+    if (!(o.rules.*r.field)) p.add_rules_off(r.name);
+  }
   return p;
 }
 
@@ -406,7 +415,9 @@ absl::Status ResultAssembler::AddSummary(const v1::DetectSummary& s) {
   request_id_ = s.request_id();
   result_.vertices = s.vertices();
   result_.faces = s.faces();
-  result_.options = OptionsFromProto(s.parameters());
+  absl::StatusOr<DetectOptions> options = OptionsFromProto(s.parameters());
+  if (!options.ok()) return options.status();
+  result_.options = *std::move(options);
   result_.intake = IntakeFromProto(s.intake());
   result_.stats = StatsFromProto(s.stats());
   for (const v1::StageTiming& t : s.timings()) {

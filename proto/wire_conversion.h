@@ -15,9 +15,13 @@
 namespace ridgeline {
 
 // Parameters a request leaves unset take DetectOptions{}'s defaults (the one
-// place defaults live). No validation here: ValidateDetectOptions does it.
-DetectOptions OptionsFromProto(const v1::DetectParameters& parameters);
-// Every field set.
+// place defaults live); each name in rules_off switches that rule off.
+// InvalidArgument naming an unknown rule and listing the known ones (SetRule);
+// the values are not checked here: ValidateDetectOptions does it.
+absl::StatusOr<DetectOptions> OptionsFromProto(
+    const v1::DetectParameters& parameters);
+// Every field set; rules_off lists each rule switched off, in RuleFields()
+// order, so that OptionsFromProto(OptionsToProto(o)) == o.
 v1::DetectParameters OptionsToProto(const DetectOptions& options);
 
 // Corner kinds on the wire; InvalidArgument for an unknown value.

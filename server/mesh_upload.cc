@@ -41,12 +41,11 @@ absl::StatusOr<MeshDeclaration> MeshUpload::Check(
                  absl::StrCat("sha256 must be empty or 32 raw bytes, got ",
                               sha256.size()));
   }
-  MeshDeclaration declaration{total_bytes, sha256,
-                              OptionsFromProto(parameters)};
-  if (absl::Status s = ValidateDetectOptions(declaration.options); !s.ok()) {
-    return Error(s.code(), std::string(s.message()));
-  }
-  return declaration;
+  absl::StatusOr<DetectOptions> options = OptionsFromProto(parameters);
+  absl::Status valid =
+      options.ok() ? ValidateDetectOptions(*options) : options.status();
+  if (!valid.ok()) return Error(valid.code(), std::string(valid.message()));
+  return MeshDeclaration{total_bytes, sha256, *std::move(options)};
 }
 
 void MeshUpload::Begin(MeshDeclaration declaration) {

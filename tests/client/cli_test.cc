@@ -10,6 +10,7 @@
 #include "absl/strings/escaping.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "core/detect_options.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "proto/sha256.h"
@@ -74,6 +75,14 @@ TEST(CliTest, HelpExitsZeroWithRealUsage) {
   EXPECT_THAT(Cli({"help", "detect"}).out,
               HasSubstr("--out_dir=VALUE  (default .)"));
   EXPECT_EQ(Cli({"help", "nonsense"}).code, 2);
+  // The names --rules_off takes come from the detector's own list.
+  for (const char* command : {"detect", "match"}) {
+    const std::string out = Cli({"help", command}).out;
+    EXPECT_THAT(out, HasSubstr("--rules_off=VALUE")) << command;
+    for (const DetectOptions::NamedRule& rule : DetectOptions::RuleFields()) {
+      EXPECT_THAT(out, HasSubstr(absl::StrCat(" ", rule.name))) << command;
+    }
+  }
 }
 
 TEST(CliTest, VersionPrintsTheProjectVersion) {

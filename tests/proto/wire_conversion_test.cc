@@ -174,17 +174,63 @@ TEST(WireConversionTest, AssemblerRejectsBrokenStreams) {
 
 TEST(WireConversionTest, UnsetParametersTakeTheCoreDefaults) {
   v1::DetectParameters p;
-  EXPECT_TRUE(OptionsFromProto(p) == DetectOptions{});
+  EXPECT_TRUE(*OptionsFromProto(p) == DetectOptions{});
+  EXPECT_EQ(OptionsToProto(DetectOptions{}).rules_off_size(), 0);
   p.set_edge_angle_ratio(2.5);
   p.set_short_length_edges(0);
   p.set_adaptive_rules(false);
-  const DetectOptions o = OptionsFromProto(p);
+  const DetectOptions o = *OptionsFromProto(p);
   EXPECT_FALSE(o.adaptive_rules);
   EXPECT_EQ(o.edge_angle_ratio, 2.5);
   EXPECT_EQ(o.short_length_edges, 0);
   EXPECT_EQ(o.face_angle_upper_deg, DetectOptions{}.face_angle_upper_deg);
-  EXPECT_TRUE(OptionsFromProto(OptionsToProto(o)) == o);
+  EXPECT_TRUE(*OptionsFromProto(OptionsToProto(o)) == o);
   EXPECT_TRUE(OptionsToProto(o).has_face_angle_lower_deg());
+}
+
+// Every rule by its RuleFields() name, so a rule added there needs no edit
+// here or in the conversion.
+TEST(WireConversionTest, EachRuleIsSwitchedOffByItsName) {
+  for (const DetectOptions::NamedRule& rule : DetectOptions::RuleFields()) {
+    SCOPED_TRACE(rule.name);
+    v1::DetectParameters p;
+    p.add_rules_off(rule.name);
+    p.add_rules_off(rule.name);  // Twice counts once.
+    const absl::StatusOr<DetectOptions> o = OptionsFromProto(p);
+    ASSERT_TRUE(o.ok()) << o.status();
+    DetectOptions expected;
+    expected.rules.*rule.field = false;
+    EXPECT_TRUE(*o == expected);
+    const v1::DetectParameters echoed = OptionsToProto(*o);
+    ASSERT_EQ(echoed.rules_off_size(), 1);
+    EXPECT_EQ(echoed.rules_off(0), rule.name);
+    EXPECT_TRUE(*OptionsFromProto(echoed) == *o);
+  }
+  DetectOptions all_off;
+  all_off.rules = DetectOptions::RulesOff();
+  EXPECT_EQ(OptionsToProto(all_off).rules_off_size(),
+            static_cast<int>(DetectOptions::RuleFields().size()));
+  EXPECT_TRUE(*OptionsFromProto(OptionsToProto(all_off)) == all_off);
+}
+
+TEST(WireConversionTest, AnUnknownRuleIsRefusedByNameWithTheKnownOnes) {
+  v1::DetectParameters p;
+  p.add_rules_off("second_look");
+  p.add_rules_off("crease_gap");
+  const absl::StatusOr<DetectOptions> o = OptionsFromProto(p);
+  ASSERT_FALSE(o.ok());
+  EXPECT_EQ(o.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(o.status().message()),
+              ::testing::StartsWith("rules_off: unknown detector rule "
+                                    "\"crease_gap\""));
+  for (const DetectOptions::NamedRule& rule : DetectOptions::RuleFields()) {
+    EXPECT_THAT(o.status().message(), ::testing::HasSubstr(rule.name));
+  }
+  // A summary naming a rule this client does not know is refused too.
+  v1::DetectResponse summary;
+  *summary.mutable_summary()->mutable_parameters() = p;
+  ResultAssembler assembler;
+  EXPECT_EQ(assembler.Add(summary).code(), absl::StatusCode::kInvalidArgument);
 }
 
 }  // namespace

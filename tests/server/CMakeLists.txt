@@ -65,6 +65,11 @@ ridgeline_add_test(match_service_test SOURCES match_service_test.cc
   LIBS ridgeline_client_lib ridgeline_server_process ridgeline_test_fixtures)
 add_dependencies(match_service_test ridgeline-server ridgeline)
 
+# Ridgeline's rules switched off by name over the wire and on the CLI.
+ridgeline_add_test(service_rules_test SOURCES service_rules_test.cc
+  LIBS ridgeline_client_lib ridgeline_server_process)
+add_dependencies(service_rules_test ridgeline-server ridgeline)
+
 # What an operator sees: metrics, logs, environment, the memory budget.
 ridgeline_add_test(service_operations_test SOURCES service_operations_test.cc
   LIBS ridgeline_raw_detect ridgeline_server_process ridgeline_test_fixtures)

@@ -29,6 +29,13 @@ TEST(MeshUploadTest, ChecksTheDeclarationCheapestFirst) {
   EXPECT_EQ(refused.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(std::string(refused.status().message()),
               StartsWith("mesh a: face_angle"));
+  v1::DetectParameters unknown_rule;
+  unknown_rule.add_rules_off("no_such_rule");
+  absl::StatusOr<MeshDeclaration> unknown = upload.Check(100, "", unknown_rule);
+  EXPECT_EQ(unknown.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(unknown.status().message()),
+              StartsWith("mesh a: rules_off: unknown detector rule "
+                         "\"no_such_rule\""));
   // Checking takes nothing.
   EXPECT_FALSE(upload.begun());
 }
@@ -37,6 +44,7 @@ TEST(MeshUploadTest, TakesExactlyTheDeclaredBytesThenHandsThemOver) {
   MeshUpload upload("", 100);
   v1::DetectParameters parameters;
   parameters.set_short_length_edges(7);
+  parameters.add_rules_off("second_look");
   const std::string digest(32, 'd');
   absl::StatusOr<MeshDeclaration> declared =
       upload.Check(5, digest, parameters);
@@ -57,6 +65,8 @@ TEST(MeshUploadTest, TakesExactlyTheDeclaredBytesThenHandsThemOver) {
   EXPECT_EQ(job.encoded, "abcde");
   EXPECT_EQ(job.sha256, digest);
   EXPECT_EQ(job.options.short_length_edges, 7);
+  EXPECT_FALSE(job.options.rules.second_look);
+  EXPECT_TRUE(job.options.rules.crease_gaps);
 }
 
 TEST(MeshUploadTest, AnEmptyChunkIsHarmless) {

@@ -100,7 +100,14 @@ def _parameters(message, params, fields, what):
         raise TypeError(f"unknown {what} parameter(s) {sorted(unknown)}; "
                         f"known: {sorted(fields)}")
     for name, value in params.items():
-        setattr(message, name, value)
+        field = message.DESCRIPTOR.fields_by_name[name]
+        if field.label != field.LABEL_REPEATED:
+            setattr(message, name, value)
+            continue
+        # rules_off: a list of names, or one string "a,b" as on the CLI.
+        if isinstance(value, str):
+            value = value.split(",")
+        getattr(message, name).extend(value)
     return message
 
 
@@ -159,7 +166,9 @@ def detect(mesh, server="127.0.0.1:50051", *, tls=False, ca=None, cert=None,
     tls, ca, cert, key: TLS, its root CA file, and a client certificate and
       key file for mTLS. token / token_file: a bearer token.
     params: detection parameters by their proto names, e.g.
-      face_angle_upper_deg=45.0, adaptive_rules=False.
+      face_angle_upper_deg=45.0, adaptive_rules=False,
+      rules_off=["crease_gaps", "second_look"] (or "crease_gaps,second_look");
+      summary.parameters says what ran (adaptive_rules, rules_off).
     Raises grpc.RpcError with the server's status code and message (e.g.
     INVALID_ARGUMENT naming a bad mesh or parameter), ValueError for a file
     it cannot read, TypeError for an unknown parameter.

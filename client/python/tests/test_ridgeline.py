@@ -121,6 +121,42 @@ class RidgelineClientTest(unittest.TestCase):
         with self.assertRaises(ValueError):
             ridgeline.detect(os.path.join(REPO, "README.md"), server=self.target)
 
+    def test_rules_switched_off_by_name(self):
+        out = os.path.join(self.dir, "fandisk_rules.json")
+        subprocess.run([CLIENT, "detect", FANDISK, "--server", self.target,
+                        "--rules_off=crisp_seeds", "-o", out,
+                        "--progress=false"], check=True,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        with open(out) as f:
+            cpp = json.load(f)
+        off = ridgeline.detect(FANDISK, server=self.target,
+                               rules_off=["crisp_seeds"])
+        self.assertEqual(list(off.summary.parameters.rules_off),
+                         ["crisp_seeds"])
+        self.assertEqual(cpp["parameters"]["rules_off"], ["crisp_seeds"])
+        self.assertFalse(cpp["parameters"]["rules_run"]["crisp_seeds"])
+        self.assertEqual(sorted(map(tuple, off.edges.tolist())),
+                         sorted(map(tuple, cpp["feature_edges"])))
+        # The rule matters on this mesh, so the comparison above shows it
+        # was switched off rather than ignored.
+        default = ridgeline.detect(FANDISK, server=self.target)
+        self.assertEqual(list(default.summary.parameters.rules_off), [])
+        self.assertNotEqual(len(default.edges), len(off.edges))
+        # A comma list as on the CLI; the summary lists the rules in the
+        # detector's order.
+        two = ridgeline.detect(FANDISK, server=self.target,
+                               rules_off="second_look,crisp_seeds")
+        self.assertEqual(list(two.summary.parameters.rules_off),
+                         ["crisp_seeds", "second_look"])
+        with self.assertRaises(grpc.RpcError) as raised:
+            ridgeline.detect(FANDISK, server=self.target,
+                             rules_off=["crease_gap"])
+        self.assertEqual(raised.exception.code(),
+                         grpc.StatusCode.INVALID_ARGUMENT)
+        self.assertIn('unknown detector rule "crease_gap"',
+                      raised.exception.details())
+        self.assertIn("crease_gaps", raised.exception.details())
+
     def test_readme_example(self):
         with open(os.path.join(REPO, "README.md")) as f:
             readme = f.read()
