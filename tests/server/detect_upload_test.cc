@@ -4,6 +4,7 @@
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "tests/server/request_builders.h"
 
 namespace ridgeline {
 namespace {
@@ -31,39 +32,28 @@ TEST(AppendChunkTest, GrowsOnceToExactlyTheTotal) {
   EXPECT_LE(largest, kTotal + (4 << 20));
 }
 
-v1::DetectRequest HeaderOf(uint64_t total) {
-  v1::DetectRequest r;
-  r.mutable_header()->set_encoding(v1::MESH_ENCODING_DRACO);
-  r.mutable_header()->set_total_bytes(total);
-  return r;
-}
-
-v1::DetectRequest ChunkOf(const std::string& bytes) {
-  v1::DetectRequest r;
-  r.set_chunk(bytes);
-  return r;
-}
-
 TEST(DetectUploadTest, TakesOneHeaderThenExactlyTheDeclaredBytes) {
   DetectUpload upload(100);
-  EXPECT_THAT(upload.Accept(ChunkOf("ab")).message(),
+  EXPECT_THAT(upload.Accept(DetectChunkOf("ab")).message(),
               HasSubstr("first message must be a header"));
-  ASSERT_TRUE(upload.Accept(HeaderOf(5)).ok());
-  EXPECT_THAT(upload.Accept(HeaderOf(5)).message(), HasSubstr("second header"));
-  ASSERT_TRUE(upload.Accept(ChunkOf("abc")).ok());
+  ASSERT_TRUE(upload.Accept(DetectHeaderOf(5)).ok());
+  EXPECT_THAT(upload.Accept(DetectHeaderOf(5)).message(),
+              HasSubstr("second header"));
+  ASSERT_TRUE(upload.Accept(DetectChunkOf("abc")).ok());
   EXPECT_THAT(upload.Complete().message(), HasSubstr("received 3 of the 5"));
-  EXPECT_THAT(upload.Accept(ChunkOf("def")).message(),
+  EXPECT_THAT(upload.Accept(DetectChunkOf("def")).message(),
               HasSubstr("exceed the 5 bytes"));
-  ASSERT_TRUE(upload.Accept(ChunkOf("de")).ok());
+  ASSERT_TRUE(upload.Accept(DetectChunkOf("de")).ok());
   EXPECT_TRUE(upload.Complete().ok());
   EXPECT_EQ(upload.TakeJob().encoded, "abcde");
 }
 
 TEST(DetectUploadTest, RefusesOversizedAndEmptyRequests) {
   DetectUpload upload(100);
-  EXPECT_EQ(upload.Accept(HeaderOf(101)).code(),
+  EXPECT_EQ(upload.Accept(DetectHeaderOf(101)).code(),
             absl::StatusCode::kResourceExhausted);
-  EXPECT_THAT(upload.Accept(HeaderOf(0)).message(), HasSubstr("positive"));
+  EXPECT_THAT(upload.Accept(DetectHeaderOf(0)).message(),
+              HasSubstr("positive"));
   EXPECT_THAT(upload.Accept(v1::DetectRequest()).message(),
               HasSubstr("empty request message"));
   EXPECT_THAT(upload.Complete().message(), HasSubstr("without a header"));

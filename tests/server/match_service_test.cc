@@ -19,6 +19,7 @@
 #include "proto/sha256.h"
 #include "ridgeline/v1/feature_service.grpc.pb.h"
 #include "tests/fixtures/analytic_fixtures.h"
+#include "tests/server/request_builders.h"
 #include "tests/server/server_process.h"
 
 namespace ridgeline {
@@ -160,25 +161,11 @@ grpc::Status RawMatch(const std::string& target,
   return stream->Finish();
 }
 
+// The header for meshes `a` and `b`, with their digests.
 v1::MatchRequest Header(const std::string& a, const std::string& b) {
-  v1::MatchRequest r;
-  v1::MatchHeader* h = r.mutable_header();
-  h->set_encoding(v1::MESH_ENCODING_DRACO);
-  h->mutable_mesh_a()->set_total_bytes(a.size());
-  h->mutable_mesh_a()->set_sha256(Sha256Digest(a));
-  h->mutable_mesh_b()->set_total_bytes(b.size());
-  h->mutable_mesh_b()->set_sha256(Sha256Digest(b));
-  return r;
-}
-
-v1::MatchRequest ChunkA(const std::string& bytes) {
-  v1::MatchRequest r;
-  r.set_chunk_a(bytes);
-  return r;
-}
-v1::MatchRequest ChunkB(const std::string& bytes) {
-  v1::MatchRequest r;
-  r.set_chunk_b(bytes);
+  v1::MatchRequest r = MatchHeaderOf(a.size(), b.size());
+  r.mutable_header()->mutable_mesh_a()->set_sha256(Sha256Digest(a));
+  r.mutable_header()->mutable_mesh_b()->set_sha256(Sha256Digest(b));
   return r;
 }
 

@@ -4,39 +4,21 @@
 
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "tests/server/request_builders.h"
 
 namespace ridgeline {
 namespace {
 
 using ::testing::HasSubstr;
 
-v1::MatchRequest HeaderOf(uint64_t total_a, uint64_t total_b) {
-  v1::MatchRequest r;
-  r.mutable_header()->set_encoding(v1::MESH_ENCODING_DRACO);
-  r.mutable_header()->mutable_mesh_a()->set_total_bytes(total_a);
-  r.mutable_header()->mutable_mesh_b()->set_total_bytes(total_b);
-  return r;
-}
-
-v1::MatchRequest ChunkA(const std::string& bytes) {
-  v1::MatchRequest r;
-  r.set_chunk_a(bytes);
-  return r;
-}
-
-v1::MatchRequest ChunkB(const std::string& bytes) {
-  v1::MatchRequest r;
-  r.set_chunk_b(bytes);
-  return r;
-}
-
 TEST(MatchUploadTest, TakesOneHeaderThenEachMeshsDeclaredBytes) {
   MatchUpload upload(100);
   EXPECT_EQ(upload.Accept(ChunkA("ab")).message(),
             "the first message must be a header");
-  ASSERT_TRUE(upload.Accept(HeaderOf(3, 2)).ok());
+  ASSERT_TRUE(upload.Accept(MatchHeaderOf(3, 2)).ok());
   EXPECT_EQ(upload.declared_bytes(), 5u);
-  EXPECT_EQ(upload.Accept(HeaderOf(3, 2)).message(), "a second header arrived");
+  EXPECT_EQ(upload.Accept(MatchHeaderOf(3, 2)).message(),
+            "a second header arrived");
   ASSERT_TRUE(upload.Accept(ChunkB("x")).ok());  // Any order.
   ASSERT_TRUE(upload.Accept(ChunkA("ab")).ok());
   EXPECT_EQ(upload.received_bytes(), 3u);
@@ -57,12 +39,12 @@ TEST(MatchUploadTest, TakesOneHeaderThenEachMeshsDeclaredBytes) {
 
 TEST(MatchUploadTest, RefusesABadHeaderBeforeTakingAnything) {
   MatchUpload upload(100);
-  EXPECT_EQ(upload.Accept(HeaderOf(0, 2)).message(),
+  EXPECT_EQ(upload.Accept(MatchHeaderOf(0, 2)).message(),
             "mesh a: total_bytes must be positive");
-  absl::Status big = upload.Accept(HeaderOf(2, 101));
+  absl::Status big = upload.Accept(MatchHeaderOf(2, 101));
   EXPECT_EQ(big.code(), absl::StatusCode::kResourceExhausted);
   EXPECT_THAT(big.message(), HasSubstr("mesh b: the mesh is 101 bytes"));
-  v1::MatchRequest bad_match = HeaderOf(2, 2);
+  v1::MatchRequest bad_match = MatchHeaderOf(2, 2);
   bad_match.mutable_header()->mutable_parameters()->set_curve_tolerance_rel(-1);
   EXPECT_THAT(upload.Accept(bad_match).message(),
               HasSubstr("curve_tolerance_rel must be finite and > 0"));
@@ -76,7 +58,7 @@ TEST(MatchUploadTest, RefusesABadHeaderBeforeTakingAnything) {
 
 TEST(MatchUploadTest, HandsBothMeshesOptionsAndTheMatchOptionsOver) {
   MatchUpload upload(100);
-  v1::MatchRequest header = HeaderOf(1, 1);
+  v1::MatchRequest header = MatchHeaderOf(1, 1);
   header.mutable_header()->mutable_mesh_a()->set_sha256(std::string(32, 'a'));
   header.mutable_header()
       ->mutable_mesh_b()

@@ -21,6 +21,7 @@
 #include "core/status_macros.h"
 #include "gtest/gtest.h"
 #include "tests/server/fake_stream.h"
+#include "tests/server/request_builders.h"
 
 namespace ridgeline {
 namespace {
@@ -77,16 +78,9 @@ class TestCall final : public StreamingCall<Request, Response> {
   std::string upload_;
 };
 
+// TestCall counts no bytes: a header declares none.
 Request Header(const std::string& request_id = "req-1") {
-  Request r;
-  r.mutable_header()->set_request_id(request_id);
-  r.mutable_header()->set_encoding(v1::MESH_ENCODING_DRACO);
-  return r;
-}
-Request Chunk(const std::string& bytes) {
-  Request r;
-  r.set_chunk(bytes);
-  return r;
+  return DetectHeaderOf(0, request_id);
 }
 Response Progress(double fraction) {
   Response r;
@@ -169,8 +163,8 @@ TEST_F(StreamingCallTest, UploadJobAndResponsesInOrder) {
   EXPECT_EQ(registered_, 1);
   EXPECT_EQ(gate_.in_flight(), 1);
   stream_.Deliver(Header());
-  stream_.Deliver(Chunk("abc"));
-  stream_.Deliver(Chunk("def"));
+  stream_.Deliver(DetectChunkOf("abc"));
+  stream_.Deliver(DetectChunkOf("def"));
   stream_.EndOfStream();
   ASSERT_EQ(stream_.WaitForWrites(1).size(), 1u);
   stream_.CompleteWrite();

@@ -12,6 +12,7 @@
 #include "server/detect_upload.h"
 #include "server/streaming_call.h"
 #include "tests/server/fake_stream.h"
+#include "tests/server/request_builders.h"
 
 namespace ridgeline {
 namespace {
@@ -51,17 +52,7 @@ class UploadCall final : public StreamingCall<Request, Response> {
 };
 
 Request Header(uint64_t total_bytes) {
-  Request r;
-  r.mutable_header()->set_request_id("upload-1");
-  r.mutable_header()->set_encoding(v1::MESH_ENCODING_DRACO);
-  r.mutable_header()->set_total_bytes(total_bytes);
-  return r;
-}
-
-Request Chunk(const std::string& bytes) {
-  Request r;
-  r.set_chunk(bytes);
-  return r;
+  return DetectHeaderOf(total_bytes, "upload-1");
 }
 
 class UploadCallTest : public ::testing::Test {
@@ -103,9 +94,9 @@ TEST_F(UploadCallTest, TheHeaderHoldsItsBytesUntilTheCallFinishes) {
   EXPECT_EQ(memory_.reserved(), 0);
   stream_.Deliver(Header(6));
   EXPECT_EQ(memory_.reserved(), 6);
-  stream_.Deliver(Chunk("abc"));
+  stream_.Deliver(DetectChunkOf("abc"));
   EXPECT_EQ(call_->received_bytes(), 3);
-  stream_.Deliver(Chunk("def"));
+  stream_.Deliver(DetectChunkOf("def"));
   EXPECT_EQ(call_->received_bytes(), 6);
   stream_.EndOfStream();
   const std::optional<grpc::Status> status = stream_.WaitForFinish();
@@ -129,7 +120,7 @@ TEST_F(UploadCallTest, AHeaderOverTheBudgetEndsTheCallWithoutAJob) {
 
 TEST_F(UploadCallTest, TheUploadsOwnChecksEndTheCall) {
   stream_.Deliver(Header(2));
-  stream_.Deliver(Chunk("abc"));
+  stream_.Deliver(DetectChunkOf("abc"));
   const std::optional<grpc::Status> status = stream_.WaitForFinish();
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(status->error_code(), grpc::StatusCode::INVALID_ARGUMENT);
