@@ -29,7 +29,7 @@ ridgeline_add_test(memory_budget_test SOURCES memory_budget_test.cc
 
 # Tests that start real server (and client) processes from the build tree
 # (tests/client uses it too).
-add_library(ridgeline_server_process STATIC server_process.cc)
+add_library(ridgeline_server_process STATIC server_process.cc server_metrics.cc)
 target_link_libraries(ridgeline_server_process PUBLIC absl::status absl::statusor
   absl::strings GTest::gtest)
 target_include_directories(ridgeline_server_process PUBLIC ${PROJECT_SOURCE_DIR})

@@ -22,7 +22,9 @@
 #include "ridgeline/v1/feature_service.grpc.pb.h"
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/proto/draco_bombs.h"
+#include "tests/server/await_event.h"
 #include "tests/server/raw_detect.h"
+#include "tests/server/server_metrics.h"
 #include "tests/server/server_process.h"
 
 namespace ridgeline {
@@ -196,8 +198,9 @@ TEST(ServiceHardeningTest, AChunkOfExactlyFourMiBIsAccepted) {
 }
 
 TEST(ServiceHardeningTest, QueuedJobsAreToldTheyNeverStarted) {
-  absl::StatusOr<ServerProcess> server = ServerProcess::Start(
-      {"--workers=1", "--queue_length=1", "--drain_grace=0s"});
+  absl::StatusOr<ServerProcess> server =
+      ServerProcess::Start({"--workers=1", "--queue_length=1",
+                            "--drain_grace=0s", "--metrics_port=0"});
   ASSERT_TRUE(server.ok()) << server.status();
   ConnectionOptions connection;
   connection.target = server->target();
@@ -216,13 +219,17 @@ TEST(ServiceHardeningTest, QueuedJobsAreToldTheyNeverStarted) {
     };
     return client->Detect(busy, call);
   });
-  ASSERT_TRUE(in_core.WaitForNotificationWithTimeout(absl::Seconds(30)));
-  // One more, uploaded and waiting behind the running detection.
+  ASSERT_TRUE(AwaitEventOrEnd(in_core, running))
+      << "the detection ended before its core ran: " << running.get().status();
+  // One more, uploaded and waiting behind the running detection: SIGTERM
+  // once the server holds it as a queued job.
   auto queued = std::async(std::launch::async, [&] {
     return RawDetect(PlainChannel(server->target()),
                      Named(Requests(SmallMesh()), "queued"));
   });
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_EQ(AwaitSample(LoggedNumber(*server, "metrics_port"),
+                        "ridgeline_queue_depth", 1),
+            1);
   server->SendSignal(SIGTERM);
   const RawOutcome waited = queued.get();
   EXPECT_EQ(running.get().status().code(), absl::StatusCode::kUnavailable);

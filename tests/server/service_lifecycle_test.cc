@@ -20,7 +20,9 @@
 #include "proto/draco_codec.h"
 #include "ridgeline/v1/feature_service.grpc.pb.h"
 #include "tests/fixtures/analytic_fixtures.h"
+#include "tests/server/await_event.h"
 #include "tests/server/raw_detect.h"
+#include "tests/server/server_metrics.h"
 #include "tests/server/server_process.h"
 
 namespace ridgeline {
@@ -28,6 +30,7 @@ namespace {
 
 using ::testing::AnyOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 // Big enough that detection runs for about a second (480k faces).
 const std::string& BigMesh() {
@@ -63,12 +66,17 @@ std::string LogLine(const ServerProcess& server,
   return "";
 }
 
+// The metrics port of a server started with --metrics_port=0.
+int MetricsPort(const ServerProcess& server) {
+  return LoggedNumber(server, "metrics_port");
+}
+
 // Holds the server's only admission slot: a stream that sent its header and
-// waits until Release() to send the rest.
+// waits until Release() to send the rest. The server must serve metrics.
 class SlotHolder {
  public:
-  explicit SlotHolder(const std::string& target) {
-    worker_ = std::thread([this, target] {
+  explicit SlotHolder(const ServerProcess& server) {
+    worker_ = std::thread([this, target = server.target()] {
       auto stub = v1::FeatureService::NewStub(PlainChannel(target));
       grpc::ClientContext context;
       auto stream = stub->Detect(&context);
@@ -84,9 +92,12 @@ class SlotHolder {
       status_ = stream->Finish();
     });
     sent_.WaitForNotification();
-    // The header is on the wire; give the server a moment to admit it.
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    // The header is on the wire; the server has admitted it once it counts
+    // the call in flight.
+    admitted_ =
+        AwaitSample(MetricsPort(server), "ridgeline_in_flight_calls", 1) == 1;
   }
+  bool admitted() const { return admitted_; }
   grpc::Status Release() {
     release_.Notify();
     worker_.join();
@@ -96,17 +107,19 @@ class SlotHolder {
  private:
   absl::Notification sent_;
   absl::Notification release_;
+  bool admitted_ = false;
   grpc::Status status_;
   std::thread worker_;
 };
 
 TEST(ServiceLifecycleTest, OverloadIsRefusedAtOnceWithARetryHint) {
-  absl::StatusOr<ServerProcess> server =
-      ServerProcess::Start({"--workers=1", "--queue_length=0"});
+  absl::StatusOr<ServerProcess> server = ServerProcess::Start(
+      {"--workers=1", "--queue_length=0", "--metrics_port=0"});
   ASSERT_TRUE(server.ok()) << server.status();
   auto channel = PlainChannel(server->target());
 
-  SlotHolder holder(server->target());
+  SlotHolder holder(*server);
+  ASSERT_TRUE(holder.admitted()) << server->Log();
   // "At once", without timing anything: the only slot stays held until
   // Release(), so a queued call could only end by its own deadline.
   RawOptions bounded;
@@ -118,17 +131,23 @@ TEST(ServiceLifecycleTest, OverloadIsRefusedAtOnceWithARetryHint) {
   ASSERT_EQ(refused.trailers.count("retry-after-ms"), 1u);
   EXPECT_EQ(refused.trailers.find("retry-after-ms")->second, "500");
 
-  // The client library retries a refused call with backoff until it fits.
+  // The client library retries a refused call with backoff until it fits:
+  // the slot is freed once the client was refused and waits to retry.
   auto client = ClientFor(*server);
+  absl::Notification refused_once;
   std::future<absl::StatusOr<DetectionResult>> retried =
       std::async(std::launch::async, [&] {
         DetectCall call;
         call.deadline = absl::Seconds(20);
         RetryPolicy policy;
         policy.max_attempts = 10;
+        policy.on_retry = [&](int, const absl::Status& s, absl::Duration) {
+          EXPECT_EQ(s.code(), absl::StatusCode::kResourceExhausted) << s;
+          if (!refused_once.HasBeenNotified()) refused_once.Notify();
+        };
         return client->DetectWithRetry(SmallMesh(), call, policy);
       });
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  EXPECT_TRUE(AwaitEventOrEnd(refused_once, retried));
   EXPECT_TRUE(holder.Release().ok());
   const absl::StatusOr<DetectionResult> result = retried.get();
   EXPECT_TRUE(result.ok()) << result.status();
@@ -138,10 +157,9 @@ TEST(ServiceLifecycleTest, OverloadIsRefusedAtOnceWithARetryHint) {
 }
 
 TEST(ServiceLifecycleTest, DeadlinesEndUploadsAndDetections) {
-  absl::StatusOr<ServerProcess> server = ServerProcess::Start(
+  absl::StatusOr<ServerProcess> capped = ServerProcess::Start(
       {"--workers=1", "--queue_length=2", "--max_request_duration=1s"});
-  ASSERT_TRUE(server.ok()) << server.status();
-  auto channel = PlainChannel(server->target());
+  ASSERT_TRUE(capped.ok()) << capped.status();
 
   // A client that sets no deadline and stalls mid-upload is ended by the
   // server's maximum request duration.
@@ -151,9 +169,21 @@ TEST(ServiceLifecycleTest, DeadlinesEndUploadsAndDetections) {
   header_only[0].mutable_header()->set_request_id("stalled");
   // The client sets no deadline, so DEADLINE_EXCEEDED can only be the
   // server's own limit.
-  const RawOutcome stalled = RawDetect(channel, header_only, stall);
+  const RawOutcome stalled =
+      RawDetect(PlainChannel(capped->target()), header_only, stall);
   EXPECT_EQ(stalled.status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED)
       << stalled.status.error_message();
+  EXPECT_EQ(capped->Terminate(), 0);
+  EXPECT_THAT(LogLine(*capped, "stalled"),
+              HasSubstr("status=DEADLINE_EXCEEDED"));
+
+  // Without the cap, so that the call after it may wait for the worker as
+  // long as a loaded machine needs: whether the worker was freed is then
+  // shown by the log, not by a clock.
+  absl::StatusOr<ServerProcess> server =
+      ServerProcess::Start({"--workers=1", "--queue_length=2"});
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto channel = PlainChannel(server->target());
 
   // A detection that outlives the client's deadline is stopped through the
   // core's stop token, and the worker is free again at once.
@@ -174,11 +204,11 @@ TEST(ServiceLifecycleTest, DeadlinesEndUploadsAndDetections) {
             grpc::StatusCode::OK);
 
   EXPECT_EQ(server->Terminate(), 0);
-  EXPECT_THAT(LogLine(*server, "stalled"),
-              HasSubstr("status=DEADLINE_EXCEEDED"));
-  EXPECT_THAT(LogLine(*server, "too-slow"),
-              AnyOf(HasSubstr("status=DEADLINE_EXCEEDED"),
-                    HasSubstr("status=CANCELLED")));
+  const std::string too_slow = LogLine(*server, "too-slow");
+  EXPECT_THAT(too_slow, AnyOf(HasSubstr("status=DEADLINE_EXCEEDED"),
+                              HasSubstr("status=CANCELLED")));
+  // Counts of the result are logged only when the detection ran to its end.
+  EXPECT_THAT(too_slow, Not(HasSubstr("feature_edges="))) << too_slow;
 }
 
 TEST(ServiceLifecycleTest, CancelMidDetectionFreesTheWorker) {
@@ -213,16 +243,20 @@ TEST(ServiceLifecycleTest, CancelMidDetectionFreesTheWorker) {
   EXPECT_EQ(RawDetect(channel, Requests(SmallMesh())).status.error_code(),
             grpc::StatusCode::OK);
   EXPECT_EQ(server->Terminate(), 0);
-  // The core stopped (a finished detection would have logged OK).
-  EXPECT_THAT(LogLine(*server, "cancelled"), HasSubstr("status=CANCELLED"));
+  // The core stopped: a finished detection would have logged its counts
+  // (the status is the one the client saw either way).
+  const std::string cancelled = LogLine(*server, "cancelled");
+  EXPECT_THAT(cancelled, HasSubstr("status=CANCELLED"));
+  EXPECT_THAT(cancelled, Not(HasSubstr("feature_edges="))) << cancelled;
 }
 
-// Starts the big detection and returns once the core is running it.
+// Starts the big detection; `in_core` is notified once the core runs it.
 std::future<absl::StatusOr<DetectionResult>> StartBigDetection(
     FeatureClient* client, absl::Notification* in_core) {
   return std::async(std::launch::async, [client, in_core] {
+    // No deadline: nothing here is about time, and however slow the machine,
+    // the drain's grace or the test's own timeout ends the call.
     DetectCall call;
-    call.deadline = absl::Seconds(40);
     call.progress = [in_core](absl::string_view stage, double) {
       if (stage != "decode" && !in_core->HasBeenNotified()) in_core->Notify();
     };
@@ -230,8 +264,9 @@ std::future<absl::StatusOr<DetectionResult>> StartBigDetection(
   });
 }
 
-// A one-worker server with `drain_grace`, and a big detection that is in
-// its core (past decode) once StartBigJob returns without a fatal failure.
+// A one-worker server with `drain_grace` serving metrics, and a big
+// detection that is in its core (past decode) once StartBigJob returns
+// without a fatal failure.
 struct RunningBigJob {
   std::optional<ServerProcess> server;
   std::unique_ptr<FeatureClient> client;
@@ -244,27 +279,30 @@ void StartBigJob(const std::string& drain_grace, RunningBigJob& run) {
   // and decode only (encoding Cube(200) in this process is the slow part on
   // a loaded machine).
   BigMesh();
-  absl::StatusOr<ServerProcess> started =
-      ServerProcess::Start({"--workers=1", "--drain_grace=" + drain_grace});
+  absl::StatusOr<ServerProcess> started = ServerProcess::Start(
+      {"--workers=1", "--metrics_port=0", "--drain_grace=" + drain_grace});
   ASSERT_TRUE(started.ok()) << started.status();
   run.server.emplace(*std::move(started));
   run.client = ClientFor(*run.server);
   run.job = StartBigDetection(run.client.get(), &run.in_core);
-  ASSERT_TRUE(run.in_core.WaitForNotificationWithTimeout(absl::Seconds(30)));
+  ASSERT_TRUE(AwaitEventOrEnd(run.in_core, run.job))
+      << "the detection ended before its core ran: " << run.job.get().status();
 }
 
 TEST(ServiceLifecycleTest, SigtermDrainsARunningJobAndExitsZero) {
   RunningBigJob run;
-  ASSERT_NO_FATAL_FAILURE(StartBigJob("30s", run));
+  // A grace no detection of this mesh outlasts, on any machine: the drain
+  // ends as soon as the job does, so it costs nothing when it works.
+  ASSERT_NO_FATAL_FAILURE(StartBigJob("10m", run));
   ServerProcess* server = &*run.server;
   FeatureClient* client = run.client.get();
   server->SendSignal(SIGTERM);
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  // Draining: health says so and new work is refused, retryably.
+  ASSERT_EQ(AwaitSample(MetricsPort(*server), "ridgeline_draining", 1), 1);
+  // Draining: health says so (it is switched before the drain begins) and
+  // new work is refused, retryably.
   absl::StatusOr<std::string> health = client->Health("", absl::Seconds(5));
-  if (health.ok()) {
-    EXPECT_EQ(*health, "NOT_SERVING");
-  }
+  ASSERT_TRUE(health.ok()) << health.status();
+  EXPECT_EQ(*health, "NOT_SERVING");
   const RawOutcome refused =
       RawDetect(PlainChannel(server->target()), Requests(SmallMesh()));
   EXPECT_EQ(refused.status.error_code(), grpc::StatusCode::UNAVAILABLE);

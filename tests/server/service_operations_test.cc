@@ -2,11 +2,6 @@
 // scraped over loopback HTTP, the one log format (gRPC's own lines
 // included), RIDGELINE_* environment variables, the memory budget's
 // refusals and the plaintext health-only port.
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <csignal>
 #include <map>
@@ -15,7 +10,6 @@
 #include <thread>
 
 #include "absl/strings/match.h"
-#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "gmock/gmock.h"
@@ -25,61 +19,13 @@
 #include "proto/draco_codec.h"
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/server/raw_detect.h"
+#include "tests/server/server_metrics.h"
 #include "tests/server/server_process.h"
 
 namespace ridgeline {
 namespace {
 
 using ::testing::HasSubstr;
-
-// The integer after `key=` in the server's startup line, or -1.
-int LoggedNumber(const ServerProcess& server, const std::string& key) {
-  std::smatch m;
-  const std::string log = server.Log();
-  if (!std::regex_search(log, m, std::regex(" " + key + "=(-?[0-9]+)"))) {
-    return -1;
-  }
-  return std::stoi(m[1]);
-}
-
-// GET http://127.0.0.1:port/path with a plain socket: the body, or "".
-std::string HttpGet(int port, const std::string& path) {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(static_cast<uint16_t>(port));
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  std::string response;
-  if (connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) == 0) {
-    const std::string request =
-        absl::StrCat("GET ", path, " HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n");
-    if (write(fd, request.data(), request.size()) ==
-        static_cast<ssize_t>(request.size())) {
-      char buffer[65536];
-      for (ssize_t n; (n = read(fd, buffer, sizeof(buffer))) > 0;) {
-        response.append(buffer, n);
-      }
-    }
-  }
-  close(fd);
-  const size_t body = response.find("\r\n\r\n");
-  return body == std::string::npos ? "" : response.substr(body + 4);
-}
-
-// Sample name with labels (as exposed) -> value.
-std::map<std::string, double> Samples(const std::string& exposition) {
-  std::map<std::string, double> samples;
-  for (absl::string_view line : absl::StrSplit(exposition, '\n')) {
-    if (line.empty() || line[0] == '#') continue;
-    const size_t space = line.rfind(' ');
-    double value = 0;
-    if (space != absl::string_view::npos &&
-        absl::SimpleAtod(line.substr(space + 1), &value)) {
-      samples[std::string(line.substr(0, space))] = value;
-    }
-  }
-  return samples;
-}
 
 std::string CubeDraco() { return *EncodeDracoMesh(Cube(3).mesh, {}); }
 
@@ -137,17 +83,6 @@ TEST(ServiceOperationsTest, MetricsCountCallsStagesAndRejections) {
   EXPECT_EQ(s.at("ridgeline_memory_reserved_bytes"), 0);
   EXPECT_GT(s.at("ridgeline_memory_budget_bytes"), 0);
   EXPECT_EQ(server->Terminate(), 0);
-}
-
-// Polls the metrics until `sample` reads `value` (or 30 s pass).
-double AwaitSample(int port, const std::string& sample, double value) {
-  double seen = -1;
-  for (int i = 0; i < 300 && seen != value; ++i) {
-    if (i > 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    const std::map<std::string, double> s = Samples(HttpGet(port, "/metrics"));
-    seen = s.count(sample) ? s.at(sample) : -1;
-  }
-  return seen;
 }
 
 // A call that holds its slot (header sent, upload never finished) shows as
