@@ -187,11 +187,21 @@ TEST(ServiceSoakTest, MixedHostileLoadLosesNothing) {
 
   std::vector<double> good_seconds;
   std::map<Kind, int> counts;
+  int refused_before_header = 0;
   for (const auto& [id, outcome] : outcomes) {
     ++counts[outcome.kind];
     const auto it = logged.find(id);
     // A cancel can beat the header to the server: then no line is right.
     if (outcome.kind == Kind::kCancelled && it == logged.end()) continue;
+    // A call refused at admission is logged before its header is read, so
+    // without its id. Each client's stalled upload follows its cancelled
+    // call, whose cancel returns to the client before the server has freed
+    // that call's slot: the stalled one may then find the server full.
+    if (outcome.kind == Kind::kStalled && it == logged.end() &&
+        outcome.code == grpc::StatusCode::RESOURCE_EXHAUSTED) {
+      ++refused_before_header;
+      continue;
+    }
     ASSERT_NE(it, logged.end())
         << id << " (kind " << static_cast<int>(outcome.kind) << ", client got "
         << outcome.code << ")";
@@ -204,20 +214,29 @@ TEST(ServiceSoakTest, MixedHostileLoadLosesNothing) {
       good_seconds.push_back(outcome.seconds);
     }
   }
+  // Each of those refusals still has its line, under no id.
+  const auto unnamed = logged.find("");
+  EXPECT_LE(refused_before_header,
+            unnamed == logged.end()
+                ? 0
+                : std::count(unnamed->second.begin(), unnamed->second.end(),
+                             "RESOURCE_EXHAUSTED"));
   EXPECT_GT(counts[Kind::kGood], 0);
-  EXPECT_GT(counts[Kind::kStalled], 0);
+  EXPECT_GT(counts[Kind::kStalled], refused_before_header);
   // server/CONFIGURATION.md: base + capacity x (1.5 x max_upload_bytes + 4 MiB)
   // + workers x detection of the largest mesh (Cube(40): ~20 MiB).
   const double bound_mib = 120 + 8 * (1.5 * 8 + 4) + 2 * 20;
   EXPECT_LT(peak_mib, bound_mib);
   std::printf(
       "soak: %zu requests in %s from %d clients (good %d, malformed %d, "
-      "bomb %d, oversized %d, cancelled %d, stalled %d); good p50 %.1f ms, "
-      "p99 %.1f ms; server peak RSS %.0f MiB (bound %.0f)\n",
+      "bomb %d, oversized %d, cancelled %d, stalled %d, of which refused "
+      "at admission %d); good p50 %.1f ms, p99 %.1f ms; server peak RSS "
+      "%.0f MiB (bound %.0f)\n",
       outcomes.size(), absl::FormatDuration(length).c_str(), kClients,
       counts[Kind::kGood], counts[Kind::kMalformed], counts[Kind::kBomb],
       counts[Kind::kOversized], counts[Kind::kCancelled],
-      counts[Kind::kStalled], 1000 * Percentile(good_seconds, 0.5),
+      counts[Kind::kStalled], refused_before_header,
+      1000 * Percentile(good_seconds, 0.5),
       1000 * Percentile(good_seconds, 0.99), peak_mib, bound_mib);
 }
 
