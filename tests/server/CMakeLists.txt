@@ -29,7 +29,7 @@ ridgeline_add_test(memory_budget_test SOURCES memory_budget_test.cc
 
 # Tests that start real server (and client) processes from the build tree
 # (tests/client uses it too).
-add_library(ridgeline_server_process STATIC server_process.cc)
+add_library(ridgeline_server_process STATIC server_process.cc server_metrics.cc)
 target_link_libraries(ridgeline_server_process PUBLIC absl::status absl::statusor
   absl::strings GTest::gtest)
 target_include_directories(ridgeline_server_process PUBLIC ${PROJECT_SOURCE_DIR})
@@ -64,6 +64,11 @@ add_dependencies(service_security_test ridgeline-server ridgeline)
 ridgeline_add_test(match_service_test SOURCES match_service_test.cc
   LIBS ridgeline_client_lib ridgeline_server_process ridgeline_test_fixtures)
 add_dependencies(match_service_test ridgeline-server ridgeline)
+
+# Ridgeline's rules switched off by name over the wire and on the CLI.
+ridgeline_add_test(service_rules_test SOURCES service_rules_test.cc
+  LIBS ridgeline_client_lib ridgeline_server_process)
+add_dependencies(service_rules_test ridgeline-server ridgeline)
 
 # What an operator sees: metrics, logs, environment, the memory budget.
 ridgeline_add_test(service_operations_test SOURCES service_operations_test.cc
