@@ -137,29 +137,39 @@ Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
   return Neighbour{-1, 0, std::max(face.width, band.width)};
 }
 
-// Does the edge of `h` (face angle a) go on as a line: at either end, into
-// an edge of similar face angle nearly straight on? A crease is a line of
-// such edges; the stray facet edges of an irregularly cut small cylinder are
-// not. `stands` (by edge index): the edges that stand out (StandsOut).
+// Does the edge of `h` (face angle a) go on as a line: nearly straight on
+// at one end, into an edge of similar face angle, or at both ends, each
+// straight on or turning by at most kCornerTurnMaxDeg into an edge of
+// similar face angle that stands out too (`stands`, by edge index)? A
+// crease is a line of such edges, one that may turn where the part has a
+// corner (a chamfer round a box, each side one edge) or along a coarse
+// circle (a 16-gon's rim turns 22.5 degrees at every vertex). The stray
+// facet edges of an irregularly cut small cylinder are no line, nor are the
+// facet edges of a thread's flank, which meet in pairs zig-zagging across
+// it.
 bool IsLine(const TriMesh& mesh, const std::vector<double>& angle,
             const std::vector<uint8_t>& stands, HalfedgeHandle h, double a) {
-  static_cast<void>(stands);
   const double straight_cos = std::cos(kAlongMaxDeg * kRadPerDeg);
+  const double corner_cos = std::cos(kCornerTurnMaxDeg * kRadPerDeg);
+  int ends_going_on = 0;
   for (auto arriving : {h, mesh.opposite_halfedge_handle(h)}) {
     const auto v = mesh.to_vertex_handle(arriving);
     const Vec3& pu = mesh.point(mesh.from_vertex_handle(arriving));
     const Vec3& pv = mesh.point(v);
+    bool goes_on = false;
     for (auto g : mesh.voh_range(v)) {
       if (g == mesh.opposite_halfedge_handle(arriving)) continue;
-      const double b = angle[mesh.edge_handle(g).idx()];
+      const int ge = mesh.edge_handle(g).idx();
+      const double b = angle[ge];
       if (b * kSimilarRatio < a || a * kSimilarRatio < b) continue;
-      if (TurningCosine(pu, pv, mesh.point(mesh.to_vertex_handle(g))) >=
-          straight_cos) {
-        return true;
-      }
+      const double turning =
+          TurningCosine(pu, pv, mesh.point(mesh.to_vertex_handle(g)));
+      if (turning >= straight_cos) return true;
+      goes_on |= stands[ge] && turning >= corner_cos;
     }
+    ends_going_on += goes_on;
   }
-  return false;
+  return ends_going_on == 2;
 }
 
 // Distance from the line through edge e to the midpoint of edge g.
@@ -375,20 +385,25 @@ class EdgeJudge {
   }
 
  private:
+  bool Noisy(int e) const {
+    return noisy_edge_ != nullptr && (*noisy_edge_)[e];
+  }
+
   int Convexity(int e) const {
     return convexity_ != nullptr ? (*convexity_)[e]
                                  : EdgeConvexity(mesh_, m_, e);
   }
 
-  // kCrispMinDeg (kNoisyCrispMinDeg on a noisy edge), and at least
-  // kCrispNoiseFactor times the noise level around either end.
+  // kCrispMinDeg; on a noisy edge kNoisyCrispMinDeg and at least
+  // kCrispNoiseFactor times the noise level around either end. Only there:
+  // on clean ground the level is the median of feature edges, not of noise
+  // (a box's chamfer corner has no edge that is not a feature).
   double CrispFloor(int e, HalfedgeHandle h) const {
-    const bool noisy = noisy_edge_ != nullptr && (*noisy_edge_)[e];
+    if (!Noisy(e)) return kCrispMinDeg * kRadPerDeg;
     const double level = std::max(
         LocalNoiseLevel(mesh_, angle_, mesh_.from_vertex_handle(h).idx()),
         LocalNoiseLevel(mesh_, angle_, mesh_.to_vertex_handle(h).idx()));
-    return std::max((noisy ? kNoisyCrispMinDeg : kCrispMinDeg) * kRadPerDeg,
-                    kCrispNoiseFactor * level);
+    return std::max(kNoisyCrispMinDeg * kRadPerDeg, kCrispNoiseFactor * level);
   }
 
   // Crisp's contrast test: no side turns more than a / r, unless its

@@ -65,11 +65,16 @@ namespace ridgeline {
 // comparable angle close by and are mostly not crisp; the floor is
 // kCrispMinDeg, and on a noisy edge (LocalNoise) kNoisyCrispMinDeg and at
 // least kCrispNoiseFactor times the median angle at either end
-// (LocalMedianAngle), so that noise's chance crisp edges are not taken for
-// creases. And a crisp edge continues, at one end at least, within
-// kAlongMaxDeg of straight into an edge of similar face angle: a crease is
-// a line, where the stray facet edges of an irregularly cut small cylinder
-// (abc_00007974_5) are not.
+// (LocalNoiseLevel), so that noise's chance crisp edges are not taken for
+// creases (on clean ground that level would be the feature edges' own: at
+// a chamfered box's corner every edge is a feature). And a crisp edge goes
+// on as a line: at one end within kAlongMaxDeg of straight into an edge of
+// similar face angle, or at both ends, each so or turning by at most
+// kCornerTurnMaxDeg into an edge of similar face angle that stands out
+// (passes the contrast test) too. A crease is a line, turning at the part's
+// corners and along coarse circles, where the stray facet edges of an
+// irregularly cut small cylinder (abc_00007974_5) and the facet edges of a
+// thread's flank, zig-zagging in pairs, are not.
 struct EdgeContrast {
   std::vector<int> smooth_turning;  // Smooth-turning edge indices, ascending.
   std::vector<int> crisp;           // Crisp edge indices, ascending.
@@ -82,6 +87,8 @@ inline constexpr double kOpenRunMaxDeg = 32.0;
 inline constexpr double kSmoothMaxDeg = 72.0;
 inline constexpr double kCrispMinDeg = 8.0;
 inline constexpr double kAlongMaxDeg = 20.0;
+// A right angle (a box's corner), with room for rounding.
+inline constexpr double kCornerTurnMaxDeg = 91.0;
 inline constexpr double kCrispNoiseFactor = 2.5;
 inline constexpr double kFlatBandFraction = 0.25;
 inline constexpr double kFlatBandMaxDeg = 1.0;

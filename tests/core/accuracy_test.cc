@@ -129,9 +129,11 @@ TEST_F(AccuracyTest, HalfNoisyFamily) {
 TEST_F(AccuracyTest, ExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExport);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
-  // Ratchet: F1 0.988, topology 16 of 21.
-  EXPECT_GE(f.detector.pooled.F1(), 0.988);  // Ratchet; target 0.99.
-  EXPECT_GE(f.detector.topology_exact, 16);  // Ratchet; target 0.80 x 21.
+  // Target met: F1 0.9919, topology 19 of 21, as split 1-to-4. Lost: the
+  // 30-degree lines of boss_48_k4_c60 (an 11-degree fillet line lies across
+  // the wall) and of block_round_c60_k3 (seeded, not kept).
+  EXPECT_GE(f.detector.pooled.F1(), 0.991);
+  EXPECT_GE(f.detector.topology_exact, 19);
 }
 
 // The export family split 1-to-4 at edge midpoints: the same surfaces, so

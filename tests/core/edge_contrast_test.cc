@@ -11,6 +11,7 @@
 #include "core/angles.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "tests/fixtures/cad_export_fixtures.h"
 #include "tests/fixtures/fixture_transforms.h"
 #include "tests/fixtures/mesh_builders.h"
 
@@ -191,6 +192,42 @@ TEST(EdgeContrastTest, ShallowFoldsSideBySideAreNotCrisp) {
       },
       8)));
   EXPECT_TRUE(split.contrast.crisp.empty());
+}
+
+// The crisp edges of `c` whose two ends both lie at height z.
+int CrispAtHeight(const Classified& c, double z) {
+  int n = 0;
+  for (int e : c.contrast.crisp) {
+    const auto eh = OpenMesh::make_smart(TriMesh::EdgeHandle(e), c.mesh);
+    n += std::fabs(c.mesh.point(eh.v0())[2] - z) < 1e-9 &&
+         std::fabs(c.mesh.point(eh.v1())[2] - z) < 1e-9;
+  }
+  return n;
+}
+
+TEST(EdgeContrastTest, OneEdgeChamferLinesRoundABoxAreCrisp) {
+  // A 4 x 2.4 x 1 box chamfered 0.2 wide all round its top, each side of
+  // the chamfer one edge; no vertex but the chamfer's and the box's
+  // corners, so every vertex is on a feature. A 30-degree chamfer's top
+  // line is 30 degrees, a 60-degree one's lower line is: four edges, which
+  // turn by a right angle into each other at the box's corners.
+  for (double chamfer_deg : {30.0, 60.0}) {
+    const Classified c = Classify(ExportChamferedBlock(chamfer_deg, 0, 1).mesh);
+    ASSERT_EQ(c.contrast.crisp.size(), 4u) << chamfer_deg;
+    for (int e : c.contrast.crisp) {
+      EXPECT_NEAR(c.measures.face_angle[e], 30 * kRadPerDeg, 1e-9);
+    }
+    const double drop = 0.2 * std::tan(chamfer_deg * kRadPerDeg);
+    EXPECT_EQ(CrispAtHeight(c, chamfer_deg == 30 ? 1 : 1 - drop), 4);
+  }
+}
+
+TEST(EdgeContrastTest, ShallowRimOfASixteenGonIsCrisp) {
+  // A boss cut into 16 segments under a 30-degree chamfer: the chamfer's
+  // top line turns by 22.5 degrees at every vertex, more than a straight
+  // continuation allows, into its next edge, which stands out as well.
+  const Classified c = Classify(ExportBossPlate(16, 3, 30).mesh);
+  EXPECT_EQ(CrispAtHeight(c, 1.6), 16);
 }
 
 TEST(EdgeContrastTest, StopsWhenAsked) {
