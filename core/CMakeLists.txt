@@ -44,6 +44,7 @@ add_library(ridgeline_core
   polyline.cc
   prepared_mesh.cc
   second_look.cc
+  straight_lines.cc
   smooth_turning.cc
   stage_clock.cc
   topology_to_input.cc

@@ -6,6 +6,7 @@
 #include "core/angles.h"
 #include "core/run_in_halves.h"
 #include "core/status_macros.h"
+#include "core/straight_lines.h"
 
 namespace ridgeline {
 namespace {
@@ -50,8 +51,11 @@ absl::StatusOr<std::vector<Sums>> OwnSums(const TriMesh& mesh,
 
 // By vertex: 1 where the vertex's neighbourhood alternates (the sums over
 // the vertex and its neighbours balance, and a quarter of those vertices
-// balance on their own edges too).
+// balance on their own edges too). Neighbours are taken past line points
+// (straight_lines.h), which never alternate themselves: split edges leave
+// the verdicts as they were.
 absl::StatusOr<std::vector<uint8_t>> Alternating(const TriMesh& mesh,
+                                                 const StraightLines& lines,
                                                  const std::vector<Sums>& own,
                                                  const StopToken* stop) {
   const double min_alternation = DegToRad(kNoiseAlternationDeg);
@@ -68,10 +72,11 @@ absl::StatusOr<std::vector<uint8_t>> Alternating(const TriMesh& mesh,
   RIDGELINE_RETURN_IF_ERROR(
       RunInHalves(own.size(), stop, [&](size_t begin, size_t end, int) {
         for (size_t v = begin; v < end; ++v) {
+          if (lines.line_point[v]) continue;
           Sums s = own[v];
           int count = 1, own_balanced = balanced(own[v]);
-          for (auto u : mesh.vv_range(TriMesh::VertexHandle(v))) {
-            const Sums& o = own[u.idx()];
+          for (auto h : mesh.voh_range(TriMesh::VertexHandle(v))) {
+            const Sums& o = own[lines.NeighbourAcross(mesh, h)];
             s.convex += o.convex;
             s.concave += o.concave;
             s.interior += o.interior;
@@ -85,6 +90,20 @@ absl::StatusOr<std::vector<uint8_t>> Alternating(const TriMesh& mesh,
   return alternating;
 }
 
+// LocalNoiseLevel of a vertex that is no line point: its neighbours are
+// taken past line points, so that split edges leave the level as it was.
+double LevelOffLines(const TriMesh& mesh, const std::vector<double>& angle,
+                     int vertex) {
+  double level = LocalMedianAngle(mesh, angle, vertex);
+  int seen = 0;
+  for (auto h : mesh.voh_range(TriMesh::VertexHandle(vertex))) {
+    if (seen++ == kLevelNeighbours) break;
+    const int u = AlongLine(mesh, angle, vertex, mesh.edge_handle(h).idx());
+    level = std::min(level, LocalMedianAngle(mesh, angle, u));
+  }
+  return level;
+}
+
 }  // namespace
 
 absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
@@ -93,24 +112,33 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
   const size_t n_vertices = mesh.n_vertices();
   RIDGELINE_ASSIGN_OR_RETURN(const std::vector<Sums> own,
                              OwnSums(mesh, m, stop));
+  const StraightLines lines = FindStraightLines(mesh, m.face_angle);
   RIDGELINE_ASSIGN_OR_RETURN(const std::vector<uint8_t> alternating,
-                             Alternating(mesh, own, stop));
+                             Alternating(mesh, lines, own, stop));
   LocalNoise out;
   out.noisy_vertex.assign(n_vertices, 0);
   RIDGELINE_RETURN_IF_ERROR(
       RunInHalves(n_vertices, stop, [&](size_t begin, size_t end, int) {
         for (size_t v = begin; v < end; ++v) {
+          if (lines.line_point[v]) continue;
           // A crease through noise bends one way, so its own vertices and
           // those of a narrow chamfer beside it may not alternate; the
           // noise either side of them does, and it moved their
           // neighbours.
           uint8_t noisy = alternating[v];
-          for (auto u : mesh.vv_range(TriMesh::VertexHandle(v))) {
-            noisy |= alternating[u.idx()];
+          for (auto h : mesh.voh_range(TriMesh::VertexHandle(v))) {
+            noisy |= alternating[lines.NeighbourAcross(mesh, h)];
           }
           out.noisy_vertex[v] = noisy;
         }
       }));
+  // A line point is as noisy as its line: the edge it splits was noisy
+  // when either end was.
+  for (size_t v = 0; v < n_vertices; ++v) {
+    if (!lines.line_point[v]) continue;
+    const std::array<int, 2>& end = lines.ends[v];
+    out.noisy_vertex[v] = out.noisy_vertex[end[0]] | out.noisy_vertex[end[1]];
+  }
   out.noisy_edge.assign(mesh.n_edges(), 0);
   for (size_t v = 0; v < n_vertices; ++v) {
     out.noisy_vertices += out.noisy_vertex[v];
@@ -149,13 +177,20 @@ double LocalMedianAngle(const TriMesh& mesh, const std::vector<double>& angle,
 
 double LocalNoiseLevel(const TriMesh& mesh, const std::vector<double>& angle,
                        int vertex) {
-  double level = LocalMedianAngle(mesh, angle, vertex);
-  int seen = 0;
-  for (auto u : mesh.vv_range(TriMesh::VertexHandle(vertex))) {
-    if (seen++ == kLevelNeighbours) break;
-    level = std::min(level, LocalMedianAngle(mesh, angle, u.idx()));
+  // A line point (straight_lines.h) is no vertex of the surface: it is as
+  // noisy as the ends of its line, whose edge it splits.
+  const std::array<int, 2> line = LineEdgesAt(mesh, angle, vertex);
+  if (line[0] >= 0) {
+    double level = 0;
+    for (int edge : line) {
+      const int end = AlongLine(mesh, angle, vertex, edge);
+      if (LineEdgesAt(mesh, angle, end)[0] < 0) {
+        level = std::max(level, LevelOffLines(mesh, angle, end));
+      }
+    }
+    return level;
   }
-  return level;
+  return LevelOffLines(mesh, angle, vertex);
 }
 
 }  // namespace ridgeline

@@ -39,6 +39,8 @@ ridgeline_add_test(asserted_features_test SOURCES asserted_features_test.cc LIBS
 ridgeline_add_test(curve_detection_test SOURCES curve_detection_test.cc LIBS ridgeline_core)
 ridgeline_add_test(noisy_growing_test SOURCES noisy_growing_test.cc LIBS ridgeline_core)
 ridgeline_add_test(second_look_test SOURCES second_look_test.cc LIBS ridgeline_core)
+ridgeline_add_test(straight_lines_test SOURCES straight_lines_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(smooth_turning_test SOURCES smooth_turning_test.cc LIBS ridgeline_core)
 ridgeline_add_test(turn_corners_test SOURCES turn_corners_test.cc LIBS ridgeline_core)
 ridgeline_add_test(rules_test SOURCES rules_test.cc LIBS ridgeline_test_fixtures)

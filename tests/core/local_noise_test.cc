@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "core/mesh_intake.h"
+#include "core/straight_lines.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/fixtures/fixture_transforms.h"
@@ -53,6 +54,19 @@ TEST(LocalNoiseTest, CleanMeshesHaveNone) {
   }
 }
 
+// How many coordinates of a CubeMesh vertex are 0 or 1: 2 or 3 on the
+// cube's edges.
+int OnSides(const TriMesh::Point& p) {
+  int n = 0;
+  for (int k = 0; k < 3; ++k) n += p[k] == 0 || p[k] == 1;
+  return n;
+}
+
+// The clean lower faces have no noise. The cube's straight edges are left
+// out of the count: a straight crease is one edge of the geometry however
+// many vertices split it (straight_lines.h), so the clean part of a
+// vertical edge lies next to the noise above, and a corner whose line
+// reaches it may be noisy, with the lines that end at that corner.
 TEST(LocalNoiseTest, NoiseIsFoundWhereItIsAndOnlyThere) {
   const TriMesh mesh = ToTriMesh(CubeNoisyAbove(0.5));
   const LocalNoise noise = Find(mesh);
@@ -60,6 +74,7 @@ TEST(LocalNoiseTest, NoiseIsFoundWhereItIsAndOnlyThere) {
   for (auto v : mesh.vertices()) {
     const double z = mesh.point(v)[2];
     if (z < 0.3) {
+      if (OnSides(mesh.point(v)) >= 2) continue;
       ++low;
       low_noisy += noise.noisy_vertex[v.idx()];
     } else if (z > 0.7) {
@@ -99,6 +114,58 @@ TEST(LocalNoiseTest, ChamferLinesInNoiseAreNoisy) {
   }
   EXPECT_GT(on_lines, 100);
   EXPECT_EQ(noisy, on_lines);
+}
+
+// Whether a flat edge (below kLineFlatRad) lies within two edges of `v`.
+bool HasFlatEdgeNear(const TriMesh& mesh, const MeshMeasures& m, size_t v) {
+  for (auto u : mesh.vv_range(TriMesh::VertexHandle(v))) {
+    for (auto w : mesh.vv_range(u)) {
+      for (auto e : w.edges()) {
+        if (m.face_angle[e.idx()] < kLineFlatRad) return true;
+      }
+    }
+  }
+  return false;
+}
+
+// 1-to-4 subdivision adds flat edges, which would dilute a vertex's
+// neighbourhood; looking past the midpoints (line points) leaves every
+// verdict as it was: the original vertices keep their flags and noise
+// levels, and each midpoint is as noisy as the edge it splits.
+TEST(LocalNoiseTest, SubdivisionChangesNoVerdict) {
+  const MeshArrays coarse = CubeNoisyAbove(0.5);
+  const SubdividedMesh fine = MidpointSubdivide(coarse);
+  const TriMesh coarse_mesh = ToTriMesh(coarse), mesh = ToTriMesh(fine.mesh);
+  const LocalNoise before = Find(coarse_mesh), after = Find(mesh);
+  ASSERT_GT(before.noisy_vertices, 0);
+  const MeshMeasures mc = ComputeMeasures(coarse_mesh, {}).value();
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  int compared = 0;
+  for (size_t v = 0; v < coarse.positions.size(); ++v) {
+    // A flat edge's midpoint is no line point, and a vertex reached across
+    // it is not looked past: only vertices with every edge bent, and their
+    // bent neighbours, see the same neighbourhood after the split.
+    if (HasFlatEdgeNear(coarse_mesh, mc, v)) continue;
+    ++compared;
+    EXPECT_EQ(before.noisy_vertex[v], after.noisy_vertex[v]) << v;
+    EXPECT_NEAR(LocalNoiseLevel(coarse_mesh, mc.face_angle, v),
+                LocalNoiseLevel(mesh, m.face_angle, v), 1e-9)
+        << v;
+  }
+  EXPECT_GT(compared, 100);
+  int split_edges = 0;
+  for (const auto& [edge, mid] : fine.midpoint) {
+    const int e = EdgeBetween(coarse_mesh, edge.first, edge.second);
+    // A flat edge's midpoint is no line point: only bent edges count.
+    if (mc.face_angle[e] < kLineFlatRad ||
+        HasFlatEdgeNear(coarse_mesh, mc, edge.first) ||
+        HasFlatEdgeNear(coarse_mesh, mc, edge.second)) {
+      continue;
+    }
+    ++split_edges;
+    EXPECT_EQ(after.noisy_vertex[mid], before.noisy_edge[e]) << mid;
+  }
+  EXPECT_GT(split_edges, 100);
 }
 
 TEST(LocalNoiseTest, LocalMedianIsTheLowerMedianOfTheStar) {
