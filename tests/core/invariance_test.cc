@@ -32,6 +32,10 @@
 namespace ridgeline {
 namespace {
 
+// Ratchets on counter.unitsmm (CounterUnderSubdivisionRatchet).
+constexpr double kCounterAddedRatchet = 0.033;
+constexpr int kCounterOpenEndsRatchet = 25;
+
 // What "nothing changed" compares: everything keyed by input ids.
 struct Features {
   std::vector<std::pair<uint32_t, uint32_t>> edges;
@@ -208,6 +212,32 @@ TEST_F(InvarianceFiguresTest, SubdivisionAddsAtMostOnePercent) {
   }
   ASSERT_GT(reference, 0);
   EXPECT_LE(double(added) / (2 * reference), 0.01);
+}
+
+// A real CAD export outside the figures' meshes, because it misses the
+// target still: counter.unitsmm (tests/data, MIT, attributed there) split
+// 1-to-4. Its threads were judged noisy before the split and clean after
+// it, until local noise looked past the midpoints (straight_lines.h):
+// added 0.071 on main before, 0.033 with it; what is left is edge
+// contrast's crisp seeds and line averaging in the threads, which count
+// edges. A ratchet: lower it when they improve. Its topology too: the open
+// ends are the threads' run-outs (30 on main, 25 once the second look
+// joins consecutive pieces).
+TEST(InvarianceTest, CounterUnderSubdivisionRatchet) {
+  auto mesh = ReadMeshFile(std::string(RIDGELINE_TEST_DATA_DIR) +
+                           "/counter.unitsmm.stl");
+  ASSERT_TRUE(mesh.ok()) << mesh.status();
+  auto change = SubdivisionEffect(*mesh, DetectOptions{});
+  ASSERT_TRUE(change.ok()) << change.status();
+  EXPECT_GE(change->KeptFraction(), 0.99);
+  EXPECT_LE(change->AddedFraction(), kCounterAddedRatchet);
+  auto result = DetectFeatures(*mesh, DetectOptions{});
+  ASSERT_TRUE(result.ok()) << result.status();
+  int open_ends = 0;
+  for (const Corner& c : result->corners) {
+    open_ends += c.kind == CornerKind::kOpenEnd;
+  }
+  EXPECT_LE(open_ends, kCounterOpenEndsRatchet);
 }
 
 }  // namespace
