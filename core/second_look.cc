@@ -44,63 +44,6 @@ bool SecondLook::Passes(const TriMesh& mesh,
          !(rungs && IsRung(mesh, s, crease_angle, features.feature()));
 }
 
-namespace {
-
-// The pieces of `dropped` from `begin` that continue one another (each
-// begins where the one before ends) and are not asserted yet, as one
-// subcurve; `*end` is one past the last piece used.
-Subcurve JoinedRun(const std::vector<Subcurve>& dropped,
-                   const std::vector<uint8_t>& feature, size_t begin,
-                   size_t* end) {
-  Subcurve joined = dropped[begin];
-  size_t k = begin + 1;
-  for (; k < dropped.size(); ++k) {
-    const Subcurve& next = dropped[k];
-    if (next.closed || joined.closed || next.edges.empty() ||
-        feature[next.edges.front()] ||
-        next.vertices.front() != joined.vertices.back() ||
-        next.vertices.back() == joined.vertices.front()) {
-      break;
-    }
-    joined.vertices.insert(joined.vertices.end(), next.vertices.begin() + 1,
-                           next.vertices.end());
-    joined.edges.insert(joined.edges.end(), next.edges.begin(),
-                        next.edges.end());
-    joined.corner_back = next.corner_back;
-  }
-  *end = k;
-  return joined;
-}
-
-}  // namespace
-
-int64_t SecondLook::JoinConsecutive(const TriMesh& mesh,
-                                    const std::vector<double>& crease_angle,
-                                    int short_length_edges,
-                                    bool parallel_curves, bool rungs,
-                                    AngleDefectStrength& defect_strength,
-                                    AssertedFeatures& features) {
-  int64_t asserted = 0;
-  for (size_t begin = 0; begin < dropped_short_.size();) {
-    const Subcurve& first = dropped_short_[begin];
-    if (first.edges.empty() || features.feature()[first.edges.front()]) {
-      ++begin;
-      continue;
-    }
-    size_t end = begin;
-    Subcurve joined =
-        JoinedRun(dropped_short_, features.feature(), begin, &end);
-    if (end - begin >= 2 &&
-        Passes(mesh, crease_angle, short_length_edges, parallel_curves, rungs,
-               defect_strength, features, joined)) {
-      features.AssertSubcurve(joined);
-      ++asserted;
-    }
-    begin = end;
-  }
-  return asserted;
-}
-
 absl::StatusOr<int64_t> SecondLook::Run(const TriMesh& mesh,
                                         const std::vector<double>& crease_angle,
                                         int short_length_edges,
@@ -121,13 +64,6 @@ absl::StatusOr<int64_t> SecondLook::Run(const TriMesh& mesh,
       features.AssertSubcurve(s);
       ++asserted;
       changed = true;
-    }
-    if (!changed) {
-      const int64_t joined =
-          JoinConsecutive(mesh, crease_angle, short_length_edges,
-                          parallel_curves, rungs, defect_strength, features);
-      asserted += joined;
-      changed = joined > 0;
     }
   }
   return asserted;

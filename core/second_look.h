@@ -65,15 +65,6 @@ class SecondLook {
               AngleDefectStrength& defect_strength,
               const AssertedFeatures& features, Subcurve& s) const;
 
-  // Runs of consecutive kept pieces that continue one another (a grown
-  // curve broken at strong vertices into pieces each too short alone),
-  // judged as one piece; each run that passes is asserted. Returns how many.
-  int64_t JoinConsecutive(const TriMesh& mesh,
-                          const std::vector<double>& crease_angle,
-                          int short_length_edges, bool parallel_curves,
-                          bool rungs, AngleDefectStrength& defect_strength,
-                          AssertedFeatures& features);
-
   std::vector<Subcurve> dropped_short_;
   std::vector<uint8_t> curve_ends_;
 };

@@ -33,8 +33,8 @@ namespace ridgeline {
 namespace {
 
 // Ratchets on counter.unitsmm (CounterUnderSubdivisionRatchet).
-constexpr double kCounterAddedRatchet = 0.033;
-constexpr int kCounterOpenEndsRatchet = 25;
+constexpr double kCounterAddedRatchet = 0.035;
+constexpr int kCounterOpenEndsRatchet = 30;
 
 // What "nothing changed" compares: everything keyed by input ids.
 struct Features {
@@ -218,11 +218,12 @@ TEST_F(InvarianceFiguresTest, SubdivisionAddsAtMostOnePercent) {
 // target still: counter.unitsmm (tests/data, MIT, attributed there) split
 // 1-to-4. Its threads were judged noisy before the split and clean after
 // it, until local noise looked past the midpoints (straight_lines.h):
-// added 0.071 on main before, 0.033 with it; what is left is edge
+// added 0.071 on main before, 0.034 with it; what is left is edge
 // contrast's crisp seeds and line averaging in the threads, which count
 // edges. A ratchet: lower it when they improve. Its topology too: the open
-// ends are the threads' run-outs (30 on main, 25 once the second look
-// joins consecutive pieces).
+// ends are the threads' run-outs (30 on main; joining the second look's
+// consecutive dropped pieces closes 5 of them, but adds hundreds of
+// junctions on crank.off's gear, so it is not done).
 TEST(InvarianceTest, CounterUnderSubdivisionRatchet) {
   auto mesh = ReadMeshFile(std::string(RIDGELINE_TEST_DATA_DIR) +
                            "/counter.unitsmm.stl");

@@ -91,26 +91,5 @@ TEST_F(SecondLookTest, LongFalsenessAsTheParallelRuleSays) {
   EXPECT_EQ(Run(/*parallel_curves=*/true), 1);
 }
 
-// A crease broken into pieces each too short alone is judged as one piece
-// of their summed length; pieces that do not continue one another are not.
-TEST_F(SecondLookTest, ConsecutivePiecesAreJudgedTogether) {
-  Subcurve a = GridRow(mesh_, 5, 1, 4);  // 3 edges, a corner at the front:
-  a.corner_front = true;                 // short unless 6 edges long.
-  const Subcurve b = GridRow(mesh_, 5, 4, 8);  // 4 edges: short (12).
-  look_.Keep(a);
-  look_.Keep(b);
-  EXPECT_EQ(Run(), 1);  // 7 edges with one strong end.
-  for (int e : a.edges) EXPECT_TRUE(features_.feature()[e]);
-  for (int e : b.edges) EXPECT_TRUE(features_.feature()[e]);
-}
-
-TEST_F(SecondLookTest, PiecesWithAGapStayApart) {
-  Subcurve a = GridRow(mesh_, 5, 1, 4);
-  a.corner_front = true;
-  look_.Keep(a);
-  look_.Keep(GridRow(mesh_, 5, 5, 9));
-  EXPECT_EQ(Run(), 0);
-}
-
 }  // namespace
 }  // namespace ridgeline
