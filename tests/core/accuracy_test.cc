@@ -129,21 +129,23 @@ TEST_F(AccuracyTest, HalfNoisyFamily) {
 TEST_F(AccuracyTest, ExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExport);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
-  // Ratchet: F1 0.988, topology 16 of 21.
+  // Ratchet: F1 0.988, topology 19 of 24 (16 of the first 21, and the hex
+  // nut and the two pin plates).
   EXPECT_GE(f.detector.pooled.F1(), 0.988);  // Ratchet; target 0.99.
-  EXPECT_GE(f.detector.topology_exact, 16);  // Ratchet; target 0.80 x 21.
+  EXPECT_GE(f.detector.topology_exact, 19);  // Ratchet; target 0.80 x 24.
 }
 
 // The export family split 1-to-4 at edge midpoints: the same surfaces, so
 // the same targets (F1 >= 0.99, topology >= 0.80), and the same answers as
 // unsplit: recall follows the export family's (the same chamfer loops are
 // lost split or not). Ratchet: F1 0.992, topology 19 of 21 (main turned the
-// facet lines of cylinders and fillets into features: F1 0.806, 7 of 21).
+// facet lines of cylinders and fillets into features: F1 0.806, 7 of 21;
+// 22 of 24 with the hex nut and the pin plates).
 TEST_F(AccuracyTest, SubdividedExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExportX4);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
-  EXPECT_GE(f.detector.pooled.F1(), 0.991);  // Ratchet; target 0.99.
-  EXPECT_GE(f.detector.topology_exact, 19);  // Ratchet; target 0.80 x 21.
+  EXPECT_GE(f.detector.pooled.F1(), 0.992);  // Ratchet; target 0.99.
+  EXPECT_GE(f.detector.topology_exact, 22);  // Ratchet; target 0.80 x 24.
 }
 
 // Real CAD exports (trimesh's models, truth: their creases, see
