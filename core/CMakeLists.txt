@@ -23,6 +23,7 @@ add_library(ridgeline_core
   line_smoothing.cc
   local_noise.cc
   hub_index.cc
+  inscribed_cylinder.cc
   locality_order.cc
   matching_mesh.cc
   measures.cc

@@ -14,6 +14,7 @@
 #include "core/feature_geometry.h"
 #include "core/feature_topology.h"
 #include "core/hub_index.h"
+#include "core/inscribed_cylinder.h"
 #include "core/line_smoothing.h"
 #include "core/local_noise.h"
 #include "core/measures.h"
@@ -112,7 +113,14 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
             j.line.convexity.empty() ? nullptr : &j.line.convexity,
             rules.noisy_crisp_floor && j.noisy() ? &j.noise.noisy_edge
                                                  : nullptr));
-    if (rules.smooth_turning) FlattenSmoothTurning(j.contrast, crease);
+    if (rules.smooth_turning) {
+      FlattenSmoothTurning(j.contrast, crease);
+      RIDGELINE_ASSIGN_OR_RETURN(
+          const std::vector<int> inscribed,
+          InscribedCylinderEdges(mesh, measures, crease, t.face_angle.upper_rad,
+                                 control.stop));
+      for (int e : inscribed) crease[e] = 0;
+    }
   }
   return j;
 }

@@ -40,6 +40,7 @@ ridgeline_add_test(curve_detection_test SOURCES curve_detection_test.cc LIBS rid
 ridgeline_add_test(noisy_growing_test SOURCES noisy_growing_test.cc LIBS ridgeline_core)
 ridgeline_add_test(second_look_test SOURCES second_look_test.cc LIBS ridgeline_core)
 ridgeline_add_test(smooth_turning_test SOURCES smooth_turning_test.cc LIBS ridgeline_core)
+ridgeline_add_test(inscribed_cylinder_test SOURCES inscribed_cylinder_test.cc LIBS ridgeline_core)
 ridgeline_add_test(turn_corners_test SOURCES turn_corners_test.cc LIBS ridgeline_core)
 ridgeline_add_test(rules_test SOURCES rules_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(prepared_mesh_test SOURCES prepared_mesh_test.cc

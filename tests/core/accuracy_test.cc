@@ -166,11 +166,15 @@ TEST_F(AccuracyTest, RealExportFamily) {
   EXPECT_EQ(idler_risers, 1);
 }
 
-// Target: pooled edge F1 >= 0.98 on every CAD family (ABC: ratchet, main
-// reads 0.975 with the Onshape export's false edges).
+// Target: pooled edge F1 >= 0.98 on every CAD family, topology >= 0.80.
+// F1 0.9879 (was 0.975: abc_00007974_5's irregular pins, 66 false edges,
+// are inscribed cylinders now). Ratchet: topology 2 of 3; that model's
+// two-facet bore (62 edges of 142 degrees) is read as the triangular hole
+// its geometry is (docs/DETECTOR.md, "Edge contrast").
 TEST_F(AccuracyTest, AbcFamily) {
   const FamilyFigures f = Family(CaseFamily::kAbc);
-  EXPECT_GE(f.detector.pooled.F1(), 0.975);  // Ratchet; target 0.98.
+  EXPECT_GE(f.detector.pooled.F1(), 0.987);
+  EXPECT_GE(f.detector.topology_exact, 2);  // Ratchet; target 0.80 x 3.
 }
 
 // Target: no mesh-wide statistic switches a clean CAD export into the

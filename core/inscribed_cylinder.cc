@@ -1,0 +1,273 @@
+#include "core/inscribed_cylinder.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/angles.h"
+
+namespace ridgeline {
+namespace {
+
+using Vec3 = OpenMesh::Vec3d;
+
+constexpr size_t kCheckEvery = 1 << 14;
+// The axis refinement: first step, and the step at which it stops.
+constexpr double kFirstStepDeg = 8;
+constexpr double kLastStepDeg = 0.01;
+constexpr int kMaxRefineSteps = 64;
+// A best candidate this far off is not refined: on abc_00007974_5's pins
+// the best candidate fits to 0.08 of the radius, on a tube twisted so that
+// no edge runs along it to about 0.4.
+constexpr double kRefineMaxResidual = 0.5;
+// The tilt allowed to the best candidate, a few degrees off the axis.
+constexpr double kCandidateSlackDeg = 10;
+// Power iterations for LeastTiltAxis (the 3 x 3 case converges in far fewer).
+constexpr int kPowerSteps = 32;
+
+struct Circle {
+  double cx = 0, cy = 0, r = 0;
+  double residual = INFINITY;  // Largest |distance - r| / r.
+};
+
+// Two unit vectors completing `axis` (unit) to an orthonormal frame.
+std::array<Vec3, 2> Frame(const Vec3& axis) {
+  const Vec3 t = std::fabs(axis[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+  const Vec3 u = OpenMesh::cross(axis, t).normalized();
+  return {u, OpenMesh::cross(axis, u)};
+}
+
+double Det3(const std::array<std::array<double, 3>, 3>& m) {
+  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+}
+
+// The algebraic (Kasa) circle through the points projected along `axis`:
+// least squares of x^2 + y^2 + D x + E y + F, a 3 x 3 linear system.
+Circle FitCircle(const std::vector<Vec3>& points, const Vec3& axis) {
+  const std::array<Vec3, 2> f = Frame(axis);
+  std::array<std::array<double, 3>, 3> s{};
+  std::array<double, 3> b{};
+  for (const Vec3& p : points) {
+    const double row[3] = {OpenMesh::dot(p, f[0]), OpenMesh::dot(p, f[1]), 1};
+    const double z = -(row[0] * row[0] + row[1] * row[1]);
+    for (int i = 0; i < 3; ++i) {
+      b[i] += row[i] * z;
+      for (int j = 0; j < 3; ++j) s[i][j] += row[i] * row[j];
+    }
+  }
+  const double det = Det3(s);
+  Circle c;
+  if (!(std::fabs(det) > 0)) return c;
+  double sol[3];
+  for (int k = 0; k < 3; ++k) {
+    auto m = s;
+    for (int i = 0; i < 3; ++i) m[i][k] = b[i];
+    sol[k] = Det3(m) / det;
+  }
+  c.cx = -sol[0] / 2;
+  c.cy = -sol[1] / 2;
+  const double r2 = c.cx * c.cx + c.cy * c.cy - sol[2];
+  if (!(r2 > 0)) return c;
+  c.r = std::sqrt(r2);
+  double worst = 0;
+  for (const Vec3& p : points) {
+    const double d = std::hypot(OpenMesh::dot(p, f[0]) - c.cx,
+                                OpenMesh::dot(p, f[1]) - c.cy);
+    worst = std::max(worst, std::fabs(d - c.r));
+  }
+  c.residual = worst / c.r;
+  return c;
+}
+
+// `v` turned by `angle` about the unit `axis` (Rodrigues).
+Vec3 Turned(const Vec3& v, const Vec3& axis, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return (v * c + OpenMesh::cross(axis, v) * s +
+          axis * (OpenMesh::dot(axis, v) * (1 - c)))
+      .normalized();
+}
+
+// The candidate direction whose projection fits the points best.
+Vec3 BestCandidate(const std::vector<Vec3>& points,
+                   const std::vector<Vec3>& candidates, Circle& circle) {
+  Vec3 axis = candidates.front();
+  for (const Vec3& a : candidates) {
+    const Circle c = FitCircle(points, a);
+    if (c.residual < circle.residual) circle = c, axis = a;
+  }
+  return axis;
+}
+
+// `axis` refined by turning it in halving steps while the fit improves.
+Vec3 Refined(const std::vector<Vec3>& points, Vec3 axis, Circle& circle) {
+  double step = kFirstStepDeg * kRadPerDeg;
+  for (int i = 0; i < kMaxRefineSteps && step >= kLastStepDeg * kRadPerDeg;
+       ++i) {
+    bool better = false;
+    for (const Vec3& about : Frame(axis)) {
+      for (double sign : {1.0, -1.0}) {
+        const Vec3 a = Turned(axis, about, sign * step);
+        const Circle c = FitCircle(points, a);
+        if (c.residual < circle.residual) circle = c, axis = a, better = true;
+      }
+    }
+    if (!better) step /= 2;
+  }
+  return axis;
+}
+
+// Does no face turn its normal more than `max_deg` off the plane normal to
+// `axis`?
+bool FacesRoundTheAxis(const MeshMeasures& m,
+                       const std::vector<TriMesh::FaceHandle>& faces,
+                       const Vec3& axis, double max_deg) {
+  const double max_tilt = std::sin(max_deg * kRadPerDeg);
+  return std::all_of(faces.begin(), faces.end(), [&](auto f) {
+    return std::fabs(OpenMesh::dot(m.face_normal[f.idx()], axis)) <= max_tilt;
+  });
+}
+
+// The unit direction a least tilted from the faces' normals (least sum of
+// (n . a)^2: the smallest eigenvector of the sum of n n^T), by power
+// iteration on trace - that sum.
+Vec3 LeastTiltAxis(const MeshMeasures& m,
+                   const std::vector<TriMesh::FaceHandle>& faces) {
+  double s[3][3] = {};
+  for (auto f : faces) {
+    const Vec3& n = m.face_normal[f.idx()];
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) s[i][j] -= n[i] * n[j];
+    }
+  }
+  const double trace = -(s[0][0] + s[1][1] + s[2][2]);
+  for (int i = 0; i < 3; ++i) s[i][i] += trace;
+  Vec3 a(0.577, 0.578, 0.579);
+  for (int k = 0; k < kPowerSteps; ++k) {
+    Vec3 b(0, 0, 0);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) b[i] += s[i][j] * a[j];
+    }
+    if (!(b.norm() > 0)) break;
+    a = b.normalized();
+  }
+  return a;
+}
+
+// The cover test of the header: span, inner gaps and distinct positions of
+// the points' angles round the circle.
+bool CoversTheCircle(const std::vector<Vec3>& points, const Vec3& axis,
+                     const Circle& c) {
+  const std::array<Vec3, 2> f = Frame(axis);
+  std::vector<double> angle;
+  for (const Vec3& p : points) {
+    angle.push_back(std::atan2(OpenMesh::dot(p, f[1]) - c.cy,
+                               OpenMesh::dot(p, f[0]) - c.cx) /
+                    kRadPerDeg);
+  }
+  std::sort(angle.begin(), angle.end());
+  std::vector<double> gap;
+  for (size_t i = 1; i < angle.size(); ++i) {
+    gap.push_back(angle[i] - angle[i - 1]);
+  }
+  gap.push_back(angle.front() + 360 - angle.back());
+  std::sort(gap.begin(), gap.end());
+  const int positions = static_cast<int>(
+      gap.end() - std::upper_bound(gap.begin(), gap.end(), kInscribedSameDeg));
+  return 360 - gap.back() >= kInscribedMinSpanDeg &&
+         gap[gap.size() - 2] <= kInscribedMaxGapDeg &&
+         positions >= kInscribedMinPositions;
+}
+
+// The faces at both ends of edge `e`; false if an end's valence is above
+// kInscribedMaxValence.
+bool EndFaces(const TriMesh& mesh, int e,
+              std::vector<TriMesh::FaceHandle>& faces) {
+  faces.clear();
+  const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+  for (auto v : {mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)}) {
+    if (mesh.valence(v) > kInscribedMaxValence) return false;
+    for (auto f : mesh.vf_range(v)) faces.push_back(f);
+  }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  return true;
+}
+
+// Edge e judged by the header's rules over its end faces.
+bool Inscribed(const TriMesh& mesh, const MeshMeasures& m, int e,
+               const std::vector<TriMesh::FaceHandle>& faces) {
+  const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+  const double same = std::cos(kInscribedSameDeg * kRadPerDeg);
+  std::vector<Vec3> normals;
+  for (auto f : faces) {
+    const Vec3& n = m.face_normal[f.idx()];
+    if (std::none_of(normals.begin(), normals.end(), [&](const Vec3& k) {
+          return OpenMesh::dot(k, n) >= same;
+        })) {
+      normals.push_back(n);
+    }
+  }
+  if (static_cast<int>(normals.size()) < kInscribedMinNormals) return false;
+  std::vector<int> ids;
+  for (auto f : faces) {
+    for (auto v : mesh.fv_range(f)) ids.push_back(v.idx());
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  if (static_cast<int>(ids.size()) < kInscribedMinPoints) return false;
+  // Relative to the first point: the fit is translation-invariant.
+  const Vec3 origin = mesh.point(TriMesh::VertexHandle(ids.front()));
+  std::vector<Vec3> points;
+  for (int v : ids)
+    points.push_back(mesh.point(TriMesh::VertexHandle(v)) - origin);
+  // Candidate axes: the edges at e's two ends, and the direction most nearly
+  // normal to every face normal there (a tube cut with no edge along its
+  // axis).
+  std::vector<Vec3> candidates;
+  for (auto v : {mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)}) {
+    for (auto g : mesh.voh_range(v)) {
+      const Vec3 d = mesh.calc_edge_vector(g);
+      if (d.norm() > 0) candidates.push_back(d.normalized());
+    }
+  }
+  candidates.push_back(LeastTiltAxis(m, faces));
+  // The cheap tests first, on the best candidate (within a few degrees of
+  // the axis on a pin), then the fit refined for the exact ones.
+  Circle circle;
+  Vec3 axis = BestCandidate(points, candidates, circle);
+  if (!(circle.residual <= kRefineMaxResidual) ||
+      !FacesRoundTheAxis(m, faces, axis,
+                         kInscribedMaxTiltDeg + kCandidateSlackDeg) ||
+      !CoversTheCircle(points, axis, circle)) {
+    return false;
+  }
+  axis = Refined(points, axis, circle);
+  return circle.residual <= kInscribedResidual &&
+         FacesRoundTheAxis(m, faces, axis, kInscribedMaxTiltDeg) &&
+         CoversTheCircle(points, axis, circle);
+}
+
+}  // namespace
+
+absl::StatusOr<std::vector<int>> InscribedCylinderEdges(
+    const TriMesh& mesh, const MeshMeasures& measures,
+    const std::vector<double>& crease, double min_angle_rad,
+    const StopToken* stop) {
+  std::vector<int> out;
+  std::vector<TriMesh::FaceHandle> faces;
+  for (size_t e = 0; e < mesh.n_edges(); ++e) {
+    if (e % kCheckEvery == 0 && stop != nullptr) {
+      if (absl::Status s = stop->Check(); !s.ok()) return s;
+    }
+    if (crease[e] < min_angle_rad || crease[e] >= M_PI) continue;
+    if (mesh.is_boundary(TriMesh::EdgeHandle(e))) continue;
+    if (!EndFaces(mesh, static_cast<int>(e), faces)) continue;
+    if (Inscribed(mesh, measures, static_cast<int>(e), faces))
+      out.push_back(static_cast<int>(e));
+  }
+  return out;
+}
+
+}  // namespace ridgeline
