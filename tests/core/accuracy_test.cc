@@ -130,23 +130,25 @@ TEST_F(AccuracyTest, HalfNoisyFamily) {
 TEST_F(AccuracyTest, ExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExport);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
-  // Target met: F1 0.9919, topology 19 of 21, as split 1-to-4. Lost: the
-  // 30-degree lines of boss_48_k4_c60 (an 11-degree fillet line lies across
-  // the wall) and of block_round_c60_k3 (seeded, not kept).
+  // Target met: F1 0.991, topology 22 of 24 (the hex nut and the two pin
+  // plates exact), as split 1-to-4. Lost: the 30-degree lines of
+  // boss_48_k4_c60 (an 11-degree fillet line lies across the wall) and of
+  // block_round_c60_k3 (seeded, not kept).
   EXPECT_GE(f.detector.pooled.F1(), 0.991);
-  EXPECT_GE(f.detector.topology_exact, 19);
+  EXPECT_GE(f.detector.topology_exact, 22);
 }
 
 // The export family split 1-to-4 at edge midpoints: the same surfaces, so
 // the same targets (F1 >= 0.99, topology >= 0.80), and the same answers as
 // unsplit: recall follows the export family's (the same chamfer loops are
 // lost split or not). Ratchet: F1 0.992, topology 19 of 21 (main turned the
-// facet lines of cylinders and fillets into features: F1 0.806, 7 of 21).
+// facet lines of cylinders and fillets into features: F1 0.806, 7 of 21;
+// 22 of 24 with the hex nut and the pin plates).
 TEST_F(AccuracyTest, SubdividedExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExportX4);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
-  EXPECT_GE(f.detector.pooled.F1(), 0.991);  // Ratchet; target 0.99.
-  EXPECT_GE(f.detector.topology_exact, 19);  // Ratchet; target 0.80 x 21.
+  EXPECT_GE(f.detector.pooled.F1(), 0.992);  // Ratchet; target 0.99.
+  EXPECT_GE(f.detector.topology_exact, 22);  // Ratchet; target 0.80 x 24.
 }
 
 // Real CAD exports (trimesh's models, truth: their creases, see
@@ -167,11 +169,15 @@ TEST_F(AccuracyTest, RealExportFamily) {
   EXPECT_EQ(idler_risers, 1);
 }
 
-// Target: pooled edge F1 >= 0.98 on every CAD family (ABC: ratchet, main
-// reads 0.975 with the Onshape export's false edges).
+// Target: pooled edge F1 >= 0.98 on every CAD family, topology >= 0.80.
+// F1 0.9879 (was 0.975: abc_00007974_5's irregular pins, 66 false edges,
+// are inscribed cylinders now). Ratchet: topology 2 of 3; that model's
+// two-facet bore (62 edges of 142 degrees) is read as the triangular hole
+// its geometry is (docs/DETECTOR.md, "Edge contrast").
 TEST_F(AccuracyTest, AbcFamily) {
   const FamilyFigures f = Family(CaseFamily::kAbc);
-  EXPECT_GE(f.detector.pooled.F1(), 0.975);  // Ratchet; target 0.98.
+  EXPECT_GE(f.detector.pooled.F1(), 0.987);
+  EXPECT_GE(f.detector.topology_exact, 2);  // Ratchet; target 0.80 x 3.
 }
 
 // Target: no mesh-wide statistic switches a clean CAD export into the

@@ -33,7 +33,9 @@ namespace ridgeline {
 namespace {
 
 // Ratchets on counter.unitsmm (CounterUnderSubdivisionRatchet).
-constexpr double kCounterAddedRatchet = 0.035;
+// The split adds 3.52% since crisp creases may turn at corners (their clause
+// also seeds a few split thread flanks); main before both read 7.1%.
+constexpr double kCounterAddedRatchet = 0.036;
 constexpr int kCounterOpenEndsRatchet = 30;
 
 // What "nothing changed" compares: everything keyed by input ids.
