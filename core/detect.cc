@@ -218,7 +218,7 @@ absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
   RIDGELINE_RETURN_IF_ERROR(clock.Start("output", 0.95));
   MapToInput(intake, measures, features.edges(), topology, result);
   RIDGELINE_RETURN_IF_ERROR(clock.Start("patches", 0.97));
-  DescribeFeatures(arrays, result);
+  DescribeFeatures(intake, arrays, result);
   clock.Close();
   clock.Progress("done", 1.0);
   return result;

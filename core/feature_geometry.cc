@@ -37,7 +37,9 @@ double SignedVolume6(const MeshArrays& mesh) {
 // edge's two faces, 0 unless there are exactly two.
 std::vector<int> EdgeSigns(const MeshArrays& mesh,
                            const std::vector<uint64_t>& keys) {
-  const VertexFaces around(mesh);
+  std::vector<uint8_t> on_edge(mesh.positions.size(), 0);
+  for (uint64_t key : keys) on_edge[key >> 32] = on_edge[key & 0xffffffffu] = 1;
+  const VertexFaces around(mesh, on_edge);
   std::vector<int> sign(keys.size(), 0);
   for (size_t i = 0; i < keys.size(); ++i) {
     std::array<uint32_t, 3> faces;
@@ -82,7 +84,8 @@ const char* CurveSignName(CurveSign sign) {
   return "none";
 }
 
-void DescribeFeatures(const MeshArrays& mesh, DetectionResult& result) {
+void DescribeFeatures(const IntakeMesh& intake, const MeshArrays& mesh,
+                      DetectionResult& result) {
   result.corner_positions.clear();
   for (const Corner& c : result.corners) {
     result.corner_positions.push_back(mesh.positions[c.vertex]);
@@ -117,7 +120,7 @@ void DescribeFeatures(const MeshArrays& mesh, DetectionResult& result) {
     }
   }
   result.patches =
-      SegmentPatches(mesh, result.edges, result.corners, result.curves);
+      SegmentPatches(intake, mesh, result.edges, result.corners, result.curves);
 }
 
 }  // namespace ridgeline

@@ -6,10 +6,13 @@
 
 namespace ridgeline {
 
+struct IntakeMesh;  // core/mesh_intake.h
+
 // Fills the parts of `result` that describe its features in space, from
 // the input positions: corner_positions, curve_geometry (length; convex or
 // concave), feature_edge_curves and the patch segmentation
-// (core/patch_segmentation.h). `result` must come from detecting `mesh`.
+// (core/patch_segmentation.h). `result` must come from detecting `mesh`,
+// and `intake` be BuildIntakeMesh(mesh)'s.
 //
 // Sign: an edge between two faces is convex when the second face's far
 // vertex lies behind the first face's plane (by the first face's input
@@ -17,8 +20,10 @@ namespace ridgeline {
 // oriented inwards, the verdict is turned round). A curve takes the sign
 // of the length-weighted majority of its edges; kNone when none of its
 // edges has exactly two faces.
-// Cost: O(F log F) for F faces.
-void DescribeFeatures(const MeshArrays& mesh, DetectionResult& result);
+// Cost: O(F) for F faces, plus sorts of the features and as
+// SegmentPatches.
+void DescribeFeatures(const IntakeMesh& intake, const MeshArrays& mesh,
+                      DetectionResult& result);
 
 }  // namespace ridgeline
 

@@ -6,6 +6,8 @@
 #include <numeric>
 #include <utility>
 
+#include "core/mesh_intake.h"
+
 namespace ridgeline {
 namespace {
 
@@ -39,27 +41,106 @@ std::array<uint32_t, 3> Sorted(std::array<uint32_t, 3> t) {
   return t;
 }
 
-// Per input face: -1 for a repeated index, the first face with the same
-// vertex set for a duplicate, else the face itself (intake's rules).
-std::vector<int64_t> RepresentedFace(const MeshArrays& mesh,
-                                     const VertexFaces& around) {
-  std::vector<int64_t> rep(mesh.triangles.size());
+// Each face intake dropped as a copy (no repeated index, not represented)
+// takes the represented face with its vertex set: the first in input
+// order, the one intake kept.
+void TakeFirstCopies(const MeshArrays& mesh, std::vector<int64_t>& rep) {
+  std::vector<std::pair<std::array<uint32_t, 3>, uint32_t>> copies;
   for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
-    if (Repeated(t)) {
-      rep[f] = -1;
-      continue;
-    }
-    rep[f] = f;
-    const std::array<uint32_t, 3> mine = Sorted(t);
-    for (const uint32_t* g = around.begin(mine[0]); *g < f; ++g) {
-      if (Sorted(mesh.triangles[*g]) == mine) {
-        rep[f] = rep[*g];
-        break;
-      }
+    if (rep[f] < 0 && !Repeated(t)) copies.push_back({Sorted(t), f});
+  }
+  std::sort(copies.begin(), copies.end());
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    if (rep[f] != f) continue;
+    const std::array<uint32_t, 3> mine = Sorted(mesh.triangles[f]);
+    for (auto it = std::lower_bound(copies.begin(), copies.end(),
+                                    std::make_pair(mine, uint32_t{0}));
+         it != copies.end() && it->first == mine; ++it) {
+      rep[it->second] = f;
     }
   }
+}
+
+// Per input face: -1 for a repeated index, the first face with the same
+// vertex set for a duplicate, else the face itself (intake's rules, read
+// from what intake represented).
+std::vector<int64_t> RepresentedFace(const IntakeMesh& intake,
+                                     const MeshArrays& mesh) {
+  std::vector<int64_t> rep(mesh.triangles.size(), -1);
+  for (uint32_t f : intake.input_face) rep[f] = f;
+  if (intake.report.duplicate_faces > 0) TakeFirstCopies(mesh, rep);
   return rep;
+}
+
+// The feature edges as cuts, by input ids. Most edges have an end on no
+// feature, which a flag per vertex answers without the search.
+class Cuts {
+ public:
+  Cuts(size_t n_vertices, const std::vector<FeatureEdge>& edges)
+      : on_feature_(n_vertices, 0) {
+    keys_.reserve(edges.size());
+    for (const FeatureEdge& e : edges) {
+      keys_.push_back(EdgeKey(e.v0, e.v1));
+      on_feature_[e.v0] = on_feature_[e.v1] = 1;
+    }
+    std::sort(keys_.begin(), keys_.end());
+  }
+  bool Cut(uint32_t a, uint32_t b) const {
+    return on_feature_[a] && on_feature_[b] &&
+           std::binary_search(keys_.begin(), keys_.end(), EdgeKey(a, b));
+  }
+
+ private:
+  std::vector<uint8_t> on_feature_;
+  std::vector<uint64_t> keys_;
+};
+
+// Joins the two input faces of every interior edge of the intake mesh that
+// is not a feature. Intake links two faces only across an input edge that
+// has exactly those two represented faces, so these are such edges.
+void JoinLinkedFaces(const IntakeMesh& intake, const Cuts& cuts,
+                     FaceSets& sets) {
+  const TriMesh& m = intake.mesh;
+  for (auto e : m.edges()) {
+    const auto h0 = m.halfedge_handle(e, 0), h1 = m.halfedge_handle(e, 1);
+    const auto f0 = m.face_handle(h0), f1 = m.face_handle(h1);
+    if (!f0.is_valid() || !f1.is_valid()) continue;
+    const uint32_t a = intake.input_vertex[m.to_vertex_handle(h0).idx()];
+    const uint32_t b = intake.input_vertex[m.to_vertex_handle(h1).idx()];
+    if (!cuts.Cut(a, b)) {
+      sets.Join(intake.input_face[f0.idx()], intake.input_face[f1.idx()]);
+    }
+  }
+}
+
+// Joins across the input edges with exactly two represented faces that
+// intake did not link (an orientation cut, a detached face): on the mesh,
+// exactly two boundary edges with that input edge's ends. An input edge
+// with one face has one, a non-manifold one three or more, and an edge
+// intake linked none.
+void JoinUnlinkedPairs(const IntakeMesh& intake, const Cuts& cuts,
+                       FaceSets& sets) {
+  const TriMesh& m = intake.mesh;
+  std::vector<std::pair<uint64_t, uint32_t>> sides;  // (input edge, face).
+  for (auto h : m.halfedges()) {
+    if (!m.is_boundary(m.opposite_halfedge_handle(h)) || m.is_boundary(h))
+      continue;
+    const uint32_t a = intake.input_vertex[m.from_vertex_handle(h).idx()];
+    const uint32_t b = intake.input_vertex[m.to_vertex_handle(h).idx()];
+    sides.push_back({EdgeKey(a, b), intake.input_face[m.face_handle(h).idx()]});
+  }
+  std::sort(sides.begin(), sides.end());
+  for (size_t i = 0; i < sides.size();) {
+    size_t j = i;
+    while (j < sides.size() && sides[j].first == sides[i].first) ++j;
+    const auto a = static_cast<uint32_t>(sides[i].first >> 32);
+    const auto b = static_cast<uint32_t>(sides[i].first);
+    if (j - i == 2 && !cuts.Cut(a, b)) {
+      sets.Join(sides[i].second, sides[i + 1].second);
+    }
+    i = j;
+  }
 }
 
 double FaceArea(const MeshArrays& mesh, uint32_t f) {
@@ -93,9 +174,13 @@ void SortUnique(std::vector<uint32_t>& v) {
 
 // Each curve's patches and each patch's curves, from the faces on the
 // curves' edges.
-void LinkCurves(const std::vector<FeatureCurve>& curves,
-                const VertexFaces& around, const std::vector<int64_t>& rep,
-                PatchGraph& graph) {
+void LinkCurves(const MeshArrays& mesh, const std::vector<FeatureCurve>& curves,
+                const std::vector<int64_t>& rep, PatchGraph& graph) {
+  std::vector<uint8_t> on_curve(mesh.positions.size(), 0);
+  for (const FeatureCurve& c : curves) {
+    for (uint32_t v : c.vertices) on_curve[v] = 1;
+  }
+  const VertexFaces around(mesh, on_curve);
   graph.curve_patches.assign(curves.size(), {});
   for (uint32_t c = 0; c < curves.size(); ++c) {
     std::vector<uint32_t>& sides = graph.curve_patches[c];
@@ -142,51 +227,34 @@ std::vector<uint64_t> CurveEdgeKeys(const FeatureCurve& curve) {
   return keys;
 }
 
-VertexFaces::VertexFaces(const MeshArrays& mesh)
+VertexFaces::VertexFaces(const MeshArrays& mesh,
+                         const std::vector<uint8_t>& chosen)
     : mesh_(mesh), start_(mesh.positions.size() + 1, 0) {
   for (const auto& t : mesh.triangles) {
     if (Repeated(t)) continue;
-    for (uint32_t v : t) ++start_[v + 1];
+    for (uint32_t v : t) start_[v + 1] += chosen[v] != 0;
   }
   for (size_t v = 0; v < mesh.positions.size(); ++v) start_[v + 1] += start_[v];
   faces_.resize(start_.back());
+  if (faces_.empty()) return;
   std::vector<uint32_t> next(start_.begin(), start_.end() - 1);
   for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
     if (Repeated(mesh.triangles[f])) continue;
-    for (uint32_t v : mesh.triangles[f]) faces_[next[v]++] = f;
+    for (uint32_t v : mesh.triangles[f]) {
+      if (chosen[v]) faces_[next[v]++] = f;
+    }
   }
 }
 
-PatchGraph SegmentPatches(const MeshArrays& mesh,
+PatchGraph SegmentPatches(const IntakeMesh& intake, const MeshArrays& mesh,
                           const std::vector<FeatureEdge>& feature_edges,
                           const std::vector<Corner>& corners,
                           const std::vector<FeatureCurve>& curves) {
-  const VertexFaces around(mesh);
-  const std::vector<int64_t> rep = RepresentedFace(mesh, around);
-  std::vector<uint64_t> cuts;
-  cuts.reserve(feature_edges.size());
-  for (const FeatureEdge& e : feature_edges)
-    cuts.push_back(EdgeKey(e.v0, e.v1));
-  std::sort(cuts.begin(), cuts.end());
-
-  // Each edge is looked at from its faces; joining twice is harmless.
+  const std::vector<int64_t> rep = RepresentedFace(intake, mesh);
+  const Cuts cuts(mesh.positions.size(), feature_edges);
   FaceSets sets(mesh.triangles.size());
-  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-    if (rep[f] != f) continue;
-    const auto& t = mesh.triangles[f];
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t a = t[k], b = t[(k + 1) % 3];
-      std::array<uint32_t, 3> on_edge;
-      int count = 0;
-      around.ForEachFaceOnEdge(a, b, [&](uint32_t g) {
-        if (rep[g] == g && count < 3) on_edge[count++] = g;
-      });
-      if (count == 2 &&
-          !std::binary_search(cuts.begin(), cuts.end(), EdgeKey(a, b))) {
-        sets.Join(on_edge[0], on_edge[1]);
-      }
-    }
-  }
+  JoinLinkedFaces(intake, cuts, sets);
+  JoinUnlinkedPairs(intake, cuts, sets);
 
   PatchGraph graph;
   graph.face_patch.assign(mesh.triangles.size(), -1);
@@ -208,7 +276,7 @@ PatchGraph SegmentPatches(const MeshArrays& mesh,
     ++graph.patches[p].faces;
     if (rep[f] == f) graph.patches[p].area += FaceArea(mesh, f);
   }
-  LinkCurves(curves, around, rep, graph);
+  LinkCurves(mesh, curves, rep, graph);
   LinkCorners(mesh, corners, graph);
   return graph;
 }

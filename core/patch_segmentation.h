@@ -2,12 +2,15 @@
 #define RIDGELINE_CORE_PATCH_SEGMENTATION_H_
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/detection_result.h"
 #include "core/mesh_arrays.h"
 
 namespace ridgeline {
+
+struct IntakeMesh;  // core/mesh_intake.h
 
 // The surface split into patches bounded by feature curves, with the graph
 // of which patch touches which curve and corner (what CAD extraction
@@ -24,36 +27,40 @@ namespace ridgeline {
 // face with a repeated index is not represented and gets no patch (-1); a
 // face with the same vertex set as an earlier face takes that face's patch
 // and never joins anything itself, as intake drops it before detection.
-// Input faces must be in range (DetectFeatures checked them).
+// `intake` must be BuildIntakeMesh(mesh)'s: the joins are read from its
+// half-edge links, so no adjacency is built again.
 //
 // Patch ids are 0.. in the order of each patch's first input face, so the
 // result is a pure function of the input.
-// Cost: O(F d) for F faces and d faces around a vertex (no sorting).
-PatchGraph SegmentPatches(const MeshArrays& mesh,
+// Cost: O(F) for F faces, plus sorts of the intake mesh's boundary edges
+// and of the faces intake dropped as duplicates; a curve edge's faces are
+// found from its end with fewer faces, so no vertex's valence is ever
+// squared (a fan of 100k triangles costs as 100k triangles).
+PatchGraph SegmentPatches(const IntakeMesh& intake, const MeshArrays& mesh,
                           const std::vector<FeatureEdge>& feature_edges,
                           const std::vector<Corner>& corners,
                           const std::vector<FeatureCurve>& curves);
 
-// The faces around each input vertex (compressed rows, faces ascending),
-// so the faces on an edge are found by scanning one vertex's few faces
-// instead of sorting all edges. Faces with a repeated index are left out
-// (intake does not represent them). Cost: O(F) to build.
+// The faces around chosen input vertices (compressed rows, faces
+// ascending), so the faces on an edge between two chosen vertices are found
+// by scanning the fewer faces of its two ends instead of sorting all edges.
+// Faces with a repeated index are left out (intake does not represent
+// them). Cost: O(F + V) to build, one pass over the faces.
 class VertexFaces {
  public:
-  explicit VertexFaces(const MeshArrays& mesh);
+  // `chosen[v]` (by input vertex) != 0 for the vertices whose faces are
+  // kept.
+  VertexFaces(const MeshArrays& mesh, const std::vector<uint8_t>& chosen);
 
-  // Calls visit(face) for each face holding both a and b, ascending.
+  // Calls visit(face) for each face holding both a and b, ascending. Both
+  // must be chosen. O(min(faces at a, faces at b)).
   template <typename Visit>
   void ForEachFaceOnEdge(uint32_t a, uint32_t b, const Visit& visit) const {
+    if (start_[a + 1] - start_[a] > start_[b + 1] - start_[b]) std::swap(a, b);
     for (uint32_t i = start_[a]; i < start_[a + 1]; ++i) {
       const auto& t = mesh_.triangles[faces_[i]];
       if (t[0] == b || t[1] == b || t[2] == b) visit(faces_[i]);
     }
-  }
-  // The faces holding v, ascending.
-  const uint32_t* begin(uint32_t v) const { return faces_.data() + start_[v]; }
-  const uint32_t* end(uint32_t v) const {
-    return faces_.data() + start_[v + 1];
   }
 
  private:

@@ -4,6 +4,7 @@
 // curves must reproduce face for face.
 #include "core/patch_segmentation.h"
 
+#include <cmath>
 #include <set>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "core/detect.h"
 #include "core/feature_geometry.h"
 #include "core/mesh_file_reader.h"
+#include "core/mesh_intake.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/abc_ground_truth.h"
@@ -27,8 +29,18 @@ std::vector<FeatureEdge> TruthEdges(const std::set<VertexPair>& truth) {
   return edges;
 }
 
+// SegmentPatches on the intake of `mesh`, as detection calls it.
+PatchGraph Segment(const MeshArrays& mesh,
+                   const std::vector<FeatureEdge>& feature_edges,
+                   const std::vector<FeatureCurve>& curves = {}) {
+  const absl::StatusOr<IntakeMesh> intake = BuildIntakeMesh(mesh);
+  EXPECT_TRUE(intake.ok()) << intake.status();
+  if (!intake.ok()) return {};
+  return SegmentPatches(*intake, mesh, feature_edges, {}, curves);
+}
+
 PatchGraph TruthPatches(const Fixture& f) {
-  return SegmentPatches(f.mesh, TruthEdges(f.truth.edges), {}, {});
+  return Segment(f.mesh, TruthEdges(f.truth.edges));
 }
 
 int64_t TotalFaces(const PatchGraph& g) {
@@ -88,11 +100,11 @@ TEST(PatchSegmentationTest, NonManifoldEdgeSeparatesItsSheets) {
   book.positions = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
   book.triangles = {{0, 1, 2}, {0, 1, 3}, {1, 0, 4}};
   const std::vector<FeatureEdge> none;
-  PatchGraph g = SegmentPatches(book, none, {}, {});
+  PatchGraph g = Segment(book, none);
   EXPECT_THAT(g.face_patch, ElementsAre(0, 1, 2));
   FeatureCurve spine;
   spine.vertices = {0, 1};
-  g = SegmentPatches(book, none, {}, {spine});
+  g = Segment(book, none, {spine});
   EXPECT_THAT(g.curve_patches[0], ElementsAre(0u, 1u, 2u));
 }
 
@@ -100,13 +112,43 @@ TEST(PatchSegmentationTest, RepeatedAndDuplicateFacesFollowIntake) {
   MeshArrays m;
   m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
   m.triangles = {{0, 1, 2}, {0, 2, 3}, {1, 1, 2}, {2, 1, 0}};
-  const PatchGraph g = SegmentPatches(m, {}, {}, {});
+  const PatchGraph g = Segment(m, {});
   // Face 3 repeats face 0's vertices: it takes face 0's patch and does not
   // make edge (0, 2) non-manifold; face 2 is not represented.
   EXPECT_THAT(g.face_patch, ElementsAre(0, 0, -1, 0));
   ASSERT_EQ(g.patches.size(), 1u);
   EXPECT_EQ(g.patches[0].faces, 3);
   EXPECT_NEAR(g.patches[0].area, 1.0, 1e-12);
+}
+
+// A Moebius strip of 24 quads: intake cuts it where orientation conflicts,
+// but that edge still has exactly two faces, so the strip is one patch.
+TEST(PatchSegmentationTest, OrientationCutDoesNotSplitAPatch) {
+  constexpr int kQuads = 24;
+  MeshArrays strip;
+  for (int i = 0; i < kQuads; ++i) {
+    const double t = 2 * M_PI * i / kQuads;
+    for (double w : {-0.3, 0.3}) {
+      const double r = 1 + w * std::cos(t / 2);
+      strip.positions.push_back(
+          {r * std::cos(t), r * std::sin(t), w * std::sin(t / 2)});
+    }
+  }
+  for (uint32_t i = 0; i < kQuads; ++i) {
+    const uint32_t a = 2 * i, b = 2 * i + 1;
+    // Past the last quad the strip comes back turned over.
+    const bool last = i + 1 == kQuads;
+    const uint32_t c = last ? 0 : 2 * i + 3, d = last ? 1 : 2 * i + 2;
+    strip.triangles.push_back({a, b, c});
+    strip.triangles.push_back({a, c, d});
+  }
+  const absl::StatusOr<IntakeMesh> intake = BuildIntakeMesh(strip);
+  ASSERT_TRUE(intake.ok()) << intake.status();
+  ASSERT_EQ(intake->report.non_orientable_components, 1);
+  ASSERT_GT(intake->report.orientation_cut_edges, 0);
+  const PatchGraph g = SegmentPatches(*intake, strip, {}, {}, {});
+  ASSERT_EQ(g.patches.size(), 1u);
+  EXPECT_EQ(g.patches[0].faces, 2 * kQuads);
 }
 
 // The detector's patches are the truth's, face for face, wherever its
@@ -116,7 +158,7 @@ void ExpectTruePartition(const MeshArrays& mesh,
                          const std::string& name, size_t expected_patches) {
   absl::StatusOr<DetectionResult> r = DetectFeatures(mesh, {});
   ASSERT_TRUE(r.ok()) << name << ": " << r.status();
-  const PatchGraph want = SegmentPatches(mesh, TruthEdges(truth), {}, {});
+  const PatchGraph want = Segment(mesh, TruthEdges(truth));
   EXPECT_EQ(want.patches.size(), expected_patches) << name;
   EXPECT_EQ(r->patches.patches.size(), want.patches.size()) << name;
   EXPECT_TRUE(r->patches.face_patch == want.face_patch) << name;
@@ -139,8 +181,7 @@ void ExpectTruePartitionOnAbc(const std::string& name, AbcEdgeSource source) {
   absl::StatusOr<AbcGroundTruth> gt =
       ReadAbcGroundTruth(base + ".yml", base + ".fea", source, *mesh);
   ASSERT_TRUE(gt.ok()) << gt.status();
-  const PatchGraph want =
-      SegmentPatches(*mesh, TruthEdges(gt->truth.edges), {}, {});
+  const PatchGraph want = Segment(*mesh, TruthEdges(gt->truth.edges));
   absl::StatusOr<DetectionResult> r = DetectFeatures(*mesh, {});
   ASSERT_TRUE(r.ok()) << r.status();
   EXPECT_GT(want.patches.size(), 1u) << name;
