@@ -35,11 +35,8 @@ double SignedVolume6(const MeshArrays& mesh) {
 
 // +1 convex, -1 concave, 0 undecided, per key of `keys`: judged from the
 // edge's two faces, 0 unless there are exactly two.
-std::vector<int> EdgeSigns(const MeshArrays& mesh,
+std::vector<int> EdgeSigns(const MeshArrays& mesh, const VertexFaces& around,
                            const std::vector<uint64_t>& keys) {
-  std::vector<uint8_t> on_edge(mesh.positions.size(), 0);
-  for (uint64_t key : keys) on_edge[key >> 32] = on_edge[key & 0xffffffffu] = 1;
-  const VertexFaces around(mesh, on_edge);
   std::vector<int> sign(keys.size(), 0);
   for (size_t i = 0; i < keys.size(); ++i) {
     std::array<uint32_t, 3> faces;
@@ -93,7 +90,10 @@ void DescribeFeatures(const IntakeMesh& intake, const MeshArrays& mesh,
   std::vector<uint64_t> keys;
   for (const FeatureEdge& e : result.edges) keys.push_back(EdgeKey(e.v0, e.v1));
   std::sort(keys.begin(), keys.end());
-  std::vector<int> sign = EdgeSigns(mesh, keys);
+  // One table of the faces at feature vertices serves signs and patches.
+  const VertexFaces around(mesh, FeatureVertices(mesh.positions.size(),
+                                                 result.edges, result.curves));
+  std::vector<int> sign = EdgeSigns(mesh, around, keys);
   const bool closed = result.intake.boundary_edges == 0 &&
                       result.intake.non_manifold_edges == 0;
   if (closed && SignedVolume6(mesh) < 0) {
@@ -119,8 +119,8 @@ void DescribeFeatures(const IntakeMesh& intake, const MeshArrays& mesh,
       g.sign = convex >= concave ? CurveSign::kConvex : CurveSign::kConcave;
     }
   }
-  result.patches =
-      SegmentPatches(intake, mesh, result.edges, result.corners, result.curves);
+  result.patches = SegmentPatches(intake, mesh, around, result.edges,
+                                  result.corners, result.curves);
 }
 
 }  // namespace ridgeline

@@ -121,6 +121,7 @@ void JoinLinkedFaces(const IntakeMesh& intake, const Cuts& cuts,
 // intake linked none.
 void JoinUnlinkedPairs(const IntakeMesh& intake, const Cuts& cuts,
                        FaceSets& sets) {
+  if (intake.report.boundary_edges == 0) return;
   const TriMesh& m = intake.mesh;
   std::vector<std::pair<uint64_t, uint32_t>> sides;  // (input edge, face).
   for (auto h : m.halfedges()) {
@@ -174,13 +175,9 @@ void SortUnique(std::vector<uint32_t>& v) {
 
 // Each curve's patches and each patch's curves, from the faces on the
 // curves' edges.
-void LinkCurves(const MeshArrays& mesh, const std::vector<FeatureCurve>& curves,
-                const std::vector<int64_t>& rep, PatchGraph& graph) {
-  std::vector<uint8_t> on_curve(mesh.positions.size(), 0);
-  for (const FeatureCurve& c : curves) {
-    for (uint32_t v : c.vertices) on_curve[v] = 1;
-  }
-  const VertexFaces around(mesh, on_curve);
+void LinkCurves(const std::vector<FeatureCurve>& curves,
+                const VertexFaces& around, const std::vector<int64_t>& rep,
+                PatchGraph& graph) {
   graph.curve_patches.assign(curves.size(), {});
   for (uint32_t c = 0; c < curves.size(); ++c) {
     std::vector<uint32_t>& sides = graph.curve_patches[c];
@@ -246,7 +243,19 @@ VertexFaces::VertexFaces(const MeshArrays& mesh,
   }
 }
 
+std::vector<uint8_t> FeatureVertices(
+    size_t n_vertices, const std::vector<FeatureEdge>& feature_edges,
+    const std::vector<FeatureCurve>& curves) {
+  std::vector<uint8_t> on(n_vertices, 0);
+  for (const FeatureEdge& e : feature_edges) on[e.v0] = on[e.v1] = 1;
+  for (const FeatureCurve& c : curves) {
+    for (uint32_t v : c.vertices) on[v] = 1;
+  }
+  return on;
+}
+
 PatchGraph SegmentPatches(const IntakeMesh& intake, const MeshArrays& mesh,
+                          const VertexFaces& around,
                           const std::vector<FeatureEdge>& feature_edges,
                           const std::vector<Corner>& corners,
                           const std::vector<FeatureCurve>& curves) {
@@ -276,7 +285,7 @@ PatchGraph SegmentPatches(const IntakeMesh& intake, const MeshArrays& mesh,
     ++graph.patches[p].faces;
     if (rep[f] == f) graph.patches[p].area += FaceArea(mesh, f);
   }
-  LinkCurves(mesh, curves, rep, graph);
+  LinkCurves(curves, around, rep, graph);
   LinkCorners(mesh, corners, graph);
   return graph;
 }

@@ -12,35 +12,6 @@ namespace ridgeline {
 
 struct IntakeMesh;  // core/mesh_intake.h
 
-// The surface split into patches bounded by feature curves, with the graph
-// of which patch touches which curve and corner (what CAD extraction
-// pipelines call a sharp-edge segmentation).
-//
-// Two input faces are in one patch when a chain of faces joins them, each
-// step across an edge that (a) is shared by exactly two represented faces
-// and (b) is not a feature edge. So boundary, non-manifold and feature
-// edges cut; a curve with a free end (open end or terminus inside a patch)
-// does not separate anything, because faces join around its end, and it
-// lists the same patch on both sides.
-//
-// Faces follow mesh intake's representation rules (core/mesh_intake.h): a
-// face with a repeated index is not represented and gets no patch (-1); a
-// face with the same vertex set as an earlier face takes that face's patch
-// and never joins anything itself, as intake drops it before detection.
-// `intake` must be BuildIntakeMesh(mesh)'s: the joins are read from its
-// half-edge links, so no adjacency is built again.
-//
-// Patch ids are 0.. in the order of each patch's first input face, so the
-// result is a pure function of the input.
-// Cost: O(F) for F faces, plus sorts of the intake mesh's boundary edges
-// and of the faces intake dropped as duplicates; a curve edge's faces are
-// found from its end with fewer faces, so no vertex's valence is ever
-// squared (a fan of 100k triangles costs as 100k triangles).
-PatchGraph SegmentPatches(const IntakeMesh& intake, const MeshArrays& mesh,
-                          const std::vector<FeatureEdge>& feature_edges,
-                          const std::vector<Corner>& corners,
-                          const std::vector<FeatureCurve>& curves);
-
 // The faces around chosen input vertices (compressed rows, faces
 // ascending), so the faces on an edge between two chosen vertices are found
 // by scanning the fewer faces of its two ends instead of sorting all edges.
@@ -68,6 +39,43 @@ class VertexFaces {
   std::vector<uint32_t> start_;  // Per vertex, into faces_; one extra.
   std::vector<uint32_t> faces_;
 };
+
+// Per input vertex, 1 on a feature edge or a curve: the vertices whose
+// faces SegmentPatches and the curve signs need (VertexFaces' `chosen`).
+std::vector<uint8_t> FeatureVertices(
+    size_t n_vertices, const std::vector<FeatureEdge>& feature_edges,
+    const std::vector<FeatureCurve>& curves);
+
+// The surface split into patches bounded by feature curves, with the graph
+// of which patch touches which curve and corner (what CAD extraction
+// pipelines call a sharp-edge segmentation).
+//
+// Two input faces are in one patch when a chain of faces joins them, each
+// step across an edge that (a) is shared by exactly two represented faces
+// and (b) is not a feature edge. So boundary, non-manifold and feature
+// edges cut; a curve with a free end (open end or terminus inside a patch)
+// does not separate anything, because faces join around its end, and it
+// lists the same patch on both sides.
+//
+// Faces follow mesh intake's representation rules (core/mesh_intake.h): a
+// face with a repeated index is not represented and gets no patch (-1); a
+// face with the same vertex set as an earlier face takes that face's patch
+// and never joins anything itself, as intake drops it before detection.
+// `intake` must be BuildIntakeMesh(mesh)'s: the joins are read from its
+// half-edge links, so no adjacency is built again. `around` must hold the
+// faces of FeatureVertices(feature_edges, curves) at least.
+//
+// Patch ids are 0.. in the order of each patch's first input face, so the
+// result is a pure function of the input.
+// Cost: O(F) for F faces, plus sorts of the intake mesh's boundary edges
+// and of the faces intake dropped as duplicates; a curve edge's faces are
+// found from its end with fewer faces, so no vertex's valence is ever
+// squared (a fan of 100k triangles costs as 100k triangles).
+PatchGraph SegmentPatches(const IntakeMesh& intake, const MeshArrays& mesh,
+                          const VertexFaces& around,
+                          const std::vector<FeatureEdge>& feature_edges,
+                          const std::vector<Corner>& corners,
+                          const std::vector<FeatureCurve>& curves);
 
 // Every edge of `curve` as a (low id, high id) key, in chain order, its
 // closing edge last for a loop. The one definition of a curve's edges for

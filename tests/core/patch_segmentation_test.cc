@@ -36,7 +36,9 @@ PatchGraph Segment(const MeshArrays& mesh,
   const absl::StatusOr<IntakeMesh> intake = BuildIntakeMesh(mesh);
   EXPECT_TRUE(intake.ok()) << intake.status();
   if (!intake.ok()) return {};
-  return SegmentPatches(*intake, mesh, feature_edges, {}, curves);
+  const VertexFaces around(
+      mesh, FeatureVertices(mesh.positions.size(), feature_edges, curves));
+  return SegmentPatches(*intake, mesh, around, feature_edges, {}, curves);
 }
 
 PatchGraph TruthPatches(const Fixture& f) {
@@ -146,7 +148,7 @@ TEST(PatchSegmentationTest, OrientationCutDoesNotSplitAPatch) {
   ASSERT_TRUE(intake.ok()) << intake.status();
   ASSERT_EQ(intake->report.non_orientable_components, 1);
   ASSERT_GT(intake->report.orientation_cut_edges, 0);
-  const PatchGraph g = SegmentPatches(*intake, strip, {}, {}, {});
+  const PatchGraph g = Segment(strip, {});
   ASSERT_EQ(g.patches.size(), 1u);
   EXPECT_EQ(g.patches[0].faces, 2 * kQuads);
 }
