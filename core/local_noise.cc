@@ -48,28 +48,28 @@ absl::StatusOr<std::vector<Sums>> OwnSums(const TriMesh& mesh,
   return own;
 }
 
+// Do these sums balance: both ways, bent enough, and mostly bent?
+bool Balanced(const Sums& s) {
+  constexpr double kMinAlternation = DegToRad(kNoiseAlternationDeg);
+  return s.interior > 0 &&
+         std::min(s.convex, s.concave) >=
+             kNoiseBalance * std::max(s.convex, s.concave) &&
+         s.convex + s.concave >= kMinAlternation * s.interior &&
+         s.bent >= kNoiseBentFraction * s.interior;
+}
+
 // By vertex: 1 where the vertex's neighbourhood alternates (the sums over
 // the vertex and its neighbours balance, and a quarter of those vertices
 // balance on their own edges too).
 absl::StatusOr<std::vector<uint8_t>> Alternating(const TriMesh& mesh,
                                                  const std::vector<Sums>& own,
                                                  const StopToken* stop) {
-  const double min_alternation = DegToRad(kNoiseAlternationDeg);
-  // Over the vertex and its neighbours: some 40 edges on a regular mesh, so
-  // that six edges' chance balance decides nothing.
-  auto balanced = [&](const Sums& s) {
-    return s.interior > 0 &&
-           std::min(s.convex, s.concave) >=
-               kNoiseBalance * std::max(s.convex, s.concave) &&
-           s.convex + s.concave >= min_alternation * s.interior &&
-           s.bent >= kNoiseBentFraction * s.interior;
-  };
   std::vector<uint8_t> alternating(own.size(), 0);
   RIDGELINE_RETURN_IF_ERROR(
       RunInHalves(own.size(), stop, [&](size_t begin, size_t end, int) {
         for (size_t v = begin; v < end; ++v) {
           Sums s = own[v];
-          int count = 1, own_balanced = balanced(own[v]);
+          int count = 1, own_balanced = Balanced(own[v]);
           for (auto u : mesh.vv_range(TriMesh::VertexHandle(v))) {
             const Sums& o = own[u.idx()];
             s.convex += o.convex;
@@ -77,9 +77,11 @@ absl::StatusOr<std::vector<uint8_t>> Alternating(const TriMesh& mesh,
             s.interior += o.interior;
             s.bent += o.bent;
             ++count;
-            own_balanced += balanced(o);
+            own_balanced += Balanced(o);
           }
-          alternating[v] = balanced(s) && 4 * own_balanced >= count;
+          // Over the vertex and its neighbours: some 40 edges on a regular
+          // mesh, so that six edges' chance balance decides nothing.
+          alternating[v] = Balanced(s) && 4 * own_balanced >= count;
         }
       }));
   return alternating;
@@ -93,10 +95,15 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
   const size_t n_vertices = mesh.n_vertices();
   RIDGELINE_ASSIGN_OR_RETURN(const std::vector<Sums> own,
                              OwnSums(mesh, m, stop));
-  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<uint8_t> alternating,
-                             Alternating(mesh, own, stop));
   LocalNoise out;
   out.noisy_vertex.assign(n_vertices, 0);
+  out.noisy_edge.assign(mesh.n_edges(), 0);
+  // No neighbourhood alternates unless a quarter of its vertices balance on
+  // their own edges: where none does anywhere (a clean mesh), nothing is
+  // noisy, and the two passes over neighbourhoods would find nothing.
+  if (std::none_of(own.begin(), own.end(), Balanced)) return out;
+  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<uint8_t> alternating,
+                             Alternating(mesh, own, stop));
   RIDGELINE_RETURN_IF_ERROR(
       RunInHalves(n_vertices, stop, [&](size_t begin, size_t end, int) {
         for (size_t v = begin; v < end; ++v) {
@@ -111,7 +118,6 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
           out.noisy_vertex[v] = noisy;
         }
       }));
-  out.noisy_edge.assign(mesh.n_edges(), 0);
   for (size_t v = 0; v < n_vertices; ++v) {
     out.noisy_vertices += out.noisy_vertex[v];
   }
