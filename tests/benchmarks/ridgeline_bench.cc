@@ -29,15 +29,21 @@
 // thread's), which other work on the machine does not inflate.
 // Then small meshes (10k triangles) per second with 1, 2 and 8 concurrent
 // clients over loopback, against twice the single-thread in-process rate.
+// Then every stage on cones whose apex has valence 50k and 200k (a smooth
+// cone, and one over a star whose spokes all arrive at the apex as ridges
+// and valleys): no stage may be quadratic in a vertex's valence.
 //
 // Usage: ridgeline-bench [--reps=N] [--quick]   (--quick: no 4M mesh)
 //        ridgeline-bench [--reps=N] --mesh=I   (the table for mesh I only:
 //        0 crank, 1 cad 0.25M, 2 cad 1M, 3 cad 1M noisy, 4 cad 1M
 //        shuffled, 5 cad 4M)
 //        ridgeline-bench [--reps=N] --profile=I   (DetectFeatures on mesh I
-//        alone, for perf or callgrind)
+//        alone, for perf or callgrind; I may also be cone:K or star:K, the
+//        hub cones below with apex valence K)
+//        ridgeline-bench [--reps=N] --hubs   (the hub table only)
 
 #include <sys/resource.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -49,6 +55,7 @@
 #include <iterator>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -72,6 +79,7 @@
 #include "tests/benchmarks/bench_util.h"
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/fixtures/fixture_transforms.h"
+#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
@@ -198,10 +206,21 @@ double PeakBytesPerTriangle(const std::string& encoded) {
   return 1024.0 * static_cast<double>(hwm_kb) / static_cast<double>(faces);
 }
 
-// For a profiler (perf, callgrind): DetectFeatures on mesh `index`, `reps`
+// A closed cone of `k` facets, its apex and base centre of valence k; with
+// `star`, over a k-pointed star, so every spoke is a ridge or a valley
+// arriving at the apex (a hub for curve growing).
+MeshArrays HubCone(int k, bool star) {
+  MeshArrays m = ConeMesh(k, 1.0);
+  for (size_t i = 1; star && i <= static_cast<size_t>(k); i += 2) {
+    m.positions[i][0] *= 0.3;
+    m.positions[i][1] *= 0.3;
+  }
+  return m;
+}
+
+// For a profiler (perf, callgrind): DetectFeatures on `arrays`, `reps`
 // times, with the stage timings on stderr.
-int ProfileChild(int index, int reps) {
-  const MeshArrays arrays = Meshes(false)[index].build();
+int ProfileChild(const MeshArrays& arrays, int reps) {
   for (int r = 0; r < reps; ++r) {
     const DetectionResult result =
         OrDie(DetectFeatures(arrays, DetectOptions{}, {}), "detect");
@@ -211,6 +230,26 @@ int ProfileChild(int index, int reps) {
     std::fprintf(stderr, "\n");
   }
   return 0;
+}
+
+// The mesh `--profile=` names: an index of Meshes(), or cone:K / star:K,
+// HubCone(K, ...); false if it names none.
+bool ProfileMesh(const std::string& name, MeshArrays& out) {
+  int value = 0;
+  for (const char* kind : {"cone:", "star:"}) {
+    if (absl::StartsWith(name, kind) &&
+        absl::SimpleAtoi(name.substr(5), &value) && value >= 3) {
+      out = HubCone(value, kind[0] == 's');
+      return true;
+    }
+  }
+  const std::vector<BenchMesh> meshes = Meshes(false);
+  if (!absl::SimpleAtoi(name, &value) || value < 0 ||
+      value >= static_cast<int>(meshes.size())) {
+    return false;
+  }
+  out = meshes[value].build();
+  return true;
 }
 
 struct Row {
@@ -239,13 +278,11 @@ Row TimeMesh(const BenchMesh& mesh, int index, int reps,
     decode.push_back(Seconds([&] {
       const MeshArrays decoded = OrDie(DecodeDracoMesh(job.encoded), "decode");
     }));
-    double intake_cpu_seconds = 0;
     {
       absl::StatusOr<IntakeMesh> built;
       double cpu = ProcessCpuSeconds();
       intake.push_back(Seconds([&] { built = BuildIntakeMesh(arrays); }));
-      intake_cpu_seconds = ProcessCpuSeconds() - cpu;
-      intake_cpu.push_back(intake_cpu_seconds);
+      intake_cpu.push_back(ProcessCpuSeconds() - cpu);
       if (!built.ok()) OrDie(std::move(built), "intake");
       cpu = ProcessCpuSeconds();
       measures.push_back(Seconds([&] {
@@ -255,10 +292,16 @@ Row TimeMesh(const BenchMesh& mesh, int index, int reps,
       }));
       measures_cpu.push_back(ProcessCpuSeconds() - cpu);
     }
-    const double cpu = ProcessCpuSeconds();
+    // CPU time from the start of this call's own measures stage (its
+    // progress report) to its end: the same stages as `detect`.
+    double cpu_at_measures = 0;
+    RunControl control;
+    control.progress = [&](std::string_view stage, double) {
+      if (stage == "measures") cpu_at_measures = ProcessCpuSeconds();
+    };
     const DetectionResult result =
-        OrDie(DetectFeatures(arrays, DetectOptions{}, {}), "detect");
-    detect_cpu.push_back(ProcessCpuSeconds() - cpu - intake_cpu_seconds);
+        OrDie(DetectFeatures(arrays, DetectOptions{}, control), "detect");
+    detect_cpu.push_back(ProcessCpuSeconds() - cpu_at_measures);
     double seconds = 0;
     for (const StageTiming& t : result.timings) {
       if (t.stage != "intake") seconds += t.seconds;
@@ -345,6 +388,81 @@ std::string Ratio(double a, double b) {
 
 const char* Verdict(bool met) { return met ? "met" : "MISSED"; }
 
+// Precise CPU seconds of every thread of this process (getrusage counts
+// in scheduler ticks on some kernels, too coarse for a 1 ms stage).
+double PreciseCpuSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// CPU seconds of each stage of one DetectFeatures call on `mesh`, read at
+// the progress reports that open each stage (and "done" at the end): a
+// stage preempted by other work on the machine is not charged for the wait.
+std::vector<StageTiming> StageCpuSeconds(const MeshArrays& mesh) {
+  std::vector<StageTiming> stages;
+  double opened = 0;
+  RunControl control;
+  control.progress = [&](std::string_view stage, double) {
+    if (!stages.empty() && stages.back().stage == stage) return;
+    const double now = PreciseCpuSeconds();
+    if (!stages.empty()) stages.back().seconds = now - opened;
+    opened = now;
+    if (stage != "done") stages.push_back({std::string(stage), 0});
+  };
+  OrDie(DetectFeatures(mesh, DetectOptions{}, control), "detect");
+  return stages;
+}
+
+// Median CPU seconds of each stage over `reps` detections of `mesh`.
+std::vector<StageTiming> MedianStages(const MeshArrays& mesh, int reps) {
+  std::vector<StageTiming> stages;
+  std::vector<std::vector<double>> seconds;
+  for (int r = 0; r < reps; ++r) {
+    stages = StageCpuSeconds(mesh);
+    seconds.resize(stages.size());
+    for (size_t i = 0; i < stages.size(); ++i) {
+      seconds[i].push_back(stages[i].seconds);
+    }
+  }
+  for (size_t i = 0; i < stages.size(); ++i) {
+    stages[i].seconds = Median(seconds[i]);
+  }
+  return stages;
+}
+
+// Each stage's CPU time on hub cones of valence kHubValence / 4 and
+// kHubValence: one linear in a vertex's valence takes about 4 times as long
+// on the larger, one quadratic in it 16 times. Both sizes are above
+// kParallelMin (core/run_in_halves.h), so a stage that runs in halves does so
+// on both (a helper thread's start-up, on a loaded machine, would otherwise
+// read as a large ratio). Prints the table; returns the largest ratio among
+// stages of at least 1 ms on the larger (shorter ones are clock noise).
+constexpr int kHubValence = 200000;
+double PrintHubTable(int reps) {
+  double worst = 0;
+  for (bool star : {false, true}) {
+    std::fprintf(stderr, "timing hub %s...\n", star ? "star cone" : "cone");
+    const std::vector<StageTiming> small =
+        MedianStages(HubCone(kHubValence / 4, star), reps);
+    const std::vector<StageTiming> large =
+        MedianStages(HubCone(kHubValence, star), reps);
+    std::printf(
+        "\nhub: %s, apex valence %d and %d (%d and %d triangles)\n\n"
+        "| stage | small cpu ms | large cpu ms | large/small "
+        "|\n|---|---:|---:|---:|\n",
+        star ? "star cone" : "cone", kHubValence / 4, kHubValence,
+        kHubValence / 2, 2 * kHubValence);
+    for (size_t i = 0; i < small.size() && i < large.size(); ++i) {
+      const double a = small[i].seconds, b = large[i].seconds;
+      std::printf("| %s | %s | %s | %s |\n", large[i].stage.c_str(),
+                  Ms(a).c_str(), Ms(b).c_str(), Ratio(b, a).c_str());
+      if (b >= 1e-3 && a > 0) worst = std::max(worst, b / a);
+    }
+  }
+  return worst;
+}
+
 int Run(int reps, bool quick, int only) {
   std::vector<BenchMesh> meshes = Meshes(quick);
   if (only >= 0 && only < static_cast<int>(meshes.size())) {
@@ -421,6 +539,7 @@ int Run(int reps, bool quick, int only) {
     std::printf("| %d | %.1f | %.0f%% |\n", clients, rate,
                 100 * rate / (2 * single));
   }
+  const double hub_ratio = PrintHubTable(reps);
 
   // The targets, judged on the figures above.
   const Row* one = nullptr;
@@ -459,6 +578,10 @@ int Run(int reps, bool quick, int only) {
   }
   std::printf("  peak RSS <= 400 B/tri (>= 1M): %.0f %s\n", worst_bytes,
               Verdict(worst_bytes > 0 && worst_bytes <= 400));
+  std::printf(
+      "  every stage at 4x a hub's valence <= 10x the time (linear 4, "
+      "quadratic 16): %.1f %s\n",
+      hub_ratio, Verdict(hub_ratio <= 10));
   const double eight = rates.back().second;
   std::printf("  8 clients >= 80%% of 2 x single-thread: %.0f%% %s\n",
               100 * eight / (2 * single), Verdict(eight >= 1.6 * single));
@@ -474,20 +597,24 @@ int main(int argc, char** argv) {
   int reps = 5;
   bool quick = false;
   int only = -1;
+  ridgeline::MeshArrays profiled;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     int value = 0;
     if (absl::StartsWith(arg, "--rss_child=")) {
       return ridgeline::RssChild(arg.substr(12));
     } else if (absl::StartsWith(arg, "--profile=") &&
-               absl::SimpleAtoi(arg.substr(10), &value)) {
-      return ridgeline::ProfileChild(value, reps);
+               ridgeline::ProfileMesh(arg.substr(10), profiled)) {
+      return ridgeline::ProfileChild(profiled, reps);
     } else if (absl::StartsWith(arg, "--reps=") &&
                absl::SimpleAtoi(arg.substr(7), &value) && value > 0) {
       reps = value;
     } else if (absl::StartsWith(arg, "--mesh=") &&
                absl::SimpleAtoi(arg.substr(7), &value)) {
       only = value;
+    } else if (arg == "--hubs") {
+      ridgeline::PrintHubTable(reps);
+      return 0;
     } else if (arg == "--quick") {
       quick = true;
     } else {
