@@ -9,10 +9,12 @@
 #include <cstdlib>
 #include <numeric>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "absl/strings/str_format.h"
 #include "core/mesh_arrays.h"
 
 namespace ridgeline {
@@ -22,6 +24,16 @@ inline double Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Seconds as milliseconds with one decimal for a table; "-" when unmeasured.
+inline std::string FormatMs(double seconds) {
+  return seconds > 0 ? absl::StrFormat("%.1f", 1e3 * seconds) : "-";
+}
+
+// a / b with two decimals for a table; "-" when either is unmeasured.
+inline std::string FormatRatio(double a, double b) {
+  return a > 0 && b > 0 ? absl::StrFormat("%.2f", a / b) : "-";
 }
 
 // The value, or the error on stderr and exit(1): a benchmark has no use for

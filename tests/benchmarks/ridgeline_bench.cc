@@ -43,7 +43,6 @@
 //        ridgeline-bench [--reps=N] --hubs   (the hub table only)
 
 #include <sys/resource.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -77,9 +76,9 @@
 #include "server/malloc_policy.h"
 #include "server/ridgeline_server.h"
 #include "tests/benchmarks/bench_util.h"
+#include "tests/benchmarks/hub_table.h"
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/fixtures/fixture_transforms.h"
-#include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
@@ -204,18 +203,6 @@ double PeakBytesPerTriangle(const std::string& encoded) {
   unlink(path);
   if (got != 2 || faces <= 0) return 0;
   return 1024.0 * static_cast<double>(hwm_kb) / static_cast<double>(faces);
-}
-
-// A closed cone of `k` facets, its apex and base centre of valence k; with
-// `star`, over a k-pointed star, so every spoke is a ridge or a valley
-// arriving at the apex (a hub for curve growing).
-MeshArrays HubCone(int k, bool star) {
-  MeshArrays m = ConeMesh(k, 1.0);
-  for (size_t i = 1; star && i <= static_cast<size_t>(k); i += 2) {
-    m.positions[i][0] *= 0.3;
-    m.positions[i][1] *= 0.3;
-  }
-  return m;
 }
 
 // For a profiler (perf, callgrind): DetectFeatures on `arrays`, `reps`
@@ -378,90 +365,7 @@ double SingleThreadRate(const DetectJob& job, absl::Duration duration) {
   return static_cast<double>(done) / absl::ToDoubleSeconds(absl::Now() - start);
 }
 
-std::string Ms(double seconds) {
-  return seconds > 0 ? absl::StrFormat("%.1f", 1e3 * seconds) : "-";
-}
-
-std::string Ratio(double a, double b) {
-  return a > 0 && b > 0 ? absl::StrFormat("%.2f", a / b) : "-";
-}
-
 const char* Verdict(bool met) { return met ? "met" : "MISSED"; }
-
-// Precise CPU seconds of every thread of this process (getrusage counts
-// in scheduler ticks on some kernels, too coarse for a 1 ms stage).
-double PreciseCpuSeconds() {
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-// CPU seconds of each stage of one DetectFeatures call on `mesh`, read at
-// the progress reports that open each stage (and "done" at the end): a
-// stage preempted by other work on the machine is not charged for the wait.
-std::vector<StageTiming> StageCpuSeconds(const MeshArrays& mesh) {
-  std::vector<StageTiming> stages;
-  double opened = 0;
-  RunControl control;
-  control.progress = [&](std::string_view stage, double) {
-    if (!stages.empty() && stages.back().stage == stage) return;
-    const double now = PreciseCpuSeconds();
-    if (!stages.empty()) stages.back().seconds = now - opened;
-    opened = now;
-    if (stage != "done") stages.push_back({std::string(stage), 0});
-  };
-  OrDie(DetectFeatures(mesh, DetectOptions{}, control), "detect");
-  return stages;
-}
-
-// Median CPU seconds of each stage over `reps` detections of `mesh`.
-std::vector<StageTiming> MedianStages(const MeshArrays& mesh, int reps) {
-  std::vector<StageTiming> stages;
-  std::vector<std::vector<double>> seconds;
-  for (int r = 0; r < reps; ++r) {
-    stages = StageCpuSeconds(mesh);
-    seconds.resize(stages.size());
-    for (size_t i = 0; i < stages.size(); ++i) {
-      seconds[i].push_back(stages[i].seconds);
-    }
-  }
-  for (size_t i = 0; i < stages.size(); ++i) {
-    stages[i].seconds = Median(seconds[i]);
-  }
-  return stages;
-}
-
-// Each stage's CPU time on hub cones of valence kHubValence / 4 and
-// kHubValence: one linear in a vertex's valence takes about 4 times as long
-// on the larger, one quadratic in it 16 times. Both sizes are above
-// kParallelMin (core/run_in_halves.h), so a stage that runs in halves does so
-// on both (a helper thread's start-up, on a loaded machine, would otherwise
-// read as a large ratio). Prints the table; returns the largest ratio among
-// stages of at least 1 ms on the larger (shorter ones are clock noise).
-constexpr int kHubValence = 200000;
-double PrintHubTable(int reps) {
-  double worst = 0;
-  for (bool star : {false, true}) {
-    std::fprintf(stderr, "timing hub %s...\n", star ? "star cone" : "cone");
-    const std::vector<StageTiming> small =
-        MedianStages(HubCone(kHubValence / 4, star), reps);
-    const std::vector<StageTiming> large =
-        MedianStages(HubCone(kHubValence, star), reps);
-    std::printf(
-        "\nhub: %s, apex valence %d and %d (%d and %d triangles)\n\n"
-        "| stage | small cpu ms | large cpu ms | large/small "
-        "|\n|---|---:|---:|---:|\n",
-        star ? "star cone" : "cone", kHubValence / 4, kHubValence,
-        kHubValence / 2, 2 * kHubValence);
-    for (size_t i = 0; i < small.size() && i < large.size(); ++i) {
-      const double a = small[i].seconds, b = large[i].seconds;
-      std::printf("| %s | %s | %s | %s |\n", large[i].stage.c_str(),
-                  Ms(a).c_str(), Ms(b).c_str(), Ratio(b, a).c_str());
-      if (b >= 1e-3 && a > 0) worst = std::max(worst, b / a);
-    }
-  }
-  return worst;
-}
 
 int Run(int reps, bool quick, int only) {
   std::vector<BenchMesh> meshes = Meshes(quick);
@@ -511,11 +415,12 @@ int Run(int reps, bool quick, int only) {
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Row& r : rows) {
     std::printf("| %s | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
-                r.name.c_str(), r.faces, Ms(r.decode).c_str(),
-                Ms(r.intake).c_str(), Ms(r.measures).c_str(),
-                Ms(r.detect).c_str(), Ratio(r.detect, r.measures).c_str(),
-                Ms(r.rpc).c_str(), Ms(r.in_process).c_str(),
-                Ratio(r.rpc, r.in_process).c_str(),
+                r.name.c_str(), r.faces, FormatMs(r.decode).c_str(),
+                FormatMs(r.intake).c_str(), FormatMs(r.measures).c_str(),
+                FormatMs(r.detect).c_str(),
+                FormatRatio(r.detect, r.measures).c_str(),
+                FormatMs(r.rpc).c_str(), FormatMs(r.in_process).c_str(),
+                FormatRatio(r.rpc, r.in_process).c_str(),
                 r.bytes_per_triangle > 0
                     ? absl::StrFormat("%.0f", r.bytes_per_triangle).c_str()
                     : "-");
@@ -526,9 +431,10 @@ int Run(int reps, bool quick, int only) {
       "|\n|---|---:|---:|---:|---:|\n");
   for (const Row& r : rows) {
     std::printf("| %s | %s | %s | %s | %s |\n", r.name.c_str(),
-                Ms(r.intake_cpu).c_str(), Ms(r.measures_cpu).c_str(),
-                Ms(r.detect_cpu).c_str(),
-                Ratio(r.detect_cpu, r.measures_cpu).c_str());
+                FormatMs(r.intake_cpu).c_str(),
+                FormatMs(r.measures_cpu).c_str(),
+                FormatMs(r.detect_cpu).c_str(),
+                FormatRatio(r.detect_cpu, r.measures_cpu).c_str());
   }
   std::printf(
       "\nsmall mesh (%zu triangles): single-thread in-process %.1f req/s, "
