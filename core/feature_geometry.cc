@@ -35,9 +35,8 @@ double SignedVolume6(const MeshArrays& mesh) {
 
 // +1 convex, -1 concave, 0 undecided, per key of `keys`: judged from the
 // edge's two faces, 0 unless there are exactly two.
-std::vector<int> EdgeSigns(const MeshArrays& mesh,
+std::vector<int> EdgeSigns(const MeshArrays& mesh, const VertexFaces& around,
                            const std::vector<uint64_t>& keys) {
-  const VertexFaces around(mesh);
   std::vector<int> sign(keys.size(), 0);
   for (size_t i = 0; i < keys.size(); ++i) {
     std::array<uint32_t, 3> faces;
@@ -82,7 +81,8 @@ const char* CurveSignName(CurveSign sign) {
   return "none";
 }
 
-void DescribeFeatures(const MeshArrays& mesh, DetectionResult& result) {
+void DescribeFeatures(const IntakeMesh& intake, const MeshArrays& mesh,
+                      DetectionResult& result) {
   result.corner_positions.clear();
   for (const Corner& c : result.corners) {
     result.corner_positions.push_back(mesh.positions[c.vertex]);
@@ -90,7 +90,10 @@ void DescribeFeatures(const MeshArrays& mesh, DetectionResult& result) {
   std::vector<uint64_t> keys;
   for (const FeatureEdge& e : result.edges) keys.push_back(EdgeKey(e.v0, e.v1));
   std::sort(keys.begin(), keys.end());
-  std::vector<int> sign = EdgeSigns(mesh, keys);
+  // One table of the faces at feature vertices serves signs and patches.
+  const VertexFaces around(mesh, FeatureVertices(mesh.positions.size(),
+                                                 result.edges, result.curves));
+  std::vector<int> sign = EdgeSigns(mesh, around, keys);
   const bool closed = result.intake.boundary_edges == 0 &&
                       result.intake.non_manifold_edges == 0;
   if (closed && SignedVolume6(mesh) < 0) {
@@ -116,8 +119,8 @@ void DescribeFeatures(const MeshArrays& mesh, DetectionResult& result) {
       g.sign = convex >= concave ? CurveSign::kConvex : CurveSign::kConcave;
     }
   }
-  result.patches =
-      SegmentPatches(mesh, result.edges, result.corners, result.curves);
+  result.patches = SegmentPatches(intake, mesh, around, result.edges,
+                                  result.corners, result.curves);
 }
 
 }  // namespace ridgeline

@@ -29,13 +29,18 @@
 // thread's), which other work on the machine does not inflate.
 // Then small meshes (10k triangles) per second with 1, 2 and 8 concurrent
 // clients over loopback, against twice the single-thread in-process rate.
+// Then every stage on cones whose apex has valence 50k and 200k (a smooth
+// cone, and one over a star whose spokes all arrive at the apex as ridges
+// and valleys): no stage may be quadratic in a vertex's valence.
 //
 // Usage: ridgeline-bench [--reps=N] [--quick]   (--quick: no 4M mesh)
 //        ridgeline-bench [--reps=N] --mesh=I   (the table for mesh I only:
 //        0 crank, 1 cad 0.25M, 2 cad 1M, 3 cad 1M noisy, 4 cad 1M
 //        shuffled, 5 cad 4M)
 //        ridgeline-bench [--reps=N] --profile=I   (DetectFeatures on mesh I
-//        alone, for perf or callgrind)
+//        alone, for perf or callgrind; I may also be cone:K or star:K, the
+//        hub cones below with apex valence K)
+//        ridgeline-bench [--reps=N] --hubs   (the hub table only)
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -49,6 +54,7 @@
 #include <iterator>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -70,6 +76,7 @@
 #include "server/malloc_policy.h"
 #include "server/ridgeline_server.h"
 #include "tests/benchmarks/bench_util.h"
+#include "tests/benchmarks/hub_table.h"
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/fixtures/fixture_transforms.h"
 
@@ -198,10 +205,9 @@ double PeakBytesPerTriangle(const std::string& encoded) {
   return 1024.0 * static_cast<double>(hwm_kb) / static_cast<double>(faces);
 }
 
-// For a profiler (perf, callgrind): DetectFeatures on mesh `index`, `reps`
+// For a profiler (perf, callgrind): DetectFeatures on `arrays`, `reps`
 // times, with the stage timings on stderr.
-int ProfileChild(int index, int reps) {
-  const MeshArrays arrays = Meshes(false)[index].build();
+int ProfileChild(const MeshArrays& arrays, int reps) {
   for (int r = 0; r < reps; ++r) {
     const DetectionResult result =
         OrDie(DetectFeatures(arrays, DetectOptions{}, {}), "detect");
@@ -211,6 +217,26 @@ int ProfileChild(int index, int reps) {
     std::fprintf(stderr, "\n");
   }
   return 0;
+}
+
+// The mesh `--profile=` names: an index of Meshes(), or cone:K / star:K,
+// HubCone(K, ...); false if it names none.
+bool ProfileMesh(const std::string& name, MeshArrays& out) {
+  int value = 0;
+  for (const char* kind : {"cone:", "star:"}) {
+    if (absl::StartsWith(name, kind) &&
+        absl::SimpleAtoi(name.substr(5), &value) && value >= 3) {
+      out = HubCone(value, kind[0] == 's');
+      return true;
+    }
+  }
+  const std::vector<BenchMesh> meshes = Meshes(false);
+  if (!absl::SimpleAtoi(name, &value) || value < 0 ||
+      value >= static_cast<int>(meshes.size())) {
+    return false;
+  }
+  out = meshes[value].build();
+  return true;
 }
 
 struct Row {
@@ -239,13 +265,11 @@ Row TimeMesh(const BenchMesh& mesh, int index, int reps,
     decode.push_back(Seconds([&] {
       const MeshArrays decoded = OrDie(DecodeDracoMesh(job.encoded), "decode");
     }));
-    double intake_cpu_seconds = 0;
     {
       absl::StatusOr<IntakeMesh> built;
       double cpu = ProcessCpuSeconds();
       intake.push_back(Seconds([&] { built = BuildIntakeMesh(arrays); }));
-      intake_cpu_seconds = ProcessCpuSeconds() - cpu;
-      intake_cpu.push_back(intake_cpu_seconds);
+      intake_cpu.push_back(ProcessCpuSeconds() - cpu);
       if (!built.ok()) OrDie(std::move(built), "intake");
       cpu = ProcessCpuSeconds();
       measures.push_back(Seconds([&] {
@@ -255,10 +279,16 @@ Row TimeMesh(const BenchMesh& mesh, int index, int reps,
       }));
       measures_cpu.push_back(ProcessCpuSeconds() - cpu);
     }
-    const double cpu = ProcessCpuSeconds();
+    // CPU time from the start of this call's own measures stage (its
+    // progress report) to its end: the same stages as `detect`.
+    double cpu_at_measures = 0;
+    RunControl control;
+    control.progress = [&](std::string_view stage, double) {
+      if (stage == "measures") cpu_at_measures = ProcessCpuSeconds();
+    };
     const DetectionResult result =
-        OrDie(DetectFeatures(arrays, DetectOptions{}, {}), "detect");
-    detect_cpu.push_back(ProcessCpuSeconds() - cpu - intake_cpu_seconds);
+        OrDie(DetectFeatures(arrays, DetectOptions{}, control), "detect");
+    detect_cpu.push_back(ProcessCpuSeconds() - cpu_at_measures);
     double seconds = 0;
     for (const StageTiming& t : result.timings) {
       if (t.stage != "intake") seconds += t.seconds;
@@ -335,14 +365,6 @@ double SingleThreadRate(const DetectJob& job, absl::Duration duration) {
   return static_cast<double>(done) / absl::ToDoubleSeconds(absl::Now() - start);
 }
 
-std::string Ms(double seconds) {
-  return seconds > 0 ? absl::StrFormat("%.1f", 1e3 * seconds) : "-";
-}
-
-std::string Ratio(double a, double b) {
-  return a > 0 && b > 0 ? absl::StrFormat("%.2f", a / b) : "-";
-}
-
 const char* Verdict(bool met) { return met ? "met" : "MISSED"; }
 
 int Run(int reps, bool quick, int only) {
@@ -393,11 +415,12 @@ int Run(int reps, bool quick, int only) {
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Row& r : rows) {
     std::printf("| %s | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
-                r.name.c_str(), r.faces, Ms(r.decode).c_str(),
-                Ms(r.intake).c_str(), Ms(r.measures).c_str(),
-                Ms(r.detect).c_str(), Ratio(r.detect, r.measures).c_str(),
-                Ms(r.rpc).c_str(), Ms(r.in_process).c_str(),
-                Ratio(r.rpc, r.in_process).c_str(),
+                r.name.c_str(), r.faces, FormatMs(r.decode).c_str(),
+                FormatMs(r.intake).c_str(), FormatMs(r.measures).c_str(),
+                FormatMs(r.detect).c_str(),
+                FormatRatio(r.detect, r.measures).c_str(),
+                FormatMs(r.rpc).c_str(), FormatMs(r.in_process).c_str(),
+                FormatRatio(r.rpc, r.in_process).c_str(),
                 r.bytes_per_triangle > 0
                     ? absl::StrFormat("%.0f", r.bytes_per_triangle).c_str()
                     : "-");
@@ -408,9 +431,10 @@ int Run(int reps, bool quick, int only) {
       "|\n|---|---:|---:|---:|---:|\n");
   for (const Row& r : rows) {
     std::printf("| %s | %s | %s | %s | %s |\n", r.name.c_str(),
-                Ms(r.intake_cpu).c_str(), Ms(r.measures_cpu).c_str(),
-                Ms(r.detect_cpu).c_str(),
-                Ratio(r.detect_cpu, r.measures_cpu).c_str());
+                FormatMs(r.intake_cpu).c_str(),
+                FormatMs(r.measures_cpu).c_str(),
+                FormatMs(r.detect_cpu).c_str(),
+                FormatRatio(r.detect_cpu, r.measures_cpu).c_str());
   }
   std::printf(
       "\nsmall mesh (%zu triangles): single-thread in-process %.1f req/s, "
@@ -421,6 +445,7 @@ int Run(int reps, bool quick, int only) {
     std::printf("| %d | %.1f | %.0f%% |\n", clients, rate,
                 100 * rate / (2 * single));
   }
+  const double hub_ratio = PrintHubTable(reps);
 
   // The targets, judged on the figures above.
   const Row* one = nullptr;
@@ -459,6 +484,10 @@ int Run(int reps, bool quick, int only) {
   }
   std::printf("  peak RSS <= 400 B/tri (>= 1M): %.0f %s\n", worst_bytes,
               Verdict(worst_bytes > 0 && worst_bytes <= 400));
+  std::printf(
+      "  every stage at 4x a hub's valence <= 10x the time (linear 4, "
+      "quadratic 16): %.1f %s\n",
+      hub_ratio, Verdict(hub_ratio <= 10));
   const double eight = rates.back().second;
   std::printf("  8 clients >= 80%% of 2 x single-thread: %.0f%% %s\n",
               100 * eight / (2 * single), Verdict(eight >= 1.6 * single));
@@ -474,20 +503,24 @@ int main(int argc, char** argv) {
   int reps = 5;
   bool quick = false;
   int only = -1;
+  ridgeline::MeshArrays profiled;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     int value = 0;
     if (absl::StartsWith(arg, "--rss_child=")) {
       return ridgeline::RssChild(arg.substr(12));
     } else if (absl::StartsWith(arg, "--profile=") &&
-               absl::SimpleAtoi(arg.substr(10), &value)) {
-      return ridgeline::ProfileChild(value, reps);
+               ridgeline::ProfileMesh(arg.substr(10), profiled)) {
+      return ridgeline::ProfileChild(profiled, reps);
     } else if (absl::StartsWith(arg, "--reps=") &&
                absl::SimpleAtoi(arg.substr(7), &value) && value > 0) {
       reps = value;
     } else if (absl::StartsWith(arg, "--mesh=") &&
                absl::SimpleAtoi(arg.substr(7), &value)) {
       only = value;
+    } else if (arg == "--hubs") {
+      ridgeline::PrintHubTable(reps);
+      return 0;
     } else if (arg == "--quick") {
       quick = true;
     } else {
