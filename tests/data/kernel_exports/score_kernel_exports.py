@@ -1,0 +1,145 @@
+#!/usr/bin/python3
+# Scores Ridgeline results on the kernel exports against their truth, beside
+# plain dihedral thresholds (40 degrees, and the best of 20..60 per mesh).
+#
+#   for f in tests/data/kernel_exports/*.stl; do
+#     build/client/ridgeline detect --local $f -o /tmp/ke/$(basename $f .stl).json
+#   done
+#   python3 tests/data/kernel_exports/score_kernel_exports.py /tmp/ke [--misses]
+#
+# Vertex ids follow Ridgeline's STL rule: distinct corner positions in order
+# of first appearance (these files have no near-duplicates, so the 1e-6 weld
+# is the identity weld; the script checks the count against the result).
+import glob
+import json
+import math
+import os
+import struct
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+THRESHOLDS = (20, 30, 40, 50, 60)
+
+
+def ReadStl(path):
+    data = open(path, "rb").read()
+    n = struct.unpack_from("<I", data, 80)[0]
+    if 84 + 50 * n != len(data):
+        raise ValueError(path + ": not a binary STL")
+    ids, pos, tris = {}, [], []
+    for i in range(n):
+        vals = struct.unpack_from("<12f", data, 84 + 50 * i)
+        tri = []
+        for k in range(3):
+            p = vals[3 + 3 * k: 6 + 3 * k]
+            if p not in ids:
+                ids[p] = len(pos)
+                pos.append(p)
+            tri.append(ids[p])
+        tris.append(tri)
+    return ids, np.array(pos), np.array(tris)
+
+
+def ReadTruth(path, ids):
+    sharp, ignored, info = set(), set(), {}
+    for line in open(path):
+        if line.startswith("#") or not line.strip():
+            continue
+        f = line.split()
+        a = ids[tuple(struct.unpack("<3f", struct.pack("<3f", *map(float, f[1:4]))))]
+        b = ids[tuple(struct.unpack("<3f", struct.pack("<3f", *map(float, f[4:7]))))]
+        e = (min(a, b), max(a, b))
+        (sharp if f[0] == "s" else ignored).add(e)
+        info[e] = (float(f[7]), float(f[8]), int(f[9]))
+    return sharp, ignored, info
+
+
+def Dihedrals(pos, tris):
+    n = np.cross(pos[tris[:, 1]] - pos[tris[:, 0]], pos[tris[:, 2]] - pos[tris[:, 0]])
+    n /= np.linalg.norm(n, axis=1)[:, None]
+    faces = {}
+    for fi, t in enumerate(tris):
+        for k in range(3):
+            a, b = int(t[k]), int(t[(k + 1) % 3])
+            faces.setdefault((min(a, b), max(a, b)), []).append(fi)
+    angle = {}
+    for e, fs in faces.items():
+        if len(fs) != 2:
+            angle[e] = 180.0
+        else:
+            c = float(np.clip(np.dot(n[fs[0]], n[fs[1]]), -1, 1))
+            angle[e] = math.degrees(math.acos(c))
+    return angle
+
+
+def Score(sharp, ignored, detected):
+    d = detected - ignored
+    tp = len(d & sharp)
+    return tp, len(d - sharp), len(sharp - d)
+
+
+def F1(tp, fp, fn):
+    return 2 * tp / (2 * tp + fp + fn) if tp + fp + fn else 1.0
+
+
+def Prf(s):
+    tp, fp, fn = s
+    p = tp / (tp + fp) if tp + fp else 1.0
+    r = tp / (tp + fn) if tp + fn else 1.0
+    return p, r, F1(*s)
+
+
+def Add(a, b):
+    return tuple(x + y for x, y in zip(a, b))
+
+
+def Main():
+    results = sys.argv[1]
+    misses = "--misses" in sys.argv
+    pooled = {"ridgeline": (0, 0, 0), "t40": (0, 0, 0), "best": (0, 0, 0)}
+    print("| mesh | faces | truth | Ridgeline P / R / F1 | 40 deg P / R / F1 | best t | best F1 |")
+    print("|---|---|---|---|---|---|---|")
+    for stl in sorted(glob.glob(os.path.join(HERE, "*.stl"))):
+        stem = os.path.basename(stl)[:-4]
+        ids, pos, tris = ReadStl(stl)
+        sharp, ignored, info = ReadTruth(stl[:-4] + ".truth", ids)
+        res = json.load(open(os.path.join(results, stem + ".json")))
+        if res["mesh"]["vertices"] != len(pos):
+            raise ValueError("%s: %d vertices, result has %d" % (stem, len(pos), res["mesh"]["vertices"]))
+        got = {tuple(e) for e in res["feature_edges"]}
+        angle = Dihedrals(pos, tris)
+        rl = Score(sharp, ignored, got)
+        by_t = {t: Score(sharp, ignored, {e for e, a in angle.items() if a >= t}) for t in THRESHOLDS}
+        best_t = max(THRESHOLDS, key=lambda t: (F1(*by_t[t]), -abs(t - 40)))
+        pooled["ridgeline"] = Add(pooled["ridgeline"], rl)
+        pooled["t40"] = Add(pooled["t40"], by_t[40])
+        pooled["best"] = Add(pooled["best"], by_t[best_t])
+        print("| %s | %d | %d | %.3f / %.3f / **%.3f** | %.3f / %.3f / %.3f | %d | %.3f |" % (
+            stem, len(tris), len(sharp), *Prf(rl), *Prf(by_t[40]), best_t, F1(*by_t[best_t])))
+        if misses:
+            Misses(stem, sharp, ignored, info, got, angle)
+    for k, s in pooled.items():
+        print("pooled %-9s P %.3f R %.3f F1 %.4f (tp %d fp %d fn %d)" % (k, *Prf(s), *s))
+
+
+def Misses(stem, sharp, ignored, info, got, angle):
+    fn = sharp - got
+    fp = got - sharp - ignored
+    by_edge = {}
+    for e in fn:
+        lo, hi, ei = info[e]
+        by_edge.setdefault((ei, round(lo), round(hi)), []).append(round(angle[e]))
+    for (ei, lo, hi), mesh_angles in sorted(by_edge.items()):
+        print("   FN brep edge %d (%d..%d deg): %d mesh edges, mesh angles %s" % (
+            ei, lo, hi, len(mesh_angles), sorted(mesh_angles)[:12]))
+    if fp:
+        hist = {}
+        for e in fp:
+            b = int(angle[e] // 10) * 10
+            hist[b] = hist.get(b, 0) + 1
+        print("   FP %d: mesh angle buckets %s" % (len(fp), sorted(hist.items())))
+
+
+Main()
