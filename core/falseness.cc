@@ -105,6 +105,12 @@ bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
     if (!near_known) return false;
   }
   if (feature.empty()) return true;
+  // A curve whose every edge is a crisp crease on its own is a feature
+  // however close a sharper one runs (a narrow chamfer beside a square
+  // edge across one row of triangles); boundary layers are weak somewhere.
+  double weakest = M_PI;
+  for (int e : s.edges) weakest = std::min(weakest, face_angle[e]);
+  if (weakest >= kUniformCreaseDeg * kRadPerDeg) return false;
   // Every vertex hugs a known feature: compare strengths. The known
   // feature edges beside s are those at its vertices and their neighbours.
   std::vector<int> beside;

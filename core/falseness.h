@@ -47,8 +47,14 @@ bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
 // both ends of a hole through a plate one facet thick, a tray's walls), and
 // both are real. `face_angle` is MeshMeasures::face_angle, `feature` the
 // asserted edges by edge index; an empty `feature` gives the paper's rule.
-// O(length * valence^2).
+// Nor is s long-false when its weakest edge's face angle is at least
+// kUniformCreaseDeg: a curve crisp along its whole length is a crease
+// however much sharper the curve beside it is (a 45-degree chamfer or
+// countersink circle one row of triangles from a 90-degree edge, as CAD
+// meshers make them); the ratio alone reads 44.8 beside 90 as a boundary
+// layer. O(length * valence^2).
 inline constexpr double kParallelStrengthRatio = 0.5;
+inline constexpr double kUniformCreaseDeg = 35.0;
 bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
                  const std::vector<uint8_t>& known,
                  AngleDefectStrength& defect_strength,

@@ -111,7 +111,22 @@ TEST_F(FalsenessTest, EquallySharpParallelCurveIsAThinWallAndKept) {
   SetAngle(s, 85);
   AngleDefectStrength strength = Strength();
   EXPECT_FALSE(IsLongFalse(mesh_, s, known_, strength, angle_, feature_));
-  SetAngle(s, 40);  // Under half as sharp: the weaker parallel goes.
+  SetAngle(s, 30);  // Under half as sharp: the weaker parallel goes.
+  EXPECT_TRUE(IsLongFalse(mesh_, s, known_, strength, angle_, feature_));
+}
+
+TEST_F(FalsenessTest, UniformlyCrispChamferBesideASquareEdgeIsKept) {
+  // A 45-degree chamfer one row from a 90-degree edge, as CAD meshers make
+  // them: under half as sharp on the mean, but crisp along its whole length.
+  for (int i = 0; i < kN; ++i) Known(Id(i, 4), Id(i + 1, 4), 90);
+  const Subcurve s = Row(mesh_, 5, 1, 9);
+  SetAngle(s, 44.8);
+  AngleDefectStrength strength = Strength();
+  EXPECT_FALSE(IsLongFalse(mesh_, s, known_, strength, angle_, feature_));
+  // The paper's rule (no feature edges to compare with) still drops it.
+  EXPECT_TRUE(IsLongFalse(mesh_, s, known_, strength, angle_, {}));
+  // One soft edge below kUniformCreaseDeg: a boundary layer, not a crease.
+  angle_[s.edges[4]] = (kUniformCreaseDeg - 5) * kRadPerDeg;
   EXPECT_TRUE(IsLongFalse(mesh_, s, known_, strength, angle_, feature_));
 }
 

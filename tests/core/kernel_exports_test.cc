@@ -119,10 +119,10 @@ TEST(KernelExportsTest, PooledEdgeF1HoldsItsRatchet) {
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9863, 5e-5);
   // Ratchets: what the detector reaches today. Target: at least the
-  // 40-degree threshold's pooled F1 (0.9863). Lost today: the loops one
-  // triangle row from a 90-degree loop (narrow chamfers; long-falseness),
-  // the hex nut's short 60-degree pieces (short-falseness).
-  EXPECT_GE(pooled.F1(), 0.9347);
+  // 40-degree threshold's pooled F1 (0.9863). Lost today: the hex nut's
+  // short 60-degree pieces (short-falseness) and its 30-degree chamfer
+  // circles, one 39-degree chamfer circle on flange_typical.
+  EXPECT_GE(pooled.F1(), 0.9665);
   EXPECT_GE(worst_f1, 0.393);
 }
 
