@@ -187,7 +187,12 @@ bool EndFaces(const TriMesh& mesh, int e,
   faces.clear();
   const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
   for (auto v : {mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)}) {
-    if (mesh.valence(v) > kInscribedMaxValence) return false;
+    // Counted no further than the bound (TriMesh::valence counts them all),
+    // so that every spoke of a hub costs O(1), not O(valence).
+    int valence = 0;
+    for (auto g = mesh.cvoh_begin(v); g.is_valid(); ++g) {
+      if (++valence > kInscribedMaxValence) return false;
+    }
     for (auto f : mesh.vf_range(v)) faces.push_back(f);
   }
   std::sort(faces.begin(), faces.end());
