@@ -43,6 +43,16 @@ bool NearParallel(const TriMesh& mesh, HalfedgeHandle g, const Vec3& dir,
   return len > 0 && std::fabs(OpenMesh::dot(d, dir)) >= min_cos * len;
 }
 
+// Has `v` more than kMaxScanValence edges? Counts no further, so that
+// asking at every spoke of a hub costs O(1) a spoke, not O(valence).
+bool IsHub(const TriMesh& mesh, VertexHandle v) {
+  int valence = 0;
+  for (auto g = mesh.cvoh_begin(v); g.is_valid(); ++g) {
+    if (++valence > kMaxScanValence) return true;
+  }
+  return false;
+}
+
 // The strongest near-parallel edge among the other edges of the face of
 // `inside` (a halfedge of e whose face is that side) and the edges at its
 // vertex opposite e. A vertex of valence above kMaxScanValence (a sliver
@@ -61,12 +71,7 @@ Neighbour AcrossFace(const TriMesh& mesh, const std::vector<double>& angle,
   consider(n1);
   consider(n2);
   const VertexHandle opposite_vertex = mesh.to_vertex_handle(n1);
-  int valence = 0;
-  for (auto g = mesh.cvoh_begin(opposite_vertex);
-       g.is_valid() && valence <= kMaxScanValence; ++g) {
-    ++valence;
-  }
-  if (valence <= kMaxScanValence) {
+  if (!IsHub(mesh, opposite_vertex)) {
     for (auto g : mesh.voh_range(opposite_vertex)) {
       if (g == n2 || mesh.opposite_halfedge_handle(g) == n1) continue;
       consider(g);
@@ -146,7 +151,12 @@ Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
 // circle (a 16-gon's rim turns 22.5 degrees at every vertex). The stray
 // facet edges of an irregularly cut small cylinder are no line, nor are the
 // facet edges of a thread's flank, which meet in pairs zig-zagging across
-// it.
+// it. A hub (IsHub) is not scanned, since each of its spokes would scan
+// it again (quadratic in its valence): its end counts as going on at a
+// corner, not straight. Where that many edges meet, one of them nearly
+// always is similar, stands out and turns by less than kCornerTurnMaxDeg;
+// only a scan would find the apex of a cone where none does, or a line
+// going straight through the hub.
 bool IsLine(const TriMesh& mesh, const std::vector<double>& angle,
             const std::vector<uint8_t>& stands, HalfedgeHandle h, double a) {
   const double straight_cos = std::cos(kAlongMaxDeg * kRadPerDeg);
@@ -156,6 +166,10 @@ bool IsLine(const TriMesh& mesh, const std::vector<double>& angle,
     const auto v = mesh.to_vertex_handle(arriving);
     const Vec3& pu = mesh.point(mesh.from_vertex_handle(arriving));
     const Vec3& pv = mesh.point(v);
+    if (IsHub(mesh, v)) {
+      ++ends_going_on;
+      continue;
+    }
     bool goes_on = false;
     for (auto g : mesh.voh_range(v)) {
       if (g == mesh.opposite_halfedge_handle(arriving)) continue;

@@ -71,10 +71,11 @@ namespace ridgeline {
 // on as a line: at one end within kAlongMaxDeg of straight into an edge of
 // similar face angle, or at both ends, each so or turning by at most
 // kCornerTurnMaxDeg into an edge of similar face angle that stands out
-// (passes the contrast test) too. A crease is a line, turning at the part's
-// corners and along coarse circles, where the stray facet edges of an
-// irregularly cut small cylinder (abc_00007974_5) and the facet edges of a
-// thread's flank, zig-zagging in pairs, are not.
+// (passes the contrast test) too; an end at a hub of valence above
+// kMaxScanValence counts as so turning, unscanned. A crease is a line, turning
+// at the part's corners and along coarse circles, where the stray facet edges
+// of an irregularly cut small cylinder (abc_00007974_5) and the facet edges of
+// a thread's flank, zig-zagging in pairs, are not.
 struct EdgeContrast {
   std::vector<int> smooth_turning;  // Smooth-turning edge indices, ascending.
   std::vector<int> crisp;           // Crisp edge indices, ascending.
@@ -106,8 +107,10 @@ inline constexpr double kStripAspect = 1.0;
 // index; null: none) is LocalNoise::noisy_edge.
 // Errors: Cancelled / DeadlineExceeded from `stop`. Cost: an O(n) scan; per
 // examined edge, the across search is bounded (kMaxScanValence edges,
-// kMaxBandFaces faces) and the crisp rules are O(valence) at its two ends
-// (IsLine, LocalNoiseLevel); a sort of the steep candidates.
+// kMaxBandFaces faces), IsLine scans at most kMaxScanValence edges an end
+// (so a hub's spokes cost O(valence) together, not O(valence^2)), and the
+// noisy crisp floor is O(valence) at its two ends (LocalNoiseLevel); a sort
+// of the steep candidates.
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& angle, const UrlThresholds& face,
