@@ -367,6 +367,16 @@ double SingleThreadRate(const DetectJob& job, absl::Duration duration) {
 
 const char* Verdict(bool met) { return met ? "met" : "MISSED"; }
 
+// The hub target line, also under --hubs alone: a stage gone quadratic in
+// a hub's valence (IsLine and EndFaces were once) reads 16 here.
+bool PrintHubTarget(double hub_ratio) {
+  std::printf(
+      "  every stage at 4x a hub's valence <= 10x the time (linear 4, "
+      "quadratic 16): %.1f %s\n",
+      hub_ratio, Verdict(hub_ratio <= 10));
+  return hub_ratio <= 10;
+}
+
 int Run(int reps, bool quick, int only) {
   std::vector<BenchMesh> meshes = Meshes(quick);
   if (only >= 0 && only < static_cast<int>(meshes.size())) {
@@ -484,10 +494,7 @@ int Run(int reps, bool quick, int only) {
   }
   std::printf("  peak RSS <= 400 B/tri (>= 1M): %.0f %s\n", worst_bytes,
               Verdict(worst_bytes > 0 && worst_bytes <= 400));
-  std::printf(
-      "  every stage at 4x a hub's valence <= 10x the time (linear 4, "
-      "quadratic 16): %.1f %s\n",
-      hub_ratio, Verdict(hub_ratio <= 10));
+  PrintHubTarget(hub_ratio);
   const double eight = rates.back().second;
   std::printf("  8 clients >= 80%% of 2 x single-thread: %.0f%% %s\n",
               100 * eight / (2 * single), Verdict(eight >= 1.6 * single));
@@ -519,8 +526,8 @@ int main(int argc, char** argv) {
                absl::SimpleAtoi(arg.substr(7), &value)) {
       only = value;
     } else if (arg == "--hubs") {
-      ridgeline::PrintHubTable(reps);
-      return 0;
+      std::printf("\n");
+      return ridgeline::PrintHubTarget(ridgeline::PrintHubTable(reps)) ? 0 : 1;
     } else if (arg == "--quick") {
       quick = true;
     } else {
