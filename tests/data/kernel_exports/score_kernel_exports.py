@@ -7,6 +7,9 @@
 #   done
 #   python3 tests/data/kernel_exports/score_kernel_exports.py /tmp/ke [--misses]
 #
+# --data=DIR scores the meshes of another folder made the same way (e.g.
+# tests/data/cad_holdout); --parts adds pooled figures per part.
+#
 # Vertex ids follow Ridgeline's STL rule: distinct corner positions in order
 # of first appearance (these files have no near-duplicates, so the 1e-6 weld
 # is the identity weld; the script checks the count against the result).
@@ -98,10 +101,15 @@ def Add(a, b):
 def Main():
     results = sys.argv[1]
     misses = "--misses" in sys.argv
+    data = HERE
+    for arg in sys.argv[2:]:
+        if arg.startswith("--data="):
+            data = arg[len("--data="):]
+    per_part = {}
     pooled = {"ridgeline": (0, 0, 0), "t40": (0, 0, 0), "best": (0, 0, 0)}
     print("| mesh | faces | truth | Ridgeline P / R / F1 | 40 deg P / R / F1 | best t | best F1 |")
     print("|---|---|---|---|---|---|---|")
-    for stl in sorted(glob.glob(os.path.join(HERE, "*.stl"))):
+    for stl in sorted(glob.glob(os.path.join(data, "*.stl"))):
         stem = os.path.basename(stl)[:-4]
         ids, pos, tris = ReadStl(stl)
         sharp, ignored, info = ReadTruth(stl[:-4] + ".truth", ids)
@@ -116,24 +124,39 @@ def Main():
         pooled["ridgeline"] = Add(pooled["ridgeline"], rl)
         pooled["t40"] = Add(pooled["t40"], by_t[40])
         pooled["best"] = Add(pooled["best"], by_t[best_t])
+        part = per_part.setdefault(stem.rsplit("_", 1)[0], {k: (0, 0, 0) for k in pooled})
+        for k, v in (("ridgeline", rl), ("t40", by_t[40]), ("best", by_t[best_t])):
+            part[k] = Add(part[k], v)
         print("| %s | %d | %d | %.3f / %.3f / **%.3f** | %.3f / %.3f / %.3f | %d | %.3f |" % (
             stem, len(tris), len(sharp), *Prf(rl), *Prf(by_t[40]), best_t, F1(*by_t[best_t])))
         if misses:
             Misses(stem, sharp, ignored, info, got, angle)
+    if "--parts" in sys.argv:
+        print("| part | Ridgeline P / R / F1 | 40 deg F1 | best per mesh F1 |")
+        print("|---|---|---|---|")
+        for name, p in sorted(per_part.items()):
+            print("| %s | %.3f / %.3f / **%.3f** | %.3f | %.3f |" % (
+                name, *Prf(p["ridgeline"]), F1(*p["t40"]), F1(*p["best"])))
     for k, s in pooled.items():
         print("pooled %-9s P %.3f R %.3f F1 %.4f (tp %d fp %d fn %d)" % (k, *Prf(s), *s))
 
 
 def Misses(stem, sharp, ignored, info, got, angle):
+    # False negatives grouped by their B-rep edge's angle range: how many
+    # B-rep edges lost edges, how many mesh edges, their mesh angles.
     fn = sharp - got
     fp = got - sharp - ignored
-    by_edge = {}
+    by_range = {}
     for e in fn:
         lo, hi, ei = info[e]
-        by_edge.setdefault((ei, round(lo), round(hi)), []).append(round(angle[e]))
-    for (ei, lo, hi), mesh_angles in sorted(by_edge.items()):
-        print("   FN brep edge %d (%d..%d deg): %d mesh edges, mesh angles %s" % (
-            ei, lo, hi, len(mesh_angles), sorted(mesh_angles)[:12]))
+        edges, mesh_angles = by_range.setdefault((round(lo), round(hi)), (set(), []))
+        edges.add(ei)
+        mesh_angles.append(angle[e])
+    for (lo, hi), (edges, mesh_angles) in sorted(by_range.items()):
+        print("   FN %d..%d deg: %d brep edges (%s), %d mesh edges, mesh angles %.0f..%.0f" % (
+            lo, hi, len(edges), " ".join(map(str, sorted(edges)[:8])) +
+            (" ..." if len(edges) > 8 else ""), len(mesh_angles), min(mesh_angles),
+            max(mesh_angles)))
     if fp:
         hist = {}
         for e in fp:
