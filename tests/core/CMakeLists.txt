@@ -49,5 +49,7 @@ ridgeline_add_test(prepared_mesh_test SOURCES prepared_mesh_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(disjoint_sets_test SOURCES disjoint_sets_test.cc LIBS ridgeline_core)
 ridgeline_add_test(stop_token_test SOURCES stop_token_test.cc LIBS ridgeline_core)
+ridgeline_add_test(cad_holdout_test SOURCES cad_holdout_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(kernel_exports_test SOURCES kernel_exports_test.cc
   LIBS ridgeline_test_fixtures)

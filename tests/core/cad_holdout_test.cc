@@ -1,0 +1,88 @@
+// Ridgeline on a second, independent set of meshes tessellated by a real
+// CAD kernel: the parts of tests/data/cad_holdout (a ribbed bracket with a
+// slot and counterbores, a cross-drilled tube, a grooved and keyed shaft, a
+// gear, a shelled housing, a cone transition with a tangent and a 20-degree
+// seam, a domed cylinder with a 25-degree rim, a V-belt pulley, small and
+// large fillets, a shallow roof), built with FreeCAD (OpenCASCADE) and
+// exported by its standard mesher at three settings with exact B-rep truth
+// (tests/data/cad_holdout/make_cad_holdout.py says how). The detector is
+// not tuned on these: the figures measure it. The test needs no FreeCAD.
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "tests/fixtures/kernel_meshes.h"
+
+namespace ridgeline {
+namespace {
+
+const std::string kDir = std::string(RIDGELINE_TEST_DATA_DIR) + "/cad_holdout";
+const std::vector<std::string> kSettings = {"fine", "typical", "coarse"};
+
+// Per part, pooled over its three meshes: the edge F1 and the false edges
+// the detector reaches today (ratchets: raise them when it improves; the
+// 40-degree and best-per-mesh figures are for comparison).
+struct PartRatchet {
+  std::string part;
+  double min_f1;
+  int max_false_edges;
+};
+// domed_cylinder finds nothing of its 25-degree rim today: only its false
+// edges can fail there.
+const std::vector<PartRatchet> kRatchets = {
+    {"ribbed_bracket", 0.967, 0}, {"cross_drilled_tube", 0.993, 15},
+    {"grooved_shaft", 0.999, 1},  {"gear", 0.672, 0},
+    {"shelled_housing", 1.0, 0},  {"cone_transition", 0.828, 0},
+    {"domed_cylinder", 0.0, 0},   {"pulley", 0.940, 0},
+    {"fillet_sizes", 0.930, 0},   {"roof_block", 0.965, 0},
+};
+
+std::vector<std::string> Parts() {
+  std::vector<std::string> parts;
+  for (const PartRatchet& r : kRatchets) parts.push_back(r.part);
+  return parts;
+}
+
+TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
+  const auto figures = ScoreKernelMeshes(kDir, Parts(), kSettings);
+  ASSERT_TRUE(figures.ok()) << figures.status();
+  ASSERT_EQ(figures->size(), kRatchets.size() * kSettings.size());
+  std::map<std::string, EdgeScore> by_part;
+  EdgeScore pooled, pooled_40;
+  for (const KernelMeshFigures& m : *figures) {
+    EXPECT_GT(m.truth_edges, 0) << m.name;
+    std::printf("%-28s P %.3f R %.3f F1 %.3f   40 deg: F1 %.3f\n",
+                m.name.c_str(), m.score.Precision(), m.score.Recall(),
+                m.score.F1(), m.threshold_40.F1());
+    by_part[m.name.substr(0, m.name.rfind('_'))] += m.score;
+    pooled += m.score;
+    pooled_40 += m.threshold_40;
+  }
+  for (const PartRatchet& r : kRatchets) {
+    const EdgeScore& s = by_part[r.part];
+    std::printf("%-20s F1 %.4f, %lld false edges\n", r.part.c_str(), s.F1(),
+                static_cast<long long>(s.false_positives));
+    EXPECT_GE(s.F1(), r.min_f1) << r.part;
+    EXPECT_LE(s.false_positives, r.max_false_edges) << r.part;
+  }
+  std::printf("pooled P %.4f R %.4f F1 %.4f; 40 deg: F1 %.4f\n",
+              pooled.Precision(), pooled.Recall(), pooled.F1(), pooled_40.F1());
+  // The 40-degree threshold scores the same meshes, so this fails if the
+  // files or their reading change.
+  EXPECT_NEAR(pooled_40.F1(), 0.9651, 5e-5);
+  // Ratchet at today's 0.9078. Target: at least the best
+  // threshold chosen per mesh, 0.9875, and 0.99 (score_kernel_exports.py
+  // --data=tests/data/cad_holdout). Lost today: the gear's tooth outlines
+  // and the ribbed bracket's long one-edge lines (short-falseness between
+  // weak corners), the domed cylinder's 25-degree rim and the pulley's
+  // 37-40-degree chamfer halves (crisp contrast, growth ratio), the cone's
+  // 30-degree chamfer beside a 60-degree circle (long-falseness).
+  EXPECT_GE(pooled.F1(), 0.9077);
+}
+
+}  // namespace
+}  // namespace ridgeline
