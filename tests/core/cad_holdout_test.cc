@@ -24,8 +24,12 @@ const std::string kDir = std::string(RIDGELINE_TEST_DATA_DIR) + "/cad_holdout";
 const std::vector<std::string> kSettings = {"fine", "typical", "coarse"};
 
 // Per part, pooled over its three meshes: the edge F1 and the false edges
-// the detector reaches today (ratchets: raise them when it improves; the
-// 40-degree and best-per-mesh figures are for comparison).
+// the detector reaches today (ratchets: raise them when it improves). For
+// comparison, a 40-degree threshold / the best of 20-60 degrees per mesh:
+// ribbed_bracket 0.971 / 0.994, cross_drilled_tube 1 / 1, grooved_shaft
+// 1 / 1, gear 1 / 1, shelled_housing 0.975 / 1, cone_transition 0.667 /
+// 0.871, domed_cylinder 0.101 / 0.926, pulley 0.942 / 0.975, fillet_sizes
+// 0.839 / 0.891, roof_block 0.966 / 1.
 struct PartRatchet {
   std::string part;
   double min_f1;
