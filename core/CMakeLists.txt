@@ -49,6 +49,7 @@ add_library(ridgeline_core
   smooth_turning.cc
   stage_clock.cc
   topology_to_input.cc
+  trihedral_corners.cc
   turn_corners.cc
   url_thresholds.cc
   vertex_strength.cc

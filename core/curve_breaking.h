@@ -21,8 +21,9 @@ struct Subcurve {
   // The end is a corner on the curves' own evidence, whatever its angle
   // defect: the grown curve turned by at least theta_u of the edge-angle
   // group there (set here; turn_corners.h keeps it only with some angle
-  // defect behind it), or pieces of three or more grown curves end there
-  // (set by the second look at short pieces, second_look.h).
+  // defect behind it), three creases meet there as three flat sectors
+  // (trihedral_corners.h), or pieces of three or more grown curves end
+  // there (set by the second look at short pieces, second_look.h).
   bool corner_front = false;
   bool corner_back = false;
 };

@@ -4,6 +4,7 @@
 #include "core/curve_growing.h"
 #include "core/falseness.h"
 #include "core/status_macros.h"
+#include "core/trihedral_corners.h"
 #include "core/turn_corners.h"
 
 namespace ridgeline {
@@ -26,7 +27,7 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
       ++stats.dropped_short;
       if (second_look != nullptr) second_look->Keep(s);
     } else if (IsLongFalse(in.mesh, s, features.known(), in.defect_strength,
-                           in.crease_angle, beside) ||
+                           in.crease_angle, beside, in.crisp) ||
                (t.rules.rungs &&
                 IsRung(in.mesh, s, in.crease_angle, features.feature()))) {
       ++stats.dropped_long;
@@ -62,6 +63,11 @@ void DetectCurveAt(const CurveInputs& in, int seed,
                               pieces);
   } else {
     ClearTurnCorners(pieces);
+  }
+  if (t.rules.trihedral_corners) {
+    MarkTrihedralCorners(in.mesh, in.crease_angle, in.face_angle,
+                         t.face_angle.upper_rad, in.angle_defect,
+                         t.angle_defect.lower_rad, pieces);
   }
   if (second_look != nullptr) second_look->CountCurveEnds(pieces);
   stats.subcurves += static_cast<int64_t>(pieces.size());

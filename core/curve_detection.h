@@ -24,7 +24,11 @@ struct CurveInputs {
   // algorithm": the face angle, or its line average on noisy edges, 0 on
   // smooth-turning facet lines).
   const std::vector<double>& crease_angle;
+  const std::vector<double>& face_angle;    // MeshMeasures::face_angle.
   const std::vector<double>& angle_defect;  // MeshMeasures::angle_defect.
+  // Crisp edges (EdgeContrast::crisp) as flags by edge index; empty: the
+  // crisp_curves rule off (core/falseness.h, IsLongFalse).
+  const std::vector<uint8_t>& crisp;
   // Thresholds and the rules that run (DetectorThresholds::rules).
   const DetectorThresholds& thresholds;
   const GrowingThresholds& growing;  // Face-angle thresholds by vertex.
@@ -40,9 +44,9 @@ struct CurveInputs {
 // the curve. Boundary and non-manifold edges of dropped pieces are asserted
 // all the same (features by definition). Ridgeline's rules among these
 // steps run as `in.thresholds.rules` says (wide_curve_strength,
-// turn_corners, parallel_curves); `second_look` (null: that rule off)
-// collects what the second look needs. Counts go to `stats`; progress and
-// stop checks go through `clock` every kSeedsPerCheck seeds, within the
+// turn_corners, trihedral_corners, parallel_curves); `second_look` (null: that
+// rule off) collects what the second look needs. Counts go to `stats`; progress
+// and stop checks go through `clock` every kSeedsPerCheck seeds, within the
 // running stage.
 // Errors: Cancelled / DeadlineExceeded. Cost: O(m log m) for the sort
 // done by the caller, then O(curve length * valence) per curve.

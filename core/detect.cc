@@ -146,8 +146,14 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
       rules.noisy_growing && j.noisy() ? &j.noise.noisy_vertex : nullptr);
   std::optional<HubIndex> hubs;
   if (t.hub_index) hubs.emplace(mesh, crease);
-  const CurveInputs in{mesh,    crease,          measures.angle_defect,  t,
-                       growing, defect_strength, hubs ? &*hubs : nullptr};
+  std::vector<uint8_t> crisp;
+  if (rules.crisp_curves && rules.parallel_curves) {
+    crisp.assign(mesh.n_edges(), 0);
+    for (int e : j.contrast.crisp) crisp[e] = 1;
+  }
+  const CurveInputs in{
+      mesh, crease,  measures.face_angle, measures.angle_defect,  crisp,
+      t,    growing, defect_strength,     hubs ? &*hubs : nullptr};
   SecondLook second_look(static_cast<int>(mesh.n_vertices()));
   SecondLook* look = rules.second_look ? &second_look : nullptr;
   RIDGELINE_RETURN_IF_ERROR(
@@ -157,8 +163,8 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
     RIDGELINE_ASSIGN_OR_RETURN(
         const int64_t again,
         second_look.Run(mesh, crease, t.short_length_edges,
-                        rules.parallel_curves, rules.rungs, defect_strength,
-                        features, control.stop));
+                        rules.parallel_curves, rules.rungs, crisp,
+                        defect_strength, features, control.stop));
     stats.dropped_short -= again;
   }
   stats.asserted_subcurves = features.asserted_subcurves();

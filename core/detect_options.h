@@ -80,9 +80,16 @@ struct DetectOptions {
     // defect behind it, counts as strong for short-falseness
     // (core/turn_corners.h, core/falseness.h).
     bool turn_corners = true;
+    // An end where three creases meet as three flat sectors (the angle
+    // defect is the spherical excess of their face angles) counts as
+    // strong for short-falseness (core/trihedral_corners.h).
+    bool trihedral_corners = true;
     // Equally sharp parallel curves are both kept by long-falseness
     // (core/falseness.h).
     bool parallel_curves = true;
+    // With parallel_curves: a curve whose every edge is crisp (or of
+    // kUniformCreaseDeg) is not long-false (core/falseness.h).
+    bool crisp_curves = true;
     // Short weak pieces joining two known curves in their middles are false
     // (core/falseness.h, IsRung).
     bool rungs = true;

@@ -87,7 +87,8 @@ bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
                  const std::vector<uint8_t>& known,
                  AngleDefectStrength& defect_strength,
                  const std::vector<double>& face_angle,
-                 const std::vector<uint8_t>& feature) {
+                 const std::vector<uint8_t>& feature,
+                 const std::vector<uint8_t>& crisp) {
   if (!s.closed) {
     for (int end : {s.vertices.front(), s.vertices.back()}) {
       if (known[end] || defect_strength.IsStrong(end)) return false;
@@ -111,6 +112,15 @@ bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
   double weakest = M_PI;
   for (int e : s.edges) weakest = std::min(weakest, face_angle[e]);
   if (weakest >= kUniformCreaseDeg * kRadPerDeg) return false;
+  if (!crisp.empty()) {
+    bool all_crisp = true;
+    for (int e : s.edges) {
+      all_crisp =
+          all_crisp &&
+          (crisp[e] != 0 || face_angle[e] >= kUniformCreaseDeg * kRadPerDeg);
+    }
+    if (all_crisp) return false;
+  }
   // Every vertex hugs a known feature: compare strengths. The known
   // feature edges beside s are those at its vertices and their neighbours.
   std::vector<int> beside;

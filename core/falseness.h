@@ -55,11 +55,20 @@ bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
 // layer. O(length * valence^2).
 inline constexpr double kParallelStrengthRatio = 0.5;
 inline constexpr double kUniformCreaseDeg = 35.0;
+// Nor, with `crisp` (by edge index: EdgeContrast::crisp as flags; empty:
+// the rule off, DetectOptions::Rules::crisp_curves), when every edge is
+// crisp or of kUniformCreaseDeg or more: a crisp edge stands out by the
+// face-angle ratio from its parallel neighbours but theta_u-strong ones, so
+// a curve of such edges is a shallow crease on its own evidence (a nut's
+// 30-degree chamfer circle, 27 degrees in the mesh, one strip from its
+// 60-degree arcs and one fan from the bore's rim), where a boundary layer
+// fades into further weak edges beside it and is not crisp.
 bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
                  const std::vector<uint8_t>& known,
                  AngleDefectStrength& defect_strength,
                  const std::vector<double>& face_angle,
-                 const std::vector<uint8_t>& feature);
+                 const std::vector<uint8_t>& feature,
+                 const std::vector<uint8_t>& crisp = {});
 
 // A rung: a piece of at most kMaxRungEdges edges across the narrow band
 // between two known curves, which it joins in their middles: each end has

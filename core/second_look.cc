@@ -26,7 +26,8 @@ void SecondLook::CountCurveEnds(const std::vector<Subcurve>& pieces) {
 bool SecondLook::Passes(const TriMesh& mesh,
                         const std::vector<double>& crease_angle,
                         int short_length_edges, bool parallel_curves,
-                        bool rungs, AngleDefectStrength& defect_strength,
+                        bool rungs, const std::vector<uint8_t>& crisp,
+                        AngleDefectStrength& defect_strength,
                         const AssertedFeatures& features, Subcurve& s) const {
   const std::vector<uint8_t>& known = features.known();
   if (2 * static_cast<int>(s.edges.size()) < short_length_edges &&
@@ -40,17 +41,16 @@ bool SecondLook::Passes(const TriMesh& mesh,
   static const std::vector<uint8_t> kNoFeatures;
   return !IsShortFalse(s, known, defect_strength, short_length_edges) &&
          !IsLongFalse(mesh, s, known, defect_strength, crease_angle,
-                      parallel_curves ? features.feature() : kNoFeatures) &&
+                      parallel_curves ? features.feature() : kNoFeatures,
+                      crisp) &&
          !(rungs && IsRung(mesh, s, crease_angle, features.feature()));
 }
 
-absl::StatusOr<int64_t> SecondLook::Run(const TriMesh& mesh,
-                                        const std::vector<double>& crease_angle,
-                                        int short_length_edges,
-                                        bool parallel_curves, bool rungs,
-                                        AngleDefectStrength& defect_strength,
-                                        AssertedFeatures& features,
-                                        const StopToken* stop) {
+absl::StatusOr<int64_t> SecondLook::Run(
+    const TriMesh& mesh, const std::vector<double>& crease_angle,
+    int short_length_edges, bool parallel_curves, bool rungs,
+    const std::vector<uint8_t>& crisp, AngleDefectStrength& defect_strength,
+    AssertedFeatures& features, const StopToken* stop) {
   int64_t asserted = 0;
   for (bool changed = true; changed;) {
     changed = false;
@@ -58,7 +58,7 @@ absl::StatusOr<int64_t> SecondLook::Run(const TriMesh& mesh,
     for (Subcurve& s : dropped_short_) {
       if (s.edges.empty() || features.feature()[s.edges.front()]) continue;
       if (!Passes(mesh, crease_angle, short_length_edges, parallel_curves,
-                  rungs, defect_strength, features, s)) {
+                  rungs, crisp, defect_strength, features, s)) {
         continue;
       }
       features.AssertSubcurve(s);

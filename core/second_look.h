@@ -44,7 +44,8 @@ class SecondLook {
   void Keep(const Subcurve& s) { dropped_short_.push_back(s); }
 
   // Judges the kept pieces again (short- and long-falseness against
-  // `features`, `parallel_curves` and `rungs` as DetectOptions::Rules says)
+  // `features`, `parallel_curves`, `rungs` and `crisp` (IsLongFalse) as
+  // DetectOptions::Rules says)
   // until nothing changes, asserting each that passes into `features`. Returns
   // how many were asserted. `crease_angle` is the angle the curves see.
   // Errors: Cancelled / DeadlineExceeded from `stop`. Cost: O(kept pieces
@@ -52,7 +53,8 @@ class SecondLook {
   absl::StatusOr<int64_t> Run(const TriMesh& mesh,
                               const std::vector<double>& crease_angle,
                               int short_length_edges, bool parallel_curves,
-                              bool rungs, AngleDefectStrength& defect_strength,
+                              bool rungs, const std::vector<uint8_t>& crisp,
+                              AngleDefectStrength& defect_strength,
                               AssertedFeatures& features,
                               const StopToken* stop);
 
@@ -62,6 +64,7 @@ class SecondLook {
  private:
   bool Passes(const TriMesh& mesh, const std::vector<double>& crease_angle,
               int short_length_edges, bool parallel_curves, bool rungs,
+              const std::vector<uint8_t>& crisp,
               AngleDefectStrength& defect_strength,
               const AssertedFeatures& features, Subcurve& s) const;
 

@@ -31,7 +31,9 @@ class CurveDetectionTest : public ::testing::Test {
                       const RunControl& control = {}) {
     const CurveInputs in{mesh_,
                          measures_.face_angle,
+                         measures_.face_angle,
                          measures_.angle_defect,
+                         no_crisp_,
                          t_,
                          growing_,
                          strength_,
@@ -41,6 +43,7 @@ class CurveDetectionTest : public ::testing::Test {
     return DetectCurves(in, seeds, clock, features_, look, stats_);
   }
 
+  const std::vector<uint8_t> no_crisp_;
   TriMesh mesh_;
   MeshMeasures measures_;
   DetectorThresholds t_;

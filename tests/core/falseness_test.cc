@@ -130,6 +130,29 @@ TEST_F(FalsenessTest, UniformlyCrispChamferBesideASquareEdgeIsKept) {
   EXPECT_TRUE(IsLongFalse(mesh_, s, known_, strength, angle_, feature_));
 }
 
+TEST_F(FalsenessTest, CrispCurveBesideASquareEdgeIsKept) {
+  // A nut's 30-degree chamfer circle (27 in the mesh) one row from a
+  // 90-degree edge: under kUniformCreaseDeg, but every edge crisp.
+  for (int i = 0; i < kN; ++i) Known(Id(i, 4), Id(i + 1, 4), 90);
+  const Subcurve s = Row(mesh_, 5, 1, 9);
+  SetAngle(s, 27);
+  std::vector<uint8_t> crisp(mesh_.n_edges(), 0);
+  for (int e : s.edges) crisp[e] = 1;
+  AngleDefectStrength strength = Strength();
+  EXPECT_TRUE(IsLongFalse(mesh_, s, known_, strength, angle_, feature_));
+  EXPECT_FALSE(
+      IsLongFalse(mesh_, s, known_, strength, angle_, feature_, crisp));
+  // The paper's rule (no feature edges) ignores crispness.
+  EXPECT_TRUE(IsLongFalse(mesh_, s, known_, strength, angle_, {}, crisp));
+  // One edge that does not stand out from its neighbours: a boundary layer.
+  crisp[s.edges[4]] = 0;
+  EXPECT_TRUE(IsLongFalse(mesh_, s, known_, strength, angle_, feature_, crisp));
+  // Unless it is a uniform crease on its own.
+  angle_[s.edges[4]] = kUniformCreaseDeg * kRadPerDeg;
+  EXPECT_FALSE(
+      IsLongFalse(mesh_, s, known_, strength, angle_, feature_, crisp));
+}
+
 TEST_F(FalsenessTest, KnownOrStrongEndKeepsAParallelCurve) {
   for (int i = 0; i < kN; ++i) Known(Id(i, 4), Id(i + 1, 4), 60);
   known_[Id(9, 5)] = 1;

@@ -1,7 +1,10 @@
 // Every one of Ridgeline's rules (DetectOptions::Rules) is live: on the
 // accuracy suite's meshes, or else on a real CAD export outside the suite
 // (tests/data/counter.unitsmm.stl, whose threads and rims are what crease
-// gaps and rungs are for), turning it alone off changes the features. A rule
+// gaps and rungs are for; the OpenCASCADE hex nut of
+// tests/data/kernel_exports, whose chamfer corners and circle are what
+// trihedral corners and crisp curves are for), turning it alone off changes
+// the features. A rule
 // that changes nothing anywhere is dead code or a switch that is not wired
 // (what each rule buys: ridgeline-accuracy --rule_off).
 
@@ -66,15 +69,19 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
   for (const AccuracyCase& c : *suite) {
     untested = RulesWithNoEffect(c.mesh, c.name, untested);
   }
-  const std::string counter =
-      std::string(RIDGELINE_TEST_DATA_DIR) + "/counter.unitsmm.stl";
-  if (!untested.empty()) {
-    const auto mesh = ReadMeshFile(counter);
+  const std::string dir = RIDGELINE_TEST_DATA_DIR;
+  const std::vector<std::string> outside = {
+      dir + "/counter.unitsmm.stl",
+      dir + "/kernel_exports/hex_nut_typical.stl"};
+  for (const std::string& file : outside) {
+    if (untested.empty()) break;
+    const auto mesh = ReadMeshFile(file);
     ASSERT_TRUE(mesh.ok()) << mesh.status();
-    untested = RulesWithNoEffect(*mesh, counter, untested);
+    untested = RulesWithNoEffect(*mesh, file, untested);
   }
   for (const DetectOptions::NamedRule* r : untested) {
-    ADD_FAILURE() << r->name << " changes no case of the suite nor " << counter;
+    ADD_FAILURE() << r->name
+                  << " changes no case of the suite nor the meshes outside it";
   }
 }
 

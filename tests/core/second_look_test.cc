@@ -33,8 +33,9 @@ class SecondLookTest : public ::testing::Test {
         look_(static_cast<int>(mesh_.n_vertices())) {}
 
   int64_t Run(bool parallel_curves = true) {
-    auto again = look_.Run(mesh_, crease_, kShort, parallel_curves,
-                           /*rungs=*/true, strength_, features_, nullptr);
+    auto again =
+        look_.Run(mesh_, crease_, kShort, parallel_curves,
+                  /*rungs=*/true, /*crisp=*/{}, strength_, features_, nullptr);
     EXPECT_TRUE(again.ok());
     return again.value_or(-1);
   }
