@@ -158,7 +158,7 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
         const int64_t again,
         second_look.Run(mesh, crease, t.short_length_edges,
                         rules.parallel_curves, rules.rungs, defect_strength,
-                        features, control.stop));
+                        features, control.stop, &growing));
     stats.dropped_short -= again;
   }
   stats.asserted_subcurves = features.asserted_subcurves();

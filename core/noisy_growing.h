@@ -31,6 +31,11 @@ class GrowingThresholds {
 
   UrlThresholds At(int vertex) const;
 
+  // True when `vertex` is noisy (the noisy rules apply there).
+  bool Noisy(int vertex) const {
+    return noisy_vertex_ != nullptr && (*noisy_vertex_)[vertex] != 0;
+  }
+
  private:
   const TriMesh& mesh_;
   const std::vector<double>& crease_angle_;

@@ -1,7 +1,10 @@
 #include "core/second_look.h"
 
 #include <algorithm>
+#include <optional>
+#include <utility>
 
+#include "core/edge_strength.h"
 #include "core/falseness.h"
 #include "core/status_macros.h"
 
@@ -44,24 +47,161 @@ bool SecondLook::Passes(const TriMesh& mesh,
          !(rungs && IsRung(mesh, s, crease_angle, features.feature()));
 }
 
-absl::StatusOr<int64_t> SecondLook::Run(const TriMesh& mesh,
-                                        const std::vector<double>& crease_angle,
-                                        int short_length_edges,
-                                        bool parallel_curves, bool rungs,
-                                        AngleDefectStrength& defect_strength,
-                                        AssertedFeatures& features,
-                                        const StopToken* stop) {
+namespace {
+
+// The halfedge from `from` to `to`; invalid when they are not adjacent.
+TriMesh::HalfedgeHandle HalfedgeBetween(const TriMesh& mesh, int from, int to) {
+  for (auto h : mesh.voh_range(TriMesh::VertexHandle(from))) {
+    if (mesh.to_vertex_handle(h).idx() == to) return h;
+  }
+  return TriMesh::HalfedgeHandle();
+}
+
+// `t`'s vertices and edges, oriented to start at its end `w`.
+void OrientFrom(int w, Subcurve& t) {
+  if (t.vertices.front() == w) return;
+  std::reverse(t.vertices.begin(), t.vertices.end());
+  std::reverse(t.edges.begin(), t.edges.end());
+  std::swap(t.corner_front, t.corner_back);
+}
+
+// Appends `edge` to w, then `join` (oriented to start at w) if any, at the
+// back of `s` (or, mirrored, at its front).
+void Append(int edge, int w, const Subcurve* join, bool back, Subcurve& s) {
+  Subcurve tail;
+  if (join != nullptr) {
+    tail = *join;
+    OrientFrom(w, tail);
+  } else {
+    tail.vertices = {w};
+  }
+  tail.edges.insert(tail.edges.begin(), edge);
+  if (!back) {
+    std::reverse(s.vertices.begin(), s.vertices.end());
+    std::reverse(s.edges.begin(), s.edges.end());
+    std::swap(s.corner_front, s.corner_back);
+  }
+  s.vertices.insert(s.vertices.end(), tail.vertices.begin(),
+                    tail.vertices.end());
+  s.edges.insert(s.edges.end(), tail.edges.begin(), tail.edges.end());
+  s.corner_back = join != nullptr && tail.corner_back;
+  if (!back) {
+    std::reverse(s.vertices.begin(), s.vertices.end());
+    std::reverse(s.edges.begin(), s.edges.end());
+    std::swap(s.corner_front, s.corner_back);
+  }
+}
+
+}  // namespace
+
+bool SecondLook::GapStep(const TriMesh& mesh,
+                         const std::vector<double>& crease_angle,
+                         const GrowingThresholds& growing,
+                         const AssertedFeatures& features, const Subcurve& s,
+                         bool back, int short_length_edges, int& edge, int& w,
+                         const Subcurve*& join) const {
+  const std::vector<uint8_t>& known = features.known();
+  const size_t n = s.vertices.size();
+  const int end = back ? s.vertices[n - 1] : s.vertices[0];
+  const int other = back ? s.vertices[0] : s.vertices[n - 1];
+  if (known[end] || !growing.Noisy(end)) return false;
+  const auto arriving =
+      HalfedgeBetween(mesh, back ? s.vertices[n - 2] : s.vertices[1], end);
+  const std::vector<EdgeCandidate> c =
+      EdgeCandidates(mesh, crease_angle, arriving);
+  if (c.empty()) return false;
+  size_t best = 0;
+  for (size_t i = 1; i < c.size(); ++i) {
+    if (c[i].weighted > c[best].weighted) best = i;
+  }
+  const UrlThresholds t = growing.At(end);
+  edge = mesh.edge_handle(c[best].leaving).idx();
+  w = mesh.to_vertex_handle(c[best].leaving).idx();
+  if (features.feature()[edge] || c[best].face_angle >= t.upper_rad ||
+      !IsRThetaStrong(c, best, 1.0, t.lower_rad, t.straight_rad)) {
+    return false;
+  }
+  join = nullptr;
+  if (known[w]) return true;
+  if (!known[other]) return false;
+  const auto range = std::equal_range(
+      ends_.begin(), ends_.end(), std::make_pair(w, -1),
+      [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto it = range.first; it != range.second; ++it) {
+    const Subcurve& piece = dropped_short_[it->second];
+    if (&piece == &s || features.feature()[piece.edges.front()] ||
+        2 * static_cast<int>(piece.edges.size()) < short_length_edges) {
+      continue;
+    }
+    const bool shares =
+        std::any_of(piece.vertices.begin(), piece.vertices.end(), [&](int u) {
+          return u != w && std::find(s.vertices.begin(), s.vertices.end(), u) !=
+                               s.vertices.end();
+        });
+    if (shares) continue;
+    join = &piece;
+    return true;
+  }
+  return false;
+}
+
+std::optional<Subcurve> SecondLook::WithGapSteps(
+    const TriMesh& mesh, const std::vector<double>& crease_angle,
+    const GrowingThresholds& growing, const AssertedFeatures& features,
+    const Subcurve& s, int short_length_edges) const {
+  if (s.closed || s.edges.empty()) return std::nullopt;
+  Subcurve out = s;
+  bool stepped = false;
+  bool joined = false;
+  for (bool back : {false, true}) {
+    int edge = -1, w = -1;
+    const Subcurve* join = nullptr;
+    if (!GapStep(mesh, crease_angle, growing, features, out, back,
+                 short_length_edges, edge, w, join)) {
+      continue;
+    }
+    Append(edge, w, join, back, out);
+    stepped = true;
+    joined = joined || join != nullptr;
+  }
+  const std::vector<uint8_t>& known = features.known();
+  if (!stepped || (!joined && !(known[out.vertices.front()] &&
+                                known[out.vertices.back()]))) {
+    return std::nullopt;
+  }
+  return out;
+}
+
+absl::StatusOr<int64_t> SecondLook::Run(
+    const TriMesh& mesh, const std::vector<double>& crease_angle,
+    int short_length_edges, bool parallel_curves, bool rungs,
+    AngleDefectStrength& defect_strength, AssertedFeatures& features,
+    const StopToken* stop, const GrowingThresholds* growing) {
+  ends_.clear();
+  for (size_t i = 0; i < dropped_short_.size(); ++i) {
+    const Subcurve& s = dropped_short_[i];
+    if (s.closed || s.edges.empty()) continue;
+    ends_.emplace_back(s.vertices.front(), static_cast<int>(i));
+    ends_.emplace_back(s.vertices.back(), static_cast<int>(i));
+  }
+  std::sort(ends_.begin(), ends_.end());
   int64_t asserted = 0;
   for (bool changed = true; changed;) {
     changed = false;
     if (stop != nullptr) RIDGELINE_RETURN_IF_ERROR(stop->Check());
     for (Subcurve& s : dropped_short_) {
       if (s.edges.empty() || features.feature()[s.edges.front()]) continue;
+      std::optional<Subcurve> stepped;
+      if (growing != nullptr) {
+        stepped = WithGapSteps(mesh, crease_angle, *growing, features, s,
+                               short_length_edges);
+      }
+      Subcurve& judged = stepped.has_value() ? *stepped : s;
       if (!Passes(mesh, crease_angle, short_length_edges, parallel_curves,
-                  rungs, defect_strength, features, s)) {
+                  rungs, defect_strength, features, judged)) {
         continue;
       }
-      features.AssertSubcurve(s);
+      features.AssertSubcurve(judged);
       ++asserted;
       changed = true;
     }

@@ -2,11 +2,14 @@
 #define RIDGELINE_CORE_SECOND_LOOK_H_
 
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "absl/status/statusor.h"
 #include "core/asserted_features.h"
 #include "core/curve_breaking.h"
+#include "core/noisy_growing.h"
 #include "core/stop_token.h"
 #include "core/tri_mesh.h"
 #include "core/vertex_strength.h"
@@ -28,6 +31,25 @@ namespace ridgeline {
 // with no known end is too little evidence (noise makes such pieces,
 // several to a vertex) and stays dropped.
 //
+// On noisy ground a crease's piece often stops one edge short of what it
+// meets: noise pushed that edge below its rivals (a 25-degree chamfer's edge
+// next to the corner read 8.7 against a 5.6 noise edge, short of the noisy
+// ratio 2), and the paper's relaxed step, which takes such an edge with
+// r = 1 when its far end is a known feature, came before the far end was
+// known. So at an end that is noisy (GrowingThresholds::Noisy) and not
+// known, the second look takes the relaxed step again (a *gap step*): the
+// best weighted edge there, below theta_u (a sharper edge was the
+// growing's to take), passing with r = 1 at the end's thresholds, and not
+// yet a feature, when its far end is
+// - a known feature: the piece is judged with that edge only when both its
+//   ends are then known (the step joins two features; it never makes a
+//   piece long enough by itself);
+// - or an end of another dropped piece of at least l / 2 edges, sharing no
+//   other vertex, while this piece's other end is known: the two are judged
+//   as one piece (one crease that noise cut at a corner or in its middle).
+// Clean ground takes no gap step: a clean mesh gives the same result with
+// or without it.
+//
 // Use: CountCurveEnds for every grown curve and Keep for every piece
 // dropped as short, while the curves are detected; then Run once.
 class SecondLook {
@@ -44,17 +66,20 @@ class SecondLook {
   void Keep(const Subcurve& s) { dropped_short_.push_back(s); }
 
   // Judges the kept pieces again (short- and long-falseness against
-  // `features`, `parallel_curves` and `rungs` as DetectOptions::Rules says)
-  // until nothing changes, asserting each that passes into `features`. Returns
-  // how many were asserted. `crease_angle` is the angle the curves see.
-  // Errors: Cancelled / DeadlineExceeded from `stop`. Cost: O(kept pieces
-  // * their length * valence^2) per round; rounds are few.
+  // `features`, `parallel_curves` and `rungs` as DetectOptions::Rules says),
+  // with gap steps at noisy ends (above) when `growing` is not null, until
+  // nothing changes, asserting each that passes into `features`. Returns
+  // how many were asserted. `crease_angle` is the angle the curves see,
+  // `growing` the thresholds they grew by (its noisy vertices are where gap
+  // steps are taken; null: none). Errors: Cancelled / DeadlineExceeded from
+  // `stop`. Cost: O(kept pieces * their length * valence^2) per round;
+  // rounds are few.
   absl::StatusOr<int64_t> Run(const TriMesh& mesh,
                               const std::vector<double>& crease_angle,
                               int short_length_edges, bool parallel_curves,
                               bool rungs, AngleDefectStrength& defect_strength,
-                              AssertedFeatures& features,
-                              const StopToken* stop);
+                              AssertedFeatures& features, const StopToken* stop,
+                              const GrowingThresholds* growing = nullptr);
 
   // By vertex: how many grown curves end there (saturates at 255).
   const std::vector<uint8_t>& curve_ends() const { return curve_ends_; }
@@ -65,7 +90,24 @@ class SecondLook {
               AngleDefectStrength& defect_strength,
               const AssertedFeatures& features, Subcurve& s) const;
 
+  // A gap step at one end of `s` (header), into `w` by `edge`; false when
+  // there is none. `join` gets the dropped piece ending at w, if any.
+  bool GapStep(const TriMesh& mesh, const std::vector<double>& crease_angle,
+               const GrowingThresholds& growing,
+               const AssertedFeatures& features, const Subcurve& s, bool back,
+               int short_length_edges, int& edge, int& w,
+               const Subcurve*& join) const;
+  // `s` with its gap steps taken (and pieces joined), or none.
+  std::optional<Subcurve> WithGapSteps(const TriMesh& mesh,
+                                       const std::vector<double>& crease_angle,
+                                       const GrowingThresholds& growing,
+                                       const AssertedFeatures& features,
+                                       const Subcurve& s,
+                                       int short_length_edges) const;
+
   std::vector<Subcurve> dropped_short_;
+  // (end vertex, index in dropped_short_) for every open kept piece, sorted.
+  std::vector<std::pair<int, int>> ends_;
   std::vector<uint8_t> curve_ends_;
 };
 

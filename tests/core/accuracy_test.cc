@@ -100,14 +100,15 @@ TEST_F(AccuracyTest, FineAndCoarseFamilies) {
 }
 
 // Target: noisy CAD meshes edge F1 >= 0.985, exact topology >= 0.80.
-// Ratchet: F1 0.9813 pooled, topology 19 of 21, with a crease's vertices
-// in noise growing by the noisy rules (local_noise.h) and the edges of a
-// sharp line keeping their face angle (line_smoothing.h); the noisy 10- and
-// 18-degree chamfers on 8 x 8 faces are still lost (their line averages
-// overlap flat noise's). Other noise seeds read less (--noise_seed).
+// Ratchet: F1 0.9837 pooled, topology 19 of 21, with a crease's vertices
+// in noise growing by the noisy rules (local_noise.h), the edges of a
+// sharp line keeping their face angle (line_smoothing.h) and the second
+// look's gap steps (second_look.h); the noisy 10-degree chamfer on 8 x 8
+// faces is lost (its line averages overlap flat noise's) and the 18-degree
+// one in part. Other noise seeds read less (--noise_seed).
 TEST_F(AccuracyTest, NoisyFamily) {
   const FamilyFigures f = Family(CaseFamily::kNoisy);
-  EXPECT_GE(f.detector.pooled.F1(), 0.981);  // Ratchet; target 0.985.
+  EXPECT_GE(f.detector.pooled.F1(), 0.983);  // Ratchet; target 0.985.
   EXPECT_GE(f.TopologyFraction(f.detector), 0.80);
   EXPECT_GE(f.detector.topology_exact, 19);  // Ratchet.
 }
@@ -115,12 +116,13 @@ TEST_F(AccuracyTest, NoisyFamily) {
 // Noise on one half of a part only (x < 0): decisions must come from each
 // edge's surroundings, so the clean half reads as clean and the noisy half
 // as noisy. Target: as the noisy family (F1 >= 0.985, topology >= 0.80).
-// Ratchet: F1 0.9863, topology 4 of 6 (the noisy halves of the 18- and
-// 25-degree chamfers lose their lines' ends and the corners there).
+// Met on the default seed: F1 0.9885, topology 5 of 6 (the noisy half of
+// the 18-degree chamfer on 16 x 16 faces loses a line's end near a corner,
+// where noise takes its face angles to 2-5 degrees).
 TEST_F(AccuracyTest, HalfNoisyFamily) {
   const FamilyFigures f = Family(CaseFamily::kHalfNoisy);
-  EXPECT_GE(f.detector.pooled.F1(), 0.986);  // Target 0.985.
-  EXPECT_GE(f.detector.topology_exact, 4);   // Ratchet; target 0.80 x 6.
+  EXPECT_GE(f.detector.pooled.F1(), 0.988);  // Target 0.985.
+  EXPECT_GE(f.TopologyFraction(f.detector), 0.80);
 }
 
 // Target: CAD-export meshes edge F1 >= 0.99 and exact topology >= 0.80,

@@ -16,6 +16,7 @@ namespace {
 using ::ridgeline::testing::FlatGrid;
 using ::ridgeline::testing::GridId;
 using ::ridgeline::testing::GridRow;
+using ::ridgeline::testing::kGridN;
 
 const UrlThresholds kDefect{80 * kRadPerDeg, 20 * kRadPerDeg, 3};
 constexpr int kShort = 6;
@@ -89,6 +90,70 @@ TEST_F(SecondLookTest, LongFalsenessAsTheParallelRuleSays) {
   look_.Keep(s);
   EXPECT_EQ(Run(/*parallel_curves=*/false), 0);
   EXPECT_EQ(Run(/*parallel_curves=*/true), 1);
+}
+
+// Gap steps (second_look.h) on noisy ground: row 5 is a crease of 20
+// degrees in the crease angle, flat noise is 2, and one edge of the row
+// reads 8 (noise pushed it down).
+class GapStepTest : public SecondLookTest {
+ protected:
+  static constexpr int kGapColumn = 6;  // The edge (6, 5)-(7, 5).
+  GapStepTest() : noisy_(mesh_.n_vertices(), 1) {
+    std::fill(crease_.begin(), crease_.end(), 2 * kRadPerDeg);
+    for (int e : GridRow(mesh_, 5, 0, kGridN).edges)
+      crease_[e] = 20 * kRadPerDeg;
+    crease_[GapEdge()] = 8 * kRadPerDeg;
+  }
+  int GapEdge() const {
+    return EdgeBetween(mesh_, GridId(kGapColumn, 5), GridId(kGapColumn + 1, 5));
+  }
+  int64_t RunWith(const std::vector<uint8_t>* noisy) {
+    const GrowingThresholds growing(mesh_, crease_, kFace, noisy);
+    auto again =
+        look_.Run(mesh_, crease_, kShort, /*parallel_curves=*/true,
+                  /*rungs=*/true, strength_, features_, nullptr, &growing);
+    EXPECT_TRUE(again.ok());
+    return again.value_or(-1);
+  }
+  const UrlThresholds kFace{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
+  std::vector<uint8_t> noisy_;
+};
+
+// A dropped piece one weak edge short of a known curve is kept with that
+// edge once both its ends are known; not on clean ground, and not with the
+// gap steps off.
+TEST_F(GapStepTest, StepIntoAKnownFeatureJoinsTwoFeatures) {
+  features_.AssertSubcurve(GridRow(mesh_, 5, kGapColumn + 1, kGridN));
+  features_.AssertEdge(EdgeBetween(mesh_, GridId(2, 4), GridId(2, 5)));
+  look_.Keep(GridRow(mesh_, 5, 2, kGapColumn));  // 4 edges, short.
+  EXPECT_EQ(Run(), 0);                           // No gap steps.
+  EXPECT_EQ(RunWith(nullptr), 0);                // Clean ground.
+  EXPECT_EQ(RunWith(&noisy_), 1);
+  EXPECT_TRUE(features_.feature()[GapEdge()]);
+}
+
+// The step never makes a piece long enough by itself: with one end known
+// only, the piece stays dropped.
+TEST_F(GapStepTest, StepNeedsBothEndsKnown) {
+  features_.AssertSubcurve(GridRow(mesh_, 5, kGapColumn + 1, kGridN));
+  look_.Keep(GridRow(mesh_, 5, 2, kGapColumn));
+  EXPECT_EQ(RunWith(&noisy_), 0);
+  EXPECT_FALSE(features_.feature()[GapEdge()]);
+}
+
+// Two dropped pieces of one crease, cut by the weak edge, are judged as one
+// when one's far end is known: 3 + 1 + 3 edges with one end strong in
+// defect is long enough (6), each alone is not.
+TEST_F(GapStepTest, StepJoinsTwoDroppedPieces) {
+  defect_[GridId(kGapColumn + 4, 5)] = 90 * kRadPerDeg;
+  features_.AssertEdge(EdgeBetween(mesh_, GridId(3, 4), GridId(3, 5)));
+  look_.Keep(GridRow(mesh_, 5, 3, kGapColumn));
+  look_.Keep(GridRow(mesh_, 5, kGapColumn + 1, kGapColumn + 4));
+  EXPECT_EQ(RunWith(nullptr), 0);
+  EXPECT_EQ(RunWith(&noisy_), 1);
+  for (int e : GridRow(mesh_, 5, 3, kGapColumn + 4).edges) {
+    EXPECT_TRUE(features_.feature()[e]);
+  }
 }
 
 }  // namespace
