@@ -10,6 +10,7 @@
 // any regression, and is raised as the detector improves.
 
 #include <iostream>
+#include <iterator>
 #include <vector>
 
 #include "core/detect_options.h"
@@ -17,6 +18,7 @@
 #include "gtest/gtest.h"
 #include "tests/fixtures/accuracy_suite.h"
 #include "tests/fixtures/family_summary.h"
+#include "tests/fixtures/noise_seeds.h"
 
 namespace ridgeline {
 namespace {
@@ -105,7 +107,7 @@ TEST_F(AccuracyTest, FineAndCoarseFamilies) {
 // sharp line keeping their face angle (line_smoothing.h) and the second
 // look's gap steps (second_look.h); the noisy 10-degree chamfer on 8 x 8
 // faces is lost (its line averages overlap flat noise's) and the 18-degree
-// one in part. Other noise seeds read less (--noise_seed).
+// one in part. Other noise seeds read less: NoiseSeedsTest below.
 TEST_F(AccuracyTest, NoisyFamily) {
   const FamilyFigures f = Family(CaseFamily::kNoisy);
   EXPECT_GE(f.detector.pooled.F1(), 0.983);  // Ratchet; target 0.985.
@@ -123,6 +125,24 @@ TEST_F(AccuracyTest, HalfNoisyFamily) {
   const FamilyFigures f = Family(CaseFamily::kHalfNoisy);
   EXPECT_GE(f.detector.pooled.F1(), 0.988);  // Target 0.985.
   EXPECT_GE(f.TopologyFraction(f.detector), 0.80);
+}
+
+// The noisy families over the eight seeds of kNoiseSeeds (noise_seeds.h),
+// so that one lucky seed does not decide: `ridgeline-accuracy
+// --noise_seeds` prints the table. Ratchets (the targets are those of the
+// families above): noisy mean F1 0.9759 (worst 0.9674), half-noisy mean
+// F1 0.9922, mean topology 0.771; the noisy smooth controls' false edges
+// (not a target: sphere_64's pole, seeds 6 and default) 16 in all.
+TEST(NoiseSeedsTest, NoisyFamiliesOverEightSeeds) {
+  auto seeds = RunNoiseSeeds(RIDGELINE_TEST_DATA_DIR, DetectOptions{});
+  ASSERT_TRUE(seeds.ok()) << seeds.status();
+  PrintNoiseSeedTable(*seeds, std::cout);
+  ASSERT_EQ(seeds->seeds.size(), std::size(kNoiseSeeds));
+  EXPECT_GE(seeds->noisy_mean_f1, 0.975);  // Ratchet; target 0.985.
+  EXPECT_GE(seeds->noisy_worst_f1, 0.967);
+  EXPECT_GE(seeds->half_mean_f1, 0.992);
+  EXPECT_GE(seeds->half_mean_topology, 0.77);  // Ratchet; target 0.80.
+  EXPECT_LE(seeds->noisy_smooth_false_edges, 16);
 }
 
 // Target: CAD-export meshes edge F1 >= 0.99 and exact topology >= 0.80,
