@@ -57,6 +57,15 @@ TriMesh::HalfedgeHandle HalfedgeBetween(const TriMesh& mesh, int from, int to) {
   return TriMesh::HalfedgeHandle();
 }
 
+// How many asserted feature edges meet at vertex v.
+int FeatureRank(const TriMesh& mesh, const AssertedFeatures& features, int v) {
+  int rank = 0;
+  for (auto h : mesh.voh_range(TriMesh::VertexHandle(v))) {
+    rank += features.feature()[mesh.edge_handle(h).idx()] ? 1 : 0;
+  }
+  return rank;
+}
+
 // `t`'s vertices and edges, oriented to start at its end `w`.
 void OrientFrom(int w, Subcurve& t) {
   if (t.vertices.front() == w) return;
@@ -122,15 +131,17 @@ bool SecondLook::GapStep(const TriMesh& mesh,
     return false;
   }
   join = nullptr;
-  if (known[w]) return true;
-  if (!known[other]) return false;
+  if (known[w]) return FeatureRank(mesh, features, w) == 1;
+  if (!known[other] || static_cast<int>(s.edges.size()) < short_length_edges) {
+    return false;
+  }
   const auto range = std::equal_range(
       ends_.begin(), ends_.end(), std::make_pair(w, -1),
       [](const auto& a, const auto& b) { return a.first < b.first; });
   for (auto it = range.first; it != range.second; ++it) {
     const Subcurve& piece = dropped_short_[it->second];
     if (&piece == &s || features.feature()[piece.edges.front()] ||
-        2 * static_cast<int>(piece.edges.size()) < short_length_edges) {
+        static_cast<int>(piece.edges.size()) < short_length_edges) {
       continue;
     }
     const bool shares =

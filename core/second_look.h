@@ -41,12 +41,17 @@ namespace ridgeline {
 // best weighted edge there, below theta_u (a sharper edge was the
 // growing's to take), passing with r = 1 at the end's thresholds, and not
 // yet a feature, when its far end is
-// - a known feature: the piece is judged with that edge only when both its
-//   ends are then known (the step joins two features; it never makes a
-//   piece long enough by itself);
-// - or an end of another dropped piece of at least l / 2 edges, sharing no
-//   other vertex, while this piece's other end is known: the two are judged
-//   as one piece (one crease that noise cut at a corner or in its middle).
+// - the open end of a known curve (rank 1 among the features so far): the
+//   piece is judged with that edge only when both its ends are then known
+//   (the step closes a gap between two features; it never makes a piece
+//   long enough by itself). A step into the middle of a known curve is
+//   not taken: that is how a noisy facet line of a cylinder, one edge
+//   short of a rim, would join the two rims;
+// - or an end of another dropped piece, sharing no other vertex, while this
+//   piece's other end is known and both pieces have at least l edges: the
+//   two are judged as one piece (one crease that noise cut at a corner or
+//   in its middle). Shorter pieces are what noise makes by the hundred on
+//   a noisy part (crank.off with 5% noise: +196 false edges with l / 2).
 // Clean ground takes no gap step: a clean mesh gives the same result with
 // or without it.
 //

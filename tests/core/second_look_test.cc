@@ -97,7 +97,7 @@ TEST_F(SecondLookTest, LongFalsenessAsTheParallelRuleSays) {
 // reads 8 (noise pushed it down).
 class GapStepTest : public SecondLookTest {
  protected:
-  static constexpr int kGapColumn = 6;  // The edge (6, 5)-(7, 5).
+  static constexpr int kGapColumn = 5;  // The edge (5, 5)-(6, 5).
   GapStepTest() : noisy_(mesh_.n_vertices(), 1) {
     std::fill(crease_.begin(), crease_.end(), 2 * kRadPerDeg);
     for (int e : GridRow(mesh_, 5, 0, kGridN).edges)
@@ -107,10 +107,10 @@ class GapStepTest : public SecondLookTest {
   int GapEdge() const {
     return EdgeBetween(mesh_, GridId(kGapColumn, 5), GridId(kGapColumn + 1, 5));
   }
-  int64_t RunWith(const std::vector<uint8_t>* noisy) {
+  int64_t RunWith(const std::vector<uint8_t>* noisy, int short_edges = kShort) {
     const GrowingThresholds growing(mesh_, crease_, kFace, noisy);
     auto again =
-        look_.Run(mesh_, crease_, kShort, /*parallel_curves=*/true,
+        look_.Run(mesh_, crease_, short_edges, /*parallel_curves=*/true,
                   /*rungs=*/true, strength_, features_, nullptr, &growing);
     EXPECT_TRUE(again.ok());
     return again.value_or(-1);
@@ -132,6 +132,18 @@ TEST_F(GapStepTest, StepIntoAKnownFeatureJoinsTwoFeatures) {
   EXPECT_TRUE(features_.feature()[GapEdge()]);
 }
 
+// A step into the middle of a known curve (a rim the piece runs into) is
+// not taken, however weak the rest: only an open end closes a gap.
+TEST_F(GapStepTest, NoStepIntoTheMiddleOfACurve) {
+  features_.AssertSubcurve(GridRow(mesh_, 5, kGapColumn + 1, kGridN));
+  features_.AssertEdge(
+      EdgeBetween(mesh_, GridId(kGapColumn + 1, 4), GridId(kGapColumn + 1, 5)));
+  features_.AssertEdge(EdgeBetween(mesh_, GridId(2, 4), GridId(2, 5)));
+  look_.Keep(GridRow(mesh_, 5, 2, kGapColumn));
+  EXPECT_EQ(RunWith(&noisy_), 0);
+  EXPECT_FALSE(features_.feature()[GapEdge()]);
+}
+
 // The step never makes a piece long enough by itself: with one end known
 // only, the piece stays dropped.
 TEST_F(GapStepTest, StepNeedsBothEndsKnown) {
@@ -142,16 +154,17 @@ TEST_F(GapStepTest, StepNeedsBothEndsKnown) {
 }
 
 // Two dropped pieces of one crease, cut by the weak edge, are judged as one
-// when one's far end is known: 3 + 1 + 3 edges with one end strong in
-// defect is long enough (6), each alone is not.
+// when one's far end is known and each has l edges: 4 + 1 + 4 edges is
+// long enough for two weak ends (2 x 4), each alone is not; with l = 6
+// nothing is long enough.
 TEST_F(GapStepTest, StepJoinsTwoDroppedPieces) {
-  defect_[GridId(kGapColumn + 4, 5)] = 90 * kRadPerDeg;
-  features_.AssertEdge(EdgeBetween(mesh_, GridId(3, 4), GridId(3, 5)));
-  look_.Keep(GridRow(mesh_, 5, 3, kGapColumn));
-  look_.Keep(GridRow(mesh_, 5, kGapColumn + 1, kGapColumn + 4));
-  EXPECT_EQ(RunWith(nullptr), 0);
-  EXPECT_EQ(RunWith(&noisy_), 1);
-  for (int e : GridRow(mesh_, 5, 3, kGapColumn + 4).edges) {
+  features_.AssertEdge(EdgeBetween(mesh_, GridId(1, 4), GridId(1, 5)));
+  look_.Keep(GridRow(mesh_, 5, 1, kGapColumn));
+  look_.Keep(GridRow(mesh_, 5, kGapColumn + 1, kGridN));
+  EXPECT_EQ(RunWith(nullptr, 4), 0);
+  EXPECT_EQ(RunWith(&noisy_, 6), 0);
+  EXPECT_EQ(RunWith(&noisy_, 4), 1);
+  for (int e : GridRow(mesh_, 5, 1, kGridN).edges) {
     EXPECT_TRUE(features_.feature()[e]);
   }
 }
