@@ -7,6 +7,7 @@
 
 #include "core/angles.h"
 #include "core/local_noise.h"
+#include "core/straight_lines.h"
 
 namespace ridgeline {
 namespace {
@@ -53,34 +54,85 @@ bool IsHub(const TriMesh& mesh, VertexHandle v) {
   return false;
 }
 
+// The halfedge that arrives where the straight line of `arriving` ends:
+// walking on through line points (straight_lines.h, by `face_angle`), at
+// most kMaxLineSteps of them. A hub (IsHub) ends the walk unscanned, so that
+// the spokes arriving at it cost O(1) each.
+HalfedgeHandle LineEndArriving(const TriMesh& mesh,
+                               const std::vector<double>& face_angle,
+                               HalfedgeHandle arriving) {
+  for (int step = 0; step < kMaxLineSteps; ++step) {
+    const auto v = mesh.to_vertex_handle(arriving);
+    if (IsHub(mesh, v)) break;
+    const int e = mesh.edge_handle(arriving).idx();
+    const std::array<int, 2> line = LineEdgesAt(mesh, face_angle, v.idx());
+    if (line[0] != e && line[1] != e) break;
+    const TriMesh::EdgeHandle next(line[0] == e ? line[1] : line[0]);
+    const HalfedgeHandle g = mesh.halfedge_handle(next, 0);
+    arriving =
+        mesh.from_vertex_handle(g) == v ? g : mesh.opposite_halfedge_handle(g);
+  }
+  return arriving;
+}
+
 // The strongest near-parallel edge among the other edges of the face of
 // `inside` (a halfedge of e whose face is that side) and the edges at its
 // vertex opposite e. A vertex of valence above kMaxScanValence (a sliver
 // fan's hub) is not scanned: every edge of its fan would scan it again, and
-// AcrossBand crosses the fan by geometry instead.
+// AcrossBand crosses the fan by geometry instead. An opposite vertex that is
+// a line point (straight_lines.h, by the true face angle `face_angle`) is no
+// vertex of the geometry: the edges at the ends of its line that lie farther
+// from e are scanned too, so that the same face split 1-to-4 (its far vertex
+// now the midpoint of a bent edge) shows what the whole face showed; the
+// width is then that of the vertex where the neighbour was found.
 Neighbour AcrossFace(const TriMesh& mesh, const std::vector<double>& angle,
+                     const std::vector<double>& face_angle,
                      HalfedgeHandle inside, const Vec3& dir, double min_cos) {
+  const Vec3& start = mesh.point(mesh.from_vertex_handle(inside));
+  auto distance = [&](VertexHandle v) {
+    return OpenMesh::cross(mesh.point(v) - start, dir).norm();
+  };
   Neighbour best;
-  auto consider = [&](HalfedgeHandle g) {
+  double best_width = 0;
+  auto consider = [&](HalfedgeHandle g, double width) {
     if (!NearParallel(mesh, g, dir, min_cos)) return;
     const int ge = mesh.edge_handle(g).idx();
-    if (best.edge < 0 || angle[ge] > best.angle) best = {ge, angle[ge], 0};
+    if (best.edge < 0 || angle[ge] > best.angle) {
+      best = {ge, angle[ge], 0};
+      best_width = width;
+    }
   };
   const HalfedgeHandle n1 = mesh.next_halfedge_handle(inside);
   const HalfedgeHandle n2 = mesh.next_halfedge_handle(n1);
-  consider(n1);
-  consider(n2);
   const VertexHandle opposite_vertex = mesh.to_vertex_handle(n1);
-  if (!IsHub(mesh, opposite_vertex)) {
-    for (auto g : mesh.voh_range(opposite_vertex)) {
+  const double width = distance(opposite_vertex);
+  consider(n1, width);
+  consider(n2, width);
+  auto scan = [&](VertexHandle v, double w) {
+    if (IsHub(mesh, v)) return;  // An end of the line may be a hub.
+    for (auto g : mesh.voh_range(v)) {
       if (g == n2 || mesh.opposite_halfedge_handle(g) == n1) continue;
-      consider(g);
+      consider(g, w);
     }
+  };
+  if (IsHub(mesh, opposite_vertex)) {
+    best.width = width;
+    return best;
   }
-  best.width = OpenMesh::cross(mesh.point(opposite_vertex) -
-                                   mesh.point(mesh.from_vertex_handle(inside)),
-                               dir)
-                   .norm();
+  scan(opposite_vertex, width);
+  for (int line_edge : LineEdgesAt(mesh, face_angle, opposite_vertex.idx())) {
+    if (line_edge < 0) break;
+    HalfedgeHandle out =
+        mesh.halfedge_handle(TriMesh::EdgeHandle(line_edge), 0);
+    if (mesh.from_vertex_handle(out) != opposite_vertex) {
+      out = mesh.opposite_halfedge_handle(out);
+    }
+    const VertexHandle end =
+        mesh.to_vertex_handle(LineEndArriving(mesh, face_angle, out));
+    const double end_width = distance(end);
+    if (end_width > width) scan(end, end_width);
+  }
+  best.width = best.edge >= 0 ? best_width : width;
   return best;
 }
 
@@ -127,9 +179,10 @@ Neighbour AcrossBand(const TriMesh& mesh, const std::vector<double>& angle,
 // The side of e on the face of `inside` (header): the stronger of what the
 // face shows and what lies beyond the flat band across it.
 Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
-                 HalfedgeHandle inside, const Vec3& dir, double min_cos,
-                 double a) {
-  const Neighbour face = AcrossFace(mesh, angle, inside, dir, min_cos);
+                 const std::vector<double>& face_angle, HalfedgeHandle inside,
+                 const Vec3& dir, double min_cos, double a) {
+  const Neighbour face =
+      AcrossFace(mesh, angle, face_angle, inside, dir, min_cos);
   const double flat =
       std::min(kFlatBandFraction * a, kFlatBandMaxDeg * kRadPerDeg);
   const Neighbour band = AcrossBand(mesh, angle, inside, dir, min_cos, flat);
@@ -151,18 +204,33 @@ Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
 // circle (a 16-gon's rim turns 22.5 degrees at every vertex). The stray
 // facet edges of an irregularly cut small cylinder are no line, nor are the
 // facet edges of a thread's flank, which meet in pairs zig-zagging across
-// it. A hub (IsHub) is not scanned, since each of its spokes would scan
-// it again (quadratic in its valence): its end counts as going on at a
-// corner, not straight. Where that many edges meet, one of them nearly
-// always is similar, stands out and turns by less than kCornerTurnMaxDeg;
-// only a scan would find the apex of a cone where none does, or a line
-// going straight through the hub.
+// it. The ends are those of the edge's straight line (LineEndArriving): a
+// line point is no vertex of the geometry, and an edge split 1-to-4 goes
+// straight on into its own other half. A hub (IsHub) is not scanned, since
+// each of its spokes would scan it again (quadratic in its valence): its end
+// counts as going on at a corner, not straight. Where that many edges meet,
+// one of them nearly always is similar, stands out and turns by less than
+// kCornerTurnMaxDeg; only a scan would find the apex of a cone where none
+// does, or a line going straight through the hub.
 bool IsLine(const TriMesh& mesh, const std::vector<double>& angle,
-            const std::vector<uint8_t>& stands, HalfedgeHandle h, double a) {
+            const std::vector<double>& face_angle,
+            const std::vector<uint8_t>& stands, HalfedgeHandle h, double a,
+            double width) {
   const double straight_cos = std::cos(kAlongMaxDeg * kRadPerDeg);
   const double corner_cos = std::cos(kCornerTurnMaxDeg * kRadPerDeg);
+  const HalfedgeHandle line_end[2] = {
+      LineEndArriving(mesh, face_angle, h),
+      LineEndArriving(mesh, face_angle, mesh.opposite_halfedge_handle(h))};
+  const double line_length = (mesh.point(mesh.to_vertex_handle(line_end[0])) -
+                              mesh.point(mesh.to_vertex_handle(line_end[1])))
+                                 .norm();
+  const bool strip = line_length >= kLineStripAspect * width;
   int ends_going_on = 0;
-  for (auto arriving : {h, mesh.opposite_halfedge_handle(h)}) {
+  for (int k = 0; k < 2; ++k) {
+    const HalfedgeHandle start = k == 0 ? h : mesh.opposite_halfedge_handle(h);
+    // An end inside the edge's own straight line: the line goes on there.
+    if (start != line_end[k] && strip) return true;
+    const HalfedgeHandle arriving = line_end[k];
     const auto v = mesh.to_vertex_handle(arriving);
     const Vec3& pu = mesh.point(mesh.from_vertex_handle(arriving));
     const Vec3& pv = mesh.point(v);
@@ -373,10 +441,21 @@ class EdgeJudge {
     const Vec3 dir = (mesh_.point(mesh_.to_vertex_handle(h0)) -
                       mesh_.point(mesh_.from_vertex_handle(h0))) /
                      len;
-    const Neighbour side[2] = {Across(mesh_, angle_, h0, dir, min_cos_, a),
-                               Across(mesh_, angle_, h1, dir, min_cos_, a)};
+    const Neighbour side[2] = {
+        Across(mesh_, angle_, m_.face_angle, h0, dir, min_cos_, a),
+        Across(mesh_, angle_, m_.face_angle, h1, dir, min_cos_, a)};
     if (may_crisp) contenders.push_back({e, {side[0], side[1]}});
     if (may_smooth) AddCandidate(e, side, candidates);
+  }
+
+  // The width of the wider band that ends at a neighbour: a side flat as
+  // far as it was seen bounds no band.
+  static double BandWidth(const Neighbour (&side)[2]) {
+    double width = 0;
+    for (const Neighbour& n : side) {
+      if (n.edge >= 0) width = std::max(width, n.width);
+    }
+    return width;
   }
 
   // The crisp edges among `contenders` (ascending by edge): those that
@@ -391,7 +470,8 @@ class EdgeJudge {
     std::vector<int> out;
     for (const Contender& c : contenders) {
       const auto h = mesh_.halfedge_handle(TriMesh::EdgeHandle(c.edge), 0);
-      if (stands[c.edge] && IsLine(mesh_, angle_, stands, h, angle_[c.edge])) {
+      if (stands[c.edge] && IsLine(mesh_, angle_, m_.face_angle, stands, h,
+                                   angle_[c.edge], BandWidth(c.side))) {
         out.push_back(c.edge);
       }
     }

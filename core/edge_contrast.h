@@ -21,7 +21,10 @@ namespace ridgeline {
 //
 // Across neighbours of e on the side of face f: the edges of f other than
 // e and the edges at f's vertex opposite e (unless it is a hub of valence
-// above kMaxScanValence), and beyond a flat band: the section of the
+// above kMaxScanValence; when that vertex is a line point, straight_lines.h,
+// also the edges at the ends of its line farther from e: the vertices of the
+// face as the geometry has it, however often it was split), and beyond a
+// flat band: the section of the
 // surface by the plane through e's midpoint normal to e is walked from e
 // across f and on across every edge flatter than kFlatBandFraction of A(e)
 // (at most kFlatBandMaxDeg), up to kMaxBandFaces faces, to the first edge
@@ -72,10 +75,15 @@ namespace ridgeline {
 // similar face angle, or at both ends, each so or turning by at most
 // kCornerTurnMaxDeg into an edge of similar face angle that stands out
 // (passes the contrast test) too; an end at a hub of valence above
-// kMaxScanValence counts as so turning, unscanned. A crease is a line, turning
-// at the part's corners and along coarse circles, where the stray facet edges
-// of an irregularly cut small cylinder (abc_00007974_5) and the facet edges of
-// a thread's flank, zig-zagging in pairs, are not.
+// kMaxScanValence counts as so turning, unscanned. The ends are those of the
+// edge's straight line through line points (straight_lines.h): an edge split
+// 1-to-4 goes straight on into its own other half, which says nothing about
+// the crease. Inside its line an edge goes on when the line is a strip, at
+// least kLineStripAspect times as long as the wider of its two bands;
+// a shorter line must go on where it ends, as a single edge must. A crease is a
+// line, turning at the part's corners and along coarse circles, where the stray
+// facet edges of an irregularly cut small cylinder (abc_00007974_5) and the
+// facet edges of a thread's flank, zig-zagging in pairs, are not.
 struct EdgeContrast {
   std::vector<int> smooth_turning;  // Smooth-turning edge indices, ascending.
   std::vector<int> crisp;           // Crisp edge indices, ascending.
@@ -96,6 +104,7 @@ inline constexpr double kFlatBandMaxDeg = 1.0;
 inline constexpr int kMaxBandFaces = 64;
 inline constexpr int kMaxScanValence = 16;
 inline constexpr double kStripAspect = 1.0;
+inline constexpr double kLineStripAspect = 2.0;
 
 // Only edges with theta_l <= A(e) are examined; boundary edges never are.
 // `angle` (by edge index) is the crease angle the detector works with:

@@ -157,23 +157,39 @@ TEST(EdgeContrastTest, SubdividedShallowCreaseStaysCrisp) {
   }
 }
 
-TEST(EdgeContrastTest, ShallowChamfersAcrossAWideFaceAreCrisp) {
-  // A plate 3 wide with 10-degree chamfers 0.25 wide along both top edges,
-  // split 1-to-4 (a crisp line continues straight into its other half).
-  // Each chamfer's top line has a like line across the whole top face, ten
-  // times as far as its own chamfer's other line: no noise beside it.
+// A plate 3 wide with 10-degree chamfers 0.25 wide along both top edges,
+// `length` long, each chamfer line one edge.
+MeshArrays ChamferedPlate(double length) {
   const double drop = 0.25 * std::tan(10 * kRadPerDeg);
-  const Classified c = Classify(Subdivided(PrismMesh({{0, 0},
-                                                      {3, 0},
-                                                      {3, 0.3 - drop},
-                                                      {2.75, 0.3},
-                                                      {0.25, 0.3},
-                                                      {0, 0.3 - drop}},
-                                                     1.0)));
+  return PrismMesh({{0, 0},
+                    {3, 0},
+                    {3, 0.3 - drop},
+                    {2.75, 0.3},
+                    {0.25, 0.3},
+                    {0, 0.3 - drop}},
+                   length);
+}
+
+TEST(EdgeContrastTest, ShallowChamfersAcrossAWideFaceAreCrisp) {
+  // The plate 6 long, split 1-to-4: each chamfer line is two halves of a
+  // strip more than twice as long as its bands are wide, so it goes on as
+  // a line inside itself. Each chamfer's top line has a like line across
+  // the whole top face, ten times as far as its own chamfer's other line:
+  // no noise beside it.
+  const Classified c = Classify(Subdivided(ChamferedPlate(6.0)));
   ASSERT_EQ(c.contrast.crisp.size(), 4u);
   for (int e : c.contrast.crisp) {
     EXPECT_NEAR(c.measures.face_angle[e], 10 * kRadPerDeg, 1e-9);
   }
+}
+
+TEST(EdgeContrastTest, ShortCrispLineIsNoLineWholeOrSplit) {
+  // The plate 1 long: a chamfer line shorter than twice the band across the
+  // top face, ending where the plate does. Whole, it is one edge that goes
+  // on nowhere; split 1-to-4, each half goes straight on into the other,
+  // which says nothing about the crease: neither is crisp.
+  EXPECT_TRUE(Classify(ChamferedPlate(1.0)).contrast.crisp.empty());
+  EXPECT_TRUE(Classify(Subdivided(ChamferedPlate(1.0))).contrast.crisp.empty());
 }
 
 TEST(EdgeContrastTest, ShallowFoldsSideBySideAreNotCrisp) {
