@@ -33,10 +33,16 @@ namespace ridgeline {
 namespace {
 
 // Ratchets on counter.unitsmm (CounterUnderSubdivisionRatchet).
-// The split adds 3.52% since crisp creases may turn at corners (their clause
-// also seeds a few split thread flanks); main before both read 7.1%.
-constexpr double kCounterAddedRatchet = 0.036;
+// The split added 3.52% once crisp creases could turn at corners, 2.23% by
+// 5f6e98e, 0.82% since crisp creases are judged by their straight lines and
+// the faces across them as the geometry has them (edge_contrast.h); main
+// before all of it read 7.1%.
+constexpr double kCounterAddedRatchet = 0.009;
 constexpr int kCounterOpenEndsRatchet = 30;
+// Ratchets on crank.off (CrankUnderSubdivisionRatchet): added 0.1349 at
+// 5f6e98e, 0.1151 since the same change; kept 0.9916 -> 0.9940.
+constexpr double kCrankAddedRatchet = 0.116;
+constexpr double kCrankKeptRatchet = 0.993;
 
 // What "nothing changed" compares: everything keyed by input ids.
 struct Features {
@@ -241,6 +247,20 @@ TEST(InvarianceTest, CounterUnderSubdivisionRatchet) {
     open_ends += c.kind == CornerKind::kOpenEnd;
   }
   EXPECT_LE(open_ends, kCounterOpenEndsRatchet);
+}
+
+// crank.off (tests/data, BSD-3, attributed there) split 1-to-4 misses the
+// target too: what is left are sharp edges on its gear's teeth (40-95
+// degrees, the same crease angles whole and split), which the curves and
+// their filtration keep on the finer mesh. A ratchet: lower it when they
+// improve.
+TEST(InvarianceTest, CrankUnderSubdivisionRatchet) {
+  auto mesh = ReadMeshFile(std::string(RIDGELINE_TEST_DATA_DIR) + "/crank.off");
+  ASSERT_TRUE(mesh.ok()) << mesh.status();
+  auto change = SubdivisionEffect(*mesh, DetectOptions{});
+  ASSERT_TRUE(change.ok()) << change.status();
+  EXPECT_GE(change->KeptFraction(), kCrankKeptRatchet);
+  EXPECT_LE(change->AddedFraction(), kCrankAddedRatchet);
 }
 
 }  // namespace
