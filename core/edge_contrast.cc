@@ -84,15 +84,23 @@ Neighbour AcrossFace(const TriMesh& mesh, const std::vector<double>& angle,
   return best;
 }
 
+// What the walk across a band crosses (Across): every edge flatter than
+// `flat`, and an edge that is not near-parallel to e (one across the walk's
+// path) when it bends less than `transverse`.
+struct BandLimits {
+  double flat = 0;
+  double transverse = 0;
+};
+
 // Walks the section of the surface by the plane through e's midpoint normal
 // to e, from e into the face of `inside` and on across every edge it
-// crosses that is flatter than `flat`, to the first edge that bends: the
+// crosses that `limits` let it cross, to the first edge that bends: the
 // neighbour, when it is near-parallel to e. A vertex on the plane itself
 // counts as beyond it, so the walk is defined however the faces are cut.
 // At most kMaxBandFaces faces.
 Neighbour AcrossBand(const TriMesh& mesh, const std::vector<double>& angle,
                      HalfedgeHandle inside, const Vec3& dir, double min_cos,
-                     double flat) {
+                     const BandLimits& limits) {
   const Vec3& start = mesh.point(mesh.from_vertex_handle(inside));
   const Vec3 mid = 0.5 * (start + mesh.point(mesh.to_vertex_handle(inside)));
   auto offset = [&](VertexHandle v) {
@@ -115,28 +123,48 @@ Neighbour AcrossBand(const TriMesh& mesh, const std::vector<double>& angle,
     const HalfedgeHandle beyond = mesh.opposite_halfedge_handle(exit);
     if (!mesh.face_handle(beyond).is_valid()) return reached;
     const int g = mesh.edge_handle(exit).idx();
-    if (angle[g] >= flat) {
-      if (!NearParallel(mesh, exit, dir, min_cos)) return reached;
-      return Neighbour{g, angle[g], reached.width};
+    if (angle[g] >= limits.flat) {
+      if (NearParallel(mesh, exit, dir, min_cos)) {
+        return Neighbour{g, angle[g], reached.width};
+      }
+      if (angle[g] >= limits.transverse) return reached;
     }
     h = beyond;
   }
   return reached;
 }
 
+// How far the band across e (face angle a) reaches (header). On clean
+// ground the walk crosses what cannot speak for the side: an edge below
+// kFlatBandFraction of a (at the default ratio r = 4 it cannot spoil e's
+// contrast, and it is never similar to e, within kSimilarRatio), and an
+// edge across the walk's path weaker than e (the diagonal of a slightly
+// twisted quad, a fan's sliver edge). Split 1-to-4, such an edge is met
+// halfway to the next facet line, where the one-face search of the unsplit
+// mesh saw past it; stopping there made coarse fillets' and hole walls'
+// facet lines crisp (casting.off added 57% of its feature edges). On noisy
+// ground nothing is flat: the walk stops at the first edge of
+// kFlatBandMaxDeg, as a walk past noise below a / 4 would meet rivals ever
+// farther away as the noise grows.
+BandLimits BandLimitsFor(double a, bool noisy) {
+  if (noisy) {
+    return {std::min(kFlatBandFraction * a, kFlatBandMaxDeg * kRadPerDeg), 0};
+  }
+  return {kFlatBandFraction * a, a};
+}
+
 // The side of e on the face of `inside` (header): the stronger of what the
 // face shows and what lies beyond the flat band across it.
 Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
                  HalfedgeHandle inside, const Vec3& dir, double min_cos,
-                 double a) {
+                 double a, bool noisy) {
   const Neighbour face = AcrossFace(mesh, angle, inside, dir, min_cos);
-  const double flat =
-      std::min(kFlatBandFraction * a, kFlatBandMaxDeg * kRadPerDeg);
-  const Neighbour band = AcrossBand(mesh, angle, inside, dir, min_cos, flat);
+  const BandLimits limits = BandLimitsFor(a, noisy);
+  const Neighbour band = AcrossBand(mesh, angle, inside, dir, min_cos, limits);
   if (band.edge >= 0 && (face.edge < 0 || band.angle > face.angle)) {
     return band;
   }
-  if (face.edge >= 0 && face.angle >= flat) {
+  if (face.edge >= 0 && face.angle >= limits.flat) {
     return Neighbour{face.edge, face.angle, std::max(face.width, band.width)};
   }
   return Neighbour{-1, 0, std::max(face.width, band.width)};
@@ -373,8 +401,9 @@ class EdgeJudge {
     const Vec3 dir = (mesh_.point(mesh_.to_vertex_handle(h0)) -
                       mesh_.point(mesh_.from_vertex_handle(h0))) /
                      len;
-    const Neighbour side[2] = {Across(mesh_, angle_, h0, dir, min_cos_, a),
-                               Across(mesh_, angle_, h1, dir, min_cos_, a)};
+    const Neighbour side[2] = {
+        Across(mesh_, angle_, h0, dir, min_cos_, a, Noisy(e)),
+        Across(mesh_, angle_, h1, dir, min_cos_, a, Noisy(e))};
     if (may_crisp) contenders.push_back({e, {side[0], side[1]}});
     if (may_smooth) AddCandidate(e, side, candidates);
   }

@@ -23,14 +23,20 @@ namespace ridgeline {
 // e and the edges at f's vertex opposite e (unless it is a hub of valence
 // above kMaxScanValence), and beyond a flat band: the section of the
 // surface by the plane through e's midpoint normal to e is walked from e
-// across f and on across every edge flatter than kFlatBandFraction of A(e)
-// (at most kFlatBandMaxDeg), up to kMaxBandFaces faces, to the first edge
-// that bends. Of those within kAcrossMaxDeg of parallel to e, the one of
+// across f and on, up to kMaxBandFaces faces, to the first edge that bends
+// and might speak for the side. On clean ground the walk crosses every edge
+// flatter than kFlatBandFraction of A(e) (it could neither spoil e's
+// contrast nor be similar to e) and every edge that is not within
+// kAcrossMaxDeg of parallel to e and bends less than e (a slightly twisted
+// quad's diagonal); on a noisy edge (LocalNoise) it crosses only edges
+// flatter than that and than kFlatBandMaxDeg, and stops at any other. Of
+// the edges found within kAcrossMaxDeg of parallel to e, the one of
 // largest face angle speaks for that side (none: that side is flat). So a
 // facet line is judged against the next facet line whether the band
 // between them is one strip of two triangles, a fan of slivers or the same
-// strip split 1-to-4 (a flat line between). A side's width: the distance
-// from e's line to the neighbour, or as far as the side was seen flat.
+// strip split 1-to-4 (a flat line, or a twisted diagonal's halves,
+// between). A side's width: the distance from e's line to the neighbour,
+// or as far as the side was seen flat.
 //
 // Smooth-turning. A crease concentrates the turning of the normal in one
 // edge; a cylinder, cone or fillet cut into a few facets turns it in equal

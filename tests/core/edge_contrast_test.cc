@@ -82,6 +82,42 @@ TEST(EdgeContrastTest, SubdividedCylinderFacetLinesStaySmoothTurning) {
   }
 }
 
+// A coarse 16-facet cylinder whose top rim is turned by `twist_deg`: each
+// side quad is slightly twisted, so its diagonal bends a little (as on
+// casting.off's hole walls: 21-24 degree facet lines, 1.7 degree diagonals).
+MeshArrays TwistedPrism(int k, double twist_deg) {
+  MeshArrays m = PrismMesh(RegularPolygon(k), 0.5);
+  const double t = twist_deg * kRadPerDeg;
+  for (int i = k; i < 2 * k; ++i) {
+    auto& p = m.positions[i];
+    p = {std::cos(t) * p[0] - std::sin(t) * p[1],
+         std::sin(t) * p[0] + std::cos(t) * p[1], p[2]};
+  }
+  return m;
+}
+
+TEST(EdgeContrastTest, SubdividedTwistedCylinderFacetLinesAreNotCrisp) {
+  // Split 1-to-4, the twisted diagonal's midpoint lies halfway to the next
+  // facet line, and its halves are the first edges the walk across the band
+  // meets. They cannot speak for the side (far weaker than the facet line),
+  // so the walk goes on to the next facet line, which the unsplit mesh's
+  // one-face search sees at once: the facet lines stay smooth-turning,
+  // never crisp. (Twisted by 6 degrees, the diagonal bends more than a
+  // quarter of the facet line and is nearly parallel to it: a rival, where
+  // the walk stops; split, the lines are then no longer smooth-turning,
+  // though still not crisp.)
+  for (double twist_deg : {1.0, 3.0}) {
+    SCOPED_TRACE(twist_deg);
+    const MeshArrays coarse = TwistedPrism(16, twist_deg);
+    const Classified c = Classify(coarse);
+    EXPECT_THAT(c.contrast.crisp, ::testing::IsEmpty());
+    EXPECT_EQ(c.contrast.smooth_turning.size(), 16u);
+    const Classified f = Classify(Subdivided(coarse));
+    EXPECT_THAT(f.contrast.crisp, ::testing::IsEmpty());
+    EXPECT_EQ(f.contrast.smooth_turning.size(), 32u);
+  }
+}
+
 TEST(EdgeContrastTest, ShortHexagonalPrismIsAPartNotACylinder) {
   // A hexagonal nut: its corners are shorter than its faces are wide; a
   // facet strip of a coarse cylinder is longer than it is wide.

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "absl/strings/match.h"
+#include "absl/strings/str_cat.h"
 #include "core/detect.h"
 #include "core/mesh_file_reader.h"
 #include "gmock/gmock.h"
@@ -37,6 +38,14 @@ namespace {
 // also seeds a few split thread flanks); main before both read 7.1%.
 constexpr double kCounterAddedRatchet = 0.036;
 constexpr int kCounterOpenEndsRatchet = 30;
+// Ratchets on casting.off and block.off (CastingAndBlockUnderSubdivision
+// Ratchet): added 0.567 and 0.141 on main before the walk across a band
+// crossed what cannot speak for the side; 0.180 and 0.077 with it.
+constexpr double kCastingAddedRatchet = 0.19;
+constexpr double kBlockAddedRatchet = 0.08;
+// block.off keeps 98.8% of its edges as both halves (8 of 690 lost, on the
+// caps of its cylinder), below the 99% target.
+constexpr double kBlockKeptRatchet = 0.988;
 
 // What "nothing changed" compares: everything keyed by input ids.
 struct Features {
@@ -241,6 +250,34 @@ TEST(InvarianceTest, CounterUnderSubdivisionRatchet) {
     open_ends += c.kind == CornerKind::kOpenEnd;
   }
   EXPECT_LE(open_ends, kCounterOpenEndsRatchet);
+}
+
+// Two more real CAD exports that miss the target (tests/data, BSD-3-Clause,
+// attributed there), split 1-to-4. On both, the facet lines of coarse
+// fillets and hole walls became crisp seeds when split: the walk across a
+// band stopped at the halves of a slightly twisted quad's diagonal, met
+// halfway to the next facet line, which the unsplit mesh's one-face search
+// saw past (edge_contrast.h). What is left is mostly on noisy ground
+// (casting's fillets are noisy by LocalNoise) and 90-degree rim and
+// hole-intersection edges that block.off's unsplit reading drops.
+TEST(InvarianceTest, CastingAndBlockUnderSubdivisionRatchet) {
+  struct Case {
+    const char* file;
+    double kept;
+    double added;
+  };
+  for (const Case& c :
+       {Case{"casting.off", 0.99, kCastingAddedRatchet},
+        Case{"block.off", kBlockKeptRatchet, kBlockAddedRatchet}}) {
+    SCOPED_TRACE(c.file);
+    auto mesh = ReadMeshFile(
+        absl::StrCat(std::string(RIDGELINE_TEST_DATA_DIR), "/", c.file));
+    ASSERT_TRUE(mesh.ok()) << mesh.status();
+    auto change = SubdivisionEffect(*mesh, DetectOptions{});
+    ASSERT_TRUE(change.ok()) << change.status();
+    EXPECT_GE(change->KeptFraction(), c.kept);
+    EXPECT_LE(change->AddedFraction(), c.added);
+  }
 }
 
 }  // namespace
