@@ -1,7 +1,9 @@
 // Every one of Ridgeline's rules (DetectOptions::Rules) is live: on the
 // accuracy suite's meshes, or else on a real CAD export outside the suite
 // (tests/data/counter.unitsmm.stl, whose threads and rims are what crease
-// gaps and rungs are for), turning it alone off changes the features. A rule
+// gaps and rungs are for; tests/data/casting.off, whose flange holes' walls
+// are crossed by a two-edge facet-line rung), turning it alone off changes
+// the features. A rule
 // that changes nothing anywhere is dead code or a switch that is not wired
 // (what each rule buys: ridgeline-accuracy --rule_off).
 
@@ -66,15 +68,17 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
   for (const AccuracyCase& c : *suite) {
     untested = RulesWithNoEffect(c.mesh, c.name, untested);
   }
-  const std::string counter =
-      std::string(RIDGELINE_TEST_DATA_DIR) + "/counter.unitsmm.stl";
-  if (!untested.empty()) {
-    const auto mesh = ReadMeshFile(counter);
+  for (const char* file : {"/counter.unitsmm.stl", "/casting.off"}) {
+    if (untested.empty()) break;
+    const std::string path = std::string(RIDGELINE_TEST_DATA_DIR) + file;
+    const auto mesh = ReadMeshFile(path);
     ASSERT_TRUE(mesh.ok()) << mesh.status();
-    untested = RulesWithNoEffect(*mesh, counter, untested);
+    untested = RulesWithNoEffect(*mesh, path, untested);
   }
   for (const DetectOptions::NamedRule* r : untested) {
-    ADD_FAILURE() << r->name << " changes no case of the suite nor " << counter;
+    ADD_FAILURE() << r->name
+                  << " changes no case of the suite, counter.unitsmm.stl "
+                     "nor casting.off";
   }
 }
 
