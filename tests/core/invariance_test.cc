@@ -35,8 +35,10 @@ namespace {
 
 // Ratchets on counter.unitsmm (CounterUnderSubdivisionRatchet).
 // The split adds 3.52% since crisp creases may turn at corners (their clause
-// also seeds a few split thread flanks); main before both read 7.1%.
-constexpr double kCounterAddedRatchet = 0.036;
+// also seeds a few split thread flanks); main before both read 7.1%. Main at
+// 5f6e98e read 2.23%; 1.59% since the walk across a band crosses twisted
+// diagonals (edge_contrast.h).
+constexpr double kCounterAddedRatchet = 0.017;
 constexpr int kCounterOpenEndsRatchet = 30;
 // Ratchets on casting.off and block.off (CastingAndBlockUnderSubdivision
 // Ratchet): added 0.567 and 0.141 on main before the walk across a band
