@@ -1,7 +1,8 @@
 // Every one of Ridgeline's rules (DetectOptions::Rules) is live: on the
 // accuracy suite's meshes, or else on a real CAD export outside the suite
 // (tests/data/counter.unitsmm.stl, whose threads and rims are what crease
-// gaps and rungs are for; the OpenCASCADE hex nut of
+// gaps and rungs are for; tests/data/casting.off, whose flange holes' walls
+// are crossed by a two-edge facet-line rung; the OpenCASCADE hex nut of
 // tests/data/kernel_exports, whose chamfer corners and circle are what
 // trihedral corners and crisp curves are for), turning it alone off changes
 // the features. A rule
@@ -71,7 +72,7 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
   }
   const std::string dir = RIDGELINE_TEST_DATA_DIR;
   const std::vector<std::string> outside = {
-      dir + "/counter.unitsmm.stl",
+      dir + "/counter.unitsmm.stl", dir + "/casting.off",
       dir + "/kernel_exports/hex_nut_typical.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
