@@ -206,12 +206,14 @@ Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
 // facet edges of a thread's flank, which meet in pairs zig-zagging across
 // it. The ends are those of the edge's straight line (LineEndArriving): a
 // line point is no vertex of the geometry, and an edge split 1-to-4 goes
-// straight on into its own other half. A hub (IsHub) is not scanned, since
-// each of its spokes would scan it again (quadratic in its valence): its end
-// counts as going on at a corner, not straight. Where that many edges meet,
-// one of them nearly always is similar, stands out and turns by less than
-// kCornerTurnMaxDeg; only a scan would find the apex of a cone where none
-// does, or a line going straight through the hub.
+// straight on into its own other half. Inside its line the edge goes on
+// when the line is a strip, kLineStripAspect times as long as `width`
+// (EdgeJudge::BandWidth); else the line must go on where it ends. A hub (IsHub)
+// is not scanned, since each of its spokes would scan it again (quadratic in
+// its valence): its end counts as going on at a corner, not straight. Where
+// that many edges meet, one of them nearly always is similar, stands out and
+// turns by less than kCornerTurnMaxDeg; only a scan would find the apex of a
+// cone where none does, or a line going straight through the hub.
 bool IsLine(const TriMesh& mesh, const std::vector<double>& angle,
             const std::vector<double>& face_angle,
             const std::vector<uint8_t>& stands, HalfedgeHandle h, double a,

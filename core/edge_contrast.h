@@ -79,8 +79,9 @@ namespace ridgeline {
 // edge's straight line through line points (straight_lines.h): an edge split
 // 1-to-4 goes straight on into its own other half, which says nothing about
 // the crease. Inside its line an edge goes on when the line is a strip, at
-// least kLineStripAspect times as long as the wider of its two bands;
-// a shorter line must go on where it ends, as a single edge must. A crease is a
+// least kLineStripAspect times as long as the wider band that ends at a
+// neighbour (a side flat as far as it was seen bounds none); a shorter line
+// must go on where it ends, as a single edge must. A crease is a
 // line, turning at the part's corners and along coarse circles, where the stray
 // facet edges of an irregularly cut small cylinder (abc_00007974_5) and the
 // facet edges of a thread's flank, zig-zagging in pairs, are not.
