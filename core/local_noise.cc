@@ -23,8 +23,47 @@ struct Sums {
   int bent = 0;  // Of those, edges at kFlatRad or more.
 };
 
+// By edge: the sign each bent edge (kFlatRad up to kNoiseMaxDeg) bends by
+// (EdgeConvexity), 0 for every other edge. Computed once per edge, though
+// both ends' sums read it.
+absl::StatusOr<std::vector<int8_t>> BentSigns(const TriMesh& mesh,
+                                              const MeshMeasures& m,
+                                              const StopToken* stop) {
+  const double max_noise = DegToRad(kNoiseMaxDeg);
+  std::vector<int8_t> sign(mesh.n_edges(), 0);
+  RIDGELINE_RETURN_IF_ERROR(
+      RunInHalves(sign.size(), stop, [&](size_t begin, size_t end, int) {
+        for (size_t e = begin; e < end; ++e) {
+          const double a = m.face_angle[e];
+          if (a >= kFlatRad && a < max_noise) {
+            sign[e] = static_cast<int8_t>(
+                EdgeConvexity(mesh, m, static_cast<int>(e)));
+          }
+        }
+      }));
+  return sign;
+}
+
+// Does some vertex have both a convex and a concave bent edge? None can
+// balance (Balanced) without: both sums must be above 0. On a clean mesh
+// (flat fans, strips bending one way) this answers for the whole stage
+// from the few bent edges, without a pass round every vertex.
+bool MayBalance(const TriMesh& mesh, const std::vector<int8_t>& bent_sign) {
+  std::vector<uint8_t> ways(mesh.n_vertices(), 0);  // Bit 1 convex, 2 concave.
+  for (size_t e = 0; e < bent_sign.size(); ++e) {
+    if (bent_sign[e] == 0) continue;
+    const uint8_t way = bent_sign[e] > 0 ? 1 : 2;
+    const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    for (auto v : {mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)}) {
+      if ((ways[v.idx()] |= way) == 3) return true;
+    }
+  }
+  return false;
+}
+
 absl::StatusOr<std::vector<Sums>> OwnSums(const TriMesh& mesh,
                                           const MeshMeasures& m,
+                                          const std::vector<int8_t>& bent_sign,
                                           const StopToken* stop) {
   const double max_noise = DegToRad(kNoiseMaxDeg);
   std::vector<Sums> own(mesh.n_vertices());
@@ -40,9 +79,8 @@ absl::StatusOr<std::vector<Sums>> OwnSums(const TriMesh& mesh,
             ++sums.interior;
             if (a < kFlatRad) continue;
             ++sums.bent;
-            const int sign = EdgeConvexity(mesh, m, e);
-            if (sign > 0) sums.convex += a;
-            if (sign < 0) sums.concave += a;
+            if (bent_sign[e] > 0) sums.convex += a;
+            if (bent_sign[e] < 0) sums.concave += a;
           }
         }
       }));
@@ -112,14 +150,17 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
                                           const MeshMeasures& m,
                                           const StopToken* stop) {
   const size_t n_vertices = mesh.n_vertices();
-  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<Sums> own,
-                             OwnSums(mesh, m, stop));
   LocalNoise out;
   out.noisy_vertex.assign(n_vertices, 0);
   out.noisy_edge.assign(mesh.n_edges(), 0);
+  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<int8_t> bent_sign,
+                             BentSigns(mesh, m, stop));
   // No neighbourhood alternates unless a quarter of its vertices balance on
   // their own edges: where none does anywhere (a clean mesh), nothing is
-  // noisy, and the two passes over neighbourhoods would find nothing.
+  // noisy, and the passes over neighbourhoods would find nothing.
+  if (!MayBalance(mesh, bent_sign)) return out;
+  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<Sums> own,
+                             OwnSums(mesh, m, bent_sign, stop));
   if (std::none_of(own.begin(), own.end(), Balanced)) return out;
   const StraightLines lines = FindStraightLines(mesh, m.face_angle);
   RIDGELINE_ASSIGN_OR_RETURN(const std::vector<uint8_t> alternating,

@@ -45,8 +45,10 @@ struct LocalNoise {
   int64_t noisy_edges = 0;
 };
 
-// Cost: O(n) over the halfedges, with one EdgeConvexity per edge that is
-// not flat, in two fixed halves on two threads (deterministic).
+// Cost: one pass over the edges, with one EdgeConvexity per edge that is
+// not flat, in two fixed halves on two threads (deterministic); then, only
+// where some vertex has edges bending both ways (no vertex can alternate
+// without), O(n) over the halfedges.
 // Errors: Cancelled / DeadlineExceeded from `stop`.
 absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
                                           const MeshMeasures& measures,
