@@ -91,8 +91,9 @@ void DescribeFeatures(const IntakeMesh& intake, const MeshArrays& mesh,
   for (const FeatureEdge& e : result.edges) keys.push_back(EdgeKey(e.v0, e.v1));
   std::sort(keys.begin(), keys.end());
   // One table of the faces at feature vertices serves signs and patches.
-  const VertexFaces around(mesh, FeatureVertices(mesh.positions.size(),
-                                                 result.edges, result.curves));
+  const VertexFaces around(mesh, intake,
+                           FeatureVertices(mesh.positions.size(), result.edges,
+                                           result.curves, result.corners));
   std::vector<int> sign = EdgeSigns(mesh, around, keys);
   const bool closed = result.intake.boundary_edges == 0 &&
                       result.intake.non_manifold_edges == 0;

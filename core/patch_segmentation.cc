@@ -102,8 +102,11 @@ class Cuts {
 void JoinLinkedFaces(const IntakeMesh& intake, const Cuts& cuts,
                      FaceSets& sets) {
   const TriMesh& m = intake.mesh;
-  for (auto e : m.edges()) {
-    const auto h0 = m.halfedge_handle(e, 0), h1 = m.halfedge_handle(e, 1);
+  // By index, not m.edges(): that range asks the edge status (deleted?) and
+  // the virtual edge count at every step, and intake deletes nothing.
+  const int n_edges = static_cast<int>(m.n_edges());
+  for (int e = 0; e < n_edges; ++e) {
+    const TriMesh::HalfedgeHandle h0(2 * e), h1(2 * e + 1);
     const auto f0 = m.face_handle(h0), f1 = m.face_handle(h1);
     if (!f0.is_valid() || !f1.is_valid()) continue;
     const uint32_t a = intake.input_vertex[m.to_vertex_handle(h0).idx()];
@@ -193,23 +196,52 @@ void LinkCurves(const std::vector<FeatureCurve>& curves,
   }
 }
 
-// Each patch's corners: those at a vertex of one of its faces.
+// Each patch's corners: those at a vertex of one of its faces (a vertex
+// with two corners counts as its last).
 void LinkCorners(const MeshArrays& mesh, const std::vector<Corner>& corners,
-                 PatchGraph& graph) {
-  std::vector<int32_t> corner_at(mesh.positions.size(), -1);
+                 const VertexFaces& around, PatchGraph& graph) {
+  std::vector<std::pair<uint32_t, uint32_t>> at;  // (vertex, corner).
   for (uint32_t i = 0; i < corners.size(); ++i) {
-    if (corners[i].vertex < corner_at.size()) corner_at[corners[i].vertex] = i;
-  }
-  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-    const int32_t p = graph.face_patch[f];
-    if (p < 0) continue;
-    for (uint32_t v : mesh.triangles[f]) {
-      if (corner_at[v] >= 0) {
-        graph.patches[p].corners.push_back(static_cast<uint32_t>(corner_at[v]));
-      }
+    if (corners[i].vertex < mesh.positions.size()) {
+      at.push_back({static_cast<uint32_t>(corners[i].vertex), i});
     }
   }
+  std::sort(at.begin(), at.end());
+  for (size_t k = 0; k < at.size(); ++k) {
+    if (k + 1 < at.size() && at[k + 1].first == at[k].first) continue;
+    around.ForEachFaceAt(at[k].first, [&](uint32_t f) {
+      const int32_t p = graph.face_patch[f];
+      if (p >= 0) graph.patches[p].corners.push_back(at[k].second);
+    });
+  }
   for (Patch& p : graph.patches) SortUnique(p.corners);
+}
+
+// Numbers the sets of the represented faces 0.. by their first face and
+// gives every face with a patch its set's (a copy its first copy's, which
+// comes earlier), counting faces and summing areas in face order.
+void NumberPatches(const MeshArrays& mesh, const std::vector<int64_t>& rep,
+                   FaceSets& sets, PatchGraph& graph) {
+  graph.face_patch.assign(mesh.triangles.size(), -1);
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    const int64_t r = rep[f];
+    if (r < 0) continue;
+    int32_t p;
+    if (r != f) {
+      p = graph.face_patch[r];
+    } else {
+      const uint32_t root = sets.Find(f);
+      if (root == f) {
+        p = static_cast<int32_t>(graph.patches.size());
+        graph.patches.emplace_back();
+      } else {
+        p = graph.face_patch[root];  // Roots come first.
+      }
+    }
+    graph.face_patch[f] = p;
+    ++graph.patches[p].faces;
+    if (r == f) graph.patches[p].area += FaceArea(mesh, f);
+  }
 }
 
 }  // namespace
@@ -224,9 +256,51 @@ std::vector<uint64_t> CurveEdgeKeys(const FeatureCurve& curve) {
   return keys;
 }
 
-VertexFaces::VertexFaces(const MeshArrays& mesh,
+VertexFaces::VertexFaces(const MeshArrays& mesh, const IntakeMesh& intake,
                          const std::vector<uint8_t>& chosen)
     : mesh_(mesh), start_(mesh.positions.size() + 1, 0) {
+  // Intake drops only faces with a repeated index and later copies: without
+  // copies, its faces at a vertex's copies are the vertex's faces.
+  if (intake.report.duplicate_faces == 0 &&
+      static_cast<int64_t>(intake.input_face.size()) +
+              intake.report.repeated_index_faces ==
+          static_cast<int64_t>(mesh.triangles.size())) {
+    FromIntake(intake, chosen);
+  } else {
+    FromArrays(chosen);
+  }
+}
+
+void VertexFaces::FromIntake(const IntakeMesh& intake,
+                             const std::vector<uint8_t>& chosen) {
+  const TriMesh& m = intake.mesh;
+  std::vector<TriMesh::VertexHandle> copies;  // Of chosen vertices.
+  for (auto u : m.vertices()) {
+    const uint32_t v = intake.input_vertex[u.idx()];
+    if (!chosen[v]) continue;
+    copies.push_back(u);
+    for (auto f = m.cvf_begin(u); f.is_valid(); ++f) ++start_[v + 1];
+  }
+  for (size_t v = 0; v + 1 < start_.size(); ++v) start_[v + 1] += start_[v];
+  faces_.resize(start_.back());
+  if (faces_.empty()) return;
+  std::vector<uint32_t> next(start_.begin(), start_.end() - 1);
+  for (auto u : copies) {
+    const uint32_t v = intake.input_vertex[u.idx()];
+    for (auto f = m.cvf_begin(u); f.is_valid(); ++f) {
+      faces_[next[v]++] = intake.input_face[f->idx()];
+    }
+  }
+  // Ascending, as the faces pass leaves them; only a vertex with several
+  // copies (split apart by intake) or a renumbered mesh needs the sort.
+  for (auto u : copies) {
+    const uint32_t v = intake.input_vertex[u.idx()];
+    std::sort(faces_.begin() + start_[v], faces_.begin() + start_[v + 1]);
+  }
+}
+
+void VertexFaces::FromArrays(const std::vector<uint8_t>& chosen) {
+  const MeshArrays& mesh = mesh_;
   for (const auto& t : mesh.triangles) {
     if (Repeated(t)) continue;
     for (uint32_t v : t) start_[v + 1] += chosen[v] != 0;
@@ -245,11 +319,15 @@ VertexFaces::VertexFaces(const MeshArrays& mesh,
 
 std::vector<uint8_t> FeatureVertices(
     size_t n_vertices, const std::vector<FeatureEdge>& feature_edges,
-    const std::vector<FeatureCurve>& curves) {
+    const std::vector<FeatureCurve>& curves,
+    const std::vector<Corner>& corners) {
   std::vector<uint8_t> on(n_vertices, 0);
   for (const FeatureEdge& e : feature_edges) on[e.v0] = on[e.v1] = 1;
   for (const FeatureCurve& c : curves) {
     for (uint32_t v : c.vertices) on[v] = 1;
+  }
+  for (const Corner& c : corners) {
+    if (c.vertex < n_vertices) on[c.vertex] = 1;
   }
   return on;
 }
@@ -264,29 +342,10 @@ PatchGraph SegmentPatches(const IntakeMesh& intake, const MeshArrays& mesh,
   FaceSets sets(mesh.triangles.size());
   JoinLinkedFaces(intake, cuts, sets);
   JoinUnlinkedPairs(intake, cuts, sets);
-
   PatchGraph graph;
-  graph.face_patch.assign(mesh.triangles.size(), -1);
-  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-    if (rep[f] != f) continue;
-    const uint32_t root = sets.Find(f);
-    if (root == f) {
-      graph.face_patch[f] = static_cast<int32_t>(graph.patches.size());
-      graph.patches.emplace_back();
-    } else {
-      graph.face_patch[f] = graph.face_patch[root];  // Roots come first.
-    }
-  }
-  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-    if (rep[f] >= 0 && rep[f] != f)
-      graph.face_patch[f] = graph.face_patch[rep[f]];
-    const int32_t p = graph.face_patch[f];
-    if (p < 0) continue;
-    ++graph.patches[p].faces;
-    if (rep[f] == f) graph.patches[p].area += FaceArea(mesh, f);
-  }
+  NumberPatches(mesh, rep, sets, graph);
   LinkCurves(curves, around, rep, graph);
-  LinkCorners(mesh, corners, graph);
+  LinkCorners(mesh, corners, around, graph);
   return graph;
 }
 

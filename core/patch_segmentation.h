@@ -16,12 +16,22 @@ struct IntakeMesh;  // core/mesh_intake.h
 // ascending), so the faces on an edge between two chosen vertices are found
 // by scanning the fewer faces of its two ends instead of sorting all edges.
 // Faces with a repeated index are left out (intake does not represent
-// them). Cost: O(F + V) to build, one pass over the faces.
+// them). `intake` must be BuildIntakeMesh(mesh)'s. Cost: O(V) to build, plus
+// the chosen vertices' faces, where intake represented every other face
+// (no duplicates): the rows are read from its half-edge mesh. Else O(F + V),
+// two passes over the faces.
 class VertexFaces {
  public:
   // `chosen[v]` (by input vertex) != 0 for the vertices whose faces are
   // kept.
-  VertexFaces(const MeshArrays& mesh, const std::vector<uint8_t>& chosen);
+  VertexFaces(const MeshArrays& mesh, const IntakeMesh& intake,
+              const std::vector<uint8_t>& chosen);
+
+  // Calls visit(face) for each face at chosen vertex v, ascending.
+  template <typename Visit>
+  void ForEachFaceAt(uint32_t v, const Visit& visit) const {
+    for (uint32_t i = start_[v]; i < start_[v + 1]; ++i) visit(faces_[i]);
+  }
 
   // Calls visit(face) for each face holding both a and b, ascending. Both
   // must be chosen. O(min(faces at a, faces at b)).
@@ -35,16 +45,21 @@ class VertexFaces {
   }
 
  private:
+  void FromIntake(const IntakeMesh& intake, const std::vector<uint8_t>& chosen);
+  void FromArrays(const std::vector<uint8_t>& chosen);
+
   const MeshArrays& mesh_;
   std::vector<uint32_t> start_;  // Per vertex, into faces_; one extra.
   std::vector<uint32_t> faces_;
 };
 
-// Per input vertex, 1 on a feature edge or a curve: the vertices whose
-// faces SegmentPatches and the curve signs need (VertexFaces' `chosen`).
+// Per input vertex, 1 on a feature edge, a curve or a corner: the vertices
+// whose faces SegmentPatches and the curve signs need (VertexFaces'
+// `chosen`).
 std::vector<uint8_t> FeatureVertices(
     size_t n_vertices, const std::vector<FeatureEdge>& feature_edges,
-    const std::vector<FeatureCurve>& curves);
+    const std::vector<FeatureCurve>& curves,
+    const std::vector<Corner>& corners = {});
 
 // The surface split into patches bounded by feature curves, with the graph
 // of which patch touches which curve and corner (what CAD extraction
@@ -63,7 +78,7 @@ std::vector<uint8_t> FeatureVertices(
 // and never joins anything itself, as intake drops it before detection.
 // `intake` must be BuildIntakeMesh(mesh)'s: the joins are read from its
 // half-edge links, so no adjacency is built again. `around` must hold the
-// faces of FeatureVertices(feature_edges, curves) at least.
+// faces of FeatureVertices(feature_edges, curves, corners) at least.
 //
 // Patch ids are 0.. in the order of each patch's first input face, so the
 // result is a pure function of the input.

@@ -17,6 +17,7 @@
 #include "gtest/gtest.h"
 #include "tests/fixtures/abc_ground_truth.h"
 #include "tests/fixtures/analytic_fixtures.h"
+#include "tests/fixtures/fixture_transforms.h"
 
 namespace ridgeline {
 namespace {
@@ -37,7 +38,8 @@ PatchGraph Segment(const MeshArrays& mesh,
   EXPECT_TRUE(intake.ok()) << intake.status();
   if (!intake.ok()) return {};
   const VertexFaces around(
-      mesh, FeatureVertices(mesh.positions.size(), feature_edges, curves));
+      mesh, *intake,
+      FeatureVertices(mesh.positions.size(), feature_edges, curves));
   return SegmentPatches(*intake, mesh, around, feature_edges, {}, curves);
 }
 
@@ -121,6 +123,57 @@ TEST(PatchSegmentationTest, RepeatedAndDuplicateFacesFollowIntake) {
   ASSERT_EQ(g.patches.size(), 1u);
   EXPECT_EQ(g.patches[0].faces, 3);
   EXPECT_NEAR(g.patches[0].area, 1.0, 1e-12);
+}
+
+// Every vertex's row holds exactly its faces without a repeated index,
+// ascending: read from the intake mesh when intake dropped no copy (also
+// where it split a vertex, and where it renumbered the mesh), from the
+// arrays when it did.
+TEST(VertexFacesTest, RowsAreEachVertexsFacesAscending) {
+  MeshArrays book;  // A non-manifold edge: intake splits its ends.
+  book.positions = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
+  book.triangles = {{0, 1, 2}, {0, 1, 3}, {1, 0, 4}, {2, 2, 3}};
+  MeshArrays copies = book;  // A later copy: intake drops it.
+  copies.triangles.push_back({2, 1, 0});
+  for (const MeshArrays& m :
+       {book, copies, ShuffledMesh(Cube(3).mesh, 7, nullptr)}) {
+    const absl::StatusOr<IntakeMesh> intake = BuildIntakeMesh(m);
+    ASSERT_TRUE(intake.ok()) << intake.status();
+    const VertexFaces around(m, *intake,
+                             std::vector<uint8_t>(m.positions.size(), 1));
+    for (uint32_t v = 0; v < m.positions.size(); ++v) {
+      std::vector<uint32_t> want, got;
+      for (uint32_t f = 0; f < m.triangles.size(); ++f) {
+        const auto& t = m.triangles[f];
+        const bool repeated = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+        if (!repeated && (t[0] == v || t[1] == v || t[2] == v)) {
+          want.push_back(f);
+        }
+      }
+      around.ForEachFaceAt(v, [&](uint32_t f) { got.push_back(f); });
+      EXPECT_EQ(got, want) << "vertex " << v;
+    }
+  }
+}
+
+// A corner on no curve (a tip) belongs to the patch round it.
+TEST(PatchSegmentationTest, TipCornerBelongsToItsPatch) {
+  const MeshArrays& m = OpenSquare(4).mesh;
+  const absl::StatusOr<IntakeMesh> intake = BuildIntakeMesh(m);
+  ASSERT_TRUE(intake.ok()) << intake.status();
+  uint32_t middle = 0;  // The vertex nearest the middle: inside the patch.
+  auto off = [&](uint32_t v) {
+    return std::hypot(m.positions[v][0] - 0.5, m.positions[v][1] - 0.5);
+  };
+  for (uint32_t v = 0; v < m.positions.size(); ++v) {
+    if (off(v) < off(middle)) middle = v;
+  }
+  const std::vector<Corner> corners = {Corner{middle, 0, CornerKind::kTip}};
+  const VertexFaces around(
+      m, *intake, FeatureVertices(m.positions.size(), {}, {}, corners));
+  const PatchGraph g = SegmentPatches(*intake, m, around, {}, corners, {});
+  ASSERT_EQ(g.patches.size(), 1u);
+  EXPECT_THAT(g.patches[0].corners, ElementsAre(0u));
 }
 
 // A Moebius strip of 24 quads: intake cuts it where orientation conflicts,
