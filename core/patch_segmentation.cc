@@ -275,8 +275,11 @@ void VertexFaces::FromIntake(const IntakeMesh& intake,
                              const std::vector<uint8_t>& chosen) {
   const TriMesh& m = intake.mesh;
   std::vector<TriMesh::VertexHandle> copies;  // Of chosen vertices.
-  for (auto u : m.vertices()) {
-    const uint32_t v = intake.input_vertex[u.idx()];
+  // By index: m.vertices() asks each vertex's status (deleted?).
+  const int n_vertices = static_cast<int>(m.n_vertices());
+  for (int i = 0; i < n_vertices; ++i) {
+    const TriMesh::VertexHandle u(i);
+    const uint32_t v = intake.input_vertex[i];
     if (!chosen[v]) continue;
     copies.push_back(u);
     for (auto f = m.cvf_begin(u); f.is_valid(); ++f) ++start_[v + 1];
