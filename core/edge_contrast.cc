@@ -7,6 +7,7 @@
 
 #include "core/angles.h"
 #include "core/local_noise.h"
+#include "core/status_macros.h"
 
 namespace ridgeline {
 namespace {
@@ -352,12 +353,17 @@ class EdgeJudge {
         noisy_edge_(noisy_edge),
         min_cos_(std::cos(kAcrossMaxDeg * kRadPerDeg)) {}
 
-  // Judges edge e: appends it to `contenders` (it may be crisp) or
-  // `candidates` (it may be smooth-turning) where it is one.
+  // Can edge e be a contender or a candidate at all: a face angle in
+  // [theta_l, pi)?
+  bool MayJudge(int e) const {
+    return !(angle_[e] < face_.lower_rad || angle_[e] >= M_PI);
+  }
+
+  // Judges edge e (MayJudge): appends it to `contenders` (it may be crisp)
+  // or `candidates` (it may be smooth-turning) where it is one.
   void Judge(int e, std::vector<Contender>& contenders,
              std::vector<Candidate>& candidates) const {
     const double a = angle_[e];
-    if (a < face_.lower_rad || a >= M_PI) return;
     const auto h0 = mesh_.halfedge_handle(TriMesh::EdgeHandle(e), 0);
     const auto h1 = mesh_.opposite_halfedge_handle(h0);
     if (!mesh_.face_handle(h0).is_valid() ||
@@ -483,11 +489,19 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
   EdgeContrast out;
   std::vector<Contender> contenders;
   std::vector<Candidate> candidates;
-  for (size_t e = 0; e < mesh.n_edges(); ++e) {
-    if (e % kCheckEvery == 0 && stop != nullptr) {
-      if (absl::Status s = stop->Check(); !s.ok()) return s;
+  // The scan apart from the judging: in one loop with it, the index lives
+  // on the stack and the scan of every edge costs three times as much.
+  std::vector<int> judged;
+  const size_t n_edges = mesh.n_edges();
+  for (size_t e = 0; e < n_edges; ++e) {
+    RIDGELINE_RETURN_IF_ERROR(PollStop(stop, e));
+    if (judge.MayJudge(static_cast<int>(e))) {
+      judged.push_back(static_cast<int>(e));
     }
-    judge.Judge(static_cast<int>(e), contenders, candidates);
+  }
+  for (size_t i = 0; i < judged.size(); ++i) {
+    if (i % kCheckEvery == 0) RIDGELINE_RETURN_IF_ERROR(CheckStop(stop));
+    judge.Judge(judged[i], contenders, candidates);
   }
   out.smooth_turning = SmoothTurning(mesh, candidates, angle);
   out.crisp = judge.Crisp(contenders);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/angles.h"
+#include "core/status_macros.h"
 
 namespace ridgeline {
 namespace {
@@ -260,17 +261,24 @@ absl::StatusOr<std::vector<int>> InscribedCylinderEdges(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& crease, double min_angle_rad,
     const StopToken* stop) {
+  // The scan apart from the fits: in one loop with them, the index lives
+  // on the stack and the scan of every edge costs three times as much.
+  std::vector<int> examined;
+  const size_t n_edges = mesh.n_edges();
+  for (size_t e = 0; e < n_edges; ++e) {
+    RIDGELINE_RETURN_IF_ERROR(PollStop(stop, e));
+    if (!(crease[e] < min_angle_rad || crease[e] >= M_PI)) {
+      examined.push_back(static_cast<int>(e));
+    }
+  }
   std::vector<int> out;
   std::vector<TriMesh::FaceHandle> faces;
-  for (size_t e = 0; e < mesh.n_edges(); ++e) {
-    if (e % kCheckEvery == 0 && stop != nullptr) {
-      if (absl::Status s = stop->Check(); !s.ok()) return s;
-    }
-    if (crease[e] < min_angle_rad || crease[e] >= M_PI) continue;
+  for (size_t i = 0; i < examined.size(); ++i) {
+    if (i % kCheckEvery == 0) RIDGELINE_RETURN_IF_ERROR(CheckStop(stop));
+    const int e = examined[i];
     if (mesh.is_boundary(TriMesh::EdgeHandle(e))) continue;
-    if (!EndFaces(mesh, static_cast<int>(e), faces)) continue;
-    if (Inscribed(mesh, measures, static_cast<int>(e), faces))
-      out.push_back(static_cast<int>(e));
+    if (!EndFaces(mesh, e, faces)) continue;
+    if (Inscribed(mesh, measures, e, faces)) out.push_back(e);
   }
   return out;
 }
