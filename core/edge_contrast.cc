@@ -351,7 +351,8 @@ class EdgeJudge {
         face_(face),
         convexity_(convexity),
         noisy_edge_(noisy_edge),
-        min_cos_(std::cos(kAcrossMaxDeg * kRadPerDeg)) {}
+        min_cos_(std::cos(kAcrossMaxDeg * kRadPerDeg)),
+        levels_(mesh, angle) {}
 
   // Can edge e be a contender or a candidate at all: a face angle in
   // [theta_l, pi)?
@@ -420,9 +421,9 @@ class EdgeJudge {
   // (a box's chamfer corner has no edge that is not a feature).
   double CrispFloor(int e, HalfedgeHandle h) const {
     if (!Noisy(e)) return kCrispMinDeg * kRadPerDeg;
-    const double level = std::max(
-        LocalNoiseLevel(mesh_, angle_, mesh_.from_vertex_handle(h).idx()),
-        LocalNoiseLevel(mesh_, angle_, mesh_.to_vertex_handle(h).idx()));
+    const double level =
+        std::max(levels_.Level(mesh_.from_vertex_handle(h).idx()),
+                 levels_.Level(mesh_.to_vertex_handle(h).idx()));
     return std::max(kNoisyCrispMinDeg * kRadPerDeg, kCrispNoiseFactor * level);
   }
 
@@ -476,6 +477,8 @@ class EdgeJudge {
   const std::vector<int8_t>* convexity_;
   const std::vector<uint8_t>* noisy_edge_;
   const double min_cos_;
+  // Each end's level once: a hub's spokes all ask for it.
+  mutable NoiseLevels levels_;
 };
 
 }  // namespace

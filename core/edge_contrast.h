@@ -109,8 +109,9 @@ inline constexpr double kStripAspect = 1.0;
 // examined edge, the across search is bounded (kMaxScanValence edges,
 // kMaxBandFaces faces), IsLine scans at most kMaxScanValence edges an end
 // (so a hub's spokes cost O(valence) together, not O(valence^2)), and the
-// noisy crisp floor is O(valence) at its two ends (LocalNoiseLevel); a sort
-// of the steep candidates.
+// noisy crisp floor is O(valence) at each vertex the first time it is asked
+// (NoiseLevels keeps each vertex's level), so again a hub's spokes cost
+// O(valence) together; a sort of the steep candidates.
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& angle, const UrlThresholds& face,

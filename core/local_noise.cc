@@ -15,6 +15,13 @@ namespace {
 // export's flat fans read float noise of about 1e-5 rad.
 constexpr double kFlatRad = DegToRad(0.5);
 
+// The end of `edge` that is not `v`.
+int OtherEnd(const TriMesh& mesh, int edge, int v) {
+  const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(edge), 0);
+  const int a = mesh.from_vertex_handle(h).idx();
+  return a == v ? mesh.to_vertex_handle(h).idx() : a;
+}
+
 // Per vertex: the summed face angles of its convex and concave edges
 // below kNoiseMaxDeg, and how many edges are below it.
 struct Sums {
@@ -130,20 +137,6 @@ absl::StatusOr<std::vector<uint8_t>> Alternating(const TriMesh& mesh,
   return alternating;
 }
 
-// LocalNoiseLevel of a vertex that is no line point: its neighbours are
-// taken past line points, so that split edges leave the level as it was.
-double LevelOffLines(const TriMesh& mesh, const std::vector<double>& angle,
-                     int vertex) {
-  double level = LocalMedianAngle(mesh, angle, vertex);
-  int seen = 0;
-  for (auto h : mesh.voh_range(TriMesh::VertexHandle(vertex))) {
-    if (seen++ == kLevelNeighbours) break;
-    const int u = AlongLine(mesh, angle, vertex, mesh.edge_handle(h).idx());
-    level = std::min(level, LocalMedianAngle(mesh, angle, u));
-  }
-  return level;
-}
-
 }  // namespace
 
 absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
@@ -224,20 +217,69 @@ double LocalMedianAngle(const TriMesh& mesh, const std::vector<double>& angle,
 
 double LocalNoiseLevel(const TriMesh& mesh, const std::vector<double>& angle,
                        int vertex) {
+  return NoiseLevels(mesh, angle).Level(vertex);
+}
+
+const std::array<int, 2>& NoiseLevels::LineEdges(int vertex) {
+  auto it = line_edges_.find(vertex);
+  if (it == line_edges_.end()) {
+    it = line_edges_.emplace(vertex, LineEdgesAt(mesh_, angle_, vertex)).first;
+  }
+  return it->second;
+}
+
+// AlongLine with the line edges kept.
+int NoiseLevels::Along(int from, int edge) {
+  int at = OtherEnd(mesh_, edge, from);
+  for (int step = 0; step < kMaxLineSteps; ++step) {
+    const std::array<int, 2> line = LineEdges(at);
+    if (line[0] != edge && line[1] != edge) break;
+    edge = line[0] == edge ? line[1] : line[0];
+    at = OtherEnd(mesh_, edge, at);
+  }
+  return at;
+}
+
+double NoiseLevels::Median(int vertex) {
+  auto it = median_.find(vertex);
+  if (it == median_.end()) {
+    it = median_.emplace(vertex, LocalMedianAngle(mesh_, angle_, vertex)).first;
+  }
+  return it->second;
+}
+
+// The level of a vertex that is no line point: its neighbours are taken
+// past line points, so that split edges leave the level as it was.
+double NoiseLevels::OffLines(int vertex) {
+  if (auto it = off_lines_.find(vertex); it != off_lines_.end()) {
+    return it->second;
+  }
+  double level = Median(vertex);
+  int seen = 0;
+  for (auto h : mesh_.voh_range(TriMesh::VertexHandle(vertex))) {
+    if (seen++ == kLevelNeighbours) break;
+    level = std::min(level, Median(Along(vertex, mesh_.edge_handle(h).idx())));
+  }
+  off_lines_.emplace(vertex, level);
+  return level;
+}
+
+double NoiseLevels::Level(int vertex) {
+  if (auto it = level_.find(vertex); it != level_.end()) return it->second;
   // A line point (straight_lines.h) is no vertex of the surface: it is as
   // noisy as the ends of its line, whose edge it splits.
-  const std::array<int, 2> line = LineEdgesAt(mesh, angle, vertex);
+  const std::array<int, 2> line = LineEdges(vertex);
+  double level = 0;
   if (line[0] >= 0) {
-    double level = 0;
     for (int edge : line) {
-      const int end = AlongLine(mesh, angle, vertex, edge);
-      if (LineEdgesAt(mesh, angle, end)[0] < 0) {
-        level = std::max(level, LevelOffLines(mesh, angle, end));
-      }
+      const int end = Along(vertex, edge);
+      if (LineEdges(end)[0] < 0) level = std::max(level, OffLines(end));
     }
-    return level;
+  } else {
+    level = OffLines(vertex);
   }
-  return LevelOffLines(mesh, angle, vertex);
+  level_.emplace(vertex, level);
+  return level;
 }
 
 }  // namespace ridgeline

@@ -1,9 +1,11 @@
 #ifndef RIDGELINE_CORE_LOCAL_NOISE_H_
 #define RIDGELINE_CORE_LOCAL_NOISE_H_
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
+#include "absl/container/flat_hash_map.h"
 #include "absl/status/statusor.h"
 #include "core/measures.h"
 #include "core/stop_token.h"
@@ -66,6 +68,32 @@ double LocalMedianAngle(const TriMesh& mesh, const std::vector<double>& angle,
 inline constexpr int kLevelNeighbours = 16;
 double LocalNoiseLevel(const TriMesh& mesh, const std::vector<double>& angle,
                        int vertex);
+
+// LocalNoiseLevel for many vertices of one mesh: each vertex's median, line
+// edges (straight_lines.h) and level are worked out once and kept. Every
+// spoke of a hub asks for the hub's level and its rim vertices' levels ask
+// for the hub's median: without the memo that is O(valence) each time,
+// quadratic in the hub's valence. Memory: only the vertices asked about
+// and their neighbours. Not thread-safe. `mesh` and `angle` must outlive it.
+class NoiseLevels {
+ public:
+  NoiseLevels(const TriMesh& mesh, const std::vector<double>& angle)
+      : mesh_(mesh), angle_(angle) {}
+
+  // LocalNoiseLevel(mesh, angle, vertex).
+  double Level(int vertex);
+
+ private:
+  const std::array<int, 2>& LineEdges(int vertex);
+  int Along(int from, int edge);
+  double Median(int vertex);
+  double OffLines(int vertex);
+
+  const TriMesh& mesh_;
+  const std::vector<double>& angle_;
+  absl::flat_hash_map<int, std::array<int, 2>> line_edges_;
+  absl::flat_hash_map<int, double> median_, off_lines_, level_;
+};
 
 }  // namespace ridgeline
 

@@ -15,15 +15,15 @@ GrowingThresholds::GrowingThresholds(const TriMesh& mesh,
     : mesh_(mesh),
       crease_angle_(crease_angle),
       face_(face),
-      noisy_vertex_(noisy_vertex) {}
+      noisy_vertex_(noisy_vertex),
+      levels_(mesh, crease_angle) {}
 
 UrlThresholds GrowingThresholds::At(int vertex) const {
   UrlThresholds g = face_;
   if (noisy_vertex_ == nullptr || !(*noisy_vertex_)[vertex]) return g;
   g.ratio = std::min(g.ratio, kNoisyGrowRatio);
   g.lower_rad =
-      std::max(g.lower_rad, kNoisyGrowLowerFactor *
-                                LocalNoiseLevel(mesh_, crease_angle_, vertex));
+      std::max(g.lower_rad, kNoisyGrowLowerFactor * levels_.Level(vertex));
   g.straight_rad = DegToRad(kLineStraightMaxDeg);
   return g;
 }

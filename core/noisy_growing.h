@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/local_noise.h"
 #include "core/tri_mesh.h"
 #include "core/url_thresholds.h"
 
@@ -21,7 +22,8 @@ namespace ridgeline {
 // `crease_angle` is the angle the curves see (by edge index), `noisy_vertex`
 // LocalNoise::noisy_vertex, or null for clean ground everywhere (the rule
 // off). All three must outlive it. At() is O(1) on clean ground and
-// O(kLevelNeighbours * valence) at a noisy vertex.
+// O(kLevelNeighbours * valence) the first time at a noisy vertex, O(1)
+// after (NoiseLevels keeps the levels). Not thread-safe.
 class GrowingThresholds {
  public:
   GrowingThresholds(const TriMesh& mesh,
@@ -36,6 +38,8 @@ class GrowingThresholds {
   const std::vector<double>& crease_angle_;
   UrlThresholds face_;
   const std::vector<uint8_t>* noisy_vertex_;
+  // Each vertex's noise level once: every curve through a hub asks.
+  mutable NoiseLevels levels_;
 };
 
 }  // namespace ridgeline

@@ -183,6 +183,23 @@ TEST(LocalNoiseTest, LocalMedianIsTheLowerMedianOfTheStar) {
   }
 }
 
+// One NoiseLevels asked about every vertex, in an order that reaches each
+// vertex's neighbours first, answers as a fresh LocalNoiseLevel does: what
+// it keeps of one vertex never stands in for another's.
+TEST(LocalNoiseTest, KeptLevelsAreTheLevels) {
+  const TriMesh mesh = ToTriMesh(CubeNoisyAbove(0.5));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  NoiseLevels levels(mesh, m.face_angle);
+  int positive = 0;
+  for (int v = static_cast<int>(mesh.n_vertices()) - 1; v >= 0; --v) {
+    const double level = levels.Level(v);
+    EXPECT_EQ(level, LocalNoiseLevel(mesh, m.face_angle, v)) << v;
+    EXPECT_EQ(level, levels.Level(v)) << v;
+    positive += level > 0;
+  }
+  EXPECT_GT(positive, 10);
+}
+
 TEST(LocalNoiseTest, StopsWhenAsked) {
   const TriMesh mesh = ToTriMesh(CubeMesh(2));
   const MeshMeasures m = ComputeMeasures(mesh, {}).value();
