@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <tuple>
+#include <utility>
 
+#include "absl/container/flat_hash_map.h"
 #include "core/measures.h"
 
 namespace ridgeline {
@@ -76,16 +78,43 @@ class GapSearch {
                         mesh_.point(VertexHandle(c)));
   }
 
+  // One edge a gap may take from a vertex: its far end and face angle.
+  struct Step {
+    int edge, to;
+    double angle;
+  };
+
+  // The non-feature edges at `at` of kGapMinDeg or more, in star order,
+  // found once per vertex: every search through a vertex reads them. Empty
+  // at a vertex with more than kMaxGapStarEdges of them: a crease's vertex
+  // has two (its own line's edges), so no gap passes there, and a hub of
+  // sharp spokes is not scanned again by every open end near it.
+  const std::vector<Step>& Steps(int at) {
+    auto it = steps_.find(at);
+    if (it != steps_.end()) return it->second;
+    const double min_angle = kGapMinDeg * kRadPerDeg;
+    std::vector<Step> steps;
+    for (auto h : mesh_.voh_range(VertexHandle(at))) {
+      const int e = mesh_.edge_handle(h).idx();
+      const double a = TrueFaceAngle(mesh_, face_normal_, e);
+      if (is_feature_[e] || a < min_angle) continue;
+      if (steps.size() == kMaxGapStarEdges) {
+        steps.clear();
+        break;
+      }
+      steps.push_back({e, mesh_.to_vertex_handle(h).idx(), a});
+    }
+    return steps_.emplace(at, std::move(steps)).first->second;
+  }
+
   // Depth-first over the sharp edges leaving `at` (arrived from `prev`).
   void Extend(int prev, int at) {
     const double max_turn = kGapMaxTurnDeg * kRadPerDeg;
-    const double min_angle = kGapMinDeg * kRadPerDeg;
-    for (auto h : mesh_.voh_range(VertexHandle(at))) {
-      const int e = mesh_.edge_handle(h).idx();
-      const int w = mesh_.to_vertex_handle(h).idx();
-      const double a = TrueFaceAngle(mesh_, face_normal_, e);
-      if (is_feature_[e] || a < min_angle || !Similar(a, from_->angle))
-        continue;
+    // A copy: the searches below add other vertices' steps to the table.
+    const std::vector<Step> steps = Steps(at);
+    for (const Step& step : steps) {
+      const int e = step.edge, w = step.to;
+      if (!Similar(step.angle, from_->angle)) continue;
       if (std::find(visited_.begin(), visited_.end(), w) != visited_.end()) {
         continue;
       }
@@ -134,6 +163,7 @@ class GapSearch {
   const std::vector<uint8_t>* taken_ = nullptr;
   std::vector<int> path_;
   std::vector<int> visited_;
+  absl::flat_hash_map<int, std::vector<Step>> steps_;
   GapPath best_;
   std::vector<int> best_sorted_;
 };
