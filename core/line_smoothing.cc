@@ -57,6 +57,9 @@ absl::StatusOr<std::vector<int>> StraightOnTable(const TriMesh& mesh,
                 mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0) == g;
             out.push_back(Out{g.idx(), forward ? unit[e] : -unit[e]});
           }
+          // A hub: no line goes on through it (the header), and pairing
+          // its edges would cost valence^2.
+          if (out.size() > kLineMaxValence) continue;
           for (const Out& back : out) {
             // The halfedge arriving along `back`'s edge travels -back.dir.
             const int arriving = mesh.opposite_halfedge_handle(

@@ -1,6 +1,7 @@
 #ifndef RIDGELINE_CORE_LINE_SMOOTHING_H_
 #define RIDGELINE_CORE_LINE_SMOOTHING_H_
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -24,12 +25,13 @@ namespace ridgeline {
 // toss from edge to edge. So each edge below theta_u takes the mean of the
 // *signed* face angles (EdgeConvexity * A) of itself and of up to
 // kLineSteps edges continuing it straight on at each end (turning by at
-// most kLineStraightMaxDeg; an edge at or above theta_u, or a boundary,
-// stops the walk), divided by the full window 2 * kLineSteps + 1 whether or
-// not the walk got that far: an edge with no straight continuation is
-// damped rather than trusted on its own evidence. On the fixtures with 5%
-// noise this takes the flat edges' 99th percentile from about 19 degrees
-// to about 9, while a 25-degree chamfer keeps a median of 20.
+// most kLineStraightMaxDeg; an edge at or above theta_u, a boundary, or a
+// vertex of more than kLineMaxValence edges stops the walk: a line of a
+// crease does not run straight through the apex of a fan), divided by the full
+// window 2 * kLineSteps + 1 whether or not the walk got that far: an edge with
+// no straight continuation is damped rather than trusted on its own evidence.
+// On the fixtures with 5% noise this takes the flat edges' 99th percentile from
+// about 19 degrees to about 9, while a 25-degree chamfer keeps a median of 20.
 //
 // Edges at or above theta_u keep their face angle: a real sharp edge needs
 // no help, and averaging it with its flat continuation past a corner would
@@ -67,6 +69,7 @@ namespace ridgeline {
 //   rest.
 // A 10-degree chamfer under 5% noise is still lost.
 inline constexpr int kLineSteps = 2;
+inline constexpr size_t kLineMaxValence = 64;
 inline constexpr double kLineStraightMaxDeg = 15.0;
 inline constexpr double kNoisyGrowRatio = 2.0;
 inline constexpr double kNoisyGrowLowerFactor = 3.0;
@@ -83,8 +86,9 @@ struct LineAverage {
   int64_t averaged_edges = 0;
 };
 
-// Cost: O(n * valence^2) once, for a table of each halfedge's straight
-// continuation (unit edge directions compared pairwise at each vertex),
+// Cost: O(n * min(valence, kLineMaxValence)^2) once, for a table of each
+// halfedge's straight continuation (unit edge directions compared pairwise
+// at each vertex but a hub, so a hub of valence k costs O(k), not O(k^2)),
 // then O(1) per walk step; each pass runs in two fixed halves on two
 // threads for large meshes (RunInHalves: deterministic). About 2x the
 // measures pass. Errors: Cancelled / DeadlineExceeded from `stop`.
