@@ -30,16 +30,18 @@
 // Then small meshes (10k triangles) per second with 1, 2 and 8 concurrent
 // clients over loopback, against twice the single-thread in-process rate.
 // Then every stage on cones whose apex has valence 50k and 200k (a smooth
-// cone, and one over a star whose spokes all arrive at the apex as ridges
-// and valleys): no stage may be quadratic in a vertex's valence.
+// cone, one over a star whose spokes all arrive at the apex as ridges and
+// valleys, and a noisy one whose spokes are noisy crisp contenders), and
+// crease gaps alone round a bare hub of sharp spokes with an open end on
+// each: no stage may be quadratic in a vertex's valence.
 //
 // Usage: ridgeline-bench [--reps=N] [--quick]   (--quick: no 4M mesh)
 //        ridgeline-bench [--reps=N] --mesh=I   (the table for mesh I only:
 //        0 crank, 1 cad 0.25M, 2 cad 1M, 3 cad 1M noisy, 4 cad 1M
 //        shuffled, 5 cad 4M)
 //        ridgeline-bench [--reps=N] --profile=I   (DetectFeatures on mesh I
-//        alone, for perf or callgrind; I may also be cone:K or star:K, the
-//        hub cones below with apex valence K)
+//        alone, for perf or callgrind; I may also be cone:K, star:K or
+//        noisy:K, the hub cones below with apex valence K)
 //        ridgeline-bench [--reps=N] --hubs   (the hub table only)
 
 #include <sys/resource.h>
@@ -220,7 +222,7 @@ int ProfileChild(const MeshArrays& arrays, int reps) {
 }
 
 // The mesh `--profile=` names: an index of Meshes(), or cone:K / star:K,
-// HubCone(K, ...); false if it names none.
+// HubCone(K, ...), or noisy:K, NoisyHubCone(K); false if it names none.
 bool ProfileMesh(const std::string& name, MeshArrays& out) {
   int value = 0;
   for (const char* kind : {"cone:", "star:"}) {
@@ -229,6 +231,11 @@ bool ProfileMesh(const std::string& name, MeshArrays& out) {
       out = HubCone(value, kind[0] == 's');
       return true;
     }
+  }
+  if (absl::StartsWith(name, "noisy:") &&
+      absl::SimpleAtoi(name.substr(6), &value) && value >= 3) {
+    out = NoisyHubCone(value);
+    return true;
   }
   const std::vector<BenchMesh> meshes = Meshes(false);
   if (!absl::SimpleAtoi(name, &value) || value < 0 ||
