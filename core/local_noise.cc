@@ -15,6 +15,13 @@ namespace {
 // export's flat fans read float noise of about 1e-5 rad.
 constexpr double kFlatRad = DegToRad(0.5);
 
+// The end of `edge` that is not `v`.
+int OtherEnd(const TriMesh& mesh, int edge, int v) {
+  const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(edge), 0);
+  const int a = mesh.from_vertex_handle(h).idx();
+  return a == v ? mesh.to_vertex_handle(h).idx() : a;
+}
+
 // Per vertex: the summed face angles of its convex and concave edges
 // below kNoiseMaxDeg, and how many edges are below it.
 struct Sums {
@@ -23,8 +30,47 @@ struct Sums {
   int bent = 0;  // Of those, edges at kFlatRad or more.
 };
 
+// By edge: the sign each bent edge (kFlatRad up to kNoiseMaxDeg) bends by
+// (EdgeConvexity), 0 for every other edge. Computed once per edge, though
+// both ends' sums read it.
+absl::StatusOr<std::vector<int8_t>> BentSigns(const TriMesh& mesh,
+                                              const MeshMeasures& m,
+                                              const StopToken* stop) {
+  const double max_noise = DegToRad(kNoiseMaxDeg);
+  std::vector<int8_t> sign(mesh.n_edges(), 0);
+  RIDGELINE_RETURN_IF_ERROR(
+      RunInHalves(sign.size(), stop, [&](size_t begin, size_t end, int) {
+        for (size_t e = begin; e < end; ++e) {
+          const double a = m.face_angle[e];
+          if (a >= kFlatRad && a < max_noise) {
+            sign[e] = static_cast<int8_t>(
+                EdgeConvexity(mesh, m, static_cast<int>(e)));
+          }
+        }
+      }));
+  return sign;
+}
+
+// Does some vertex have both a convex and a concave bent edge? None can
+// balance (Balanced) without: both sums must be above 0. On a clean mesh
+// (flat fans, strips bending one way) this answers for the whole stage
+// from the few bent edges, without a pass round every vertex.
+bool MayBalance(const TriMesh& mesh, const std::vector<int8_t>& bent_sign) {
+  std::vector<uint8_t> ways(mesh.n_vertices(), 0);  // Bit 1 convex, 2 concave.
+  for (size_t e = 0; e < bent_sign.size(); ++e) {
+    if (bent_sign[e] == 0) continue;
+    const uint8_t way = bent_sign[e] > 0 ? 1 : 2;
+    const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    for (auto v : {mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)}) {
+      if ((ways[v.idx()] |= way) == 3) return true;
+    }
+  }
+  return false;
+}
+
 absl::StatusOr<std::vector<Sums>> OwnSums(const TriMesh& mesh,
                                           const MeshMeasures& m,
+                                          const std::vector<int8_t>& bent_sign,
                                           const StopToken* stop) {
   const double max_noise = DegToRad(kNoiseMaxDeg);
   std::vector<Sums> own(mesh.n_vertices());
@@ -40,9 +86,8 @@ absl::StatusOr<std::vector<Sums>> OwnSums(const TriMesh& mesh,
             ++sums.interior;
             if (a < kFlatRad) continue;
             ++sums.bent;
-            const int sign = EdgeConvexity(mesh, m, e);
-            if (sign > 0) sums.convex += a;
-            if (sign < 0) sums.concave += a;
+            if (bent_sign[e] > 0) sums.convex += a;
+            if (bent_sign[e] < 0) sums.concave += a;
           }
         }
       }));
@@ -92,34 +137,23 @@ absl::StatusOr<std::vector<uint8_t>> Alternating(const TriMesh& mesh,
   return alternating;
 }
 
-// LocalNoiseLevel of a vertex that is no line point: its neighbours are
-// taken past line points, so that split edges leave the level as it was.
-double LevelOffLines(const TriMesh& mesh, const std::vector<double>& angle,
-                     int vertex) {
-  double level = LocalMedianAngle(mesh, angle, vertex);
-  int seen = 0;
-  for (auto h : mesh.voh_range(TriMesh::VertexHandle(vertex))) {
-    if (seen++ == kLevelNeighbours) break;
-    const int u = AlongLine(mesh, angle, vertex, mesh.edge_handle(h).idx());
-    level = std::min(level, LocalMedianAngle(mesh, angle, u));
-  }
-  return level;
-}
-
 }  // namespace
 
 absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
                                           const MeshMeasures& m,
                                           const StopToken* stop) {
   const size_t n_vertices = mesh.n_vertices();
-  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<Sums> own,
-                             OwnSums(mesh, m, stop));
   LocalNoise out;
   out.noisy_vertex.assign(n_vertices, 0);
   out.noisy_edge.assign(mesh.n_edges(), 0);
+  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<int8_t> bent_sign,
+                             BentSigns(mesh, m, stop));
   // No neighbourhood alternates unless a quarter of its vertices balance on
   // their own edges: where none does anywhere (a clean mesh), nothing is
-  // noisy, and the two passes over neighbourhoods would find nothing.
+  // noisy, and the passes over neighbourhoods would find nothing.
+  if (!MayBalance(mesh, bent_sign)) return out;
+  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<Sums> own,
+                             OwnSums(mesh, m, bent_sign, stop));
   if (std::none_of(own.begin(), own.end(), Balanced)) return out;
   const StraightLines lines = FindStraightLines(mesh, m.face_angle);
   RIDGELINE_ASSIGN_OR_RETURN(const std::vector<uint8_t> alternating,
@@ -183,20 +217,69 @@ double LocalMedianAngle(const TriMesh& mesh, const std::vector<double>& angle,
 
 double LocalNoiseLevel(const TriMesh& mesh, const std::vector<double>& angle,
                        int vertex) {
+  return NoiseLevels(mesh, angle).Level(vertex);
+}
+
+const std::array<int, 2>& NoiseLevels::LineEdges(int vertex) {
+  auto it = line_edges_.find(vertex);
+  if (it == line_edges_.end()) {
+    it = line_edges_.emplace(vertex, LineEdgesAt(mesh_, angle_, vertex)).first;
+  }
+  return it->second;
+}
+
+// AlongLine with the line edges kept.
+int NoiseLevels::Along(int from, int edge) {
+  int at = OtherEnd(mesh_, edge, from);
+  for (int step = 0; step < kMaxLineSteps; ++step) {
+    const std::array<int, 2> line = LineEdges(at);
+    if (line[0] != edge && line[1] != edge) break;
+    edge = line[0] == edge ? line[1] : line[0];
+    at = OtherEnd(mesh_, edge, at);
+  }
+  return at;
+}
+
+double NoiseLevels::Median(int vertex) {
+  auto it = median_.find(vertex);
+  if (it == median_.end()) {
+    it = median_.emplace(vertex, LocalMedianAngle(mesh_, angle_, vertex)).first;
+  }
+  return it->second;
+}
+
+// The level of a vertex that is no line point: its neighbours are taken
+// past line points, so that split edges leave the level as it was.
+double NoiseLevels::OffLines(int vertex) {
+  if (auto it = off_lines_.find(vertex); it != off_lines_.end()) {
+    return it->second;
+  }
+  double level = Median(vertex);
+  int seen = 0;
+  for (auto h : mesh_.voh_range(TriMesh::VertexHandle(vertex))) {
+    if (seen++ == kLevelNeighbours) break;
+    level = std::min(level, Median(Along(vertex, mesh_.edge_handle(h).idx())));
+  }
+  off_lines_.emplace(vertex, level);
+  return level;
+}
+
+double NoiseLevels::Level(int vertex) {
+  if (auto it = level_.find(vertex); it != level_.end()) return it->second;
   // A line point (straight_lines.h) is no vertex of the surface: it is as
   // noisy as the ends of its line, whose edge it splits.
-  const std::array<int, 2> line = LineEdgesAt(mesh, angle, vertex);
+  const std::array<int, 2> line = LineEdges(vertex);
+  double level = 0;
   if (line[0] >= 0) {
-    double level = 0;
     for (int edge : line) {
-      const int end = AlongLine(mesh, angle, vertex, edge);
-      if (LineEdgesAt(mesh, angle, end)[0] < 0) {
-        level = std::max(level, LevelOffLines(mesh, angle, end));
-      }
+      const int end = Along(vertex, edge);
+      if (LineEdges(end)[0] < 0) level = std::max(level, OffLines(end));
     }
-    return level;
+  } else {
+    level = OffLines(vertex);
   }
-  return LevelOffLines(mesh, angle, vertex);
+  level_.emplace(vertex, level);
+  return level;
 }
 
 }  // namespace ridgeline
