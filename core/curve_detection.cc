@@ -25,8 +25,10 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
                      t.short_length_edges)) {
       ++stats.dropped_short;
       if (second_look != nullptr) second_look->Keep(s);
-    } else if (IsLongFalse(in.mesh, s, features.known(), in.defect_strength,
-                           in.crease_angle, beside) ||
+    } else if ((IsLongFalse(in.mesh, s, features.known(), in.defect_strength,
+                            in.crease_angle, beside) &&
+                !(!beside.empty() &&
+                  IsCrispCrease(s, in.crisp, in.crease_angle))) ||
                (t.rules.rungs &&
                 IsRung(in.mesh, s, in.crease_angle, features.feature()))) {
       ++stats.dropped_long;

@@ -146,8 +146,15 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
       rules.noisy_growing && j.noisy() ? &j.noise.noisy_vertex : nullptr);
   std::optional<HubIndex> hubs;
   if (t.hub_index) hubs.emplace(mesh, crease);
-  const CurveInputs in{mesh,    crease,          measures.angle_defect,  t,
-                       growing, defect_strength, hubs ? &*hubs : nullptr};
+  static const std::vector<int> kNone;
+  const CurveInputs in{mesh,
+                       crease,
+                       measures.angle_defect,
+                       t,
+                       growing,
+                       defect_strength,
+                       hubs ? &*hubs : nullptr,
+                       rules.crisp_seeds ? j.contrast.crisp : kNone};
   SecondLook second_look(static_cast<int>(mesh.n_vertices()));
   SecondLook* look = rules.second_look ? &second_look : nullptr;
   RIDGELINE_RETURN_IF_ERROR(

@@ -35,7 +35,8 @@ class CurveDetectionTest : public ::testing::Test {
                          t_,
                          growing_,
                          strength_,
-                         nullptr};
+                         nullptr,
+                         no_crisp_};
     std::vector<StageTiming> timings;
     StageClock clock(control, timings);
     return DetectCurves(in, seeds, clock, features_, look, stats_);
@@ -43,6 +44,7 @@ class CurveDetectionTest : public ::testing::Test {
 
   TriMesh mesh_;
   MeshMeasures measures_;
+  const std::vector<int> no_crisp_;
   DetectorThresholds t_;
   GrowingThresholds growing_;
   AngleDefectStrength strength_;

@@ -53,9 +53,10 @@ TEST(KernelExportsTest, PooledEdgeF1HoldsItsRatchet) {
   EXPECT_NEAR(pooled_40.F1(), 0.9863, 5e-5);
   // Ratchets: what the detector reaches today. Target: at least the
   // 40-degree threshold's pooled F1 (0.9863). Lost today: the hex nut's
-  // short 60-degree pieces (short-falseness) and its 30-degree chamfer
-  // circles, one 39-degree chamfer circle on flange_typical.
-  EXPECT_GE(pooled.F1(), 0.9665);
+  // short 60-degree pieces (short-falseness; its 30-degree chamfer circles
+  // are kept since IsCrispCrease, 0.9666 before), one 39-degree chamfer
+  // circle on flange_typical.
+  EXPECT_GE(pooled.F1(), 0.9769);
   EXPECT_GE(worst_f1, 0.393);
 }
 
