@@ -10,6 +10,7 @@
 // any regression, and is raised as the detector improves.
 
 #include <iostream>
+#include <iterator>
 #include <vector>
 
 #include "core/detect_options.h"
@@ -17,6 +18,7 @@
 #include "gtest/gtest.h"
 #include "tests/fixtures/accuracy_suite.h"
 #include "tests/fixtures/family_summary.h"
+#include "tests/fixtures/noise_seeds.h"
 
 namespace ridgeline {
 namespace {
@@ -100,14 +102,15 @@ TEST_F(AccuracyTest, FineAndCoarseFamilies) {
 }
 
 // Target: noisy CAD meshes edge F1 >= 0.985, exact topology >= 0.80.
-// Ratchet: F1 0.9813 pooled, topology 19 of 21, with a crease's vertices
-// in noise growing by the noisy rules (local_noise.h) and the edges of a
-// sharp line keeping their face angle (line_smoothing.h); the noisy 10- and
-// 18-degree chamfers on 8 x 8 faces are still lost (their line averages
-// overlap flat noise's). Other noise seeds read less (--noise_seed).
+// Ratchet: F1 0.9837 pooled, topology 19 of 21, with a crease's vertices
+// in noise growing by the noisy rules (local_noise.h), the edges of a
+// sharp line keeping their face angle (line_smoothing.h) and the second
+// look's gap steps (second_look.h); the noisy 10-degree chamfer on 8 x 8
+// faces is lost (its line averages overlap flat noise's) and the 18-degree
+// one in part. Other noise seeds read less: NoiseSeedsTest below.
 TEST_F(AccuracyTest, NoisyFamily) {
   const FamilyFigures f = Family(CaseFamily::kNoisy);
-  EXPECT_GE(f.detector.pooled.F1(), 0.981);  // Ratchet; target 0.985.
+  EXPECT_GE(f.detector.pooled.F1(), 0.983);  // Ratchet; target 0.985.
   EXPECT_GE(f.TopologyFraction(f.detector), 0.80);
   EXPECT_GE(f.detector.topology_exact, 19);  // Ratchet.
 }
@@ -115,12 +118,31 @@ TEST_F(AccuracyTest, NoisyFamily) {
 // Noise on one half of a part only (x < 0): decisions must come from each
 // edge's surroundings, so the clean half reads as clean and the noisy half
 // as noisy. Target: as the noisy family (F1 >= 0.985, topology >= 0.80).
-// Ratchet: F1 0.9863, topology 4 of 6 (the noisy halves of the 18- and
-// 25-degree chamfers lose their lines' ends and the corners there).
+// Met on the default seed: F1 0.9885, topology 5 of 6 (the noisy half of
+// the 18-degree chamfer on 16 x 16 faces loses a line's end near a corner,
+// where noise takes its face angles to 2-5 degrees).
 TEST_F(AccuracyTest, HalfNoisyFamily) {
   const FamilyFigures f = Family(CaseFamily::kHalfNoisy);
-  EXPECT_GE(f.detector.pooled.F1(), 0.986);  // Target 0.985.
-  EXPECT_GE(f.detector.topology_exact, 4);   // Ratchet; target 0.80 x 6.
+  EXPECT_GE(f.detector.pooled.F1(), 0.988);  // Target 0.985.
+  EXPECT_GE(f.TopologyFraction(f.detector), 0.80);
+}
+
+// The noisy families over the eight seeds of kNoiseSeeds (noise_seeds.h),
+// so that one lucky seed does not decide: `ridgeline-accuracy
+// --noise_seeds` prints the table. Ratchets (the targets are those of the
+// families above): noisy mean F1 0.9758 (worst 0.9674), half-noisy mean
+// F1 0.9918, mean topology 0.771; the noisy smooth controls' false edges
+// (not a target: sphere_64's pole, seeds 6 and default) 16 in all.
+TEST(NoiseSeedsTest, NoisyFamiliesOverEightSeeds) {
+  auto seeds = RunNoiseSeeds(RIDGELINE_TEST_DATA_DIR, DetectOptions{});
+  ASSERT_TRUE(seeds.ok()) << seeds.status();
+  PrintNoiseSeedTable(*seeds, std::cout);
+  ASSERT_EQ(seeds->seeds.size(), std::size(kNoiseSeeds));
+  EXPECT_GE(seeds->noisy_mean_f1, 0.975);  // Ratchet; target 0.985.
+  EXPECT_GE(seeds->noisy_worst_f1, 0.967);
+  EXPECT_GE(seeds->half_mean_f1, 0.991);
+  EXPECT_GE(seeds->half_mean_topology, 0.77);  // Ratchet; target 0.80.
+  EXPECT_LE(seeds->noisy_smooth_false_edges, 16);
 }
 
 // Target: CAD-export meshes edge F1 >= 0.99 and exact topology >= 0.80,
