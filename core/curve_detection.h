@@ -34,9 +34,6 @@ struct CurveInputs {
   const GrowingThresholds& growing;  // Face-angle thresholds by vertex.
   AngleDefectStrength& defect_strength;
   HubIndex* hubs;  // Null: scan every star (DetectOptions::hub_index).
-  // EdgeContrast::crisp (ascending; empty without crisp_seeds): crisp
-  // creases long-falseness keeps (falseness.h, IsCrispCrease).
-  const std::vector<int>& crisp;
 };
 
 // The paper's Figure 7, lines 1-12 (docs/DETECTOR.md, "The algorithm"):

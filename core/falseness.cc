@@ -144,16 +144,4 @@ bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
   return own < kParallelStrengthRatio * theirs;
 }
 
-bool IsCrispCrease(const Subcurve& s, const std::vector<int>& crisp,
-                   const std::vector<double>& angle) {
-  if (s.edges.empty()) return false;
-  double weakest = M_PI, strongest = 0;
-  for (int e : s.edges) {
-    if (!std::binary_search(crisp.begin(), crisp.end(), e)) return false;
-    weakest = std::min(weakest, angle[e]);
-    strongest = std::max(strongest, angle[e]);
-  }
-  return weakest >= kUniformSpreadRatio * strongest;
-}
-
 }  // namespace ridgeline

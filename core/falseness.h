@@ -70,21 +70,6 @@ bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
                  const std::vector<uint8_t>& feature,
                  const std::vector<uint8_t>& crisp = {});
 
-// A crisp crease (Departure, docs/DETECTOR.md, "Filtration and breaking";
-// with DetectOptions::Rules::crisp_seeds and parallel_curves): every edge
-// of s is crisp (`crisp`: EdgeContrast::crisp, ascending edge indices: it
-// stands out from its own surroundings, edge_contrast.h) and s is uniform,
-// its weakest edge at least kUniformSpreadRatio times its strongest.
-// Long-falseness does not drop it: kUniformCreaseDeg is absolute, and a
-// 30-degree chamfer circle one row of triangles from a 60-degree one reads
-// as the 60's boundary layer by the ratio (29.9 < 0.5 x 60), where it is as
-// even as a crease and as clear of its own side as one; a boundary layer
-// beside a ridge is soft somewhere or has the surface's turning beside it.
-// `angle` is the crease angle by edge index. O(length * log |crisp|).
-inline constexpr double kUniformSpreadRatio = 0.8;
-bool IsCrispCrease(const Subcurve& s, const std::vector<int>& crisp,
-                   const std::vector<double>& angle);
-
 // A rung: a piece of at most kMaxRungEdges edges across the narrow band
 // between two known curves, which it joins in their middles: each end has
 // exactly two known feature edges (`feature`), going on through it turning

@@ -37,8 +37,7 @@ class CurveDetectionTest : public ::testing::Test {
                          t_,
                          growing_,
                          strength_,
-                         nullptr,
-                         no_crisp_};
+                         nullptr};
     std::vector<StageTiming> timings;
     StageClock clock(control, timings);
     return DetectCurves(in, seeds, clock, features_, look, stats_);
@@ -47,7 +46,6 @@ class CurveDetectionTest : public ::testing::Test {
   const std::vector<uint8_t> no_crisp_;
   TriMesh mesh_;
   MeshMeasures measures_;
-  const std::vector<int> no_crisp_;
   DetectorThresholds t_;
   GrowingThresholds growing_;
   AngleDefectStrength strength_;

@@ -4,7 +4,6 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include "core/falseness.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "core/angles.h"
@@ -243,27 +242,6 @@ TEST_F(FalsenessTest, PieceEndingAtACornerOrTooLongIsNoRung) {
   EXPECT_FALSE(IsRung(mesh_, piece, angle_, feature_));
   // (7, 2) is on no known curve.
   EXPECT_FALSE(IsRung(mesh_, Column(mesh_, 7, 2, 5), angle_, feature_));
-}
-
-TEST_F(FalsenessTest, AnEvenCrispCurveIsACrispCrease) {
-  // A 30-degree row beside a 60-degree one: long-false by the ratio (30 <
-  // 0.5 x 60 fails only just; 29 does), but crisp and even it is a crease.
-  for (int i = 0; i < kN; ++i) Known(Id(i, 5), Id(i + 1, 5), 60);
-  const Subcurve row = Row(mesh_, 4, 2, 8);
-  SetAngle(row, 29);
-  AngleDefectStrength strength = Strength();
-  EXPECT_TRUE(IsLongFalse(mesh_, row, known_, strength, angle_, feature_));
-  std::vector<int> crisp(row.edges.begin(), row.edges.end());
-  std::sort(crisp.begin(), crisp.end());
-  EXPECT_TRUE(IsCrispCrease(row, crisp, angle_));
-  // One edge not crisp (a boundary layer's soft spot): no.
-  std::vector<int> gap(crisp.begin() + 1, crisp.end());
-  EXPECT_FALSE(IsCrispCrease(row, gap, angle_));
-  // Crisp but uneven (20 where the rest read 29: under 0.8 x 29): no.
-  angle_[row.edges[2]] = 20 * kRadPerDeg;
-  EXPECT_FALSE(IsCrispCrease(row, crisp, angle_));
-  angle_[row.edges[2]] = 24 * kRadPerDeg;  // 0.83 x 29: even enough.
-  EXPECT_TRUE(IsCrispCrease(row, crisp, angle_));
 }
 
 }  // namespace
