@@ -17,6 +17,7 @@ add_library(ridgeline_core
   edge_contrast.cc
   edge_strength.cc
   falseness.cc
+  lone_crease.cc
   feature_geometry.cc
   feature_matching.cc
   feature_topology.cc

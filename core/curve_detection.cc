@@ -3,6 +3,7 @@
 #include "core/curve_breaking.h"
 #include "core/curve_growing.h"
 #include "core/falseness.h"
+#include "core/lone_crease.h"
 #include "core/status_macros.h"
 #include "core/trihedral_corners.h"
 #include "core/turn_corners.h"
@@ -23,7 +24,9 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
   std::vector<const Subcurve*> kept;
   for (const Subcurve& s : pieces) {
     if (IsShortFalse(s, features.known(), in.defect_strength,
-                     t.short_length_edges)) {
+                     t.short_length_edges) &&
+        !(t.rules.turn_corners &&
+          IsLoneCrease(in.mesh, s, in.crease_angle, in.growing))) {
       ++stats.dropped_short;
       if (second_look != nullptr) second_look->Keep(s);
     } else if (IsLongFalse(in.mesh, s, features.known(), in.defect_strength,

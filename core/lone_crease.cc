@@ -1,0 +1,138 @@
+#include "core/lone_crease.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/edge_contrast.h"
+
+namespace ridgeline {
+namespace {
+
+using Vec3 = OpenMesh::Vec3d;
+using HalfedgeHandle = TriMesh::HalfedgeHandle;
+
+constexpr double kRadPerDeg = M_PI / 180.0;
+
+// +1 convex, -1 concave, 0 flat or boundary, from the geometry alone (as
+// EdgeConvexity, without the precomputed normals).
+int Convexity(const TriMesh& mesh, HalfedgeHandle h) {
+  const auto o = mesh.opposite_halfedge_handle(h);
+  if (!mesh.face_handle(h).is_valid() || !mesh.face_handle(o).is_valid()) {
+    return 0;
+  }
+  const Vec3 n = mesh.calc_face_normal(mesh.face_handle(h));
+  const Vec3& a = mesh.point(mesh.to_vertex_handle(h));
+  const Vec3& far =
+      mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(o)));
+  const double s = OpenMesh::dot(far - a, n);
+  return s < 0 ? 1 : (s > 0 ? -1 : 0);
+}
+
+// Edge g paired with e (along `dir`, of length `len`, from `a`): see
+// IsLoneCrease.
+bool Pairs(const TriMesh& mesh, const std::vector<double>& angle,
+           HalfedgeHandle g, int e, const Vec3& a, const Vec3& dir, double len,
+           int convexity, double ratio) {
+  const int ge = mesh.edge_handle(g).idx();
+  if (ge == e || angle[ge] < angle[e] / ratio) return false;
+  const Vec3& p = mesh.point(mesh.from_vertex_handle(g));
+  const Vec3& q = mesh.point(mesh.to_vertex_handle(g));
+  const Vec3 d = q - p;
+  const double dn = d.norm();
+  if (dn <= 0 || std::abs(OpenMesh::dot(d, dir)) <
+                     dn * std::cos(kAcrossMaxDeg * kRadPerDeg)) {
+    return false;
+  }
+  const Vec3 m = 0.5 * (p + q) - a;
+  const double off = (m - OpenMesh::dot(m, dir) * dir).norm();
+  if (off >= kLoneBandAspect * len) return false;
+  return Convexity(mesh, g) * convexity > 0;
+}
+
+// Whether edge e has a paired neighbour on either side.
+bool HasPair(const TriMesh& mesh, const std::vector<double>& angle, int e,
+             double ratio, double length) {
+  const HalfedgeHandle h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+  const Vec3& a = mesh.point(mesh.from_vertex_handle(h0));
+  Vec3 dir = mesh.point(mesh.to_vertex_handle(h0)) - a;
+  const double norm = dir.norm();
+  if (norm <= 0) return true;
+  dir /= norm;
+  const double len = length;
+  const int convexity = Convexity(mesh, h0);
+  for (HalfedgeHandle h : {h0, mesh.opposite_halfedge_handle(h0)}) {
+    if (!mesh.face_handle(h).is_valid()) continue;
+    const HalfedgeHandle n1 = mesh.next_halfedge_handle(h);
+    const HalfedgeHandle n2 = mesh.next_halfedge_handle(n1);
+    if (Pairs(mesh, angle, n1, e, a, dir, len, convexity, ratio) ||
+        Pairs(mesh, angle, n2, e, a, dir, len, convexity, ratio)) {
+      return true;
+    }
+    const auto o = mesh.to_vertex_handle(n1);
+    if (static_cast<int>(mesh.valence(o)) > kMaxScanValence) continue;
+    for (HalfedgeHandle g : mesh.voh_range(o)) {
+      if (Pairs(mesh, angle, g, e, a, dir, len, convexity, ratio)) return true;
+    }
+  }
+  return false;
+}
+
+// Whether another theta_u-strong edge than s's own meets s at its end v.
+bool MeetsCreaseAt(const TriMesh& mesh, const Subcurve& s,
+                   const std::vector<double>& angle,
+                   const GrowingThresholds& growing, int v) {
+  const double upper = growing.At(v).upper_rad;
+  for (HalfedgeHandle h : mesh.voh_range(TriMesh::VertexHandle(v))) {
+    const int e = mesh.edge_handle(h).idx();
+    if (e != s.edges.front() && e != s.edges.back() && angle[e] >= upper) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Whether e lies in a face whose other two edges are theta_u-strong too
+// (`upper`): a single folded facet (a spike on a smooth surface), no line.
+bool InFoldedFacet(const TriMesh& mesh, const std::vector<double>& angle, int e,
+                   double upper) {
+  const HalfedgeHandle h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+  for (HalfedgeHandle h : {h0, mesh.opposite_halfedge_handle(h0)}) {
+    if (!mesh.face_handle(h).is_valid()) continue;
+    const HalfedgeHandle n1 = mesh.next_halfedge_handle(h);
+    const HalfedgeHandle n2 = mesh.next_halfedge_handle(n1);
+    if (angle[mesh.edge_handle(n1).idx()] >= upper &&
+        angle[mesh.edge_handle(n2).idx()] >= upper) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+bool IsLoneCrease(const TriMesh& mesh, const Subcurve& s,
+                  const std::vector<double>& angle,
+                  const GrowingThresholds& growing) {
+  if (s.edges.empty() || s.closed) return false;
+  double length = 0;
+  for (int e : s.edges) {
+    length += mesh.calc_edge_length(TriMesh::EdgeHandle(e));
+  }
+  for (size_t i = 0; i < s.edges.size(); ++i) {
+    const int e = s.edges[i];
+    const UrlThresholds p = growing.At(s.vertices[i]);
+    const UrlThresholds q = growing.At(s.vertices[i + 1]);
+    if (angle[e] <
+        std::max({p.upper_rad, q.upper_rad, kSmoothMaxDeg * kRadPerDeg})) {
+      return false;
+    }
+    if (InFoldedFacet(mesh, angle, e, std::max(p.upper_rad, q.upper_rad)) ||
+        HasPair(mesh, angle, e, std::max(p.ratio, q.ratio), length)) {
+      return false;
+    }
+  }
+  return MeetsCreaseAt(mesh, s, angle, growing, s.vertices.front()) &&
+         MeetsCreaseAt(mesh, s, angle, growing, s.vertices.back());
+}
+
+}  // namespace ridgeline

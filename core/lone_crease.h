@@ -1,0 +1,46 @@
+#ifndef RIDGELINE_CORE_LONE_CREASE_H_
+#define RIDGELINE_CORE_LONE_CREASE_H_
+
+#include <vector>
+
+#include "core/curve_breaking.h"
+#include "core/noisy_growing.h"
+#include "core/tri_mesh.h"
+
+namespace ridgeline {
+
+// A lone crease: a piece that short-falseness would count as short by its
+// edges, but that is a crease by what it is (docs/DETECTOR.md, "Filtration
+// and breaking"; with DetectOptions::Rules::turn_corners, short-
+// falseness's other departure). A CAD export puts
+// one mesh edge on a straight line however long it is (a 37 mm rib edge,
+// a plate's inner corner line), so counting edges says nothing of it; what
+// short-falseness is there to drop, a facet line of a smooth surface cut
+// into few facets, is not alone: across a narrow band beside it runs a
+// parallel line of about the same angle bending the same way (the two
+// 45-degree lines of a fillet cut into one facet), where a crease turns
+// the normal in one edge.
+//
+// s (open) is a lone crease when every edge e is at least kSmoothMaxDeg
+// sharp (no smooth surface is faceted that coarsely: edge_contrast.h) and
+// theta_u-strong (the growing threshold at both its ends, so raised on noisy
+// ground); no e lies in a face whose other two edges are theta_u-strong too
+// (a single folded facet: a spike on a smooth surface, no line); no e has a
+// paired neighbour: an edge within kAcrossMaxDeg of parallel to e, of face
+// angle at least A(e) / r (the face-angle ratio, as the crisp contrast test
+// asks), the same convexity, in e's faces or at their vertices opposite e,
+// its midpoint nearer e's line than kLoneBandAspect times the piece's length
+// (a band narrow for the piece; a wall's far edge across a whole face is no
+// pair); and another theta_u-strong edge meets each end of s (a crease ends
+// where others meet it). Shallower pieces stay to the edge count: at 35-72
+// degrees the corner patches where fillets meet and noisy pieces pass the
+// other tests. `angle` is the crease angle by edge index. O(length *
+// valence).
+inline constexpr double kLoneBandAspect = 1.0;
+bool IsLoneCrease(const TriMesh& mesh, const Subcurve& s,
+                  const std::vector<double>& angle,
+                  const GrowingThresholds& growing);
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_LONE_CREASE_H_

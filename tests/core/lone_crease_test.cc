@@ -1,0 +1,88 @@
+// GCC 12 flags OpenMesh's property push_back (a default-constructed Vec3d)
+// as maybe-uninitialized once add_vertex is inlined; it must be silenced
+// before OpenMesh is included.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "core/lone_crease.h"
+
+#include <cmath>
+
+#include "core/angles.h"
+#include "core/edge_contrast.h"
+#include "core/measures.h"
+#include "gtest/gtest.h"
+#include "tests/fixtures/mesh_builders.h"
+
+namespace ridgeline {
+namespace {
+
+const UrlThresholds kFace{40 * kRadPerDeg, 20 * kRadPerDeg, 4};
+
+// The vertical edge at profile corner i of a PrismMesh with k corners: one
+// mesh edge from the bottom to the top, as a CAD export meshes it.
+Subcurve Vertical(const TriMesh& mesh, int k, int i) {
+  Subcurve s;
+  s.vertices = {i, k + i};
+  s.edges = {EdgeBetween(mesh, i, k + i)};
+  return s;
+}
+
+bool Lone(const MeshArrays& arrays, int corner) {
+  const TriMesh mesh = ToTriMesh(arrays);
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  const GrowingThresholds growing(mesh, m.face_angle, kFace, nullptr);
+  const int k = static_cast<int>(arrays.positions.size() - 2) / 2;
+  return IsLoneCrease(mesh, Vertical(mesh, k, corner), m.face_angle, growing);
+}
+
+TEST(LoneCreaseTest, ARightAngledEdgeOfOneMeshEdgeIsLone) {
+  // A box 10 x 10 x 4: each vertical edge is one 90-degree mesh edge, its
+  // like edges a whole side (10) away, further than it is long.
+  EXPECT_TRUE(Lone(PrismMesh({{0, 0}, {10, 0}, {10, 10}, {0, 10}}, 4.0), 0));
+  // A column 4 x 4 x 10: its like edges are nearer than it is long, as a
+  // thin rib's are; it stays to the edge count.
+  EXPECT_FALSE(Lone(PrismMesh({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, 10.0), 0));
+}
+
+TEST(LoneCreaseTest, TheTwoEdgesOfANarrowEndArePaired) {
+  // A thin wall 10 x 0.2, 5 high: the two vertical edges of each end lie
+  // 0.2 apart, nearer than they are long, and bend the same way.
+  const MeshArrays wall =
+      PrismMesh({{0, 0}, {10, 0}, {10, 0.2}, {0, 0.2}}, 5.0);
+  EXPECT_FALSE(Lone(wall, 0));
+  // A plate 10 x 10, 0.5 thick: its like edges lie a whole side away.
+  const MeshArrays plate = PrismMesh({{0, 0}, {10, 0}, {10, 10}, {0, 10}}, 0.5);
+  EXPECT_TRUE(Lone(plate, 0));
+}
+
+TEST(LoneCreaseTest, EdgesBelowTheSmoothLimitAreNotLone) {
+  // An octagonal plate: 45-degree edges, theta_u-strong but shallow
+  // enough to be a coarse cylinder's facet lines.
+  EXPECT_FALSE(Lone(PrismMesh(RegularPolygon(8), 0.5), 0));
+}
+
+TEST(LoneCreaseTest, AFoldedFacetIsNoLine) {
+  // A spike: a flat square with its middle vertex pulled far up.
+  MeshArrays spike = HeightFieldMesh(
+      [](double x, double y) {
+        return std::abs(x) < 1e-9 && std::abs(y) < 1e-9 ? 5.0 : 0.0;
+      },
+      2);
+  const TriMesh mesh = ToTriMesh(spike);
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  const GrowingThresholds growing(mesh, m.face_angle, kFace, nullptr);
+  // Every edge at the spike's apex (vertex 4 of the 3 x 3 grid) is steep,
+  // and so are the rim edges of its faces: folded facets all round.
+  int steep = 0;
+  for (auto h : mesh.voh_range(TriMesh::VertexHandle(4))) {
+    Subcurve s;
+    s.vertices = {4, mesh.to_vertex_handle(h).idx()};
+    s.edges = {mesh.edge_handle(h).idx()};
+    if (m.face_angle[s.edges[0]] < kSmoothMaxDeg * kRadPerDeg) continue;
+    ++steep;
+    EXPECT_FALSE(IsLoneCrease(mesh, s, m.face_angle, growing));
+  }
+  EXPECT_GT(steep, 0);
+}
+
+}  // namespace
+}  // namespace ridgeline
