@@ -14,6 +14,7 @@ add_library(ridgeline_core
   detect.cc
   detect_and_match.cc
   detect_options.cc
+  edge_across.cc
   edge_contrast.cc
   edge_strength.cc
   falseness.cc

@@ -1,0 +1,53 @@
+#ifndef RIDGELINE_CORE_EDGE_ACROSS_H_
+#define RIDGELINE_CORE_EDGE_ACROSS_H_
+
+#include <vector>
+
+#include "core/tri_mesh.h"
+
+namespace ridgeline {
+namespace edge_across {
+
+// What lies across an edge e on one side: the search that edge contrast
+// (edge_contrast.h, whose header describes it) judges e by, kept apart from
+// the judging. By edge index throughout.
+
+// The across neighbour found on one side of e.
+struct Neighbour {
+  int edge = -1;
+  double angle = 0;
+  // Distance from e's line to the neighbour: the width of the band between
+  // them. Without a neighbour, how far the side was seen to stay flat.
+  double width = 0;
+};
+
+// Length of the edge of `h`.
+double Length(const TriMesh& mesh, TriMesh::HalfedgeHandle h);
+
+// Has `v` more than kMaxScanValence edges? Counts no further, so that
+// asking at every spoke of a hub costs O(1) a spoke, not O(valence).
+bool IsHub(const TriMesh& mesh, TriMesh::VertexHandle v);
+
+// The halfedge that arrives where the straight line of `arriving` ends:
+// walking on through line points (straight_lines.h, by `face_angle`), at
+// most kMaxLineSteps of them. A hub (IsHub) ends the walk unscanned, so that
+// the spokes arriving at it cost O(1) each.
+TriMesh::HalfedgeHandle LineEndArriving(const TriMesh& mesh,
+                                        const std::vector<double>& face_angle,
+                                        TriMesh::HalfedgeHandle arriving);
+
+// The side of e (face angle `a`, unit direction `dir`) on the face of
+// `inside`, a halfedge of e: the stronger of what that face shows and what
+// lies beyond the flat band across it, among edges within the across cone
+// (cosine `min_cos`) of parallel to e. `angle` is the crease angle judged,
+// `face_angle` the true one (for line points); `noisy`: e is on noisy
+// ground, where the walk across the band crosses less.
+Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
+                 const std::vector<double>& face_angle,
+                 TriMesh::HalfedgeHandle inside, const OpenMesh::Vec3d& dir,
+                 double min_cos, double a, bool noisy);
+
+}  // namespace edge_across
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_EDGE_ACROSS_H_
