@@ -6,6 +6,7 @@
 
 #include "core/edge_strength.h"
 #include "core/falseness.h"
+#include "core/hub_index.h"
 #include "core/status_macros.h"
 
 namespace ridgeline {
@@ -51,12 +52,17 @@ bool SecondLook::Passes(const TriMesh& mesh,
 
 namespace {
 
-// The halfedge from `from` to `to`; invalid when they are not adjacent.
-TriMesh::HalfedgeHandle HalfedgeBetween(const TriMesh& mesh, int from, int to) {
-  for (auto h : mesh.voh_range(TriMesh::VertexHandle(from))) {
-    if (mesh.to_vertex_handle(h).idx() == to) return h;
-  }
-  return TriMesh::HalfedgeHandle();
+// The halfedge of `s`'s last (`back`) or first edge that arrives at that
+// end. O(1): read off the piece's own edge, not found by scanning a star
+// (the piece's next-to-last vertex may be a hub).
+TriMesh::HalfedgeHandle ArrivingAtEnd(const TriMesh& mesh, const Subcurve& s,
+                                      bool back) {
+  const int edge = back ? s.edges.back() : s.edges.front();
+  const int end = back ? s.vertices.back() : s.vertices.front();
+  const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(edge), 0);
+  return mesh.to_vertex_handle(h).idx() == end
+             ? h
+             : mesh.opposite_halfedge_handle(h);
 }
 
 // How many asserted feature edges meet at vertex v.
@@ -115,9 +121,13 @@ bool SecondLook::GapStep(const TriMesh& mesh,
   const size_t n = s.vertices.size();
   const int end = back ? s.vertices[n - 1] : s.vertices[0];
   const int other = back ? s.vertices[0] : s.vertices[n - 1];
-  if (known[end] || !growing.Noisy(end)) return false;
-  const auto arriving =
-      HalfedgeBetween(mesh, back ? s.vertices[n - 2] : s.vertices[1], end);
+  // No step at or into a hub: its star would be scanned once for every
+  // piece ending there (quadratic in its valence, ridgeline-bench --hubs).
+  if (known[end] || !growing.Noisy(end) ||
+      HubIndex::IsHub(mesh, TriMesh::VertexHandle(end))) {
+    return false;
+  }
+  const auto arriving = ArrivingAtEnd(mesh, s, back);
   const std::vector<EdgeCandidate> c =
       EdgeCandidates(mesh, crease_angle, arriving);
   if (c.empty()) return false;
@@ -133,6 +143,7 @@ bool SecondLook::GapStep(const TriMesh& mesh,
     return false;
   }
   join = nullptr;
+  if (HubIndex::IsHub(mesh, TriMesh::VertexHandle(w))) return false;
   if (known[w]) return FeatureRank(mesh, features, w) == 1;
   if (!known[other] || static_cast<int>(s.edges.size()) < short_length_edges) {
     return false;

@@ -53,7 +53,8 @@ namespace ridgeline {
 //   in its middle). Shorter pieces are what noise makes by the hundred on
 //   a noisy part (crank.off with 5% noise: +196 false edges with l / 2).
 // Clean ground takes no gap step: a clean mesh gives the same result with
-// or without it.
+// or without it. Nor does a hub (HubIndex::IsHub) at either end of the
+// step: every piece ending at a hub would scan its star again.
 //
 // Use: CountCurveEnds for every grown curve and Keep for every piece
 // dropped as short, while the curves are detected; then Run once.
