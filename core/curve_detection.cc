@@ -25,7 +25,7 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
   for (const Subcurve& s : pieces) {
     if (IsShortFalse(s, features.known(), in.defect_strength,
                      t.short_length_edges) &&
-        !(t.rules.turn_corners &&
+        !(t.rules.lone_creases &&
           IsLoneCrease(in.mesh, s, in.crease_angle, in.growing))) {
       ++stats.dropped_short;
       if (second_look != nullptr) second_look->Keep(s);

@@ -44,12 +44,12 @@ struct CurveInputs {
 // the curve. Boundary and non-manifold edges of dropped pieces are asserted
 // all the same (features by definition). Ridgeline's rules among these
 // steps run as `in.thresholds.rules` says (wide_curve_strength,
-// turn_corners, trihedral_corners, parallel_curves); `second_look` (null: that
-// rule off) collects what the second look needs. Counts go to `stats`; progress
-// and stop checks go through `clock` every kSeedsPerCheck seeds, within the
-// running stage.
-// Errors: Cancelled / DeadlineExceeded. Cost: O(m log m) for the sort
-// done by the caller, then O(curve length * valence) per curve.
+// turn_corners, trihedral_corners, lone_creases, parallel_curves);
+// `second_look` (null: that rule off) collects what the second look needs.
+// Counts go to `stats`; progress and stop checks go through `clock` every
+// kSeedsPerCheck seeds, within the running stage. Errors: Cancelled /
+// DeadlineExceeded. Cost: O(m log m) for the sort done by the caller, then
+// O(curve length * valence) per curve.
 inline constexpr size_t kSeedsPerCheck = 1024;
 absl::Status DetectCurves(const CurveInputs& in, const std::vector<int>& seeds,
                           const StageClock& clock, AssertedFeatures& features,

@@ -45,6 +45,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"wide_curve_strength", &Rules::wide_curve_strength},
       {"turn_corners", &Rules::turn_corners},
       {"trihedral_corners", &Rules::trihedral_corners},
+      {"lone_creases", &Rules::lone_creases},
       {"parallel_curves", &Rules::parallel_curves},
       {"crisp_curves", &Rules::crisp_curves},
       {"rungs", &Rules::rungs},

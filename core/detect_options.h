@@ -84,6 +84,10 @@ struct DetectOptions {
     // defect is the spherical excess of their face angles) counts as
     // strong for short-falseness (core/trihedral_corners.h).
     bool trihedral_corners = true;
+    // A short piece of few, steep, theta_u-strong edges with no like
+    // parallel edge beside it and a strong edge at each end is not
+    // short-false, however few its edges (core/lone_crease.h).
+    bool lone_creases = true;
     // Equally sharp parallel curves are both kept by long-falseness
     // (core/falseness.h).
     bool parallel_curves = true;

@@ -11,8 +11,8 @@ namespace ridgeline {
 
 // A lone crease: a piece that short-falseness would count as short by its
 // edges, but that is a crease by what it is (docs/DETECTOR.md, "Filtration
-// and breaking"; with DetectOptions::Rules::turn_corners, short-
-// falseness's other departure). A CAD export puts
+// and breaking"; DetectOptions::Rules::lone_creases, beside turn_corners,
+// short-falseness's other departure). A CAD export puts
 // one mesh edge on a straight line however long it is (a 37 mm rib edge,
 // a plate's inner corner line), so counting edges says nothing of it; what
 // short-falseness is there to drop, a facet line of a smooth surface cut
