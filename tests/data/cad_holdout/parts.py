@@ -4,20 +4,9 @@ import math
 
 import FreeCAD as App
 import Part
+from brep_truth import Box, Cyl, EdgesWhere
 
 V = App.Vector
-
-
-def Box(x, y, z, at=(0, 0, 0)):
-    return Part.makeBox(x, y, z, V(*at))
-
-
-def Cyl(r, h, at=(0, 0, 0), axis=(0, 0, 1)):
-    return Part.makeCylinder(r, h, V(*at), V(*axis))
-
-
-def Where(shape, pred):
-    return [e for e in shape.Edges if pred(e)]
 
 
 def IsLine(e, axis=None):
@@ -61,14 +50,14 @@ def RibbedBracket():
                                           V(6, y, 6)])).extrude(V(0, 4, 0))
         b = b.fuse(rib)
     b = b.removeSplitter()
-    roots = Where(b, lambda e: IsLine(e) and (
+    roots = EdgesWhere(b, lambda e: IsLine(e) and (
         (IsLine(e, (1, 0, 0)) and AtZ(e, 6)) or
         (IsLine(e, (0, 0, 1)) and abs(e.BoundBox.XMax - 6) < 1e-6 and e.BoundBox.ZMin > 5.9))
         and min(abs(e.BoundBox.YMin - y) for y in (6, 10, 34, 38)) < 1e-6)
     b = b.makeFillet(1.5, roots)
-    b = b.makeFillet(3.0, Where(b, lambda e: IsLine(e, (0, 0, 1)) and
+    b = b.makeFillet(3.0, EdgesWhere(b, lambda e: IsLine(e, (0, 0, 1)) and
                                 abs(e.BoundBox.XMin - 70) < 1e-6))
-    b = b.makeChamfer(1.5, Where(b, lambda e: IsLine(e, (0, 1, 0)) and AtZ(e, 36)))
+    b = b.makeChamfer(1.5, EdgesWhere(b, lambda e: IsLine(e, (0, 1, 0)) and AtZ(e, 36)))
     for y in (12, 32):
         b = b.cut(Cyl(2.5, 6, (58, y, 0))).cut(Cyl(4.5, 2.5, (58, y, 3.5)))
     b = b.cut(Slot(20, 34, 22, 3, 0, 6))
@@ -81,7 +70,7 @@ def CrossDrilledTube():
     t = Cyl(14, 60, axis=(1, 0, 0)).cut(Cyl(9, 60, axis=(1, 0, 0)))
     t = t.cut(Cyl(4, 30, (20, 0, -15)))
     t = t.cut(Cyl(2.5, 30, (42, -15, 0), (0, 1, 0)))
-    ends = Where(t, lambda e: IsCircle(e, 14) and e.BoundBox.XMin > 59)
+    ends = EdgesWhere(t, lambda e: IsCircle(e, 14) and e.BoundBox.XMin > 59)
     return t.makeChamfer(1.0, ends)
 
 
@@ -92,7 +81,7 @@ def GroovedShaft():
                  (40, 10), (42, 10 - 2 * math.tan(math.radians(60))), (44, 10),
                  (80, 10), (80, 0), (0, 0)])
     s = s.cut(Box(30, 6, 4, (55, -3, 7)))
-    ends = Where(s, lambda e: IsCircle(e, 10) and (e.BoundBox.XMin < 1e-6 or
+    ends = EdgesWhere(s, lambda e: IsCircle(e, 10) and (e.BoundBox.XMin < 1e-6 or
                                                    e.BoundBox.XMin > 79.9))
     return s.makeChamfer(0.8, ends)
 
@@ -119,15 +108,15 @@ def Gear():
                               P(rr, a0 + pitch)).toShape())
     g = Part.Face(Part.Wire(edges)).extrude(V(0, 0, 10))
     g = g.cut(Cyl(6, 10)).cut(Box(3, 4, 10, (5, -2, 0))).removeSplitter()
-    return g.makeChamfer(0.6, Where(g, lambda e: IsCircle(e, 6)))
+    return g.makeChamfer(0.6, EdgesWhere(g, lambda e: IsCircle(e, 6)))
 
 
 def ShelledHousing():
     # An open box, vertical edges filleted r6 and bottom edges r3, shelled
     # to 2 mm walls, with two mounting bosses inside and a cable hole.
     b = Box(60, 40, 30)
-    b = b.makeFillet(6.0, Where(b, lambda e: IsLine(e, (0, 0, 1))))
-    b = b.makeFillet(3.0, Where(b, lambda e: AtZ(e, 0)))
+    b = b.makeFillet(6.0, EdgesWhere(b, lambda e: IsLine(e, (0, 0, 1))))
+    b = b.makeFillet(3.0, EdgesWhere(b, lambda e: AtZ(e, 0)))
     top = [f for f in b.Faces if abs(f.BoundBox.ZMin - 30) < 1e-6 and
            abs(f.BoundBox.ZMax - 30) < 1e-6]
     h = b.makeThickness(top, -2.0, 1e-3)
@@ -181,10 +170,10 @@ def Pulley():
            (6 + 7 * t, 23), (14 - 7 * t, 23), (14, 30), (18, 30), (18, 22),
            (12, 22), (12, 12), (20, 12), (20, 6), (0, 6)]
     p = Revolve(pts)
-    web = Where(p, lambda e: IsCircle(e, 22) and (abs(e.BoundBox.XMin - 8) < 1e-6 or
+    web = EdgesWhere(p, lambda e: IsCircle(e, 22) and (abs(e.BoundBox.XMin - 8) < 1e-6 or
                                                   abs(e.BoundBox.XMin - 12) < 1e-6))
     p = p.makeFillet(2.0, web)
-    return p.makeChamfer(0.8, Where(p, lambda e: IsCircle(e, 30) and (
+    return p.makeChamfer(0.8, EdgesWhere(p, lambda e: IsCircle(e, 30) and (
         abs(e.BoundBox.XMin - 2) < 1e-6 or abs(e.BoundBox.XMin - 18) < 1e-6)))
 
 
@@ -194,10 +183,10 @@ def FilletSizes():
     # the kernel runs it round the tangent chain), with a pocket in the
     # bottom whose inner edges are filleted r 0.5.
     b = Box(60, 40, 24)
-    b = b.makeFillet(0.4, Where(b, lambda e: IsLine(e, (0, 0, 1))))
-    b = b.makeFillet(10.0, Where(b, lambda e: AtZ(e, 24) and IsLine(e, (0, 1, 0))))
+    b = b.makeFillet(0.4, EdgesWhere(b, lambda e: IsLine(e, (0, 0, 1))))
+    b = b.makeFillet(10.0, EdgesWhere(b, lambda e: AtZ(e, 24) and IsLine(e, (0, 1, 0))))
     pocket = Box(20, 16, 8, (20, 12, 0))
-    pocket = pocket.makeFillet(0.5, Where(pocket, lambda e: AtZ(e, 8)))
+    pocket = pocket.makeFillet(0.5, EdgesWhere(pocket, lambda e: AtZ(e, 8)))
     return b.cut(pocket).removeSplitter()
 
 

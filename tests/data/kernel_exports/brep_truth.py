@@ -30,6 +30,19 @@ kSamples = 9
 # (diagonals 45-115 mm), so "fine" is near that default.
 SETTINGS = [("fine", 0.002, 0.35), ("typical", 0.005, 0.5), ("coarse", 0.02, 1.0)]
 
+def Box(x, y, z, at=(0, 0, 0)):
+    """Shorthands both sets' parts are built with."""
+    return Part.makeBox(x, y, z, App.Vector(*at))
+
+
+def Cyl(r, h, at=(0, 0, 0), axis=(0, 0, 1)):
+    return Part.makeCylinder(r, h, App.Vector(*at), App.Vector(*axis))
+
+
+def EdgesWhere(shape, pred):
+    return [e for e in shape.Edges if pred(e)]
+
+
 def FaceNormal(face, p):
     u, v = face.Surface.parameter(p)
     n = face.normalAt(u, v)

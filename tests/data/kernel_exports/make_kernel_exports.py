@@ -16,21 +16,9 @@ import Part
 # freecadcmd may run the script without __file__: then the current folder.
 HERE = os.path.dirname(os.path.abspath(__file__)) if "__file__" in dir() else os.getcwd()
 sys.path.insert(0, HERE)
-from brep_truth import Run  # noqa: E402
+from brep_truth import Box, Cyl, EdgesWhere, Run  # noqa: E402
 
 V = App.Vector
-
-
-def Box(x, y, z, at=(0, 0, 0)):
-    return Part.makeBox(x, y, z, V(*at))
-
-
-def Cyl(r, h, at=(0, 0, 0), axis=(0, 0, 1)):
-    return Part.makeCylinder(r, h, V(*at), V(*axis))
-
-
-def EdgesWhere(shape, pred):
-    return [e for e in shape.Edges if pred(e)]
 
 
 def IsLineAlong(e, axis):
