@@ -15,12 +15,6 @@ using Vec3 = OpenMesh::Vec3d;
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
 using VertexHandle = TriMesh::VertexHandle;
 
-double Length(const TriMesh& mesh, HalfedgeHandle h) {
-  return (mesh.point(mesh.to_vertex_handle(h)) -
-          mesh.point(mesh.from_vertex_handle(h)))
-      .norm();
-}
-
 namespace {
 
 // Is the edge of `g` within the across cone (cosine `min_cos`) of parallel

@@ -21,9 +21,6 @@ struct Neighbour {
   double width = 0;
 };
 
-// Length of the edge of `h`.
-double Length(const TriMesh& mesh, TriMesh::HalfedgeHandle h);
-
 // Has `v` more than kMaxScanValence edges? Counts no further, so that
 // asking at every spoke of a hub costs O(1) a spoke, not O(valence).
 bool IsHub(const TriMesh& mesh, TriMesh::VertexHandle v);

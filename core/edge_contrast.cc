@@ -16,7 +16,6 @@ namespace {
 
 using edge_across::Across;
 using edge_across::IsHub;
-using edge_across::Length;
 using edge_across::LineEndArriving;
 using edge_across::Neighbour;
 using Vec3 = OpenMesh::Vec3d;
@@ -156,7 +155,7 @@ std::vector<double> SteepLineLengths(const TriMesh& mesh,
   std::vector<double> line(steep.size(), 0);
   for (size_t i = 0; i < steep.size(); ++i) {
     line[root(static_cast<int>(i))] +=
-        Length(mesh, mesh.halfedge_handle(TriMesh::EdgeHandle(steep[i]), 0));
+        mesh.calc_edge_length(TriMesh::EdgeHandle(steep[i]));
   }
   for (size_t i = 0; i < steep.size(); ++i) {
     line[i] = line[root(static_cast<int>(i))];
@@ -276,7 +275,7 @@ class EdgeJudge {
     const bool may_crisp = a >= kCrispMinDeg * kRadPerDeg &&
                            a < face_.upper_rad && a >= CrispFloor(e, h0);
     if (!may_smooth && !may_crisp) return;
-    const double len = Length(mesh_, h0);
+    const double len = mesh_.calc_edge_length(h0);
     if (!(len > 0)) return;
     const Vec3 dir = (mesh_.point(mesh_.to_vertex_handle(h0)) -
                       mesh_.point(mesh_.from_vertex_handle(h0))) /
