@@ -10,6 +10,13 @@
 # --data=DIR scores the meshes of another folder made the same way (e.g.
 # tests/data/cad_holdout); --parts adds pooled figures per part.
 #
+# Topology (the "topo" columns, 1 when exact): the feature edges' graph, cut
+# at every vertex where other than two feature edges meet, has the truth's
+# number of curves, junctions of each rank and open ends; and for Ridgeline,
+# each turn corner (rank 2) sits at a vertex of the B-rep (where two B-rep
+# edges meet), never in the middle of one uniform crease. Turns are not
+# required at B-rep vertices: the truth does not say which joins are tangent.
+#
 # Vertex ids follow Ridgeline's STL rule: distinct corner positions in order
 # of first appearance (these files have no near-duplicates, so the 1e-6 weld
 # is the identity weld; the script checks the count against the result).
@@ -77,6 +84,56 @@ def Dihedrals(pos, tris):
     return angle
 
 
+def GraphTopology(edges):
+    # (curves, {rank: count} of vertices with other than two edges).
+    adj = {}
+    for a, b in edges:
+        adj.setdefault(a, []).append(b)
+        adj.setdefault(b, []).append(a)
+    ranks = {}
+    for v, nb in adj.items():
+        if len(nb) != 2:
+            ranks[len(nb)] = ranks.get(len(nb), 0) + 1
+    seen, curves = set(), 0
+
+    def Walk(v, w):
+        while True:
+            seen.add((min(v, w), max(v, w)))
+            if len(adj[w]) != 2:
+                return
+            nxt = [u for u in adj[w] if (min(w, u), max(w, u)) not in seen]
+            if not nxt:
+                return
+            v, w = w, nxt[0]
+
+    for v, nb in sorted(adj.items()):
+        if len(nb) == 2:
+            continue
+        for w in nb:
+            if (min(v, w), max(v, w)) not in seen:
+                curves += 1
+                Walk(v, w)
+    for a, b in sorted(edges):
+        if (a, b) not in seen:
+            curves += 1
+            Walk(a, b)
+    return curves, ranks
+
+
+def BrepVertices(sharp, info):
+    # Vertices where truth edges of two different B-rep edges meet.
+    ids = {}
+    for e in sharp:
+        for v in e:
+            ids.setdefault(v, set()).add(info[e][2])
+    return {v for v, s in ids.items() if len(s) > 1}
+
+
+def TopologyExact(truth_topology, detected, ignored, turns=(), brep=()):
+    return int(GraphTopology(detected - ignored) == truth_topology and
+               all(v in brep for v in turns))
+
+
 def Score(sharp, ignored, detected):
     d = detected - ignored
     tp = len(d & sharp)
@@ -94,6 +151,10 @@ def Prf(s):
     return p, r, F1(*s)
 
 
+def Threshold(angle, t):
+    return {e for e, a in angle.items() if a >= t}
+
+
 def Add(a, b):
     return tuple(x + y for x, y in zip(a, b))
 
@@ -107,8 +168,10 @@ def Main():
             data = arg[len("--data="):]
     per_part = {}
     pooled = {"ridgeline": (0, 0, 0), "t40": (0, 0, 0), "best": (0, 0, 0)}
-    print("| mesh | faces | truth | Ridgeline P / R / F1 | 40 deg P / R / F1 | best t | best F1 |")
-    print("|---|---|---|---|---|---|---|")
+    topo = {k: 0 for k in pooled}
+    print("| mesh | faces | truth | Ridgeline P / R / F1 | topo | 40 deg P / R / F1 | topo "
+          "| best t | best F1 | topo |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for stl in sorted(glob.glob(os.path.join(data, "*.stl"))):
         stem = os.path.basename(stl)[:-4]
         ids, pos, tris = ReadStl(stl)
@@ -119,16 +182,26 @@ def Main():
         got = {tuple(e) for e in res["feature_edges"]}
         angle = Dihedrals(pos, tris)
         rl = Score(sharp, ignored, got)
-        by_t = {t: Score(sharp, ignored, {e for e, a in angle.items() if a >= t}) for t in THRESHOLDS}
+        by_t = {t: Score(sharp, ignored, Threshold(angle, t)) for t in THRESHOLDS}
         best_t = max(THRESHOLDS, key=lambda t: (F1(*by_t[t]), -abs(t - 40)))
+        truth_topology = GraphTopology(sharp)
+        turns = [c["vertex"] for c in res["feature_vertices"] if c["rank"] == 2]
+        exact = {
+            "ridgeline": TopologyExact(truth_topology, got, ignored, turns,
+                                       BrepVertices(sharp, info)),
+            "t40": TopologyExact(truth_topology, Threshold(angle, 40), ignored),
+            "best": TopologyExact(truth_topology, Threshold(angle, best_t), ignored)}
+        for k in topo:
+            topo[k] += exact[k]
         pooled["ridgeline"] = Add(pooled["ridgeline"], rl)
         pooled["t40"] = Add(pooled["t40"], by_t[40])
         pooled["best"] = Add(pooled["best"], by_t[best_t])
         part = per_part.setdefault(stem.rsplit("_", 1)[0], {k: (0, 0, 0) for k in pooled})
         for k, v in (("ridgeline", rl), ("t40", by_t[40]), ("best", by_t[best_t])):
             part[k] = Add(part[k], v)
-        print("| %s | %d | %d | %.3f / %.3f / **%.3f** | %.3f / %.3f / %.3f | %d | %.3f |" % (
-            stem, len(tris), len(sharp), *Prf(rl), *Prf(by_t[40]), best_t, F1(*by_t[best_t])))
+        print("| %s | %d | %d | %.3f / %.3f / **%.3f** | %d | %.3f / %.3f / %.3f | %d | %d | %.3f "
+              "| %d |" % (stem, len(tris), len(sharp), *Prf(rl), exact["ridgeline"], *Prf(by_t[40]),
+                          exact["t40"], best_t, F1(*by_t[best_t]), exact["best"]))
         if misses:
             Misses(stem, sharp, ignored, info, got, angle)
     if "--parts" in sys.argv:
@@ -137,8 +210,10 @@ def Main():
         for name, p in sorted(per_part.items()):
             print("| %s | %.3f / %.3f / **%.3f** | %.3f | %.3f |" % (
                 name, *Prf(p["ridgeline"]), F1(*p["t40"]), F1(*p["best"])))
+    meshes = len(glob.glob(os.path.join(data, "*.stl")))
     for k, s in pooled.items():
-        print("pooled %-9s P %.3f R %.3f F1 %.4f (tp %d fp %d fn %d)" % (k, *Prf(s), *s))
+        print("pooled %-9s P %.3f R %.3f F1 %.4f (tp %d fp %d fn %d) topology %d/%d" % (
+            k, *Prf(s), *s, topo[k], meshes))
 
 
 def Misses(stem, sharp, ignored, info, got, angle):
