@@ -73,6 +73,11 @@ struct DetectOptions {
     // Crisp shallow creases seed curves as theta_u-strong edges do
     // (core/edge_contrast.h, core/curve_growing.h).
     bool crisp_seeds = true;
+    // With crisp_seeds: a closed or long line of shallow creases, each
+    // sharper than the facet lines on both sides of it together and than
+    // every facet edge meeting it, seeds curves as crisp edges do, though
+    // it fails crisp's single-edge contrast (core/crease_lines.h).
+    bool crease_lines = true;
     // Strong in a curve looks two positions either side, not one, when
     // curves are broken (core/vertex_strength.h).
     bool wide_curve_strength = true;

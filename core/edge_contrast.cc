@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numeric>
 #include <utility>
 
 #include "core/angles.h"
+#include "core/crease_lines.h"
 #include "core/edge_across.h"
 #include "core/local_noise.h"
 #include "core/status_macros.h"
@@ -301,6 +303,22 @@ class EdgeJudge {
   // stand out (StandsOut) and go on as a line (IsLine). A second pass, since
   // whether an edge goes on as a line may depend on whether the edge it
   // goes on into stands out.
+  // The contenders crease lines (crease_lines.h) may take: on clean ground,
+  // not crisp already (`crisp` ascending), with their sides' face angles.
+  std::vector<CreaseLineContender> LineContenders(
+      const std::vector<Contender>& contenders,
+      const std::vector<int>& crisp) const {
+    std::vector<CreaseLineContender> out;
+    for (const Contender& c : contenders) {
+      if (Noisy(c.edge) ||
+          std::binary_search(crisp.begin(), crisp.end(), c.edge)) {
+        continue;
+      }
+      out.push_back({c.edge, {c.side[0].angle, c.side[1].angle}});
+    }
+    return out;
+  }
+
   std::vector<int> Crisp(const std::vector<Contender>& contenders) const {
     std::vector<uint8_t> stands(mesh_.n_edges(), 0);
     for (const Contender& c : contenders) {
@@ -393,13 +411,34 @@ class EdgeJudge {
   mutable NoiseLevels levels_;
 };
 
+// Crease lines (crease_lines.h) are crisp, and no facet lines: each is
+// sharper than a smooth surface's facet line can be beside its neighbours.
+void AddCreaseLines(const TriMesh& mesh, const MeshMeasures& m,
+                    const std::vector<double>& angle, const UrlThresholds& face,
+                    const EdgeJudge& judge,
+                    const std::vector<Contender>& contenders,
+                    EdgeContrast& out) {
+  const std::vector<int> lines =
+      CreaseLineEdges(mesh, angle, m.face_angle, face.upper_rad,
+                      judge.LineContenders(contenders, out.crisp));
+  if (lines.empty()) return;
+  std::vector<int> crisp;
+  std::set_union(out.crisp.begin(), out.crisp.end(), lines.begin(), lines.end(),
+                 std::back_inserter(crisp));
+  out.crisp = std::move(crisp);
+  std::vector<int> smooth;
+  std::set_difference(out.smooth_turning.begin(), out.smooth_turning.end(),
+                      lines.begin(), lines.end(), std::back_inserter(smooth));
+  out.smooth_turning = std::move(smooth);
+}
+
 }  // namespace
 
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const TriMesh& mesh, const MeshMeasures& m,
     const std::vector<double>& angle, const UrlThresholds& face,
     const StopToken* stop, const std::vector<int8_t>* convexity,
-    const std::vector<uint8_t>* noisy_edge) {
+    const std::vector<uint8_t>* noisy_edge, bool crease_lines) {
   const EdgeJudge judge(mesh, m, angle, face, convexity, noisy_edge);
   EdgeContrast out;
   std::vector<Contender> contenders;
@@ -420,6 +459,8 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
   }
   out.smooth_turning = SmoothTurning(mesh, candidates, angle);
   out.crisp = judge.Crisp(contenders);
+  if (crease_lines)
+    AddCreaseLines(mesh, m, angle, face, judge, contenders, out);
   return out;
 }
 

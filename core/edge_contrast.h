@@ -127,13 +127,16 @@ inline constexpr double kLineStripAspect = 2.0;
 // (so a hub's spokes cost O(valence) together, not O(valence^2)), and the
 // noisy crisp floor is O(valence) at each vertex the first time it is asked
 // (NoiseLevels keeps each vertex's level), so again a hub's spokes cost
-// O(valence) together; a sort of the steep candidates.
+// O(valence) together; a sort of the steep candidates. `crease_lines`: the
+// edges on crease lines (crease_lines.h) are crisp too, and not
+// smooth-turning.
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& angle, const UrlThresholds& face,
     const StopToken* stop = nullptr,
     const std::vector<int8_t>* convexity = nullptr,
-    const std::vector<uint8_t>* noisy_edge = nullptr);
+    const std::vector<uint8_t>* noisy_edge = nullptr,
+    bool crease_lines = false);
 
 }  // namespace ridgeline
 

@@ -1,0 +1,139 @@
+#include "core/crease_lines.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/angles.h"
+#include "core/disjoint_sets.h"
+#include "core/edge_across.h"
+#include "core/edge_contrast.h"
+#include "core/measures.h"
+#include "core/straight_lines.h"
+
+namespace ridgeline {
+namespace {
+
+using HalfedgeHandle = TriMesh::HalfedgeHandle;
+using VertexHandle = TriMesh::VertexHandle;
+
+bool Similar(double a, double b) {
+  return a * kSimilarRatio >= b && b * kSimilarRatio >= a;
+}
+
+// Does the edge of `g` (leaving v) continue the edge of `arriving` (arriving
+// at v) as a crease line does: turning by at most kCreaseLineTurnMaxDeg, of
+// similar face angle?
+bool Continues(const TriMesh& mesh, const std::vector<double>& angle,
+               HalfedgeHandle arriving, HalfedgeHandle g) {
+  const double max_turn_cos = std::cos(kCreaseLineTurnMaxDeg * kRadPerDeg);
+  const double a = angle[mesh.edge_handle(arriving).idx()];
+  const double b = angle[mesh.edge_handle(g).idx()];
+  return Similar(a, b) &&
+         TurningCosine(mesh.point(mesh.from_vertex_handle(arriving)),
+                       mesh.point(mesh.to_vertex_handle(arriving)),
+                       mesh.point(mesh.to_vertex_handle(g))) >= max_turn_cos;
+}
+
+// Is the edge of `arriving` sharper than every edge meeting it at its head
+// that neither continues it nor is theta_u-strong, by kTransverseRatio? A
+// hub's star is not scanned (each of its spokes would scan it again) and
+// counts as failing.
+bool SharperThanTransverse(const TriMesh& mesh,
+                           const std::vector<double>& angle, double upper_rad,
+                           HalfedgeHandle arriving) {
+  const VertexHandle v = mesh.to_vertex_handle(arriving);
+  if (edge_across::IsHub(mesh, v)) return false;
+  const double a = angle[mesh.edge_handle(arriving).idx()];
+  for (HalfedgeHandle g : mesh.voh_range(v)) {
+    if (g == mesh.opposite_halfedge_handle(arriving)) continue;
+    const double b = angle[mesh.edge_handle(g).idx()];
+    if (b >= upper_rad || b * kTransverseRatio <= a) continue;
+    if (!Continues(mesh, angle, arriving, g)) return false;
+  }
+  return true;
+}
+
+// A contender sharper than its two across neighbours together and than the
+// transverse edges at both ends.
+bool Qualifies(const TriMesh& mesh, const std::vector<double>& angle,
+               double upper_rad, const CreaseLineContender& c) {
+  const double a = angle[c.edge];
+  if (kCreaseLineSumRatio * (c.side_angle[0] + c.side_angle[1]) >= a) {
+    return false;
+  }
+  const HalfedgeHandle h = mesh.halfedge_handle(TriMesh::EdgeHandle(c.edge), 0);
+  return SharperThanTransverse(mesh, angle, upper_rad, h) &&
+         SharperThanTransverse(mesh, angle, upper_rad,
+                               mesh.opposite_halfedge_handle(h));
+}
+
+// What is known of one line (by its root in the union of edges).
+struct LineTally {
+  int edges = 0;
+  int joins = 0;
+  int line_point_joins = 0;
+};
+
+}  // namespace
+
+std::vector<int> CreaseLineEdges(
+    const TriMesh& mesh, const std::vector<double>& angle,
+    const std::vector<double>& face_angle, double upper_rad,
+    const std::vector<CreaseLineContender>& contenders) {
+  std::vector<uint8_t> qualifies(mesh.n_edges(), 0);
+  std::vector<int> edges;
+  for (const CreaseLineContender& c : contenders) {
+    if (Qualifies(mesh, angle, upper_rad, c)) {
+      qualifies[c.edge] = 1;
+      edges.push_back(c.edge);
+    }
+  }
+  if (edges.empty()) return {};
+  // Join where exactly two qualifying edges meet and continue each other.
+  DisjointSets lines(mesh.n_edges());
+  std::vector<LineTally> tally(mesh.n_edges());
+  std::vector<uint8_t> seen(mesh.n_vertices(), 0);
+  for (int e : edges) {
+    ++tally[e].edges;
+    for (int k = 0; k < 2; ++k) {
+      const HalfedgeHandle arriving =
+          mesh.halfedge_handle(TriMesh::EdgeHandle(e), k);
+      const VertexHandle v = mesh.to_vertex_handle(arriving);
+      if (seen[v.idx()] || edge_across::IsHub(mesh, v)) continue;
+      seen[v.idx()] = 1;
+      HalfedgeHandle leaving[3];
+      int n = 0;
+      for (HalfedgeHandle g : mesh.voh_range(v)) {
+        if (qualifies[mesh.edge_handle(g).idx()] && n < 3) leaving[n++] = g;
+      }
+      if (n != 2) continue;
+      const HalfedgeHandle in = mesh.opposite_halfedge_handle(leaving[0]);
+      if (!Continues(mesh, angle, in, leaving[1])) continue;
+      const int a = mesh.edge_handle(leaving[0]).idx();
+      const int b = mesh.edge_handle(leaving[1]).idx();
+      lines.Union(a, b);
+      // The join is credited to the smaller edge; summed per line below.
+      LineTally& t = tally[std::min(a, b)];
+      ++t.joins;
+      t.line_point_joins += LineEdgesAt(mesh, face_angle, v.idx())[0] >= 0;
+    }
+  }
+  std::vector<LineTally> per_line(mesh.n_edges());
+  for (int e : edges) {
+    LineTally& t = per_line[lines.Find(e)];
+    t.edges += tally[e].edges;
+    t.joins += tally[e].joins;
+    t.line_point_joins += tally[e].line_point_joins;
+  }
+  std::vector<int> out;
+  for (int e : edges) {
+    const LineTally& t = per_line[lines.Find(e)];
+    const bool closed = t.joins == t.edges && t.edges >= 3;
+    if (closed || t.edges - t.line_point_joins >= kCreaseLineMinEdges) {
+      out.push_back(e);
+    }
+  }
+  return out;
+}
+
+}  // namespace ridgeline
