@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "core/bend_sign.h"
 #include "core/patch_segmentation.h"
 
 namespace ridgeline {
@@ -55,8 +56,10 @@ std::vector<int> EdgeSigns(const MeshArrays& mesh, const VertexFaces& around,
     for (uint32_t v : t2) {
       if (v != t1[0] && v != t1[1] && v != t1[2]) far = v;
     }
-    const double s = Dot(normal, Sub(mesh.positions[far], a));
-    sign[i] = s < 0 ? 1 : (s > 0 ? -1 : 0);
+    const Vec3 to_far = Sub(mesh.positions[far], a);
+    sign[i] =
+        HeightBendSign(Dot(normal, to_far),
+                       std::sqrt(Dot(normal, normal) * Dot(to_far, to_far)));
   }
   return sign;
 }

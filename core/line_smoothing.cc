@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "core/angles.h"
+#include "core/bend_sign.h"
 #include "core/run_in_halves.h"
 #include "core/status_macros.h"
 
@@ -165,7 +166,7 @@ absl::StatusOr<LineAverage> AverageAlongLines(
               mesh, m.face_angle, signed_angle, straight, upper_rad, e);
           if (!mean.has_value()) continue;  // On a sharp line.
           out.crease_angle[e] = std::fabs(*mean);
-          out.convexity[e] = *mean > 0 ? 1 : (*mean < 0 ? -1 : 0);
+          out.convexity[e] = static_cast<int8_t>(BendSign(*mean));
           ++averaged[half];
         }
       }));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/bend_sign.h"
 #include "core/edge_contrast.h"
 
 namespace ridgeline {
@@ -24,8 +25,7 @@ int Convexity(const TriMesh& mesh, HalfedgeHandle h) {
   const Vec3& a = mesh.point(mesh.to_vertex_handle(h));
   const Vec3& far =
       mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(o)));
-  const double s = OpenMesh::dot(far - a, n);
-  return s < 0 ? 1 : (s > 0 ? -1 : 0);
+  return HeightBendSign(OpenMesh::dot(far - a, n), (far - a).norm());
 }
 
 // Edge g paired with e (along `dir`, of length `len`, from `a`): see

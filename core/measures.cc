@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "absl/status/status.h"
+#include "core/bend_sign.h"
 #include "core/mesh_intake.h"
 #include "core/run_in_halves.h"
 #include "core/status_macros.h"
@@ -187,8 +188,8 @@ int EdgeConvexity(const TriMesh& mesh, const MeshMeasures& m, int edge) {
   const Vec3& a = mesh.point(mesh.to_vertex_handle(h));
   const Vec3& far =
       mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(o)));
-  const double s = OpenMesh::dot(far - a, m.face_normal[f0.idx()]);
-  return s < 0 ? 1 : (s > 0 ? -1 : 0);
+  return HeightBendSign(OpenMesh::dot(far - a, m.face_normal[f0.idx()]),
+                        (far - a).norm());
 }
 
 double TurningAngle(const Vec3& u, const Vec3& v, const Vec3& w) {

@@ -146,5 +146,38 @@ TEST(MeasuresTest, TurningAngle) {
   EXPECT_EQ(TurningAngle(V(1, 0, 0), V(1, 0, 0), V(2, 0, 0)), 0);
 }
 
+// A tilted plane 1e5 from the origin: its edges bend by float noise
+// (1e-11 either way), which is no convexity (core/bend_sign.h); a crease's
+// sign is kept.
+TEST(MeasuresTest, EdgeConvexityIgnoresFloatNoise) {
+  for (double fold : {0.0, 0.5}) {
+    MeshArrays arrays = HeightFieldMesh(
+        [&](double x, double y) {
+          return 0.37 * x + 0.21 * y + fold * std::fabs(x);
+        },
+        8);
+    for (auto& p : arrays.positions) {
+      p = {p[0] + 1e5, p[1] - 2e5, p[2] + 3e5};
+    }
+    const TriMesh mesh = ToTriMesh(arrays);
+    const auto m = ComputeMeasures(mesh, {});
+    ASSERT_TRUE(m.ok()) << m.status();
+    int valley = 0, signed_flat = 0;
+    for (auto e : mesh.edges()) {
+      if (e.is_boundary()) continue;
+      const int c = EdgeConvexity(mesh, *m, e.idx());
+      const bool on_fold = fold > 0 && mesh.point(e.v0())[0] == 1e5 &&
+                           mesh.point(e.v1())[0] == 1e5;
+      if (on_fold) {
+        valley += c == -1;
+      } else {
+        signed_flat += c != 0;
+      }
+    }
+    EXPECT_EQ(valley, fold > 0 ? 8 : 0);
+    EXPECT_EQ(signed_flat, 0);
+  }
+}
+
 }  // namespace
 }  // namespace ridgeline
