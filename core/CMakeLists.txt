@@ -9,6 +9,7 @@ add_library(ridgeline_core
   curve_detection.cc
   curve_correspondence.cc
   curve_growing.cc
+  geometric_order.cc
   curve_index.cc
   curve_matching.cc
   detect.cc

@@ -4,10 +4,12 @@
 #include <deque>
 
 #include "core/edge_strength.h"
+#include "core/geometric_order.h"
 
 namespace ridgeline {
 
-std::vector<int> SortedSeeds(const std::vector<double>& face_angle,
+std::vector<int> SortedSeeds(const TriMesh& mesh,
+                             const std::vector<double>& face_angle,
                              double upper_rad, const std::vector<int>& extra) {
   std::vector<int> seeds;
   for (size_t e = 0; e < face_angle.size(); ++e) {
@@ -18,10 +20,23 @@ std::vector<int> SortedSeeds(const std::vector<double>& face_angle,
   }
   std::sort(seeds.begin(), seeds.end(), [&](int a, int b) {
     if (face_angle[a] != face_angle[b]) return face_angle[a] > face_angle[b];
-    return a < b;
+    return EdgeBeforeByGeometry(mesh, a, b);
   });
   return seeds;
 }
+
+namespace {
+
+// The seed's direction by geometry: growing goes first towards the end
+// that comes later by VertexBeforeByGeometry, whatever halfedge 0 is.
+TriMesh::HalfedgeHandle SeedHalfedge(const TriMesh& mesh, int seed) {
+  const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(seed), 0);
+  const bool forward = VertexBeforeByGeometry(
+      mesh, mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx());
+  return forward ? h : mesh.opposite_halfedge_handle(h);
+}
+
+}  // namespace
 
 GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
                      const UrlThresholds& thresholds, int seed,
@@ -40,7 +55,7 @@ GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
   GrownCurve curve;
   std::deque<int> vertices;
   std::deque<int> edges;
-  const auto seed_h = mesh.halfedge_handle(TriMesh::EdgeHandle(seed), 0);
+  const auto seed_h = SeedHalfedge(mesh, seed);
   vertices.push_back(mesh.from_vertex_handle(seed_h).idx());
   vertices.push_back(mesh.to_vertex_handle(seed_h).idx());
   edges.push_back(seed);

@@ -16,9 +16,10 @@ namespace ridgeline {
 
 // The seeds: indices of the theta_u-strong edges (A(e) >= `upper_rad`) and
 // of `extra` (crisp shallow creases, edge_contrast.h; not in the paper),
-// largest face angle first, ties by smaller edge index so the order is
-// deterministic. O(n + m log m) for m seeds.
-std::vector<int> SortedSeeds(const std::vector<double>& face_angle,
+// largest face angle first, ties by geometry (EdgeBeforeByGeometry) so the
+// order does not depend on the input's. O(n + m log m) for m seeds.
+std::vector<int> SortedSeeds(const TriMesh& mesh,
+                             const std::vector<double>& face_angle,
                              double upper_rad,
                              const std::vector<int>& extra = {});
 

@@ -138,7 +138,7 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
   const DetectOptions::Rules& rules = t.rules;
   RIDGELINE_RETURN_IF_ERROR(clock.Start("curves", 0.6));
   const std::vector<int> seeds =
-      SortedSeeds(crease, t.face_angle.upper_rad,
+      SortedSeeds(mesh, crease, t.face_angle.upper_rad,
                   rules.crisp_seeds ? j.contrast.crisp : std::vector<int>{});
   stats.strong_edges = static_cast<int64_t>(seeds.size());
   const GrowingThresholds growing(

@@ -2,14 +2,17 @@
 
 #include <cmath>
 
+#include "core/geometric_order.h"
+
 namespace ridgeline {
 namespace {
 
-// True when candidate a beats b on `key`, ties going to the smaller edge.
+// True when candidate a beats b on `key`, ties broken by geometry.
 bool Better(const TriMesh& mesh, double key_a, TriMesh::HalfedgeHandle a,
             double key_b, TriMesh::HalfedgeHandle b) {
   if (key_a != key_b) return key_a > key_b;
-  return mesh.edge_handle(a).idx() < mesh.edge_handle(b).idx();
+  return EdgeBeforeByGeometry(mesh, mesh.edge_handle(a).idx(),
+                              mesh.edge_handle(b).idx());
 }
 
 // UrlStrongestEdge at a hub, from the hub's index: the same rules, read

@@ -51,10 +51,11 @@ struct StrongestEdge {
 // angle; else, by the paper's relaxed step, the
 // candidate g with s(g, e, 1, theta_l) provided `far_end_ok(w)` holds for
 // g's far end w (w is on a known feature or strong in angle defect); else
-// none. Ties go to the smaller edge index, so the answer does not depend on
-// circulation order. O(valence); at a hub (HubIndex::IsHub) with `hubs`
-// given, about O(log valence) after the hub's first visit, and the work done
-// is counted in `hubs` either way.
+// none. Ties are broken by geometry (EdgeBeforeByGeometry), so the answer
+// depends neither on circulation order nor on the input's numbering.
+// O(valence); at a hub (HubIndex::IsHub) with `hubs` given, about O(log
+// valence) after the hub's first visit, and the work done is counted in `hubs`
+// either way.
 std::optional<StrongestEdge> UrlStrongestEdge(
     const TriMesh& mesh, const std::vector<double>& face_angle,
     const UrlThresholds& thresholds, TriMesh::HalfedgeHandle arriving,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometric_order.h"
+
 namespace ridgeline {
 namespace {
 
@@ -93,7 +95,7 @@ const HubIndex::Tree& HubIndex::TreeAt(int vertex) {
   std::sort(tree->by_angle.begin(), tree->by_angle.end(), [&](int a, int b) {
     if (items[a].angle != items[b].angle)
       return items[a].angle > items[b].angle;
-    return items[a].edge < items[b].edge;
+    return EdgeBeforeByGeometry(mesh_, items[a].edge, items[b].edge);
   });
   it->second = std::move(tree);
   return *it->second;
@@ -159,7 +161,8 @@ HubBest HubIndex::Query(TriMesh::HalfedgeHandle arriving, double ratio) {
                            : std::clamp(OpenMesh::dot(q, item.dir), -1.0, 1.0);
       const double w = std::fabs(c) * item.angle;
       if (best_edge < 0 || w > out.best_weighted ||
-          (w == out.best_weighted && item.edge < best_edge)) {
+          (w == out.best_weighted &&
+           EdgeBeforeByGeometry(mesh_, item.edge, best_edge))) {
         if (best_edge >= 0) {
           second = std::max(second, out.best_weighted);
           has_second = true;

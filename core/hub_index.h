@@ -25,7 +25,7 @@ inline constexpr int kHubMinValence = 64;
 // edges leaving the hub but the one it arrives by), weighted face angle
 // w(g) = |cos B(e, g)| * A(g).
 struct HubBest {
-  // The candidate of largest w (ties: smaller edge index); invalid when
+  // The candidate of largest w (ties: EdgeBeforeByGeometry); invalid when
   // there is no candidate. Exact when `strong`, or when asked for with
   // `ratio` 0; otherwise only some candidate with large w.
   TriMesh::HalfedgeHandle best;
@@ -33,7 +33,7 @@ struct HubBest {
   double best_cos = 1;  // cos B(e, best).
   // w(best) >= ratio * w(h) for every other candidate h.
   bool strong = false;
-  // The candidate of largest face angle A(g) (ties: smaller edge index).
+  // The candidate of largest face angle A(g) (ties: EdgeBeforeByGeometry).
   TriMesh::HalfedgeHandle largest;
 };
 

@@ -56,7 +56,7 @@ class CurveDetectionTest : public ::testing::Test {
 
 TEST_F(CurveDetectionTest, CubeSeedsGrowIntoItsTwelveRidges) {
   const std::vector<int> seeds =
-      SortedSeeds(measures_.face_angle, t_.face_angle.upper_rad);
+      SortedSeeds(mesh_, measures_.face_angle, t_.face_angle.upper_rad);
   ASSERT_EQ(seeds.size(), 36u);
   ASSERT_TRUE(Detect(seeds, nullptr).ok());
   EXPECT_EQ(features_.edges().size(), 36u);
@@ -81,7 +81,8 @@ TEST_F(CurveDetectionTest, NoSeedsNoFeatures) {
 TEST_F(CurveDetectionTest, SecondLookCountsEveryGrownCurve) {
   SecondLook look(static_cast<int>(mesh_.n_vertices()));
   ASSERT_TRUE(
-      Detect(SortedSeeds(measures_.face_angle, t_.face_angle.upper_rad), &look)
+      Detect(SortedSeeds(mesh_, measures_.face_angle, t_.face_angle.upper_rad),
+             &look)
           .ok());
   // Every cube corner ends pieces of three ridges; which grown curves they
   // belong to depends on how growing went round, but at least one ends

@@ -4,8 +4,10 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include "core/curve_growing.h"
 
+#include <array>
 #include <cmath>
 #include <set>
+#include <vector>
 
 #include "core/angles.h"
 #include "core/measures.h"
@@ -16,13 +18,48 @@
 namespace ridgeline {
 namespace {
 
-using ::testing::ElementsAre;
-
 const UrlThresholds kFace{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
 
-TEST(SortedSeedsTest, LargestFirstTiesBySmallerIndex) {
-  EXPECT_THAT(SortedSeeds({0.5, 1.0, 0.5, 0.1, 0.3}, 0.3),
-              ElementsAre(1, 0, 2, 4));
+// The seeds' midpoints (summed ends) in seed order.
+std::vector<std::array<double, 3>> SeedMidpoints(const MeshArrays& arrays) {
+  const TriMesh mesh = ToTriMesh(arrays);
+  const auto m = ComputeMeasures(mesh, {});
+  std::vector<std::array<double, 3>> out;
+  if (!m.ok()) return out;
+  for (int e : SortedSeeds(mesh, m->face_angle, kFace.upper_rad)) {
+    const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    const auto s = mesh.point(mesh.from_vertex_handle(h)) +
+                   mesh.point(mesh.to_vertex_handle(h));
+    out.push_back({s[0], s[1], s[2]});
+  }
+  return out;
+}
+
+TEST(SortedSeedsTest, LargestFirstTiesByGeometryNotIndex) {
+  // A cube's 36 rim edges all bend 90 degrees: every pair is a tie. The
+  // same cube with its vertices and faces numbered backwards gives the
+  // seeds in the same places, in the same order.
+  const MeshArrays cube = CubeMesh(3);
+  MeshArrays reversed = cube;
+  const uint32_t n = static_cast<uint32_t>(cube.positions.size());
+  for (uint32_t v = 0; v < n; ++v) {
+    reversed.positions[n - 1 - v] = cube.positions[v];
+  }
+  reversed.triangles.assign(cube.triangles.rbegin(), cube.triangles.rend());
+  for (auto& t : reversed.triangles) {
+    for (uint32_t& v : t) v = n - 1 - v;
+  }
+  const auto a = SeedMidpoints(cube);
+  ASSERT_EQ(a.size(), 36u);
+  EXPECT_EQ(a, SeedMidpoints(reversed));
+  // Largest first, whatever the order among ties.
+  const TriMesh mesh = ToTriMesh(cube);
+  const auto m = ComputeMeasures(mesh, {});
+  ASSERT_TRUE(m.ok());
+  const std::vector<int> seeds = SortedSeeds(mesh, m->face_angle, 0.1);
+  for (size_t i = 1; i < seeds.size(); ++i) {
+    EXPECT_GE(m->face_angle[seeds[i - 1]], m->face_angle[seeds[i]]);
+  }
 }
 
 TEST(GrowCurveTest, FollowsACreaseFromEndToEnd) {
@@ -33,7 +70,7 @@ TEST(GrowCurveTest, FollowsACreaseFromEndToEnd) {
   const auto m = ComputeMeasures(mesh, {});
   ASSERT_TRUE(m.ok());
   std::vector<int> crease;
-  for (int e : SortedSeeds(m->face_angle, kFace.upper_rad)) {
+  for (int e : SortedSeeds(mesh, m->face_angle, kFace.upper_rad)) {
     if (m->face_angle[e] < M_PI) crease.push_back(e);  // Not the rim.
   }
   ASSERT_EQ(crease.size(), static_cast<size_t>(n));
@@ -62,7 +99,8 @@ TEST(GrowCurveTest, StopsAtVisitedEdgesAndClosesLoops) {
   const TriMesh mesh = ToTriMesh(CubeMesh(3));
   const auto m = ComputeMeasures(mesh, {});
   ASSERT_TRUE(m.ok());
-  const std::vector<int> seeds = SortedSeeds(m->face_angle, kFace.upper_rad);
+  const std::vector<int> seeds =
+      SortedSeeds(mesh, m->face_angle, kFace.upper_rad);
   ASSERT_EQ(seeds.size(), 36u);
   std::vector<uint8_t> visited(mesh.n_edges(), 0);
   size_t covered = 0;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/angles.h"
+#include "core/geometric_order.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/mesh_builders.h"
@@ -115,12 +116,15 @@ TEST_F(HexFanTest, ThetaUStrongWinsWhenNothingIsRThetaStrong) {
   EXPECT_FALSE(s->relaxed);
 }
 
-TEST_F(HexFanTest, EqualThetaUStrongRivalsTieToTheSmallerEdge) {
+// Not to the smaller index: the pick must not depend on the numbering.
+TEST_F(HexFanTest, EqualThetaUStrongRivalsTieByGeometry) {
   SetSpoke(3, 50);
   SetSpoke(5, 50);
   const auto s = Strongest(false);
   ASSERT_TRUE(s.has_value());
-  EXPECT_EQ(EdgeOf(*s), std::min(Spoke(3), Spoke(5)));
+  EXPECT_EQ(EdgeOf(*s), EdgeBeforeByGeometry(mesh_, Spoke(3), Spoke(5))
+                            ? Spoke(3)
+                            : Spoke(5));
 }
 
 TEST_F(HexFanTest, FaceAngleBelowTurningAngleIsNotRThetaStrong) {

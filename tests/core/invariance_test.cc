@@ -43,18 +43,20 @@ constexpr double kCounterAddedRatchet = 0.008;
 constexpr int kCounterOpenEndsRatchet = 30;
 // Ratchets on crank.off (CrankUnderSubdivisionRatchet): added 0.1349 at
 // 5f6e98e, 0.1151 since the same change, 0.0483 once trihedral corners keep
-// the gear's teeth on the unsplit mesh too; kept 0.9916 -> 0.9943.
-constexpr double kCrankAddedRatchet = 0.049;
-constexpr double kCrankKeptRatchet = 0.994;
+// the gear's teeth on the unsplit mesh too, 0.0378 with lone creases
+// besides; kept 0.9916 -> 0.9975.
+constexpr double kCrankAddedRatchet = 0.038;
+constexpr double kCrankKeptRatchet = 0.997;
 // Ratchets on casting.off and block.off (CastingAndBlockUnderSubdivision
 // Ratchet): added 0.567 and 0.141 on main before the walk across a band
 // crossed what cannot speak for the side; 0.180 and 0.077 with it; 0.1156
 // and 0.0652 with crisp lines judged by their straight lines besides.
 // block.off then 0.0841 with lone creases (lone_crease.h):
 // 26 more split edges kept as lone 72-degree-plus creases; raised, not yet
-// traced (the unsplit block, 690 edges, is unchanged).
+// traced (the unsplit block, 690 edges, is unchanged); 0.0794 since ties
+// are broken by geometry (core/geometric_order.h).
 constexpr double kCastingAddedRatchet = 0.116;
-constexpr double kBlockAddedRatchet = 0.085;
+constexpr double kBlockAddedRatchet = 0.080;
 // block.off keeps 98.8% of its edges as both halves (8 of 690 lost, on the
 // caps of its cylinder), below the 99% target.
 constexpr double kBlockKeptRatchet = 0.988;
@@ -276,6 +278,22 @@ TEST(InvarianceTest, CrankUnderSubdivisionRatchet) {
   ASSERT_TRUE(change.ok()) << change.status();
   EXPECT_GE(change->KeptFraction(), kCrankKeptRatchet);
   EXPECT_LE(change->AddedFraction(), kCrankAddedRatchet);
+}
+
+// crank.off under order and rotation with a 1e5 offset: 0.34% and 1.2% of
+// its feature edges changed while ties went by index and a convexity was
+// the sign of float noise (a non-manifold fin's two coplanar faces, flat
+// to the last bit as given and not once rotated). Now within the target.
+TEST(InvarianceTest, CrankOrderAndMotionWithinATenthOfAPercent) {
+  auto mesh = ReadMeshFile(std::string(RIDGELINE_TEST_DATA_DIR) + "/crank.off");
+  ASSERT_TRUE(mesh.ok()) << mesh.status();
+  auto order = OrderChange(*mesh, DetectOptions{}, 1);
+  ASSERT_TRUE(order.ok()) << order.status();
+  EXPECT_LE(order->Fraction(), 1e-3);
+  auto motion = MotionChange(*mesh, DetectOptions{}, {1, 2, 3}, 0.7,
+                             kInvarianceOffset, 1);
+  ASSERT_TRUE(motion.ok()) << motion.status();
+  EXPECT_LE(motion->Fraction(), 1e-3);
 }
 
 // Two more real CAD exports that miss the target (tests/data, BSD-3-Clause,

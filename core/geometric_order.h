@@ -1,0 +1,25 @@
+#ifndef RIDGELINE_CORE_GEOMETRIC_ORDER_H_
+#define RIDGELINE_CORE_GEOMETRIC_ORDER_H_
+
+#include "core/tri_mesh.h"
+
+namespace ridgeline {
+
+// Ties between equally strong edges broken by geometry, not by index, so
+// that the vertex and face order of the input decides nothing (a seed's
+// turn, a continuation's pick): the longer edge first, then the one whose
+// midpoint comes first by x, y, z (intake's coordinates, which are the
+// input's minus its bounding box's centre: the same in any order), then
+// the smaller index (copies of one input edge where a non-manifold edge
+// was split lie in the same place). Length first because a rotation keeps
+// it to the last bits while it reorders the coordinates. O(1).
+bool EdgeBeforeByGeometry(const TriMesh& mesh, int a, int b);
+
+// The same for vertices, by what a rotation keeps: fewer edges first, then
+// the longer longest edge, the shorter shortest edge, then position by x,
+// y, z, then index. O(valence).
+bool VertexBeforeByGeometry(const TriMesh& mesh, int a, int b);
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_GEOMETRIC_ORDER_H_
