@@ -1,7 +1,9 @@
 # Meshes a FreeCAD (OpenCASCADE) solid with FreeCAD's standard mesher
 # (MeshPart.meshFromShape, i.e. BRepMesh, what CAD STL export uses) and
-# writes the exact feature truth beside it. Used by make_kernel_exports.py
-# and ../cad_holdout/make_cad_holdout.py; runs only inside freecadcmd.
+# writes the exact feature truth beside it; or meshes it with gmsh (ExportGmsh),
+# a second tessellation style, with the same truth. Used by
+# make_kernel_exports.py, ../cad_holdout/make_cad_holdout.py and
+# ../cad_holdout3/make_cad_holdout3.py; runs only inside freecadcmd.
 #
 # Truth: a B-rep edge is sharp when its two faces meet at a non-tangent angle
 # at every sample point along it (angle between the face normals above
@@ -16,7 +18,9 @@
 import math
 import os
 import struct
+import subprocess
 import sys
+import tempfile
 
 import FreeCAD as App
 import MeshPart
@@ -94,8 +98,7 @@ def MeshWithFaces(shape, lin, ang):
     return mesh, facet_face
 
 
-def TruthLines(shape, mesh, facet_face, classes, tol):
-    points, facets = mesh.Topology
+def TruthLines(shape, points, facets, facet_face, classes, tol):
     edge_faces = {}
     for fi, tri in enumerate(facets):
         for k in range(3):
@@ -132,28 +135,168 @@ def TruthLines(shape, mesh, facet_face, classes, tol):
     return lines, sharp, ignored
 
 
+def WriteTruth(stem, header, lines):
+    with open(stem + ".truth", "w") as f:
+        f.write("# %s\n" % header)
+        f.write("\n".join(lines) + "\n")
+
+
 def Export(out_dir, name, shape, setting):
     tag, lin_rel, ang = setting
     diag = shape.BoundBox.DiagonalLength
     mesh, facet_face = MeshWithFaces(shape, lin_rel * diag, ang)
     classes = ClassifyEdges(shape)
-    lines, sharp, ignored = TruthLines(shape, mesh, facet_face, classes, 1e-5 * diag)
+    points, facets = mesh.Topology
+    lines, sharp, ignored = TruthLines(shape, points, facets, facet_face, classes, 1e-5 * diag)
     stem = os.path.join(out_dir, "%s_%s" % (name, tag))
     mesh.write(stem + ".stl")
-    with open(stem + ".truth", "w") as f:
-        f.write("# %s: FreeCAD %s, LinearDeflection %.4g mm (%.3g of diagonal), "
-                "AngularDeflection %.3g rad; %d sharp, %d ignored mesh edges\n"
-                % (name, ".".join(App.Version()[:3]), lin_rel * diag, lin_rel, ang,
-                   sharp, ignored))
-        f.write("\n".join(lines) + "\n")
+    WriteTruth(stem, "%s: FreeCAD %s, LinearDeflection %.4g mm (%.3g of diagonal), "
+               "AngularDeflection %.3g rad; %d sharp, %d ignored mesh edges"
+               % (name, ".".join(App.Version()[:3]), lin_rel * diag, lin_rel, ang,
+                  sharp, ignored), lines)
     angles = sorted({round(lo) for _, lo, hi in classes.values() if lo > kTangentDeg})
     print("%-22s %-8s facets %6d sharp %5d ignored %4d angles %s" % (
         name, tag, mesh.CountFacets, sharp, ignored, angles))
 
 
-def Run(out_dir, parts):
+# A second tessellation style: gmsh's Frontal-Delaunay surface mesher
+# (isotropic triangles, vertices inside plane faces, no long slivers).
+# (name, largest element size as a fraction of the diagonal, elements per
+# 2 pi of curvature). 6 per 2 pi (60 degrees a step) is about the coarse
+# setting's 1 rad; a finer one did not fit the set's size. Sizes are not
+# grown inward from the boundary, so plane faces keep large triangles.
+GMSH_SETTINGS = [("gmsh", 0.1, 6)]
+
+
+def ReadMsh2(path):
+    """-> (node id -> Vector, [(surface tag, (id, id, id))]) of a gmsh
+    ASCII 2.2 file's triangles."""
+    lines = open(path).read().split("\n")
+    nodes, tris = {}, []
+    k = lines.index("$Nodes") + 2
+    while lines[k] != "$EndNodes":
+        f = lines[k].split()
+        nodes[int(f[0])] = App.Vector(float(f[1]), float(f[2]), float(f[3]))
+        k += 1
+    k = lines.index("$Elements") + 2
+    while lines[k] != "$EndElements":
+        f = [int(x) for x in lines[k].split()]
+        if f[1] == 2:  # a 3-node triangle: id type ntags tags... nodes
+            tris.append((f[3 + f[2] - 1], tuple(f[3 + f[2]:])))
+        k += 1
+    return nodes, tris
+
+
+def OrientOutward(facets):
+    """Turns facets (lists of 3 indices) so that neighbours agree and the
+    volume they enclose is positive; gmsh orients each surface on its own."""
+    by_edge = {}
+    for fi, t in enumerate(facets):
+        for k in range(3):
+            by_edge.setdefault(frozenset((t[k], t[(k + 1) % 3])), []).append(fi)
+    if any(len(v) != 2 for v in by_edge.values()):
+        raise RuntimeError("gmsh mesh is not closed and manifold")
+    done, stack = {0}, [0]
+    while stack:
+        fi = stack.pop()
+        t = facets[fi]
+        for k in range(3):
+            a, b = t[k], t[(k + 1) % 3]
+            for fj in by_edge[frozenset((a, b))]:
+                if fj in done:
+                    continue
+                u = facets[fj]
+                if any(u[m] == a and u[(m + 1) % 3] == b for m in range(3)):
+                    u.reverse()  # the same edge direction: opposite orientation
+                done.add(fj)
+                stack.append(fj)
+    if len(done) != len(facets):
+        raise RuntimeError("gmsh mesh has more than one component")
+    return facets
+
+
+def FaceOfSurface(shape, points, facets, tag_of):
+    """gmsh's surface tags -> indices of shape.Faces. gmsh numbers an OCC
+    shape's faces in the order FreeCAD lists them, from 1; checked: the
+    corners of a few triangles of each surface lie on that face."""
+    by_tag = {}
+    for fi, tag in enumerate(tag_of):
+        by_tag.setdefault(tag, []).append(fi)
+    if sorted(by_tag) != list(range(1, len(shape.Faces) + 1)):
+        raise RuntimeError("gmsh surfaces are not the solid's faces")
+    tol = 1e-5 * shape.BoundBox.DiagonalLength
+    for tag, tris in by_tag.items():
+        face = shape.Faces[tag - 1]
+        for fi in tris[:: max(1, len(tris) // 5)][:5]:
+            if max(face.distToShape(Part.Vertex(points[i]))[0] for i in facets[fi]) > tol:
+                raise RuntimeError("gmsh surface %d is not face %d" % (tag, tag - 1))
+    return {tag: tag - 1 for tag in by_tag}
+
+
+def GmshMesh(shape, size, per_2pi):
+    """-> (points, facets, facet_face) of gmsh's mesh of shape."""
+    with tempfile.TemporaryDirectory() as tmp:
+        brep, msh = os.path.join(tmp, "part.brep"), os.path.join(tmp, "part.msh")
+        shape.exportBrep(brep)
+        subprocess.run(["gmsh", brep, "-2", "-format", "msh2", "-o", msh, "-v", "2",
+                        "-setnumber", "Mesh.Algorithm", "6",
+                        "-setnumber", "Mesh.MeshSizeMax", repr(size),
+                        "-setnumber", "Mesh.MeshSizeExtendFromBoundary", "0",
+                        "-setnumber", "Mesh.MeshSizeFromCurvature", str(per_2pi)],
+                       check=True, stdout=subprocess.DEVNULL)
+        nodes, tris = ReadMsh2(msh)
+    index, points, facets, tag_of = {}, [], [], []
+    for tag, ids in tris:
+        for i in ids:
+            if i not in index:
+                index[i] = len(points)
+                points.append(nodes[i])
+        facets.append([index[i] for i in ids])
+        tag_of.append(tag)
+    facets = OrientOutward(facets)
+    if SignedVolume(points, facets) < 0:
+        for t in facets:
+            t.reverse()
+    face_of = FaceOfSurface(shape, points, facets, tag_of)
+    return points, facets, [face_of[t] for t in tag_of]
+
+
+def SignedVolume(points, facets):
+    return sum(points[a].dot(points[b].cross(points[c])) for a, b, c in facets) / 6
+
+
+def WriteStl(path, points, facets):
+    """A binary STL of float32 corners, as FreeCAD writes them."""
+    with open(path, "wb") as f:
+        f.write(b"gmsh mesh of an OpenCASCADE solid".ljust(80, b" "))
+        f.write(struct.pack("<I", len(facets)))
+        for a, b, c in facets:
+            n = (points[b] - points[a]).cross(points[c] - points[a])
+            if n.Length > 0:
+                n.normalize()
+            f.write(struct.pack("<12fH", n.x, n.y, n.z, *[
+                x for i in (a, b, c) for x in (points[i].x, points[i].y, points[i].z)], 0))
+
+
+def ExportGmsh(out_dir, name, shape, setting):
+    tag, size_rel, per_2pi = setting
+    diag = shape.BoundBox.DiagonalLength
+    points, facets, facet_face = GmshMesh(shape, size_rel * diag, per_2pi)
+    classes = ClassifyEdges(shape)
+    lines, sharp, ignored = TruthLines(shape, points, facets, facet_face, classes, 1e-5 * diag)
+    stem = os.path.join(out_dir, "%s_%s" % (name, tag))
+    WriteStl(stem + ".stl", points, facets)
+    WriteTruth(stem, "%s: gmsh (Frontal-Delaunay), largest element %.4g mm (%.3g of "
+               "diagonal), %d elements per 2 pi of curvature; %d sharp, %d ignored mesh edges"
+               % (name, size_rel * diag, size_rel, per_2pi, sharp, ignored), lines)
+    print("%-22s %-8s facets %6d sharp %5d ignored %4d" % (
+        name, tag, len(facets), sharp, ignored))
+
+
+def Run(out_dir, parts, gmsh_settings=()):
     """Meshes and writes every (name, make) of parts, or only the one named
-    by the last command-line argument."""
+    by the last command-line argument; with gmsh_settings, gmsh meshes
+    them too."""
     only = sys.argv[-1] if len(sys.argv) > 1 and not sys.argv[-1].endswith(".py") else None
     for name, make in parts:
         if only and only != name:
@@ -166,3 +309,5 @@ def Run(out_dir, parts):
         shape.check(True)
         for setting in SETTINGS:
             Export(out_dir, name, shape, setting)
+        for setting in gmsh_settings:
+            ExportGmsh(out_dir, name, shape, setting)
