@@ -53,5 +53,7 @@ ridgeline_add_test(disjoint_sets_test SOURCES disjoint_sets_test.cc LIBS ridgeli
 ridgeline_add_test(stop_token_test SOURCES stop_token_test.cc LIBS ridgeline_core)
 ridgeline_add_test(cad_holdout_test SOURCES cad_holdout_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(cad_holdout3_test SOURCES cad_holdout3_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(kernel_exports_test SOURCES kernel_exports_test.cc
   LIBS ridgeline_test_fixtures)

@@ -1,0 +1,111 @@
+// Ridgeline on a third, independent set of CAD-kernel meshes: the parts of
+// tests/data/cad_holdout3 (a moulded tray with drafted walls and floor
+// fillets, a pipe tee with saddle curves, a torus elbow, countersunk and
+// counterbored holes, an obround plate with long slots, 0.5 mm chamfers
+// on a large cover, a spindle with 12-degree tapers and grooves, a grid of
+// 1 mm ribs, a boss with a variable fillet, a hex bolt with a washer face,
+// a 16-sided knob with a 15-degree top crease, a sheet-metal bracket),
+// built with FreeCAD (OpenCASCADE), each meshed by its standard mesher at
+// three settings and by gmsh (a second tessellation style), with exact
+// B-rep truth (tests/data/cad_holdout3/make_cad_holdout3.py says how). The
+// detector is not tuned on these: the figures measure it. The test needs
+// neither FreeCAD nor gmsh.
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "tests/fixtures/kernel_meshes.h"
+
+namespace ridgeline {
+namespace {
+
+const std::string kDir = std::string(RIDGELINE_TEST_DATA_DIR) + "/cad_holdout3";
+const std::vector<std::string> kSettings = {"fine", "typical", "coarse",
+                                            "gmsh"};
+
+// Per part, pooled over its four meshes: the edge F1 and the false edges
+// the detector reaches today (ratchets: raise them when it improves; the
+// figures of main 06955ba, when the set was made). For comparison, a
+// 40-degree threshold / the best of 20-60 degrees per mesh: molded_tray
+// 0.864 / 1, pipe_tee 0.954 / 0.995, pipe_elbow 0.935 / 1, hole_pattern
+// 0.998 / 1, slot_plate 1 / 1, thin_chamfer_cover 0.938 / 0.968,
+// tapered_spindle 0.868 / 0.884, rib_grid 1 / 1, blended_boss 0.938 /
+// 0.984, hex_bolt 0.861 / 0.968, knob 0.852 / 0.899, sheet_bracket 0.982
+// / 0.998.
+struct PartRatchet {
+  std::string part;
+  double min_f1;
+  int max_false_edges;
+};
+const std::vector<PartRatchet> kRatchets = {
+    {"molded_tray", 0.817, 251},
+    {"pipe_tee", 0.994, 0},
+    {"pipe_elbow", 0.988, 12},
+    {"hole_pattern", 0.997, 6},
+    {"slot_plate", 0.967, 44},
+    {"thin_chamfer_cover", 0.858, 31},
+    {"tapered_spindle", 0.877, 95},
+    {"rib_grid", 1.0, 0},
+    {"blended_boss", 0.933, 75},
+    {"hex_bolt", 0.820, 157},
+    {"knob", 0.882, 4},
+    {"sheet_bracket", 0.948, 119},
+};
+
+std::vector<std::string> Parts() {
+  std::vector<std::string> parts;
+  for (const PartRatchet& r : kRatchets) parts.push_back(r.part);
+  return parts;
+}
+
+TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
+  const auto figures = ScoreKernelMeshes(kDir, Parts(), kSettings);
+  ASSERT_TRUE(figures.ok()) << figures.status();
+  ASSERT_EQ(figures->size(), kRatchets.size() * kSettings.size());
+  std::map<std::string, EdgeScore> by_part;
+  EdgeScore pooled, pooled_40, gmsh, gmsh_40;
+  for (const KernelMeshFigures& m : *figures) {
+    EXPECT_GT(m.truth_edges, 0) << m.name;
+    std::printf("%-30s P %.3f R %.3f F1 %.3f   40 deg: F1 %.3f\n",
+                m.name.c_str(), m.score.Precision(), m.score.Recall(),
+                m.score.F1(), m.threshold_40.F1());
+    const size_t cut = m.name.rfind('_');
+    by_part[m.name.substr(0, cut)] += m.score;
+    pooled += m.score;
+    pooled_40 += m.threshold_40;
+    if (m.name.substr(cut + 1) == "gmsh") {
+      gmsh += m.score;
+      gmsh_40 += m.threshold_40;
+    }
+  }
+  for (const PartRatchet& r : kRatchets) {
+    const EdgeScore& s = by_part[r.part];
+    std::printf("%-20s F1 %.4f, %lld false edges\n", r.part.c_str(), s.F1(),
+                static_cast<long long>(s.false_positives));
+    EXPECT_GE(s.F1(), r.min_f1) << r.part;
+    EXPECT_LE(s.false_positives, r.max_false_edges) << r.part;
+  }
+  std::printf("pooled P %.4f R %.4f F1 %.4f; 40 deg: F1 %.4f\n",
+              pooled.Precision(), pooled.Recall(), pooled.F1(), pooled_40.F1());
+  std::printf("gmsh meshes: F1 %.4f; 40 deg: F1 %.4f\n", gmsh.F1(),
+              gmsh_40.F1());
+  // The 40-degree threshold scores the same meshes, so this fails if the
+  // files or their reading change.
+  EXPECT_NEAR(pooled_40.F1(), 0.9429, 5e-5);
+  // Ratchet at main's 0.9319 (FreeCAD meshes 0.9747, gmsh meshes 0.7671).
+  // Target: at least the best threshold chosen per mesh, 0.9747 (FreeCAD
+  // 0.9836, gmsh 0.9355; score_kernel_exports.py
+  // --data=tests/data/cad_holdout3). Lost today: on the gmsh meshes, facet
+  // lines of fillets and bends seeded as crisp creases (false edges); the
+  // knob's 22.5-degree flats and 15-degree top circle, the spindle's
+  // 12-degree taper creases, the cover's 0.5 mm chamfer corners, the
+  // bolt's hex corners (missed edges).
+  EXPECT_GE(pooled.F1(), 0.9318);
+  EXPECT_GE(gmsh.F1(), 0.7670);
+}
+
+}  // namespace
+}  // namespace ridgeline
