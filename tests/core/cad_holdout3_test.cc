@@ -99,7 +99,7 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // Target: at least the best threshold chosen per mesh, 0.9747 (FreeCAD
   // 0.9836, gmsh 0.9355; score_kernel_exports.py
   // --data=tests/data/cad_holdout3). Lost today: on the gmsh meshes, facet
-  // lines of fillets and bends seeded as crisp creases (false edges); the
+  // lines of small fillets and bends taken for creases (false edges); the
   // knob's 22.5-degree flats and 15-degree top circle, the spindle's
   // 12-degree taper creases, the cover's 0.5 mm chamfer corners, the
   // bolt's hex corners (missed edges).
