@@ -162,10 +162,15 @@ def Export(out_dir, name, shape, setting):
 # A second tessellation style: gmsh's Frontal-Delaunay surface mesher
 # (isotropic triangles, vertices inside plane faces, no long slivers).
 # (name, largest element size as a fraction of the diagonal, elements per
-# 2 pi of curvature). 6 per 2 pi (60 degrees a step) is about the coarse
-# setting's 1 rad; a finer one did not fit the set's size. Sizes are not
-# grown inward from the boundary, so plane faces keep large triangles.
-GMSH_SETTINGS = [("gmsh", 0.1, 6)]
+# 2 pi of curvature). 12 per 2 pi is 30 degrees a step: a facet then stays
+# within about 15-20 degrees of its surface and two facets of a smooth face
+# meet at 33 degrees at most (MaxSmoothDihedral, in each truth file's
+# header), as the issue asks of the meshes a detector is judged on (within
+# 20 degrees of the surface). At 6 per 2 pi (60 degrees a step) fillet and
+# bend facets met at 45-62 degrees, which no detector can tell from a
+# chamfer. Sizes are not grown inward from the boundary, so plane faces keep
+# large triangles.
+GMSH_SETTINGS = [("gmsh", 0.05, 12)]
 
 
 def ReadMsh2(path):
@@ -261,6 +266,30 @@ def GmshMesh(shape, size, per_2pi):
     return points, facets, [face_of[t] for t in tag_of]
 
 
+def MaxSmoothDihedral(points, facets, lines):
+    """-> the largest angle (deg) between the normals of two facets that
+    meet at a mesh edge not in the truth lines: how far the mesher lets a
+    smooth surface fold."""
+    truth = set()
+    for line in lines:
+        c = [F32(float(x)) for x in line.split()[1:7]]
+        truth.add(frozenset((tuple(c[:3]), tuple(c[3:]))))
+    normals, by_edge = [], {}
+    for fi, (a, b, c) in enumerate(facets):
+        n = (points[b] - points[a]).cross(points[c] - points[a])
+        normals.append(n.normalize() if n.Length > 0 else n)
+        for u, v in ((a, b), (b, c), (c, a)):
+            by_edge.setdefault(frozenset((u, v)), []).append(fi)
+    worst = 0.0
+    for edge, (f, g) in by_edge.items():
+        ends = frozenset(tuple(F32(x) for x in (points[i].x, points[i].y, points[i].z))
+                         for i in edge)
+        if ends not in truth:
+            cos = max(-1.0, min(1.0, normals[f].dot(normals[g])))
+            worst = max(worst, math.degrees(math.acos(cos)))
+    return worst
+
+
 def SignedVolume(points, facets):
     return sum(points[a].dot(points[b].cross(points[c])) for a, b, c in facets) / 6
 
@@ -286,11 +315,13 @@ def ExportGmsh(out_dir, name, shape, setting):
     lines, sharp, ignored = TruthLines(shape, points, facets, facet_face, classes, 1e-5 * diag)
     stem = os.path.join(out_dir, "%s_%s" % (name, tag))
     WriteStl(stem + ".stl", points, facets)
+    fold = MaxSmoothDihedral(points, facets, lines)
     WriteTruth(stem, "%s: gmsh (Frontal-Delaunay), largest element %.4g mm (%.3g of "
-               "diagonal), %d elements per 2 pi of curvature; %d sharp, %d ignored mesh edges"
-               % (name, size_rel * diag, size_rel, per_2pi, sharp, ignored), lines)
-    print("%-22s %-8s facets %6d sharp %5d ignored %4d" % (
-        name, tag, len(facets), sharp, ignored))
+               "diagonal), %d elements per 2 pi of curvature; %d sharp, %d ignored mesh "
+               "edges; other edges fold at most %.1f deg"
+               % (name, size_rel * diag, size_rel, per_2pi, sharp, ignored, fold), lines)
+    print("%-22s %-8s facets %6d sharp %5d ignored %4d max smooth dihedral %.1f" % (
+        name, tag, len(facets), sharp, ignored, fold))
 
 
 def Run(out_dir, parts, gmsh_settings=()):
