@@ -28,31 +28,30 @@ const std::vector<std::string> kSettings = {"fine", "typical", "coarse",
 
 // Per part, pooled over its four meshes: the edge F1 and the false edges
 // the detector reaches today (ratchets: raise them when it improves; the
-// figures of main 06955ba, when the set was made). For comparison, a
-// 40-degree threshold / the best of 20-60 degrees per mesh: molded_tray
-// 0.864 / 1, pipe_tee 0.954 / 0.995, pipe_elbow 0.935 / 1, hole_pattern
-// 0.998 / 1, slot_plate 1 / 1, thin_chamfer_cover 0.938 / 0.968,
-// tapered_spindle 0.868 / 0.884, rib_grid 1 / 1, blended_boss 0.938 /
-// 0.984, hex_bolt 0.861 / 0.968, knob 0.852 / 0.899, sheet_bracket 0.982
-// / 0.998.
+// figures of main 06955ba on the gmsh meshes of 12 elements per 2 pi). For
+// comparison, a 40-degree threshold / the best of 20-60 degrees per mesh:
+// molded_tray 0.972 / 1, pipe_tee 1 / 1, pipe_elbow 1 / 1, hole_pattern
+// 1 / 1, slot_plate 1 / 1, thin_chamfer_cover 0.951 / 1, tapered_spindle
+// 0.903 / 0.906, rib_grid 1 / 1, blended_boss 0.992 / 0.995, hex_bolt
+// 0.909 / 0.971, knob 0.839 / 0.890, sheet_bracket 1 / 1.
 struct PartRatchet {
   std::string part;
   double min_f1;
   int max_false_edges;
 };
 const std::vector<PartRatchet> kRatchets = {
-    {"molded_tray", 0.817, 251},
-    {"pipe_tee", 0.994, 0},
-    {"pipe_elbow", 0.988, 12},
-    {"hole_pattern", 0.997, 6},
-    {"slot_plate", 0.967, 44},
-    {"thin_chamfer_cover", 0.858, 31},
-    {"tapered_spindle", 0.877, 95},
+    {"molded_tray", 1.0, 0},
+    {"pipe_tee", 1.0, 0},
+    {"pipe_elbow", 1.0, 0},
+    {"hole_pattern", 1.0, 0},
+    {"slot_plate", 1.0, 0},
+    {"thin_chamfer_cover", 0.897, 0},
+    {"tapered_spindle", 0.888, 66},
     {"rib_grid", 1.0, 0},
-    {"blended_boss", 0.933, 75},
-    {"hex_bolt", 0.820, 157},
-    {"knob", 0.882, 4},
-    {"sheet_bracket", 0.948, 119},
+    {"blended_boss", 0.982, 0},
+    {"hex_bolt", 0.953, 0},
+    {"knob", 0.864, 0},
+    {"sheet_bracket", 1.0, 0},
 };
 
 std::vector<std::string> Parts() {
@@ -94,17 +93,19 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
               gmsh_40.F1());
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
-  EXPECT_NEAR(pooled_40.F1(), 0.9429, 5e-5);
-  // Ratchet at main's 0.9319 (FreeCAD meshes 0.9747, gmsh meshes 0.7671).
-  // Target: at least the best threshold chosen per mesh, 0.9747 (FreeCAD
-  // 0.9836, gmsh 0.9355; score_kernel_exports.py
-  // --data=tests/data/cad_holdout3). Lost today: on the gmsh meshes, facet
-  // lines of small fillets and bends taken for creases (false edges); the
-  // knob's 22.5-degree flats and 15-degree top circle, the spindle's
-  // 12-degree taper creases, the cover's 0.5 mm chamfer corners, the
-  // bolt's hex corners (missed edges).
-  EXPECT_GE(pooled.F1(), 0.9318);
-  EXPECT_GE(gmsh.F1(), 0.7670);
+  EXPECT_NEAR(pooled_40.F1(), 0.9676, 5e-5);
+  // Ratchet at main's 0.9658 (FreeCAD meshes 0.9747, gmsh meshes 0.9424;
+  // 40 deg: 0.9716, 0.9573). Target: at least the best threshold chosen per
+  // mesh, 0.9806 (FreeCAD 0.9836, gmsh 0.9727; score_kernel_exports.py
+  // --data=tests/data/cad_holdout3). Lost today (missed edges unless said):
+  // the knob's 22.5-degree flats and 15-degree top circle, the spindle's
+  // 12-degree taper creases (and 66 false edges on its gmsh and coarse
+  // meshes), the cover's 0.5 mm chamfer corners and, on gmsh, some of its
+  // 45-degree chamfer lines, the bolt's hex corners (fine), and on gmsh the
+  // 45-degree chamfer circles of the boss, the bolt shank and the spindle,
+  // whose facets read 18-46 degrees there.
+  EXPECT_GE(pooled.F1(), 0.9657);
+  EXPECT_GE(gmsh.F1(), 0.9423);
 }
 
 }  // namespace
