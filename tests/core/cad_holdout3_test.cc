@@ -1,0 +1,112 @@
+// Ridgeline on a third, independent set of CAD-kernel meshes: the parts of
+// tests/data/cad_holdout3 (a moulded tray with drafted walls and floor
+// fillets, a pipe tee with saddle curves, a torus elbow, countersunk and
+// counterbored holes, an obround plate with long slots, 0.5 mm chamfers
+// on a large cover, a spindle with 12-degree tapers and grooves, a grid of
+// 1 mm ribs, a boss with a variable fillet, a hex bolt with a washer face,
+// a 16-sided knob with a 15-degree top crease, a sheet-metal bracket),
+// built with FreeCAD (OpenCASCADE), each meshed by its standard mesher at
+// three settings and by gmsh (a second tessellation style), with exact
+// B-rep truth (tests/data/cad_holdout3/make_cad_holdout3.py says how). The
+// detector is not tuned on these: the figures measure it. The test needs
+// neither FreeCAD nor gmsh.
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "tests/fixtures/kernel_meshes.h"
+
+namespace ridgeline {
+namespace {
+
+const std::string kDir = std::string(RIDGELINE_TEST_DATA_DIR) + "/cad_holdout3";
+const std::vector<std::string> kSettings = {"fine", "typical", "coarse",
+                                            "gmsh"};
+
+// Per part, pooled over its four meshes: the edge F1 and the false edges
+// the detector reaches today (ratchets: raise them when it improves; the
+// figures of main 06955ba on the gmsh meshes of 12 elements per 2 pi). For
+// comparison, a 40-degree threshold / the best of 20-60 degrees per mesh:
+// molded_tray 0.972 / 1, pipe_tee 1 / 1, pipe_elbow 1 / 1, hole_pattern
+// 1 / 1, slot_plate 1 / 1, thin_chamfer_cover 0.951 / 1, tapered_spindle
+// 0.903 / 0.906, rib_grid 1 / 1, blended_boss 0.992 / 0.995, hex_bolt
+// 0.909 / 0.971, knob 0.839 / 0.890, sheet_bracket 1 / 1.
+struct PartRatchet {
+  std::string part;
+  double min_f1;
+  int max_false_edges;
+};
+const std::vector<PartRatchet> kRatchets = {
+    {"molded_tray", 1.0, 0},
+    {"pipe_tee", 1.0, 0},
+    {"pipe_elbow", 1.0, 0},
+    {"hole_pattern", 1.0, 0},
+    {"slot_plate", 1.0, 0},
+    {"thin_chamfer_cover", 0.897, 0},
+    {"tapered_spindle", 0.888, 66},
+    {"rib_grid", 1.0, 0},
+    {"blended_boss", 0.982, 0},
+    {"hex_bolt", 0.953, 0},
+    {"knob", 0.864, 0},
+    {"sheet_bracket", 1.0, 0},
+};
+
+std::vector<std::string> Parts() {
+  std::vector<std::string> parts;
+  for (const PartRatchet& r : kRatchets) parts.push_back(r.part);
+  return parts;
+}
+
+TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
+  const auto figures = ScoreKernelMeshes(kDir, Parts(), kSettings);
+  ASSERT_TRUE(figures.ok()) << figures.status();
+  ASSERT_EQ(figures->size(), kRatchets.size() * kSettings.size());
+  std::map<std::string, EdgeScore> by_part;
+  EdgeScore pooled, pooled_40, gmsh, gmsh_40;
+  for (const KernelMeshFigures& m : *figures) {
+    EXPECT_GT(m.truth_edges, 0) << m.name;
+    std::printf("%-30s P %.3f R %.3f F1 %.3f   40 deg: F1 %.3f\n",
+                m.name.c_str(), m.score.Precision(), m.score.Recall(),
+                m.score.F1(), m.threshold_40.F1());
+    const size_t cut = m.name.rfind('_');
+    by_part[m.name.substr(0, cut)] += m.score;
+    pooled += m.score;
+    pooled_40 += m.threshold_40;
+    if (m.name.substr(cut + 1) == "gmsh") {
+      gmsh += m.score;
+      gmsh_40 += m.threshold_40;
+    }
+  }
+  for (const PartRatchet& r : kRatchets) {
+    const EdgeScore& s = by_part[r.part];
+    std::printf("%-20s F1 %.4f, %lld false edges\n", r.part.c_str(), s.F1(),
+                static_cast<long long>(s.false_positives));
+    EXPECT_GE(s.F1(), r.min_f1) << r.part;
+    EXPECT_LE(s.false_positives, r.max_false_edges) << r.part;
+  }
+  std::printf("pooled P %.4f R %.4f F1 %.4f; 40 deg: F1 %.4f\n",
+              pooled.Precision(), pooled.Recall(), pooled.F1(), pooled_40.F1());
+  std::printf("gmsh meshes: F1 %.4f; 40 deg: F1 %.4f\n", gmsh.F1(),
+              gmsh_40.F1());
+  // The 40-degree threshold scores the same meshes, so this fails if the
+  // files or their reading change.
+  EXPECT_NEAR(pooled_40.F1(), 0.9676, 5e-5);
+  // Ratchet at main's 0.9658 (FreeCAD meshes 0.9747, gmsh meshes 0.9424;
+  // 40 deg: 0.9716, 0.9573). Target: at least the best threshold chosen per
+  // mesh, 0.9806 (FreeCAD 0.9836, gmsh 0.9727; score_kernel_exports.py
+  // --data=tests/data/cad_holdout3). Lost today (missed edges unless said):
+  // the knob's 22.5-degree flats and 15-degree top circle, the spindle's
+  // 12-degree taper creases (and 66 false edges on its gmsh and coarse
+  // meshes), the cover's 0.5 mm chamfer corners and, on gmsh, some of its
+  // 45-degree chamfer lines, the bolt's hex corners (fine), and on gmsh the
+  // 45-degree chamfer circles of the boss, the bolt shank and the spindle,
+  // whose facets read 18-46 degrees there.
+  EXPECT_GE(pooled.F1(), 0.9657);
+  EXPECT_GE(gmsh.F1(), 0.9423);
+}
+
+}  // namespace
+}  // namespace ridgeline
