@@ -28,6 +28,22 @@ int Convexity(const TriMesh& mesh, HalfedgeHandle h) {
   return s < 0 ? 1 : (s > 0 ? -1 : 0);
 }
 
+// Whether the face of h has a corner of at least kSliverCornerDeg: its
+// three vertices lie nearly on one line.
+bool IsSliver(const TriMesh& mesh, HalfedgeHandle h) {
+  const double flat = std::cos(kSliverCornerDeg * kRadPerDeg);
+  HalfedgeHandle g = h;
+  for (int i = 0; i < 3; ++i, g = mesh.next_halfedge_handle(g)) {
+    const Vec3& v = mesh.point(mesh.to_vertex_handle(g));
+    const Vec3 a = mesh.point(mesh.from_vertex_handle(g)) - v;
+    const Vec3 b =
+        mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(g))) - v;
+    const double n = a.norm() * b.norm();
+    if (n > 0 && OpenMesh::dot(a, b) <= flat * n) return true;
+  }
+  return false;
+}
+
 // Edge g paired with e (along `dir`, of length `len`, from `a`): see
 // IsLoneCrease.
 bool Pairs(const TriMesh& mesh, const std::vector<double>& angle,
@@ -61,7 +77,9 @@ bool HasPair(const TriMesh& mesh, const std::vector<double>& angle, int e,
   const double len = length;
   const int convexity = Convexity(mesh, h0);
   for (HalfedgeHandle h : {h0, mesh.opposite_halfedge_handle(h0)}) {
-    if (!mesh.face_handle(h).is_valid()) continue;
+    // A sliver beside e is no band of the surface but a fold along e's
+    // line; what lies across it runs along the same crease.
+    if (!mesh.face_handle(h).is_valid() || IsSliver(mesh, h)) continue;
     const HalfedgeHandle n1 = mesh.next_halfedge_handle(h);
     const HalfedgeHandle n2 = mesh.next_halfedge_handle(n1);
     if (Pairs(mesh, angle, n1, e, a, dir, len, convexity, ratio) ||
@@ -93,6 +111,7 @@ bool MeetsCreaseAt(const TriMesh& mesh, const Subcurve& s,
 
 // Whether e lies in a face whose other two edges are theta_u-strong too
 // (`upper`): a single folded facet (a spike on a smooth surface), no line.
+// A folded sliver is no spike: it lies along the line its vertices are on.
 bool InFoldedFacet(const TriMesh& mesh, const std::vector<double>& angle, int e,
                    double upper) {
   const HalfedgeHandle h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
@@ -101,7 +120,7 @@ bool InFoldedFacet(const TriMesh& mesh, const std::vector<double>& angle, int e,
     const HalfedgeHandle n1 = mesh.next_halfedge_handle(h);
     const HalfedgeHandle n2 = mesh.next_halfedge_handle(n1);
     if (angle[mesh.edge_handle(n1).idx()] >= upper &&
-        angle[mesh.edge_handle(n2).idx()] >= upper) {
+        angle[mesh.edge_handle(n2).idx()] >= upper && !IsSliver(mesh, h)) {
       return true;
     }
   }

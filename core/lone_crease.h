@@ -25,18 +25,24 @@ namespace ridgeline {
 // sharp (no smooth surface is faceted that coarsely: edge_contrast.h) and
 // theta_u-strong (the growing threshold at both its ends, so raised on noisy
 // ground); no e lies in a face whose other two edges are theta_u-strong too
-// (a single folded facet: a spike on a smooth surface, no line); no e has a
-// paired neighbour: an edge within kAcrossMaxDeg of parallel to e, of face
+// (a single folded facet: a spike on a smooth surface, no line), unless
+// that face is a sliver, a corner of at least kSliverCornerDeg (its three
+// vertices nearly on one line: a mesher's fold along a crease, which 1-to-4
+// subdivision leaves in place but no longer sees as one folded face); no e has
+// a paired neighbour: an edge within kAcrossMaxDeg of parallel to e, of face
 // angle at least A(e) / r (the face-angle ratio, as the crisp contrast test
 // asks), the same convexity, in e's faces or at their vertices opposite e,
 // its midpoint nearer e's line than kLoneBandAspect times the piece's length
 // (a band narrow for the piece; a wall's far edge across a whole face is no
-// pair); and another theta_u-strong edge meets each end of s (a crease ends
-// where others meet it). Shallower pieces stay to the edge count: at 35-72
-// degrees the corner patches where fillets meet and noisy pieces pass the
-// other tests. `angle` is the crease angle by edge index. O(length *
-// valence).
+// pair), a sliver face of e aside (a fold along e's line, no band: what lies
+// across it runs along the same crease; split 1-to-4, its quarters are
+// slivers too, and the far vertex no longer sees across it); and another
+// theta_u-strong edge meets each end of s (a crease ends where others meet it).
+// Shallower pieces stay to the edge count: at 35-72 degrees the corner patches
+// where fillets meet and noisy pieces pass the other tests. `angle` is the
+// crease angle by edge index. O(length * valence).
 inline constexpr double kLoneBandAspect = 1.0;
+inline constexpr double kSliverCornerDeg = 150.0;
 bool IsLoneCrease(const TriMesh& mesh, const Subcurve& s,
                   const std::vector<double>& angle,
                   const GrowingThresholds& growing);

@@ -43,21 +43,25 @@ constexpr double kCounterAddedRatchet = 0.008;
 constexpr int kCounterOpenEndsRatchet = 30;
 // Ratchets on crank.off (CrankUnderSubdivisionRatchet): added 0.1349 at
 // 5f6e98e, 0.1151 since the same change, 0.0483 once trihedral corners keep
-// the gear's teeth on the unsplit mesh too; kept 0.9916 -> 0.9943.
-constexpr double kCrankAddedRatchet = 0.049;
-constexpr double kCrankKeptRatchet = 0.994;
+// the gear's teeth on the unsplit mesh too; kept 0.9916 -> 0.9943; 0.0261
+// (kept 0.9971) once lone creases judge slivers as folds along the line.
+constexpr double kCrankAddedRatchet = 0.027;
+constexpr double kCrankKeptRatchet = 0.997;
 // Ratchets on casting.off and block.off (CastingAndBlockUnderSubdivision
 // Ratchet): added 0.567 and 0.141 on main before the walk across a band
 // crossed what cannot speak for the side; 0.180 and 0.077 with it; 0.1156
 // and 0.0652 with crisp lines judged by their straight lines besides.
 // block.off then 0.0841 with lone creases (lone_crease.h):
-// 26 more split edges kept as lone 72-degree-plus creases; raised, not yet
-// traced (the unsplit block, 690 edges, is unchanged).
+// 26 more split edges kept as lone 72-degree-plus creases: block's hole rims
+// and the line where its cross holes meet are strips of folded slivers, and
+// split, the one-ring folded-facet and pair tests no longer saw across
+// them. With slivers judged as folds along the line (whole and split),
+// 0.0323: the unsplit block keeps those rims (690 -> 744 edges).
 constexpr double kCastingAddedRatchet = 0.116;
-constexpr double kBlockAddedRatchet = 0.085;
-// block.off keeps 98.8% of its edges as both halves (8 of 690 lost, on the
+constexpr double kBlockAddedRatchet = 0.033;
+// block.off keeps 98.9% of its edges as both halves (8 of 744 lost, on the
 // caps of its cylinder), below the 99% target.
-constexpr double kBlockKeptRatchet = 0.988;
+constexpr double kBlockKeptRatchet = 0.989;
 
 // What "nothing changed" compares: everything keyed by input ids.
 struct Features {

@@ -10,6 +10,7 @@
 #include "core/edge_contrast.h"
 #include "core/measures.h"
 #include "gtest/gtest.h"
+#include "tests/fixtures/fixture_transforms.h"
 #include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
@@ -82,6 +83,47 @@ TEST(LoneCreaseTest, AFoldedFacetIsNoLine) {
     EXPECT_FALSE(IsLoneCrease(mesh, s, m.face_angle, growing));
   }
   EXPECT_GT(steep, 0);
+}
+
+// A floor (z = 0) and a wall (y = 0) meeting along the x axis from A to B,
+// with a mesher's sliver A-B-M folded between them: M lies 0.02 off the
+// crease, so the floor meets the sliver along A-B at 135 degrees and the
+// wall meets it along A-M-B at 45. The sliver's three edges are all
+// theta_u-strong, as a spike's are.
+MeshArrays FoldedSliverAlongACrease() {
+  MeshArrays m;
+  const double d = 0.02;
+  m.positions = {{0, 0, 0}, {4, 0, 0}, {2, d, d}, {0, 3, 0},
+                 {4, 3, 0}, {0, 0, 3}, {2, 0, 3}, {4, 0, 3}};
+  // A B M F1 F2 W1 Wm W2
+  m.triangles = {{0, 1, 4}, {0, 4, 3}, {1, 0, 2}, {2, 0, 5},
+                 {2, 5, 6}, {2, 6, 7}, {2, 7, 1}};
+  return m;
+}
+
+// Whether the straight path a-...-b (vertices in order) is a lone crease.
+bool PathIsLone(const MeshArrays& arrays, const std::vector<int>& path) {
+  const TriMesh mesh = ToTriMesh(arrays);
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  const GrowingThresholds growing(mesh, m.face_angle, kFace, nullptr);
+  Subcurve s;
+  s.vertices = path;
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    s.edges.push_back(EdgeBetween(mesh, path[i], path[i + 1]));
+  }
+  return IsLoneCrease(mesh, s, m.face_angle, growing);
+}
+
+TEST(LoneCreaseTest, AFoldedSliverLiesAlongItsCreaseWholeAndSplit) {
+  const MeshArrays whole = FoldedSliverAlongACrease();
+  // A-B, one edge: the sliver it lies in is folded on all three edges but
+  // is no spike: its vertices lie on one line.
+  EXPECT_TRUE(PathIsLone(whole, {0, 1}));
+  // Split 1-to-4, A-B is two halves through its midpoint; each lies in a
+  // quarter of the sliver, a sliver too, whose third edge is flat.
+  const SubdividedMesh split = MidpointSubdivide(whole);
+  const int mid = static_cast<int>(split.midpoint.at(VertexPair(0, 1)));
+  EXPECT_TRUE(PathIsLone(split.mesh, {0, mid, 1}));
 }
 
 }  // namespace
