@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/edge_contrast.h"
+#include "core/straight_lines.h"
 
 namespace ridgeline {
 namespace {
@@ -95,14 +96,56 @@ bool HasPair(const TriMesh& mesh, const std::vector<double>& angle, int e,
   return false;
 }
 
-// Whether another theta_u-strong edge than s's own meets s at its end v.
+// Whether edge g lies in a sliver face of edge e.
+bool InSliverOf(const TriMesh& mesh, int g, int e) {
+  const HalfedgeHandle h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+  for (HalfedgeHandle h : {h0, mesh.opposite_halfedge_handle(h0)}) {
+    if (!mesh.face_handle(h).is_valid() || !IsSliver(mesh, h)) continue;
+    const HalfedgeHandle n1 = mesh.next_halfedge_handle(h);
+    if (mesh.edge_handle(n1).idx() == g ||
+        mesh.edge_handle(mesh.next_halfedge_handle(n1)).idx() == g) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Whether a theta_u-strong edge at w (`upper`) leads, through line points,
+// to another vertex than `a` and `b`: the crease goes on from w.
+bool GoesOnFrom(const TriMesh& mesh, const std::vector<double>& angle, int w,
+                int a, int b, double upper) {
+  if (static_cast<int>(mesh.valence(TriMesh::VertexHandle(w))) >
+      kMaxScanValence) {
+    return true;
+  }
+  for (HalfedgeHandle h : mesh.voh_range(TriMesh::VertexHandle(w))) {
+    const int g = mesh.edge_handle(h).idx();
+    if (angle[g] < upper) continue;
+    const int far = AlongLine(mesh, angle, w, g);
+    if (far != a && far != b) return true;
+  }
+  return false;
+}
+
+// Whether another theta_u-strong edge than s's own meets s at its end v. An
+// edge of a sliver that s's end edge lies in is the same fold: it counts
+// only if the crease goes on from the sliver's far vertex (an isolated
+// folded sliver is no crease), that vertex found past line points so that
+// a split sliver is judged as the whole one.
 bool MeetsCreaseAt(const TriMesh& mesh, const Subcurve& s,
                    const std::vector<double>& angle,
                    const GrowingThresholds& growing, int v) {
   const double upper = growing.At(v).upper_rad;
+  const int end = v == s.vertices.front() ? s.edges.front() : s.edges.back();
   for (HalfedgeHandle h : mesh.voh_range(TriMesh::VertexHandle(v))) {
     const int e = mesh.edge_handle(h).idx();
-    if (e != s.edges.front() && e != s.edges.back() && angle[e] >= upper) {
+    if (e == s.edges.front() || e == s.edges.back() || angle[e] < upper) {
+      continue;
+    }
+    if (!InSliverOf(mesh, e, end)) return true;
+    const int w = AlongLine(mesh, angle, v, e);
+    if (GoesOnFrom(mesh, angle, w, s.vertices.front(), s.vertices.back(),
+                   upper)) {
       return true;
     }
   }

@@ -37,7 +37,9 @@ namespace ridgeline {
 // pair), a sliver face of e aside (a fold along e's line, no band: what lies
 // across it runs along the same crease; split 1-to-4, its quarters are
 // slivers too, and the far vertex no longer sees across it); and another
-// theta_u-strong edge meets each end of s (a crease ends where others meet it).
+// theta_u-strong edge meets each end of s (a crease ends where others meet
+// it; an edge of a sliver of s's end edge only if the crease goes on from
+// the sliver's far vertex: an isolated folded sliver is no crease).
 // Shallower pieces stay to the edge count: at 35-72 degrees the corner patches
 // where fillets meet and noisy pieces pass the other tests. `angle` is the
 // crease angle by edge index. O(length * valence).

@@ -126,5 +126,19 @@ TEST(LoneCreaseTest, AFoldedSliverLiesAlongItsCreaseWholeAndSplit) {
   EXPECT_TRUE(PathIsLone(split.mesh, {0, mid, 1}));
 }
 
+TEST(LoneCreaseTest, AnIsolatedFoldedSliverIsNoCrease) {
+  // A flat square with a sliver standing on it, its apex M 0.1 above the
+  // middle of its base A-B (a 169-degree corner): its three edges are
+  // about 90 degrees, and its base meets no crease but the sliver's own
+  // edges.
+  MeshArrays m;
+  // A B M C D E F: the square's corners C-F, the sliver A-B-M.
+  m.positions = {{1, 2, 0}, {3, 2, 0}, {2, 2, 0.1}, {0, 0, 0},
+                 {4, 0, 0}, {4, 4, 0}, {0, 4, 0}};
+  m.triangles = {{3, 4, 1}, {3, 1, 0}, {4, 5, 1}, {0, 1, 2},
+                 {1, 5, 2}, {2, 5, 6}, {0, 2, 6}, {3, 0, 6}};
+  EXPECT_FALSE(PathIsLone(m, {0, 1}));
+}
+
 }  // namespace
 }  // namespace ridgeline
