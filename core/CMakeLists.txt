@@ -6,6 +6,7 @@ add_library(ridgeline_core
   corner_matching.cc
   crease_gaps.cc
   curve_breaking.cc
+  curve_continuation.cc
   curve_detection.cc
   curve_correspondence.cc
   curve_growing.cc

@@ -54,8 +54,9 @@ void DetectCurveAt(const CurveInputs& in, int seed,
     return features.known()[v] != 0 || in.defect_strength.IsStrong(v);
   };
   auto thresholds_at = [&](int v) { return in.growing.At(v); };
-  const GrownCurve gamma = GrowCurve(in.mesh, in.crease_angle, thresholds_at,
-                                     seed, visited, known_or_strong, in.hubs);
+  const GrownCurve gamma =
+      GrowCurve(in.mesh, in.crease_angle, thresholds_at, seed, visited,
+                known_or_strong, in.hubs, in.continuation);
   if (gamma.edges.size() > 1) ++stats.curves_grown;
   stats.relaxed_steps += gamma.relaxed_steps;
   std::vector<Subcurve> pieces = BreakAtStrongVertices(

@@ -5,6 +5,7 @@
 
 #include "absl/status/status.h"
 #include "core/asserted_features.h"
+#include "core/curve_continuation.h"
 #include "core/detection_result.h"
 #include "core/hub_index.h"
 #include "core/noisy_growing.h"
@@ -34,6 +35,8 @@ struct CurveInputs {
   const GrowingThresholds& growing;  // Face-angle thresholds by vertex.
   AngleDefectStrength& defect_strength;
   HubIndex* hubs;  // Null: scan every star (DetectOptions::hub_index).
+  // Null: the curve_continuation rule off (core/curve_continuation.h).
+  const CurveContinuation* continuation = nullptr;
 };
 
 // The paper's Figure 7, lines 1-12 (docs/DETECTOR.md, "The algorithm"):
@@ -44,7 +47,8 @@ struct CurveInputs {
 // the curve. Boundary and non-manifold edges of dropped pieces are asserted
 // all the same (features by definition). Ridgeline's rules among these
 // steps run as `in.thresholds.rules` says (wide_curve_strength,
-// turn_corners, trihedral_corners, lone_creases, parallel_curves);
+// turn_corners, trihedral_corners, lone_creases, parallel_curves,
+// curve_continuation);
 // `second_look` (null: that rule off) collects what the second look needs.
 // Counts go to `stats`; progress and stop checks go through `clock` every
 // kSeedsPerCheck seeds, within the running stage. Errors: Cancelled /

@@ -36,7 +36,7 @@ GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
                      ThresholdsAt thresholds, int seed,
                      std::vector<uint8_t>& visited,
                      absl::FunctionRef<bool(int vertex)> known_or_strong,
-                     HubIndex* hubs) {
+                     HubIndex* hubs, const CurveContinuation* continuation) {
   GrownCurve curve;
   std::deque<int> vertices;
   std::deque<int> edges;
@@ -49,15 +49,28 @@ GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
   // Grows one end from `arriving` (a halfedge into that end) until it
   // stops; `at_back` says which end of the deques to extend.
   auto grow = [&](TriMesh::HalfedgeHandle arriving, bool at_back) {
+    // The curve behind this end, nearest first (CurveBehind).
+    auto behind = [&](int i) {
+      const int n = static_cast<int>(vertices.size());
+      const int at = at_back ? n - 2 - i : 1 + i;
+      return at >= 0 && at < n ? vertices[at] : -1;
+    };
     while (true) {
-      const auto next = UrlStrongestEdge(
+      auto next = UrlStrongestEdge(
           mesh, face_angle, thresholds(mesh.to_vertex_handle(arriving).idx()),
           arriving, known_or_strong, hubs);
+      bool continued = false;
+      if (!next.has_value() && continuation != nullptr) {
+        const auto c = continuation->Next(arriving, behind, known_or_strong);
+        if (c.has_value()) next = StrongestEdge{*c, false};
+        continued = c.has_value();
+      }
       if (!next.has_value()) return;
       const int e = mesh.edge_handle(next->leaving).idx();
       if (visited[e]) return;
       visited[e] = 1;
       if (next->relaxed) ++curve.relaxed_steps;
+      if (continued) ++curve.continued_steps;
       const int w = mesh.to_vertex_handle(next->leaving).idx();
       if (at_back) {
         vertices.push_back(w);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "absl/functional/function_ref.h"
+#include "core/curve_continuation.h"
 #include "core/hub_index.h"
 #include "core/tri_mesh.h"
 #include "core/url_thresholds.h"
@@ -29,7 +30,8 @@ struct GrownCurve {
   std::vector<int> vertices;
   std::vector<int> edges;
   bool closed = false;
-  int64_t relaxed_steps = 0;  // Edges added by the gap-filling step.
+  int64_t relaxed_steps = 0;    // Edges added by the gap-filling step.
+  int64_t continued_steps = 0;  // Edges added by CurveContinuation.
 };
 
 // Grows the curve gamma = {seed} at both ends by url-strongest edges (or
@@ -46,11 +48,14 @@ GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
 // (LocalNoise: noisy ground grows by other rules than clean ground).
 using ThresholdsAt = absl::FunctionRef<UrlThresholds(int vertex)>;
 // `hubs` (may be null) indexes the hubs of `face_angle` (edge_strength.h).
+// `continuation` (may be null: the rule off) is asked where an end finds
+// no url-strongest edge (curve_continuation.h).
 GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
                      ThresholdsAt thresholds, int seed,
                      std::vector<uint8_t>& visited,
                      absl::FunctionRef<bool(int vertex)> known_or_strong,
-                     HubIndex* hubs = nullptr);
+                     HubIndex* hubs = nullptr,
+                     const CurveContinuation* continuation = nullptr);
 
 }  // namespace ridgeline
 

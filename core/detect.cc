@@ -151,9 +151,21 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
     crisp.assign(mesh.n_edges(), 0);
     for (int e : j.contrast.crisp) crisp[e] = 1;
   }
-  const CurveInputs in{
-      mesh, crease,  measures.face_angle, measures.angle_defect,  crisp,
-      t,    growing, defect_strength,     hubs ? &*hubs : nullptr};
+  std::optional<CurveContinuation> continuation;
+  if (rules.curve_continuation) {
+    continuation.emplace(mesh, crease, growing,
+                         j.noisy() ? &j.noise.noisy_vertex : nullptr);
+  }
+  const CurveInputs in{mesh,
+                       crease,
+                       measures.face_angle,
+                       measures.angle_defect,
+                       crisp,
+                       t,
+                       growing,
+                       defect_strength,
+                       hubs ? &*hubs : nullptr,
+                       continuation ? &*continuation : nullptr};
   SecondLook second_look(static_cast<int>(mesh.n_vertices()));
   SecondLook* look = rules.second_look ? &second_look : nullptr;
   RIDGELINE_RETURN_IF_ERROR(

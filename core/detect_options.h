@@ -73,6 +73,9 @@ struct DetectOptions {
     // Crisp shallow creases seed curves as theta_u-strong edges do
     // (core/edge_contrast.h, core/curve_growing.h).
     bool crisp_seeds = true;
+    // A curve the url rules stop goes on into the edge that continues its
+    // shape: about its angle, turning as it turned (core/curve_continuation.h).
+    bool curve_continuation = true;
     // Strong in a curve looks two positions either side, not one, when
     // curves are broken (core/vertex_strength.h).
     bool wide_curve_strength = true;

@@ -4,6 +4,8 @@ ridgeline_add_test(lone_crease_test SOURCES lone_crease_test.cc LIBS ridgeline_c
 ridgeline_add_test(edge_strength_test SOURCES edge_strength_test.cc LIBS ridgeline_core)
 ridgeline_add_test(vertex_strength_test SOURCES vertex_strength_test.cc LIBS ridgeline_core)
 ridgeline_add_test(curve_growing_test SOURCES curve_growing_test.cc LIBS ridgeline_core)
+ridgeline_add_test(curve_continuation_test SOURCES curve_continuation_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(curve_breaking_test SOURCES curve_breaking_test.cc LIBS ridgeline_core)
 ridgeline_add_test(falseness_test SOURCES falseness_test.cc LIBS ridgeline_core)
 ridgeline_add_test(feature_topology_test SOURCES feature_topology_test.cc LIBS ridgeline_core)

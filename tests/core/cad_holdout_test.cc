@@ -41,7 +41,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"ribbed_bracket", 0.962, 0}, {"cross_drilled_tube", 0.993, 15},
     {"grooved_shaft", 0.999, 1},  {"gear", 0.999, 0},
     {"shelled_housing", 1.0, 0},  {"cone_transition", 0.954, 0},
-    {"domed_cylinder", 0.0, 0},   {"pulley", 0.940, 0},
+    {"domed_cylinder", 0.0, 0},   {"pulley", 0.965, 0},
     {"fillet_sizes", 0.930, 0},   {"roof_block", 0.965, 0},
 };
 
@@ -78,15 +78,17 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9651, 5e-5);
-  // Ratchet at 0.9759 (0.9078 when the set was made; 0.9637 on main
-  // before lone creases). Target: at least the best threshold chosen per
-  // mesh, 0.9875, and 0.99 (score_kernel_exports.py
-  // --data=tests/data/cad_holdout). Lost today: the ribbed bracket's long
-  // one-edge lines, which go on into a fillet mitre (short-falseness), the
-  // domed cylinder's 25-degree rim and the pulley's 37-40-degree chamfer
-  // halves (crisp contrast, growth ratio), the coarse cone's 20-degree
-  // crease.
-  EXPECT_GE(pooled.F1(), 0.9758);
+  // Ratchet at 0.9798 (0.9078 when the set was made; 0.9637 on main
+  // before lone creases, 0.9761 before curve continuation). Target: at
+  // least the best threshold chosen per mesh, 0.9875, and 0.99
+  // (score_kernel_exports.py --data=tests/data/cad_holdout). Lost today:
+  // the ribbed bracket's long one-edge lines, which go on into a fillet
+  // mitre (short-falseness), the domed cylinder's 25-degree rim (crisp
+  // contrast), the coarse pulley's 71-degree rim circles (smooth-turning,
+  // beside its chamfers' zig-zag) and chamfer circles (their bend lies in
+  // the diagonals), the coarse cone's 20-degree crease and 30-degree
+  // chamfer (line-averaged on clean ground).
+  EXPECT_GE(pooled.F1(), 0.9797);
 }
 
 }  // namespace

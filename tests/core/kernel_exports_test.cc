@@ -51,15 +51,15 @@ TEST(KernelExportsTest, PooledEdgeF1HoldsItsRatchet) {
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9863, 5e-5);
-  // Ratchets: what the detector reaches today (0.9974; worst mesh
-  // hex_nut_coarse, 0.860), above the 40-degree threshold's 0.9863. Lost
-  // today: hex_nut_coarse's two 30-degree chamfer circles (19-27 degrees in
-  // the mesh) and 7 edges of one 45-degree chamfer circle on flange_typical
-  // (39-40 degrees), both crisp but grown one edge at a time (the growing's
-  // ratio test loses to the cone's or chamfer's facet edges) and dropped
-  // as short-false.
-  EXPECT_GE(pooled.F1(), 0.9973);
-  EXPECT_GE(worst_f1, 0.859);
+  // Ratchets: what the detector reaches today (0.9997; worst mesh
+  // hex_nut_coarse, 0.981), above the 40-degree threshold's 0.9863.
+  // Curve continuation found the last lost edges (hex_nut_coarse's two
+  // 30-degree chamfer circles, 19-27 degrees in the mesh, and a 45-degree
+  // chamfer circle of flange_typical read 39-40, both stopped by the
+  // growing's ratio test); hex_nut_coarse keeps 4 false edges, 12.5-degree
+  // cone diagonals between its circles and chamfer arcs.
+  EXPECT_GE(pooled.F1(), 0.9996);
+  EXPECT_GE(worst_f1, 0.980);
 }
 
 }  // namespace
