@@ -7,6 +7,7 @@ add_library(ridgeline_core
   crease_gaps.cc
   crease_lines.cc
   curve_breaking.cc
+  curve_continuation.cc
   curve_detection.cc
   curve_correspondence.cc
   curve_growing.cc

@@ -43,6 +43,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"smooth_turning", &Rules::smooth_turning},
       {"crisp_seeds", &Rules::crisp_seeds},
       {"crease_lines", &Rules::crease_lines},
+      {"curve_continuation", &Rules::curve_continuation},
       {"wide_curve_strength", &Rules::wide_curve_strength},
       {"turn_corners", &Rules::turn_corners},
       {"trihedral_corners", &Rules::trihedral_corners},

@@ -78,6 +78,9 @@ struct DetectOptions {
     // every facet edge meeting it, seeds curves as crisp edges do, though
     // it fails crisp's single-edge contrast (core/crease_lines.h).
     bool crease_lines = true;
+    // A curve the url rules stop goes on into the edge that continues its
+    // shape: about its angle, turning as it turned (core/curve_continuation.h).
+    bool curve_continuation = true;
     // Strong in a curve looks two positions either side, not one, when
     // curves are broken (core/vertex_strength.h).
     bool wide_curve_strength = true;

@@ -7,7 +7,8 @@
 // trihedral corners and crisp curves are for; the holdout gear, whose teeth
 // are lone creases; the holdout domed cylinder, whose 25-degree rim is a
 // crease line; plane_holes.obj, 82 of whose 1362 edges go with turn
-// corners), turning it alone off changes
+// corners; the OpenCASCADE flange, whose tilted chamfer circle needs curve
+// continuation), turning it alone off changes
 // the features. A rule
 // that changes nothing anywhere is dead code or a switch that is not wired
 // (what each rule buys: ridgeline-accuracy --rule_off).
@@ -80,7 +81,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/kernel_exports/hex_nut_typical.stl",
       dir + "/cad_holdout/gear_typical.stl",
       dir + "/cad_holdout/domed_cylinder_typical.stl",
-      dir + "/plane_holes.obj"};
+      dir + "/plane_holes.obj",
+      dir + "/kernel_exports/flange_typical.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
