@@ -72,6 +72,8 @@ struct EdgeJudgement {
   LocalNoise noise;
   LineAverage line;
   EdgeContrast contrast;
+  // Edges flattened as inscribed in a cylinder (core/inscribed_cylinder.h).
+  std::vector<int> inscribed;
 
   bool noisy() const { return noise.noisy_edges > 0; }
   // The angle every later stage judges an edge by: its line average where
@@ -116,10 +118,10 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
     if (rules.smooth_turning) {
       FlattenSmoothTurning(j.contrast, crease);
       RIDGELINE_ASSIGN_OR_RETURN(
-          const std::vector<int> inscribed,
+          j.inscribed,
           InscribedCylinderEdges(mesh, measures, crease, t.face_angle.upper_rad,
                                  control.stop));
-      for (int e : inscribed) crease[e] = 0;
+      for (int e : j.inscribed) crease[e] = 0;
     }
   }
   return j;
@@ -222,11 +224,15 @@ absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
 
   // Lines 13-14: ranks, breaking at rank >= 3, merging at weak rank-2
   // vertices; corners by kind.
+  // Points on an inscribed cylinder are no turns (cylinder_rims).
   RIDGELINE_RETURN_IF_ERROR(clock.Start("topology", 0.92));
-  const FeatureTopology topology =
-      BuildFeatureTopology(mesh, features.edges(), measures.angle_defect,
-                           defect_strength, t.angle_defect, t.edge_angle,
-                           features.subcurve_end(), t.rules.topology_rules);
+  const std::vector<uint8_t> no_turn =
+      t.rules.cylinder_rims ? InscribedCylinderPoints(mesh, judged.inscribed)
+                            : std::vector<uint8_t>{};
+  const FeatureTopology topology = BuildFeatureTopology(
+      mesh, features.edges(), measures.angle_defect, defect_strength,
+      t.angle_defect, t.edge_angle, features.subcurve_end(),
+      t.rules.topology_rules, no_turn);
   result.stats.merges = topology.merges;
 
   RIDGELINE_RETURN_IF_ERROR(clock.Start("output", 0.95));

@@ -52,6 +52,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"second_look", &Rules::second_look},
       {"crease_gaps", &Rules::crease_gaps},
       {"topology_rules", &Rules::topology_rules},
+      {"cylinder_rims", &Rules::cylinder_rims},
   };
   return *fields;
 }

@@ -106,6 +106,10 @@ struct DetectOptions {
     // Rank-2 turns by edge angle alone, tips by theta_u, strength in the
     // merged curve two positions either side (core/feature_topology.h).
     bool topology_rules = true;
+    // A rank-2 vertex on a cylinder whose facet edges were read as smooth
+    // (inscribed cylinders, smooth_turning) is no turn: the curve through
+    // it is the cylinder's rim (core/inscribed_cylinder.h).
+    bool cylinder_rims = true;
 
     friend bool operator==(const Rules& a, const Rules& b);
   };

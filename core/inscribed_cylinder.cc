@@ -283,4 +283,17 @@ absl::StatusOr<std::vector<int>> InscribedCylinderEdges(
   return out;
 }
 
+std::vector<uint8_t> InscribedCylinderPoints(
+    const TriMesh& mesh, const std::vector<int>& inscribed) {
+  std::vector<uint8_t> on(inscribed.empty() ? 0 : mesh.n_vertices(), 0);
+  std::vector<TriMesh::FaceHandle> faces;
+  for (int e : inscribed) {
+    if (!EndFaces(mesh, e, faces)) continue;
+    for (auto f : faces) {
+      for (auto v : mesh.fv_range(f)) on[v.idx()] = 1;
+    }
+  }
+  return on;
+}
+
 }  // namespace ridgeline

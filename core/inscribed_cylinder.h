@@ -1,6 +1,7 @@
 #ifndef RIDGELINE_CORE_INSCRIBED_CYLINDER_H_
 #define RIDGELINE_CORE_INSCRIBED_CYLINDER_H_
 
+#include <cstdint>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -49,6 +50,18 @@ absl::StatusOr<std::vector<int>> InscribedCylinderEdges(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& crease, double min_angle_rad,
     const StopToken* stop = nullptr);
+
+// The points the fits of `inscribed` (InscribedCylinderEdges' result) put
+// on their cylinders, by vertex index (1: on one): every vertex of the
+// faces at either end of each edge. A rank-2 curve vertex there is no turn
+// (DetectOptions::Rules::cylinder_rims, docs/DETECTOR.md "Inscribed
+// cylinders"): a curve that runs through points on one cylinder the
+// detector has read as smooth is its rim, a section of it, and turns only
+// as the rim's chords do (abc_00007974_5's pins: 4-point rims turning 90
+// degrees at every vertex, one circle each in the CAD model). Cost:
+// O(|inscribed| * kInscribedMaxValence).
+std::vector<uint8_t> InscribedCylinderPoints(const TriMesh& mesh,
+                                             const std::vector<int>& inscribed);
 
 inline constexpr int kInscribedMaxValence = 16;
 inline constexpr int kInscribedMinPoints = 7;

@@ -200,6 +200,16 @@ TEST_F(AccuracyTest, AbcFamily) {
   const FamilyFigures f = Family(CaseFamily::kAbc);
   EXPECT_GE(f.detector.pooled.F1(), 0.987);
   EXPECT_GE(f.detector.topology_exact, 2);  // Ratchet; target 0.80 x 3.
+  // abc_00007974_5 (39 curves in truth): its keyed bore's line, two window
+  // fillets of two chords and, before cylinder_rims, its pins' 4-point
+  // rims (56) cost its topology. Ratchet 44.
+  int found = 0;
+  for (const CaseResult& r : report_->cases) {
+    if (r.name != "abc_00007974_5") continue;
+    ++found;
+    EXPECT_LE(r.score.topology.curves_got, 44);
+  }
+  EXPECT_EQ(found, 1);
 }
 
 // Target: no mesh-wide statistic switches a clean CAD export into the

@@ -5,8 +5,11 @@
 #include "core/inscribed_cylinder.h"
 
 #include <cmath>
+#include <string>
 
 #include "core/angles.h"
+#include "core/detect.h"
+#include "core/mesh_file_reader.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/mesh_builders.h"
 
@@ -95,6 +98,49 @@ TEST(InscribedCylinderTest, PrismsBoxesAndRimsAreNot) {
     EXPECT_GT(j.strong, 0);
     EXPECT_TRUE(j.inscribed.empty());
   }
+}
+
+// The points put on a cylinder are the vertices of the faces at the ends
+// of the inscribed edges, what each fit saw, and nothing else.
+TEST(InscribedCylinderTest, PointsAreThoseTheFitsSaw) {
+  const Judged j = Judge(TwistedTube(5, 8, 37, 0.6));
+  ASSERT_FALSE(j.inscribed.empty());
+  std::vector<uint8_t> seen(j.mesh.n_vertices(), 0);
+  for (int e : j.inscribed) {
+    const auto h = j.mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    for (auto v : {j.mesh.from_vertex_handle(h), j.mesh.to_vertex_handle(h)}) {
+      for (auto f : j.mesh.vf_range(v)) {
+        for (auto w : j.mesh.fv_range(f)) seen[w.idx()] = 1;
+      }
+    }
+  }
+  EXPECT_EQ(InscribedCylinderPoints(j.mesh, j.inscribed), seen);
+  EXPECT_TRUE(InscribedCylinderPoints(j.mesh, {}).empty());
+}
+
+// abc_00007974_5's two pins (radius 0.5 round y = 5.6, z = -11.15) end in
+// rims of four points, turning 90 degrees at each: one circle each in the
+// CAD model. Their chords are inscribed, so with cylinder_rims no rim
+// vertex is a turn; without it all 16 are.
+TEST(InscribedCylinderTest, PinRimsAreNoTurns) {
+  const auto mesh = ReadMeshFile(std::string(RIDGELINE_TEST_DATA_DIR) +
+                                 "/abc_00007974_5.obj");
+  ASSERT_TRUE(mesh.ok()) << mesh.status();
+  auto turns_on_pins = [&](bool rule) {
+    DetectOptions options;
+    options.rules.cylinder_rims = rule;
+    const auto result = DetectFeatures(*mesh, options);
+    EXPECT_TRUE(result.ok()) << result.status();
+    int turns = 0;
+    for (const Corner& c : result->corners) {
+      const auto& p = mesh->positions[c.vertex];
+      turns += c.kind == CornerKind::kTurn && std::abs(p[1] - 5.6) < 0.51 &&
+               std::abs(p[2] + 11.15) < 0.51;
+    }
+    return turns;
+  };
+  EXPECT_EQ(turns_on_pins(true), 0);
+  EXPECT_EQ(turns_on_pins(false), 16);
 }
 
 TEST(InscribedCylinderTest, StopsWhenAsked) {
