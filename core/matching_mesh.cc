@@ -5,6 +5,7 @@
 #include "absl/strings/str_cat.h"
 #include "core/detect_options.h"
 #include "core/feature_topology.h"
+#include "core/inscribed_cylinder.h"
 #include "core/polyline.h"
 #include "core/status_macros.h"
 #include "core/topology_to_input.h"
@@ -50,6 +51,16 @@ absl::Status MatchingMesh::Prepare() {
   IndexMeshEdges();
   RIDGELINE_RETURN_IF_ERROR(LoadFeatureEdges());
   false_corner_.assign(mesh.n_vertices(), 0);
+  if (thresholds_.rules.cylinder_rims) {
+    // As detection's topology had them (cylinder_rims): rim points of an
+    // inscribed cylinder are no turns.
+    RIDGELINE_ASSIGN_OR_RETURN(
+        const std::vector<int> inscribed,
+        InscribedCylinderEdges(mesh, measures_, measures_.face_angle,
+                               thresholds_.face_angle.upper_rad));
+    const std::vector<uint8_t> rim = InscribedCylinderPoints(mesh, inscribed);
+    for (size_t v = 0; v < rim.size(); ++v) false_corner_[v] = rim[v];
+  }
   RebuildTopology();
   return absl::OkStatus();
 }
