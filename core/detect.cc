@@ -112,7 +112,8 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
             mesh, measures, crease, t.face_angle, control.stop,
             j.line.convexity.empty() ? nullptr : &j.line.convexity,
             rules.noisy_crisp_floor && j.noisy() ? &j.noise.noisy_edge
-                                                 : nullptr));
+                                                 : nullptr,
+            rules.framed_creases));
     if (rules.smooth_turning) {
       FlattenSmoothTurning(j.contrast, crease);
       RIDGELINE_ASSIGN_OR_RETURN(

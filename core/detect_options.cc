@@ -42,6 +42,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"noisy_crisp_floor", &Rules::noisy_crisp_floor},
       {"smooth_turning", &Rules::smooth_turning},
       {"crisp_seeds", &Rules::crisp_seeds},
+      {"framed_creases", &Rules::framed_creases},
       {"wide_curve_strength", &Rules::wide_curve_strength},
       {"turn_corners", &Rules::turn_corners},
       {"trihedral_corners", &Rules::trihedral_corners},

@@ -73,6 +73,9 @@ struct DetectOptions {
     // Crisp shallow creases seed curves as theta_u-strong edges do
     // (core/edge_contrast.h, core/curve_growing.h).
     bool crisp_seeds = true;
+    // A shallow crease framed by two broad flat faces bounded by sharp
+    // creases is crisp wherever it ends (core/edge_contrast.h).
+    bool framed_creases = true;
     // Strong in a curve looks two positions either side, not one, when
     // curves are broken (core/vertex_strength.h).
     bool wide_curve_strength = true;

@@ -87,6 +87,34 @@ bool IsLine(const TriMesh& mesh, const std::vector<double>& angle,
   return ends_going_on == 2;
 }
 
+// Is the edge of `h` a crease framed by two faces (`side`, as Across found
+// them): on each side a neighbour at least theta_u (`upper`) sharp, with
+// nothing between that the across search stops at, at least kFramedAspect
+// times as far from the edge as its straight line (LineEndArriving) is
+// long? Such a line is where
+// two planar faces meet, each bounded by real creases and broad for the
+// line (a rib's sloped top meeting the plate at its toe, a roof's ridge);
+// it need not go on at its ends (IsLine) to be a crease, since no smooth
+// surface is cut into two broad flat facets between two sharp creases. A
+// facet line of a coarse curved surface has a like facet line across it on
+// some side, which is not theta_u-strong or lies closer than its facets are
+// long; a diagonal across a narrow chamfer band between the band's two
+// circles, or a thread flank's facet edge between its crests, has the
+// creases beside it closer than it is long.
+bool IsFramed(const TriMesh& mesh, const std::vector<double>& face_angle,
+              HalfedgeHandle h, const Neighbour (&side)[2], double upper) {
+  for (const Neighbour& n : side) {
+    if (n.edge < 0 || n.angle < upper) return false;
+  }
+  const HalfedgeHandle end[2] = {
+      LineEndArriving(mesh, face_angle, h),
+      LineEndArriving(mesh, face_angle, mesh.opposite_halfedge_handle(h))};
+  const double line_length = (mesh.point(mesh.to_vertex_handle(end[0])) -
+                              mesh.point(mesh.to_vertex_handle(end[1])))
+                                 .norm();
+  return std::min(side[0].width, side[1].width) >= kFramedAspect * line_length;
+}
+
 // Distance from the line through edge e to the midpoint of edge g.
 double LineDistance(const TriMesh& mesh, int e, int g) {
   const auto he = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
@@ -244,13 +272,14 @@ class EdgeJudge {
   EdgeJudge(const TriMesh& mesh, const MeshMeasures& m,
             const std::vector<double>& angle, const UrlThresholds& face,
             const std::vector<int8_t>* convexity,
-            const std::vector<uint8_t>* noisy_edge)
+            const std::vector<uint8_t>* noisy_edge, bool framed_creases)
       : mesh_(mesh),
         m_(m),
         angle_(angle),
         face_(face),
         convexity_(convexity),
         noisy_edge_(noisy_edge),
+        framed_creases_(framed_creases),
         min_cos_(std::cos(kAcrossMaxDeg * kRadPerDeg)),
         levels_(mesh, angle) {}
 
@@ -298,9 +327,10 @@ class EdgeJudge {
   }
 
   // The crisp edges among `contenders` (ascending by edge): those that
-  // stand out (StandsOut) and go on as a line (IsLine). A second pass, since
-  // whether an edge goes on as a line may depend on whether the edge it
-  // goes on into stands out.
+  // stand out (StandsOut) and go on as a line (IsLine) or, with the
+  // framed_creases rule, are framed by their faces (IsFramed). A second
+  // pass, since whether an edge goes on as a line may depend on whether the
+  // edge it goes on into stands out.
   std::vector<int> Crisp(const std::vector<Contender>& contenders) const {
     std::vector<uint8_t> stands(mesh_.n_edges(), 0);
     for (const Contender& c : contenders) {
@@ -309,8 +339,11 @@ class EdgeJudge {
     std::vector<int> out;
     for (const Contender& c : contenders) {
       const auto h = mesh_.halfedge_handle(TriMesh::EdgeHandle(c.edge), 0);
-      if (stands[c.edge] && IsLine(mesh_, angle_, m_.face_angle, stands, h,
-                                   angle_[c.edge], BandWidth(c.side))) {
+      if (!stands[c.edge]) continue;
+      if ((framed_creases_ &&
+           IsFramed(mesh_, m_.face_angle, h, c.side, face_.upper_rad)) ||
+          IsLine(mesh_, angle_, m_.face_angle, stands, h, angle_[c.edge],
+                 BandWidth(c.side))) {
         out.push_back(c.edge);
       }
     }
@@ -388,6 +421,7 @@ class EdgeJudge {
   const UrlThresholds& face_;
   const std::vector<int8_t>* convexity_;
   const std::vector<uint8_t>* noisy_edge_;
+  const bool framed_creases_;
   const double min_cos_;
   // Each end's level once: a hub's spokes all ask for it.
   mutable NoiseLevels levels_;
@@ -399,8 +433,9 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const TriMesh& mesh, const MeshMeasures& m,
     const std::vector<double>& angle, const UrlThresholds& face,
     const StopToken* stop, const std::vector<int8_t>* convexity,
-    const std::vector<uint8_t>* noisy_edge) {
-  const EdgeJudge judge(mesh, m, angle, face, convexity, noisy_edge);
+    const std::vector<uint8_t>* noisy_edge, bool framed_creases) {
+  const EdgeJudge judge(mesh, m, angle, face, convexity, noisy_edge,
+                        framed_creases);
   EdgeContrast out;
   std::vector<Contender> contenders;
   std::vector<Candidate> candidates;

@@ -90,7 +90,14 @@ namespace ridgeline {
 // must go on where it ends, as a single edge must. A crease is a
 // line, turning at the part's corners and along coarse circles, where the stray
 // facet edges of an irregularly cut small cylinder (abc_00007974_5) and the
-// facet edges of a thread's flank, zig-zagging in pairs, are not.
+// facet edges of a thread's flank, zig-zagging in pairs, are not. Or, with
+// `framed_creases` (DetectOptions::Rules::framed_creases), it is framed by
+// its faces: on both sides a theta_u-strong neighbour across flat ground, at
+// least kFramedAspect times as far as its straight line is long. That is
+// where two broad planar faces bounded by real creases meet, wherever the
+// line ends: a rib's 35-degree toe on a plate, 7 long between the rib's
+// fillet mitres, which it meets at an acute angle, with 16 and 42 of flat
+// face beside it. Judged on the straight line, so whole and split alike.
 struct EdgeContrast {
   std::vector<int> smooth_turning;  // Smooth-turning edge indices, ascending.
   std::vector<int> crisp;           // Crisp edge indices, ascending.
@@ -112,6 +119,10 @@ inline constexpr int kMaxBandFaces = 64;
 inline constexpr int kMaxScanValence = 16;
 inline constexpr double kStripAspect = 1.0;
 inline constexpr double kLineStripAspect = 2.0;
+// Measured, not derived: the ribbed bracket's toe reads 2.3; a threaded
+// hole's 8-9 degree flank facets between their crests (counter.unitsmm) read
+// framed below 1 (45 of them at 0.75, 192 at 0.5).
+inline constexpr double kFramedAspect = 1.5;
 
 // Only edges with theta_l <= A(e) are examined; boundary edges never are.
 // `angle` (by edge index) is the crease angle the detector works with:
@@ -120,7 +131,8 @@ inline constexpr double kLineStripAspect = 2.0;
 // null: from the geometry, EdgeConvexity) is the sign each edge bends by: on a
 // noisy edge the raw sign of a 5-degree facet edge is a coin toss, and the sign
 // of its line average (LineAverage::convexity) is not. `noisy_edge` (by edge
-// index; null: none) is LocalNoise::noisy_edge.
+// index; null: none) is LocalNoise::noisy_edge. `framed_creases`: the rule of
+// that name (Crisp, above).
 // Errors: Cancelled / DeadlineExceeded from `stop`. Cost: an O(n) scan; per
 // examined edge, the across search is bounded (kMaxScanValence edges,
 // kMaxBandFaces faces), IsLine scans at most kMaxScanValence edges an end
@@ -133,7 +145,8 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const std::vector<double>& angle, const UrlThresholds& face,
     const StopToken* stop = nullptr,
     const std::vector<int8_t>* convexity = nullptr,
-    const std::vector<uint8_t>* noisy_edge = nullptr);
+    const std::vector<uint8_t>* noisy_edge = nullptr,
+    bool framed_creases = true);
 
 }  // namespace ridgeline
 

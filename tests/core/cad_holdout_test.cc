@@ -38,7 +38,7 @@ struct PartRatchet {
 // domed_cylinder finds nothing of its 25-degree rim today: only its false
 // edges can fail there.
 const std::vector<PartRatchet> kRatchets = {
-    {"ribbed_bracket", 0.962, 0}, {"cross_drilled_tube", 0.993, 15},
+    {"ribbed_bracket", 0.966, 0}, {"cross_drilled_tube", 0.993, 15},
     {"grooved_shaft", 0.999, 1},  {"gear", 0.999, 0},
     {"shelled_housing", 1.0, 0},  {"cone_transition", 0.954, 0},
     {"domed_cylinder", 0.0, 0},   {"pulley", 0.940, 0},
@@ -78,15 +78,15 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9651, 5e-5);
-  // Ratchet at 0.9759 (0.9078 when the set was made; 0.9637 on main
-  // before lone creases). Target: at least the best threshold chosen per
-  // mesh, 0.9875, and 0.99 (score_kernel_exports.py
-  // --data=tests/data/cad_holdout). Lost today: the ribbed bracket's long
-  // one-edge lines, which go on into a fillet mitre (short-falseness), the
+  // Ratchet at 0.9768 (0.9078 when the set was made; 0.9637 on main
+  // before lone creases, 0.9761 before framed creases). Target: at least the
+  // best threshold chosen per mesh, 0.9875, and 0.99 (score_kernel_exports.py
+  // --data=tests/data/cad_holdout). Lost today: the coarse ribbed bracket's
+  // long one-edge lines, which go on into a fillet mitre (short-falseness), the
   // domed cylinder's 25-degree rim and the pulley's 37-40-degree chamfer
   // halves (crisp contrast, growth ratio), the coarse cone's 20-degree
   // crease.
-  EXPECT_GE(pooled.F1(), 0.9758);
+  EXPECT_GE(pooled.F1(), 0.9768);
 }
 
 }  // namespace

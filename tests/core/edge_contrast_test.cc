@@ -228,6 +228,50 @@ TEST(EdgeContrastTest, ShortCrispLineIsNoLineWholeOrSplit) {
   EXPECT_TRUE(Classify(Subdivided(ChamferedPlate(1.0))).contrast.crisp.empty());
 }
 
+// A plate 4 wide with an 11.4-degree ridge along its top, `length` long:
+// two top faces 2 wide, each bounded by an 84-degree edge to a side wall;
+// the ridge is one edge whose ends turn 90 degrees into the end caps.
+MeshArrays RidgedPlate(double length) {
+  return PrismMesh({{0, 0}, {4, 0}, {4, 1}, {2, 1.2}, {0, 1}}, length);
+}
+
+// The crisp edges of `c` along the ridge of RidgedPlate (x = 2, y = 1.2).
+int CrispOnRidge(const Classified& c) {
+  int n = 0;
+  for (int e : c.contrast.crisp) {
+    const auto eh = OpenMesh::make_smart(TriMesh::EdgeHandle(e), c.mesh);
+    for (auto v : {eh.v0(), eh.v1()}) {
+      EXPECT_NEAR(c.mesh.point(v)[0], 2, 1e-12);
+      EXPECT_NEAR(c.mesh.point(v)[1], 1.2, 1e-12);
+    }
+    ++n;
+  }
+  return n;
+}
+
+TEST(EdgeContrastTest, ShortRidgeFramedByBroadFacesIsCrispWholeOrSplit) {
+  // The plate 1 long: the ridge is shorter than twice its faces are wide
+  // and goes on nowhere, but each face is flat out to a sharp edge 2 away,
+  // twice as far as the ridge is long: a crease where two broad faces meet.
+  EXPECT_EQ(CrispOnRidge(Classify(RidgedPlate(1.0))), 1);
+  EXPECT_EQ(CrispOnRidge(Classify(Subdivided(RidgedPlate(1.0)))), 2);
+  // Without the rule it is no line.
+  Classified off = Classify(RidgedPlate(1.0));
+  off.contrast =
+      ClassifyEdgeContrast(off.mesh, off.measures, off.measures.face_angle,
+                           kFace, nullptr, nullptr, nullptr, false)
+          .value();
+  EXPECT_EQ(CrispOnRidge(off), 0);
+}
+
+TEST(EdgeContrastTest, RidgeLongerThanItsFacesAreBroadIsNoFrame) {
+  // The plate 3 long: faces 2 wide are less than kFramedAspect times the
+  // ridge's length (a thread flank's facet edge between its crests is so),
+  // nor is the ridge a strip twice as long as they are wide.
+  EXPECT_EQ(CrispOnRidge(Classify(RidgedPlate(3.0))), 0);
+  EXPECT_EQ(CrispOnRidge(Classify(Subdivided(RidgedPlate(3.0)))), 0);
+}
+
 TEST(EdgeContrastTest, ShallowFoldsSideBySideAreNotCrisp) {
   // z = 0.09 |x| + 0.09 |x - 0.25|: two 10-degree creases one grid step
   // apart; each has the other across it, as noise would.

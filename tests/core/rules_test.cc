@@ -6,7 +6,8 @@
 // tests/data/kernel_exports, whose chamfer corners and circle are what
 // trihedral corners and crisp curves are for; the holdout gear, whose teeth
 // are lone creases; plane_holes.obj, 82 of whose 1362 edges go with turn
-// corners), turning it alone off changes
+// corners; the holdout ribbed bracket, whose rib toes are framed creases),
+// turning it alone off changes
 // the features. A rule
 // that changes nothing anywhere is dead code or a switch that is not wired
 // (what each rule buys: ridgeline-accuracy --rule_off).
@@ -74,9 +75,12 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
   }
   const std::string dir = RIDGELINE_TEST_DATA_DIR;
   const std::vector<std::string> outside = {
-      dir + "/counter.unitsmm.stl", dir + "/casting.off",
+      dir + "/counter.unitsmm.stl",
+      dir + "/casting.off",
       dir + "/kernel_exports/hex_nut_typical.stl",
-      dir + "/cad_holdout/gear_typical.stl", dir + "/plane_holes.obj"};
+      dir + "/cad_holdout/gear_typical.stl",
+      dir + "/plane_holes.obj",
+      dir + "/cad_holdout/ribbed_bracket_typical.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
