@@ -115,7 +115,8 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
             j.line.convexity.empty() ? nullptr : &j.line.convexity,
             rules.noisy_crisp_floor && j.noisy() ? &j.noise.noisy_edge
                                                  : nullptr,
-            rules.crisp_seeds && rules.crease_lines));
+            ContrastRules{rules.framed_creases,
+                          rules.crisp_seeds && rules.crease_lines}));
     if (rules.smooth_turning) {
       FlattenSmoothTurning(j.contrast, crease);
       RIDGELINE_ASSIGN_OR_RETURN(

@@ -44,6 +44,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"crisp_seeds", &Rules::crisp_seeds},
       {"crease_lines", &Rules::crease_lines},
       {"curve_continuation", &Rules::curve_continuation},
+      {"framed_creases", &Rules::framed_creases},
       {"wide_curve_strength", &Rules::wide_curve_strength},
       {"turn_corners", &Rules::turn_corners},
       {"trihedral_corners", &Rules::trihedral_corners},

@@ -81,6 +81,9 @@ struct DetectOptions {
     // A curve the url rules stop goes on into the edge that continues its
     // shape: about its angle, turning as it turned (core/curve_continuation.h).
     bool curve_continuation = true;
+    // A shallow crease framed by two broad flat faces bounded by sharp
+    // creases is crisp wherever it ends (core/edge_contrast.h).
+    bool framed_creases = true;
     // Strong in a curve looks two positions either side, not one, when
     // curves are broken (core/vertex_strength.h).
     bool wide_curve_strength = true;

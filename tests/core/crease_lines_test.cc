@@ -86,7 +86,7 @@ std::vector<int> RingEdges(const TriMesh& mesh, int ring, int segments) {
 std::vector<int> Crisp(const TriMesh& mesh, bool crease_lines) {
   const MeshMeasures m = *ComputeMeasures(mesh, {});
   return ClassifyEdgeContrast(mesh, m, m.face_angle, kFace, nullptr, nullptr,
-                              nullptr, crease_lines)
+                              nullptr, ContrastRules{true, crease_lines})
       ->crisp;
 }
 

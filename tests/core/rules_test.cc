@@ -8,7 +8,8 @@
 // are lone creases; the holdout domed cylinder, whose 25-degree rim is a
 // crease line; plane_holes.obj, 82 of whose 1362 edges go with turn
 // corners; the OpenCASCADE flange, whose tilted chamfer circle needs curve
-// continuation), turning it alone off changes
+// continuation; the holdout ribbed bracket, whose rib toes are framed
+// creases), turning it alone off changes
 // the features. A rule
 // that changes nothing anywhere is dead code or a switch that is not wired
 // (what each rule buys: ridgeline-accuracy --rule_off).
@@ -82,7 +83,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout/gear_typical.stl",
       dir + "/cad_holdout/domed_cylinder_typical.stl",
       dir + "/plane_holes.obj",
-      dir + "/kernel_exports/flange_typical.stl"};
+      dir + "/kernel_exports/flange_typical.stl",
+      dir + "/cad_holdout/ribbed_bracket_typical.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
