@@ -24,7 +24,8 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
   std::vector<const Subcurve*> kept;
   for (const Subcurve& s : pieces) {
     if (IsShortFalse(s, features.known(), in.defect_strength,
-                     t.short_length_edges) &&
+                     t.short_length_edges, true,
+                     PieceLengthInEdges(in.mesh, s, in.edge_length_unit)) &&
         !(t.rules.lone_creases &&
           IsLoneCrease(in.mesh, s, in.crease_angle, in.growing))) {
       ++stats.dropped_short;

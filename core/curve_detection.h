@@ -34,6 +34,9 @@ struct CurveInputs {
   const GrowingThresholds& growing;  // Face-angle thresholds by vertex.
   AngleDefectStrength& defect_strength;
   HubIndex* hubs;  // Null: scan every star (DetectOptions::hub_index).
+  // The mesh's median edge length (MedianEdgeLength) when the
+  // short_by_length rule runs, else 0 (core/falseness.h, IsShortFalse).
+  double edge_length_unit = 0;
 };
 
 // The paper's Figure 7, lines 1-12 (docs/DETECTOR.md, "The algorithm"):

@@ -11,6 +11,7 @@
 #include "core/curve_detection.h"
 #include "core/curve_growing.h"
 #include "core/edge_contrast.h"
+#include "core/falseness.h"
 #include "core/feature_geometry.h"
 #include "core/feature_topology.h"
 #include "core/hub_index.h"
@@ -151,9 +152,16 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
     crisp.assign(mesh.n_edges(), 0);
     for (int e : j.contrast.crisp) crisp[e] = 1;
   }
-  const CurveInputs in{
-      mesh, crease,  measures.face_angle, measures.angle_defect,  crisp,
-      t,    growing, defect_strength,     hubs ? &*hubs : nullptr};
+  const CurveInputs in{mesh,
+                       crease,
+                       measures.face_angle,
+                       measures.angle_defect,
+                       crisp,
+                       t,
+                       growing,
+                       defect_strength,
+                       hubs ? &*hubs : nullptr,
+                       rules.short_by_length ? MedianEdgeLength(mesh) : 0.0};
   SecondLook second_look(static_cast<int>(mesh.n_vertices()));
   SecondLook* look = rules.second_look ? &second_look : nullptr;
   RIDGELINE_RETURN_IF_ERROR(

@@ -49,6 +49,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"parallel_curves", &Rules::parallel_curves},
       {"crisp_curves", &Rules::crisp_curves},
       {"rungs", &Rules::rungs},
+      {"short_by_length", &Rules::short_by_length},
       {"second_look", &Rules::second_look},
       {"crease_gaps", &Rules::crease_gaps},
       {"topology_rules", &Rules::topology_rules},

@@ -97,6 +97,9 @@ struct DetectOptions {
     // Short weak pieces joining two known curves in their middles are false
     // (core/falseness.h, IsRung).
     bool rungs = true;
+    // A piece long in geometry (in median edge lengths) is not short-false
+    // for having few edges (core/falseness.h, IsShortFalse).
+    bool short_by_length = true;
     // Short pieces dropped before the curves ending at them were known are
     // judged again (core/second_look.h).
     bool second_look = true;

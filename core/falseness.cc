@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "core/measures.h"
 
@@ -9,7 +10,7 @@ namespace ridgeline {
 
 bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
                   AngleDefectStrength& defect_strength, int short_length_edges,
-                  bool corner_ends_strong) {
+                  bool corner_ends_strong, double length_in_edges) {
   if (s.closed) return false;
   const int p = s.vertices.front();
   const int q = s.vertices.back();
@@ -21,7 +22,30 @@ bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
       ((corner_ends_strong && s.corner_back) || defect_strength.IsStrong(q)
            ? 0
            : 1);
-  return static_cast<int64_t>(s.edges.size()) < weak_ends * short_length_edges;
+  const double edges =
+      std::max(static_cast<double>(s.edges.size()), length_in_edges);
+  return edges < static_cast<double>(weak_ends * short_length_edges);
+}
+
+double MedianEdgeLength(const TriMesh& mesh) {
+  std::vector<double> length;
+  length.reserve(mesh.n_edges());
+  for (auto e : mesh.edges()) length.push_back(mesh.calc_edge_length(e));
+  if (length.empty()) return 0;
+  auto mid = length.begin() + static_cast<std::ptrdiff_t>(length.size() / 2);
+  std::nth_element(length.begin(), mid, length.end());
+  return *mid;
+}
+
+double PieceLengthInEdges(const TriMesh& mesh, const Subcurve& s, double unit) {
+  if (!(unit > 0)) return 0;
+  double length = 0;
+  for (size_t i = 0; i + 1 < s.vertices.size(); ++i) {
+    length += (mesh.point(TriMesh::VertexHandle(s.vertices[i + 1])) -
+               mesh.point(TriMesh::VertexHandle(s.vertices[i])))
+                  .norm();
+  }
+  return length / unit;
 }
 
 namespace {

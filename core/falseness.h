@@ -29,9 +29,26 @@ namespace ridgeline {
 // 90-degree turn says plainly that it is a corner; without this, every
 // ridge shorter than 2 l edges between such corners is lost.
 // `corner_ends_strong` false gives the paper's rule.
+//
+// Departure (rule `short_by_length`, docs/DETECTOR.md, "Filtration and
+// breaking"): `length_in_edges` is s's length in units of the mesh's
+// median edge length (PieceLengthInEdges; 0: count edges only), and s
+// counts as that many edges when it is more than its edge count. l edges
+// stands for l samples of the surface; a CAD tessellator resolves a
+// straight crease with a few long edges (a 120 mm chamfer line in 6
+// edges of 13-20 mm), which a count calls short though the line spans
+// many times the mesh's spacing.
 bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
                   AngleDefectStrength& defect_strength, int short_length_edges,
-                  bool corner_ends_strong = true);
+                  bool corner_ends_strong = true, double length_in_edges = 0);
+
+// The median length of `mesh`'s edges (0 for a mesh without edges): the
+// unit PieceLengthInEdges measures in. O(m).
+double MedianEdgeLength(const TriMesh& mesh);
+
+// The length of `s` divided by `unit` (0 when `unit` is not positive).
+// O(length of s).
+double PieceLengthInEdges(const TriMesh& mesh, const Subcurve& s, double unit);
 
 // Long-falseness: s is false if neither end is strong in angle defect nor a
 // known feature, and every vertex of s is a known feature or adjacent (by an

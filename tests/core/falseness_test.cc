@@ -244,5 +244,53 @@ TEST_F(FalsenessTest, PieceEndingAtACornerOrTooLongIsNoRung) {
   EXPECT_FALSE(IsRung(mesh_, Column(mesh_, 7, 2, 5), angle_, feature_));
 }
 
+// A thin band meshed as a CAD tessellator meshes a narrow chamfer: two
+// lines of 4 edges of 30 units each, 0.5 apart, beside a fine 20 x 20 grid
+// of spacing 1 (the rest of the part). The median edge is the grid's.
+MeshArrays BandBesideFineGrid() {
+  MeshArrays m =
+      HeightFieldMesh([](double, double) { return 0.0; }, 20, 0, 20, 0, 20);
+  const uint32_t base = static_cast<uint32_t>(m.positions.size());
+  for (int side = 0; side < 2; ++side) {
+    for (int i = 0; i <= 4; ++i) {
+      m.positions.push_back({30.0 * i, -5.0 - 0.5 * side, 0.0});
+    }
+  }
+  for (uint32_t i = 0; i < 4; ++i) {
+    m.triangles.push_back({base + i, base + i + 1, base + 5 + i + 1});
+    m.triangles.push_back({base + i, base + 5 + i + 1, base + 5 + i});
+  }
+  return m;
+}
+
+TEST(ShortByLengthTest, LongLineOfFewEdgesIsNotShortFalse) {
+  const TriMesh mesh = ToTriMesh(BandBesideFineGrid());
+  EXPECT_DOUBLE_EQ(MedianEdgeLength(mesh), 1.0);
+  const int base = 21 * 21;
+  Subcurve band;
+  for (int i = 0; i <= 4; ++i) band.vertices.push_back(base + i);
+  for (int i = 0; i < 4; ++i) {
+    band.edges.push_back(EdgeBetween(mesh, base + i, base + i + 1));
+  }
+  const double length = PieceLengthInEdges(mesh, band, 1.0);
+  EXPECT_DOUBLE_EQ(length, 120.0);
+  const std::vector<double> defect(mesh.n_vertices(), 0.0);
+  const std::vector<uint8_t> known(mesh.n_vertices(), 0);
+  AngleDefectStrength strength(mesh, defect, kDefect);
+  // 4 edges < 2 * 6 by count, but 120 median edges long.
+  EXPECT_TRUE(IsShortFalse(band, known, strength, 6));
+  EXPECT_FALSE(IsShortFalse(band, known, strength, 6, true, length));
+  // Four grid edges are four median edges long: short either way.
+  Subcurve grid;
+  for (int i = 3; i <= 7; ++i) grid.vertices.push_back(5 * 21 + i);
+  for (int i = 3; i < 7; ++i) {
+    grid.edges.push_back(EdgeBetween(mesh, 5 * 21 + i, 5 * 21 + i + 1));
+  }
+  const double grid_length = PieceLengthInEdges(mesh, grid, 1.0);
+  EXPECT_DOUBLE_EQ(grid_length, 4.0);
+  EXPECT_TRUE(IsShortFalse(grid, known, strength, 6, true, grid_length));
+  EXPECT_DOUBLE_EQ(PieceLengthInEdges(mesh, band, 0.0), 0.0);
+}
+
 }  // namespace
 }  // namespace ridgeline
