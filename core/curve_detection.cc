@@ -11,6 +11,17 @@
 namespace ridgeline {
 namespace {
 
+// `s`'s length in median edges for short-falseness (core/falseness.h), 0
+// when an end lies in local noise: there a fragment's length says nothing
+// about a tessellator's spacing (a noisy height field's fragments read long).
+double CleanLengthInEdges(const CurveInputs& in, const Subcurve& s) {
+  if (in.growing.Noisy(s.vertices.front()) ||
+      in.growing.Noisy(s.vertices.back())) {
+    return 0;
+  }
+  return PieceLengthInEdges(in.mesh, s, in.edge_length_unit);
+}
+
 // Figure 7, lines 9-11, for the pieces of one grown curve: every piece is
 // judged against the features known before the curve, so the verdicts do
 // not depend on the order of its pieces.
@@ -24,8 +35,7 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
   std::vector<const Subcurve*> kept;
   for (const Subcurve& s : pieces) {
     if (IsShortFalse(s, features.known(), in.defect_strength,
-                     t.short_length_edges, true,
-                     PieceLengthInEdges(in.mesh, s, in.edge_length_unit)) &&
+                     t.short_length_edges, true, CleanLengthInEdges(in, s)) &&
         !(t.rules.lone_creases &&
           IsLoneCrease(in.mesh, s, in.crease_angle, in.growing))) {
       ++stats.dropped_short;
