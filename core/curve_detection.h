@@ -37,6 +37,9 @@ struct CurveInputs {
   HubIndex* hubs;  // Null: scan every star (DetectOptions::hub_index).
   // Null: the curve_continuation rule off (core/curve_continuation.h).
   const CurveContinuation* continuation = nullptr;
+  // The mesh's median edge length (MedianEdgeLength) when the
+  // short_by_length rule runs, else 0 (core/falseness.h, IsShortFalse).
+  double edge_length_unit = 0;
 };
 
 // The paper's Figure 7, lines 1-12 (docs/DETECTOR.md, "The algorithm"):
