@@ -45,11 +45,11 @@ const std::vector<PartRatchet> kRatchets = {
     {"pipe_elbow", 1.0, 0},
     {"hole_pattern", 1.0, 0},
     {"slot_plate", 1.0, 0},
-    {"thin_chamfer_cover", 0.897, 0},
+    {"thin_chamfer_cover", 0.950, 0},
     {"tapered_spindle", 0.888, 66},
     {"rib_grid", 1.0, 0},
-    {"blended_boss", 0.982, 0},
-    {"hex_bolt", 0.953, 0},
+    {"blended_boss", 0.990, 0},
+    {"hex_bolt", 0.972, 0},
     {"knob", 0.864, 0},
     {"sheet_bracket", 1.0, 0},
 };
@@ -94,9 +94,11 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9676, 5e-5);
-  // Ratchet at main's 0.9658 (FreeCAD meshes 0.9747, gmsh meshes 0.9424;
-  // 40 deg: 0.9716, 0.9573). Target: at least the best threshold chosen per
-  // mesh, 0.9806 (FreeCAD 0.9836, gmsh 0.9727; score_kernel_exports.py
+  // Ratchet at 0.9726 (gmsh meshes 0.9538), measured on the merge of this
+  // session's rules before any was tuned here but short-by-length; main's
+  // 0.9658 when the set was made (FreeCAD meshes 0.9747, gmsh meshes
+  // 0.9424; 40 deg: 0.9716, 0.9573). Target: at least the best threshold chosen
+  // per mesh, 0.9806 (FreeCAD 0.9836, gmsh 0.9727; score_kernel_exports.py
   // --data=tests/data/cad_holdout3). Lost today (missed edges unless said):
   // the knob's 22.5-degree flats and 15-degree top circle, the spindle's
   // 12-degree taper creases (and 66 false edges on its gmsh and coarse
@@ -104,8 +106,8 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // 45-degree chamfer lines, the bolt's hex corners (fine), and on gmsh the
   // 45-degree chamfer circles of the boss, the bolt shank and the spindle,
   // whose facets read 18-46 degrees there.
-  EXPECT_GE(pooled.F1(), 0.9657);
-  EXPECT_GE(gmsh.F1(), 0.9423);
+  EXPECT_GE(pooled.F1(), 0.9725);
+  EXPECT_GE(gmsh.F1(), 0.9537);
 }
 
 }  // namespace

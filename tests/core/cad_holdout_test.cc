@@ -76,7 +76,7 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9651, 5e-5);
-  // Ratchet at 0.9800 (0.9078 when the set was made; 0.9637 on main
+  // Ratchet at 0.9855 (0.9078 when the set was made; 0.9637 on main
   // before lone creases, 0.9759 before crease lines, curve continuation
   // and framed creases). Target: at least the best threshold chosen per mesh,
   // 0.9875, and 0.99 (score_kernel_exports.py --data=tests/data/cad_holdout).
@@ -88,7 +88,7 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // diagonals), the coarse cone's 20-degree crease and 30-degree chamfer
   // (line-averaged on clean ground), the roof block's one-edge 22-degree
   // ridge (goes on as no line).
-  EXPECT_GE(pooled.F1(), 0.9799);
+  EXPECT_GE(pooled.F1(), 0.9854);
 }
 
 }  // namespace

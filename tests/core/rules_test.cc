@@ -9,10 +9,11 @@
 // crease line; plane_holes.obj, 82 of whose 1362 edges go with turn
 // corners; the OpenCASCADE flange, whose tilted chamfer circle needs curve
 // continuation; the holdout ribbed bracket, whose rib toes are framed
-// creases), turning it alone off changes
-// the features. A rule
-// that changes nothing anywhere is dead code or a switch that is not wired
-// (what each rule buys: ridgeline-accuracy --rule_off).
+// creases; the third holdout's thin chamfer cover, whose chamfer lines are
+// a few long edges each and not short by length), turning it alone off
+// changes the features. A rule that changes nothing anywhere is dead code or a
+// switch that is not wired (what each rule buys: ridgeline-accuracy
+// --rule_off).
 
 #include <string>
 #include <vector>
@@ -84,7 +85,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout/domed_cylinder_typical.stl",
       dir + "/plane_holes.obj",
       dir + "/kernel_exports/flange_typical.stl",
-      dir + "/cad_holdout/ribbed_bracket_typical.stl"};
+      dir + "/cad_holdout/ribbed_bracket_typical.stl",
+      dir + "/cad_holdout3/thin_chamfer_cover_typical.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
