@@ -16,8 +16,8 @@ CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIDGELINE_FUZZ=ON \
   -DRIDGELINE_BUILD_BENCHMARKS=OFF ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER=$CMAKE_CXX_COMPILER_LAUNCHER}
 fuzzers=(draco_decode_fuzzer mesh_reader_fuzzer detect_upload_fuzzer)
-wire_tests=$(sed -n 's/^ridgeline_add_test(\([a-z_]*\).*/\1/p' tests/proto/CMakeLists.txt)
-core_tests=$(sed -n 's/^ridgeline_add_test(\([a-z_]*\).*/\1/p' tests/core/CMakeLists.txt | grep -v accuracy_test)
+wire_tests=$(sed -n 's/^ridgeline_add_test(\([a-z0-9_]*\).*/\1/p' tests/proto/CMakeLists.txt)
+core_tests=$(sed -n 's/^ridgeline_add_test(\([a-z0-9_]*\).*/\1/p' tests/core/CMakeLists.txt | grep -v accuracy_test)
 cmake --build "$build" -j2 --target "${fuzzers[@]}" ridgeline-fuzz-seeds \
   fuzz_regression_test $wire_tests $core_tests
 
