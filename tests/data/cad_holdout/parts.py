@@ -4,24 +4,9 @@ import math
 
 import FreeCAD as App
 import Part
-from brep_truth import Box, Cyl, EdgesWhere
+from brep_truth import Box, Cyl, EdgesWhere, IsCircle, IsLine
 
 V = App.Vector
-
-
-def IsLine(e, axis=None):
-    if not isinstance(e.Curve, Part.Line):
-        return False
-    if axis is None:
-        return True
-    d = e.Vertexes[1].Point - e.Vertexes[0].Point
-    d.normalize()
-    return abs(d.dot(V(*axis))) > 0.999
-
-
-def IsCircle(e, r=None):
-    return isinstance(e.Curve, Part.Circle) and (
-        r is None or abs(e.Curve.Radius - r) < 1e-6)
 
 
 def AtZ(e, z):

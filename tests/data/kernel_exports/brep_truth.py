@@ -47,6 +47,23 @@ def EdgesWhere(shape, pred):
     return [e for e in shape.Edges if pred(e)]
 
 
+def IsLine(e, axis=None):
+    """A straight edge; with `axis`, one along it (either way)."""
+    if not isinstance(e.Curve, Part.Line):
+        return False
+    if axis is None:
+        return True
+    d = e.Vertexes[1].Point - e.Vertexes[0].Point
+    d.normalize()
+    return abs(d.dot(App.Vector(*axis))) > 0.999
+
+
+def IsCircle(e, r=None):
+    """A circular edge; with `r`, one of that radius."""
+    return isinstance(e.Curve, Part.Circle) and (
+        r is None or abs(e.Curve.Radius - r) < 1e-6)
+
+
 def FaceNormal(face, p):
     u, v = face.Surface.parameter(p)
     n = face.normalAt(u, v)

@@ -16,17 +16,9 @@ import Part
 # freecadcmd may run the script without __file__: then the current folder.
 HERE = os.path.dirname(os.path.abspath(__file__)) if "__file__" in dir() else os.getcwd()
 sys.path.insert(0, HERE)
-from brep_truth import Box, Cyl, EdgesWhere, Run  # noqa: E402
+from brep_truth import Box, Cyl, EdgesWhere, IsLine, Run  # noqa: E402
 
 V = App.Vector
-
-
-def IsLineAlong(e, axis):
-    if not isinstance(e.Curve, Part.Line):
-        return False
-    d = e.Vertexes[1].Point - e.Vertexes[0].Point
-    d.normalize()
-    return abs(d.dot(V(*axis))) > 0.999
 
 
 def AtZ(e, z):
@@ -48,7 +40,7 @@ def Chamfer30And60Block():
 
 def FilletBlock():
     b = Box(40, 30, 20)
-    vertical = EdgesWhere(b, lambda e: IsLineAlong(e, (0, 0, 1)))
+    vertical = EdgesWhere(b, lambda e: IsLine(e, (0, 0, 1)))
     b = b.makeFillet(5.0, vertical)
     return b.makeFillet(3.0, EdgesWhere(b, lambda e: AtZ(e, 20)))
 
@@ -57,7 +49,7 @@ def RoundedChamferBlock():
     # Rounded vertical corners, then a 45-degree chamfer around the top: the
     # chamfer runs straight along the sides and conical round the corners.
     b = Box(50, 30, 15)
-    b = b.makeFillet(6.0, EdgesWhere(b, lambda e: IsLineAlong(e, (0, 0, 1))))
+    b = b.makeFillet(6.0, EdgesWhere(b, lambda e: IsLine(e, (0, 0, 1))))
     return b.makeChamfer(2.0, EdgesWhere(b, lambda e: AtZ(e, 15)))
 
 
@@ -131,7 +123,7 @@ def Bracket():
     # An L bracket: inner bend filleted, outer corners rounded, two holes in
     # each leg and a triangular gusset.
     b = Box(50, 40, 5).fuse(Box(5, 40, 40)).removeSplitter()
-    inner = EdgesWhere(b, lambda e: IsLineAlong(e, (0, 1, 0)) and
+    inner = EdgesWhere(b, lambda e: IsLine(e, (0, 1, 0)) and
                        abs(e.BoundBox.XMin - 5) < 1e-6 and AtZ(e, 5))
     b = b.makeFillet(4.0, inner)
     gusset = Part.Face(Part.makePolygon([V(5, 18, 5), V(35, 18, 5), V(5, 18, 35),
@@ -140,7 +132,7 @@ def Bracket():
     for y in (8, 32):
         b = b.cut(Cyl(3, 5, (35, y, 0)))
         b = b.cut(Cyl(3, 5, (0, y, 28), (1, 0, 0)))
-    outer = EdgesWhere(b, lambda e: IsLineAlong(e, (0, 0, 1)) and
+    outer = EdgesWhere(b, lambda e: IsLine(e, (0, 0, 1)) and
                        abs(e.BoundBox.XMin - 50) < 1e-6)
     return b.makeFillet(5.0, outer)
 
@@ -157,7 +149,7 @@ def SteppedShaft():
 def PocketBlock():
     b = Box(60, 40, 20)
     pocket = Box(36, 20, 8, (12, 10, 12))
-    pocket = pocket.makeFillet(4.0, EdgesWhere(pocket, lambda e: IsLineAlong(e, (0, 0, 1))))
+    pocket = pocket.makeFillet(4.0, EdgesWhere(pocket, lambda e: IsLine(e, (0, 0, 1))))
     return b.cut(pocket).removeSplitter()
 
 
