@@ -14,6 +14,12 @@ inline constexpr double kDegPerRad = 180.0 / M_PI;
 constexpr double DegToRad(double degrees) { return degrees * kRadPerDeg; }
 constexpr double RadToDeg(double radians) { return radians * kDegPerRad; }
 
+// Are two nonnegative angles (or lengths) within a factor `ratio` of each
+// other? The rules that ask whether one edge is "about" another's angle.
+constexpr bool WithinFactor(double a, double b, double ratio) {
+  return a <= ratio * b && b <= ratio * a;
+}
+
 }  // namespace ridgeline
 
 #endif  // RIDGELINE_CORE_ANGLES_H_

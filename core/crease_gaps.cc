@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "absl/container/flat_hash_map.h"
+#include "core/angles.h"
 #include "core/measures.h"
 
 namespace ridgeline {
@@ -40,10 +41,6 @@ double TrueFaceAngle(const TriMesh& mesh,
   if (!f0.is_valid() || !f1.is_valid()) return -1;
   const double c = OpenMesh::dot(face_normal[f0.idx()], face_normal[f1.idx()]);
   return std::acos(std::clamp(c, -1.0, 1.0));
-}
-
-bool Similar(double a, double b) {
-  return a <= kGapSimilarRatio * b && b <= kGapSimilarRatio * a;
 }
 
 class GapSearch {
@@ -114,7 +111,7 @@ class GapSearch {
     const std::vector<Step> steps = Steps(at);
     for (const Step& step : steps) {
       const int e = step.edge, w = step.to;
-      if (!Similar(step.angle, from_->angle)) continue;
+      if (!WithinFactor(step.angle, from_->angle, kGapSimilarRatio)) continue;
       if (std::find(visited_.begin(), visited_.end(), w) != visited_.end()) {
         continue;
       }
@@ -135,9 +132,11 @@ class GapSearch {
   // and beats the best so far.
   void Consider(int at, int w) {
     const OpenEnd& to = ends_[end_index_[w]];
-    if (!Similar(to.angle, from_->angle)) return;
+    if (!WithinFactor(to.angle, from_->angle, kGapSimilarRatio)) return;
     for (int e : path_) {
-      if (!Similar(TrueFaceAngle(mesh_, face_normal_, e), to.angle)) return;
+      if (!WithinFactor(TrueFaceAngle(mesh_, face_normal_, e), to.angle,
+                        kGapSimilarRatio))
+        return;
     }
     if (Turn(at, w, to.previous) > kGapMaxTurnDeg * kRadPerDeg) return;
     std::vector<int> sorted = path_;

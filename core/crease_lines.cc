@@ -16,10 +16,6 @@ namespace {
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
 using VertexHandle = TriMesh::VertexHandle;
 
-bool Similar(double a, double b) {
-  return a * kSimilarRatio >= b && b * kSimilarRatio >= a;
-}
-
 // Does the edge of `g` (leaving v) continue the edge of `arriving` (arriving
 // at v) as a crease line does: turning by at most kCreaseLineTurnMaxDeg, of
 // similar face angle?
@@ -28,7 +24,7 @@ bool Continues(const TriMesh& mesh, const std::vector<double>& angle,
   const double max_turn_cos = std::cos(kCreaseLineTurnMaxDeg * kRadPerDeg);
   const double a = angle[mesh.edge_handle(arriving).idx()];
   const double b = angle[mesh.edge_handle(g).idx()];
-  return Similar(a, b) &&
+  return WithinFactor(a, b, kSimilarRatio) &&
          TurningCosine(mesh.point(mesh.from_vertex_handle(arriving)),
                        mesh.point(mesh.to_vertex_handle(arriving)),
                        mesh.point(mesh.to_vertex_handle(g))) >= max_turn_cos;

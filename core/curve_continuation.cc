@@ -30,10 +30,6 @@ Turn TurnAt(const TriMesh::Point& a, const TriMesh::Point& b,
   return t;
 }
 
-bool Similar(double a, double b) {
-  return a <= kContinuationAngleRatio * b && b <= kContinuationAngleRatio * a;
-}
-
 }  // namespace
 
 bool TurnsSteadily(const TriMesh::Point& a, const TriMesh::Point& b,
@@ -94,7 +90,7 @@ bool CurveContinuation::GoesOn(int u, int v, int w, double a) const {
   const auto p = [&](int x) { return mesh_.point(TriMesh::VertexHandle(x)); };
   for (auto h : mesh_.voh_range(wh)) {
     const int edge = mesh_.edge_handle(h).idx();
-    if (!Similar(angle_[edge], a)) continue;
+    if (!WithinFactor(angle_[edge], a, kContinuationAngleRatio)) continue;
     const int x = AlongLine(mesh_, angle_, w, edge);
     if (x == v || x == w || Noisy(x)) continue;
     if (TurnsSteadily(p(u), p(v), p(w), p(x))) return true;
@@ -128,7 +124,7 @@ std::optional<TriMesh::HalfedgeHandle> CurveContinuation::Next(
   }
   const double a_e = angle_[mesh_.edge_handle(arriving).idx()];
   if (best->weighted < growing_.At(v).lower_rad ||
-      !Similar(best->face_angle, a_e)) {
+      !WithinFactor(best->face_angle, a_e, kContinuationAngleRatio)) {
     return std::nullopt;
   }
   const int w =
