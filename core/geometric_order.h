@@ -17,7 +17,7 @@ bool EdgeBeforeByGeometry(const TriMesh& mesh, int a, int b);
 
 // The same for vertices, by what a rotation keeps: fewer edges first, then
 // the longer longest edge, the shorter shortest edge, then position by x,
-// y, z, then index. O(valence).
+// y, z, then index. O(the smaller valence) unless the valences are equal.
 bool VertexBeforeByGeometry(const TriMesh& mesh, int a, int b);
 
 }  // namespace ridgeline

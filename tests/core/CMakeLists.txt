@@ -3,6 +3,7 @@ ridgeline_add_test(measures_test SOURCES measures_test.cc LIBS ridgeline_core)
 ridgeline_add_test(lone_crease_test SOURCES lone_crease_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(crease_lines_test SOURCES crease_lines_test.cc LIBS ridgeline_core)
 ridgeline_add_test(edge_strength_test SOURCES edge_strength_test.cc LIBS ridgeline_core)
+ridgeline_add_test(geometric_order_test SOURCES geometric_order_test.cc LIBS ridgeline_core)
 ridgeline_add_test(vertex_strength_test SOURCES vertex_strength_test.cc LIBS ridgeline_core)
 ridgeline_add_test(curve_growing_test SOURCES curve_growing_test.cc LIBS ridgeline_core)
 ridgeline_add_test(curve_continuation_test SOURCES curve_continuation_test.cc
