@@ -116,10 +116,16 @@ def MeshWithFaces(shape, lin, ang):
 
 
 def TruthLines(shape, points, facets, facet_face, classes, tol):
+    # One index per float32 position, as a reader of the STL welds them:
+    # FreeCAD's mesh may hold a position twice (one copy per face), and an
+    # edge between those faces would otherwise have one facet per copy.
+    first = {}
+    rep = [first.setdefault(tuple(F32(c) for c in (p.x, p.y, p.z)), i)
+           for i, p in enumerate(points)]
     edge_faces = {}
     for fi, tri in enumerate(facets):
         for k in range(3):
-            a, b = tri[k], tri[(k + 1) % 3]
+            a, b = rep[tri[k]], rep[tri[(k + 1) % 3]]
             edge_faces.setdefault((min(a, b), max(a, b)), set()).add(facet_face[fi])
     by_pair = {}
     for ei, (faces, lo, hi) in classes.items():
@@ -158,7 +164,7 @@ def WriteTruth(stem, header, lines):
         f.write("\n".join(lines) + "\n")
 
 
-def Export(out_dir, name, shape, setting):
+def Export(out_dir, name, shape, setting, report_fold=False):
     tag, lin_rel, ang = setting
     diag = shape.BoundBox.DiagonalLength
     mesh, facet_face = MeshWithFaces(shape, lin_rel * diag, ang)
@@ -167,10 +173,14 @@ def Export(out_dir, name, shape, setting):
     lines, sharp, ignored = TruthLines(shape, points, facets, facet_face, classes, 1e-5 * diag)
     stem = os.path.join(out_dir, "%s_%s" % (name, tag))
     mesh.write(stem + ".stl")
-    WriteTruth(stem, "%s: FreeCAD %s, LinearDeflection %.4g mm (%.3g of diagonal), "
-               "AngularDeflection %.3g rad; %d sharp, %d ignored mesh edges"
-               % (name, ".".join(App.Version()[:3]), lin_rel * diag, lin_rel, ang,
-                  sharp, ignored), lines)
+    header = ("%s: FreeCAD %s, LinearDeflection %.4g mm (%.3g of diagonal), "
+              "AngularDeflection %.3g rad; %d sharp, %d ignored mesh edges"
+              % (name, ".".join(App.Version()[:3]), lin_rel * diag, lin_rel, ang,
+                 sharp, ignored))
+    if report_fold:  # the older sets' headers stay as they were written
+        header += "; other edges fold at most %.1f deg" % MaxSmoothDihedral(
+            points, facets, lines)
+    WriteTruth(stem, header, lines)
     angles = sorted({round(lo) for _, lo, hi in classes.values() if lo > kTangentDeg})
     print("%-22s %-8s facets %6d sharp %5d ignored %4d angles %s" % (
         name, tag, mesh.CountFacets, sharp, ignored, angles))
@@ -188,6 +198,9 @@ def Export(out_dir, name, shape, setting):
 # chamfer. Sizes are not grown inward from the boundary, so plane faces keep
 # large triangles.
 GMSH_SETTINGS = [("gmsh", 0.05, 12)]
+# gmsh's surface algorithms by number (a setting's optional 4th entry; 6
+# when absent).
+GMSH_ALGORITHMS = {1: "MeshAdapt", 5: "Delaunay", 6: "Frontal-Delaunay"}
 
 
 def ReadMsh2(path):
@@ -255,13 +268,13 @@ def FaceOfSurface(shape, points, facets, tag_of):
     return {tag: tag - 1 for tag in by_tag}
 
 
-def GmshMesh(shape, size, per_2pi):
+def GmshMesh(shape, size, per_2pi, algorithm=6):
     """-> (points, facets, facet_face) of gmsh's mesh of shape."""
     with tempfile.TemporaryDirectory() as tmp:
         brep, msh = os.path.join(tmp, "part.brep"), os.path.join(tmp, "part.msh")
         shape.exportBrep(brep)
         subprocess.run(["gmsh", brep, "-2", "-format", "msh2", "-o", msh, "-v", "2",
-                        "-setnumber", "Mesh.Algorithm", "6",
+                        "-setnumber", "Mesh.Algorithm", str(algorithm),
                         "-setnumber", "Mesh.MeshSizeMax", repr(size),
                         "-setnumber", "Mesh.MeshSizeExtendFromBoundary", "0",
                         "-setnumber", "Mesh.MeshSizeFromCurvature", str(per_2pi)],
@@ -291,18 +304,20 @@ def MaxSmoothDihedral(points, facets, lines):
     for line in lines:
         c = [F32(float(x)) for x in line.split()[1:7]]
         truth.add(frozenset((tuple(c[:3]), tuple(c[3:]))))
+    # Edges are keyed by their ends' float32 positions, as the STL has them:
+    # FreeCAD's mesh may hold one position twice (then an index edge has a
+    # single facet).
+    key = [tuple(F32(x) for x in (p.x, p.y, p.z)) for p in points]
     normals, by_edge = [], {}
     for fi, (a, b, c) in enumerate(facets):
         n = (points[b] - points[a]).cross(points[c] - points[a])
         normals.append(n.normalize() if n.Length > 0 else n)
         for u, v in ((a, b), (b, c), (c, a)):
-            by_edge.setdefault(frozenset((u, v)), []).append(fi)
+            by_edge.setdefault(frozenset((key[u], key[v])), []).append(fi)
     worst = 0.0
-    for edge, (f, g) in by_edge.items():
-        ends = frozenset(tuple(F32(x) for x in (points[i].x, points[i].y, points[i].z))
-                         for i in edge)
-        if ends not in truth:
-            cos = max(-1.0, min(1.0, normals[f].dot(normals[g])))
+    for ends, fs in by_edge.items():
+        if len(fs) == 2 and ends not in truth:
+            cos = max(-1.0, min(1.0, normals[fs[0]].dot(normals[fs[1]])))
             worst = max(worst, math.degrees(math.acos(cos)))
     return worst
 
@@ -325,26 +340,29 @@ def WriteStl(path, points, facets):
 
 
 def ExportGmsh(out_dir, name, shape, setting):
-    tag, size_rel, per_2pi = setting
+    tag, size_rel, per_2pi = setting[:3]
+    algorithm = setting[3] if len(setting) > 3 else 6
     diag = shape.BoundBox.DiagonalLength
-    points, facets, facet_face = GmshMesh(shape, size_rel * diag, per_2pi)
+    points, facets, facet_face = GmshMesh(shape, size_rel * diag, per_2pi, algorithm)
     classes = ClassifyEdges(shape)
     lines, sharp, ignored = TruthLines(shape, points, facets, facet_face, classes, 1e-5 * diag)
     stem = os.path.join(out_dir, "%s_%s" % (name, tag))
     WriteStl(stem + ".stl", points, facets)
     fold = MaxSmoothDihedral(points, facets, lines)
-    WriteTruth(stem, "%s: gmsh (Frontal-Delaunay), largest element %.4g mm (%.3g of "
+    WriteTruth(stem, "%s: gmsh (%s), largest element %.4g mm (%.3g of "
                "diagonal), %d elements per 2 pi of curvature; %d sharp, %d ignored mesh "
                "edges; other edges fold at most %.1f deg"
-               % (name, size_rel * diag, size_rel, per_2pi, sharp, ignored, fold), lines)
+               % (name, GMSH_ALGORITHMS[algorithm], size_rel * diag, size_rel, per_2pi,
+                  sharp, ignored, fold), lines)
     print("%-22s %-8s facets %6d sharp %5d ignored %4d max smooth dihedral %.1f" % (
         name, tag, len(facets), sharp, ignored, fold))
 
 
-def Run(out_dir, parts, gmsh_settings=()):
+def Run(out_dir, parts, gmsh_settings=(), settings=SETTINGS, report_fold=False):
     """Meshes and writes every (name, make) of parts, or only the one named
-    by the last command-line argument; with gmsh_settings, gmsh meshes
-    them too."""
+    by the last command-line argument, by FreeCAD's mesher at `settings`;
+    with gmsh_settings, gmsh meshes them too. report_fold writes the largest
+    smooth fold into the FreeCAD meshes' truth headers too."""
     only = sys.argv[-1] if len(sys.argv) > 1 and not sys.argv[-1].endswith(".py") else None
     for name, make in parts:
         if only and only != name:
@@ -355,7 +373,7 @@ def Run(out_dir, parts, gmsh_settings=()):
         # isValid passes a solid revolved from a self-crossing profile; the
         # Boolean check finds the self-intersection (it raises).
         shape.check(True)
-        for setting in SETTINGS:
-            Export(out_dir, name, shape, setting)
+        for setting in settings:
+            Export(out_dir, name, shape, setting, report_fold)
         for setting in gmsh_settings:
             ExportGmsh(out_dir, name, shape, setting)
