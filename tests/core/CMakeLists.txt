@@ -58,5 +58,7 @@ ridgeline_add_test(cad_holdout_test SOURCES cad_holdout_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(cad_holdout3_test SOURCES cad_holdout3_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(cad_holdout4_test SOURCES cad_holdout4_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(kernel_exports_test SOURCES kernel_exports_test.cc
   LIBS ridgeline_test_fixtures)

@@ -1,0 +1,112 @@
+// Ridgeline on a fourth, independent set of CAD-kernel meshes: the parts of
+// tests/data/cad_holdout4 (a bearing housing with a spherical seat, a
+// pocketed plate with drilled corner reliefs, a lofted handle on round
+// feet, a domed thumbscrew, a bracket with a slanted face and blends, a
+// dovetail rail, a B-spline plate cam, an octagonal flange with a 20-degree
+// chamfer, a filleted pipe cross, a drafted shell with a lip, a gusseted
+// angle), built with FreeCAD (OpenCASCADE), each meshed by its standard
+// mesher at two settings within 20 degrees of the surface and by gmsh's
+// MeshAdapt (a tessellation style no other set has), with exact B-rep
+// truth (tests/data/cad_holdout4/make_cad_holdout4.py says how). The
+// detector was not tuned on these: the figures are the first ones measured.
+// The test needs neither FreeCAD nor gmsh.
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "tests/fixtures/kernel_meshes.h"
+
+namespace ridgeline {
+namespace {
+
+const std::string kDir = std::string(RIDGELINE_TEST_DATA_DIR) + "/cad_holdout4";
+const std::vector<std::string> kSettings = {"fine", "typical", "adapt"};
+
+// Per part, pooled over its three meshes: the edge F1 and the false edges
+// of main 5b6a255 when the set was made, before anyone looked at it
+// (ratchets: raise them when the detector improves). For comparison, a
+// 40-degree threshold / the best of 20-60 degrees per mesh: bearing_housing
+// 0.913 / 0.959, pocket_plate 0.979 / 0.999, lofted_handle 0.942 / 0.955,
+// thumbscrew 0.950 / 0.989, slanted_bracket 1 / 1, dovetail_slide 1 / 1,
+// cam 0.997 / 0.999, polygon_flange 0.950 / 0.982, pipe_cross 0.989 /
+// 0.989, drafted_shell 1 / 1, gusseted_angle 1 / 1.
+struct PartRatchet {
+  std::string part;
+  double min_f1;
+  int max_false_edges;
+};
+const std::vector<PartRatchet> kRatchets = {
+    {"bearing_housing", 0.914, 0},
+    {"pocket_plate", 1.0, 0},
+    {"lofted_handle", 0.962, 1},
+    {"thumbscrew", 0.916, 0},
+    {"slanted_bracket", 1.0, 0},
+    {"dovetail_slide", 1.0, 0},
+    {"cam", 1.0, 0},
+    {"polygon_flange", 0.995, 0},
+    {"pipe_cross", 0.983, 0},
+    {"drafted_shell", 1.0, 0},
+    {"gusseted_angle", 0.969, 0},
+};
+
+std::vector<std::string> Parts() {
+  std::vector<std::string> parts;
+  for (const PartRatchet& r : kRatchets) parts.push_back(r.part);
+  return parts;
+}
+
+TEST(CadHoldout4Test, EdgeF1HoldsItsRatchets) {
+  const auto figures = ScoreKernelMeshes(kDir, Parts(), kSettings);
+  ASSERT_TRUE(figures.ok()) << figures.status();
+  ASSERT_EQ(figures->size(), kRatchets.size() * kSettings.size());
+  std::map<std::string, EdgeScore> by_part;
+  EdgeScore pooled, pooled_40, adapt, adapt_40;
+  for (const KernelMeshFigures& m : *figures) {
+    EXPECT_GT(m.truth_edges, 0) << m.name;
+    std::printf("%-30s P %.3f R %.3f F1 %.3f   40 deg: F1 %.3f\n",
+                m.name.c_str(), m.score.Precision(), m.score.Recall(),
+                m.score.F1(), m.threshold_40.F1());
+    const size_t cut = m.name.rfind('_');
+    by_part[m.name.substr(0, cut)] += m.score;
+    pooled += m.score;
+    pooled_40 += m.threshold_40;
+    if (m.name.substr(cut + 1) == "adapt") {
+      adapt += m.score;
+      adapt_40 += m.threshold_40;
+    }
+  }
+  for (const PartRatchet& r : kRatchets) {
+    const EdgeScore& s = by_part[r.part];
+    std::printf("%-20s F1 %.4f, %lld false edges\n", r.part.c_str(), s.F1(),
+                static_cast<long long>(s.false_positives));
+    EXPECT_GE(s.F1(), r.min_f1) << r.part;
+    EXPECT_LE(s.false_positives, r.max_false_edges) << r.part;
+  }
+  std::printf("pooled P %.4f R %.4f F1 %.4f; 40 deg: F1 %.4f\n",
+              pooled.Precision(), pooled.Recall(), pooled.F1(), pooled_40.F1());
+  std::printf("MeshAdapt meshes: F1 %.4f; 40 deg: F1 %.4f\n", adapt.F1(),
+              adapt_40.F1());
+  // The 40-degree threshold scores the same meshes, so this fails if the
+  // files or their reading change.
+  EXPECT_NEAR(pooled_40.F1(), 0.9741, 5e-5);
+  // Ratchets at the first figures (main 5b6a255, untuned): pooled 0.9779
+  // (FreeCAD fine 0.9795, typical 0.9799; MeshAdapt 0.9708; 40 deg: 0.9741,
+  // MeshAdapt 0.9628). Target: at least the best threshold chosen per mesh,
+  // 0.9877 (score_kernel_exports.py --data=tests/data/cad_holdout4), and the
+  // issue's 0.99. Lost today (missed edges; tests/data/cad_holdout4/README.md
+  // lists them): the bearing seat's two 30-degree circles where the sphere
+  // meets the bores (its facets read 17-37 degrees), the thumbscrew's
+  // 45-degree tip chamfer circles on the FreeCAD meshes (they read exactly
+  // 45), 32 one-edge ends of the gussets' chamfers (45 / 60 / 90 degrees),
+  // the flange's eight 15-degree chamfer corner lines, and on MeshAdapt the
+  // handle's loft-to-foot curves and the pipe cross's 45-degree end
+  // chamfers (reading 38-46).
+  EXPECT_GE(pooled.F1(), 0.9778);
+  EXPECT_GE(adapt.F1(), 0.9708);
+}
+
+}  // namespace
+}  // namespace ridgeline
