@@ -82,7 +82,8 @@ void DetectCurveAt(const CurveInputs& in, int seed,
   if (t.rules.trihedral_corners) {
     MarkTrihedralCorners(in.mesh, in.crease_angle, in.face_angle,
                          t.face_angle.upper_rad, in.angle_defect,
-                         t.angle_defect.lower_rad, pieces);
+                         t.angle_defect.lower_rad, pieces,
+                         t.rules.three_edge_corners);
   }
   if (second_look != nullptr) second_look->CountCurveEnds(pieces);
   stats.subcurves += static_cast<int64_t>(pieces.size());

@@ -7,6 +7,7 @@
 
 #include "core/angles.h"
 #include "core/asserted_features.h"
+#include "core/corner_bridges.h"
 #include "core/crease_gaps.h"
 #include "core/curve_detection.h"
 #include "core/curve_growing.h"
@@ -234,6 +235,14 @@ absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
     RIDGELINE_RETURN_IF_ERROR(clock.Start("crease_gaps", 0.91));
     for (int e : CreaseGapEdges(mesh, measures.face_normal, features.edges(),
                                 defect_strength)) {
+      features.AssertEdge(e);
+    }
+  }
+  if (t.rules.corner_bridges) {
+    RIDGELINE_RETURN_IF_ERROR(clock.Start("corner_bridges", 0.915));
+    for (int e : CornerBridgeEdges(
+             mesh, crease, features.feature(),
+             judged.noisy() ? &judged.noise.noisy_vertex : nullptr)) {
       features.AssertEdge(e);
     }
   }

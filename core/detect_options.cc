@@ -48,6 +48,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"wide_curve_strength", &Rules::wide_curve_strength},
       {"turn_corners", &Rules::turn_corners},
       {"trihedral_corners", &Rules::trihedral_corners},
+      {"three_edge_corners", &Rules::three_edge_corners},
       {"lone_creases", &Rules::lone_creases},
       {"parallel_curves", &Rules::parallel_curves},
       {"crisp_curves", &Rules::crisp_curves},
@@ -55,6 +56,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"short_by_length", &Rules::short_by_length},
       {"second_look", &Rules::second_look},
       {"crease_gaps", &Rules::crease_gaps},
+      {"corner_bridges", &Rules::corner_bridges},
       {"topology_rules", &Rules::topology_rules},
       {"cylinder_rims", &Rules::cylinder_rims},
   };

@@ -95,6 +95,9 @@ struct DetectOptions {
     // defect is the spherical excess of their face angles) counts as
     // strong for short-falseness (core/trihedral_corners.h).
     bool trihedral_corners = true;
+    // With trihedral_corners: a vertex of three edges is judged by the
+    // triangles beyond its three (core/trihedral_corners.h, far_sectors).
+    bool three_edge_corners = true;
     // A short piece of few, steep, theta_u-strong edges with no like
     // parallel edge beside it and a strong edge at each end is not
     // short-false, however few its edges (core/lone_crease.h).
@@ -117,6 +120,9 @@ struct DetectOptions {
     // Two open ends facing each other across a short path as sharp as the
     // curves are joined (core/crease_gaps.h).
     bool crease_gaps = true;
+    // An edge sharp as the curves it joins, from one corner of the kept
+    // curves to another, closes a face (core/corner_bridges.h).
+    bool corner_bridges = true;
     // Rank-2 turns by edge angle alone, tips by theta_u, strength in the
     // merged curve two positions either side (core/feature_topology.h).
     bool topology_rules = true;

@@ -17,12 +17,29 @@ double SphericalExcess(double a, double b, double c) {
   return 4.0 * std::atan(std::sqrt(std::max(t, 0.0)));
 }
 
+namespace {
+
+// The face angles of the edges opposite v in v's triangles, summed into
+// `turning`; false when one of them is a boundary edge. O(valence).
+bool FarEdgesTurning(const TriMesh& mesh, const std::vector<double>& face_angle,
+                     TriMesh::VertexHandle vh, double& turning) {
+  for (auto h : mesh.voh_range(vh)) {
+    if (mesh.is_boundary(h)) return false;
+    const auto far = mesh.next_halfedge_handle(h);
+    if (mesh.is_boundary(mesh.edge_handle(far))) return false;
+    turning += face_angle[mesh.edge_handle(far).idx()];
+  }
+  return true;
+}
+
+}  // namespace
+
 bool IsTrihedralCorner(const TriMesh& mesh,
                        const std::vector<double>& crease_angle,
                        const std::vector<double>& face_angle,
                        double face_angle_upper_rad,
                        const std::vector<double>& angle_defect,
-                       double angle_defect_lower_rad, int v) {
+                       double angle_defect_lower_rad, int v, bool far_sectors) {
   const double defect = std::fabs(angle_defect[v]);
   if (defect < angle_defect_lower_rad) return false;
   const TriMesh::VertexHandle vh(v);
@@ -41,7 +58,11 @@ bool IsTrihedralCorner(const TriMesh& mesh,
     far[creases] = mesh.to_vertex_handle(h);
     angle[creases++] = face_angle[e];
   }
-  if (creases != 3 || others == 0) return false;
+  if (creases != 3) return false;
+  if (others == 0 &&
+      !(far_sectors && FarEdgesTurning(mesh, face_angle, vh, sector_turning))) {
+    return false;
+  }
   const double weakest = std::min({angle[0], angle[1], angle[2]});
   if (sector_turning * kTrihedralSectorRatio > weakest) return false;
   const double min_turn = kTrihedralMinTurnDeg * kRadPerDeg;
@@ -63,11 +84,11 @@ void MarkTrihedralCorners(const TriMesh& mesh,
                           double face_angle_upper_rad,
                           const std::vector<double>& angle_defect,
                           double angle_defect_lower_rad,
-                          std::vector<Subcurve>& pieces) {
+                          std::vector<Subcurve>& pieces, bool far_sectors) {
   auto corner = [&](int v) {
     return IsTrihedralCorner(mesh, crease_angle, face_angle,
                              face_angle_upper_rad, angle_defect,
-                             angle_defect_lower_rad, v);
+                             angle_defect_lower_rad, v, far_sectors);
   };
   for (Subcurve& s : pieces) {
     if (s.closed) continue;

@@ -43,6 +43,18 @@ namespace ridgeline {
 // its excess (relatively). `crease_angle` is the angle the curves see,
 // `face_angle` MeshMeasures::face_angle, `angle_defect`
 // MeshMeasures::angle_defect. O(valence).
+//
+// With `far_sectors` (DetectOptions::Rules::three_edge_corners), a vertex
+// of valence three (no other edge at v) is not refused: its evidence is
+// taken one ring further, from each sector triangle's far edge (the edge
+// opposite v), which must turn little as the other edges must, together
+// at most 1 / kTrihedralSectorRatio of the weakest crease; a far edge on the
+// boundary refuses the corner. Three flat triangles prove nothing, but
+// three triangles each continued flat by the triangle beyond them are
+// three flat sectors as a fan's are. A tessellator that puts one triangle
+// in each sector at a model corner makes this vertex (5 of a hex bolt's 6
+// chamfer corners: defect 37.1 degrees, the excess of 66.6 / 60 / 66.6); a
+// smooth or noisy surface bends across the far edges as across the creases.
 inline constexpr double kTrihedralMinTurnDeg = 30.0;
 inline constexpr double kTrihedralDefectTolerance = 0.2;
 inline constexpr double kTrihedralSectorRatio = 4.0;
@@ -51,7 +63,8 @@ bool IsTrihedralCorner(const TriMesh& mesh,
                        const std::vector<double>& face_angle,
                        double face_angle_upper_rad,
                        const std::vector<double>& angle_defect,
-                       double angle_defect_lower_rad, int v);
+                       double angle_defect_lower_rad, int v,
+                       bool far_sectors = false);
 
 // The spherical excess (area) of the spherical triangle with sides a, b, c
 // (radians), by L'Huilier's formula, or a negative value when no such
@@ -65,13 +78,11 @@ double SphericalExcess(double a, double b, double c);
 // corners of the model is an edge of the model however short (the nut's
 // side edges are one mesh edge long). Arguments as for IsTrihedralCorner.
 // O(pieces * (length + valence)).
-void MarkTrihedralCorners(const TriMesh& mesh,
-                          const std::vector<double>& crease_angle,
-                          const std::vector<double>& face_angle,
-                          double face_angle_upper_rad,
-                          const std::vector<double>& angle_defect,
-                          double angle_defect_lower_rad,
-                          std::vector<Subcurve>& pieces);
+void MarkTrihedralCorners(
+    const TriMesh& mesh, const std::vector<double>& crease_angle,
+    const std::vector<double>& face_angle, double face_angle_upper_rad,
+    const std::vector<double>& angle_defect, double angle_defect_lower_rad,
+    std::vector<Subcurve>& pieces, bool far_sectors = false);
 
 }  // namespace ridgeline
 

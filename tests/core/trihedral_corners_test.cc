@@ -86,6 +86,44 @@ TEST(TrihedralCornersTest, ThreeTrianglesAloneProveNothing) {
                                  m.angle_defect, kLower, 0));
 }
 
+// Three triangles at a box corner, each continued by a coplanar triangle
+// beyond its far edge; `lift` moves the one beyond the bottom sector off
+// its plane.
+TriMesh ThreeEdgeCorner(double lift = 0.0) {
+  MeshArrays arrays;
+  arrays.positions = {{0, 0, 0},    {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
+                      {1, 1, lift}, {0, 1, 1}, {1, 0, 1}};
+  arrays.triangles = {{0, 2, 1}, {0, 3, 2}, {0, 1, 3},
+                      {1, 2, 4}, {2, 3, 5}, {3, 1, 6}};
+  return ToTriMesh(arrays);
+}
+
+TEST(TrihedralCornersTest, ThreeEdgesCountWithFlatSectorsBeyond) {
+  const TriMesh mesh = ThreeEdgeCorner();
+  const MeshMeasures m = Measures(mesh);
+  ASSERT_EQ(mesh.valence(TriMesh::VertexHandle(0)), 3u);
+  EXPECT_NEAR(m.angle_defect[0], M_PI / 2, 1e-9);
+  EXPECT_FALSE(IsTrihedralCorner(mesh, m.face_angle, m.face_angle, kUpper,
+                                 m.angle_defect, kLower, 0));
+  EXPECT_TRUE(IsTrihedralCorner(mesh, m.face_angle, m.face_angle, kUpper,
+                                m.angle_defect, kLower, 0, true));
+  // A sector bending beyond its triangle: no evidence of flat sectors.
+  const TriMesh bent = ThreeEdgeCorner(-0.5);
+  const MeshMeasures b = Measures(bent);
+  ASSERT_GT(b.face_angle[EdgeBetween(bent, 1, 2)] * kTrihedralSectorRatio,
+            90 * kRadPerDeg);
+  EXPECT_FALSE(IsTrihedralCorner(bent, b.face_angle, b.face_angle, kUpper,
+                                 b.angle_defect, kLower, 0, true));
+  // Three triangles with nothing beyond them still prove nothing.
+  MeshArrays bare;
+  bare.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  bare.triangles = {{0, 2, 1}, {0, 3, 2}, {0, 1, 3}};
+  const TriMesh open = ToTriMesh(bare);
+  const MeshMeasures o = Measures(open);
+  EXPECT_FALSE(IsTrihedralCorner(open, o.face_angle, o.face_angle, kUpper,
+                                 o.angle_defect, kLower, 0, true));
+}
+
 TEST(TrihedralCornersTest, TwoOrFourCreasesAreNone) {
   const TriMesh mesh = CornerFan();
   const MeshMeasures m = Measures(mesh);
