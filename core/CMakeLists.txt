@@ -5,6 +5,7 @@ add_library(ridgeline_core
   box_tree.cc
   corner_matching.cc
   crease_gaps.cc
+  broad_flats.cc
   crease_lines.cc
   curve_breaking.cc
   curve_continuation.cc

@@ -43,7 +43,8 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
     } else if (IsLongFalse(in.mesh, s, features.known(), in.defect_strength,
                            in.crease_angle, beside, in.crisp) ||
                (t.rules.rungs &&
-                IsRung(in.mesh, s, in.crease_angle, features.feature()))) {
+                IsRung(in.mesh, s, in.crease_angle, features.feature(),
+                       in.between_flats))) {
       ++stats.dropped_long;
     } else {
       kept.push_back(&s);

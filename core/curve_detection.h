@@ -40,6 +40,10 @@ struct CurveInputs {
   // The mesh's median edge length (MedianEdgeLength) when the
   // short_by_length rule runs, else 0 (core/falseness.h, IsShortFalse).
   double edge_length_unit = 0;
+  // Edges between two broad flats (EdgeContrast::between_flats) as flags by
+  // edge index; null: the broad_flats rule off. A piece of them is no rung
+  // (core/falseness.h, IsRung).
+  const std::vector<uint8_t>* between_flats = nullptr;
 };
 
 // The paper's Figure 7, lines 1-12 (docs/DETECTOR.md, "The algorithm"):

@@ -117,7 +117,8 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
             rules.noisy_crisp_floor && j.noisy() ? &j.noise.noisy_edge
                                                  : nullptr,
             ContrastRules{rules.framed_creases,
-                          rules.crisp_seeds && rules.crease_lines}));
+                          rules.crisp_seeds && rules.crease_lines,
+                          rules.broad_flats}));
     if (rules.smooth_turning) {
       FlattenSmoothTurning(j.contrast, crease);
       RIDGELINE_ASSIGN_OR_RETURN(
@@ -156,6 +157,11 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
     crisp.assign(mesh.n_edges(), 0);
     for (int e : j.contrast.crisp) crisp[e] = 1;
   }
+  std::vector<uint8_t> between_flats;
+  if (!j.contrast.between_flats.empty()) {
+    between_flats.assign(mesh.n_edges(), 0);
+    for (int e : j.contrast.between_flats) between_flats[e] = 1;
+  }
   std::optional<CurveContinuation> continuation;
   if (rules.curve_continuation) {
     continuation.emplace(mesh, crease, growing,
@@ -171,7 +177,8 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
                        defect_strength,
                        hubs ? &*hubs : nullptr,
                        continuation ? &*continuation : nullptr,
-                       rules.short_by_length ? MedianEdgeLength(mesh) : 0.0};
+                       rules.short_by_length ? MedianEdgeLength(mesh) : 0.0,
+                       between_flats.empty() ? nullptr : &between_flats};
   SecondLook second_look(static_cast<int>(mesh.n_vertices()));
   SecondLook* look = rules.second_look ? &second_look : nullptr;
   RIDGELINE_RETURN_IF_ERROR(

@@ -43,6 +43,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"smooth_turning", &Rules::smooth_turning},
       {"crisp_seeds", &Rules::crisp_seeds},
       {"crease_lines", &Rules::crease_lines},
+      {"broad_flats", &Rules::broad_flats},
       {"curve_continuation", &Rules::curve_continuation},
       {"framed_creases", &Rules::framed_creases},
       {"wide_curve_strength", &Rules::wide_curve_strength},

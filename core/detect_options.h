@@ -78,6 +78,10 @@ struct DetectOptions {
     // every facet edge meeting it, seeds curves as crisp edges do, though
     // it fails crisp's single-edge contrast (core/crease_lines.h).
     bool crease_lines = true;
+    // An edge between two broad planar faces of the part (planar patches
+    // whose corners do not lie on two lines, as a facet's do) is no facet
+    // line, and crisp when shallow (core/broad_flats.h).
+    bool broad_flats = true;
     // A curve the url rules stop goes on into the edge that continues its
     // shape: about its angle, turning as it turned (core/curve_continuation.h).
     bool curve_continuation = true;

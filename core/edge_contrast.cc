@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/angles.h"
+#include "core/broad_flats.h"
 #include "core/crease_lines.h"
 #include "core/edge_across.h"
 #include "core/local_noise.h"
@@ -466,6 +467,34 @@ void AddCreaseLines(const TriMesh& mesh, const MeshMeasures& m,
   out.smooth_turning = std::move(smooth);
 }
 
+// Edges between two broad flats (broad_flats.h) lie between two planes of
+// the part: no facet lines; crisp where they are contenders.
+void AddBroadFlats(const TriMesh& mesh, const MeshMeasures& m,
+                   const std::vector<Contender>& contenders,
+                   EdgeContrast& out) {
+  std::vector<int> contending;
+  for (const Contender& c : contenders) contending.push_back(c.edge);
+  std::sort(contending.begin(), contending.end());
+  std::vector<int> asked;
+  std::set_union(contending.begin(), contending.end(),
+                 out.smooth_turning.begin(), out.smooth_turning.end(),
+                 std::back_inserter(asked));
+  const std::vector<int> flats = BroadFlatEdges(mesh, m, asked);
+  if (flats.empty()) return;
+  out.between_flats = flats;
+  std::vector<int> crisp_flats;
+  std::set_intersection(flats.begin(), flats.end(), contending.begin(),
+                        contending.end(), std::back_inserter(crisp_flats));
+  std::vector<int> crisp;
+  std::set_union(out.crisp.begin(), out.crisp.end(), crisp_flats.begin(),
+                 crisp_flats.end(), std::back_inserter(crisp));
+  out.crisp = std::move(crisp);
+  std::vector<int> smooth;
+  std::set_difference(out.smooth_turning.begin(), out.smooth_turning.end(),
+                      flats.begin(), flats.end(), std::back_inserter(smooth));
+  out.smooth_turning = std::move(smooth);
+}
+
 }  // namespace
 
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
@@ -496,6 +525,7 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
   out.crisp = judge.Crisp(contenders);
   if (rules.crease_lines)
     AddCreaseLines(mesh, m, angle, face, judge, contenders, out);
+  if (rules.broad_flats) AddBroadFlats(mesh, m, contenders, out);
   return out;
 }
 

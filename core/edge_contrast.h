@@ -101,6 +101,9 @@ namespace ridgeline {
 struct EdgeContrast {
   std::vector<int> smooth_turning;  // Smooth-turning edge indices, ascending.
   std::vector<int> crisp;           // Crisp edge indices, ascending.
+  // Edges between two broad flats (broad_flats.h; ContrastRules::
+  // broad_flats), ascending.
+  std::vector<int> between_flats;
 };
 
 inline constexpr double kAcrossMaxDeg = 40.0;
@@ -141,12 +144,15 @@ inline constexpr double kFramedAspect = 1.5;
 // (NoiseLevels keeps each vertex's level), so again a hub's spokes cost
 // O(valence) together; a sort of the steep candidates. With
 // `rules.crease_lines`, the edges on crease lines (crease_lines.h) are crisp
-// too, and not smooth-turning.
+// too, and not smooth-turning. With `rules.broad_flats`, so are the
+// contenders and smooth-turning edges between two broad flats
+// (broad_flats.h); the contenders among them are crisp.
 // The Ridgeline rules edge contrast applies besides the paper's reading
 // (DetectOptions::Rules fields of the same names).
 struct ContrastRules {
   bool framed_creases = true;  // Crisp, above.
   bool crease_lines = false;   // crease_lines.h
+  bool broad_flats = false;    // broad_flats.h
 };
 
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(

@@ -74,9 +74,15 @@ bool TwoFeaturesAt(const TriMesh& mesh, int end,
 
 bool IsRung(const TriMesh& mesh, const Subcurve& s,
             const std::vector<double>& face_angle,
-            const std::vector<uint8_t>& feature) {
+            const std::vector<uint8_t>& feature,
+            const std::vector<uint8_t>* between_flats) {
   if (s.closed || feature.empty() ||
       static_cast<int>(s.edges.size()) > kMaxRungEdges) {
+    return false;
+  }
+  if (between_flats != nullptr &&
+      std::all_of(s.edges.begin(), s.edges.end(),
+                  [&](int e) { return (*between_flats)[e] != 0; })) {
     return false;
   }
   const double max_through = kRungMaxThroughDeg * kRadPerDeg;

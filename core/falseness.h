@@ -99,13 +99,18 @@ bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
 // junctions. A real crease that ends on another ends at a corner of it,
 // or is about as sharp. The detector drops rungs as it drops long-false
 // pieces (DetectOptions::Rules::rungs). `face_angle` as for IsLongFalse;
-// an empty `feature` gives false. O(length + valence).
+// an empty `feature` gives false. Nor is a piece whose every edge is
+// flagged in `between_flats` (null: none; broad_flats.h): it lies between
+// two planes of the part, a crease wherever it ends (a knob's 22.5-degree
+// line between two flats, one mesh edge from its skirt to its top cone).
+// O(length + valence).
 inline constexpr int kMaxRungEdges = 3;
 inline constexpr double kRungMaxThroughDeg = 30.0;
 inline constexpr double kRungMinAcrossDeg = 45.0;
 bool IsRung(const TriMesh& mesh, const Subcurve& s,
             const std::vector<double>& face_angle,
-            const std::vector<uint8_t>& feature);
+            const std::vector<uint8_t>& feature,
+            const std::vector<uint8_t>* between_flats = nullptr);
 
 }  // namespace ridgeline
 

@@ -2,6 +2,7 @@ ridgeline_add_test(detect_options_test SOURCES detect_options_test.cc LIBS ridge
 ridgeline_add_test(measures_test SOURCES measures_test.cc LIBS ridgeline_core)
 ridgeline_add_test(lone_crease_test SOURCES lone_crease_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(crease_lines_test SOURCES crease_lines_test.cc LIBS ridgeline_core)
+ridgeline_add_test(broad_flats_test SOURCES broad_flats_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(edge_strength_test SOURCES edge_strength_test.cc LIBS ridgeline_core)
 ridgeline_add_test(vertex_strength_test SOURCES vertex_strength_test.cc LIBS ridgeline_core)
 ridgeline_add_test(curve_growing_test SOURCES curve_growing_test.cc LIBS ridgeline_core)
