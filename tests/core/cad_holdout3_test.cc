@@ -50,7 +50,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"rib_grid", 1.0, 0},
     {"blended_boss", 0.990, 0},
     {"hex_bolt", 0.972, 0},
-    {"knob", 0.864, 0},
+    {"knob", 0.956, 0},
     {"sheet_bracket", 1.0, 0},
 };
 
@@ -94,20 +94,22 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9676, 5e-5);
-  // Ratchet at 0.9726 (gmsh meshes 0.9538), measured on the merge of this
-  // session's rules before any was tuned here but short-by-length; main's
+  // Ratchet at 0.9787 (gmsh 0.9711) with broad_flats (the knob flats); 0.9726
+  // (gmsh meshes 0.9538) on the merge of session 7's rules before any was tuned
+  // here but short-by-length; main's
   // 0.9658 when the set was made (FreeCAD meshes 0.9747, gmsh meshes
   // 0.9424; 40 deg: 0.9716, 0.9573). Target: at least the best threshold chosen
   // per mesh, 0.9806 (FreeCAD 0.9836, gmsh 0.9727; score_kernel_exports.py
   // --data=tests/data/cad_holdout3). Lost today (missed edges unless said):
-  // the knob's 22.5-degree flats and 15-degree top circle, the spindle's
+  // the knob's 22.5-degree flats on its coarse mesh and its 15-degree top
+  // circle (typical, coarse, gmsh), the spindle's
   // 12-degree taper creases (and 66 false edges on its gmsh and coarse
   // meshes), the cover's 0.5 mm chamfer corners and, on gmsh, some of its
   // 45-degree chamfer lines, the bolt's hex corners (fine), and on gmsh the
   // 45-degree chamfer circles of the boss, the bolt shank and the spindle,
   // whose facets read 18-46 degrees there.
-  EXPECT_GE(pooled.F1(), 0.9725);
-  EXPECT_GE(gmsh.F1(), 0.9537);
+  EXPECT_GE(pooled.F1(), 0.9786);
+  EXPECT_GE(gmsh.F1(), 0.9710);
 }
 
 }  // namespace

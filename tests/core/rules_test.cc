@@ -86,7 +86,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/plane_holes.obj",
       dir + "/kernel_exports/flange_typical.stl",
       dir + "/cad_holdout/ribbed_bracket_typical.stl",
-      dir + "/cad_holdout3/thin_chamfer_cover_typical.stl"};
+      dir + "/cad_holdout3/thin_chamfer_cover_typical.stl",
+      dir + "/cad_holdout3/knob_typical.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
