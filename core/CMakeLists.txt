@@ -6,6 +6,7 @@ add_library(ridgeline_core
   corner_matching.cc
   corner_bridges.cc
   crease_gaps.cc
+  broad_flats.cc
   crease_lines.cc
   curve_breaking.cc
   curve_continuation.cc

@@ -50,7 +50,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"rib_grid", 1.0, 0},
     {"blended_boss", 0.990, 0},
     {"hex_bolt", 0.972, 0},
-    {"knob", 0.864, 0},
+    {"knob", 0.956, 0},
     {"sheet_bracket", 1.0, 0},
 };
 
@@ -94,15 +94,16 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9676, 5e-5);
-  // Ratchet at 0.9777 (gmsh meshes 0.9613) with corner bridges and
-  // three-edge corners (the cover's chamfer corners, the bolt's arcs);
-  // 0.9726 (gmsh 0.9538) on the merge of the rules before any was tuned
+  // Ratchet at MERGED with corner bridges, three-edge corners (the cover's
+  // chamfer corners, the bolt's arcs) and broad flats (the knob flats);
+  // 0.9726 (gmsh 0.9538) on the merge of session 7's rules before any was tuned
   // here but short-by-length; main's
   // 0.9658 when the set was made (FreeCAD meshes 0.9747, gmsh meshes
   // 0.9424; 40 deg: 0.9716, 0.9573). Target: at least the best threshold chosen
   // per mesh, 0.9806 (FreeCAD 0.9836, gmsh 0.9727; score_kernel_exports.py
   // --data=tests/data/cad_holdout3). Lost today (missed edges unless said):
-  // the knob's 22.5-degree flats and 15-degree top circle, the spindle's
+  // the knob's 22.5-degree flats on its coarse mesh and its 15-degree top
+  // circle (typical, coarse, gmsh), the spindle's
   // 12-degree taper creases (and 66 false edges on its gmsh and coarse
   // meshes), the bolt's 30-degree top circle (fine: long-false beside its
   // arcs, 29.5 against 63 degrees), and on gmsh the
