@@ -43,6 +43,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"smooth_turning", &Rules::smooth_turning},
       {"crisp_seeds", &Rules::crisp_seeds},
       {"crease_lines", &Rules::crease_lines},
+      {"apart_strong_neighbours", &Rules::apart_strong_neighbours},
       {"curve_continuation", &Rules::curve_continuation},
       {"framed_creases", &Rules::framed_creases},
       {"wide_curve_strength", &Rules::wide_curve_strength},

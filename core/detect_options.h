@@ -78,6 +78,9 @@ struct DetectOptions {
     // every facet edge meeting it, seeds curves as crisp edges do, though
     // it fails crisp's single-edge contrast (core/crease_lines.h).
     bool crease_lines = true;
+    // A theta_u-strong edge across a crisp candidate excuses its contrast
+    // only when it does not meet the candidate (core/edge_contrast.h).
+    bool apart_strong_neighbours = true;
     // A curve the url rules stop goes on into the edge that continues its
     // shape: about its angle, turning as it turned (core/curve_continuation.h).
     bool curve_continuation = true;

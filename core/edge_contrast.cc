@@ -268,20 +268,36 @@ std::vector<int> SmoothTurning(const TriMesh& mesh,
   return out;
 }
 
+}  // namespace
+
+bool SharesVertex(const TriMesh& mesh, int e, int other) {
+  const auto a = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+  const auto b = mesh.halfedge_handle(TriMesh::EdgeHandle(other), 0);
+  for (auto u : {mesh.from_vertex_handle(a), mesh.to_vertex_handle(a)}) {
+    for (auto v : {mesh.from_vertex_handle(b), mesh.to_vertex_handle(b)}) {
+      if (u == v) return true;
+    }
+  }
+  return false;
+}
+
+namespace {
+
 // The per-edge rules of ClassifyEdgeContrast, over one mesh.
 class EdgeJudge {
  public:
   EdgeJudge(const TriMesh& mesh, const MeshMeasures& m,
             const std::vector<double>& angle, const UrlThresholds& face,
             const std::vector<int8_t>* convexity,
-            const std::vector<uint8_t>* noisy_edge, bool framed_creases)
+            const std::vector<uint8_t>* noisy_edge, const ContrastRules& rules)
       : mesh_(mesh),
         m_(m),
         angle_(angle),
         face_(face),
         convexity_(convexity),
         noisy_edge_(noisy_edge),
-        framed_creases_(framed_creases),
+        framed_creases_(rules.framed_creases),
+        apart_strong_(rules.apart_strong_neighbours),
         min_cos_(std::cos(kAcrossMaxDeg * kRadPerDeg)),
         levels_(mesh, angle) {}
 
@@ -352,7 +368,7 @@ class EdgeJudge {
   std::vector<int> Crisp(const std::vector<Contender>& contenders) const {
     std::vector<uint8_t> stands(mesh_.n_edges(), 0);
     for (const Contender& c : contenders) {
-      stands[c.edge] = StandsOut(angle_[c.edge], c.side);
+      stands[c.edge] = StandsOut(c.edge, angle_[c.edge], c.side);
     }
     std::vector<int> out;
     for (const Contender& c : contenders) {
@@ -395,11 +411,15 @@ class EdgeJudge {
   // kBandWidthRatio times as wide as the other side's (a chamfer line with
   // the chamfer's other line close on one side and a like chamfer across the
   // whole top face on the other).
-  bool StandsOut(double a, const Neighbour (&side)[2]) const {
+  // With apart_strong_neighbours, a theta_u-strong neighbour that meets e
+  // at a vertex (SharesVertex) excuses nothing: it is no chamfer's other
+  // line but a crease e runs into, as a rung across a band does.
+  bool StandsOut(int e, double a, const Neighbour (&side)[2]) const {
     for (int k = 0; k < 2; ++k) {
       const Neighbour& n = side[k];
-      if (n.edge < 0 || n.angle * face_.ratio <= a ||
-          n.angle >= face_.upper_rad) {
+      if (n.edge < 0 || n.angle * face_.ratio <= a) continue;
+      if (n.angle >= face_.upper_rad &&
+          !(apart_strong_ && SharesVertex(mesh_, e, n.edge))) {
         continue;
       }
       if (n.width <= kBandWidthRatio * side[1 - k].width) return false;
@@ -440,6 +460,7 @@ class EdgeJudge {
   const std::vector<int8_t>* convexity_;
   const std::vector<uint8_t>* noisy_edge_;
   const bool framed_creases_;
+  const bool apart_strong_;
   const double min_cos_;
   // Each end's level once: a hub's spokes all ask for it.
   mutable NoiseLevels levels_;
@@ -473,8 +494,7 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const std::vector<double>& angle, const UrlThresholds& face,
     const StopToken* stop, const std::vector<int8_t>* convexity,
     const std::vector<uint8_t>* noisy_edge, const ContrastRules& rules) {
-  const EdgeJudge judge(mesh, m, angle, face, convexity, noisy_edge,
-                        rules.framed_creases);
+  const EdgeJudge judge(mesh, m, angle, face, convexity, noisy_edge, rules);
   EdgeContrast out;
   std::vector<Contender> contenders;
   std::vector<Candidate> candidates;

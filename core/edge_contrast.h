@@ -147,7 +147,16 @@ inline constexpr double kFramedAspect = 1.5;
 struct ContrastRules {
   bool framed_creases = true;  // Crisp, above.
   bool crease_lines = false;   // crease_lines.h
+  // A theta_u-strong neighbour excuses crisp's contrast only when it does
+  // not meet the edge (SharesVertex): the other line of a one-facet
+  // chamfer lies across the facet, while a facet line of a narrow band
+  // between two sharp creases (a groove's bottom meshed one triangle
+  // wide) has, as the edges of its own faces, the creases it runs between.
+  bool apart_strong_neighbours = false;
 };
+
+// Do edges e and other have an end in common?
+bool SharesVertex(const TriMesh& mesh, int e, int other);
 
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const TriMesh& mesh, const MeshMeasures& measures,

@@ -46,7 +46,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"hole_pattern", 1.0, 0},
     {"slot_plate", 1.0, 0},
     {"thin_chamfer_cover", 0.950, 0},
-    {"tapered_spindle", 0.888, 66},
+    {"tapered_spindle", 0.911, 6},
     {"rib_grid", 1.0, 0},
     {"blended_boss", 0.990, 0},
     {"hex_bolt", 0.972, 0},
@@ -94,20 +94,22 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9676, 5e-5);
-  // Ratchet at 0.9726 (gmsh meshes 0.9538), measured on the merge of this
+  // Ratchet at 0.9750 (gmsh meshes 0.9625) since apart_strong_neighbours;
+  // before it 0.9726 (gmsh meshes 0.9538), measured on the merge of this
   // session's rules before any was tuned here but short-by-length; main's
   // 0.9658 when the set was made (FreeCAD meshes 0.9747, gmsh meshes
   // 0.9424; 40 deg: 0.9716, 0.9573). Target: at least the best threshold chosen
   // per mesh, 0.9806 (FreeCAD 0.9836, gmsh 0.9727; score_kernel_exports.py
   // --data=tests/data/cad_holdout3). Lost today (missed edges unless said):
   // the knob's 22.5-degree flats and 15-degree top circle, the spindle's
-  // 12-degree taper creases (and 66 false edges on its gmsh and coarse
-  // meshes), the cover's 0.5 mm chamfer corners and, on gmsh, some of its
-  // 45-degree chamfer lines, the bolt's hex corners (fine), and on gmsh the
-  // 45-degree chamfer circles of the boss, the bolt shank and the spindle,
-  // whose facets read 18-46 degrees there.
-  EXPECT_GE(pooled.F1(), 0.9725);
-  EXPECT_GE(gmsh.F1(), 0.9537);
+  // 12-degree taper creases (and 6 false edges on its coarse mesh; its gmsh
+  // groove bottom's 60 went with apart_strong_neighbours), the cover's 0.5 mm
+  // chamfer corners and, on gmsh, some of its 45-degree chamfer lines, the
+  // bolt's hex corners (fine), and on gmsh the 45-degree chamfer circles of the
+  // boss, the bolt shank and the spindle, whose facets read 18-46 degrees
+  // there.
+  EXPECT_GE(pooled.F1(), 0.9750);
+  EXPECT_GE(gmsh.F1(), 0.9625);
 }
 
 }  // namespace

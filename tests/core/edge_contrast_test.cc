@@ -326,6 +326,74 @@ TEST(EdgeContrastTest, ShallowRimOfASixteenGonIsCrisp) {
   EXPECT_EQ(CrispAtHeight(c, 1.6), 16);
 }
 
+// The bottom of a groove meshed one triangle wide, as gmsh cuts a narrow
+// cylinder band: a 168-degree arc of radius 8, 2 wide (x in [0, 2]), its
+// circles at x = 0 and 2 at every 24 degrees, each cell between them split
+// into four triangles at a vertex on the cylinder at x = 1 in its middle, so
+// that every band edge but the cells' sides runs diagonally from one wall's
+// crease to the other, straight on through that vertex; each wall a flat
+// ring out to radius 9, meeting the band at 90 degrees.
+MeshArrays ZigZagGrooveBottom() {
+  MeshArrays m;
+  const int n = 8;
+  const double step = 24 * kRadPerDeg;
+  auto add = [&m](double x, double r, double phi) {
+    m.positions.push_back({x, r * std::cos(phi), r * std::sin(phi)});
+    return static_cast<uint32_t>(m.positions.size() - 1);
+  };
+  std::vector<std::array<uint32_t, 4>> ring;  // Band x=0, x=2; walls.
+  for (int k = 0; k < n; ++k) {
+    ring.push_back({add(0, 8, k * step), add(2, 8, k * step),
+                    add(0, 9, k * step), add(2, 9, k * step)});
+  }
+  for (int k = 0; k + 1 < n; ++k) {
+    const auto& p = ring[k];
+    const auto& q = ring[k + 1];
+    const uint32_t mid = add(1, 8, (k + 0.5) * step);
+    m.triangles.push_back({p[0], q[0], mid});  // Band, round `mid`.
+    m.triangles.push_back({q[0], q[1], mid});
+    m.triangles.push_back({q[1], p[1], mid});
+    m.triangles.push_back({p[1], p[0], mid});
+    m.triangles.push_back({p[0], p[2], q[2]});  // Wall at x = 0.
+    m.triangles.push_back({p[0], q[2], q[0]});
+    m.triangles.push_back({p[1], q[1], q[3]});  // Wall at x = 2.
+    m.triangles.push_back({p[1], q[3], p[3]});
+  }
+  return m;
+}
+
+TEST(EdgeContrastTest, DiagonalsOfAGrooveOneTriangleWideAreNotCrisp) {
+  const MeshArrays arrays = ZigZagGrooveBottom();
+  Classified c;
+  c.mesh = ToTriMesh(arrays);
+  c.measures = ComputeMeasures(c.mesh, {}).value();
+  int diagonals = 0;
+  for (auto e : c.mesh.edges()) {
+    const double dx = c.mesh.point(e.v0())[0] - c.mesh.point(e.v1())[0];
+    if (std::fabs(std::fabs(dx) - 1) < 1e-12) {
+      ++diagonals;
+      EXPECT_GT(c.measures.face_angle[e.idx()], kCrispMinDeg * kRadPerDeg);
+    }
+  }
+  ASSERT_GT(diagonals, 0);
+  // The creases the diagonals run between are theta_u-strong edges of their
+  // own faces: excused as a one-facet chamfer's other line, they let
+  // diagonals be crisp, as the rule off shows.
+  for (bool apart : {false, true}) {
+    ContrastRules rules;
+    rules.apart_strong_neighbours = apart;
+    const EdgeContrast contrast =
+        ClassifyEdgeContrast(c.mesh, c.measures, c.measures.face_angle, kFace,
+                             nullptr, nullptr, nullptr, rules)
+            .value();
+    if (apart) {
+      EXPECT_TRUE(contrast.crisp.empty());
+    } else {
+      EXPECT_FALSE(contrast.crisp.empty());
+    }
+  }
+}
+
 TEST(EdgeContrastTest, StopsWhenAsked) {
   const Classified c = Classify(CubeMesh(2));
   StopToken stop;
