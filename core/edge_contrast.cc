@@ -270,12 +270,16 @@ std::vector<int> SmoothTurning(const TriMesh& mesh,
 
 }  // namespace
 
-bool SharesVertex(const TriMesh& mesh, int e, int other) {
+bool SharesVertex(const TriMesh& mesh, const std::vector<double>& face_angle,
+                  int e, int other) {
   const auto a = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
   const auto b = mesh.halfedge_handle(TriMesh::EdgeHandle(other), 0);
-  for (auto u : {mesh.from_vertex_handle(a), mesh.to_vertex_handle(a)}) {
-    for (auto v : {mesh.from_vertex_handle(b), mesh.to_vertex_handle(b)}) {
-      if (u == v) return true;
+  for (auto ha : {a, mesh.opposite_halfedge_handle(a)}) {
+    const auto u = mesh.to_vertex_handle(LineEndArriving(mesh, face_angle, ha));
+    for (auto hb : {b, mesh.opposite_halfedge_handle(b)}) {
+      if (u == mesh.to_vertex_handle(LineEndArriving(mesh, face_angle, hb))) {
+        return true;
+      }
     }
   }
   return false;
@@ -419,7 +423,7 @@ class EdgeJudge {
       const Neighbour& n = side[k];
       if (n.edge < 0 || n.angle * face_.ratio <= a) continue;
       if (n.angle >= face_.upper_rad &&
-          !(apart_strong_ && SharesVertex(mesh_, e, n.edge))) {
+          !(apart_strong_ && SharesVertex(mesh_, m_.face_angle, e, n.edge))) {
         continue;
       }
       if (n.width <= kBandWidthRatio * side[1 - k].width) return false;

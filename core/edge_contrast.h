@@ -155,8 +155,12 @@ struct ContrastRules {
   bool apart_strong_neighbours = false;
 };
 
-// Do edges e and other have an end in common?
-bool SharesVertex(const TriMesh& mesh, int e, int other);
+// Do edges e and other have an end in common? The ends are those of their
+// straight lines through line points (LineEndArriving, by `face_angle`):
+// split 1-to-4, the half of e that does not touch the crease still belongs
+// to a line that does, and is judged as the whole edge was.
+bool SharesVertex(const TriMesh& mesh, const std::vector<double>& face_angle,
+                  int e, int other);
 
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const TriMesh& mesh, const MeshMeasures& measures,

@@ -394,6 +394,19 @@ TEST(EdgeContrastTest, DiagonalsOfAGrooveOneTriangleWideAreNotCrisp) {
   }
 }
 
+TEST(EdgeContrastTest, DiagonalsOfAGrooveSplitOneToFourAreNotCrispEither) {
+  // Split, half of each diagonal touches no wall crease; its straight line
+  // through the midpoint does, as the whole diagonal did.
+  Classified c;
+  c.mesh = ToTriMesh(Subdivided(ZigZagGrooveBottom()));
+  c.measures = ComputeMeasures(c.mesh, {}).value();
+  ContrastRules rules;
+  rules.apart_strong_neighbours = true;
+  EXPECT_TRUE(ClassifyEdgeContrast(c.mesh, c.measures, c.measures.face_angle,
+                                   kFace, nullptr, nullptr, nullptr, rules)
+                  ->crisp.empty());
+}
+
 TEST(EdgeContrastTest, StopsWhenAsked) {
   const Classified c = Classify(CubeMesh(2));
   StopToken stop;
