@@ -37,18 +37,19 @@ namespace {
 // The split added 3.52% once crisp creases could turn at corners, 2.23% by
 // 5f6e98e, 0.82% since crisp creases are judged by their straight lines and
 // the faces across them as the geometry has them (edge_contrast.h), 0.75%
-// with the walk across a band and trihedral corners besides; main before all
-// of it read 7.1%.
-constexpr double kCounterAddedRatchet = 0.008;
+// with the walk across a band and trihedral corners besides, 0.55% with
+// apart_strong_neighbours; main before all of it read 7.1%.
+constexpr double kCounterAddedRatchet = 0.006;
 constexpr int kCounterOpenEndsRatchet = 30;
 // Ratchets on crank.off (CrankUnderSubdivisionRatchet): added 0.1349 at
 // 5f6e98e, 0.1151 since the same change, 0.0483 once trihedral corners keep
 // the gear's teeth on the unsplit mesh too, 0.0378 with lone creases
 // besides; kept 0.9916 -> 0.9975; ties broken by geometry
 // (core/geometric_order.h) and slivers judged as folds along the line
-// (lone_crease.h): added 0.0268, kept 0.99595.
-constexpr double kCrankAddedRatchet = 0.027;
-constexpr double kCrankKeptRatchet = 0.995;
+// (lone_crease.h): added 0.0268, kept 0.99595; with
+// apart_strong_neighbours 0.0246 and 0.9965.
+constexpr double kCrankAddedRatchet = 0.025;
+constexpr double kCrankKeptRatchet = 0.996;
 // Ratchets on casting.off and block.off (CastingAndBlockUnderSubdivision
 // Ratchet): added 0.567 and 0.141 on main before the walk across a band
 // crossed what cannot speak for the side; 0.180 and 0.077 with it; 0.1156
@@ -58,12 +59,16 @@ constexpr double kCrankKeptRatchet = 0.995;
 // and the line where its cross holes meet are strips of folded slivers, and
 // split, the one-ring folded-facet and pair tests no longer saw across
 // them. With slivers judged as folds along the line (whole and split),
-// 0.0323: the unsplit block keeps those rims (690 -> 744 edges).
-constexpr double kCastingAddedRatchet = 0.116;
-constexpr double kBlockAddedRatchet = 0.033;
+// 0.0323: the unsplit block keeps those rims (690 -> 744 edges). With
+// apart_strong_neighbours 0.1145 and 0.0270.
+constexpr double kCastingAddedRatchet = 0.115;
+constexpr double kBlockAddedRatchet = 0.028;
 // block.off keeps 98.9% of its edges as both halves (8 of 744 lost, on the
-// caps of its cylinder), below the 99% target.
-constexpr double kBlockKeptRatchet = 0.989;
+// caps of its cylinder), below the 99% target; 98.65% since
+// apart_strong_neighbours (10 of 741: split, 9 edges of its rounded box
+// edges' lines lose crisp's contrast to a strong neighbour meeting their
+// line, of which the whole mesh loses 3, so 2 more are lost as halves).
+constexpr double kBlockKeptRatchet = 0.9865;
 
 // What "nothing changed" compares: everything keyed by input ids.
 struct Features {
