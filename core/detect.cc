@@ -119,7 +119,8 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
                                                  : nullptr,
             ContrastRules{rules.framed_creases,
                           rules.crisp_seeds && rules.crease_lines,
-                          rules.broad_flats}));
+                          rules.broad_flats,
+                          rules.apart_strong_neighbours}));
     if (rules.smooth_turning) {
       FlattenSmoothTurning(j.contrast, crease);
       RIDGELINE_ASSIGN_OR_RETURN(

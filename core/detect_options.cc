@@ -44,6 +44,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"crisp_seeds", &Rules::crisp_seeds},
       {"crease_lines", &Rules::crease_lines},
       {"broad_flats", &Rules::broad_flats},
+      {"apart_strong_neighbours", &Rules::apart_strong_neighbours},
       {"curve_continuation", &Rules::curve_continuation},
       {"framed_creases", &Rules::framed_creases},
       {"wide_curve_strength", &Rules::wide_curve_strength},

@@ -82,6 +82,9 @@ struct DetectOptions {
     // whose corners do not lie on two lines, as a facet's do) is no facet
     // line, and crisp when shallow (core/broad_flats.h).
     bool broad_flats = true;
+    // A theta_u-strong edge across a crisp candidate excuses its contrast
+    // only when it does not meet the candidate (core/edge_contrast.h).
+    bool apart_strong_neighbours = true;
     // A curve the url rules stop goes on into the edge that continues its
     // shape: about its angle, turning as it turned (core/curve_continuation.h).
     bool curve_continuation = true;

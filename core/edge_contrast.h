@@ -153,7 +153,20 @@ struct ContrastRules {
   bool framed_creases = true;  // Crisp, above.
   bool crease_lines = false;   // crease_lines.h
   bool broad_flats = false;    // broad_flats.h
+  // A theta_u-strong neighbour excuses crisp's contrast only when it does
+  // not meet the edge (SharesVertex): the other line of a one-facet
+  // chamfer lies across the facet, while a facet line of a narrow band
+  // between two sharp creases (a groove's bottom meshed one triangle
+  // wide) has, as the edges of its own faces, the creases it runs between.
+  bool apart_strong_neighbours = false;
 };
+
+// Do edges e and other have an end in common? The ends are those of their
+// straight lines through line points (LineEndArriving, by `face_angle`):
+// split 1-to-4, the half of e that does not touch the crease still belongs
+// to a line that does, and is judged as the whole edge was.
+bool SharesVertex(const TriMesh& mesh, const std::vector<double>& face_angle,
+                  int e, int other);
 
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const TriMesh& mesh, const MeshMeasures& measures,

@@ -46,7 +46,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"hole_pattern", 1.0, 0},
     {"slot_plate", 1.0, 0},
     {"thin_chamfer_cover", 1.0, 0},
-    {"tapered_spindle", 0.888, 66},
+    {"tapered_spindle", 0.911, 6},
     {"rib_grid", 1.0, 0},
     {"blended_boss", 0.990, 0},
     {"hex_bolt", 0.972, 0},
@@ -95,7 +95,8 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9676, 5e-5);
   // Ratchet at MERGED with corner bridges, three-edge corners (the cover's
-  // chamfer corners, the bolt's arcs) and broad flats (the knob flats);
+  // chamfer corners, the bolt's arcs), broad flats (the knob flats) and
+  // apart strong neighbours (the spindle's gmsh groove bottom);
   // 0.9726 (gmsh 0.9538) on the merge of session 7's rules before any was tuned
   // here but short-by-length; main's
   // 0.9658 when the set was made (FreeCAD meshes 0.9747, gmsh meshes
@@ -104,13 +105,14 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // --data=tests/data/cad_holdout3). Lost today (missed edges unless said):
   // the knob's 22.5-degree flats on its coarse mesh and its 15-degree top
   // circle (typical, coarse, gmsh), the spindle's
-  // 12-degree taper creases (and 66 false edges on its gmsh and coarse
-  // meshes), the bolt's 30-degree top circle (fine: long-false beside its
-  // arcs, 29.5 against 63 degrees), and on gmsh the
+  // 12-degree taper creases (and 6 false edges on its coarse mesh; its gmsh
+  // groove bottom's 60 went with apart_strong_neighbours), the bolt's
+  // 30-degree top circle (fine: long-false beside its arcs, 29.5 against 63
+  // degrees), and on gmsh the
   // 45-degree chamfer circles of the boss, the bolt shank and the spindle,
   // whose facets read 18-46 degrees there.
   EXPECT_GE(pooled.F1(), 0.9776);
-  EXPECT_GE(gmsh.F1(), 0.9612);
+  EXPECT_GE(gmsh.F1(), 0.9625);
 }
 
 }  // namespace

@@ -12,7 +12,10 @@
 // creases; the third holdout's thin chamfer cover, whose chamfer lines are
 // a few long edges each and not short by length and whose corner patches
 // are corner bridges; the third holdout's fine hex bolt, whose chamfer
-// corners are vertices of three edges), turning it alone off
+// corners are vertices of three edges; its typical knob, whose flats are
+// broad flats; its tapered spindle's gmsh mesh, whose groove bottom one
+// triangle wide is cut into diagonals between the walls' creases, which
+// apart strong neighbours keeps from being crisp), turning it alone off
 // changes the features. A rule that changes nothing anywhere is dead code or a
 // switch that is not wired (what each rule buys: ridgeline-accuracy
 // --rule_off).
@@ -90,7 +93,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout/ribbed_bracket_typical.stl",
       dir + "/cad_holdout3/thin_chamfer_cover_typical.stl",
       dir + "/cad_holdout3/hex_bolt_fine.stl",
-      dir + "/cad_holdout3/knob_typical.stl"};
+      dir + "/cad_holdout3/knob_typical.stl",
+      dir + "/cad_holdout3/tapered_spindle_gmsh.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
