@@ -4,6 +4,7 @@ add_library(ridgeline_core
   asserted_features.cc
   box_tree.cc
   corner_matching.cc
+  corner_connectors.cc
   crease_gaps.cc
   crease_lines.cc
   curve_breaking.cc

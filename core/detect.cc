@@ -7,6 +7,7 @@
 
 #include "core/angles.h"
 #include "core/asserted_features.h"
+#include "core/corner_connectors.h"
 #include "core/crease_gaps.h"
 #include "core/curve_detection.h"
 #include "core/curve_growing.h"
@@ -234,6 +235,15 @@ absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
     RIDGELINE_RETURN_IF_ERROR(clock.Start("crease_gaps", 0.91));
     for (int e : CreaseGapEdges(mesh, measures.face_normal, features.edges(),
                                 defect_strength)) {
+      features.AssertEdge(e);
+    }
+  }
+  if (t.rules.corner_connectors) {
+    RIDGELINE_RETURN_IF_ERROR(clock.Start("corner_connectors", 0.915));
+    for (int e : CornerConnectorEdges(
+             mesh, crease, measures.face_normal, measures.angle_defect,
+             t.face_angle, features.edges(),
+             judged.noisy() ? &judged.noise.noisy_vertex : nullptr)) {
       features.AssertEdge(e);
     }
   }

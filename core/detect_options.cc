@@ -55,6 +55,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"short_by_length", &Rules::short_by_length},
       {"second_look", &Rules::second_look},
       {"crease_gaps", &Rules::crease_gaps},
+      {"corner_connectors", &Rules::corner_connectors},
       {"topology_rules", &Rules::topology_rules},
       {"cylinder_rims", &Rules::cylinder_rims},
   };

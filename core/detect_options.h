@@ -117,6 +117,9 @@ struct DetectOptions {
     // Two open ends facing each other across a short path as sharp as the
     // curves are joined (core/crease_gaps.h).
     bool crease_gaps = true;
+    // A shallow straight crease between two corners of kept curves, each a
+    // corner of three flat sectors, is a feature (core/corner_connectors.h).
+    bool corner_connectors = true;
     // Rank-2 turns by edge angle alone, tips by theta_u, strength in the
     // merged curve two positions either side (core/feature_topology.h).
     bool topology_rules = true;

@@ -60,3 +60,4 @@ ridgeline_add_test(cad_holdout3_test SOURCES cad_holdout3_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(kernel_exports_test SOURCES kernel_exports_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(corner_connectors_test SOURCES corner_connectors_test.cc LIBS ridgeline_test_fixtures)

@@ -211,9 +211,10 @@ TEST(DetectFeaturesTest, PaperRunsOnlyThePapersStages) {
   const std::vector<std::string> papers = {"intake",   "measures", "curves",
                                            "topology", "output",   "patches"};
   const std::vector<std::string> ours = {
-      "intake",        "measures", "local_noise", "line_average",
-      "edge_contrast", "curves",   "second_look", "crease_gaps",
-      "topology",      "output",   "patches"};
+      "intake",       "measures",      "local_noise",
+      "line_average", "edge_contrast", "curves",
+      "second_look",  "crease_gaps",   "corner_connectors",
+      "topology",     "output",        "patches"};
   DetectOptions all_off;
   all_off.edge_angle_lower_deg = DetectOptions::Paper().edge_angle_lower_deg;
   all_off.rules = DetectOptions::RulesOff();
@@ -250,6 +251,7 @@ TEST(DetectFeaturesTest, EachRuleOffSkipsItsStage) {
           {{&Rules::smooth_turning, &Rules::crisp_seeds}, {"edge_contrast"}},
           {{&Rules::second_look}, {"second_look"}},
           {{&Rules::crease_gaps}, {"crease_gaps"}},
+          {{&Rules::corner_connectors}, {"corner_connectors"}},
       };
   const MeshArrays mesh = NoisyCube(8);
   const auto defaults = DetectFeatures(mesh, DetectOptions{});

@@ -1,0 +1,209 @@
+#include "core/corner_connectors.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include "core/angles.h"
+#include "core/edge_across.h"
+#include "core/edge_contrast.h"
+#include "core/straight_lines.h"
+#include "core/trihedral_corners.h"
+
+namespace ridgeline {
+namespace {
+
+using HalfedgeHandle = TriMesh::HalfedgeHandle;
+using VertexHandle = TriMesh::VertexHandle;
+
+// The angle between the normals of e's two faces; -1 on a boundary edge.
+// The crease angles may have been flattened (smooth-turning), the sectors'
+// flatness is the geometry's.
+double TrueFaceAngle(const TriMesh& mesh,
+                     const std::vector<OpenMesh::Vec3d>& face_normal, int e) {
+  const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+  const auto f0 = mesh.face_handle(h);
+  const auto f1 = mesh.face_handle(mesh.opposite_halfedge_handle(h));
+  if (!f0.is_valid() || !f1.is_valid()) return -1;
+  const double c = OpenMesh::dot(face_normal[f0.idx()], face_normal[f1.idx()]);
+  return std::acos(std::clamp(c, -1.0, 1.0));
+}
+
+class ConnectorSearch {
+ public:
+  ConnectorSearch(const TriMesh& mesh, const std::vector<double>& crease,
+                  const std::vector<OpenMesh::Vec3d>& face_normal,
+                  const std::vector<double>& angle_defect,
+                  const UrlThresholds& face,
+                  const std::vector<uint8_t>& feature,
+                  const std::vector<int>& rank,
+                  const std::vector<uint8_t>* noisy_vertex)
+      : mesh_(mesh),
+        crease_(crease),
+        face_normal_(face_normal),
+        angle_defect_(angle_defect),
+        face_(face),
+        feature_(feature),
+        rank_(rank),
+        noisy_vertex_(noisy_vertex) {}
+
+  // The connector's edges leaving v by halfedge h (from v to the far end,
+  // ascending vertex order between the ends so each line is found once), or
+  // none.
+  std::vector<int> From(HalfedgeHandle h) const {
+    const int v = mesh_.from_vertex_handle(h).idx();
+    std::vector<int> line;
+    int at = v, edge = mesh_.edge_handle(h).idx();
+    for (int step = 0; step <= kMaxLineSteps; ++step) {
+      if (feature_[edge] || !Shallow(edge)) return {};
+      line.push_back(edge);
+      at = OtherEnd(edge, at);
+      const std::array<int, 2> on = LineEdgesAt(mesh_, crease_, at);
+      if (on[0] != edge && on[1] != edge) break;
+      edge = on[0] == edge ? on[1] : on[0];
+    }
+    if (at <= v || rank_[at] != 2 || !Qualifies(at)) return {};
+    if (!Corner(v, line.front()) || !Corner(at, line.back())) return {};
+    return line;
+  }
+
+  // Crisp's contrast (EdgeJudge::StandsOut in edge_contrast.cc), by the true
+  // face angles `face_angle` (a run's flattened facet lines must still speak
+  // against their last one): no side of e turns by more than A / r unless its
+  // neighbour is theta_u-strong or lies more than kBandWidthRatio times as
+  // far as the other side reaches.
+  bool StandsOut(const std::vector<double>& face_angle, int e) const {
+    const auto h0 = mesh_.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    const double len = mesh_.calc_edge_length(h0);
+    if (!(len > 0)) return false;
+    const OpenMesh::Vec3d dir = (mesh_.point(mesh_.to_vertex_handle(h0)) -
+                                 mesh_.point(mesh_.from_vertex_handle(h0))) /
+                                len;
+    const double a = face_angle[e];
+    const double min_cos = std::cos(kAcrossMaxDeg * kRadPerDeg);
+    const HalfedgeHandle h[2] = {h0, mesh_.opposite_halfedge_handle(h0)};
+    edge_across::Neighbour side[2];
+    for (int k = 0; k < 2; ++k) {
+      side[k] = edge_across::Across(mesh_, face_angle, face_angle, h[k], dir,
+                                    min_cos, a, false);
+    }
+    for (int k = 0; k < 2; ++k) {
+      const edge_across::Neighbour& n = side[k];
+      if (n.edge < 0 || n.angle * face_.ratio <= a ||
+          n.angle >= face_.upper_rad) {
+        continue;
+      }
+      if (n.width <= kBandWidthRatio * side[1 - k].width) return false;
+    }
+    return true;
+  }
+
+  // May v end a connector: two feature edges, no noise, no hub?
+  bool Qualifies(int v) const {
+    const VertexHandle vh(v);
+    return rank_[v] == 2 && !mesh_.is_boundary(vh) &&
+           !edge_across::IsHub(mesh_, vh) &&
+           !(noisy_vertex_ != nullptr && (*noisy_vertex_)[v]);
+  }
+
+ private:
+  int OtherEnd(int e, int v) const {
+    const auto h = mesh_.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    const int a = mesh_.from_vertex_handle(h).idx();
+    return a == v ? mesh_.to_vertex_handle(h).idx() : a;
+  }
+
+  bool Shallow(int e) const {
+    return crease_[e] >= kCrispMinDeg * kRadPerDeg &&
+           crease_[e] < face_.upper_rad;
+  }
+
+  // Is v a corner of three flat sectors: the two feature edges and the
+  // line's edge `e` the creases, the rest flat, |d| their excess?
+  bool Corner(int v, int e) const {
+    const double a = TrueFaceAngle(mesh_, face_normal_, e);
+    std::array<double, 3> angle = {a, 0, 0};
+    int creases = 1;
+    double sector_turning = 0;
+    for (auto h : mesh_.voh_range(VertexHandle(v))) {
+      const int g = mesh_.edge_handle(h).idx();
+      if (g == e) continue;
+      const double b = TrueFaceAngle(mesh_, face_normal_, g);
+      if (b < 0) return false;
+      if (!feature_[g]) {
+        sector_turning += b;
+      } else if (creases < 3) {
+        angle[creases++] = b;
+      }
+    }
+    if (creases != 3 || sector_turning * kTrihedralSectorRatio > a) {
+      return false;
+    }
+    const double defect = std::fabs(angle_defect_[v]);
+    const double excess = SphericalExcess(angle[0], angle[1], angle[2]);
+    return defect >= kCrispMinDeg * kRadPerDeg && excess > 0 &&
+           std::fabs(defect - excess) <= kTrihedralDefectTolerance * defect;
+  }
+
+  const TriMesh& mesh_;
+  const std::vector<double>& crease_;
+  const std::vector<OpenMesh::Vec3d>& face_normal_;
+  const std::vector<double>& angle_defect_;
+  const UrlThresholds& face_;
+  const std::vector<uint8_t>& feature_;
+  const std::vector<int>& rank_;
+  const std::vector<uint8_t>* noisy_vertex_;
+};
+
+}  // namespace
+
+std::vector<int> CornerConnectorEdges(
+    const TriMesh& mesh, const std::vector<double>& crease_angle,
+    const std::vector<OpenMesh::Vec3d>& face_normal,
+    const std::vector<double>& angle_defect, const UrlThresholds& face,
+    const std::vector<int>& feature_edges,
+    const std::vector<uint8_t>* noisy_vertex) {
+  std::vector<uint8_t> feature(mesh.n_edges(), 0);
+  std::vector<int> rank(mesh.n_vertices(), 0);
+  std::vector<int> ends;
+  for (int e : feature_edges) {
+    feature[e] = 1;
+    const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    for (const VertexHandle v :
+         {mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)}) {
+      if (++rank[v.idx()] == 2) ends.push_back(v.idx());
+    }
+  }
+  std::sort(ends.begin(), ends.end());
+  const ConnectorSearch search(mesh, crease_angle, face_normal, angle_defect,
+                               face, feature, rank, noisy_vertex);
+  std::vector<std::vector<int>> lines;
+  for (int v : ends) {
+    if (!search.Qualifies(v)) continue;
+    for (auto h : mesh.voh_range(VertexHandle(v))) {
+      std::vector<int> line = search.From(h);
+      if (!line.empty()) lines.push_back(std::move(line));
+    }
+  }
+  if (lines.empty()) return {};
+  // The true face angles, once and only when some line has corners at both
+  // ends (most meshes have none); boundary edges at pi, as in the measures.
+  std::vector<double> face_angle(mesh.n_edges());
+  for (size_t e = 0; e < mesh.n_edges(); ++e) {
+    const double t = TrueFaceAngle(mesh, face_normal, static_cast<int>(e));
+    face_angle[e] = t < 0 ? M_PI : t;
+  }
+  std::vector<int> out;
+  for (const std::vector<int>& line : lines) {
+    if (std::all_of(line.begin(), line.end(),
+                    [&](int e) { return search.StandsOut(face_angle, e); })) {
+      out.insert(out.end(), line.begin(), line.end());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+}  // namespace ridgeline

@@ -1,0 +1,62 @@
+#ifndef RIDGELINE_CORE_CORNER_CONNECTORS_H_
+#define RIDGELINE_CORE_CORNER_CONNECTORS_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "core/tri_mesh.h"
+#include "core/url_thresholds.h"
+
+namespace ridgeline {
+
+// Corner connectors: Ridgeline's rule that a shallow crease one straight
+// line long between two corners of kept curves is a feature
+// (docs/DETECTOR.md, "Corner connectors";
+// DetectOptions::Rules::corner_connectors).
+//
+// Why. A CAD export puts one mesh edge on a straight crease however long it
+// is. A gable roof's 22-degree ridge is one edge from one gable apex to the
+// other: below theta_u, so only crisp could seed it, and a single edge that
+// meets nothing of its own angle at its ends goes on as no line (crisp's
+// IsLine); seeded, the rung rule drops it, since it joins the two gable
+// outlines where they turn by only 22 degrees, and is under half as sharp.
+// Yet each end is a corner of the model by its geometry alone: exactly three
+// creases meet there as three flat sectors, and the angle defect is the
+// spherical excess of the three face angles (Gauss-Bonnet; see
+// trihedral_corners.h). The kept curve turns at that end by as much as the
+// line bends, because the line bends there. A facet edge crossing a straight
+// crease makes no such corner (the crease does not turn, the defect is 0).
+//
+// A connector is a straight line of non-feature edges (through line points,
+// straight_lines.h, so whole and split 1-to-4 alike) between two vertices
+// where exactly two feature edges meet (rank 2 in `feature_edges`), every
+// edge with a crease angle (`crease_angle`, the angle the curves judged:
+// smooth-turning facet lines read 0) of kCrispMinDeg up to theta_u, where:
+// - at both ends, the edges other than the line's and the two feature edges
+//   turn together by at most 1 / kTrihedralSectorRatio of the line's angle
+//   (true face angles, from `face_normal`: flat sectors), |d| is at least
+//   kCrispMinDeg and within kTrihedralDefectTolerance (relatively) of the
+//   spherical excess of the line's and the two feature edges' face angles;
+// - the line stands out across (crisp's contrast, edge_contrast.h, by the
+//   true face angles): on each side the across neighbour (edge_across.h) is
+//   absent, turns by at most A / r, is theta_u-strong (the line's own faces
+//   end at other creases: a roof's eaves) or lies more than kBandWidthRatio
+//   times as far as the other side reaches;
+// - neither end is noisy (`noisy_vertex`, by vertex index; null: none) nor
+//   a hub (edge_across::IsHub).
+// Noise and smooth surfaces bend in their sectors, so the defect is no
+// excess of three creases there; a cylinder's or fillet's facet line has a
+// like line across it (it is smooth-turning, or fails the contrast).
+// `angle_defect` is MeshMeasures::angle_defect, `face` the face-angle
+// thresholds. Returns the edges to add, ascending, no repeats. Cost:
+// O(m + feature vertices * valence * line length), m feature edges.
+std::vector<int> CornerConnectorEdges(
+    const TriMesh& mesh, const std::vector<double>& crease_angle,
+    const std::vector<OpenMesh::Vec3d>& face_normal,
+    const std::vector<double>& angle_defect, const UrlThresholds& face,
+    const std::vector<int>& feature_edges,
+    const std::vector<uint8_t>* noisy_vertex);
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_CORNER_CONNECTORS_H_

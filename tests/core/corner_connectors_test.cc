@@ -1,0 +1,104 @@
+// GCC 12 flags OpenMesh's property push_back (a default-constructed Vec3d)
+// as maybe-uninitialized once add_vertex is inlined; it must be silenced
+// before OpenMesh is included.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "core/corner_connectors.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/angles.h"
+#include "core/detect.h"
+#include "core/measures.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/fixtures/fixture_transforms.h"
+#include "tests/fixtures/mesh_builders.h"
+
+namespace ridgeline {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::IsEmpty;
+
+const UrlThresholds kFace{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
+
+// A block with a gable roof swept along z: slopes of `left` and `right`
+// degrees meet in a ridge of left + right degrees, one mesh edge long
+// (PrismMesh: vertices 3 and 8 are its ends).
+MeshArrays RoofBlock(double left, double right) {
+  const double apex_x = 25;
+  const double h_left = apex_x * std::tan(left * kRadPerDeg);
+  const double run_right = h_left / std::tan(right * kRadPerDeg);
+  return PrismMesh({{0, 0},
+                    {apex_x + run_right, 0},
+                    {apex_x + run_right, 20},
+                    {apex_x, 20 + h_left},
+                    {0, 20}},
+                   30);
+}
+
+// The connectors found when every edge of 40 degrees or more is a feature.
+std::vector<int> Connectors(const TriMesh& mesh) {
+  const auto m = ComputeMeasures(mesh, {});
+  std::vector<int> edges;
+  for (size_t e = 0; e < mesh.n_edges(); ++e) {
+    if (m->face_angle[e] >= kFace.upper_rad) edges.push_back(int(e));
+  }
+  return CornerConnectorEdges(mesh, m->face_angle, m->face_normal,
+                              m->angle_defect, kFace, edges, nullptr);
+}
+
+TEST(CornerConnectorsTest, ARoofRidgeOneEdgeLongJoinsTheGableApexes) {
+  const TriMesh mesh = ToTriMesh(RoofBlock(12, 10));
+  EXPECT_THAT(Connectors(mesh), ElementsAre(EdgeBetween(mesh, 3, 8)));
+}
+
+// Split 1-to-4, the ridge is two halves through a line point: both found.
+TEST(CornerConnectorsTest, TheSplitRidgeIsFoundAsBothHalves) {
+  const MeshArrays whole = RoofBlock(12, 10);
+  const SubdividedMesh split = MidpointSubdivide(whole);
+  const TriMesh mesh = ToTriMesh(split.mesh);
+  const int mid = static_cast<int>(split.midpoint.at(VertexPair(3, 8)));
+  std::vector<int> halves = {EdgeBetween(mesh, 3, mid),
+                             EdgeBetween(mesh, mid, 8)};
+  std::sort(halves.begin(), halves.end());
+  EXPECT_EQ(Connectors(mesh), halves);
+}
+
+// A 16-facet cylinder's facet lines run between its rims' vertices, each a
+// corner of three flat sectors like the gable apex; across each lies the
+// next facet line, as sharp: no crease stands out.
+TEST(CornerConnectorsTest, ACylindersFacetLinesAreNoConnectors) {
+  EXPECT_THAT(Connectors(ToTriMesh(PrismMesh(RegularPolygon(16), 3))),
+              IsEmpty());
+}
+
+// A flat roof is a box: the top's diagonals are flat; tilted, the sector
+// test or the excess rejects any diagonal at a box corner (four creases).
+TEST(CornerConnectorsTest, NoConnectorWithoutARidge) {
+  EXPECT_THAT(Connectors(ToTriMesh(CubeMesh(1))), IsEmpty());
+  EXPECT_THAT(Connectors(ToTriMesh(CubeMesh(3))), IsEmpty());
+}
+
+// The detector keeps the ridge, and a junction at each apex; the rule off,
+// the ridge is lost.
+TEST(CornerConnectorsTest, TheDetectorKeepsTheRidgeOnlyWithTheRule) {
+  const MeshArrays roof = RoofBlock(12, 10);
+  auto has_ridge = [](const DetectionResult& r) {
+    return std::any_of(r.edges.begin(), r.edges.end(),
+                       [](const auto& e) { return e.v0 == 3 && e.v1 == 8; });
+  };
+  const auto on = DetectFeatures(roof, DetectOptions{});
+  ASSERT_TRUE(on.ok());
+  EXPECT_TRUE(has_ridge(*on));
+  EXPECT_EQ(on->edges.size(), 15u);
+  DetectOptions off;
+  off.rules.corner_connectors = false;
+  const auto without = DetectFeatures(roof, off);
+  ASSERT_TRUE(without.ok());
+  EXPECT_FALSE(has_ridge(*without));
+}
+
+}  // namespace
+}  // namespace ridgeline
