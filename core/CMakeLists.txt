@@ -5,6 +5,7 @@ add_library(ridgeline_core
   box_tree.cc
   corner_matching.cc
   corner_bridges.cc
+  corner_connectors.cc
   crease_gaps.cc
   broad_flats.cc
   crease_lines.cc

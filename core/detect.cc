@@ -8,6 +8,7 @@
 #include "core/angles.h"
 #include "core/asserted_features.h"
 #include "core/corner_bridges.h"
+#include "core/corner_connectors.h"
 #include "core/crease_gaps.h"
 #include "core/curve_detection.h"
 #include "core/curve_growing.h"
@@ -119,8 +120,7 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
                                                  : nullptr,
             ContrastRules{rules.framed_creases,
                           rules.crisp_seeds && rules.crease_lines,
-                          rules.broad_flats,
-                          rules.apart_strong_neighbours}));
+                          rules.broad_flats, rules.apart_strong_neighbours}));
     if (rules.smooth_turning) {
       FlattenSmoothTurning(j.contrast, crease);
       RIDGELINE_ASSIGN_OR_RETURN(
@@ -247,9 +247,18 @@ absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
     }
   }
   if (t.rules.corner_bridges) {
-    RIDGELINE_RETURN_IF_ERROR(clock.Start("corner_bridges", 0.915));
+    RIDGELINE_RETURN_IF_ERROR(clock.Start("corner_bridges", 0.913));
     for (int e : CornerBridgeEdges(
              mesh, crease, features.feature(),
+             judged.noisy() ? &judged.noise.noisy_vertex : nullptr)) {
+      features.AssertEdge(e);
+    }
+  }
+  if (t.rules.corner_connectors) {
+    RIDGELINE_RETURN_IF_ERROR(clock.Start("corner_connectors", 0.916));
+    for (int e : CornerConnectorEdges(
+             mesh, crease, measures.face_normal, measures.angle_defect,
+             t.face_angle, features.edges(),
              judged.noisy() ? &judged.noise.noisy_vertex : nullptr)) {
       features.AssertEdge(e);
     }

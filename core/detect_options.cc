@@ -59,6 +59,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"second_look", &Rules::second_look},
       {"crease_gaps", &Rules::crease_gaps},
       {"corner_bridges", &Rules::corner_bridges},
+      {"corner_connectors", &Rules::corner_connectors},
       {"topology_rules", &Rules::topology_rules},
       {"cylinder_rims", &Rules::cylinder_rims},
   };

@@ -130,6 +130,9 @@ struct DetectOptions {
     // An edge sharp as the curves it joins, from one corner of the kept
     // curves to another, closes a face (core/corner_bridges.h).
     bool corner_bridges = true;
+    // A shallow straight crease between two corners of kept curves, each a
+    // corner of three flat sectors, is a feature (core/corner_connectors.h).
+    bool corner_connectors = true;
     // Rank-2 turns by edge angle alone, tips by theta_u, strength in the
     // merged curve two positions either side (core/feature_topology.h).
     bool topology_rules = true;
