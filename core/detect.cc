@@ -117,7 +117,8 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
             rules.noisy_crisp_floor && j.noisy() ? &j.noise.noisy_edge
                                                  : nullptr,
             ContrastRules{rules.framed_creases,
-                          rules.crisp_seeds && rules.crease_lines}));
+                          rules.crisp_seeds && rules.crease_lines,
+                          rules.staggered_runs}));
     if (rules.smooth_turning) {
       FlattenSmoothTurning(j.contrast, crease);
       RIDGELINE_ASSIGN_OR_RETURN(

@@ -41,6 +41,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"noisy_growing", &Rules::noisy_growing},
       {"noisy_crisp_floor", &Rules::noisy_crisp_floor},
       {"smooth_turning", &Rules::smooth_turning},
+      {"staggered_runs", &Rules::staggered_runs},
       {"crisp_seeds", &Rules::crisp_seeds},
       {"crease_lines", &Rules::crease_lines},
       {"curve_continuation", &Rules::curve_continuation},

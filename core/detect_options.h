@@ -70,6 +70,10 @@ struct DetectOptions {
     // Facet lines of coarse cylinders, cones and fillets are flat
     // (core/edge_contrast.h, core/smooth_turning.h).
     bool smooth_turning = true;
+    // With smooth_turning: a steep run's middle needs both its similar
+    // neighbours beside it along its length, not staggered along it as a
+    // narrow chamfer's diagonals are (core/staggered_runs.h).
+    bool staggered_runs = true;
     // Crisp shallow creases seed curves as theta_u-strong edges do
     // (core/edge_contrast.h, core/curve_growing.h).
     bool crisp_seeds = true;

@@ -10,6 +10,7 @@
 #include "core/crease_lines.h"
 #include "core/edge_across.h"
 #include "core/local_noise.h"
+#include "core/staggered_runs.h"
 #include "core/status_macros.h"
 #include "core/straight_lines.h"
 
@@ -249,19 +250,43 @@ void MarkSteadyMiddles(const TriMesh& mesh,
   for (int e : raise) smooth[e] = 3;
 }
 
+// With the staggered_runs rule (staggered_runs.h): a steady middle
+// (smooth == 3) steeper than kOpenRunMaxDeg whose similar neighbours do not
+// both lie beside it stays flat itself but makes no run's end (smooth 4).
+void MarkStaggeredMiddles(const TriMesh& mesh,
+                          const std::vector<double>& face_angle,
+                          const std::vector<Candidate>& candidates,
+                          const std::vector<double>& angle,
+                          std::vector<uint8_t>& smooth) {
+  const double steep = kOpenRunMaxDeg * kRadPerDeg;
+  for (const Candidate& c : candidates) {
+    if (smooth[c.edge] != 3 || angle[c.edge] < steep) continue;
+    if (!LiesBeside(mesh, face_angle, c.edge, c.side[0]) ||
+        !LiesBeside(mesh, face_angle, c.edge, c.side[1])) {
+      smooth[c.edge] = 4;
+    }
+  }
+}
+
 // Smooth-turning edges (header) from the candidates, ascending by edge:
-// the steady middles and the candidates beside one.
+// the steady middles and the candidates beside one that is no staggered
+// middle (MarkStaggeredMiddles, with `staggered_runs`).
 std::vector<int> SmoothTurning(const TriMesh& mesh,
+                               const std::vector<double>& face_angle,
                                const std::vector<Candidate>& candidates,
-                               const std::vector<double>& angle) {
+                               const std::vector<double>& angle,
+                               bool staggered_runs) {
   std::vector<uint8_t> smooth(mesh.n_edges(), 0);
   for (const Candidate& c : candidates) {
     if (c.side[0] >= 0 && c.side[1] >= 0) smooth[c.edge] = 2;
   }
   MarkSteadyMiddles(mesh, candidates, angle, smooth);
+  if (staggered_runs) {
+    MarkStaggeredMiddles(mesh, face_angle, candidates, angle, smooth);
+  }
   std::vector<int> out;
   for (const Candidate& c : candidates) {
-    bool beside_steady = smooth[c.edge] == 3;
+    bool beside_steady = smooth[c.edge] >= 3;
     for (int g : c.side) beside_steady |= g >= 0 && smooth[g] == 3;
     if (beside_steady) out.push_back(c.edge);
   }
@@ -492,7 +517,8 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     if (i % kCheckEvery == 0) RIDGELINE_RETURN_IF_ERROR(CheckStop(stop));
     judge.Judge(judged[i], contenders, candidates);
   }
-  out.smooth_turning = SmoothTurning(mesh, candidates, angle);
+  out.smooth_turning = SmoothTurning(mesh, m.face_angle, candidates, angle,
+                                     rules.staggered_runs);
   out.crisp = judge.Crisp(contenders);
   if (rules.crease_lines)
     AddCreaseLines(mesh, m, angle, face, judge, contenders, out);

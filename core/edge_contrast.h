@@ -147,6 +147,7 @@ inline constexpr double kFramedAspect = 1.5;
 struct ContrastRules {
   bool framed_creases = true;  // Crisp, above.
   bool crease_lines = false;   // crease_lines.h
+  bool staggered_runs = true;  // staggered_runs.h
 };
 
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(

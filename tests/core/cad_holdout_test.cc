@@ -39,7 +39,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"ribbed_bracket", 0.966, 0}, {"cross_drilled_tube", 0.993, 15},
     {"grooved_shaft", 0.999, 1},  {"gear", 0.999, 0},
     {"shelled_housing", 1.0, 0},  {"cone_transition", 0.954, 0},
-    {"domed_cylinder", 0.904, 0}, {"pulley", 0.965, 0},
+    {"domed_cylinder", 0.904, 0}, {"pulley", 0.977, 0},
     {"fillet_sizes", 0.930, 0},   {"roof_block", 0.965, 0},
 };
 
@@ -76,19 +76,19 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9651, 5e-5);
-  // Ratchet at 0.9855 (0.9078 when the set was made; 0.9637 on main
+  // Ratchet at 0.9861 (0.9078 when the set was made; 0.9637 on main
   // before lone creases, 0.9759 before crease lines, curve continuation
-  // and framed creases). Target: at least the best threshold chosen per mesh,
-  // 0.9875, and 0.99 (score_kernel_exports.py --data=tests/data/cad_holdout).
-  // Lost today: the coarse ribbed bracket's long one-edge lines, which go on
-  // into a fillet mitre (short-falseness), the coarse domed cylinder's
-  // 25-degree rim (meshed at 35-41 degrees beside 30-39-degree cap facets), the
-  // coarse pulley's 71-degree rim circles (smooth-turning, beside its
-  // chamfers' zig-zag) and chamfer circles (their bend lies in the
-  // diagonals), the coarse cone's 20-degree crease and 30-degree chamfer
-  // (line-averaged on clean ground), the roof block's one-edge 22-degree
-  // ridge (goes on as no line).
-  EXPECT_GE(pooled.F1(), 0.9854);
+  // and framed creases, 0.9855 before staggered runs). Target: at least the
+  // best threshold chosen per mesh, 0.9875, and 0.99 (score_kernel_exports.py
+  // --data=tests/data/cad_holdout). Lost today: the coarse ribbed bracket's
+  // long one-edge lines, which go on into a fillet mitre (short-falseness), the
+  // coarse domed cylinder's 25-degree rim (meshed at 35-41 degrees beside
+  // 30-39-degree cap facets), the coarse pulley's chamfer circles (their bend
+  // lies in the diagonals: the inner circle's edges read 4-44 degrees), the
+  // coarse cone's 20-degree crease and 30-degree chamfer (line-averaged on
+  // clean ground), the roof block's one-edge 22-degree ridge (goes on as no
+  // line).
+  EXPECT_GE(pooled.F1(), 0.9860);
 }
 
 }  // namespace

@@ -10,7 +10,9 @@
 // corners; the OpenCASCADE flange, whose tilted chamfer circle needs curve
 // continuation; the holdout ribbed bracket, whose rib toes are framed
 // creases; the third holdout's thin chamfer cover, whose chamfer lines are
-// a few long edges each and not short by length), turning it alone off
+// a few long edges each and not short by length; the holdout pulley's
+// coarse mesh, whose staggered chamfer diagonals flattened its rims),
+// turning it alone off
 // changes the features. A rule that changes nothing anywhere is dead code or a
 // switch that is not wired (what each rule buys: ridgeline-accuracy
 // --rule_off).
@@ -86,7 +88,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/plane_holes.obj",
       dir + "/kernel_exports/flange_typical.stl",
       dir + "/cad_holdout/ribbed_bracket_typical.stl",
-      dir + "/cad_holdout3/thin_chamfer_cover_typical.stl"};
+      dir + "/cad_holdout3/thin_chamfer_cover_typical.stl",
+      dir + "/cad_holdout/pulley_coarse.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
