@@ -251,16 +251,21 @@ void MarkSteadyMiddles(const TriMesh& mesh,
 }
 
 // With the staggered_runs rule (staggered_runs.h): a steady middle
-// (smooth == 3) steeper than kOpenRunMaxDeg whose similar neighbours do not
+// (smooth == 3) steeper than kOpenRunMaxDeg on clean ground (not flagged in
+// `noisy_edge`, by edge index; null: none) whose similar neighbours do not
 // both lie beside it stays flat itself but makes no run's end (smooth 4).
+// Not on noisy ground: where noise sets the edges, their staggering tells
+// nothing of how a band was meshed.
 void MarkStaggeredMiddles(const TriMesh& mesh,
                           const std::vector<double>& face_angle,
                           const std::vector<Candidate>& candidates,
                           const std::vector<double>& angle,
+                          const std::vector<uint8_t>* noisy_edge,
                           std::vector<uint8_t>& smooth) {
   const double steep = kOpenRunMaxDeg * kRadPerDeg;
   for (const Candidate& c : candidates) {
     if (smooth[c.edge] != 3 || angle[c.edge] < steep) continue;
+    if (noisy_edge != nullptr && (*noisy_edge)[c.edge]) continue;
     if (!LiesBeside(mesh, face_angle, c.edge, c.side[0]) ||
         !LiesBeside(mesh, face_angle, c.edge, c.side[1])) {
       smooth[c.edge] = 4;
@@ -275,6 +280,7 @@ std::vector<int> SmoothTurning(const TriMesh& mesh,
                                const std::vector<double>& face_angle,
                                const std::vector<Candidate>& candidates,
                                const std::vector<double>& angle,
+                               const std::vector<uint8_t>* noisy_edge,
                                bool staggered_runs) {
   std::vector<uint8_t> smooth(mesh.n_edges(), 0);
   for (const Candidate& c : candidates) {
@@ -282,7 +288,8 @@ std::vector<int> SmoothTurning(const TriMesh& mesh,
   }
   MarkSteadyMiddles(mesh, candidates, angle, smooth);
   if (staggered_runs) {
-    MarkStaggeredMiddles(mesh, face_angle, candidates, angle, smooth);
+    MarkStaggeredMiddles(mesh, face_angle, candidates, angle, noisy_edge,
+                         smooth);
   }
   std::vector<int> out;
   for (const Candidate& c : candidates) {
@@ -518,7 +525,7 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     judge.Judge(judged[i], contenders, candidates);
   }
   out.smooth_turning = SmoothTurning(mesh, m.face_angle, candidates, angle,
-                                     rules.staggered_runs);
+                                     noisy_edge, rules.staggered_runs);
   out.crisp = judge.Crisp(contenders);
   if (rules.crease_lines)
     AddCreaseLines(mesh, m, angle, face, judge, contenders, out);

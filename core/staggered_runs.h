@@ -25,7 +25,8 @@ namespace ridgeline {
 // neighbours lie beside it: the straight lines (through line points,
 // straight_lines.h, so that a 1-to-4 split changes nothing) of e and of g,
 // projected on e's line, overlap by at least kBesideMinFraction of the
-// shorter projection.
+// shorter projection. On clean ground only (edge_contrast.cc,
+// MarkStaggeredMiddles): noise's edges are staggered by chance.
 inline constexpr double kBesideMinFraction = 0.5;
 
 // The overlap fraction above of edges `e` and `g` (edge indices;
