@@ -120,7 +120,8 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
                                                  : nullptr,
             ContrastRules{rules.framed_creases,
                           rules.crisp_seeds && rules.crease_lines,
-                          rules.broad_flats, rules.apart_strong_neighbours}));
+                          rules.broad_flats, rules.apart_strong_neighbours,
+                          rules.staggered_runs}));
     if (rules.smooth_turning) {
       FlattenSmoothTurning(j.contrast, crease);
       RIDGELINE_ASSIGN_OR_RETURN(

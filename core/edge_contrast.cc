@@ -11,6 +11,7 @@
 #include "core/crease_lines.h"
 #include "core/edge_across.h"
 #include "core/local_noise.h"
+#include "core/staggered_runs.h"
 #include "core/status_macros.h"
 #include "core/straight_lines.h"
 
@@ -250,19 +251,50 @@ void MarkSteadyMiddles(const TriMesh& mesh,
   for (int e : raise) smooth[e] = 3;
 }
 
+// With the staggered_runs rule (staggered_runs.h): a steady middle
+// (smooth == 3) steeper than kOpenRunMaxDeg on clean ground (not flagged in
+// `noisy_edge`, by edge index; null: none) whose similar neighbours do not
+// both lie beside it stays flat itself but makes no run's end (smooth 4).
+// Not on noisy ground: where noise sets the edges, their staggering tells
+// nothing of how a band was meshed.
+void MarkStaggeredMiddles(const TriMesh& mesh,
+                          const std::vector<double>& face_angle,
+                          const std::vector<Candidate>& candidates,
+                          const std::vector<double>& angle,
+                          const std::vector<uint8_t>* noisy_edge,
+                          std::vector<uint8_t>& smooth) {
+  const double steep = kOpenRunMaxDeg * kRadPerDeg;
+  for (const Candidate& c : candidates) {
+    if (smooth[c.edge] != 3 || angle[c.edge] < steep) continue;
+    if (noisy_edge != nullptr && (*noisy_edge)[c.edge]) continue;
+    if (!LiesBeside(mesh, face_angle, c.edge, c.side[0]) ||
+        !LiesBeside(mesh, face_angle, c.edge, c.side[1])) {
+      smooth[c.edge] = 4;
+    }
+  }
+}
+
 // Smooth-turning edges (header) from the candidates, ascending by edge:
-// the steady middles and the candidates beside one.
+// the steady middles and the candidates beside one that is no staggered
+// middle (MarkStaggeredMiddles, with `staggered_runs`).
 std::vector<int> SmoothTurning(const TriMesh& mesh,
+                               const std::vector<double>& face_angle,
                                const std::vector<Candidate>& candidates,
-                               const std::vector<double>& angle) {
+                               const std::vector<double>& angle,
+                               const std::vector<uint8_t>* noisy_edge,
+                               bool staggered_runs) {
   std::vector<uint8_t> smooth(mesh.n_edges(), 0);
   for (const Candidate& c : candidates) {
     if (c.side[0] >= 0 && c.side[1] >= 0) smooth[c.edge] = 2;
   }
   MarkSteadyMiddles(mesh, candidates, angle, smooth);
+  if (staggered_runs) {
+    MarkStaggeredMiddles(mesh, face_angle, candidates, angle, noisy_edge,
+                         smooth);
+  }
   std::vector<int> out;
   for (const Candidate& c : candidates) {
-    bool beside_steady = smooth[c.edge] == 3;
+    bool beside_steady = smooth[c.edge] >= 3;
     for (int g : c.side) beside_steady |= g >= 0 && smooth[g] == 3;
     if (beside_steady) out.push_back(c.edge);
   }
@@ -545,7 +577,8 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     if (i % kCheckEvery == 0) RIDGELINE_RETURN_IF_ERROR(CheckStop(stop));
     judge.Judge(judged[i], contenders, candidates);
   }
-  out.smooth_turning = SmoothTurning(mesh, candidates, angle);
+  out.smooth_turning = SmoothTurning(mesh, m.face_angle, candidates, angle,
+                                     noisy_edge, rules.staggered_runs);
   out.crisp = judge.Crisp(contenders);
   if (rules.crease_lines)
     AddCreaseLines(mesh, m, angle, face, judge, contenders, out);

@@ -159,6 +159,7 @@ struct ContrastRules {
   // between two sharp creases (a groove's bottom meshed one triangle
   // wide) has, as the edges of its own faces, the creases it runs between.
   bool apart_strong_neighbours = false;
+  bool staggered_runs = true;  // staggered_runs.h
 };
 
 // Do edges e and other have an end in common? The ends are those of their
