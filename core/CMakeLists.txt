@@ -47,6 +47,7 @@ add_library(ridgeline_core
   intake_halfedges.cc
   intake_orientation.cc
   patch_segmentation.cc
+  piece_spans.cc
   polyline.cc
   prepared_mesh.cc
   second_look.cc

@@ -1,9 +1,12 @@
 #include "core/curve_detection.h"
 
+#include <algorithm>
+
 #include "core/curve_breaking.h"
 #include "core/curve_growing.h"
 #include "core/falseness.h"
 #include "core/lone_crease.h"
+#include "core/piece_spans.h"
 #include "core/status_macros.h"
 #include "core/trihedral_corners.h"
 #include "core/turn_corners.h"
@@ -11,15 +14,22 @@
 namespace ridgeline {
 namespace {
 
-// `s`'s length in median edges for short-falseness (core/falseness.h), 0
-// when an end lies in local noise: there a fragment's length says nothing
-// about a tessellator's spacing (a noisy height field's fragments read long).
+// `s`'s size for short-falseness (core/falseness.h, 0: its edges): the
+// larger of its edges and its length in `in.edge_length_unit`. When an end
+// lies in local noise, its edges alone, counted past line points with
+// piece_spans (core/piece_spans.h): there a fragment's length says nothing
+// about a tessellator's spacing (a noisy height field's fragments read
+// long), and its count doubled when a 1-to-4 split halved its edges.
 double CleanLengthInEdges(const CurveInputs& in, const Subcurve& s) {
+  if (!(in.edge_length_unit > 0)) return 0;
   if (in.growing.Noisy(s.vertices.front()) ||
       in.growing.Noisy(s.vertices.back())) {
-    return 0;
+    return in.thresholds.rules.piece_spans
+               ? PieceSpans(in.mesh, in.face_angle, s)
+               : 0;
   }
-  return PieceLengthInEdges(in.mesh, s, in.edge_length_unit);
+  return std::max(static_cast<double>(s.edges.size()),
+                  PieceLengthInEdges(in.mesh, s, in.edge_length_unit));
 }
 
 // Figure 7, lines 9-11, for the pieces of one grown curve: every piece is

@@ -174,6 +174,9 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
                        rules.short_by_length ? MedianEdgeLength(mesh) : 0.0};
   SecondLook second_look(static_cast<int>(mesh.n_vertices()));
   SecondLook* look = rules.second_look ? &second_look : nullptr;
+  if (rules.short_by_length && rules.piece_spans) {
+    second_look.CountSpansBy(measures.face_angle);
+  }
   RIDGELINE_RETURN_IF_ERROR(
       DetectCurves(in, seeds, clock, features, look, stats));
   if (look != nullptr) {

@@ -53,6 +53,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"crisp_curves", &Rules::crisp_curves},
       {"rungs", &Rules::rungs},
       {"short_by_length", &Rules::short_by_length},
+      {"piece_spans", &Rules::piece_spans},
       {"second_look", &Rules::second_look},
       {"crease_gaps", &Rules::crease_gaps},
       {"topology_rules", &Rules::topology_rules},

@@ -111,6 +111,10 @@ struct DetectOptions {
     // A piece long in geometry (in median edge lengths) is not short-false
     // for having few edges (core/falseness.h, IsShortFalse).
     bool short_by_length = true;
+    // With short_by_length: short-falseness and the second look count a
+    // piece's edges past line points, as a 1-to-4 split leaves the count
+    // as it was (core/piece_spans.h).
+    bool piece_spans = true;
     // Short pieces dropped before the curves ending at them were known are
     // judged again (core/second_look.h).
     bool second_look = true;

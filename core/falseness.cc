@@ -22,8 +22,9 @@ bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
       ((corner_ends_strong && s.corner_back) || defect_strength.IsStrong(q)
            ? 0
            : 1);
-  const double edges =
-      std::max(static_cast<double>(s.edges.size()), length_in_edges);
+  const double edges = length_in_edges > 0
+                           ? length_in_edges
+                           : static_cast<double>(s.edges.size());
   return edges < static_cast<double>(weak_ends * short_length_edges);
 }
 

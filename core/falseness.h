@@ -31,9 +31,10 @@ namespace ridgeline {
 // `corner_ends_strong` false gives the paper's rule.
 //
 // Departure (rule `short_by_length`, docs/DETECTOR.md, "Filtration and
-// breaking"): `length_in_edges` is s's length in units of the mesh's
-// median edge length (PieceLengthInEdges; 0: count edges only), and s
-// counts as that many edges when it is more than its edge count. l edges
+// breaking"): `length_in_edges`, when positive, is s's size in edges in
+// place of its edge count (0: count edges only): the caller's larger of
+// its edge count and its length in units of the mesh's median edge length
+// (PieceLengthInEdges), or its count in spans (core/piece_spans.h). l edges
 // stands for l samples of the surface; a CAD tessellator resolves a
 // straight crease with a few long edges (a 120 mm chamfer line in 6
 // edges of 13-20 mm), which a count calls short though the line spans

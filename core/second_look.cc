@@ -7,6 +7,7 @@
 #include "core/edge_strength.h"
 #include "core/falseness.h"
 #include "core/hub_index.h"
+#include "core/piece_spans.h"
 #include "core/status_macros.h"
 
 namespace ridgeline {
@@ -34,8 +35,10 @@ bool SecondLook::Passes(const TriMesh& mesh,
                         AngleDefectStrength& defect_strength,
                         const AssertedFeatures& features, Subcurve& s) const {
   const std::vector<uint8_t>& known = features.known();
-  if (2 * static_cast<int>(s.edges.size()) < short_length_edges &&
-      !known[s.vertices.front()] && !known[s.vertices.back()]) {
+  const int count = span_angle_ != nullptr ? PieceSpans(mesh, *span_angle_, s)
+                                           : static_cast<int>(s.edges.size());
+  if (2 * count < short_length_edges && !known[s.vertices.front()] &&
+      !known[s.vertices.back()]) {
     return false;
   }
   s.corner_front =
@@ -43,7 +46,8 @@ bool SecondLook::Passes(const TriMesh& mesh,
   s.corner_back =
       s.corner_back || curve_ends_[s.vertices.back()] >= kCurveEndsForCorner;
   static const std::vector<uint8_t> kNoFeatures;
-  return !IsShortFalse(s, known, defect_strength, short_length_edges) &&
+  return !IsShortFalse(s, known, defect_strength, short_length_edges, true,
+                       span_angle_ != nullptr ? count : 0) &&
          !IsLongFalse(mesh, s, known, defect_strength, crease_angle,
                       parallel_curves ? features.feature() : kNoFeatures,
                       crisp) &&

@@ -71,6 +71,13 @@ class SecondLook {
   // Keeps a piece dropped as short-false for the second look.
   void Keep(const Subcurve& s) { dropped_short_.push_back(s); }
 
+  // Counts pieces in spans past line points by `face_angle` (which must
+  // outlive the look) rather than in edges, as the first judgement does
+  // with the piece_spans rule (core/piece_spans.h).
+  void CountSpansBy(const std::vector<double>& face_angle) {
+    span_angle_ = &face_angle;
+  }
+
   // Judges the kept pieces again (short- and long-falseness against
   // `features`, `parallel_curves`, `rungs` and `crisp` (IsLongFalse) as
   // DetectOptions::Rules says), with gap steps at noisy ends (above) when
@@ -117,6 +124,7 @@ class SecondLook {
   // (end vertex, index in dropped_short_) for every open kept piece, sorted.
   std::vector<std::pair<int, int>> ends_;
   std::vector<uint8_t> curve_ends_;
+  const std::vector<double>* span_angle_ = nullptr;  // Null: count edges.
 };
 
 }  // namespace ridgeline

@@ -9,6 +9,7 @@ ridgeline_add_test(curve_continuation_test SOURCES curve_continuation_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(curve_breaking_test SOURCES curve_breaking_test.cc LIBS ridgeline_core)
 ridgeline_add_test(falseness_test SOURCES falseness_test.cc LIBS ridgeline_core)
+ridgeline_add_test(piece_spans_test SOURCES piece_spans_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(feature_topology_test SOURCES feature_topology_test.cc LIBS ridgeline_core)
 ridgeline_add_test(crease_gaps_test SOURCES crease_gaps_test.cc LIBS ridgeline_core)
 ridgeline_add_test(mesh_intake_test SOURCES mesh_intake_test.cc LIBS ridgeline_core)
