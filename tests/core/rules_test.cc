@@ -2,7 +2,8 @@
 // accuracy suite's meshes, or else on a real CAD export outside the suite
 // (tests/data/counter.unitsmm.stl, whose threads and rims are what crease
 // gaps and rungs are for; tests/data/casting.off, whose flange holes' walls
-// are crossed by a two-edge facet-line rung; the OpenCASCADE hex nut of
+// are crossed by a two-edge facet-line rung and whose fillets' facet lines
+// are short counted past line points (piece spans); the OpenCASCADE hex nut of
 // tests/data/kernel_exports, whose chamfer corners and circle are what
 // trihedral corners and crisp curves are for; the holdout gear, whose teeth
 // are lone creases; the holdout domed cylinder, whose 25-degree rim is a
