@@ -18,6 +18,7 @@
 #include "gtest/gtest.h"
 #include "tests/fixtures/accuracy_suite.h"
 #include "tests/fixtures/family_summary.h"
+#include "tests/fixtures/noise_amplitudes.h"
 #include "tests/fixtures/noise_seeds.h"
 
 namespace ridgeline {
@@ -143,6 +144,37 @@ TEST(NoiseSeedsTest, NoisyFamiliesOverEightSeeds) {
   EXPECT_GE(seeds->half_mean_f1, 0.991);
   EXPECT_GE(seeds->half_mean_topology, 0.77);  // Ratchet; target 0.80.
   EXPECT_LE(seeds->noisy_smooth_false_edges, 16);
+}
+
+// The analytic fixtures under 1-5% noise (noise_amplitudes.h;
+// `ridgeline-accuracy --noise_amplitudes`), over the eight seeds. Two
+// facts the suite's 5% alone cannot show:
+// - Fairness of the 10-degree chamfer (chamfer10_n8, 320 ring edges over
+//   the seeds): the best threshold per mesh finds it at 1% (4 lost) and
+//   loses most of it at 5% (244): edge by edge it is below 5% noise, and
+//   the suite's 40 lost edges per seed are not asked of any threshold.
+// - The detector loses shallow chamfers at less noise than the suite's:
+//   at 1% chamfer10_n8 320 and chamfer18_n8 266 of 320 (a plain threshold
+//   0 and 0). Ratchets at those figures; the targets are the threshold's.
+TEST(NoiseAmplitudesTest, ShallowChamfersUnderOneToFivePercentNoise) {
+  auto figures = RunNoiseAmplitudes(DetectOptions{});
+  ASSERT_TRUE(figures.ok()) << figures.status();
+  PrintNoiseAmplitudeTable(*figures, std::cout);
+  ASSERT_EQ(figures->size(), std::size(kNoiseAmplitudes));
+  auto threshold_fn = [](const AmplitudeFigures& a, const char* name) {
+    auto it = a.threshold_losses.find(name);
+    return it == a.threshold_losses.end() ? int64_t{0} : it->second.first;
+  };
+  EXPECT_LE(threshold_fn(figures->front(), "chamfer10_n8"), 16);
+  EXPECT_GE(threshold_fn(figures->back(), "chamfer10_n8"), 160);
+  // Ratchets: detector CAD F1 and smooth false edges per amplitude.
+  const double min_f1[] = {0.978, 0.977, 0.977, 0.979, 0.975};
+  const int64_t max_smooth_fp[] = {0, 0, 6, 6, 16};
+  for (size_t k = 0; k < figures->size(); ++k) {
+    const AmplitudeFigures& a = (*figures)[k];
+    EXPECT_GE(a.detector.F1(), min_f1[k]) << a.fraction;
+    EXPECT_LE(a.smooth_false_edges, max_smooth_fp[k]) << a.fraction;
+  }
 }
 
 // Target: CAD-export meshes edge F1 >= 0.99 and exact topology >= 0.80,
