@@ -94,9 +94,9 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9676, 5e-5);
-  // Ratchet at MERGED with corner bridges, three-edge corners (the cover's
-  // chamfer corners, the bolt's arcs), broad flats (the knob flats) and
-  // apart strong neighbours (the spindle's gmsh groove bottom);
+  // Ratchet at 0.9862 (gmsh meshes 0.9871) with corner bridges, three-edge
+  // corners (the cover's chamfer corners, the bolt's arcs), broad flats (the
+  // knob flats) and apart strong neighbours (the spindle's gmsh groove bottom);
   // 0.9726 (gmsh 0.9538) on the merge of session 7's rules before any was tuned
   // here but short-by-length; main's
   // 0.9658 when the set was made (FreeCAD meshes 0.9747, gmsh meshes
@@ -111,8 +111,8 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // degrees), and on gmsh the
   // 45-degree chamfer circles of the boss, the bolt shank and the spindle,
   // whose facets read 18-46 degrees there.
-  EXPECT_GE(pooled.F1(), 0.9776);
-  EXPECT_GE(gmsh.F1(), 0.9625);
+  EXPECT_GE(pooled.F1(), 0.9861);
+  EXPECT_GE(gmsh.F1(), 0.9870);
 }
 
 }  // namespace

@@ -76,7 +76,7 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9651, 5e-5);
-  // Ratchet at MERGED since corner connectors, apart strong neighbours and
+  // Ratchet at 0.9867 since corner connectors, apart strong neighbours and
   // staggered runs (0.9855 before; 0.9078 when
   // the set was made; 0.9637 on main before lone creases, 0.9759 before crease
   // lines, curve continuation and framed creases). Target: at least the best
@@ -85,11 +85,12 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // long one-edge lines, which go on into a fillet mitre (short-falseness), the
   // coarse domed cylinder's 25-degree rim (meshed at 35-41 degrees beside
   // 30-39-degree cap facets), the coarse pulley's chamfer circles (their
-  // bend lies in the diagonals: the inner circle's edges read 4-44 degrees), the coarse cone's 20-degree crease (meshed
-  // at 15-21 degrees beside 27.7-degree facet lines) and 30-degree chamfer
-  // (read as local noise on clean ground), the fillet block's 4-edge mitres
-  // and one-edge pocket corners (short-false between weak ends).
-  EXPECT_GE(pooled.F1(), 0.9858);
+  // bend lies in the diagonals: the inner circle's edges read 4-44 degrees),
+  // the coarse cone's 20-degree crease (meshed at 15-21 degrees
+  // beside 27.7-degree facet lines) and 30-degree chamfer (read as local noise
+  // on clean ground), the fillet block's 4-edge mitres and one-edge pocket
+  // corners (short-false between weak ends).
+  EXPECT_GE(pooled.F1(), 0.9866);
 }
 
 }  // namespace

@@ -39,8 +39,9 @@ namespace {
 // the faces across them as the geometry has them (edge_contrast.h), 0.75%
 // with the walk across a band and trihedral corners besides, 0.55% with
 // apart_strong_neighbours; main before all of it read 7.1%; 0.44% with
-// pieces counted past line points (core/piece_spans.h) alone.
-constexpr double kCounterAddedRatchet = 0.006;
+// pieces counted past line points (core/piece_spans.h) alone; 0.31% with
+// both merged.
+constexpr double kCounterAddedRatchet = 0.0035;
 constexpr int kCounterOpenEndsRatchet = 30;
 // Ratchets on crank.off (CrankUnderSubdivisionRatchet): added 0.1349 at
 // 5f6e98e, 0.1151 since the same change, 0.0483 once trihedral corners keep
@@ -52,9 +53,10 @@ constexpr int kCounterOpenEndsRatchet = 30;
 // (core/piece_spans.h: pieces counted past line points in the second look
 // and at noisy ends) alone, added 0.0159 and kept 0.9922: the split's halves
 // of short pieces no longer pass as twice as long; why 0.4% more of the
-// unsplit edges are then dropped split is not traced (kept lowered).
-constexpr double kCrankAddedRatchet = 0.025;
-constexpr double kCrankKeptRatchet = 0.992;
+// unsplit edges are then dropped split is not traced (kept lowered). Both
+// merged: added 0.0145, kept 0.9938.
+constexpr double kCrankAddedRatchet = 0.015;
+constexpr double kCrankKeptRatchet = 0.993;
 // Ratchets on casting.off and block.off (CastingAndBlockUnderSubdivision
 // Ratchet): added 0.567 and 0.141 on main before the walk across a band
 // crossed what cannot speak for the side; 0.180 and 0.077 with it; 0.1156
@@ -68,9 +70,10 @@ constexpr double kCrankKeptRatchet = 0.992;
 // apart_strong_neighbours 0.1145 and 0.0270. Counting pieces past line
 // points (core/piece_spans.h) alone: casting 0.1156 -> 0.0235 (its coarse
 // fillets' 45-degree facet lines, 3-5 edges on noisy ground, passed split
-// as 6-10), block 0.0323 -> 0.0175.
-constexpr double kCastingAddedRatchet = 0.115;
-constexpr double kBlockAddedRatchet = 0.028;
+// as 6-10), block 0.0323 -> 0.0175. Both merged: casting 0.0164, block
+// 0.0121.
+constexpr double kCastingAddedRatchet = 0.017;
+constexpr double kBlockAddedRatchet = 0.013;
 // block.off keeps 98.9% of its edges as both halves (8 of 744 lost, on the
 // caps of its cylinder), below the 99% target; 98.65% since
 // apart_strong_neighbours (10 of 741: split, 9 edges of its rounded box
