@@ -56,7 +56,6 @@ add_library(ridgeline_core
   second_look.cc
   straight_lines.cc
   smooth_turning.cc
-  staggered_runs.cc
   stage_clock.cc
   topology_to_input.cc
   trihedral_corners.cc

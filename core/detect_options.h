@@ -70,10 +70,6 @@ struct DetectOptions {
     // Facet lines of coarse cylinders, cones and fillets are flat
     // (core/edge_contrast.h, core/smooth_turning.h).
     bool smooth_turning = true;
-    // With smooth_turning: a steep run's middle needs both its similar
-    // neighbours beside it along its length, not staggered along it as a
-    // narrow chamfer's diagonals are (core/staggered_runs.h).
-    bool staggered_runs = true;
     // Crisp shallow creases seed curves as theta_u-strong edges do
     // (core/edge_contrast.h, core/curve_growing.h).
     bool crisp_seeds = true;
@@ -89,6 +85,10 @@ struct DetectOptions {
     // A theta_u-strong edge across a crisp candidate excuses its contrast
     // only when it does not meet the candidate (core/edge_contrast.h).
     bool apart_strong_neighbours = true;
+    // The face beside an edge that holds the edge's own line going on (a
+    // disk fanned from its boundary) lies along it, not across: it shows
+    // crisp's contrast no rival (core/edge_across.h).
+    bool along_faces = true;
     // A curve the url rules stop goes on into the edge that continues its
     // shape: about its angle, turning as it turned (core/curve_continuation.h).
     bool curve_continuation = true;

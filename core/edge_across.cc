@@ -62,6 +62,26 @@ HalfedgeHandle LineEndArriving(const TriMesh& mesh,
 
 namespace {
 
+// Does the face of `inside` (a halfedge of e, direction `dir`) lie along e
+// rather than across it: is one of its other edges e's own line going on
+// past e's end, within kAlongMaxDeg of e's direction? A plane fanned from
+// its boundary (a CAD export's disk, a circle's cap) puts the circle's next
+// edge in the face beside each rim edge: that edge is the curve continuing,
+// as sharp as e, and read as a parallel across it would make every rim edge
+// its own rival.
+bool AlongE(const TriMesh& mesh, HalfedgeHandle inside, const Vec3& dir) {
+  const HalfedgeHandle n1 = mesh.next_halfedge_handle(inside);
+  const HalfedgeHandle n2 = mesh.next_halfedge_handle(n1);
+  const Vec3& a = mesh.point(mesh.from_vertex_handle(inside));
+  const Vec3& b = mesh.point(mesh.to_vertex_handle(inside));
+  const Vec3& c = mesh.point(mesh.to_vertex_handle(n1));
+  const double min_cos = std::cos(kAlongMaxDeg * kRadPerDeg);
+  const bool on_past_b = OpenMesh::dot(c - b, b - a) > 0;
+  const bool on_past_a = OpenMesh::dot(c - a, a - b) > 0;
+  return (on_past_b && NearParallel(mesh, n1, dir, min_cos)) ||
+         (on_past_a && NearParallel(mesh, n2, dir, min_cos));
+}
+
 // The strongest near-parallel edge among the other edges of the face of
 // `inside` (a halfedge of e whose face is that side) and the edges at its
 // vertex opposite e. A vertex of valence above kMaxScanValence (a sliver
@@ -71,10 +91,12 @@ namespace {
 // vertex of the geometry: the edges at the ends of its line that lie farther
 // from e are scanned too, so that the same face split 1-to-4 (its far vertex
 // now the midpoint of a bent edge) shows what the whole face showed; the
-// width is then that of the vertex where the neighbour was found.
+// width is then that of the vertex where the neighbour was found. With
+// `along_faces`, a face along e (AlongE) shows no neighbour, only its width.
 Neighbour AcrossFace(const TriMesh& mesh, const std::vector<double>& angle,
                      const std::vector<double>& face_angle,
-                     HalfedgeHandle inside, const Vec3& dir, double min_cos) {
+                     HalfedgeHandle inside, const Vec3& dir, double min_cos,
+                     bool along_faces) {
   const Vec3& start = mesh.point(mesh.from_vertex_handle(inside));
   auto distance = [&](VertexHandle v) {
     return OpenMesh::cross(mesh.point(v) - start, dir).norm();
@@ -93,6 +115,10 @@ Neighbour AcrossFace(const TriMesh& mesh, const std::vector<double>& angle,
   const HalfedgeHandle n2 = mesh.next_halfedge_handle(n1);
   const VertexHandle opposite_vertex = mesh.to_vertex_handle(n1);
   const double width = distance(opposite_vertex);
+  if (along_faces && AlongE(mesh, inside, dir)) {
+    best.width = width;
+    return best;
+  }
   consider(n1, width);
   consider(n2, width);
   auto scan = [&](VertexHandle v, double w) {
@@ -198,9 +224,10 @@ BandLimits BandLimitsFor(double a, bool noisy) {
 // face shows and what lies beyond the flat band across it.
 Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
                  const std::vector<double>& face_angle, HalfedgeHandle inside,
-                 const Vec3& dir, double min_cos, double a, bool noisy) {
+                 const Vec3& dir, double min_cos, double a, bool noisy,
+                 bool along_faces) {
   const Neighbour face =
-      AcrossFace(mesh, angle, face_angle, inside, dir, min_cos);
+      AcrossFace(mesh, angle, face_angle, inside, dir, min_cos, along_faces);
   const BandLimits limits = BandLimitsFor(a, noisy);
   const Neighbour band = AcrossBand(mesh, angle, inside, dir, min_cos, limits);
   if (band.edge >= 0 && (face.edge < 0 || band.angle > face.angle)) {

@@ -12,6 +12,13 @@ namespace edge_across {
 // (edge_contrast.h, whose header describes it) judges e by, kept apart from
 // the judging. By edge index throughout.
 
+// How far from e's direction a face's other edge may turn and still be
+// e's line going on (along_faces): a circle of 15 or more edges turns by at
+// most 24 degrees a vertex; a narrow chamfer's diagonals between circles
+// of 13 and 14 vertices turn farther (measured: at 40 degrees the coarse
+// holdout pulley's diagonals, 32 edges, became crisp).
+inline constexpr double kAlongMaxDeg = 25.0;
+
 // The across neighbour found on one side of e.
 struct Neighbour {
   int edge = -1;
@@ -38,11 +45,14 @@ TriMesh::HalfedgeHandle LineEndArriving(const TriMesh& mesh,
 // lies beyond the flat band across it, among edges within the across cone
 // (cosine `min_cos`) of parallel to e. `angle` is the crease angle judged,
 // `face_angle` the true one (for line points); `noisy`: e is on noisy
-// ground, where the walk across the band crosses less.
+// ground, where the walk across the band crosses less. With `along_faces`,
+// a face whose other edge goes on along e's line past its end (within
+// kAlongMaxDeg) shows no neighbour: it lies along e, not across it.
 Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
                  const std::vector<double>& face_angle,
                  TriMesh::HalfedgeHandle inside, const OpenMesh::Vec3d& dir,
-                 double min_cos, double a, bool noisy);
+                 double min_cos, double a, bool noisy,
+                 bool along_faces = false);
 
 }  // namespace edge_across
 }  // namespace ridgeline

@@ -11,7 +11,6 @@
 #include "core/crease_lines.h"
 #include "core/edge_across.h"
 #include "core/local_noise.h"
-#include "core/staggered_runs.h"
 #include "core/status_macros.h"
 #include "core/straight_lines.h"
 
@@ -251,50 +250,19 @@ void MarkSteadyMiddles(const TriMesh& mesh,
   for (int e : raise) smooth[e] = 3;
 }
 
-// With the staggered_runs rule (staggered_runs.h): a steady middle
-// (smooth == 3) steeper than kOpenRunMaxDeg on clean ground (not flagged in
-// `noisy_edge`, by edge index; null: none) whose similar neighbours do not
-// both lie beside it stays flat itself but makes no run's end (smooth 4).
-// Not on noisy ground: where noise sets the edges, their staggering tells
-// nothing of how a band was meshed.
-void MarkStaggeredMiddles(const TriMesh& mesh,
-                          const std::vector<double>& face_angle,
-                          const std::vector<Candidate>& candidates,
-                          const std::vector<double>& angle,
-                          const std::vector<uint8_t>* noisy_edge,
-                          std::vector<uint8_t>& smooth) {
-  const double steep = kOpenRunMaxDeg * kRadPerDeg;
-  for (const Candidate& c : candidates) {
-    if (smooth[c.edge] != 3 || angle[c.edge] < steep) continue;
-    if (noisy_edge != nullptr && (*noisy_edge)[c.edge]) continue;
-    if (!LiesBeside(mesh, face_angle, c.edge, c.side[0]) ||
-        !LiesBeside(mesh, face_angle, c.edge, c.side[1])) {
-      smooth[c.edge] = 4;
-    }
-  }
-}
-
 // Smooth-turning edges (header) from the candidates, ascending by edge:
-// the steady middles and the candidates beside one that is no staggered
-// middle (MarkStaggeredMiddles, with `staggered_runs`).
+// the steady middles and the candidates beside one.
 std::vector<int> SmoothTurning(const TriMesh& mesh,
-                               const std::vector<double>& face_angle,
                                const std::vector<Candidate>& candidates,
-                               const std::vector<double>& angle,
-                               const std::vector<uint8_t>* noisy_edge,
-                               bool staggered_runs) {
+                               const std::vector<double>& angle) {
   std::vector<uint8_t> smooth(mesh.n_edges(), 0);
   for (const Candidate& c : candidates) {
     if (c.side[0] >= 0 && c.side[1] >= 0) smooth[c.edge] = 2;
   }
   MarkSteadyMiddles(mesh, candidates, angle, smooth);
-  if (staggered_runs) {
-    MarkStaggeredMiddles(mesh, face_angle, candidates, angle, noisy_edge,
-                         smooth);
-  }
   std::vector<int> out;
   for (const Candidate& c : candidates) {
-    bool beside_steady = smooth[c.edge] >= 3;
+    bool beside_steady = smooth[c.edge] == 3;
     for (int g : c.side) beside_steady |= g >= 0 && smooth[g] == 3;
     if (beside_steady) out.push_back(c.edge);
   }
@@ -335,6 +303,7 @@ class EdgeJudge {
         noisy_edge_(noisy_edge),
         framed_creases_(rules.framed_creases),
         apart_strong_(rules.apart_strong_neighbours),
+        along_faces_(rules.along_faces),
         min_cos_(std::cos(kAcrossMaxDeg * kRadPerDeg)),
         levels_(mesh, angle) {}
 
@@ -364,9 +333,10 @@ class EdgeJudge {
     const Vec3 dir = (mesh_.point(mesh_.to_vertex_handle(h0)) -
                       mesh_.point(mesh_.from_vertex_handle(h0))) /
                      len;
-    const Neighbour side[2] = {
-        Across(mesh_, angle_, m_.face_angle, h0, dir, min_cos_, a, Noisy(e)),
-        Across(mesh_, angle_, m_.face_angle, h1, dir, min_cos_, a, Noisy(e))};
+    const Neighbour side[2] = {Across(mesh_, angle_, m_.face_angle, h0, dir,
+                                      min_cos_, a, Noisy(e), along_faces_),
+                               Across(mesh_, angle_, m_.face_angle, h1, dir,
+                                      min_cos_, a, Noisy(e), along_faces_)};
     if (may_crisp) contenders.push_back({e, {side[0], side[1]}});
     if (may_smooth) AddCandidate(e, side, candidates);
   }
@@ -498,6 +468,7 @@ class EdgeJudge {
   const std::vector<uint8_t>* noisy_edge_;
   const bool framed_creases_;
   const bool apart_strong_;
+  const bool along_faces_;
   const double min_cos_;
   // Each end's level once: a hub's spokes all ask for it.
   mutable NoiseLevels levels_;
@@ -577,8 +548,7 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     if (i % kCheckEvery == 0) RIDGELINE_RETURN_IF_ERROR(CheckStop(stop));
     judge.Judge(judged[i], contenders, candidates);
   }
-  out.smooth_turning = SmoothTurning(mesh, m.face_angle, candidates, angle,
-                                     noisy_edge, rules.staggered_runs);
+  out.smooth_turning = SmoothTurning(mesh, candidates, angle);
   out.crisp = judge.Crisp(contenders);
   if (rules.crease_lines)
     AddCreaseLines(mesh, m, angle, face, judge, contenders, out);

@@ -159,7 +159,10 @@ struct ContrastRules {
   // between two sharp creases (a groove's bottom meshed one triangle
   // wide) has, as the edges of its own faces, the creases it runs between.
   bool apart_strong_neighbours = false;
-  bool staggered_runs = true;  // staggered_runs.h
+  // A face along the edge (its other edge the edge's line going on, as in a
+  // disk fanned from its boundary) shows no across neighbour
+  // (edge_across.h, along_faces).
+  bool along_faces = false;
 };
 
 // Do edges e and other have an end in common? The ends are those of their

@@ -5,6 +5,7 @@ ridgeline_add_test(crease_lines_test SOURCES crease_lines_test.cc LIBS ridgeline
 ridgeline_add_test(broad_flats_test SOURCES broad_flats_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(edge_strength_test SOURCES edge_strength_test.cc LIBS ridgeline_core)
 ridgeline_add_test(geometric_order_test SOURCES geometric_order_test.cc LIBS ridgeline_core)
+ridgeline_add_test(edge_across_test SOURCES edge_across_test.cc LIBS ridgeline_core)
 ridgeline_add_test(vertex_strength_test SOURCES vertex_strength_test.cc LIBS ridgeline_core)
 ridgeline_add_test(curve_growing_test SOURCES curve_growing_test.cc LIBS ridgeline_core)
 ridgeline_add_test(curve_continuation_test SOURCES curve_continuation_test.cc
@@ -50,8 +51,6 @@ ridgeline_add_test(second_look_test SOURCES second_look_test.cc LIBS ridgeline_c
 ridgeline_add_test(straight_lines_test SOURCES straight_lines_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(smooth_turning_test SOURCES smooth_turning_test.cc LIBS ridgeline_core)
-ridgeline_add_test(staggered_runs_test SOURCES staggered_runs_test.cc
-  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(inscribed_cylinder_test SOURCES inscribed_cylinder_test.cc LIBS ridgeline_core)
 ridgeline_add_test(turn_corners_test SOURCES turn_corners_test.cc LIBS ridgeline_core)
 ridgeline_add_test(trihedral_corners_test SOURCES trihedral_corners_test.cc LIBS ridgeline_core)

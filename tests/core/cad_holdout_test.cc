@@ -77,7 +77,7 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9651, 5e-5);
   // Ratchet at 0.9867 since corner connectors, apart strong neighbours and
-  // staggered runs (0.9855 before; 0.9078 when
+  // faces along the edge (the coarse pulley's rims; 0.9855 before; 0.9078 when
   // the set was made; 0.9637 on main before lone creases, 0.9759 before crease
   // lines, curve continuation and framed creases). Target: at least the best
   // threshold chosen per mesh, 0.9875, and 0.99 (score_kernel_exports.py

@@ -54,8 +54,8 @@ constexpr int kCounterOpenEndsRatchet = 30;
 // and at noisy ends) alone, added 0.0159 and kept 0.9922: the split's halves
 // of short pieces no longer pass as twice as long; why 0.4% more of the
 // unsplit edges are then dropped split is not traced (kept lowered). Both
-// merged: added 0.0145, kept 0.9938.
-constexpr double kCrankAddedRatchet = 0.015;
+// merged: added 0.0145, kept 0.9938; 0.0138 with along_faces.
+constexpr double kCrankAddedRatchet = 0.014;
 constexpr double kCrankKeptRatchet = 0.993;
 // Ratchets on casting.off and block.off (CastingAndBlockUnderSubdivision
 // Ratchet): added 0.567 and 0.141 on main before the walk across a band
@@ -71,15 +71,16 @@ constexpr double kCrankKeptRatchet = 0.993;
 // points (core/piece_spans.h) alone: casting 0.1156 -> 0.0235 (its coarse
 // fillets' 45-degree facet lines, 3-5 edges on noisy ground, passed split
 // as 6-10), block 0.0323 -> 0.0175. Both merged: casting 0.0164, block
-// 0.0121.
+// 0.0121; block 0.0098 with along_faces (its cap circles' spurs gone).
 constexpr double kCastingAddedRatchet = 0.017;
-constexpr double kBlockAddedRatchet = 0.013;
+constexpr double kBlockAddedRatchet = 0.010;
 // block.off keeps 98.9% of its edges as both halves (8 of 744 lost, on the
 // caps of its cylinder), below the 99% target; 98.65% since
 // apart_strong_neighbours (10 of 741: split, 9 edges of its rounded box
 // edges' lines lose crisp's contrast to a strong neighbour meeting their
-// line, of which the whole mesh loses 3, so 2 more are lost as halves).
-constexpr double kBlockKeptRatchet = 0.9865;
+// line, of which the whole mesh loses 3, so 2 more are lost as halves);
+// 99.72% (2 of 713) with along_faces.
+constexpr double kBlockKeptRatchet = 0.997;
 
 // What "nothing changed" compares: everything keyed by input ids.
 struct Features {
