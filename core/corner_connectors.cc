@@ -10,25 +10,13 @@
 #include "core/edge_contrast.h"
 #include "core/straight_lines.h"
 #include "core/trihedral_corners.h"
+#include "core/true_face_angle.h"
 
 namespace ridgeline {
 namespace {
 
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
 using VertexHandle = TriMesh::VertexHandle;
-
-// The angle between the normals of e's two faces; -1 on a boundary edge.
-// The crease angles may have been flattened (smooth-turning), the sectors'
-// flatness is the geometry's.
-double TrueFaceAngle(const TriMesh& mesh,
-                     const std::vector<OpenMesh::Vec3d>& face_normal, int e) {
-  const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
-  const auto f0 = mesh.face_handle(h);
-  const auto f1 = mesh.face_handle(mesh.opposite_halfedge_handle(h));
-  if (!f0.is_valid() || !f1.is_valid()) return -1;
-  const double c = OpenMesh::dot(face_normal[f0.idx()], face_normal[f1.idx()]);
-  return std::acos(std::clamp(c, -1.0, 1.0));
-}
 
 class ConnectorSearch {
  public:

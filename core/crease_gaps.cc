@@ -9,6 +9,7 @@
 #include "absl/container/flat_hash_map.h"
 #include "core/angles.h"
 #include "core/measures.h"
+#include "core/true_face_angle.h"
 
 namespace ridgeline {
 namespace {
@@ -31,17 +32,6 @@ struct GapPath {
   std::vector<int> edges;
   int far_end = -1;
 };
-
-// The angle between the normals of e's two faces; -1 on a boundary edge.
-double TrueFaceAngle(const TriMesh& mesh,
-                     const std::vector<OpenMesh::Vec3d>& face_normal, int e) {
-  const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
-  const auto f0 = mesh.face_handle(h);
-  const auto f1 = mesh.face_handle(mesh.opposite_halfedge_handle(h));
-  if (!f0.is_valid() || !f1.is_valid()) return -1;
-  const double c = OpenMesh::dot(face_normal[f0.idx()], face_normal[f1.idx()]);
-  return std::acos(std::clamp(c, -1.0, 1.0));
-}
 
 class GapSearch {
  public:
