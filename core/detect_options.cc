@@ -38,6 +38,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
   static const auto* fields = new std::vector<NamedRule>{
       {"local_noise", &Rules::local_noise},
       {"line_averaging", &Rules::line_averaging},
+      {"round_lines", &Rules::round_lines},
       {"noisy_growing", &Rules::noisy_growing},
       {"noisy_crisp_floor", &Rules::noisy_crisp_floor},
       {"smooth_turning", &Rules::smooth_turning},

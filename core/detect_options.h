@@ -61,6 +61,9 @@ struct DetectOptions {
     // Noisy edges judged by their angle averaged along straight lines
     // (core/line_smoothing.h).
     bool line_averaging = true;
+    // Averaging walks go on round coarse curves along edges bending the
+    // same way by kLineRoundMinDeg (core/line_smoothing.h).
+    bool round_lines = true;
     // Curves arriving at a noisy vertex grow by the noisy rules
     // (core/noisy_growing.h).
     bool noisy_growing = true;

@@ -6,11 +6,67 @@
 
 #include "core/angles.h"
 #include "core/bend_sign.h"
+#include "core/curve_continuation.h"
 #include "core/run_in_halves.h"
 #include "core/status_macros.h"
 
 namespace ridgeline {
 namespace {
+
+const double kRoundMinCos = std::cos(DegToRad(kLineRoundMaxDeg));
+
+// Does an edge leaving a vertex go on with the crease of the edge arriving
+// there, round a coarse curve (round_lines, line_smoothing.h)? Both bend
+// the same way by kLineRoundMinDeg or more, and the crease turns steadily
+// (TurnsSteadily, curve_continuation.h) through them and a third such edge
+// ahead or behind: a CAD curve is cut into equal chords, while the facet
+// edges of a coarse smooth surface that bend so far make no steady path.
+// `round_angle` holds the signed face angles by edge index, or is empty
+// (round_lines off: never).
+class RoundOn {
+ public:
+  RoundOn(const TriMesh& mesh, const std::vector<double>& round_angle,
+          int arriving_halfedge)
+      : mesh_(mesh), angle_(round_angle) {
+    if (angle_.empty()) return;
+    const auto h = TriMesh::HalfedgeHandle(arriving_halfedge);
+    sign_ = Sign(arriving_halfedge);
+    // The arriving edge runs a_ -> b_ (back.halfedge leaves b_ along it).
+    a_ = mesh_.to_vertex_handle(h).idx();
+    b_ = mesh_.from_vertex_handle(h).idx();
+  }
+
+  bool Continues(int halfedge) const {
+    if (sign_ == 0 || Sign(halfedge) != sign_) return false;
+    const int c =
+        mesh_.to_vertex_handle(TriMesh::HalfedgeHandle(halfedge)).idx();
+    return Steady(a_, b_, c) || Steady(c, b_, a_);
+  }
+
+ private:
+  // The bend sign of the halfedge's edge when it bends by kLineRoundMinDeg
+  // or more, else 0.
+  int Sign(int halfedge) const {
+    const double a =
+        angle_[mesh_.edge_handle(TriMesh::HalfedgeHandle(halfedge)).idx()];
+    return std::fabs(a) >= DegToRad(kLineRoundMinDeg) ? BendSign(a) : 0;
+  }
+
+  // Some edge at `to`'s far side goes on steadily from from-via-to.
+  bool Steady(int from, int via, int to) const {
+    const auto p = [&](int v) { return mesh_.point(TriMesh::VertexHandle(v)); };
+    for (auto g : mesh_.voh_range(TriMesh::VertexHandle(to))) {
+      const int d = mesh_.to_vertex_handle(g).idx();
+      if (d == via || Sign(g.idx()) != sign_) continue;
+      if (TurnsSteadily(p(from), p(via), p(to), p(d))) return true;
+    }
+    return false;
+  }
+
+  const TriMesh& mesh_;
+  const std::vector<double>& angle_;
+  int sign_ = 0, a_ = -1, b_ = -1;
+};
 
 // straight[h] for every halfedge h: the outgoing halfedge at h's
 // to-vertex that continues h most nearly straight on, turning by at most
@@ -19,10 +75,9 @@ namespace {
 // edge directions computed once: each vertex compares its incoming and
 // outgoing edges pairwise (valence^2 dot products), far cheaper than a
 // TurningCosine per candidate per walk step.
-absl::StatusOr<std::vector<int>> StraightOnTable(const TriMesh& mesh,
-                                                 double min_cos,
-                                                 const std::vector<uint8_t>& at,
-                                                 const StopToken* stop) {
+absl::StatusOr<std::vector<int>> StraightOnTable(
+    const TriMesh& mesh, double min_cos, const std::vector<uint8_t>& at,
+    const std::vector<double>& round_angle, const StopToken* stop) {
   using Vec3 = OpenMesh::Vec3d;
   const size_t n_edges = mesh.n_edges();
   std::vector<Vec3> unit(n_edges);  // From halfedge 0's from- to to-vertex.
@@ -67,8 +122,9 @@ absl::StatusOr<std::vector<int>> StraightOnTable(const TriMesh& mesh,
                                          TriMesh::HalfedgeHandle(back.halfedge))
                                      .idx();
             const bool zero_in = back.dir.sqrnorm() == 0;
-            int best = -1;
-            double best_cos = min_cos;
+            const RoundOn round(mesh, round_angle, back.halfedge);
+            int best = -1, best_round = -1;
+            double best_cos = min_cos, best_round_cos = kRoundMinCos;
             for (const Out& g : out) {
               if (g.halfedge == back.halfedge) continue;
               const double c =
@@ -79,8 +135,15 @@ absl::StatusOr<std::vector<int>> StraightOnTable(const TriMesh& mesh,
                 best_cos = c;
                 best = g.halfedge;
               }
+              if (c >= best_round_cos && round.Continues(g.halfedge)) {
+                best_round_cos = c;
+                best_round = g.halfedge;
+              }
             }
-            straight[arriving] = best;
+            straight[arriving] =
+                best_round >= 0 && (best < 0 || !round.Continues(best))
+                    ? best_round
+                    : best;
           }
         }
       }));
@@ -138,7 +201,7 @@ std::optional<double> LineMean(const TriMesh& mesh,
 
 absl::StatusOr<LineAverage> AverageAlongLines(
     const TriMesh& mesh, const MeshMeasures& m, double upper_rad,
-    const StopToken* stop, const std::vector<uint8_t>& only) {
+    const StopToken* stop, const std::vector<uint8_t>& only, bool round_lines) {
   const size_t n = mesh.n_edges();
   LineAverage out;
   out.convexity.resize(n);
@@ -154,7 +217,9 @@ absl::StatusOr<LineAverage> AverageAlongLines(
   RIDGELINE_ASSIGN_OR_RETURN(
       const std::vector<int> straight,
       StraightOnTable(mesh, std::cos(DegToRad(kLineStraightMaxDeg)),
-                      WalkVertices(mesh, only), stop));
+                      WalkVertices(mesh, only),
+                      round_lines ? signed_angle : std::vector<double>{},
+                      stop));
   out.crease_angle = m.face_angle;
   int64_t averaged[2] = {0, 0};
   RIDGELINE_RETURN_IF_ERROR(

@@ -68,9 +68,29 @@ namespace ridgeline {
 //   shallow chamfer needs only one seed on its line and growing does the
 //   rest.
 // A 10-degree chamfer under 5% noise is still lost.
+//
+// Round a coarse curve (`round_lines`). A circle cut into n edges turns by
+// 360/n degrees at each vertex: 30 on a 12-edge chamfer circle, beyond
+// kLineStraightMaxDeg, so its edges had no straight continuation and were
+// damped to a fifth (a 35-degree chamfer edge read 7), or their line went
+// straight on into the flat faces beside them. Noise never bends an edge
+// by kLineRoundMinDeg (its flat edges' 99th percentile at 5% is about 19
+// degrees, above), so an edge bending so far is crease, not noise: where
+// the straight continuation of such an edge does not bend the same way by
+// kLineRoundMinDeg too, the walk goes on by the straightest edge that does,
+// turning by at most kLineRoundMaxDeg, when the crease turns steadily
+// through it (TurnsSteadily, curve_continuation.h: a CAD curve is cut into
+// equal chords; without this a coarse smooth model, spot.obj, had 12 false
+// edges and a noisy 48-gon cylinder 7). Its window then holds the crease
+// going on round the curve (and meets it at theta_u and above, as a sharp
+// line), not the surfaces beside it. On unstructured gmsh meshes of clean
+// parts, whose coarse cylinders read as noise (their diagonals bend both
+// ways), this lost whole 45-degree chamfer circles reading 33-46 degrees.
 inline constexpr int kLineSteps = 2;
 inline constexpr size_t kLineMaxValence = 64;
 inline constexpr double kLineStraightMaxDeg = 15.0;
+inline constexpr double kLineRoundMinDeg = 20.0;
+inline constexpr double kLineRoundMaxDeg = 45.0;
 inline constexpr double kNoisyGrowRatio = 2.0;
 inline constexpr double kNoisyGrowLowerFactor = 3.0;
 inline constexpr double kNoisyCrispMinDeg = 14.0;
@@ -95,10 +115,11 @@ struct LineAverage {
 // `only` (by edge index; empty: every edge) limits the averaging to the
 // edges it marks (LocalNoise::noisy_edge); the others keep their face angle
 // and EdgeConvexity, and the table covers only the vertices their walks
-// pass.
+// pass. `round_lines` lets walks go on round coarse curves (above).
 absl::StatusOr<LineAverage> AverageAlongLines(
     const TriMesh& mesh, const MeshMeasures& measures, double upper_rad,
-    const StopToken* stop = nullptr, const std::vector<uint8_t>& only = {});
+    const StopToken* stop = nullptr, const std::vector<uint8_t>& only = {},
+    bool round_lines = false);
 
 }  // namespace ridgeline
 

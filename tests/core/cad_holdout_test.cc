@@ -38,7 +38,7 @@ struct PartRatchet {
 const std::vector<PartRatchet> kRatchets = {
     {"ribbed_bracket", 0.966, 0}, {"cross_drilled_tube", 0.997, 5},
     {"grooved_shaft", 0.999, 1},  {"gear", 0.999, 0},
-    {"shelled_housing", 1.0, 0},  {"cone_transition", 0.954, 0},
+    {"shelled_housing", 1.0, 0},  {"cone_transition", 0.977, 0},
     {"domed_cylinder", 0.904, 0}, {"pulley", 0.977, 0},
     {"fillet_sizes", 0.930, 0},   {"roof_block", 1.0, 0},
 };
@@ -76,8 +76,10 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9651, 5e-5);
-  // Ratchet at 0.9867 since corner connectors, apart strong neighbours and
-  // faces along the edge (the coarse pulley's rims; 0.9855 before; 0.9078 when
+  // Ratchet at 0.9875 since round_lines (the coarse cone's 30-degree chamfer
+  // circle, whose edges were line-averaged to a fifth; 0.9867 before, with
+  // corner connectors, apart strong neighbours and faces along the edge:
+  // the coarse pulley's rims; 0.9855 before those; 0.9078 when
   // the set was made; 0.9637 on main before lone creases, 0.9759 before crease
   // lines, curve continuation and framed creases). Target: at least the best
   // threshold chosen per mesh, 0.9875, and 0.99 (score_kernel_exports.py
@@ -90,7 +92,7 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // beside 27.7-degree facet lines) and 30-degree chamfer (read as local noise
   // on clean ground), the fillet block's 4-edge mitres and one-edge pocket
   // corners (short-false between weak ends).
-  EXPECT_GE(pooled.F1(), 0.9866);
+  EXPECT_GE(pooled.F1(), 0.9874);
 }
 
 }  // namespace

@@ -113,6 +113,85 @@ TEST(LineSmoothingTest, EdgesOnASharpLineKeepTheirFaceAngle) {
             static_cast<int64_t>(mesh.n_edges()) - 4 * kN - kN + below_upper);
 }
 
+// A flat 12-gon fan of radius 1 and a ring sloping down from its rim by
+// `slope_deg` to radius 2: the rim is a crease of `slope_deg` that turns by
+// 30 degrees at each vertex, as a chamfer circle of a coarse mesh does.
+// Vertices: 0 the centre, 1 + i the rim, 13 + i the outer ring. With
+// `shift_deg`, every third vertex of both circles moves round by that much:
+// the rim then turns by 30, 30 - shift / 2 and 30 + shift / 2 in turn, not
+// steadily (every second vertex would keep the turns equal; each
+// trapezoid stays planar: its four corners lie on two lines of one cone).
+MeshArrays SlopedRing(double slope_deg, double shift_deg = 0) {
+  constexpr int k = 12;
+  MeshArrays m = DiskMesh(k);
+  for (int i = 0; i < k; i += 3) {
+    const double a = 2 * M_PI * i / k + shift_deg * kRadPerDeg;
+    m.positions[1 + i] = {std::cos(a), std::sin(a), 0};
+  }
+  // The trapezoids' planes fall by `drop` over their height, 1 x cos(pi/k).
+  const double drop = std::tan(slope_deg * kRadPerDeg) * std::cos(M_PI / k);
+  for (int i = 0; i < k; ++i) {
+    const double a =
+        2 * M_PI * i / k + (i % 3 == 0 ? shift_deg * kRadPerDeg : 0);
+    m.positions.push_back({2 * std::cos(a), 2 * std::sin(a), -drop});
+  }
+  for (uint32_t i = 0; i < k; ++i) {
+    const uint32_t j = (i + 1) % k;
+    m.triangles.push_back({1 + i, 13 + i, 13 + j});
+    m.triangles.push_back({1 + i, 13 + j, 1 + j});
+  }
+  return m;
+}
+
+// Round a coarse curve: no rim edge has a straight continuation (the rim
+// turns by 30 degrees), so straight lines damp the rim to a fifth of its
+// 35 degrees; with round_lines the window follows the rim and keeps it.
+// The ring's diagonals are flat (each trapezoid is planar) and stay so.
+TEST(LineSmoothingTest, RoundLinesFollowACoarseCircleStraightLinesDampIt) {
+  const TriMesh mesh = ToTriMesh(SlopedRing(35));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  const LineAverage straight = AverageAlongLines(mesh, m, kUpper).value();
+  const LineAverage round =
+      AverageAlongLines(mesh, m, kUpper, nullptr, {}, true).value();
+  for (int i = 0; i < 12; ++i) {
+    const int e = EdgeBetween(mesh, 1 + i, 1 + (i + 1) % 12);
+    ASSERT_GE(e, 0);
+    ASSERT_NEAR(m.face_angle[e], 35 * kRadPerDeg, 1e-9);
+    EXPECT_NEAR(straight.crease_angle[e], 7 * kRadPerDeg, 1e-9) << i;
+    EXPECT_NEAR(round.crease_angle[e], 35 * kRadPerDeg, 1e-9) << i;
+    EXPECT_EQ(round.convexity[e], 1) << i;
+    const int diagonal = EdgeBetween(mesh, 1 + i, 13 + (i + 1) % 12);
+    EXPECT_LT(round.crease_angle[diagonal], 1e-9) << i;
+  }
+}
+
+// A path that does not turn steadily is no CAD curve (the facet edges of a
+// coarse smooth surface): an uneven rim is damped as straight lines damp it.
+TEST(LineSmoothingTest, RoundLinesFollowOnlyASteadyTurn) {
+  const TriMesh mesh = ToTriMesh(SlopedRing(35, 12));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  const LineAverage round =
+      AverageAlongLines(mesh, m, kUpper, nullptr, {}, true).value();
+  for (int i = 0; i < 12; ++i) {
+    const int e = EdgeBetween(mesh, 1 + i, 1 + (i + 1) % 12);
+    ASSERT_GT(m.face_angle[e], 30 * kRadPerDeg);
+    EXPECT_NEAR(round.crease_angle[e], m.face_angle[e] / 5, 1e-9) << i;
+  }
+}
+
+// Below kLineRoundMinDeg an edge may be noise: a 15-degree rim is damped
+// with round_lines as without.
+TEST(LineSmoothingTest, RoundLinesLeaveEdgesNoiseCanBendAlone) {
+  const TriMesh mesh = ToTriMesh(SlopedRing(15));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  const LineAverage round =
+      AverageAlongLines(mesh, m, kUpper, nullptr, {}, true).value();
+  for (int i = 0; i < 12; ++i) {
+    const int e = EdgeBetween(mesh, 1 + i, 1 + (i + 1) % 12);
+    EXPECT_NEAR(round.crease_angle[e], 3 * kRadPerDeg, 1e-9) << i;
+  }
+}
+
 // The reason for the stage: under 5% vertex noise a 25-degree chamfer's
 // edges and the flat edges overlap in face angle, and along lines they
 // separate.
@@ -122,20 +201,26 @@ TEST(LineSmoothingTest, SeparatesANoisyShallowChamferFromFlatNoise) {
   ASSERT_TRUE(intake.ok());
   const TriMesh& mesh = intake->mesh;
   const MeshMeasures m = ComputeMeasures(mesh, {}).value();
-  const LineAverage line = AverageAlongLines(mesh, m, kUpper).value();
-  std::vector<double> raw_chamfer, raw_flat, line_chamfer, line_flat;
-  for (auto e : mesh.edges()) {
-    if (mesh.is_boundary(e)) continue;
-    const auto& id = intake->input_vertex;
-    const bool truth =
-        f.truth.edges.count(MakePair(id[e.v0().idx()], id[e.v1().idx()])) > 0;
-    if (truth && m.face_angle[e.idx()] >= kUpper) continue;  // Not shallow.
-    (truth ? raw_chamfer : raw_flat).push_back(m.face_angle[e.idx()]);
-    (truth ? line_chamfer : line_flat).push_back(line.crease_angle[e.idx()]);
+  // So they do with walks round curves (round_lines): noise bends no edge
+  // so far, and the chamfer's lines are straight.
+  for (const bool round_lines : {false, true}) {
+    const LineAverage line =
+        AverageAlongLines(mesh, m, kUpper, nullptr, {}, round_lines).value();
+    std::vector<double> raw_chamfer, raw_flat, line_chamfer, line_flat;
+    for (auto e : mesh.edges()) {
+      if (mesh.is_boundary(e)) continue;
+      const auto& id = intake->input_vertex;
+      const bool truth =
+          f.truth.edges.count(MakePair(id[e.v0().idx()], id[e.v1().idx()])) > 0;
+      if (truth && m.face_angle[e.idx()] >= kUpper) continue;  // Not shallow.
+      (truth ? raw_chamfer : raw_flat).push_back(m.face_angle[e.idx()]);
+      (truth ? line_chamfer : line_flat).push_back(line.crease_angle[e.idx()]);
+    }
+    ASSERT_GT(raw_chamfer.size(), 40u);
+    EXPECT_LT(Quantile(raw_chamfer, 0.1), Quantile(raw_flat, 0.99));
+    EXPECT_GT(Quantile(line_chamfer, 0.1), Quantile(line_flat, 0.99))
+        << round_lines;
   }
-  ASSERT_GT(raw_chamfer.size(), 40u);
-  EXPECT_LT(Quantile(raw_chamfer, 0.1), Quantile(raw_flat, 0.99));
-  EXPECT_GT(Quantile(line_chamfer, 0.1), Quantile(line_flat, 0.99));
 }
 
 TEST(LineSmoothingTest,
