@@ -52,10 +52,13 @@ class RoundOn {
     return std::fabs(a) >= DegToRad(kLineRoundMinDeg) ? BendSign(a) : 0;
   }
 
-  // Some edge at `to`'s far side goes on steadily from from-via-to.
+  // Some edge at `to`'s far side goes on steadily from from-via-to. A hub
+  // is no point of a line (line_smoothing.h), nor scanned for each spoke.
   bool Steady(int from, int via, int to) const {
     const auto p = [&](int v) { return mesh_.point(TriMesh::VertexHandle(v)); };
+    size_t seen = 0;
     for (auto g : mesh_.voh_range(TriMesh::VertexHandle(to))) {
+      if (++seen > kLineMaxValence) return false;
       const int d = mesh_.to_vertex_handle(g).idx();
       if (d == via || Sign(g.idx()) != sign_) continue;
       if (TurnsSteadily(p(from), p(via), p(to), p(d))) return true;
