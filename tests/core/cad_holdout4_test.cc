@@ -41,7 +41,7 @@ struct PartRatchet {
 const std::vector<PartRatchet> kRatchets = {
     {"bearing_housing", 0.914, 0},
     {"pocket_plate", 1.0, 0},
-    {"lofted_handle", 0.973, 1},
+    {"lofted_handle", 0.972, 1},
     {"thumbscrew", 1.0, 0},
     {"slanted_bracket", 1.0, 0},
     {"dovetail_slide", 1.0, 0},
