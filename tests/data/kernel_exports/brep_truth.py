@@ -2,8 +2,8 @@
 # (MeshPart.meshFromShape, i.e. BRepMesh, what CAD STL export uses) and
 # writes the exact feature truth beside it; or meshes it with gmsh (ExportGmsh),
 # a second tessellation style, with the same truth. Used by
-# make_kernel_exports.py, ../cad_holdout/make_cad_holdout.py and
-# ../cad_holdout3/make_cad_holdout3.py; runs only inside freecadcmd.
+# make_kernel_exports.py and ../cad_holdout*/make_cad_holdout*.py; runs only
+# inside freecadcmd.
 #
 # Truth: a B-rep edge is sharp when its two faces meet at a non-tangent angle
 # at every sample point along it (angle between the face normals above
@@ -102,9 +102,9 @@ def F32(x):
     return struct.unpack("f", struct.pack("f", x))[0]
 
 
-def MeshWithFaces(shape, lin, ang):
+def MeshWithFaces(shape, lin, ang, relative=False):
     mesh = MeshPart.meshFromShape(Shape=shape, LinearDeflection=lin,
-                                  AngularDeflection=ang, Relative=False,
+                                  AngularDeflection=ang, Relative=relative,
                                   Segments=True)
     facet_face = [-1] * mesh.CountFacets
     if mesh.countSegments() != len(shape.Faces):
@@ -165,9 +165,15 @@ def WriteTruth(stem, header, lines):
 
 
 def Export(out_dir, name, shape, setting, report_fold=False):
-    tag, lin_rel, ang = setting
+    """setting: (name, linear deflection as a fraction of the diagonal,
+    angular deflection in rad), or with a 4th entry "relative": then the
+    linear deflection is BRepMesh's relative one, a fraction of the size of
+    each edge and face (small features get finer facets than large ones)."""
+    tag, lin_rel, ang = setting[:3]
+    relative = len(setting) > 3 and setting[3] == "relative"
     diag = shape.BoundBox.DiagonalLength
-    mesh, facet_face = MeshWithFaces(shape, lin_rel * diag, ang)
+    mesh, facet_face = MeshWithFaces(shape, lin_rel if relative else lin_rel * diag, ang,
+                                     relative)
     classes = ClassifyEdges(shape)
     points, facets = mesh.Topology
     lines, sharp, ignored = TruthLines(shape, points, facets, facet_face, classes, 1e-5 * diag)
@@ -177,6 +183,11 @@ def Export(out_dir, name, shape, setting, report_fold=False):
               "AngularDeflection %.3g rad; %d sharp, %d ignored mesh edges"
               % (name, ".".join(App.Version()[:3]), lin_rel * diag, lin_rel, ang,
                  sharp, ignored))
+    if relative:
+        header = ("%s: FreeCAD %s, relative LinearDeflection %.3g (of each edge's "
+                  "and face's size), AngularDeflection %.3g rad; %d sharp, %d ignored "
+                  "mesh edges" % (name, ".".join(App.Version()[:3]), lin_rel, ang,
+                                  sharp, ignored))
     if report_fold:  # the older sets' headers stay as they were written
         header += "; other edges fold at most %.1f deg" % MaxSmoothDihedral(
             points, facets, lines)
