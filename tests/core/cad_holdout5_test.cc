@@ -1,0 +1,113 @@
+// Ridgeline on a fifth, independent set of CAD-kernel meshes: the parts of
+// tests/data/cad_holdout5 (a revolved sleeve with V, dovetail and internal
+// grooves, a sheet-metal Z bracket with three bends, a drafted end cap with
+// ribs and bosses, a stepped shaft with a D-flat and a closed keyseat, a
+// plate of countersunk and counterbored holes of several sizes, a clevis,
+// a thin-walled snap clip, a drilled manifold block with spot faces, a
+// filleted and chamfered star wheel, a spoked handwheel, a lever with a
+// tangent-chained fillet), built with FreeCAD (OpenCASCADE), each meshed by
+// its standard mesher with a relative linear deflection and by gmsh's
+// Delaunay algorithm (tessellation styles no other set has), with exact
+// B-rep truth (tests/data/cad_holdout5/make_cad_holdout5.py says how). The
+// detector was not tuned on these: the figures are the first ones measured.
+// The test needs neither FreeCAD nor gmsh.
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "tests/fixtures/kernel_meshes.h"
+
+namespace ridgeline {
+namespace {
+
+const std::string kDir = std::string(RIDGELINE_TEST_DATA_DIR) + "/cad_holdout5";
+const std::vector<std::string> kSettings = {"relative", "delaunay"};
+
+// Per part, pooled over its two meshes: the edge F1 and the false edges
+// of main f4f84e0 when the set was made, before anyone looked at it
+// (ratchets: raise them when the detector improves). For comparison, a
+// 40-degree threshold / the best of 20-60 degrees per mesh: bent_bracket
+// 1 / 1, clevis 0.997 / 0.997, flatted_shaft 0.952 / 0.983, grooved_sleeve
+// 0.936 / 0.959, handwheel 0.987 / 0.987, hole_sizes 0.937 / 0.974, lever
+// 0.989 / 0.989, manifold 0.931 / 0.980, ribbed_cap 0.987 / 0.999,
+// snap_clip 1 / 1, star 0.868 / 0.944.
+struct PartRatchet {
+  std::string part;
+  double min_f1;
+  int max_false_edges;
+};
+const std::vector<PartRatchet> kRatchets = {
+    {"grooved_sleeve", 0.9620, 11},
+    {"bent_bracket", 1.0, 0},
+    {"ribbed_cap", 0.9974, 7},
+    {"flatted_shaft", 0.9683, 0},
+    {"hole_sizes", 0.9920, 14},
+    {"clevis", 0.9879, 0},
+    {"snap_clip", 1.0, 0},
+    {"manifold", 0.9418, 13},
+    {"star", 0.9740, 0},
+    {"handwheel", 0.9853, 26},
+    {"lever", 1.0, 0},
+};
+
+std::vector<std::string> Parts() {
+  std::vector<std::string> parts;
+  for (const PartRatchet& r : kRatchets) parts.push_back(r.part);
+  return parts;
+}
+
+TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
+  const auto figures = ScoreKernelMeshes(kDir, Parts(), kSettings);
+  ASSERT_TRUE(figures.ok()) << figures.status();
+  ASSERT_EQ(figures->size(), kRatchets.size() * kSettings.size());
+  std::map<std::string, EdgeScore> by_part;
+  EdgeScore pooled, pooled_40, delaunay, delaunay_40;
+  for (const KernelMeshFigures& m : *figures) {
+    EXPECT_GT(m.truth_edges, 0) << m.name;
+    std::printf("%-30s P %.3f R %.3f F1 %.3f   40 deg: F1 %.3f\n",
+                m.name.c_str(), m.score.Precision(), m.score.Recall(),
+                m.score.F1(), m.threshold_40.F1());
+    const size_t cut = m.name.rfind('_');
+    by_part[m.name.substr(0, cut)] += m.score;
+    pooled += m.score;
+    pooled_40 += m.threshold_40;
+    if (m.name.substr(cut + 1) == "delaunay") {
+      delaunay += m.score;
+      delaunay_40 += m.threshold_40;
+    }
+  }
+  for (const PartRatchet& r : kRatchets) {
+    const EdgeScore& s = by_part[r.part];
+    std::printf("%-20s F1 %.4f, %lld false edges\n", r.part.c_str(), s.F1(),
+                static_cast<long long>(s.false_positives));
+    EXPECT_GE(s.F1(), r.min_f1) << r.part;
+    EXPECT_LE(s.false_positives, r.max_false_edges) << r.part;
+  }
+  std::printf("pooled P %.4f R %.4f F1 %.4f; 40 deg: F1 %.4f\n",
+              pooled.Precision(), pooled.Recall(), pooled.F1(), pooled_40.F1());
+  std::printf("Delaunay meshes: F1 %.4f; 40 deg: F1 %.4f\n", delaunay.F1(),
+              delaunay_40.F1());
+  // The 40-degree threshold scores the same meshes, so this fails if the
+  // files or their reading change.
+  EXPECT_NEAR(pooled_40.F1(), 0.95765, 5e-5);
+  // Ratchets at the first figures (main f4f84e0, untuned): pooled 0.9818
+  // (FreeCAD relative 0.9903, gmsh Delaunay 0.9661; 40 deg 0.9577, relative
+  // 0.9674, Delaunay 0.9395). Pooled, that is above the best threshold chosen
+  // per mesh (0.9808; score_kernel_exports.py --data=tests/data/cad_holdout5),
+  // but below it on six Delaunay meshes and below the 0.99. Lost
+  // today (tests/data/cad_holdout5/README.md lists them): the sleeve's
+  // 10-degree taper crease, the manifold's drill-point flat (0.8 mm circles
+  // of 31 and 59 degrees), the star's 45-degree top chamfer lines on the
+  // Delaunay mesh, the shaft's and the clevis's 30-45-degree chamfer circles
+  // and 36-38-degree flats on the Delaunay meshes, the plate's four one-edge
+  // 15-degree chamfer corner lines; false edges on the Delaunay meshes'
+  // coarse curved faces (the handwheel's rim, the plate's holes).
+  EXPECT_GE(pooled.F1(), 0.9817);
+  EXPECT_GE(delaunay.F1(), 0.9660);
+}
+
+}  // namespace
+}  // namespace ridgeline
