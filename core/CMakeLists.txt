@@ -30,6 +30,7 @@ add_library(ridgeline_core
   feature_topology.cc
   line_smoothing.cc
   local_noise.cc
+  noise_amplitude.cc
   hub_index.cc
   inscribed_cylinder.cc
   locality_order.cc

@@ -40,6 +40,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"line_averaging", &Rules::line_averaging},
       {"noisy_growing", &Rules::noisy_growing},
       {"noisy_crisp_floor", &Rules::noisy_crisp_floor},
+      {"noise_scaled_floor", &Rules::noise_scaled_floor},
       {"smooth_turning", &Rules::smooth_turning},
       {"crisp_seeds", &Rules::crisp_seeds},
       {"crease_lines", &Rules::crease_lines},

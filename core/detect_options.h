@@ -67,6 +67,9 @@ struct DetectOptions {
     // Crisp edges on noisy ground need kNoisyCrispMinDeg and a multiple of
     // the local median angle (core/edge_contrast.h).
     bool noisy_crisp_floor = true;
+    // With noisy_crisp_floor, the fixed kNoisyCrispMinDeg comes down to
+    // kCrispMinDeg where the noise is small (core/noise_amplitude.h).
+    bool noise_scaled_floor = true;
     // Facet lines of coarse cylinders, cones and fillets are flat
     // (core/edge_contrast.h, core/smooth_turning.h).
     bool smooth_turning = true;

@@ -11,6 +11,7 @@
 #include "core/crease_lines.h"
 #include "core/edge_across.h"
 #include "core/local_noise.h"
+#include "core/noise_amplitude.h"
 #include "core/status_macros.h"
 #include "core/straight_lines.h"
 
@@ -304,8 +305,10 @@ class EdgeJudge {
         framed_creases_(rules.framed_creases),
         apart_strong_(rules.apart_strong_neighbours),
         along_faces_(rules.along_faces),
+        noise_scaled_(rules.noise_scaled_floor),
         min_cos_(std::cos(kAcrossMaxDeg * kRadPerDeg)),
-        levels_(mesh, angle) {}
+        levels_(mesh, angle),
+        amplitudes_(mesh, m.face_angle) {}
 
   // Can edge e be a contender or a candidate at all: a face angle in
   // [theta_l, pi)?
@@ -401,16 +404,22 @@ class EdgeJudge {
                                  : EdgeConvexity(mesh_, m_, e);
   }
 
-  // kCrispMinDeg; on a noisy edge kNoisyCrispMinDeg and at least
-  // kCrispNoiseFactor times the noise level around either end. Only there:
-  // on clean ground the level is the median of feature edges, not of noise
-  // (a box's chamfer corner has no edge that is not a feature).
+  // kCrispMinDeg; on a noisy edge kNoisyCrispMinDeg (or, with
+  // noise_scaled_floor, NoiseScaledCrispFloor of the raw face angles'
+  // amplitude at its ends) and at least kCrispNoiseFactor times the noise
+  // level around either end. Only there: on clean ground the level is the
+  // median of feature edges, not of noise (a box's chamfer corner has no
+  // edge that is not a feature).
   double CrispFloor(int e, HalfedgeHandle h) const {
     if (!Noisy(e)) return kCrispMinDeg * kRadPerDeg;
-    const double level =
-        std::max(levels_.Level(mesh_.from_vertex_handle(h).idx()),
-                 levels_.Level(mesh_.to_vertex_handle(h).idx()));
-    return std::max(kNoisyCrispMinDeg * kRadPerDeg, kCrispNoiseFactor * level);
+    const int u = mesh_.from_vertex_handle(h).idx();
+    const int v = mesh_.to_vertex_handle(h).idx();
+    const double level = std::max(levels_.Level(u), levels_.Level(v));
+    const double fixed =
+        noise_scaled_
+            ? NoiseScaledCrispFloor(amplitudes_.At(u), amplitudes_.At(v))
+            : kNoisyCrispMinDeg * kRadPerDeg;
+    return std::max(fixed, kCrispNoiseFactor * level);
   }
 
   // Crisp's contrast test: no side turns more than a / r, unless its
@@ -469,9 +478,12 @@ class EdgeJudge {
   const bool framed_creases_;
   const bool apart_strong_;
   const bool along_faces_;
+  const bool noise_scaled_;
   const double min_cos_;
   // Each end's level once: a hub's spokes all ask for it.
   mutable NoiseLevels levels_;
+  // Each end's amplitude once, as the levels.
+  mutable NoiseAmplitudes amplitudes_;
 };
 
 // Crease lines (crease_lines.h) are crisp, and no facet lines: each is

@@ -72,7 +72,9 @@ namespace ridgeline {
 // the other side reaches (a like chamfer across the whole top face). Noise
 // and the irregular facets of a smooth curved surface have neighbours of
 // comparable angle close by and are mostly not crisp; the floor is
-// kCrispMinDeg, and on a noisy edge (LocalNoise) kNoisyCrispMinDeg and at
+// kCrispMinDeg, and on a noisy edge (LocalNoise) kNoisyCrispMinDeg (with
+// ContrastRules::noise_scaled_floor NoiseScaledCrispFloor, between
+// kCrispMinDeg and kNoisyCrispMinDeg by the noise's amplitude) and at
 // least kCrispNoiseFactor times the median angle at either end
 // (LocalNoiseLevel), so that noise's chance crisp edges are not taken for
 // creases (on clean ground that level would be the feature edges' own: at
@@ -163,6 +165,10 @@ struct ContrastRules {
   // disk fanned from its boundary) shows no across neighbour
   // (edge_across.h, along_faces).
   bool along_faces = false;
+  // On a noisy edge the fixed floor kNoisyCrispMinDeg comes down with the
+  // noise's amplitude around the edge (noise_amplitude.h): the 5% rules
+  // lost at 1% what a threshold finds.
+  bool noise_scaled_floor = false;
 };
 
 // Do edges e and other have an end in common? The ends are those of their

@@ -62,7 +62,8 @@ namespace ridgeline {
 //   (UrlThresholds::straight_rad): noise moves a crease's vertices off its
 //   line, and the paper's A(g) >= B(g, e) stopped an 18-degree crease at
 //   the first vertex where it zig-zags by 13;
-// - takes noisy crisp edges (edge_contrast.h) only from kNoisyCrispMinDeg:
+// - takes noisy crisp edges (edge_contrast.h) only from kNoisyCrispMinDeg
+//   (less where the noise is small: noise_amplitude.h):
 //   the line averages of a finely faceted hole's walls reach 8-13 degrees,
 //   and one such seed between the two rims is a false curve, while a
 //   shallow chamfer needs only one seed on its line and growing does the

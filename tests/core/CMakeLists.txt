@@ -36,6 +36,8 @@ ridgeline_add_test(feature_matching_real_test SOURCES feature_matching_real_test
   LIBS ridgeline_core)
 ridgeline_add_test(local_noise_test SOURCES local_noise_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(noise_amplitude_test SOURCES noise_amplitude_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(hub_index_test SOURCES hub_index_test.cc LIBS ridgeline_core)
 ridgeline_add_test(patch_segmentation_test SOURCES patch_segmentation_test.cc
   LIBS ridgeline_test_fixtures)

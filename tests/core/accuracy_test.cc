@@ -159,7 +159,9 @@ TEST(NoiseSeedsTest, NoisyFamiliesOverEightSeeds) {
 //   the suite's 40 lost edges per seed are not asked of any threshold.
 // - The detector loses shallow chamfers at less noise than the suite's:
 //   at 1% chamfer10_n8 320 and chamfer18_n8 266 of 320 (a plain threshold
-//   0 and 0). Ratchets at those figures; the targets are the threshold's.
+//   4 and 0); with noise_scaled_floor (core/noise_amplitude.h) 302 and 34,
+//   CAD F1 at 1% 0.9782 -> 0.9876, 2% 0.9773 -> 0.9779. Ratchets at those
+//   figures; the targets are the threshold's.
 TEST(NoiseAmplitudesTest, ShallowChamfersUnderOneToFivePercentNoise) {
   auto figures = RunNoiseAmplitudes(DetectOptions{});
   ASSERT_TRUE(figures.ok()) << figures.status();
@@ -172,8 +174,8 @@ TEST(NoiseAmplitudesTest, ShallowChamfersUnderOneToFivePercentNoise) {
   EXPECT_LE(threshold_fn(figures->front(), "chamfer10_n8"), 16);
   EXPECT_GE(threshold_fn(figures->back(), "chamfer10_n8"), 160);
   // Ratchets: detector CAD F1 and smooth false edges per amplitude.
-  const double min_f1[] = {0.978, 0.977, 0.977, 0.979, 0.975};
-  const int64_t max_smooth_fp[] = {0, 0, 6, 6, 16};
+  const double min_f1[] = {0.989, 0.977, 0.977, 0.979, 0.975};
+  const int64_t max_smooth_fp[] = {0, 0, 6, 6, 15};
   for (size_t k = 0; k < figures->size(); ++k) {
     const AmplitudeFigures& a = (*figures)[k];
     EXPECT_GE(a.detector.F1(), min_f1[k]) << a.fraction;

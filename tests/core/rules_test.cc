@@ -17,7 +17,10 @@
 // broad flats; its tapered spindle's gmsh mesh, whose groove bottom one
 // triangle wide is cut into diagonals between the walls' creases, which
 // apart strong neighbours keeps from being crisp; the holdout roof block,
-// whose one-edge ridge joins two gable corners), turning it alone off
+// whose one-edge ridge joins two gable corners), or else on the analytic
+// CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
+// noise-scaled floor lets the 18-degree chamfer's ring ends seed it),
+// turning it alone off
 // changes the features. A rule that changes nothing anywhere is dead code or a
 // switch that is not wired (what each rule buys: ridgeline-accuracy
 // --rule_off).
@@ -29,6 +32,10 @@
 #include "core/mesh_file_reader.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/accuracy_suite.h"
+#include "tests/fixtures/analytic_fixtures.h"
+#include "tests/fixtures/fixture_transforms.h"
+#include "tests/fixtures/noise_amplitudes.h"
+#include "tests/fixtures/noise_seeds.h"
 
 namespace ridgeline {
 namespace {
@@ -103,6 +110,13 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
     const auto mesh = ReadMeshFile(file);
     ASSERT_TRUE(mesh.ok()) << mesh.status();
     untested = RulesWithNoEffect(*mesh, file, untested);
+  }
+  // As RunNoiseAmplitudes numbers its seeds: fixture k takes seed + k.
+  uint64_t seed = kDefaultNoiseSeed;
+  for (const Fixture& f : CadFixtures()) {
+    if (untested.empty()) break;
+    const Fixture noisy = WithNormalNoise(f, kNoiseAmplitudes[0], seed++);
+    untested = RulesWithNoEffect(noisy.mesh, noisy.name, untested);
   }
   for (const DetectOptions::NamedRule* r : untested) {
     ADD_FAILURE() << r->name
