@@ -41,8 +41,8 @@ inline constexpr double kAmplitudeFlatDeg = 0.5;
 // 18-degree chamfer's ring ends read 10-11 degrees in their line averages
 // (the window runs past the chamfer's corner) and are needed to reach the
 // corner; from 3% on the floor is kNoisyCrispMinDeg nearly everywhere, as
-// before (3.5 lost a third of what 3 finds at 1% once flat edges were left
-// out of the amplitude).
+// before (at 1% over the eight seeds, 3.5 finds 218 of that ring's 320
+// edges once flat edges are left out of the amplitude, 3 finds 286).
 inline constexpr double kAmplitudeFloorFactor = 3.0;
 double NoiseScaledCrispFloor(double a, double b);
 
