@@ -8,6 +8,7 @@
 #include "core/angles.h"
 #include "core/edge_across.h"
 #include "core/edge_contrast.h"
+#include "core/measures.h"
 #include "core/straight_lines.h"
 #include "core/trihedral_corners.h"
 #include "core/true_face_angle.h"
@@ -26,7 +27,7 @@ class ConnectorSearch {
                   const UrlThresholds& face,
                   const std::vector<uint8_t>& feature,
                   const std::vector<int>& rank,
-                  const std::vector<uint8_t>* noisy_vertex)
+                  const std::vector<uint8_t>* noisy_vertex, bool junctions)
       : mesh_(mesh),
         crease_(crease),
         face_normal_(face_normal),
@@ -34,7 +35,8 @@ class ConnectorSearch {
         face_(face),
         feature_(feature),
         rank_(rank),
-        noisy_vertex_(noisy_vertex) {}
+        noisy_vertex_(noisy_vertex),
+        junctions_(junctions) {}
 
   // The connector's edges leaving v by halfedge h (from v to the far end,
   // ascending vertex order between the ends so each line is found once), or
@@ -47,11 +49,15 @@ class ConnectorSearch {
       if (feature_[edge] || !Shallow(edge)) return {};
       line.push_back(edge);
       at = OtherEnd(edge, at);
+      // With junctions a hub may end the line, and is taken for no line
+      // point: scanning its star per arriving line would be quadratic (its
+      // own star is summed once, StarAt).
+      if (junctions_ && edge_across::IsHub(mesh_, VertexHandle(at))) break;
       const std::array<int, 2> on = LineEdgesAt(mesh_, crease_, at);
       if (on[0] != edge && on[1] != edge) break;
       edge = on[0] == edge ? on[1] : on[0];
     }
-    if (at <= v || rank_[at] != 2 || !Qualifies(at)) return {};
+    if (at <= v || !Qualifies(at)) return {};
     if (!Corner(v, line.front()) || !Corner(at, line.back())) return {};
     return line;
   }
@@ -87,11 +93,14 @@ class ConnectorSearch {
     return true;
   }
 
-  // May v end a connector: two feature edges, no noise, no hub?
+  // May v end a connector: two feature edges (or three, with junctions),
+  // no noise, no hub (with junctions, a hub will do: CAD exports fan a
+  // chamfer's top from its corner)?
   bool Qualifies(int v) const {
     const VertexHandle vh(v);
-    return rank_[v] == 2 && !mesh_.is_boundary(vh) &&
-           !edge_across::IsHub(mesh_, vh) &&
+    const bool rank = rank_[v] == 2 || (junctions_ && rank_[v] == 3);
+    return rank && !mesh_.is_boundary(vh) &&
+           (junctions_ || !edge_across::IsHub(mesh_, vh)) &&
            !(noisy_vertex_ != nullptr && (*noisy_vertex_)[v]);
   }
 
@@ -107,31 +116,79 @@ class ConnectorSearch {
            crease_[e] < face_.upper_rad;
   }
 
-  // Is v a corner of three flat sectors: the two feature edges and the
-  // line's edge `e` the creases, the rest flat, |d| their excess?
+  // Is v a corner the line's edge `e` must bend: the feature edges and e
+  // the only bent edges (the rest flat together by A(e) / ratio), and
+  // - two feature edges: |d| the excess of three flat sectors (e and the
+  //   two), at least kCrispMinDeg; with junctions, a smaller |d| will do
+  //   where the two turn by kTrihedralMinTurnDeg or more (two creases
+  //   between flat sectors lie on one line: a turn needs a third);
+  // - three (junctions only): |d| at least kCrispMinDeg and not the excess
+  //   of the three, so flat sectors need a fourth crease.
   bool Corner(int v, int e) const {
+    const Star& star = StarAt(v);
+    if (!star.closed) return false;
     const double a = TrueFaceAngle(mesh_, face_normal_, e);
-    std::array<double, 3> angle = {a, 0, 0};
-    int creases = 1;
-    double sector_turning = 0;
+    std::array<double, 4> angle = {a, 0, 0, 0};
+    for (int k = 0; k < 3; ++k) angle[k + 1] = star.angle[k];
+    const int creases = star.features + 1;
+    const double sector_turning = star.turning - a;
+    if (sector_turning * kTrihedralSectorRatio > a) return false;
+    const auto& far = star.far;
+    const double defect = std::fabs(angle_defect_[v]);
+    const double floor = kCrispMinDeg * kRadPerDeg;
+    const double tolerance = kTrihedralDefectTolerance * defect;
+    if (creases == 3) {
+      const double excess = SphericalExcess(angle[0], angle[1], angle[2]);
+      if (!(excess > 0) || std::fabs(defect - excess) > tolerance) {
+        return false;
+      }
+      return defect >= floor || (junctions_ && Turns(v, far[0], far[1]));
+    }
+    if (creases != 4 || !junctions_ || defect < floor) return false;
+    const double kept = SphericalExcess(angle[1], angle[2], angle[3]);
+    return !(kept > 0 && std::fabs(defect - kept) <= tolerance);
+  }
+
+  // What v's star holds: its feature edges' true face angles and far ends
+  // (the first three), the summed true face angles of its other edges, and
+  // whether every edge has two faces. Summed once per vertex, so that the
+  // lines ending at a hub cost O(1) each after the first.
+  struct Star {
+    std::array<double, 3> angle = {0, 0, 0};
+    std::array<int, 3> far = {-1, -1, -1};
+    int features = 0;
+    double turning = 0;
+    bool closed = true;
+  };
+
+  const Star& StarAt(int v) const {
+    if (star_.empty()) {
+      star_.resize(mesh_.n_vertices());
+      have_star_.assign(mesh_.n_vertices(), 0);
+    }
+    Star& star = star_[v];
+    if (have_star_[v]) return star;
+    have_star_[v] = 1;
     for (auto h : mesh_.voh_range(VertexHandle(v))) {
       const int g = mesh_.edge_handle(h).idx();
-      if (g == e) continue;
       const double b = TrueFaceAngle(mesh_, face_normal_, g);
-      if (b < 0) return false;
+      if (b < 0) star.closed = false;
       if (!feature_[g]) {
-        sector_turning += b;
-      } else if (creases < 3) {
-        angle[creases++] = b;
+        star.turning += b;
+      } else if (star.features < 3) {
+        star.far[star.features] = mesh_.to_vertex_handle(h).idx();
+        star.angle[star.features++] = b;
       }
     }
-    if (creases != 3 || sector_turning * kTrihedralSectorRatio > a) {
-      return false;
-    }
-    const double defect = std::fabs(angle_defect_[v]);
-    const double excess = SphericalExcess(angle[0], angle[1], angle[2]);
-    return defect >= kCrispMinDeg * kRadPerDeg && excess > 0 &&
-           std::fabs(defect - excess) <= kTrihedralDefectTolerance * defect;
+    return star;
+  }
+
+  // Do the creases to far ends f and g turn at v by kTrihedralMinTurnDeg?
+  bool Turns(int v, int f, int g) const {
+    return TurningAngle(mesh_.point(VertexHandle(f)),
+                        mesh_.point(VertexHandle(v)),
+                        mesh_.point(VertexHandle(g))) >=
+           kTrihedralMinTurnDeg * kRadPerDeg;
   }
 
   const TriMesh& mesh_;
@@ -142,6 +199,9 @@ class ConnectorSearch {
   const std::vector<uint8_t>& feature_;
   const std::vector<int>& rank_;
   const std::vector<uint8_t>* noisy_vertex_;
+  const bool junctions_;
+  mutable std::vector<Star> star_;
+  mutable std::vector<uint8_t> have_star_;
 };
 
 }  // namespace
@@ -151,7 +211,7 @@ std::vector<int> CornerConnectorEdges(
     const std::vector<OpenMesh::Vec3d>& face_normal,
     const std::vector<double>& angle_defect, const UrlThresholds& face,
     const std::vector<int>& feature_edges,
-    const std::vector<uint8_t>* noisy_vertex) {
+    const std::vector<uint8_t>* noisy_vertex, bool junctions) {
   std::vector<uint8_t> feature(mesh.n_edges(), 0);
   std::vector<int> rank(mesh.n_vertices(), 0);
   std::vector<int> ends;
@@ -165,7 +225,7 @@ std::vector<int> CornerConnectorEdges(
   }
   std::sort(ends.begin(), ends.end());
   const ConnectorSearch search(mesh, crease_angle, face_normal, angle_defect,
-                               face, feature, rank, noisy_vertex);
+                               face, feature, rank, noisy_vertex, junctions);
   std::vector<std::vector<int>> lines;
   for (int v : ends) {
     if (!search.Qualifies(v)) continue;

@@ -48,14 +48,31 @@ namespace ridgeline {
 // excess of three creases there; a cylinder's or fillet's facet line has a
 // like line across it (it is smooth-turning, or fails the contrast).
 // `angle_defect` is MeshMeasures::angle_defect, `face` the face-angle
-// thresholds. Returns the edges to add, ascending, no repeats. Cost:
+// thresholds.
+//
+// With `junctions` (DetectOptions::Rules::junction_connectors), two more
+// kinds of end: a vertex where three feature edges meet whose |d| (at least
+// kCrispMinDeg) is not the excess of their three face angles, the line's
+// edge the only other bent edge, so four flat sectors meet there and the
+// line is the fourth crease; and a rank-2 end whose |d| is the excess but
+// under kCrispMinDeg, where the two feature edges turn by
+// kTrihedralMinTurnDeg or more (two creases between flat sectors lie on
+// one line: a turn needs a third crease). An octagonal flange whose top
+// edges are chamfered at 20 degrees has a 15-degree line down each corner
+// where two chamfers meet (tests/data/cad_holdout4, polygon_flange): from
+// the turn of the two 20-degree chamfer tops (|d| = E = 2.5) to the
+// junction of the corner's 45-degree vertical and the two 70-degree
+// chamfer feet (|d| 42.5, E of those three 30.7). With `junctions` a hub
+// may end a line too (CAD exports fan a chamfer's top from its corner);
+// each end's star is summed once.
+// Returns the edges to add, ascending, no repeats. Cost:
 // O(m + feature vertices * valence * line length), m feature edges.
 std::vector<int> CornerConnectorEdges(
     const TriMesh& mesh, const std::vector<double>& crease_angle,
     const std::vector<OpenMesh::Vec3d>& face_normal,
     const std::vector<double>& angle_defect, const UrlThresholds& face,
     const std::vector<int>& feature_edges,
-    const std::vector<uint8_t>* noisy_vertex);
+    const std::vector<uint8_t>* noisy_vertex, bool junctions = false);
 
 }  // namespace ridgeline
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/angles.h"
 #include "core/curve_breaking.h"
 #include "core/curve_growing.h"
 #include "core/falseness.h"
@@ -91,10 +92,14 @@ void DetectCurveAt(const CurveInputs& in, int seed,
     ClearTurnCorners(pieces);
   }
   if (t.rules.trihedral_corners) {
+    const double defect_floor =
+        t.rules.small_defect_corners
+            ? std::min(t.angle_defect.lower_rad,
+                       kSmallCornerDefectDeg * kRadPerDeg)
+            : t.angle_defect.lower_rad;
     MarkTrihedralCorners(in.mesh, in.crease_angle, in.face_angle,
-                         t.face_angle.upper_rad, in.angle_defect,
-                         t.angle_defect.lower_rad, pieces,
-                         t.rules.three_edge_corners);
+                         t.face_angle.upper_rad, in.angle_defect, defect_floor,
+                         pieces, t.rules.three_edge_corners);
   }
   if (second_look != nullptr) second_look->CountCurveEnds(pieces);
   stats.subcurves += static_cast<int64_t>(pieces.size());

@@ -263,7 +263,8 @@ absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
     for (int e : CornerConnectorEdges(
              mesh, crease, measures.face_normal, measures.angle_defect,
              t.face_angle, features.edges(),
-             judged.noisy() ? &judged.noise.noisy_vertex : nullptr)) {
+             judged.noisy() ? &judged.noise.noisy_vertex : nullptr,
+             t.rules.junction_connectors)) {
       features.AssertEdge(e);
     }
   }

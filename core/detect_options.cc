@@ -52,6 +52,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"turn_corners", &Rules::turn_corners},
       {"trihedral_corners", &Rules::trihedral_corners},
       {"three_edge_corners", &Rules::three_edge_corners},
+      {"small_defect_corners", &Rules::small_defect_corners},
       {"lone_creases", &Rules::lone_creases},
       {"parallel_curves", &Rules::parallel_curves},
       {"crisp_curves", &Rules::crisp_curves},
@@ -62,6 +63,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"crease_gaps", &Rules::crease_gaps},
       {"corner_bridges", &Rules::corner_bridges},
       {"corner_connectors", &Rules::corner_connectors},
+      {"junction_connectors", &Rules::junction_connectors},
       {"topology_rules", &Rules::topology_rules},
       {"cylinder_rims", &Rules::cylinder_rims},
   };

@@ -109,6 +109,10 @@ struct DetectOptions {
     // With trihedral_corners: a vertex of three edges is judged by the
     // triangles beyond its three (core/trihedral_corners.h, far_sectors).
     bool three_edge_corners = true;
+    // With trihedral_corners: the defect need only be kTrihedralMinDefectDeg,
+    // not theta_l: the excess test is the evidence, and small chamfers
+    // meet with small excess (core/trihedral_corners.h).
+    bool small_defect_corners = true;
     // A short piece of few, steep, theta_u-strong edges with no like
     // parallel edge beside it and a strong edge at each end is not
     // short-false, however few its edges (core/lone_crease.h).
@@ -141,6 +145,10 @@ struct DetectOptions {
     // A shallow straight crease between two corners of kept curves, each a
     // corner of three flat sectors, is a feature (core/corner_connectors.h).
     bool corner_connectors = true;
+    // With corner_connectors: a connector may end where three kept curves
+    // meet whose defect they leave unexplained, or at a turn of two of
+    // small defect (core/corner_connectors.h).
+    bool junction_connectors = true;
     // Rank-2 turns by edge angle alone, tips by theta_u, strength in the
     // merged curve two positions either side (core/feature_topology.h).
     bool topology_rules = true;

@@ -55,6 +55,18 @@ namespace ridgeline {
 // in each sector at a model corner makes this vertex (5 of a hex bolt's 6
 // chamfer corners: defect 37.1 degrees, the excess of 66.6 / 60 / 66.6); a
 // smooth or noisy surface bends across the far edges as across the creases.
+//
+// The defect floor (`angle_defect_lower_rad`) is theta_l in the paper's
+// spirit, but the excess test is the evidence, and it stays sharp well
+// below 20 degrees (|d| within 20% of E, every crease theta_u-strong, the
+// sectors flat): with DetectOptions::Rules::small_defect_corners the
+// caller passes kSmallCornerDefectDeg (the crisp floor, as the corner
+// connectors ask) when it is lower. A 1 mm 45-degree chamfer on a gusset's
+// 45-degree slope meets the slope's ends with creases of 60 / 45 / 45
+// degrees and |d| = E = 19.47 (tests/data/cad_holdout4, gusseted_angle:
+// every gusset's chamfer ends, slope ends and foot lines were short-false,
+// 32 edges per mesh); a 40-degree threshold keeps them all.
+inline constexpr double kSmallCornerDefectDeg = 8.0;
 inline constexpr double kTrihedralMinTurnDeg = 30.0;
 inline constexpr double kTrihedralDefectTolerance = 0.2;
 inline constexpr double kTrihedralSectorRatio = 4.0;

@@ -218,6 +218,10 @@ TEST_F(AccuracyTest, RealExportFamily) {
   EXPECT_EQ(f.cases, 5);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
   EXPECT_GE(f.detector.pooled.F1(), 0.98);
+  // Ratchet: exact topology on all five since junction_connectors found
+  // octagonal_pocket's one 30-degree vertical between two outline turns at
+  // fan centres (4 of 5 before).
+  EXPECT_GE(f.TopologyFraction(f.detector), 1.0);
   int idler_risers = 0;
   for (const CaseResult& r : report_->cases) {
     if (r.name != "idler_riser.stl") continue;

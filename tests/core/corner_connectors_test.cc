@@ -81,6 +81,70 @@ TEST(CornerConnectorsTest, NoConnectorWithoutARidge) {
   EXPECT_THAT(Connectors(ToTriMesh(CubeMesh(3))), IsEmpty());
 }
 
+// A 10 x 10 x 5 box whose top edges are all chamfered 2 mm wide at 20
+// degrees: at each top corner the two chamfers meet in a 28-degree line
+// from the turn of the two 20-degree chamfer tops (|d| = E = 3.5 degrees,
+// under kCrispMinDeg) down to the junction of the 90-degree vertical and
+// the two 70-degree chamfer feet (four flat sectors). Vertices: bottom
+// 0-3, the chamfer feet's corners 4-7 (above 0-3), the top's 8-11.
+MeshArrays ChamferedBox() {
+  const double foot = 5 - 2 * std::tan(20 * kRadPerDeg);
+  MeshArrays m;
+  m.positions = {{0, 0, 0},    {10, 0, 0},    {10, 10, 0},    {0, 10, 0},
+                 {0, 0, foot}, {10, 0, foot}, {10, 10, foot}, {0, 10, foot},
+                 {2, 2, 5},    {8, 2, 5},     {8, 8, 5},      {2, 8, 5}};
+  auto quad = [&](uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+    m.triangles.push_back({a, b, c});
+    m.triangles.push_back({a, c, d});
+  };
+  quad(0, 3, 2, 1);  // Bottom.
+  for (uint32_t k = 0; k < 4; ++k) {
+    const uint32_t j = (k + 1) % 4;
+    quad(k, j, j + 4, k + 4);          // Side.
+    quad(k + 4, j + 4, j + 8, k + 8);  // Chamfer.
+  }
+  quad(8, 9, 10, 11);  // Top.
+  return m;
+}
+
+// The corner lines are found only with junctions: one end is a junction,
+// the other a turn of small defect.
+TEST(CornerConnectorsTest, AChamferedBoxsCornerLinesNeedJunctionEnds) {
+  const TriMesh mesh = ToTriMesh(ChamferedBox());
+  const auto m = ComputeMeasures(mesh, {});
+  ASSERT_TRUE(m.ok());
+  std::vector<int> lines, edges;
+  for (uint32_t k = 0; k < 4; ++k) {
+    lines.push_back(EdgeBetween(mesh, int(k + 4), int(k + 8)));
+  }
+  std::sort(lines.begin(), lines.end());
+  for (size_t e = 0; e < mesh.n_edges(); ++e) {
+    if (m->face_angle[e] >= 15 * kRadPerDeg &&
+        !std::binary_search(lines.begin(), lines.end(), int(e))) {
+      edges.push_back(int(e));
+    }
+  }
+  ASSERT_EQ(edges.size(), 16u);
+  EXPECT_NEAR(m->face_angle[lines[0]] / kRadPerDeg, 27.9, 0.1);
+  EXPECT_THAT(CornerConnectorEdges(mesh, m->face_angle, m->face_normal,
+                                   m->angle_defect, kFace, edges, nullptr),
+              IsEmpty());
+  EXPECT_EQ(CornerConnectorEdges(mesh, m->face_angle, m->face_normal,
+                                 m->angle_defect, kFace, edges, nullptr, true),
+            lines);
+  // Without the chamfers' feet kept, the lower end has one kept edge.
+  std::vector<int> no_feet;
+  for (int e : edges) {
+    if (std::fabs(m->face_angle[e] - 70 * kRadPerDeg) > 1e-6) {
+      no_feet.push_back(e);
+    }
+  }
+  EXPECT_THAT(
+      CornerConnectorEdges(mesh, m->face_angle, m->face_normal, m->angle_defect,
+                           kFace, no_feet, nullptr, true),
+      IsEmpty());
+}
+
 // The detector keeps the ridge, and a junction at each apex; the rule off,
 // the ridge is lost.
 TEST(CornerConnectorsTest, TheDetectorKeepsTheRidgeOnlyWithTheRule) {

@@ -158,5 +158,39 @@ TEST(TrihedralCornersTest, MarksTheEndsOfCrispPiecesOnly) {
   EXPECT_FALSE(pieces[0].corner_front);
 }
 
+// A chamfer's end on a sloped face, as a gusset's 1 mm 45-degree chamfer
+// meets the end of its 45-degree slope on the leg: the slope, the chamfer
+// and the leg top meet in creases of 45, 45 and 60 degrees, flat sectors
+// (a flat edge in each; the leg top's sector is reflex, two), and the
+// defect is their excess, 19.47 degrees: under theta_l, over the small
+// corners' floor.
+TEST(TrihedralCornersTest, ASmallChamferCornerNeedsTheSmallFloor) {
+  const double r = std::sqrt(0.5);
+  MeshArrays arrays;
+  arrays.positions = {{0, 0, 0},        {-1, 0, 0},     {-1, -r, r}, {0, -r, r},
+                      {0.5, -2 * r, r}, {1, -2 * r, 0}, {1, 0, 0},   {0, 1, 0}};
+  for (uint32_t k = 1; k <= 7; ++k) {
+    arrays.triangles.push_back({0, k, k % 7 + 1});
+  }
+  const TriMesh mesh = ToTriMesh(arrays);
+  const MeshMeasures m = Measures(mesh);
+  EXPECT_NEAR(std::fabs(m.angle_defect[0]) / kRadPerDeg, 19.47, 0.01);
+  EXPECT_NEAR(m.face_angle[EdgeBetween(mesh, 0, 1)] / kRadPerDeg, 45, 1e-6);
+  EXPECT_NEAR(m.face_angle[EdgeBetween(mesh, 0, 3)] / kRadPerDeg, 45, 1e-6);
+  EXPECT_NEAR(m.face_angle[EdgeBetween(mesh, 0, 5)] / kRadPerDeg, 60, 1e-6);
+  EXPECT_FALSE(IsTrihedralCorner(mesh, m.face_angle, m.face_angle, kUpper,
+                                 m.angle_defect, kLower, 0));
+  EXPECT_TRUE(IsTrihedralCorner(mesh, m.face_angle, m.face_angle, kUpper,
+                                m.angle_defect,
+                                kSmallCornerDefectDeg * kRadPerDeg, 0));
+  // Bend the chamfer's sector: the excess no longer vouches for it.
+  arrays.positions[4][2] += 0.2;
+  const TriMesh bent = ToTriMesh(arrays);
+  const MeshMeasures mb = Measures(bent);
+  EXPECT_FALSE(IsTrihedralCorner(bent, mb.face_angle, mb.face_angle, kUpper,
+                                 mb.angle_defect,
+                                 kSmallCornerDefectDeg * kRadPerDeg, 0));
+}
+
 }  // namespace
 }  // namespace ridgeline
