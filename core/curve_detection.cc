@@ -16,7 +16,8 @@ namespace ridgeline {
 namespace {
 
 // `s`'s size for short-falseness (core/falseness.h, 0: its edges): the
-// larger of its edges and its length in `in.edge_length_unit`. When an end
+// larger of its edges and its length in `in.edge_length_unit` (with
+// edge_samples, edge by edge: PieceSamples). When an end
 // lies in local noise, its edges alone, counted past line points with
 // piece_spans (core/piece_spans.h): there a fragment's length says nothing
 // about a tessellator's spacing (a noisy height field's fragments read
@@ -28,6 +29,9 @@ double CleanLengthInEdges(const CurveInputs& in, const Subcurve& s) {
     return in.thresholds.rules.piece_spans
                ? PieceSpans(in.mesh, in.face_angle, s)
                : 0;
+  }
+  if (in.thresholds.rules.edge_samples) {
+    return PieceSamples(in.mesh, s, in.edge_length_unit);
   }
   return std::max(static_cast<double>(s.edges.size()),
                   PieceLengthInEdges(in.mesh, s, in.edge_length_unit));

@@ -59,6 +59,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"rungs", &Rules::rungs},
       {"short_by_length", &Rules::short_by_length},
       {"piece_spans", &Rules::piece_spans},
+      {"edge_samples", &Rules::edge_samples},
       {"second_look", &Rules::second_look},
       {"crease_gaps", &Rules::crease_gaps},
       {"corner_bridges", &Rules::corner_bridges},

@@ -133,6 +133,10 @@ struct DetectOptions {
     // piece's edges past line points, as a 1-to-4 split leaves the count
     // as it was (core/piece_spans.h).
     bool piece_spans = true;
+    // With short_by_length: a clean-ended piece's size is summed edge by
+    // edge, each the larger of one and its length in median edges
+    // (core/falseness.h, PieceSamples).
+    bool edge_samples = true;
     // Short pieces dropped before the curves ending at them were known are
     // judged again (core/second_look.h).
     bool second_look = true;

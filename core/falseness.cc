@@ -49,6 +49,19 @@ double PieceLengthInEdges(const TriMesh& mesh, const Subcurve& s, double unit) {
   return length / unit;
 }
 
+double PieceSamples(const TriMesh& mesh, const Subcurve& s, double unit) {
+  if (!(unit > 0)) return 0;
+  double samples = 0;
+  for (size_t i = 0; i + 1 < s.vertices.size(); ++i) {
+    const double length =
+        (mesh.point(TriMesh::VertexHandle(s.vertices[i + 1])) -
+         mesh.point(TriMesh::VertexHandle(s.vertices[i])))
+            .norm();
+    samples += std::max(1.0, length / unit);
+  }
+  return samples;
+}
+
 namespace {
 
 using VertexHandle = TriMesh::VertexHandle;

@@ -51,6 +51,19 @@ double MedianEdgeLength(const TriMesh& mesh);
 // O(length of s).
 double PieceLengthInEdges(const TriMesh& mesh, const Subcurve& s, double unit);
 
+// The size of `s` in samples of the mesh (rule edge_samples,
+// docs/DETECTOR.md, "Filtration and breaking"): each edge counts as one
+// sample or as its length in `unit` (the median edge), whichever is more.
+// It is at least both the edge count and PieceLengthInEdges. Why edge by
+// edge: a piece that mixes a mitre's short edges with a long straight
+// line (a rib's 37 mm slope edge between two 5-edge fillet mitres of
+// 0.4-0.9 mm) is neither as short as its 11 edges nor as its 11.6 median
+// lengths; its line alone spans ten of the mesh's samples, and each mitre
+// edge is a sample of its own. A piece made of the mesh's own edges (noise,
+// a facet line) reads as before: count and length agree edge by edge.
+// 0 when `unit` is not positive. O(length of s).
+double PieceSamples(const TriMesh& mesh, const Subcurve& s, double unit);
+
 // Long-falseness: s is false if neither end is strong in angle defect nor a
 // known feature, and every vertex of s is a known feature or adjacent (by an
 // edge) to one. A closed subcurve has no ends, so only the second condition

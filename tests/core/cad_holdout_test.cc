@@ -36,7 +36,7 @@ struct PartRatchet {
   int max_false_edges;
 };
 const std::vector<PartRatchet> kRatchets = {
-    {"ribbed_bracket", 0.966, 0}, {"cross_drilled_tube", 0.997, 5},
+    {"ribbed_bracket", 0.987, 0}, {"cross_drilled_tube", 0.997, 5},
     {"grooved_shaft", 0.999, 1},  {"gear", 0.999, 0},
     {"shelled_housing", 1.0, 0},  {"cone_transition", 0.954, 0},
     {"domed_cylinder", 0.904, 0}, {"pulley", 0.977, 0},
@@ -81,8 +81,10 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // the set was made; 0.9637 on main before lone creases, 0.9759 before crease
   // lines, curve continuation and framed creases). Target: at least the best
   // threshold chosen per mesh, 0.9875, and 0.99 (score_kernel_exports.py
-  // --data=tests/data/cad_holdout). Lost today: the coarse ribbed bracket's
-  // long one-edge lines, which go on into a fillet mitre (short-falseness), the
+  // --data=tests/data/cad_holdout); 0.9900 with edge_samples (the coarse
+  // ribbed bracket's rib-slope lines between two fillet mitres, 0.836 ->
+  // 0.957). Lost today: the coarse ribbed bracket's one-edge inner-corner
+  // lines, which go on into a fillet mitre from one strong end, the
   // coarse domed cylinder's 25-degree rim (meshed at 35-41 degrees beside
   // 30-39-degree cap facets), the coarse pulley's chamfer circles (their
   // bend lies in the diagonals: the inner circle's edges read 4-44 degrees),
@@ -90,7 +92,7 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // beside 27.7-degree facet lines) and 30-degree chamfer (read as local noise
   // on clean ground), the fillet block's 4-edge mitres and one-edge pocket
   // corners (short-false between weak ends).
-  EXPECT_GE(pooled.F1(), 0.9866);
+  EXPECT_GE(pooled.F1(), 0.9899);
 }
 
 }  // namespace

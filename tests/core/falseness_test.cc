@@ -292,5 +292,41 @@ TEST(ShortByLengthTest, LongLineOfFewEdgesIsNotShortFalse) {
   EXPECT_DOUBLE_EQ(PieceLengthInEdges(mesh, band, 0.0), 0.0);
 }
 
+// A strip whose lower row is four short edges (0.25) and one long (9): a
+// fillet's mitre running into a long straight line.
+TEST(ShortByLengthTest, EdgeSamplesCountShortAndLongEdgesEach) {
+  MeshArrays m;
+  const double xs[] = {0, 0.25, 0.5, 0.75, 1, 10};
+  for (int row = 0; row < 2; ++row) {
+    for (double x : xs) m.positions.push_back({x, double(row), 0.0});
+  }
+  for (uint32_t i = 0; i < 5; ++i) {
+    m.triangles.push_back({i, i + 1, i + 7});
+    m.triangles.push_back({i, i + 7, i + 6});
+  }
+  const TriMesh mesh = ToTriMesh(m);
+  Subcurve piece;
+  for (int i = 0; i < 6; ++i) piece.vertices.push_back(i);
+  for (int i = 0; i < 5; ++i)
+    piece.edges.push_back(EdgeBetween(mesh, i, i + 1));
+  EXPECT_DOUBLE_EQ(PieceLengthInEdges(mesh, piece, 1.0), 10.0);
+  EXPECT_DOUBLE_EQ(PieceSamples(mesh, piece, 1.0), 4 + 9.0);
+  EXPECT_DOUBLE_EQ(PieceSamples(mesh, piece, 0.0), 0.0);
+  const std::vector<double> defect(mesh.n_vertices(), 0.0);
+  const std::vector<uint8_t> known(mesh.n_vertices(), 0);
+  AngleDefectStrength strength(mesh, defect, kDefect);
+  // Two weak ends ask 12: 5 edges and 10 median edges are short, 13
+  // samples are not.
+  EXPECT_TRUE(IsShortFalse(piece, known, strength, 6, true, 10.0));
+  EXPECT_FALSE(IsShortFalse(piece, known, strength, 6, true,
+                            PieceSamples(mesh, piece, 1.0)));
+  // Edges as long as the unit read as their count.
+  Subcurve even;
+  even.vertices = {6, 7, 8, 9, 10};
+  for (int i = 6; i < 10; ++i)
+    even.edges.push_back(EdgeBetween(mesh, i, i + 1));
+  EXPECT_DOUBLE_EQ(PieceSamples(mesh, even, 0.25), 4.0);
+}
+
 }  // namespace
 }  // namespace ridgeline
