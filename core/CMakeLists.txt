@@ -23,6 +23,7 @@ add_library(ridgeline_core
   edge_across.cc
   edge_contrast.cc
   edge_strength.cc
+  far_rims.cc
   falseness.cc
   lone_crease.cc
   feature_geometry.cc

@@ -121,7 +121,7 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
             ContrastRules{rules.framed_creases,
                           rules.crisp_seeds && rules.crease_lines,
                           rules.broad_flats, rules.apart_strong_neighbours,
-                          rules.along_faces}));
+                          rules.along_faces, rules.far_rims}));
     if (rules.smooth_turning) {
       FlattenSmoothTurning(j.contrast, crease);
       RIDGELINE_ASSIGN_OR_RETURN(

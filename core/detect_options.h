@@ -89,6 +89,11 @@ struct DetectOptions {
     // disk fanned from its boundary) lies along it, not across: it shows
     // crisp's contrast no rival (core/edge_across.h).
     bool along_faces = true;
+    // A like crease across a face far wider than the edge's straight line
+    // is long, beside a sharp crease close on the other side, is the same
+    // curve across a plane (a disk's far rim), no rival for crisp's
+    // contrast (core/edge_contrast.h, FarAcrossPlane).
+    bool far_rims = true;
     // A curve the url rules stop goes on into the edge that continues its
     // shape: about its angle, turning as it turned (core/curve_continuation.h).
     bool curve_continuation = true;

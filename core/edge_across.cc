@@ -60,6 +60,18 @@ HalfedgeHandle LineEndArriving(const TriMesh& mesh,
   return arriving;
 }
 
+// The length of the straight line of `h` (header).
+double StraightLineLength(const TriMesh& mesh,
+                          const std::vector<double>& face_angle,
+                          HalfedgeHandle h) {
+  const HalfedgeHandle end[2] = {
+      LineEndArriving(mesh, face_angle, h),
+      LineEndArriving(mesh, face_angle, mesh.opposite_halfedge_handle(h))};
+  return (mesh.point(mesh.to_vertex_handle(end[0])) -
+          mesh.point(mesh.to_vertex_handle(end[1])))
+      .norm();
+}
+
 namespace {
 
 // Does the face of `inside` (a halfedge of e, direction `dir`) lie along e

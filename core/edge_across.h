@@ -40,6 +40,13 @@ TriMesh::HalfedgeHandle LineEndArriving(const TriMesh& mesh,
                                         const std::vector<double>& face_angle,
                                         TriMesh::HalfedgeHandle arriving);
 
+// The distance between the two ends of the straight line through the edge
+// of `h` (LineEndArriving both ways, through line points): a 1-to-4 split
+// leaves it as it was.
+double StraightLineLength(const TriMesh& mesh,
+                          const std::vector<double>& face_angle,
+                          TriMesh::HalfedgeHandle h);
+
 // The side of e (face angle `a`, unit direction `dir`) on the face of
 // `inside`, a halfedge of e: the stronger of what that face shows and what
 // lies beyond the flat band across it, among edges within the across cone

@@ -10,6 +10,7 @@
 #include "core/broad_flats.h"
 #include "core/crease_lines.h"
 #include "core/edge_across.h"
+#include "core/far_rims.h"
 #include "core/local_noise.h"
 #include "core/status_macros.h"
 #include "core/straight_lines.h"
@@ -21,6 +22,7 @@ using edge_across::Across;
 using edge_across::IsHub;
 using edge_across::LineEndArriving;
 using edge_across::Neighbour;
+using edge_across::StraightLineLength;
 using Vec3 = OpenMesh::Vec3d;
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
 using VertexHandle = TriMesh::VertexHandle;
@@ -109,13 +111,8 @@ bool IsFramed(const TriMesh& mesh, const std::vector<double>& face_angle,
   for (const Neighbour& n : side) {
     if (n.edge < 0 || n.angle < upper) return false;
   }
-  const HalfedgeHandle end[2] = {
-      LineEndArriving(mesh, face_angle, h),
-      LineEndArriving(mesh, face_angle, mesh.opposite_halfedge_handle(h))};
-  const double line_length = (mesh.point(mesh.to_vertex_handle(end[0])) -
-                              mesh.point(mesh.to_vertex_handle(end[1])))
-                                 .norm();
-  return std::min(side[0].width, side[1].width) >= kFramedAspect * line_length;
+  return std::min(side[0].width, side[1].width) >=
+         kFramedAspect * StraightLineLength(mesh, face_angle, h);
 }
 
 // Distance from the line through edge e to the midpoint of edge g.
@@ -304,6 +301,7 @@ class EdgeJudge {
         framed_creases_(rules.framed_creases),
         apart_strong_(rules.apart_strong_neighbours),
         along_faces_(rules.along_faces),
+        far_rims_(rules.far_rims),
         min_cos_(std::cos(kAcrossMaxDeg * kRadPerDeg)),
         levels_(mesh, angle) {}
 
@@ -421,6 +419,8 @@ class EdgeJudge {
   // With apart_strong_neighbours, a theta_u-strong neighbour that meets e
   // at a vertex (SharesVertex) excuses nothing: it is no chamfer's other
   // line but a crease e runs into, as a rung across a band does.
+  // With far_rims, a rival across a plane (FarAcrossPlane) counts for
+  // nothing either: a disk's rim sees its own far rim.
   bool StandsOut(int e, double a, const Neighbour (&side)[2]) const {
     for (int k = 0; k < 2; ++k) {
       const Neighbour& n = side[k];
@@ -429,7 +429,12 @@ class EdgeJudge {
           !(apart_strong_ && SharesVertex(mesh_, m_.face_angle, e, n.edge))) {
         continue;
       }
-      if (n.width <= kBandWidthRatio * side[1 - k].width) return false;
+      if (n.width > kBandWidthRatio * side[1 - k].width) continue;
+      if (far_rims_ && FarAcrossPlane(mesh_, m_.face_angle, e, n, side[1 - k],
+                                      face_.upper_rad, apart_strong_)) {
+        continue;
+      }
+      return false;
     }
     return true;
   }
@@ -469,6 +474,7 @@ class EdgeJudge {
   const bool framed_creases_;
   const bool apart_strong_;
   const bool along_faces_;
+  const bool far_rims_;
   const double min_cos_;
   // Each end's level once: a hub's spokes all ask for it.
   mutable NoiseLevels levels_;

@@ -126,6 +126,10 @@ inline constexpr double kLineStripAspect = 2.0;
 // hole's 8-9 degree flank facets between their crests (counter.unitsmm) read
 // framed below 1 (45 of them at 0.75, 192 at 0.5).
 inline constexpr double kFramedAspect = 1.5;
+// A band this many times as wide as the edge's straight line is long is no
+// facet of a smooth surface beside that line (FarAcrossPlane): kBandWidthRatio,
+// the width rule's own factor, read against the line instead of the other band.
+inline constexpr double kFarRimAspect = kBandWidthRatio;
 
 // Only edges with theta_l <= A(e) are examined; boundary edges never are.
 // `angle` (by edge index) is the crease angle the detector works with:
@@ -163,6 +167,10 @@ struct ContrastRules {
   // disk fanned from its boundary) shows no across neighbour
   // (edge_across.h, along_faces).
   bool along_faces = false;
+  // A rival across a band at least kFarRimAspect times as wide as the
+  // edge's straight line is long does not count against it when the other
+  // side's neighbour is a theta_u-strong crease apart from it (FarAcrossPlane).
+  bool far_rims = false;
 };
 
 // Do edges e and other have an end in common? The ends are those of their

@@ -188,12 +188,12 @@ TEST(NoiseAmplitudesTest, ShallowChamfersUnderOneToFivePercentNoise) {
 TEST_F(AccuracyTest, ExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExport);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
-  // Target met: F1 0.991, topology 22 of 24 (the hex nut and the two pin
-  // plates exact), as split 1-to-4. Lost: the 30-degree lines of
-  // boss_48_k4_c60 (an 11-degree fillet line lies across the wall) and of
-  // block_round_c60_k3 (seeded, not kept).
-  EXPECT_GE(f.detector.pooled.F1(), 0.991);
-  EXPECT_GE(f.detector.topology_exact, 22);
+  // Target met: F1 0.998, topology 23 of 24, as split 1-to-4 (0.991, 22
+  // before far_rims found boss_48_k4_c60's 30-degree chamfer circle, whose
+  // far rim across the boss's top read as a rival). Lost: the 30-degree
+  // lines of block_round_c60_k3 (seeded, not kept).
+  EXPECT_GE(f.detector.pooled.F1(), 0.998);
+  EXPECT_GE(f.detector.topology_exact, 23);
 }
 
 // The export family split 1-to-4 at edge midpoints: the same surfaces, so
@@ -205,8 +205,8 @@ TEST_F(AccuracyTest, ExportFamily) {
 TEST_F(AccuracyTest, SubdividedExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExportX4);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
-  EXPECT_GE(f.detector.pooled.F1(), 0.992);  // Ratchet; target 0.99.
-  EXPECT_GE(f.detector.topology_exact, 22);  // Ratchet; target 0.80 x 24.
+  EXPECT_GE(f.detector.pooled.F1(), 0.998);  // Ratchet; target 0.99.
+  EXPECT_GE(f.detector.topology_exact, 23);  // Ratchet; target 0.80 x 24.
 }
 
 // Real CAD exports (trimesh's models, truth: their creases, see

@@ -50,7 +50,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"rib_grid", 1.0, 0},
     {"blended_boss", 0.990, 0},
     {"hex_bolt", 0.972, 0},
-    {"knob", 0.956, 0},
+    {"knob", 0.991, 0},
     {"sheet_bracket", 1.0, 0},
 };
 
@@ -94,7 +94,9 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
   EXPECT_NEAR(pooled_40.F1(), 0.9676, 5e-5);
-  // Ratchet at 0.9862 (gmsh meshes 0.9871) with corner bridges, three-edge
+  // Ratchet at 0.9887 (gmsh meshes 0.9904) with far rims (the knob's top
+  // circle: typical and gmsh exact, coarse 0.853 -> 0.924); 0.9862 (gmsh
+  // meshes 0.9871) with corner bridges, three-edge
   // corners (the cover's chamfer corners, the bolt's arcs), broad flats (the
   // knob flats) and apart strong neighbours (the spindle's gmsh groove bottom);
   // 0.9726 (gmsh 0.9538) on the merge of session 7's rules before any was tuned
@@ -103,16 +105,15 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // 0.9424; 40 deg: 0.9716, 0.9573). Target: at least the best threshold chosen
   // per mesh, 0.9806 (FreeCAD 0.9836, gmsh 0.9727; score_kernel_exports.py
   // --data=tests/data/cad_holdout3). Lost today (missed edges unless said):
-  // the knob's 22.5-degree flats on its coarse mesh and its 15-degree top
-  // circle (typical, coarse, gmsh), the spindle's
+  // the knob's 22.5-degree flats on its coarse mesh, the spindle's
   // 12-degree taper creases (and 6 false edges on its coarse mesh; its gmsh
   // groove bottom's 60 went with apart_strong_neighbours), the bolt's
   // 30-degree top circle (fine: long-false beside its arcs, 29.5 against 63
   // degrees), and on gmsh the
   // 45-degree chamfer circles of the boss, the bolt shank and the spindle,
   // whose facets read 18-46 degrees there.
-  EXPECT_GE(pooled.F1(), 0.9861);
-  EXPECT_GE(gmsh.F1(), 0.9870);
+  EXPECT_GE(pooled.F1(), 0.9886);
+  EXPECT_GE(gmsh.F1(), 0.9903);
 }
 
 }  // namespace
