@@ -23,6 +23,7 @@ add_library(ridgeline_core
   edge_across.cc
   edge_contrast.cc
   edge_strength.cc
+  far_rims.cc
   falseness.cc
   lone_crease.cc
   feature_geometry.cc
@@ -30,6 +31,7 @@ add_library(ridgeline_core
   feature_topology.cc
   line_smoothing.cc
   local_noise.cc
+  noise_amplitude.cc
   hub_index.cc
   inscribed_cylinder.cc
   locality_order.cc

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/angles.h"
 #include "core/curve_breaking.h"
 #include "core/curve_growing.h"
 #include "core/falseness.h"
@@ -15,7 +16,8 @@ namespace ridgeline {
 namespace {
 
 // `s`'s size for short-falseness (core/falseness.h, 0: its edges): the
-// larger of its edges and its length in `in.edge_length_unit`. When an end
+// larger of its edges and its length in `in.edge_length_unit` (with
+// edge_samples, edge by edge: PieceSamples). When an end
 // lies in local noise, its edges alone, counted past line points with
 // piece_spans (core/piece_spans.h): there a fragment's length says nothing
 // about a tessellator's spacing (a noisy height field's fragments read
@@ -27,6 +29,9 @@ double CleanLengthInEdges(const CurveInputs& in, const Subcurve& s) {
     return in.thresholds.rules.piece_spans
                ? PieceSpans(in.mesh, in.face_angle, s)
                : 0;
+  }
+  if (in.thresholds.rules.edge_samples) {
+    return PieceSamples(in.mesh, s, in.edge_length_unit);
   }
   return std::max(static_cast<double>(s.edges.size()),
                   PieceLengthInEdges(in.mesh, s, in.edge_length_unit));
@@ -91,10 +96,14 @@ void DetectCurveAt(const CurveInputs& in, int seed,
     ClearTurnCorners(pieces);
   }
   if (t.rules.trihedral_corners) {
+    const double defect_floor =
+        t.rules.small_defect_corners
+            ? std::min(t.angle_defect.lower_rad,
+                       kSmallCornerDefectDeg * kRadPerDeg)
+            : t.angle_defect.lower_rad;
     MarkTrihedralCorners(in.mesh, in.crease_angle, in.face_angle,
-                         t.face_angle.upper_rad, in.angle_defect,
-                         t.angle_defect.lower_rad, pieces,
-                         t.rules.three_edge_corners);
+                         t.face_angle.upper_rad, in.angle_defect, defect_floor,
+                         pieces, t.rules.three_edge_corners);
   }
   if (second_look != nullptr) second_look->CountCurveEnds(pieces);
   stats.subcurves += static_cast<int64_t>(pieces.size());

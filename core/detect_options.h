@@ -70,6 +70,9 @@ struct DetectOptions {
     // Crisp edges on noisy ground need kNoisyCrispMinDeg and a multiple of
     // the local median angle (core/edge_contrast.h).
     bool noisy_crisp_floor = true;
+    // With noisy_crisp_floor, the fixed kNoisyCrispMinDeg comes down to
+    // kCrispMinDeg where the noise is small (core/noise_amplitude.h).
+    bool noise_scaled_floor = true;
     // Facet lines of coarse cylinders, cones and fillets are flat
     // (core/edge_contrast.h, core/smooth_turning.h).
     bool smooth_turning = true;
@@ -92,6 +95,11 @@ struct DetectOptions {
     // disk fanned from its boundary) lies along it, not across: it shows
     // crisp's contrast no rival (core/edge_across.h).
     bool along_faces = true;
+    // A like crease across a face far wider than the edge's straight line
+    // is long, beside a sharp crease close on the other side, is the same
+    // curve across a plane (a disk's far rim), no rival for crisp's
+    // contrast (core/edge_contrast.h, FarAcrossPlane).
+    bool far_rims = true;
     // A curve the url rules stop goes on into the edge that continues its
     // shape: about its angle, turning as it turned (core/curve_continuation.h).
     bool curve_continuation = true;
@@ -112,6 +120,10 @@ struct DetectOptions {
     // With trihedral_corners: a vertex of three edges is judged by the
     // triangles beyond its three (core/trihedral_corners.h, far_sectors).
     bool three_edge_corners = true;
+    // With trihedral_corners: the defect need only be kTrihedralMinDefectDeg,
+    // not theta_l: the excess test is the evidence, and small chamfers
+    // meet with small excess (core/trihedral_corners.h).
+    bool small_defect_corners = true;
     // A short piece of few, steep, theta_u-strong edges with no like
     // parallel edge beside it and a strong edge at each end is not
     // short-false, however few its edges (core/lone_crease.h).
@@ -132,6 +144,10 @@ struct DetectOptions {
     // piece's edges past line points, as a 1-to-4 split leaves the count
     // as it was (core/piece_spans.h).
     bool piece_spans = true;
+    // With short_by_length: a clean-ended piece's size is summed edge by
+    // edge, each the larger of one and its length in median edges
+    // (core/falseness.h, PieceSamples).
+    bool edge_samples = true;
     // Short pieces dropped before the curves ending at them were known are
     // judged again (core/second_look.h).
     bool second_look = true;
@@ -144,6 +160,10 @@ struct DetectOptions {
     // A shallow straight crease between two corners of kept curves, each a
     // corner of three flat sectors, is a feature (core/corner_connectors.h).
     bool corner_connectors = true;
+    // With corner_connectors: a connector may end where three kept curves
+    // meet whose defect they leave unexplained, or at a turn of two of
+    // small defect (core/corner_connectors.h).
+    bool junction_connectors = true;
     // Rank-2 turns by edge angle alone, tips by theta_u, strength in the
     // merged curve two positions either side (core/feature_topology.h).
     bool topology_rules = true;

@@ -10,7 +10,9 @@
 #include "core/broad_flats.h"
 #include "core/crease_lines.h"
 #include "core/edge_across.h"
+#include "core/far_rims.h"
 #include "core/local_noise.h"
+#include "core/noise_amplitude.h"
 #include "core/status_macros.h"
 #include "core/straight_lines.h"
 
@@ -21,6 +23,7 @@ using edge_across::Across;
 using edge_across::IsHub;
 using edge_across::LineEndArriving;
 using edge_across::Neighbour;
+using edge_across::StraightLineLength;
 using Vec3 = OpenMesh::Vec3d;
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
 using VertexHandle = TriMesh::VertexHandle;
@@ -109,13 +112,8 @@ bool IsFramed(const TriMesh& mesh, const std::vector<double>& face_angle,
   for (const Neighbour& n : side) {
     if (n.edge < 0 || n.angle < upper) return false;
   }
-  const HalfedgeHandle end[2] = {
-      LineEndArriving(mesh, face_angle, h),
-      LineEndArriving(mesh, face_angle, mesh.opposite_halfedge_handle(h))};
-  const double line_length = (mesh.point(mesh.to_vertex_handle(end[0])) -
-                              mesh.point(mesh.to_vertex_handle(end[1])))
-                                 .norm();
-  return std::min(side[0].width, side[1].width) >= kFramedAspect * line_length;
+  return std::min(side[0].width, side[1].width) >=
+         kFramedAspect * StraightLineLength(mesh, face_angle, h);
 }
 
 // Distance from the line through edge e to the midpoint of edge g.
@@ -304,8 +302,11 @@ class EdgeJudge {
         framed_creases_(rules.framed_creases),
         apart_strong_(rules.apart_strong_neighbours),
         along_faces_(rules.along_faces),
+        noise_scaled_(rules.noise_scaled_floor),
+        far_rims_(rules.far_rims),
         min_cos_(std::cos(kAcrossMaxDeg * kRadPerDeg)),
-        levels_(mesh, angle) {}
+        levels_(mesh, angle),
+        amplitudes_(mesh, m.face_angle) {}
 
   // Can edge e be a contender or a candidate at all: a face angle in
   // [theta_l, pi)?
@@ -401,16 +402,22 @@ class EdgeJudge {
                                  : EdgeConvexity(mesh_, m_, e);
   }
 
-  // kCrispMinDeg; on a noisy edge kNoisyCrispMinDeg and at least
-  // kCrispNoiseFactor times the noise level around either end. Only there:
-  // on clean ground the level is the median of feature edges, not of noise
-  // (a box's chamfer corner has no edge that is not a feature).
+  // kCrispMinDeg; on a noisy edge kNoisyCrispMinDeg (or, with
+  // noise_scaled_floor, NoiseScaledCrispFloor of the raw face angles'
+  // amplitude at its ends) and at least kCrispNoiseFactor times the noise
+  // level around either end. Only there: on clean ground the level is the
+  // median of feature edges, not of noise (a box's chamfer corner has no
+  // edge that is not a feature).
   double CrispFloor(int e, HalfedgeHandle h) const {
     if (!Noisy(e)) return kCrispMinDeg * kRadPerDeg;
-    const double level =
-        std::max(levels_.Level(mesh_.from_vertex_handle(h).idx()),
-                 levels_.Level(mesh_.to_vertex_handle(h).idx()));
-    return std::max(kNoisyCrispMinDeg * kRadPerDeg, kCrispNoiseFactor * level);
+    const int u = mesh_.from_vertex_handle(h).idx();
+    const int v = mesh_.to_vertex_handle(h).idx();
+    const double level = std::max(levels_.Level(u), levels_.Level(v));
+    const double fixed =
+        noise_scaled_
+            ? NoiseScaledCrispFloor(amplitudes_.At(u), amplitudes_.At(v))
+            : kNoisyCrispMinDeg * kRadPerDeg;
+    return std::max(fixed, kCrispNoiseFactor * level);
   }
 
   // Crisp's contrast test: no side turns more than a / r, unless its
@@ -421,6 +428,8 @@ class EdgeJudge {
   // With apart_strong_neighbours, a theta_u-strong neighbour that meets e
   // at a vertex (SharesVertex) excuses nothing: it is no chamfer's other
   // line but a crease e runs into, as a rung across a band does.
+  // With far_rims, a rival across a plane (FarAcrossPlane) counts for
+  // nothing either: a disk's rim sees its own far rim.
   bool StandsOut(int e, double a, const Neighbour (&side)[2]) const {
     for (int k = 0; k < 2; ++k) {
       const Neighbour& n = side[k];
@@ -429,7 +438,12 @@ class EdgeJudge {
           !(apart_strong_ && SharesVertex(mesh_, m_.face_angle, e, n.edge))) {
         continue;
       }
-      if (n.width <= kBandWidthRatio * side[1 - k].width) return false;
+      if (n.width > kBandWidthRatio * side[1 - k].width) continue;
+      if (far_rims_ && FarAcrossPlane(mesh_, m_.face_angle, e, n, side[1 - k],
+                                      face_.upper_rad, apart_strong_)) {
+        continue;
+      }
+      return false;
     }
     return true;
   }
@@ -469,9 +483,13 @@ class EdgeJudge {
   const bool framed_creases_;
   const bool apart_strong_;
   const bool along_faces_;
+  const bool noise_scaled_;
+  const bool far_rims_;
   const double min_cos_;
   // Each end's level once: a hub's spokes all ask for it.
   mutable NoiseLevels levels_;
+  // Each end's amplitude once, as the levels.
+  mutable NoiseAmplitudes amplitudes_;
 };
 
 // Crease lines (crease_lines.h) are crisp, and no facet lines: each is

@@ -72,7 +72,9 @@ namespace ridgeline {
 // the other side reaches (a like chamfer across the whole top face). Noise
 // and the irregular facets of a smooth curved surface have neighbours of
 // comparable angle close by and are mostly not crisp; the floor is
-// kCrispMinDeg, and on a noisy edge (LocalNoise) kNoisyCrispMinDeg and at
+// kCrispMinDeg, and on a noisy edge (LocalNoise) kNoisyCrispMinDeg (with
+// ContrastRules::noise_scaled_floor NoiseScaledCrispFloor, between
+// kCrispMinDeg and kNoisyCrispMinDeg by the noise's amplitude) and at
 // least kCrispNoiseFactor times the median angle at either end
 // (LocalNoiseLevel), so that noise's chance crisp edges are not taken for
 // creases (on clean ground that level would be the feature edges' own: at
@@ -126,6 +128,10 @@ inline constexpr double kLineStripAspect = 2.0;
 // hole's 8-9 degree flank facets between their crests (counter.unitsmm) read
 // framed below 1 (45 of them at 0.75, 192 at 0.5).
 inline constexpr double kFramedAspect = 1.5;
+// A band this many times as wide as the edge's straight line is long is no
+// facet of a smooth surface beside that line (FarAcrossPlane): kBandWidthRatio,
+// the width rule's own factor, read against the line instead of the other band.
+inline constexpr double kFarRimAspect = kBandWidthRatio;
 
 // Only edges with theta_l <= A(e) are examined; boundary edges never are.
 // `angle` (by edge index) is the crease angle the detector works with:
@@ -163,6 +169,14 @@ struct ContrastRules {
   // disk fanned from its boundary) shows no across neighbour
   // (edge_across.h, along_faces).
   bool along_faces = false;
+  // On a noisy edge the fixed floor kNoisyCrispMinDeg comes down with the
+  // noise's amplitude around the edge (noise_amplitude.h): the 5% rules
+  // lost at 1% what a threshold finds.
+  bool noise_scaled_floor = false;
+  // A rival across a band at least kFarRimAspect times as wide as the
+  // edge's straight line is long does not count against it when the other
+  // side's neighbour is a theta_u-strong crease apart from it (FarAcrossPlane).
+  bool far_rims = false;
 };
 
 // Do edges e and other have an end in common? The ends are those of their

@@ -6,6 +6,7 @@ ridgeline_add_test(broad_flats_test SOURCES broad_flats_test.cc LIBS ridgeline_t
 ridgeline_add_test(edge_strength_test SOURCES edge_strength_test.cc LIBS ridgeline_core)
 ridgeline_add_test(geometric_order_test SOURCES geometric_order_test.cc LIBS ridgeline_core)
 ridgeline_add_test(edge_across_test SOURCES edge_across_test.cc LIBS ridgeline_core)
+ridgeline_add_test(far_rims_test SOURCES far_rims_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(vertex_strength_test SOURCES vertex_strength_test.cc LIBS ridgeline_core)
 ridgeline_add_test(curve_growing_test SOURCES curve_growing_test.cc LIBS ridgeline_core)
 ridgeline_add_test(curve_continuation_test SOURCES curve_continuation_test.cc
@@ -36,6 +37,8 @@ ridgeline_add_test(feature_matching_real_test SOURCES feature_matching_real_test
   LIBS ridgeline_core)
 ridgeline_add_test(local_noise_test SOURCES local_noise_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(noise_amplitude_test SOURCES noise_amplitude_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(hub_index_test SOURCES hub_index_test.cc LIBS ridgeline_core)
 ridgeline_add_test(patch_segmentation_test SOURCES patch_segmentation_test.cc
   LIBS ridgeline_test_fixtures)
@@ -64,6 +67,8 @@ ridgeline_add_test(cad_holdout_test SOURCES cad_holdout_test.cc
 ridgeline_add_test(cad_holdout3_test SOURCES cad_holdout3_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(cad_holdout4_test SOURCES cad_holdout4_test.cc
+  LIBS ridgeline_test_fixtures)
+ridgeline_add_test(cad_holdout5_test SOURCES cad_holdout5_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(kernel_exports_test SOURCES kernel_exports_test.cc
   LIBS ridgeline_test_fixtures)

@@ -159,7 +159,9 @@ TEST(NoiseSeedsTest, NoisyFamiliesOverEightSeeds) {
 //   the suite's 40 lost edges per seed are not asked of any threshold.
 // - The detector loses shallow chamfers at less noise than the suite's:
 //   at 1% chamfer10_n8 320 and chamfer18_n8 266 of 320 (a plain threshold
-//   0 and 0). Ratchets at those figures; the targets are the threshold's.
+//   4 and 0); with noise_scaled_floor (core/noise_amplitude.h) 302 and 34,
+//   CAD F1 at 1% 0.9782 -> 0.9876, 2% 0.9773 -> 0.9779. Ratchets at those
+//   figures; the targets are the threshold's.
 TEST(NoiseAmplitudesTest, ShallowChamfersUnderOneToFivePercentNoise) {
   auto figures = RunNoiseAmplitudes(DetectOptions{});
   ASSERT_TRUE(figures.ok()) << figures.status();
@@ -172,8 +174,8 @@ TEST(NoiseAmplitudesTest, ShallowChamfersUnderOneToFivePercentNoise) {
   EXPECT_LE(threshold_fn(figures->front(), "chamfer10_n8"), 16);
   EXPECT_GE(threshold_fn(figures->back(), "chamfer10_n8"), 160);
   // Ratchets: detector CAD F1 and smooth false edges per amplitude.
-  const double min_f1[] = {0.978, 0.977, 0.977, 0.979, 0.975};
-  const int64_t max_smooth_fp[] = {0, 0, 6, 6, 16};
+  const double min_f1[] = {0.987, 0.977, 0.977, 0.979, 0.975};
+  const int64_t max_smooth_fp[] = {0, 0, 6, 6, 15};
   for (size_t k = 0; k < figures->size(); ++k) {
     const AmplitudeFigures& a = (*figures)[k];
     EXPECT_GE(a.detector.F1(), min_f1[k]) << a.fraction;
@@ -188,12 +190,12 @@ TEST(NoiseAmplitudesTest, ShallowChamfersUnderOneToFivePercentNoise) {
 TEST_F(AccuracyTest, ExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExport);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
-  // Target met: F1 0.991, topology 22 of 24 (the hex nut and the two pin
-  // plates exact), as split 1-to-4. Lost: the 30-degree lines of
-  // boss_48_k4_c60 (an 11-degree fillet line lies across the wall) and of
-  // block_round_c60_k3 (seeded, not kept).
-  EXPECT_GE(f.detector.pooled.F1(), 0.991);
-  EXPECT_GE(f.detector.topology_exact, 22);
+  // Target met: F1 0.998, topology 23 of 24, as split 1-to-4 (0.991, 22
+  // before far_rims found boss_48_k4_c60's 30-degree chamfer circle, whose
+  // far rim across the boss's top read as a rival). Lost: the 30-degree
+  // lines of block_round_c60_k3 (seeded, not kept).
+  EXPECT_GE(f.detector.pooled.F1(), 0.998);
+  EXPECT_GE(f.detector.topology_exact, 23);
 }
 
 // The export family split 1-to-4 at edge midpoints: the same surfaces, so
@@ -205,8 +207,8 @@ TEST_F(AccuracyTest, ExportFamily) {
 TEST_F(AccuracyTest, SubdividedExportFamily) {
   const FamilyFigures f = Family(CaseFamily::kExportX4);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
-  EXPECT_GE(f.detector.pooled.F1(), 0.992);  // Ratchet; target 0.99.
-  EXPECT_GE(f.detector.topology_exact, 22);  // Ratchet; target 0.80 x 24.
+  EXPECT_GE(f.detector.pooled.F1(), 0.998);  // Ratchet; target 0.99.
+  EXPECT_GE(f.detector.topology_exact, 23);  // Ratchet; target 0.80 x 24.
 }
 
 // Real CAD exports (trimesh's models, truth: their creases, see
@@ -218,6 +220,10 @@ TEST_F(AccuracyTest, RealExportFamily) {
   EXPECT_EQ(f.cases, 5);
   EXPECT_GE(f.detector.pooled.Precision(), 0.99);
   EXPECT_GE(f.detector.pooled.F1(), 0.98);
+  // Ratchet: exact topology on all five since junction_connectors found
+  // octagonal_pocket's one 30-degree vertical between two outline turns at
+  // fan centres (4 of 5 before).
+  EXPECT_GE(f.TopologyFraction(f.detector), 1.0);
   int idler_risers = 0;
   for (const CaseResult& r : report_->cases) {
     if (r.name != "idler_riser.stl") continue;

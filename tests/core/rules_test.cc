@@ -19,7 +19,12 @@
 // apart strong neighbours keeps from being crisp; the holdout roof block,
 // whose one-edge ridge joins two gable corners; the holdout coarse cone
 // transition, whose 30-degree chamfer circle of 13 chords on noisy ground
-// needs round lines), turning it alone off
+// needs round lines; the fourth holdout's fine
+// gusseted angle, whose gussets' chamfer corners have 19.5 degrees of
+// defect, and its fine polygon flange, whose chamfer-corner lines end at
+// junctions), or else on the analytic CAD fixtures under 1% noise
+// (noise_amplitudes.h: at that amplitude the noise-scaled floor lets the
+// 18-degree chamfer's ring ends seed it), turning it alone off
 // changes the features. A rule that changes nothing anywhere is dead code or a
 // switch that is not wired (what each rule buys: ridgeline-accuracy
 // --rule_off).
@@ -31,6 +36,10 @@
 #include "core/mesh_file_reader.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/accuracy_suite.h"
+#include "tests/fixtures/analytic_fixtures.h"
+#include "tests/fixtures/fixture_transforms.h"
+#include "tests/fixtures/noise_amplitudes.h"
+#include "tests/fixtures/noise_seeds.h"
 
 namespace ridgeline {
 namespace {
@@ -100,12 +109,21 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout3/knob_typical.stl",
       dir + "/cad_holdout3/tapered_spindle_gmsh.stl",
       dir + "/cad_holdout/roof_block_typical.stl",
-      dir + "/cad_holdout/cone_transition_coarse.stl"};
+      dir + "/cad_holdout/cone_transition_coarse.stl",
+      dir + "/cad_holdout4/gusseted_angle_fine.stl",
+      dir + "/cad_holdout4/polygon_flange_fine.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
     ASSERT_TRUE(mesh.ok()) << mesh.status();
     untested = RulesWithNoEffect(*mesh, file, untested);
+  }
+  // As RunNoiseAmplitudes numbers its seeds: fixture k takes seed + k.
+  uint64_t seed = kDefaultNoiseSeed;
+  for (const Fixture& f : CadFixtures()) {
+    if (untested.empty()) break;
+    const Fixture noisy = WithNormalNoise(f, kNoiseAmplitudes[0], seed++);
+    untested = RulesWithNoEffect(noisy.mesh, noisy.name, untested);
   }
   for (const DetectOptions::NamedRule* r : untested) {
     ADD_FAILURE() << r->name
