@@ -24,6 +24,7 @@ add_library(ridgeline_core
   edge_contrast.cc
   edge_strength.cc
   falseness.cc
+  fitted_creases.cc
   lone_crease.cc
   feature_geometry.cc
   feature_matching.cc

@@ -5,6 +5,7 @@
 #include "core/curve_breaking.h"
 #include "core/curve_growing.h"
 #include "core/falseness.h"
+#include "core/fitted_creases.h"
 #include "core/lone_crease.h"
 #include "core/piece_spans.h"
 #include "core/status_macros.h"
@@ -50,8 +51,10 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
           IsLoneCrease(in.mesh, s, in.crease_angle, in.growing))) {
       ++stats.dropped_short;
       if (second_look != nullptr) second_look->Keep(s);
-    } else if (IsLongFalse(in.mesh, s, features.known(), in.defect_strength,
-                           in.crease_angle, beside, in.crisp) ||
+    } else if ((IsLongFalse(in.mesh, s, features.known(), in.defect_strength,
+                            in.crease_angle, beside, in.crisp) &&
+                !(in.fitted != nullptr &&
+                  FittedAlong(in.mesh, *in.fitted, s.edges))) ||
                (t.rules.rungs &&
                 IsRung(in.mesh, s, in.crease_angle, features.feature(),
                        in.between_flats))) {

@@ -8,6 +8,7 @@
 #include "core/curve_continuation.h"
 #include "core/detection_result.h"
 #include "core/hub_index.h"
+#include "core/measures.h"
 #include "core/noisy_growing.h"
 #include "core/second_look.h"
 #include "core/stage_clock.h"
@@ -44,6 +45,10 @@ struct CurveInputs {
   // edge index; null: the broad_flats rule off. A piece of them is no rung
   // (core/falseness.h, IsRung).
   const std::vector<uint8_t>* between_flats = nullptr;
+  // The measures (true face angles, face normals) when the fitted_creases
+  // rule runs, else null: a long-false curve most of whose edges fit as a
+  // crease is kept (core/fitted_creases.h).
+  const MeshMeasures* fitted = nullptr;
 };
 
 // The paper's Figure 7, lines 1-12 (docs/DETECTOR.md, "The algorithm"):

@@ -181,7 +181,8 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
                        hubs ? &*hubs : nullptr,
                        continuation ? &*continuation : nullptr,
                        rules.short_by_length ? MedianEdgeLength(mesh) : 0.0,
-                       between_flats.empty() ? nullptr : &between_flats};
+                       between_flats.empty() ? nullptr : &between_flats,
+                       rules.fitted_creases ? &measures : nullptr};
   SecondLook second_look(static_cast<int>(mesh.n_vertices()));
   SecondLook* look = rules.second_look ? &second_look : nullptr;
   if (rules.short_by_length && rules.piece_spans) {

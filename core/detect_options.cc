@@ -46,6 +46,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"broad_flats", &Rules::broad_flats},
       {"apart_strong_neighbours", &Rules::apart_strong_neighbours},
       {"along_faces", &Rules::along_faces},
+      {"fitted_creases", &Rules::fitted_creases},
       {"curve_continuation", &Rules::curve_continuation},
       {"framed_creases", &Rules::framed_creases},
       {"wide_curve_strength", &Rules::wide_curve_strength},

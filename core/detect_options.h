@@ -89,6 +89,10 @@ struct DetectOptions {
     // disk fanned from its boundary) lies along it, not across: it shows
     // crisp's contrast no rival (core/edge_across.h).
     bool along_faces = true;
+    // A long-false curve most of whose edges' sides, each fitted as a
+    // smooth surface of its own, meet at the edge's angle is a crease
+    // between two curved surfaces, kept (core/fitted_creases.h).
+    bool fitted_creases = true;
     // A curve the url rules stop goes on into the edge that continues its
     // shape: about its angle, turning as it turned (core/curve_continuation.h).
     bool curve_continuation = true;

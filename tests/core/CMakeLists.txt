@@ -34,6 +34,8 @@ ridgeline_add_test(feature_matching_test SOURCES feature_matching_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(feature_matching_real_test SOURCES feature_matching_real_test.cc
   LIBS ridgeline_core)
+ridgeline_add_test(fitted_creases_test SOURCES fitted_creases_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(local_noise_test SOURCES local_noise_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(hub_index_test SOURCES hub_index_test.cc LIBS ridgeline_core)

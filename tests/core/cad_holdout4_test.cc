@@ -39,7 +39,7 @@ struct PartRatchet {
   int max_false_edges;
 };
 const std::vector<PartRatchet> kRatchets = {
-    {"bearing_housing", 0.914, 0},
+    {"bearing_housing", 0.989, 0},
     {"pocket_plate", 1.0, 0},
     {"lofted_handle", 0.962, 1},
     {"thumbscrew", 0.994, 0},
@@ -97,17 +97,19 @@ TEST(CadHoldout4Test, EdgeF1HoldsItsRatchets) {
   // MeshAdapt 0.9628); 0.9810 (MeshAdapt 0.9708) with session 8's rules merged
   // (the thumbscrew 0.916 -> 0.957), none tuned on this set; 0.9841 with
   // along_faces (the thumbscrew's tip circle on its fanned end face, 0.994),
-  // found on this set's misses, so for that rule the set is seen. Target: at
+  // found on this set's misses, so for that rule the set is seen; 0.9903 with
+  // fitted_creases (the bearing seat's circles on the FreeCAD meshes, 0.908 /
+  // 0.909 -> 1.000), also found on this set. Target: at
   // least the best threshold chosen per mesh, 0.9877 (score_kernel_exports.py
   // --data=tests/data/cad_holdout4), and the 0.99. Lost today (missed
-  // edges; tests/data/cad_holdout4/README.md lists them): the bearing seat's
-  // two 30-degree circles where the sphere meets the bores (its facets read
-  // 17-37 degrees), the thumbscrew's 45-degree tip chamfer circles on the
-  // FreeCAD meshes (they read exactly 45), 32 one-edge ends of the gussets'
-  // chamfers (45 / 60 / 90 degrees), the flange's eight 15-degree chamfer
-  // corner lines, and on MeshAdapt the handle's loft-to-foot curves and the
-  // pipe cross's 45-degree end chamfers (reading 38-46).
-  EXPECT_GE(pooled.F1(), 0.9840);
+  // edges; tests/data/cad_holdout4/README.md lists them): on MeshAdapt the
+  // bearing seat's two 30-degree circles where the sphere meets the bores
+  // (its facets read 17-37 degrees), the thumbscrew's 45-degree tip chamfer
+  // circles on the FreeCAD meshes (they read exactly 45), 32 one-edge ends of
+  // the gussets' chamfers (45 / 60 / 90 degrees), the flange's eight 15-degree
+  // chamfer corner lines, and on MeshAdapt the handle's loft-to-foot curves and
+  // the pipe cross's 45-degree end chamfers (reading 38-46).
+  EXPECT_GE(pooled.F1(), 0.9902);
   EXPECT_GE(adapt.F1(), 0.9708);
 }
 
