@@ -17,7 +17,8 @@
 // broad flats; its tapered spindle's gmsh mesh, whose groove bottom one
 // triangle wide is cut into diagonals between the walls' creases, which
 // apart strong neighbours keeps from being crisp; the holdout roof block,
-// whose one-edge ridge joins two gable corners), turning it alone off
+// whose one-edge ridge joins two gable corners; the fourth holdout's fine
+// bearing housing, whose seat circles fit as creases), turning it alone off
 // changes the features. A rule that changes nothing anywhere is dead code or a
 // switch that is not wired (what each rule buys: ridgeline-accuracy
 // --rule_off).
@@ -97,7 +98,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout3/hex_bolt_fine.stl",
       dir + "/cad_holdout3/knob_typical.stl",
       dir + "/cad_holdout3/tapered_spindle_gmsh.stl",
-      dir + "/cad_holdout/roof_block_typical.stl"};
+      dir + "/cad_holdout/roof_block_typical.stl",
+      dir + "/cad_holdout4/bearing_housing_fine.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
