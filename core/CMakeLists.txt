@@ -25,6 +25,7 @@ add_library(ridgeline_core
   edge_strength.cc
   far_rims.cc
   falseness.cc
+  fitted_creases.cc
   lone_crease.cc
   feature_geometry.cc
   feature_matching.cc

@@ -100,6 +100,10 @@ struct DetectOptions {
     // curve across a plane (a disk's far rim), no rival for crisp's
     // contrast (core/edge_contrast.h, FarAcrossPlane).
     bool far_rims = true;
+    // A long-false curve most of whose edges' sides, each fitted as a
+    // smooth surface of its own, meet at the edge's angle is a crease
+    // between two curved surfaces, kept (core/fitted_creases.h).
+    bool fitted_creases = true;
     // A curve the url rules stop goes on into the edge that continues its
     // shape: about its angle, turning as it turned (core/curve_continuation.h).
     bool curve_continuation = true;

@@ -39,7 +39,7 @@ struct PartRatchet {
   int max_false_edges;
 };
 const std::vector<PartRatchet> kRatchets = {
-    {"bearing_housing", 0.914, 0},
+    {"bearing_housing", 0.989, 0},
     {"pocket_plate", 1.0, 0},
     {"lofted_handle", 0.972, 1},
     {"thumbscrew", 1.0, 0},
@@ -103,16 +103,18 @@ TEST(CadHoldout4Test, EdgeF1HoldsItsRatchets) {
   // handle feet's on MeshAdapt), also found on this set's misses; 0.9873 with
   // small_defect_corners (the gussets' chamfer corners, 19.5 degrees of
   // defect) and junction_connectors (the flange's 15-degree chamfer-corner
-  // lines), both found on this set's misses too. Target: at
+  // lines), both found on this set's misses too; 0.9903 alone with
+  // fitted_creases (the bearing seat's circles on the FreeCAD meshes, 0.908 /
+  // 0.909 -> 1.000), also found on this set. Target: at
   // least the best threshold chosen per mesh, 0.9877 (score_kernel_exports.py
   // --data=tests/data/cad_holdout4), and the 0.99. Lost today (missed
-  // edges; tests/data/cad_holdout4/README.md lists them): the bearing seat's
-  // two 30-degree circles where the sphere meets the bores (its facets read
-  // 17-37 degrees), the thumbscrew's 45-degree tip chamfer circles on the
-  // FreeCAD meshes (they read exactly 45), and on MeshAdapt the handle's
-  // loft-to-foot curves (the paper's growing stops where they turn by more
-  // than their face angle).
-  EXPECT_GE(pooled.F1(), 0.9872);
+  // edges; tests/data/cad_holdout4/README.md lists them): on MeshAdapt the
+  // bearing seat's two 30-degree circles where the sphere meets the bores
+  // (its facets read 17-37 degrees), the thumbscrew's 45-degree tip chamfer
+  // circles on the FreeCAD meshes (they read exactly 45), and on MeshAdapt
+  // the handle's loft-to-foot curves (the paper's growing stops where they
+  // turn by more than their face angle).
+  EXPECT_GE(pooled.F1(), 0.9902);
   EXPECT_GE(adapt.F1(), 0.9865);
 }
 
