@@ -57,8 +57,10 @@ MeshArrays ConeTopDisk(int k) {
 int CrispRimEdges(const MeshArrays& arrays, int k, bool far_rims) {
   const TriMesh mesh = ToTriMesh(arrays);
   const MeshMeasures m = ComputeMeasures(mesh, {}).value();
-  // The rules as the detector runs them (DetectOptions::Rules' defaults).
-  const ContrastRules rules{true, true, true, true, true, far_rims};
+  // The rules as the detector runs them (DetectOptions::Rules' defaults),
+  // far_rims as asked.
+  ContrastRules rules{true, true, true, true, true, true};
+  rules.far_rims = far_rims;
   const EdgeContrast c = ClassifyEdgeContrast(mesh, m, m.face_angle, kFace,
                                               nullptr, nullptr, nullptr, rules)
                              .value();
