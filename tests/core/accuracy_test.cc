@@ -138,6 +138,11 @@ TEST_F(AccuracyTest, HalfNoisyFamily) {
 // on seeds 3, 4, 5 and 7 the straight, line-point chamfer lines of
 // chamfer18_n16 and chamfer25_n12 that reach the noisy half count as one
 // span in the second look and at a noisy end, and are dropped short.
+// Half-noisy mean topology 0.771 -> 0.750 and the noisy smooth controls'
+// false edges 15 -> 21 with round_lines (core/line_smoothing.h): on seed 2
+// one half-noisy false edge, on seed 4 six on sphere_64 at 5% noise, whose
+// noise bends them by 28 degrees and more (kLineRoundMinDeg 20 to 28 reads
+// the same), traded for whole chamfer circles on unstructured CAD meshes.
 TEST(NoiseSeedsTest, NoisyFamiliesOverEightSeeds) {
   auto seeds = RunNoiseSeeds(RIDGELINE_TEST_DATA_DIR, DetectOptions{});
   ASSERT_TRUE(seeds.ok()) << seeds.status();
@@ -146,8 +151,8 @@ TEST(NoiseSeedsTest, NoisyFamiliesOverEightSeeds) {
   EXPECT_GE(seeds->noisy_mean_f1, 0.975);  // Ratchet; target 0.985.
   EXPECT_GE(seeds->noisy_worst_f1, 0.967);
   EXPECT_GE(seeds->half_mean_f1, 0.988);
-  EXPECT_GE(seeds->half_mean_topology, 0.77);  // Ratchet; target 0.80.
-  EXPECT_LE(seeds->noisy_smooth_false_edges, 16);
+  EXPECT_GE(seeds->half_mean_topology, 0.75);  // Ratchet; target 0.80.
+  EXPECT_LE(seeds->noisy_smooth_false_edges, 21);
 }
 
 // The analytic fixtures under 1-5% noise (noise_amplitudes.h;
@@ -175,7 +180,7 @@ TEST(NoiseAmplitudesTest, ShallowChamfersUnderOneToFivePercentNoise) {
   EXPECT_GE(threshold_fn(figures->back(), "chamfer10_n8"), 160);
   // Ratchets: detector CAD F1 and smooth false edges per amplitude.
   const double min_f1[] = {0.987, 0.977, 0.977, 0.979, 0.975};
-  const int64_t max_smooth_fp[] = {0, 0, 6, 6, 15};
+  const int64_t max_smooth_fp[] = {0, 0, 6, 6, 21};
   for (size_t k = 0; k < figures->size(); ++k) {
     const AmplitudeFigures& a = (*figures)[k];
     EXPECT_GE(a.detector.F1(), min_f1[k]) << a.fraction;

@@ -39,7 +39,7 @@ struct PartRatchet {
   int max_false_edges;
 };
 const std::vector<PartRatchet> kRatchets = {
-    {"bearing_housing", 0.989, 0},
+    {"bearing_housing", 0.9893, 0},
     {"pocket_plate", 1.0, 0},
     {"lofted_handle", 0.972, 1},
     {"thumbscrew", 1.0, 0},
@@ -114,7 +114,7 @@ TEST(CadHoldout4Test, EdgeF1HoldsItsRatchets) {
   // circles on the FreeCAD meshes (they read exactly 45), and on MeshAdapt
   // the handle's loft-to-foot curves (the paper's growing stops where they
   // turn by more than their face angle).
-  EXPECT_GE(pooled.F1(), 0.9902);
+  EXPECT_GE(pooled.F1(), 0.9965);  // All of session 9's rules: 0.9966.
   EXPECT_GE(adapt.F1(), 0.9865);
 }
 

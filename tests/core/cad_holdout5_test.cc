@@ -40,16 +40,16 @@ struct PartRatchet {
   int max_false_edges;
 };
 const std::vector<PartRatchet> kRatchets = {
-    {"grooved_sleeve", 0.9620, 11},
+    {"grooved_sleeve", 0.9621, 11},
     {"bent_bracket", 1.0, 0},
     {"ribbed_cap", 0.9974, 7},
-    {"flatted_shaft", 0.9683, 0},
+    {"flatted_shaft", 0.9821, 0},
     {"hole_sizes", 0.9920, 14},
-    {"clevis", 0.9879, 0},
+    {"clevis", 0.9970, 0},
     {"snap_clip", 1.0, 0},
-    {"manifold", 0.9418, 13},
-    {"star", 0.9740, 0},
-    {"handwheel", 0.9853, 26},
+    {"manifold", 0.9425, 13},
+    {"star", 1.0, 0},
+    {"handwheel", 0.9854, 26},
     {"lever", 1.0, 0},
 };
 
@@ -105,8 +105,12 @@ TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
   // and 36-38-degree flats on the Delaunay meshes, the plate's four one-edge
   // 15-degree chamfer corner lines; false edges on the Delaunay meshes'
   // coarse curved faces (the handwheel's rim, the plate's holes).
-  EXPECT_GE(pooled.F1(), 0.9817);
-  EXPECT_GE(delaunay.F1(), 0.9660);
+  // Session 9's rules, none tuned on this set, measured once merged: pooled
+  // 0.9862 (Delaunay 0.9787): round_lines found the star's top chamfer
+  // (1.000) and the clevis's pin-hole chamfer circle; the shaft's chamfer
+  // circles in part (0.9822). The rest is lost as above.
+  EXPECT_GE(pooled.F1(), 0.9861);
+  EXPECT_GE(delaunay.F1(), 0.9786);
 }
 
 }  // namespace

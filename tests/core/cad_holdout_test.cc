@@ -94,7 +94,7 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // beside 27.7-degree facet lines) and 30-degree chamfer (read as local noise
   // on clean ground), the fillet block's 4-edge mitres and one-edge pocket
   // corners (short-false between weak ends).
-  EXPECT_GE(pooled.F1(), 0.9899);
+  EXPECT_GE(pooled.F1(), 0.9908);
 }
 
 }  // namespace
