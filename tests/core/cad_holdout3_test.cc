@@ -11,12 +11,11 @@
 // detector is not tuned on these: the figures measure it. The test needs
 // neither FreeCAD nor gmsh.
 
-#include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "tests/core/kernel_set_ratchets.h"
 #include "tests/fixtures/kernel_meshes.h"
 
 namespace ridgeline {
@@ -34,11 +33,6 @@ const std::vector<std::string> kSettings = {"fine", "typical", "coarse",
 // 1 / 1, slot_plate 1 / 1, thin_chamfer_cover 0.951 / 1, tapered_spindle
 // 0.903 / 0.906, rib_grid 1 / 1, blended_boss 0.992 / 0.995, hex_bolt
 // 0.909 / 0.971, knob 0.839 / 0.890, sheet_bracket 1 / 1.
-struct PartRatchet {
-  std::string part;
-  double min_f1;
-  int max_false_edges;
-};
 const std::vector<PartRatchet> kRatchets = {
     {"molded_tray", 1.0, 0},
     {"pipe_tee", 1.0, 0},
@@ -54,46 +48,15 @@ const std::vector<PartRatchet> kRatchets = {
     {"sheet_bracket", 1.0, 0},
 };
 
-std::vector<std::string> Parts() {
-  std::vector<std::string> parts;
-  for (const PartRatchet& r : kRatchets) parts.push_back(r.part);
-  return parts;
-}
-
 TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
-  const auto figures = ScoreKernelMeshes(kDir, Parts(), kSettings);
+  const auto figures =
+      ScoreKernelMeshes(kDir, RatchetedParts(kRatchets), kSettings);
   ASSERT_TRUE(figures.ok()) << figures.status();
   ASSERT_EQ(figures->size(), kRatchets.size() * kSettings.size());
-  std::map<std::string, EdgeScore> by_part;
-  EdgeScore pooled, pooled_40, gmsh, gmsh_40;
-  for (const KernelMeshFigures& m : *figures) {
-    EXPECT_GT(m.truth_edges, 0) << m.name;
-    std::printf("%-30s P %.3f R %.3f F1 %.3f   40 deg: F1 %.3f\n",
-                m.name.c_str(), m.score.Precision(), m.score.Recall(),
-                m.score.F1(), m.threshold_40.F1());
-    const size_t cut = m.name.rfind('_');
-    by_part[m.name.substr(0, cut)] += m.score;
-    pooled += m.score;
-    pooled_40 += m.threshold_40;
-    if (m.name.substr(cut + 1) == "gmsh") {
-      gmsh += m.score;
-      gmsh_40 += m.threshold_40;
-    }
-  }
-  for (const PartRatchet& r : kRatchets) {
-    const EdgeScore& s = by_part[r.part];
-    std::printf("%-20s F1 %.4f, %lld false edges\n", r.part.c_str(), s.F1(),
-                static_cast<long long>(s.false_positives));
-    EXPECT_GE(s.F1(), r.min_f1) << r.part;
-    EXPECT_LE(s.false_positives, r.max_false_edges) << r.part;
-  }
-  std::printf("pooled P %.4f R %.4f F1 %.4f; 40 deg: F1 %.4f\n",
-              pooled.Precision(), pooled.Recall(), pooled.F1(), pooled_40.F1());
-  std::printf("gmsh meshes: F1 %.4f; 40 deg: F1 %.4f\n", gmsh.F1(),
-              gmsh_40.F1());
+  const KernelSetFigures f = PoolAndCheckParts(*figures, kRatchets, "gmsh");
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
-  EXPECT_NEAR(pooled_40.F1(), 0.9676, 5e-5);
+  EXPECT_NEAR(f.pooled_40.F1(), 0.9676, 5e-5);
   // Ratchet at 0.9887 (gmsh meshes 0.9904) with far rims (the knob's top
   // circle: typical and gmsh exact, coarse 0.853 -> 0.924); 0.9862 (gmsh
   // meshes 0.9871) with corner bridges, three-edge
@@ -112,8 +75,8 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // degrees), and on gmsh the
   // 45-degree chamfer circles of the boss, the bolt shank and the spindle,
   // whose facets read 18-46 degrees there.
-  EXPECT_GE(pooled.F1(), 0.9886);
-  EXPECT_GE(gmsh.F1(), 0.9903);
+  EXPECT_GE(f.pooled.F1(), 0.9886);
+  EXPECT_GE(f.style.F1(), 0.9903);
 }
 
 }  // namespace

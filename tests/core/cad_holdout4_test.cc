@@ -11,12 +11,11 @@
 // detector was not tuned on these: the figures are the first ones measured.
 // The test needs neither FreeCAD nor gmsh.
 
-#include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "tests/core/kernel_set_ratchets.h"
 #include "tests/fixtures/kernel_meshes.h"
 
 namespace ridgeline {
@@ -33,11 +32,6 @@ const std::vector<std::string> kSettings = {"fine", "typical", "adapt"};
 // thumbscrew 0.950 / 0.989, slanted_bracket 1 / 1, dovetail_slide 1 / 1,
 // cam 0.997 / 0.999, polygon_flange 0.950 / 0.982, pipe_cross 0.989 /
 // 0.989, drafted_shell 1 / 1, gusseted_angle 1 / 1.
-struct PartRatchet {
-  std::string part;
-  double min_f1;
-  int max_false_edges;
-};
 const std::vector<PartRatchet> kRatchets = {
     {"bearing_housing", 0.9893, 0},
     {"pocket_plate", 1.0, 0},
@@ -52,46 +46,15 @@ const std::vector<PartRatchet> kRatchets = {
     {"gusseted_angle", 0.999, 0},
 };
 
-std::vector<std::string> Parts() {
-  std::vector<std::string> parts;
-  for (const PartRatchet& r : kRatchets) parts.push_back(r.part);
-  return parts;
-}
-
 TEST(CadHoldout4Test, EdgeF1HoldsItsRatchets) {
-  const auto figures = ScoreKernelMeshes(kDir, Parts(), kSettings);
+  const auto figures =
+      ScoreKernelMeshes(kDir, RatchetedParts(kRatchets), kSettings);
   ASSERT_TRUE(figures.ok()) << figures.status();
   ASSERT_EQ(figures->size(), kRatchets.size() * kSettings.size());
-  std::map<std::string, EdgeScore> by_part;
-  EdgeScore pooled, pooled_40, adapt, adapt_40;
-  for (const KernelMeshFigures& m : *figures) {
-    EXPECT_GT(m.truth_edges, 0) << m.name;
-    std::printf("%-30s P %.3f R %.3f F1 %.3f   40 deg: F1 %.3f\n",
-                m.name.c_str(), m.score.Precision(), m.score.Recall(),
-                m.score.F1(), m.threshold_40.F1());
-    const size_t cut = m.name.rfind('_');
-    by_part[m.name.substr(0, cut)] += m.score;
-    pooled += m.score;
-    pooled_40 += m.threshold_40;
-    if (m.name.substr(cut + 1) == "adapt") {
-      adapt += m.score;
-      adapt_40 += m.threshold_40;
-    }
-  }
-  for (const PartRatchet& r : kRatchets) {
-    const EdgeScore& s = by_part[r.part];
-    std::printf("%-20s F1 %.4f, %lld false edges\n", r.part.c_str(), s.F1(),
-                static_cast<long long>(s.false_positives));
-    EXPECT_GE(s.F1(), r.min_f1) << r.part;
-    EXPECT_LE(s.false_positives, r.max_false_edges) << r.part;
-  }
-  std::printf("pooled P %.4f R %.4f F1 %.4f; 40 deg: F1 %.4f\n",
-              pooled.Precision(), pooled.Recall(), pooled.F1(), pooled_40.F1());
-  std::printf("MeshAdapt meshes: F1 %.4f; 40 deg: F1 %.4f\n", adapt.F1(),
-              adapt_40.F1());
+  const KernelSetFigures f = PoolAndCheckParts(*figures, kRatchets, "adapt");
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
-  EXPECT_NEAR(pooled_40.F1(), 0.9741, 5e-5);
+  EXPECT_NEAR(f.pooled_40.F1(), 0.9741, 5e-5);
   // Ratchets at the first figures (main 5b6a255, untuned): pooled 0.9779
   // (FreeCAD fine 0.9795, typical 0.9799; MeshAdapt 0.9708; 40 deg: 0.9741,
   // MeshAdapt 0.9628); 0.9810 (MeshAdapt 0.9708) with session 8's rules merged
@@ -114,8 +77,8 @@ TEST(CadHoldout4Test, EdgeF1HoldsItsRatchets) {
   // circles on the FreeCAD meshes (they read exactly 45), and on MeshAdapt
   // the handle's loft-to-foot curves (the paper's growing stops where they
   // turn by more than their face angle).
-  EXPECT_GE(pooled.F1(), 0.9965);  // All of session 9's rules: 0.9966.
-  EXPECT_GE(adapt.F1(), 0.9865);
+  EXPECT_GE(f.pooled.F1(), 0.9965);  // All of session 9's rules: 0.9966.
+  EXPECT_GE(f.style.F1(), 0.9865);
 }
 
 }  // namespace

@@ -12,12 +12,11 @@
 // detector was not tuned on these: the figures are the first ones measured.
 // The test needs neither FreeCAD nor gmsh.
 
-#include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "tests/core/kernel_set_ratchets.h"
 #include "tests/fixtures/kernel_meshes.h"
 
 namespace ridgeline {
@@ -34,11 +33,6 @@ const std::vector<std::string> kSettings = {"relative", "delaunay"};
 // 0.936 / 0.959, handwheel 0.987 / 0.987, hole_sizes 0.937 / 0.974, lever
 // 0.989 / 0.989, manifold 0.931 / 0.980, ribbed_cap 0.987 / 0.999,
 // snap_clip 1 / 1, star 0.868 / 0.944.
-struct PartRatchet {
-  std::string part;
-  double min_f1;
-  int max_false_edges;
-};
 const std::vector<PartRatchet> kRatchets = {
     {"grooved_sleeve", 0.9621, 11},
     {"bent_bracket", 1.0, 0},
@@ -53,46 +47,15 @@ const std::vector<PartRatchet> kRatchets = {
     {"lever", 1.0, 0},
 };
 
-std::vector<std::string> Parts() {
-  std::vector<std::string> parts;
-  for (const PartRatchet& r : kRatchets) parts.push_back(r.part);
-  return parts;
-}
-
 TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
-  const auto figures = ScoreKernelMeshes(kDir, Parts(), kSettings);
+  const auto figures =
+      ScoreKernelMeshes(kDir, RatchetedParts(kRatchets), kSettings);
   ASSERT_TRUE(figures.ok()) << figures.status();
   ASSERT_EQ(figures->size(), kRatchets.size() * kSettings.size());
-  std::map<std::string, EdgeScore> by_part;
-  EdgeScore pooled, pooled_40, delaunay, delaunay_40;
-  for (const KernelMeshFigures& m : *figures) {
-    EXPECT_GT(m.truth_edges, 0) << m.name;
-    std::printf("%-30s P %.3f R %.3f F1 %.3f   40 deg: F1 %.3f\n",
-                m.name.c_str(), m.score.Precision(), m.score.Recall(),
-                m.score.F1(), m.threshold_40.F1());
-    const size_t cut = m.name.rfind('_');
-    by_part[m.name.substr(0, cut)] += m.score;
-    pooled += m.score;
-    pooled_40 += m.threshold_40;
-    if (m.name.substr(cut + 1) == "delaunay") {
-      delaunay += m.score;
-      delaunay_40 += m.threshold_40;
-    }
-  }
-  for (const PartRatchet& r : kRatchets) {
-    const EdgeScore& s = by_part[r.part];
-    std::printf("%-20s F1 %.4f, %lld false edges\n", r.part.c_str(), s.F1(),
-                static_cast<long long>(s.false_positives));
-    EXPECT_GE(s.F1(), r.min_f1) << r.part;
-    EXPECT_LE(s.false_positives, r.max_false_edges) << r.part;
-  }
-  std::printf("pooled P %.4f R %.4f F1 %.4f; 40 deg: F1 %.4f\n",
-              pooled.Precision(), pooled.Recall(), pooled.F1(), pooled_40.F1());
-  std::printf("Delaunay meshes: F1 %.4f; 40 deg: F1 %.4f\n", delaunay.F1(),
-              delaunay_40.F1());
+  const KernelSetFigures f = PoolAndCheckParts(*figures, kRatchets, "delaunay");
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
-  EXPECT_NEAR(pooled_40.F1(), 0.95765, 5e-5);
+  EXPECT_NEAR(f.pooled_40.F1(), 0.95765, 5e-5);
   // Ratchets at the first figures (main f4f84e0, untuned): pooled 0.9818
   // (FreeCAD relative 0.9903, gmsh Delaunay 0.9661; 40 deg 0.9577, relative
   // 0.9674, Delaunay 0.9395). Pooled, that is above the best threshold chosen
@@ -109,8 +72,8 @@ TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
   // 0.9862 (Delaunay 0.9787): round_lines found the star's top chamfer
   // (1.000) and the clevis's pin-hole chamfer circle; the shaft's chamfer
   // circles in part (0.9822). The rest is lost as above.
-  EXPECT_GE(pooled.F1(), 0.9861);
-  EXPECT_GE(delaunay.F1(), 0.9786);
+  EXPECT_GE(f.pooled.F1(), 0.9861);
+  EXPECT_GE(f.style.F1(), 0.9786);
 }
 
 }  // namespace

@@ -9,12 +9,11 @@
 // not tuned on these: the figures measure it. The test needs no FreeCAD.
 
 #include <algorithm>
-#include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "tests/core/kernel_set_ratchets.h"
 #include "tests/fixtures/kernel_meshes.h"
 
 namespace ridgeline {
@@ -30,11 +29,6 @@ const std::vector<std::string> kSettings = {"fine", "typical", "coarse"};
 // 1 / 1, gear 1 / 1, shelled_housing 0.975 / 1, cone_transition 0.667 /
 // 0.871, domed_cylinder 0.101 / 0.926, pulley 0.942 / 0.975, fillet_sizes
 // 0.839 / 0.891, roof_block 0.966 / 1.
-struct PartRatchet {
-  std::string part;
-  double min_f1;
-  int max_false_edges;
-};
 const std::vector<PartRatchet> kRatchets = {
     {"ribbed_bracket", 0.987, 0}, {"cross_drilled_tube", 0.997, 5},
     {"grooved_shaft", 0.999, 1},  {"gear", 0.999, 0},
@@ -43,39 +37,15 @@ const std::vector<PartRatchet> kRatchets = {
     {"fillet_sizes", 0.930, 0},   {"roof_block", 1.0, 0},
 };
 
-std::vector<std::string> Parts() {
-  std::vector<std::string> parts;
-  for (const PartRatchet& r : kRatchets) parts.push_back(r.part);
-  return parts;
-}
-
 TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
-  const auto figures = ScoreKernelMeshes(kDir, Parts(), kSettings);
+  const auto figures =
+      ScoreKernelMeshes(kDir, RatchetedParts(kRatchets), kSettings);
   ASSERT_TRUE(figures.ok()) << figures.status();
   ASSERT_EQ(figures->size(), kRatchets.size() * kSettings.size());
-  std::map<std::string, EdgeScore> by_part;
-  EdgeScore pooled, pooled_40;
-  for (const KernelMeshFigures& m : *figures) {
-    EXPECT_GT(m.truth_edges, 0) << m.name;
-    std::printf("%-28s P %.3f R %.3f F1 %.3f   40 deg: F1 %.3f\n",
-                m.name.c_str(), m.score.Precision(), m.score.Recall(),
-                m.score.F1(), m.threshold_40.F1());
-    by_part[m.name.substr(0, m.name.rfind('_'))] += m.score;
-    pooled += m.score;
-    pooled_40 += m.threshold_40;
-  }
-  for (const PartRatchet& r : kRatchets) {
-    const EdgeScore& s = by_part[r.part];
-    std::printf("%-20s F1 %.4f, %lld false edges\n", r.part.c_str(), s.F1(),
-                static_cast<long long>(s.false_positives));
-    EXPECT_GE(s.F1(), r.min_f1) << r.part;
-    EXPECT_LE(s.false_positives, r.max_false_edges) << r.part;
-  }
-  std::printf("pooled P %.4f R %.4f F1 %.4f; 40 deg: F1 %.4f\n",
-              pooled.Precision(), pooled.Recall(), pooled.F1(), pooled_40.F1());
+  const KernelSetFigures f = PoolAndCheckParts(*figures, kRatchets, "");
   // The 40-degree threshold scores the same meshes, so this fails if the
   // files or their reading change.
-  EXPECT_NEAR(pooled_40.F1(), 0.9651, 5e-5);
+  EXPECT_NEAR(f.pooled_40.F1(), 0.9651, 5e-5);
   // Ratchet at 0.9875 since round_lines (the coarse cone's 30-degree chamfer
   // circle, whose edges were line-averaged to a fifth; 0.9867 before, with
   // corner connectors, apart strong neighbours and faces along the edge:
@@ -94,7 +64,7 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // beside 27.7-degree facet lines) and 30-degree chamfer (read as local noise
   // on clean ground), the fillet block's 4-edge mitres and one-edge pocket
   // corners (short-false between weak ends).
-  EXPECT_GE(pooled.F1(), 0.9908);
+  EXPECT_GE(f.pooled.F1(), 0.9908);
 }
 
 }  // namespace
