@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "absl/container/flat_hash_map.h"
 #include "core/angles.h"
 #include "core/edge_across.h"
 #include "core/edge_contrast.h"
@@ -125,7 +126,7 @@ class ConnectorSearch {
   // - three (junctions only): |d| at least kCrispMinDeg and not the excess
   //   of the three, so flat sectors need a fourth crease.
   bool Corner(int v, int e) const {
-    const Star& star = StarAt(v);
+    const Star star = StarAt(v);
     if (!star.closed) return false;
     const double a = TrueFaceAngle(mesh_, face_normal_, e);
     std::array<double, 4> angle = {a, 0, 0, 0};
@@ -161,14 +162,12 @@ class ConnectorSearch {
     bool closed = true;
   };
 
-  const Star& StarAt(int v) const {
-    if (star_.empty()) {
-      star_.resize(mesh_.n_vertices());
-      have_star_.assign(mesh_.n_vertices(), 0);
-    }
-    Star& star = star_[v];
-    if (have_star_[v]) return star;
-    have_star_[v] = 1;
+  // Kept by vertex in a map: only the ends of candidate lines are asked,
+  // a few per curve corner, not a table the size of the mesh.
+  Star StarAt(int v) const {
+    const auto [it, inserted] = star_.try_emplace(v);
+    Star& star = it->second;
+    if (!inserted) return star;
     for (auto h : mesh_.voh_range(VertexHandle(v))) {
       const int g = mesh_.edge_handle(h).idx();
       const double b = TrueFaceAngle(mesh_, face_normal_, g);
@@ -200,8 +199,7 @@ class ConnectorSearch {
   const std::vector<int>& rank_;
   const std::vector<uint8_t>* noisy_vertex_;
   const bool junctions_;
-  mutable std::vector<Star> star_;
-  mutable std::vector<uint8_t> have_star_;
+  mutable absl::flat_hash_map<int, Star> star_;
 };
 
 }  // namespace
