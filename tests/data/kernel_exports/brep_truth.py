@@ -211,7 +211,8 @@ def Export(out_dir, name, shape, setting, report_fold=False):
 GMSH_SETTINGS = [("gmsh", 0.05, 12)]
 # gmsh's surface algorithms by number (a setting's optional 4th entry; 6
 # when absent).
-GMSH_ALGORITHMS = {1: "MeshAdapt", 5: "Delaunay", 6: "Frontal-Delaunay"}
+GMSH_ALGORITHMS = {1: "MeshAdapt", 5: "Delaunay", 6: "Frontal-Delaunay",
+                   9: "packing of parallelograms"}
 
 
 def ReadMsh2(path):
@@ -284,7 +285,10 @@ def GmshMesh(shape, size, per_2pi, algorithm=6):
     with tempfile.TemporaryDirectory() as tmp:
         brep, msh = os.path.join(tmp, "part.brep"), os.path.join(tmp, "part.msh")
         shape.exportBrep(brep)
-        subprocess.run(["gmsh", brep, "-2", "-format", "msh2", "-o", msh, "-v", "2",
+        # Algorithm 9 orders some of its work by memory address: its meshes
+        # differ from run to run unless address randomization is off.
+        fixed = ["setarch", "-R"] if algorithm == 9 else []
+        subprocess.run(fixed + ["gmsh", brep, "-2", "-format", "msh2", "-o", msh, "-v", "2",
                         "-setnumber", "Mesh.Algorithm", str(algorithm),
                         "-setnumber", "Mesh.MeshSizeMax", repr(size),
                         "-setnumber", "Mesh.MeshSizeExtendFromBoundary", "0",
