@@ -38,7 +38,8 @@ class GapSearch {
   GapSearch(const TriMesh& mesh,
             const std::vector<OpenMesh::Vec3d>& face_normal,
             const std::vector<uint8_t>& is_feature,
-            const std::vector<int>& rank, const std::vector<int>& end_index,
+            const std::vector<uint8_t>& rank,
+            const absl::flat_hash_map<int, int>& end_index,
             const std::vector<OpenEnd>& ends)
       : mesh_(mesh),
         face_normal_(face_normal),
@@ -111,17 +112,17 @@ class GapSearch {
         visited_.push_back(w);
         Extend(at, w);
         visited_.pop_back();
-      } else if (end_index_[w] >= 0 && !(*taken_)[end_index_[w]]) {
-        Consider(at, w);
+      } else if (const auto it = end_index_.find(w);
+                 it != end_index_.end() && !(*taken_)[it->second]) {
+        Consider(at, w, ends_[it->second]);
       }
       path_.pop_back();
     }
   }
 
-  // Path_ reaches open end w from `at`: keep it if it goes on into w's curve
-  // and beats the best so far.
-  void Consider(int at, int w) {
-    const OpenEnd& to = ends_[end_index_[w]];
+  // Path_ reaches open end w (`to`) from `at`: keep it if it goes on into w's
+  // curve and beats the best so far.
+  void Consider(int at, int w, const OpenEnd& to) {
     if (!WithinFactor(to.angle, from_->angle, kGapSimilarRatio)) return;
     for (int e : path_) {
       if (!WithinFactor(TrueFaceAngle(mesh_, face_normal_, e), to.angle,
@@ -145,8 +146,8 @@ class GapSearch {
   const TriMesh& mesh_;
   const std::vector<OpenMesh::Vec3d>& face_normal_;
   const std::vector<uint8_t>& is_feature_;
-  const std::vector<int>& rank_;
-  const std::vector<int>& end_index_;
+  const std::vector<uint8_t>& rank_;
+  const absl::flat_hash_map<int, int>& end_index_;
   const std::vector<OpenEnd>& ends_;
   const OpenEnd* from_ = nullptr;
   const std::vector<uint8_t>* taken_ = nullptr;
@@ -157,36 +158,51 @@ class GapSearch {
   std::vector<int> best_sorted_;
 };
 
+// The one feature edge at `v`, a vertex of rank 1.
+int OnlyFeatureEdge(const TriMesh& mesh, const std::vector<uint8_t>& is_feature,
+                    int v) {
+  for (auto h : mesh.voh_range(VertexHandle(v))) {
+    const int e = mesh.edge_handle(h).idx();
+    if (is_feature[e]) return e;
+  }
+  return -1;
+}
+
 }  // namespace
 
 std::vector<int> CreaseGapEdges(const TriMesh& mesh,
                                 const std::vector<OpenMesh::Vec3d>& face_normal,
                                 const std::vector<int>& feature_edges,
                                 AngleDefectStrength& defect_strength) {
+  // Only rank 0, 1 and more are told apart, so a byte saturating at 2 holds
+  // it: the tables by vertex are one byte each, read by every search step,
+  // and a hub mesh's large tables cost more in memory than in work.
   std::vector<uint8_t> is_feature(mesh.n_edges(), 0);
-  std::vector<int> rank(mesh.n_vertices(), 0);
-  std::vector<int> other_end(mesh.n_vertices(), -1);
-  std::vector<int> last_edge(mesh.n_vertices(), -1);
+  std::vector<uint8_t> rank(mesh.n_vertices(), 0);
   for (int e : feature_edges) {
     is_feature[e] = 1;
     const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
-    const int a = mesh.from_vertex_handle(h).idx();
-    const int b = mesh.to_vertex_handle(h).idx();
-    ++rank[a];
-    ++rank[b];
-    other_end[a] = b;
-    other_end[b] = a;
-    last_edge[a] = last_edge[b] = e;
+    for (const auto v :
+         {mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)}) {
+      uint8_t& r = rank[v.idx()];
+      if (r < 2) ++r;
+    }
   }
+  // Open ends are few: their index by vertex in a map.
   std::vector<OpenEnd> ends;
-  std::vector<int> end_index(mesh.n_vertices(), -1);
+  absl::flat_hash_map<int, int> end_index;
   for (size_t v = 0; v < rank.size(); ++v) {
     if (rank[v] != 1 || defect_strength.IsStrong(static_cast<int>(v))) {
       continue;
     }
-    end_index[v] = static_cast<int>(ends.size());
-    ends.push_back(OpenEnd{static_cast<int>(v), other_end[v],
-                           TrueFaceAngle(mesh, face_normal, last_edge[v])});
+    const int e = OnlyFeatureEdge(mesh, is_feature, static_cast<int>(v));
+    const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    const int a = mesh.from_vertex_handle(h).idx();
+    const int other =
+        a == static_cast<int>(v) ? mesh.to_vertex_handle(h).idx() : a;
+    end_index[static_cast<int>(v)] = static_cast<int>(ends.size());
+    ends.push_back(OpenEnd{static_cast<int>(v), other,
+                           TrueFaceAngle(mesh, face_normal, e)});
   }
   GapSearch search(mesh, face_normal, is_feature, rank, end_index, ends);
   std::vector<uint8_t> taken(ends.size(), 0);
@@ -199,7 +215,7 @@ std::vector<int> CreaseGapEdges(const TriMesh& mesh,
       taken[i] = 0;
       continue;
     }
-    taken[end_index[path.far_end]] = 1;
+    taken[end_index.at(path.far_end)] = 1;
     out.insert(out.end(), path.edges.begin(), path.edges.end());
   }
   std::sort(out.begin(), out.end());
