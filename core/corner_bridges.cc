@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "absl/container/flat_hash_map.h"
 #include "core/angles.h"
 #include "core/edge_across.h"
 #include "core/measures.h"
@@ -53,26 +54,39 @@ bool LeavesCurves(const TriMesh& mesh, const CurvesAt& at, VertexHandle v,
   return true;
 }
 
-// The kept curves at every vertex, looked up once: a vertex's star is
-// scanned once however many bridges leave it.
+// The kept curves at every vertex on a feature edge, looked up once: a
+// vertex's star is scanned once however many bridges leave it, and a vertex
+// on no feature (most of the mesh) is neither scanned nor stored.
 struct Corners {
+  struct At {
+    CurvesAt curves;
+    bool corner = false;
+  };
   const TriMesh& mesh;
   const std::vector<double>& crease;
   const std::vector<uint8_t>& feature;
-  const std::vector<uint8_t>* noisy_vertex;
-  std::vector<CurvesAt> at;
-  std::vector<uint8_t> corner;
+  absl::flat_hash_map<int, At> at;
 
   Corners(const TriMesh& m, const std::vector<double>& c,
           const std::vector<uint8_t>& f, const std::vector<uint8_t>* noisy)
-      : mesh(m), crease(c), feature(f), noisy_vertex(noisy) {
-    at.resize(mesh.n_vertices());
-    corner.assign(mesh.n_vertices(), 0);
-    for (auto v : mesh.vertices()) {
-      at[v.idx()] = FeaturesAt(mesh, crease, feature, v);
-      corner[v.idx()] = IsCurveCorner(mesh, at[v.idx()], v) &&
-                        !(noisy != nullptr && (*noisy)[v.idx()]);
+      : mesh(m), crease(c), feature(f) {
+    for (size_t e = 0; e < feature.size(); ++e) {
+      if (!feature[e]) continue;
+      const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+      for (VertexHandle v :
+           {mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)}) {
+        const auto [it, inserted] = at.try_emplace(v.idx());
+        if (!inserted) continue;
+        it->second.curves = FeaturesAt(mesh, crease, feature, v);
+        it->second.corner = IsCurveCorner(mesh, it->second.curves, v) &&
+                            !(noisy != nullptr && (*noisy)[v.idx()]);
+      }
     }
+  }
+
+  bool IsCorner(VertexHandle v) const {
+    const auto it = at.find(v.idx());
+    return it != at.end() && it->second.corner;
   }
 };
 
@@ -83,11 +97,11 @@ bool StepOk(const Corners& c, TriMesh::HalfedgeHandle h) {
   const auto e = mesh.edge_handle(h);
   const double angle = c.crease[e.idx()];
   const VertexHandle v = mesh.from_vertex_handle(h);
-  if (!c.corner[v.idx()] || c.feature[e.idx()] || mesh.is_boundary(e) ||
-      angle < kBridgeMinDeg * kRadPerDeg) {
+  if (c.feature[e.idx()] || mesh.is_boundary(e) ||
+      angle < kBridgeMinDeg * kRadPerDeg || !c.IsCorner(v)) {
     return false;
   }
-  const CurvesAt& at = c.at[v.idx()];
+  const CurvesAt& at = c.at.find(v.idx())->second.curves;
   return angle >= kBridgeStrengthRatio * at.weakest &&
          LeavesCurves(mesh, at, v, mesh.to_vertex_handle(h));
 }
@@ -147,8 +161,9 @@ std::vector<int> CornerBridgeEdges(const TriMesh& mesh,
                                    const std::vector<uint8_t>* noisy_vertex) {
   const Corners corners(mesh, crease_angle, feature, noisy_vertex);
   std::vector<int> bridges;
-  for (auto h : mesh.halfedges()) {
-    if (corners.corner[mesh.from_vertex_handle(h).idx()]) {
+  for (const auto& [v, at] : corners.at) {
+    if (!at.corner) continue;
+    for (auto h : mesh.voh_range(VertexHandle(v))) {
       BridgesFrom(corners, h, bridges);
     }
   }
