@@ -24,18 +24,30 @@ namespace {
 // about a tessellator's spacing (a noisy height field's fragments read
 // long), and its count doubled when a 1-to-4 split halved its edges.
 double CleanLengthInEdges(const CurveInputs& in, const Subcurve& s) {
-  if (!(in.edge_length_unit > 0)) return 0;
-  if (in.growing.Noisy(s.vertices.front()) ||
-      in.growing.Noisy(s.vertices.back())) {
+  if (in.edge_length_unit == nullptr) return 0;
+  const bool noisy = in.growing.Noisy(s.vertices.front()) ||
+                     in.growing.Noisy(s.vertices.back());
+  // Every size below on clean ground is at least the edge count (or 0,
+  // read as the count), and a piece of 2 l edges is not short whatever its
+  // ends (at most two weak): its verdict needs no unit, so the mesh's median
+  // is not asked.
+  if (!noisy &&
+      s.edges.size() >= 2 * static_cast<size_t>(std::max(
+                                0, in.thresholds.short_length_edges))) {
+    return static_cast<double>(s.edges.size());
+  }
+  const double unit = in.edge_length_unit->Get();
+  if (!(unit > 0)) return 0;
+  if (noisy) {
     return in.thresholds.rules.piece_spans
                ? PieceSpans(in.mesh, in.face_angle, s)
                : 0;
   }
   if (in.thresholds.rules.edge_samples) {
-    return PieceSamples(in.mesh, s, in.edge_length_unit);
+    return PieceSamples(in.mesh, s, unit);
   }
   return std::max(static_cast<double>(s.edges.size()),
-                  PieceLengthInEdges(in.mesh, s, in.edge_length_unit));
+                  PieceLengthInEdges(in.mesh, s, unit));
 }
 
 // Figure 7, lines 9-11, for the pieces of one grown curve: every piece is

@@ -7,6 +7,7 @@
 #include "core/asserted_features.h"
 #include "core/curve_continuation.h"
 #include "core/detection_result.h"
+#include "core/falseness.h"
 #include "core/hub_index.h"
 #include "core/measures.h"
 #include "core/noisy_growing.h"
@@ -38,9 +39,10 @@ struct CurveInputs {
   HubIndex* hubs;  // Null: scan every star (DetectOptions::hub_index).
   // Null: the curve_continuation rule off (core/curve_continuation.h).
   const CurveContinuation* continuation = nullptr;
-  // The mesh's median edge length (MedianEdgeLength) when the
-  // short_by_length rule runs, else 0 (core/falseness.h, IsShortFalse).
-  double edge_length_unit = 0;
+  // The mesh's median edge length (MedianEdgeLength, asked only for a
+  // piece whose verdict needs it) when the short_by_length rule runs, else
+  // null (core/falseness.h, IsShortFalse).
+  MedianEdgeLengthOnce* edge_length_unit = nullptr;
   // Edges between two broad flats (EdgeContrast::between_flats) as flags by
   // edge index; null: the broad_flats rule off. A piece of them is no rung
   // (core/falseness.h, IsRung).

@@ -171,6 +171,7 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
     continuation.emplace(mesh, crease, growing,
                          j.noisy() ? &j.noise.noisy_vertex : nullptr);
   }
+  MedianEdgeLengthOnce median_edge(mesh);
   const CurveInputs in{mesh,
                        crease,
                        measures.face_angle,
@@ -181,7 +182,7 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
                        defect_strength,
                        hubs ? &*hubs : nullptr,
                        continuation ? &*continuation : nullptr,
-                       rules.short_by_length ? MedianEdgeLength(mesh) : 0.0,
+                       rules.short_by_length ? &median_edge : nullptr,
                        between_flats.empty() ? nullptr : &between_flats,
                        rules.fitted_creases ? &measures : nullptr};
   SecondLook second_look(static_cast<int>(mesh.n_vertices()));

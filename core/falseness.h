@@ -47,6 +47,25 @@ bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
 // unit PieceLengthInEdges measures in. O(m).
 double MedianEdgeLength(const TriMesh& mesh);
 
+// MedianEdgeLength(mesh), worked out on the first Get() only: it reads
+// every edge (a tenth of the measures pass on a clean 1M-triangle mesh),
+// and a detection whose pieces are all long never needs it. `mesh` must
+// outlive it.
+class MedianEdgeLengthOnce {
+ public:
+  explicit MedianEdgeLengthOnce(const TriMesh& mesh) : mesh_(mesh) {}
+  double Get() {
+    if (!known_) value_ = MedianEdgeLength(mesh_);
+    known_ = true;
+    return value_;
+  }
+
+ private:
+  const TriMesh& mesh_;
+  bool known_ = false;
+  double value_ = 0;
+};
+
 // The length of `s` divided by `unit` (0 when `unit` is not positive).
 // O(length of s).
 double PieceLengthInEdges(const TriMesh& mesh, const Subcurve& s, double unit);
