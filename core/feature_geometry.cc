@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <thread>
 #include <utility>
 
 #include "core/bend_sign.h"
 #include "core/patch_segmentation.h"
+#include "core/run_in_halves.h"
 
 namespace ridgeline {
 namespace {
@@ -90,6 +92,18 @@ void DescribeFeatures(const IntakeMesh& intake, const MeshArrays& mesh,
   for (const Corner& c : result.corners) {
     result.corner_positions.push_back(mesh.positions[c.vertex]);
   }
+  const bool closed = result.intake.boundary_edges == 0 &&
+                      result.intake.non_manifold_edges == 0;
+  // The volume is one serial sum over every face (its order kept, so its
+  // sign is the same): on a large mesh a helper thread adds it up while
+  // this one finds the edge signs.
+  double volume6 = 0;
+  std::thread volume;
+  if (closed && mesh.triangles.size() >= kParallelMin) {
+    volume = std::thread([&] { volume6 = SignedVolume6(mesh); });
+  } else if (closed) {
+    volume6 = SignedVolume6(mesh);
+  }
   std::vector<uint64_t> keys;
   for (const FeatureEdge& e : result.edges) keys.push_back(EdgeKey(e.v0, e.v1));
   std::sort(keys.begin(), keys.end());
@@ -98,9 +112,8 @@ void DescribeFeatures(const IntakeMesh& intake, const MeshArrays& mesh,
                            FeatureVertices(mesh.positions.size(), result.edges,
                                            result.curves, result.corners));
   std::vector<int> sign = EdgeSigns(mesh, around, keys);
-  const bool closed = result.intake.boundary_edges == 0 &&
-                      result.intake.non_manifold_edges == 0;
-  if (closed && SignedVolume6(mesh) < 0) {
+  if (volume.joinable()) volume.join();
+  if (closed && volume6 < 0) {
     for (int& s : sign) s = -s;
   }
   // Edges sorted by (v0, v1) are sorted by key: index i is edge i.
