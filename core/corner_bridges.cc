@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "absl/container/flat_hash_map.h"
 #include "core/angles.h"
 #include "core/edge_across.h"
 #include "core/measures.h"
@@ -56,37 +55,43 @@ bool LeavesCurves(const TriMesh& mesh, const CurvesAt& at, VertexHandle v,
 
 // The kept curves at every vertex on a feature edge, looked up once: a
 // vertex's star is scanned once however many bridges leave it, and a vertex
-// on no feature (most of the mesh) is neither scanned nor stored.
+// on no feature (most of a CAD mesh) is neither scanned nor given a vector;
+// it has a slot of 4 bytes, so a mesh that is mostly features (a hub of
+// spokes) pays no hashing either.
 struct Corners {
   struct At {
+    int vertex = -1;
     CurvesAt curves;
     bool corner = false;
   };
   const TriMesh& mesh;
   const std::vector<double>& crease;
   const std::vector<uint8_t>& feature;
-  absl::flat_hash_map<int, At> at;
+  std::vector<int> slot;  // By vertex: its index in `at`, or -1.
+  std::vector<At> at;
 
   Corners(const TriMesh& m, const std::vector<double>& c,
           const std::vector<uint8_t>& f, const std::vector<uint8_t>* noisy)
-      : mesh(m), crease(c), feature(f) {
+      : mesh(m), crease(c), feature(f), slot(m.n_vertices(), -1) {
     for (size_t e = 0; e < feature.size(); ++e) {
       if (!feature[e]) continue;
       const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
       for (VertexHandle v :
            {mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)}) {
-        const auto [it, inserted] = at.try_emplace(v.idx());
-        if (!inserted) continue;
-        it->second.curves = FeaturesAt(mesh, crease, feature, v);
-        it->second.corner = IsCurveCorner(mesh, it->second.curves, v) &&
-                            !(noisy != nullptr && (*noisy)[v.idx()]);
+        if (slot[v.idx()] >= 0) continue;
+        slot[v.idx()] = static_cast<int>(at.size());
+        At& a = at.emplace_back();
+        a.vertex = v.idx();
+        a.curves = FeaturesAt(mesh, crease, feature, v);
+        a.corner = IsCurveCorner(mesh, a.curves, v) &&
+                   !(noisy != nullptr && (*noisy)[v.idx()]);
       }
     }
   }
 
   bool IsCorner(VertexHandle v) const {
-    const auto it = at.find(v.idx());
-    return it != at.end() && it->second.corner;
+    const int i = slot[v.idx()];
+    return i >= 0 && at[i].corner;
   }
 };
 
@@ -101,7 +106,7 @@ bool StepOk(const Corners& c, TriMesh::HalfedgeHandle h) {
       angle < kBridgeMinDeg * kRadPerDeg || !c.IsCorner(v)) {
     return false;
   }
-  const CurvesAt& at = c.at.find(v.idx())->second.curves;
+  const CurvesAt& at = c.at[c.slot[v.idx()]].curves;
   return angle >= kBridgeStrengthRatio * at.weakest &&
          LeavesCurves(mesh, at, v, mesh.to_vertex_handle(h));
 }
@@ -161,9 +166,9 @@ std::vector<int> CornerBridgeEdges(const TriMesh& mesh,
                                    const std::vector<uint8_t>* noisy_vertex) {
   const Corners corners(mesh, crease_angle, feature, noisy_vertex);
   std::vector<int> bridges;
-  for (const auto& [v, at] : corners.at) {
+  for (const Corners::At& at : corners.at) {
     if (!at.corner) continue;
-    for (auto h : mesh.voh_range(VertexHandle(v))) {
+    for (auto h : mesh.voh_range(VertexHandle(at.vertex))) {
       BridgesFrom(corners, h, bridges);
     }
   }
