@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "absl/container/flat_hash_map.h"
+#include "absl/container/flat_hash_set.h"
 #include "core/angles.h"
 #include "core/edge_across.h"
 #include "core/edge_contrast.h"
@@ -16,6 +17,42 @@
 
 namespace ridgeline {
 namespace {
+
+// A corner end's partner: none needed, or no corner at all.
+constexpr int kAlone = -1;
+constexpr int kNone = -2;
+
+// A connector's edges from end to end, and the partner edge each end needs
+// (a shallow crease that must itself be a connector), or kAlone.
+struct Line {
+  std::vector<int> edges;
+  std::array<int, 2> partner = {kAlone, kAlone};
+};
+
+// Drops each line whose partner at either end starts or ends no kept line,
+// until none is dropped: a pair of shallow creases at a corner stands only
+// together.
+void KeepPaired(std::vector<Line>& lines) {
+  for (bool dropped = true; dropped;) {
+    absl::flat_hash_set<int> ends;
+    for (const Line& line : lines) {
+      ends.insert(line.edges.front());
+      ends.insert(line.edges.back());
+    }
+    const size_t before = lines.size();
+    lines.erase(std::remove_if(lines.begin(), lines.end(),
+                               [&](const Line& line) {
+                                 for (int p : line.partner) {
+                                   if (p != kAlone && !ends.count(p)) {
+                                     return true;
+                                   }
+                                 }
+                                 return false;
+                               }),
+                lines.end());
+    dropped = lines.size() != before;
+  }
+}
 
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
 using VertexHandle = TriMesh::VertexHandle;
@@ -28,7 +65,8 @@ class ConnectorSearch {
                   const UrlThresholds& face,
                   const std::vector<uint8_t>& feature,
                   const std::vector<int>& rank,
-                  const std::vector<uint8_t>* noisy_vertex, bool junctions)
+                  const std::vector<uint8_t>* noisy_vertex, bool junctions,
+                  bool pairs)
       : mesh_(mesh),
         crease_(crease),
         face_normal_(face_normal),
@@ -37,14 +75,16 @@ class ConnectorSearch {
         feature_(feature),
         rank_(rank),
         noisy_vertex_(noisy_vertex),
-        junctions_(junctions) {}
+        junctions_(junctions),
+        pairs_(pairs) {}
 
   // The connector's edges leaving v by halfedge h (from v to the far end,
-  // ascending vertex order between the ends so each line is found once), or
-  // none.
-  std::vector<int> From(HalfedgeHandle h) const {
+  // ascending vertex order between the ends so each line is found once),
+  // and the partner at each end (kAlone: none), or no edges.
+  Line From(HalfedgeHandle h) const {
     const int v = mesh_.from_vertex_handle(h).idx();
-    std::vector<int> line;
+    Line found;
+    std::vector<int>& line = found.edges;
     int at = v, edge = mesh_.edge_handle(h).idx();
     for (int step = 0; step <= kMaxLineSteps; ++step) {
       if (feature_[edge] || !Shallow(edge)) return {};
@@ -59,8 +99,9 @@ class ConnectorSearch {
       edge = on[0] == edge ? on[1] : on[0];
     }
     if (at <= v || !Qualifies(at)) return {};
-    if (!Corner(v, line.front()) || !Corner(at, line.back())) return {};
-    return line;
+    found.partner = {Corner(v, line.front()), Corner(at, line.back())};
+    if (found.partner[0] == kNone || found.partner[1] == kNone) return {};
+    return found;
   }
 
   // Crisp's contrast (EdgeJudge::StandsOut in edge_contrast.cc), by the true
@@ -125,15 +166,20 @@ class ConnectorSearch {
   //   between flat sectors lie on one line: a turn needs a third);
   // - three (junctions only): |d| at least kCrispMinDeg and not the excess
   //   of the three, so flat sectors need a fourth crease.
-  bool Corner(int v, int e) const {
+  // With pairs, a rank-2 end bent by one more shallow edge beside the line
+  // may be a corner of four (Partner): then the partner edge is returned.
+  // Otherwise kAlone for a corner, kNone for none.
+  int Corner(int v, int e) const {
     const Star star = StarAt(v);
-    if (!star.closed) return false;
+    if (!star.closed) return kNone;
     const double a = TrueFaceAngle(mesh_, face_normal_, e);
     std::array<double, 4> angle = {a, 0, 0, 0};
     for (int k = 0; k < 3; ++k) angle[k + 1] = star.angle[k];
     const int creases = star.features + 1;
     const double sector_turning = star.turning - a;
-    if (sector_turning * kTrihedralSectorRatio > a) return false;
+    if (sector_turning * kTrihedralSectorRatio > a) {
+      return creases == 3 && pairs_ ? Partner(v, e, star) : kNone;
+    }
     const auto& far = star.far;
     const double defect = std::fabs(angle_defect_[v]);
     const double floor = kCrispMinDeg * kRadPerDeg;
@@ -141,13 +187,14 @@ class ConnectorSearch {
     if (creases == 3) {
       const double excess = SphericalExcess(angle[0], angle[1], angle[2]);
       if (!(excess > 0) || std::fabs(defect - excess) > tolerance) {
-        return false;
+        return kNone;
       }
-      return defect >= floor || (junctions_ && Turns(v, far[0], far[1]));
+      const bool turns = junctions_ && Turns(v, far[0], far[1]);
+      return defect >= floor || turns ? kAlone : kNone;
     }
-    if (creases != 4 || !junctions_ || defect < floor) return false;
+    if (creases != 4 || !junctions_ || defect < floor) return kNone;
     const double kept = SphericalExcess(angle[1], angle[2], angle[3]);
-    return !(kept > 0 && std::fabs(defect - kept) <= tolerance);
+    return kept > 0 && std::fabs(defect - kept) <= tolerance ? kNone : kAlone;
   }
 
   // What v's star holds: its feature edges' true face angles and far ends
@@ -190,6 +237,33 @@ class ConnectorSearch {
            kTrihedralMinTurnDeg * kRadPerDeg;
   }
 
+  // The shallow edge g beside the line's edge e at a rank-2 end v such that
+  // the kept two, e and g meet as four flat sectors: every other edge
+  // turns together by at most 1 / kTrihedralSectorRatio of the lesser of
+  // e and g, |d| is at least kCrispMinDeg and not the excess of e and the
+  // kept two (three creases would leave the fourth sector bent). kNone if
+  // there is none. Not at a hub: its star would be scanned per line.
+  int Partner(int v, int e, const Star& star) const {
+    if (edge_across::IsHub(mesh_, VertexHandle(v))) return kNone;
+    int g = kNone;
+    double b = 0;
+    for (auto h : mesh_.voh_range(VertexHandle(v))) {
+      const int k = mesh_.edge_handle(h).idx();
+      if (feature_[k] || k == e) continue;
+      const double t = TrueFaceAngle(mesh_, face_normal_, k);
+      if (t > b) g = k, b = t;
+    }
+    if (g == kNone || !Shallow(g)) return kNone;
+    const double a = TrueFaceAngle(mesh_, face_normal_, e);
+    const double rest = star.turning - a - b;
+    if (rest * kTrihedralSectorRatio > std::min(a, b)) return kNone;
+    const double defect = std::fabs(angle_defect_[v]);
+    if (defect < kCrispMinDeg * kRadPerDeg) return kNone;
+    const double excess = SphericalExcess(a, star.angle[0], star.angle[1]);
+    const double tolerance = kTrihedralDefectTolerance * defect;
+    return excess > 0 && std::fabs(defect - excess) <= tolerance ? kNone : g;
+  }
+
   const TriMesh& mesh_;
   const std::vector<double>& crease_;
   const std::vector<OpenMesh::Vec3d>& face_normal_;
@@ -199,6 +273,7 @@ class ConnectorSearch {
   const std::vector<int>& rank_;
   const std::vector<uint8_t>* noisy_vertex_;
   const bool junctions_;
+  const bool pairs_;
   mutable absl::flat_hash_map<int, Star> star_;
 };
 
@@ -209,7 +284,7 @@ std::vector<int> CornerConnectorEdges(
     const std::vector<OpenMesh::Vec3d>& face_normal,
     const std::vector<double>& angle_defect, const UrlThresholds& face,
     const std::vector<int>& feature_edges,
-    const std::vector<uint8_t>* noisy_vertex, bool junctions) {
+    const std::vector<uint8_t>* noisy_vertex, bool junctions, bool pairs) {
   std::vector<uint8_t> feature(mesh.n_edges(), 0);
   std::vector<int> rank(mesh.n_vertices(), 0);
   std::vector<int> ends;
@@ -223,13 +298,14 @@ std::vector<int> CornerConnectorEdges(
   }
   std::sort(ends.begin(), ends.end());
   const ConnectorSearch search(mesh, crease_angle, face_normal, angle_defect,
-                               face, feature, rank, noisy_vertex, junctions);
-  std::vector<std::vector<int>> lines;
+                               face, feature, rank, noisy_vertex, junctions,
+                               pairs);
+  std::vector<Line> lines;
   for (int v : ends) {
     if (!search.Qualifies(v)) continue;
     for (auto h : mesh.voh_range(VertexHandle(v))) {
-      std::vector<int> line = search.From(h);
-      if (!line.empty()) lines.push_back(std::move(line));
+      Line line = search.From(h);
+      if (!line.edges.empty()) lines.push_back(std::move(line));
     }
   }
   if (lines.empty()) return {};
@@ -240,12 +316,19 @@ std::vector<int> CornerConnectorEdges(
     const double t = TrueFaceAngle(mesh, face_normal, static_cast<int>(e));
     face_angle[e] = t < 0 ? M_PI : t;
   }
+  lines.erase(std::remove_if(lines.begin(), lines.end(),
+                             [&](const Line& line) {
+                               return !std::all_of(
+                                   line.edges.begin(), line.edges.end(),
+                                   [&](int e) {
+                                     return search.StandsOut(face_angle, e);
+                                   });
+                             }),
+              lines.end());
+  KeepPaired(lines);
   std::vector<int> out;
-  for (const std::vector<int>& line : lines) {
-    if (std::all_of(line.begin(), line.end(),
-                    [&](int e) { return search.StandsOut(face_angle, e); })) {
-      out.insert(out.end(), line.begin(), line.end());
-    }
+  for (const Line& line : lines) {
+    out.insert(out.end(), line.edges.begin(), line.edges.end());
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());

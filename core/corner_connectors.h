@@ -65,6 +65,22 @@ namespace ridgeline {
 // chamfer feet (|d| 42.5, E of those three 30.7). With `junctions` a hub
 // may end a line too (CAD exports fan a chamfer's top from its corner);
 // each end's star is summed once.
+//
+// With `pairs` (DetectOptions::Rules::paired_connectors), a rank-2 end may
+// also be bent by one more shallow edge beside the line's, its partner: the
+// two kept edges, the line's and the partner meet as four flat sectors (the
+// other edges turn together by at most 1 / kTrihedralSectorRatio of the
+// lesser of line and partner), |d| is at least kCrispMinDeg and is not the
+// excess of the line's and the two kept edges' face angles (three creases
+// would leave the fourth sector bent). Such a line is kept only if its
+// partner begins or ends a kept connector too, and so on until every
+// partner is kept: the pair stands together or not at all. A plate whose
+// top edges are chamfered steeply (the chamfer 15 degrees off the walls,
+// tests/data/cad_holdout5, hole_sizes) has its chamfer feet as four
+// 15-degree lines, one mesh edge each, from one wall corner to the next; at
+// each corner the kept vertical and chamfer corner line meet two of them
+// (|d| 29.0, E of the line and the kept two 14.0). Not at a hub (its star
+// would be scanned per line).
 // Returns the edges to add, ascending, no repeats. Cost:
 // O(m + feature vertices * valence * line length), m feature edges.
 std::vector<int> CornerConnectorEdges(
@@ -72,7 +88,8 @@ std::vector<int> CornerConnectorEdges(
     const std::vector<OpenMesh::Vec3d>& face_normal,
     const std::vector<double>& angle_defect, const UrlThresholds& face,
     const std::vector<int>& feature_edges,
-    const std::vector<uint8_t>* noisy_vertex, bool junctions = false);
+    const std::vector<uint8_t>* noisy_vertex, bool junctions = false,
+    bool pairs = false);
 
 }  // namespace ridgeline
 

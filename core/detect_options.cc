@@ -69,6 +69,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"corner_bridges", &Rules::corner_bridges},
       {"corner_connectors", &Rules::corner_connectors},
       {"junction_connectors", &Rules::junction_connectors},
+      {"paired_connectors", &Rules::paired_connectors},
       {"topology_rules", &Rules::topology_rules},
       {"cylinder_rims", &Rules::cylinder_rims},
   };

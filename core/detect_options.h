@@ -168,6 +168,10 @@ struct DetectOptions {
     // meet whose defect they leave unexplained, or at a turn of two of
     // small defect (core/corner_connectors.h).
     bool junction_connectors = true;
+    // With corner_connectors: two shallow creases that leave a rank-2
+    // corner together, each a connector, are kept as a pair where the
+    // corner's four sectors are flat (core/corner_connectors.h).
+    bool paired_connectors = true;
     // Rank-2 turns by edge angle alone, tips by theta_u, strength in the
     // merged curve two positions either side (core/feature_topology.h).
     bool topology_rules = true;

@@ -81,18 +81,20 @@ TEST(CornerConnectorsTest, NoConnectorWithoutARidge) {
   EXPECT_THAT(Connectors(ToTriMesh(CubeMesh(3))), IsEmpty());
 }
 
-// A 10 x 10 x 5 box whose top edges are all chamfered 2 mm wide at 20
-// degrees: at each top corner the two chamfers meet in a 28-degree line
-// from the turn of the two 20-degree chamfer tops (|d| = E = 3.5 degrees,
-// under kCrispMinDeg) down to the junction of the 90-degree vertical and
-// the two 70-degree chamfer feet (four flat sectors). Vertices: bottom
-// 0-3, the chamfer feet's corners 4-7 (above 0-3), the top's 8-11.
-MeshArrays ChamferedBox() {
-  const double foot = 5 - 2 * std::tan(20 * kRadPerDeg);
+// A 10 x 10 x 5 box whose top edges are all chamfered `inset` wide and
+// `drop` deep. By default 2 mm wide at 20 degrees: at each top corner the
+// two chamfers meet in a 28-degree line from the turn of the two 20-degree
+// chamfer tops (|d| = E = 3.5 degrees, under kCrispMinDeg) down to the
+// junction of the 90-degree vertical and the two 70-degree chamfer feet
+// (four flat sectors). Vertices: bottom 0-3, the chamfer feet's corners
+// 4-7 (above 0-3), the top's 8-11.
+MeshArrays ChamferedBox(double inset = 2,
+                        double drop = 2 * std::tan(20 * kRadPerDeg)) {
+  const double foot = 5 - drop, i = inset, o = 10 - inset;
   MeshArrays m;
   m.positions = {{0, 0, 0},    {10, 0, 0},    {10, 10, 0},    {0, 10, 0},
                  {0, 0, foot}, {10, 0, foot}, {10, 10, foot}, {0, 10, foot},
-                 {2, 2, 5},    {8, 2, 5},     {8, 8, 5},      {2, 8, 5}};
+                 {i, i, 5},    {o, i, 5},     {o, o, 5},      {i, o, 5}};
   auto quad = [&](uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
     m.triangles.push_back({a, b, c});
     m.triangles.push_back({a, c, d});
@@ -143,6 +145,38 @@ TEST(CornerConnectorsTest, AChamferedBoxsCornerLinesNeedJunctionEnds) {
       CornerConnectorEdges(mesh, m->face_angle, m->face_normal, m->angle_defect,
                            kFace, no_feet, nullptr, true),
       IsEmpty());
+}
+
+// The same box chamfered steeply, 3 mm down the walls and 15 degrees off
+// them: the chamfer feet are four 15-degree lines, one edge each, and at
+// each wall corner the kept vertical and chamfer corner line meet two of
+// them (four flat sectors). Each foot needs the next as its partner: found
+// only with pairs, and all four go when one corner line is not kept.
+TEST(CornerConnectorsTest, ASteepChamfersFeetAreFoundAsPairs) {
+  const TriMesh mesh =
+      ToTriMesh(ChamferedBox(3 * std::tan(15 * kRadPerDeg), 3));
+  const auto m = ComputeMeasures(mesh, {});
+  ASSERT_TRUE(m.ok());
+  std::vector<int> feet, kept;
+  for (int k = 0; k < 4; ++k) {
+    feet.push_back(EdgeBetween(mesh, k + 4, (k + 1) % 4 + 4));
+  }
+  std::sort(feet.begin(), feet.end());
+  EXPECT_NEAR(m->face_angle[feet[0]] / kRadPerDeg, 15.0, 1e-6);
+  for (size_t e = 0; e < mesh.n_edges(); ++e) {
+    if (m->face_angle[e] >= kFace.upper_rad) kept.push_back(int(e));
+  }
+  ASSERT_EQ(kept.size(), 16u);  // Bottom, verticals, corner lines, top.
+  auto connectors = [&](const std::vector<int>& edges, bool pairs) {
+    return CornerConnectorEdges(mesh, m->face_angle, m->face_normal,
+                                m->angle_defect, kFace, edges, nullptr, true,
+                                pairs);
+  };
+  EXPECT_THAT(connectors(kept, false), IsEmpty());
+  EXPECT_EQ(connectors(kept, true), feet);
+  const int corner_line = EdgeBetween(mesh, 4, 8);
+  kept.erase(std::find(kept.begin(), kept.end(), corner_line));
+  EXPECT_THAT(connectors(kept, true), IsEmpty());
 }
 
 // The detector keeps the ridge, and a junction at each apex; the rule off,
