@@ -23,6 +23,7 @@ add_library(ridgeline_core
   edge_across.cc
   edge_contrast.cc
   edge_strength.cc
+  disk_rims.cc
   far_rims.cc
   falseness.cc
   fitted_creases.cc

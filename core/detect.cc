@@ -119,10 +119,11 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
             j.line.convexity.empty() ? nullptr : &j.line.convexity,
             rules.noisy_crisp_floor && j.noisy() ? &j.noise.noisy_edge
                                                  : nullptr,
-            ContrastRules{
-                rules.framed_creases, rules.crisp_seeds && rules.crease_lines,
-                rules.broad_flats, rules.apart_strong_neighbours,
-                rules.along_faces, rules.noise_scaled_floor, rules.far_rims}));
+            ContrastRules{rules.framed_creases,
+                          rules.crisp_seeds && rules.crease_lines,
+                          rules.broad_flats, rules.apart_strong_neighbours,
+                          rules.along_faces, rules.noise_scaled_floor,
+                          rules.far_rims, rules.disk_rims}));
     if (rules.smooth_turning) {
       FlattenSmoothTurning(j.contrast, crease);
       RIDGELINE_ASSIGN_OR_RETURN(

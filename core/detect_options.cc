@@ -49,6 +49,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"apart_strong_neighbours", &Rules::apart_strong_neighbours},
       {"along_faces", &Rules::along_faces},
       {"far_rims", &Rules::far_rims},
+      {"disk_rims", &Rules::disk_rims},
       {"fitted_creases", &Rules::fitted_creases},
       {"curve_continuation", &Rules::curve_continuation},
       {"framed_creases", &Rules::framed_creases},

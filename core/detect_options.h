@@ -100,6 +100,10 @@ struct DetectOptions {
     // curve across a plane (a disk's far rim), no rival for crisp's
     // contrast (core/edge_contrast.h, FarAcrossPlane).
     bool far_rims = true;
+    // With smooth_turning: a like edge across a wide band that is the
+    // edge's own rim going round (a disk's far side) is no facet line
+    // beside it (core/disk_rims.h).
+    bool disk_rims = true;
     // A long-false curve most of whose edges' sides, each fitted as a
     // smooth surface of its own, meet at the edge's angle is a crease
     // between two curved surfaces, kept (core/fitted_creases.h).

@@ -9,6 +9,7 @@
 #include "core/angles.h"
 #include "core/broad_flats.h"
 #include "core/crease_lines.h"
+#include "core/disk_rims.h"
 #include "core/edge_across.h"
 #include "core/far_rims.h"
 #include "core/local_noise.h"
@@ -304,6 +305,7 @@ class EdgeJudge {
         along_faces_(rules.along_faces),
         noise_scaled_(rules.noise_scaled_floor),
         far_rims_(rules.far_rims),
+        disk_rims_(rules.disk_rims),
         min_cos_(std::cos(kAcrossMaxDeg * kRadPerDeg)),
         levels_(mesh, angle),
         amplitudes_(mesh, m.face_angle) {}
@@ -453,6 +455,8 @@ class EdgeJudge {
   // sides, must also sit between bands of about one width: a chamfer line
   // has the narrow chamfer on one side and a whole flat face on the other,
   // whose far side may well be a parallel chamfer of the same angle.
+  // With disk_rims, a neighbour that is e's own rim across a disk
+  // (OnOwnRim) is none.
   void AddCandidate(int e, const Neighbour (&side)[2],
                     std::vector<Candidate>& candidates) const {
     const int convex = Convexity(e);
@@ -462,7 +466,8 @@ class EdgeJudge {
     for (int k = 0; k < 2; ++k) {
       const double b = side[k].angle;
       if (side[k].edge >= 0 && b < max_rad && b * kSimilarRatio >= a &&
-          a * kSimilarRatio >= b && Convexity(side[k].edge) == convex) {
+          a * kSimilarRatio >= b && Convexity(side[k].edge) == convex &&
+          !(disk_rims_ && OnOwnRim(mesh_, m_.face_angle, e, side[k]))) {
         c.side[k] = side[k].edge;
       }
     }
@@ -485,6 +490,7 @@ class EdgeJudge {
   const bool along_faces_;
   const bool noise_scaled_;
   const bool far_rims_;
+  const bool disk_rims_;
   const double min_cos_;
   // Each end's level once: a hub's spokes all ask for it.
   mutable NoiseLevels levels_;

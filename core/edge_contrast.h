@@ -177,6 +177,10 @@ struct ContrastRules {
   // edge's straight line is long does not count against it when the other
   // side's neighbour is a theta_u-strong crease apart from it (FarAcrossPlane).
   bool far_rims = false;
+  // A like edge across a wide band that is the edge's own curve going
+  // round (a small disk's far side) makes no smooth-turning run (OnOwnRim,
+  // disk_rims.h).
+  bool disk_rims = false;
 };
 
 // Do edges e and other have an end in common? The ends are those of their

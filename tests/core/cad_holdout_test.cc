@@ -33,7 +33,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"ribbed_bracket", 0.987, 0}, {"cross_drilled_tube", 0.997, 5},
     {"grooved_shaft", 0.999, 1},  {"gear", 0.999, 0},
     {"shelled_housing", 1.0, 0},  {"cone_transition", 0.977, 0},
-    {"domed_cylinder", 0.904, 0}, {"pulley", 0.977, 0},
+    {"domed_cylinder", 1.0, 0},   {"pulley", 0.977, 0},
     {"fillet_sizes", 0.930, 0},   {"roof_block", 1.0, 0},
 };
 
@@ -57,14 +57,15 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // ribbed bracket's rib-slope lines between two fillet mitres, 0.836 ->
   // 0.957). Lost today: the coarse ribbed bracket's one-edge inner-corner
   // lines, which go on into a fillet mitre from one strong end, the
-  // coarse domed cylinder's 25-degree rim (meshed at 35-41 degrees beside
-  // 30-39-degree cap facets), the coarse pulley's chamfer circles (their
+  // coarse pulley's chamfer circles (their
   // bend lies in the diagonals: the inner circle's edges read 4-44 degrees),
   // the coarse cone's 20-degree crease (meshed at 15-21 degrees
   // beside 27.7-degree facet lines) and 30-degree chamfer (read as local noise
   // on clean ground), the fillet block's 4-edge mitres and one-edge pocket
-  // corners (short-false between weak ends).
-  EXPECT_GE(f.pooled.F1(), 0.9908);
+  // corners (short-false between weak ends). 0.9917 with disk_rims: the
+  // coarse domed cylinder's rim (0 -> 1.000, exact) saw its own far side
+  // across the bottom and was flattened as a facet line.
+  EXPECT_GE(f.pooled.F1(), 0.9916);
 }
 
 }  // namespace

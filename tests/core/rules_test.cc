@@ -24,11 +24,13 @@
 // defect, and its fine polygon flange, whose chamfer-corner lines end at
 // junctions; its fine bearing housing, whose seat circles fit as
 // creases; the fifth holdout's relative hole plate, whose steep chamfer's
-// one-edge feet need each other as pairs), or else on the analytic CAD fixtures
-// under 1% noise (noise_amplitudes.h: at that amplitude the noise-scaled floor
-// lets the 18-degree chamfer's ring ends seed it), turning it alone off changes
-// the features. A rule that changes nothing anywhere is dead code or a switch
-// that is not wired (what each rule buys: ridgeline-accuracy
+// one-edge feet need each other as pairs; the holdout coarse domed
+// cylinder, whose bottom rim sees its own far side across the bottom and
+// needs disk rims), or else on the analytic CAD fixtures under 1% noise
+// (noise_amplitudes.h: at that amplitude the noise-scaled floor lets the
+// 18-degree chamfer's ring ends seed it), turning it alone off
+// changes the features. A rule that changes nothing anywhere is dead code or a
+// switch that is not wired (what each rule buys: ridgeline-accuracy
 // --rule_off).
 
 #include <string>
@@ -115,7 +117,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout4/gusseted_angle_fine.stl",
       dir + "/cad_holdout4/polygon_flange_fine.stl",
       dir + "/cad_holdout4/bearing_housing_fine.stl",
-      dir + "/cad_holdout5/hole_sizes_relative.stl"};
+      dir + "/cad_holdout5/hole_sizes_relative.stl",
+      dir + "/cad_holdout/domed_cylinder_coarse.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
