@@ -49,6 +49,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"apart_strong_neighbours", &Rules::apart_strong_neighbours},
       {"along_faces", &Rules::along_faces},
       {"far_rims", &Rules::far_rims},
+      {"disk_rims", &Rules::disk_rims},
       {"fitted_creases", &Rules::fitted_creases},
       {"curve_continuation", &Rules::curve_continuation},
       {"framed_creases", &Rules::framed_creases},
@@ -69,6 +70,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"corner_bridges", &Rules::corner_bridges},
       {"corner_connectors", &Rules::corner_connectors},
       {"junction_connectors", &Rules::junction_connectors},
+      {"paired_connectors", &Rules::paired_connectors},
       {"topology_rules", &Rules::topology_rules},
       {"cylinder_rims", &Rules::cylinder_rims},
   };

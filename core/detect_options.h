@@ -100,6 +100,10 @@ struct DetectOptions {
     // curve across a plane (a disk's far rim), no rival for crisp's
     // contrast (core/edge_contrast.h, FarAcrossPlane).
     bool far_rims = true;
+    // With smooth_turning: a like edge across a wide band that is the
+    // edge's own rim going round (a disk's far side) is no facet line
+    // beside it (core/disk_rims.h).
+    bool disk_rims = true;
     // A long-false curve most of whose edges' sides, each fitted as a
     // smooth surface of its own, meet at the edge's angle is a crease
     // between two curved surfaces, kept (core/fitted_creases.h).
@@ -168,6 +172,10 @@ struct DetectOptions {
     // meet whose defect they leave unexplained, or at a turn of two of
     // small defect (core/corner_connectors.h).
     bool junction_connectors = true;
+    // With corner_connectors: two shallow creases that leave a rank-2
+    // corner together, each a connector, are kept as a pair where the
+    // corner's four sectors are flat (core/corner_connectors.h).
+    bool paired_connectors = true;
     // Rank-2 turns by edge angle alone, tips by theta_u, strength in the
     // merged curve two positions either side (core/feature_topology.h).
     bool topology_rules = true;
