@@ -32,6 +32,7 @@ add_library(ridgeline_core
   feature_topology.cc
   line_smoothing.cc
   local_noise.cc
+  star_fit.cc
   noise_amplitude.cc
   hub_index.cc
   inscribed_cylinder.cc

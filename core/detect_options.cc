@@ -37,6 +37,7 @@ absl::Status ValidateGroup(const char* group, double upper_deg,
 const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
   static const auto* fields = new std::vector<NamedRule>{
       {"local_noise", &Rules::local_noise},
+      {"fitted_noise", &Rules::fitted_noise},
       {"line_averaging", &Rules::line_averaging},
       {"round_lines", &Rules::round_lines},
       {"noisy_growing", &Rules::noisy_growing},

@@ -58,6 +58,10 @@ struct DetectOptions {
     // Off: no edge is noisy, so the three noisy rules below have nothing
     // to act on.
     bool local_noise = true;
+    // With local_noise: a vertex whose star fits one smooth surface (a
+    // clean unstructured mesh's vertices lie on it, noise moves them off)
+    // does not count as alternating (core/star_fit.h).
+    bool fitted_noise = true;
     // Noisy edges judged by their angle averaged along straight lines
     // (core/line_smoothing.h).
     bool line_averaging = true;

@@ -5,6 +5,7 @@
 
 #include "core/angles.h"
 #include "core/run_in_halves.h"
+#include "core/star_fit.h"
 #include "core/status_macros.h"
 #include "core/straight_lines.h"
 
@@ -104,30 +105,51 @@ bool Balanced(const Sums& s) {
          s.bent >= kNoiseBentFraction * s.interior;
 }
 
+// By vertex: 1 where the vertex balances on its own edges (Balanced) and,
+// with `fitted`, its star lies off every smooth surface (StarFitResidual
+// above kNoiseFitMinResidual): a clean unstructured mesh's diagonals
+// balance too, but its vertices lie on the surface.
+absl::StatusOr<std::vector<uint8_t>> OwnNoise(const TriMesh& mesh,
+                                              const std::vector<Sums>& own,
+                                              bool fitted,
+                                              const StopToken* stop) {
+  std::vector<uint8_t> noise(own.size(), 0);
+  RIDGELINE_RETURN_IF_ERROR(
+      RunInHalves(own.size(), stop, [&](size_t begin, size_t end, int) {
+        for (size_t v = begin; v < end; ++v) {
+          noise[v] = Balanced(own[v]) &&
+                     (!fitted || StarFitResidual(mesh, static_cast<int>(v)) >
+                                     kNoiseFitMinResidual);
+        }
+      }));
+  return noise;
+}
+
 // By vertex: 1 where the vertex's neighbourhood alternates (the sums over
 // the vertex and its neighbours balance, and a quarter of those vertices
-// balance on their own edges too). Neighbours are taken past line points
-// (straight_lines.h), which never alternate themselves: split edges leave
-// the verdicts as they were.
-absl::StatusOr<std::vector<uint8_t>> Alternating(const TriMesh& mesh,
-                                                 const StraightLines& lines,
-                                                 const std::vector<Sums>& own,
-                                                 const StopToken* stop) {
+// balance on their own edges too: OwnNoise). Neighbours are taken past line
+// points (straight_lines.h), which never alternate themselves: split edges
+// leave the verdicts as they were.
+absl::StatusOr<std::vector<uint8_t>> Alternating(
+    const TriMesh& mesh, const StraightLines& lines,
+    const std::vector<Sums>& own, const std::vector<uint8_t>& own_noise,
+    const StopToken* stop) {
   std::vector<uint8_t> alternating(own.size(), 0);
   RIDGELINE_RETURN_IF_ERROR(
       RunInHalves(own.size(), stop, [&](size_t begin, size_t end, int) {
         for (size_t v = begin; v < end; ++v) {
           if (lines.line_point[v]) continue;
           Sums s = own[v];
-          int count = 1, own_balanced = Balanced(own[v]);
+          int count = 1, own_balanced = own_noise[v];
           for (auto h : mesh.voh_range(TriMesh::VertexHandle(v))) {
-            const Sums& o = own[lines.NeighbourAcross(mesh, h)];
+            const int w = lines.NeighbourAcross(mesh, h);
+            const Sums& o = own[w];
             s.convex += o.convex;
             s.concave += o.concave;
             s.interior += o.interior;
             s.bent += o.bent;
             ++count;
-            own_balanced += Balanced(o);
+            own_balanced += own_noise[w];
           }
           // Over the vertex and its neighbours: some 40 edges on a regular
           // mesh, so that six edges' chance balance decides nothing.
@@ -141,7 +163,7 @@ absl::StatusOr<std::vector<uint8_t>> Alternating(const TriMesh& mesh,
 
 absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
                                           const MeshMeasures& m,
-                                          const StopToken* stop) {
+                                          const StopToken* stop, bool fitted) {
   const size_t n_vertices = mesh.n_vertices();
   LocalNoise out;
   out.noisy_vertex.assign(n_vertices, 0);
@@ -155,9 +177,15 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
   RIDGELINE_ASSIGN_OR_RETURN(const std::vector<Sums> own,
                              OwnSums(mesh, m, bent_sign, stop));
   if (std::none_of(own.begin(), own.end(), Balanced)) return out;
+  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<uint8_t> own_noise,
+                             OwnNoise(mesh, own, fitted, stop));
+  if (std::none_of(own_noise.begin(), own_noise.end(),
+                   [](uint8_t x) { return x != 0; })) {
+    return out;
+  }
   const StraightLines lines = FindStraightLines(mesh, m.face_angle);
   RIDGELINE_ASSIGN_OR_RETURN(const std::vector<uint8_t> alternating,
-                             Alternating(mesh, lines, own, stop));
+                             Alternating(mesh, lines, own, own_noise, stop));
   RIDGELINE_RETURN_IF_ERROR(
       RunInHalves(n_vertices, stop, [&](size_t begin, size_t end, int) {
         for (size_t v = begin; v < end; ++v) {

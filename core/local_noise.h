@@ -35,10 +35,18 @@ namespace ridgeline {
 // them does not; a crease vertex that kept the clean rules (ratio r) among
 // noisy rivals stopped its curve there. An edge is noisy when either end
 // is.
+//
+// With `fitted` (DetectOptions::Rules::fitted_noise), a vertex balances on
+// its own edges only where its star also lies off one smooth surface
+// (StarFitResidual above kNoiseFitMinResidual, core/star_fit.h): the
+// diagonals of an unstructured mesh of a coarse cylinder balance too, but
+// its vertices lie on the cylinder, and noise of 1% of the edges moves
+// them off by more than this.
 inline constexpr double kNoiseAlternationDeg = 1.0;
 inline constexpr double kNoiseBalance = 0.25;
 inline constexpr double kNoiseBentFraction = 0.6;
 inline constexpr double kNoiseMaxDeg = 20.0;
+inline constexpr double kNoiseFitMinResidual = 0.004;
 
 struct LocalNoise {
   std::vector<uint8_t> noisy_vertex;  // By vertex index, 0 / 1.
@@ -50,11 +58,13 @@ struct LocalNoise {
 // Cost: one pass over the edges, with one EdgeConvexity per edge that is
 // not flat, in two fixed halves on two threads (deterministic); then, only
 // where some vertex has edges bending both ways (no vertex can alternate
-// without), O(n) over the halfedges.
+// without), O(n) over the halfedges, and with `fitted` one StarFitResidual
+// per vertex that balances on its own edges.
 // Errors: Cancelled / DeadlineExceeded from `stop`.
 absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
                                           const MeshMeasures& measures,
-                                          const StopToken* stop = nullptr);
+                                          const StopToken* stop = nullptr,
+                                          bool fitted = true);
 
 // The median of `angle` (by edge index) over the interior edges at
 // `vertex`, the lower one of an even count; 0 without any. O(valence).
