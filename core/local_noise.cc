@@ -110,6 +110,7 @@ bool Balanced(const Sums& s) {
 // above kNoiseFitMinResidual): a clean unstructured mesh's diagonals
 // balance too, but its vertices lie on the surface.
 absl::StatusOr<std::vector<uint8_t>> OwnNoise(const TriMesh& mesh,
+                                              const StraightLines& lines,
                                               const std::vector<Sums>& own,
                                               bool fitted,
                                               const StopToken* stop) {
@@ -118,8 +119,9 @@ absl::StatusOr<std::vector<uint8_t>> OwnNoise(const TriMesh& mesh,
       RunInHalves(own.size(), stop, [&](size_t begin, size_t end, int) {
         for (size_t v = begin; v < end; ++v) {
           noise[v] = Balanced(own[v]) &&
-                     (!fitted || StarFitResidual(mesh, static_cast<int>(v)) >
-                                     kNoiseFitMinResidual);
+                     (!fitted || lines.line_point[v] ||
+                      StarFitResidual(mesh, static_cast<int>(v), &lines) >
+                          kNoiseFitMinResidual);
         }
       }));
   return noise;
@@ -177,13 +179,13 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
   RIDGELINE_ASSIGN_OR_RETURN(const std::vector<Sums> own,
                              OwnSums(mesh, m, bent_sign, stop));
   if (std::none_of(own.begin(), own.end(), Balanced)) return out;
+  const StraightLines lines = FindStraightLines(mesh, m.face_angle);
   RIDGELINE_ASSIGN_OR_RETURN(const std::vector<uint8_t> own_noise,
-                             OwnNoise(mesh, own, fitted, stop));
+                             OwnNoise(mesh, lines, own, fitted, stop));
   if (std::none_of(own_noise.begin(), own_noise.end(),
                    [](uint8_t x) { return x != 0; })) {
     return out;
   }
-  const StraightLines lines = FindStraightLines(mesh, m.face_angle);
   RIDGELINE_ASSIGN_OR_RETURN(const std::vector<uint8_t> alternating,
                              Alternating(mesh, lines, own, own_noise, stop));
   RIDGELINE_RETURN_IF_ERROR(

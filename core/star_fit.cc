@@ -13,7 +13,7 @@ constexpr int kTerms = 9;
 // A fit of kTerms terms to fewer points says nothing of their scatter.
 constexpr int kMinPoints = kTerms + 3;
 // At most the vertex, kStarFitMaxValence neighbours and their neighbours.
-constexpr int kMaxPoints = 1 + kStarFitMaxValence * kStarFitMaxValence;
+constexpr int kMaxPoints = 1 + kStarFitMaxValence * (kStarFitMaxValence + 1);
 
 struct StarPoints {
   TriMesh::Point p[kMaxPoints];
@@ -29,31 +29,44 @@ bool Has(const StarPoints& s, int from, const TriMesh::Point& q) {
   return false;
 }
 
+// The neighbours of `v`, past line points when `lines` is given.
+template <typename Visit>
+void ForNeighbours(const TriMesh& mesh, const StraightLines* lines,
+                   TriMesh::VertexHandle v, Visit visit) {
+  for (auto h : mesh.voh_range(v)) {
+    visit(TriMesh::VertexHandle(lines ? lines->NeighbourAcross(mesh, h)
+                                      : mesh.to_vertex_handle(h).idx()));
+  }
+}
+
 // The vertex, its neighbours (weight 1) and their other neighbours (weight
 // `outer`); false at a boundary or past kStarFitMaxValence.
-bool Collect(const TriMesh& mesh, TriMesh::VertexHandle v, double outer,
-             StarPoints& s) {
+bool Collect(const TriMesh& mesh, const StraightLines* lines,
+             TriMesh::VertexHandle v, double outer, StarPoints& s) {
   if (mesh.is_boundary(v) || mesh.valence(v) > kStarFitMaxValence) {
     return false;
   }
   s.p[0] = mesh.point(v);
   s.weight[0] = 1;
   s.count = 1;
-  for (auto w : mesh.vv_range(v)) {
-    if (mesh.valence(w) > kStarFitMaxValence) return false;
+  bool ok = true;
+  ForNeighbours(mesh, lines, v, [&](TriMesh::VertexHandle w) {
+    ok &= mesh.valence(w) <= kStarFitMaxValence;
+    if (!ok) return;
     s.p[s.count] = mesh.point(w);
     s.weight[s.count++] = 1;
-  }
+  });
+  if (!ok) return false;
   s.inner = s.count;
   if (outer <= 0) return true;
-  for (auto w : mesh.vv_range(v)) {
-    for (auto u : mesh.vv_range(w)) {
+  ForNeighbours(mesh, lines, v, [&](TriMesh::VertexHandle w) {
+    ForNeighbours(mesh, lines, w, [&](TriMesh::VertexHandle u) {
       const TriMesh::Point& q = mesh.point(u);
-      if (Has(s, 0, q)) continue;
+      if (Has(s, 0, q)) return;
       s.p[s.count] = q;
       s.weight[s.count++] = outer;
-    }
-  }
+    });
+  });
   return true;
 }
 
@@ -150,12 +163,13 @@ bool FitQuadric(const double (*xyz)[3], const double* weight, int count,
 
 }  // namespace
 
-double StarFitResidual(const TriMesh& mesh, int vertex, double outer_weight,
+double StarFitResidual(const TriMesh& mesh, int vertex,
+                       const StraightLines* lines, double outer_weight,
                        double curl_ridge) {
   const TriMesh::VertexHandle v(vertex);
   StarPoints s;
   TriMesh::Point t1, t2, n;
-  if (!Collect(mesh, v, outer_weight, s) || s.count < kMinPoints ||
+  if (!Collect(mesh, lines, v, outer_weight, s) || s.count < kMinPoints ||
       !Frame(mesh, v, t1, t2, n)) {
     return kNoFit;
   }

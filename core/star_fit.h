@@ -3,6 +3,7 @@
 
 #include <limits>
 
+#include "core/straight_lines.h"
 #include "core/tri_mesh.h"
 
 namespace ridgeline {
@@ -33,6 +34,11 @@ namespace ridgeline {
 // near the vertex) are dropped and the fit made again; a crease in the
 // star itself still reads large (a cube's edge about 0.013).
 //
+// With `lines` (straight_lines.h), neighbours are taken past line points,
+// as local noise takes them: a 1-to-4 split puts a line point in the middle
+// of every bent edge, on the chord and off the curved surface, and the
+// split mesh must read as the whole one. `vertex` must be no line point.
+//
 // Returns +infinity where no fit is made: a boundary vertex, a vertex or
 // neighbour of valence above kStarFitMaxValence (which keeps the cost
 // O(kStarFitMaxValence^2) per vertex), a degenerate star, or a singular
@@ -42,6 +48,7 @@ inline constexpr int kStarFitMaxValence = 16;
 inline constexpr double kStarFitCurlRidge = 1e-3;
 inline constexpr double kStarFitTrim = 3.0;
 double StarFitResidual(const TriMesh& mesh, int vertex,
+                       const StraightLines* lines = nullptr,
                        double outer_weight = kStarFitOuterWeight,
                        double curl_ridge = kStarFitCurlRidge);
 

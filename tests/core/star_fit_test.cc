@@ -12,6 +12,7 @@
 
 #include "core/local_noise.h"
 #include "core/measures.h"
+#include "core/straight_lines.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/fixture_transforms.h"
 #include "tests/fixtures/mesh_builders.h"
@@ -150,6 +151,32 @@ TEST(StarFitTest, LocalNoiseTellsSkewedTubeFromNoise) {
   const TriMesh noisy =
       ToTriMesh(WithNormalNoise(AsFixture(clean), 0.03, 5).mesh);
   EXPECT_GT(NoisyInside(noisy, true).first, inside / 2);
+}
+
+// A 1-to-4 split puts each bent edge's midpoint on its chord, off the
+// cylinder: looking past those line points, the vertices of the whole mesh
+// read almost as they did (a midpoint of an edge too flat to be a line's
+// is taken as it is), and the split tube is as clean as the whole one.
+TEST(StarFitTest, SubdivisionKeepsTheVerdicts) {
+  const MeshArrays whole = SkewedTube(24, 12);
+  const SubdividedMesh split = MidpointSubdivide(whole);
+  const TriMesh a = ToTriMesh(whole), b = ToTriMesh(split.mesh);
+  const MeshMeasures mb = ComputeMeasures(b, {}).value();
+  const StraightLines lines = FindStraightLines(b, mb.face_angle);
+  int compared = 0, same = 0, off_chords = 0;
+  for (auto v : a.vertices()) {
+    const double r = StarFitResidual(a, v.idx());
+    if (r == kNoFit) continue;
+    ++compared;
+    ASSERT_FALSE(lines.line_point[v.idx()]);
+    same += (StarFitResidual(b, v.idx(), &lines) <= kNoiseFitMinResidual) ==
+            (r <= kNoiseFitMinResidual);
+    off_chords += StarFitResidual(b, v.idx()) > kNoiseFitMinResidual;
+  }
+  ASSERT_GT(compared, 200);
+  EXPECT_GE(same, 0.9 * compared);  // 250 of 264.
+  EXPECT_GT(off_chords, compared / 2);
+  EXPECT_EQ(NoisyInside(b, true).first, 0);
 }
 
 }  // namespace
