@@ -24,11 +24,12 @@
 // defect, and its fine polygon flange, whose chamfer-corner lines end at
 // junctions; its fine bearing housing, whose seat circles fit as
 // creases; the fifth holdout's Delaunay handwheel, whose clean torus rim
-// and spokes read as noise without fitted noise), or else on the analytic CAD fixtures under 1% noise
-// (noise_amplitudes.h: at that amplitude the noise-scaled floor lets the
-// 18-degree chamfer's ring ends seed it), turning it alone off
-// changes the features. A rule that changes nothing anywhere is dead code or a
-// switch that is not wired (what each rule buys: ridgeline-accuracy
+// and spokes read as noise without fitted noise), or else on the analytic CAD
+// fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
+// noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
+// it alone off changes the features. A rule that changes nothing anywhere is
+// dead code or a switch that is not wired (what each rule buys:
+// ridgeline-accuracy
 // --rule_off).
 
 #include <string>
