@@ -37,13 +37,13 @@ const std::vector<PartRatchet> kRatchets = {
     {"grooved_sleeve", 0.9621, 11},
     {"bent_bracket", 1.0, 0},
     {"ribbed_cap", 0.9974, 7},
-    {"flatted_shaft", 0.9821, 0},
+    {"flatted_shaft", 0.9865, 0},
     {"hole_sizes", 0.9920, 14},
-    {"clevis", 0.9970, 0},
+    {"clevis", 0.9935, 0},
     {"snap_clip", 1.0, 0},
-    {"manifold", 0.9425, 13},
+    {"manifold", 0.9485, 1},
     {"star", 1.0, 0},
-    {"handwheel", 0.9854, 26},
+    {"handwheel", 1.0, 0},
     {"lever", 1.0, 0},
 };
 
@@ -72,8 +72,14 @@ TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
   // 0.9862 (Delaunay 0.9787): round_lines found the star's top chamfer
   // (1.000) and the clevis's pin-hole chamfer circle; the shaft's chamfer
   // circles in part (0.9822). The rest is lost as above.
-  EXPECT_GE(f.pooled.F1(), 0.9861);
-  EXPECT_GE(f.style.F1(), 0.9786);
+  // Session 10's fitted_noise (local noise no longer reads the Delaunay
+  // meshes' clean curved faces as noise): pooled 0.9884 (Delaunay 0.9848):
+  // the handwheel's 26 false rim edges and the manifold's 12 are gone
+  // (handwheel exact), the shaft's chamfer circles more (0.987); the
+  // clevis lost 4 Delaunay chamfer edges that only the noisy rules found
+  // (0.997 -> 0.994, ratchet lowered for it).
+  EXPECT_GE(f.pooled.F1(), 0.9883);
+  EXPECT_GE(f.style.F1(), 0.9847);
 }
 
 }  // namespace
