@@ -44,6 +44,7 @@ add_library(ridgeline_core
   off_reader.cc
   ply_header.cc
   ply_reader.cc
+  smooth_folds.cc
   stl_reader.cc
   text_cursor.cc
   mesh_intake.cc

@@ -9,6 +9,7 @@
 #include "core/fitted_creases.h"
 #include "core/lone_crease.h"
 #include "core/piece_spans.h"
+#include "core/smooth_folds.h"
 #include "core/status_macros.h"
 #include "core/trihedral_corners.h"
 #include "core/turn_corners.h"
@@ -58,8 +59,11 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
       if (second_look != nullptr) second_look->Keep(s);
     } else if ((IsLongFalse(in.mesh, s, features.known(), in.defect_strength,
                             in.crease_angle, beside, in.crisp) &&
-                !(in.fitted != nullptr &&
+                !(in.fitted != nullptr && t.rules.fitted_creases &&
                   FittedAlong(in.mesh, *in.fitted, s.edges))) ||
+               (in.fitted != nullptr && t.rules.smooth_folds &&
+                SmoothFoldAlong(in.mesh, *in.fitted, s.edges,
+                                t.face_angle.upper_rad)) ||
                (t.rules.rungs &&
                 IsRung(in.mesh, s, in.crease_angle, features.feature(),
                        in.between_flats))) {

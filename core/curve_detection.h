@@ -46,8 +46,9 @@ struct CurveInputs {
   // (core/falseness.h, IsRung).
   const std::vector<uint8_t>* between_flats = nullptr;
   // The measures (true face angles, face normals) when the fitted_creases
-  // rule runs, else null: a long-false curve most of whose edges fit as a
-  // crease is kept (core/fitted_creases.h).
+  // or the smooth_folds rule runs, else null: a long-false curve most of
+  // whose edges fit as a crease is kept (core/fitted_creases.h), a piece
+  // most of whose edges fit one smooth surface dropped (core/smooth_folds.h).
   const MeshMeasures* fitted = nullptr;
 };
 

@@ -171,6 +171,7 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
     continuation.emplace(mesh, crease, growing,
                          j.noisy() ? &j.noise.noisy_vertex : nullptr);
   }
+  const bool fit = rules.fitted_creases || rules.smooth_folds;
   const CurveInputs in{mesh,
                        crease,
                        measures.face_angle,
@@ -183,7 +184,7 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
                        continuation ? &*continuation : nullptr,
                        rules.short_by_length ? MedianEdgeLength(mesh) : 0.0,
                        between_flats.empty() ? nullptr : &between_flats,
-                       rules.fitted_creases ? &measures : nullptr};
+                       fit ? &measures : nullptr};
   SecondLook second_look(static_cast<int>(mesh.n_vertices()));
   SecondLook* look = rules.second_look ? &second_look : nullptr;
   if (rules.short_by_length && rules.piece_spans) {

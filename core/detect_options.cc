@@ -50,6 +50,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"along_faces", &Rules::along_faces},
       {"far_rims", &Rules::far_rims},
       {"fitted_creases", &Rules::fitted_creases},
+      {"smooth_folds", &Rules::smooth_folds},
       {"curve_continuation", &Rules::curve_continuation},
       {"framed_creases", &Rules::framed_creases},
       {"wide_curve_strength", &Rules::wide_curve_strength},

@@ -104,6 +104,10 @@ struct DetectOptions {
     // smooth surface of its own, meet at the edge's angle is a crease
     // between two curved surfaces, kept (core/fitted_creases.h).
     bool fitted_creases = true;
+    // A grown piece most of whose edges' two sides fit one smooth surface
+    // (their fitted tangents meet at a small share of the face angle) is a
+    // fold of that surface's facets, dropped (core/smooth_folds.h).
+    bool smooth_folds = true;
     // A curve the url rules stop goes on into the edge that continues its
     // shape: about its angle, turning as it turned (core/curve_continuation.h).
     bool curve_continuation = true;

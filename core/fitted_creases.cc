@@ -164,6 +164,7 @@ SidesFit FitSides(const TriMesh& mesh, const MeshMeasures& m, int edge) {
   out.valid = true;
   out.fold = std::fabs(std::atan(two.slope) - std::atan(one.slope));
   out.residual = std::max(one.residual, two.residual) / length;
+  out.points = std::min(sides[0].count, sides[1].count);
   return out;
 }
 

@@ -57,6 +57,7 @@ struct SidesFit {
   bool valid = false;
   double fold = 0;      // Radians, >= 0.
   double residual = 0;  // The larger side's RMS residual, in edge lengths.
+  int points = 0;       // The fewer points of a side.
 };
 
 // Cost: O(valence of the edge's ends).

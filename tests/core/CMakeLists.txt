@@ -37,6 +37,8 @@ ridgeline_add_test(feature_matching_real_test SOURCES feature_matching_real_test
   LIBS ridgeline_core)
 ridgeline_add_test(fitted_creases_test SOURCES fitted_creases_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(smooth_folds_test SOURCES smooth_folds_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(local_noise_test SOURCES local_noise_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(noise_amplitude_test SOURCES noise_amplitude_test.cc

@@ -34,16 +34,16 @@ const std::vector<std::string> kSettings = {"relative", "delaunay"};
 // 0.989 / 0.989, manifold 0.931 / 0.980, ribbed_cap 0.987 / 0.999,
 // snap_clip 1 / 1, star 0.868 / 0.944.
 const std::vector<PartRatchet> kRatchets = {
-    {"grooved_sleeve", 0.9621, 11},
+    {"grooved_sleeve", 0.9684, 0},
     {"bent_bracket", 1.0, 0},
     {"ribbed_cap", 0.9974, 7},
     {"flatted_shaft", 0.9821, 0},
     {"hole_sizes", 0.9920, 14},
     {"clevis", 0.9970, 0},
     {"snap_clip", 1.0, 0},
-    {"manifold", 0.9425, 13},
+    {"manifold", 0.9489, 1},
     {"star", 1.0, 0},
-    {"handwheel", 0.9854, 26},
+    {"handwheel", 1.0, 0},
     {"lever", 1.0, 0},
 };
 
@@ -72,8 +72,12 @@ TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
   // 0.9862 (Delaunay 0.9787): round_lines found the star's top chamfer
   // (1.000) and the clevis's pin-hole chamfer circle; the shaft's chamfer
   // circles in part (0.9822). The rest is lost as above.
-  EXPECT_GE(f.pooled.F1(), 0.9861);
-  EXPECT_GE(f.style.F1(), 0.9786);
+  // Session 10's smooth_folds (pieces whose edges' two sides fit one smooth
+  // surface are dropped): pooled 0.9890 (Delaunay 0.9866); the handwheel's
+  // 26 false rim edges, the manifold's 12 and the sleeve's 11 went, the
+  // handwheel is exact (1.000).
+  EXPECT_GE(f.pooled.F1(), 0.9889);
+  EXPECT_GE(f.style.F1(), 0.9865);
 }
 
 }  // namespace

@@ -23,8 +23,9 @@
 // gusseted angle, whose gussets' chamfer corners have 19.5 degrees of
 // defect, and its fine polygon flange, whose chamfer-corner lines end at
 // junctions; its fine bearing housing, whose seat circles fit as
-// creases), or else on the analytic CAD fixtures under 1% noise
-// (noise_amplitudes.h: at that amplitude the noise-scaled floor lets the
+// creases; the fifth holdout's Delaunay handwheel, whose torus rim's facet
+// folds fit one smooth surface), or else on the analytic CAD fixtures under 1%
+// noise (noise_amplitudes.h: at that amplitude the noise-scaled floor lets the
 // 18-degree chamfer's ring ends seed it), turning it alone off
 // changes the features. A rule that changes nothing anywhere is dead code or a
 // switch that is not wired (what each rule buys: ridgeline-accuracy
@@ -113,7 +114,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout/cone_transition_coarse.stl",
       dir + "/cad_holdout4/gusseted_angle_fine.stl",
       dir + "/cad_holdout4/polygon_flange_fine.stl",
-      dir + "/cad_holdout4/bearing_housing_fine.stl"};
+      dir + "/cad_holdout4/bearing_housing_fine.stl",
+      dir + "/cad_holdout5/handwheel_delaunay.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);

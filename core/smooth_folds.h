@@ -1,0 +1,58 @@
+#ifndef RIDGELINE_CORE_SMOOTH_FOLDS_H_
+#define RIDGELINE_CORE_SMOOTH_FOLDS_H_
+
+#include <vector>
+
+#include "core/measures.h"
+#include "core/tri_mesh.h"
+
+namespace ridgeline {
+
+// Smooth folds (docs/DETECTOR.md, "Smooth folds"; DetectOptions::Rules::
+// smooth_folds): a curve of facet folds on one smooth surface is no crease.
+//
+// An unstructured mesher (gmsh's Delaunay, Frontal, MeshAdapt) cuts a
+// curved surface into triangles of any shape, and neighbouring facets of a
+// coarse torus or cylinder fold by 20-38 degrees where the surface has no
+// crease at all; the vertices still lie on the surface. The fitted_creases
+// fit (core/fitted_creases.h, FitSides) fits each side of an edge as a
+// smooth surface of its own and measures the angle between the two sides'
+// tangents at the edge. At a crease the two surfaces meet at the crease's
+// angle; on one smooth surface both sides fit its tangent and the fitted
+// fold is a small share of the facets' fold.
+//
+// An edge folds smoothly when its face angle is above 0 and under
+// `max_rad` (theta_u: an edge strong on its own is left to the paper's
+// rules, whatever the surface beside it does; a real mesh's fine fillet
+// holds 65-degree edges whose sides fit one surface), each side has
+// kFoldMinPoints points or more, both sides fit closely (residual at most
+// kFitMaxResidual edge lengths: the points do lie on two smooth surfaces)
+// and the fitted fold is at most kFoldMaxShare of the face angle. Four
+// points fit the side's four terms exactly whatever they are: a narrow
+// chamfer one triangle wide leaves that side its far rim's points alone,
+// which the fit bends through with no residual (the clevis's 45-degree
+// pin-hole chamfer in tests/data/cad_holdout5, 46 degrees in the Delaunay
+// mesh, fits at 8-11 from four points a side), so the residual says
+// something only from five. One edge is weak evidence (an edge at a
+// chamfer's corner fits its far side's points poorly), so the rule judges
+// the pieces the detector grew: a piece is a smooth fold when at least
+// kFoldCurveShare of its edges fold smoothly. A true crease whose sides
+// fit well fits at 0.7-1.2 of its face angle on every kernel set; the
+// folds of the fifth set's Delaunay meshes fit at 0.05-0.2.
+inline constexpr double kFoldMaxShare = 0.35;
+inline constexpr double kFoldCurveShare = 0.75;
+inline constexpr int kFoldMinPoints = 5;
+
+// Does `edge` fold smoothly, by m.face_angle (the true face angles) under
+// `max_rad`? O(valence of its ends).
+bool FoldsSmoothly(const TriMesh& mesh, const MeshMeasures& m, int edge,
+                   double max_rad);
+
+// Do at least kFoldCurveShare of `edges` (not empty) fold smoothly?
+// O(edges * valence).
+bool SmoothFoldAlong(const TriMesh& mesh, const MeshMeasures& m,
+                     const std::vector<int>& edges, double max_rad);
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_SMOOTH_FOLDS_H_

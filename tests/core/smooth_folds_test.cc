@@ -1,0 +1,163 @@
+// GCC 12 flags OpenMesh's property push_back (a default-constructed Vec3d)
+// as maybe-uninitialized once add_vertex is inlined; it must be silenced
+// before OpenMesh is included.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "core/smooth_folds.h"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/angles.h"
+#include "core/measures.h"
+#include "core/mesh_file_reader.h"
+#include "gtest/gtest.h"
+#include "tests/fixtures/mesh_builders.h"
+
+namespace ridgeline {
+namespace {
+
+constexpr int kHalf = 5;  // Columns and rows either side of x = 0, y = 0.
+constexpr double kThetaU = DegToRad(40);
+
+// A fixed jitter in [-1, 1] from two integers and a salt.
+double Jitter(int i, int j, int k) {
+  const double v = std::sin(31.4159 * i + 17.171 * j + 53.1 * k) * 24634.6;
+  return 2 * (v - std::floor(v)) - 1;
+}
+
+// A roof z = -slope |x| over a cylinder z = -0.3 x^2 / 2 - 0.2 y^2 / 2 on a
+// unit grid whose vertices move by up to a third of the spacing (those of
+// the ridge x = 0 along y only), every vertex on the surface, each square
+// cut by the diagonal the jitter picks: badly shaped triangles whose facets
+// fold by tens of degrees. slope 0: one smooth surface; else a crease of
+// 2 atan(slope) along x = 0.
+MeshArrays Roof(double slope) {
+  MeshArrays m;
+  const int n = 2 * kHalf + 1;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const bool rim = i == 0 || j == 0 || i == n - 1 || j == n - 1;
+      double x = i - kHalf, y = j - kHalf;
+      if (!rim) {
+        y += Jitter(i, j, 1) / 3;
+        if (i != kHalf) x += Jitter(i, j, 2) / 3;
+      }
+      const double z = -slope * std::fabs(x) - 0.15 * x * x - 0.1 * y * y;
+      m.positions.push_back({x, y, z});
+    }
+  }
+  auto id = [n](int i, int j) { return static_cast<uint32_t>(i * n + j); };
+  for (int i = 0; i + 1 < n; ++i) {
+    for (int j = 0; j + 1 < n; ++j) {
+      if (Jitter(i, j, 3) > 0) {
+        m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else {
+        m.triangles.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
+        m.triangles.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+    }
+  }
+  return m;
+}
+
+// The edges of `mesh` with both ends on the ridge x = 0.
+std::vector<int> RidgeEdges(const TriMesh& mesh) {
+  std::vector<int> ridge;
+  for (TriMesh::EdgeHandle e : mesh.edges()) {
+    const auto h = mesh.halfedge_handle(e, 0);
+    if (mesh.point(mesh.from_vertex_handle(h))[0] == 0 &&
+        mesh.point(mesh.to_vertex_handle(h))[0] == 0) {
+      ridge.push_back(e.idx());
+    }
+  }
+  return ridge;
+}
+
+// The edge of `mesh` between the vertices at `a` and `b`; -1 if none.
+int EdgeAt(const TriMesh& mesh, const std::map<std::array<float, 3>, int>& ids,
+           const std::array<float, 3>& a, const std::array<float, 3>& b) {
+  const auto ia = ids.find(a), ib = ids.find(b);
+  if (ia == ids.end() || ib == ids.end()) return -1;
+  const auto h = mesh.find_halfedge(TriMesh::VertexHandle(ia->second),
+                                    TriMesh::VertexHandle(ib->second));
+  return h.is_valid() ? mesh.edge_handle(h).idx() : -1;
+}
+
+// tests/data/cad_holdout5's gmsh Delaunay handwheel: the torus rim's facets
+// fold by up to 37.8 degrees where the B-rep has no edge. Most of those
+// folds fit one smooth surface; no B-rep edge's mesh edges do.
+TEST(SmoothFoldsTest, TheHandwheelsRimFoldsSmoothlyAndItsEdgesDoNot) {
+  const std::string dir =
+      std::string(RIDGELINE_TEST_DATA_DIR) + "/cad_holdout5/handwheel_delaunay";
+  const auto arrays = ReadMeshFile(dir + ".stl");
+  ASSERT_TRUE(arrays.ok()) << arrays.status();
+  const TriMesh mesh = ToTriMesh(*arrays);
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  std::map<std::array<float, 3>, int> ids;
+  for (auto v : mesh.vertices()) {
+    const auto p = mesh.point(v);
+    ids[{static_cast<float>(p[0]), static_cast<float>(p[1]),
+         static_cast<float>(p[2])}] = v.idx();
+  }
+  std::ifstream truth(dir + ".truth");
+  std::string line;
+  std::map<int, std::vector<int>> brep_edges;
+  std::vector<uint8_t> sharp(mesh.n_edges(), 0);
+  while (std::getline(truth, line)) {
+    std::istringstream in(line);
+    std::string kind;
+    std::array<float, 3> a, b;
+    double brep_deg, mesh_deg;
+    int brep = -1;
+    if (!(in >> kind >> a[0] >> a[1] >> a[2] >> b[0] >> b[1] >> b[2] >>
+          brep_deg >> mesh_deg >> brep)) {
+      continue;
+    }
+    const int e = EdgeAt(mesh, ids, a, b);
+    ASSERT_GE(e, 0) << line;
+    sharp[e] = 1;
+    brep_edges[brep].push_back(e);
+  }
+  ASSERT_GE(brep_edges.size(), 20u);
+  for (const auto& [brep, edges] : brep_edges) {
+    EXPECT_FALSE(SmoothFoldAlong(mesh, m, edges, kThetaU)) << brep;
+  }
+  int folding = 0, smooth = 0;
+  for (TriMesh::EdgeHandle e : mesh.edges()) {
+    const double deg = m.face_angle[e.idx()] / kRadPerDeg;
+    if (sharp[e.idx()] || deg < 20 || deg >= 40) continue;
+    ++folding;
+    smooth += FoldsSmoothly(mesh, m, e.idx(), kThetaU);
+  }
+  EXPECT_GT(folding, 100);
+  EXPECT_GT(smooth * 2, folding);
+}
+
+TEST(SmoothFoldsTest, ACreaseAmongFoldingFacetsIsNoSmoothFold) {
+  for (double crease_deg : {12.0, 20.0, 30.0, 38.0}) {
+    const TriMesh mesh = ToTriMesh(Roof(std::tan(DegToRad(crease_deg) / 2)));
+    const MeshMeasures m = *ComputeMeasures(mesh, {});
+    const std::vector<int> ridge = RidgeEdges(mesh);
+    ASSERT_EQ(ridge.size(), 10u);
+    int smooth = 0;
+    for (int e : ridge) smooth += FoldsSmoothly(mesh, m, e, kThetaU);
+    EXPECT_EQ(smooth, 0) << crease_deg;
+    EXPECT_FALSE(SmoothFoldAlong(mesh, m, ridge, kThetaU)) << crease_deg;
+  }
+}
+
+TEST(SmoothFoldsTest, AnEmptyPieceIsNoSmoothFold) {
+  const TriMesh mesh = ToTriMesh(Roof(0));
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  EXPECT_FALSE(SmoothFoldAlong(mesh, m, {}, kThetaU));
+}
+
+}  // namespace
+}  // namespace ridgeline
