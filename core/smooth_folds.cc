@@ -10,7 +10,7 @@ bool FoldsSmoothly(const TriMesh& mesh, const MeshMeasures& m, int edge,
   if (!(a > 0) || a >= max_rad) return false;
   const SidesFit fit = FitSides(mesh, m, edge);
   return fit.valid && fit.points >= kFoldMinPoints &&
-         fit.residual <= kFitMaxResidual && fit.fold <= kFoldMaxShare * a;
+         fit.residual <= kFoldMaxResidual && fit.fold <= kFoldMaxShare * a;
 }
 
 bool SmoothFoldAlong(const TriMesh& mesh, const MeshMeasures& m,

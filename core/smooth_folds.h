@@ -26,8 +26,13 @@ namespace ridgeline {
 // rules, whatever the surface beside it does; a real mesh's fine fillet
 // holds 65-degree edges whose sides fit one surface), each side has
 // kFoldMinPoints points or more, both sides fit closely (residual at most
-// kFitMaxResidual edge lengths: the points do lie on two smooth surfaces)
-// and the fitted fold is at most kFoldMaxShare of the face angle. Four
+// kFoldMaxResidual edge lengths: the points do lie on two smooth surfaces)
+// and the fitted fold is at most kFoldMaxShare of the face angle. The
+// residual may be twice fitted_creases' kFitMaxResidual: that rule keeps a
+// curve on its fit's word, this one drops a piece only when the fit also
+// finds almost no fold, and a quadric over a side of a small hole's
+// 12-chord wall misses its points by 1.0-1.1% (the fifth set's hole plate,
+// 14 facet edges of 10.7-12.7 degrees fitted at 1.1-1.4). Four
 // points fit the side's four terms exactly whatever they are: a narrow
 // chamfer one triangle wide leaves that side its far rim's points alone,
 // which the fit bends through with no residual (the clevis's 45-degree
@@ -42,6 +47,7 @@ namespace ridgeline {
 inline constexpr double kFoldMaxShare = 0.35;
 inline constexpr double kFoldCurveShare = 0.75;
 inline constexpr int kFoldMinPoints = 5;
+inline constexpr double kFoldMaxResidual = 0.02;
 
 // Does `edge` fold smoothly, by m.face_angle (the true face angles) under
 // `max_rad`? O(valence of its ends).

@@ -38,7 +38,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"bent_bracket", 1.0, 0},
     {"ribbed_cap", 0.9974, 7},
     {"flatted_shaft", 0.9821, 0},
-    {"hole_sizes", 0.9920, 14},
+    {"hole_sizes", 0.9982, 0},
     {"clevis", 0.9970, 0},
     {"snap_clip", 1.0, 0},
     {"manifold", 0.9489, 1},
@@ -73,11 +73,11 @@ TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
   // (1.000) and the clevis's pin-hole chamfer circle; the shaft's chamfer
   // circles in part (0.9822). The rest is lost as above.
   // Session 10's smooth_folds (pieces whose edges' two sides fit one smooth
-  // surface are dropped): pooled 0.9890 (Delaunay 0.9866); the handwheel's
-  // 26 false rim edges, the manifold's 12 and the sleeve's 11 went, the
-  // handwheel is exact (1.000).
-  EXPECT_GE(f.pooled.F1(), 0.9889);
-  EXPECT_GE(f.style.F1(), 0.9865);
+  // surface are dropped): pooled 0.9898 (Delaunay 0.9889); the handwheel's
+  // 26 false rim edges, the plate's 14, the manifold's 12 and the sleeve's
+  // 11 went; the handwheel and the plate are exact.
+  EXPECT_GE(f.pooled.F1(), 0.9897);
+  EXPECT_GE(f.style.F1(), 0.9888);
 }
 
 }  // namespace
