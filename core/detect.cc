@@ -174,6 +174,7 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
                          j.noisy() ? &j.noise.noisy_vertex : nullptr);
   }
   MedianEdgeLengthOnce median_edge(mesh);
+  const bool fit = rules.fitted_creases || rules.smooth_folds;
   const CurveInputs in{mesh,
                        crease,
                        measures.face_angle,
@@ -186,7 +187,7 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
                        continuation ? &*continuation : nullptr,
                        rules.short_by_length ? &median_edge : nullptr,
                        between_flats.empty() ? nullptr : &between_flats,
-                       rules.fitted_creases ? &measures : nullptr};
+                       fit ? &measures : nullptr};
   SecondLook second_look(static_cast<int>(mesh.n_vertices()));
   SecondLook* look = rules.second_look ? &second_look : nullptr;
   if (rules.short_by_length && rules.piece_spans) {

@@ -52,6 +52,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"far_rims", &Rules::far_rims},
       {"disk_rims", &Rules::disk_rims},
       {"fitted_creases", &Rules::fitted_creases},
+      {"smooth_folds", &Rules::smooth_folds},
       {"curve_continuation", &Rules::curve_continuation},
       {"framed_creases", &Rules::framed_creases},
       {"wide_curve_strength", &Rules::wide_curve_strength},

@@ -34,7 +34,7 @@ const std::vector<std::string> kSettings = {"relative", "delaunay"};
 // 0.989 / 0.989, manifold 0.931 / 0.980, ribbed_cap 0.987 / 0.999,
 // snap_clip 1 / 1, star 0.868 / 0.944.
 const std::vector<PartRatchet> kRatchets = {
-    {"grooved_sleeve", 0.9621, 11},
+    {"grooved_sleeve", 0.9684, 0},
     {"bent_bracket", 1.0, 0},
     {"ribbed_cap", 0.9974, 7},
     {"flatted_shaft", 0.9821, 0},
@@ -83,8 +83,12 @@ TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
   // (handwheel exact), the shaft's chamfer circles more (0.987); the
   // clevis lost 4 Delaunay chamfer edges that only the noisy rules found
   // (0.997 -> 0.994, ratchet lowered for it).
-  EXPECT_GE(f.pooled.F1(), 0.9883);
-  EXPECT_GE(f.style.F1(), 0.9847);
+  // Session 10's smooth_folds (pieces whose edges' two sides fit one smooth
+  // surface are dropped): pooled 0.9898 (Delaunay 0.9889); the handwheel's
+  // 26 false rim edges, the plate's 14, the manifold's 12 and the sleeve's
+  // 11 went; the handwheel and the plate are exact.
+  EXPECT_GE(f.pooled.F1(), 0.9897);
+  EXPECT_GE(f.style.F1(), 0.9888);
 }
 
 }  // namespace

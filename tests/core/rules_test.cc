@@ -27,7 +27,8 @@
 // one-edge feet need each other as pairs; the holdout coarse domed
 // cylinder, whose bottom rim sees its own far side across the bottom and
 // needs disk rims; the fifth holdout's Delaunay handwheel, whose clean torus
-// rim and spokes read as noise without fitted noise), or else on the analytic
+// rim and spokes read as noise without fitted noise and whose rim's facet
+// folds fit one smooth surface), or else on the analytic
 // CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
 // noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
 // it alone off changes the features. A rule that changes nothing anywhere is
