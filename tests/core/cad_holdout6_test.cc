@@ -41,7 +41,7 @@ const std::vector<std::string> kFreeCadOnly = {"sprocket", "relief_pin",
 const std::vector<PartRatchet> kRatchets = {
     {"sprocket", 0.9767, 0},       {"slotted_angle", 0.9959, 0},
     {"relief_pin", 0.9654, 0},     {"chamfered_housing", 1.0, 0},
-    {"blend_corner", 1.0, 0},      {"spotfaced_flange", 0.9984, 0},
+    {"blend_corner", 1.0, 0},      {"spotfaced_flange", 1.0, 0},
     {"taper_gib", 0.9957, 0},      {"snail_cam", 0.9964, 0},
     {"embossed_panel", 0.8731, 0}, {"nozzle", 0.9274, 0},
     {"ball_stud", 1.0, 0},
@@ -82,8 +82,11 @@ TEST(CadHoldout6Test, EdgeF1HoldsItsRatchets) {
   // chamfer circle, the flange's bore chamfer circle on the gmsh mesh, the
   // gib's 8-degree crease on the gmsh mesh, one-edge lines of the cam's drop
   // face and the bracket's corner cuts.
-  EXPECT_GE(f.pooled.F1(), 0.9786);
-  EXPECT_GE(f.style.F1(), 0.9704);
+  // Session 10's rules merged, none of them tuned on this set: pooled
+  // 0.9790 (parallelograms 0.9723), 9 of 19 exact: the flange's bore
+  // chamfer circle on the gmsh mesh came back; nothing else moved.
+  EXPECT_GE(f.pooled.F1(), 0.9790);
+  EXPECT_GE(f.style.F1(), 0.9722);
 }
 
 }  // namespace

@@ -26,9 +26,11 @@
 // creases; the fifth holdout's relative hole plate, whose steep chamfer's
 // one-edge feet need each other as pairs; the holdout coarse domed
 // cylinder, whose bottom rim sees its own far side across the bottom and
-// needs disk rims; the fifth holdout's Delaunay handwheel, whose clean torus
-// rim and spokes read as noise without fitted noise and whose rim's facet
-// folds fit one smooth surface), or else on the analytic
+// needs disk rims; the fifth holdout's Delaunay flatted shaft, whose clean
+// curved faces read as noise without fitted noise, and Delaunay grooved
+// sleeve, whose facet folds fit one smooth surface and need smooth folds;
+// the Delaunay handwheel needs either of those two, so neither alone), or
+// else on the analytic
 // CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
 // noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
 // it alone off changes the features. A rule that changes nothing anywhere is
@@ -122,7 +124,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout4/bearing_housing_fine.stl",
       dir + "/cad_holdout5/hole_sizes_relative.stl",
       dir + "/cad_holdout/domed_cylinder_coarse.stl",
-      dir + "/cad_holdout5/handwheel_delaunay.stl"};
+      dir + "/cad_holdout5/flatted_shaft_delaunay.stl",
+      dir + "/cad_holdout5/grooved_sleeve_delaunay.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
