@@ -26,29 +26,8 @@ const UrlThresholds kFace{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
 // The cylinder meets the cone at 59 degrees, the cone the disk at 31;
 // across the disk the 31-degree rim sees its own far side, 1.6 away.
 MeshArrays FlatTippedPoint(int k) {
-  MeshArrays m;
   const double tip = (3.5 - 0.8) / std::tan(59 * kRadPerDeg);
-  auto ring = [&](double r, double z) {
-    for (int i = 0; i < k; ++i) {
-      const double t = 2 * M_PI * i / k;
-      m.positions.push_back({r * std::cos(t), r * std::sin(t), z});
-    }
-  };
-  ring(0.8, tip);  // The flat's rim, 0..k-1.
-  ring(3.5, 0);    // The cone's foot, k..2k-1.
-  ring(3.5, -5);   // The cylinder's foot, 2k..3k-1.
-  m.positions.push_back({0, 0, -5});
-  const uint32_t n = static_cast<uint32_t>(k), centre = 3 * n;
-  for (uint32_t i = 1; i + 1 < n; ++i) m.triangles.push_back({0, i, i + 1});
-  for (uint32_t i = 0; i < n; ++i) {
-    const uint32_t j = (i + 1) % n;
-    m.triangles.push_back({n + i, n + j, j});
-    m.triangles.push_back({n + i, j, i});
-    m.triangles.push_back({2 * n + i, 2 * n + j, n + j});
-    m.triangles.push_back({2 * n + i, n + j, n + i});
-    m.triangles.push_back({centre, 2 * n + j, 2 * n + i});
-  }
-  return m;
+  return SteppedDiskMesh(k, 0.8, tip, 3.5, 0, -5);
 }
 
 // The smooth-turning edges of `arrays`, the rules as the detector runs

@@ -27,29 +27,8 @@ const UrlThresholds kFace{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
 // the disk its own far rim, 18 away, as sharp; across the cone the wall's
 // crease, 6.2 away: the two sides' widths within a factor 3 of each other.
 MeshArrays ConeTopDisk(int k) {
-  MeshArrays m;
   const double drop = 6 * std::tan(15 * kRadPerDeg);
-  auto ring = [&](double r, double z) {
-    for (int i = 0; i < k; ++i) {
-      const double t = 2 * M_PI * i / k;
-      m.positions.push_back({r * std::cos(t), r * std::sin(t), z});
-    }
-  };
-  ring(9, 0);       // top, 0..k-1
-  ring(15, -drop);  // the cone's foot, k..2k-1
-  ring(15, -5);     // the wall's foot, 2k..3k-1
-  m.positions.push_back({0, 0, -5});
-  const uint32_t n = static_cast<uint32_t>(k), centre = 3 * n;
-  for (uint32_t i = 1; i + 1 < n; ++i) m.triangles.push_back({0, i, i + 1});
-  for (uint32_t i = 0; i < n; ++i) {
-    const uint32_t j = (i + 1) % n;
-    m.triangles.push_back({n + i, n + j, j});
-    m.triangles.push_back({n + i, j, i});
-    m.triangles.push_back({2 * n + i, 2 * n + j, n + j});
-    m.triangles.push_back({2 * n + i, n + j, n + i});
-    m.triangles.push_back({centre, 2 * n + j, 2 * n + i});
-  }
-  return m;
+  return SteppedDiskMesh(k, 9, 0, 15, -drop, -5);
 }
 
 // How many crisp edges lie on the top rim (both ends at z = 0, at the

@@ -16,6 +16,7 @@
 #include "core/measures.h"
 #include "core/mesh_file_reader.h"
 #include "gtest/gtest.h"
+#include "tests/fixtures/jittered_grid.h"
 #include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
@@ -36,33 +37,9 @@ double Jitter(int i, int j, int k) {
 // diagonal the jitter picks: doubly curved, badly shaped triangles whose
 // facets fold by up to 43 degrees.
 MeshArrays Bowl() {
-  MeshArrays m;
-  const int n = 2 * kHalf + 1;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      const bool rim = i == 0 || j == 0 || i == n - 1 || j == n - 1;
-      double x = i - kHalf, y = j - kHalf;
-      if (!rim) {
-        y += Jitter(i, j, 1) / 3;
-        if (i != kHalf) x += Jitter(i, j, 2) / 3;
-      }
-      double z = -kCurvature * (x * x + y * y) / 2;
-      m.positions.push_back({x, y, z});
-    }
-  }
-  auto id = [n](int i, int j) { return static_cast<uint32_t>(i * n + j); };
-  for (int i = 0; i + 1 < n; ++i) {
-    for (int j = 0; j + 1 < n; ++j) {
-      if (Jitter(i, j, 3) > 0) {
-        m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-        m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-      } else {
-        m.triangles.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
-        m.triangles.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
-      }
-    }
-  }
-  return m;
+  return JitteredGrid(kHalf, Jitter, [](double x, double y) {
+    return -kCurvature * (x * x + y * y) / 2;
+  });
 }
 
 // How many edges of `arrays` fit as a crease, and the largest face angle of
