@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/bounded_valence.h"
 #include "core/tri_mesh.h"
 
 namespace ridgeline {
@@ -47,14 +48,9 @@ class HubIndex {
   HubIndex(const HubIndex&) = delete;
   HubIndex& operator=(const HubIndex&) = delete;
 
-  // O(kHubMinValence): OpenMesh's valence() walks the whole star.
+  // O(kHubMinValence).
   static bool IsHub(const TriMesh& mesh, TriMesh::VertexHandle v) {
-    int seen = 0;
-    for (auto h : mesh.voh_range(v)) {
-      (void)h;
-      if (++seen >= kHubMinValence) return true;
-    }
-    return false;
+    return ValenceAbove(mesh, v, kHubMinValence - 1);
   }
 
   // For the curve arriving at hub v by halfedge `arriving`: a best-first

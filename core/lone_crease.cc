@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/bend_sign.h"
+#include "core/bounded_valence.h"
 #include "core/edge_contrast.h"
 #include "core/straight_lines.h"
 
@@ -88,7 +89,7 @@ bool HasPair(const TriMesh& mesh, const std::vector<double>& angle, int e,
       return true;
     }
     const auto o = mesh.to_vertex_handle(n1);
-    if (static_cast<int>(mesh.valence(o)) > kMaxScanValence) continue;
+    if (ValenceAbove(mesh, o, kMaxScanValence)) continue;
     for (HalfedgeHandle g : mesh.voh_range(o)) {
       if (Pairs(mesh, angle, g, e, a, dir, len, convexity, ratio)) return true;
     }
@@ -114,8 +115,7 @@ bool InSliverOf(const TriMesh& mesh, int g, int e) {
 // to another vertex than `a` and `b`: the crease goes on from w.
 bool GoesOnFrom(const TriMesh& mesh, const std::vector<double>& angle, int w,
                 int a, int b, double upper) {
-  if (static_cast<int>(mesh.valence(TriMesh::VertexHandle(w))) >
-      kMaxScanValence) {
+  if (ValenceAbove(mesh, TriMesh::VertexHandle(w), kMaxScanValence)) {
     return true;
   }
   for (HalfedgeHandle h : mesh.voh_range(TriMesh::VertexHandle(w))) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "core/bounded_valence.h"
+
 namespace ridgeline {
 namespace {
 
@@ -43,7 +45,7 @@ void ForNeighbours(const TriMesh& mesh, const StraightLines* lines,
 // `outer`); false at a boundary or past kStarFitMaxValence.
 bool Collect(const TriMesh& mesh, const StraightLines* lines,
              TriMesh::VertexHandle v, double outer, StarPoints& s) {
-  if (mesh.is_boundary(v) || mesh.valence(v) > kStarFitMaxValence) {
+  if (mesh.is_boundary(v) || ValenceAbove(mesh, v, kStarFitMaxValence)) {
     return false;
   }
   s.p[0] = mesh.point(v);
@@ -51,7 +53,7 @@ bool Collect(const TriMesh& mesh, const StraightLines* lines,
   s.count = 1;
   bool ok = true;
   ForNeighbours(mesh, lines, v, [&](TriMesh::VertexHandle w) {
-    ok &= mesh.valence(w) <= kStarFitMaxValence;
+    ok &= !ValenceAbove(mesh, w, kStarFitMaxValence);
     if (!ok) return;
     s.p[s.count] = mesh.point(w);
     s.weight[s.count++] = 1;

@@ -47,6 +47,8 @@ ridgeline_add_test(local_noise_test SOURCES local_noise_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(noise_amplitude_test SOURCES noise_amplitude_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(bounded_valence_test SOURCES bounded_valence_test.cc
+  LIBS ridgeline_core)
 ridgeline_add_test(hub_index_test SOURCES hub_index_test.cc LIBS ridgeline_core)
 ridgeline_add_test(patch_segmentation_test SOURCES patch_segmentation_test.cc
   LIBS ridgeline_test_fixtures)
