@@ -5,8 +5,6 @@
 #include <cstddef>
 
 #include "core/measures.h"
-#include "core/radix_select.h"
-#include "core/run_in_halves.h"
 
 namespace ridgeline {
 
@@ -31,28 +29,13 @@ bool IsShortFalse(const Subcurve& s, const std::vector<uint8_t>& known,
 }
 
 double MedianEdgeLength(const TriMesh& mesh) {
-  const size_t n = mesh.n_edges();
-  if (n == 0) return 0;
-  // Each length on its own (in halves: no order to keep), and the median
-  // by counting, not by nth_element: together the largest cost of the
-  // curves stage on a clean 1M-triangle mesh before.
-  std::vector<double> length(n);
-  // NaN or a negative zero never comes from finite positions; kept exact
-  // anyway (NthSmallestNonNegative's precondition).
-  bool odd[2] = {false, false};
-  (void)RunInHalves(n, nullptr, [&](size_t begin, size_t end, int half) {
-    for (size_t e = begin; e < end; ++e) {
-      const double x = mesh.calc_edge_length(TriMesh::EdgeHandle(e));
-      length[e] = x;
-      if (!(x >= 0) || std::signbit(x)) odd[half] = true;
-    }
-  });
-  if (odd[0] || odd[1]) {
-    auto mid = length.begin() + static_cast<std::ptrdiff_t>(n / 2);
-    std::nth_element(length.begin(), mid, length.end());
-    return *mid;
-  }
-  return NthSmallestNonNegative(length, n / 2);
+  std::vector<double> length;
+  length.reserve(mesh.n_edges());
+  for (auto e : mesh.edges()) length.push_back(mesh.calc_edge_length(e));
+  if (length.empty()) return 0;
+  auto mid = length.begin() + static_cast<std::ptrdiff_t>(length.size() / 2);
+  std::nth_element(length.begin(), mid, length.end());
+  return *mid;
 }
 
 double PieceLengthInEdges(const TriMesh& mesh, const Subcurve& s, double unit) {
