@@ -42,7 +42,9 @@ void ForNeighbours(const TriMesh& mesh, const StraightLines* lines,
 }
 
 // The vertex, its neighbours (weight 1) and their other neighbours (weight
-// `outer`); false at a boundary or past kStarFitMaxValence.
+// `outer`); false at a boundary or past kStarFitMaxValence. A neighbour's
+// valence is counted on the walk that takes its neighbours, so each star is
+// walked once.
 bool Collect(const TriMesh& mesh, const StraightLines* lines,
              TriMesh::VertexHandle v, double outer, StarPoints& s) {
   if (mesh.is_boundary(v) || ValenceAbove(mesh, v, kStarFitMaxValence)) {
@@ -51,25 +53,33 @@ bool Collect(const TriMesh& mesh, const StraightLines* lines,
   s.p[0] = mesh.point(v);
   s.weight[0] = 1;
   s.count = 1;
-  bool ok = true;
   ForNeighbours(mesh, lines, v, [&](TriMesh::VertexHandle w) {
-    ok &= !ValenceAbove(mesh, w, kStarFitMaxValence);
-    if (!ok) return;
     s.p[s.count] = mesh.point(w);
     s.weight[s.count++] = 1;
   });
-  if (!ok) return false;
   s.inner = s.count;
-  if (outer <= 0) return true;
+  bool ok = true;
   ForNeighbours(mesh, lines, v, [&](TriMesh::VertexHandle w) {
-    ForNeighbours(mesh, lines, w, [&](TriMesh::VertexHandle u) {
-      const TriMesh::Point& q = mesh.point(u);
-      if (Has(s, 0, q)) return;
+    if (!ok) return;
+    if (outer <= 0) {
+      ok = !ValenceAbove(mesh, w, kStarFitMaxValence);
+      return;
+    }
+    int valence = 0;
+    for (auto h : mesh.voh_range(w)) {
+      if (++valence > kStarFitMaxValence) {
+        ok = false;
+        return;
+      }
+      const TriMesh::Point& q = mesh.point(
+          TriMesh::VertexHandle(lines ? lines->NeighbourAcross(mesh, h)
+                                      : mesh.to_vertex_handle(h).idx()));
+      if (Has(s, 0, q)) continue;
       s.p[s.count] = q;
       s.weight[s.count++] = outer;
-    });
+    }
   });
-  return true;
+  return ok;
 }
 
 // Solves the kTerms x kTerms system a x = b in place (Gaussian elimination
@@ -149,12 +159,18 @@ bool FitQuadric(const double (*xyz)[3], const double* weight, int count,
   for (int i = 0; i < count; ++i) {
     if (weight[i] <= 0) continue;
     used += 1;
-    double t[kTerms];
+    double t[kTerms], wt[kTerms];
     Terms(xyz[i], t);
+    for (int r = 0; r < kTerms; ++r) wt[r] = weight[i] * t[r];
+    // The upper triangle only, mirrored below: at the weight 1 every point
+    // has, (1 t_r) t_k is t_k t_r exactly.
     for (int r = 0; r < kTerms; ++r) {
-      for (int k = 0; k < kTerms; ++k) a[r][k] += weight[i] * t[r] * t[k];
-      c[r] -= weight[i] * t[r] * xyz[i][2];
+      for (int k = r; k < kTerms; ++k) a[r][k] += wt[r] * t[k];
+      c[r] -= wt[r] * xyz[i][2];
     }
+  }
+  for (int r = 1; r < kTerms; ++r) {
+    for (int k = 0; k < r; ++k) a[r][k] = a[k][r];
   }
   // The terms in z let the surface curl round a coarse cylinder or sphere;
   // left free, they fit two parallel planes through noise of one amplitude
@@ -201,7 +217,8 @@ double StarFitResidual(const TriMesh& mesh, int vertex,
     if (i > 0 && d[i] > cut) s.weight[i] = 0;
     kept += s.weight[i] > 0;
   }
-  if (kept < s.count) {
+  const bool refit = kept < s.count;
+  if (refit) {
     if (kept < kMinPoints) return kNoFit;
     if (!FitQuadric(xyz, s.weight, s.count, curl_ridge, c)) return kNoFit;
   }
@@ -209,7 +226,7 @@ double StarFitResidual(const TriMesh& mesh, int vertex,
   int inner = 0;
   for (int i = 0; i < s.inner; ++i) {
     if (s.weight[i] <= 0) continue;
-    const double e = Distance(c, xyz[i]);
+    const double e = refit ? Distance(c, xyz[i]) : d[i];
     sum += e * e;
     ++inner;
   }
