@@ -1,6 +1,7 @@
 #include "core/local_noise.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "core/angles.h"
@@ -105,57 +106,95 @@ bool Balanced(const Sums& s) {
          s.bent >= kNoiseBentFraction * s.interior;
 }
 
-// By vertex: 1 where the vertex balances on its own edges (Balanced) and,
-// with `fitted`, its star lies off every smooth surface (StarFitResidual
-// above kNoiseFitMinResidual): a clean unstructured mesh's diagonals
-// balance too, but its vertices lie on the surface.
-absl::StatusOr<std::vector<uint8_t>> OwnNoise(const TriMesh& mesh,
-                                              const StraightLines& lines,
-                                              const std::vector<Sums>& own,
-                                              bool fitted,
-                                              const StopToken* stop) {
-  std::vector<uint8_t> noise(own.size(), 0);
-  RIDGELINE_RETURN_IF_ERROR(
-      RunInHalves(own.size(), stop, [&](size_t begin, size_t end, int) {
-        for (size_t v = begin; v < end; ++v) {
-          noise[v] = Balanced(own[v]) &&
-                     (!fitted || lines.line_point[v] ||
-                      StarFitResidual(mesh, static_cast<int>(v), &lines) >
-                          kNoiseFitMinResidual);
-        }
-      }));
-  return noise;
+// Whether a vertex balances on its own edges (Balanced) and, with `fitted`,
+// its star lies off every smooth surface (StarFitResidual above
+// kNoiseFitMinResidual): a clean unstructured mesh's diagonals balance too,
+// but its vertices lie on the surface. Each vertex is judged when first
+// asked and remembered: a neighbourhood is decided once a quarter of it is
+// known to be noisy, so most fits are never made. The answers do not depend
+// on who asks first; two threads asking at once may both fit, and store the
+// same answer.
+class OwnNoise {
+ public:
+  OwnNoise(const TriMesh& mesh, const StraightLines& lines,
+           const std::vector<Sums>& own, bool fitted)
+      : mesh_(mesh),
+        lines_(lines),
+        own_(own),
+        fitted_(fitted),
+        answer_(own.size()) {}
+
+  // The answer when known, else -1.
+  int Known(int v) const {
+    const uint8_t a = answer_[v].load(std::memory_order_relaxed);
+    return a == kUnknown ? -1 : a == kYes;
+  }
+  int Ask(int v) {
+    const int known = Known(v);
+    if (known >= 0) return known;
+    const bool noisy =
+        Balanced(own_[v]) &&
+        (!fitted_ || lines_.line_point[v] ||
+         StarFitResidual(mesh_, v, &lines_) > kNoiseFitMinResidual);
+    answer_[v].store(noisy ? kYes : kNo, std::memory_order_relaxed);
+    return noisy;
+  }
+
+ private:
+  static constexpr uint8_t kUnknown = 0, kNo = 1, kYes = 2;
+  const TriMesh& mesh_;
+  const StraightLines& lines_;
+  const std::vector<Sums>& own_;
+  const bool fitted_;
+  std::vector<std::atomic<uint8_t>> answer_;  // Value-initialised: kUnknown.
+};
+
+// Whether v's neighbourhood alternates: the sums over the vertex and its
+// neighbours balance, and a quarter of those vertices balance on their own
+// edges too (OwnNoise, asked only until the quarter is reached). Neighbours
+// are taken past line points (straight_lines.h), which never alternate
+// themselves: split edges leave the verdicts as they were.
+bool Alternates(const TriMesh& mesh, const StraightLines& lines,
+                const std::vector<Sums>& own, OwnNoise& own_noise, int v) {
+  if (lines.line_point[v]) return false;
+  Sums s = own[v];
+  int count = 1, known = own_noise.Known(v) == 1;
+  for (auto h : mesh.voh_range(TriMesh::VertexHandle(v))) {
+    const int w = lines.NeighbourAcross(mesh, h);
+    const Sums& o = own[w];
+    s.convex += o.convex;
+    s.concave += o.concave;
+    s.interior += o.interior;
+    s.bent += o.bent;
+    ++count;
+    known += own_noise.Known(w) == 1;
+  }
+  // Over the vertex and its neighbours: some 40 edges on a regular mesh,
+  // so that six edges' chance balance decides nothing.
+  if (!Balanced(s)) return false;
+  if (4 * known >= count) return true;
+  int noisy = own_noise.Ask(v);
+  if (4 * noisy >= count) return true;
+  for (auto h : mesh.voh_range(TriMesh::VertexHandle(v))) {
+    noisy += own_noise.Ask(lines.NeighbourAcross(mesh, h));
+    if (4 * noisy >= count) return true;
+  }
+  return false;
 }
 
-// By vertex: 1 where the vertex's neighbourhood alternates (the sums over
-// the vertex and its neighbours balance, and a quarter of those vertices
-// balance on their own edges too: OwnNoise). Neighbours are taken past line
-// points (straight_lines.h), which never alternate themselves: split edges
-// leave the verdicts as they were.
-absl::StatusOr<std::vector<uint8_t>> Alternating(
-    const TriMesh& mesh, const StraightLines& lines,
-    const std::vector<Sums>& own, const std::vector<uint8_t>& own_noise,
-    const StopToken* stop) {
+// By vertex: 1 where the neighbourhood alternates (Alternates).
+absl::StatusOr<std::vector<uint8_t>> Alternating(const TriMesh& mesh,
+                                                 const StraightLines& lines,
+                                                 const std::vector<Sums>& own,
+                                                 bool fitted,
+                                                 const StopToken* stop) {
+  OwnNoise own_noise(mesh, lines, own, fitted);
   std::vector<uint8_t> alternating(own.size(), 0);
   RIDGELINE_RETURN_IF_ERROR(
       RunInHalves(own.size(), stop, [&](size_t begin, size_t end, int) {
         for (size_t v = begin; v < end; ++v) {
-          if (lines.line_point[v]) continue;
-          Sums s = own[v];
-          int count = 1, own_balanced = own_noise[v];
-          for (auto h : mesh.voh_range(TriMesh::VertexHandle(v))) {
-            const int w = lines.NeighbourAcross(mesh, h);
-            const Sums& o = own[w];
-            s.convex += o.convex;
-            s.concave += o.concave;
-            s.interior += o.interior;
-            s.bent += o.bent;
-            ++count;
-            own_balanced += own_noise[w];
-          }
-          // Over the vertex and its neighbours: some 40 edges on a regular
-          // mesh, so that six edges' chance balance decides nothing.
-          alternating[v] = Balanced(s) && 4 * own_balanced >= count;
+          alternating[v] =
+              Alternates(mesh, lines, own, own_noise, static_cast<int>(v));
         }
       }));
   return alternating;
@@ -180,14 +219,12 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
                              OwnSums(mesh, m, bent_sign, stop));
   if (std::none_of(own.begin(), own.end(), Balanced)) return out;
   const StraightLines lines = FindStraightLines(mesh, m.face_angle);
-  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<uint8_t> own_noise,
-                             OwnNoise(mesh, lines, own, fitted, stop));
-  if (std::none_of(own_noise.begin(), own_noise.end(),
+  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<uint8_t> alternating,
+                             Alternating(mesh, lines, own, fitted, stop));
+  if (std::none_of(alternating.begin(), alternating.end(),
                    [](uint8_t x) { return x != 0; })) {
     return out;
   }
-  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<uint8_t> alternating,
-                             Alternating(mesh, lines, own, own_noise, stop));
   RIDGELINE_RETURN_IF_ERROR(
       RunInHalves(n_vertices, stop, [&](size_t begin, size_t end, int) {
         for (size_t v = begin; v < end; ++v) {
