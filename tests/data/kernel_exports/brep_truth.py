@@ -280,8 +280,10 @@ def FaceOfSurface(shape, points, facets, tag_of):
     return {tag: tag - 1 for tag in by_tag}
 
 
-def GmshMesh(shape, size, per_2pi, algorithm=6):
-    """-> (points, facets, facet_face) of gmsh's mesh of shape."""
+def GmshMesh(shape, size, per_2pi, algorithm=6, extend=0):
+    """-> (points, facets, facet_face) of gmsh's mesh of shape. extend 1
+    grows element sizes inward from the boundary curves' (gmsh's default;
+    0, the older sets', lets plane faces keep large elements)."""
     with tempfile.TemporaryDirectory() as tmp:
         brep, msh = os.path.join(tmp, "part.brep"), os.path.join(tmp, "part.msh")
         shape.exportBrep(brep)
@@ -291,7 +293,7 @@ def GmshMesh(shape, size, per_2pi, algorithm=6):
         subprocess.run(fixed + ["gmsh", brep, "-2", "-format", "msh2", "-o", msh, "-v", "2",
                         "-setnumber", "Mesh.Algorithm", str(algorithm),
                         "-setnumber", "Mesh.MeshSizeMax", repr(size),
-                        "-setnumber", "Mesh.MeshSizeExtendFromBoundary", "0",
+                        "-setnumber", "Mesh.MeshSizeExtendFromBoundary", str(extend),
                         "-setnumber", "Mesh.MeshSizeFromCurvature", str(per_2pi)],
                        check=True, stdout=subprocess.DEVNULL)
         nodes, tris = ReadMsh2(msh)
@@ -357,8 +359,9 @@ def WriteStl(path, points, facets):
 def ExportGmsh(out_dir, name, shape, setting):
     tag, size_rel, per_2pi = setting[:3]
     algorithm = setting[3] if len(setting) > 3 else 6
+    extend = setting[4] if len(setting) > 4 else 0
     diag = shape.BoundBox.DiagonalLength
-    points, facets, facet_face = GmshMesh(shape, size_rel * diag, per_2pi, algorithm)
+    points, facets, facet_face = GmshMesh(shape, size_rel * diag, per_2pi, algorithm, extend)
     classes = ClassifyEdges(shape)
     lines, sharp, ignored = TruthLines(shape, points, facets, facet_face, classes, 1e-5 * diag)
     stem = os.path.join(out_dir, "%s_%s" % (name, tag))
@@ -366,9 +369,10 @@ def ExportGmsh(out_dir, name, shape, setting):
     fold = MaxSmoothDihedral(points, facets, lines)
     WriteTruth(stem, "%s: gmsh (%s), largest element %.4g mm (%.3g of "
                "diagonal), %d elements per 2 pi of curvature; %d sharp, %d ignored mesh "
-               "edges; other edges fold at most %.1f deg"
+               "edges; other edges fold at most %.1f deg%s"
                % (name, GMSH_ALGORITHMS[algorithm], size_rel * diag, size_rel, per_2pi,
-                  sharp, ignored, fold), lines)
+                  sharp, ignored, fold,
+                  "; sizes grown from the boundary" if extend else ""), lines)
     print("%-22s %-8s facets %6d sharp %5d ignored %4d max smooth dihedral %.1f" % (
         name, tag, len(facets), sharp, ignored, fold))
 
