@@ -1,0 +1,87 @@
+// Ridgeline on a seventh, independent set of CAD-kernel meshes: the parts of
+// tests/data/cad_holdout7 (a hinge leaf with a knuckle and countersinks, a
+// cast plate with drafted, filleted, counterbored bosses, a bearing cap, a
+// split shaft collar with a 15-degree lead chamfer, a flanged bushing with
+// a 20-degree rim and an oil hole, a lug whose top chamfer runs round its
+// rounds, a mould insert with an 8-degree drafted pocket and a 12-degree
+// bevel, a taper arbor with 10/20/30-degree circles, a cover plate with a
+// 15-degree top cone and holes through it, a pipe saddle), built with
+// FreeCAD (OpenCASCADE), each meshed by its standard mesher at a loose
+// deflection pair (0.03 of the diagonal, 0.6 rad) and by gmsh's
+// Frontal-Delaunay with sizes grown from the boundary (tessellation styles
+// no other set has; the cover plate has the second only), with exact B-rep
+// truth (tests/data/cad_holdout7/make_cad_holdout7.py says how). The
+// detector was not tuned on these: the figures are the first ones
+// measured. The test needs neither FreeCAD nor gmsh.
+
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "tests/core/kernel_set_ratchets.h"
+#include "tests/fixtures/kernel_meshes.h"
+
+namespace ridgeline {
+namespace {
+
+const std::string kDir = std::string(RIDGELINE_TEST_DATA_DIR) + "/cad_holdout7";
+// BRepMesh's loose setting folds the cover plate's r1 rim round by 41.9
+// degrees, above the set's 40-degree fairness bound, so it has the gmsh
+// mesh only (make_cad_holdout7.py).
+const std::vector<std::string> kGmshOnly = {"cover_plate"};
+
+// Per part, pooled over its meshes: the edge F1 and the false edges of main
+// aaf0b16 when the set was made, before anyone looked at it (ratchets: raise
+// F1, lower false edges when the detector improves). For comparison, a
+// 40-degree threshold / the best of 20-60 degrees per mesh: hinge_leaf 1 / 1,
+// boss_plate 0.959 / 0.986, bearing_cap 0.990 / 1, shaft_collar 0.938 /
+// 0.959, flanged_bushing 0.928 / 0.931, chamfered_lug 0.989 / 1,
+// mould_insert 0.996 / 0.996, taper_arbor 0.805 / 0.885, cover_plate 0.982 /
+// 0.982, saddle_block 0.925 / 0.958.
+const std::vector<PartRatchet> kRatchets = {
+    {"hinge_leaf", 1.0, 0},          {"boss_plate", 0.9713, 0},
+    {"bearing_cap", 0.9901, 0},      {"shaft_collar", 0.9604, 1},
+    {"flanged_bushing", 0.9779, 26}, {"chamfered_lug", 0.9431, 52},
+    {"mould_insert", 1.0, 0},        {"taper_arbor", 0.8837, 0},
+    {"cover_plate", 0.9819, 0},      {"saddle_block", 0.9550, 0},
+};
+
+std::vector<std::string> PartsWithLoose() {
+  std::vector<std::string> parts;
+  for (const std::string& p : RatchetedParts(kRatchets)) {
+    bool gmsh_only = false;
+    for (const std::string& q : kGmshOnly) gmsh_only |= p == q;
+    if (!gmsh_only) parts.push_back(p);
+  }
+  return parts;
+}
+
+TEST(CadHoldout7Test, EdgeF1HoldsItsRatchets) {
+  auto figures = ScoreKernelMeshes(kDir, PartsWithLoose(), {"loose"});
+  ASSERT_TRUE(figures.ok()) << figures.status();
+  const auto gmsh =
+      ScoreKernelMeshes(kDir, RatchetedParts(kRatchets), {"graded"});
+  ASSERT_TRUE(gmsh.ok()) << gmsh.status();
+  figures->insert(figures->end(), gmsh->begin(), gmsh->end());
+  ASSERT_EQ(figures->size(), 2 * kRatchets.size() - kGmshOnly.size());
+  const KernelSetFigures f = PoolAndCheckParts(*figures, kRatchets, "graded");
+  // The 40-degree threshold scores the same meshes, so this fails if the
+  // files or their reading change.
+  EXPECT_NEAR(f.pooled_40.F1(), 0.95765, 5e-5);
+  // Ratchets at the first figures (main aaf0b16, untuned): pooled 0.9712
+  // (FreeCAD loose 0.9854, gmsh graded 0.9571; 40 deg 0.9577, loose 0.9695,
+  // graded 0.9458), 79 false edges (chamfered_lug's graded bore 52,
+  // flanged_bushing 26, shaft_collar 1). Below the best threshold chosen per
+  // mesh (0.9734; score_kernel_exports.py --data=tests/data/cad_holdout7)
+  // and the 0.99; exact topology on 6 of 19 meshes. Lost today
+  // (tests/data/cad_holdout7/README.md lists them): the arbor's 10 and
+  // 20-degree circles (and its 30-degree collar circles on the gmsh mesh),
+  // the collar's and the cover's 15-degree circles, the bosses' 40-degree
+  // chamfer circles on the gmsh mesh, the saddle's 27/29-degree cradle
+  // chamfer lines, the cap's 46-degree arch lines.
+  EXPECT_GE(f.pooled.F1(), 0.9712);
+  EXPECT_GE(f.style.F1(), 0.9570);
+}
+
+}  // namespace
+}  // namespace ridgeline
