@@ -60,6 +60,7 @@ add_library(ridgeline_core
   polyline.cc
   prepared_mesh.cc
   second_look.cc
+  sharp_line_gap.cc
   straight_lines.cc
   smooth_turning.cc
   stage_clock.cc

@@ -68,6 +68,10 @@ struct DetectOptions {
     // Averaging walks go on round coarse curves along edges bending the
     // same way by kLineRoundMinDeg (core/line_smoothing.h).
     bool round_lines = true;
+    // A noisy edge bending kGapMinDeg or more between two theta_u-strong
+    // edges of its bend that go on from it (a chamfer crossing a small
+    // round in one chord) keeps its face angle (core/sharp_line_gap.h).
+    bool sharp_line_gaps = true;
     // Curves arriving at a noisy vertex grow by the noisy rules
     // (core/noisy_growing.h).
     bool noisy_growing = true;

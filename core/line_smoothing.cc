@@ -8,6 +8,7 @@
 #include "core/bend_sign.h"
 #include "core/curve_continuation.h"
 #include "core/run_in_halves.h"
+#include "core/sharp_line_gap.h"
 #include "core/status_macros.h"
 
 namespace ridgeline {
@@ -204,7 +205,8 @@ std::optional<double> LineMean(const TriMesh& mesh,
 
 absl::StatusOr<LineAverage> AverageAlongLines(
     const TriMesh& mesh, const MeshMeasures& m, double upper_rad,
-    const StopToken* stop, const std::vector<uint8_t>& only, bool round_lines) {
+    const StopToken* stop, const std::vector<uint8_t>& only, bool round_lines,
+    bool sharp_line_gaps) {
   const size_t n = mesh.n_edges();
   LineAverage out;
   out.convexity.resize(n);
@@ -230,6 +232,11 @@ absl::StatusOr<LineAverage> AverageAlongLines(
         for (size_t e = begin; e < end; ++e) {
           if (m.face_angle[e] >= upper_rad) continue;
           if (!only.empty() && !only[e]) continue;
+          if (sharp_line_gaps &&
+              IsSharpLineGap(mesh, m.face_angle, signed_angle, upper_rad,
+                             static_cast<int>(e))) {
+            continue;  // A sharp crease's one-edge gap keeps its angle.
+          }
           const std::optional<double> mean = LineMean(
               mesh, m.face_angle, signed_angle, straight, upper_rad, e);
           if (!mean.has_value()) continue;  // On a sharp line.

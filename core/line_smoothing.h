@@ -117,10 +117,13 @@ struct LineAverage {
 // edges it marks (LocalNoise::noisy_edge); the others keep their face angle
 // and EdgeConvexity, and the table covers only the vertices their walks
 // pass. `round_lines` lets walks go on round coarse curves (above).
+// `sharp_line_gaps` keeps the face angle of an edge that is a sharp
+// crease's one-edge gap (IsSharpLineGap, sharp_line_gap.h): a chamfer
+// crossing a small round in one chord turns past a straight walk.
 absl::StatusOr<LineAverage> AverageAlongLines(
     const TriMesh& mesh, const MeshMeasures& measures, double upper_rad,
     const StopToken* stop = nullptr, const std::vector<uint8_t>& only = {},
-    bool round_lines = false);
+    bool round_lines = false, bool sharp_line_gaps = false);
 
 }  // namespace ridgeline
 

@@ -29,7 +29,9 @@
 // needs disk rims; the fifth holdout's Delaunay flatted shaft, whose clean
 // curved faces read as noise without fitted noise, and Delaunay grooved
 // sleeve, whose facet folds fit one smooth surface and need smooth folds;
-// the Delaunay handwheel needs either of those two, so neither alone), or
+// the Delaunay handwheel needs either of those two, so neither alone; the
+// sixth holdout's angular sprocket, whose chain chamfer crosses each tooth-tip
+// round in one chord between sharp edges, a sharp line's gap), or
 // else on the analytic
 // CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
 // noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
@@ -125,7 +127,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout5/hole_sizes_relative.stl",
       dir + "/cad_holdout/domed_cylinder_coarse.stl",
       dir + "/cad_holdout5/flatted_shaft_delaunay.stl",
-      dir + "/cad_holdout5/grooved_sleeve_delaunay.stl"};
+      dir + "/cad_holdout5/grooved_sleeve_delaunay.stl",
+      dir + "/cad_holdout6/sprocket_angular.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
