@@ -174,7 +174,12 @@ struct BandLimits {
 // crosses that `limits` let it cross, to the first edge that bends: the
 // neighbour, when it is near-parallel to e. A vertex on the plane itself
 // counts as beyond it, so the walk is defined however the faces are cut.
-// At most kMaxBandFaces faces.
+// At most kMaxBandFaces faces. A walk that goes round a small closed
+// section and comes back to e finds e itself, and its band is as wide as
+// the walk went, not 0: at width 0 any steep edge passed smooth-turning's
+// strip test (its line at least as long as its band is wide), and the
+// snail cam's 56-degree drop-face mitre (tests/data/cad_holdout6), whose
+// section crosses only weaker creases, was flattened as a run's middle.
 Neighbour AcrossBand(const TriMesh& mesh, const std::vector<double>& angle,
                      HalfedgeHandle inside, const Vec3& dir, double min_cos,
                      const BandLimits& limits) {
@@ -184,6 +189,7 @@ Neighbour AcrossBand(const TriMesh& mesh, const std::vector<double>& angle,
     return OpenMesh::dot(mesh.point(v) - mid, dir);
   };
   Neighbour reached;
+  double farthest = 0;
   HalfedgeHandle h = inside;
   for (int step = 0; step < kMaxBandFaces; ++step) {
     const HalfedgeHandle n1 = mesh.next_halfedge_handle(h);
@@ -191,12 +197,19 @@ Neighbour AcrossBand(const TriMesh& mesh, const std::vector<double>& angle,
     const bool opposite_beyond = offset(mesh.to_vertex_handle(n1)) >= 0;
     const HalfedgeHandle exit =
         opposite_beyond == first_beyond ? n1 : mesh.next_halfedge_handle(n1);
+    // Round a closed section back to e: e is its own neighbour, as far
+    // away as the walk went round, not at width 0.
+    if (mesh.edge_handle(exit) == mesh.edge_handle(inside)) {
+      const int e = mesh.edge_handle(inside).idx();
+      return Neighbour{e, angle[e], farthest};
+    }
     const VertexHandle p = mesh.from_vertex_handle(exit);
     const VertexHandle q = mesh.to_vertex_handle(exit);
     const double sp = offset(p), sq = offset(q);  // Opposite signs.
     const Vec3 crossing =
         mesh.point(p) + (sp / (sp - sq)) * (mesh.point(q) - mesh.point(p));
     reached.width = OpenMesh::cross(crossing - start, dir).norm();
+    farthest = std::max(farthest, reached.width);
     const HalfedgeHandle beyond = mesh.opposite_halfedge_handle(exit);
     if (!mesh.face_handle(beyond).is_valid()) return reached;
     const int g = mesh.edge_handle(exit).idx();

@@ -42,7 +42,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"sprocket", 1.0, 0},          {"slotted_angle", 0.9959, 0},
     {"relief_pin", 0.9654, 0},     {"chamfered_housing", 1.0, 0},
     {"blend_corner", 1.0, 0},      {"spotfaced_flange", 1.0, 0},
-    {"taper_gib", 0.9957, 0},      {"snail_cam", 0.9964, 0},
+    {"taper_gib", 0.9957, 0},      {"snail_cam", 1.0, 0},
     {"embossed_panel", 0.8731, 0}, {"nozzle", 0.9274, 0},
     {"ball_stud", 1.0, 0},
 };
@@ -87,9 +87,12 @@ TEST(CadHoldout6Test, EdgeF1HoldsItsRatchets) {
   // chamfer circle on the gmsh mesh came back; nothing else moved.
   // 0.9825, 10 of 19 exact, with sharp_line_gaps (found on this set): the
   // sprocket's chain chamfer crosses each tip round in one chord, which
-  // line averaging had damped.
-  EXPECT_GE(f.pooled.F1(), 0.9825);
-  EXPECT_GE(f.style.F1(), 0.9722);
+  // line averaging had damped. 0.9828 (parallelograms 0.9731), 12 of 19
+  // exact, when a walk across a band that comes back round to its edge no
+  // longer finds it at width 0 (edge_across.cc): the cam's drop-face mitres
+  // had passed as strips and been flattened.
+  EXPECT_GE(f.pooled.F1(), 0.9828);
+  EXPECT_GE(f.style.F1(), 0.9731);
 }
 
 }  // namespace

@@ -30,11 +30,11 @@ const std::vector<std::string> kSettings = {"fine", "typical", "coarse"};
 // 0.871, domed_cylinder 0.101 / 0.926, pulley 0.942 / 0.975, fillet_sizes
 // 0.839 / 0.891, roof_block 0.966 / 1.
 const std::vector<PartRatchet> kRatchets = {
-    {"ribbed_bracket", 0.987, 0}, {"cross_drilled_tube", 0.997, 5},
-    {"grooved_shaft", 0.999, 1},  {"gear", 0.999, 0},
-    {"shelled_housing", 1.0, 0},  {"cone_transition", 0.977, 0},
-    {"domed_cylinder", 1.0, 0},   {"pulley", 0.977, 0},
-    {"fillet_sizes", 0.930, 0},   {"roof_block", 1.0, 0},
+    {"ribbed_bracket", 0.9908, 0}, {"cross_drilled_tube", 0.997, 5},
+    {"grooved_shaft", 0.999, 1},   {"gear", 0.999, 0},
+    {"shelled_housing", 1.0, 0},   {"cone_transition", 0.977, 0},
+    {"domed_cylinder", 1.0, 0},    {"pulley", 0.977, 0},
+    {"fillet_sizes", 0.930, 0},    {"roof_block", 1.0, 0},
 };
 
 TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
@@ -64,8 +64,11 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // on clean ground), the fillet block's 4-edge mitres and one-edge pocket
   // corners (short-false between weak ends). 0.9917 with disk_rims: the
   // coarse domed cylinder's rim (0 -> 1.000, exact) saw its own far side
-  // across the bottom and was flattened as a facet line.
-  EXPECT_GE(f.pooled.F1(), 0.9916);
+  // across the bottom and was flattened as a facet line. 0.9923 when a walk
+  // across a band that comes back round to its edge no longer finds it at
+  // width 0 (edge_across.cc): the coarse ribbed bracket's rib-end lines
+  // (9 edges of 32-90 degrees) had passed as strips and been flattened.
+  EXPECT_GE(f.pooled.F1(), 0.9922);
 }
 
 }  // namespace

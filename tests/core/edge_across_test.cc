@@ -5,6 +5,7 @@
 #include "core/edge_across.h"
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "core/angles.h"
@@ -64,6 +65,34 @@ TEST(EdgeAcrossTest, AStripsOtherLineIsStillAcross) {
   const int other_line = EdgeBetween(mesh, 2, 3);
   EXPECT_EQ(SideOf(mesh, 0, 1, other_line, false).edge, other_line);
   EXPECT_EQ(SideOf(mesh, 0, 1, other_line, true).edge, other_line);
+}
+
+// An open square tube along z, one unit across and `height` tall, every
+// edge flat but the corner line 0-4: the walk across the band goes round
+// the whole section and back to that line.
+TEST(EdgeAcrossTest, AWalkRoundAClosedSectionFindsTheEdgeAsWideAsItWent) {
+  MeshArrays m;
+  const double height = 0.5;
+  for (double z : {0.0, height}) {
+    m.positions.push_back({0, 0, z});
+    m.positions.push_back({1, 0, z});
+    m.positions.push_back({1, 1, z});
+    m.positions.push_back({0, 1, z});
+  }
+  for (uint32_t i = 0; i < 4; ++i) {
+    const uint32_t j = (i + 1) % 4;
+    m.triangles.push_back({i, j, j + 4});
+    m.triangles.push_back({i, j + 4, i + 4});
+  }
+  const TriMesh mesh = ToTriMesh(m);
+  const int corner = EdgeBetween(mesh, 0, 4);
+  for (const auto& [a, b] : {std::pair{0, 4}, std::pair{4, 0}}) {
+    const Neighbour side = SideOf(mesh, a, b, corner, false);
+    EXPECT_EQ(side.edge, corner);
+    // The far corner of the section lies sqrt(2) from the line; at width 0
+    // the line was a strip (smooth-turning) however short.
+    EXPECT_GT(side.width, 1.0);
+  }
 }
 
 }  // namespace
