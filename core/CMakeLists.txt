@@ -66,6 +66,7 @@ add_library(ridgeline_core
   topology_to_input.cc
   trihedral_corners.cc
   turn_corners.cc
+  uniform_circles.cc
   url_thresholds.cc
   vertex_strength.cc
   vertex_weld.cc

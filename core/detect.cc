@@ -1,6 +1,7 @@
 #include "core/detect.h"
 
 #include <algorithm>
+#include <iterator>
 #include <optional>
 #include <tuple>
 #include <utility>
@@ -29,6 +30,7 @@
 #include "core/stage_clock.h"
 #include "core/status_macros.h"
 #include "core/topology_to_input.h"
+#include "core/uniform_circles.h"
 #include "core/url_thresholds.h"
 #include "core/vertex_strength.h"
 
@@ -87,6 +89,25 @@ struct EdgeJudgement {
   }
 };
 
+// Uniform circles (core/uniform_circles.h) join the crisp seeds: not on
+// noisy or smooth-turning edges, by the true face angles (before the
+// smooth-turning rule flattens any).
+void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
+                       double max_rad, EdgeJudgement& j) {
+  std::vector<uint8_t> skip(mesh.n_edges(), 0);
+  if (j.noisy()) skip = j.noise.noisy_edge;
+  for (int e : j.contrast.smooth_turning) skip[e] = 1;
+  std::vector<int> circles =
+      UniformCircleEdges(mesh, measures, measures.face_angle, skip, max_rad);
+  if (circles.empty()) return;
+  std::vector<int>& crisp = j.contrast.crisp;
+  std::vector<int> merged;
+  merged.reserve(crisp.size() + circles.size());
+  std::set_union(crisp.begin(), crisp.end(), circles.begin(), circles.end(),
+                 std::back_inserter(merged));
+  crisp.swap(merged);
+}
+
 // Ridgeline's stages before the paper's curves, each as its rule says
 // (DetectorThresholds::rules): local noise, line averaging on noisy edges,
 // edge contrast (smooth-turning facet lines flattened, crisp creases found
@@ -125,6 +146,9 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
                           rules.broad_flats, rules.apart_strong_neighbours,
                           rules.along_faces, rules.noise_scaled_floor,
                           rules.far_rims, rules.disk_rims}));
+    if (rules.crisp_seeds && rules.uniform_circles) {
+      AddUniformCircles(mesh, measures, t.face_angle.upper_rad, j);
+    }
     if (rules.smooth_turning) {
       FlattenSmoothTurning(j.contrast, crease);
       RIDGELINE_ASSIGN_OR_RETURN(

@@ -51,6 +51,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"along_faces", &Rules::along_faces},
       {"far_rims", &Rules::far_rims},
       {"disk_rims", &Rules::disk_rims},
+      {"uniform_circles", &Rules::uniform_circles},
       {"fitted_creases", &Rules::fitted_creases},
       {"smooth_folds", &Rules::smooth_folds},
       {"curve_continuation", &Rules::curve_continuation},

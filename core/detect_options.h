@@ -108,6 +108,10 @@ struct DetectOptions {
     // edge's own rim going round (a disk's far side) is no facet line
     // beside it (core/disk_rims.h).
     bool disk_rims = true;
+    // With crisp_seeds: a closed circle of chords folding alike, in one
+    // plane at one radius, that no facet run beside it outfolds, seeds a
+    // curve however shallow (core/uniform_circles.h).
+    bool uniform_circles = true;
     // A long-false curve most of whose edges' sides, each fitted as a
     // smooth surface of its own, meet at the edge's angle is a crease
     // between two curved surfaces, kept (core/fitted_creases.h).

@@ -1,0 +1,183 @@
+#include "core/uniform_circles.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/angles.h"
+#include "core/edge_across.h"
+#include "core/edge_contrast.h"
+
+namespace ridgeline {
+namespace {
+
+using HalfedgeHandle = TriMesh::HalfedgeHandle;
+
+struct Walk {
+  const TriMesh& mesh;
+  const MeshMeasures& measures;
+  const std::vector<double>& face_angle;
+  const std::vector<uint8_t>& skip;
+  double max_rad;
+  // The vertices the current walk has met, by walk number.
+  std::vector<int>& seen;
+  int& walk_id;
+
+  bool Candidate(int e) const {
+    const double a = face_angle[e];
+    return a >= kCircleMinDeg * kRadPerDeg && a < max_rad &&
+           (skip.empty() || !skip[e]) &&
+           !mesh.is_boundary(TriMesh::EdgeHandle(e));
+  }
+
+  // The halfedge leaving h's end that goes on round the circle: a
+  // candidate folding within kCircleFoldRatio of `angle` with `convexity`,
+  // turning least from h and by at most kCircleMaxTurnDeg.
+  HalfedgeHandle Next(HalfedgeHandle h, double angle, int convexity) const {
+    const auto v = mesh.to_vertex_handle(h);
+    const auto from = mesh.point(mesh.from_vertex_handle(h));
+    const int came = mesh.edge_handle(h).idx();
+    HalfedgeHandle best;
+    double best_turn = kCircleMaxTurnDeg * kRadPerDeg;
+    for (auto out : mesh.voh_range(v)) {
+      const int g = mesh.edge_handle(out).idx();
+      const double b = face_angle[g];
+      if (g == came || !Candidate(g) || b > angle * kCircleFoldRatio ||
+          angle > b * kCircleFoldRatio ||
+          EdgeConvexity(mesh, measures, g) != convexity) {
+        continue;
+      }
+      const double turn = TurningAngle(from, mesh.point(v),
+                                       mesh.point(mesh.to_vertex_handle(out)));
+      if (turn <= best_turn) best = out, best_turn = turn;
+    }
+    return best;
+  }
+
+  // The walk from h0, as halfedges, into `loop`; true when it closes back
+  // at its start, false when it stops, meets a vertex twice or runs past
+  // kCircleMaxEdges.
+  bool Loop(HalfedgeHandle h0, std::vector<HalfedgeHandle>& loop) const {
+    const int e0 = mesh.edge_handle(h0).idx();
+    const double angle = face_angle[e0];
+    const int convexity = EdgeConvexity(mesh, measures, e0);
+    loop.assign(1, h0);
+    const auto start = mesh.from_vertex_handle(h0);
+    ++walk_id;
+    seen[start.idx()] = walk_id;
+    seen[mesh.to_vertex_handle(h0).idx()] = walk_id;
+    for (HalfedgeHandle h = h0;;) {
+      h = Next(h, angle, convexity);
+      if (!h.is_valid() || static_cast<int>(loop.size()) >= kCircleMaxEdges) {
+        return false;
+      }
+      loop.push_back(h);
+      if (mesh.to_vertex_handle(h) == start) return true;
+      // A vertex met twice: the walk ran into a circle it is not on.
+      if (seen[mesh.to_vertex_handle(h).idx()] == walk_id) return false;
+      seen[mesh.to_vertex_handle(h).idx()] = walk_id;
+    }
+  }
+};
+
+// Is the closed loop a circle: one plane, one radius, turning one way?
+bool IsCircle(const TriMesh& mesh, const std::vector<HalfedgeHandle>& loop) {
+  const int n = static_cast<int>(loop.size());
+  if (n < kCircleMinEdges) return false;
+  OpenMesh::Vec3d c(0, 0, 0), normal(0, 0, 0);
+  for (HalfedgeHandle h : loop) c += mesh.point(mesh.from_vertex_handle(h));
+  c /= n;
+  for (HalfedgeHandle h : loop) {  // Newell's normal.
+    normal += OpenMesh::cross(mesh.point(mesh.from_vertex_handle(h)) - c,
+                              mesh.point(mesh.to_vertex_handle(h)) - c);
+  }
+  const double len = normal.norm();
+  if (!(len > 0)) return false;
+  normal /= len;
+  double radius = 0;
+  for (HalfedgeHandle h : loop) {
+    radius += (mesh.point(mesh.from_vertex_handle(h)) - c).norm();
+  }
+  radius /= n;
+  for (int i = 0; i < n; ++i) {
+    const auto p = mesh.point(mesh.from_vertex_handle(loop[i]));
+    const auto q = mesh.point(mesh.to_vertex_handle(loop[i]));
+    const auto r = mesh.point(mesh.to_vertex_handle(loop[(i + 1) % n]));
+    if (std::abs(OpenMesh::dot(p - c, normal)) > kCirclePlaneShare * radius ||
+        std::abs((p - c).norm() - radius) > kCircleRadiusShare * radius ||
+        OpenMesh::dot(OpenMesh::cross(q - p, r - q), normal) <= 0) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Does no edge across e, on either side, fold more than kCircleAcrossRatio
+// times e (the next facet ring of a fillet beside its tangent ring does)?
+bool StandsOut(const TriMesh& mesh, const std::vector<double>& face_angle,
+               const std::vector<uint8_t>& skip, double max_rad,
+               HalfedgeHandle h) {
+  const int e = mesh.edge_handle(h).idx();
+  const double a = face_angle[e];
+  auto dir = mesh.point(mesh.to_vertex_handle(h)) -
+             mesh.point(mesh.from_vertex_handle(h));
+  const double length = dir.norm();
+  dir.normalize();
+  const double min_cos = std::cos(kAcrossMaxDeg * kRadPerDeg);
+  int bent_sides = 0;
+  for (HalfedgeHandle side : {h, mesh.opposite_halfedge_handle(h)}) {
+    const edge_across::Neighbour n = edge_across::Across(
+        mesh, face_angle, face_angle, side, dir, min_cos, a, false, true);
+    if (n.edge < 0) continue;
+    if (n.angle > kCircleAcrossRatio * a && (skip.empty() || skip[n.edge])) {
+      return false;
+    }
+    // A like ring one narrow strip across: a round cut into two chords.
+    if (n.angle * kCircleFoldRatio >= a && a * kCircleFoldRatio >= n.angle &&
+        n.width < length) {
+      return false;
+    }
+    // A shallower fold one narrow strip across on both sides: the middle
+    // chord of a round, its tangent rings folding half as much.
+    if (n.angle >= kCircleRoundShare * a && n.angle < max_rad &&
+        n.width < length && ++bent_sides == 2) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<int> UniformCircleEdges(const TriMesh& mesh,
+                                    const MeshMeasures& measures,
+                                    const std::vector<double>& face_angle,
+                                    const std::vector<uint8_t>& skip,
+                                    double max_rad) {
+  std::vector<int> seen(mesh.n_vertices(), 0);
+  int walk_id = 0;
+  const Walk walk{mesh, measures, face_angle, skip, max_rad, seen, walk_id};
+  std::vector<uint8_t> walked(mesh.n_edges(), 0);
+  std::vector<int> out;
+  std::vector<HalfedgeHandle> loop;
+  for (int e = 0; e < static_cast<int>(mesh.n_edges()); ++e) {
+    if (walked[e] || !walk.Candidate(e)) continue;
+    // A circle's edges are walked once; a walk that fails marks only its
+    // start (a walk from elsewhere may yet close where this one did not).
+    walked[e] = 1;
+    if (!walk.Loop(mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0), loop)) {
+      continue;
+    }
+    for (HalfedgeHandle h : loop) walked[mesh.edge_handle(h).idx()] = 1;
+    if (!IsCircle(mesh, loop)) continue;
+    int standing = 0;
+    for (HalfedgeHandle h : loop)
+      standing += StandsOut(mesh, face_angle, skip, max_rad, h);
+    if (standing < kCircleStandShare * loop.size()) continue;
+    for (HalfedgeHandle h : loop) out.push_back(mesh.edge_handle(h).idx());
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+}  // namespace ridgeline

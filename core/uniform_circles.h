@@ -1,0 +1,64 @@
+#ifndef RIDGELINE_CORE_UNIFORM_CIRCLES_H_
+#define RIDGELINE_CORE_UNIFORM_CIRCLES_H_
+
+#include <vector>
+
+#include "core/measures.h"
+#include "core/tri_mesh.h"
+
+namespace ridgeline {
+
+// Uniform circles (docs/DETECTOR.md, "Uniform circles"; DetectOptions::
+// Rules::uniform_circles): a shallow crease that goes round a revolved part
+// is one closed circle of chords, each folding by the same angle.
+//
+// A 10-30 degree circle (a lead chamfer's rim, an emboss's rim, a taper's
+// start) is never theta_u-strong, and the crisp rule (edge_contrast.h) does
+// not seed it when a like circle lies one band across (the chamfer's or the
+// emboss wall's other rim: each rim is the other's rival). Yet such a
+// circle says what it is along itself: walked edge by edge, each step on to
+// the edge that folds alike (within kCircleFoldRatio of the first edge's
+// face angle, the same convexity) and turns least (by at most
+// kCircleMaxTurnDeg), it closes on itself after kCircleMinEdges to
+// kCircleMaxEdges edges, in one plane (every vertex within
+// kCirclePlaneShare of the mean radius of it), at one radius (within
+// kCircleRadiusShare) and turning the same way at every vertex round the
+// plane's normal. A coarse revolved fillet, torus or sphere has such rings
+// too (its facet lines round the axis), so no chord may be a `skip` edge
+// (the detector passes the noisy and the smooth-turning ones: a fillet's
+// middle rings and their run's ends), and on kCircleStandShare of its
+// chords neither side's across neighbour (edge_across.h, faces along the
+// edge showing none) may be a `skip` edge folding more than
+// kCircleAcrossRatio times the chord: a fillet's tangent ring has the
+// fillet's first facet ring beside it, twice as steep, while a lead
+// chamfer's shallow rim has the chamfer's steep foot, a crease. Nor may a
+// chord have, one strip narrower than the chord is long across, a like ring
+// (within kCircleFoldRatio: a round in two chords) or on both sides a fold
+// of kCircleRoundShare of its own or more (the middle ring of a round in
+// three chords, between tangent rings folding half as much). Each edge
+// is walked round once, a failed walk from each start for at most
+// kCircleMaxEdges steps; a circle's checks cost O(edges * valence).
+inline constexpr double kCircleMinDeg = 9.0;
+inline constexpr double kCircleFoldRatio = 1.25;
+inline constexpr double kCircleMaxTurnDeg = 45.0;
+inline constexpr int kCircleMinEdges = 8;
+inline constexpr int kCircleMaxEdges = 512;
+inline constexpr double kCirclePlaneShare = 0.02;
+inline constexpr double kCircleRadiusShare = 0.05;
+inline constexpr double kCircleAcrossRatio = 1.25;
+inline constexpr double kCircleStandShare = 0.75;
+inline constexpr double kCircleRoundShare = 0.25;
+
+// The edges of every uniform circle, ascending. `face_angle`: the true face
+// angles; `skip`: edges (by index, 1) that are no crease (noisy,
+// smooth-turning), or empty; `max_rad`: theta_u (circles at least this strong
+// are the paper's).
+std::vector<int> UniformCircleEdges(const TriMesh& mesh,
+                                    const MeshMeasures& measures,
+                                    const std::vector<double>& face_angle,
+                                    const std::vector<uint8_t>& skip,
+                                    double max_rad);
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_UNIFORM_CIRCLES_H_

@@ -1,0 +1,89 @@
+// GCC 12 flags OpenMesh's property push_back (a default-constructed Vec3d)
+// as maybe-uninitialized once add_vertex is inlined; it must be silenced
+// before OpenMesh is included.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "core/uniform_circles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "core/angles.h"
+#include "core/edge_contrast.h"
+#include "core/measures.h"
+#include "gtest/gtest.h"
+#include "tests/fixtures/mesh_builders.h"
+
+namespace ridgeline {
+namespace {
+
+const UrlThresholds kFace{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
+
+// Edges flagged smooth-turning by edge contrast, every rule on, by index.
+std::vector<uint8_t> SmoothTurning(const TriMesh& mesh, const MeshMeasures& m) {
+  const ContrastRules rules{true, true, true, true, true, true, true, true};
+  std::vector<uint8_t> smooth(mesh.n_edges(), 0);
+  for (int e : ClassifyEdgeContrast(mesh, m, m.face_angle, kFace, nullptr,
+                                    nullptr, nullptr, rules)
+                   .value()
+                   .smooth_turning) {
+    smooth[e] = 1;
+  }
+  return smooth;
+}
+
+// A pin of radius 3.5 in k facets with a lead chamfer 0.5 wide at `deg`
+// degrees off its flat end: the end's rim folds by `deg`, the chamfer's
+// foot by 90 - deg (theta_u-strong, the paper's). The rim and nothing else
+// is a uniform circle, with the detector's skip or none.
+TEST(UniformCirclesTest, ALeadChamfersShallowRimIsOne) {
+  for (int k : {16, 32, 64}) {
+    for (double deg : {10.0, 15.0, 30.0}) {
+      const double drop = 0.5 * std::tan(deg * kRadPerDeg);
+      const TriMesh mesh = ToTriMesh(SteppedDiskMesh(k, 3, 0, 3.5, -drop, -5));
+      const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+      std::vector<int> rim;
+      for (int i = 0; i < k; ++i)
+        rim.push_back(EdgeBetween(mesh, i, (i + 1) % k));
+      std::sort(rim.begin(), rim.end());
+      EXPECT_NEAR(m.face_angle[rim[0]] / kRadPerDeg, deg, 0.01);
+      for (const std::vector<uint8_t>& skip :
+           {std::vector<uint8_t>{}, SmoothTurning(mesh, m)}) {
+        EXPECT_EQ(
+            UniformCircleEdges(mesh, m, m.face_angle, skip, 40 * kRadPerDeg),
+            rim)
+            << k << " facets, " << deg << " degrees";
+      }
+    }
+  }
+}
+
+// A UV sphere's latitude rings are closed circles folding alike, each
+// beside rings as steep: the shape alone takes them, and the skip of
+// smooth-turning edges, as the detector passes it, leaves none.
+TEST(UniformCirclesTest, ASpheresRingsAreFacetRuns) {
+  for (int rings : {8, 12}) {
+    const TriMesh mesh = ToTriMesh(SphereMesh(rings, 2 * rings));
+    const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+    EXPECT_FALSE(
+        UniformCircleEdges(mesh, m, m.face_angle, {}, 40 * kRadPerDeg).empty())
+        << rings;
+    EXPECT_TRUE(UniformCircleEdges(mesh, m, m.face_angle,
+                                   SmoothTurning(mesh, m), 40 * kRadPerDeg)
+                    .empty())
+        << rings;
+  }
+}
+
+// A coarse cylinder's rims fold 90 degrees (the paper's, not this rule's),
+// and its facet lines are straight, no circle.
+TEST(UniformCirclesTest, APrismHasNone) {
+  const TriMesh mesh = ToTriMesh(PrismMesh(RegularPolygon(12), 3));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  EXPECT_TRUE(
+      UniformCircleEdges(mesh, m, m.face_angle, {}, 40 * kRadPerDeg).empty());
+}
+
+}  // namespace
+}  // namespace ridgeline
