@@ -128,7 +128,7 @@ bool StandsOut(const TriMesh& mesh, const std::vector<double>& face_angle,
     const edge_across::Neighbour n = edge_across::Across(
         mesh, face_angle, face_angle, side, dir, min_cos, a, false, true);
     if (n.edge < 0) continue;
-    if (n.angle > kCircleAcrossRatio * a && (skip.empty() || skip[n.edge])) {
+    if (n.angle > kCircleAcrossRatio * a && !skip.empty() && skip[n.edge]) {
       return false;
     }
     // A like ring one narrow strip across: a round cut into two chords.

@@ -40,7 +40,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"hole_pattern", 1.0, 0},
     {"slot_plate", 1.0, 0},
     {"thin_chamfer_cover", 1.0, 0},
-    {"tapered_spindle", 0.911, 6},
+    {"tapered_spindle", 0.9168, 6},
     {"rib_grid", 1.0, 0},
     {"blended_boss", 0.990, 0},
     {"hex_bolt", 0.972, 0},
@@ -75,8 +75,10 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // degrees), and on gmsh the
   // 45-degree chamfer circles of the boss, the bolt shank and the spindle,
   // whose facets read 18-46 degrees there.
-  EXPECT_GE(f.pooled.F1(), 0.9886);
-  EXPECT_GE(f.style.F1(), 0.9903);
+  // 0.9892 (gmsh 0.9922) with uniform circles: the spindle's gmsh mesh's
+  // 12-degree taper circle.
+  EXPECT_GE(f.pooled.F1(), 0.9891);
+  EXPECT_GE(f.style.F1(), 0.9921);
 }
 
 }  // namespace
