@@ -31,6 +31,7 @@ add_library(ridgeline_core
   feature_geometry.cc
   feature_matching.cc
   feature_topology.cc
+  line_corners.cc
   line_smoothing.cc
   local_noise.cc
   star_fit.cc

@@ -105,9 +105,9 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
   if (rules.line_averaging && j.noisy()) {
     RIDGELINE_RETURN_IF_ERROR(clock.Start("line_average", 0.4));
     RIDGELINE_ASSIGN_OR_RETURN(
-        j.line,
-        AverageAlongLines(mesh, measures, t.face_angle.upper_rad, control.stop,
-                          j.noise.noisy_edge, rules.round_lines));
+        j.line, AverageAlongLines(mesh, measures, t.face_angle.upper_rad,
+                                  control.stop, j.noise.noisy_edge,
+                                  rules.round_lines, rules.corner_lines));
     stats.line_averaged_edges = j.line.averaged_edges;
   }
   if (rules.smooth_turning || rules.crisp_seeds) {

@@ -40,6 +40,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"fitted_noise", &Rules::fitted_noise},
       {"line_averaging", &Rules::line_averaging},
       {"round_lines", &Rules::round_lines},
+      {"corner_lines", &Rules::corner_lines},
       {"noisy_growing", &Rules::noisy_growing},
       {"noisy_crisp_floor", &Rules::noisy_crisp_floor},
       {"noise_scaled_floor", &Rules::noise_scaled_floor},

@@ -68,6 +68,9 @@ struct DetectOptions {
     // Averaging walks go on round coarse curves along edges bending the
     // same way by kLineRoundMinDeg (core/line_smoothing.h).
     bool round_lines = true;
+    // A line of edges ended by corners at both ends within the averaging
+    // window is averaged over itself (core/line_corners.h).
+    bool corner_lines = true;
     // Curves arriving at a noisy vertex grow by the noisy rules
     // (core/noisy_growing.h).
     bool noisy_growing = true;

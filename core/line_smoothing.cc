@@ -7,6 +7,7 @@
 #include "core/angles.h"
 #include "core/bend_sign.h"
 #include "core/curve_continuation.h"
+#include "core/line_corners.h"
 #include "core/run_in_halves.h"
 #include "core/status_macros.h"
 
@@ -174,28 +175,132 @@ std::vector<uint8_t> WalkVertices(const TriMesh& mesh,
   return at;
 }
 
+// One side of a window: a walk straight on from a halfedge, adding up
+// the signed face angles of the edges it takes.
+struct SideWalk {
+  int last = -1;           // The halfedge it arrived by last.
+  int steps = 0;           // Edges taken.
+  bool at_corner = false;  // Stopped at a corner (line_corners.h).
+  bool on_sharp = false;   // Met an edge at or above theta_u.
+  double least = 0;        // The least bend the way of `way` taken (rad).
+};
+
+// The walks of one mesh's windows.
+class Window {
+ public:
+  Window(const TriMesh& mesh, const std::vector<double>& face_angle,
+         const std::vector<double>& signed_angle,
+         const std::vector<int>& straight, const LineCorners& corners,
+         double upper_rad)
+      : mesh_(mesh),
+        face_angle_(face_angle),
+        signed_angle_(signed_angle),
+        straight_(straight),
+        corners_(corners),
+        upper_rad_(upper_rad) {}
+
+  // Walks from `w.last` straight on for up to kLineSteps edges, adding
+  // their signed angles to *sum and keeping in w.least the least of them
+  // times `way` (+1, -1); stops at an edge at or above theta_u (on_sharp),
+  // where no edge goes straight on, or (`at_corners`) at a corner.
+  void Walk(bool at_corners, int way, SideWalk& w, double* sum) const {
+    for (int k = 0; k < kLineSteps; ++k) {
+      const auto in = TriMesh::HalfedgeHandle(w.last);
+      const int h = straight_[w.last];
+      const int g =
+          h < 0 ? -1 : mesh_.edge_handle(TriMesh::HalfedgeHandle(h)).idx();
+      // corner_lines: every vertex of the line, its corners too, on noisy
+      // ground (line_corners.h).
+      if (at_corners && !corners_.OnNoise(mesh_.to_vertex_handle(in).idx())) {
+        return;
+      }
+      if (at_corners && corners_.StopsAt(mesh_.to_vertex_handle(in).idx(),
+                                         mesh_.edge_handle(in).idx(), g)) {
+        w.at_corner = true;
+        return;
+      }
+      if (h < 0) return;
+      // corner_lines: a line between corners is straight; a round_lines
+      // walk round a coarse circle (line_corners.h) is no such line.
+      if (at_corners && !Straight(w.last, h)) return;
+      if (face_angle_[g] >= upper_rad_) {
+        w.on_sharp = true;
+        return;
+      }
+      *sum += signed_angle_[g];
+      w.least = std::min(w.least, way * signed_angle_[g]);
+      w.last = h;
+      ++w.steps;
+    }
+  }
+
+ private:
+  // Does halfedge `out` go on from halfedge `in` within kLineStraightMaxDeg?
+  bool Straight(int in, int out) const {
+    const auto a = TriMesh::HalfedgeHandle(in);
+    const auto b = TriMesh::HalfedgeHandle(out);
+    return TurningCosine(mesh_.point(mesh_.from_vertex_handle(a)),
+                         mesh_.point(mesh_.to_vertex_handle(a)),
+                         mesh_.point(mesh_.to_vertex_handle(b))) >=
+           std::cos(DegToRad(kLineStraightMaxDeg));
+  }
+
+  const TriMesh& mesh_;
+  const std::vector<double>& face_angle_;
+  const std::vector<double>& signed_angle_;
+  const std::vector<int>& straight_;
+  const LineCorners& corners_;
+  double upper_rad_;
+};
+
+// corner_lines (line_corners.h): the mean over e's own line when both
+// sides of its window stop at corners within kLineSteps, the line has two
+// edges or more, and every edge of it bends e's way by kLineRoundMinDeg
+// or more; else none.
+std::optional<double> CornerLineMean(const Window& window, double own,
+                                     const int (&starts)[2]) {
+  const int way = own >= 0 ? 1 : -1;
+  double sum = own;
+  int walked = 1;
+  for (const int start : starts) {
+    SideWalk w;
+    w.last = start;
+    w.least = way * own;
+    window.Walk(true, way, w, &sum);
+    if (!w.at_corner || w.steps >= kLineSteps ||
+        w.least < DegToRad(kLineRoundMinDeg)) {
+      return std::nullopt;
+    }
+    walked += w.steps;
+  }
+  // One edge alone is no line: its own angle is not evidence enough.
+  if (walked < 2) return std::nullopt;
+  return sum / walked;
+}
+
 // The mean signed face angle over the window of edge e (header): e and up
 // to kLineSteps edges continuing it straight on at each end, over the full
 // window. None when the walk meets an edge at or above theta_u continuing
 // e's line: e then lies on a sharp line (line_smoothing.h) and keeps its
-// face angle.
-std::optional<double> LineMean(const TriMesh& mesh,
-                               const std::vector<double>& face_angle,
+// face angle. With `corner_lines`, a line ended by corners at both ends
+// within the window has its own mean (CornerLineMean).
+std::optional<double> LineMean(const TriMesh& mesh, const Window& window,
                                const std::vector<double>& signed_angle,
-                               const std::vector<int>& straight,
-                               double upper_rad, size_t e) {
+                               bool corner_lines, size_t e) {
   constexpr double kWindow = 2 * kLineSteps + 1;
   const auto h0 = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+  const int starts[2] = {h0.idx(), mesh.opposite_halfedge_handle(h0).idx()};
   double sum = signed_angle[e];
-  for (auto start : {h0, mesh.opposite_halfedge_handle(h0)}) {
-    int h = start.idx();
-    for (int k = 0; k < kLineSteps; ++k) {
-      h = straight[h];
-      if (h < 0) break;
-      const int g = mesh.edge_handle(TriMesh::HalfedgeHandle(h)).idx();
-      if (face_angle[g] >= upper_rad) return std::nullopt;
-      sum += signed_angle[g];
-    }
+  for (const int start : starts) {
+    SideWalk w;
+    w.last = start;
+    window.Walk(false, 1, w, &sum);
+    if (w.on_sharp) return std::nullopt;
+  }
+  if (corner_lines) {
+    const std::optional<double> own =
+        CornerLineMean(window, signed_angle[e], starts);
+    if (own.has_value()) return own;
   }
   return sum / kWindow;
 }
@@ -204,7 +309,8 @@ std::optional<double> LineMean(const TriMesh& mesh,
 
 absl::StatusOr<LineAverage> AverageAlongLines(
     const TriMesh& mesh, const MeshMeasures& m, double upper_rad,
-    const StopToken* stop, const std::vector<uint8_t>& only, bool round_lines) {
+    const StopToken* stop, const std::vector<uint8_t>& only, bool round_lines,
+    bool corner_lines) {
   const size_t n = mesh.n_edges();
   LineAverage out;
   out.convexity.resize(n);
@@ -224,14 +330,17 @@ absl::StatusOr<LineAverage> AverageAlongLines(
                       round_lines ? signed_angle : std::vector<double>{},
                       stop));
   out.crease_angle = m.face_angle;
+  const LineCorners corners(mesh, m.face_angle, corner_lines, signed_angle);
+  const Window window(mesh, m.face_angle, signed_angle, straight, corners,
+                      upper_rad);
   int64_t averaged[2] = {0, 0};
   RIDGELINE_RETURN_IF_ERROR(
       RunInHalves(n, stop, [&](size_t begin, size_t end, int half) {
         for (size_t e = begin; e < end; ++e) {
           if (m.face_angle[e] >= upper_rad) continue;
           if (!only.empty() && !only[e]) continue;
-          const std::optional<double> mean = LineMean(
-              mesh, m.face_angle, signed_angle, straight, upper_rad, e);
+          const std::optional<double> mean =
+              LineMean(mesh, window, signed_angle, corner_lines, e);
           if (!mean.has_value()) continue;  // On a sharp line.
           out.crease_angle[e] = std::fabs(*mean);
           out.convexity[e] = static_cast<int8_t>(BendSign(*mean));

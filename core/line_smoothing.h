@@ -116,11 +116,13 @@ struct LineAverage {
 // `only` (by edge index; empty: every edge) limits the averaging to the
 // edges it marks (LocalNoise::noisy_edge); the others keep their face angle
 // and EdgeConvexity, and the table covers only the vertices their walks
-// pass. `round_lines` lets walks go on round coarse curves (above).
+// pass. `round_lines` lets walks go on round coarse curves (above);
+// `corner_lines` averages a short line between two corners over itself
+// (line_corners.h).
 absl::StatusOr<LineAverage> AverageAlongLines(
     const TriMesh& mesh, const MeshMeasures& measures, double upper_rad,
     const StopToken* stop = nullptr, const std::vector<uint8_t>& only = {},
-    bool round_lines = false);
+    bool round_lines = false, bool corner_lines = false);
 
 }  // namespace ridgeline
 

@@ -31,6 +31,8 @@ ridgeline_add_test(mesh_intake_real_test SOURCES mesh_intake_real_test.cc LIBS r
 ridgeline_add_test(edge_contrast_test SOURCES edge_contrast_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(line_smoothing_test SOURCES line_smoothing_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(line_corners_test SOURCES line_corners_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(box_tree_test SOURCES box_tree_test.cc LIBS ridgeline_core)
 ridgeline_add_test(feature_matching_test SOURCES feature_matching_test.cc
   LIBS ridgeline_test_fixtures)

@@ -202,10 +202,13 @@ TEST(LineSmoothingTest, SeparatesANoisyShallowChamferFromFlatNoise) {
   const TriMesh& mesh = intake->mesh;
   const MeshMeasures m = ComputeMeasures(mesh, {}).value();
   // So they do with walks round curves (round_lines): noise bends no edge
-  // so far, and the chamfer's lines are straight.
-  for (const bool round_lines : {false, true}) {
-    const LineAverage line =
-        AverageAlongLines(mesh, m, kUpper, nullptr, {}, round_lines).value();
+  // so far, and the chamfer's lines are straight; and with lines between
+  // corners averaged over themselves (corner_lines).
+  for (const int variant : {0, 1, 2}) {
+    const bool round_lines = variant >= 1, corner_lines = variant == 2;
+    const LineAverage line = AverageAlongLines(mesh, m, kUpper, nullptr, {},
+                                               round_lines, corner_lines)
+                                 .value();
     std::vector<double> raw_chamfer, raw_flat, line_chamfer, line_flat;
     for (auto e : mesh.edges()) {
       if (mesh.is_boundary(e)) continue;
@@ -219,8 +222,65 @@ TEST(LineSmoothingTest, SeparatesANoisyShallowChamferFromFlatNoise) {
     ASSERT_GT(raw_chamfer.size(), 40u);
     EXPECT_LT(Quantile(raw_chamfer, 0.1), Quantile(raw_flat, 0.99));
     EXPECT_GT(Quantile(line_chamfer, 0.1), Quantile(line_flat, 0.99))
-        << round_lines;
+        << variant;
   }
+}
+
+// A chamfered box's mitre is a line of two edges between two corners (the
+// top's, where the ring's two sides meet it, and the box's, where two
+// sharp edges and the vertical do). Over the full window it reads 2/5 of
+// its angle: the 18-degree chamfer's mitres fold by 25.2 degrees and read
+// 10, below the noisy crisp floor. corner_lines keeps a mitre's own mean
+// only on noisy ground (line_corners.h): on the clean box nothing changes
+// (a clean mesh is averaged only where local_noise reads it noisy, and a
+// coarse export read so is no ground to trust a two-edge line on).
+TEST(LineSmoothingTest, CornerLinesLeaveCleanGroundAlone) {
+  const TriMesh mesh = ToTriMesh(ChamferedBox(18, 8).mesh);
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  const LineAverage plain =
+      AverageAlongLines(mesh, m, kUpper, nullptr, {}, true, false).value();
+  const LineAverage corner =
+      AverageAlongLines(mesh, m, kUpper, nullptr, {}, true, true).value();
+  EXPECT_EQ(corner.crease_angle, plain.crease_angle);
+  EXPECT_EQ(corner.convexity, plain.convexity);
+}
+
+// Under 2% noise (the box's vertex ids kept) the mitres' own means pass the
+// noisy crisp floor where the full window's do not. Over four seeds 18 of
+// the 32 mitre edges do, and none without the rule.
+TEST(LineSmoothingTest, CornerLinesKeepANoisyMitre) {
+  const Fixture clean = ChamferedBox(18, 8);
+  const TriMesh flat = ToTriMesh(clean.mesh);
+  const MeshMeasures m0 = ComputeMeasures(flat, {}).value();
+  const double mitre =
+      std::acos(std::pow(std::cos(18 * kRadPerDeg), 2));  // 25.2 deg.
+  std::vector<std::pair<int, int>> mitres;
+  for (auto e : flat.edges()) {
+    const double z0 = flat.point(e.v0())[2], z1 = flat.point(e.v1())[2];
+    if (std::fabs(m0.face_angle[e.idx()] - mitre) < 1e-6 &&
+        std::fabs(z0 - z1) > 1e-9) {
+      mitres.push_back({e.v0().idx(), e.v1().idx()});
+    }
+  }
+  ASSERT_EQ(mitres.size(), 8u);
+  int kept[2] = {0, 0};  // Without, with corner_lines.
+  for (const uint64_t seed : {1, 2, 3, 4}) {
+    const TriMesh mesh = ToTriMesh(WithNormalNoise(clean, 0.02, seed).mesh);
+    const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+    for (const bool corner_lines : {false, true}) {
+      const LineAverage line =
+          AverageAlongLines(mesh, m, kUpper, nullptr, {}, true, corner_lines)
+              .value();
+      for (const auto& [a, b] : mitres) {
+        const int e = EdgeBetween(mesh, a, b);
+        ASSERT_GE(e, 0);
+        kept[corner_lines] +=
+            line.crease_angle[e] >= kNoisyCrispMinDeg * kRadPerDeg;
+      }
+    }
+  }
+  EXPECT_LE(kept[0], 4);
+  EXPECT_GE(kept[1], 16);
 }
 
 TEST(LineSmoothingTest,
