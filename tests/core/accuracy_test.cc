@@ -143,12 +143,14 @@ TEST_F(AccuracyTest, HalfNoisyFamily) {
 // one half-noisy false edge, on seed 4 six on sphere_64 at 5% noise, whose
 // noise bends them by 28 degrees and more (kLineRoundMinDeg 20 to 28 reads
 // the same), traded for whole chamfer circles on unstructured CAD meshes.
+// Noisy mean F1 0.9759 -> 0.9762 (topology 0.821 -> 0.827) with
+// corner_lines (core/line_corners.h).
 TEST(NoiseSeedsTest, NoisyFamiliesOverEightSeeds) {
   auto seeds = RunNoiseSeeds(RIDGELINE_TEST_DATA_DIR, DetectOptions{});
   ASSERT_TRUE(seeds.ok()) << seeds.status();
   PrintNoiseSeedTable(*seeds, std::cout);
   ASSERT_EQ(seeds->seeds.size(), std::size(kNoiseSeeds));
-  EXPECT_GE(seeds->noisy_mean_f1, 0.975);  // Ratchet; target 0.985.
+  EXPECT_GE(seeds->noisy_mean_f1, 0.976);  // Ratchet; target 0.985.
   EXPECT_GE(seeds->noisy_worst_f1, 0.967);
   EXPECT_GE(seeds->half_mean_f1, 0.988);
   EXPECT_GE(seeds->half_mean_topology, 0.75);  // Ratchet; target 0.80.
@@ -165,8 +167,11 @@ TEST(NoiseSeedsTest, NoisyFamiliesOverEightSeeds) {
 // - The detector loses shallow chamfers at less noise than the suite's:
 //   at 1% chamfer10_n8 320 and chamfer18_n8 266 of 320 (a plain threshold
 //   4 and 0); with noise_scaled_floor (core/noise_amplitude.h) 302 and 34,
-//   CAD F1 at 1% 0.9782 -> 0.9876, 2% 0.9773 -> 0.9779. Ratchets at those
-//   figures; the targets are the threshold's.
+//   CAD F1 at 1% 0.9782 -> 0.9876, 2% 0.9773 -> 0.9779; with corner_lines
+//   (core/line_corners.h: a chamfer's two-edge mitres on noisy ground)
+//   1-5% 0.9876/0.9779/0.9773/0.9791/0.9759 -> 0.9885/0.9856/0.9826/0.9811/
+//   0.9762, chamfer18_n8 at 2% 266 -> 62 lost. Ratchets at those figures;
+//   the targets are the threshold's.
 TEST(NoiseAmplitudesTest, ShallowChamfersUnderOneToFivePercentNoise) {
   auto figures = RunNoiseAmplitudes(DetectOptions{});
   ASSERT_TRUE(figures.ok()) << figures.status();
@@ -179,7 +184,7 @@ TEST(NoiseAmplitudesTest, ShallowChamfersUnderOneToFivePercentNoise) {
   EXPECT_LE(threshold_fn(figures->front(), "chamfer10_n8"), 16);
   EXPECT_GE(threshold_fn(figures->back(), "chamfer10_n8"), 160);
   // Ratchets: detector CAD F1 and smooth false edges per amplitude.
-  const double min_f1[] = {0.987, 0.977, 0.977, 0.979, 0.975};
+  const double min_f1[] = {0.988, 0.985, 0.982, 0.981, 0.976};
   const int64_t max_smooth_fp[] = {0, 0, 6, 6, 21};
   for (size_t k = 0; k < figures->size(); ++k) {
     const AmplitudeFigures& a = (*figures)[k];

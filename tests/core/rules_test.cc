@@ -132,12 +132,17 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
     ASSERT_TRUE(mesh.ok()) << mesh.status();
     untested = RulesWithNoEffect(*mesh, file, untested);
   }
-  // As RunNoiseAmplitudes numbers its seeds: fixture k takes seed + k.
-  uint64_t seed = kDefaultNoiseSeed;
-  for (const Fixture& f : CadFixtures()) {
-    if (untested.empty()) break;
-    const Fixture noisy = WithNormalNoise(f, kNoiseAmplitudes[0], seed++);
-    untested = RulesWithNoEffect(noisy.mesh, noisy.name, untested);
+  // As RunNoiseAmplitudes numbers its seeds: fixture k takes seed + k. Over
+  // its seeds, not the default one alone: with corner_lines
+  // (core/line_corners.h) noise_scaled_floor changes no fixture of the
+  // default seed at 1%, but still 22 ring edges over the eight.
+  for (const uint64_t first : kNoiseSeeds) {
+    uint64_t seed = first;
+    for (const Fixture& f : CadFixtures()) {
+      if (untested.empty()) break;
+      const Fixture noisy = WithNormalNoise(f, kNoiseAmplitudes[0], seed++);
+      untested = RulesWithNoEffect(noisy.mesh, noisy.name, untested);
+    }
   }
   for (const DetectOptions::NamedRule* r : untested) {
     ADD_FAILURE() << r->name
