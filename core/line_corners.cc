@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/angles.h"
+#include "core/bounded_valence.h"
 #include "core/line_smoothing.h"
 #include "core/noise_amplitude.h"
 
@@ -45,8 +46,13 @@ double LineCorners::BendBalance(int vertex,
   const double high = DegToRad(kLineCornerMinDeg);
   std::vector<int> ring;  // The two-ring's edges, each once.
   const auto v = TriMesh::VertexHandle(vertex);
+  // A hub is no corner, and its star is not walked from a neighbour: that
+  // would cost its valence for each of its neighbours.
+  if (ValenceAbove(mesh_, v, kLineMaxValence)) return 0;
   for (auto h : mesh_.voh_range(v)) {
-    for (auto k : mesh_.voh_range(mesh_.to_vertex_handle(h))) {
+    const auto w = mesh_.to_vertex_handle(h);
+    if (ValenceAbove(mesh_, w, kLineMaxValence)) continue;
+    for (auto k : mesh_.voh_range(w)) {
       ring.push_back(mesh_.edge_handle(k).idx());
     }
   }
