@@ -72,6 +72,9 @@ struct DetectOptions {
     // edges of its bend that go on from it (a chamfer crossing a small
     // round in one chord) keeps its face angle (core/sharp_line_gap.h).
     bool sharp_line_gaps = true;
+    // A line of edges ended by corners at both ends within the averaging
+    // window is averaged over itself (core/line_corners.h).
+    bool corner_lines = true;
     // Curves arriving at a noisy vertex grow by the noisy rules
     // (core/noisy_growing.h).
     bool noisy_growing = true;

@@ -120,10 +120,13 @@ struct LineAverage {
 // `sharp_line_gaps` keeps the face angle of an edge that is a sharp
 // crease's one-edge gap (IsSharpLineGap, sharp_line_gap.h): a chamfer
 // crossing a small round in one chord turns past a straight walk.
+// `corner_lines` averages a short line between two corners over itself
+// (line_corners.h).
 absl::StatusOr<LineAverage> AverageAlongLines(
     const TriMesh& mesh, const MeshMeasures& measures, double upper_rad,
     const StopToken* stop = nullptr, const std::vector<uint8_t>& only = {},
-    bool round_lines = false, bool sharp_line_gaps = false);
+    bool round_lines = false, bool sharp_line_gaps = false,
+    bool corner_lines = false);
 
 }  // namespace ridgeline
 

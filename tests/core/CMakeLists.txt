@@ -34,6 +34,8 @@ ridgeline_add_test(line_smoothing_test SOURCES line_smoothing_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(sharp_line_gap_test SOURCES sharp_line_gap_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(line_corners_test SOURCES line_corners_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(box_tree_test SOURCES box_tree_test.cc LIBS ridgeline_core)
 ridgeline_add_test(feature_matching_test SOURCES feature_matching_test.cc
   LIBS ridgeline_test_fixtures)
