@@ -94,9 +94,10 @@ TEST(CadHoldout6Test, EdgeF1HoldsItsRatchets) {
   // Session 11's uniform circles, tuned on this set: pooled 0.9930
   // (parallelograms 0.9980), 12 of 19 exact: the embosses' rim circles
   // (both meshes) and the pin's lead chamfer circle.
-  // MERGED_POOLED
-  EXPECT_GE(f.pooled.F1(), 0.9929);
-  EXPECT_GE(f.style.F1(), 0.9979);
+  // Merged (sharp_line_gaps, the band-walk fix, uniform_circles): pooled
+  // 0.9967 (parallelograms 0.9988), 15 of 19 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9966);
+  EXPECT_GE(f.style.F1(), 0.9987);
 }
 
 }  // namespace

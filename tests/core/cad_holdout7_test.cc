@@ -39,10 +39,10 @@ const std::vector<std::string> kGmshOnly = {"cover_plate"};
 // mould_insert 0.996 / 0.996, taper_arbor 0.805 / 0.885, cover_plate 0.982 /
 // 0.982, saddle_block 0.925 / 0.958.
 const std::vector<PartRatchet> kRatchets = {
-    {"hinge_leaf", 1.0, 0},          {"boss_plate", 0.9713, 0},
+    {"hinge_leaf", 1.0, 0},          {"boss_plate", 0.9999, 0},
     {"bearing_cap", 0.9901, 0},      {"shaft_collar", 0.9604, 1},
     {"flanged_bushing", 0.9779, 26}, {"chamfered_lug", 0.9431, 52},
-    {"mould_insert", 1.0, 0},        {"taper_arbor", 0.8837, 0},
+    {"mould_insert", 1.0, 0},        {"taper_arbor", 0.9169, 0},
     {"cover_plate", 0.9819, 0},      {"saddle_block", 0.9550, 0},
 };
 
@@ -79,8 +79,13 @@ TEST(CadHoldout7Test, EdgeF1HoldsItsRatchets) {
   // the collar's and the cover's 15-degree circles, the bosses' 40-degree
   // chamfer circles on the gmsh mesh, the saddle's 27/29-degree cradle
   // chamfer lines, the cap's 46-degree arch lines.
-  EXPECT_GE(f.pooled.F1(), 0.9712);
-  EXPECT_GE(f.style.F1(), 0.9570);
+  // Session 11's merged rules, none tuned on this set: pooled 0.9782
+  // (graded 0.9711), 7 of 19 exact, above the best threshold per mesh.
+  // uniform_circles found the bosses' chamfer circles (boss_plate 0.9713
+  // -> 1.0) and the arbor's 30-degree collar circles on the gmsh mesh (0.8837
+  // -> 0.9170); the false edges are as before.
+  EXPECT_GE(f.pooled.F1(), 0.9781);
+  EXPECT_GE(f.style.F1(), 0.9710);
 }
 
 }  // namespace

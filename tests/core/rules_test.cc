@@ -7,15 +7,15 @@
 // tests/data/kernel_exports, whose chamfer corners and circle are what
 // trihedral corners and crisp curves are for; the holdout gear, whose teeth
 // are lone creases; the holdout domed cylinder, whose 25-degree rim is a
-// crease line; plane_holes.obj, 82 of whose 1362 edges go with turn
-// corners; the OpenCASCADE flange, whose tilted chamfer circle needs curve
-// continuation; the holdout ribbed bracket, whose rib toes are framed
-// creases; the third holdout's thin chamfer cover, whose chamfer lines are
-// a few long edges each and not short by length and whose corner patches
-// are corner bridges; the third holdout's fine hex bolt, whose chamfer
-// corners are vertices of three edges; its typical knob, whose flats are
-// broad flats; its tapered spindle's gmsh mesh, whose groove bottom one
-// triangle wide is cut into diagonals between the walls' creases, which
+// uniform circle (and a crease line: BackedUpRule below); plane_holes.obj, 82
+// of whose 1362 edges go with turn corners; the OpenCASCADE flange, whose
+// tilted chamfer circle needs curve continuation; the holdout ribbed bracket,
+// whose rib toes are framed creases; the third holdout's thin chamfer cover,
+// whose chamfer lines are a few long edges each and not short by length and
+// whose corner patches are corner bridges; the third holdout's fine hex bolt,
+// whose chamfer corners are vertices of three edges; its typical knob, whose
+// flats are broad flats; its tapered spindle's gmsh mesh, whose groove bottom
+// one triangle wide is cut into diagonals between the walls' creases, which
 // apart strong neighbours keeps from being crisp; the holdout roof block,
 // whose one-edge ridge joins two gable corners; the holdout coarse cone
 // transition, whose 30-degree chamfer circle of 13 chords on noisy ground
@@ -95,11 +95,61 @@ std::vector<const DetectOptions::NamedRule*> RulesWithNoEffect(
   return still;
 }
 
+// A rule whose every case another rule now also finds: it is a fallback,
+// live only with that other rule off. uniform_circles (core/uniform_circles.h)
+// seeds the holdout domed cylinder's 25-degree rim, which crease_lines alone
+// found before; crease_lines is kept for shallow creases that are not closed
+// circles, which uniform_circles cannot see.
+struct BackedUpRule {
+  const char* rule;
+  const char* backup;  // The rule that also finds its cases.
+  const char* mesh;    // Under RIDGELINE_TEST_DATA_DIR.
+};
+const BackedUpRule kBackedUp[] = {
+    {"crease_lines", "uniform_circles",
+     "/cad_holdout/domed_cylinder_typical.stl"},
+};
+
+bool IsBackedUp(const std::string& name) {
+  for (const BackedUpRule& b : kBackedUp) {
+    if (name == b.rule) return true;
+  }
+  return false;
+}
+
+bool* RuleField(DetectOptions& options, const std::string& name) {
+  for (const auto& r : DetectOptions::RuleFields()) {
+    if (r.name == name) return &(options.rules.*r.field);
+  }
+  ADD_FAILURE() << "no rule " << name;
+  return nullptr;
+}
+
+TEST(RulesTest, BackedUpRulesMatterWithTheirBackupOff) {
+  for (const BackedUpRule& b : kBackedUp) {
+    const auto mesh =
+        ReadMeshFile(std::string(RIDGELINE_TEST_DATA_DIR) + b.mesh);
+    ASSERT_TRUE(mesh.ok()) << mesh.status();
+    DetectOptions without_backup, without_both;
+    bool* backup = RuleField(without_backup, b.backup);
+    bool* backup2 = RuleField(without_both, b.backup);
+    bool* rule = RuleField(without_both, b.rule);
+    ASSERT_TRUE(backup && backup2 && rule);
+    *backup = *backup2 = *rule = false;
+    const auto one = DetectFeatures(*mesh, without_backup);
+    const auto both = DetectFeatures(*mesh, without_both);
+    ASSERT_TRUE(one.ok() && both.ok());
+    EXPECT_FALSE(SameFeatures(*one, *both)) << b.rule << " on " << b.mesh;
+  }
+}
+
 TEST(RulesTest, EveryRuleOffChangesSomeCase) {
   auto suite = BuildAccuracySuite(RIDGELINE_TEST_DATA_DIR);
   ASSERT_TRUE(suite.ok()) << suite.status();
   std::vector<const DetectOptions::NamedRule*> untested;
-  for (const auto& r : DetectOptions::RuleFields()) untested.push_back(&r);
+  for (const auto& r : DetectOptions::RuleFields()) {
+    if (!IsBackedUp(r.name)) untested.push_back(&r);
+  }
   // Case by case, so that the test stops as soon as every rule has shown
   // that it matters.
   for (const AccuracyCase& c : *suite) {
