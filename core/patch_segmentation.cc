@@ -7,7 +7,6 @@
 #include <utility>
 
 #include "core/mesh_intake.h"
-#include "core/run_in_halves.h"
 
 namespace ridgeline {
 namespace {
@@ -20,12 +19,6 @@ class FaceSets {
   }
   uint32_t Find(uint32_t f) {
     while (parent_[f] != f) f = parent_[f] = parent_[parent_[f]];
-    return f;
-  }
-  size_t size() const { return parent_.size(); }
-  // Find without shortening paths: safe on two threads while none joins.
-  uint32_t Root(uint32_t f) const {
-    while (parent_[f] != f) f = parent_[f];
     return f;
   }
   // The smaller root wins, so a set's root is its first face.
@@ -71,23 +64,14 @@ void TakeFirstCopies(const MeshArrays& mesh, std::vector<int64_t>& rep) {
 
 // Per input face: -1 for a repeated index, the first face with the same
 // vertex set for a duplicate, else the face itself (intake's rules, read
-// from what intake represented). Where intake kept every face, each is its
-// own and no table is built.
-class RepresentedFaces {
- public:
-  RepresentedFaces(const IntakeMesh& intake, const MeshArrays& mesh) {
-    if (intake.input_face.size() == mesh.triangles.size()) return;
-    rep_.assign(mesh.triangles.size(), -1);
-    for (uint32_t f : intake.input_face) rep_[f] = f;
-    if (intake.report.duplicate_faces > 0) TakeFirstCopies(mesh, rep_);
-  }
-  int64_t operator[](size_t f) const {
-    return rep_.empty() ? static_cast<int64_t>(f) : rep_[f];
-  }
-
- private:
-  std::vector<int64_t> rep_;
-};
+// from what intake represented).
+std::vector<int64_t> RepresentedFace(const IntakeMesh& intake,
+                                     const MeshArrays& mesh) {
+  std::vector<int64_t> rep(mesh.triangles.size(), -1);
+  for (uint32_t f : intake.input_face) rep[f] = f;
+  if (intake.report.duplicate_faces > 0) TakeFirstCopies(mesh, rep);
+  return rep;
+}
 
 // The feature edges as cuts, by input ids. Most edges have an end on no
 // feature, which a flag per vertex answers without the search.
@@ -115,42 +99,21 @@ class Cuts {
 // Joins the two input faces of every interior edge of the intake mesh that
 // is not a feature. Intake links two faces only across an input edge that
 // has exactly those two represented faces, so these are such edges.
-//
-// The edges are read in two halves (on a second thread when the mesh is
-// large). A half joins at once only the edges whose two faces both lie in
-// its own half of the face ids: until then every set lies within one half,
-// so the two halves never write the same parent. The other edges are joined
-// after, on this thread. The sets do not depend on the order of joins
-// (a set's root is its first face), so this is one serial pass's result.
 void JoinLinkedFaces(const IntakeMesh& intake, const Cuts& cuts,
                      FaceSets& sets) {
   const TriMesh& m = intake.mesh;
-  const uint32_t mid = static_cast<uint32_t>(sets.size() / 2);
-  std::vector<std::pair<uint32_t, uint32_t>> later[2];
-  auto join = [&](size_t begin, size_t end, int half) {
-    // By index, not m.edges(): that range asks the edge status (deleted?)
-    // and the virtual edge count at every step, and intake deletes nothing.
-    for (size_t e = begin; e < end; ++e) {
-      const TriMesh::HalfedgeHandle h0(static_cast<int>(2 * e));
-      const TriMesh::HalfedgeHandle h1(static_cast<int>(2 * e + 1));
-      const auto f0 = m.face_handle(h0), f1 = m.face_handle(h1);
-      if (!f0.is_valid() || !f1.is_valid()) continue;
-      const uint32_t a = intake.input_vertex[m.to_vertex_handle(h0).idx()];
-      const uint32_t b = intake.input_vertex[m.to_vertex_handle(h1).idx()];
-      if (cuts.Cut(a, b)) continue;
-      const uint32_t g0 = intake.input_face[f0.idx()];
-      const uint32_t g1 = intake.input_face[f1.idx()];
-      if ((g0 < mid) == (half == 0) && (g1 < mid) == (half == 0)) {
-        sets.Join(g0, g1);
-      } else {
-        later[half].push_back({g0, g1});
-      }
+  // By index, not m.edges(): that range asks the edge status (deleted?) and
+  // the virtual edge count at every step, and intake deletes nothing.
+  const int n_edges = static_cast<int>(m.n_edges());
+  for (int e = 0; e < n_edges; ++e) {
+    const TriMesh::HalfedgeHandle h0(2 * e), h1(2 * e + 1);
+    const auto f0 = m.face_handle(h0), f1 = m.face_handle(h1);
+    if (!f0.is_valid() || !f1.is_valid()) continue;
+    const uint32_t a = intake.input_vertex[m.to_vertex_handle(h0).idx()];
+    const uint32_t b = intake.input_vertex[m.to_vertex_handle(h1).idx()];
+    if (!cuts.Cut(a, b)) {
+      sets.Join(intake.input_face[f0.idx()], intake.input_face[f1.idx()]);
     }
-  };
-  // No stop token: the pass is one read of the edges, as the serial one was.
-  (void)RunInHalves(m.n_edges(), nullptr, join);
-  for (const auto& pairs : later) {
-    for (const auto& [g0, g1] : pairs) sets.Join(g0, g1);
   }
 }
 
@@ -199,7 +162,7 @@ double FaceArea(const MeshArrays& mesh, uint32_t f) {
 
 // The faces on edge (a, b) that represent themselves.
 std::vector<uint32_t> EdgeFaces(const VertexFaces& around,
-                                const RepresentedFaces& rep, uint32_t a,
+                                const std::vector<int64_t>& rep, uint32_t a,
                                 uint32_t b) {
   std::vector<uint32_t> faces;
   around.ForEachFaceOnEdge(a, b, [&](uint32_t g) {
@@ -216,7 +179,7 @@ void SortUnique(std::vector<uint32_t>& v) {
 // Each curve's patches and each patch's curves, from the faces on the
 // curves' edges.
 void LinkCurves(const std::vector<FeatureCurve>& curves,
-                const VertexFaces& around, const RepresentedFaces& rep,
+                const VertexFaces& around, const std::vector<int64_t>& rep,
                 PatchGraph& graph) {
   graph.curve_patches.assign(curves.size(), {});
   for (uint32_t c = 0; c < curves.size(); ++c) {
@@ -256,29 +219,18 @@ void LinkCorners(const MeshArrays& mesh, const std::vector<Corner>& corners,
 
 // Numbers the sets of the represented faces 0.. by their first face and
 // gives every face with a patch its set's (a copy its first copy's, which
-// comes earlier), counting faces and summing areas in face order. The
-// roots are looked up first, in halves (nothing writes the sets then), into
-// face_patch; the numbering then reads them in face order. (A table of the
-// face areas filled in halves cost more than the serial sums it saved.)
-void NumberPatches(const MeshArrays& mesh, const RepresentedFaces& rep,
-                   const FaceSets& sets, PatchGraph& graph) {
-  const size_t n_faces = mesh.triangles.size();
-  graph.face_patch.assign(n_faces, -1);
-  (void)RunInHalves(n_faces, nullptr, [&](size_t begin, size_t end, int) {
-    for (size_t f = begin; f < end; ++f) {
-      if (rep[f] == static_cast<int64_t>(f)) {
-        graph.face_patch[f] = static_cast<int32_t>(sets.Root(f));
-      }
-    }
-  });
-  for (uint32_t f = 0; f < n_faces; ++f) {
+// comes earlier), counting faces and summing areas in face order.
+void NumberPatches(const MeshArrays& mesh, const std::vector<int64_t>& rep,
+                   FaceSets& sets, PatchGraph& graph) {
+  graph.face_patch.assign(mesh.triangles.size(), -1);
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
     const int64_t r = rep[f];
     if (r < 0) continue;
     int32_t p;
     if (r != f) {
       p = graph.face_patch[r];
     } else {
-      const uint32_t root = static_cast<uint32_t>(graph.face_patch[f]);
+      const uint32_t root = sets.Find(f);
       if (root == f) {
         p = static_cast<int32_t>(graph.patches.size());
         graph.patches.emplace_back();
@@ -388,7 +340,7 @@ PatchGraph SegmentPatches(const IntakeMesh& intake, const MeshArrays& mesh,
                           const std::vector<FeatureEdge>& feature_edges,
                           const std::vector<Corner>& corners,
                           const std::vector<FeatureCurve>& curves) {
-  const RepresentedFaces rep(intake, mesh);
+  const std::vector<int64_t> rep = RepresentedFace(intake, mesh);
   const Cuts cuts(mesh.positions.size(), feature_edges);
   FaceSets sets(mesh.triangles.size());
   JoinLinkedFaces(intake, cuts, sets);

@@ -13,7 +13,6 @@
 #include "core/feature_geometry.h"
 #include "core/mesh_file_reader.h"
 #include "core/mesh_intake.h"
-#include "core/run_in_halves.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/abc_ground_truth.h"
@@ -64,31 +63,6 @@ TEST(PatchSegmentationTest, CubeHasSixPatchesOfEqualArea) {
     EXPECT_NEAR(p.area, 4.0, 1e-12);  // [-1,1]^2.
   }
   EXPECT_EQ(g.face_patch.front(), 0);
-}
-
-// Large enough that the faces are joined in two halves on two threads
-// (kParallelMin edges); shuffled, most joins cross the halves of the face
-// ids and are made after them.
-TEST(PatchSegmentationTest, LargeCubeInHalvesHasSixPatchesShuffledOrNot) {
-  const Fixture cube = Cube(74);
-  ASSERT_GE(cube.mesh.triangles.size() * 3 / 2, kParallelMin);
-  std::vector<uint32_t> new_to_old;
-  const MeshArrays shuffled = ShuffledMesh(cube.mesh, 3, &new_to_old);
-  std::vector<uint32_t> old_to_new(new_to_old.size());
-  for (uint32_t v = 0; v < new_to_old.size(); ++v)
-    old_to_new[new_to_old[v]] = v;
-  std::vector<FeatureEdge> shuffled_edges;
-  for (const FeatureEdge& e : TruthEdges(cube.truth.edges)) {
-    shuffled_edges.push_back({old_to_new[e.v0], old_to_new[e.v1], 90});
-  }
-  for (const PatchGraph& g : {Segment(cube.mesh, TruthEdges(cube.truth.edges)),
-                              Segment(shuffled, shuffled_edges)}) {
-    ASSERT_EQ(g.patches.size(), 6u);
-    for (const Patch& p : g.patches) {
-      EXPECT_EQ(p.faces, 2 * 74 * 74);
-      EXPECT_NEAR(p.area, 4.0, 1e-9);
-    }
-  }
 }
 
 TEST(PatchSegmentationTest, CylinderHasThreePatches) {
