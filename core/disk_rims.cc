@@ -2,6 +2,7 @@
 
 #include "core/angles.h"
 #include "core/edge_contrast.h"
+#include "core/least_turn.h"
 #include "core/measures.h"
 
 namespace ridgeline {
@@ -15,23 +16,10 @@ using HalfedgeHandle = TriMesh::HalfedgeHandle;
 HalfedgeHandle NextOnRim(const TriMesh& mesh,
                          const std::vector<double>& face_angle, double angle,
                          HalfedgeHandle h) {
-  const auto v = mesh.to_vertex_handle(h);
-  const auto from = mesh.point(mesh.from_vertex_handle(h));
-  const int came = mesh.edge_handle(h).idx();
-  HalfedgeHandle best;
-  double best_turn = kRimMaxTurnDeg * kRadPerDeg;
-  for (auto out : mesh.voh_range(v)) {
-    const int g = mesh.edge_handle(out).idx();
+  return LeastTurningNext(mesh, h, kRimMaxTurnDeg * kRadPerDeg, [&](int g) {
     const double b = face_angle[g];
-    if (g == came ||
-        !(b * kSimilarRatio >= angle && angle * kSimilarRatio >= b)) {
-      continue;
-    }
-    const double turn = TurningAngle(from, mesh.point(v),
-                                     mesh.point(mesh.to_vertex_handle(out)));
-    if (turn <= best_turn) best = out, best_turn = turn;
-  }
-  return best;
+    return b * kSimilarRatio >= angle && angle * kSimilarRatio >= b;
+  });
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "core/angles.h"
 #include "core/edge_across.h"
 #include "core/edge_contrast.h"
+#include "core/least_turn.h"
 
 namespace ridgeline {
 namespace {
@@ -33,24 +34,13 @@ struct Walk {
   // candidate folding within kCircleFoldRatio of `angle` with `convexity`,
   // turning least from h and by at most kCircleMaxTurnDeg.
   HalfedgeHandle Next(HalfedgeHandle h, double angle, int convexity) const {
-    const auto v = mesh.to_vertex_handle(h);
-    const auto from = mesh.point(mesh.from_vertex_handle(h));
-    const int came = mesh.edge_handle(h).idx();
-    HalfedgeHandle best;
-    double best_turn = kCircleMaxTurnDeg * kRadPerDeg;
-    for (auto out : mesh.voh_range(v)) {
-      const int g = mesh.edge_handle(out).idx();
-      const double b = face_angle[g];
-      if (g == came || !Candidate(g) || b > angle * kCircleFoldRatio ||
-          angle > b * kCircleFoldRatio ||
-          EdgeConvexity(mesh, measures, g) != convexity) {
-        continue;
-      }
-      const double turn = TurningAngle(from, mesh.point(v),
-                                       mesh.point(mesh.to_vertex_handle(out)));
-      if (turn <= best_turn) best = out, best_turn = turn;
-    }
-    return best;
+    return LeastTurningNext(
+        mesh, h, kCircleMaxTurnDeg * kRadPerDeg, [&](int g) {
+          const double b = face_angle[g];
+          return Candidate(g) && b <= angle * kCircleFoldRatio &&
+                 angle <= b * kCircleFoldRatio &&
+                 EdgeConvexity(mesh, measures, g) == convexity;
+        });
   }
 
   // The walk from h0, as halfedges, into `loop`; true when it closes back
