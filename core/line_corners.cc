@@ -12,11 +12,16 @@ namespace ridgeline {
 
 LineCorners::LineCorners(const TriMesh& mesh,
                          const std::vector<double>& face_angle, bool on,
-                         const std::vector<double>& signed_angle)
+                         const std::vector<double>& signed_angle,
+                         const std::vector<uint8_t>& at)
     : mesh_(mesh), face_angle_(face_angle) {
   if (!on) return;
+  const auto asked = [&](TriMesh::VertexHandle v) {
+    return at.empty() || at[v.idx()] != 0;
+  };
   ending_.assign(mesh.n_vertices(), 0);
   for (auto v : mesh.vertices()) {
+    if (!asked(v)) continue;
     if (mesh.valence(v) > kLineMaxValence) continue;  // A hub: no corner.
     int ending = 0;
     for (auto h : mesh.voh_range(v)) {
@@ -28,6 +33,7 @@ LineCorners::LineCorners(const TriMesh& mesh,
   on_noise_.assign(mesh.n_vertices(), 0);
   const double line_min = DegToRad(kLineRoundMinDeg);
   for (auto v : mesh.vertices()) {
+    if (!asked(v)) continue;
     // Only a vertex of an edge bent by kLineRoundMinDeg can be on a line
     // between corners: only those are asked about.
     bool bent = false;

@@ -76,9 +76,12 @@ class LineCorners {
  public:
   // Off (`on` false): StopsAt is always false. With `signed_angle` (by
   // edge, face angle times convexity) the corners' bend balance is worked
-  // out for OnNoise; without it (empty) OnNoise is always true.
+  // out for OnNoise; without it (empty) OnNoise is always true. `at` (by
+  // vertex; empty: every vertex) limits the work to the vertices walks
+  // may ask about (line_smoothing.cc's WalkVertices); others read false.
   LineCorners(const TriMesh& mesh, const std::vector<double>& face_angle,
-              bool on, const std::vector<double>& signed_angle = {});
+              bool on, const std::vector<double>& signed_angle = {},
+              const std::vector<uint8_t>& at = {});
 
   // Does a walk arriving at `vertex` along edge `in`, to go on along edge
   // `next` (-1: no edge goes on), stop there?

@@ -324,14 +324,15 @@ absl::StatusOr<LineAverage> AverageAlongLines(
           signed_angle[e] = out.convexity[e] * m.face_angle[e];
         }
       }));
+  const std::vector<uint8_t> walked = WalkVertices(mesh, only);
   RIDGELINE_ASSIGN_OR_RETURN(
       const std::vector<int> straight,
-      StraightOnTable(mesh, std::cos(DegToRad(kLineStraightMaxDeg)),
-                      WalkVertices(mesh, only),
+      StraightOnTable(mesh, std::cos(DegToRad(kLineStraightMaxDeg)), walked,
                       round_lines ? signed_angle : std::vector<double>{},
                       stop));
   out.crease_angle = m.face_angle;
-  const LineCorners corners(mesh, m.face_angle, corner_lines, signed_angle);
+  const LineCorners corners(mesh, m.face_angle, corner_lines, signed_angle,
+                            walked);
   const Window window(mesh, m.face_angle, signed_angle, straight, corners,
                       upper_rad);
   int64_t averaged[2] = {0, 0};
