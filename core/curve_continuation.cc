@@ -49,11 +49,13 @@ bool TurnsSteadily(const TriMesh::Point& a, const TriMesh::Point& b,
 CurveContinuation::CurveContinuation(const TriMesh& mesh,
                                      const std::vector<double>& angle,
                                      const GrowingThresholds& growing,
-                                     const std::vector<uint8_t>* noisy_vertex)
+                                     const std::vector<uint8_t>* noisy_vertex,
+                                     const CircleSteps* circles)
     : mesh_(mesh),
       angle_(angle),
       growing_(growing),
-      noisy_vertex_(noisy_vertex) {}
+      noisy_vertex_(noisy_vertex),
+      circles_(circles) {}
 
 std::array<int, 2> CurveContinuation::Turned(int v, CurveBehind behind) const {
   // u: the first vertex behind v where the curve turns, else the arriving
@@ -101,6 +103,10 @@ bool CurveContinuation::GoesOn(int u, int v, int w, double a) const {
 std::optional<TriMesh::HalfedgeHandle> CurveContinuation::Next(
     TriMesh::HalfedgeHandle arriving, CurveBehind behind,
     absl::FunctionRef<bool(int vertex)> known_or_strong) const {
+  if (circles_ != nullptr) {
+    const int round = circles_->Next(arriving.idx());
+    if (round >= 0) return TriMesh::HalfedgeHandle(round);
+  }
   const auto vh = mesh_.to_vertex_handle(arriving);
   const int v = vh.idx();
   if (HubIndex::IsHub(mesh_, vh)) return std::nullopt;

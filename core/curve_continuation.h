@@ -9,6 +9,7 @@
 #include "absl/functional/function_ref.h"
 #include "core/noisy_growing.h"
 #include "core/tri_mesh.h"
+#include "core/uniform_circles.h"
 
 namespace ridgeline {
 
@@ -71,11 +72,14 @@ using CurveBehind = absl::FunctionRef<int(int i)>;
 class CurveContinuation {
  public:
   // `growing` gives theta_l by vertex; `noisy_vertex` (LocalNoise; null:
-  // clean ground everywhere) says where the rule does not apply. All must
-  // outlive it.
+  // clean ground everywhere) says where the rule does not apply; `circles`
+  // (uniform_circles.h; null: none) are taken round first, wherever they
+  // are: each of their steps was judged by the walk that found them. All
+  // must outlive it.
   CurveContinuation(const TriMesh& mesh, const std::vector<double>& angle,
                     const GrowingThresholds& growing,
-                    const std::vector<uint8_t>* noisy_vertex);
+                    const std::vector<uint8_t>* noisy_vertex,
+                    const CircleSteps* circles = nullptr);
 
   // The continuation at the to-vertex of `arriving` as above, or none.
   std::optional<TriMesh::HalfedgeHandle> Next(
@@ -96,6 +100,7 @@ class CurveContinuation {
   const std::vector<double>& angle_;
   const GrowingThresholds& growing_;
   const std::vector<uint8_t>* noisy_vertex_;
+  const CircleSteps* circles_;
 };
 
 }  // namespace ridgeline

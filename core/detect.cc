@@ -79,6 +79,8 @@ struct EdgeJudgement {
   EdgeContrast contrast;
   // Edges flattened as inscribed in a cylinder (core/inscribed_cylinder.h).
   std::vector<int> inscribed;
+  // Uniform circles (core/uniform_circles.h), as halfedge loops.
+  std::vector<std::vector<int>> circles;
 
   bool noisy() const { return noise.noisy_edges > 0; }
   // The angle every later stage judges an edge by: its line average where
@@ -97,9 +99,16 @@ void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
   std::vector<uint8_t> skip(mesh.n_edges(), 0);
   if (j.noisy()) skip = j.noise.noisy_edge;
   for (int e : j.contrast.smooth_turning) skip[e] = 1;
-  std::vector<int> circles =
-      UniformCircleEdges(mesh, measures, measures.face_angle, skip, max_rad);
-  if (circles.empty()) return;
+  j.circles =
+      UniformCircles(mesh, measures, measures.face_angle, skip, max_rad);
+  if (j.circles.empty()) return;
+  std::vector<int> circles;
+  for (const std::vector<int>& loop : j.circles) {
+    for (int h : loop) {
+      circles.push_back(mesh.edge_handle(TriMesh::HalfedgeHandle(h)).idx());
+    }
+  }
+  std::sort(circles.begin(), circles.end());
   std::vector<int>& crisp = j.contrast.crisp;
   std::vector<int> merged;
   merged.reserve(crisp.size() + circles.size());
@@ -193,10 +202,13 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
     between_flats.assign(mesh.n_edges(), 0);
     for (int e : j.contrast.between_flats) between_flats[e] = 1;
   }
+  // A curve along a uniform circle goes round it (core/uniform_circles.h).
+  const CircleSteps circle_steps(mesh, j.circles);
   std::optional<CurveContinuation> continuation;
   if (rules.curve_continuation) {
     continuation.emplace(mesh, crease, growing,
-                         j.noisy() ? &j.noise.noisy_vertex : nullptr);
+                         j.noisy() ? &j.noise.noisy_vertex : nullptr,
+                         circle_steps.empty() ? nullptr : &circle_steps);
   }
   MedianEdgeLengthOnce median_edge(mesh);
   const bool fit = rules.fitted_creases || rules.smooth_folds;

@@ -138,16 +138,15 @@ bool StandsOut(const TriMesh& mesh, const std::vector<double>& face_angle,
 
 }  // namespace
 
-std::vector<int> UniformCircleEdges(const TriMesh& mesh,
-                                    const MeshMeasures& measures,
-                                    const std::vector<double>& face_angle,
-                                    const std::vector<uint8_t>& skip,
-                                    double max_rad) {
+std::vector<std::vector<int>> UniformCircles(
+    const TriMesh& mesh, const MeshMeasures& measures,
+    const std::vector<double>& face_angle, const std::vector<uint8_t>& skip,
+    double max_rad) {
   std::vector<int> seen(mesh.n_vertices(), 0);
   int walk_id = 0;
   const Walk walk{mesh, measures, face_angle, skip, max_rad, seen, walk_id};
   std::vector<uint8_t> walked(mesh.n_edges(), 0);
-  std::vector<int> out;
+  std::vector<std::vector<int>> out;
   std::vector<HalfedgeHandle> loop;
   for (int e = 0; e < static_cast<int>(mesh.n_edges()); ++e) {
     if (walked[e] || !walk.Candidate(e)) continue;
@@ -163,11 +162,46 @@ std::vector<int> UniformCircleEdges(const TriMesh& mesh,
     for (HalfedgeHandle h : loop)
       standing += StandsOut(mesh, face_angle, skip, max_rad, h);
     if (standing < kCircleStandShare * loop.size()) continue;
-    for (HalfedgeHandle h : loop) out.push_back(mesh.edge_handle(h).idx());
+    out.emplace_back();
+    for (HalfedgeHandle h : loop) out.back().push_back(h.idx());
+  }
+  return out;
+}
+
+std::vector<int> UniformCircleEdges(const TriMesh& mesh,
+                                    const MeshMeasures& measures,
+                                    const std::vector<double>& face_angle,
+                                    const std::vector<uint8_t>& skip,
+                                    double max_rad) {
+  std::vector<int> out;
+  for (const std::vector<int>& loop :
+       UniformCircles(mesh, measures, face_angle, skip, max_rad)) {
+    for (int h : loop) out.push_back(mesh.edge_handle(HalfedgeHandle(h)).idx());
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+CircleSteps::CircleSteps(const TriMesh& mesh,
+                         const std::vector<std::vector<int>>& loops) {
+  for (const std::vector<int>& loop : loops) {
+    const size_t n = loop.size();
+    for (size_t i = 0; i < n; ++i) {
+      const auto h = HalfedgeHandle(loop[i]);
+      const auto g = HalfedgeHandle(loop[(i + 1) % n]);
+      next_.emplace_back(h.idx(), g.idx());
+      next_.emplace_back(mesh.opposite_halfedge_handle(g).idx(),
+                         mesh.opposite_halfedge_handle(h).idx());
+    }
+  }
+  std::sort(next_.begin(), next_.end());
+}
+
+int CircleSteps::Next(int arriving) const {
+  const auto it = std::lower_bound(next_.begin(), next_.end(),
+                                   std::make_pair(arriving, -1));
+  return it != next_.end() && it->first == arriving ? it->second : -1;
 }
 
 }  // namespace ridgeline

@@ -1,6 +1,7 @@
 #ifndef RIDGELINE_CORE_UNIFORM_CIRCLES_H_
 #define RIDGELINE_CORE_UNIFORM_CIRCLES_H_
 
+#include <utility>
 #include <vector>
 
 #include "core/measures.h"
@@ -49,6 +50,14 @@ inline constexpr double kCircleAcrossRatio = 1.25;
 inline constexpr double kCircleStandShare = 0.75;
 inline constexpr double kCircleRoundShare = 0.25;
 
+// Every uniform circle, each as its halfedges (by index) in walk order, so
+// halfedge i + 1 leaves the vertex halfedge i arrives at and the last
+// arrives at the first's start. Arguments as UniformCircleEdges'.
+std::vector<std::vector<int>> UniformCircles(
+    const TriMesh& mesh, const MeshMeasures& measures,
+    const std::vector<double>& face_angle, const std::vector<uint8_t>& skip,
+    double max_rad);
+
 // The edges of every uniform circle, ascending. `face_angle`: the true face
 // angles; `skip`: edges (by index, 1) that are no crease (noisy,
 // smooth-turning), or empty; `max_rad`: theta_u (circles at least this strong
@@ -58,6 +67,28 @@ std::vector<int> UniformCircleEdges(const TriMesh& mesh,
                                     const std::vector<double>& face_angle,
                                     const std::vector<uint8_t>& skip,
                                     double max_rad);
+
+// The steps round uniform circles (UniformCircles' loops), for curve
+// growing (curve_continuation.h): a curve that arrives at a vertex by a
+// circle's chord goes on by the circle's next chord. A circle of n chords
+// turns 360/n degrees at every vertex, more than its face angle when the
+// circle folds less than that (a 12-gon's 30-degree circle reads 28-31
+// degrees on a Delaunay mesh), so the paper's A(g) >= B(g, e) stops it in
+// pieces that are short-false; the walk that found it has already judged
+// every step. Both ways round: a curve may grow either way from its seed.
+class CircleSteps {
+ public:
+  explicit CircleSteps(const TriMesh& mesh,
+                       const std::vector<std::vector<int>>& loops);
+  bool empty() const { return next_.empty(); }
+  // The halfedge (by index) that goes on round a circle from `arriving`
+  // (a halfedge into a circle's vertex along one of its chords), or -1.
+  // O(log chords).
+  int Next(int arriving) const;
+
+ private:
+  std::vector<std::pair<int, int>> next_;  // Sorted by arriving halfedge.
+};
 
 }  // namespace ridgeline
 

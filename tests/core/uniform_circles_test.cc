@@ -59,6 +59,36 @@ TEST(UniformCirclesTest, ALeadChamfersShallowRimIsOne) {
   }
 }
 
+// The rim as a loop: each halfedge leaves where the one before arrives,
+// and CircleSteps goes round it either way, from the rim only.
+TEST(UniformCirclesTest, CircleStepsGoRoundTheRimBothWays) {
+  const int k = 16;
+  const TriMesh mesh = ToTriMesh(SteppedDiskMesh(k, 3, 0, 3.5, -0.1, -5));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  const std::vector<std::vector<int>> loops =
+      UniformCircles(mesh, m, m.face_angle, {}, 40 * kRadPerDeg);
+  ASSERT_EQ(loops.size(), 1u);
+  ASSERT_EQ(loops[0].size(), static_cast<size_t>(k));
+  const CircleSteps steps(mesh, loops);
+  for (size_t i = 0; i < loops[0].size(); ++i) {
+    const TriMesh::HalfedgeHandle h(loops[0][i]);
+    const TriMesh::HalfedgeHandle g(loops[0][(i + 1) % k]);
+    EXPECT_EQ(mesh.to_vertex_handle(h), mesh.from_vertex_handle(g));
+    EXPECT_EQ(steps.Next(h.idx()), g.idx());
+    EXPECT_EQ(steps.Next(mesh.opposite_halfedge_handle(g).idx()),
+              mesh.opposite_halfedge_handle(h).idx());
+  }
+  // The chamfer's foot (ring k..2k-1, theta_u-strong) is no chord of it.
+  const int foot = EdgeBetween(mesh, k, k + 1);
+  ASSERT_GE(foot, 0);
+  for (int side : {0, 1}) {
+    EXPECT_EQ(
+        steps.Next(mesh.halfedge_handle(TriMesh::EdgeHandle(foot), side).idx()),
+        -1);
+  }
+  EXPECT_TRUE(CircleSteps(mesh, {}).empty());
+}
+
 // A UV sphere's latitude rings are closed circles folding alike, each
 // beside rings as steep: smooth-turning, which the detector skips, so
 // none is a uniform circle.
