@@ -102,7 +102,8 @@ bool IsCircle(const TriMesh& mesh, const std::vector<HalfedgeHandle>& loop) {
 }
 
 // Does no edge across e, on either side, fold more than kCircleAcrossRatio
-// times e (the next facet ring of a fillet beside its tangent ring does)?
+// (and at most kCircleFacetMaxRatio) times e, as the next facet ring of a
+// fillet beside its tangent ring does?
 bool StandsOut(const TriMesh& mesh, const std::vector<double>& face_angle,
                const std::vector<uint8_t>& skip, double max_rad,
                HalfedgeHandle h) {
@@ -118,7 +119,8 @@ bool StandsOut(const TriMesh& mesh, const std::vector<double>& face_angle,
     const edge_across::Neighbour n = edge_across::Across(
         mesh, face_angle, face_angle, side, dir, min_cos, a, false, true);
     if (n.edge < 0) continue;
-    if (n.angle > kCircleAcrossRatio * a && !skip.empty() && skip[n.edge]) {
+    if (n.angle > kCircleAcrossRatio * a &&
+        n.angle <= kCircleFacetMaxRatio * a && !skip.empty() && skip[n.edge]) {
       return false;
     }
     // A like ring one narrow strip across: a round cut into two chords.

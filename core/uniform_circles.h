@@ -30,9 +30,13 @@ namespace ridgeline {
 // middle rings and their run's ends), and on kCircleStandShare of its
 // chords neither side's across neighbour (edge_across.h, faces along the
 // edge showing none) may be a `skip` edge folding more than
-// kCircleAcrossRatio times the chord: a fillet's tangent ring has the
-// fillet's first facet ring beside it, twice as steep, while a lead
-// chamfer's shallow rim has the chamfer's steep foot, a crease. Nor may a
+// kCircleAcrossRatio and at most kCircleFacetMaxRatio times the chord: a
+// fillet's tangent ring has the fillet's first facet ring beside it, twice
+// as steep, while a lead chamfer's shallow rim has the chamfer's steep
+// foot, a crease. A skip edge folding more than that is no facet ring of a
+// round the chord begins (a fillet's rings fold twice its tangent rings):
+// grooved_sleeve_relative's 10-degree taper circle has, 2.8 chords
+// across, a 105-degree edge the detector skips. Nor may a
 // chord have, one strip narrower than the chord is long across, a like ring
 // (within kCircleFoldRatio: a round in two chords) or on both sides a fold
 // of kCircleRoundShare of its own or more (the middle ring of a round in
@@ -47,6 +51,7 @@ inline constexpr int kCircleMaxEdges = 512;
 inline constexpr double kCirclePlaneShare = 0.02;
 inline constexpr double kCircleRadiusShare = 0.05;
 inline constexpr double kCircleAcrossRatio = 1.25;
+inline constexpr double kCircleFacetMaxRatio = 3.0;
 inline constexpr double kCircleStandShare = 0.75;
 inline constexpr double kCircleRoundShare = 0.25;
 
