@@ -51,6 +51,15 @@ double CleanLengthInEdges(const CurveInputs& in, const Subcurve& s) {
                   PieceLengthInEdges(in.mesh, s, unit));
 }
 
+// Is every edge of `s` a uniform circle's chord?
+bool OnCircle(const CurveInputs& in, const Subcurve& s) {
+  if (in.circle == nullptr) return false;
+  for (int e : s.edges) {
+    if (!(*in.circle)[e]) return false;
+  }
+  return true;
+}
+
 // Figure 7, lines 9-11, for the pieces of one grown curve: every piece is
 // judged against the features known before the curve, so the verdicts do
 // not depend on the order of its pieces.
@@ -74,6 +83,7 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
                 !(in.fitted != nullptr && t.rules.fitted_creases &&
                   FittedAlong(in.mesh, *in.fitted, s.edges))) ||
                (in.fitted != nullptr && t.rules.smooth_folds &&
+                !OnCircle(in, s) &&
                 SmoothFoldAlong(in.mesh, *in.fitted, s.edges,
                                 t.face_angle.upper_rad)) ||
                (t.rules.rungs &&

@@ -52,6 +52,11 @@ struct CurveInputs {
   // whose edges fit as a crease is kept (core/fitted_creases.h), a piece
   // most of whose edges fit one smooth surface dropped (core/smooth_folds.h).
   const MeshMeasures* fitted = nullptr;
+  // The chords of uniform circles (core/uniform_circles.h) as flags by edge
+  // index; null: none. A piece of them is no smooth fold: the circle's walk
+  // has judged it a crease all round, against fillet, torus and sphere
+  // rings, which is what the local fits of smooth_folds look for.
+  const std::vector<uint8_t>* circle = nullptr;
 };
 
 // The paper's Figure 7, lines 1-12 (docs/DETECTOR.md, "The algorithm"):

@@ -91,14 +91,19 @@ struct EdgeJudgement {
   }
 };
 
-// Uniform circles (core/uniform_circles.h) join the crisp seeds: not on
-// noisy or smooth-turning edges, by the true face angles (before the
-// smooth-turning rule flattens any).
+// Uniform circles (core/uniform_circles.h) join the crisp seeds: never on
+// smooth-turning edges, on noisy ones for at most kCircleNoisyShare of a
+// circle, by the true face angles (before the smooth-turning rule flattens
+// any).
 void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
                        double max_rad, EdgeJudgement& j) {
   std::vector<uint8_t> skip(mesh.n_edges(), 0);
-  if (j.noisy()) skip = j.noise.noisy_edge;
-  for (int e : j.contrast.smooth_turning) skip[e] = 1;
+  if (j.noisy()) {
+    for (size_t e = 0; e < skip.size(); ++e) {
+      if (j.noise.noisy_edge[e]) skip[e] = kCircleNoisy;
+    }
+  }
+  for (int e : j.contrast.smooth_turning) skip[e] = kCircleNoCrease;
   j.circles =
       UniformCircles(mesh, measures, measures.face_angle, skip, max_rad);
   if (j.circles.empty()) return;
@@ -204,6 +209,9 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
   }
   // A curve along a uniform circle goes round it (core/uniform_circles.h).
   const CircleSteps circle_steps(mesh, j.circles);
+  const std::vector<uint8_t> circle = j.circles.empty()
+                                          ? std::vector<uint8_t>{}
+                                          : CircleChords(mesh, j.circles);
   std::optional<CurveContinuation> continuation;
   if (rules.curve_continuation) {
     continuation.emplace(mesh, crease, growing,
@@ -224,7 +232,8 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
                        continuation ? &*continuation : nullptr,
                        rules.short_by_length ? &median_edge : nullptr,
                        between_flats.empty() ? nullptr : &between_flats,
-                       fit ? &measures : nullptr};
+                       fit ? &measures : nullptr,
+                       circle.empty() ? nullptr : &circle};
   SecondLook second_look(static_cast<int>(mesh.n_vertices()));
   SecondLook* look = rules.second_look ? &second_look : nullptr;
   if (rules.short_by_length && rules.piece_spans) {

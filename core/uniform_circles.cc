@@ -26,7 +26,7 @@ struct Walk {
   bool Candidate(int e) const {
     const double a = face_angle[e];
     return a >= kCircleMinDeg * kRadPerDeg && a < max_rad &&
-           (skip.empty() || !skip[e]) &&
+           (skip.empty() || skip[e] != kCircleNoCrease) &&
            !mesh.is_boundary(TriMesh::EdgeHandle(e));
   }
 
@@ -68,6 +68,15 @@ struct Walk {
     }
   }
 };
+
+int NoisyChords(const TriMesh& mesh, const std::vector<uint8_t>& skip,
+                const std::vector<HalfedgeHandle>& loop) {
+  int noisy = 0;
+  for (HalfedgeHandle h : loop) {
+    noisy += !skip.empty() && skip[mesh.edge_handle(h).idx()] == kCircleNoisy;
+  }
+  return noisy;
+}
 
 // Is the closed loop a circle: one plane, one radius, turning one way?
 bool IsCircle(const TriMesh& mesh, const std::vector<HalfedgeHandle>& loop) {
@@ -151,7 +160,10 @@ std::vector<std::vector<int>> UniformCircles(
   std::vector<std::vector<int>> out;
   std::vector<HalfedgeHandle> loop;
   for (int e = 0; e < static_cast<int>(mesh.n_edges()); ++e) {
-    if (walked[e] || !walk.Candidate(e)) continue;
+    // A walk starts on clean ground.
+    if (walked[e] || !walk.Candidate(e) || (!skip.empty() && skip[e])) {
+      continue;
+    }
     // A circle's edges are walked once; a walk that fails marks only its
     // start (a walk from elsewhere may yet close where this one did not).
     walked[e] = 1;
@@ -159,7 +171,10 @@ std::vector<std::vector<int>> UniformCircles(
       continue;
     }
     for (HalfedgeHandle h : loop) walked[mesh.edge_handle(h).idx()] = 1;
-    if (!IsCircle(mesh, loop)) continue;
+    if (NoisyChords(mesh, skip, loop) > kCircleNoisyShare * loop.size() ||
+        !IsCircle(mesh, loop)) {
+      continue;
+    }
     int standing = 0;
     for (HalfedgeHandle h : loop)
       standing += StandsOut(mesh, face_angle, skip, max_rad, h);
@@ -183,6 +198,15 @@ std::vector<int> UniformCircleEdges(const TriMesh& mesh,
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+std::vector<uint8_t> CircleChords(const TriMesh& mesh,
+                                  const std::vector<std::vector<int>>& loops) {
+  std::vector<uint8_t> chord(mesh.n_edges(), 0);
+  for (const std::vector<int>& loop : loops) {
+    for (int h : loop) chord[mesh.edge_handle(HalfedgeHandle(h)).idx()] = 1;
+  }
+  return chord;
 }
 
 CircleSteps::CircleSteps(const TriMesh& mesh,

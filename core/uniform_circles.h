@@ -1,6 +1,7 @@
 #ifndef RIDGELINE_CORE_UNIFORM_CIRCLES_H_
 #define RIDGELINE_CORE_UNIFORM_CIRCLES_H_
 
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -54,6 +55,15 @@ inline constexpr double kCircleAcrossRatio = 1.25;
 inline constexpr double kCircleFacetMaxRatio = 3.0;
 inline constexpr double kCircleStandShare = 0.75;
 inline constexpr double kCircleRoundShare = 0.25;
+// `skip` values: no crease (never a chord), noisy (a chord of at most
+// kCircleNoisyShare of a circle, never its walk's start). A coarse cone's
+// or a loose BRepMesh's circle of long thin triangles reads noisy on some of
+// its chords (taper_arbor_loose's 20-degree circle: 10 of 21, the hex
+// bolt's and the tapered spindle's top circles on the third set's fine and
+// typical meshes); a fillet's rings are smooth-turning, never chords.
+inline constexpr uint8_t kCircleNoCrease = 1;
+inline constexpr uint8_t kCircleNoisy = 2;
+inline constexpr double kCircleNoisyShare = 0.5;
 
 // Every uniform circle, each as its halfedges (by index) in walk order, so
 // halfedge i + 1 leaves the vertex halfedge i arrives at and the last
@@ -64,14 +74,18 @@ std::vector<std::vector<int>> UniformCircles(
     double max_rad);
 
 // The edges of every uniform circle, ascending. `face_angle`: the true face
-// angles; `skip`: edges (by index, 1) that are no crease (noisy,
-// smooth-turning), or empty; `max_rad`: theta_u (circles at least this strong
-// are the paper's).
+// angles; `skip`: by edge index, kCircleNoCrease (smooth-turning),
+// kCircleNoisy (LocalNoise's noisy edges) or 0, or empty; `max_rad`: theta_u
+// (circles at least this strong are the paper's).
 std::vector<int> UniformCircleEdges(const TriMesh& mesh,
                                     const MeshMeasures& measures,
                                     const std::vector<double>& face_angle,
                                     const std::vector<uint8_t>& skip,
                                     double max_rad);
+
+// The chords of `loops` (UniformCircles'), as flags by edge index.
+std::vector<uint8_t> CircleChords(const TriMesh& mesh,
+                                  const std::vector<std::vector<int>>& loops);
 
 // The steps round uniform circles (UniformCircles' loops), for curve
 // growing (curve_continuation.h): a curve that arrives at a vertex by a

@@ -89,6 +89,25 @@ TEST(UniformCirclesTest, CircleStepsGoRoundTheRimBothWays) {
   EXPECT_TRUE(CircleSteps(mesh, {}).empty());
 }
 
+// LocalNoise may read some chords of a circle noisy: a circle half of
+// whose chords are is still one, a circle with more is not, and a
+// smooth-turning chord is never one.
+TEST(UniformCirclesTest, AtMostHalfTheChordsMayBeNoisy) {
+  const int k = 16;
+  const TriMesh mesh = ToTriMesh(SteppedDiskMesh(k, 3, 0, 3.5, -0.1, -5));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  auto found_with = [&](int noisy, uint8_t value) {
+    std::vector<uint8_t> skip(mesh.n_edges(), 0);
+    for (int i = 0; i < noisy; ++i)
+      skip[EdgeBetween(mesh, i, (i + 1) % k)] = value;
+    return UniformCircleEdges(mesh, m, m.face_angle, skip, 40 * kRadPerDeg)
+        .size();
+  };
+  EXPECT_EQ(found_with(k / 2, kCircleNoisy), static_cast<size_t>(k));
+  EXPECT_EQ(found_with(k / 2 + 1, kCircleNoisy), 0u);
+  EXPECT_EQ(found_with(1, kCircleNoCrease), 0u);
+}
+
 // A UV sphere's latitude rings are closed circles folding alike, each
 // beside rings as steep: smooth-turning, which the detector skips, so
 // none is a uniform circle.
