@@ -40,10 +40,10 @@ const std::vector<PartRatchet> kRatchets = {
     {"hole_pattern", 1.0, 0},
     {"slot_plate", 1.0, 0},
     {"thin_chamfer_cover", 1.0, 0},
-    {"tapered_spindle", 0.9168, 6},
+    {"tapered_spindle", 0.9285, 6},
     {"rib_grid", 1.0, 0},
     {"blended_boss", 0.990, 0},
-    {"hex_bolt", 0.972, 0},
+    {"hex_bolt", 1.0, 0},
     {"knob", 0.991, 0},
     {"sheet_bracket", 1.0, 0},
 };
@@ -77,7 +77,9 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // whose facets read 18-46 degrees there.
   // 0.9892 (gmsh 0.9922) with uniform circles: the spindle's gmsh mesh's
   // 12-degree taper circle.
-  EXPECT_GE(f.pooled.F1(), 0.9891);
+  // 0.9918 (gmsh as before) with circles half of whose chords read noisy:
+  // the bolt's and the spindle's top circles on the fine and typical meshes.
+  EXPECT_GE(f.pooled.F1(), 0.9917);
   EXPECT_GE(f.style.F1(), 0.9921);
 }
 

@@ -34,14 +34,14 @@ const std::vector<std::string> kSettings = {"relative", "delaunay"};
 // 0.989 / 0.989, manifold 0.931 / 0.980, ribbed_cap 0.987 / 0.999,
 // snap_clip 1 / 1, star 0.868 / 0.944.
 const std::vector<PartRatchet> kRatchets = {
-    {"grooved_sleeve", 0.9684, 0},
+    {"grooved_sleeve", 0.9906, 0},
     {"bent_bracket", 1.0, 0},
     {"ribbed_cap", 0.9974, 7},
     {"flatted_shaft", 0.9866, 0},
     {"hole_sizes", 1.0, 0},
     {"clevis", 0.9940, 0},
     {"snap_clip", 1.0, 0},
-    {"manifold", 0.9928, 1},
+    {"manifold", 0.9994, 1},
     {"star", 1.0, 0},
     {"handwheel", 1.0, 0},
     {"lever", 1.0, 0},
@@ -81,8 +81,12 @@ TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
   // sleeve's 11): pooled 0.9946 (Delaunay 0.9909), 15/22 exact. The
   // clevis's Delaunay wrench-flat line that only the noisy rules had kept
   // is lost (0.9970 -> 0.9940).
-  EXPECT_GE(f.pooled.F1(), 0.9945);
-  EXPECT_GE(f.style.F1(), 0.9908);
+  // Session 12: uniform circles grow round themselves (the manifold's
+  // 31-degree Delaunay circle, a 12-gon turning more than it folds) and a
+  // skip edge over 3x a chord's fold across it is no fillet facet ring (the
+  // sleeve's 10-degree taper circle): 0.9974 (Delaunay 0.9929), 17/22.
+  EXPECT_GE(f.pooled.F1(), 0.9973);
+  EXPECT_GE(f.style.F1(), 0.9928);
 }
 
 }  // namespace

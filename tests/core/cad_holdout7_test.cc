@@ -42,7 +42,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"hinge_leaf", 1.0, 0},          {"boss_plate", 0.9999, 0},
     {"bearing_cap", 0.9901, 0},      {"shaft_collar", 0.9604, 1},
     {"flanged_bushing", 0.9779, 26}, {"chamfered_lug", 0.9431, 52},
-    {"mould_insert", 1.0, 0},        {"taper_arbor", 0.9169, 0},
+    {"mould_insert", 1.0, 0},        {"taper_arbor", 0.9406, 0},
     {"cover_plate", 0.9819, 0},      {"saddle_block", 0.9550, 0},
 };
 
@@ -84,7 +84,9 @@ TEST(CadHoldout7Test, EdgeF1HoldsItsRatchets) {
   // uniform_circles found the bosses' chamfer circles (boss_plate 0.9713
   // -> 1.0) and the arbor's 30-degree collar circles on the gmsh mesh (0.8837
   // -> 0.9170); the false edges are as before.
-  EXPECT_GE(f.pooled.F1(), 0.9781);
+  // Session 12: a circle may read noisy on half its chords and is no smooth
+  // fold (the arbor's 20-degree circle on the loose mesh): 0.9799.
+  EXPECT_GE(f.pooled.F1(), 0.9798);
   EXPECT_GE(f.style.F1(), 0.9710);
 }
 
