@@ -157,12 +157,10 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
   }
   const std::string dir = RIDGELINE_TEST_DATA_DIR;
   const std::vector<std::string> outside = {
-      dir + "/counter.unitsmm.stl",
-      dir + "/casting.off",
+      dir + "/counter.unitsmm.stl", dir + "/casting.off",
       dir + "/kernel_exports/hex_nut_typical.stl",
       dir + "/cad_holdout/gear_typical.stl",
-      dir + "/cad_holdout/domed_cylinder_typical.stl",
-      dir + "/plane_holes.obj",
+      dir + "/cad_holdout/domed_cylinder_typical.stl", dir + "/plane_holes.obj",
       dir + "/kernel_exports/flange_typical.stl",
       dir + "/cad_holdout/ribbed_bracket_typical.stl",
       dir + "/cad_holdout3/thin_chamfer_cover_typical.stl",
@@ -174,6 +172,9 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout4/gusseted_angle_fine.stl",
       dir + "/cad_holdout4/polygon_flange_fine.stl",
       dir + "/cad_holdout4/bearing_housing_fine.stl",
+      // fitted_creases keeps 72 edges here; no mesh above shows it once
+      // uniform circles may have noisy chords and grow round themselves.
+      dir + "/cad_holdout4/bearing_housing_typical.stl",
       dir + "/cad_holdout5/hole_sizes_relative.stl",
       dir + "/cad_holdout/domed_cylinder_coarse.stl",
       dir + "/cad_holdout5/flatted_shaft_delaunay.stl",
