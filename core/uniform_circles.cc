@@ -26,7 +26,7 @@ struct Walk {
   bool Candidate(int e) const {
     const double a = face_angle[e];
     return a >= kCircleMinDeg * kRadPerDeg && a < max_rad &&
-           (skip.empty() || !skip[e]) &&
+           (skip.empty() || skip[e] != kCircleNoCrease) &&
            !mesh.is_boundary(TriMesh::EdgeHandle(e));
   }
 
@@ -69,6 +69,15 @@ struct Walk {
   }
 };
 
+int NoisyChords(const TriMesh& mesh, const std::vector<uint8_t>& skip,
+                const std::vector<HalfedgeHandle>& loop) {
+  int noisy = 0;
+  for (HalfedgeHandle h : loop) {
+    noisy += !skip.empty() && skip[mesh.edge_handle(h).idx()] == kCircleNoisy;
+  }
+  return noisy;
+}
+
 // Is the closed loop a circle: one plane, one radius, turning one way?
 bool IsCircle(const TriMesh& mesh, const std::vector<HalfedgeHandle>& loop) {
   const int n = static_cast<int>(loop.size());
@@ -102,7 +111,8 @@ bool IsCircle(const TriMesh& mesh, const std::vector<HalfedgeHandle>& loop) {
 }
 
 // Does no edge across e, on either side, fold more than kCircleAcrossRatio
-// times e (the next facet ring of a fillet beside its tangent ring does)?
+// (and at most kCircleFacetMaxRatio) times e, as the next facet ring of a
+// fillet beside its tangent ring does?
 bool StandsOut(const TriMesh& mesh, const std::vector<double>& face_angle,
                const std::vector<uint8_t>& skip, double max_rad,
                HalfedgeHandle h) {
@@ -118,7 +128,8 @@ bool StandsOut(const TriMesh& mesh, const std::vector<double>& face_angle,
     const edge_across::Neighbour n = edge_across::Across(
         mesh, face_angle, face_angle, side, dir, min_cos, a, false, true);
     if (n.edge < 0) continue;
-    if (n.angle > kCircleAcrossRatio * a && !skip.empty() && skip[n.edge]) {
+    if (n.angle > kCircleAcrossRatio * a &&
+        n.angle <= kCircleFacetMaxRatio * a && !skip.empty() && skip[n.edge]) {
       return false;
     }
     // A like ring one narrow strip across: a round cut into two chords.
@@ -138,19 +149,21 @@ bool StandsOut(const TriMesh& mesh, const std::vector<double>& face_angle,
 
 }  // namespace
 
-std::vector<int> UniformCircleEdges(const TriMesh& mesh,
-                                    const MeshMeasures& measures,
-                                    const std::vector<double>& face_angle,
-                                    const std::vector<uint8_t>& skip,
-                                    double max_rad) {
+std::vector<std::vector<int>> UniformCircles(
+    const TriMesh& mesh, const MeshMeasures& measures,
+    const std::vector<double>& face_angle, const std::vector<uint8_t>& skip,
+    double max_rad) {
   std::vector<int> seen(mesh.n_vertices(), 0);
   int walk_id = 0;
   const Walk walk{mesh, measures, face_angle, skip, max_rad, seen, walk_id};
   std::vector<uint8_t> walked(mesh.n_edges(), 0);
-  std::vector<int> out;
+  std::vector<std::vector<int>> out;
   std::vector<HalfedgeHandle> loop;
   for (int e = 0; e < static_cast<int>(mesh.n_edges()); ++e) {
-    if (walked[e] || !walk.Candidate(e)) continue;
+    // A walk starts on clean ground.
+    if (walked[e] || !walk.Candidate(e) || (!skip.empty() && skip[e])) {
+      continue;
+    }
     // A circle's edges are walked once; a walk that fails marks only its
     // start (a walk from elsewhere may yet close where this one did not).
     walked[e] = 1;
@@ -158,16 +171,63 @@ std::vector<int> UniformCircleEdges(const TriMesh& mesh,
       continue;
     }
     for (HalfedgeHandle h : loop) walked[mesh.edge_handle(h).idx()] = 1;
-    if (!IsCircle(mesh, loop)) continue;
+    if (NoisyChords(mesh, skip, loop) > kCircleNoisyShare * loop.size() ||
+        !IsCircle(mesh, loop)) {
+      continue;
+    }
     int standing = 0;
     for (HalfedgeHandle h : loop)
       standing += StandsOut(mesh, face_angle, skip, max_rad, h);
     if (standing < kCircleStandShare * loop.size()) continue;
-    for (HalfedgeHandle h : loop) out.push_back(mesh.edge_handle(h).idx());
+    out.emplace_back();
+    for (HalfedgeHandle h : loop) out.back().push_back(h.idx());
+  }
+  return out;
+}
+
+std::vector<int> UniformCircleEdges(const TriMesh& mesh,
+                                    const MeshMeasures& measures,
+                                    const std::vector<double>& face_angle,
+                                    const std::vector<uint8_t>& skip,
+                                    double max_rad) {
+  std::vector<int> out;
+  for (const std::vector<int>& loop :
+       UniformCircles(mesh, measures, face_angle, skip, max_rad)) {
+    for (int h : loop) out.push_back(mesh.edge_handle(HalfedgeHandle(h)).idx());
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+std::vector<uint8_t> CircleChords(const TriMesh& mesh,
+                                  const std::vector<std::vector<int>>& loops) {
+  std::vector<uint8_t> chord(mesh.n_edges(), 0);
+  for (const std::vector<int>& loop : loops) {
+    for (int h : loop) chord[mesh.edge_handle(HalfedgeHandle(h)).idx()] = 1;
+  }
+  return chord;
+}
+
+CircleSteps::CircleSteps(const TriMesh& mesh,
+                         const std::vector<std::vector<int>>& loops) {
+  for (const std::vector<int>& loop : loops) {
+    const size_t n = loop.size();
+    for (size_t i = 0; i < n; ++i) {
+      const auto h = HalfedgeHandle(loop[i]);
+      const auto g = HalfedgeHandle(loop[(i + 1) % n]);
+      next_.emplace_back(h.idx(), g.idx());
+      next_.emplace_back(mesh.opposite_halfedge_handle(g).idx(),
+                         mesh.opposite_halfedge_handle(h).idx());
+    }
+  }
+  std::sort(next_.begin(), next_.end());
+}
+
+int CircleSteps::Next(int arriving) const {
+  const auto it = std::lower_bound(next_.begin(), next_.end(),
+                                   std::make_pair(arriving, -1));
+  return it != next_.end() && it->first == arriving ? it->second : -1;
 }
 
 }  // namespace ridgeline

@@ -1,6 +1,8 @@
 #ifndef RIDGELINE_CORE_UNIFORM_CIRCLES_H_
 #define RIDGELINE_CORE_UNIFORM_CIRCLES_H_
 
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/measures.h"
@@ -29,9 +31,13 @@ namespace ridgeline {
 // middle rings and their run's ends), and on kCircleStandShare of its
 // chords neither side's across neighbour (edge_across.h, faces along the
 // edge showing none) may be a `skip` edge folding more than
-// kCircleAcrossRatio times the chord: a fillet's tangent ring has the
-// fillet's first facet ring beside it, twice as steep, while a lead
-// chamfer's shallow rim has the chamfer's steep foot, a crease. Nor may a
+// kCircleAcrossRatio and at most kCircleFacetMaxRatio times the chord: a
+// fillet's tangent ring has the fillet's first facet ring beside it, twice
+// as steep, while a lead chamfer's shallow rim has the chamfer's steep
+// foot, a crease. A skip edge folding more than that is no facet ring of a
+// round the chord begins (a fillet's rings fold twice its tangent rings):
+// grooved_sleeve_relative's 10-degree taper circle has, 2.8 chords
+// across, a 105-degree edge the detector skips. Nor may a
 // chord have, one strip narrower than the chord is long across, a like ring
 // (within kCircleFoldRatio: a round in two chords) or on both sides a fold
 // of kCircleRoundShare of its own or more (the middle ring of a round in
@@ -46,18 +52,62 @@ inline constexpr int kCircleMaxEdges = 512;
 inline constexpr double kCirclePlaneShare = 0.02;
 inline constexpr double kCircleRadiusShare = 0.05;
 inline constexpr double kCircleAcrossRatio = 1.25;
+inline constexpr double kCircleFacetMaxRatio = 3.0;
 inline constexpr double kCircleStandShare = 0.75;
 inline constexpr double kCircleRoundShare = 0.25;
+// `skip` values: no crease (never a chord), noisy (a chord of at most
+// kCircleNoisyShare of a circle, never its walk's start). A coarse cone's
+// or a loose BRepMesh's circle of long thin triangles reads noisy on some of
+// its chords (taper_arbor_loose's 20-degree circle: 10 of 21, the hex
+// bolt's and the tapered spindle's top circles on the third set's fine and
+// typical meshes); a fillet's rings are smooth-turning, never chords.
+inline constexpr uint8_t kCircleNoCrease = 1;
+inline constexpr uint8_t kCircleNoisy = 2;
+inline constexpr double kCircleNoisyShare = 0.5;
+
+// Every uniform circle, each as its halfedges (by index) in walk order, so
+// halfedge i + 1 leaves the vertex halfedge i arrives at and the last
+// arrives at the first's start. Arguments as UniformCircleEdges'.
+std::vector<std::vector<int>> UniformCircles(
+    const TriMesh& mesh, const MeshMeasures& measures,
+    const std::vector<double>& face_angle, const std::vector<uint8_t>& skip,
+    double max_rad);
 
 // The edges of every uniform circle, ascending. `face_angle`: the true face
-// angles; `skip`: edges (by index, 1) that are no crease (noisy,
-// smooth-turning), or empty; `max_rad`: theta_u (circles at least this strong
-// are the paper's).
+// angles; `skip`: by edge index, kCircleNoCrease (smooth-turning),
+// kCircleNoisy (LocalNoise's noisy edges) or 0, or empty; `max_rad`: theta_u
+// (circles at least this strong are the paper's).
 std::vector<int> UniformCircleEdges(const TriMesh& mesh,
                                     const MeshMeasures& measures,
                                     const std::vector<double>& face_angle,
                                     const std::vector<uint8_t>& skip,
                                     double max_rad);
+
+// The chords of `loops` (UniformCircles'), as flags by edge index.
+std::vector<uint8_t> CircleChords(const TriMesh& mesh,
+                                  const std::vector<std::vector<int>>& loops);
+
+// The steps round uniform circles (UniformCircles' loops), for curve
+// growing (curve_continuation.h): a curve that arrives at a vertex by a
+// circle's chord goes on by the circle's next chord. A circle of n chords
+// turns 360/n degrees at every vertex, more than its face angle when the
+// circle folds less than that (a 12-gon's 30-degree circle reads 28-31
+// degrees on a Delaunay mesh), so the paper's A(g) >= B(g, e) stops it in
+// pieces that are short-false; the walk that found it has already judged
+// every step. Both ways round: a curve may grow either way from its seed.
+class CircleSteps {
+ public:
+  explicit CircleSteps(const TriMesh& mesh,
+                       const std::vector<std::vector<int>>& loops);
+  bool empty() const { return next_.empty(); }
+  // The halfedge (by index) that goes on round a circle from `arriving`
+  // (a halfedge into a circle's vertex along one of its chords), or -1.
+  // O(log chords).
+  int Next(int arriving) const;
+
+ private:
+  std::vector<std::pair<int, int>> next_;  // Sorted by arriving halfedge.
+};
 
 }  // namespace ridgeline
 
