@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iterator>
 #include <optional>
+#include <thread>
 #include <tuple>
 #include <utility>
 
@@ -24,7 +25,9 @@
 #include "core/measures.h"
 #include "core/mesh_intake.h"
 #include "core/noisy_growing.h"
+#include "core/patch_segmentation.h"
 #include "core/prepared_mesh.h"
+#include "core/run_in_halves.h"
 #include "core/second_look.h"
 #include "core/smooth_turning.h"
 #include "core/stage_clock.h"
@@ -108,6 +111,48 @@ void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
   crisp.swap(merged);
 }
 
+// Edge contrast's last rules: uniform circles join the crisp seeds, then
+// smooth-turning edges are flattened and edges inscribed in a cylinder
+// found and flattened. An edge is inscribed by its faces alone, and the
+// scan for them takes only edges at or above theta_u, which no flattened
+// edge is: so the inscribed edges are those found before the flattening
+// less the flattened ones. On a large mesh they are found on a second core
+// while the circles walk, both reading the angles unflattened.
+absl::Status CirclesAndCylinders(const TriMesh& mesh, MeshMeasures& measures,
+                                 std::vector<double>& crease,
+                                 const DetectorThresholds& t,
+                                 const RunControl& control, EdgeJudgement& j) {
+  const DetectOptions::Rules& rules = t.rules;
+  const double upper = t.face_angle.upper_rad;
+  const bool circles = rules.crisp_seeds && rules.uniform_circles;
+  if (!rules.smooth_turning) {
+    if (circles) AddUniformCircles(mesh, measures, upper, j);
+    return absl::OkStatus();
+  }
+  absl::StatusOr<std::vector<int>> inscribed;
+  if (circles && upper > 0 && mesh.n_edges() >= kParallelMin) {
+    std::thread helper([&] {
+      inscribed =
+          InscribedCylinderEdges(mesh, measures, crease, upper, control.stop);
+    });
+    AddUniformCircles(mesh, measures, upper, j);
+    helper.join();
+    RIDGELINE_RETURN_IF_ERROR(inscribed.status());
+    FlattenSmoothTurning(j.contrast, crease);
+    const std::vector<int>& flat = j.contrast.smooth_turning;
+    std::set_difference(inscribed->begin(), inscribed->end(), flat.begin(),
+                        flat.end(), std::back_inserter(j.inscribed));
+  } else {
+    if (circles) AddUniformCircles(mesh, measures, upper, j);
+    FlattenSmoothTurning(j.contrast, crease);
+    RIDGELINE_ASSIGN_OR_RETURN(
+        j.inscribed,
+        InscribedCylinderEdges(mesh, measures, crease, upper, control.stop));
+  }
+  for (int e : j.inscribed) crease[e] = 0;
+  return absl::OkStatus();
+}
+
 // Ridgeline's stages before the paper's curves, each as its rule says
 // (DetectorThresholds::rules): local noise, line averaging on noisy edges,
 // edge contrast (smooth-turning facet lines flattened, crisp creases found
@@ -147,17 +192,8 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
                           rules.broad_flats, rules.apart_strong_neighbours,
                           rules.along_faces, rules.noise_scaled_floor,
                           rules.far_rims, rules.disk_rims}));
-    if (rules.crisp_seeds && rules.uniform_circles) {
-      AddUniformCircles(mesh, measures, t.face_angle.upper_rad, j);
-    }
-    if (rules.smooth_turning) {
-      FlattenSmoothTurning(j.contrast, crease);
-      RIDGELINE_ASSIGN_OR_RETURN(
-          j.inscribed,
-          InscribedCylinderEdges(mesh, measures, crease, t.face_angle.upper_rad,
-                                 control.stop));
-      for (int e : j.inscribed) crease[e] = 0;
-    }
+    RIDGELINE_RETURN_IF_ERROR(
+        CirclesAndCylinders(mesh, measures, crease, t, control, j));
   }
   return j;
 }
@@ -259,6 +295,9 @@ absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
   const IntakeMesh& intake = *prepared.intake;
   result.intake = intake.report;
   const TriMesh& mesh = intake.mesh;
+  // On a second core while the features are decided (measures' normals are
+  // never written by detection).
+  EarlyPatchFaces early_patches(intake, arrays, measures);
 
   // Ridgeline's rules judge the edges before any curve grows.
   RIDGELINE_ASSIGN_OR_RETURN(
@@ -316,7 +355,7 @@ absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
   RIDGELINE_RETURN_IF_ERROR(clock.Start("output", 0.95));
   MapToInput(intake, measures, features.edges(), topology, result);
   RIDGELINE_RETURN_IF_ERROR(clock.Start("patches", 0.97));
-  DescribeFeatures(intake, arrays, result);
+  DescribeFeatures(intake, arrays, result, &early_patches);
   clock.Close();
   clock.Progress("done", 1.0);
   return result;

@@ -87,7 +87,7 @@ const char* CurveSignName(CurveSign sign) {
 }
 
 void DescribeFeatures(const IntakeMesh& intake, const MeshArrays& mesh,
-                      DetectionResult& result) {
+                      DetectionResult& result, EarlyPatchFaces* early) {
   result.corner_positions.clear();
   for (const Corner& c : result.corners) {
     result.corner_positions.push_back(mesh.positions[c.vertex]);
@@ -136,8 +136,11 @@ void DescribeFeatures(const IntakeMesh& intake, const MeshArrays& mesh,
       g.sign = convex >= concave ? CurveSign::kConvex : CurveSign::kConcave;
     }
   }
-  result.patches = SegmentPatches(intake, mesh, around, result.edges,
-                                  result.corners, result.curves);
+  result.patches = early != nullptr
+                       ? early->Finish(result.edges)
+                       : JoinPatchFaces(intake, mesh, result.edges);
+  LinkPatches(intake, mesh, around, result.corners, result.curves,
+              result.patches);
 }
 
 }  // namespace ridgeline

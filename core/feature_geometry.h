@@ -7,6 +7,7 @@
 namespace ridgeline {
 
 struct IntakeMesh;  // core/mesh_intake.h
+class EarlyPatchFaces;
 
 // Fills the parts of `result` that describe its features in space, from
 // the input positions: corner_positions, curve_geometry (length; convex or
@@ -22,8 +23,11 @@ struct IntakeMesh;  // core/mesh_intake.h
 // edges has exactly two faces.
 // Cost: O(F) for F faces, plus sorts of the features and as
 // SegmentPatches.
+// `early`, when given, joins the patch faces (core/patch_segmentation.h
+// EarlyPatchFaces, begun on the same meshes).
 void DescribeFeatures(const IntakeMesh& intake, const MeshArrays& mesh,
-                      DetectionResult& result);
+                      DetectionResult& result,
+                      EarlyPatchFaces* early = nullptr);
 
 }  // namespace ridgeline
 

@@ -6,7 +6,9 @@
 #include <numeric>
 #include <utility>
 
+#include "core/measures.h"
 #include "core/mesh_intake.h"
+#include "core/run_in_halves.h"
 
 namespace ridgeline {
 namespace {
@@ -22,10 +24,13 @@ class FaceSets {
     return f;
   }
   // The smaller root wins, so a set's root is its first face.
-  void Join(uint32_t a, uint32_t b) {
+  // True when a and b were in two sets.
+  bool Join(uint32_t a, uint32_t b) {
     a = Find(a);
     b = Find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+    if (a == b) return false;
+    parent_[std::max(a, b)] = std::min(a, b);
+    return true;
   }
 
  private:
@@ -62,16 +67,17 @@ void TakeFirstCopies(const MeshArrays& mesh, std::vector<int64_t>& rep) {
   }
 }
 
-// Per input face: -1 for a repeated index, the first face with the same
-// vertex set for a duplicate, else the face itself (intake's rules, read
-// from what intake represented).
-std::vector<int64_t> RepresentedFace(const IntakeMesh& intake,
-                                     const MeshArrays& mesh) {
-  std::vector<int64_t> rep(mesh.triangles.size(), -1);
-  for (uint32_t f : intake.input_face) rep[f] = f;
-  if (intake.report.duplicate_faces > 0) TakeFirstCopies(mesh, rep);
-  return rep;
+}  // namespace
+
+Represented::Represented(const IntakeMesh& intake, const MeshArrays& mesh) {
+  // Intake kept every face: each represents itself, and no table is needed.
+  if (intake.input_face.size() == mesh.triangles.size()) return;
+  rep_.assign(mesh.triangles.size(), -1);
+  for (uint32_t f : intake.input_face) rep_[f] = f;
+  if (intake.report.duplicate_faces > 0) TakeFirstCopies(mesh, rep_);
 }
+
+namespace {
 
 // The feature edges as cuts, by input ids. Most edges have an end on no
 // feature, which a flag per vertex answers without the search.
@@ -162,7 +168,7 @@ double FaceArea(const MeshArrays& mesh, uint32_t f) {
 
 // The faces on edge (a, b) that represent themselves.
 std::vector<uint32_t> EdgeFaces(const VertexFaces& around,
-                                const std::vector<int64_t>& rep, uint32_t a,
+                                const Represented& rep, uint32_t a,
                                 uint32_t b) {
   std::vector<uint32_t> faces;
   around.ForEachFaceOnEdge(a, b, [&](uint32_t g) {
@@ -179,7 +185,7 @@ void SortUnique(std::vector<uint32_t>& v) {
 // Each curve's patches and each patch's curves, from the faces on the
 // curves' edges.
 void LinkCurves(const std::vector<FeatureCurve>& curves,
-                const VertexFaces& around, const std::vector<int64_t>& rep,
+                const VertexFaces& around, const Represented& rep,
                 PatchGraph& graph) {
   graph.curve_patches.assign(curves.size(), {});
   for (uint32_t c = 0; c < curves.size(); ++c) {
@@ -220,7 +226,7 @@ void LinkCorners(const MeshArrays& mesh, const std::vector<Corner>& corners,
 // Numbers the sets of the represented faces 0.. by their first face and
 // gives every face with a patch its set's (a copy its first copy's, which
 // comes earlier), counting faces and summing areas in face order.
-void NumberPatches(const MeshArrays& mesh, const std::vector<int64_t>& rep,
+void NumberPatches(const MeshArrays& mesh, const Represented& rep,
                    FaceSets& sets, PatchGraph& graph) {
   graph.face_patch.assign(mesh.triangles.size(), -1);
   for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
@@ -335,20 +341,125 @@ std::vector<uint8_t> FeatureVertices(
   return on;
 }
 
-PatchGraph SegmentPatches(const IntakeMesh& intake, const MeshArrays& mesh,
-                          const VertexFaces& around,
-                          const std::vector<FeatureEdge>& feature_edges,
-                          const std::vector<Corner>& corners,
-                          const std::vector<FeatureCurve>& curves) {
-  const std::vector<int64_t> rep = RepresentedFace(intake, mesh);
+PatchGraph JoinPatchFaces(const IntakeMesh& intake, const MeshArrays& mesh,
+                          const std::vector<FeatureEdge>& feature_edges) {
+  const Represented rep(intake, mesh);
   const Cuts cuts(mesh.positions.size(), feature_edges);
   FaceSets sets(mesh.triangles.size());
   JoinLinkedFaces(intake, cuts, sets);
   JoinUnlinkedPairs(intake, cuts, sets);
   PatchGraph graph;
   NumberPatches(mesh, rep, sets, graph);
-  LinkCurves(curves, around, rep, graph);
+  return graph;
+}
+
+void LinkPatches(const IntakeMesh& intake, const MeshArrays& mesh,
+                 const VertexFaces& around, const std::vector<Corner>& corners,
+                 const std::vector<FeatureCurve>& curves, PatchGraph& graph) {
+  LinkCurves(curves, around, Represented(intake, mesh), graph);
   LinkCorners(mesh, corners, around, graph);
+}
+
+// The early joins (EarlyPatchFaces): the sets across the shallow edges, the
+// steep edges left (by input key, ascending, with their two input faces),
+// and the patches numbered as if every steep edge were a feature.
+struct EarlyPatchFaces::Work {
+  explicit Work(size_t n_faces) : sets(n_faces) {}
+  FaceSets sets;
+  std::vector<std::array<uint64_t, 2>> steep;  // (key, face << 32 | face).
+  // Too many steep edges (a noisy mesh): early joins would save nothing.
+  bool given_up = false;
+  PatchGraph graph;
+};
+
+namespace {
+
+bool WholeMesh(const IntakeMesh& intake, const MeshArrays& mesh) {
+  const IntakeReport& r = intake.report;
+  return mesh.triangles.size() >= kParallelMin && r.boundary_edges == 0 &&
+         r.split_vertex_copies == 0 &&
+         intake.input_face.size() == mesh.triangles.size();
+}
+
+}  // namespace
+
+EarlyPatchFaces::EarlyPatchFaces(const IntakeMesh& intake,
+                                 const MeshArrays& mesh,
+                                 const MeshMeasures& measures)
+    : intake_(intake), mesh_(mesh) {
+  if (!WholeMesh(intake, mesh)) return;
+  work_ = std::make_unique<Work>(mesh.triangles.size());
+  helper_ = std::thread([this, &measures] {
+    const TriMesh& m = intake_.mesh;
+    const double min_cos = std::cos(kEarlyJoinMaxDeg * M_PI / 180);
+    const int n_edges = static_cast<int>(m.n_edges());
+    const size_t max_steep = static_cast<size_t>(n_edges) / 16;
+    for (int e = 0; e < n_edges; ++e) {
+      const TriMesh::HalfedgeHandle h0(2 * e), h1(2 * e + 1);
+      const int f0 = m.face_handle(h0).idx(), f1 = m.face_handle(h1).idx();
+      const uint32_t a = intake_.input_face[f0], b = intake_.input_face[f1];
+      if ((measures.face_normal[f0] | measures.face_normal[f1]) >= min_cos) {
+        work_->sets.Join(a, b);
+        continue;
+      }
+      if (work_->steep.size() > max_steep) {
+        work_->given_up = true;
+        return;
+      }
+      const uint32_t u = intake_.input_vertex[m.to_vertex_handle(h0).idx()];
+      const uint32_t v = intake_.input_vertex[m.to_vertex_handle(h1).idx()];
+      work_->steep.push_back({EdgeKey(u, v), uint64_t{a} << 32 | b});
+    }
+    std::sort(work_->steep.begin(), work_->steep.end());
+    NumberPatches(mesh_, Represented(intake_, mesh_), work_->sets,
+                  work_->graph);
+  });
+}
+
+EarlyPatchFaces::~EarlyPatchFaces() {
+  if (helper_.joinable()) helper_.join();
+}
+
+PatchGraph EarlyPatchFaces::Finish(
+    const std::vector<FeatureEdge>& feature_edges) {
+  if (work_ == nullptr) return JoinPatchFaces(intake_, mesh_, feature_edges);
+  helper_.join();
+  if (work_->given_up) return JoinPatchFaces(intake_, mesh_, feature_edges);
+  std::vector<uint64_t> cut;
+  cut.reserve(feature_edges.size());
+  for (const FeatureEdge& e : feature_edges) cut.push_back(EdgeKey(e.v0, e.v1));
+  std::sort(cut.begin(), cut.end());
+  // Every feature must be a steep edge, and every steep edge that is no
+  // feature is joined now; a join of two sets renumbers the patches.
+  const std::vector<std::array<uint64_t, 2>>& steep = work_->steep;
+  size_t i = 0;
+  bool merged = false;
+  auto join_steep = [&] {
+    merged |= work_->sets.Join(static_cast<uint32_t>(steep[i][1] >> 32),
+                               static_cast<uint32_t>(steep[i][1]));
+  };
+  for (uint64_t key : cut) {
+    for (; i < steep.size() && steep[i][0] < key; ++i) join_steep();
+    if (i < steep.size() && steep[i][0] == key) {
+      ++i;
+    } else if (i == 0 || steep[i - 1][0] != key) {  // Not a repeated key.
+      return JoinPatchFaces(intake_, mesh_, feature_edges);
+    }
+  }
+  for (; i < steep.size(); ++i) join_steep();
+  if (!merged) return std::move(work_->graph);
+  PatchGraph graph;
+  NumberPatches(mesh_, Represented(intake_, mesh_), work_->sets, graph);
+  return graph;
+}
+
+PatchGraph SegmentPatches(const IntakeMesh& intake, const MeshArrays& mesh,
+                          const VertexFaces& around,
+                          const std::vector<FeatureEdge>& feature_edges,
+                          const std::vector<Corner>& corners,
+                          const std::vector<FeatureCurve>& curves) {
+  PatchGraph graph = JoinPatchFaces(intake, mesh, feature_edges);
+  LinkPatches(intake, mesh, around, corners, curves, graph);
   return graph;
 }
 

@@ -2,6 +2,8 @@
 #define RIDGELINE_CORE_PATCH_SEGMENTATION_H_
 
 #include <cstdint>
+#include <memory>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -10,7 +12,20 @@
 
 namespace ridgeline {
 
-struct IntakeMesh;  // core/mesh_intake.h
+struct IntakeMesh;    // core/mesh_intake.h
+struct MeshMeasures;  // core/measures.h
+
+// Per input face: -1 for a repeated index, the first face with the same
+// vertex set for a duplicate, else the face itself (intake's rules, read
+// from what intake represented). No table when intake kept every face.
+class Represented {
+ public:
+  Represented(const IntakeMesh& intake, const MeshArrays& mesh);
+  int64_t operator[](uint32_t f) const { return rep_.empty() ? f : rep_[f]; }
+
+ private:
+  std::vector<int64_t> rep_;
+};
 
 // The faces around chosen input vertices (compressed rows, faces
 // ascending), so the faces on an edge between two chosen vertices are found
@@ -91,6 +106,48 @@ PatchGraph SegmentPatches(const IntakeMesh& intake, const MeshArrays& mesh,
                           const std::vector<FeatureEdge>& feature_edges,
                           const std::vector<Corner>& corners,
                           const std::vector<FeatureCurve>& curves);
+
+// SegmentPatches in its two halves: the faces joined and numbered
+// (face_patch, and each patch's faces and area), then each patch's curves
+// and corners.
+PatchGraph JoinPatchFaces(const IntakeMesh& intake, const MeshArrays& mesh,
+                          const std::vector<FeatureEdge>& feature_edges);
+void LinkPatches(const IntakeMesh& intake, const MeshArrays& mesh,
+                 const VertexFaces& around, const std::vector<Corner>& corners,
+                 const std::vector<FeatureCurve>& curves, PatchGraph& graph);
+
+// JoinPatchFaces begun before the features are known, so that on a large
+// mesh its O(F) joins run on a second core while detection decides them.
+// Almost every edge of a CAD mesh lies between faces within
+// kEarlyJoinMaxDeg of each other (a plane's, a finely tessellated round's);
+// no feature edge ever seen does. A helper thread joins the faces across
+// those edges at once and numbers the patches; Finish then joins across the
+// steeper edges that are not features. Finish checks that no feature edge
+// was joined early and otherwise starts over as JoinPatchFaces, so the
+// result is always JoinPatchFaces' (a pure function of the partition).
+// Only on a large closed mesh intake kept whole (no boundary, split vertex,
+// repeated or duplicate face): there an input edge is one mesh edge.
+class EarlyPatchFaces {
+ public:
+  static constexpr double kEarlyJoinMaxDeg = 0.5;
+
+  // `measures` (face normals) must outlive Finish; they are only read.
+  EarlyPatchFaces(const IntakeMesh& intake, const MeshArrays& mesh,
+                  const MeshMeasures& measures);
+  ~EarlyPatchFaces();
+  EarlyPatchFaces(const EarlyPatchFaces&) = delete;
+  EarlyPatchFaces& operator=(const EarlyPatchFaces&) = delete;
+
+  // JoinPatchFaces(intake, mesh, feature_edges). Call once.
+  PatchGraph Finish(const std::vector<FeatureEdge>& feature_edges);
+
+ private:
+  struct Work;
+  const IntakeMesh& intake_;
+  const MeshArrays& mesh_;
+  std::unique_ptr<Work> work_;  // Null when not begun early.
+  std::thread helper_;
+};
 
 // Every edge of `curve` as a (low id, high id) key, in chain order, its
 // closing edge last for a loop. The one definition of a curve's edges for

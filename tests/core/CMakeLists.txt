@@ -54,6 +54,8 @@ ridgeline_add_test(noise_amplitude_test SOURCES noise_amplitude_test.cc
 ridgeline_add_test(bounded_valence_test SOURCES bounded_valence_test.cc
   LIBS ridgeline_core)
 ridgeline_add_test(hub_index_test SOURCES hub_index_test.cc LIBS ridgeline_core)
+ridgeline_add_test(early_patch_faces_test SOURCES early_patch_faces_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(patch_segmentation_test SOURCES patch_segmentation_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(polyline_test SOURCES polyline_test.cc LIBS ridgeline_core)
