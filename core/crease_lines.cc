@@ -68,19 +68,50 @@ struct LineTally {
   int edges = 0;
   int joins = 0;
   int line_point_joins = 0;
+  int bent_joins = 0;
+  int ends = 0;
+  int strong_ends = 0;
+  int unframed = 0;
 };
 
+// Does a theta_u-strong edge meet v? A hub's star is not scanned.
+bool OnStrongEdge(const TriMesh& mesh, const std::vector<double>& angle,
+                  double upper_rad, VertexHandle v) {
+  if (edge_across::IsHub(mesh, v)) return false;
+  for (HalfedgeHandle g : mesh.voh_range(v)) {
+    if (angle[mesh.edge_handle(g).idx()] >= upper_rad) return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+CreaseLineContender EndedLineContender(
+    const TriMesh& mesh, const std::vector<double>& face_angle, double angle,
+    double upper_rad, int edge, const edge_across::Neighbour (&side)[2]) {
+  CreaseLineContender l{edge, {side[0].angle, side[1].angle}};
+  bool flat[2] = {false, false};
+  for (int k = 0; k < 2; ++k) {
+    const edge_across::Neighbour& n = side[k];
+    flat[k] = n.edge >= 0 && n.angle >= upper_rad &&
+              !SharesVertex(mesh, face_angle, edge, n.edge);
+    if (flat[k]) l.side_angle[k] = 0;
+  }
+  for (int k = 0; k < 2; ++k) {
+    l.beside_flat |= flat[k] && side[1 - k].angle * kEndedLineFoldRatio < angle;
+  }
+  return l;
+}
 
 std::vector<int> CreaseLineEdges(
     const TriMesh& mesh, const std::vector<double>& angle,
     const std::vector<double>& face_angle, double upper_rad,
-    const std::vector<CreaseLineContender>& contenders) {
+    const std::vector<CreaseLineContender>& contenders, bool ended_lines) {
   std::vector<uint8_t> qualifies(mesh.n_edges(), 0);
   std::vector<int> edges;
   for (const CreaseLineContender& c : contenders) {
     if (Qualifies(mesh, angle, upper_rad, c)) {
-      qualifies[c.edge] = 1;
+      qualifies[c.edge] = c.beside_flat ? 2 : 1;
       edges.push_back(c.edge);
     }
   }
@@ -89,6 +120,8 @@ std::vector<int> CreaseLineEdges(
   DisjointSets lines(mesh.n_edges());
   std::vector<LineTally> tally(mesh.n_edges());
   std::vector<uint8_t> seen(mesh.n_vertices(), 0);
+  std::vector<uint8_t> joined(mesh.n_vertices(), 0);
+  const double straight_cos = std::cos(kCreaseLineStraightDeg * kRadPerDeg);
   for (int e : edges) {
     ++tally[e].edges;
     for (int k = 0; k < 2; ++k) {
@@ -108,9 +141,14 @@ std::vector<int> CreaseLineEdges(
       const int a = mesh.edge_handle(leaving[0]).idx();
       const int b = mesh.edge_handle(leaving[1]).idx();
       lines.Union(a, b);
+      joined[v.idx()] = 1;
       // The join is credited to the smaller edge; summed per line below.
       LineTally& t = tally[std::min(a, b)];
       ++t.joins;
+      t.bent_joins +=
+          TurningCosine(mesh.point(mesh.from_vertex_handle(in)), mesh.point(v),
+                        mesh.point(mesh.to_vertex_handle(leaving[1]))) <
+          straight_cos;
       t.line_point_joins += LineEdgesAt(mesh, face_angle, v.idx())[0] >= 0;
     }
   }
@@ -120,12 +158,24 @@ std::vector<int> CreaseLineEdges(
     t.edges += tally[e].edges;
     t.joins += tally[e].joins;
     t.line_point_joins += tally[e].line_point_joins;
+    t.bent_joins += tally[e].bent_joins;
+    t.unframed += qualifies[e] != 2;
+    for (int k = 0; k < 2; ++k) {
+      const VertexHandle v = mesh.to_vertex_handle(
+          mesh.halfedge_handle(TriMesh::EdgeHandle(e), k));
+      if (joined[v.idx()]) continue;
+      ++t.ends;
+      t.strong_ends += OnStrongEdge(mesh, angle, upper_rad, v);
+    }
   }
   std::vector<int> out;
   for (int e : edges) {
     const LineTally& t = per_line[lines.Find(e)];
     const bool closed = t.joins == t.edges && t.edges >= 3;
-    if (closed || t.edges - t.line_point_joins >= kCreaseLineMinEdges) {
+    const bool ended = ended_lines && t.ends == 2 && t.strong_ends == 2 &&
+                       t.bent_joins == 0 && t.unframed == 0;
+    if (closed || ended ||
+        t.edges - t.line_point_joins >= kCreaseLineMinEdges) {
       out.push_back(e);
     }
   }

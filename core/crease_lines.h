@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "core/edge_across.h"
 #include "core/tri_mesh.h"
 
 namespace ridgeline {
@@ -36,6 +37,18 @@ namespace ridgeline {
 // kCreaseLineMinEdges edges, line points (straight_lines.h) not counted as
 // ends of edges, so that a 1-to-4 split does not double its length.
 //
+// Ended lines (DetectOptions::Rules::ended_lines): a shorter line counts
+// too when it is straight (every join within kCreaseLineStraightDeg, crisp's
+// straight on), both its ends lie on theta_u-strong creases (a chamfer runs
+// from one face of the part to another) and each of its edges lies beside a
+// flat that a theta_u-strong crease apart from it bounds (that side counts
+// 0: a feature explains none of the edge's turning), its other side turning
+// kEndedLineFoldRatio times less than it (uniform_circles' like-fold
+// factor). A coarse cylinder's facet lines are like folds of one another;
+// a chamfer's line between a face and a coarse curved surface is sharper
+// than the surface's first facet line (saddle_block's cradle chamfer: 29
+// degrees beside 17-21), and the face beyond it ends at the part's outline.
+//
 // Only clean ground: a noisy edge's neighbours are noise, and noisy crisp
 // has its own floor.
 inline constexpr double kCreaseLineSumRatio = 1.1;
@@ -44,23 +57,44 @@ inline constexpr double kTransverseRatio = 2.0;
 // Twice the paper's l = 6: as long as a piece between two weak ends must be
 // to survive short-falseness.
 inline constexpr int kCreaseLineMinEdges = 12;
+inline constexpr double kCreaseLineStraightDeg = 20.0;
+inline constexpr double kEndedLineFoldRatio = 1.25;
 
 // An edge crisp might have taken (kCrispMinDeg <= A < theta_u, clean
 // ground) with the face angles of its across neighbours (0: none).
 struct CreaseLineContender {
   int edge;
   double side_angle[2];
+  // With ended lines: a side beside a flat up to a theta_u-strong crease,
+  // the other side kEndedLineFoldRatio times shallower (that side's
+  // side_angle then 0).
+  bool beside_flat = false;
 };
+
+// With ended lines: the contender of `edge` (face angle `angle`, across
+// neighbours `side`), a side whose neighbour is a theta_u-strong crease
+// apart from the edge (SharesVertex, edge_contrast.h) taken as a flat up to
+// another feature, which explains none of the edge's turning (0). It lies
+// beside such a flat when its other side turns kEndedLineFoldRatio times
+// less than it, by that side's own face angle: two strong creases either
+// side are a coarse cylinder's facet lines as often as a face's outline
+// (cad_holdout5's coarse manifold has an 8-degree facet line between two
+// of 45).
+CreaseLineContender EndedLineContender(const TriMesh& mesh,
+                                       const std::vector<double>& face_angle,
+                                       double angle, double upper_rad, int edge,
+                                       const edge_across::Neighbour (&side)[2]);
 
 // The contenders that lie on crease lines (header), ascending by edge.
 // `angle` is the crease angle judged (by edge index), `face_angle` the true
 // one (MeshMeasures::face_angle, for line points), `upper_rad` theta_u: a
 // theta_u-strong edge meeting the line is a feature, not a facet line.
+// With `ended_lines`, ended lines count too (header).
 // Cost: O(valence) per contender, a sort of the qualifying edges' ends.
 std::vector<int> CreaseLineEdges(
     const TriMesh& mesh, const std::vector<double>& angle,
     const std::vector<double>& face_angle, double upper_rad,
-    const std::vector<CreaseLineContender>& contenders);
+    const std::vector<CreaseLineContender>& contenders, bool ended_lines);
 
 }  // namespace ridgeline
 

@@ -146,7 +146,7 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
                           rules.crisp_seeds && rules.crease_lines,
                           rules.broad_flats, rules.apart_strong_neighbours,
                           rules.along_faces, rules.noise_scaled_floor,
-                          rules.far_rims, rules.disk_rims}));
+                          rules.far_rims, rules.disk_rims, rules.ended_lines}));
     if (rules.crisp_seeds && rules.uniform_circles) {
       AddUniformCircles(mesh, measures, t.face_angle.upper_rad, j);
     }

@@ -48,6 +48,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"smooth_turning", &Rules::smooth_turning},
       {"crisp_seeds", &Rules::crisp_seeds},
       {"crease_lines", &Rules::crease_lines},
+      {"ended_lines", &Rules::ended_lines},
       {"broad_flats", &Rules::broad_flats},
       {"apart_strong_neighbours", &Rules::apart_strong_neighbours},
       {"along_faces", &Rules::along_faces},

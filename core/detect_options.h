@@ -95,6 +95,11 @@ struct DetectOptions {
     // every facet edge meeting it, seeds curves as crisp edges do, though
     // it fails crisp's single-edge contrast (core/crease_lines.h).
     bool crease_lines = true;
+    // With crease_lines: a short straight one, each edge beside a flat that
+    // a sharp crease bounds and sharper than its other side by 1.25, seeds
+    // too when both its ends lie on theta_u-strong creases: a chamfer's
+    // line between a face and a coarse curved surface (core/crease_lines.h).
+    bool ended_lines = true;
     // An edge between two broad planar faces of the part (planar patches
     // whose corners do not lie on two lines, as a facet's do) is no facet
     // line, and crisp when shallow (core/broad_flats.h).

@@ -362,15 +362,19 @@ class EdgeJudge {
   // The contenders crease lines (crease_lines.h) may take: on clean ground,
   // not crisp already (`crisp` ascending), with their sides' face angles.
   std::vector<CreaseLineContender> LineContenders(
-      const std::vector<Contender>& contenders,
-      const std::vector<int>& crisp) const {
+      const std::vector<Contender>& contenders, const std::vector<int>& crisp,
+      bool ended_lines) const {
     std::vector<CreaseLineContender> out;
     for (const Contender& c : contenders) {
       if (Noisy(c.edge) ||
           std::binary_search(crisp.begin(), crisp.end(), c.edge)) {
         continue;
       }
-      out.push_back({c.edge, {c.side[0].angle, c.side[1].angle}});
+      out.push_back(
+          ended_lines ? EndedLineContender(mesh_, m_.face_angle, angle_[c.edge],
+                                           face_.upper_rad, c.edge, c.side)
+                      : CreaseLineContender{
+                            c.edge, {c.side[0].angle, c.side[1].angle}});
     }
     return out;
   }
@@ -503,11 +507,11 @@ class EdgeJudge {
 void AddCreaseLines(const TriMesh& mesh, const MeshMeasures& m,
                     const std::vector<double>& angle, const UrlThresholds& face,
                     const EdgeJudge& judge,
-                    const std::vector<Contender>& contenders,
+                    const std::vector<Contender>& contenders, bool ended_lines,
                     EdgeContrast& out) {
-  const std::vector<int> lines =
-      CreaseLineEdges(mesh, angle, m.face_angle, face.upper_rad,
-                      judge.LineContenders(contenders, out.crisp));
+  const std::vector<int> lines = CreaseLineEdges(
+      mesh, angle, m.face_angle, face.upper_rad,
+      judge.LineContenders(contenders, out.crisp, ended_lines), ended_lines);
   if (lines.empty()) return;
   std::vector<int> crisp;
   std::set_union(out.crisp.begin(), out.crisp.end(), lines.begin(), lines.end(),
@@ -575,7 +579,8 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
   out.smooth_turning = SmoothTurning(mesh, candidates, angle);
   out.crisp = judge.Crisp(contenders);
   if (rules.crease_lines)
-    AddCreaseLines(mesh, m, angle, face, judge, contenders, out);
+    AddCreaseLines(mesh, m, angle, face, judge, contenders, rules.ended_lines,
+                   out);
   if (rules.broad_flats) AddBroadFlats(mesh, m, contenders, out);
   return out;
 }

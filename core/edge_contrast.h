@@ -181,6 +181,9 @@ struct ContrastRules {
   // round (a small disk's far side) makes no smooth-turning run (OnOwnRim,
   // disk_rims.h).
   bool disk_rims = false;
+  // With crease_lines: short straight crease lines whose ends lie on
+  // theta_u-strong creases (crease_lines.h, ended lines).
+  bool ended_lines = false;
 };
 
 // Do edges e and other have an end in common? The ends are those of their

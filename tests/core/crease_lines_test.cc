@@ -120,9 +120,9 @@ TEST(CreaseLinesTest, ARingAsSharpAsItsMeridiansIsNoCrease) {
   const MeshMeasures m = *ComputeMeasures(mesh, {});
   std::vector<CreaseLineContender> ring;
   for (int e : RingEdges(mesh, 4, 16)) ring.push_back({e, {0, 0}});
-  EXPECT_TRUE(
-      CreaseLineEdges(mesh, m.face_angle, m.face_angle, kFace.upper_rad, ring)
-          .empty());
+  EXPECT_TRUE(CreaseLineEdges(mesh, m.face_angle, m.face_angle, kFace.upper_rad,
+                              ring, true)
+                  .empty());
 }
 
 TEST(CreaseLinesTest, AnOpenLineMustBeLong) {
@@ -136,13 +136,67 @@ TEST(CreaseLinesTest, AnOpenLineMustBeLong) {
     std::vector<CreaseLineContender> line;
     for (int e : rim) line.push_back({e, {0, 0}});
     const std::vector<int> kept = CreaseLineEdges(
-        mesh, m.face_angle, m.face_angle, kFace.upper_rad, line);
+        mesh, m.face_angle, m.face_angle, kFace.upper_rad, line, true);
     if (segments - 1 >= kCreaseLineMinEdges) {
       EXPECT_EQ(kept, rim) << segments;
     } else {
       EXPECT_TRUE(kept.empty()) << segments;
     }
   }
+}
+
+// A prism 20 long whose roof rises from the right wall's eave (75 degrees)
+// at 15 degrees to a ridge (vertex 3) folding 25, then a 10-degree fold
+// (vertex 4) and a 70-degree eave on the left wall. The ridge is one edge
+// from one end face's outline to the other's, a flat up to the right eave
+// on one side, the 10-degree fold on the other.
+MeshArrays RoofMesh() {
+  return PrismMesh({{0, 0},
+                    {10, 0},
+                    {10, 5},
+                    {5.1704, 6.2941},
+                    {2.2160, 5.7732},
+                    {0, 4.9667}},
+                   20);
+}
+
+std::vector<int> EndedCrisp(const TriMesh& mesh, bool ended_lines) {
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  ContrastRules rules{true, true};
+  rules.ended_lines = ended_lines;
+  return ClassifyEdgeContrast(mesh, m, m.face_angle, kFace, nullptr, nullptr,
+                              nullptr, rules)
+      ->crisp;
+}
+
+TEST(CreaseLinesTest, AShortStraightLineBetweenStrongCreasesIsEnded) {
+  const TriMesh mesh = ToTriMesh(RoofMesh());
+  const int ridge = EdgeBetween(mesh, 3, 9);
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  EXPECT_NEAR(m.face_angle[ridge] / kRadPerDeg, 25, 0.1);
+  // One edge, going on into no edge of its angle: crisp alone refuses it.
+  EXPECT_TRUE(EndedCrisp(mesh, false).empty());
+  EXPECT_EQ(EndedCrisp(mesh, true), std::vector<int>{ridge});
+}
+
+TEST(CreaseLinesTest, AnEndedLineNeedsAFlatBesideIt) {
+  // The ridge's contender, and the same without a flat beside it (as a
+  // coarse cylinder's facet line beside its neighbours): no line, however
+  // its ends lie.
+  const TriMesh mesh = ToTriMesh(RoofMesh());
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  const int ridge = EdgeBetween(mesh, 3, 9);
+  std::vector<CreaseLineContender> line{{ridge, {0, 0}, true}};
+  EXPECT_EQ(CreaseLineEdges(mesh, m.face_angle, m.face_angle, kFace.upper_rad,
+                            line, true),
+            std::vector<int>{ridge});
+  EXPECT_TRUE(CreaseLineEdges(mesh, m.face_angle, m.face_angle, kFace.upper_rad,
+                              line, false)
+                  .empty());
+  line[0].beside_flat = false;
+  EXPECT_TRUE(CreaseLineEdges(mesh, m.face_angle, m.face_angle, kFace.upper_rad,
+                              line, true)
+                  .empty());
 }
 
 }  // namespace
