@@ -106,7 +106,7 @@ CreaseLineContender EndedLineContender(
 std::vector<int> CreaseLineEdges(
     const TriMesh& mesh, const std::vector<double>& angle,
     const std::vector<double>& face_angle, double upper_rad,
-    const std::vector<CreaseLineContender>& contenders, bool ended_lines) {
+    const std::vector<CreaseLineContender>& contenders, bool ended_only) {
   std::vector<uint8_t> qualifies(mesh.n_edges(), 0);
   std::vector<int> edges;
   for (const CreaseLineContender& c : contenders) {
@@ -172,10 +172,10 @@ std::vector<int> CreaseLineEdges(
   for (int e : edges) {
     const LineTally& t = per_line[lines.Find(e)];
     const bool closed = t.joins == t.edges && t.edges >= 3;
-    const bool ended = ended_lines && t.ends == 2 && t.strong_ends == 2 &&
-                       t.bent_joins == 0 && t.unframed == 0;
-    if (closed || ended ||
-        t.edges - t.line_point_joins >= kCreaseLineMinEdges) {
+    const bool ended = t.ends == 2 && t.strong_ends == 2 && t.bent_joins == 0 &&
+                       t.unframed == 0;
+    const bool long_line = t.edges - t.line_point_joins >= kCreaseLineMinEdges;
+    if (ended_only ? ended : closed || long_line) {
       out.push_back(e);
     }
   }

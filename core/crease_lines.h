@@ -89,12 +89,14 @@ CreaseLineContender EndedLineContender(const TriMesh& mesh,
 // `angle` is the crease angle judged (by edge index), `face_angle` the true
 // one (MeshMeasures::face_angle, for line points), `upper_rad` theta_u: a
 // theta_u-strong edge meeting the line is a feature, not a facet line.
-// With `ended_lines`, ended lines count too (header).
+// With `ended_only`, the ended lines (header) and no others: the contenders
+// are then EndedLineContender's, whose flat sides count 0, and closed or
+// long lines are judged by the true sides alone (a separate call).
 // Cost: O(valence) per contender, a sort of the qualifying edges' ends.
 std::vector<int> CreaseLineEdges(
     const TriMesh& mesh, const std::vector<double>& angle,
     const std::vector<double>& face_angle, double upper_rad,
-    const std::vector<CreaseLineContender>& contenders, bool ended_lines);
+    const std::vector<CreaseLineContender>& contenders, bool ended_only);
 
 }  // namespace ridgeline
 

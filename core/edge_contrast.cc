@@ -509,9 +509,18 @@ void AddCreaseLines(const TriMesh& mesh, const MeshMeasures& m,
                     const EdgeJudge& judge,
                     const std::vector<Contender>& contenders, bool ended_lines,
                     EdgeContrast& out) {
-  const std::vector<int> lines = CreaseLineEdges(
+  std::vector<int> lines = CreaseLineEdges(
       mesh, angle, m.face_angle, face.upper_rad,
-      judge.LineContenders(contenders, out.crisp, ended_lines), ended_lines);
+      judge.LineContenders(contenders, out.crisp, false), false);
+  if (ended_lines) {
+    const std::vector<int> ended = CreaseLineEdges(
+        mesh, angle, m.face_angle, face.upper_rad,
+        judge.LineContenders(contenders, out.crisp, true), true);
+    std::vector<int> both;
+    std::set_union(lines.begin(), lines.end(), ended.begin(), ended.end(),
+                   std::back_inserter(both));
+    lines = std::move(both);
+  }
   if (lines.empty()) return;
   std::vector<int> crisp;
   std::set_union(out.crisp.begin(), out.crisp.end(), lines.begin(), lines.end(),

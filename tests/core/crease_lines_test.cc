@@ -121,7 +121,7 @@ TEST(CreaseLinesTest, ARingAsSharpAsItsMeridiansIsNoCrease) {
   std::vector<CreaseLineContender> ring;
   for (int e : RingEdges(mesh, 4, 16)) ring.push_back({e, {0, 0}});
   EXPECT_TRUE(CreaseLineEdges(mesh, m.face_angle, m.face_angle, kFace.upper_rad,
-                              ring, true)
+                              ring, false)
                   .empty());
 }
 
@@ -136,7 +136,7 @@ TEST(CreaseLinesTest, AnOpenLineMustBeLong) {
     std::vector<CreaseLineContender> line;
     for (int e : rim) line.push_back({e, {0, 0}});
     const std::vector<int> kept = CreaseLineEdges(
-        mesh, m.face_angle, m.face_angle, kFace.upper_rad, line, true);
+        mesh, m.face_angle, m.face_angle, kFace.upper_rad, line, false);
     if (segments - 1 >= kCreaseLineMinEdges) {
       EXPECT_EQ(kept, rim) << segments;
     } else {
