@@ -205,7 +205,7 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
                           rules.crisp_seeds && rules.crease_lines,
                           rules.broad_flats, rules.apart_strong_neighbours,
                           rules.along_faces, rules.noise_scaled_floor,
-                          rules.far_rims, rules.disk_rims}));
+                          rules.far_rims, rules.disk_rims, rules.ended_lines}));
     RIDGELINE_RETURN_IF_ERROR(
         CirclesAndCylinders(mesh, measures, crease, t, control, j));
   }
