@@ -60,6 +60,7 @@ add_library(ridgeline_core
   piece_spans.cc
   polyline.cc
   prepared_mesh.cc
+  revolved_folds.cc
   second_look.cc
   sharp_line_gap.cc
   straight_lines.cc

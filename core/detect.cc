@@ -25,6 +25,7 @@
 #include "core/mesh_intake.h"
 #include "core/noisy_growing.h"
 #include "core/prepared_mesh.h"
+#include "core/revolved_folds.h"
 #include "core/second_look.h"
 #include "core/smooth_turning.h"
 #include "core/stage_clock.h"
@@ -108,6 +109,29 @@ void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
   crisp.swap(merged);
 }
 
+// Revolved folds (core/revolved_folds.h) leave the crisp seeds: on clean
+// ground only (a noisy band's points lie on no surface).
+void DropRevolvedFolds(const TriMesh& mesh, const MeshMeasures& measures,
+                       const std::vector<double>& crease, double max_rad,
+                       EdgeJudgement& j) {
+  std::vector<int>& crisp = j.contrast.crisp;
+  std::vector<int> folds;
+  if (j.noisy()) {
+    std::vector<int> clean;
+    for (int e : crisp) {
+      if (!j.noise.noisy_edge[e]) clean.push_back(e);
+    }
+    folds = RevolvedFoldEdges(mesh, measures, crease, max_rad, clean);
+  } else {
+    folds = RevolvedFoldEdges(mesh, measures, crease, max_rad, crisp);
+  }
+  if (folds.empty()) return;
+  std::vector<int> kept;
+  std::set_difference(crisp.begin(), crisp.end(), folds.begin(), folds.end(),
+                      std::back_inserter(kept));
+  crisp.swap(kept);
+}
+
 // Ridgeline's stages before the paper's curves, each as its rule says
 // (DetectorThresholds::rules): local noise, line averaging on noisy edges,
 // edge contrast (smooth-turning facet lines flattened, crisp creases found
@@ -147,6 +171,9 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
                           rules.broad_flats, rules.apart_strong_neighbours,
                           rules.along_faces, rules.noise_scaled_floor,
                           rules.far_rims, rules.disk_rims}));
+    if (rules.crisp_seeds && rules.revolved_folds) {
+      DropRevolvedFolds(mesh, measures, crease, t.face_angle.upper_rad, j);
+    }
     if (rules.crisp_seeds && rules.uniform_circles) {
       AddUniformCircles(mesh, measures, t.face_angle.upper_rad, j);
     }

@@ -119,6 +119,10 @@ struct DetectOptions {
     // plane at one radius, that no facet run beside it outfolds, seeds a
     // curve however shallow (core/uniform_circles.h).
     bool uniform_circles = true;
+    // With crisp_seeds: a crisp edge whose band (the faces reached across
+    // edges below theta_u) lies on one cone or cylinder is a fold of its
+    // facets, not crisp (core/revolved_folds.h).
+    bool revolved_folds = true;
     // A long-false curve most of whose edges' sides, each fitted as a
     // smooth surface of its own, meet at the edge's angle is a crease
     // between two curved surfaces, kept (core/fitted_creases.h).

@@ -36,7 +36,7 @@ const std::vector<std::string> kSettings = {"relative", "delaunay"};
 const std::vector<PartRatchet> kRatchets = {
     {"grooved_sleeve", 0.9684, 0},
     {"bent_bracket", 1.0, 0},
-    {"ribbed_cap", 0.9974, 7},
+    {"ribbed_cap", 1.0, 0},
     {"flatted_shaft", 0.9866, 0},
     {"hole_sizes", 1.0, 0},
     {"clevis", 0.9940, 0},
@@ -81,8 +81,12 @@ TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
   // sleeve's 11): pooled 0.9946 (Delaunay 0.9909), 15/22 exact. The
   // clevis's Delaunay wrench-flat line that only the noisy rules had kept
   // is lost (0.9970 -> 0.9940).
-  EXPECT_GE(f.pooled.F1(), 0.9945);
-  EXPECT_GE(f.style.F1(), 0.9908);
+  // Session 12's revolved_folds (core/revolved_folds.h): the Delaunay
+  // ribbed cap's 7 false edges, a 12-chord facet circle of 11 degrees on
+  // one surface of revolution, are folds (ribbed_cap 0.9974 -> 1.0, exact):
+  // pooled 0.9950 (Delaunay 0.9920), 16/22 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9949);
+  EXPECT_GE(f.style.F1(), 0.9919);
 }
 
 }  // namespace

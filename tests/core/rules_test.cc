@@ -31,7 +31,9 @@
 // sleeve, whose facet folds fit one smooth surface and need smooth folds;
 // the Delaunay handwheel needs either of those two, so neither alone; the
 // sixth holdout's angular sprocket, whose chain chamfer crosses each tooth-tip
-// round in one chord between sharp edges, a sharp line's gap), or
+// round in one chord between sharp edges, a sharp line's gap; the fifth
+// holdout's Delaunay ribbed cap, whose facet circle on one surface of
+// revolution is a revolved fold), or
 // else on the analytic
 // CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
 // noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
@@ -178,7 +180,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout/domed_cylinder_coarse.stl",
       dir + "/cad_holdout5/flatted_shaft_delaunay.stl",
       dir + "/cad_holdout5/grooved_sleeve_delaunay.stl",
-      dir + "/cad_holdout6/sprocket_angular.stl"};
+      dir + "/cad_holdout6/sprocket_angular.stl",
+      dir + "/cad_holdout5/ribbed_cap_delaunay.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);

@@ -1,0 +1,303 @@
+#include "core/revolved_folds.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/angles.h"
+
+namespace ridgeline {
+namespace {
+
+using Vec3 = OpenMesh::Vec3d;
+
+// The axis refinement: first step, and the step at which it stops.
+constexpr double kFirstStepDeg = 8;
+constexpr double kLastStepDeg = 0.01;
+// A best candidate this far off (of the band's size) is not refined.
+constexpr double kRefineMaxResidual = 0.05;
+// Power iterations for the 3 x 3 eigenvectors (they converge in far fewer).
+constexpr int kPowerSteps = 32;
+// Rim chords kept as axis candidates, and how far off parallel two must be
+// (the sine of their angle) for their cross product to count.
+constexpr size_t kRimCandidates = 8;
+constexpr double kRimMinSine = 0.2;
+
+struct Profile {
+  double cx = 0, cy = 0;       // The axis, in the frame normal to it.
+  double residual = INFINITY;  // Largest profile miss / the band's size.
+};
+
+// Two unit vectors completing `axis` (unit) to an orthonormal frame.
+std::array<Vec3, 2> Frame(const Vec3& axis) {
+  const Vec3 t = std::fabs(axis[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+  const Vec3 u = OpenMesh::cross(axis, t).normalized();
+  return {u, OpenMesh::cross(axis, u)};
+}
+
+// Least squares of sum_k c_k col_k = rhs over the first `n` columns (normal
+// equations, partial pivoting); false when they are singular.
+bool Solve(std::array<std::array<double, 6>, 5> s, int n,
+           std::array<double, 5>& x) {
+  for (int c = 0; c < n; ++c) {
+    int pivot = c;
+    for (int r = c + 1; r < n; ++r) {
+      if (std::fabs(s[r][c]) > std::fabs(s[pivot][c])) pivot = r;
+    }
+    if (!(std::fabs(s[pivot][c]) > 1e-12 * (1 + std::fabs(s[0][0])))) {
+      return false;
+    }
+    std::swap(s[c], s[pivot]);
+    for (int r = c + 1; r < n; ++r) {
+      const double f = s[r][c] / s[c][c];
+      for (int k = c; k < n; ++k) s[r][k] -= f * s[c][k];
+      s[r][5] -= f * s[c][5];
+    }
+  }
+  for (int c = n - 1; c >= 0; --c) {
+    double v = s[c][5];
+    for (int k = c + 1; k < n; ++k) v -= s[c][k] * x[k];
+    x[c] = v / s[c][c];
+  }
+  return true;
+}
+
+// The axis's position for direction `axis`: the algebraic fit of
+// x^2 + y^2 + D x + E y + F + G h + H h^2 = 0 (a cone's section radius is
+// linear in the height h; a circle alone when the heights are all one),
+// then the radius fitted as a line in h and its largest miss.
+Profile FitProfile(const std::vector<Vec3>& points, const Vec3& axis,
+                   double size) {
+  const std::array<Vec3, 2> f = Frame(axis);
+  std::array<std::array<double, 6>, 5> s{};
+  for (const Vec3& p : points) {
+    const double x = OpenMesh::dot(p, f[0]), y = OpenMesh::dot(p, f[1]);
+    const double h = OpenMesh::dot(p, axis) / size;
+    const double row[5] = {x, y, 1, h, h * h};
+    const double z = -(x * x + y * y);
+    for (int i = 0; i < 5; ++i) {
+      s[i][5] += row[i] * z;
+      for (int j = 0; j < 5; ++j) s[i][j] += row[i] * row[j];
+    }
+  }
+  std::array<double, 5> sol{};
+  Profile out;
+  if (!Solve(s, 5, sol) && !Solve(s, 3, sol)) return out;
+  out.cx = -sol[0] / 2, out.cy = -sol[1] / 2;
+  std::vector<double> h, rho;
+  double mh = 0, mr = 0;
+  for (const Vec3& p : points) {
+    h.push_back(OpenMesh::dot(p, axis));
+    rho.push_back(std::hypot(OpenMesh::dot(p, f[0]) - out.cx,
+                             OpenMesh::dot(p, f[1]) - out.cy));
+    mh += h.back(), mr += rho.back();
+  }
+  mh /= points.size(), mr /= points.size();
+  double shh = 0, shr = 0;
+  for (size_t i = 0; i < h.size(); ++i) {
+    shh += (h[i] - mh) * (h[i] - mh), shr += (h[i] - mh) * (rho[i] - mr);
+  }
+  const double k = shh > 1e-18 * size * size ? shr / shh : 0;
+  double worst = 0;
+  for (size_t i = 0; i < h.size(); ++i) {
+    worst = std::max(worst, std::fabs(rho[i] - mr - k * (h[i] - mh)));
+  }
+  out.residual = worst / size;
+  return out;
+}
+
+// `v` turned by `angle` about the unit `axis` (Rodrigues).
+Vec3 Turned(const Vec3& v, const Vec3& axis, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return (v * c + OpenMesh::cross(axis, v) * s +
+          axis * (OpenMesh::dot(axis, v) * (1 - c)))
+      .normalized();
+}
+
+// `axis` refined by turning it in halving steps while the fit improves.
+Vec3 Refined(const std::vector<Vec3>& points, double size, Vec3 axis,
+             Profile& fit) {
+  double step = kFirstStepDeg * kRadPerDeg;
+  for (int i = 0; i < kRevolvedMaxSteps && step >= kLastStepDeg * kRadPerDeg;
+       ++i) {
+    bool better = false;
+    for (const Vec3& about : Frame(axis)) {
+      for (double sign : {1.0, -1.0}) {
+        const Vec3 a = Turned(axis, about, sign * step);
+        const Profile c = FitProfile(points, a, size);
+        if (c.residual < fit.residual) fit = c, axis = a, better = true;
+      }
+    }
+    if (!better) step /= 2;
+  }
+  return axis;
+}
+
+// The unit direction least along the normals (centred about their mean:
+// a cone's normals lie in one plane normal to its axis; not centred: a
+// cylinder's pass through the origin too): the smallest eigenvector of
+// their scatter, by power iteration on trace - scatter.
+Vec3 LeastScatter(const std::vector<Vec3>& normals, bool centred) {
+  Vec3 mean(0, 0, 0);
+  if (centred) {
+    for (const Vec3& n : normals) mean += n;
+    mean /= normals.size();
+  }
+  double s[3][3] = {};
+  for (const Vec3& n : normals) {
+    const Vec3 d = n - mean;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) s[i][j] -= d[i] * d[j];
+    }
+  }
+  const double trace = -(s[0][0] + s[1][1] + s[2][2]);
+  for (int i = 0; i < 3; ++i) s[i][i] += trace;
+  Vec3 a(0.577, 0.578, 0.579);
+  for (int k = 0; k < kPowerSteps; ++k) {
+    Vec3 b(0, 0, 0);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) b[i] += s[i][j] * a[j];
+    }
+    if (!(b.norm() > 0)) break;
+    a = b.normalized();
+  }
+  return a;
+}
+
+// Where the axis may lie: least along the normals (centred or not), or
+// normal to two rim chords (the band's edges at theta_u or more: chords of
+// circles round the axis where the band is a cone's or a cylinder's).
+std::vector<Vec3> AxisCandidates(const std::vector<Vec3>& normals,
+                                 const std::vector<Vec3>& rims) {
+  std::vector<Vec3> out = {LeastScatter(normals, true),
+                           LeastScatter(normals, false)};
+  for (size_t i = 0; i < rims.size(); ++i) {
+    for (size_t k = i + 1; k < rims.size(); ++k) {
+      const Vec3 c = OpenMesh::cross(rims[i], rims[k]);
+      if (c.norm() >= kRimMinSine) out.push_back(c.normalized());
+    }
+  }
+  return out;
+}
+
+// Do the points turn round the axis: kRevolvedMinSpanDeg covered, at
+// kRevolvedMinPositions distinct angles?
+bool TurnsRound(const std::vector<Vec3>& points, const Vec3& axis,
+                const Profile& fit) {
+  const std::array<Vec3, 2> f = Frame(axis);
+  std::vector<double> angle;
+  for (const Vec3& p : points) {
+    angle.push_back(std::atan2(OpenMesh::dot(p, f[1]) - fit.cy,
+                               OpenMesh::dot(p, f[0]) - fit.cx) /
+                    kRadPerDeg);
+  }
+  std::sort(angle.begin(), angle.end());
+  std::vector<double> gap;
+  for (size_t i = 1; i < angle.size(); ++i) {
+    gap.push_back(angle[i] - angle[i - 1]);
+  }
+  gap.push_back(angle.front() + 360 - angle.back());
+  const double widest = *std::max_element(gap.begin(), gap.end());
+  const auto positions = std::count_if(
+      gap.begin(), gap.end(), [](double g) { return g > kRevolvedSameDeg; });
+  return 360 - widest >= kRevolvedMinSpanDeg &&
+         positions >= kRevolvedMinPositions;
+}
+
+// The band of edge e: faces reached from its two faces across edges below
+// `max_rad`, at most kRevolvedRings faces away and kRevolvedMaxFaces in all.
+std::vector<TriMesh::FaceHandle> Band(const TriMesh& mesh,
+                                      const std::vector<double>& crease,
+                                      double max_rad, int e,
+                                      std::vector<Vec3>& rims) {
+  rims.clear();
+  std::vector<TriMesh::FaceHandle> band;
+  for (int side = 0; side < 2; ++side) {
+    const auto f =
+        mesh.face_handle(mesh.halfedge_handle(TriMesh::EdgeHandle(e), side));
+    if (f.is_valid()) band.push_back(f);
+  }
+  size_t begin = 0;
+  for (int ring = 0; ring < kRevolvedRings; ++ring) {
+    const size_t end = band.size();
+    for (size_t i = begin; i < end; ++i) {
+      for (auto h : mesh.fh_range(band[i])) {
+        const auto g = mesh.opposite_halfedge_handle(h);
+        const auto next = mesh.face_handle(g);
+        if (!next.is_valid()) continue;
+        if (!(crease[mesh.edge_handle(h).idx()] < max_rad)) {
+          const Vec3 d = mesh.calc_edge_vector(h);
+          if (d.norm() > 0 && rims.size() < kRimCandidates) {
+            rims.push_back(d.normalized());
+          }
+          continue;
+        }
+        if (std::find(band.begin(), band.end(), next) != band.end()) continue;
+        if (static_cast<int>(band.size()) >= kRevolvedMaxFaces) return band;
+        band.push_back(next);
+      }
+    }
+    begin = end;
+  }
+  return band;
+}
+
+// Edge e judged by the header's rules over its band.
+bool Revolved(const TriMesh& mesh, const MeshMeasures& m,
+              const std::vector<double>& crease, double max_rad, int e) {
+  std::vector<Vec3> rims;
+  const std::vector<TriMesh::FaceHandle> band =
+      Band(mesh, crease, max_rad, e, rims);
+  const double same = std::cos(kRevolvedSameDeg * kRadPerDeg);
+  std::vector<Vec3> normals, distinct;
+  std::vector<int> ids;
+  for (auto f : band) {
+    const Vec3& n = m.face_normal[f.idx()];
+    normals.push_back(n);
+    if (std::none_of(distinct.begin(), distinct.end(), [&](const Vec3& k) {
+          return OpenMesh::dot(k, n) >= same;
+        })) {
+      distinct.push_back(n);
+    }
+    for (auto v : mesh.fv_range(f)) ids.push_back(v.idx());
+  }
+  if (static_cast<int>(distinct.size()) < kRevolvedMinNormals) return false;
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  const Vec3 origin = mesh.point(TriMesh::VertexHandle(ids.front()));
+  std::vector<Vec3> points;
+  Vec3 lo(INFINITY, INFINITY, INFINITY), hi = -lo;
+  for (int v : ids) {
+    points.push_back(mesh.point(TriMesh::VertexHandle(v)) - origin);
+    lo.minimize(points.back()), hi.maximize(points.back());
+  }
+  const double size = (hi - lo).norm();
+  if (!(size > 0)) return false;
+  Profile fit;
+  Vec3 axis(0, 0, 1);
+  for (const Vec3& a : AxisCandidates(normals, rims)) {
+    const Profile c = FitProfile(points, a, size);
+    if (c.residual < fit.residual) fit = c, axis = a;
+  }
+  if (!(fit.residual <= kRefineMaxResidual)) return false;
+  axis = Refined(points, size, axis, fit);
+  return fit.residual <= kRevolvedResidual && TurnsRound(points, axis, fit);
+}
+
+}  // namespace
+
+std::vector<int> RevolvedFoldEdges(const TriMesh& mesh,
+                                   const MeshMeasures& measures,
+                                   const std::vector<double>& crease,
+                                   double max_rad,
+                                   const std::vector<int>& crisp) {
+  std::vector<int> out;
+  for (int e : crisp) {
+    if (mesh.is_boundary(TriMesh::EdgeHandle(e)) || !(crease[e] < max_rad))
+      continue;
+    if (Revolved(mesh, measures, crease, max_rad, e)) out.push_back(e);
+  }
+  return out;
+}
+
+}  // namespace ridgeline
