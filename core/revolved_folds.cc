@@ -273,14 +273,17 @@ bool Revolved(const TriMesh& mesh, const MeshMeasures& m,
   }
   const double size = (hi - lo).norm();
   if (!(size > 0)) return false;
+  // In units of the band's size, so that the fit (its pivots, its
+  // residual) reads a part at any scale alike.
+  for (Vec3& p : points) p /= size;
   Profile fit;
   Vec3 axis(0, 0, 1);
   for (const Vec3& a : AxisCandidates(normals, rims)) {
-    const Profile c = FitProfile(points, a, size);
+    const Profile c = FitProfile(points, a, 1.0);
     if (c.residual < fit.residual) fit = c, axis = a;
   }
   if (!(fit.residual <= kRefineMaxResidual)) return false;
-  axis = Refined(points, size, axis, fit);
+  axis = Refined(points, 1.0, axis, fit);
   return fit.residual <= kRevolvedResidual && TurnsRound(points, axis, fit);
 }
 

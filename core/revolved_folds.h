@@ -33,12 +33,12 @@ namespace ridgeline {
 // function of its height along it. A crease lies between two surfaces, and
 // its band takes in both: two coaxial cones meeting at 10 degrees put the
 // profile's points on two lines, off any one line by about an eighth of
-// the fold (in radians) of the band's size, kRevolvedResidual of it is a
-// fold of 1 degree. Planes beside a crease give no circle at all, and a
-// prism's lines or a strip-faceted cylinder give too few positions round
-// the axis (kRevolvedMinPositions; the run rules' case, as in
-// inscribed_cylinder.h). The band must turn round the axis: at least
-// kRevolvedMinSpanDeg of it, at kRevolvedMinPositions angles
+// the fold (in radians) of the band's size: kRevolvedResidual of it is a
+// fold well under a degree, far below the crisp floor (kCrispMinDeg). Planes
+// beside a crease give no circle at all, and a prism's lines or a strip-faceted
+// cylinder give too few positions round the axis (kRevolvedMinPositions; the
+// run rules' case, as in inscribed_cylinder.h). The band must turn round the
+// axis: at least kRevolvedMinSpanDeg of it, at kRevolvedMinPositions angles
 // kRevolvedSameDeg apart, and with kRevolvedMinNormals distinct normals.
 //
 // Returns (ascending) the edges of `crisp` (ascending edge indices) whose

@@ -133,6 +133,28 @@ TEST(RevolvedFoldsTest, InvariantToRigidMotionFarFromTheOrigin) {
             at_origin.folds);
 }
 
+TEST(RevolvedFoldsTest, InvariantToScale) {
+  const MeshArrays m = Revolved({{0, 8, false},
+                                 {0, 5.8, false},
+                                 {0.47, 5.33, true},
+                                 {0.8, 5.0, false},
+                                 {5, 5.0, false}});
+  const Judged at_one = Judge(m, 0, 0.8);
+  ASSERT_FALSE(at_one.folds.empty());
+  for (double scale : {1e-3, 1e3}) {
+    MeshArrays scaled = m;
+    for (auto& p : scaled.positions) {
+      for (double& c : p) c *= scale;
+    }
+    const TriMesh mesh = ToTriMesh(scaled);
+    const MeshMeasures measures = ComputeMeasures(mesh, {}).value();
+    EXPECT_EQ(RevolvedFoldEdges(mesh, measures, measures.face_angle, kUpper,
+                                at_one.band),
+              at_one.folds)
+        << scale;
+  }
+}
+
 // Planes meeting at a shallow crease lie on no surface of revolution.
 TEST(RevolvedFoldsTest, PlanarCreasesAreNot) {
   for (const MeshArrays& m : {PrismMesh(RegularPolygon(16), 2.0),
