@@ -101,7 +101,12 @@ std::vector<const DetectOptions::NamedRule*> RulesWithNoEffect(
 // live only with that other rule off. uniform_circles (core/uniform_circles.h)
 // seeds the holdout domed cylinder's 25-degree rim, which crease_lines alone
 // found before; crease_lines is kept for shallow creases that are not closed
-// circles, which uniform_circles cannot see.
+// circles, which uniform_circles cannot see. revolved_folds
+// (core/revolved_folds.h) also finds the groove-bottom diagonals of the gmsh
+// tapered spindle (a cylinder band between two wall creases), which
+// apart_strong_neighbours alone kept from being crisp, and the Delaunay
+// grooved sleeve's bore folds, which smooth_folds alone dropped; both are
+// kept for bands that are no surface of revolution.
 struct BackedUpRule {
   const char* rule;
   const char* backup;  // The rule that also finds its cases.
@@ -110,6 +115,10 @@ struct BackedUpRule {
 const BackedUpRule kBackedUp[] = {
     {"crease_lines", "uniform_circles",
      "/cad_holdout/domed_cylinder_typical.stl"},
+    {"apart_strong_neighbours", "revolved_folds",
+     "/cad_holdout3/tapered_spindle_gmsh.stl"},
+    {"smooth_folds", "revolved_folds",
+     "/cad_holdout5/grooved_sleeve_delaunay.stl"},
 };
 
 bool IsBackedUp(const std::string& name) {
