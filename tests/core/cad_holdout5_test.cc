@@ -36,7 +36,7 @@ const std::vector<std::string> kSettings = {"relative", "delaunay"};
 const std::vector<PartRatchet> kRatchets = {
     {"grooved_sleeve", 0.9906, 0},
     {"bent_bracket", 1.0, 0},
-    {"ribbed_cap", 0.9974, 7},
+    {"ribbed_cap", 1.0, 0},
     {"flatted_shaft", 0.9866, 0},
     {"hole_sizes", 1.0, 0},
     {"clevis", 0.9940, 0},
@@ -85,8 +85,12 @@ TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
   // 31-degree Delaunay circle, a 12-gon turning more than it folds) and a
   // skip edge over 3x a chord's fold across it is no fillet facet ring (the
   // sleeve's 10-degree taper circle): 0.9974 (Delaunay 0.9929), 17/22.
-  EXPECT_GE(f.pooled.F1(), 0.9973);
-  EXPECT_GE(f.style.F1(), 0.9928);
+  // Session 12's revolved_folds (core/revolved_folds.h): the Delaunay
+  // ribbed cap's 7 false edges, a 12-chord facet circle of 11 degrees on
+  // one surface of revolution, are folds (ribbed_cap 0.9974 -> 1.0, exact):
+  // together pooled 0.9978 (Delaunay 0.9940), 18/22 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9977);
+  EXPECT_GE(f.style.F1(), 0.9939);
 }
 
 }  // namespace

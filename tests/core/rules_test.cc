@@ -33,7 +33,9 @@
 // sixth holdout's angular sprocket, whose chain chamfer crosses each tooth-tip
 // round in one chord between sharp edges, a sharp line's gap; the seventh
 // holdout's graded saddle block, whose cradle chamfer's top line is a short
-// ended line between the end faces' outlines), or
+// ended line between the end faces' outlines; the fifth
+// holdout's Delaunay ribbed cap, whose facet circle on one surface of
+// revolution is a revolved fold), or
 // else on the analytic
 // CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
 // noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
@@ -101,7 +103,12 @@ std::vector<const DetectOptions::NamedRule*> RulesWithNoEffect(
 // live only with that other rule off. uniform_circles (core/uniform_circles.h)
 // seeds the holdout domed cylinder's 25-degree rim, which crease_lines alone
 // found before; crease_lines is kept for shallow creases that are not closed
-// circles, which uniform_circles cannot see.
+// circles, which uniform_circles cannot see. revolved_folds
+// (core/revolved_folds.h) also finds the groove-bottom diagonals of the gmsh
+// tapered spindle (a cylinder band between two wall creases), which
+// apart_strong_neighbours alone kept from being crisp, and the Delaunay
+// grooved sleeve's bore folds, which smooth_folds alone dropped; both are
+// kept for bands that are no surface of revolution.
 struct BackedUpRule {
   const char* rule;
   const char* backup;  // The rule that also finds its cases.
@@ -110,6 +117,10 @@ struct BackedUpRule {
 const BackedUpRule kBackedUp[] = {
     {"crease_lines", "uniform_circles",
      "/cad_holdout/domed_cylinder_typical.stl"},
+    {"apart_strong_neighbours", "revolved_folds",
+     "/cad_holdout3/tapered_spindle_gmsh.stl"},
+    {"smooth_folds", "revolved_folds",
+     "/cad_holdout5/grooved_sleeve_delaunay.stl"},
 };
 
 bool IsBackedUp(const std::string& name) {
@@ -182,7 +193,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout5/flatted_shaft_delaunay.stl",
       dir + "/cad_holdout5/grooved_sleeve_delaunay.stl",
       dir + "/cad_holdout6/sprocket_angular.stl",
-      dir + "/cad_holdout7/saddle_block_graded.stl"};
+      dir + "/cad_holdout7/saddle_block_graded.stl",
+      dir + "/cad_holdout5/ribbed_cap_delaunay.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
