@@ -40,7 +40,7 @@ const std::vector<std::string> kBRepMeshOnly = {"gear_blank"};
 // cast_housing 1 / 1, slotted_clamp 1 / 1, vee_block 0.991 / 0.991,
 // weld_neck 0.948 / 0.980.
 const std::vector<PartRatchet> kRatchets = {
-    {"keyed_hub", 0.9913, 0}, {"eccentric_shaft", 0.9482, 0},
+    {"keyed_hub", 0.9913, 0}, {"eccentric_shaft", 0.9752, 0},
     {"pillow_block", 1.0, 0}, {"socket_screw", 0.9814, 0},
     {"valve_body", 1.0, 0},   {"gear_blank", 1.0, 0},
     {"cast_housing", 1.0, 0}, {"slotted_clamp", 1.0, 0},
@@ -85,9 +85,13 @@ TEST(CadHoldout8Test, EdgeF1HoldsItsRatchets) {
   // circle and lobe chamfer curves on the gmsh mesh and its 30-degree
   // groove circle on the FreeCAD mesh, the hub's 37-degree keyway-chamfer
   // curves.
-  EXPECT_GE(f.pooled.F1(), 0.9915);
+  // Session 12's merge, judged here once: uniform circles growing round
+  // themselves take the shaft's 30-degree groove circle on the FreeCAD
+  // mesh (eccentric_shaft 0.9482 -> 0.9752): pooled 0.9933 (proportional
+  // 0.9961), 12 of 19 exact, still no false edges.
+  EXPECT_GE(f.pooled.F1(), 0.9932);
   EXPECT_GE(f.style.F1(), 0.9890);
-  EXPECT_GE(proportional.F1(), 0.9932);
+  EXPECT_GE(proportional.F1(), 0.9960);
 }
 
 }  // namespace
