@@ -107,42 +107,47 @@ std::vector<int> CreaseLineEdges(
     const TriMesh& mesh, const std::vector<double>& angle,
     const std::vector<double>& face_angle, double upper_rad,
     const std::vector<CreaseLineContender>& contenders, bool ended_only) {
-  std::vector<uint8_t> qualifies(mesh.n_edges(), 0);
+  // slot[e]: e's place in `edges` (-1: does not qualify). Tallies and
+  // joins are kept per qualifying edge, not per mesh edge: a few of them
+  // against the whole mesh's edges.
+  std::vector<int> slot(mesh.n_edges(), -1);
   std::vector<int> edges;
+  std::vector<uint8_t> framed;
   for (const CreaseLineContender& c : contenders) {
     if (Qualifies(mesh, angle, upper_rad, c)) {
-      qualifies[c.edge] = c.beside_flat ? 2 : 1;
+      slot[c.edge] = static_cast<int>(edges.size());
       edges.push_back(c.edge);
+      framed.push_back(c.beside_flat);
     }
   }
   if (edges.empty()) return {};
   // Join where exactly two qualifying edges meet and continue each other.
-  DisjointSets lines(mesh.n_edges());
-  std::vector<LineTally> tally(mesh.n_edges());
+  DisjointSets lines(edges.size());
+  std::vector<LineTally> tally(edges.size());
   std::vector<uint8_t> seen(mesh.n_vertices(), 0);
   std::vector<uint8_t> joined(mesh.n_vertices(), 0);
   const double straight_cos = std::cos(kCreaseLineStraightDeg * kRadPerDeg);
-  for (int e : edges) {
-    ++tally[e].edges;
+  for (size_t i = 0; i < edges.size(); ++i) {
+    ++tally[i].edges;
     for (int k = 0; k < 2; ++k) {
       const HalfedgeHandle arriving =
-          mesh.halfedge_handle(TriMesh::EdgeHandle(e), k);
+          mesh.halfedge_handle(TriMesh::EdgeHandle(edges[i]), k);
       const VertexHandle v = mesh.to_vertex_handle(arriving);
       if (seen[v.idx()] || edge_across::IsHub(mesh, v)) continue;
       seen[v.idx()] = 1;
       HalfedgeHandle leaving[3];
       int n = 0;
       for (HalfedgeHandle g : mesh.voh_range(v)) {
-        if (qualifies[mesh.edge_handle(g).idx()] && n < 3) leaving[n++] = g;
+        if (slot[mesh.edge_handle(g).idx()] >= 0 && n < 3) leaving[n++] = g;
       }
       if (n != 2) continue;
       const HalfedgeHandle in = mesh.opposite_halfedge_handle(leaving[0]);
       if (!Continues(mesh, angle, in, leaving[1])) continue;
-      const int a = mesh.edge_handle(leaving[0]).idx();
-      const int b = mesh.edge_handle(leaving[1]).idx();
+      const int a = slot[mesh.edge_handle(leaving[0]).idx()];
+      const int b = slot[mesh.edge_handle(leaving[1]).idx()];
       lines.Union(a, b);
       joined[v.idx()] = 1;
-      // The join is credited to the smaller edge; summed per line below.
+      // The join is credited to the earlier edge; summed per line below.
       LineTally& t = tally[std::min(a, b)];
       ++t.joins;
       t.bent_joins +=
@@ -152,31 +157,31 @@ std::vector<int> CreaseLineEdges(
       t.line_point_joins += LineEdgesAt(mesh, face_angle, v.idx())[0] >= 0;
     }
   }
-  std::vector<LineTally> per_line(mesh.n_edges());
-  for (int e : edges) {
-    LineTally& t = per_line[lines.Find(e)];
-    t.edges += tally[e].edges;
-    t.joins += tally[e].joins;
-    t.line_point_joins += tally[e].line_point_joins;
-    t.bent_joins += tally[e].bent_joins;
-    t.unframed += qualifies[e] != 2;
+  std::vector<LineTally> per_line(edges.size());
+  for (size_t i = 0; i < edges.size(); ++i) {
+    LineTally& t = per_line[lines.Find(i)];
+    t.edges += tally[i].edges;
+    t.joins += tally[i].joins;
+    t.line_point_joins += tally[i].line_point_joins;
+    t.bent_joins += tally[i].bent_joins;
+    t.unframed += !framed[i];
     for (int k = 0; k < 2; ++k) {
       const VertexHandle v = mesh.to_vertex_handle(
-          mesh.halfedge_handle(TriMesh::EdgeHandle(e), k));
+          mesh.halfedge_handle(TriMesh::EdgeHandle(edges[i]), k));
       if (joined[v.idx()]) continue;
       ++t.ends;
       t.strong_ends += OnStrongEdge(mesh, angle, upper_rad, v);
     }
   }
   std::vector<int> out;
-  for (int e : edges) {
-    const LineTally& t = per_line[lines.Find(e)];
+  for (size_t i = 0; i < edges.size(); ++i) {
+    const LineTally& t = per_line[lines.Find(i)];
     const bool closed = t.joins == t.edges && t.edges >= 3;
     const bool ended = t.ends == 2 && t.strong_ends == 2 && t.bent_joins == 0 &&
                        t.unframed == 0;
     const bool long_line = t.edges - t.line_point_joins >= kCreaseLineMinEdges;
     if (ended_only ? ended : closed || long_line) {
-      out.push_back(e);
+      out.push_back(edges[i]);
     }
   }
   return out;
