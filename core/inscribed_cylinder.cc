@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/angles.h"
+#include "core/axis_frame.h"
 #include "core/status_macros.h"
 
 namespace ridgeline {
@@ -31,13 +32,6 @@ struct Circle {
   double residual = INFINITY;  // Largest |distance - r| / r.
 };
 
-// Two unit vectors completing `axis` (unit) to an orthonormal frame.
-std::array<Vec3, 2> Frame(const Vec3& axis) {
-  const Vec3 t = std::fabs(axis[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-  const Vec3 u = OpenMesh::cross(axis, t).normalized();
-  return {u, OpenMesh::cross(axis, u)};
-}
-
 double Det3(const std::array<std::array<double, 3>, 3>& m) {
   return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
          m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
@@ -47,7 +41,7 @@ double Det3(const std::array<std::array<double, 3>, 3>& m) {
 // The algebraic (Kasa) circle through the points projected along `axis`:
 // least squares of x^2 + y^2 + D x + E y + F, a 3 x 3 linear system.
 Circle FitCircle(const std::vector<Vec3>& points, const Vec3& axis) {
-  const std::array<Vec3, 2> f = Frame(axis);
+  const std::array<Vec3, 2> f = AxisFrame(axis);
   std::array<std::array<double, 3>, 3> s{};
   std::array<double, 3> b{};
   for (const Vec3& p : points) {
@@ -82,14 +76,6 @@ Circle FitCircle(const std::vector<Vec3>& points, const Vec3& axis) {
   return c;
 }
 
-// `v` turned by `angle` about the unit `axis` (Rodrigues).
-Vec3 Turned(const Vec3& v, const Vec3& axis, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return (v * c + OpenMesh::cross(axis, v) * s +
-          axis * (OpenMesh::dot(axis, v) * (1 - c)))
-      .normalized();
-}
-
 // The candidate direction whose projection fits the points best.
 Vec3 BestCandidate(const std::vector<Vec3>& points,
                    const std::vector<Vec3>& candidates, Circle& circle) {
@@ -107,9 +93,9 @@ Vec3 Refined(const std::vector<Vec3>& points, Vec3 axis, Circle& circle) {
   for (int i = 0; i < kMaxRefineSteps && step >= kLastStepDeg * kRadPerDeg;
        ++i) {
     bool better = false;
-    for (const Vec3& about : Frame(axis)) {
+    for (const Vec3& about : AxisFrame(axis)) {
       for (double sign : {1.0, -1.0}) {
-        const Vec3 a = Turned(axis, about, sign * step);
+        const Vec3 a = TurnedAbout(axis, about, sign * step);
         const Circle c = FitCircle(points, a);
         if (c.residual < circle.residual) circle = c, axis = a, better = true;
       }
@@ -160,19 +146,7 @@ Vec3 LeastTiltAxis(const MeshMeasures& m,
 // the points' angles round the circle.
 bool CoversTheCircle(const std::vector<Vec3>& points, const Vec3& axis,
                      const Circle& c) {
-  const std::array<Vec3, 2> f = Frame(axis);
-  std::vector<double> angle;
-  for (const Vec3& p : points) {
-    angle.push_back(std::atan2(OpenMesh::dot(p, f[1]) - c.cy,
-                               OpenMesh::dot(p, f[0]) - c.cx) /
-                    kRadPerDeg);
-  }
-  std::sort(angle.begin(), angle.end());
-  std::vector<double> gap;
-  for (size_t i = 1; i < angle.size(); ++i) {
-    gap.push_back(angle[i] - angle[i - 1]);
-  }
-  gap.push_back(angle.front() + 360 - angle.back());
+  std::vector<double> gap = AngleGapsRound(points, axis, c.cx, c.cy);
   std::sort(gap.begin(), gap.end());
   const int positions = static_cast<int>(
       gap.end() - std::upper_bound(gap.begin(), gap.end(), kInscribedSameDeg));

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/angles.h"
+#include "core/axis_frame.h"
 
 namespace ridgeline {
 namespace {
@@ -27,13 +28,6 @@ struct Profile {
   double cx = 0, cy = 0;       // The axis, in the frame normal to it.
   double residual = INFINITY;  // Largest profile miss / the band's size.
 };
-
-// Two unit vectors completing `axis` (unit) to an orthonormal frame.
-std::array<Vec3, 2> Frame(const Vec3& axis) {
-  const Vec3 t = std::fabs(axis[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-  const Vec3 u = OpenMesh::cross(axis, t).normalized();
-  return {u, OpenMesh::cross(axis, u)};
-}
 
 // Least squares of sum_k c_k col_k = rhs over the first `n` columns (normal
 // equations, partial pivoting); false when they are singular.
@@ -68,7 +62,7 @@ bool Solve(std::array<std::array<double, 6>, 5> s, int n,
 // then the radius fitted as a line in h and its largest miss.
 Profile FitProfile(const std::vector<Vec3>& points, const Vec3& axis,
                    double size) {
-  const std::array<Vec3, 2> f = Frame(axis);
+  const std::array<Vec3, 2> f = AxisFrame(axis);
   std::array<std::array<double, 6>, 5> s{};
   for (const Vec3& p : points) {
     const double x = OpenMesh::dot(p, f[0]), y = OpenMesh::dot(p, f[1]);
@@ -106,14 +100,6 @@ Profile FitProfile(const std::vector<Vec3>& points, const Vec3& axis,
   return out;
 }
 
-// `v` turned by `angle` about the unit `axis` (Rodrigues).
-Vec3 Turned(const Vec3& v, const Vec3& axis, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return (v * c + OpenMesh::cross(axis, v) * s +
-          axis * (OpenMesh::dot(axis, v) * (1 - c)))
-      .normalized();
-}
-
 // `axis` refined by turning it in halving steps while the fit improves.
 Vec3 Refined(const std::vector<Vec3>& points, double size, Vec3 axis,
              Profile& fit) {
@@ -121,9 +107,9 @@ Vec3 Refined(const std::vector<Vec3>& points, double size, Vec3 axis,
   for (int i = 0; i < kRevolvedMaxSteps && step >= kLastStepDeg * kRadPerDeg;
        ++i) {
     bool better = false;
-    for (const Vec3& about : Frame(axis)) {
+    for (const Vec3& about : AxisFrame(axis)) {
       for (double sign : {1.0, -1.0}) {
-        const Vec3 a = Turned(axis, about, sign * step);
+        const Vec3 a = TurnedAbout(axis, about, sign * step);
         const Profile c = FitProfile(points, a, size);
         if (c.residual < fit.residual) fit = c, axis = a, better = true;
       }
@@ -184,19 +170,7 @@ std::vector<Vec3> AxisCandidates(const std::vector<Vec3>& normals,
 // kRevolvedMinPositions distinct angles?
 bool TurnsRound(const std::vector<Vec3>& points, const Vec3& axis,
                 const Profile& fit) {
-  const std::array<Vec3, 2> f = Frame(axis);
-  std::vector<double> angle;
-  for (const Vec3& p : points) {
-    angle.push_back(std::atan2(OpenMesh::dot(p, f[1]) - fit.cy,
-                               OpenMesh::dot(p, f[0]) - fit.cx) /
-                    kRadPerDeg);
-  }
-  std::sort(angle.begin(), angle.end());
-  std::vector<double> gap;
-  for (size_t i = 1; i < angle.size(); ++i) {
-    gap.push_back(angle[i] - angle[i - 1]);
-  }
-  gap.push_back(angle.front() + 360 - angle.back());
+  const std::vector<double> gap = AngleGapsRound(points, axis, fit.cx, fit.cy);
   const double widest = *std::max_element(gap.begin(), gap.end());
   const auto positions = std::count_if(
       gap.begin(), gap.end(), [](double g) { return g > kRevolvedSameDeg; });

@@ -1,0 +1,60 @@
+#ifndef RIDGELINE_CORE_AXIS_FRAME_H_
+#define RIDGELINE_CORE_AXIS_FRAME_H_
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "core/angles.h"
+#include "core/tri_mesh.h"
+
+namespace ridgeline {
+
+// Geometry about an axis through space, shared by the two rules that fit a
+// surface of revolution to a band of faces: inscribed cylinders
+// (inscribed_cylinder.h) and revolved folds (revolved_folds.h). All inline
+// and O(1) but AngleGapsRound, O(n log n) in the points.
+
+// Two unit vectors completing `axis` (unit) to an orthonormal frame.
+inline std::array<OpenMesh::Vec3d, 2> AxisFrame(const OpenMesh::Vec3d& axis) {
+  const OpenMesh::Vec3d t = std::fabs(axis[0]) < 0.9 ? OpenMesh::Vec3d(1, 0, 0)
+                                                     : OpenMesh::Vec3d(0, 1, 0);
+  const OpenMesh::Vec3d u = OpenMesh::cross(axis, t).normalized();
+  return {u, OpenMesh::cross(axis, u)};
+}
+
+// `v` turned by `angle` about the unit `axis` (Rodrigues), unit length.
+inline OpenMesh::Vec3d TurnedAbout(const OpenMesh::Vec3d& v,
+                                   const OpenMesh::Vec3d& axis, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return (v * c + OpenMesh::cross(axis, v) * s +
+          axis * (OpenMesh::dot(axis, v) * (1 - c)))
+      .normalized();
+}
+
+// The gaps, in degrees and in order round the circle (the last one closes
+// it), between the angles of `points` about the axis through (cx, cy) of
+// AxisFrame(axis): how far round the axis the points reach.
+inline std::vector<double> AngleGapsRound(
+    const std::vector<OpenMesh::Vec3d>& points, const OpenMesh::Vec3d& axis,
+    double cx, double cy) {
+  const std::array<OpenMesh::Vec3d, 2> f = AxisFrame(axis);
+  std::vector<double> angle;
+  for (const OpenMesh::Vec3d& p : points) {
+    angle.push_back(
+        std::atan2(OpenMesh::dot(p, f[1]) - cy, OpenMesh::dot(p, f[0]) - cx) /
+        kRadPerDeg);
+  }
+  std::sort(angle.begin(), angle.end());
+  std::vector<double> gap;
+  for (size_t i = 1; i < angle.size(); ++i) {
+    gap.push_back(angle[i] - angle[i - 1]);
+  }
+  gap.push_back(angle.front() + 360 - angle.back());
+  return gap;
+}
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_AXIS_FRAME_H_
