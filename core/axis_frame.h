@@ -55,6 +55,26 @@ inline std::vector<double> AngleGapsRound(
   return gap;
 }
 
+// The unit direction least along a set of directions d, given
+// `minus_scatter` = -sum d d^T: the smallest eigenvector of the scatter, by
+// 32 steps of power iteration on trace - scatter (whose largest eigenvector
+// it is; a 3 x 3 case converges in far fewer).
+inline OpenMesh::Vec3d LeastScatterDirection(double (&minus_scatter)[3][3]) {
+  double(&s)[3][3] = minus_scatter;
+  const double trace = -(s[0][0] + s[1][1] + s[2][2]);
+  for (int i = 0; i < 3; ++i) s[i][i] += trace;
+  OpenMesh::Vec3d a(0.577, 0.578, 0.579);
+  for (int k = 0; k < 32; ++k) {
+    OpenMesh::Vec3d b(0, 0, 0);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) b[i] += s[i][j] * a[j];
+    }
+    if (!(b.norm() > 0)) break;
+    a = b.normalized();
+  }
+  return a;
+}
+
 }  // namespace ridgeline
 
 #endif  // RIDGELINE_CORE_AXIS_FRAME_H_

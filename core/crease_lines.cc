@@ -84,6 +84,35 @@ bool OnStrongEdge(const TriMesh& mesh, const std::vector<double>& angle,
   return false;
 }
 
+// The tallies of `edges` (tally[i] for edges[i]) summed per line, with
+// each line's ends (vertices where no join was made) and how many of them
+// lie on a theta_u-strong edge; indexed by the line's root in `lines`.
+std::vector<LineTally> PerLine(const TriMesh& mesh,
+                               const std::vector<double>& angle,
+                               double upper_rad, const std::vector<int>& edges,
+                               const std::vector<uint8_t>& framed,
+                               const std::vector<LineTally>& tally,
+                               const std::vector<uint8_t>& joined,
+                               DisjointSets& lines) {
+  std::vector<LineTally> per_line(edges.size());
+  for (size_t i = 0; i < edges.size(); ++i) {
+    LineTally& t = per_line[lines.Find(i)];
+    t.edges += tally[i].edges;
+    t.joins += tally[i].joins;
+    t.line_point_joins += tally[i].line_point_joins;
+    t.bent_joins += tally[i].bent_joins;
+    t.unframed += !framed[i];
+    for (int k = 0; k < 2; ++k) {
+      const VertexHandle v = mesh.to_vertex_handle(
+          mesh.halfedge_handle(TriMesh::EdgeHandle(edges[i]), k));
+      if (joined[v.idx()]) continue;
+      ++t.ends;
+      t.strong_ends += OnStrongEdge(mesh, angle, upper_rad, v);
+    }
+  }
+  return per_line;
+}
+
 }  // namespace
 
 CreaseLineContender EndedLineContender(
@@ -157,22 +186,8 @@ std::vector<int> CreaseLineEdges(
       t.line_point_joins += LineEdgesAt(mesh, face_angle, v.idx())[0] >= 0;
     }
   }
-  std::vector<LineTally> per_line(edges.size());
-  for (size_t i = 0; i < edges.size(); ++i) {
-    LineTally& t = per_line[lines.Find(i)];
-    t.edges += tally[i].edges;
-    t.joins += tally[i].joins;
-    t.line_point_joins += tally[i].line_point_joins;
-    t.bent_joins += tally[i].bent_joins;
-    t.unframed += !framed[i];
-    for (int k = 0; k < 2; ++k) {
-      const VertexHandle v = mesh.to_vertex_handle(
-          mesh.halfedge_handle(TriMesh::EdgeHandle(edges[i]), k));
-      if (joined[v.idx()]) continue;
-      ++t.ends;
-      t.strong_ends += OnStrongEdge(mesh, angle, upper_rad, v);
-    }
-  }
+  const std::vector<LineTally> per_line =
+      PerLine(mesh, angle, upper_rad, edges, framed, tally, joined, lines);
   std::vector<int> out;
   for (size_t i = 0; i < edges.size(); ++i) {
     const LineTally& t = per_line[lines.Find(i)];

@@ -24,8 +24,6 @@ constexpr int kMaxRefineSteps = 64;
 constexpr double kRefineMaxResidual = 0.5;
 // The tilt allowed to the best candidate, a few degrees off the axis.
 constexpr double kCandidateSlackDeg = 10;
-// Power iterations for LeastTiltAxis (the 3 x 3 case converges in far fewer).
-constexpr int kPowerSteps = 32;
 
 struct Circle {
   double cx = 0, cy = 0, r = 0;
@@ -128,18 +126,7 @@ Vec3 LeastTiltAxis(const MeshMeasures& m,
       for (int j = 0; j < 3; ++j) s[i][j] -= n[i] * n[j];
     }
   }
-  const double trace = -(s[0][0] + s[1][1] + s[2][2]);
-  for (int i = 0; i < 3; ++i) s[i][i] += trace;
-  Vec3 a(0.577, 0.578, 0.579);
-  for (int k = 0; k < kPowerSteps; ++k) {
-    Vec3 b(0, 0, 0);
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) b[i] += s[i][j] * a[j];
-    }
-    if (!(b.norm() > 0)) break;
-    a = b.normalized();
-  }
-  return a;
+  return LeastScatterDirection(s);
 }
 
 // The cover test of the header: span, inner gaps and distinct positions of

@@ -17,8 +17,6 @@ constexpr double kFirstStepDeg = 8;
 constexpr double kLastStepDeg = 0.01;
 // A best candidate this far off (of the band's size) is not refined.
 constexpr double kRefineMaxResidual = 0.05;
-// Power iterations for the 3 x 3 eigenvectors (they converge in far fewer).
-constexpr int kPowerSteps = 32;
 // Rim chords kept as axis candidates, and how far off parallel two must be
 // (the sine of their angle) for their cross product to count.
 constexpr size_t kRimCandidates = 8;
@@ -136,18 +134,7 @@ Vec3 LeastScatter(const std::vector<Vec3>& normals, bool centred) {
       for (int j = 0; j < 3; ++j) s[i][j] -= d[i] * d[j];
     }
   }
-  const double trace = -(s[0][0] + s[1][1] + s[2][2]);
-  for (int i = 0; i < 3; ++i) s[i][i] += trace;
-  Vec3 a(0.577, 0.578, 0.579);
-  for (int k = 0; k < kPowerSteps; ++k) {
-    Vec3 b(0, 0, 0);
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) b[i] += s[i][j] * a[j];
-    }
-    if (!(b.norm() > 0)) break;
-    a = b.normalized();
-  }
-  return a;
+  return LeastScatterDirection(s);
 }
 
 // Where the axis may lie: least along the normals (centred or not), or
