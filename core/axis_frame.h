@@ -14,7 +14,8 @@ namespace ridgeline {
 // Geometry about an axis through space, shared by the two rules that fit a
 // surface of revolution to a band of faces: inscribed cylinders
 // (inscribed_cylinder.h) and revolved folds (revolved_folds.h). All inline
-// and O(1) but AngleGapsRound, O(n log n) in the points.
+// and O(1) but AngleGapsRound, O(n log n) in the points, and RefinedAxis,
+// at most 4 kAxisMaxSteps fits.
 
 // Two unit vectors completing `axis` (unit) to an orthonormal frame.
 inline std::array<OpenMesh::Vec3d, 2> AxisFrame(const OpenMesh::Vec3d& axis) {
@@ -73,6 +74,34 @@ inline OpenMesh::Vec3d LeastScatterDirection(double (&minus_scatter)[3][3]) {
     a = b.normalized();
   }
   return a;
+}
+
+// The axis refinement of both fits: turn the axis about each of its frame's
+// directions by a step, both ways, keep any turn whose fit is better, and
+// halve the step when none is, from kAxisFirstStepDeg down to
+// kAxisLastStepDeg, at most kAxisMaxSteps times. `fit(axis)` returns a
+// result with a `residual` (smaller is better); `best` is the fit of
+// `axis` on entry and of the returned axis on exit.
+inline constexpr double kAxisFirstStepDeg = 8;
+inline constexpr double kAxisLastStepDeg = 0.01;
+inline constexpr int kAxisMaxSteps = 64;
+
+template <typename Fit, typename Result>
+OpenMesh::Vec3d RefinedAxis(OpenMesh::Vec3d axis, Result& best, Fit fit) {
+  double step = kAxisFirstStepDeg * kRadPerDeg;
+  for (int i = 0; i < kAxisMaxSteps && step >= kAxisLastStepDeg * kRadPerDeg;
+       ++i) {
+    bool better = false;
+    for (const OpenMesh::Vec3d& about : AxisFrame(axis)) {
+      for (double sign : {1.0, -1.0}) {
+        const OpenMesh::Vec3d a = TurnedAbout(axis, about, sign * step);
+        const Result c = fit(a);
+        if (c.residual < best.residual) best = c, axis = a, better = true;
+      }
+    }
+    if (!better) step /= 2;
+  }
+  return axis;
 }
 
 }  // namespace ridgeline

@@ -111,13 +111,7 @@ void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
   j.circles =
       UniformCircles(mesh, measures, measures.face_angle, skip, max_rad);
   if (j.circles.empty()) return;
-  std::vector<int> circles;
-  for (const std::vector<int>& loop : j.circles) {
-    for (int h : loop) {
-      circles.push_back(mesh.edge_handle(TriMesh::HalfedgeHandle(h)).idx());
-    }
-  }
-  std::sort(circles.begin(), circles.end());
+  const std::vector<int> circles = CircleEdges(mesh, j.circles);
   std::vector<int>& crisp = j.contrast.crisp;
   std::vector<int> merged;
   merged.reserve(crisp.size() + circles.size());
@@ -133,7 +127,8 @@ void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
 // edge is: so the inscribed edges are those found before the flattening
 // less the flattened ones. On a large mesh they are found on a second core
 // while the circles walk, both reading the angles unflattened.
-absl::Status CirclesAndCylinders(const TriMesh& mesh, MeshMeasures& measures,
+absl::Status CirclesAndCylinders(const TriMesh& mesh,
+                                 const MeshMeasures& measures,
                                  std::vector<double>& crease,
                                  const DetectorThresholds& t,
                                  const RunControl& control, EdgeJudgement& j) {
@@ -174,16 +169,13 @@ void DropRevolvedFolds(const TriMesh& mesh, const MeshMeasures& measures,
                        const std::vector<double>& crease, double max_rad,
                        EdgeJudgement& j) {
   std::vector<int>& crisp = j.contrast.crisp;
-  std::vector<int> folds;
+  std::vector<int> clean;
   if (j.noisy()) {
-    std::vector<int> clean;
-    for (int e : crisp) {
-      if (!j.noise.noisy_edge[e]) clean.push_back(e);
-    }
-    folds = RevolvedFoldEdges(mesh, measures, crease, max_rad, clean);
-  } else {
-    folds = RevolvedFoldEdges(mesh, measures, crease, max_rad, crisp);
+    std::copy_if(crisp.begin(), crisp.end(), std::back_inserter(clean),
+                 [&](int e) { return !j.noise.noisy_edge[e]; });
   }
+  const std::vector<int> folds = RevolvedFoldEdges(
+      mesh, measures, crease, max_rad, j.noisy() ? clean : crisp);
   if (folds.empty()) return;
   std::vector<int> kept;
   std::set_difference(crisp.begin(), crisp.end(), folds.begin(), folds.end(),

@@ -14,10 +14,6 @@ namespace {
 using Vec3 = OpenMesh::Vec3d;
 
 constexpr size_t kCheckEvery = 1 << 14;
-// The axis refinement: first step, and the step at which it stops.
-constexpr double kFirstStepDeg = 8;
-constexpr double kLastStepDeg = 0.01;
-constexpr int kMaxRefineSteps = 64;
 // A best candidate this far off is not refined: on abc_00007974_5's pins
 // the best candidate fits to 0.08 of the radius, on a tube twisted so that
 // no edge runs along it to about 0.4.
@@ -81,24 +77,6 @@ Vec3 BestCandidate(const std::vector<Vec3>& points,
   for (const Vec3& a : candidates) {
     const Circle c = FitCircle(points, a);
     if (c.residual < circle.residual) circle = c, axis = a;
-  }
-  return axis;
-}
-
-// `axis` refined by turning it in halving steps while the fit improves.
-Vec3 Refined(const std::vector<Vec3>& points, Vec3 axis, Circle& circle) {
-  double step = kFirstStepDeg * kRadPerDeg;
-  for (int i = 0; i < kMaxRefineSteps && step >= kLastStepDeg * kRadPerDeg;
-       ++i) {
-    bool better = false;
-    for (const Vec3& about : AxisFrame(axis)) {
-      for (double sign : {1.0, -1.0}) {
-        const Vec3 a = TurnedAbout(axis, about, sign * step);
-        const Circle c = FitCircle(points, a);
-        if (c.residual < circle.residual) circle = c, axis = a, better = true;
-      }
-    }
-    if (!better) step /= 2;
   }
   return axis;
 }
@@ -210,7 +188,8 @@ bool Inscribed(const TriMesh& mesh, const MeshMeasures& m, int e,
       !CoversTheCircle(points, axis, circle)) {
     return false;
   }
-  axis = Refined(points, axis, circle);
+  axis = RefinedAxis(axis, circle,
+                     [&](const Vec3& a) { return FitCircle(points, a); });
   return circle.residual <= kInscribedResidual &&
          FacesRoundTheAxis(m, faces, axis, kInscribedMaxTiltDeg) &&
          CoversTheCircle(points, axis, circle);

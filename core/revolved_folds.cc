@@ -12,9 +12,6 @@ namespace {
 
 using Vec3 = OpenMesh::Vec3d;
 
-// The axis refinement: first step, and the step at which it stops.
-constexpr double kFirstStepDeg = 8;
-constexpr double kLastStepDeg = 0.01;
 // A best candidate this far off (of the band's size) is not refined.
 constexpr double kRefineMaxResidual = 0.05;
 // Rim chords kept as axis candidates, and how far off parallel two must be
@@ -57,14 +54,14 @@ bool Solve(std::array<std::array<double, 6>, 5> s, int n,
 // The axis's position for direction `axis`: the algebraic fit of
 // x^2 + y^2 + D x + E y + F + G h + H h^2 = 0 (a cone's section radius is
 // linear in the height h; a circle alone when the heights are all one),
-// then the radius fitted as a line in h and its largest miss.
-Profile FitProfile(const std::vector<Vec3>& points, const Vec3& axis,
-                   double size) {
+// then the radius fitted as a line in h and its largest miss; the points
+// in units of the band's size (Revolved).
+Profile FitProfile(const std::vector<Vec3>& points, const Vec3& axis) {
   const std::array<Vec3, 2> f = AxisFrame(axis);
   std::array<std::array<double, 6>, 5> s{};
   for (const Vec3& p : points) {
     const double x = OpenMesh::dot(p, f[0]), y = OpenMesh::dot(p, f[1]);
-    const double h = OpenMesh::dot(p, axis) / size;
+    const double h = OpenMesh::dot(p, axis);
     const double row[5] = {x, y, 1, h, h * h};
     const double z = -(x * x + y * y);
     for (int i = 0; i < 5; ++i) {
@@ -89,32 +86,13 @@ Profile FitProfile(const std::vector<Vec3>& points, const Vec3& axis,
   for (size_t i = 0; i < h.size(); ++i) {
     shh += (h[i] - mh) * (h[i] - mh), shr += (h[i] - mh) * (rho[i] - mr);
   }
-  const double k = shh > 1e-18 * size * size ? shr / shh : 0;
+  const double k = shh > 1e-18 ? shr / shh : 0;
   double worst = 0;
   for (size_t i = 0; i < h.size(); ++i) {
     worst = std::max(worst, std::fabs(rho[i] - mr - k * (h[i] - mh)));
   }
-  out.residual = worst / size;
+  out.residual = worst;
   return out;
-}
-
-// `axis` refined by turning it in halving steps while the fit improves.
-Vec3 Refined(const std::vector<Vec3>& points, double size, Vec3 axis,
-             Profile& fit) {
-  double step = kFirstStepDeg * kRadPerDeg;
-  for (int i = 0; i < kRevolvedMaxSteps && step >= kLastStepDeg * kRadPerDeg;
-       ++i) {
-    bool better = false;
-    for (const Vec3& about : AxisFrame(axis)) {
-      for (double sign : {1.0, -1.0}) {
-        const Vec3 a = TurnedAbout(axis, about, sign * step);
-        const Profile c = FitProfile(points, a, size);
-        if (c.residual < fit.residual) fit = c, axis = a, better = true;
-      }
-    }
-    if (!better) step /= 2;
-  }
-  return axis;
 }
 
 // The unit direction least along the normals (centred about their mean:
@@ -240,11 +218,12 @@ bool Revolved(const TriMesh& mesh, const MeshMeasures& m,
   Profile fit;
   Vec3 axis(0, 0, 1);
   for (const Vec3& a : AxisCandidates(normals, rims)) {
-    const Profile c = FitProfile(points, a, 1.0);
+    const Profile c = FitProfile(points, a);
     if (c.residual < fit.residual) fit = c, axis = a;
   }
   if (!(fit.residual <= kRefineMaxResidual)) return false;
-  axis = Refined(points, 1.0, axis, fit);
+  axis = RefinedAxis(axis, fit,
+                     [&](const Vec3& a) { return FitProfile(points, a); });
   return fit.residual <= kRevolvedResidual && TurnsRound(points, axis, fit);
 }
 

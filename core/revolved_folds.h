@@ -45,7 +45,8 @@ namespace ridgeline {
 // band is so revolved; `crease` is the crease angle by edge index, `max_rad`
 // theta_u. The fit is translation-invariant (points relative to the band's
 // first). Cost: per crisp edge a bounded band (kRevolvedMaxFaces faces) and
-// a fit refined in at most kRevolvedMaxSteps steps of 5 x 5 least squares.
+// a fit refined in at most kAxisMaxSteps steps (axis_frame.h) of 5 x 5
+// least squares.
 std::vector<int> RevolvedFoldEdges(const TriMesh& mesh,
                                    const MeshMeasures& measures,
                                    const std::vector<double>& crease,
@@ -59,7 +60,6 @@ inline constexpr int kRevolvedMinPositions = 5;
 inline constexpr double kRevolvedSameDeg = 2;
 inline constexpr double kRevolvedMinSpanDeg = 60;
 inline constexpr double kRevolvedResidual = 0.0005;
-inline constexpr int kRevolvedMaxSteps = 64;
 
 }  // namespace ridgeline
 

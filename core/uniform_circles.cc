@@ -190,9 +190,14 @@ std::vector<int> UniformCircleEdges(const TriMesh& mesh,
                                     const std::vector<double>& face_angle,
                                     const std::vector<uint8_t>& skip,
                                     double max_rad) {
+  return CircleEdges(mesh,
+                     UniformCircles(mesh, measures, face_angle, skip, max_rad));
+}
+
+std::vector<int> CircleEdges(const TriMesh& mesh,
+                             const std::vector<std::vector<int>>& loops) {
   std::vector<int> out;
-  for (const std::vector<int>& loop :
-       UniformCircles(mesh, measures, face_angle, skip, max_rad)) {
+  for (const std::vector<int>& loop : loops) {
     for (int h : loop) out.push_back(mesh.edge_handle(HalfedgeHandle(h)).idx());
   }
   std::sort(out.begin(), out.end());

@@ -83,6 +83,10 @@ std::vector<int> UniformCircleEdges(const TriMesh& mesh,
                                     const std::vector<uint8_t>& skip,
                                     double max_rad);
 
+// The edges of `loops` (UniformCircles'), ascending.
+std::vector<int> CircleEdges(const TriMesh& mesh,
+                             const std::vector<std::vector<int>>& loops);
+
 // The chords of `loops` (UniformCircles'), as flags by edge index.
 std::vector<uint8_t> CircleChords(const TriMesh& mesh,
                                   const std::vector<std::vector<int>>& loops);
