@@ -168,10 +168,13 @@ def Export(out_dir, name, shape, setting, report_fold=False):
     """setting: (name, linear deflection as a fraction of the diagonal,
     angular deflection in rad), or with a 4th entry "relative": then the
     linear deflection is BRepMesh's relative one, a fraction of the size of
-    each edge and face (small features get finer facets than large ones)."""
+    each edge and face (small features get finer facets than large ones);
+    with a 4th entry "mm", it is in mm, whatever the part's size."""
     tag, lin_rel, ang = setting[:3]
     relative = len(setting) > 3 and setting[3] == "relative"
     diag = shape.BoundBox.DiagonalLength
+    if len(setting) > 3 and setting[3] == "mm":  # lin_rel is in mm, whatever the size
+        lin_rel /= diag
     mesh, facet_face = MeshWithFaces(shape, lin_rel if relative else lin_rel * diag, ang,
                                      relative)
     classes = ClassifyEdges(shape)
