@@ -225,9 +225,11 @@ void LinkCorners(const MeshArrays& mesh, const std::vector<Corner>& corners,
 
 // Numbers the sets of the represented faces 0.. by their first face and
 // gives every face with a patch its set's (a copy its first copy's, which
-// comes earlier), counting faces and summing areas in face order.
+// comes earlier), counting faces and summing areas in face order. `area`,
+// when given, holds FaceArea of every represented face (by input face).
 void NumberPatches(const MeshArrays& mesh, const Represented& rep,
-                   FaceSets& sets, PatchGraph& graph) {
+                   FaceSets& sets, PatchGraph& graph,
+                   const std::vector<double>* area = nullptr) {
   graph.face_patch.assign(mesh.triangles.size(), -1);
   for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
     const int64_t r = rep[f];
@@ -246,7 +248,9 @@ void NumberPatches(const MeshArrays& mesh, const Represented& rep,
     }
     graph.face_patch[f] = p;
     ++graph.patches[p].faces;
-    if (r == f) graph.patches[p].area += FaceArea(mesh, f);
+    if (r == f) {
+      graph.patches[p].area += area != nullptr ? (*area)[f] : FaceArea(mesh, f);
+    }
   }
 }
 
@@ -366,6 +370,10 @@ void LinkPatches(const IntakeMesh& intake, const MeshArrays& mesh,
 struct EarlyPatchFaces::Work {
   explicit Work(size_t n_faces) : sets(n_faces) {}
   FaceSets sets;
+  // FaceArea of every input face: a join across a steep edge renumbers the
+  // patches, and their areas are then summed again without the square
+  // roots (the same values, in the same order).
+  std::vector<double> face_area;
   std::vector<std::array<uint64_t, 2>> steep;  // (key, face << 32 | face).
   // Too many steep edges (a noisy mesh): early joins would save nothing.
   bool given_up = false;
@@ -411,8 +419,12 @@ EarlyPatchFaces::EarlyPatchFaces(const IntakeMesh& intake,
       work_->steep.push_back({EdgeKey(u, v), uint64_t{a} << 32 | b});
     }
     std::sort(work_->steep.begin(), work_->steep.end());
-    NumberPatches(mesh_, Represented(intake_, mesh_), work_->sets,
-                  work_->graph);
+    // A whole mesh: every input face represents itself.
+    std::vector<double>& area = work_->face_area;
+    area.resize(mesh_.triangles.size());
+    for (uint32_t f = 0; f < area.size(); ++f) area[f] = FaceArea(mesh_, f);
+    NumberPatches(mesh_, Represented(intake_, mesh_), work_->sets, work_->graph,
+                  &area);
   });
 }
 
@@ -424,7 +436,10 @@ PatchGraph EarlyPatchFaces::Finish(
     const std::vector<FeatureEdge>& feature_edges) {
   if (work_ == nullptr) return JoinPatchFaces(intake_, mesh_, feature_edges);
   helper_.join();
-  if (work_->given_up) return JoinPatchFaces(intake_, mesh_, feature_edges);
+  if (work_->given_up) {
+    work_.reset();  // Its sets, before JoinPatchFaces makes its own.
+    return JoinPatchFaces(intake_, mesh_, feature_edges);
+  }
   std::vector<uint64_t> cut;
   cut.reserve(feature_edges.size());
   for (const FeatureEdge& e : feature_edges) cut.push_back(EdgeKey(e.v0, e.v1));
@@ -443,13 +458,19 @@ PatchGraph EarlyPatchFaces::Finish(
     if (i < steep.size() && steep[i][0] == key) {
       ++i;
     } else if (i == 0 || steep[i - 1][0] != key) {  // Not a repeated key.
+      work_.reset();
       return JoinPatchFaces(intake_, mesh_, feature_edges);
     }
   }
   for (; i < steep.size(); ++i) join_steep();
-  if (!merged) return std::move(work_->graph);
   PatchGraph graph;
-  NumberPatches(mesh_, Represented(intake_, mesh_), work_->sets, graph);
+  if (merged) {
+    NumberPatches(mesh_, Represented(intake_, mesh_), work_->sets, graph,
+                  &work_->face_area);
+  } else {
+    graph = std::move(work_->graph);
+  }
+  work_.reset();  // The sets, areas and early numbering: not held longer.
   return graph;
 }
 
