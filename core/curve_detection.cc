@@ -78,8 +78,10 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
           IsLoneCrease(in.mesh, s, in.crease_angle, in.growing))) {
       ++stats.dropped_short;
       if (second_look != nullptr) second_look->Keep(s);
-    } else if ((IsLongFalse(in.mesh, s, features.known(), in.defect_strength,
-                            in.crease_angle, beside, in.crisp) &&
+    } else if ((IsLongFalse(
+                    in.mesh, s, features.known(), in.defect_strength,
+                    in.crease_angle, beside, in.crisp,
+                    t.rules.near_past_lines ? &in.face_angle : nullptr) &&
                 !(in.fitted != nullptr && t.rules.fitted_creases &&
                   FittedAlong(in.mesh, *in.fitted, s.edges))) ||
                (in.fitted != nullptr && t.rules.smooth_folds &&

@@ -69,6 +69,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"parallel_curves", &Rules::parallel_curves},
       {"crisp_curves", &Rules::crisp_curves},
       {"rungs", &Rules::rungs},
+      {"near_past_lines", &Rules::near_past_lines},
       {"short_by_length", &Rules::short_by_length},
       {"piece_spans", &Rules::piece_spans},
       {"edge_samples", &Rules::edge_samples},

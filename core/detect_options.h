@@ -173,6 +173,9 @@ struct DetectOptions {
     // Short weak pieces joining two known curves in their middles are false
     // (core/falseness.h, IsRung).
     bool rungs = true;
+    // Long-falseness reads nearness past line points, as a 1-to-4 split
+    // leaves it (core/falseness.h, IsLongFalse).
+    bool near_past_lines = true;
     // A piece long in geometry (in median edge lengths) is not short-false
     // for having few edges (core/falseness.h, IsShortFalse).
     bool short_by_length = true;

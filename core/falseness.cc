@@ -1,10 +1,12 @@
 #include "core/falseness.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 
 #include "core/measures.h"
+#include "core/straight_lines.h"
 
 namespace ridgeline {
 
@@ -127,27 +129,64 @@ bool IsRung(const TriMesh& mesh, const Subcurve& s,
   return own < kParallelStrengthRatio * theirs;
 }
 
+namespace {
+
+// Near lines (rule near_past_lines, docs/DETECTOR.md, "Filtration and
+// breaking"): is `s`'s i-th vertex a line point that `s` runs through along
+// its line? Such a point is no vertex of the surface (a 1-to-4 split puts
+// one inside every bent edge): its line's ends, on `s`, are judged instead.
+bool ThroughLinePoint(const TriMesh& mesh, const std::vector<double>& angle,
+                      const Subcurve& s, size_t i) {
+  const size_t n = s.vertices.size();
+  if (!s.closed && (i == 0 || i + 1 == n)) return false;
+  const int before = i > 0 ? s.edges[i - 1] : s.edges.back();
+  const int after = i < s.edges.size() ? s.edges[i] : s.edges.front();
+  const std::array<int, 2> line = LineEdgesAt(mesh, angle, s.vertices[i]);
+  return (line[0] == before && line[1] == after) ||
+         (line[0] == after && line[1] == before);
+}
+
+// Is `v` next to a known vertex, by an edge or (with `line_angle`) along
+// a straight line through line points: split 1-to-4, a vertex's neighbour
+// across a bent edge is that edge's midpoint, and the known vertex lies
+// one line point further on.
+bool NearKnown(const TriMesh& mesh, const std::vector<uint8_t>& known,
+               const std::vector<double>* line_angle, int v) {
+  for (auto h : mesh.voh_range(TriMesh::VertexHandle(v))) {
+    if (known[mesh.to_vertex_handle(h).idx()]) return true;
+  }
+  if (line_angle == nullptr) return false;
+  for (auto h : mesh.voh_range(TriMesh::VertexHandle(v))) {
+    const int u = mesh.to_vertex_handle(h).idx();
+    if (LineEdgesAt(mesh, *line_angle, u)[0] < 0) continue;
+    if (known[AlongLine(mesh, *line_angle, v, mesh.edge_handle(h).idx())]) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
                  const std::vector<uint8_t>& known,
                  AngleDefectStrength& defect_strength,
                  const std::vector<double>& face_angle,
                  const std::vector<uint8_t>& feature,
-                 const std::vector<uint8_t>& crisp) {
+                 const std::vector<uint8_t>& crisp,
+                 const std::vector<double>* line_angle) {
   if (!s.closed) {
     for (int end : {s.vertices.front(), s.vertices.back()}) {
       if (known[end] || defect_strength.IsStrong(end)) return false;
     }
   }
-  for (int v : s.vertices) {
+  for (size_t i = 0; i < s.vertices.size(); ++i) {
+    const int v = s.vertices[i];
     if (known[v]) continue;
-    bool near_known = false;
-    for (auto u : mesh.vv_range(TriMesh::VertexHandle(v))) {
-      if (known[u.idx()]) {
-        near_known = true;
-        break;
-      }
+    if (line_angle != nullptr && ThroughLinePoint(mesh, *line_angle, s, i)) {
+      continue;
     }
-    if (!near_known) return false;
+    if (!NearKnown(mesh, known, line_angle, v)) return false;
   }
   if (feature.empty()) return true;
   // A curve whose every edge is a crisp crease on its own is a feature

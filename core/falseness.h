@@ -113,12 +113,21 @@ inline constexpr double kUniformCreaseDeg = 35.0;
 // 30-degree chamfer circle, 27 degrees in the mesh, one strip from its
 // 60-degree arcs and one fan from the bore's rim), where a boundary layer
 // fades into further weak edges beside it and is not crisp.
+// With `line_angle` (MeshMeasures::face_angle; null: the rule off,
+// DetectOptions::Rules::near_past_lines), nearness is read past line points
+// (core/straight_lines.h): a vertex is next to a known one also along a
+// straight line of line points, and a line point s runs through along its
+// line is judged by its line's ends. A 1-to-4 split puts a line point in
+// every bent edge, two edges from the known vertex beyond it, and without
+// this a boundary layer a row of triangles from a known curve stopped
+// being long-false when split (crank.off: a 40-edge facet arc).
 bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
                  const std::vector<uint8_t>& known,
                  AngleDefectStrength& defect_strength,
                  const std::vector<double>& face_angle,
                  const std::vector<uint8_t>& feature,
-                 const std::vector<uint8_t>& crisp = {});
+                 const std::vector<uint8_t>& crisp = {},
+                 const std::vector<double>* line_angle = nullptr);
 
 // A rung: a piece of at most kMaxRungEdges edges across the narrow band
 // between two known curves, which it joins in their middles: each end has

@@ -105,6 +105,27 @@ TEST_F(FalsenessTest, CurveAlongsideAKnownFeatureIsLongFalse) {
                            feature_));
 }
 
+TEST_F(FalsenessTest, NearnessIsReadPastLinePoints) {
+  // A 1-to-4 split of a boundary layer one row from a known curve: row 5
+  // holds the midpoints of the bent edges across (line points), and every
+  // other vertex of row 6 is the midpoint of a bent row edge.
+  for (int i = 0; i < kN; ++i) Known(Id(i, 4), Id(i + 1, 4), 60);
+  const Subcurve s = Row(mesh_, 6, 2, 8);
+  SetAngle(s, 20);
+  for (int i = 2; i <= 8; i += 2) {
+    angle_[EdgeBetween(mesh_, Id(i, 4), Id(i, 5))] = 20 * kRadPerDeg;
+    angle_[EdgeBetween(mesh_, Id(i, 5), Id(i, 6))] = 20 * kRadPerDeg;
+  }
+  AngleDefectStrength strength = Strength();
+  EXPECT_FALSE(IsLongFalse(mesh_, s, known_, strength, angle_, feature_));
+  EXPECT_TRUE(
+      IsLongFalse(mesh_, s, known_, strength, angle_, feature_, {}, &angle_));
+  // A vertex of the surface two rows off (no line point between) is far.
+  angle_[EdgeBetween(mesh_, Id(5, 6), Id(5, 7))] = 20 * kRadPerDeg;
+  EXPECT_FALSE(
+      IsLongFalse(mesh_, s, known_, strength, angle_, feature_, {}, &angle_));
+}
+
 TEST_F(FalsenessTest, EquallySharpParallelCurveIsAThinWallAndKept) {
   for (int i = 0; i < kN; ++i) Known(Id(i, 4), Id(i + 1, 4), 90);
   const Subcurve s = Row(mesh_, 5, 1, 9);
