@@ -213,6 +213,14 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       untested = RulesWithNoEffect(noisy.mesh, noisy.name, untested);
     }
   }
+  // near_past_lines (core/falseness.h) need change no whole mesh: split
+  // 1-to-4, crank's facet arc beside its gear rim is long-false with it.
+  if (!untested.empty()) {
+    const auto crank = ReadMeshFile(dir + "/crank.off");
+    ASSERT_TRUE(crank.ok()) << crank.status();
+    untested = RulesWithNoEffect(MidpointSubdivide(*crank).mesh,
+                                 "crank.off split 1-to-4", untested);
+  }
   for (const DetectOptions::NamedRule* r : untested) {
     ADD_FAILURE() << r->name
                   << " changes no case of the suite nor the meshes outside it";
