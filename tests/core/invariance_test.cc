@@ -54,10 +54,10 @@ constexpr int kCounterOpenEndsRatchet = 30;
 // and at noisy ends) alone, added 0.0159 and kept 0.9922: the split's halves
 // of short pieces no longer pass as twice as long; why 0.4% more of the
 // unsplit edges are then dropped split is not traced (kept lowered). Both
-// merged: added 0.0145, kept 0.9938; 0.0138 with along_faces; 0.0106 with
+// merged: added 0.0145, kept 0.9938; 0.0138 with along_faces; 0.01064 with
 // nearness read past line points (falseness.h: the 40-edge facet arc beside
 // the gear rim is long-false split as whole).
-constexpr double kCrankAddedRatchet = 0.0106;
+constexpr double kCrankAddedRatchet = 0.0107;
 constexpr double kCrankKeptRatchet = 0.993;
 // Ratchets on casting.off and block.off (CastingAndBlockUnderSubdivision
 // Ratchet): added 0.567 and 0.141 on main before the walk across a band
