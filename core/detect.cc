@@ -167,7 +167,7 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
 // ground only (a noisy band's points lie on no surface).
 void DropRevolvedFolds(const TriMesh& mesh, const MeshMeasures& measures,
                        const std::vector<double>& crease, double max_rad,
-                       EdgeJudgement& j) {
+                       bool wide_bands, EdgeJudgement& j) {
   std::vector<int>& crisp = j.contrast.crisp;
   std::vector<int> clean;
   if (j.noisy()) {
@@ -175,7 +175,7 @@ void DropRevolvedFolds(const TriMesh& mesh, const MeshMeasures& measures,
                  [&](int e) { return !j.noise.noisy_edge[e]; });
   }
   const std::vector<int> folds = RevolvedFoldEdges(
-      mesh, measures, crease, max_rad, j.noisy() ? clean : crisp);
+      mesh, measures, crease, max_rad, j.noisy() ? clean : crisp, wide_bands);
   if (folds.empty()) return;
   std::vector<int> kept;
   std::set_difference(crisp.begin(), crisp.end(), folds.begin(), folds.end(),
@@ -223,7 +223,8 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
                           rules.along_faces, rules.noise_scaled_floor,
                           rules.far_rims, rules.disk_rims, rules.ended_lines}));
     if (rules.crisp_seeds && rules.revolved_folds) {
-      DropRevolvedFolds(mesh, measures, crease, t.face_angle.upper_rad, j);
+      DropRevolvedFolds(mesh, measures, crease, t.face_angle.upper_rad,
+                        rules.wide_fold_bands, j);
     }
     RIDGELINE_RETURN_IF_ERROR(
         CirclesAndCylinders(mesh, measures, crease, t, control, j));

@@ -56,6 +56,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"disk_rims", &Rules::disk_rims},
       {"uniform_circles", &Rules::uniform_circles},
       {"revolved_folds", &Rules::revolved_folds},
+      {"wide_fold_bands", &Rules::wide_fold_bands},
       {"fitted_creases", &Rules::fitted_creases},
       {"smooth_folds", &Rules::smooth_folds},
       {"curve_continuation", &Rules::curve_continuation},

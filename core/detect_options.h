@@ -128,6 +128,10 @@ struct DetectOptions {
     // edges below theta_u) lies on one cone or cylinder is a fold of its
     // facets, not crisp (core/revolved_folds.h).
     bool revolved_folds = true;
+    // With revolved_folds: a band that lies on one cone or cylinder but
+    // turns too little round its axis to tell is widened once and judged
+    // again (core/revolved_folds.h, kRevolvedWideRings).
+    bool wide_fold_bands = true;
     // A long-false curve most of whose edges' sides, each fitted as a
     // smooth surface of its own, meet at the edge's angle is a crease
     // between two curved surfaces, kept (core/fitted_creases.h).

@@ -144,10 +144,10 @@ bool TurnsRound(const std::vector<Vec3>& points, const Vec3& axis,
 }
 
 // The band of edge e: faces reached from its two faces across edges below
-// `max_rad`, at most kRevolvedRings faces away and kRevolvedMaxFaces in all.
+// `max_rad`, at most `rings` faces away and kRevolvedMaxFaces in all.
 std::vector<TriMesh::FaceHandle> Band(const TriMesh& mesh,
                                       const std::vector<double>& crease,
-                                      double max_rad, int e,
+                                      double max_rad, int e, int rings,
                                       std::vector<Vec3>& rims) {
   rims.clear();
   std::vector<TriMesh::FaceHandle> band;
@@ -157,7 +157,7 @@ std::vector<TriMesh::FaceHandle> Band(const TriMesh& mesh,
     if (f.is_valid()) band.push_back(f);
   }
   size_t begin = 0;
-  for (int ring = 0; ring < kRevolvedRings; ++ring) {
+  for (int ring = 0; ring < rings; ++ring) {
     const size_t end = band.size();
     for (size_t i = begin; i < end; ++i) {
       for (auto h : mesh.fh_range(band[i])) {
@@ -181,12 +181,17 @@ std::vector<TriMesh::FaceHandle> Band(const TriMesh& mesh,
   return band;
 }
 
-// Edge e judged by the header's rules over its band.
-bool Revolved(const TriMesh& mesh, const MeshMeasures& m,
-              const std::vector<double>& crease, double max_rad, int e) {
+// What the fit over a band says: no surface of revolution, one that the
+// band turns round (a fold), or one it turns round too little to tell.
+enum class Fit { kNone, kFold, kNarrow };
+
+// Edge e judged by the header's rules over its band of `rings` rings.
+Fit Revolved(const TriMesh& mesh, const MeshMeasures& m,
+             const std::vector<double>& crease, double max_rad, int e,
+             int rings) {
   std::vector<Vec3> rims;
   const std::vector<TriMesh::FaceHandle> band =
-      Band(mesh, crease, max_rad, e, rims);
+      Band(mesh, crease, max_rad, e, rings, rims);
   const double same = std::cos(kRevolvedSameDeg * kRadPerDeg);
   std::vector<Vec3> normals, distinct;
   std::vector<int> ids;
@@ -200,7 +205,9 @@ bool Revolved(const TriMesh& mesh, const MeshMeasures& m,
     }
     for (auto v : mesh.fv_range(f)) ids.push_back(v.idx());
   }
-  if (static_cast<int>(distinct.size()) < kRevolvedMinNormals) return false;
+  if (static_cast<int>(distinct.size()) < kRevolvedMinNormals) {
+    return Fit::kNone;
+  }
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   const Vec3 origin = mesh.point(TriMesh::VertexHandle(ids.front()));
@@ -211,7 +218,7 @@ bool Revolved(const TriMesh& mesh, const MeshMeasures& m,
     lo.minimize(points.back()), hi.maximize(points.back());
   }
   const double size = (hi - lo).norm();
-  if (!(size > 0)) return false;
+  if (!(size > 0)) return Fit::kNone;
   // In units of the band's size, so that the fit (its pivots, its
   // residual) reads a part at any scale alike.
   for (Vec3& p : points) p /= size;
@@ -221,10 +228,11 @@ bool Revolved(const TriMesh& mesh, const MeshMeasures& m,
     const Profile c = FitProfile(points, a);
     if (c.residual < fit.residual) fit = c, axis = a;
   }
-  if (!(fit.residual <= kRefineMaxResidual)) return false;
+  if (!(fit.residual <= kRefineMaxResidual)) return Fit::kNone;
   axis = RefinedAxis(axis, fit,
                      [&](const Vec3& a) { return FitProfile(points, a); });
-  return fit.residual <= kRevolvedResidual && TurnsRound(points, axis, fit);
+  if (!(fit.residual <= kRevolvedResidual)) return Fit::kNone;
+  return TurnsRound(points, axis, fit) ? Fit::kFold : Fit::kNarrow;
 }
 
 }  // namespace
@@ -233,12 +241,20 @@ std::vector<int> RevolvedFoldEdges(const TriMesh& mesh,
                                    const MeshMeasures& measures,
                                    const std::vector<double>& crease,
                                    double max_rad,
-                                   const std::vector<int>& crisp) {
+                                   const std::vector<int>& crisp,
+                                   bool wide_bands) {
   std::vector<int> out;
   for (int e : crisp) {
     if (mesh.is_boundary(TriMesh::EdgeHandle(e)) || !(crease[e] < max_rad))
       continue;
-    if (Revolved(mesh, measures, crease, max_rad, e)) out.push_back(e);
+    // A band on one surface that turns too little round the axis is
+    // widened once (wide_bands): a cylinder's long, wide chord facets
+    // reach 54 degrees round in kRevolvedRings rings.
+    Fit fit = Revolved(mesh, measures, crease, max_rad, e, kRevolvedRings);
+    if (fit == Fit::kNarrow && wide_bands) {
+      fit = Revolved(mesh, measures, crease, max_rad, e, kRevolvedWideRings);
+    }
+    if (fit == Fit::kFold) out.push_back(e);
   }
   return out;
 }

@@ -41,6 +41,12 @@ namespace ridgeline {
 // axis: at least kRevolvedMinSpanDeg of it, at kRevolvedMinPositions angles
 // kRevolvedSameDeg apart, and with kRevolvedMinNormals distinct normals.
 //
+// With `wide_bands`, a band whose points fit one such surface but turn too
+// little round it (a short cylinder cut into chord facets far wider than it
+// is tall: kRevolvedRings rings reach 54 degrees round) is built again with
+// kRevolvedWideRings rings and judged by the same tests; only a band that
+// already lies on one surface is widened, which a crease's never does.
+//
 // Returns (ascending) the edges of `crisp` (ascending edge indices) whose
 // band is so revolved; `crease` is the crease angle by edge index, `max_rad`
 // theta_u. The fit is translation-invariant (points relative to the band's
@@ -51,9 +57,11 @@ std::vector<int> RevolvedFoldEdges(const TriMesh& mesh,
                                    const MeshMeasures& measures,
                                    const std::vector<double>& crease,
                                    double max_rad,
-                                   const std::vector<int>& crisp);
+                                   const std::vector<int>& crisp,
+                                   bool wide_bands = true);
 
 inline constexpr int kRevolvedRings = 3;
+inline constexpr int kRevolvedWideRings = 6;
 inline constexpr int kRevolvedMaxFaces = 64;
 inline constexpr int kRevolvedMinNormals = 5;
 inline constexpr int kRevolvedMinPositions = 5;

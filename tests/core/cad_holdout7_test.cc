@@ -41,7 +41,7 @@ const std::vector<std::string> kGmshOnly = {"cover_plate"};
 const std::vector<PartRatchet> kRatchets = {
     {"hinge_leaf", 1.0, 0},          {"boss_plate", 0.9999, 0},
     {"bearing_cap", 1.0, 0},         {"shaft_collar", 0.9604, 1},
-    {"flanged_bushing", 0.9779, 26}, {"chamfered_lug", 1.0, 0},
+    {"flanged_bushing", 0.9841, 18}, {"chamfered_lug", 1.0, 0},
     {"mould_insert", 1.0, 0},        {"taper_arbor", 0.9406, 0},
     {"cover_plate", 0.9819, 0},      {"saddle_block", 0.9722, 0},
 };
@@ -94,8 +94,12 @@ TEST(CadHoldout7Test, EdgeF1HoldsItsRatchets) {
   // whole chamfer circles (chamfered_lug 0.9431 -> 1.0, exact). With the
   // circles and ended lines above, pooled 0.9861 (graded 0.9831), 10 of 19
   // exact.
-  EXPECT_GE(f.pooled.F1(), 0.9860);
-  EXPECT_GE(f.style.F1(), 0.9830);
+  // Session 13's wide_fold_bands (core/revolved_folds.h): the graded
+  // bushing's flange rim folds, whose 3-ring bands reached 54 degrees round
+  // the cylinder, are folds (8 false edges gone; flanged_bushing 0.9779 ->
+  // 0.9841). Pooled 0.9868 (graded 0.9844).
+  EXPECT_GE(f.pooled.F1(), 0.9867);
+  EXPECT_GE(f.style.F1(), 0.9844);
 }
 
 }  // namespace

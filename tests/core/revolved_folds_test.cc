@@ -155,6 +155,33 @@ TEST(RevolvedFoldsTest, InvariantToScale) {
   }
 }
 
+// flanged_bushing_graded (tests/data/cad_holdout7): the flange's r16 rim
+// face is a cylinder 2 tall cut into 20 chord facets 5 wide, rim to rim,
+// with two vertices at mid-height by the seam. The 12-degree zig-zag edges
+// there are crisp and their bands fit the cylinder exactly, but
+// kRevolvedRings rings reach 54 degrees round it (under
+// kRevolvedMinSpanDeg): 8 false edges and a net of junctions on the rim.
+// Widened (wide_fold_bands), the bands turn far enough: the rim's two
+// circles are whole, 8 edges fewer and no junction left on the rim.
+TEST(RevolvedFoldsTest, NarrowCylinderBandIsWidened) {
+  const auto mesh = ReadMeshFile(std::string(RIDGELINE_TEST_DATA_DIR) +
+                                 "/cad_holdout7/flanged_bushing_graded.stl");
+  ASSERT_TRUE(mesh.ok()) << mesh.status();
+  auto detect = [&](bool wide) {
+    DetectOptions options;
+    options.rules.wide_fold_bands = wide;
+    auto result = DetectFeatures(*mesh, options);
+    EXPECT_TRUE(result.ok()) << result.status();
+    const auto junctions = std::count_if(
+        result->corners.begin(), result->corners.end(),
+        [](const Corner& c) { return c.kind == CornerKind::kJunction; });
+    return std::make_pair(result->edges.size(), junctions);
+  };
+  const auto narrow = detect(false), wide = detect(true);
+  EXPECT_EQ(narrow.first, wide.first + 8);
+  EXPECT_GE(narrow.second, wide.second + 8);
+}
+
 // Planes meeting at a shallow crease lie on no surface of revolution.
 TEST(RevolvedFoldsTest, PlanarCreasesAreNot) {
   for (const MeshArrays& m : {PrismMesh(RegularPolygon(16), 2.0),
