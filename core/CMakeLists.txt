@@ -70,6 +70,7 @@ add_library(ridgeline_core
   trihedral_corners.cc
   turn_corners.cc
   uniform_circles.cc
+  profile_circles.cc
   url_thresholds.cc
   vertex_strength.cc
   vertex_weld.cc

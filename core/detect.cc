@@ -27,6 +27,7 @@
 #include "core/noisy_growing.h"
 #include "core/patch_segmentation.h"
 #include "core/prepared_mesh.h"
+#include "core/profile_circles.h"
 #include "core/revolved_folds.h"
 #include "core/run_in_halves.h"
 #include "core/second_look.h"
@@ -98,18 +99,38 @@ struct EdgeJudgement {
 // Uniform circles (core/uniform_circles.h) join the crisp seeds: never on
 // smooth-turning edges, on noisy ones for at most kCircleNoisyShare of a
 // circle, by the true face angles (before the smooth-turning rule flattens
-// any).
+// any). Then profile circles (core/profile_circles.h) on any chords: their
+// profile says they are creases, and their chords are not flattened.
 void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
-                       double max_rad, EdgeJudgement& j) {
-  std::vector<uint8_t> skip(mesh.n_edges(), 0);
-  if (j.noisy()) {
-    for (size_t e = 0; e < skip.size(); ++e) {
-      if (j.noise.noisy_edge[e]) skip[e] = kCircleNoisy;
+                       double max_rad, bool uniform, bool profile,
+                       EdgeJudgement& j) {
+  if (uniform) {
+    std::vector<uint8_t> skip(mesh.n_edges(), 0);
+    if (j.noisy()) {
+      for (size_t e = 0; e < skip.size(); ++e) {
+        if (j.noise.noisy_edge[e]) skip[e] = kCircleNoisy;
+      }
+    }
+    for (int e : j.contrast.smooth_turning) skip[e] = kCircleNoCrease;
+    j.circles =
+        UniformCircles(mesh, measures, measures.face_angle, skip, max_rad);
+  }
+  if (profile) {
+    const std::vector<std::vector<int>> more =
+        ProfileCircles(mesh, measures, measures.face_angle,
+                       j.circles.empty() ? std::vector<uint8_t>{}
+                                         : CircleChords(mesh, j.circles),
+                       max_rad);
+    if (!more.empty()) {
+      const std::vector<int> chords = CircleEdges(mesh, more);
+      std::vector<int>& smooth = j.contrast.smooth_turning;
+      std::vector<int> kept;
+      std::set_difference(smooth.begin(), smooth.end(), chords.begin(),
+                          chords.end(), std::back_inserter(kept));
+      smooth.swap(kept);
+      j.circles.insert(j.circles.end(), more.begin(), more.end());
     }
   }
-  for (int e : j.contrast.smooth_turning) skip[e] = kCircleNoCrease;
-  j.circles =
-      UniformCircles(mesh, measures, measures.face_angle, skip, max_rad);
   if (j.circles.empty()) return;
   const std::vector<int> circles = CircleEdges(mesh, j.circles);
   std::vector<int>& crisp = j.contrast.crisp;
@@ -134,9 +155,11 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
                                  const RunControl& control, EdgeJudgement& j) {
   const DetectOptions::Rules& rules = t.rules;
   const double upper = t.face_angle.upper_rad;
-  const bool circles = rules.crisp_seeds && rules.uniform_circles;
+  const bool uniform = rules.crisp_seeds && rules.uniform_circles;
+  const bool profile = rules.crisp_seeds && rules.profile_circles;
+  const bool circles = uniform || profile;
   if (!rules.smooth_turning) {
-    if (circles) AddUniformCircles(mesh, measures, upper, j);
+    if (circles) AddUniformCircles(mesh, measures, upper, uniform, profile, j);
     return absl::OkStatus();
   }
   absl::StatusOr<std::vector<int>> inscribed;
@@ -145,7 +168,7 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
       inscribed =
           InscribedCylinderEdges(mesh, measures, crease, upper, control.stop);
     });
-    AddUniformCircles(mesh, measures, upper, j);
+    AddUniformCircles(mesh, measures, upper, uniform, profile, j);
     helper.join();
     RIDGELINE_RETURN_IF_ERROR(inscribed.status());
     FlattenSmoothTurning(j.contrast, crease);
@@ -153,7 +176,7 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
     std::set_difference(inscribed->begin(), inscribed->end(), flat.begin(),
                         flat.end(), std::back_inserter(j.inscribed));
   } else {
-    if (circles) AddUniformCircles(mesh, measures, upper, j);
+    if (circles) AddUniformCircles(mesh, measures, upper, uniform, profile, j);
     FlattenSmoothTurning(j.contrast, crease);
     RIDGELINE_ASSIGN_OR_RETURN(
         j.inscribed,

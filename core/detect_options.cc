@@ -55,6 +55,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"far_rims", &Rules::far_rims},
       {"disk_rims", &Rules::disk_rims},
       {"uniform_circles", &Rules::uniform_circles},
+      {"profile_circles", &Rules::profile_circles},
       {"revolved_folds", &Rules::revolved_folds},
       {"fitted_creases", &Rules::fitted_creases},
       {"smooth_folds", &Rules::smooth_folds},

@@ -124,6 +124,12 @@ struct DetectOptions {
     // plane at one radius, that no facet run beside it outfolds, seeds a
     // curve however shallow (core/uniform_circles.h).
     bool uniform_circles = true;
+    // With crisp_seeds: a closed circle of edges whose two sides' vertices
+    // lie, in the profile about its axis, on two straight lines meeting at
+    // 5 degrees or more (two cones, cylinders or planes), and no round's
+    // next facet ring beside it, seeds a curve whatever its chords read
+    // (core/profile_circles.h).
+    bool profile_circles = true;
     // With crisp_seeds: a crisp edge whose band (the faces reached across
     // edges below theta_u) lies on one cone or cylinder is a fold of its
     // facets, not crisp (core/revolved_folds.h).

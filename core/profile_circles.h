@@ -1,0 +1,78 @@
+#ifndef RIDGELINE_CORE_PROFILE_CIRCLES_H_
+#define RIDGELINE_CORE_PROFILE_CIRCLES_H_
+
+#include <cstdint>
+#include <vector>
+
+#include "core/measures.h"
+#include "core/tri_mesh.h"
+
+namespace ridgeline {
+
+// Profile circles (docs/DETECTOR.md, "Profile circles"; DetectOptions::
+// Rules::profile_circles): a closed circle of mesh edges where two surfaces
+// of revolution with straight profiles (cones, cylinders, planes normal to
+// the axis) meet at an angle is a crease, whatever its chords read.
+//
+// Uniform circles (uniform_circles.h) walk by the chords' face angles: each
+// within a factor 1.25 of the first, at least 9 degrees. A CAD mesher's
+// triangles beside a shallow circle are often long and cut across the
+// surface they approximate, so the chords of one circle read far apart or
+// far under the crease (a 20-degree pilot chamfer read 4-9 degrees on a
+// gmsh mesh, a 10-degree taper 7.8-8.6 on a loose BRepMesh one, a
+// 15-degree chamfer 6-8). Their vertices, though, lie on the exact
+// surfaces. Seen in the plane of the circle's axis (the profile: a point's
+// height along the axis and its distance from it), every vertex of a cone,
+// a cylinder or a plane normal to the axis lies on one straight line, and
+// the vertices of the faces on either side of the circle lie on two lines
+// through the circle's profile point; the angle they meet at is the crease
+// angle of the B-rep, exact to float precision, however the triangles are
+// cut.
+//
+// The walk: from a chord of at least kProfileStartDeg (under theta_u, not
+// on a circle already found), the first step turns least (by
+// at most kCircleMaxTurnDeg) on to an edge of at least kProfileChordDeg
+// with the same convexity; each step after goes on to the edge whose far
+// end lies on the circle through the first three vertices (within
+// kProfileOnCircle of its radius), turning the same way. It must close
+// after kCircleMinEdges to kCircleMaxEdges edges with every vertex on the
+// circle through three of them a third of the way round each other.
+//
+// The profile: the faces at the circle's vertices on each side (its fan,
+// split by the circle's two chords at each vertex) give that side's
+// points, all within kProfileStraightDeg of one line through the circle's
+// profile point; the two lines meet at the profile fold, at least
+// kProfileMinDeg and under theta_u. A facet ring of a coarse fillet, torus
+// or sphere passes all that (each facet strip is a cone), so one more ring
+// is looked at: the vertices next to a side's points (not on the circle)
+// either lie on the side's line too (a wide surface) or, off it, turn from
+// its far end; a turn the same way as the circle's fold and within
+// kCircleRoundShare to kCircleFacetMaxRatio times it is a round's next
+// facet ring (a fillet's tangent ring has its first full ring, folding
+// twice as much, one strip across; a middle ring rings folding alike or
+// half as much), and the circle is none. A chamfer's foot turns more (a
+// 15-degree lead chamfer's foot, 75), a wide face not at all.
+//
+// Noisy and smooth-turning chords may be chords, and start a walk: the
+// profile's lines hold to float precision on a CAD mesh, and no noisy or
+// smoothly curved ground has them (local noise read all 21 chords of
+// taper_arbor_loose's 10-degree circle noisy). Every circle found is a
+// halfedge loop in walk order, as UniformCircles'. `face_angle`: the true
+// face angles; `taken`: chords of circles already found, by edge index, or
+// empty; `max_rad`: theta_u. Cost: per start a step or two (the circle through
+// three vertices goes on only along a circle); per closed loop O(edges *
+// valence^2).
+std::vector<std::vector<int>> ProfileCircles(
+    const TriMesh& mesh, const MeshMeasures& measures,
+    const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,
+    double max_rad);
+
+inline constexpr double kProfileStartDeg = 4.0;
+inline constexpr double kProfileChordDeg = 0.5;
+inline constexpr double kProfileOnCircle = 1e-3;
+inline constexpr double kProfileStraightDeg = 0.5;
+inline constexpr double kProfileMinDeg = 5.0;
+
+}  // namespace ridgeline
+
+#endif  // RIDGELINE_CORE_PROFILE_CIRCLES_H_

@@ -1,0 +1,154 @@
+// GCC 12 flags OpenMesh's property push_back (a default-constructed Vec3d)
+// as maybe-uninitialized once add_vertex is inlined; it must be silenced
+// before OpenMesh is included.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "core/profile_circles.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "core/angles.h"
+#include "core/measures.h"
+#include "core/uniform_circles.h"
+#include "gtest/gtest.h"
+#include "tests/fixtures/mesh_builders.h"
+
+namespace ridgeline {
+namespace {
+
+const double kUpper = 40 * kRadPerDeg;
+
+// A closed solid of revolution round the z axis: the profile's points
+// (radius, height), from the bottom's rim to the top's, each a ring of k
+// vertices turned by twist[i] of a step (a ring turned half a step from
+// the next cuts its strip's triangles across the surface, as a CAD
+// mesher's long triangles do); the bottom and the top are fans from their
+// centres (the last two vertices). Ring i is vertices i k .. i k + k - 1.
+MeshArrays Revolved(const std::vector<std::array<double, 2>>& profile,
+                    const std::vector<double>& twist, int k) {
+  MeshArrays m;
+  const uint32_t n = static_cast<uint32_t>(k);
+  const uint32_t rings = static_cast<uint32_t>(profile.size());
+  for (uint32_t i = 0; i < rings; ++i) {
+    for (int j = 0; j < k; ++j) {
+      const double t = 2 * M_PI * (j + twist[i]) / k;
+      m.positions.push_back({profile[i][0] * std::cos(t),
+                             profile[i][0] * std::sin(t), profile[i][1]});
+    }
+  }
+  m.positions.push_back({0, 0, profile.front()[1]});
+  m.positions.push_back({0, 0, profile.back()[1]});
+  const uint32_t bottom = rings * n, top = bottom + 1;
+  for (uint32_t j = 0; j < n; ++j) {
+    const uint32_t l = (j + 1) % n;
+    m.triangles.push_back({bottom, l, j});
+    m.triangles.push_back({top, (rings - 1) * n + j, (rings - 1) * n + l});
+    for (uint32_t i = 0; i + 1 < rings; ++i) {
+      const uint32_t a = i * n + j, b = i * n + l;
+      m.triangles.push_back({a, b, b + n});
+      m.triangles.push_back({a, b + n, a + n});
+    }
+  }
+  return m;
+}
+
+// The edges of ring i of a Revolved mesh, ascending.
+std::vector<int> Ring(const TriMesh& mesh, int i, int k) {
+  std::vector<int> out;
+  for (int j = 0; j < k; ++j) {
+    out.push_back(EdgeBetween(mesh, i * k + j, i * k + (j + 1) % k));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<int> Found(const TriMesh& mesh, const MeshMeasures& m) {
+  return CircleEdges(mesh, ProfileCircles(mesh, m, m.face_angle, {}, kUpper));
+}
+
+// A shank (radius 4) whose taper falls in by `deg` degrees from a circle
+// at height 6, the taper's far ring turned half a step: the taper's
+// triangles cut across it, so the circle's chords read far from `deg`
+// (the uniform walk's 1.25 spread and 9-degree floor miss it), while its
+// two sides' vertices lie on a cylinder and a cone meeting at `deg`.
+TEST(ProfileCirclesTest, ATaperCircleIsOneWhateverItsChordsRead) {
+  const int k = 20;
+  for (double deg : {8.0, 10.0, 15.0, 20.0}) {
+    const double t = deg * kRadPerDeg;
+    const TriMesh mesh = ToTriMesh(
+        Revolved({{4, 0}, {4, 6}, {4 - 6 * std::sin(t), 6 + 6 * std::cos(t)}},
+                 {0, 0, 0.5}, k));
+    const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+    const std::vector<int> ring = Ring(mesh, 1, k);
+    double lo = INFINITY, hi = 0;
+    for (int e : ring) {
+      lo = std::min(lo, m.face_angle[e] / kRadPerDeg);
+      hi = std::max(hi, m.face_angle[e] / kRadPerDeg);
+    }
+    EXPECT_TRUE(hi > 1.25 * lo || hi < 9) << deg << ": " << lo << ".." << hi;
+    EXPECT_TRUE(UniformCircleEdges(mesh, m, m.face_angle, {}, kUpper).empty())
+        << deg;
+    EXPECT_EQ(Found(mesh, m), ring) << deg;
+    // A circle taken already is not found again.
+    std::vector<uint8_t> taken(mesh.n_edges(), 0);
+    for (int e : ring) taken[e] = 1;
+    EXPECT_TRUE(ProfileCircles(mesh, m, m.face_angle, taken, kUpper).empty());
+  }
+}
+
+// The same taper with its shank turning into it by a round of radius 2 in
+// `cuts` facets: each facet ring lies between two cone strips, as the
+// taper circle does, but the ring beyond turns the same way by as much or
+// twice as much (a round's next facet ring), so none is a circle.
+TEST(ProfileCirclesTest, ARoundsFacetRingsAreNone) {
+  const int k = 24;
+  for (int cuts : {2, 3, 4, 6}) {
+    for (double twist : {0.0, 0.5}) {
+      std::vector<std::array<double, 2>> profile = {{4, 0}, {4, 6}};
+      std::vector<double> turns = {0, 0};
+      const double sweep = 30 * kRadPerDeg;
+      for (int c = 1; c <= cuts; ++c) {
+        const double a = sweep * c / cuts;
+        profile.push_back({2 + 2 * std::cos(a), 6 + 2 * std::sin(a)});
+        turns.push_back(c % 2 ? twist : 0);
+      }
+      profile.push_back({profile.back()[0] - 3 * std::sin(sweep),
+                         profile.back()[1] + 3 * std::cos(sweep)});
+      turns.push_back(0);
+      const TriMesh mesh = ToTriMesh(Revolved(profile, turns, k));
+      const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+      EXPECT_TRUE(Found(mesh, m).empty()) << cuts << " cuts, twist " << twist;
+    }
+  }
+}
+
+// A lead chamfer's shallow rim (15 degrees off the flat end) is one; its
+// foot (75) is theta_u-strong, the paper's. Found alike by the uniform
+// walk, since its chords all read 15.
+TEST(ProfileCirclesTest, ALeadChamfersRimIsOne) {
+  const int k = 32;
+  const double drop = 0.5 * std::tan(15 * kRadPerDeg);
+  const TriMesh mesh = ToTriMesh(SteppedDiskMesh(k, 3, 0, 3.5, -drop, -5));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  const std::vector<int> rim = Ring(mesh, 0, k);
+  EXPECT_EQ(Found(mesh, m), rim);
+  EXPECT_EQ(UniformCircleEdges(mesh, m, m.face_angle, {}, kUpper), rim);
+}
+
+// A UV sphere's latitude rings, a prism's straight facet lines: none.
+TEST(ProfileCirclesTest, SpheresAndPrismsHaveNone) {
+  for (int rings : {8, 12, 24}) {
+    const TriMesh mesh = ToTriMesh(SphereMesh(rings, 2 * rings));
+    const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+    EXPECT_TRUE(Found(mesh, m).empty()) << rings;
+  }
+  const TriMesh prism = ToTriMesh(PrismMesh(RegularPolygon(12), 3));
+  const MeshMeasures m = ComputeMeasures(prism, {}).value();
+  EXPECT_TRUE(Found(prism, m).empty());
+}
+
+}  // namespace
+}  // namespace ridgeline
