@@ -194,7 +194,9 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout5/grooved_sleeve_delaunay.stl",
       dir + "/cad_holdout6/sprocket_angular.stl",
       dir + "/cad_holdout7/saddle_block_graded.stl",
-      dir + "/cad_holdout5/ribbed_cap_delaunay.stl"};
+      dir + "/cad_holdout5/ribbed_cap_delaunay.stl",
+      // profile_circles: the loose arbor's 10-degree taper circle.
+      dir + "/cad_holdout7/taper_arbor_loose.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
