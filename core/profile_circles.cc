@@ -133,6 +133,7 @@ class SideProfiles {
     touched_.clear();
     for (auto& ring : near_) ring.clear();
     for (auto& ring : far_) ring.clear();
+    inward_ = {false, false};
     return crease;
   }
 
@@ -163,9 +164,15 @@ class SideProfiles {
       for (int k = 0;; ++k) {
         const auto f = mesh_.face_handle(g);
         if (!f.is_valid() || k > kMaxValence) return false;
+        int off = 0;
         for (auto x : mesh_.fv_range(f)) {
           if (!Mark(x.idx(), kNear, s)) return false;
+          off += label_[x.idx()] != kLoop;
         }
+        // A face of three of the circle's vertices (a planar end fanned
+        // from its rim, as CAD exports mesh one) lies inside it, in its
+        // plane: towards the axis in the profile.
+        inward_[s] = inward_[s] || off == 0;
         g = mesh_.opposite_halfedge_handle(mesh_.prev_halfedge_handle(g));
         if (g == ends[s][1]) break;
       }
@@ -184,6 +191,7 @@ class SideProfiles {
   std::vector<uint8_t> label_;
   std::vector<int> touched_;
   std::array<std::vector<int>, 2> near_, far_;
+  std::array<bool, 2> inward_ = {false, false};
 };
 
 // The loop's vertices labelled kLoop, its fans as the first rings, and
@@ -208,24 +216,25 @@ bool SideProfiles::Rings(const std::vector<HalfedgeHandle>& loop) {
       }
     }
   }
-  return !near_[0].empty() && !near_[1].empty();
+  return (inward_[0] || !near_[0].empty()) && (inward_[1] || !near_[1].empty());
 }
 
 // Side s's first ring on one straight line from the circle's profile
 // point, its direction `dir` (unit).
 bool SideProfiles::Line(const Circle& circle, int s,
                         std::array<double, 2>& dir) const {
-  std::array<double, 2> sum = {0, 0};
+  std::vector<std::array<double, 2>> points;
+  if (inward_[s]) points.push_back({0, -1});
   for (int x : near_[s]) {
-    const auto q = circle.Profile(mesh_.point(TriMesh::VertexHandle(x)));
-    sum[0] += q[0], sum[1] += q[1];
+    points.push_back(circle.Profile(mesh_.point(TriMesh::VertexHandle(x))));
   }
+  std::array<double, 2> sum = {0, 0};
+  for (const auto& q : points) sum[0] += q[0], sum[1] += q[1];
   const double len = std::hypot(sum[0], sum[1]);
   if (!(len > 0)) return false;
   dir = {sum[0] / len, sum[1] / len};
   const double tolerance = std::sin(kProfileStraightDeg * kRadPerDeg);
-  for (int x : near_[s]) {
-    const auto q = circle.Profile(mesh_.point(TriMesh::VertexHandle(x)));
+  for (const auto& q : points) {
     const double d = std::hypot(q[0], q[1]);
     if (dir[0] * q[0] + dir[1] * q[1] <= 0 ||
         std::fabs(dir[0] * q[1] - dir[1] * q[0]) > tolerance * d) {

@@ -40,7 +40,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"hole_pattern", 1.0, 0},
     {"slot_plate", 1.0, 0},
     {"thin_chamfer_cover", 1.0, 0},
-    {"tapered_spindle", 0.9285, 6},
+    {"tapered_spindle", 0.9929, 6},
     {"rib_grid", 1.0, 0},
     {"blended_boss", 0.990, 0},
     {"hex_bolt", 1.0, 0},
@@ -79,8 +79,11 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // 12-degree taper circle.
   // 0.9918 (gmsh as before) with circles half of whose chords read noisy:
   // the bolt's and the spindle's top circles on the fine and typical meshes.
-  EXPECT_GE(f.pooled.F1(), 0.9917);
-  EXPECT_GE(f.style.F1(), 0.9921);
+  // Session 13's profile_circles (core/profile_circles.h): the spindle's two
+  // 12-degree taper circles on all four meshes (tapered_spindle 0.9285 ->
+  // 0.9929), pooled 0.9981 (gmsh 0.9964).
+  EXPECT_GE(f.pooled.F1(), 0.9981);
+  EXPECT_GE(f.style.F1(), 0.9964);
 }
 
 }  // namespace

@@ -34,16 +34,11 @@ const std::vector<std::string> kSettings = {"relative", "delaunay"};
 // 0.989 / 0.989, manifold 0.931 / 0.980, ribbed_cap 0.987 / 0.999,
 // snap_clip 1 / 1, star 0.868 / 0.944.
 const std::vector<PartRatchet> kRatchets = {
-    {"grooved_sleeve", 0.9906, 0},
-    {"bent_bracket", 1.0, 0},
-    {"ribbed_cap", 1.0, 0},
-    {"flatted_shaft", 0.9866, 0},
-    {"hole_sizes", 1.0, 0},
-    {"clevis", 0.9940, 0},
-    {"snap_clip", 1.0, 0},
-    {"manifold", 0.9994, 1},
-    {"star", 1.0, 0},
-    {"handwheel", 1.0, 0},
+    {"grooved_sleeve", 1.0, 0}, {"bent_bracket", 1.0, 0},
+    {"ribbed_cap", 1.0, 0},     {"flatted_shaft", 0.9866, 0},
+    {"hole_sizes", 1.0, 0},     {"clevis", 0.9940, 0},
+    {"snap_clip", 1.0, 0},      {"manifold", 0.9994, 1},
+    {"star", 1.0, 0},           {"handwheel", 1.0, 0},
     {"lever", 1.0, 0},
 };
 
@@ -89,8 +84,11 @@ TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
   // ribbed cap's 7 false edges, a 12-chord facet circle of 11 degrees on
   // one surface of revolution, are folds (ribbed_cap 0.9974 -> 1.0, exact):
   // together pooled 0.9978 (Delaunay 0.9940), 18/22 exact.
-  EXPECT_GE(f.pooled.F1(), 0.9977);
-  EXPECT_GE(f.style.F1(), 0.9939);
+  // Session 13's profile_circles (core/profile_circles.h): the Delaunay
+  // sleeve's 10-degree taper circle, chords reading 0.9-6.2 (grooved_sleeve
+  // 0.9906 -> 1.0), pooled 0.9987 (Delaunay 0.9966).
+  EXPECT_GE(f.pooled.F1(), 0.9987);
+  EXPECT_GE(f.style.F1(), 0.9966);
 }
 
 }  // namespace

@@ -42,8 +42,8 @@ const std::vector<PartRatchet> kRatchets = {
     {"hinge_leaf", 1.0, 0},          {"boss_plate", 0.9999, 0},
     {"bearing_cap", 1.0, 0},         {"shaft_collar", 0.9604, 1},
     {"flanged_bushing", 0.9779, 26}, {"chamfered_lug", 1.0, 0},
-    {"mould_insert", 1.0, 0},        {"taper_arbor", 0.9406, 0},
-    {"cover_plate", 0.9819, 0},      {"saddle_block", 0.9722, 0},
+    {"mould_insert", 1.0, 0},        {"taper_arbor", 0.9920, 0},
+    {"cover_plate", 1.0, 0},         {"saddle_block", 0.9722, 0},
 };
 
 std::vector<std::string> PartsWithLoose() {
@@ -94,8 +94,13 @@ TEST(CadHoldout7Test, EdgeF1HoldsItsRatchets) {
   // whole chamfer circles (chamfered_lug 0.9431 -> 1.0, exact). With the
   // circles and ended lines above, pooled 0.9861 (graded 0.9831), 10 of 19
   // exact.
-  EXPECT_GE(f.pooled.F1(), 0.9860);
-  EXPECT_GE(f.style.F1(), 0.9830);
+  // Session 13's profile_circles (core/profile_circles.h): the arbor's 10-
+  // and 20-degree circles on the graded mesh, its 10-degree one (all chords
+  // noisy) on the loose one, the cover's 15-degree circle (taper_arbor
+  // 0.9406 -> 0.9920, cover_plate 0.9819 -> 1.0), pooled 0.9914 (graded
+  // 0.9902), 12 of 19 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9914);
+  EXPECT_GE(f.style.F1(), 0.9902);
 }
 
 }  // namespace

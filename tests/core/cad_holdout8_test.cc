@@ -40,11 +40,11 @@ const std::vector<std::string> kBRepMeshOnly = {"gear_blank"};
 // cast_housing 1 / 1, slotted_clamp 1 / 1, vee_block 0.991 / 0.991,
 // weld_neck 0.948 / 0.980.
 const std::vector<PartRatchet> kRatchets = {
-    {"keyed_hub", 0.9913, 0}, {"eccentric_shaft", 0.9752, 0},
+    {"keyed_hub", 0.9913, 0}, {"eccentric_shaft", 0.9902, 0},
     {"pillow_block", 1.0, 0}, {"socket_screw", 0.9814, 0},
     {"valve_body", 1.0, 0},   {"gear_blank", 1.0, 0},
     {"cast_housing", 1.0, 0}, {"slotted_clamp", 1.0, 0},
-    {"vee_block", 1.0, 0},    {"weld_neck", 0.9820, 0},
+    {"vee_block", 1.0, 0},    {"weld_neck", 1.0, 0},
 };
 
 std::vector<std::string> PartsWithGmsh() {
@@ -89,9 +89,14 @@ TEST(CadHoldout8Test, EdgeF1HoldsItsRatchets) {
   // themselves take the shaft's 30-degree groove circle on the FreeCAD
   // mesh (eccentric_shaft 0.9482 -> 0.9752): pooled 0.9933 (proportional
   // 0.9961), 12 of 19 exact, still no false edges.
-  EXPECT_GE(f.pooled.F1(), 0.9932);
-  EXPECT_GE(f.style.F1(), 0.9890);
-  EXPECT_GE(proportional.F1(), 0.9960);
+  // Session 13's profile_circles (core/profile_circles.h): the weld neck's
+  // 12-degree hub circle on both meshes, the grown eccentric shaft's
+  // 15-degree chamfer circle (chords 5.8-7.7) (weld_neck 0.9820 -> 1.0,
+  // eccentric_shaft 0.9752 -> 0.9902), pooled 0.9970 (adaptgrown 0.9941,
+  // proportional 0.9989), 14 of 19 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9970);
+  EXPECT_GE(f.style.F1(), 0.9941);
+  EXPECT_GE(proportional.F1(), 0.9989);
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ const std::vector<std::string> kSettings = {"fine", "typical", "coarse"};
 const std::vector<PartRatchet> kRatchets = {
     {"ribbed_bracket", 0.9908, 0}, {"cross_drilled_tube", 0.997, 5},
     {"grooved_shaft", 0.999, 1},   {"gear", 0.999, 0},
-    {"shelled_housing", 1.0, 0},   {"cone_transition", 0.977, 0},
+    {"shelled_housing", 1.0, 0},   {"cone_transition", 1.0, 0},
     {"domed_cylinder", 1.0, 0},    {"pulley", 0.977, 0},
     {"fillet_sizes", 0.930, 0},    {"roof_block", 1.0, 0},
 };
@@ -68,7 +68,10 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // across a band that comes back round to its edge no longer finds it at
   // width 0 (edge_across.cc): the coarse ribbed bracket's rib-end lines
   // (9 edges of 32-90 degrees) had passed as strips and been flattened.
-  EXPECT_GE(f.pooled.F1(), 0.9922);
+  // Session 13's profile_circles (core/profile_circles.h): the coarse cone
+  // transition's 20-degree circle (cone_transition 0.977 -> 1.0), pooled
+  // 0.9930.
+  EXPECT_GE(f.pooled.F1(), 0.9930);
 }
 
 }  // namespace

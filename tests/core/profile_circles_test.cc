@@ -28,13 +28,17 @@ const double kUpper = 40 * kRadPerDeg;
 // mesher's long triangles do); the bottom and the top are fans from their
 // centres (the last two vertices). Ring i is vertices i k .. i k + k - 1.
 MeshArrays Revolved(const std::vector<std::array<double, 2>>& profile,
-                    const std::vector<double>& twist, int k) {
+                    const std::vector<double>& twist, int k,
+                    double jitter = 0) {
   MeshArrays m;
   const uint32_t n = static_cast<uint32_t>(k);
   const uint32_t rings = static_cast<uint32_t>(profile.size());
   for (uint32_t i = 0; i < rings; ++i) {
     for (int j = 0; j < k; ++j) {
-      const double t = 2 * M_PI * (j + twist[i]) / k;
+      // The last ring's vertices moved round it unevenly, up to `jitter`
+      // of a step: still on the surface.
+      const double shift = i + 1 == rings ? jitter * std::sin(2.7 * j) : 0;
+      const double t = 2 * M_PI * (j + twist[i] + shift) / k;
       m.positions.push_back({profile[i][0] * std::cos(t),
                              profile[i][0] * std::sin(t), profile[i][1]});
     }
@@ -70,28 +74,26 @@ std::vector<int> Found(const TriMesh& mesh, const MeshMeasures& m) {
 }
 
 // A shank (radius 4) whose taper falls in by `deg` degrees from a circle
-// at height 6, the taper's far ring turned half a step: the taper's
-// triangles cut across it, so the circle's chords read far from `deg`
-// (the uniform walk's 1.25 spread and 9-degree floor miss it), while its
-// two sides' vertices lie on a cylinder and a cone meeting at `deg`.
+// at height 6, the taper's far ring turned half a step and its vertices
+// moved round it unevenly, so that its triangles cut across it: its two
+// sides' vertices lie on a cylinder and a cone meeting at `deg`, and the
+// circle is one whatever its chords read. A 6-degree taper's chords read
+// under 9 degrees, and the uniform walk (uniform_circles.h) does not see it.
 TEST(ProfileCirclesTest, ATaperCircleIsOneWhateverItsChordsRead) {
   const int k = 20;
-  for (double deg : {8.0, 10.0, 15.0, 20.0}) {
+  for (double deg : {6.0, 7.0, 10.0, 15.0, 20.0}) {
     const double t = deg * kRadPerDeg;
     const TriMesh mesh = ToTriMesh(
         Revolved({{4, 0}, {4, 6}, {4 - 6 * std::sin(t), 6 + 6 * std::cos(t)}},
-                 {0, 0, 0.5}, k));
+                 {0, 0, 0.5}, k, 0.4));
     const MeshMeasures m = ComputeMeasures(mesh, {}).value();
     const std::vector<int> ring = Ring(mesh, 1, k);
-    double lo = INFINITY, hi = 0;
-    for (int e : ring) {
-      lo = std::min(lo, m.face_angle[e] / kRadPerDeg);
-      hi = std::max(hi, m.face_angle[e] / kRadPerDeg);
-    }
-    EXPECT_TRUE(hi > 1.25 * lo || hi < 9) << deg << ": " << lo << ".." << hi;
-    EXPECT_TRUE(UniformCircleEdges(mesh, m, m.face_angle, {}, kUpper).empty())
-        << deg;
     EXPECT_EQ(Found(mesh, m), ring) << deg;
+    if (deg < 7) {
+      for (int e : ring) EXPECT_LT(m.face_angle[e], kCircleMinDeg * kRadPerDeg);
+      EXPECT_TRUE(
+          UniformCircleEdges(mesh, m, m.face_angle, {}, kUpper).empty());
+    }
     // A circle taken already is not found again.
     std::vector<uint8_t> taken(mesh.n_edges(), 0);
     for (int e : ring) taken[e] = 1;
