@@ -42,8 +42,8 @@ const std::vector<PartRatchet> kRatchets = {
     {"hinge_leaf", 1.0, 0},          {"boss_plate", 0.9999, 0},
     {"bearing_cap", 1.0, 0},         {"shaft_collar", 0.9604, 1},
     {"flanged_bushing", 0.9841, 18}, {"chamfered_lug", 1.0, 0},
-    {"mould_insert", 1.0, 0},        {"taper_arbor", 0.9406, 0},
-    {"cover_plate", 0.9819, 0},      {"saddle_block", 0.9722, 0},
+    {"mould_insert", 1.0, 0},        {"taper_arbor", 0.9920, 0},
+    {"cover_plate", 1.0, 0},         {"saddle_block", 0.9722, 0},
 };
 
 std::vector<std::string> PartsWithLoose() {
@@ -97,9 +97,13 @@ TEST(CadHoldout7Test, EdgeF1HoldsItsRatchets) {
   // Session 13's wide_fold_bands (core/revolved_folds.h): the graded
   // bushing's flange rim folds, whose 3-ring bands reached 54 degrees round
   // the cylinder, are folds (8 false edges gone; flanged_bushing 0.9779 ->
-  // 0.9841). Pooled 0.9868 (graded 0.9844).
-  EXPECT_GE(f.pooled.F1(), 0.9867);
-  EXPECT_GE(f.style.F1(), 0.9844);
+  // 0.9841). Its profile_circles (core/profile_circles.h): the arbor's 10-
+  // and 20-degree circles on the graded mesh, its 10-degree one (all chords
+  // noisy) on the loose one, the cover's 15-degree circle (taper_arbor
+  // 0.9406 -> 0.9920, cover_plate 0.9819 -> 1.0). Together: pooled POOLED
+  // (graded GRADED), 12 of 19 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9914);
+  EXPECT_GE(f.style.F1(), 0.9902);
 }
 
 }  // namespace
