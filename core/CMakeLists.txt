@@ -28,6 +28,7 @@ add_library(ridgeline_core
   falseness.cc
   fitted_creases.cc
   lone_crease.cc
+  overfolded_runs.cc
   feature_geometry.cc
   feature_matching.cc
   feature_topology.cc

@@ -221,7 +221,8 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
                           rules.crisp_seeds && rules.crease_lines,
                           rules.broad_flats, rules.apart_strong_neighbours,
                           rules.along_faces, rules.noise_scaled_floor,
-                          rules.far_rims, rules.disk_rims, rules.ended_lines}));
+                          rules.far_rims, rules.disk_rims, rules.ended_lines,
+                          rules.smooth_turning && rules.overfolded_runs}));
     if (rules.crisp_seeds && rules.revolved_folds) {
       DropRevolvedFolds(mesh, measures, crease, t.face_angle.upper_rad, j);
     }

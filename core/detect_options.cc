@@ -54,6 +54,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"along_faces", &Rules::along_faces},
       {"far_rims", &Rules::far_rims},
       {"disk_rims", &Rules::disk_rims},
+      {"overfolded_runs", &Rules::overfolded_runs},
       {"uniform_circles", &Rules::uniform_circles},
       {"revolved_folds", &Rules::revolved_folds},
       {"fitted_creases", &Rules::fitted_creases},

@@ -120,6 +120,10 @@ struct DetectOptions {
     // edge's own rim going round (a disk's far side) is no facet line
     // beside it (core/disk_rims.h).
     bool disk_rims = true;
+    // With smooth_turning: an edge that folds, and stands off its chord,
+    // twice as far as the mesh's typical facet line is a prism's corner
+    // line, not smooth-turning (core/overfolded_runs.h).
+    bool overfolded_runs = true;
     // With crisp_seeds: a closed circle of chords folding alike, in one
     // plane at one radius, that no facet run beside it outfolds, seeds a
     // curve however shallow (core/uniform_circles.h).

@@ -14,6 +14,7 @@
 #include "core/far_rims.h"
 #include "core/local_noise.h"
 #include "core/noise_amplitude.h"
+#include "core/overfolded_runs.h"
 #include "core/status_macros.h"
 #include "core/straight_lines.h"
 
@@ -131,11 +132,7 @@ double LineDistance(const TriMesh& mesh, int e, int g) {
 
 // An edge with a similar neighbour, which side(s) it is on, and the wider
 // of its two bands.
-struct Candidate {
-  int edge;
-  int side[2];
-  double width;
-};
+using Candidate = RunCandidate;
 
 // An edge that may be crisp, with what lies across it on each side.
 struct Contender {
@@ -586,6 +583,10 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     judge.Judge(judged[i], contenders, candidates);
   }
   out.smooth_turning = SmoothTurning(mesh, candidates, angle);
+  if (rules.overfolded_runs) {
+    DropOverfolded(candidates, angle, noisy_edge, face.upper_rad,
+                   out.smooth_turning);
+  }
   out.crisp = judge.Crisp(contenders);
   if (rules.crease_lines)
     AddCreaseLines(mesh, m, angle, face, judge, contenders, rules.ended_lines,

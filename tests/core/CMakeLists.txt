@@ -7,6 +7,7 @@ ridgeline_add_test(edge_strength_test SOURCES edge_strength_test.cc LIBS ridgeli
 ridgeline_add_test(geometric_order_test SOURCES geometric_order_test.cc LIBS ridgeline_core)
 ridgeline_add_test(edge_across_test SOURCES edge_across_test.cc LIBS ridgeline_core)
 ridgeline_add_test(far_rims_test SOURCES far_rims_test.cc LIBS ridgeline_test_fixtures)
+ridgeline_add_test(overfolded_runs_test SOURCES overfolded_runs_test.cc LIBS ridgeline_core)
 ridgeline_add_test(disk_rims_test SOURCES disk_rims_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(uniform_circles_test SOURCES uniform_circles_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(vertex_strength_test SOURCES vertex_strength_test.cc LIBS ridgeline_core)

@@ -41,7 +41,7 @@ const std::vector<std::string> kBRepMeshOnly = {"gear_blank"};
 // weld_neck 0.948 / 0.980.
 const std::vector<PartRatchet> kRatchets = {
     {"keyed_hub", 0.9913, 0}, {"eccentric_shaft", 0.9752, 0},
-    {"pillow_block", 1.0, 0}, {"socket_screw", 0.9814, 0},
+    {"pillow_block", 1.0, 0}, {"socket_screw", 1.0, 0},
     {"valve_body", 1.0, 0},   {"gear_blank", 1.0, 0},
     {"cast_housing", 1.0, 0}, {"slotted_clamp", 1.0, 0},
     {"vee_block", 1.0, 0},    {"weld_neck", 0.9820, 0},
@@ -89,9 +89,13 @@ TEST(CadHoldout8Test, EdgeF1HoldsItsRatchets) {
   // themselves take the shaft's 30-degree groove circle on the FreeCAD
   // mesh (eccentric_shaft 0.9482 -> 0.9752): pooled 0.9933 (proportional
   // 0.9961), 12 of 19 exact, still no false edges.
-  EXPECT_GE(f.pooled.F1(), 0.9932);
-  EXPECT_GE(f.style.F1(), 0.9890);
-  EXPECT_GE(proportional.F1(), 0.9960);
+  // Session 13, overfolded runs (core/overfolded_runs.h): the socket
+  // screw's six hex-socket corner lines, read as a six-facet cylinder's,
+  // come back on both meshes (socket_screw 0.9814 -> 1.000, both exact):
+  // pooled 0.9945 (proportional 0.9967, adaptgrown 0.9911), 14 of 19.
+  EXPECT_GE(f.pooled.F1(), 0.9945);
+  EXPECT_GE(f.style.F1(), 0.9911);
+  EXPECT_GE(proportional.F1(), 0.9967);
 }
 
 }  // namespace
