@@ -35,7 +35,8 @@
 // holdout's graded saddle block, whose cradle chamfer's top line is a short
 // ended line between the end faces' outlines; the fifth
 // holdout's Delaunay ribbed cap, whose facet circle on one surface of
-// revolution is a revolved fold), or
+// revolution is a revolved fold; the eighth holdout's proportional socket
+// screw, whose hex socket's corner lines are overfolded runs), or
 // else on the analytic
 // CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
 // noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
@@ -194,7 +195,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout5/grooved_sleeve_delaunay.stl",
       dir + "/cad_holdout6/sprocket_angular.stl",
       dir + "/cad_holdout7/saddle_block_graded.stl",
-      dir + "/cad_holdout5/ribbed_cap_delaunay.stl"};
+      dir + "/cad_holdout5/ribbed_cap_delaunay.stl",
+      dir + "/cad_holdout8/socket_screw_proportional.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
