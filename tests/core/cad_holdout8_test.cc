@@ -41,7 +41,7 @@ const std::vector<std::string> kBRepMeshOnly = {"gear_blank"};
 // weld_neck 0.948 / 0.980.
 const std::vector<PartRatchet> kRatchets = {
     {"keyed_hub", 0.9913, 0}, {"eccentric_shaft", 0.9902, 0},
-    {"pillow_block", 1.0, 0}, {"socket_screw", 0.9814, 0},
+    {"pillow_block", 1.0, 0}, {"socket_screw", 1.0, 0},
     {"valve_body", 1.0, 0},   {"gear_blank", 1.0, 0},
     {"cast_housing", 1.0, 0}, {"slotted_clamp", 1.0, 0},
     {"vee_block", 1.0, 0},    {"weld_neck", 1.0, 0},
@@ -94,6 +94,10 @@ TEST(CadHoldout8Test, EdgeF1HoldsItsRatchets) {
   // 15-degree chamfer circle (chords 5.8-7.7) (weld_neck 0.9820 -> 1.0,
   // eccentric_shaft 0.9752 -> 0.9902), pooled 0.9970 (adaptgrown 0.9941,
   // proportional 0.9989), 14 of 19 exact.
+  // Session 13, overfolded runs (core/overfolded_runs.h): the socket
+  // screw's six hex-socket corner lines, read as a six-facet cylinder's,
+  // come back on both meshes (socket_screw 0.9814 -> 1.000, both exact).
+  // Together: pooled POOLED (adaptgrown ADAPT, proportional PROP), TOPO of 19.
   EXPECT_GE(f.pooled.F1(), 0.9970);
   EXPECT_GE(f.style.F1(), 0.9941);
   EXPECT_GE(proportional.F1(), 0.9989);

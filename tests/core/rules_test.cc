@@ -36,7 +36,9 @@
 // ended line between the end faces' outlines; the fifth
 // holdout's Delaunay ribbed cap, whose facet circle on one surface of
 // revolution is a revolved fold; the seventh holdout's graded flanged
-// bushing, whose flange rim's fold bands must be widened), or
+// bushing, whose flange rim's fold bands must be widened; the eighth
+// holdout's proportional socket screw, whose hex socket's corner lines are
+// overfolded runs), or
 // else on the analytic
 // CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
 // noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
@@ -198,7 +200,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout5/ribbed_cap_delaunay.stl",
       dir + "/cad_holdout7/flanged_bushing_graded.stl",
       // profile_circles: the loose arbor's 10-degree taper circle.
-      dir + "/cad_holdout7/taper_arbor_loose.stl"};
+      dir + "/cad_holdout7/taper_arbor_loose.stl",
+      dir + "/cad_holdout8/socket_screw_proportional.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
