@@ -100,10 +100,10 @@ TEST(CadHoldout7Test, EdgeF1HoldsItsRatchets) {
   // 0.9841). Its profile_circles (core/profile_circles.h): the arbor's 10-
   // and 20-degree circles on the graded mesh, its 10-degree one (all chords
   // noisy) on the loose one, the cover's 15-degree circle (taper_arbor
-  // 0.9406 -> 0.9920, cover_plate 0.9819 -> 1.0). Together: pooled POOLED
-  // (graded GRADED), 12 of 19 exact.
-  EXPECT_GE(f.pooled.F1(), 0.9914);
-  EXPECT_GE(f.style.F1(), 0.9902);
+  // 0.9406 -> 0.9920, cover_plate 0.9819 -> 1.0). Together: pooled 0.9920
+  // (graded 0.9915), 12 of 19 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9920);
+  EXPECT_GE(f.style.F1(), 0.9914);
 }
 
 }  // namespace

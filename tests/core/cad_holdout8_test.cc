@@ -97,10 +97,11 @@ TEST(CadHoldout8Test, EdgeF1HoldsItsRatchets) {
   // Session 13, overfolded runs (core/overfolded_runs.h): the socket
   // screw's six hex-socket corner lines, read as a six-facet cylinder's,
   // come back on both meshes (socket_screw 0.9814 -> 1.000, both exact).
-  // Together: pooled POOLED (adaptgrown ADAPT, proportional PROP), TOPO of 19.
-  EXPECT_GE(f.pooled.F1(), 0.9970);
-  EXPECT_GE(f.style.F1(), 0.9941);
-  EXPECT_GE(proportional.F1(), 0.9989);
+  // Together: pooled 0.9983 (adaptgrown 0.9963, proportional 0.9996), 16 of
+  // 19 exact, no false edges.
+  EXPECT_GE(f.pooled.F1(), 0.9982);
+  EXPECT_GE(f.style.F1(), 0.9962);
+  EXPECT_GE(proportional.F1(), 0.9995);
 }
 
 }  // namespace

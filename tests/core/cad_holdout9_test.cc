@@ -44,11 +44,11 @@ const std::vector<std::string> kWithGmsh = {"dead_center", "joggle_strap",
 // joggle_strap 0.979 / 0.979, collet_nut 0.874 / 0.948, step_block 0.990 /
 // 0.997, bearing_retainer 0.966 / 0.966, poppet_valve 0.673 / 0.886.
 const std::vector<PartRatchet> kRatchets = {
-    {"drive_coupling", 0.9964, 0}, {"dead_center", 0.9867, 0},
-    {"banjo_fitting", 1.0, 0},     {"ramp_plate", 1.0, 0},
-    {"spline_stub", 1.0, 0},       {"joggle_strap", 0.9789, 0},
-    {"collet_nut", 1.0, 0},        {"step_block", 1.0, 0},
-    {"bearing_retainer", 1.0, 0},  {"poppet_valve", 1.0, 0},
+    {"drive_coupling", 1.0, 0},   {"dead_center", 0.9867, 0},
+    {"banjo_fitting", 1.0, 0},    {"ramp_plate", 1.0, 0},
+    {"spline_stub", 1.0, 0},      {"joggle_strap", 0.9789, 0},
+    {"collet_nut", 1.0, 0},       {"step_block", 1.0, 0},
+    {"bearing_retainer", 1.0, 0}, {"poppet_valve", 1.0, 0},
 };
 
 TEST(CadHoldout9Test, EdgeF1HoldsItsRatchets) {
@@ -81,8 +81,12 @@ TEST(CadHoldout9Test, EdgeF1HoldsItsRatchets) {
   // them): the dead centre's four 26-degree wrench-flat lines, the
   // coupling's six 60-degree hex-socket corner lines (one mesh edge each),
   // the strap's four 15-degree joggle bend lines.
-  EXPECT_GE(f.pooled.F1(), 0.9972);
-  EXPECT_GE(chordal.F1(), 0.9992);
+  // Session 13's rules, merged after that first measurement and not tuned on
+  // this set: overfolded runs (core/overfolded_runs.h) take the coupling's
+  // six hex-socket corner lines (drive_coupling 0.9964 -> 1.0, exact):
+  // pooled 0.9975 (chordal 0.9996), 9 of 13 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9975);
+  EXPECT_GE(chordal.F1(), 0.9995);
   EXPECT_GE(f.style.F1(), 0.9785);
 }
 
