@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/angles.h"
+#include "core/bounded_valence.h"
 #include "core/least_turn.h"
 #include "core/uniform_circles.h"
 
@@ -13,6 +14,13 @@ namespace {
 
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
 using Vec3 = OpenMesh::Vec3d;
+
+// The side test (SideProfiles::Fan) rejects a loop vertex whose fan on
+// either side spans more than 64 faces, so a loop through a vertex of more
+// than 130 edges always fails it. The walk stops at such a hub before
+// scanning its star: otherwise every spoke's walk would scan the whole star,
+// a cost quadratic in the hub's valence.
+constexpr int kWalkMaxValence = 130;
 
 // A circle in space: centre, unit normal, radius (0: none).
 struct Circle {
@@ -70,6 +78,9 @@ struct Walk {
                           int convexity) const {
     const Vec3 u = mesh.point(mesh.from_vertex_handle(h)), v = To(h);
     HalfedgeHandle best;
+    if (ValenceAbove(mesh, mesh.to_vertex_handle(h), kWalkMaxValence)) {
+      return best;
+    }
     double best_turn = kCircleMaxTurnDeg * kRadPerDeg;
     for (auto out : mesh.voh_range(mesh.to_vertex_handle(h))) {
       const int g = mesh.edge_handle(out).idx();
@@ -93,6 +104,9 @@ struct Walk {
     const auto start = mesh.from_vertex_handle(h0);
     ++walk_id;
     seen[start.idx()] = seen[mesh.to_vertex_handle(h0).idx()] = walk_id;
+    if (ValenceAbove(mesh, mesh.to_vertex_handle(h0), kWalkMaxValence)) {
+      return false;
+    }
     HalfedgeHandle h =
         LeastTurningNext(mesh, h0, kCircleMaxTurnDeg * kRadPerDeg,
                          [&](int g) { return Chord(g, convexity); });
