@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "core/bounded_valence.h"
 #include "core/measures.h"
 #include "core/straight_lines.h"
 
@@ -131,6 +132,11 @@ bool IsRung(const TriMesh& mesh, const Subcurve& s,
 
 namespace {
 
+// A vertex of more edges is taken for no line point without reading its
+// star: LineEdgesAt scans the whole star of a flat fan's apex, and asked
+// from each of the apex's neighbours that would cost its valence squared.
+constexpr int kNearLineMaxValence = 256;
+
 // Near lines (rule near_past_lines, docs/DETECTOR.md, "Filtration and
 // breaking"): is `s`'s i-th vertex a line point that `s` runs through along
 // its line? Such a point is no vertex of the surface (a 1-to-4 split puts
@@ -141,6 +147,10 @@ bool ThroughLinePoint(const TriMesh& mesh, const std::vector<double>& angle,
   if (!s.closed && (i == 0 || i + 1 == n)) return false;
   const int before = i > 0 ? s.edges[i - 1] : s.edges.back();
   const int after = i < s.edges.size() ? s.edges[i] : s.edges.front();
+  if (ValenceAbove(mesh, TriMesh::VertexHandle(s.vertices[i]),
+                   kNearLineMaxValence)) {
+    return false;
+  }
   const std::array<int, 2> line = LineEdgesAt(mesh, angle, s.vertices[i]);
   return (line[0] == before && line[1] == after) ||
          (line[0] == after && line[1] == before);
@@ -157,8 +167,11 @@ bool NearKnown(const TriMesh& mesh, const std::vector<uint8_t>& known,
   }
   if (line_angle == nullptr) return false;
   for (auto h : mesh.voh_range(TriMesh::VertexHandle(v))) {
-    const int u = mesh.to_vertex_handle(h).idx();
-    if (LineEdgesAt(mesh, *line_angle, u)[0] < 0) continue;
+    const auto u = mesh.to_vertex_handle(h);
+    if (ValenceAbove(mesh, u, kNearLineMaxValence) ||
+        LineEdgesAt(mesh, *line_angle, u.idx())[0] < 0) {
+      continue;
+    }
     if (known[AlongLine(mesh, *line_angle, v, mesh.edge_handle(h).idx())]) {
       return true;
     }
