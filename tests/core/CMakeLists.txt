@@ -97,6 +97,8 @@ ridgeline_add_test(cad_holdout8_test SOURCES cad_holdout8_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(cad_holdout9_test SOURCES cad_holdout9_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(cad_holdout10_test SOURCES cad_holdout10_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(kernel_exports_test SOURCES kernel_exports_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(corner_connectors_test SOURCES corner_connectors_test.cc LIBS ridgeline_test_fixtures)
