@@ -115,21 +115,51 @@ std::vector<LineTally> PerLine(const TriMesh& mesh,
 
 }  // namespace
 
-CreaseLineContender EndedLineContender(
-    const TriMesh& mesh, const std::vector<double>& face_angle, double angle,
-    double upper_rad, int edge, const edge_across::Neighbour (&side)[2]) {
+CreaseLineContender EndedLineContender(const TriMesh& mesh,
+                                       const std::vector<double>& face_angle,
+                                       double angle, double upper_rad, int edge,
+                                       const edge_across::Neighbour (&side)[2],
+                                       const SideBends* bends) {
   CreaseLineContender l{edge, {side[0].angle, side[1].angle}};
   bool flat[2] = {false, false};
+  bool unlike[2] = {false, false};
   for (int k = 0; k < 2; ++k) {
     const edge_across::Neighbour& n = side[k];
     flat[k] = n.edge >= 0 && n.angle >= upper_rad &&
               !SharesVertex(mesh, face_angle, edge, n.edge);
+    if (bends != nullptr && !flat[k]) {
+      unlike[k] = n.edge >= 0 && n.angle < upper_rad &&
+                  WithinFactor(n.angle, angle, kSimilarRatio) &&
+                  bends->side[k] != 0 && bends->edge != 0 &&
+                  bends->side[k] != bends->edge;
+      flat[k] = unlike[k];
+    }
     if (flat[k]) l.side_angle[k] = 0;
   }
   for (int k = 0; k < 2; ++k) {
-    l.beside_flat |= flat[k] && side[1 - k].angle * kEndedLineFoldRatio < angle;
+    l.beside_flat |=
+        flat[k] &&
+        (unlike[1 - k] || side[1 - k].angle * kEndedLineFoldRatio < angle);
   }
   return l;
+}
+
+CreaseLineContender EndedLineContender(
+    const TriMesh& mesh, const MeshMeasures& m,
+    const std::vector<int8_t>* convexity, bool unlike, double angle,
+    double upper_rad, int edge, const edge_across::Neighbour (&side)[2]) {
+  if (!unlike) {
+    return EndedLineContender(mesh, m.face_angle, angle, upper_rad, edge, side);
+  }
+  auto bend = [&](int e) {
+    return convexity != nullptr ? (*convexity)[e] : EdgeConvexity(mesh, m, e);
+  };
+  SideBends bends{bend(edge), {0, 0}};
+  for (int k = 0; k < 2; ++k) {
+    if (side[k].edge >= 0) bends.side[k] = bend(side[k].edge);
+  }
+  return EndedLineContender(mesh, m.face_angle, angle, upper_rad, edge, side,
+                            &bends);
 }
 
 std::vector<int> CreaseLineEdges(

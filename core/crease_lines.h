@@ -1,9 +1,11 @@
 #ifndef RIDGELINE_CORE_CREASE_LINES_H_
 #define RIDGELINE_CORE_CREASE_LINES_H_
 
+#include <cstdint>
 #include <vector>
 
 #include "core/edge_across.h"
+#include "core/measures.h"
 #include "core/tri_mesh.h"
 
 namespace ridgeline {
@@ -80,9 +82,34 @@ struct CreaseLineContender {
 // side are a coarse cylinder's facet lines as often as a face's outline
 // (cad_holdout5's coarse manifold has an 8-degree facet line between two
 // of 45).
+//
+// Unlike sides (DetectOptions::Rules::unlike_sides; `bends` non-null): a
+// side whose neighbour bends the other way than the edge, by a like amount
+// (within kSimilarRatio, under theta_u), explains none of the edge's
+// turning either and counts 0, as a flat up to a feature does. A smooth
+// surface's facet line is explained by the like folds of the bands beside
+// it; a band whose two lines bend opposite ways by about as much turns the
+// normal back, which no convex or concave surface's facet does. So an edge
+// lies beside a flat also when one side is unlike and the other is a flat
+// up to a feature, unlike, or turns kEndedLineFoldRatio times less than
+// it: a sheet's bend between a face and a joggle's ramp, whose far bend
+// goes back.
+struct SideBends {
+  int edge = 0;          // EdgeConvexity of the edge.
+  int side[2] = {0, 0};  // Of each side's neighbour; 0: none.
+};
 CreaseLineContender EndedLineContender(const TriMesh& mesh,
                                        const std::vector<double>& face_angle,
                                        double angle, double upper_rad, int edge,
+                                       const edge_across::Neighbour (&side)[2],
+                                       const SideBends* bends = nullptr);
+// The same, the bends read from the geometry (EdgeConvexity; on a noisy
+// mesh `convexity`, LineAverage::convexity, when non-null) when `unlike`.
+CreaseLineContender EndedLineContender(const TriMesh& mesh,
+                                       const MeshMeasures& m,
+                                       const std::vector<int8_t>* convexity,
+                                       bool unlike, double angle,
+                                       double upper_rad, int edge,
                                        const edge_across::Neighbour (&side)[2]);
 
 // The contenders that lie on crease lines (header), ascending by edge.

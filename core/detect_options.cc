@@ -49,6 +49,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"crisp_seeds", &Rules::crisp_seeds},
       {"crease_lines", &Rules::crease_lines},
       {"ended_lines", &Rules::ended_lines},
+      {"unlike_sides", &Rules::unlike_sides},
       {"broad_flats", &Rules::broad_flats},
       {"apart_strong_neighbours", &Rules::apart_strong_neighbours},
       {"along_faces", &Rules::along_faces},

@@ -100,6 +100,11 @@ struct DetectOptions {
     // too when both its ends lie on theta_u-strong creases: a chamfer's
     // line between a face and a coarse curved surface (core/crease_lines.h).
     bool ended_lines = true;
+    // With ended_lines: a side whose across neighbour bends the other way
+    // by a like amount explains none of the edge's turning either, as a
+    // flat does: a joggle's bend between a face and the ramp whose far bend
+    // goes back (core/crease_lines.h).
+    bool unlike_sides = true;
     // An edge between two broad planar faces of the part (planar patches
     // whose corners do not lie on two lines, as a facet's do) is no facet
     // line, and crisp when shallow (core/broad_flats.h).

@@ -360,18 +360,19 @@ class EdgeJudge {
   // not crisp already (`crisp` ascending), with their sides' face angles.
   std::vector<CreaseLineContender> LineContenders(
       const std::vector<Contender>& contenders, const std::vector<int>& crisp,
-      bool ended_lines) const {
+      bool ended_lines, bool unlike) const {
     std::vector<CreaseLineContender> out;
     for (const Contender& c : contenders) {
       if (Noisy(c.edge) ||
           std::binary_search(crisp.begin(), crisp.end(), c.edge)) {
         continue;
       }
-      out.push_back(
-          ended_lines ? EndedLineContender(mesh_, m_.face_angle, angle_[c.edge],
-                                           face_.upper_rad, c.edge, c.side)
-                      : CreaseLineContender{
-                            c.edge, {c.side[0].angle, c.side[1].angle}});
+      out.push_back(ended_lines
+                        ? EndedLineContender(mesh_, m_, convexity_, unlike,
+                                             angle_[c.edge], face_.upper_rad,
+                                             c.edge, c.side)
+                        : CreaseLineContender{
+                              c.edge, {c.side[0].angle, c.side[1].angle}});
     }
     return out;
   }
@@ -504,15 +505,16 @@ class EdgeJudge {
 void AddCreaseLines(const TriMesh& mesh, const MeshMeasures& m,
                     const std::vector<double>& angle, const UrlThresholds& face,
                     const EdgeJudge& judge,
-                    const std::vector<Contender>& contenders, bool ended_lines,
-                    EdgeContrast& out) {
+                    const std::vector<Contender>& contenders,
+                    const ContrastRules& rules, EdgeContrast& out) {
   std::vector<int> lines = CreaseLineEdges(
       mesh, angle, m.face_angle, face.upper_rad,
-      judge.LineContenders(contenders, out.crisp, false), false);
-  if (ended_lines) {
+      judge.LineContenders(contenders, out.crisp, false, false), false);
+  if (rules.ended_lines) {
     const std::vector<int> ended = CreaseLineEdges(
         mesh, angle, m.face_angle, face.upper_rad,
-        judge.LineContenders(contenders, out.crisp, true), true);
+        judge.LineContenders(contenders, out.crisp, true, rules.unlike_sides),
+        true);
     std::vector<int> both;
     std::set_union(lines.begin(), lines.end(), ended.begin(), ended.end(),
                    std::back_inserter(both));
@@ -589,8 +591,7 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
   }
   out.crisp = judge.Crisp(contenders);
   if (rules.crease_lines)
-    AddCreaseLines(mesh, m, angle, face, judge, contenders, rules.ended_lines,
-                   out);
+    AddCreaseLines(mesh, m, angle, face, judge, contenders, rules, out);
   if (rules.broad_flats) AddBroadFlats(mesh, m, contenders, out);
   return out;
 }

@@ -184,6 +184,8 @@ struct ContrastRules {
   // With crease_lines: short straight crease lines whose ends lie on
   // theta_u-strong creases (crease_lines.h, ended lines).
   bool ended_lines = false;
+  // With ended_lines: unlike sides count 0 (crease_lines.h, UnlikeSides).
+  bool unlike_sides = false;
   // Smooth-turning edges folding and standing off their chords far beyond
   // the mesh's own facet lines are prism corners (overfolded_runs.h).
   bool overfolded_runs = false;

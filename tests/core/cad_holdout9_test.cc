@@ -46,7 +46,7 @@ const std::vector<std::string> kWithGmsh = {"dead_center", "joggle_strap",
 const std::vector<PartRatchet> kRatchets = {
     {"drive_coupling", 1.0, 0},   {"dead_center", 0.9867, 0},
     {"banjo_fitting", 1.0, 0},    {"ramp_plate", 1.0, 0},
-    {"spline_stub", 1.0, 0},      {"joggle_strap", 0.9789, 0},
+    {"spline_stub", 1.0, 0},      {"joggle_strap", 0.9958, 0},
     {"collet_nut", 1.0, 0},       {"step_block", 1.0, 0},
     {"bearing_retainer", 1.0, 0}, {"poppet_valve", 1.0, 0},
 };
@@ -85,9 +85,15 @@ TEST(CadHoldout9Test, EdgeF1HoldsItsRatchets) {
   // this set: overfolded runs (core/overfolded_runs.h) take the coupling's
   // six hex-socket corner lines (drive_coupling 0.9964 -> 1.0, exact):
   // pooled 0.9975 (chordal 0.9996), 9 of 13 exact.
-  EXPECT_GE(f.pooled.F1(), 0.9975);
+  // Session 14, unlike sides (core/crease_lines.h): the strap's four
+  // 15-degree bend lines on the gmsh mesh, each between a face and the ramp
+  // whose far bend goes back (joggle_strap 0.9789 -> 0.9958; curvature mesh
+  // exact; on the BRepMesh mesh each bend is one edge, found but dropped as
+  // a rung between the side outlines): pooled 0.9983 (chordal 0.9995,
+  // curvature 0.9864), 10 of 13 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9983);
   EXPECT_GE(chordal.F1(), 0.9995);
-  EXPECT_GE(f.style.F1(), 0.9785);
+  EXPECT_GE(f.style.F1(), 0.9864);
 }
 
 }  // namespace

@@ -199,5 +199,95 @@ TEST(CreaseLinesTest, AnEndedLineNeedsAFlatBesideIt) {
                   .empty());
 }
 
+// A 2 mm sheet strap 24 wide pressed into a joggle, as
+// tests/data/cad_holdout9's strap: the bottom bends up by 15 degrees at
+// y = 20 (convex), runs up a ramp 3 high and bends back level (concave);
+// the top does the same 2 higher. Profile (y, z) counter-clockwise, swept
+// along x, every face a quad of two triangles: each bend line is one edge
+// from one side wall's outline to the other's. Vertex i of the profile is
+// i at x = 0 and i + 8 at x = 24.
+MeshArrays JoggleMesh() {
+  const double run = 3 / std::tan(15 * kRadPerDeg);
+  const double back = 2 * std::tan(7.5 * kRadPerDeg);
+  const std::array<double, 2> yz[8] = {{0, 0},         {20, 0},
+                                       {20 + run, 3},  {44 + run, 3},
+                                       {44 + run, 5},  {20 + run - back, 5},
+                                       {20 - back, 2}, {0, 2}};
+  MeshArrays m;
+  for (double x : {0.0, 24.0}) {
+    for (const auto& p : yz) m.positions.push_back({x, p[0], p[1]});
+  }
+  for (uint32_t i = 0; i < 8; ++i) {
+    const uint32_t j = (i + 1) % 8;
+    m.triangles.push_back({i, j, j + 8});
+    m.triangles.push_back({i, j + 8, i + 8});
+  }
+  // The side walls: bottom vertex b against top vertex 7 - b.
+  for (uint32_t b = 0; b < 3; ++b) {
+    const uint32_t c = b + 1, tb = 7 - b, tc = 6 - b;
+    m.triangles.push_back({b, tc, c});
+    m.triangles.push_back({b, tb, tc});
+    m.triangles.push_back({b + 8, c + 8, tc + 8});
+    m.triangles.push_back({b + 8, tc + 8, tb + 8});
+  }
+  return m;
+}
+
+std::vector<int> UnlikeCrisp(const TriMesh& mesh, bool unlike_sides) {
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  ContrastRules rules{true, true};
+  rules.ended_lines = true;
+  rules.unlike_sides = unlike_sides;
+  return ClassifyEdgeContrast(mesh, m, m.face_angle, kFace, nullptr, nullptr,
+                              nullptr, rules)
+      ->crisp;
+}
+
+TEST(CreaseLinesTest, AJoggleBendBesideARampTurningBackIsEnded) {
+  const TriMesh mesh = ToTriMesh(JoggleMesh());
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  std::vector<int> bends = {EdgeBetween(mesh, 1, 9), EdgeBetween(mesh, 2, 10),
+                            EdgeBetween(mesh, 5, 13), EdgeBetween(mesh, 6, 14)};
+  std::sort(bends.begin(), bends.end());
+  for (int e : bends) EXPECT_NEAR(m.face_angle[e] / kRadPerDeg, 15, 1e-6);
+  // Each bend's rival across the ramp is the other bend, as sharp: crisp's
+  // contrast refuses it, and a like fold makes no ended line.
+  EXPECT_TRUE(UnlikeCrisp(mesh, false).empty());
+  // That rival bends the other way: it explains none of the bend's turning.
+  EXPECT_EQ(UnlikeCrisp(mesh, true), bends);
+}
+
+TEST(CreaseLinesTest, OnlyANeighbourBendingTheOtherWayIsUnlike) {
+  // A side up to a sharp crease apart from the edge is a flat; the other
+  // side's neighbour as sharp as the edge is a like fold (a coarse
+  // cylinder's next facet line) unless it bends the other way.
+  const TriMesh mesh = ToTriMesh(JoggleMesh());
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  const int e = EdgeBetween(mesh, 1, 9);
+  const edge_across::Neighbour side[2] = {{-1, 0, 20}, {7, 0.26, 11.6}};
+  const double a = 0.26;
+  EXPECT_FALSE(
+      EndedLineContender(mesh, m.face_angle, a, kFace.upper_rad, e, side)
+          .beside_flat);
+  const SideBends like{1, {0, 1}}, unlike{1, {0, -1}}, none{1, {0, 0}};
+  EXPECT_FALSE(
+      EndedLineContender(mesh, m.face_angle, a, kFace.upper_rad, e, side, &like)
+          .beside_flat);
+  const CreaseLineContender c = EndedLineContender(
+      mesh, m.face_angle, a, kFace.upper_rad, e, side, &unlike);
+  EXPECT_TRUE(c.beside_flat);
+  EXPECT_EQ(c.side_angle[1], 0);
+  // Bending the other way, but far shallower than the edge: no bend and
+  // its return.
+  const edge_across::Neighbour shallow[2] = {{-1, 0, 20}, {7, 0.1, 11.6}};
+  EXPECT_FALSE(EndedLineContender(mesh, m.face_angle, a, kFace.upper_rad, e,
+                                  shallow, &unlike)
+                   .beside_flat);
+  // A convexity unknown (0) says nothing.
+  EXPECT_FALSE(
+      EndedLineContender(mesh, m.face_angle, a, kFace.upper_rad, e, side, &none)
+          .beside_flat);
+}
+
 }  // namespace
 }  // namespace ridgeline
