@@ -357,7 +357,8 @@ class EdgeJudge {
   // pass, since whether an edge goes on as a line may depend on whether the
   // edge it goes on into stands out.
   // The contenders crease lines (crease_lines.h) may take: on clean ground,
-  // not crisp already (`crisp` ascending), with their sides' face angles.
+  // not crisp already (`crisp` ascending), with their sides' face angles
+  // (with `unlike`, unlike sides read: crease_lines.h).
   std::vector<CreaseLineContender> LineContenders(
       const std::vector<Contender>& contenders, const std::vector<int>& crisp,
       bool ended_lines, bool unlike) const {
