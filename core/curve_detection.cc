@@ -24,6 +24,10 @@ namespace {
 // piece_spans (core/piece_spans.h): there a fragment's length says nothing
 // about a tessellator's spacing (a noisy height field's fragments read
 // long), and its count doubled when a 1-to-4 split halved its edges.
+// With samples_per_span, a clean-ended piece through line points (more
+// than one span, fewer spans than edges) counts its samples per span:
+// split, its samples double with its edges and its spans do not, so the
+// size is the whole mesh's (docs/DETECTOR.md, "Samples per span").
 double CleanLengthInEdges(const CurveInputs& in, const Subcurve& s) {
   if (in.edge_length_unit == nullptr) return 0;
   const bool noisy = in.growing.Noisy(s.vertices.front()) ||
@@ -31,11 +35,15 @@ double CleanLengthInEdges(const CurveInputs& in, const Subcurve& s) {
   // Every size below on clean ground is at least the edge count (or 0,
   // read as the count), and a piece of 2 l edges is not short whatever its
   // ends (at most two weak): its verdict needs no unit, so the mesh's median
-  // is not asked.
-  if (!noisy &&
-      s.edges.size() >= 2 * static_cast<size_t>(std::max(
-                                0, in.thresholds.short_length_edges))) {
-    return static_cast<double>(s.edges.size());
+  // is not asked. Not so for a piece sized per span, which may be less.
+  const int n = static_cast<int>(s.edges.size());
+  const bool per_span = !noisy && in.thresholds.rules.samples_per_span &&
+                        in.thresholds.rules.edge_samples;
+  const int spans = per_span ? PieceSpans(in.mesh, in.face_angle, s) : n;
+  const bool through_lines = spans > 1 && spans < n;
+  if (!noisy && !through_lines &&
+      n >= 2 * std::max(0, in.thresholds.short_length_edges)) {
+    return static_cast<double>(n);
   }
   const double unit = in.edge_length_unit->Get();
   if (!(unit > 0)) return 0;
@@ -45,7 +53,8 @@ double CleanLengthInEdges(const CurveInputs& in, const Subcurve& s) {
                : 0;
   }
   if (in.thresholds.rules.edge_samples) {
-    return PieceSamples(in.mesh, s, unit);
+    const double samples = PieceSamples(in.mesh, s, unit);
+    return through_lines ? samples * spans / n : samples;
   }
   return std::max(static_cast<double>(s.edges.size()),
                   PieceLengthInEdges(in.mesh, s, unit));
@@ -114,7 +123,8 @@ void DetectCurveAt(const CurveInputs& in, int seed,
   auto thresholds_at = [&](int v) { return in.growing.At(v); };
   const GrownCurve gamma =
       GrowCurve(in.mesh, in.crease_angle, thresholds_at, seed, visited,
-                known_or_strong, in.hubs, in.continuation);
+                known_or_strong, in.hubs, in.continuation,
+                t.rules.relaxed_past_lines ? &in.face_angle : nullptr);
   if (gamma.edges.size() > 1) ++stats.curves_grown;
   stats.relaxed_steps += gamma.relaxed_steps;
   std::vector<Subcurve> pieces = BreakAtStrongVertices(

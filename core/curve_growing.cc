@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <deque>
 
+#include "core/bounded_valence.h"
 #include "core/edge_strength.h"
 #include "core/geometric_order.h"
+#include "core/straight_lines.h"
 
 namespace ridgeline {
 
@@ -36,6 +38,32 @@ TriMesh::HalfedgeHandle SeedHalfedge(const TriMesh& mesh, int seed) {
   return forward ? h : mesh.opposite_halfedge_handle(h);
 }
 
+// A vertex of more edges is taken for no line point without reading its
+// star (a flat fan's apex; as in core/falseness.cc).
+constexpr int kLinePointMaxValence = 256;
+
+// Relaxed past lines: is the vertex that ends the straight line of line
+// points from `at` through its neighbour `w` known or strong? False when
+// `w` is no line point joined to `at` by one of its line edges. O(line
+// length * valence).
+bool KnownPastLine(const TriMesh& mesh, const std::vector<double>& line_angle,
+                   int at, int w,
+                   absl::FunctionRef<bool(int vertex)> known_or_strong) {
+  if (ValenceAbove(mesh, TriMesh::VertexHandle(w), kLinePointMaxValence)) {
+    return false;
+  }
+  for (int e : LineEdgesAt(mesh, line_angle, w)) {
+    if (e < 0) return false;
+    const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    const int a = mesh.from_vertex_handle(h).idx();
+    const int b = mesh.to_vertex_handle(h).idx();
+    if (a != at && b != at) continue;
+    const int end = AlongLine(mesh, line_angle, at, e);
+    return end != w && known_or_strong(end);
+  }
+  return false;
+}
+
 }  // namespace
 
 GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
@@ -51,7 +79,8 @@ GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
                      ThresholdsAt thresholds, int seed,
                      std::vector<uint8_t>& visited,
                      absl::FunctionRef<bool(int vertex)> known_or_strong,
-                     HubIndex* hubs, const CurveContinuation* continuation) {
+                     HubIndex* hubs, const CurveContinuation* continuation,
+                     const std::vector<double>* line_angle) {
   GrownCurve curve;
   std::deque<int> vertices;
   std::deque<int> edges;
@@ -71,9 +100,14 @@ GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
       return at >= 0 && at < n ? vertices[at] : -1;
     };
     while (true) {
-      auto next = UrlStrongestEdge(
-          mesh, face_angle, thresholds(mesh.to_vertex_handle(arriving).idx()),
-          arriving, known_or_strong, hubs);
+      const int at = mesh.to_vertex_handle(arriving).idx();
+      auto far_end_ok = [&](int w) {
+        return known_or_strong(w) ||
+               (line_angle != nullptr &&
+                KnownPastLine(mesh, *line_angle, at, w, known_or_strong));
+      };
+      auto next = UrlStrongestEdge(mesh, face_angle, thresholds(at), arriving,
+                                   far_end_ok, hubs);
       bool continued = false;
       if (!next.has_value() && continuation != nullptr) {
         const auto c = continuation->Next(arriving, behind, known_or_strong);

@@ -51,12 +51,20 @@ using ThresholdsAt = absl::FunctionRef<UrlThresholds(int vertex)>;
 // `hubs` (may be null) indexes the hubs of `face_angle` (edge_strength.h).
 // `continuation` (may be null: the rule off) is asked where an end finds
 // no url-strongest edge (curve_continuation.h).
+// With `line_angle` (MeshMeasures::face_angle; null: the rule off,
+// DetectOptions::Rules::relaxed_past_lines), the relaxed step's far end is
+// read past line points (core/straight_lines.h): a step to a line point
+// whose line, going on away from the curve, ends at a vertex that is known
+// or strong is taken too. A 1-to-4 split puts a line point in the middle of
+// every bent edge, so the step the whole mesh took to a known vertex
+// arrived at the midpoint instead, and the curve stopped one edge short.
 GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
                      ThresholdsAt thresholds, int seed,
                      std::vector<uint8_t>& visited,
                      absl::FunctionRef<bool(int vertex)> known_or_strong,
                      HubIndex* hubs = nullptr,
-                     const CurveContinuation* continuation = nullptr);
+                     const CurveContinuation* continuation = nullptr,
+                     const std::vector<double>* line_angle = nullptr);
 
 }  // namespace ridgeline
 

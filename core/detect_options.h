@@ -190,6 +190,9 @@ struct DetectOptions {
     // Long-falseness reads nearness past line points, as a 1-to-4 split
     // leaves it (core/falseness.h, IsLongFalse).
     bool near_past_lines = true;
+    // The relaxed step's far end is read past line points, as a 1-to-4
+    // split leaves it (core/curve_growing.h, GrowCurve).
+    bool relaxed_past_lines = true;
     // A piece long in geometry (in median edge lengths) is not short-false
     // for having few edges (core/falseness.h, IsShortFalse).
     bool short_by_length = true;
@@ -201,6 +204,9 @@ struct DetectOptions {
     // edge, each the larger of one and its length in median edges
     // (core/falseness.h, PieceSamples).
     bool edge_samples = true;
+    // With edge_samples: a clean-ended piece that runs through line points
+    // counts its samples per span (core/curve_detection.cc).
+    bool samples_per_span = true;
     // Short pieces dropped before the curves ending at them were known are
     // judged again (core/second_look.h).
     bool second_look = true;

@@ -40,8 +40,9 @@ namespace {
 // with the walk across a band and trihedral corners besides, 0.55% with
 // apart_strong_neighbours; main before all of it read 7.1%; 0.44% with
 // pieces counted past line points (core/piece_spans.h) alone; 0.31% with
-// both merged.
-constexpr double kCounterAddedRatchet = 0.0035;
+// both merged; 0.0026 with samples counted per span (core/curve_detection.cc,
+// samples_per_span).
+constexpr double kCounterAddedRatchet = 0.0026;
 constexpr int kCounterOpenEndsRatchet = 30;
 // Ratchets on crank.off (CrankUnderSubdivisionRatchet): added 0.1349 at
 // 5f6e98e, 0.1151 since the same change, 0.0483 once trihedral corners keep
@@ -56,9 +57,11 @@ constexpr int kCounterOpenEndsRatchet = 30;
 // unsplit edges are then dropped split is not traced (kept lowered). Both
 // merged: added 0.0145, kept 0.9938; 0.0138 with along_faces; 0.01064 with
 // nearness read past line points (falseness.h: the 40-edge facet arc beside
-// the gear rim is long-false split as whole).
-constexpr double kCrankAddedRatchet = 0.0107;
-constexpr double kCrankKeptRatchet = 0.993;
+// the gear rim is long-false split as whole). 0.01024 (252 halves) and
+// kept 0.99431 with samples counted per span and the relaxed step read
+// past line points (samples_per_span, relaxed_past_lines).
+constexpr double kCrankAddedRatchet = 0.0103;
+constexpr double kCrankKeptRatchet = 0.9943;
 // Ratchets on casting.off and block.off (CastingAndBlockUnderSubdivision
 // Ratchet): added 0.567 and 0.141 on main before the walk across a band
 // crossed what cannot speak for the side; 0.180 and 0.077 with it; 0.1156
@@ -74,15 +77,21 @@ constexpr double kCrankKeptRatchet = 0.993;
 // fillets' 45-degree facet lines, 3-5 edges on noisy ground, passed split
 // as 6-10), block 0.0323 -> 0.0175. Both merged: casting 0.0164, block
 // 0.0121; block 0.0098 with along_faces (its cap circles' spurs gone).
-constexpr double kCastingAddedRatchet = 0.017;
-constexpr double kBlockAddedRatchet = 0.010;
+// Samples counted per span (samples_per_span) with the relaxed step read
+// past line points (relaxed_past_lines): casting 0.00235 (4 halves; its
+// coarse cylinder's two 6-edge facet lines are short split as whole),
+// block 0 (its 14 added halves were short pieces that passed split as
+// twice as long).
+constexpr double kCastingAddedRatchet = 0.0024;
+constexpr double kBlockAddedRatchet = 0.0;
 // block.off keeps 98.9% of its edges as both halves (8 of 744 lost, on the
 // caps of its cylinder), below the 99% target; 98.65% since
 // apart_strong_neighbours (10 of 741: split, 9 edges of its rounded box
 // edges' lines lose crisp's contrast to a strong neighbour meeting their
 // line, of which the whole mesh loses 3, so 2 more are lost as halves);
-// 99.72% (2 of 713) with along_faces.
-constexpr double kBlockKeptRatchet = 0.997;
+// 99.72% (2 of 713) with along_faces; 100% with samples_per_span and
+// relaxed_past_lines.
+constexpr double kBlockKeptRatchet = 1.0;
 
 // What "nothing changed" compares: everything keyed by input ids.
 struct Features {
@@ -345,6 +354,37 @@ TEST(InvarianceTest, CastingAndBlockUnderSubdivisionRatchet) {
     EXPECT_GE(change->KeptFraction(), c.kept);
     EXPECT_LE(change->AddedFraction(), c.added);
   }
+}
+
+// The two rules that size and grow pieces past line points, each off in
+// turn on the split mesh it was made for. samples_per_span
+// (core/curve_detection.cc): split, casting.off's coarse cylinder has two
+// 6-edge facet lines of 22 degrees that the whole mesh drops as short;
+// counted in samples they read 12.5 split, per span 3 both ways.
+// relaxed_past_lines (core/curve_growing.h): block.off's rounded box edges
+// are 11-edge lines whose last edge (19.8 degrees) the whole mesh takes by
+// the relaxed step to a known corner; split, that step arrived at the
+// edge's midpoint, the piece stopped one half short of the corner, and,
+// counted per span, it was short (10 spans, one end known).
+TEST(InvarianceTest, SplitRulesPastLinePoints) {
+  const std::string dir = RIDGELINE_TEST_DATA_DIR;
+  auto casting = ReadMeshFile(dir + "/casting.off");
+  ASSERT_TRUE(casting.ok()) << casting.status();
+  DetectOptions no_per_span;
+  no_per_span.rules.samples_per_span = false;
+  auto with = SubdivisionEffect(*casting, DetectOptions{});
+  auto without = SubdivisionEffect(*casting, no_per_span);
+  ASSERT_TRUE(with.ok() && without.ok());
+  EXPECT_LE(with->added_edges + 20, without->added_edges);
+  auto block = ReadMeshFile(dir + "/block.off");
+  ASSERT_TRUE(block.ok()) << block.status();
+  DetectOptions no_relaxed;
+  no_relaxed.rules.relaxed_past_lines = false;
+  with = SubdivisionEffect(*block, DetectOptions{});
+  without = SubdivisionEffect(*block, no_relaxed);
+  ASSERT_TRUE(with.ok() && without.ok());
+  EXPECT_EQ(with->KeptFraction(), 1.0);
+  EXPECT_LT(without->KeptFraction(), 0.99);
 }
 
 }  // namespace

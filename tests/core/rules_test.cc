@@ -220,6 +220,14 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       untested = RulesWithNoEffect(noisy.mesh, noisy.name, untested);
     }
   }
+  // relaxed_past_lines (core/curve_growing.h) need change no whole mesh:
+  // split 1-to-4, block's rounded box edges reach their corners with it.
+  if (!untested.empty()) {
+    const auto block = ReadMeshFile(dir + "/block.off");
+    ASSERT_TRUE(block.ok()) << block.status();
+    untested = RulesWithNoEffect(MidpointSubdivide(*block).mesh,
+                                 "block.off split 1-to-4", untested);
+  }
   // near_past_lines (core/falseness.h) need change no whole mesh: split
   // 1-to-4, crank's facet arc beside its gear rim is long-false with it.
   if (!untested.empty()) {
