@@ -6,6 +6,7 @@
 
 #include "core/angles.h"
 #include "core/bounded_valence.h"
+#include "core/circle_walk.h"
 #include "core/least_turn.h"
 #include "core/uniform_circles.h"
 
@@ -52,81 +53,6 @@ Circle Through(const Vec3& a, const Vec3& b, const Vec3& c) {
   out.radius = (a - out.centre).norm();
   return out;
 }
-
-struct Walk {
-  const TriMesh& mesh;
-  const MeshMeasures& measures;
-  const std::vector<double>& face_angle;
-  double max_rad;
-  std::vector<int>& seen;  // The vertices the current walk has met.
-  int& walk_id;
-
-  bool Chord(int e, int convexity) const {
-    return face_angle[e] >= kProfileChordDeg * kRadPerDeg &&
-           face_angle[e] < max_rad &&
-           !mesh.is_boundary(TriMesh::EdgeHandle(e)) &&
-           EdgeConvexity(mesh, measures, e) == convexity;
-  }
-  Vec3 To(HalfedgeHandle h) const {
-    return mesh.point(mesh.to_vertex_handle(h));
-  }
-
-  // The halfedge leaving h's end whose far end lies on `circle`, turning
-  // the same way round its normal, by least (of the circle's vertices, the
-  // next); invalid if none.
-  HalfedgeHandle OnCircle(HalfedgeHandle h, const Circle& circle,
-                          int convexity) const {
-    const Vec3 u = mesh.point(mesh.from_vertex_handle(h)), v = To(h);
-    HalfedgeHandle best;
-    if (ValenceAbove(mesh, mesh.to_vertex_handle(h), kWalkMaxValence)) {
-      return best;
-    }
-    double best_turn = kCircleMaxTurnDeg * kRadPerDeg;
-    for (auto out : mesh.voh_range(mesh.to_vertex_handle(h))) {
-      const int g = mesh.edge_handle(out).idx();
-      if (g == mesh.edge_handle(h).idx() || !Chord(g, convexity)) continue;
-      const Vec3 w = To(out);
-      if (!circle.On(w) ||
-          OpenMesh::dot(OpenMesh::cross(v - u, w - v), circle.normal) <= 0) {
-        continue;
-      }
-      const double turn = TurningAngle(u, v, w);
-      if (turn <= best_turn) best = out, best_turn = turn;
-    }
-    return best;
-  }
-
-  // The walk from h0 into `loop`; true when it closes at its start.
-  bool Loop(HalfedgeHandle h0, std::vector<HalfedgeHandle>& loop) const {
-    const int convexity =
-        EdgeConvexity(mesh, measures, mesh.edge_handle(h0).idx());
-    loop.assign(1, h0);
-    const auto start = mesh.from_vertex_handle(h0);
-    ++walk_id;
-    seen[start.idx()] = seen[mesh.to_vertex_handle(h0).idx()] = walk_id;
-    if (ValenceAbove(mesh, mesh.to_vertex_handle(h0), kWalkMaxValence)) {
-      return false;
-    }
-    HalfedgeHandle h =
-        LeastTurningNext(mesh, h0, kCircleMaxTurnDeg * kRadPerDeg,
-                         [&](int g) { return Chord(g, convexity); });
-    if (!h.is_valid()) return false;
-    const Circle circle = Through(mesh.point(start), To(h0), To(h));
-    if (!(circle.radius > 0)) return false;
-    for (;;) {
-      const auto v = mesh.to_vertex_handle(h);
-      loop.push_back(h);
-      if (v == start) return true;
-      if (seen[v.idx()] == walk_id ||
-          static_cast<int>(loop.size()) >= kCircleMaxEdges) {
-        return false;
-      }
-      seen[v.idx()] = walk_id;
-      h = OnCircle(h, circle, convexity);
-      if (!h.is_valid()) return false;
-    }
-  }
-};
 
 // The signed angle from 2-vector a to b, in (-pi, pi].
 double SignedAngle(const std::array<double, 2>& a,
@@ -316,44 +242,94 @@ bool SideProfiles::Judge(const std::vector<HalfedgeHandle>& loop,
   return !Round(circle, 0, dir[0], fold) && !Round(circle, 1, dir[1], fold);
 }
 
+// The profile rule's walk (CircleWalk's Rule). The first step turns least
+// on to a chord; each step after goes on to the chord whose far end lies
+// on the circle through the walk's first three vertices.
+struct ProfileRule {
+  const TriMesh& mesh;
+  const MeshMeasures& measures;
+  const std::vector<double>& face_angle;
+  const std::vector<uint8_t>& taken;
+  double max_rad;
+  SideProfiles& sides;
+  int min_edges;
+  int convexity;  // The first edge's.
+  Vec3 start;
+  Circle circle;  // None (radius 0) until the first step.
+
+  bool Start(int e) const {
+    const double a = face_angle[e];
+    return a >= kProfileStartDeg * kRadPerDeg && a < max_rad &&
+           (taken.empty() || !taken[e]) &&
+           !mesh.is_boundary(TriMesh::EdgeHandle(e));
+  }
+  bool Chord(int e) const {
+    return face_angle[e] >= kProfileChordDeg * kRadPerDeg &&
+           face_angle[e] < max_rad &&
+           !mesh.is_boundary(TriMesh::EdgeHandle(e)) &&
+           EdgeConvexity(mesh, measures, e) == convexity;
+  }
+  Vec3 To(HalfedgeHandle h) const {
+    return mesh.point(mesh.to_vertex_handle(h));
+  }
+  void Begin(HalfedgeHandle h0) {
+    convexity = EdgeConvexity(mesh, measures, mesh.edge_handle(h0).idx());
+    start = mesh.point(mesh.from_vertex_handle(h0));
+    circle = Circle();
+  }
+
+  HalfedgeHandle Next(HalfedgeHandle h) {
+    if (ValenceAbove(mesh, mesh.to_vertex_handle(h), kWalkMaxValence)) {
+      return HalfedgeHandle();
+    }
+    if (circle.radius > 0) return OnCircle(h);
+    const HalfedgeHandle g =
+        LeastTurningNext(mesh, h, kCircleMaxTurnDeg * kRadPerDeg,
+                         [&](int e) { return Chord(e); });
+    if (!g.is_valid()) return g;
+    circle = Through(start, To(h), To(g));
+    return circle.radius > 0 ? g : HalfedgeHandle();
+  }
+
+  // The halfedge leaving h's end whose far end lies on `circle`, turning
+  // the same way round its normal, by least (of the circle's vertices, the
+  // next); invalid if none.
+  HalfedgeHandle OnCircle(HalfedgeHandle h) const {
+    const Vec3 u = mesh.point(mesh.from_vertex_handle(h)), v = To(h);
+    HalfedgeHandle best;
+    double best_turn = kCircleMaxTurnDeg * kRadPerDeg;
+    for (auto out : mesh.voh_range(mesh.to_vertex_handle(h))) {
+      const int g = mesh.edge_handle(out).idx();
+      if (g == mesh.edge_handle(h).idx() || !Chord(g)) continue;
+      const Vec3 w = To(out);
+      if (!circle.On(w) ||
+          OpenMesh::dot(OpenMesh::cross(v - u, w - v), circle.normal) <= 0) {
+        continue;
+      }
+      const double turn = TurningAngle(u, v, w);
+      if (turn <= best_turn) best = out, best_turn = turn;
+    }
+    return best;
+  }
+
+  bool Keep(const std::vector<HalfedgeHandle>& loop) const {
+    for (HalfedgeHandle h : loop) {
+      if (!taken.empty() && taken[mesh.edge_handle(h).idx()]) return false;
+    }
+    return sides.Crease(loop, max_rad);
+  }
+};
+
 }  // namespace
 
 std::vector<std::vector<int>> ProfileCircles(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,
     double max_rad) {
-  std::vector<int> seen(mesh.n_vertices(), 0);
-  int walk_id = 0;
-  const Walk walk{mesh, measures, face_angle, max_rad, seen, walk_id};
-  std::vector<uint8_t> walked(mesh.n_edges(), 0);
-  std::vector<std::vector<int>> out;
-  std::vector<HalfedgeHandle> loop;
   SideProfiles sides(mesh);
-  for (int e = 0; e < static_cast<int>(mesh.n_edges()); ++e) {
-    const double a = face_angle[e];
-    if (walked[e] || a < kProfileStartDeg * kRadPerDeg || !(a < max_rad) ||
-        (!taken.empty() && taken[e]) ||
-        mesh.is_boundary(TriMesh::EdgeHandle(e))) {
-      continue;
-    }
-    walked[e] = 1;
-    if (!walk.Loop(mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0), loop) ||
-        static_cast<int>(loop.size()) < kCircleMinEdges) {
-      continue;
-    }
-    bool fresh = true;
-    for (HalfedgeHandle h : loop) {
-      const int g = mesh.edge_handle(h).idx();
-      fresh = fresh && (taken.empty() || !taken[g]);
-      walked[g] = 1;
-    }
-    if (!fresh || !sides.Crease(loop, max_rad)) {
-      continue;
-    }
-    out.emplace_back();
-    for (HalfedgeHandle h : loop) out.back().push_back(h.idx());
-  }
-  return out;
+  ProfileRule rule{mesh,  measures,        face_angle, taken,         max_rad,
+                   sides, kCircleMinEdges, 0,          Vec3(0, 0, 0), Circle()};
+  return WalkCircles(mesh, rule);
 }
 
 }  // namespace ridgeline

@@ -13,15 +13,18 @@ namespace {
 
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
 
-struct Walk {
+// The uniform rule's walk (CircleWalk's Rule): each step on to a candidate
+// folding within kCircleFoldRatio of the first edge's face angle, with its
+// convexity, turning least and by at most kCircleMaxTurnDeg.
+struct UniformRule {
   const TriMesh& mesh;
   const MeshMeasures& measures;
   const std::vector<double>& face_angle;
   const std::vector<uint8_t>& skip;
   double max_rad;
-  // The vertices the current walk has met, by walk number.
-  std::vector<int>& seen;
-  int& walk_id;
+  int min_edges;
+  double angle;  // The first edge's face angle and convexity.
+  int convexity;
 
   bool Candidate(int e) const {
     const double a = face_angle[e];
@@ -29,11 +32,14 @@ struct Walk {
            (skip.empty() || skip[e] != kCircleNoCrease) &&
            !mesh.is_boundary(TriMesh::EdgeHandle(e));
   }
-
-  // The halfedge leaving h's end that goes on round the circle: a
-  // candidate folding within kCircleFoldRatio of `angle` with `convexity`,
-  // turning least from h and by at most kCircleMaxTurnDeg.
-  HalfedgeHandle Next(HalfedgeHandle h, double angle, int convexity) const {
+  // A walk starts on clean ground.
+  bool Start(int e) const { return Candidate(e) && (skip.empty() || !skip[e]); }
+  void Begin(HalfedgeHandle h0) {
+    const int e0 = mesh.edge_handle(h0).idx();
+    angle = face_angle[e0];
+    convexity = EdgeConvexity(mesh, measures, e0);
+  }
+  HalfedgeHandle Next(HalfedgeHandle h) const {
     return LeastTurningNext(
         mesh, h, kCircleMaxTurnDeg * kRadPerDeg, [&](int g) {
           const double b = face_angle[g];
@@ -42,31 +48,7 @@ struct Walk {
                  EdgeConvexity(mesh, measures, g) == convexity;
         });
   }
-
-  // The walk from h0, as halfedges, into `loop`; true when it closes back
-  // at its start, false when it stops, meets a vertex twice or runs past
-  // kCircleMaxEdges.
-  bool Loop(HalfedgeHandle h0, std::vector<HalfedgeHandle>& loop) const {
-    const int e0 = mesh.edge_handle(h0).idx();
-    const double angle = face_angle[e0];
-    const int convexity = EdgeConvexity(mesh, measures, e0);
-    loop.assign(1, h0);
-    const auto start = mesh.from_vertex_handle(h0);
-    ++walk_id;
-    seen[start.idx()] = walk_id;
-    seen[mesh.to_vertex_handle(h0).idx()] = walk_id;
-    for (HalfedgeHandle h = h0;;) {
-      h = Next(h, angle, convexity);
-      if (!h.is_valid() || static_cast<int>(loop.size()) >= kCircleMaxEdges) {
-        return false;
-      }
-      loop.push_back(h);
-      if (mesh.to_vertex_handle(h) == start) return true;
-      // A vertex met twice: the walk ran into a circle it is not on.
-      if (seen[mesh.to_vertex_handle(h).idx()] == walk_id) return false;
-      seen[mesh.to_vertex_handle(h).idx()] = walk_id;
-    }
-  }
+  bool Keep(const std::vector<HalfedgeHandle>& loop) const;
 };
 
 int NoisyChords(const TriMesh& mesh, const std::vector<uint8_t>& skip,
@@ -147,42 +129,28 @@ bool StandsOut(const TriMesh& mesh, const std::vector<double>& face_angle,
   return true;
 }
 
+// A closed loop is a circle: few noisy chords, one plane, one radius,
+// turning one way, and most chords standing out from their neighbours.
+bool UniformRule::Keep(const std::vector<HalfedgeHandle>& loop) const {
+  if (NoisyChords(mesh, skip, loop) > kCircleNoisyShare * loop.size() ||
+      !IsCircle(mesh, loop)) {
+    return false;
+  }
+  int standing = 0;
+  for (HalfedgeHandle h : loop)
+    standing += StandsOut(mesh, face_angle, skip, max_rad, h);
+  return standing >= kCircleStandShare * loop.size();
+}
+
 }  // namespace
 
 std::vector<std::vector<int>> UniformCircles(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& face_angle, const std::vector<uint8_t>& skip,
     double max_rad) {
-  std::vector<int> seen(mesh.n_vertices(), 0);
-  int walk_id = 0;
-  const Walk walk{mesh, measures, face_angle, skip, max_rad, seen, walk_id};
-  std::vector<uint8_t> walked(mesh.n_edges(), 0);
-  std::vector<std::vector<int>> out;
-  std::vector<HalfedgeHandle> loop;
-  for (int e = 0; e < static_cast<int>(mesh.n_edges()); ++e) {
-    // A walk starts on clean ground.
-    if (walked[e] || !walk.Candidate(e) || (!skip.empty() && skip[e])) {
-      continue;
-    }
-    // A circle's edges are walked once; a walk that fails marks only its
-    // start (a walk from elsewhere may yet close where this one did not).
-    walked[e] = 1;
-    if (!walk.Loop(mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0), loop)) {
-      continue;
-    }
-    for (HalfedgeHandle h : loop) walked[mesh.edge_handle(h).idx()] = 1;
-    if (NoisyChords(mesh, skip, loop) > kCircleNoisyShare * loop.size() ||
-        !IsCircle(mesh, loop)) {
-      continue;
-    }
-    int standing = 0;
-    for (HalfedgeHandle h : loop)
-      standing += StandsOut(mesh, face_angle, skip, max_rad, h);
-    if (standing < kCircleStandShare * loop.size()) continue;
-    out.emplace_back();
-    for (HalfedgeHandle h : loop) out.back().push_back(h.idx());
-  }
-  return out;
+  // Short loops are walked (their edges walked), then fail IsCircle.
+  UniformRule rule{mesh, measures, face_angle, skip, max_rad, 0, 0, 0};
+  return WalkCircles(mesh, rule);
 }
 
 std::vector<int> UniformCircleEdges(const TriMesh& mesh,

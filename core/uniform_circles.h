@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/circle_walk.h"
 #include "core/measures.h"
 #include "core/tri_mesh.h"
 
@@ -48,7 +49,6 @@ inline constexpr double kCircleMinDeg = 9.0;
 inline constexpr double kCircleFoldRatio = 1.25;
 inline constexpr double kCircleMaxTurnDeg = 45.0;
 inline constexpr int kCircleMinEdges = 8;
-inline constexpr int kCircleMaxEdges = 512;
 inline constexpr double kCirclePlaneShare = 0.02;
 inline constexpr double kCircleRadiusShare = 0.05;
 inline constexpr double kCircleAcrossRatio = 1.25;

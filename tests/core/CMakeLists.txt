@@ -9,6 +9,7 @@ ridgeline_add_test(edge_across_test SOURCES edge_across_test.cc LIBS ridgeline_c
 ridgeline_add_test(far_rims_test SOURCES far_rims_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(overfolded_runs_test SOURCES overfolded_runs_test.cc LIBS ridgeline_core)
 ridgeline_add_test(disk_rims_test SOURCES disk_rims_test.cc LIBS ridgeline_test_fixtures)
+ridgeline_add_test(circle_walk_test SOURCES circle_walk_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(uniform_circles_test SOURCES uniform_circles_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(profile_circles_test SOURCES profile_circles_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(vertex_strength_test SOURCES vertex_strength_test.cc LIBS ridgeline_core)
