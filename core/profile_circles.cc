@@ -8,6 +8,7 @@
 #include "core/bounded_valence.h"
 #include "core/circle_walk.h"
 #include "core/least_turn.h"
+#include "core/straight_lines.h"
 #include "core/uniform_circles.h"
 
 namespace ridgeline {
@@ -22,6 +23,70 @@ using Vec3 = OpenMesh::Vec3d;
 // scanning its star: otherwise every spoke's walk would scan the whole star,
 // a cost quadratic in the hub's valence.
 constexpr int kWalkMaxValence = 130;
+
+// The edge straight on from `edge` (arriving at `at` from `from`) through a
+// vertex that is none of the surface's: a line point (straight_lines.h)
+// along its line, or a flat point, every edge flat (under kLineFlatRad),
+// with an edge straight on (within kLineStraightRad). A 1-to-4 split adds
+// such midpoints on every edge: line points on the folded ones, flat points
+// on the flat ones (a cylinder strip's diagonal). -1 if none; a hub or a
+// boundary vertex is none (unasked).
+int StraightOn(const TriMesh& mesh, const std::vector<double>& face_angle,
+               int from, int at, int edge) {
+  const TriMesh::VertexHandle v(at);
+  if (mesh.is_boundary(v) || ValenceAbove(mesh, v, kWalkMaxValence)) return -1;
+  const std::array<int, 2> line = LineEdgesAt(mesh, face_angle, at);
+  if (line[0] == edge || line[1] == edge) {
+    return line[0] == edge ? line[1] : line[0];
+  }
+  if (line[0] >= 0) return -1;
+  const Vec3 in = mesh.point(v) - mesh.point(TriMesh::VertexHandle(from));
+  int straight = -1;
+  for (auto out : mesh.voh_range(v)) {
+    const int g = mesh.edge_handle(out).idx();
+    if (face_angle[g] >= kLineFlatRad) return -1;
+    const Vec3 d = mesh.point(mesh.to_vertex_handle(out)) - mesh.point(v);
+    const double turn =
+        std::atan2(OpenMesh::cross(in, d).norm(), OpenMesh::dot(in, d));
+    if (turn <= kLineStraightRad) straight = g;
+  }
+  return straight;
+}
+
+// The vertex reached from `from` along `edge`, on straight through the
+// vertices that are none of the surface's (StraightOn), at most
+// kMaxLineSteps of them, so that a split mesh shows the walk and the side
+// test the vertices the unsplit one does.
+int Beyond(const TriMesh& mesh, const std::vector<double>& face_angle, int from,
+           int edge) {
+  int at = mesh.from_vertex_handle(
+                   mesh.halfedge_handle(TriMesh::EdgeHandle(edge), 0))
+               .idx();
+  if (at == from) {
+    at = mesh.to_vertex_handle(
+                 mesh.halfedge_handle(TriMesh::EdgeHandle(edge), 0))
+             .idx();
+  }
+  for (int step = 0; step < kMaxLineSteps; ++step) {
+    const int g = StraightOn(mesh, face_angle, from, at, edge);
+    if (g < 0) break;
+    const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(g), 0);
+    from = at;
+    edge = g;
+    at = mesh.from_vertex_handle(h).idx() == at
+             ? mesh.to_vertex_handle(h).idx()
+             : mesh.from_vertex_handle(h).idx();
+  }
+  return at;
+}
+
+// Is v a line point whose line runs along edge e? A hub is none (unasked).
+bool OnLineAt(const TriMesh& mesh, const std::vector<double>& face_angle,
+              TriMesh::VertexHandle v, int e) {
+  if (ValenceAbove(mesh, v, kWalkMaxValence)) return false;
+  const std::array<int, 2> line = LineEdgesAt(mesh, face_angle, v.idx());
+  return line[0] == e || line[1] == e;
+}
 
 // A circle in space: centre, unit normal, radius (0: none).
 struct Circle {
@@ -64,8 +129,8 @@ double SignedAngle(const std::array<double, 2>& a,
 // needs kept between loops (reset after each).
 class SideProfiles {
  public:
-  explicit SideProfiles(const TriMesh& mesh)
-      : mesh_(mesh), label_(mesh.n_vertices(), 0) {}
+  SideProfiles(const TriMesh& mesh, const std::vector<double>& face_angle)
+      : mesh_(mesh), face_angle_(face_angle), label_(mesh.n_vertices(), 0) {}
 
   bool Crease(const std::vector<HalfedgeHandle>& loop, double max_rad) {
     const bool crease = Judge(loop, max_rad);
@@ -93,9 +158,11 @@ class SideProfiles {
   }
 
   // The fan of the loop's vertex between h_in and h_out, as its two sides'
-  // first rings: side 0 turning counterclockwise from h_out to h_in's
-  // reverse (left of the loop), side 1 the rest.
+  // first rings (each face's other vertices looked past along their line,
+  // Beyond): side 0 turning counterclockwise from h_out to h_in's reverse
+  // (left of the loop), side 1 the rest.
   bool Fan(HalfedgeHandle h_in, HalfedgeHandle h_out) {
+    const int v = mesh_.from_vertex_handle(h_out).idx();
     const HalfedgeHandle ends[2][2] = {
         {h_out, mesh_.opposite_halfedge_handle(h_in)},
         {mesh_.opposite_halfedge_handle(h_in), h_out}};
@@ -106,8 +173,16 @@ class SideProfiles {
         if (!f.is_valid() || k > kMaxValence) return false;
         int off = 0;
         for (auto x : mesh_.fv_range(f)) {
-          if (!Mark(x.idx(), kNear, s)) return false;
-          off += label_[x.idx()] != kLoop;
+          int y = x.idx();
+          if (y != v) {
+            const bool ahead = y == mesh_.to_vertex_handle(g).idx();
+            y = Beyond(
+                mesh_, face_angle_, v,
+                mesh_.edge_handle(ahead ? g : mesh_.prev_halfedge_handle(g))
+                    .idx());
+          }
+          if (!Mark(y, kNear, s)) return false;
+          off += label_[y] != kLoop;
         }
         // A face of three of the circle's vertices (a planar end fanned
         // from its rim, as CAD exports mesh one) lies inside it, in its
@@ -121,13 +196,15 @@ class SideProfiles {
   }
 
   bool Judge(const std::vector<HalfedgeHandle>& loop, double max_rad);
-  bool Rings(const std::vector<HalfedgeHandle>& loop);
+  bool Rings(const std::vector<HalfedgeHandle>& loop,
+             const std::vector<uint8_t>& passed);
   bool Line(const Circle& circle, int s, std::array<double, 2>& dir) const;
   bool Round(const Circle& circle, int s, const std::array<double, 2>& dir,
              double fold) const;
 
   static constexpr int kMaxValence = 64;
   const TriMesh& mesh_;
+  const std::vector<double>& face_angle_;
   std::vector<uint8_t> label_;
   std::vector<int> touched_;
   std::array<std::vector<int>, 2> near_, far_;
@@ -135,8 +212,11 @@ class SideProfiles {
 };
 
 // The loop's vertices labelled kLoop, its fans as the first rings, and
-// their neighbours off the loop as the second rings.
-bool SideProfiles::Rings(const std::vector<HalfedgeHandle>& loop) {
+// their neighbours off the loop (looked past along their line) as the
+// second rings. A line point the walk `passed` straight through adds no
+// fan: its faces' other vertices are those of its line's ends' fans.
+bool SideProfiles::Rings(const std::vector<HalfedgeHandle>& loop,
+                         const std::vector<uint8_t>& passed) {
   for (HalfedgeHandle h : loop) {
     const int v = mesh_.to_vertex_handle(h).idx();
     label_[v] = kLoop;
@@ -144,15 +224,16 @@ bool SideProfiles::Rings(const std::vector<HalfedgeHandle>& loop) {
   }
   const size_t n = loop.size();
   for (size_t i = 0; i < n; ++i) {
-    if (!Fan(loop[i], loop[(i + 1) % n])) return false;
+    if (!passed[i] && !Fan(loop[i], loop[(i + 1) % n])) return false;
   }
   for (int s = 0; s < 2; ++s) {
     const std::vector<int> ring = near_[s];
     for (int x : ring) {
-      for (auto y : mesh_.vv_range(TriMesh::VertexHandle(x))) {
-        const uint8_t l = label_[y.idx()];
+      for (auto h : mesh_.voh_range(TriMesh::VertexHandle(x))) {
+        const int y = Beyond(mesh_, face_angle_, x, mesh_.edge_handle(h).idx());
+        const uint8_t l = label_[y];
         if (l == kLoop || l == kNear + s) continue;
-        if (l == kNear + 1 - s || !Mark(y.idx(), kFar, s)) return false;
+        if (l == kNear + 1 - s || !Mark(y, kFar, s)) return false;
       }
     }
   }
@@ -220,16 +301,27 @@ bool SideProfiles::Round(const Circle& circle, int s,
 
 bool SideProfiles::Judge(const std::vector<HalfedgeHandle>& loop,
                          double max_rad) {
+  // The loop's corners: its vertices but the line points it passed
+  // straight through, which lie on its chords, not on the circle.
   const size_t n = loop.size();
-  const auto at = [&](size_t i) {
-    return mesh_.point(mesh_.to_vertex_handle(loop[i % n]));
-  };
-  const Circle circle = Through(at(0), at(n / 3), at(2 * n / 3));
-  if (!(circle.radius > 0)) return false;
+  std::vector<uint8_t> passed(n, 0);
+  std::vector<Vec3> corner;
   for (size_t i = 0; i < n; ++i) {
-    if (!circle.On(at(i))) return false;
+    const auto v = mesh_.to_vertex_handle(loop[i]);
+    passed[i] =
+        OnLineAt(mesh_, face_angle_, v, mesh_.edge_handle(loop[i]).idx()) &&
+        OnLineAt(mesh_, face_angle_, v,
+                 mesh_.edge_handle(loop[(i + 1) % n]).idx());
+    if (!passed[i]) corner.push_back(mesh_.point(v));
   }
-  if (!Rings(loop)) return false;
+  const size_t m = corner.size();
+  if (static_cast<int>(m) < kCircleMinEdges) return false;
+  const Circle circle = Through(corner[0], corner[m / 3], corner[2 * m / 3]);
+  if (!(circle.radius > 0)) return false;
+  for (const Vec3& p : corner) {
+    if (!circle.On(p)) return false;
+  }
+  if (!Rings(loop, passed)) return false;
   std::array<std::array<double, 2>, 2> dir;
   if (!Line(circle, 0, dir[0]) || !Line(circle, 1, dir[1])) return false;
   // The profile arrives from side 0 (against its direction) and leaves
@@ -257,11 +349,14 @@ struct ProfileRule {
   Vec3 start;
   Circle circle;  // None (radius 0) until the first step.
 
+  // A walk starts at a vertex of the geometry, not inside a chord.
   bool Start(int e) const {
     const double a = face_angle[e];
+    const TriMesh::EdgeHandle eh(e);
     return a >= kProfileStartDeg * kRadPerDeg && a < max_rad &&
-           (taken.empty() || !taken[e]) &&
-           !mesh.is_boundary(TriMesh::EdgeHandle(e));
+           (taken.empty() || !taken[e]) && !mesh.is_boundary(eh) &&
+           !OnLineAt(mesh, face_angle,
+                     mesh.from_vertex_handle(mesh.halfedge_handle(eh, 0)), e);
   }
   bool Chord(int e) const {
     return face_angle[e] >= kProfileChordDeg * kRadPerDeg &&
@@ -278,16 +373,34 @@ struct ProfileRule {
     circle = Circle();
   }
 
+  // The far end of `out`, looked past along its line.
+  Vec3 Far(HalfedgeHandle out) const {
+    return mesh.point(TriMesh::VertexHandle(
+        Beyond(mesh, face_angle, mesh.from_vertex_handle(out).idx(),
+               mesh.edge_handle(out).idx())));
+  }
+
   HalfedgeHandle Next(HalfedgeHandle h) {
-    if (ValenceAbove(mesh, mesh.to_vertex_handle(h), kWalkMaxValence)) {
-      return HalfedgeHandle();
+    const auto v = mesh.to_vertex_handle(h);
+    if (ValenceAbove(mesh, v, kWalkMaxValence)) return HalfedgeHandle();
+    // A line point inside a chord (a split's midpoint): straight on.
+    const int e = mesh.edge_handle(h).idx();
+    const std::array<int, 2> line = LineEdgesAt(mesh, face_angle, v.idx());
+    if (line[0] == e || line[1] == e) {
+      const int g = line[0] == e ? line[1] : line[0];
+      if (!Chord(g)) return HalfedgeHandle();
+      const HalfedgeHandle out =
+          mesh.halfedge_handle(TriMesh::EdgeHandle(g), 0);
+      return mesh.from_vertex_handle(out) == v
+                 ? out
+                 : mesh.opposite_halfedge_handle(out);
     }
     if (circle.radius > 0) return OnCircle(h);
     const HalfedgeHandle g =
         LeastTurningNext(mesh, h, kCircleMaxTurnDeg * kRadPerDeg,
-                         [&](int e) { return Chord(e); });
+                         [&](int c) { return Chord(c); });
     if (!g.is_valid()) return g;
-    circle = Through(start, To(h), To(g));
+    circle = Through(start, To(h), Far(g));
     return circle.radius > 0 ? g : HalfedgeHandle();
   }
 
@@ -301,7 +414,7 @@ struct ProfileRule {
     for (auto out : mesh.voh_range(mesh.to_vertex_handle(h))) {
       const int g = mesh.edge_handle(out).idx();
       if (g == mesh.edge_handle(h).idx() || !Chord(g)) continue;
-      const Vec3 w = To(out);
+      const Vec3 w = Far(out);
       if (!circle.On(w) ||
           OpenMesh::dot(OpenMesh::cross(v - u, w - v), circle.normal) <= 0) {
         continue;
@@ -326,7 +439,7 @@ std::vector<std::vector<int>> ProfileCircles(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,
     double max_rad) {
-  SideProfiles sides(mesh);
+  SideProfiles sides(mesh, face_angle);
   ProfileRule rule{mesh,  measures,        face_angle, taken,         max_rad,
                    sides, kCircleMinEdges, 0,          Vec3(0, 0, 0), Circle()};
   return WalkCircles(mesh, rule);

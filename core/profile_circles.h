@@ -59,9 +59,15 @@ namespace ridgeline {
 // taper_arbor_loose's 10-degree circle noisy). Every circle found is a
 // halfedge loop in walk order, as UniformCircles'. `face_angle`: the true
 // face angles; `taken`: chords of circles already found, by edge index, or
-// empty; `max_rad`: theta_u. Cost: per start a step or two (the circle through
-// three vertices goes on only along a circle); per closed loop O(edges *
-// valence^2).
+// empty; `max_rad`: theta_u.
+//
+// Split-invariant: the midpoints a 1-to-4 split adds are looked past (the
+// walk goes straight on through a line point inside a chord, the side test
+// reads its rings past line points and flat points), so a split mesh gives
+// both halves of every chord of the circles the unsplit one has. Cost: per
+// start a step or two (the circle through three vertices goes on only
+// along a circle), each O(valence^2); per closed loop O(edges * valence^3),
+// no vertex of more than 130 edges asked.
 std::vector<std::vector<int>> ProfileCircles(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,

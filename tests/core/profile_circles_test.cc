@@ -14,6 +14,7 @@
 #include "core/measures.h"
 #include "core/uniform_circles.h"
 #include "gtest/gtest.h"
+#include "tests/fixtures/fixture_transforms.h"
 #include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
@@ -69,6 +70,21 @@ std::vector<int> Ring(const TriMesh& mesh, int i, int k) {
   return out;
 }
 
+// The same ring's edges on the mesh split 1-to-4: both halves of each.
+std::vector<int> SplitRing(const TriMesh& split, const SubdividedMesh& x4,
+                           int i, int k) {
+  std::vector<int> out;
+  for (int j = 0; j < k; ++j) {
+    const uint32_t a = i * k + j, b = i * k + (j + 1) % k;
+    const int mid = static_cast<int>(
+        x4.midpoint.at(VertexPair(std::min(a, b), std::max(a, b))));
+    out.push_back(EdgeBetween(split, static_cast<int>(a), mid));
+    out.push_back(EdgeBetween(split, mid, static_cast<int>(b)));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 std::vector<int> Found(const TriMesh& mesh, const MeshMeasures& m) {
   return CircleEdges(mesh, ProfileCircles(mesh, m, m.face_angle, {}, kUpper));
 }
@@ -101,6 +117,25 @@ TEST(ProfileCirclesTest, ATaperCircleIsOneWhateverItsChordsRead) {
   }
 }
 
+// Split 1-to-4, the taper's chords' midpoints lie off the circle (by its
+// sagitta, over the walk's 0.1% of the radius), and the faces' midpoints
+// off the cone: the walk and the side test look past the midpoints, which
+// are line points (straight_lines.h), to the vertices the unsplit mesh has,
+// and find both halves of every chord.
+TEST(ProfileCirclesTest, ASplitTaperCircleIsOne) {
+  const int k = 20;
+  for (double deg : {6.0, 10.0, 20.0}) {
+    const double t = deg * kRadPerDeg;
+    const MeshArrays whole =
+        Revolved({{4, 0}, {4, 6}, {4 - 6 * std::sin(t), 6 + 6 * std::cos(t)}},
+                 {0, 0, 0.5}, k, 0.4);
+    const SubdividedMesh x4 = MidpointSubdivide(whole);
+    const TriMesh mesh = ToTriMesh(x4.mesh);
+    const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+    EXPECT_EQ(Found(mesh, m), SplitRing(mesh, x4, 1, k)) << deg;
+  }
+}
+
 // The same taper with its shank turning into it by a round of radius 2 in
 // `cuts` facets: each facet ring lies between two cone strips, as the
 // taper circle does, but the ring beyond turns the same way by as much or
@@ -120,9 +155,14 @@ TEST(ProfileCirclesTest, ARoundsFacetRingsAreNone) {
       profile.push_back({profile.back()[0] - 3 * std::sin(sweep),
                          profile.back()[1] + 3 * std::cos(sweep)});
       turns.push_back(0);
-      const TriMesh mesh = ToTriMesh(Revolved(profile, turns, k));
-      const MeshMeasures m = ComputeMeasures(mesh, {}).value();
-      EXPECT_TRUE(Found(mesh, m).empty()) << cuts << " cuts, twist " << twist;
+      for (bool split : {false, true}) {
+        const MeshArrays whole = Revolved(profile, turns, k);
+        const TriMesh mesh =
+            ToTriMesh(split ? MidpointSubdivide(whole).mesh : whole);
+        const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+        EXPECT_TRUE(Found(mesh, m).empty())
+            << cuts << " cuts, twist " << twist << ", split " << split;
+      }
     }
   }
 }
@@ -138,6 +178,18 @@ TEST(ProfileCirclesTest, ALeadChamfersRimIsOne) {
   const std::vector<int> rim = Ring(mesh, 0, k);
   EXPECT_EQ(Found(mesh, m), rim);
   EXPECT_EQ(UniformCircleEdges(mesh, m, m.face_angle, {}, kUpper), rim);
+}
+
+// Split 1-to-4, the rim's both halves of every chord; the flat end's fan
+// from its first rim vertex is split into faces inside the circle.
+TEST(ProfileCirclesTest, ASplitLeadChamfersRimIsOne) {
+  const int k = 32;
+  const double drop = 0.5 * std::tan(15 * kRadPerDeg);
+  const SubdividedMesh x4 =
+      MidpointSubdivide(SteppedDiskMesh(k, 3, 0, 3.5, -drop, -5));
+  const TriMesh mesh = ToTriMesh(x4.mesh);
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  EXPECT_EQ(Found(mesh, m), SplitRing(mesh, x4, 0, k));
 }
 
 // A UV sphere's latitude rings, a prism's straight facet lines: none.
