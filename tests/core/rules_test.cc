@@ -48,8 +48,11 @@
 // --rule_off).
 
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
 #include "core/detect.h"
 #include "core/mesh_file_reader.h"
 #include "gtest/gtest.h"
@@ -111,11 +114,15 @@ std::vector<const DetectOptions::NamedRule*> RulesWithNoEffect(
 // tapered spindle (a cylinder band between two wall creases), which
 // apart_strong_neighbours alone kept from being crisp, and the Delaunay
 // grooved sleeve's bore folds, which smooth_folds alone dropped; both are
-// kept for bands that are no surface of revolution.
+// kept for bands that are no surface of revolution. profile_circles
+// (core/profile_circles.h), split-invariant, finds the 60-degree-chamfered
+// boss's shallow rim on its 1-to-4 split export, which far_rims alone kept
+// crisp; far_rims is kept for rims no profile circle is (an open arc, a
+// side that is no line in the profile).
 struct BackedUpRule {
   const char* rule;
   const char* backup;  // The rule that also finds its cases.
-  const char* mesh;    // Under RIDGELINE_TEST_DATA_DIR.
+  const char* mesh;    // Under RIDGELINE_TEST_DATA_DIR, or a suite case.
 };
 const BackedUpRule kBackedUp[] = {
     {"crease_lines", "uniform_circles",
@@ -124,6 +131,7 @@ const BackedUpRule kBackedUp[] = {
      "/cad_holdout3/tapered_spindle_gmsh.stl"},
     {"smooth_folds", "revolved_folds",
      "/cad_holdout5/grooved_sleeve_delaunay.stl"},
+    {"far_rims", "profile_circles", "export_boss_48_k4_c60_x4"},
 };
 
 bool IsBackedUp(const std::string& name) {
@@ -141,10 +149,22 @@ bool* RuleField(DetectOptions& options, const std::string& name) {
   return nullptr;
 }
 
+// The mesh of b: a file under RIDGELINE_TEST_DATA_DIR or a suite case.
+absl::StatusOr<MeshArrays> BackedUpMesh(const BackedUpRule& b) {
+  if (b.mesh[0] == '/') {
+    return ReadMeshFile(std::string(RIDGELINE_TEST_DATA_DIR) + b.mesh);
+  }
+  auto suite = BuildAccuracySuite(RIDGELINE_TEST_DATA_DIR);
+  if (!suite.ok()) return suite.status();
+  for (AccuracyCase& c : *suite) {
+    if (c.name == b.mesh) return std::move(c.mesh);
+  }
+  return absl::NotFoundError(b.mesh);
+}
+
 TEST(RulesTest, BackedUpRulesMatterWithTheirBackupOff) {
   for (const BackedUpRule& b : kBackedUp) {
-    const auto mesh =
-        ReadMeshFile(std::string(RIDGELINE_TEST_DATA_DIR) + b.mesh);
+    const auto mesh = BackedUpMesh(b);
     ASSERT_TRUE(mesh.ok()) << mesh.status();
     DetectOptions without_backup, without_both;
     bool* backup = RuleField(without_backup, b.backup);
