@@ -35,6 +35,7 @@ add_library(ridgeline_core
   line_corners.cc
   line_smoothing.cc
   local_noise.cc
+  regular_stars.cc
   star_fit.cc
   noise_amplitude.cc
   hub_index.cc

@@ -218,8 +218,8 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
   if (rules.local_noise) {
     RIDGELINE_RETURN_IF_ERROR(clock.Start("local_noise", 0.35));
     RIDGELINE_ASSIGN_OR_RETURN(
-        j.noise,
-        FindLocalNoise(mesh, measures, control.stop, rules.fitted_noise));
+        j.noise, FindLocalNoise(mesh, measures, control.stop,
+                                rules.fitted_noise, rules.regular_stars));
   }
   if (rules.line_averaging && j.noisy()) {
     RIDGELINE_RETURN_IF_ERROR(clock.Start("line_average", 0.4));

@@ -38,6 +38,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
   static const auto* fields = new std::vector<NamedRule>{
       {"local_noise", &Rules::local_noise},
       {"fitted_noise", &Rules::fitted_noise},
+      {"regular_stars", &Rules::regular_stars},
       {"line_averaging", &Rules::line_averaging},
       {"round_lines", &Rules::round_lines},
       {"sharp_line_gaps", &Rules::sharp_line_gaps},

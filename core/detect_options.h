@@ -62,6 +62,10 @@ struct DetectOptions {
     // clean unstructured mesh's vertices lie on it, noise moves them off)
     // does not count as alternating (core/star_fit.h).
     bool fitted_noise = true;
+    // With local_noise: a vertex whose star repeats at two neighbours (a
+    // ring of a clean revolved or swept surface) does not count as
+    // alternating (core/regular_stars.h).
+    bool regular_stars = true;
     // Noisy edges judged by their angle averaged along straight lines
     // (core/line_smoothing.h).
     bool line_averaging = true;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/angles.h"
+#include "core/regular_stars.h"
 #include "core/run_in_halves.h"
 #include "core/star_fit.h"
 #include "core/status_macros.h"
@@ -109,19 +110,24 @@ bool Balanced(const Sums& s) {
 // Whether a vertex balances on its own edges (Balanced) and, with `fitted`,
 // its star lies off every smooth surface (StarFitResidual above
 // kNoiseFitMinResidual): a clean unstructured mesh's diagonals balance too,
-// but its vertices lie on the surface. Each vertex is judged when first
+// but its vertices lie on the surface. With `regular`, a star that repeats
+// at its neighbours (IsRegularStar: a ring of a revolved or swept surface)
+// does not balance as noise either. Each vertex is judged when first
 // asked and remembered: a neighbourhood is decided once a quarter of it is
 // known to be noisy, so most fits are never made. The answers do not depend
 // on who asks first; two threads asking at once may both fit, and store the
 // same answer.
 class OwnNoise {
  public:
-  OwnNoise(const TriMesh& mesh, const StraightLines& lines,
-           const std::vector<Sums>& own, bool fitted)
+  OwnNoise(const TriMesh& mesh, const MeshMeasures& m,
+           const StraightLines& lines, const std::vector<Sums>& own,
+           bool fitted, bool regular)
       : mesh_(mesh),
+        m_(m),
         lines_(lines),
         own_(own),
         fitted_(fitted),
+        regular_(regular),
         answer_(own.size()) {}
 
   // The answer when known, else -1.
@@ -133,19 +139,39 @@ class OwnNoise {
     const int known = Known(v);
     if (known >= 0) return known;
     const bool noisy =
-        Balanced(own_[v]) &&
-        (!fitted_ || lines_.line_point[v] ||
-         StarFitResidual(mesh_, v, &lines_) > kNoiseFitMinResidual);
+        Balanced(own_[v]) && (lines_.line_point[v] ||
+                              ((!regular_ || !Regular(v)) &&
+                               (!fitted_ || StarFitResidual(mesh_, v, &lines_) >
+                                                kNoiseFitMinResidual)));
     answer_[v].store(noisy ? kYes : kNo, std::memory_order_relaxed);
     return noisy;
   }
 
  private:
   static constexpr uint8_t kUnknown = 0, kNo = 1, kYes = 2;
+
+  // IsRegularStar, asked only when kRegularStarMatches neighbours have v's
+  // sums (Sums: what the star's folds below kNoiseMaxDeg add up to), which
+  // a repeating star's neighbours have and noise's almost never: on noisy
+  // ground the stars are not compared.
+  bool Regular(int v) const {
+    constexpr double kTol = DegToRad(kRegularStarTolDeg);
+    const Sums& a = own_[v];
+    const double tol = kTol * std::max(a.bent, 1);
+    int alike = 0;
+    for (auto h : mesh_.voh_range(TriMesh::VertexHandle(v))) {
+      const Sums& b = own_[lines_.NeighbourAcross(mesh_, h)];
+      alike += a.bent == b.bent && a.interior == b.interior &&
+               std::fabs(a.convex - b.convex) <= tol &&
+               std::fabs(a.concave - b.concave) <= tol;
+    }
+    return alike >= kRegularStarMatches && IsRegularStar(mesh_, m_, lines_, v);
+  }
   const TriMesh& mesh_;
+  const MeshMeasures& m_;
   const StraightLines& lines_;
   const std::vector<Sums>& own_;
-  const bool fitted_;
+  const bool fitted_, regular_;
   std::vector<std::atomic<uint8_t>> answer_;  // Value-initialised: kUnknown.
 };
 
@@ -184,11 +210,12 @@ bool Alternates(const TriMesh& mesh, const StraightLines& lines,
 
 // By vertex: 1 where the neighbourhood alternates (Alternates).
 absl::StatusOr<std::vector<uint8_t>> Alternating(const TriMesh& mesh,
+                                                 const MeshMeasures& m,
                                                  const StraightLines& lines,
                                                  const std::vector<Sums>& own,
-                                                 bool fitted,
+                                                 bool fitted, bool regular,
                                                  const StopToken* stop) {
-  OwnNoise own_noise(mesh, lines, own, fitted);
+  OwnNoise own_noise(mesh, m, lines, own, fitted, regular);
   std::vector<uint8_t> alternating(own.size(), 0);
   RIDGELINE_RETURN_IF_ERROR(
       RunInHalves(own.size(), stop, [&](size_t begin, size_t end, int) {
@@ -204,7 +231,8 @@ absl::StatusOr<std::vector<uint8_t>> Alternating(const TriMesh& mesh,
 
 absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
                                           const MeshMeasures& m,
-                                          const StopToken* stop, bool fitted) {
+                                          const StopToken* stop, bool fitted,
+                                          bool regular) {
   const size_t n_vertices = mesh.n_vertices();
   LocalNoise out;
   out.noisy_vertex.assign(n_vertices, 0);
@@ -219,8 +247,9 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
                              OwnSums(mesh, m, bent_sign, stop));
   if (std::none_of(own.begin(), own.end(), Balanced)) return out;
   const StraightLines lines = FindStraightLines(mesh, m.face_angle);
-  RIDGELINE_ASSIGN_OR_RETURN(const std::vector<uint8_t> alternating,
-                             Alternating(mesh, lines, own, fitted, stop));
+  RIDGELINE_ASSIGN_OR_RETURN(
+      const std::vector<uint8_t> alternating,
+      Alternating(mesh, m, lines, own, fitted, regular, stop));
   if (std::none_of(alternating.begin(), alternating.end(),
                    [](uint8_t x) { return x != 0; })) {
     return out;

@@ -41,7 +41,10 @@ namespace ridgeline {
 // (StarFitResidual above kNoiseFitMinResidual, core/star_fit.h): the
 // diagonals of an unstructured mesh of a coarse cylinder balance too, but
 // its vertices lie on the cylinder, and noise of 1% of the edges moves
-// them off by more than this.
+// them off by more than this. With `regular` (DetectOptions::Rules::
+// regular_stars), neither does a vertex whose star repeats at two of its
+// neighbours (IsRegularStar, core/regular_stars.h): the rings of a clean
+// coarse revolved round, whose diagonals balance and which is no quadric.
 inline constexpr double kNoiseAlternationDeg = 1.0;
 inline constexpr double kNoiseBalance = 0.25;
 inline constexpr double kNoiseBentFraction = 0.6;
@@ -64,7 +67,8 @@ struct LocalNoise {
 absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
                                           const MeshMeasures& measures,
                                           const StopToken* stop = nullptr,
-                                          bool fitted = true);
+                                          bool fitted = true,
+                                          bool regular = true);
 
 // The median of `angle` (by edge index) over the interior edges at
 // `vertex`, the lower one of an even count; 0 without any. O(valence).

@@ -39,11 +39,11 @@ const std::vector<std::string> kGmshOnly = {"cover_plate"};
 // mould_insert 0.996 / 0.996, taper_arbor 0.805 / 0.885, cover_plate 0.982 /
 // 0.982, saddle_block 0.925 / 0.958.
 const std::vector<PartRatchet> kRatchets = {
-    {"hinge_leaf", 1.0, 0},          {"boss_plate", 0.9999, 0},
-    {"bearing_cap", 1.0, 0},         {"shaft_collar", 0.9604, 1},
-    {"flanged_bushing", 0.9841, 18}, {"chamfered_lug", 1.0, 0},
-    {"mould_insert", 1.0, 0},        {"taper_arbor", 0.9920, 0},
-    {"cover_plate", 1.0, 0},         {"saddle_block", 0.9722, 0},
+    {"hinge_leaf", 1.0, 0},         {"boss_plate", 0.9999, 0},
+    {"bearing_cap", 1.0, 0},        {"shaft_collar", 0.9604, 1},
+    {"flanged_bushing", 0.9983, 0}, {"chamfered_lug", 1.0, 0},
+    {"mould_insert", 1.0, 0},       {"taper_arbor", 0.9920, 0},
+    {"cover_plate", 1.0, 0},        {"saddle_block", 0.9722, 0},
 };
 
 std::vector<std::string> PartsWithLoose() {
@@ -102,7 +102,12 @@ TEST(CadHoldout7Test, EdgeF1HoldsItsRatchets) {
   // noisy) on the loose one, the cover's 15-degree circle (taper_arbor
   // 0.9406 -> 0.9920, cover_plate 0.9819 -> 1.0). Together: pooled 0.9920
   // (graded 0.9915), 12 of 19 exact.
-  EXPECT_GE(f.pooled.F1(), 0.9920);
+  // Session 14's regular_stars (core/regular_stars.h): the loose bushing's
+  // coarse flange-root round, whose rings repeat round the axis, is no
+  // noise, and its 22.6-degree ring is a facet line again (18 false edges
+  // gone, flanged_bushing 0.9841 -> 0.9983, exact): pooled 0.9934, 13 of 19
+  // exact.
+  EXPECT_GE(f.pooled.F1(), 0.9934);
   EXPECT_GE(f.style.F1(), 0.9914);
 }
 

@@ -201,7 +201,9 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout7/flanged_bushing_graded.stl",
       // profile_circles: the loose arbor's 10-degree taper circle.
       dir + "/cad_holdout7/taper_arbor_loose.stl",
-      dir + "/cad_holdout8/socket_screw_proportional.stl"};
+      dir + "/cad_holdout8/socket_screw_proportional.stl",
+      // regular_stars: the loose bushing's flange root round.
+      dir + "/cad_holdout7/flanged_bushing_loose.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
