@@ -28,7 +28,9 @@ namespace ridgeline {
 // neighbour's star is the same when the seven signs of the two stars agree
 // (about one neighbour in a hundred); two neighbours so are some 1e-4.
 //
-// Cost: O(valence^2) per vertex asked; a vertex or neighbour of more than
+// Cost: O(valence^2) per vertex asked, the neighbours' signs worked out
+// only for those whose face angles match (local noise asks only where two
+// neighbours' fold sums match too); a vertex or neighbour of more than
 // kStarFitMaxValence edges (core/star_fit.h) is not regular.
 inline constexpr int kRegularStarMatches = 2;
 inline constexpr double kRegularStarTolDeg = 0.01;
