@@ -39,7 +39,9 @@
 // bushing, whose flange rim's fold bands must be widened; the eighth
 // holdout's proportional socket screw, whose hex socket's corner lines are
 // overfolded runs; the ninth holdout's gmsh joggle strap, whose bend lines
-// have the ramp's other bend, going back, for an unlike side), or
+// have the ramp's other bend, going back, for an unlike side; the seventh
+// holdout's loose flanged bushing, whose flange root round repeats its
+// stars from vertex to vertex and is no noise), or
 // else on the analytic
 // CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
 // noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
@@ -225,7 +227,9 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout8/socket_screw_proportional.stl",
       // unlike_sides: the strap's joggle bends, each beside the ramp's
       // other bend going back.
-      dir + "/cad_holdout9/joggle_strap_curvature.stl"};
+      dir + "/cad_holdout9/joggle_strap_curvature.stl",
+      // regular_stars: the loose bushing's flange root round.
+      dir + "/cad_holdout7/flanged_bushing_loose.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
