@@ -329,7 +329,9 @@ std::vector<std::vector<int>> ProfileCircles(
   std::vector<std::vector<int>> out;
   std::vector<HalfedgeHandle> loop;
   SideProfiles sides(mesh);
-  for (int e = 0; e < static_cast<int>(mesh.n_edges()); ++e) {
+  // The count once: n_edges() is a virtual call (as in UniformCircles).
+  const int n_edges = static_cast<int>(mesh.n_edges());
+  for (int e = 0; e < n_edges; ++e) {
     const double a = face_angle[e];
     if (walked[e] || a < kProfileStartDeg * kRadPerDeg || !(a < max_rad) ||
         (!taken.empty() && taken[e]) ||

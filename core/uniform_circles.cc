@@ -159,7 +159,10 @@ std::vector<std::vector<int>> UniformCircles(
   std::vector<uint8_t> walked(mesh.n_edges(), 0);
   std::vector<std::vector<int>> out;
   std::vector<HalfedgeHandle> loop;
-  for (int e = 0; e < static_cast<int>(mesh.n_edges()); ++e) {
+  // The count once: n_edges() is a virtual call, and this loop visits
+  // every edge of the mesh.
+  const int n_edges = static_cast<int>(mesh.n_edges());
+  for (int e = 0; e < n_edges; ++e) {
     // A walk starts on clean ground.
     if (walked[e] || !walk.Candidate(e) || (!skip.empty() && skip[e])) {
       continue;
