@@ -396,8 +396,10 @@ EarlyPatchFaces::EarlyPatchFaces(const IntakeMesh& intake,
                                  const MeshMeasures& measures)
     : intake_(intake), mesh_(mesh) {
   if (!WholeMesh(intake, mesh)) return;
-  work_ = std::make_unique<Work>(mesh.triangles.size());
+  // The sets are made on the helper too: their n-face fill is no work for
+  // the main thread, which goes on to judge the edges.
   helper_ = std::thread([this, &measures] {
+    work_ = std::make_unique<Work>(mesh_.triangles.size());
     const TriMesh& m = intake_.mesh;
     const double min_cos = std::cos(kEarlyJoinMaxDeg * M_PI / 180);
     const int n_edges = static_cast<int>(m.n_edges());
@@ -434,7 +436,10 @@ EarlyPatchFaces::~EarlyPatchFaces() {
 
 PatchGraph EarlyPatchFaces::Finish(
     const std::vector<FeatureEdge>& feature_edges) {
-  if (work_ == nullptr) return JoinPatchFaces(intake_, mesh_, feature_edges);
+  // No helper: not a whole mesh (or Finish already called).
+  if (!helper_.joinable()) {
+    return JoinPatchFaces(intake_, mesh_, feature_edges);
+  }
   helper_.join();
   if (work_->given_up) {
     work_.reset();  // Its sets, before JoinPatchFaces makes its own.

@@ -145,7 +145,8 @@ class EarlyPatchFaces {
   struct Work;
   const IntakeMesh& intake_;
   const MeshArrays& mesh_;
-  std::unique_ptr<Work> work_;  // Null when not begun early.
+  // Made by the helper (none when not begun early); read after it joins.
+  std::unique_ptr<Work> work_;
   std::thread helper_;
 };
 
