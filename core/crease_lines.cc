@@ -138,18 +138,22 @@ std::vector<int> CreaseLineEdges(
     const std::vector<CreaseLineContender>& contenders, bool ended_only) {
   // slot[e]: e's place in `edges` (-1: does not qualify). Tallies and
   // joins are kept per qualifying edge, not per mesh edge: a few of them
-  // against the whole mesh's edges.
-  std::vector<int> slot(mesh.n_edges(), -1);
+  // against the whole mesh's edges. The slots are filled only when some
+  // edge qualifies (a clean mesh often has none): the fill is one write
+  // per mesh edge.
   std::vector<int> edges;
   std::vector<uint8_t> framed;
   for (const CreaseLineContender& c : contenders) {
     if (Qualifies(mesh, angle, upper_rad, c)) {
-      slot[c.edge] = static_cast<int>(edges.size());
       edges.push_back(c.edge);
       framed.push_back(c.beside_flat);
     }
   }
   if (edges.empty()) return {};
+  std::vector<int> slot(mesh.n_edges(), -1);
+  for (size_t i = 0; i < edges.size(); ++i) {
+    slot[edges[i]] = static_cast<int>(i);
+  }
   // Join where exactly two qualifying edges meet and continue each other.
   DisjointSets lines(edges.size());
   std::vector<LineTally> tally(edges.size());
