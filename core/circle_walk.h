@@ -72,7 +72,10 @@ std::vector<std::vector<int>> WalkCircles(const TriMesh& mesh, Rule& rule) {
   std::vector<uint8_t> walked(mesh.n_edges(), 0);
   std::vector<std::vector<int>> out;
   std::vector<TriMesh::HalfedgeHandle> loop;
-  for (int e = 0; e < static_cast<int>(mesh.n_edges()); ++e) {
+  // The count once: n_edges() is a virtual call, and this loop visits
+  // every edge of the mesh.
+  const int n_edges = static_cast<int>(mesh.n_edges());
+  for (int e = 0; e < n_edges; ++e) {
     if (walked[e] || !rule.Start(e)) continue;
     walked[e] = 1;
     if (!walk.Loop(mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0), rule,
