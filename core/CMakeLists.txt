@@ -69,6 +69,7 @@ add_library(ridgeline_core
   stage_clock.cc
   topology_to_input.cc
   trihedral_corners.cc
+  sector_corners.cc
   turn_corners.cc
   uniform_circles.cc
   profile_circles.cc

@@ -9,6 +9,7 @@
 #include "core/fitted_creases.h"
 #include "core/lone_crease.h"
 #include "core/piece_spans.h"
+#include "core/sector_corners.h"
 #include "core/smooth_folds.h"
 #include "core/status_macros.h"
 #include "core/trihedral_corners.h"
@@ -135,6 +136,13 @@ void DetectCurveAt(const CurveInputs& in, int seed,
     MarkTrihedralCorners(in.mesh, in.crease_angle, in.face_angle,
                          t.face_angle.upper_rad, in.angle_defect, defect_floor,
                          pieces, t.rules.three_edge_corners);
+  }
+  if (in.face_normal != nullptr) {
+    MarkSectorCorners(
+        in.mesh, in.crease_angle, in.face_angle, *in.face_normal,
+        t.face_angle.upper_rad, in.angle_defect,
+        std::min(t.angle_defect.lower_rad, kSmallCornerDefectDeg * kRadPerDeg),
+        pieces);
   }
   if (second_look != nullptr) second_look->CountCurveEnds(pieces);
   stats.subcurves += static_cast<int64_t>(pieces.size());

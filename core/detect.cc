@@ -313,7 +313,8 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
                        rules.short_by_length ? &median_edge : nullptr,
                        between_flats.empty() ? nullptr : &between_flats,
                        fit ? &measures : nullptr,
-                       circle.empty() ? nullptr : &circle};
+                       circle.empty() ? nullptr : &circle,
+                       rules.sector_corners ? &measures.face_normal : nullptr};
   SecondLook second_look(static_cast<int>(mesh.n_vertices()));
   SecondLook* look = rules.second_look ? &second_look : nullptr;
   if (rules.short_by_length && rules.piece_spans) {

@@ -68,6 +68,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"trihedral_corners", &Rules::trihedral_corners},
       {"three_edge_corners", &Rules::three_edge_corners},
       {"small_defect_corners", &Rules::small_defect_corners},
+      {"sector_corners", &Rules::sector_corners},
       {"lone_creases", &Rules::lone_creases},
       {"parallel_curves", &Rules::parallel_curves},
       {"crisp_curves", &Rules::crisp_curves},

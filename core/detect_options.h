@@ -174,6 +174,12 @@ struct DetectOptions {
     // not theta_l: the excess test is the evidence, and small chamfers
     // meet with small excess (core/trihedral_corners.h).
     bool small_defect_corners = true;
+    // An end where three or more creases of 30 degrees or more, some below
+    // theta_u, meet as flat sectors (the angle defect is the area of the
+    // polygon of the sectors' normals) counts as strong for
+    // short-falseness: a chamfered block's corners
+    // (core/sector_corners.h).
+    bool sector_corners = true;
     // A short piece of few, steep, theta_u-strong edges with no like
     // parallel edge beside it and a strong edge at each end is not
     // short-false, however few its edges (core/lone_crease.h).

@@ -76,6 +76,7 @@ ridgeline_add_test(inscribed_cylinder_test SOURCES inscribed_cylinder_test.cc LI
 ridgeline_add_test(revolved_folds_test SOURCES revolved_folds_test.cc LIBS ridgeline_core)
 ridgeline_add_test(turn_corners_test SOURCES turn_corners_test.cc LIBS ridgeline_core)
 ridgeline_add_test(trihedral_corners_test SOURCES trihedral_corners_test.cc LIBS ridgeline_core)
+ridgeline_add_test(sector_corners_test SOURCES sector_corners_test.cc LIBS ridgeline_core)
 ridgeline_add_test(rules_test SOURCES rules_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(prepared_mesh_test SOURCES prepared_mesh_test.cc
   LIBS ridgeline_test_fixtures)
@@ -96,6 +97,8 @@ ridgeline_add_test(cad_holdout7_test SOURCES cad_holdout7_test.cc
 ridgeline_add_test(cad_holdout8_test SOURCES cad_holdout8_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(cad_holdout9_test SOURCES cad_holdout9_test.cc
+  LIBS ridgeline_test_fixtures)
+ridgeline_add_test(chamfered_blocks_test SOURCES chamfered_blocks_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(kernel_exports_test SOURCES kernel_exports_test.cc
   LIBS ridgeline_test_fixtures)

@@ -38,7 +38,8 @@
 // revolution is a revolved fold; the seventh holdout's graded flanged
 // bushing, whose flange rim's fold bands must be widened; the eighth
 // holdout's proportional socket screw, whose hex socket's corner lines are
-// overfolded runs), or
+// overfolded runs; the chamfered box of tests/data/chamfered_blocks, whose
+// chamfer lines end at sector corners), or
 // else on the analytic
 // CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
 // noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
@@ -201,7 +202,10 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout7/flanged_bushing_graded.stl",
       // profile_circles: the loose arbor's 10-degree taper circle.
       dir + "/cad_holdout7/taper_arbor_loose.stl",
-      dir + "/cad_holdout8/socket_screw_proportional.stl"};
+      dir + "/cad_holdout8/socket_screw_proportional.stl",
+      // sector_corners: the chamfered box's corners, where two 45-degree
+      // chamfer lines meet two 35.3-degree corner-triangle edges.
+      dir + "/chamfered_blocks/chamfer_box_coarse.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
