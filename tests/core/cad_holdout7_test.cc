@@ -43,7 +43,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"bearing_cap", 1.0, 0},         {"shaft_collar", 0.9604, 1},
     {"flanged_bushing", 0.9841, 18}, {"chamfered_lug", 1.0, 0},
     {"mould_insert", 1.0, 0},        {"taper_arbor", 0.9920, 0},
-    {"cover_plate", 1.0, 0},         {"saddle_block", 0.9722, 0},
+    {"cover_plate", 1.0, 0},         {"saddle_block", 0.9733, 0},
 };
 
 std::vector<std::string> PartsWithLoose() {
@@ -102,7 +102,10 @@ TEST(CadHoldout7Test, EdgeF1HoldsItsRatchets) {
   // noisy) on the loose one, the cover's 15-degree circle (taper_arbor
   // 0.9406 -> 0.9920, cover_plate 0.9819 -> 1.0). Together: pooled 0.9920
   // (graded 0.9915), 12 of 19 exact.
-  EXPECT_GE(f.pooled.F1(), 0.9920);
+  // Session 14's sector_corners (core/sector_corners.h): one more true edge
+  // on the loose saddle block (saddle_block 0.9722 -> 0.9733): pooled
+  // 0.99214, 12 of 19 exact as before.
+  EXPECT_GE(f.pooled.F1(), 0.9921);
   EXPECT_GE(f.style.F1(), 0.9914);
 }
 

@@ -112,7 +112,8 @@ std::vector<const DetectOptions::NamedRule*> RulesWithNoEffect(
 // tapered spindle (a cylinder band between two wall creases), which
 // apart_strong_neighbours alone kept from being crisp, and the Delaunay
 // grooved sleeve's bore folds, which smooth_folds alone dropped; both are
-// kept for bands that are no surface of revolution.
+// kept for bands that are no surface of revolution. sector_corners backs up
+// the trihedral corner rules (below).
 struct BackedUpRule {
   const char* rule;
   const char* backup;  // The rule that also finds its cases.
@@ -125,6 +126,17 @@ const BackedUpRule kBackedUp[] = {
      "/cad_holdout3/tapered_spindle_gmsh.stl"},
     {"smooth_folds", "revolved_folds",
      "/cad_holdout5/grooved_sleeve_delaunay.stl"},
+    // sector_corners (core/sector_corners.h) asks of any three to six
+    // creases of 30 degrees or more what trihedral corners ask of exactly
+    // three of theta_u, with the far-edge evidence of a three-edge vertex
+    // and the 8-degree defect floor: it finds every trihedral corner
+    // again. The trihedral rule and its two refinements are kept as the
+    // narrower test, and live with sector_corners off.
+    {"trihedral_corners", "sector_corners",
+     "/kernel_exports/hex_nut_typical.stl"},
+    {"three_edge_corners", "sector_corners", "/cad_holdout3/hex_bolt_fine.stl"},
+    {"small_defect_corners", "sector_corners",
+     "/cad_holdout4/gusseted_angle_fine.stl"},
 };
 
 bool IsBackedUp(const std::string& name) {
