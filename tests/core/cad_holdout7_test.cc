@@ -43,7 +43,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"bearing_cap", 1.0, 0},        {"shaft_collar", 0.9604, 1},
     {"flanged_bushing", 0.9983, 0}, {"chamfered_lug", 1.0, 0},
     {"mould_insert", 1.0, 0},       {"taper_arbor", 0.9920, 0},
-    {"cover_plate", 1.0, 0},        {"saddle_block", 0.9722, 0},
+    {"cover_plate", 1.0, 0},        {"saddle_block", 0.9733, 0},
 };
 
 std::vector<std::string> PartsWithLoose() {
@@ -106,8 +106,10 @@ TEST(CadHoldout7Test, EdgeF1HoldsItsRatchets) {
   // coarse flange-root round, whose rings repeat round the axis, is no
   // noise, and its 22.6-degree ring is a facet line again (18 false edges
   // gone, flanged_bushing 0.9841 -> 0.9983, exact): pooled 0.9934, 13 of 19
-  // exact.
-  EXPECT_GE(f.pooled.F1(), 0.9934);
+  // exact. Session 14's sector_corners (core/sector_corners.h): one more
+  // true edge on the loose saddle block (saddle_block 0.9722 -> 0.9733):
+  // pooled 0.99357, 13 of 19 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9935);
   EXPECT_GE(f.style.F1(), 0.9914);
 }
 

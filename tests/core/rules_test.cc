@@ -41,7 +41,8 @@
 // overfolded runs; the ninth holdout's gmsh joggle strap, whose bend lines
 // have the ramp's other bend, going back, for an unlike side; the seventh
 // holdout's loose flanged bushing, whose flange root round repeats its
-// stars from vertex to vertex and is no noise), or
+// stars from vertex to vertex and is no noise; the chamfered box of
+// tests/data/chamfered_blocks, whose chamfer lines end at sector corners), or
 // else on the analytic
 // CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
 // noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
@@ -122,6 +123,7 @@ std::vector<const DetectOptions::NamedRule*> RulesWithNoEffect(
 // boss's shallow rim on its 1-to-4 split export, which far_rims alone kept
 // crisp; far_rims is kept for rims no profile circle is (an open arc, a
 // side that is no line in the profile).
+// sector_corners backs up the trihedral corner rules (below).
 struct BackedUpRule {
   const char* rule;
   const char* backup;  // The rule that also finds its cases.
@@ -135,6 +137,17 @@ const BackedUpRule kBackedUp[] = {
     {"smooth_folds", "revolved_folds",
      "/cad_holdout5/grooved_sleeve_delaunay.stl"},
     {"far_rims", "profile_circles", "export_boss_48_k4_c60_x4"},
+    // sector_corners (core/sector_corners.h) asks of any three to six
+    // creases of 30 degrees or more what trihedral corners ask of exactly
+    // three of theta_u, with the far-edge evidence of a three-edge vertex
+    // and the 8-degree defect floor: it finds every trihedral corner
+    // again. The trihedral rule and its two refinements are kept as the
+    // narrower test, and live with sector_corners off.
+    {"trihedral_corners", "sector_corners",
+     "/kernel_exports/hex_nut_typical.stl"},
+    {"three_edge_corners", "sector_corners", "/cad_holdout3/hex_bolt_fine.stl"},
+    {"small_defect_corners", "sector_corners",
+     "/cad_holdout4/gusseted_angle_fine.stl"},
 };
 
 bool IsBackedUp(const std::string& name) {
@@ -229,7 +242,10 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       // other bend going back.
       dir + "/cad_holdout9/joggle_strap_curvature.stl",
       // regular_stars: the loose bushing's flange root round.
-      dir + "/cad_holdout7/flanged_bushing_loose.stl"};
+      dir + "/cad_holdout7/flanged_bushing_loose.stl",
+      // sector_corners: the chamfered box's corners, where two 45-degree
+      // chamfer lines meet two 35.3-degree corner-triangle edges.
+      dir + "/chamfered_blocks/chamfer_box_coarse.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
