@@ -348,6 +348,21 @@ struct ProfileRule {
   int convexity;  // The first edge's.
   Vec3 start;
   Circle circle;  // None (radius 0) until the first step.
+  // EdgeConvexity by edge, each asked once (kUnasked until then): every
+  // step scans a star and asks it of each chord there, and on noisy ground
+  // nearly every edge starts a walk, so the walks through a vertex would
+  // ask its star's edges again and again. Sized at the first walk: a mesh
+  // no walk starts on pays nothing.
+  std::vector<int8_t> convexity_of;
+  static constexpr int8_t kUnasked = 2;
+
+  int Convexity(int e) {
+    int8_t& c = convexity_of[e];
+    if (c == kUnasked) {
+      c = static_cast<int8_t>(EdgeConvexity(mesh, measures, e));
+    }
+    return c;
+  }
 
   // A walk starts at a vertex of the geometry, not inside a chord.
   bool Start(int e) const {
@@ -358,17 +373,18 @@ struct ProfileRule {
            !OnLineAt(mesh, face_angle,
                      mesh.from_vertex_handle(mesh.halfedge_handle(eh, 0)), e);
   }
-  bool Chord(int e) const {
+  bool Chord(int e) {
     return face_angle[e] >= kProfileChordDeg * kRadPerDeg &&
            face_angle[e] < max_rad &&
            !mesh.is_boundary(TriMesh::EdgeHandle(e)) &&
-           EdgeConvexity(mesh, measures, e) == convexity;
+           Convexity(e) == convexity;
   }
   Vec3 To(HalfedgeHandle h) const {
     return mesh.point(mesh.to_vertex_handle(h));
   }
   void Begin(HalfedgeHandle h0) {
-    convexity = EdgeConvexity(mesh, measures, mesh.edge_handle(h0).idx());
+    if (convexity_of.empty()) convexity_of.assign(mesh.n_edges(), kUnasked);
+    convexity = Convexity(mesh.edge_handle(h0).idx());
     start = mesh.point(mesh.from_vertex_handle(h0));
     circle = Circle();
   }
@@ -407,7 +423,7 @@ struct ProfileRule {
   // The halfedge leaving h's end whose far end lies on `circle`, turning
   // the same way round its normal, by least (of the circle's vertices, the
   // next); invalid if none.
-  HalfedgeHandle OnCircle(HalfedgeHandle h) const {
+  HalfedgeHandle OnCircle(HalfedgeHandle h) {
     const Vec3 u = mesh.point(mesh.from_vertex_handle(h)), v = To(h);
     HalfedgeHandle best;
     double best_turn = kCircleMaxTurnDeg * kRadPerDeg;
@@ -441,7 +457,8 @@ std::vector<std::vector<int>> ProfileCircles(
     double max_rad) {
   SideProfiles sides(mesh, face_angle);
   ProfileRule rule{mesh,  measures,        face_angle, taken,         max_rad,
-                   sides, kCircleMinEdges, 0,          Vec3(0, 0, 0), Circle()};
+                   sides, kCircleMinEdges, 0,          Vec3(0, 0, 0), Circle(),
+                   {}};
   return WalkCircles(mesh, rule);
 }
 
