@@ -24,6 +24,64 @@ using Vec3 = OpenMesh::Vec3d;
 // a cost quadratic in the hub's valence.
 constexpr int kWalkMaxValence = 130;
 
+// What the walk and the side test ask of a vertex, each asked once
+// (LineEdgesAt, its valence above kWalkMaxValence, boundary, every edge
+// flat): on noisy ground nearly every edge starts a walk, and each walk and
+// each side test looks past the far ends of a star's edges (Beyond), so
+// the same vertices would be asked again and again. Sized at the first
+// question: a mesh the rule asks nothing of pays nothing.
+class VertexLines {
+ public:
+  VertexLines(const TriMesh& mesh, const std::vector<double>& face_angle)
+      : mesh_(mesh), face_angle_(face_angle) {}
+
+  // LineEdgesAt(v).
+  const std::array<int, 2>& Line(int v) { return At(v).line; }
+  // ValenceAbove(v, kWalkMaxValence).
+  bool Hub(int v) { return At(v).flags & kHub; }
+  bool Boundary(int v) { return At(v).flags & kBoundary; }
+  // Every edge at v under kLineFlatRad (asked only when wanted).
+  bool Flat(int v) {
+    Vertex& x = At(v);
+    if (!(x.flags & kFlatAsked)) {
+      x.flags |= kFlatAsked;
+      bool flat = true;
+      for (auto out : mesh_.voh_range(TriMesh::VertexHandle(v))) {
+        if (face_angle_[mesh_.edge_handle(out).idx()] >= kLineFlatRad) {
+          flat = false;
+          break;
+        }
+      }
+      if (flat) x.flags |= kFlat;
+    }
+    return x.flags & kFlat;
+  }
+
+ private:
+  static constexpr uint8_t kAsked = 1, kHub = 2, kBoundary = 4, kFlatAsked = 8,
+                           kFlat = 16;
+  struct Vertex {
+    std::array<int, 2> line = {-1, -1};
+    uint8_t flags = 0;
+  };
+
+  Vertex& At(int v) {
+    if (vertex_.empty()) vertex_.resize(mesh_.n_vertices());
+    Vertex& x = vertex_[v];
+    if (x.flags & kAsked) return x;
+    const TriMesh::VertexHandle vh(v);
+    x.flags = kAsked;
+    if (mesh_.is_boundary(vh)) x.flags |= kBoundary;
+    if (ValenceAbove(mesh_, vh, kWalkMaxValence)) x.flags |= kHub;
+    x.line = LineEdgesAt(mesh_, face_angle_, v);
+    return x;
+  }
+
+  const TriMesh& mesh_;
+  const std::vector<double>& face_angle_;
+  std::vector<Vertex> vertex_;
+};
+
 // The edge straight on from `edge` (arriving at `at` from `from`) through a
 // vertex that is none of the surface's: a line point (straight_lines.h)
 // along its line, or a flat point, every edge flat (under kLineFlatRad),
@@ -31,20 +89,19 @@ constexpr int kWalkMaxValence = 130;
 // such midpoints on every edge: line points on the folded ones, flat points
 // on the flat ones (a cylinder strip's diagonal). -1 if none; a hub or a
 // boundary vertex is none (unasked).
-int StraightOn(const TriMesh& mesh, const std::vector<double>& face_angle,
-               int from, int at, int edge) {
-  const TriMesh::VertexHandle v(at);
-  if (mesh.is_boundary(v) || ValenceAbove(mesh, v, kWalkMaxValence)) return -1;
-  const std::array<int, 2> line = LineEdgesAt(mesh, face_angle, at);
+int StraightOn(const TriMesh& mesh, VertexLines& lines, int from, int at,
+               int edge) {
+  if (lines.Boundary(at) || lines.Hub(at)) return -1;
+  const std::array<int, 2>& line = lines.Line(at);
   if (line[0] == edge || line[1] == edge) {
     return line[0] == edge ? line[1] : line[0];
   }
-  if (line[0] >= 0) return -1;
+  if (line[0] >= 0 || !lines.Flat(at)) return -1;
+  const TriMesh::VertexHandle v(at);
   const Vec3 in = mesh.point(v) - mesh.point(TriMesh::VertexHandle(from));
   int straight = -1;
   for (auto out : mesh.voh_range(v)) {
     const int g = mesh.edge_handle(out).idx();
-    if (face_angle[g] >= kLineFlatRad) return -1;
     const Vec3 d = mesh.point(mesh.to_vertex_handle(out)) - mesh.point(v);
     const double turn =
         std::atan2(OpenMesh::cross(in, d).norm(), OpenMesh::dot(in, d));
@@ -57,8 +114,7 @@ int StraightOn(const TriMesh& mesh, const std::vector<double>& face_angle,
 // vertices that are none of the surface's (StraightOn), at most
 // kMaxLineSteps of them, so that a split mesh shows the walk and the side
 // test the vertices the unsplit one does.
-int Beyond(const TriMesh& mesh, const std::vector<double>& face_angle, int from,
-           int edge) {
+int Beyond(const TriMesh& mesh, VertexLines& lines, int from, int edge) {
   int at = mesh.from_vertex_handle(
                    mesh.halfedge_handle(TriMesh::EdgeHandle(edge), 0))
                .idx();
@@ -68,7 +124,7 @@ int Beyond(const TriMesh& mesh, const std::vector<double>& face_angle, int from,
              .idx();
   }
   for (int step = 0; step < kMaxLineSteps; ++step) {
-    const int g = StraightOn(mesh, face_angle, from, at, edge);
+    const int g = StraightOn(mesh, lines, from, at, edge);
     if (g < 0) break;
     const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(g), 0);
     from = at;
@@ -81,10 +137,9 @@ int Beyond(const TriMesh& mesh, const std::vector<double>& face_angle, int from,
 }
 
 // Is v a line point whose line runs along edge e? A hub is none (unasked).
-bool OnLineAt(const TriMesh& mesh, const std::vector<double>& face_angle,
-              TriMesh::VertexHandle v, int e) {
-  if (ValenceAbove(mesh, v, kWalkMaxValence)) return false;
-  const std::array<int, 2> line = LineEdgesAt(mesh, face_angle, v.idx());
+bool OnLineAt(VertexLines& lines, TriMesh::VertexHandle v, int e) {
+  if (lines.Hub(v.idx())) return false;
+  const std::array<int, 2>& line = lines.Line(v.idx());
   return line[0] == e || line[1] == e;
 }
 
@@ -129,8 +184,8 @@ double SignedAngle(const std::array<double, 2>& a,
 // needs kept between loops (reset after each).
 class SideProfiles {
  public:
-  SideProfiles(const TriMesh& mesh, const std::vector<double>& face_angle)
-      : mesh_(mesh), face_angle_(face_angle), label_(mesh.n_vertices(), 0) {}
+  SideProfiles(const TriMesh& mesh, VertexLines& lines)
+      : mesh_(mesh), lines_(lines), label_(mesh.n_vertices(), 0) {}
 
   bool Crease(const std::vector<HalfedgeHandle>& loop, double max_rad) {
     const bool crease = Judge(loop, max_rad);
@@ -177,7 +232,7 @@ class SideProfiles {
           if (y != v) {
             const bool ahead = y == mesh_.to_vertex_handle(g).idx();
             y = Beyond(
-                mesh_, face_angle_, v,
+                mesh_, lines_, v,
                 mesh_.edge_handle(ahead ? g : mesh_.prev_halfedge_handle(g))
                     .idx());
           }
@@ -204,7 +259,7 @@ class SideProfiles {
 
   static constexpr int kMaxValence = 64;
   const TriMesh& mesh_;
-  const std::vector<double>& face_angle_;
+  VertexLines& lines_;
   std::vector<uint8_t> label_;
   std::vector<int> touched_;
   std::array<std::vector<int>, 2> near_, far_;
@@ -230,7 +285,7 @@ bool SideProfiles::Rings(const std::vector<HalfedgeHandle>& loop,
     const std::vector<int> ring = near_[s];
     for (int x : ring) {
       for (auto h : mesh_.voh_range(TriMesh::VertexHandle(x))) {
-        const int y = Beyond(mesh_, face_angle_, x, mesh_.edge_handle(h).idx());
+        const int y = Beyond(mesh_, lines_, x, mesh_.edge_handle(h).idx());
         const uint8_t l = label_[y];
         if (l == kLoop || l == kNear + s) continue;
         if (l == kNear + 1 - s || !Mark(y, kFar, s)) return false;
@@ -308,10 +363,8 @@ bool SideProfiles::Judge(const std::vector<HalfedgeHandle>& loop,
   std::vector<Vec3> corner;
   for (size_t i = 0; i < n; ++i) {
     const auto v = mesh_.to_vertex_handle(loop[i]);
-    passed[i] =
-        OnLineAt(mesh_, face_angle_, v, mesh_.edge_handle(loop[i]).idx()) &&
-        OnLineAt(mesh_, face_angle_, v,
-                 mesh_.edge_handle(loop[(i + 1) % n]).idx());
+    passed[i] = OnLineAt(lines_, v, mesh_.edge_handle(loop[i]).idx()) &&
+                OnLineAt(lines_, v, mesh_.edge_handle(loop[(i + 1) % n]).idx());
     if (!passed[i]) corner.push_back(mesh_.point(v));
   }
   const size_t m = corner.size();
@@ -341,6 +394,7 @@ struct ProfileRule {
   const TriMesh& mesh;
   const MeshMeasures& measures;
   const std::vector<double>& face_angle;
+  VertexLines& lines;
   const std::vector<uint8_t>& taken;
   double max_rad;
   SideProfiles& sides;
@@ -370,7 +424,7 @@ struct ProfileRule {
     const TriMesh::EdgeHandle eh(e);
     return a >= kProfileStartDeg * kRadPerDeg && a < max_rad &&
            (taken.empty() || !taken[e]) && !mesh.is_boundary(eh) &&
-           !OnLineAt(mesh, face_angle,
+           !OnLineAt(lines,
                      mesh.from_vertex_handle(mesh.halfedge_handle(eh, 0)), e);
   }
   bool Chord(int e) {
@@ -392,16 +446,16 @@ struct ProfileRule {
   // The far end of `out`, looked past along its line.
   Vec3 Far(HalfedgeHandle out) const {
     return mesh.point(TriMesh::VertexHandle(
-        Beyond(mesh, face_angle, mesh.from_vertex_handle(out).idx(),
+        Beyond(mesh, lines, mesh.from_vertex_handle(out).idx(),
                mesh.edge_handle(out).idx())));
   }
 
   HalfedgeHandle Next(HalfedgeHandle h) {
     const auto v = mesh.to_vertex_handle(h);
-    if (ValenceAbove(mesh, v, kWalkMaxValence)) return HalfedgeHandle();
+    if (lines.Hub(v.idx())) return HalfedgeHandle();
     // A line point inside a chord (a split's midpoint): straight on.
     const int e = mesh.edge_handle(h).idx();
-    const std::array<int, 2> line = LineEdgesAt(mesh, face_angle, v.idx());
+    const std::array<int, 2>& line = lines.Line(v.idx());
     if (line[0] == e || line[1] == e) {
       const int g = line[0] == e ? line[1] : line[0];
       if (!Chord(g)) return HalfedgeHandle();
@@ -455,10 +509,11 @@ std::vector<std::vector<int>> ProfileCircles(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,
     double max_rad) {
-  SideProfiles sides(mesh, face_angle);
-  ProfileRule rule{mesh,  measures,        face_angle, taken,         max_rad,
-                   sides, kCircleMinEdges, 0,          Vec3(0, 0, 0), Circle(),
-                   {}};
+  VertexLines lines(mesh, face_angle);
+  SideProfiles sides(mesh, lines);
+  ProfileRule rule{mesh,  measures,      face_angle, lines,
+                   taken, max_rad,       sides,      kCircleMinEdges,
+                   0,     Vec3(0, 0, 0), Circle(),   {}};
   return WalkCircles(mesh, rule);
 }
 
