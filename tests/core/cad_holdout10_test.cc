@@ -39,7 +39,8 @@ const std::vector<std::string> kWithGmsh = {"bent_tab", "countersunk_strap",
                                             "cast_bracket", "tslot_nut"};
 
 // Per part, pooled over its meshes: the edge F1 and the false edges of main
-// b850672 when the set was made, before anyone looked at it (ratchets:
+// b850672 when the set was made, before anyone looked at it, but the
+// manifold block's, raised by sector corners (0.9521 -> 1.0; ratchets:
 // raise F1, lower false edges when the detector improves). For comparison,
 // a 40-degree threshold: slit_collar 0.897, bevel_flange 0.966, bent_tab
 // 0.975, d_shaft 0.997, vee_pulley 0.893, countersunk_strap 0.979,
@@ -49,7 +50,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"bent_tab", 0.9898, 0},   {"d_shaft", 0.9980, 0},
     {"vee_pulley", 0.9988, 0}, {"countersunk_strap", 1.0, 0},
     {"cast_bracket", 1.0, 0},  {"tslot_nut", 1.0, 0},
-    {"clevis_pin", 1.0, 0},    {"manifold_block", 0.9521, 0},
+    {"clevis_pin", 1.0, 0},    {"manifold_block", 1.0, 0},
 };
 
 struct StyleFigures {
@@ -99,9 +100,14 @@ TEST(CadHoldout10Test, EdgeF1HoldsItsRatchets) {
   // short lines around its chamfered corners, the shaft's four 30-degree
   // wrench-flat lines, the pulley's four 37-degree lines where the set-screw
   // hole meets the keyway walls, the tab's 35-degree bend lines on gmsh.
-  EXPECT_GE(f.pooled.F1(), 0.9954);
-  EXPECT_GE(chordal.score.F1(), 0.9971);
-  EXPECT_GE(coarse.score.F1(), 0.9688);
+  // Session 14's sector_corners (core/sector_corners.h), found on a block
+  // of our own chamfered on every edge after this set showed the loss
+  // (tests/data/chamfered_blocks), gives the manifold block its whole
+  // chamfer network, both meshes exact: pooled 0.99928 (chordal 0.99959,
+  // coarse 1.0), 15 of 18 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9992);
+  EXPECT_GE(chordal.score.F1(), 0.9995);
+  EXPECT_GE(coarse.score.F1(), 1.0);
   EXPECT_GE(curvature.score.F1(), 0.9973);
 }
 
