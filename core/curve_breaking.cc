@@ -1,13 +1,14 @@
 #include "core/curve_breaking.h"
 
+#include "core/straight_lines.h"
 #include "core/vertex_strength.h"
 
 namespace ridgeline {
 
-std::vector<Subcurve> BreakAtStrongVertices(const TriMesh& mesh,
-                                            const GrownCurve& curve,
-                                            const UrlThresholds& edge_angle,
-                                            int neighbourhood) {
+std::vector<Subcurve> BreakAtStrongVertices(
+    const TriMesh& mesh, const GrownCurve& curve,
+    const UrlThresholds& edge_angle, int neighbourhood,
+    const std::vector<double>* line_angle) {
   const size_t n_edges = curve.edges.size();
   // The chain without a closed curve's repeated last vertex: position i is
   // the vertex where edges[i-1] and edges[i] meet.
@@ -15,10 +16,30 @@ std::vector<Subcurve> BreakAtStrongVertices(const TriMesh& mesh,
       curve.vertices.begin(),
       curve.vertices.begin() + (curve.closed ? n_edges : n_edges + 1));
   const std::vector<double> angles = ChainEdgeAngles(mesh, chain, curve.closed);
-  std::vector<size_t> cuts;
+  // Positions read for strength: all, or with line_angle all but the
+  // inner line points along the chain (their angle is 0 and they are never
+  // cuts), so that the neighbourhood is the unsplit mesh's.
+  std::vector<size_t> at;
   for (size_t i = 0; i < chain.size(); ++i) {
+    const bool end = !curve.closed && (i == 0 || i + 1 == chain.size());
+    if (line_angle != nullptr && !end && n_edges > 1) {
+      const int before = curve.edges[(i + n_edges - 1) % n_edges];
+      const int after = curve.edges[i % n_edges];
+      const std::array<int, 2> line = LineEdgesAt(mesh, *line_angle, chain[i]);
+      if ((line[0] == before && line[1] == after) ||
+          (line[0] == after && line[1] == before)) {
+        continue;
+      }
+    }
+    at.push_back(i);
+  }
+  std::vector<double> read(at.size());
+  for (size_t k = 0; k < at.size(); ++k) read[k] = angles[at[k]];
+  std::vector<size_t> cuts;
+  for (size_t k = 0; k < at.size(); ++k) {
+    const size_t i = at[k];
     if (!curve.closed && (i == 0 || i + 1 == chain.size())) continue;
-    if (IsStrongInCurve(angles, i, curve.closed, edge_angle, neighbourhood)) {
+    if (IsStrongInCurve(read, k, curve.closed, edge_angle, neighbourhood)) {
       cuts.push_back(i);
     }
   }

@@ -33,9 +33,15 @@ struct Subcurve {
 // positions either side). An open curve's ends stay
 // ends; a closed curve with no strong vertex stays one closed subcurve, one
 // with k strong vertices becomes k open subcurves. O(length).
+// With `line_angle` (MeshMeasures::face_angle; rule strength_past_lines,
+// docs/DETECTOR.md, "Filtration and breaking"), the neighbourhood skips
+// the curve's inner line points (core/straight_lines.h): a 1-to-4 split
+// puts one of angle 0 between every two vertices, so a vertex would be
+// compared with half its neighbours. O(length * valence) then.
 std::vector<Subcurve> BreakAtStrongVertices(
     const TriMesh& mesh, const GrownCurve& curve,
-    const UrlThresholds& edge_angle, int neighbourhood = kCurveNeighbourhood);
+    const UrlThresholds& edge_angle, int neighbourhood = kCurveNeighbourhood,
+    const std::vector<double>* line_angle = nullptr);
 
 }  // namespace ridgeline
 

@@ -129,7 +129,8 @@ void DetectCurveAt(const CurveInputs& in, int seed,
   stats.relaxed_steps += gamma.relaxed_steps;
   std::vector<Subcurve> pieces = BreakAtStrongVertices(
       in.mesh, gamma, t.edge_angle,
-      t.rules.wide_curve_strength ? kCurveNeighbourhood : 1);
+      t.rules.wide_curve_strength ? kCurveNeighbourhood : 1,
+      t.rules.strength_past_lines ? &in.face_angle : nullptr);
   if (t.rules.turn_corners) {
     KeepTurnCornersWithDefect(in.angle_defect, t.angle_defect.lower_rad,
                               pieces);

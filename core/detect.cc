@@ -372,8 +372,9 @@ absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
   const std::vector<double>& crease = judged.CreaseAngle(measures);
 
   // Lines 1-12: grow, break, filter and assert curves, seed by seed.
-  AngleDefectStrength defect_strength(mesh, measures.angle_defect,
-                                      t.angle_defect);
+  AngleDefectStrength defect_strength(
+      mesh, measures.angle_defect, t.angle_defect,
+      t.rules.strength_past_lines ? &measures.face_angle : nullptr);
   AssertedFeatures features(mesh, intake.non_manifold_edge);
   RIDGELINE_RETURN_IF_ERROR(DetectAllCurves(intake, measures, crease, judged, t,
                                             control, clock, defect_strength,

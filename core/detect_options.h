@@ -202,6 +202,9 @@ struct DetectOptions {
     // The relaxed step's far end is read past line points, as a 1-to-4
     // split leaves it (core/curve_growing.h, GrowCurve).
     bool relaxed_past_lines = true;
+    // A vertex strong in angle defect is compared with its neighbours past
+    // line points, as a 1-to-4 split leaves them (core/vertex_strength.h).
+    bool strength_past_lines = true;
     // A piece long in geometry (in median edge lengths) is not short-false
     // for having few edges (core/falseness.h, IsShortFalse).
     bool short_by_length = true;

@@ -2,16 +2,27 @@
 
 #include <cmath>
 
+#include "core/bounded_valence.h"
 #include "core/measures.h"
+#include "core/straight_lines.h"
 
 namespace ridgeline {
+namespace {
+
+// A line point has two bent edges; a hub is never one, and its star is not
+// walked (as curve_growing.cc's guard).
+constexpr int kLinePointMaxValence = 256;
+
+}  // namespace
 
 AngleDefectStrength::AngleDefectStrength(const TriMesh& mesh,
                                          const std::vector<double>& defect,
-                                         const UrlThresholds& thresholds)
+                                         const UrlThresholds& thresholds,
+                                         const std::vector<double>* line_angle)
     : mesh_(mesh),
       defect_(defect),
       thresholds_(thresholds),
+      line_angle_(line_angle),
       memo_(defect.size(), -1) {}
 
 bool AngleDefectStrength::IsStrong(int vertex) {
@@ -24,10 +35,29 @@ bool AngleDefectStrength::Compute(int vertex) const {
   const double d = std::fabs(defect_[vertex]);
   if (d >= thresholds_.upper_rad) return true;
   if (d < thresholds_.lower_rad) return false;
-  for (auto u : mesh_.vv_range(TriMesh::VertexHandle(vertex))) {
-    if (d < thresholds_.ratio * std::fabs(defect_[u.idx()])) return false;
+  for (auto h : mesh_.voh_range(TriMesh::VertexHandle(vertex))) {
+    const int u = mesh_.to_vertex_handle(h).idx();
+    if (d < thresholds_.ratio * std::fabs(defect_[u])) return false;
+    if (line_angle_ != nullptr && d < thresholds_.ratio * PastLine(h)) {
+      return false;
+    }
   }
   return true;
+}
+
+// |defect| of the vertex that ends the line through to_vertex(h) when that
+// is a line point along h's edge, else 0 (nothing more to compare).
+double AngleDefectStrength::PastLine(TriMesh::HalfedgeHandle h) const {
+  const int from = mesh_.from_vertex_handle(h).idx();
+  const int u = mesh_.to_vertex_handle(h).idx();
+  if (ValenceAbove(mesh_, TriMesh::VertexHandle(u), kLinePointMaxValence)) {
+    return 0;
+  }
+  const int e = mesh_.edge_handle(h).idx();
+  const std::array<int, 2> line = LineEdgesAt(mesh_, *line_angle_, u);
+  if (line[0] != e && line[1] != e) return 0;
+  const int end = AlongLine(mesh_, *line_angle_, from, e);
+  return end == u || end == from ? 0 : std::fabs(defect_[end]);
 }
 
 std::vector<double> ChainEdgeAngles(const TriMesh& mesh,

@@ -17,19 +17,30 @@ namespace ridgeline {
 // MeshMeasures::angle_defect. Answers are memoised per vertex, so asking
 // about the same vertex again is O(1); the first answer costs O(valence).
 // Not thread-safe.
+//
+// With `line_angle` (MeshMeasures::face_angle; rule strength_past_lines,
+// docs/DETECTOR.md, "Filtration and breaking"), a neighbour that is a line
+// point (core/straight_lines.h) along the edge from v is read past: v is
+// also compared with the vertex that ends the line. A 1-to-4 split puts a
+// line point of zero defect in the middle of every edge, so without this
+// every split vertex of defect theta_l or more reads strong against its
+// midpoints; looking past them it meets the same neighbours as unsplit.
 class AngleDefectStrength {
  public:
   AngleDefectStrength(const TriMesh& mesh, const std::vector<double>& defect,
-                      const UrlThresholds& thresholds);
+                      const UrlThresholds& thresholds,
+                      const std::vector<double>* line_angle = nullptr);
 
   bool IsStrong(int vertex);
 
  private:
   bool Compute(int vertex) const;
+  double PastLine(TriMesh::HalfedgeHandle h) const;
 
   const TriMesh& mesh_;
   const std::vector<double>& defect_;
   UrlThresholds thresholds_;
+  const std::vector<double>* line_angle_;
   std::vector<int8_t> memo_;  // -1 unknown, else 0 / 1.
 };
 

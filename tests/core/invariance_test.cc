@@ -59,9 +59,14 @@ constexpr int kCounterOpenEndsRatchet = 30;
 // nearness read past line points (falseness.h: the 40-edge facet arc beside
 // the gear rim is long-false split as whole). 0.01024 (252 halves) and
 // kept 0.99431 with samples counted per span and the relaxed step read
-// past line points (samples_per_span, relaxed_past_lines).
-constexpr double kCrankAddedRatchet = 0.0103;
-constexpr double kCrankKeptRatchet = 0.9943;
+// past line points (samples_per_span, relaxed_past_lines). 0.00625 (154
+// halves) and kept 0.99610 with vertex strength read past line points
+// (strength_past_lines): split, every vertex of 20 degrees' defect or more
+// read strong against its zero-defect midpoints (four gear tooth tops, 80
+// halves, kept as pieces between strong ends), and curve breaking compared
+// a vertex with one real neighbour each side instead of two.
+constexpr double kCrankAddedRatchet = 0.0063;
+constexpr double kCrankKeptRatchet = 0.9961;
 // Ratchets on casting.off and block.off (CastingAndBlockUnderSubdivision
 // Ratchet): added 0.567 and 0.141 on main before the walk across a band
 // crossed what cannot speak for the side; 0.180 and 0.077 with it; 0.1156
@@ -385,6 +390,24 @@ TEST(InvarianceTest, SplitRulesPastLinePoints) {
   ASSERT_TRUE(with.ok() && without.ok());
   EXPECT_EQ(with->KeptFraction(), 1.0);
   EXPECT_LT(without->KeptFraction(), 0.99);
+}
+
+// strength_past_lines (core/vertex_strength.h, core/curve_breaking.h):
+// split, crank.off's four gear tooth tops (20 halves each, 10-60 degrees)
+// were kept as pieces whose ends read strong in angle defect against their
+// zero-defect midpoints; the whole mesh drops them as short. Measured: 154
+// added halves with the rule, 252 without.
+TEST(InvarianceTest, SplitStrengthPastLinePoints) {
+  const std::string dir = RIDGELINE_TEST_DATA_DIR;
+  auto crank = ReadMeshFile(dir + "/crank.off");
+  ASSERT_TRUE(crank.ok()) << crank.status();
+  DetectOptions off;
+  off.rules.strength_past_lines = false;
+  auto with = SubdivisionEffect(*crank, DetectOptions{});
+  auto without = SubdivisionEffect(*crank, off);
+  ASSERT_TRUE(with.ok() && without.ok());
+  EXPECT_LE(with->added_edges + 80, without->added_edges);
+  EXPECT_GT(with->KeptFraction(), without->KeptFraction());
 }
 
 }  // namespace
