@@ -148,15 +148,7 @@ void MarkSectorCorners(const TriMesh& mesh,
     return IsSectorCorner(mesh, crease_angle, face_angle, face_normal,
                           angle_defect, angle_defect_lower_rad, v);
   };
-  for (Subcurve& s : pieces) {
-    if (s.closed) continue;
-    bool crisp = true;
-    for (int e : s.edges)
-      crisp = crisp && crease_angle[e] >= face_angle_upper_rad;
-    if (!crisp) continue;
-    if (!s.corner_front) s.corner_front = corner(s.vertices.front());
-    if (!s.corner_back) s.corner_back = corner(s.vertices.back());
-  }
+  MarkCrispPieceCorners(crease_angle, face_angle_upper_rad, pieces, corner);
 }
 
 }  // namespace ridgeline

@@ -90,15 +90,7 @@ void MarkTrihedralCorners(const TriMesh& mesh,
                              face_angle_upper_rad, angle_defect,
                              angle_defect_lower_rad, v, far_sectors);
   };
-  for (Subcurve& s : pieces) {
-    if (s.closed) continue;
-    bool crisp = true;
-    for (int e : s.edges)
-      crisp = crisp && crease_angle[e] >= face_angle_upper_rad;
-    if (!crisp) continue;
-    if (!s.corner_front) s.corner_front = corner(s.vertices.front());
-    if (!s.corner_back) s.corner_back = corner(s.vertices.back());
-  }
+  MarkCrispPieceCorners(crease_angle, face_angle_upper_rad, pieces, corner);
 }
 
 }  // namespace ridgeline

@@ -84,6 +84,25 @@ bool IsTrihedralCorner(const TriMesh& mesh,
 // together). O(1).
 double SphericalExcess(double a, double b, double c);
 
+// Marks the ends of every open piece crisp along its whole length (each
+// edge a crease of `upper_rad` or more) for which `is_corner(vertex)` holds
+// as corners (Subcurve::corner_front / corner_back), leaving ends already
+// marked alone: the corner rules differ only in their vertex test.
+// O(pieces * length) plus the tests.
+template <typename IsCorner>
+void MarkCrispPieceCorners(const std::vector<double>& crease_angle,
+                           double upper_rad, std::vector<Subcurve>& pieces,
+                           IsCorner is_corner) {
+  for (Subcurve& s : pieces) {
+    if (s.closed) continue;
+    bool crisp = true;
+    for (int e : s.edges) crisp = crisp && crease_angle[e] >= upper_rad;
+    if (!crisp) continue;
+    if (!s.corner_front) s.corner_front = is_corner(s.vertices.front());
+    if (!s.corner_back) s.corner_back = is_corner(s.vertices.back());
+  }
+}
+
 // Marks an open piece's end as a corner (Subcurve::corner_front /
 // corner_back) when it is a trihedral corner and every edge of the piece is
 // a crease of theta_u or more: a piece crisp along its whole length between
