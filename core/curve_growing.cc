@@ -38,10 +38,6 @@ TriMesh::HalfedgeHandle SeedHalfedge(const TriMesh& mesh, int seed) {
   return forward ? h : mesh.opposite_halfedge_handle(h);
 }
 
-// A vertex of more edges is taken for no line point without reading its
-// star (a flat fan's apex; as in core/falseness.cc).
-constexpr int kLinePointMaxValence = 256;
-
 // Relaxed past lines: is the vertex that ends the straight line of line
 // points from `at` through its neighbour `w` known or strong? False when
 // `w` is no line point joined to `at` by one of its line edges. O(line

@@ -132,11 +132,6 @@ bool IsRung(const TriMesh& mesh, const Subcurve& s,
 
 namespace {
 
-// A vertex of more edges is taken for no line point without reading its
-// star: LineEdgesAt scans the whole star of a flat fan's apex, and asked
-// from each of the apex's neighbours that would cost its valence squared.
-constexpr int kNearLineMaxValence = 256;
-
 // Near lines (rule near_past_lines, docs/DETECTOR.md, "Filtration and
 // breaking"): is `s`'s i-th vertex a line point that `s` runs through along
 // its line? Such a point is no vertex of the surface (a 1-to-4 split puts
@@ -148,7 +143,7 @@ bool ThroughLinePoint(const TriMesh& mesh, const std::vector<double>& angle,
   const int before = i > 0 ? s.edges[i - 1] : s.edges.back();
   const int after = i < s.edges.size() ? s.edges[i] : s.edges.front();
   if (ValenceAbove(mesh, TriMesh::VertexHandle(s.vertices[i]),
-                   kNearLineMaxValence)) {
+                   kLinePointMaxValence)) {
     return false;
   }
   const std::array<int, 2> line = LineEdgesAt(mesh, angle, s.vertices[i]);
@@ -168,7 +163,7 @@ bool NearKnown(const TriMesh& mesh, const std::vector<uint8_t>& known,
   if (line_angle == nullptr) return false;
   for (auto h : mesh.voh_range(TriMesh::VertexHandle(v))) {
     const auto u = mesh.to_vertex_handle(h);
-    if (ValenceAbove(mesh, u, kNearLineMaxValence) ||
+    if (ValenceAbove(mesh, u, kLinePointMaxValence) ||
         LineEdgesAt(mesh, *line_angle, u.idx())[0] < 0) {
       continue;
     }

@@ -43,6 +43,12 @@ struct StraightLines {
 StraightLines FindStraightLines(const TriMesh& mesh,
                                 const std::vector<double>& face_angle);
 
+// Stages that look past line points take a vertex of more edges for no line
+// point without reading its star: LineEdgesAt scans the whole star of a flat
+// fan's apex, and asked from each of the apex's neighbours that would cost
+// its valence squared.
+inline constexpr int kLinePointMaxValence = 256;
+
 // The same, one vertex at a time, for stages that ask about a few: the two
 // line edges of `v` when it is a line point by `angle` (by edge index), else
 // {-1, -1}. O(valence).

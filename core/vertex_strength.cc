@@ -7,14 +7,6 @@
 #include "core/straight_lines.h"
 
 namespace ridgeline {
-namespace {
-
-// A line point has two bent edges; a hub is never one, and its star is not
-// walked (as curve_growing.cc's guard).
-constexpr int kLinePointMaxValence = 256;
-
-}  // namespace
-
 AngleDefectStrength::AngleDefectStrength(const TriMesh& mesh,
                                          const std::vector<double>& defect,
                                          const UrlThresholds& thresholds,
