@@ -33,10 +33,24 @@ corpus="$build/fuzz-corpus"
 rm -rf "$corpus" && "$build/tests/fuzz/ridgeline-fuzz-seeds" "$corpus"
 declare -A seeds=([draco_decode_fuzzer]=draco [mesh_reader_fuzzer]=reader
                   [detect_upload_fuzzer]=upload)
+# A crash prints its sanitizer report and the input itself (base64), so
+# that a CI log alone is enough to add it to tests/fuzz/regressions.
 for f in "${fuzzers[@]}"; do
   echo "== fuzzing: $f for ${seconds}s"
-  "$build/tests/fuzz/$f" -max_total_time="$seconds" \
+  log="$build/$f.log"
+  if "$build/tests/fuzz/$f" -max_total_time="$seconds" \
     -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 \
     -artifact_prefix="$build/$f-" -print_final_stats=1 \
-    "$corpus/${seeds[$f]}" 2>&1 | tail -n 12
+    "$corpus/${seeds[$f]}" >"$log" 2>&1; then
+    tail -n 12 "$log"
+    continue
+  fi
+  grep -v -e '^#[0-9]' -e '^INFO:' "$log" | head -n 120
+  for crash in "$build/$f"-*; do
+    [ -f "$crash" ] || continue
+    echo "== $crash ($(stat -c %s "$crash") bytes), base64:"
+    head -c 65536 "$crash" | base64 -w 0
+    echo
+  done
+  exit 1
 done
