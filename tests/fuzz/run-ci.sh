@@ -45,7 +45,9 @@ for f in "${fuzzers[@]}"; do
     tail -n 12 "$log"
     continue
   fi
-  grep -v -e '^#[0-9]' -e '^INFO:' "$log" | head -n 120
+  # From the first report line on (ASan, UBSan or libFuzzer's own).
+  awk '/ERROR|DEADLYSIGNAL|runtime error/ {p = 1} p' "$log" | head -n 150
+  tail -n 20 "$log"
   for crash in "$build/$f"-*; do
     [ -f "$crash" ] || continue
     echo "== $crash ($(stat -c %s "$crash") bytes), base64:"
