@@ -103,6 +103,8 @@ ridgeline_add_test(cad_holdout9_test SOURCES cad_holdout9_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(cad_holdout10_test SOURCES cad_holdout10_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(cad_holdout11_test SOURCES cad_holdout11_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(chamfered_blocks_test SOURCES chamfered_blocks_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(kernel_exports_test SOURCES kernel_exports_test.cc
