@@ -6,7 +6,7 @@
 # on a curved face, draft angles, thin walls, turned parts with shallow
 # cones, a hex turned to a diameter, a Woodruff keyseat, a square drive, a
 # 30-deg chamfer running round rounded corners into countersinks, weld
-# bevels; five parts have only steep features (37.5 deg and more), so that
+# bevels; four parts have only steep features (37.5 deg and more), so that
 # a coarse mesh of them is still fair (README).
 import math
 
