@@ -1,5 +1,7 @@
 #include "server/worker_pool.h"
 
+#include <pthread.h>
+
 #include <utility>
 
 namespace ridgeline {
@@ -28,6 +30,9 @@ void WorkerPool::Submit(std::function<void()> job) {
 }
 
 void WorkerPool::Run() {
+#if defined(__linux__)
+  pthread_setname_np(pthread_self(), "rl-worker");  // At most 15 characters.
+#endif
   for (;;) {
     std::function<void()> job;
     {

@@ -14,7 +14,9 @@ namespace ridgeline {
 // A fixed set of threads running queued jobs in FIFO order: where detection
 // runs, so that no gRPC thread ever computes. The queue is not bounded here;
 // the service's admission gate bounds how many jobs can exist at once.
-// Thread-safe. The destructor runs every queued job, then joins.
+// Thread-safe. The destructor runs every queued job, then joins. On Linux
+// the threads are named "rl-worker", so that perf (--sort comm) and top -H
+// tell detection from gRPC's threads and from in-process clients.
 class WorkerPool {
  public:
   explicit WorkerPool(int threads);

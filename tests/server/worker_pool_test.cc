@@ -1,10 +1,13 @@
 #include "server/worker_pool.h"
 
+#include <pthread.h>
+
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "gmock/gmock.h"
@@ -95,6 +98,21 @@ TEST(WorkerPoolTest, JobsMaySubmitJobs) {
   }
   EXPECT_EQ(ran.load(), 2);
 }
+
+#if defined(__linux__)
+TEST(WorkerPoolTest, ThreadsAreNamedForProfilers) {
+  std::string name;
+  {
+    WorkerPool pool(1);
+    pool.Submit([&] {
+      char buffer[16] = {0};
+      pthread_getname_np(pthread_self(), buffer, sizeof(buffer));
+      name = buffer;
+    });
+  }
+  EXPECT_EQ(name, "rl-worker");
+}
+#endif
 
 }  // namespace
 }  // namespace ridgeline
