@@ -28,7 +28,10 @@
 // Then intake, measures and detect again in process CPU time (every
 // thread's), which other work on the machine does not inflate.
 // Then small meshes (10k triangles) per second with 1, 2 and 8 concurrent
-// clients over loopback, against twice the single-thread in-process rate.
+// clients over loopback, against twice the single-thread in-process rate,
+// and the server's CPU per request against the in-process job's
+// (tests/benchmarks/client_table.h says why both, and why the clients run
+// in another process).
 // Then every stage on cones whose apex has valence 50k and 200k (a smooth
 // cone, one over a star whose spokes all arrive at the apex as ridges and
 // valleys, and a noisy one whose spokes are noisy crisp contenders), and
@@ -43,12 +46,13 @@
 //        alone, for perf or callgrind; I may also be cone:K, star:K or
 //        noisy:K, the hub cones below with apex valence K)
 //        ridgeline-bench [--reps=N] --hubs   (the hub table only)
+//        ridgeline-bench [--reps=N] --clients   (the small-mesh throughput
+//        table only, N rounds)
 
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -78,6 +82,7 @@
 #include "server/malloc_policy.h"
 #include "server/ridgeline_server.h"
 #include "tests/benchmarks/bench_util.h"
+#include "tests/benchmarks/client_table.h"
 #include "tests/benchmarks/hub_table.h"
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/fixtures/fixture_transforms.h"
@@ -184,13 +189,18 @@ int RssChild(const std::string& path) {
   return 0;
 }
 
+// This binary's path, to run it again as a child; empty if unknown.
+std::string SelfPath() {
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
+  return n > 0 ? std::string(self, static_cast<size_t>(n)) : std::string();
+}
+
 // Peak RSS per triangle of a child process detecting `encoded`; 0 on
 // failure.
 double PeakBytesPerTriangle(const std::string& encoded) {
-  char self[4096];
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
-  if (n <= 0) return 0;
-  self[n] = '\0';
+  const std::string self = SelfPath();
+  if (self.empty()) return 0;
   char path[] = "/tmp/ridgeline-bench-XXXXXX";
   const int fd = mkstemp(path);
   if (fd < 0) return 0;
@@ -325,53 +335,6 @@ Row TimeMesh(const BenchMesh& mesh, int index, int reps,
   return row;
 }
 
-// Requests per second that `clients` threads, each with its own channel,
-// complete in `duration` of back-to-back Detect calls.
-double Throughput(const std::string& target, const std::string& encoded,
-                  int clients, absl::Duration duration) {
-  std::vector<std::unique_ptr<FeatureClient>> connections;
-  for (int i = 0; i < clients; ++i) {
-    connections.push_back(ConnectTo(target));
-    DetectCall call;
-    OrDie(connections.back()->Detect(encoded, call), "warm-up");
-  }
-  std::atomic<int64_t> done{0};
-  std::atomic<int64_t> failed{0};
-  const absl::Time start = absl::Now();
-  const absl::Time end = start + duration;
-  std::vector<std::thread> threads;
-  for (int i = 0; i < clients; ++i) {
-    threads.emplace_back([&, i] {
-      DetectCall call;
-      while (absl::Now() < end) {
-        if (connections[i]->Detect(encoded, call).ok()) {
-          done.fetch_add(1);
-        } else {
-          failed.fetch_add(1);
-        }
-      }
-    });
-  }
-  for (std::thread& t : threads) t.join();
-  const double seconds = absl::ToDoubleSeconds(absl::Now() - start);
-  if (failed.load() > 0) {
-    std::fprintf(stderr, "  %d clients: %lld failed calls\n", clients,
-                 static_cast<long long>(failed.load()));
-  }
-  return static_cast<double>(done.load()) / seconds;
-}
-
-double SingleThreadRate(const DetectJob& job, absl::Duration duration) {
-  OrDie(RunDetectJob(job, kLimits, {}), "warm-up");
-  int64_t done = 0;
-  const absl::Time start = absl::Now();
-  while (absl::Now() - start < duration) {
-    OrDie(RunDetectJob(job, kLimits, {}), "job");
-    ++done;
-  }
-  return static_cast<double>(done) / absl::ToDoubleSeconds(absl::Now() - start);
-}
-
 const char* Verdict(bool met) { return met ? "met" : "MISSED"; }
 
 // The hub target line, also under --hubs alone: a stage gone quadratic in
@@ -407,16 +370,8 @@ int Run(int reps, bool quick, int only) {
         TimeMesh(meshes[i], static_cast<int>(i), reps, client.get()));
   }
 
-  std::fprintf(stderr, "small-mesh throughput...\n");
-  const MeshArrays small = BoxWithCylinder(80).mesh;
-  const DetectJob small_job =
-      MakeJob(OrDie(EncodeDracoMesh(small, {}), "encode"));
-  const double single = SingleThreadRate(small_job, absl::Seconds(2));
-  std::vector<std::pair<int, double>> rates;
-  for (int clients : {1, 2, 8}) {
-    rates.emplace_back(clients, Throughput(target, small_job.encoded, clients,
-                                           absl::Seconds(3)));
-  }
+  const ClientTable small =
+      MeasureClientTable(SelfPath(), target, std::max(reps, 3));
   server->Drain();
 
   double load[3] = {0, 0, 0};
@@ -453,15 +408,7 @@ int Run(int reps, bool quick, int only) {
                 FormatMs(r.detect_cpu).c_str(),
                 FormatRatio(r.detect_cpu, r.measures_cpu).c_str());
   }
-  std::printf(
-      "\nsmall mesh (%zu triangles): single-thread in-process %.1f req/s, "
-      "2 cores x that = %.1f req/s\n\n",
-      small.triangles.size(), single, 2 * single);
-  std::printf("| clients | req/s | of 2 x single-thread |\n|---:|---:|---:|\n");
-  for (const auto& [clients, rate] : rates) {
-    std::printf("| %d | %.1f | %.0f%% |\n", clients, rate,
-                100 * rate / (2 * single));
-  }
+  PrintClientTable(small);
   const double hub_ratio = PrintHubTable(reps);
 
   // The targets, judged on the figures above.
@@ -502,10 +449,23 @@ int Run(int reps, bool quick, int only) {
   std::printf("  peak RSS <= 400 B/tri (>= 1M): %.0f %s\n", worst_bytes,
               Verdict(worst_bytes > 0 && worst_bytes <= 400));
   PrintHubTarget(hub_ratio);
-  const double eight = rates.back().second;
-  std::printf("  8 clients >= 80%% of 2 x single-thread: %.0f%% %s\n",
-              100 * eight / (2 * single), Verdict(eight >= 1.6 * single));
+  PrintClientTargets(small);
   return 0;
+}
+
+// --clients: the small-mesh throughput table and its targets alone.
+int RunClients(int reps) {
+  ServerOptions server_options;
+  server_options.port = 0;
+  server_options.queue_length = 8;
+  std::unique_ptr<RidgelineServer> server =
+      OrDie(RidgelineServer::Start(server_options), "server");
+  const ClientTable table = MeasureClientTable(
+      SelfPath(), absl::StrCat("127.0.0.1:", server->port()), reps);
+  server->Drain();
+  PrintClientTable(table);
+  std::printf("\ntargets:\n");
+  return PrintClientTargets(table) ? 0 : 1;
 }
 
 }  // namespace
@@ -517,12 +477,17 @@ int main(int argc, char** argv) {
   int reps = 5;
   bool quick = false;
   int only = -1;
+  bool clients = false;
   ridgeline::MeshArrays profiled;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     int value = 0;
     if (absl::StartsWith(arg, "--rss_child=")) {
       return ridgeline::RssChild(arg.substr(12));
+    } else if (absl::StartsWith(arg, "--clients_child=")) {
+      return ridgeline::ClientsChild(arg.substr(16));
+    } else if (arg == "--clients") {
+      clients = true;
     } else if (absl::StartsWith(arg, "--profile=") &&
                ridgeline::ProfileMesh(arg.substr(10), profiled)) {
       return ridgeline::ProfileChild(profiled, reps);
@@ -542,5 +507,6 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (clients) return ridgeline::RunClients(reps);
   return ridgeline::Run(reps, quick, only);
 }
