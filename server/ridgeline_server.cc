@@ -121,6 +121,9 @@ RidgelineServer::~RidgelineServer() { Drain(); }
 void RidgelineServer::Drain() {
   if (drained_) return;
   drained_ = true;
+  // A Start that failed before gRPC listened has nothing to drain; its
+  // workers are joined when service_ goes.
+  if (server_ == nullptr) return;
   server_->GetHealthCheckService()->SetServingStatus(false);
   if (health_server_ != nullptr) {
     health_server_->GetHealthCheckService()->SetServingStatus(false);

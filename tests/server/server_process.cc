@@ -86,7 +86,11 @@ absl::StatusOr<ServerProcess> ServerProcess::Start(
     if (waitpid(pid, &status, WNOHANG) == pid) {
       server.pid_ = -1;
       return absl::InternalError(
-          absl::StrCat("the server exited early: ", ReadAll(log_file)));
+          absl::StrCat("the server exited early (",
+                       WIFSIGNALED(status)
+                           ? absl::StrCat("killed by signal ", WTERMSIG(status))
+                           : absl::StrCat("exit code ", WEXITSTATUS(status)),
+                       "): ", ReadAll(log_file)));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }

@@ -30,6 +30,7 @@
 namespace ridgeline {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 const std::string& SmallMesh() {
@@ -184,7 +185,12 @@ TEST(ServiceHardeningTest, ASecondServerCannotTakeAUsedPort) {
   ASSERT_TRUE(first.ok()) << first.status();
   absl::StatusOr<ServerProcess> second =
       ServerProcess::Start({absl::StrCat("--port=", first->port())});
-  EXPECT_FALSE(second.ok());
+  ASSERT_FALSE(second.ok());
+  // It says why and exits; it used to segfault tearing down the half-built
+  // server.
+  EXPECT_THAT(std::string(second.status().message()),
+              AllOf(HasSubstr("exit code 1"), HasSubstr("could not listen on")))
+      << second.status();
 }
 
 TEST(ServiceHardeningTest, AChunkOfExactlyFourMiBIsAccepted) {
