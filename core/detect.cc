@@ -206,6 +206,25 @@ void DropRevolvedFolds(const TriMesh& mesh, const MeshMeasures& measures,
   crisp.swap(kept);
 }
 
+// The edge-contrast rules that `rules` turn on, field by field: a list in
+// the struct's order silently swaps two switches when a field is added in
+// the middle (unlike_sides and overfolded_runs were so swapped).
+ContrastRules ContrastRulesOf(const DetectOptions::Rules& rules) {
+  ContrastRules c;
+  c.framed_creases = rules.framed_creases;
+  c.crease_lines = rules.crisp_seeds && rules.crease_lines;
+  c.broad_flats = rules.broad_flats;
+  c.apart_strong_neighbours = rules.apart_strong_neighbours;
+  c.along_faces = rules.along_faces;
+  c.noise_scaled_floor = rules.noise_scaled_floor;
+  c.far_rims = rules.far_rims;
+  c.disk_rims = rules.disk_rims;
+  c.ended_lines = rules.ended_lines;
+  c.unlike_sides = rules.ended_lines && rules.unlike_sides;
+  c.overfolded_runs = rules.smooth_turning && rules.overfolded_runs;
+  return c;
+}
+
 // Ridgeline's stages before the paper's curves, each as its rule says
 // (DetectorThresholds::rules): local noise, line averaging on noisy edges,
 // edge contrast (smooth-turning facet lines flattened, crisp creases found
@@ -240,13 +259,7 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
             j.line.convexity.empty() ? nullptr : &j.line.convexity,
             rules.noisy_crisp_floor && j.noisy() ? &j.noise.noisy_edge
                                                  : nullptr,
-            ContrastRules{rules.framed_creases,
-                          rules.crisp_seeds && rules.crease_lines,
-                          rules.broad_flats, rules.apart_strong_neighbours,
-                          rules.along_faces, rules.noise_scaled_floor,
-                          rules.far_rims, rules.disk_rims, rules.ended_lines,
-                          rules.smooth_turning && rules.overfolded_runs,
-                          rules.ended_lines && rules.unlike_sides}));
+            ContrastRulesOf(rules)));
     if (rules.crisp_seeds && rules.revolved_folds) {
       DropRevolvedFolds(mesh, measures, crease, t.face_angle.upper_rad,
                         rules.wide_fold_bands, j);
