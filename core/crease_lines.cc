@@ -71,7 +71,8 @@ struct LineTally {
   int bent_joins = 0;
   int ends = 0;
   int strong_ends = 0;
-  int unframed = 0;
+  int unframed = 0;  // Edges neither beside a flat nor flanked.
+  int beside = 0;    // Edges beside a flat.
 };
 
 // Does a theta_u-strong edge meet v? A hub's star is not scanned.
@@ -83,6 +84,11 @@ bool OnStrongEdge(const TriMesh& mesh, const std::vector<double>& angle,
   }
   return false;
 }
+
+// How an ended line's edge lies (CreaseLineEdges' `framed`).
+constexpr uint8_t kUnframed = 0;
+constexpr uint8_t kBesideFlat = 1;
+constexpr uint8_t kFlanked = 2;
 
 // The tallies of `edges` (tally[i] for edges[i]) summed per line, with
 // each line's ends (vertices where no join was made) and how many of them
@@ -101,7 +107,8 @@ std::vector<LineTally> PerLine(const TriMesh& mesh,
     t.joins += tally[i].joins;
     t.line_point_joins += tally[i].line_point_joins;
     t.bent_joins += tally[i].bent_joins;
-    t.unframed += !framed[i];
+    t.unframed += framed[i] == kUnframed;
+    t.beside += framed[i] == kBesideFlat;
     for (int k = 0; k < 2; ++k) {
       const VertexHandle v = mesh.to_vertex_handle(
           mesh.halfedge_handle(TriMesh::EdgeHandle(edges[i]), k));
@@ -141,15 +148,23 @@ CreaseLineContender EndedLineContender(const TriMesh& mesh,
         flat[k] &&
         (unlike[1 - k] || side[1 - k].angle * kEndedLineFoldRatio < angle);
   }
+  // No side explains the turning (sheet bends); flanked when neither side
+  // is unlike (an unlike side makes the edge beside_flat).
+  l.unexplained = flat[0] && flat[1];
+  l.flanked = !l.beside_flat && l.unexplained;
   return l;
 }
 
 CreaseLineContender EndedLineContender(
     const TriMesh& mesh, const MeshMeasures& m,
-    const std::vector<int8_t>* convexity, bool unlike, double angle,
-    double upper_rad, int edge, const edge_across::Neighbour (&side)[2]) {
+    const std::vector<int8_t>* convexity, bool unlike, bool flanked,
+    double angle, double upper_rad, int edge,
+    const edge_across::Neighbour (&side)[2]) {
   if (!unlike) {
-    return EndedLineContender(mesh, m.face_angle, angle, upper_rad, edge, side);
+    CreaseLineContender l =
+        EndedLineContender(mesh, m.face_angle, angle, upper_rad, edge, side);
+    l.flanked &= flanked;
+    return l;
   }
   auto bend = [&](int e) {
     return convexity != nullptr ? (*convexity)[e] : EdgeConvexity(mesh, m, e);
@@ -158,25 +173,31 @@ CreaseLineContender EndedLineContender(
   for (int k = 0; k < 2; ++k) {
     if (side[k].edge >= 0) bends.side[k] = bend(side[k].edge);
   }
-  return EndedLineContender(mesh, m.face_angle, angle, upper_rad, edge, side,
-                            &bends);
+  CreaseLineContender l = EndedLineContender(mesh, m.face_angle, angle,
+                                             upper_rad, edge, side, &bends);
+  l.flanked &= flanked;
+  return l;
 }
 
 std::vector<int> CreaseLineEdges(
     const TriMesh& mesh, const std::vector<double>& angle,
     const std::vector<double>& face_angle, double upper_rad,
-    const std::vector<CreaseLineContender>& contenders, bool ended_only) {
+    const std::vector<CreaseLineContender>& contenders, bool ended_only,
+    std::vector<int>* unexplained) {
   // slot[e]: e's place in `edges` (-1: does not qualify). Tallies and
   // joins are kept per qualifying edge, not per mesh edge: a few of them
   // against the whole mesh's edges. The slots are filled only when some
   // edge qualifies (a clean mesh often has none): the fill is one write
   // per mesh edge.
   std::vector<int> edges;
-  std::vector<uint8_t> framed;
+  std::vector<uint8_t> framed, bare;
   for (const CreaseLineContender& c : contenders) {
     if (Qualifies(mesh, angle, upper_rad, c)) {
       edges.push_back(c.edge);
-      framed.push_back(c.beside_flat);
+      bare.push_back(c.unexplained);
+      framed.push_back(c.beside_flat ? kBesideFlat
+                       : c.flanked   ? kFlanked
+                                     : kUnframed);
     }
   }
   if (edges.empty()) return {};
@@ -227,10 +248,13 @@ std::vector<int> CreaseLineEdges(
     const LineTally& t = per_line[lines.Find(i)];
     const bool closed = t.joins == t.edges && t.edges >= 3;
     const bool ended = t.ends == 2 && t.strong_ends == 2 && t.bent_joins == 0 &&
-                       t.unframed == 0;
+                       t.unframed == 0 && t.beside > 0;
     const bool long_line = t.edges - t.line_point_joins >= kCreaseLineMinEdges;
     if (ended_only ? ended : closed || long_line) {
       out.push_back(edges[i]);
+      if (unexplained != nullptr && ended_only && bare[i]) {
+        unexplained->push_back(edges[i]);
+      }
     }
   }
   return out;

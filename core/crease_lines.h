@@ -51,6 +51,25 @@ namespace ridgeline {
 // than the surface's first facet line (saddle_block's cradle chamfer: 29
 // degrees beside 17-21), and the face beyond it ends at the part's outline.
 //
+// Flanked edges (DetectOptions::Rules::flanked_edges): an edge of such a
+// line whose sides are both flats up to theta_u-strong creases apart from
+// it (a slot or hole cut into the face beside the line there, the part's
+// outline on the other side) has its turning explained by nothing, yet
+// shows no shallower side to compare with: it neither speaks for the line
+// nor against it. A line of flanked edges and edges beside a flat is
+// ended when at least one edge lies beside a flat. All flanked, it is
+// not: a coarse cylinder's shallow facet line between two of its sharp
+// ones is flanked along its whole length (cad_holdout5's coarse manifold:
+// 8 degrees between two of 45).
+//
+// Sheet bends (DetectOptions::Rules::sheet_bends): an ended line's edges
+// both of whose sides explain none of their turning (each side a flat up to
+// a theta_u-strong crease apart from the edge, or with unlike_sides a bend
+// going back by a like amount) are reported apart (CreaseLineEdges'
+// `unexplained`): such an edge is where two planar faces of the part meet,
+// no facet of a smooth surface, whose facet lines lean on like folds
+// beside them. The rung rule (falseness.h, IsRung) spares a piece of them.
+//
 // Only clean ground: a noisy edge's neighbours are noise, and noisy crisp
 // has its own floor.
 inline constexpr double kCreaseLineSumRatio = 1.1;
@@ -71,6 +90,11 @@ struct CreaseLineContender {
   // the other side kEndedLineFoldRatio times shallower (that side's
   // side_angle then 0).
   bool beside_flat = false;
+  // With flanked edges: both sides flats up to theta_u-strong creases
+  // apart from the edge (both side_angle then 0).
+  bool flanked = false;
+  // Both sides flats up to such creases or unlike (sheet bends, header).
+  bool unexplained = false;
 };
 
 // With ended lines: the contender of `edge` (face angle `angle`, across
@@ -104,11 +128,12 @@ CreaseLineContender EndedLineContender(const TriMesh& mesh,
                                        const edge_across::Neighbour (&side)[2],
                                        const SideBends* bends = nullptr);
 // The same, the bends read from the geometry (EdgeConvexity; on a noisy
-// mesh `convexity`, LineAverage::convexity, when non-null) when `unlike`.
+// mesh `convexity`, LineAverage::convexity, when non-null) when `unlike`;
+// `flanked` false clears CreaseLineContender::flanked (the rule off).
 CreaseLineContender EndedLineContender(const TriMesh& mesh,
                                        const MeshMeasures& m,
                                        const std::vector<int8_t>* convexity,
-                                       bool unlike, double angle,
+                                       bool unlike, bool flanked, double angle,
                                        double upper_rad, int edge,
                                        const edge_across::Neighbour (&side)[2]);
 
@@ -118,12 +143,15 @@ CreaseLineContender EndedLineContender(const TriMesh& mesh,
 // theta_u-strong edge meeting the line is a feature, not a facet line.
 // With `ended_only`, the ended lines (header) and no others: the contenders
 // are then EndedLineContender's, whose flat sides count 0, and closed or
-// long lines are judged by the true sides alone (a separate call).
+// long lines are judged by the true sides alone (a separate call); the
+// returned edges whose contenders are `unexplained` are also appended to
+// `unexplained` when non-null (sheet bends, header).
 // Cost: O(valence) per contender, a sort of the qualifying edges' ends.
 std::vector<int> CreaseLineEdges(
     const TriMesh& mesh, const std::vector<double>& angle,
     const std::vector<double>& face_angle, double upper_rad,
-    const std::vector<CreaseLineContender>& contenders, bool ended_only);
+    const std::vector<CreaseLineContender>& contenders, bool ended_only,
+    std::vector<int>* unexplained = nullptr);
 
 }  // namespace ridgeline
 

@@ -100,7 +100,7 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
                                 t.face_angle.upper_rad)) ||
                (t.rules.rungs &&
                 IsRung(in.mesh, s, in.crease_angle, features.feature(),
-                       in.between_flats))) {
+                       in.between_planes))) {
       ++stats.dropped_long;
     } else {
       kept.push_back(&s);

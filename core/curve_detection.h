@@ -43,10 +43,12 @@ struct CurveInputs {
   // piece whose verdict needs it) when the short_by_length rule runs, else
   // null (core/falseness.h, IsShortFalse).
   MedianEdgeLengthOnce* edge_length_unit = nullptr;
-  // Edges between two broad flats (EdgeContrast::between_flats) as flags by
-  // edge index; null: the broad_flats rule off. A piece of them is no rung
+  // Edges between two planes of the part as flags by edge index: between
+  // two broad flats (EdgeContrast::between_flats) or sheet bends
+  // (EdgeContrast::sheet_bends); null: none (the broad_flats and
+  // sheet_bends rules off, or no such edge). A piece of them is no rung
   // (core/falseness.h, IsRung).
-  const std::vector<uint8_t>* between_flats = nullptr;
+  const std::vector<uint8_t>* between_planes = nullptr;
   // The measures (true face angles, face normals) when the fitted_creases
   // or the smooth_folds rule runs, else null: a long-false curve most of
   // whose edges fit as a crease is kept (core/fitted_creases.h), a piece

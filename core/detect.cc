@@ -221,6 +221,8 @@ ContrastRules ContrastRulesOf(const DetectOptions::Rules& rules) {
   c.disk_rims = rules.disk_rims;
   c.ended_lines = rules.ended_lines;
   c.unlike_sides = rules.ended_lines && rules.unlike_sides;
+  c.flanked_edges = rules.ended_lines && rules.flanked_edges;
+  c.sheet_bends = rules.ended_lines && rules.sheet_bends;
   c.overfolded_runs = rules.smooth_turning && rules.overfolded_runs;
   return c;
 }
@@ -296,10 +298,11 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
     crisp.assign(mesh.n_edges(), 0);
     for (int e : j.contrast.crisp) crisp[e] = 1;
   }
-  std::vector<uint8_t> between_flats;
-  if (!j.contrast.between_flats.empty()) {
-    between_flats.assign(mesh.n_edges(), 0);
-    for (int e : j.contrast.between_flats) between_flats[e] = 1;
+  std::vector<uint8_t> between_planes;
+  if (!j.contrast.between_flats.empty() || !j.contrast.sheet_bends.empty()) {
+    between_planes.assign(mesh.n_edges(), 0);
+    for (int e : j.contrast.between_flats) between_planes[e] = 1;
+    for (int e : j.contrast.sheet_bends) between_planes[e] = 1;
   }
   // A curve along a uniform circle goes round it (core/uniform_circles.h).
   const CircleSteps circle_steps(mesh, j.circles);
@@ -325,7 +328,7 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
                        hubs ? &*hubs : nullptr,
                        continuation ? &*continuation : nullptr,
                        rules.short_by_length ? &median_edge : nullptr,
-                       between_flats.empty() ? nullptr : &between_flats,
+                       between_planes.empty() ? nullptr : &between_planes,
                        fit ? &measures : nullptr,
                        circle.empty() ? nullptr : &circle,
                        rules.sector_corners ? &measures.face_normal : nullptr};

@@ -51,6 +51,8 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"crease_lines", &Rules::crease_lines},
       {"ended_lines", &Rules::ended_lines},
       {"unlike_sides", &Rules::unlike_sides},
+      {"flanked_edges", &Rules::flanked_edges},
+      {"sheet_bends", &Rules::sheet_bends},
       {"broad_flats", &Rules::broad_flats},
       {"apart_strong_neighbours", &Rules::apart_strong_neighbours},
       {"along_faces", &Rules::along_faces},

@@ -109,6 +109,16 @@ struct DetectOptions {
     // flat does: a joggle's bend between a face and the ramp whose far bend
     // goes back (core/crease_lines.h).
     bool unlike_sides = true;
+    // With ended_lines: an edge of such a line with flats up to sharp
+    // creases on both sides (a slot cut into the face beside it) neither
+    // makes nor breaks the line; one edge beside a flat must still make it
+    // (core/crease_lines.h, flanked edges).
+    bool flanked_edges = true;
+    // With ended_lines: a piece of their edges with nothing beside them
+    // that explains their turning (each side a flat up to a sharp crease,
+    // or a bend going back) is where two planar faces meet, no rung
+    // (core/crease_lines.h, sheet bends; core/falseness.h, IsRung).
+    bool sheet_bends = true;
     // An edge between two broad planar faces of the part (planar patches
     // whose corners do not lie on two lines, as a facet's do) is no facet
     // line, and crisp when shallow (core/broad_flats.h).

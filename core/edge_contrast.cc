@@ -356,24 +356,24 @@ class EdgeJudge {
   // framed_creases rule, are framed by their faces (IsFramed). A second
   // pass, since whether an edge goes on as a line may depend on whether the
   // edge it goes on into stands out.
-  // The contenders crease lines (crease_lines.h) may take: on clean ground,
-  // not crisp already (`crisp` ascending), with their sides' face angles
-  // (with `unlike`, unlike sides read: crease_lines.h).
+  // The contenders crease lines (crease_lines.h) may take: clean, not crisp
+  // (`crisp` ascending), with their sides' angles (`ended`: as ended lines).
   std::vector<CreaseLineContender> LineContenders(
       const std::vector<Contender>& contenders, const std::vector<int>& crisp,
-      bool ended_lines, bool unlike) const {
+      const ContrastRules* ended) const {
     std::vector<CreaseLineContender> out;
     for (const Contender& c : contenders) {
       if (Noisy(c.edge) ||
           std::binary_search(crisp.begin(), crisp.end(), c.edge)) {
         continue;
       }
-      out.push_back(ended_lines
-                        ? EndedLineContender(mesh_, m_, convexity_, unlike,
-                                             angle_[c.edge], face_.upper_rad,
-                                             c.edge, c.side)
-                        : CreaseLineContender{
-                              c.edge, {c.side[0].angle, c.side[1].angle}});
+      out.push_back(
+          ended != nullptr
+              ? EndedLineContender(mesh_, m_, convexity_, ended->unlike_sides,
+                                   ended->flanked_edges, angle_[c.edge],
+                                   face_.upper_rad, c.edge, c.side)
+              : CreaseLineContender{c.edge,
+                                    {c.side[0].angle, c.side[1].angle}});
     }
     return out;
   }
@@ -510,12 +510,12 @@ void AddCreaseLines(const TriMesh& mesh, const MeshMeasures& m,
                     const ContrastRules& rules, EdgeContrast& out) {
   std::vector<int> lines = CreaseLineEdges(
       mesh, angle, m.face_angle, face.upper_rad,
-      judge.LineContenders(contenders, out.crisp, false, false), false);
+      judge.LineContenders(contenders, out.crisp, nullptr), false);
   if (rules.ended_lines) {
-    const std::vector<int> ended = CreaseLineEdges(
-        mesh, angle, m.face_angle, face.upper_rad,
-        judge.LineContenders(contenders, out.crisp, true, rules.unlike_sides),
-        true);
+    const std::vector<int> ended =
+        CreaseLineEdges(mesh, angle, m.face_angle, face.upper_rad,
+                        judge.LineContenders(contenders, out.crisp, &rules),
+                        true, rules.sheet_bends ? &out.sheet_bends : nullptr);
     std::vector<int> both;
     std::set_union(lines.begin(), lines.end(), ended.begin(), ended.end(),
                    std::back_inserter(both));

@@ -106,6 +106,9 @@ struct EdgeContrast {
   // Edges between two broad flats (broad_flats.h; ContrastRules::
   // broad_flats), ascending.
   std::vector<int> between_flats;
+  // Edges of ended lines both of whose sides explain none of their turning
+  // (crease_lines.h, sheet bends; ContrastRules::sheet_bends), ascending.
+  std::vector<int> sheet_bends;
 };
 
 inline constexpr double kAcrossMaxDeg = 40.0;
@@ -186,6 +189,12 @@ struct ContrastRules {
   bool ended_lines = false;
   // With ended_lines: unlike sides count 0 (crease_lines.h, UnlikeSides).
   bool unlike_sides = false;
+  // With ended_lines: an edge with flats up to features on both sides
+  // neither makes nor breaks its line (crease_lines.h, flanked edges).
+  bool flanked_edges = false;
+  // With ended_lines: their edges with nothing beside them that explains
+  // their turning are listed in EdgeContrast::sheet_bends.
+  bool sheet_bends = false;
   // Smooth-turning edges folding and standing off their chords far beyond
   // the mesh's own facet lines are prism corners (overfolded_runs.h).
   bool overfolded_runs = false;

@@ -92,14 +92,14 @@ bool TwoFeaturesAt(const TriMesh& mesh, int end,
 bool IsRung(const TriMesh& mesh, const Subcurve& s,
             const std::vector<double>& face_angle,
             const std::vector<uint8_t>& feature,
-            const std::vector<uint8_t>* between_flats) {
+            const std::vector<uint8_t>* between_planes) {
   if (s.closed || feature.empty() ||
       static_cast<int>(s.edges.size()) > kMaxRungEdges) {
     return false;
   }
-  if (between_flats != nullptr &&
+  if (between_planes != nullptr &&
       std::all_of(s.edges.begin(), s.edges.end(),
-                  [&](int e) { return (*between_flats)[e] != 0; })) {
+                  [&](int e) { return (*between_planes)[e] != 0; })) {
     return false;
   }
   const double max_through = kRungMaxThroughDeg * kRadPerDeg;

@@ -142,9 +142,12 @@ bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
 // or is about as sharp. The detector drops rungs as it drops long-false
 // pieces (DetectOptions::Rules::rungs). `face_angle` as for IsLongFalse;
 // an empty `feature` gives false. Nor is a piece whose every edge is
-// flagged in `between_flats` (null: none; broad_flats.h): it lies between
-// two planes of the part, a crease wherever it ends (a knob's 22.5-degree
-// line between two flats, one mesh edge from its skirt to its top cone).
+// flagged in `between_planes` (null: none): it lies between two planes of
+// the part, a crease wherever it ends: between two broad flats
+// (broad_flats.h; a knob's 22.5-degree line between two flats, one mesh
+// edge from its skirt to its top cone) or a sheet bend (crease_lines.h; a
+// joggled strap's 15-degree bend, one edge from one side outline to the
+// other, between a face and the ramp whose far bend goes back).
 // O(length + valence).
 inline constexpr int kMaxRungEdges = 3;
 inline constexpr double kRungMaxThroughDeg = 30.0;
@@ -152,7 +155,7 @@ inline constexpr double kRungMinAcrossDeg = 45.0;
 bool IsRung(const TriMesh& mesh, const Subcurve& s,
             const std::vector<double>& face_angle,
             const std::vector<uint8_t>& feature,
-            const std::vector<uint8_t>* between_flats = nullptr);
+            const std::vector<uint8_t>* between_planes = nullptr);
 
 }  // namespace ridgeline
 

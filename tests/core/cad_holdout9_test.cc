@@ -46,7 +46,7 @@ const std::vector<std::string> kWithGmsh = {"dead_center", "joggle_strap",
 const std::vector<PartRatchet> kRatchets = {
     {"drive_coupling", 1.0, 0},   {"dead_center", 0.9867, 0},
     {"banjo_fitting", 1.0, 0},    {"ramp_plate", 1.0, 0},
-    {"spline_stub", 1.0, 0},      {"joggle_strap", 0.9958, 0},
+    {"spline_stub", 1.0, 0},      {"joggle_strap", 1.0, 0},
     {"collet_nut", 1.0, 0},       {"step_block", 1.0, 0},
     {"bearing_retainer", 1.0, 0}, {"poppet_valve", 1.0, 0},
 };
@@ -91,8 +91,12 @@ TEST(CadHoldout9Test, EdgeF1HoldsItsRatchets) {
   // exact; on the BRepMesh mesh each bend is one edge, found but dropped as
   // a rung between the side outlines): pooled 0.9983 (chordal 0.9995,
   // curvature 0.9864), 10 of 13 exact.
-  EXPECT_GE(f.pooled.F1(), 0.9983);
-  EXPECT_GE(chordal.F1(), 0.9995);
+  // Session 15, sheet bends (core/crease_lines.h, core/falseness.h): those
+  // BRepMesh bends, nothing beside them explaining their turning, are no
+  // rungs (joggle_strap 0.9958 -> 1.0, both meshes exact): pooled 0.99848
+  // (chordal 0.99979), 11 of 13 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9984);
+  EXPECT_GE(chordal.F1(), 0.9997);
   EXPECT_GE(f.style.F1(), 0.9864);
 }
 

@@ -10,7 +10,10 @@
 #include <vector>
 
 #include "core/angles.h"
+#include "core/detect.h"
+#include "core/detect_options.h"
 #include "core/edge_contrast.h"
+#include "core/falseness.h"
 #include "core/measures.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/mesh_builders.h"
@@ -287,6 +290,164 @@ TEST(CreaseLinesTest, OnlyANeighbourBendingTheOtherWayIsUnlike) {
   EXPECT_FALSE(
       EndedLineContender(mesh, m.face_angle, a, kFace.upper_rad, e, side, &none)
           .beside_flat);
+}
+
+// RoofMesh's profile swept along z in `sections` equal sections of a
+// length of 20, each side a strip of two triangles a section, the end faces
+// fanned from their centroids: the ridge (profile vertex 3) is a straight
+// line of `sections` edges from one end face's outline to the other's.
+// Vertex i of section boundary k is k * 6 + i.
+MeshArrays SweptRoofMesh(int sections) {
+  const std::array<double, 2> yz[6] = {{0, 0},           {10, 0},
+                                       {10, 5},          {5.1704, 6.2941},
+                                       {2.2160, 5.7732}, {0, 4.9667}};
+  MeshArrays m;
+  for (int k = 0; k <= sections; ++k) {
+    for (const auto& p : yz) {
+      m.positions.push_back({p[0], p[1], 20.0 * k / sections});
+    }
+  }
+  for (uint32_t k = 0; k < static_cast<uint32_t>(sections); ++k) {
+    for (uint32_t i = 0; i < 6; ++i) {
+      const uint32_t a = 6 * k + i, b = 6 * k + (i + 1) % 6;
+      m.triangles.push_back({a, b, b + 6});
+      m.triangles.push_back({a, b + 6, a + 6});
+    }
+  }
+  for (int end = 0; end < 2; ++end) {
+    const uint32_t base = end == 0 ? 0 : 6 * static_cast<uint32_t>(sections);
+    const uint32_t c = static_cast<uint32_t>(m.positions.size());
+    m.positions.push_back({5, 3, end == 0 ? 0.0 : 20.0});
+    for (uint32_t i = 0; i < 6; ++i) {
+      const uint32_t a = base + i, b = base + (i + 1) % 6;
+      if (end == 0) {
+        m.triangles.push_back({c, b, a});
+      } else {
+        m.triangles.push_back({c, a, b});
+      }
+    }
+  }
+  return m;
+}
+
+TEST(CreaseLinesTest, AFlankedEdgeNeitherMakesNorBreaksAnEndedLine) {
+  // The swept roof's ridge in three edges. Its middle edge has a slot's
+  // rim on one side and the eave on the other (both sides flats up to
+  // features): the line is ended with one edge beside a flat, never with
+  // none, and with the rule off (flanked cleared) the middle edge breaks it.
+  const TriMesh mesh = ToTriMesh(SweptRoofMesh(3));
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  std::vector<int> ridge = {EdgeBetween(mesh, 3, 9), EdgeBetween(mesh, 9, 15),
+                            EdgeBetween(mesh, 15, 21)};
+  for (int e : ridge) EXPECT_NEAR(m.face_angle[e] / kRadPerDeg, 25, 0.1);
+  auto ended = [&](const std::vector<CreaseLineContender>& line) {
+    return CreaseLineEdges(mesh, m.face_angle, m.face_angle, kFace.upper_rad,
+                           line, true);
+  };
+  CreaseLineContender beside{0, {0, 0}, true}, flanked{0, {0, 0}, false, true};
+  std::vector<CreaseLineContender> line = {beside, flanked, beside};
+  for (int k = 0; k < 3; ++k) line[k].edge = ridge[k];
+  std::sort(ridge.begin(), ridge.end());
+  std::vector<int> kept = ended(line);
+  std::sort(kept.begin(), kept.end());
+  EXPECT_EQ(kept, ridge);
+  line[1].flanked = false;
+  EXPECT_TRUE(ended(line).empty());
+  line = {flanked, flanked, flanked};
+  for (int k = 0; k < 3; ++k) line[k].edge = ridge[k];
+  EXPECT_TRUE(ended(line).empty());
+}
+
+TEST(CreaseLinesTest, BothSidesUpToFeaturesIsFlankedNotBesideAFlat) {
+  // The joggle's first bend with the part's two end faces' outlines (90
+  // degrees, apart from it) for sides: nothing explains its turning, but
+  // no shallower side says it is sharper than its surroundings.
+  const TriMesh mesh = ToTriMesh(JoggleMesh());
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  const int e = EdgeBetween(mesh, 1, 9);
+  const double a = m.face_angle[e], right = M_PI / 2;
+  const edge_across::Neighbour ends[2] = {{EdgeBetween(mesh, 0, 7), right, 20},
+                                          {EdgeBetween(mesh, 3, 4), right, 35}};
+  CreaseLineContender c =
+      EndedLineContender(mesh, m.face_angle, a, kFace.upper_rad, e, ends);
+  EXPECT_FALSE(c.beside_flat);
+  EXPECT_TRUE(c.flanked);
+  EXPECT_TRUE(c.unexplained);
+  EXPECT_EQ(c.side_angle[0], 0);
+  EXPECT_EQ(c.side_angle[1], 0);
+  // The rule off: not flanked (the same sides otherwise).
+  c = EndedLineContender(mesh, m, nullptr, true, false, a, kFace.upper_rad, e,
+                         ends);
+  EXPECT_FALSE(c.flanked);
+  EXPECT_TRUE(c.unexplained);
+  // A like fold shallower by 1.25 on one side: beside a flat, and that
+  // side explains part of its turning.
+  const edge_across::Neighbour like[2] = {ends[0], {7, a / 2, 11.6}};
+  c = EndedLineContender(mesh, m.face_angle, a, kFace.upper_rad, e, like);
+  EXPECT_TRUE(c.beside_flat);
+  EXPECT_FALSE(c.flanked);
+  EXPECT_FALSE(c.unexplained);
+}
+
+std::vector<int> SheetBends(const TriMesh& mesh, bool sheet_bends) {
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  ContrastRules rules{true, true};
+  rules.ended_lines = true;
+  rules.unlike_sides = true;
+  rules.sheet_bends = sheet_bends;
+  return ClassifyEdgeContrast(mesh, m, m.face_angle, kFace, nullptr, nullptr,
+                              nullptr, rules)
+      ->sheet_bends;
+}
+
+// The feature edges DetectFeatures finds on `arrays` with `sheet_bends`.
+std::vector<std::array<uint32_t, 2>> Features(const MeshArrays& arrays,
+                                              bool sheet_bends) {
+  DetectOptions options;
+  options.rules.sheet_bends = sheet_bends;
+  std::vector<std::array<uint32_t, 2>> out;
+  for (const FeatureEdge& e : DetectFeatures(arrays, options)->edges) {
+    out.push_back({std::min(e.v0, e.v1), std::max(e.v0, e.v1)});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(CreaseLinesTest, AJoggleBendIsASheetBendAndNoRung) {
+  // Each bend lies between a flat up to the far end's outline and the
+  // ramp's other bend going back: nothing beside it explains its turning.
+  const TriMesh mesh = ToTriMesh(JoggleMesh());
+  std::vector<int> bends = {EdgeBetween(mesh, 1, 9), EdgeBetween(mesh, 2, 10),
+                            EdgeBetween(mesh, 5, 13), EdgeBetween(mesh, 6, 14)};
+  std::sort(bends.begin(), bends.end());
+  EXPECT_EQ(SheetBends(mesh, true), bends);
+  EXPECT_TRUE(SheetBends(mesh, false).empty());
+  // One edge from one side wall's outline to the other's, which turn by
+  // its own 15 degrees there: a rung by its ends, unless a sheet bend.
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  std::vector<uint8_t> feature(mesh.n_edges(), 0);
+  for (uint32_t i = 0; i < 8; ++i) {
+    feature[EdgeBetween(mesh, i, (i + 1) % 8)] = 1;
+    feature[EdgeBetween(mesh, i + 8, (i + 1) % 8 + 8)] = 1;
+  }
+  Subcurve bend;
+  bend.vertices = {1, 9};
+  bend.edges = {EdgeBetween(mesh, 1, 9)};
+  EXPECT_TRUE(IsRung(mesh, bend, m.face_angle, feature));
+  std::vector<uint8_t> planes(mesh.n_edges(), 0);
+  for (int e : bends) planes[e] = 1;
+  EXPECT_FALSE(IsRung(mesh, bend, m.face_angle, feature, &planes));
+  // The detector: the four bends found with the rule, not without.
+  const std::vector<std::array<uint32_t, 2>> with =
+      Features(JoggleMesh(), true);
+  const std::vector<std::array<uint32_t, 2>> without =
+      Features(JoggleMesh(), false);
+  for (const std::array<uint32_t, 2> bend_vertices :
+       {std::array<uint32_t, 2>{1, 9}, {2, 10}, {5, 13}, {6, 14}}) {
+    EXPECT_TRUE(std::binary_search(with.begin(), with.end(), bend_vertices));
+    EXPECT_FALSE(
+        std::binary_search(without.begin(), without.end(), bend_vertices));
+  }
 }
 
 }  // namespace

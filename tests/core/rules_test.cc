@@ -241,6 +241,12 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       // unlike_sides: the strap's joggle bends, each beside the ramp's
       // other bend going back.
       dir + "/cad_holdout9/joggle_strap_curvature.stl",
+      // flanked_edges: the tab's 35-degree bend line, its middle edge
+      // between the slot's end and the free end's outline.
+      dir + "/cad_holdout10/bent_tab_curvature.stl",
+      // sheet_bends: the strap's BRepMesh bends, one edge from one side
+      // outline to the other (rungs by their ends).
+      dir + "/cad_holdout9/joggle_strap_chordal.stl",
       // regular_stars: the loose bushing's flange root round.
       dir + "/cad_holdout7/flanged_bushing_loose.stl",
       // sector_corners: the chamfered box's corners, where two 45-degree
