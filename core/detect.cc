@@ -206,6 +206,27 @@ void DropRevolvedFolds(const TriMesh& mesh, const MeshMeasures& measures,
   crisp.swap(kept);
 }
 
+// The edge-contrast rules that `rules` turn on, field by field: a list in
+// the struct's order silently swaps two switches when a field is added in
+// the middle (unlike_sides and overfolded_runs were so swapped).
+ContrastRules ContrastRulesOf(const DetectOptions::Rules& rules) {
+  ContrastRules c;
+  c.framed_creases = rules.framed_creases;
+  c.crease_lines = rules.crisp_seeds && rules.crease_lines;
+  c.broad_flats = rules.broad_flats;
+  c.apart_strong_neighbours = rules.apart_strong_neighbours;
+  c.along_faces = rules.along_faces;
+  c.noise_scaled_floor = rules.noise_scaled_floor;
+  c.far_rims = rules.far_rims;
+  c.disk_rims = rules.disk_rims;
+  c.ended_lines = rules.ended_lines;
+  c.unlike_sides = rules.ended_lines && rules.unlike_sides;
+  c.flanked_edges = rules.ended_lines && rules.flanked_edges;
+  c.sheet_bends = rules.ended_lines && rules.sheet_bends;
+  c.overfolded_runs = rules.smooth_turning && rules.overfolded_runs;
+  return c;
+}
+
 // Ridgeline's stages before the paper's curves, each as its rule says
 // (DetectorThresholds::rules): local noise, line averaging on noisy edges,
 // edge contrast (smooth-turning facet lines flattened, crisp creases found
@@ -240,13 +261,7 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
             j.line.convexity.empty() ? nullptr : &j.line.convexity,
             rules.noisy_crisp_floor && j.noisy() ? &j.noise.noisy_edge
                                                  : nullptr,
-            ContrastRules{rules.framed_creases,
-                          rules.crisp_seeds && rules.crease_lines,
-                          rules.broad_flats, rules.apart_strong_neighbours,
-                          rules.along_faces, rules.noise_scaled_floor,
-                          rules.far_rims, rules.disk_rims, rules.ended_lines,
-                          rules.smooth_turning && rules.overfolded_runs,
-                          rules.ended_lines && rules.unlike_sides}));
+            ContrastRulesOf(rules)));
     if (rules.crisp_seeds && rules.revolved_folds) {
       DropRevolvedFolds(mesh, measures, crease, t.face_angle.upper_rad,
                         rules.wide_fold_bands, j);
@@ -283,10 +298,11 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
     crisp.assign(mesh.n_edges(), 0);
     for (int e : j.contrast.crisp) crisp[e] = 1;
   }
-  std::vector<uint8_t> between_flats;
-  if (!j.contrast.between_flats.empty()) {
-    between_flats.assign(mesh.n_edges(), 0);
-    for (int e : j.contrast.between_flats) between_flats[e] = 1;
+  std::vector<uint8_t> between_planes;
+  if (!j.contrast.between_flats.empty() || !j.contrast.sheet_bends.empty()) {
+    between_planes.assign(mesh.n_edges(), 0);
+    for (int e : j.contrast.between_flats) between_planes[e] = 1;
+    for (int e : j.contrast.sheet_bends) between_planes[e] = 1;
   }
   // A curve along a uniform circle goes round it (core/uniform_circles.h).
   const CircleSteps circle_steps(mesh, j.circles);
@@ -312,7 +328,7 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
                        hubs ? &*hubs : nullptr,
                        continuation ? &*continuation : nullptr,
                        rules.short_by_length ? &median_edge : nullptr,
-                       between_flats.empty() ? nullptr : &between_flats,
+                       between_planes.empty() ? nullptr : &between_planes,
                        fit ? &measures : nullptr,
                        circle.empty() ? nullptr : &circle,
                        rules.sector_corners ? &measures.face_normal : nullptr};
