@@ -10,6 +10,7 @@
 #include "core/angles.h"
 #include "core/edge_across.h"
 #include "core/edge_contrast.h"
+#include "core/far_rims.h"
 #include "core/measures.h"
 #include "core/straight_lines.h"
 #include "core/trihedral_corners.h"
@@ -66,7 +67,7 @@ class ConnectorSearch {
                   const std::vector<uint8_t>& feature,
                   const std::vector<int>& rank,
                   const std::vector<uint8_t>* noisy_vertex, bool junctions,
-                  bool pairs)
+                  bool pairs, bool far_rims)
       : mesh_(mesh),
         crease_(crease),
         face_normal_(face_normal),
@@ -76,7 +77,8 @@ class ConnectorSearch {
         rank_(rank),
         noisy_vertex_(noisy_vertex),
         junctions_(junctions),
-        pairs_(pairs) {}
+        pairs_(pairs),
+        far_rims_(far_rims) {}
 
   // The connector's edges leaving v by halfedge h (from v to the far end,
   // ascending vertex order between the ends so each line is found once),
@@ -108,7 +110,11 @@ class ConnectorSearch {
   // face angles `face_angle` (a run's flattened facet lines must still speak
   // against their last one): no side of e turns by more than A / r unless its
   // neighbour is theta_u-strong or lies more than kBandWidthRatio times as
-  // far as the other side reaches.
+  // far as the other side reaches. With far_rims (far_connectors), a rival
+  // across a plane (FarAcrossPlane: a band kFarRimAspect times as wide as
+  // e's line is long, a theta_u-strong crease apart from e on the other
+  // side) counts for nothing either, as in crisp's own contrast: a
+  // polygon-cut plate's two like bends either side of one flat face.
   bool StandsOut(const std::vector<double>& face_angle, int e) const {
     const auto h0 = mesh_.halfedge_handle(TriMesh::EdgeHandle(e), 0);
     const double len = mesh_.calc_edge_length(h0);
@@ -130,7 +136,12 @@ class ConnectorSearch {
           n.angle >= face_.upper_rad) {
         continue;
       }
-      if (n.width <= kBandWidthRatio * side[1 - k].width) return false;
+      if (n.width > kBandWidthRatio * side[1 - k].width) continue;
+      if (far_rims_ && FarAcrossPlane(mesh_, face_angle, e, n, side[1 - k],
+                                      face_.upper_rad, true)) {
+        continue;
+      }
+      return false;
     }
     return true;
   }
@@ -274,6 +285,7 @@ class ConnectorSearch {
   const std::vector<uint8_t>* noisy_vertex_;
   const bool junctions_;
   const bool pairs_;
+  const bool far_rims_;
   mutable absl::flat_hash_map<int, Star> star_;
 };
 
@@ -284,7 +296,8 @@ std::vector<int> CornerConnectorEdges(
     const std::vector<OpenMesh::Vec3d>& face_normal,
     const std::vector<double>& angle_defect, const UrlThresholds& face,
     const std::vector<int>& feature_edges,
-    const std::vector<uint8_t>* noisy_vertex, bool junctions, bool pairs) {
+    const std::vector<uint8_t>* noisy_vertex, bool junctions, bool pairs,
+    bool far_rims) {
   std::vector<uint8_t> feature(mesh.n_edges(), 0);
   std::vector<int> rank(mesh.n_vertices(), 0);
   std::vector<int> ends;
@@ -299,7 +312,7 @@ std::vector<int> CornerConnectorEdges(
   std::sort(ends.begin(), ends.end());
   const ConnectorSearch search(mesh, crease_angle, face_normal, angle_defect,
                                face, feature, rank, noisy_vertex, junctions,
-                               pairs);
+                               pairs, far_rims);
   std::vector<Line> lines;
   for (int v : ends) {
     if (!search.Qualifies(v)) continue;

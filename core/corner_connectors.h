@@ -81,6 +81,18 @@ namespace ridgeline {
 // each corner the kept vertical and chamfer corner line meet two of them
 // (|d| 29.0, E of the line and the kept two 14.0). Not at a hub (its star
 // would be scanned per line).
+//
+// With `far_rims` (DetectOptions::Rules::far_connectors), the contrast
+// excuses a rival across a plane as crisp's does (far_rims.h,
+// FarAcrossPlane): a like crease beyond a band at least kFarRimAspect times
+// as wide as the line is long, with a theta_u-strong crease apart from the
+// line on the other side. A plate cut to a polygon (tests/data/cad_holdout6,
+// slotted_angle parallel: an upright whose top is chamfered off at both
+// ends, 30 degrees then 60) has its two 30-degree bends, one mesh edge
+// across the 6 mm plate each, either side of the 36 mm top face: each saw
+// the other as its rival (36 against the 13.9 mm chamfer, a factor 2.6,
+// under kBandWidthRatio), so neither was kept, though each joins two clean
+// corners of the plate's 90-degree outlines (|d| = E = 30).
 // Returns the edges to add, ascending, no repeats. Cost:
 // O(m + feature vertices * valence * line length), m feature edges.
 std::vector<int> CornerConnectorEdges(
@@ -89,7 +101,7 @@ std::vector<int> CornerConnectorEdges(
     const std::vector<double>& angle_defect, const UrlThresholds& face,
     const std::vector<int>& feature_edges,
     const std::vector<uint8_t>* noisy_vertex, bool junctions = false,
-    bool pairs = false);
+    bool pairs = false, bool far_rims = false);
 
 }  // namespace ridgeline
 

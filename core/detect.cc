@@ -402,7 +402,8 @@ absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
              mesh, crease, measures.face_normal, measures.angle_defect,
              t.face_angle, features.edges(),
              judged.noisy() ? &judged.noise.noisy_vertex : nullptr,
-             t.rules.junction_connectors, t.rules.paired_connectors)) {
+             t.rules.junction_connectors, t.rules.paired_connectors,
+             t.rules.far_connectors)) {
       features.AssertEdge(e);
     }
   }

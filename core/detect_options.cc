@@ -88,6 +88,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"corner_connectors", &Rules::corner_connectors},
       {"junction_connectors", &Rules::junction_connectors},
       {"paired_connectors", &Rules::paired_connectors},
+      {"far_connectors", &Rules::far_connectors},
       {"topology_rules", &Rules::topology_rules},
       {"cylinder_rims", &Rules::cylinder_rims},
   };

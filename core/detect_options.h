@@ -245,6 +245,10 @@ struct DetectOptions {
     // corner together, each a connector, are kept as a pair where the
     // corner's four sectors are flat (core/corner_connectors.h).
     bool paired_connectors = true;
+    // With corner_connectors: a like crease across a plane, beside a sharp
+    // crease on the other side, is no rival in the connectors' contrast, as
+    // in crisp's (far_rims; core/corner_connectors.h).
+    bool far_connectors = true;
     // Rank-2 turns by edge angle alone, tips by theta_u, strength in the
     // merged curve two positions either side (core/feature_topology.h).
     bool topology_rules = true;

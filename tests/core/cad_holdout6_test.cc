@@ -39,7 +39,7 @@ const std::vector<std::string> kFreeCadOnly = {"sprocket", "relief_pin",
 // 0.986 / 0.995, spotfaced_flange 0.981 / 0.992, sprocket 0.966 / 0.984,
 // taper_gib 0.995 / 0.995.
 const std::vector<PartRatchet> kRatchets = {
-    {"sprocket", 1.0, 0},       {"slotted_angle", 0.9959, 0},
+    {"sprocket", 1.0, 0},       {"slotted_angle", 0.9972, 0},
     {"relief_pin", 1.0, 0},     {"chamfered_housing", 1.0, 0},
     {"blend_corner", 1.0, 0},   {"spotfaced_flange", 1.0, 0},
     {"taper_gib", 0.9957, 0},   {"snail_cam", 1.0, 0},
@@ -99,8 +99,12 @@ TEST(CadHoldout6Test, EdgeF1HoldsItsRatchets) {
   // Session 13's profile_circles (core/profile_circles.h): the angular
   // nozzle's 20-degree cone-to-tip circle, read noisy edge by edge (nozzle
   // 0.9274 -> 0.9959), pooled 0.9994.
+  // Session 15's far_connectors (core/corner_connectors.h): the parallel
+  // slotted angle's two 30-degree top bends, each the other's rival across
+  // the top face (slotted_angle 0.9959 -> 0.9972, parallelograms 0.9988 ->
+  // 0.9992), 16 of 19 exact.
   EXPECT_GE(f.pooled.F1(), 0.9994);
-  EXPECT_GE(f.style.F1(), 0.9987);
+  EXPECT_GE(f.style.F1(), 0.9992);
 }
 
 }  // namespace

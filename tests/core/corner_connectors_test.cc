@@ -179,6 +179,83 @@ TEST(CornerConnectorsTest, ASteepChamfersFeetAreFoundAsPairs) {
   EXPECT_THAT(connectors(kept, true), IsEmpty());
 }
 
+// An upright plate, 6 thick, whose top is cut off at both ends: from each
+// side the outline bends 60 degrees into a 13.9 mm chamfer, then 30 into
+// the 36 mm top (tests/data/cad_holdout6, slotted_angle). Profile vertices
+// 0-5, their copies across the plate 6-11: the 30-degree bends are the
+// edges 3-9 and 4-10, one mesh edge each, between corners of three flat
+// sectors (|d| = E = 30). Across the top each sees the other, as sharp,
+// 36 away against the chamfer's 13.9 on its other side (within
+// kBandWidthRatio): no contrast, unless a rival across a plane (36 against
+// the line's 6, beside the chamfer's 60-degree line) counts for nothing.
+TEST(CornerConnectorsTest, APlatesLikeBendsAcrossItsTopNeedFarRims) {
+  const double h = 50 - 12 * std::tan(30 * kRadPerDeg);
+  const TriMesh mesh = ToTriMesh(
+      PrismMesh({{0, 0}, {60, 0}, {60, h}, {48, 50}, {12, 50}, {0, h}}, 6));
+  const auto m = ComputeMeasures(mesh, {});
+  ASSERT_TRUE(m.ok());
+  std::vector<int> bends = {EdgeBetween(mesh, 3, 9), EdgeBetween(mesh, 4, 10)};
+  std::sort(bends.begin(), bends.end());
+  EXPECT_NEAR(m->face_angle[bends[0]] / kRadPerDeg, 30.0, 1e-6);
+  std::vector<int> kept;
+  for (size_t e = 0; e < mesh.n_edges(); ++e) {
+    if (m->face_angle[e] >= kFace.upper_rad) kept.push_back(int(e));
+  }
+  ASSERT_EQ(kept.size(), 16u);  // Two outlines of six, four cross lines.
+  auto connectors = [&](bool far_rims) {
+    return CornerConnectorEdges(mesh, m->face_angle, m->face_normal,
+                                m->angle_defect, kFace, kept, nullptr, true,
+                                true, far_rims);
+  };
+  EXPECT_THAT(connectors(false), IsEmpty());
+  EXPECT_EQ(connectors(true), bends);
+}
+
+// A thinner plate (2) rounded off coarsely instead: each side bends into
+// the top by three 30-degree bends 8 mm apart, as a 90-degree round cut
+// into three facets would. Every band is wider than three line lengths;
+// what tells is the other side. The top and middle bends have one more
+// 30-degree bend there, no sharp crease: a facet run, whose like lines
+// stay rivals with far rims. The lowest bends (2-10 and 7-15) have the
+// wall there, ending in the sharp bottom edge, as the chamfer's bend has
+// its 60-degree line: far rims excuse their rival as crisp's contrast does.
+// In the detector smooth-turning has read such a run (it is flat there
+// before any connector is sought).
+TEST(CornerConnectorsTest, FarRimsKeepNoBendBesideAFacetLine) {
+  const double c = 8 * std::cos(30 * kRadPerDeg), s = 4, h = 50 - c - s;
+  const MeshArrays round = PrismMesh({{0, 0},
+                                      {60, 0},
+                                      {60, h},
+                                      {60 - s, h + c},
+                                      {60 - s - c, 50},
+                                      {s + c, 50},
+                                      {s, h + c},
+                                      {0, h}},
+                                     2);
+  const TriMesh mesh = ToTriMesh(round);
+  const auto m = ComputeMeasures(mesh, {});
+  ASSERT_TRUE(m.ok());
+  std::vector<int> kept;
+  for (size_t e = 0; e < mesh.n_edges(); ++e) {
+    if (m->face_angle[e] >= kFace.upper_rad) kept.push_back(int(e));
+  }
+  ASSERT_EQ(kept.size(), 18u);  // Two outlines of eight, two cross lines.
+  EXPECT_NEAR(m->face_angle[EdgeBetween(mesh, 4, 12)] / kRadPerDeg, 30.0, 1e-6);
+  std::vector<int> lowest = {EdgeBetween(mesh, 2, 10),
+                             EdgeBetween(mesh, 7, 15)};
+  std::sort(lowest.begin(), lowest.end());
+  EXPECT_EQ(
+      CornerConnectorEdges(mesh, m->face_angle, m->face_normal, m->angle_defect,
+                           kFace, kept, nullptr, true, true, true),
+      lowest);
+  DetectOptions off;
+  off.rules.far_connectors = false;
+  const auto with = DetectFeatures(round, DetectOptions{});
+  const auto without = DetectFeatures(round, off);
+  ASSERT_TRUE(with.ok() && without.ok());
+  EXPECT_EQ(with->edges.size(), without->edges.size());
+}
+
 // The detector keeps the ridge, and a junction at each apex; the rule off,
 // the ridge is lost.
 TEST(CornerConnectorsTest, TheDetectorKeepsTheRidgeOnlyWithTheRule) {

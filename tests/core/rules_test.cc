@@ -42,7 +42,9 @@
 // have the ramp's other bend, going back, for an unlike side; the seventh
 // holdout's loose flanged bushing, whose flange root round repeats its
 // stars from vertex to vertex and is no noise; the chamfered box of
-// tests/data/chamfered_blocks, whose chamfer lines end at sector corners), or
+// tests/data/chamfered_blocks, whose chamfer lines end at sector corners;
+// the sixth holdout's parallel slotted angle, whose two top bends see each
+// other across the top face and need far connectors), or
 // else on the analytic
 // CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
 // noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
@@ -245,7 +247,10 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout7/flanged_bushing_loose.stl",
       // sector_corners: the chamfered box's corners, where two 45-degree
       // chamfer lines meet two 35.3-degree corner-triangle edges.
-      dir + "/chamfered_blocks/chamfer_box_coarse.stl"};
+      dir + "/chamfered_blocks/chamfer_box_coarse.stl",
+      // far_connectors: the upright's two 30-degree bends, each the
+      // other's like rival across the top face.
+      dir + "/cad_holdout6/slotted_angle_parallel.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
