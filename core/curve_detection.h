@@ -43,9 +43,9 @@ struct CurveInputs {
   // piece whose verdict needs it) when the short_by_length rule runs, else
   // null (core/falseness.h, IsShortFalse).
   MedianEdgeLengthOnce* edge_length_unit = nullptr;
-  // Edges between two broad flats (EdgeContrast::between_flats) as flags by
-  // edge index; null: the broad_flats rule off. A piece of them is no rung
-  // (core/falseness.h, IsRung).
+  // Edges between two broad flats (EdgeContrast::between_flats) and chord
+  // flats' lines (core/chord_flats.h) as flags by edge index; null: none. A
+  // piece of them is no rung (core/falseness.h, IsRung).
   const std::vector<uint8_t>* between_flats = nullptr;
   // The measures (true face angles, face normals) when the fitted_creases
   // or the smooth_folds rule runs, else null: a long-false curve most of

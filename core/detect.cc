@@ -9,6 +9,7 @@
 
 #include "core/angles.h"
 #include "core/asserted_features.h"
+#include "core/chord_flats.h"
 #include "core/corner_bridges.h"
 #include "core/corner_connectors.h"
 #include "core/crease_gaps.h"
@@ -86,6 +87,8 @@ struct EdgeJudgement {
   std::vector<int> inscribed;
   // Uniform circles (core/uniform_circles.h), as halfedge loops.
   std::vector<std::vector<int>> circles;
+  // Chord flats' lines (core/chord_flats.h), ascending.
+  std::vector<int> chord_flats;
 
   bool noisy() const { return noise.noisy_edges > 0; }
   // The angle every later stage judges an edge by: its line average where
@@ -206,6 +209,28 @@ void DropRevolvedFolds(const TriMesh& mesh, const MeshMeasures& measures,
   crisp.swap(kept);
 }
 
+// Chord flats' lines (core/chord_flats.h) join the crisp seeds and are no
+// facet lines: after revolved folds, which would read the flat, a chord
+// with every vertex on the cylinder, as a facet of it. They are no rungs
+// either (DetectAllCurves).
+void AddChordFlats(const TriMesh& mesh, const MeshMeasures& measures,
+                   const std::vector<double>& crease, double upper_rad,
+                   EdgeJudgement& j) {
+  const std::vector<int> lines = ChordFlatEdges(
+      mesh, measures, crease, upper_rad,
+      j.noisy() ? &j.noise.noisy_edge : nullptr, j.contrast.crisp);
+  if (lines.empty()) return;
+  j.chord_flats = lines;
+  std::vector<int> crisp, smooth;
+  std::set_union(j.contrast.crisp.begin(), j.contrast.crisp.end(),
+                 lines.begin(), lines.end(), std::back_inserter(crisp));
+  j.contrast.crisp.swap(crisp);
+  std::set_difference(j.contrast.smooth_turning.begin(),
+                      j.contrast.smooth_turning.end(), lines.begin(),
+                      lines.end(), std::back_inserter(smooth));
+  j.contrast.smooth_turning.swap(smooth);
+}
+
 // Ridgeline's stages before the paper's curves, each as its rule says
 // (DetectorThresholds::rules): local noise, line averaging on noisy edges,
 // edge contrast (smooth-turning facet lines flattened, crisp creases found
@@ -251,6 +276,9 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
       DropRevolvedFolds(mesh, measures, crease, t.face_angle.upper_rad,
                         rules.wide_fold_bands, j);
     }
+    if (rules.crisp_seeds && rules.chord_flats) {
+      AddChordFlats(mesh, measures, crease, t.face_angle.upper_rad, j);
+    }
     RIDGELINE_RETURN_IF_ERROR(
         CirclesAndCylinders(mesh, measures, crease, t, control, j));
   }
@@ -283,10 +311,14 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
     crisp.assign(mesh.n_edges(), 0);
     for (int e : j.contrast.crisp) crisp[e] = 1;
   }
+  // Pieces of these are no rungs: edges between two broad flats, and a
+  // chord flat's lines, which meet a flat's end face at the corner where
+  // its outline turns by as little as the line folds.
   std::vector<uint8_t> between_flats;
-  if (!j.contrast.between_flats.empty()) {
+  if (!j.contrast.between_flats.empty() || !j.chord_flats.empty()) {
     between_flats.assign(mesh.n_edges(), 0);
     for (int e : j.contrast.between_flats) between_flats[e] = 1;
+    for (int e : j.chord_flats) between_flats[e] = 1;
   }
   // A curve along a uniform circle goes round it (core/uniform_circles.h).
   const CircleSteps circle_steps(mesh, j.circles);

@@ -59,6 +59,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"overfolded_runs", &Rules::overfolded_runs},
       {"uniform_circles", &Rules::uniform_circles},
       {"profile_circles", &Rules::profile_circles},
+      {"chord_flats", &Rules::chord_flats},
       {"revolved_folds", &Rules::revolved_folds},
       {"wide_fold_bands", &Rules::wide_fold_bands},
       {"fitted_creases", &Rules::fitted_creases},

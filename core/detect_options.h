@@ -143,6 +143,11 @@ struct DetectOptions {
     // next facet ring beside it, seeds a curve whatever its chords read
     // (core/profile_circles.h).
     bool profile_circles = true;
+    // With crisp_seeds: the two lines of a plane band across a cylinder
+    // (a wrench flat), each folding 2.5 times the cylinder's next facet
+    // line beyond it, seed curves: a chord that deep is no facet of that
+    // cylinder (core/chord_flats.h).
+    bool chord_flats = true;
     // With crisp_seeds: a crisp edge whose band (the faces reached across
     // edges below theta_u) lies on one cone or cylinder is a fold of its
     // facets, not crisp (core/revolved_folds.h).

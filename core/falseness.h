@@ -144,7 +144,10 @@ bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
 // an empty `feature` gives false. Nor is a piece whose every edge is
 // flagged in `between_flats` (null: none; broad_flats.h): it lies between
 // two planes of the part, a crease wherever it ends (a knob's 22.5-degree
-// line between two flats, one mesh edge from its skirt to its top cone).
+// line between two flats, one mesh edge from its skirt to its top cone),
+// nor a chord flat's line (chord_flats.h), which meets the flat's end face
+// where the face's outline turns by about the line's own fold (a flat run
+// out through a shaft's end: 26 degrees, under kRungMaxThroughDeg).
 // O(length + valence).
 inline constexpr int kMaxRungEdges = 3;
 inline constexpr double kRungMaxThroughDeg = 30.0;

@@ -47,7 +47,7 @@ const std::vector<std::string> kWithGmsh = {"bent_tab", "countersunk_strap",
 // cast_bracket 1.0, tslot_nut 1.0, clevis_pin 1.0, manifold_block 0.977.
 const std::vector<PartRatchet> kRatchets = {
     {"slit_collar", 1.0, 0},   {"bevel_flange", 1.0, 0},
-    {"bent_tab", 0.9898, 0},   {"d_shaft", 0.9980, 0},
+    {"bent_tab", 0.9898, 0},   {"d_shaft", 1.0, 0},
     {"vee_pulley", 0.9988, 0}, {"countersunk_strap", 1.0, 0},
     {"cast_bracket", 1.0, 0},  {"tslot_nut", 1.0, 0},
     {"clevis_pin", 1.0, 0},    {"manifold_block", 1.0, 0},
@@ -105,8 +105,11 @@ TEST(CadHoldout10Test, EdgeF1HoldsItsRatchets) {
   // (tests/data/chamfered_blocks), gives the manifold block its whole
   // chamfer network, both meshes exact: pooled 0.99928 (chordal 0.99959,
   // coarse 1.0), 15 of 18 exact.
-  EXPECT_GE(f.pooled.F1(), 0.9992);
-  EXPECT_GE(chordal.score.F1(), 0.9995);
+  // Session 15, chord flats (core/chord_flats.h): the shaft's four
+  // 30-degree wrench-flat lines (d_shaft 0.9980 -> 1.0, exact): pooled
+  // 0.99944 (chordal 0.99979), 16 of 18 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9994);
+  EXPECT_GE(chordal.score.F1(), 0.9997);
   EXPECT_GE(coarse.score.F1(), 1.0);
   EXPECT_GE(curvature.score.F1(), 0.9973);
 }

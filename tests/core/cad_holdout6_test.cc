@@ -43,7 +43,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"relief_pin", 1.0, 0},     {"chamfered_housing", 1.0, 0},
     {"blend_corner", 1.0, 0},   {"spotfaced_flange", 1.0, 0},
     {"taper_gib", 0.9957, 0},   {"snail_cam", 1.0, 0},
-    {"embossed_panel", 1.0, 0}, {"nozzle", 0.9959, 0},
+    {"embossed_panel", 1.0, 0}, {"nozzle", 1.0, 0},
     {"ball_stud", 1.0, 0},
 };
 
@@ -99,7 +99,10 @@ TEST(CadHoldout6Test, EdgeF1HoldsItsRatchets) {
   // Session 13's profile_circles (core/profile_circles.h): the angular
   // nozzle's 20-degree cone-to-tip circle, read noisy edge by edge (nozzle
   // 0.9274 -> 0.9959), pooled 0.9994.
-  EXPECT_GE(f.pooled.F1(), 0.9994);
+  // Session 15, chord flats (core/chord_flats.h): the nozzle's four
+  // 30-degree wrench-flat lines (read 33; nozzle 0.9959 -> 1.0, exact),
+  // pooled 0.99957, 16 of 19 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9995);
   EXPECT_GE(f.style.F1(), 0.9987);
 }
 

@@ -44,7 +44,7 @@ const std::vector<std::string> kWithGmsh = {"dead_center", "joggle_strap",
 // joggle_strap 0.979 / 0.979, collet_nut 0.874 / 0.948, step_block 0.990 /
 // 0.997, bearing_retainer 0.966 / 0.966, poppet_valve 0.673 / 0.886.
 const std::vector<PartRatchet> kRatchets = {
-    {"drive_coupling", 1.0, 0},   {"dead_center", 0.9867, 0},
+    {"drive_coupling", 1.0, 0},   {"dead_center", 1.0, 0},
     {"banjo_fitting", 1.0, 0},    {"ramp_plate", 1.0, 0},
     {"spline_stub", 1.0, 0},      {"joggle_strap", 0.9958, 0},
     {"collet_nut", 1.0, 0},       {"step_block", 1.0, 0},
@@ -91,9 +91,13 @@ TEST(CadHoldout9Test, EdgeF1HoldsItsRatchets) {
   // exact; on the BRepMesh mesh each bend is one edge, found but dropped as
   // a rung between the side outlines): pooled 0.9983 (chordal 0.9995,
   // curvature 0.9864), 10 of 13 exact.
-  EXPECT_GE(f.pooled.F1(), 0.9983);
-  EXPECT_GE(chordal.F1(), 0.9995);
-  EXPECT_GE(f.style.F1(), 0.9864);
+  // Session 15, chord flats (core/chord_flats.h): the dead centre's four
+  // 26-degree wrench-flat lines on both meshes (dead_center 0.9868 -> 1.0,
+  // both exact): pooled 0.99981 (chordal 0.99979, curvature 1.0), 12 of 13
+  // exact.
+  EXPECT_GE(f.pooled.F1(), 0.9998);
+  EXPECT_GE(chordal.F1(), 0.9997);
+  EXPECT_GE(f.style.F1(), 1.0);
 }
 
 }  // namespace

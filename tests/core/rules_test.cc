@@ -245,7 +245,9 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout7/flanged_bushing_loose.stl",
       // sector_corners: the chamfered box's corners, where two 45-degree
       // chamfer lines meet two 35.3-degree corner-triangle edges.
-      dir + "/chamfered_blocks/chamfer_box_coarse.stl"};
+      dir + "/chamfered_blocks/chamfer_box_coarse.stl",
+      // chord_flats: the dead centre's four 26-degree wrench-flat lines.
+      dir + "/cad_holdout9/dead_center_chordal.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
