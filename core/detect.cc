@@ -210,9 +210,7 @@ void DropRevolvedFolds(const TriMesh& mesh, const MeshMeasures& measures,
 }
 
 // Chord flats' lines (core/chord_flats.h) join the crisp seeds and are no
-// facet lines: after revolved folds, which would read the flat, a chord
-// with every vertex on the cylinder, as a facet of it. They are no rungs
-// either (DetectAllCurves).
+// facet lines; they are no rungs either (DetectAllCurves).
 void AddChordFlats(const TriMesh& mesh, const MeshMeasures& measures,
                    const std::vector<double>& crease, double upper_rad,
                    EdgeJudgement& j) {
