@@ -44,10 +44,9 @@ struct CurveInputs {
   // null (core/falseness.h, IsShortFalse).
   MedianEdgeLengthOnce* edge_length_unit = nullptr;
   // Edges between two planes of the part as flags by edge index: between
-  // two broad flats (EdgeContrast::between_flats) or sheet bends
-  // (EdgeContrast::sheet_bends); null: none (the broad_flats and
-  // sheet_bends rules off, or no such edge). A piece of them is no rung
-  // (core/falseness.h, IsRung).
+  // two broad flats (EdgeContrast::between_flats), sheet bends
+  // (EdgeContrast::sheet_bends) or a chord flat's lines (core/chord_flats.h);
+  // null: none. A piece of them is no rung (core/falseness.h, IsRung).
   const std::vector<uint8_t>* between_planes = nullptr;
   // The measures (true face angles, face normals) when the fitted_creases
   // or the smooth_folds rule runs, else null: a long-false curve most of

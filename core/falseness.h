@@ -145,9 +145,12 @@ bool IsLongFalse(const TriMesh& mesh, const Subcurve& s,
 // flagged in `between_planes` (null: none): it lies between two planes of
 // the part, a crease wherever it ends: between two broad flats
 // (broad_flats.h; a knob's 22.5-degree line between two flats, one mesh
-// edge from its skirt to its top cone) or a sheet bend (crease_lines.h; a
+// edge from its skirt to its top cone), a sheet bend (crease_lines.h; a
 // joggled strap's 15-degree bend, one edge from one side outline to the
-// other, between a face and the ramp whose far bend goes back).
+// other, between a face and the ramp whose far bend goes back), or a chord
+// flat's line (chord_flats.h), which meets the flat's end face where the
+// face's outline turns by about the line's own fold (a flat run out through
+// a shaft's end: 26 degrees, under kRungMaxThroughDeg).
 // O(length + valence).
 inline constexpr int kMaxRungEdges = 3;
 inline constexpr double kRungMaxThroughDeg = 30.0;

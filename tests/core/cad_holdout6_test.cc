@@ -43,7 +43,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"relief_pin", 1.0, 0},     {"chamfered_housing", 1.0, 0},
     {"blend_corner", 1.0, 0},   {"spotfaced_flange", 1.0, 0},
     {"taper_gib", 0.9957, 0},   {"snail_cam", 1.0, 0},
-    {"embossed_panel", 1.0, 0}, {"nozzle", 0.9959, 0},
+    {"embossed_panel", 1.0, 0}, {"nozzle", 1.0, 0},
     {"ball_stud", 1.0, 0},
 };
 
@@ -103,7 +103,11 @@ TEST(CadHoldout6Test, EdgeF1HoldsItsRatchets) {
   // slotted angle's two 30-degree top bends, each the other's rival across
   // the top face (slotted_angle 0.9959 -> 0.9972, parallelograms 0.9988 ->
   // 0.9992), 16 of 19 exact.
-  EXPECT_GE(f.pooled.F1(), 0.9994);
+  // Session 15, chord flats (core/chord_flats.h): the nozzle's four
+  // 30-degree wrench-flat lines (read 33; nozzle 0.9959 -> 1.0, exact),
+  // pooled 0.99957, 16 of 19 exact.
+  // Both merged: pooled 0.99966 (parallelograms 0.9992), 17 of 19 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9996);
   EXPECT_GE(f.style.F1(), 0.9992);
 }
 

@@ -256,7 +256,9 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/chamfered_blocks/chamfer_box_coarse.stl",
       // far_connectors: the upright's two 30-degree bends, each the
       // other's like rival across the top face.
-      dir + "/cad_holdout6/slotted_angle_parallel.stl"};
+      dir + "/cad_holdout6/slotted_angle_parallel.stl",
+      // chord_flats: the dead centre's four 26-degree wrench-flat lines.
+      dir + "/cad_holdout9/dead_center_chordal.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
