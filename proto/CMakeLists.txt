@@ -1,10 +1,21 @@
 # ridgeline_wire: the generated protobuf/gRPC code for proto/ridgeline/v1,
 # the Draco mesh codec and the proto <-> core conversions. Server and client
 # both link it; core never does.
-add_library(ridgeline_wire
-  draco_codec.cc
+# ridgeline_draco: decoding alone, all that ridgeline-draco-decoder (the
+# child process the server decodes uploads in) links, so it starts fast.
+add_library(ridgeline_draco STATIC
   draco_decode.cc
   draco_header.cc
+  draco_reply.cc
+)
+target_include_directories(ridgeline_draco PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ridgeline_draco
+  PUBLIC ridgeline_core absl::status absl::statusor absl::strings
+  PRIVATE draco::draco)
+ridgeline_strict_warnings(ridgeline_draco)
+
+add_library(ridgeline_wire
+  draco_codec.cc
   grpc_status.cc
   match_conversion.cc
   ridgeline/v1/feature_service.proto
@@ -49,6 +60,7 @@ target_include_directories(ridgeline_wire PUBLIC
 target_link_libraries(ridgeline_wire
   PUBLIC
     ridgeline_core
+    ridgeline_draco
     protobuf::libprotobuf
     gRPC::grpc++
     absl::status

@@ -10,6 +10,7 @@ add_library(ridgeline_server_lib
   detect_reactor.cc
   detect_upload.cc
   feature_service.cc
+  isolated_decode.cc
   logging.cc
   malloc_policy.cc
   match_job.cc
@@ -39,7 +40,14 @@ target_link_libraries(ridgeline_server_lib
 )
 ridgeline_strict_warnings(ridgeline_server_lib)
 
+# The child every upload is decoded in (server/isolated_decode.h), built
+# next to ridgeline-server, where the server looks for it by default.
+add_executable(ridgeline-draco-decoder draco_decoder_main.cc)
+target_link_libraries(ridgeline-draco-decoder PRIVATE ridgeline_draco)
+ridgeline_strict_warnings(ridgeline-draco-decoder)
+
 add_executable(ridgeline-server main.cc)
+add_dependencies(ridgeline-server ridgeline-draco-decoder)
 target_link_libraries(ridgeline-server PRIVATE
   ridgeline_server_lib
   absl::flags

@@ -12,7 +12,9 @@ function(ridgeline_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     RIDGELINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
-    RIDGELINE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    RIDGELINE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    RIDGELINE_DRACO_DECODER="$<TARGET_FILE:ridgeline-draco-decoder>")
+  add_dependencies(${name} ridgeline-draco-decoder)
   ridgeline_strict_warnings(${name})
   if(ARG_ONE_PROCESS)
     add_test(NAME ${name} COMMAND ${name})

@@ -27,6 +27,12 @@ ridgeline_add_test(resources_test SOURCES resources_test.cc LIBS ridgeline_serve
 ridgeline_add_test(memory_budget_test SOURCES memory_budget_test.cc
   LIBS ridgeline_server_lib)
 
+# Decoding in a child process: the real decoder and a misbehaving one
+# (fake_draco_decoder.cc), both real processes.
+add_executable(fake-draco-decoder fake_draco_decoder.cc)
+target_link_libraries(fake-draco-decoder PRIVATE ridgeline_draco)
+ridgeline_strict_warnings(fake-draco-decoder)
+
 # Tests that start real server (and client) processes from the build tree
 # (tests/client uses it too).
 add_library(ridgeline_server_process STATIC server_process.cc server_metrics.cc)
@@ -41,6 +47,13 @@ ridgeline_strict_warnings(ridgeline_server_process)
 add_library(ridgeline_raw_detect STATIC raw_detect.cc)
 target_link_libraries(ridgeline_raw_detect PUBLIC ridgeline_wire absl::time)
 ridgeline_strict_warnings(ridgeline_raw_detect)
+
+ridgeline_add_test(isolated_decode_test SOURCES isolated_decode_test.cc
+  LIBS ridgeline_client_lib ridgeline_server_lib ridgeline_server_process
+       ridgeline_test_fixtures)
+target_compile_definitions(isolated_decode_test PRIVATE
+  RIDGELINE_FAKE_DRACO_DECODER="$<TARGET_FILE:fake-draco-decoder>")
+add_dependencies(isolated_decode_test fake-draco-decoder ridgeline-server)
 
 ridgeline_add_test(service_round_trip_test SOURCES service_round_trip_test.cc
   LIBS ridgeline_client_lib ridgeline_server_process ridgeline_test_fixtures)
