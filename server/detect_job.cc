@@ -5,9 +5,9 @@
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "core/status_macros.h"
-#include "proto/draco_codec.h"
 #include "proto/draco_header.h"
 #include "proto/sha256.h"
+#include "server/isolated_decode.h"
 
 namespace ridgeline {
 namespace {
@@ -39,7 +39,8 @@ absl::Status CheckDeclaredCounts(const DracoDeclaredCounts& declared,
 absl::StatusOr<MeshArrays> DecodeUploadedMesh(const std::string& encoded,
                                               const std::string& sha256,
                                               const MeshLimits& limits,
-                                              double* decode_seconds) {
+                                              double* decode_seconds,
+                                              const StopToken* stop) {
   if (!sha256.empty() && Sha256Digest(encoded) != sha256) {
     return absl::InvalidArgumentError(
         "the mesh bytes do not match the header's sha256");
@@ -48,7 +49,15 @@ absl::StatusOr<MeshArrays> DecodeUploadedMesh(const std::string& encoded,
   RIDGELINE_ASSIGN_OR_RETURN(const DracoDeclaredCounts declared,
                              ReadDracoDeclaredCounts(encoded));
   RIDGELINE_RETURN_IF_ERROR(CheckDeclaredCounts(declared, limits));
-  RIDGELINE_ASSIGN_OR_RETURN(MeshArrays mesh, DecodeDracoMesh(encoded));
+  IsolatedDecodeOptions isolated;
+  isolated.decoder_path = limits.draco_decoder.empty()
+                              ? DefaultDracoDecoderPath()
+                              : limits.draco_decoder;
+  isolated.max_vertices = limits.max_vertices;
+  isolated.max_faces = limits.max_faces;
+  isolated.stop = stop;
+  RIDGELINE_ASSIGN_OR_RETURN(MeshArrays mesh,
+                             DecodeDracoMeshIsolated(encoded, isolated));
   *decode_seconds = absl::ToDoubleSeconds(absl::Now() - decode_start);
   if (static_cast<int64_t>(mesh.positions.size()) > limits.max_vertices) {
     return absl::ResourceExhaustedError(
@@ -80,9 +89,9 @@ absl::StatusOr<DetectionResult> RunDetectJob(const DetectJob& job,
   RIDGELINE_RETURN_IF_ERROR(ValidateDetectOptions(job.options));
   if (control.progress) control.progress("decode", 0.0);
   double decode_seconds = 0;
-  RIDGELINE_ASSIGN_OR_RETURN(
-      MeshArrays mesh,
-      DecodeUploadedMesh(job.encoded, job.sha256, limits, &decode_seconds));
+  RIDGELINE_ASSIGN_OR_RETURN(MeshArrays mesh,
+                             DecodeUploadedMesh(job.encoded, job.sha256, limits,
+                                                &decode_seconds, control.stop));
   RIDGELINE_ASSIGN_OR_RETURN(
       MemoryReservation held,
       ReserveDetectionMemory(limits,

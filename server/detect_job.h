@@ -27,6 +27,9 @@ struct MeshLimits {
   // Set: a decoded mesh's detection must fit in it (see
   // ReserveDetectionMemory).
   MemoryBudget* memory = nullptr;
+  // The ridgeline-draco-decoder that decodes uploads out of this process
+  // (server/isolated_decode.h); empty: DefaultDracoDecoderPath().
+  std::string draco_decoder;
 };
 
 // Holds the memory detecting meshes of these sizes needs
@@ -36,15 +39,20 @@ struct MeshLimits {
 absl::StatusOr<MemoryReservation> ReserveDetectionMemory(
     const MeshLimits& limits, int64_t vertices, int64_t faces);
 
-// Checks `encoded` against `sha256` (if set), decodes and validates the
-// Draco mesh and applies the size caps: what every uploaded mesh goes
-// through. Sets `decode_seconds`. Errors: InvalidArgument (digest mismatch,
-// a malformed buffer or mesh), ResourceExhausted (over a cap, naming it and
-// its flag).
+// Checks `encoded` against `sha256` (if set), checks the counts its header
+// declares against the caps, decodes and validates the Draco mesh in a
+// ridgeline-draco-decoder child (DecodeDracoMeshIsolated: a Draco crash
+// fails this upload, not the server) and applies the size caps: what every
+// uploaded mesh goes through. `stop`, if set, kills the child. Sets
+// `decode_seconds`. Errors: InvalidArgument (digest mismatch, a malformed
+// buffer or mesh, a decoder that crashed on it or replied garbage),
+// ResourceExhausted (over a cap, naming it and its flag), the stop's
+// Cancelled / DeadlineExceeded, Internal (the decoder cannot start).
 absl::StatusOr<MeshArrays> DecodeUploadedMesh(const std::string& encoded,
                                               const std::string& sha256,
                                               const MeshLimits& limits,
-                                              double* decode_seconds);
+                                              double* decode_seconds,
+                                              const StopToken* stop = nullptr);
 
 // The worker's whole task: checks the digest, decodes and validates the
 // mesh, applies the size caps, then runs the core's DetectFeatures. The

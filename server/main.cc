@@ -73,6 +73,10 @@ ABSL_FLAG(int64_t, min_upload_rate, 16 << 10,
           "least this many bytes per second (DEADLINE_EXCEEDED otherwise).");
 ABSL_FLAG(absl::Duration, write_timeout, absl::Seconds(30),
           "A client that takes no response for this long is cancelled.");
+ABSL_FLAG(std::string, draco_decoder, "",
+          "The ridgeline-draco-decoder executable each upload is decoded in "
+          "(a Draco crash then fails one request, not the server); empty: "
+          "the one next to this executable.");
 ABSL_FLAG(std::string, tls_cert, "",
           "PEM certificate chain; with --tls_key, serve TLS only.");
 ABSL_FLAG(std::string, tls_key, "", "PEM private key for --tls_cert.");
@@ -166,6 +170,7 @@ absl::StatusOr<ridgeline::ServerOptions> OptionsFromFlags() {
   o.drain_grace = absl::GetFlag(FLAGS_drain_grace);
   o.metrics_port = absl::GetFlag(FLAGS_metrics_port);
   o.health_port = absl::GetFlag(FLAGS_health_port);
+  o.draco_decoder = absl::GetFlag(FLAGS_draco_decoder);
   if (const std::string budget = absl::GetFlag(FLAGS_memory_budget);
       !budget.empty()) {
     absl::StatusOr<int64_t> bytes = ridgeline::ParseByteSize(budget);

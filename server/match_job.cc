@@ -28,12 +28,12 @@ absl::StatusOr<MatchReport> RunMatchJob(const MatchJob& job,
   RIDGELINE_RETURN_IF_ERROR(ValidateMatchOptions(job.options));
   if (control.progress) control.progress("decode", 0.0);
   double seconds_a = 0, seconds_b = 0;
-  absl::StatusOr<MeshArrays> a =
-      DecodeUploadedMesh(job.a.encoded, job.a.sha256, limits, &seconds_a);
+  absl::StatusOr<MeshArrays> a = DecodeUploadedMesh(
+      job.a.encoded, job.a.sha256, limits, &seconds_a, control.stop);
   if (!a.ok()) return Named("a", a.status());
   if (control.stop != nullptr) RIDGELINE_RETURN_IF_ERROR(control.stop->Check());
-  absl::StatusOr<MeshArrays> b =
-      DecodeUploadedMesh(job.b.encoded, job.b.sha256, limits, &seconds_b);
+  absl::StatusOr<MeshArrays> b = DecodeUploadedMesh(
+      job.b.encoded, job.b.sha256, limits, &seconds_b, control.stop);
   if (!b.ok()) return Named("b", b.status());
   RIDGELINE_ASSIGN_OR_RETURN(
       MemoryReservation held,

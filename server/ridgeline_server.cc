@@ -9,10 +9,12 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
+#include "core/status_macros.h"
 #include "grpcpp/ext/proto_server_reflection_plugin.h"
 #include "grpcpp/health_check_service_interface.h"
 #include "grpcpp/security/server_credentials.h"
 #include "grpcpp/server_builder.h"
+#include "server/isolated_decode.h"
 
 namespace ridgeline {
 namespace {
@@ -77,7 +79,10 @@ absl::StatusOr<std::unique_ptr<RidgelineServer>> RidgelineServer::Start(
     const ServerOptions& options) {
   std::unique_ptr<RidgelineServer> server(new RidgelineServer());
   server->options_ = options;
-  server->service_ = std::make_unique<FeatureService>(options);
+  std::string& decoder = server->options_.draco_decoder;
+  if (decoder.empty()) decoder = DefaultDracoDecoderPath();
+  RIDGELINE_RETURN_IF_ERROR(CheckDracoDecoder(decoder));
+  server->service_ = std::make_unique<FeatureService>(server->options_);
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();

@@ -57,6 +57,11 @@ struct ServerOptions {
   int64_t min_upload_bytes_per_second = 16 << 10;
   absl::Duration write_timeout = absl::Seconds(30);
 
+  // The ridgeline-draco-decoder executable every upload is decoded in
+  // (server/isolated_decode.h); empty: the one next to this process's
+  // executable. The server refuses to start without it.
+  std::string draco_decoder;
+
   std::optional<TlsConfig> tls;
   // Set: every Detect and Match needs `authorization: Bearer <token>` with
   // this token.

@@ -315,7 +315,7 @@ class StreamingCall : public grpc::ServerBidiReactor<Request, Response>,
   // The size caps and memory budget a decoded mesh is held to.
   MeshLimits mesh_limits() const {
     return MeshLimits{options().max_vertices, options().max_faces,
-                      services_.memory};
+                      services_.memory, options().draco_decoder};
   }
   // Holds `bytes` of the memory budget for the upload's buffers until the
   // call finishes; ResourceExhausted (naming --memory_budget) if they do

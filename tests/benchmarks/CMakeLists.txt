@@ -13,7 +13,9 @@ target_link_libraries(ridgeline-bench PRIVATE
   absl::time
   Threads::Threads)
 target_compile_definitions(ridgeline-bench PRIVATE
-  RIDGELINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+  RIDGELINE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+  RIDGELINE_DRACO_DECODER="$<TARGET_FILE:ridgeline-draco-decoder>")
+add_dependencies(ridgeline-bench ridgeline-draco-decoder)
 ridgeline_strict_warnings(ridgeline-bench)
 
 # Google Benchmark of intake alone (arrays -> half-edge mesh), for profiling
@@ -51,4 +53,7 @@ ridgeline_strict_warnings(ridgeline-file-bench)
 add_executable(ridgeline-attack-probe attack_probe.cc)
 target_link_libraries(ridgeline-attack-probe PRIVATE
   ridgeline_core ridgeline_wire ridgeline_server_lib absl::time)
+target_compile_definitions(ridgeline-attack-probe PRIVATE
+  RIDGELINE_DRACO_DECODER="$<TARGET_FILE:ridgeline-draco-decoder>")
+add_dependencies(ridgeline-attack-probe ridgeline-draco-decoder)
 ridgeline_strict_warnings(ridgeline-attack-probe)

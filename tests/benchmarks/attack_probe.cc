@@ -41,8 +41,10 @@ int Bomb() {
   const absl::Time start = absl::Now();
   double decode_seconds = 0;
   const absl::Status status =
-      DecodeUploadedMesh(bomb, "", MeshLimits{20'000'000, 40'000'000},
-                         &decode_seconds)
+      DecodeUploadedMesh(
+          bomb, "",
+          MeshLimits{20'000'000, 40'000'000, nullptr, RIDGELINE_DRACO_DECODER},
+          &decode_seconds)
           .status();
   const double ms = absl::ToDoubleMilliseconds(absl::Now() - start);
   std::printf(

@@ -154,7 +154,8 @@ DetectJob MakeJob(std::string encoded) {
   return job;
 }
 
-constexpr MeshLimits kLimits{int64_t{1} << 40, int64_t{1} << 40};
+const MeshLimits kLimits{int64_t{1} << 40, int64_t{1} << 40, nullptr,
+                         RIDGELINE_DRACO_DECODER};
 
 // The child side of the peak-RSS figure: a fresh process reads the encoded
 // mesh from `path` and runs RunDetectJob on it, as a server does with an
@@ -394,6 +395,7 @@ int Run(int reps, bool quick, int only) {
   // Room for all 8 throughput clients: the default queue (4) would turn
   // two of them away with RESOURCE_EXHAUSTED.
   server_options.queue_length = 8;
+  server_options.draco_decoder = RIDGELINE_DRACO_DECODER;
   std::unique_ptr<RidgelineServer> server =
       OrDie(RidgelineServer::Start(server_options), "server");
   const std::string target = absl::StrCat("127.0.0.1:", server->port());

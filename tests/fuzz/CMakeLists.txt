@@ -8,6 +8,10 @@ add_library(ridgeline_fuzz_targets STATIC
   mesh_reader_target.cc
 )
 target_include_directories(ridgeline_fuzz_targets PUBLIC ${PROJECT_SOURCE_DIR})
+# draco_decode_target decodes in the server's child process, this one.
+target_compile_definitions(ridgeline_fuzz_targets PRIVATE
+  RIDGELINE_DRACO_DECODER="$<TARGET_FILE:ridgeline-draco-decoder>")
+add_dependencies(ridgeline_fuzz_targets ridgeline-draco-decoder)
 target_link_libraries(ridgeline_fuzz_targets PUBLIC
   ridgeline_server_lib ridgeline_wire ridgeline_core)
 ridgeline_strict_warnings(ridgeline_fuzz_targets)
