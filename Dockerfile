@@ -12,7 +12,8 @@ COPY . .
 RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release \
       -DRIDGELINE_BUILD_TESTS=OFF -DRIDGELINE_BUILD_BENCHMARKS=OFF \
  && cmake --build /build -j2 --target ridgeline-server ridgeline \
- && strip /build/server/ridgeline-server /build/client/ridgeline
+ && strip /build/server/ridgeline-server /build/server/ridgeline-draco-decoder \
+          /build/client/ridgeline
 
 # Runtime stage: Debian slim with only the shared libraries the binaries use
 # (no -dev package; deploy/image-ci-test.sh checks).
@@ -25,6 +26,9 @@ RUN apt-get update -qq \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --no-create-home ridgeline
 COPY --from=build /build/server/ridgeline-server /usr/local/bin/ridgeline-server
+# Every upload is decoded in this child (server/isolated_decode.h); the
+# server finds it next to its own executable.
+COPY --from=build /build/server/ridgeline-draco-decoder /usr/local/bin/ridgeline-draco-decoder
 COPY --from=build /build/client/ridgeline /usr/local/bin/ridgeline
 USER 10001
 # gRPC on 50051 (TLS once RIDGELINE_TLS_CERT/KEY are set), plaintext

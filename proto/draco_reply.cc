@@ -145,6 +145,19 @@ absl::StatusOr<MeshArrays> ParseDracoReply(absl::string_view reply,
   return Malformed(absl::StrCat("reply kind ", kind));
 }
 
+std::optional<DracoReplyCounts> PeekDracoReplyCounts(absl::string_view prefix) {
+  ReplyReader reader(prefix);
+  char magic[sizeof(kMagic)];
+  uint32_t kind = 0;
+  DracoReplyCounts counts;
+  if (!reader.Read(&magic) || std::memcmp(magic, kMagic, sizeof(kMagic)) != 0 ||
+      !reader.Read(&kind) || kind != kMeshReply ||
+      !reader.Read(&counts.vertices) || !reader.Read(&counts.faces)) {
+    return std::nullopt;
+  }
+  return counts;
+}
+
 int64_t MaxDracoReplyBytes(int64_t max_vertices, int64_t max_faces) {
   const int64_t error = 2 * sizeof(uint32_t) + kMaxMessageBytes;
   const int64_t mesh = 2 * sizeof(uint64_t) + max_vertices * kVertexBytes +

@@ -2,6 +2,7 @@
 #define RIDGELINE_PROTO_DRACO_REPLY_H_
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "absl/status/statusor.h"
@@ -40,6 +41,15 @@ std::string DecodeToDracoReply(absl::string_view buffer);
 absl::StatusOr<MeshArrays> ParseDracoReply(absl::string_view reply,
                                            int64_t max_vertices,
                                            int64_t max_faces);
+
+// The counts a mesh reply declares, once `prefix` (its first bytes) holds
+// them: so the reader can refuse a mesh over its caps, naming them, before
+// it has read the rest. nullopt for a shorter prefix or another reply.
+struct DracoReplyCounts {
+  uint64_t vertices = 0;
+  uint64_t faces = 0;
+};
+std::optional<DracoReplyCounts> PeekDracoReplyCounts(absl::string_view prefix);
 
 // The largest reply a mesh within the caps can produce, bytes.
 int64_t MaxDracoReplyBytes(int64_t max_vertices, int64_t max_faces);

@@ -58,19 +58,9 @@ absl::StatusOr<MeshArrays> DecodeUploadedMesh(const std::string& encoded,
   isolated.stop = stop;
   RIDGELINE_ASSIGN_OR_RETURN(MeshArrays mesh,
                              DecodeDracoMeshIsolated(encoded, isolated));
+  // The caps on the decoded mesh were applied to the child's reply, before
+  // it was read (DecodeDracoMeshIsolated).
   *decode_seconds = absl::ToDoubleSeconds(absl::Now() - decode_start);
-  if (static_cast<int64_t>(mesh.positions.size()) > limits.max_vertices) {
-    return absl::ResourceExhaustedError(
-        absl::StrCat("the mesh has ", mesh.positions.size(),
-                     " vertices; this server accepts at most ",
-                     limits.max_vertices, " (--max_vertices)"));
-  }
-  if (static_cast<int64_t>(mesh.triangles.size()) > limits.max_faces) {
-    return absl::ResourceExhaustedError(
-        absl::StrCat("the mesh has ", mesh.triangles.size(),
-                     " faces; this server accepts at most ", limits.max_faces,
-                     " (--max_faces)"));
-  }
   return mesh;
 }
 

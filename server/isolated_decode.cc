@@ -13,6 +13,7 @@
 #include <cerrno>
 #include <climits>
 #include <cstring>
+#include <optional>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
@@ -132,6 +133,26 @@ absl::Status StopStatus(const IsolatedDecodeOptions& options,
   return absl::OkStatus();
 }
 
+// ResourceExhausted, naming the cap and its flag, once the start of
+// `reply` declares a mesh over the caps: the rest is not worth reading.
+absl::Status CheckCounts(absl::string_view reply,
+                         const IsolatedDecodeOptions& options) {
+  const std::optional<DracoReplyCounts> counts = PeekDracoReplyCounts(reply);
+  if (!counts.has_value()) return absl::OkStatus();
+  if (counts->vertices > static_cast<uint64_t>(options.max_vertices)) {
+    return absl::ResourceExhaustedError(
+        absl::StrCat("the mesh has ", counts->vertices,
+                     " vertices; this server accepts at most ",
+                     options.max_vertices, " (--max_vertices)"));
+  }
+  if (counts->faces > static_cast<uint64_t>(options.max_faces)) {
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "the mesh has ", counts->faces, " faces; this server accepts at most ",
+        options.max_faces, " (--max_faces)"));
+  }
+  return absl::OkStatus();
+}
+
 // Writes `input` to `to_child` and reads `from_child` to its end, both
 // non-blocking under one poll, so a child that answers before it has read
 // everything cannot deadlock us. Stops at `max_reply` bytes, or when
@@ -170,6 +191,7 @@ absl::Status Exchange(absl::string_view input, int to_child, int from_child,
                        " bytes a mesh within the caps needs"));
     }
     reply->append(chunk, static_cast<size_t>(got));
+    if (absl::Status s = CheckCounts(*reply, options); !s.ok()) return s;
   }
 }
 

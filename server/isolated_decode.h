@@ -17,7 +17,8 @@ namespace ridgeline {
 struct IsolatedDecodeOptions {
   // The ridgeline-draco-decoder executable (server/draco_decoder_main.cc).
   std::string decoder_path;
-  // Caps on the reply: a bigger mesh is refused as a malformed reply.
+  // Caps on the decoded mesh, checked on the counts at the start of the
+  // reply, before the rest is read (ResourceExhausted naming the flag).
   int64_t max_vertices = 0;
   int64_t max_faces = 0;
   // Set: its stop or deadline kills the child.
@@ -36,7 +37,9 @@ struct IsolatedDecodeOptions {
 // Errors: those of DecodeDracoMesh; InvalidArgument "malformed Draco mesh:
 // the decoder crashed on it (signal N ...)" for a child killed by a
 // signal, naming the exit status for a failed one, "malformed decoder
-// reply: ..." for a reply that does not parse or breaks the caps; the
+// reply: ..." for a reply that does not parse; ResourceExhausted for a
+// mesh over `max_vertices` / `max_faces` (naming --max_vertices /
+// --max_faces); the
 // stop's Cancelled / DeadlineExceeded, or DeadlineExceeded past
 // `time_limit` (the child is killed); Internal when the decoder cannot be
 // started (naming the path). Cost: one process spawn (~1-3 ms) plus two

@@ -144,6 +144,20 @@ TEST(IsolatedDecodeTest, BadRepliesAndExitsAreRefused) {
   }
 }
 
+TEST(IsolatedDecodeTest, AMeshOverTheCapsIsNamedBeforeItIsRead) {
+  const std::string box =
+      Encode(BoxWithCylinder(24).mesh, DracoMethod::kEdgebreaker);
+  IsolatedDecodeOptions options = Options(RIDGELINE_DRACO_DECODER);
+  options.max_vertices = 10;
+  const absl::Status vertices = DecodeDracoMeshIsolated(box, options).status();
+  EXPECT_EQ(vertices.code(), absl::StatusCode::kResourceExhausted);
+  EXPECT_THAT(vertices.message(), HasSubstr("at most 10 (--max_vertices)"));
+  options = Options(RIDGELINE_DRACO_DECODER);
+  options.max_faces = 10;
+  EXPECT_THAT(DecodeDracoMeshIsolated(box, options).status().message(),
+              HasSubstr("at most 10 (--max_faces)"));
+}
+
 TEST(IsolatedDecodeTest, AMissingDecoderIsNamed) {
   const std::string missing = MakeTempDir("no_decoder") + "/nothing";
   const absl::Status status =
