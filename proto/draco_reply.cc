@@ -114,15 +114,21 @@ std::string EncodeDracoReply(const absl::StatusOr<MeshArrays>& decoded) {
     return out;
   }
   const MeshArrays& mesh = *decoded;
-  Append(kMeshReply, &out);
-  Append(static_cast<uint64_t>(mesh.positions.size()), &out);
-  Append(static_cast<uint64_t>(mesh.triangles.size()), &out);
+  out = DracoMeshReplyHeader(mesh);
   out.reserve(out.size() + mesh.positions.size() * kVertexBytes +
               mesh.triangles.size() * kFaceBytes);
   out.append(reinterpret_cast<const char*>(mesh.positions.data()),
              mesh.positions.size() * kVertexBytes);
   out.append(reinterpret_cast<const char*>(mesh.triangles.data()),
              mesh.triangles.size() * kFaceBytes);
+  return out;
+}
+
+std::string DracoMeshReplyHeader(const MeshArrays& mesh) {
+  std::string out(kMagic, sizeof(kMagic));
+  Append(kMeshReply, &out);
+  Append(static_cast<uint64_t>(mesh.positions.size()), &out);
+  Append(static_cast<uint64_t>(mesh.triangles.size()), &out);
   return out;
 }
 

@@ -27,6 +27,10 @@ namespace ridgeline {
 // Nothing may follow.
 std::string EncodeDracoReply(const absl::StatusOr<MeshArrays>& decoded);
 
+// The start of a mesh reply, which the arrays' bytes follow: the child
+// writes them from the arrays rather than copying a 1M-face mesh's 24 MiB.
+std::string DracoMeshReplyHeader(const MeshArrays& mesh);
+
 // Runs DecodeDracoMesh on `buffer` and encodes its outcome: the child's
 // whole job, shared with the test decoders.
 std::string DecodeToDracoReply(absl::string_view buffer);

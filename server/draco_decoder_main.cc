@@ -17,6 +17,8 @@
 #include <cstdint>
 #include <string>
 
+#include "absl/strings/string_view.h"
+#include "proto/draco_codec.h"
 #include "proto/draco_header.h"
 #include "proto/draco_reply.h"
 
@@ -52,7 +54,7 @@ bool ReadAll(int fd, std::string* out) {
   }
 }
 
-bool WriteAll(int fd, const std::string& bytes) {
+bool WriteAll(int fd, absl::string_view bytes) {
   size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = write(fd, bytes.data() + done, bytes.size() - done);
@@ -87,5 +89,19 @@ int main() {
   std::string buffer;
   if (!ReadAll(STDIN_FILENO, &buffer)) return 2;
   LimitResources(buffer);
-  return WriteAll(STDOUT_FILENO, ridgeline::DecodeToDracoReply(buffer)) ? 0 : 3;
+  const absl::StatusOr<ridgeline::MeshArrays> mesh =
+      ridgeline::DecodeDracoMesh(buffer);
+  if (!mesh.ok()) {
+    return WriteAll(STDOUT_FILENO, ridgeline::EncodeDracoReply(mesh)) ? 0 : 3;
+  }
+  // The arrays' bytes as EncodeDracoReply lays them out, without the copy.
+  const bool written =
+      WriteAll(STDOUT_FILENO, ridgeline::DracoMeshReplyHeader(*mesh)) &&
+      WriteAll(STDOUT_FILENO,
+               {reinterpret_cast<const char*>(mesh->positions.data()),
+                mesh->positions.size() * sizeof(mesh->positions[0])}) &&
+      WriteAll(STDOUT_FILENO,
+               {reinterpret_cast<const char*>(mesh->triangles.data()),
+                mesh->triangles.size() * sizeof(mesh->triangles[0])});
+  return written ? 0 : 3;
 }

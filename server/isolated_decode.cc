@@ -153,6 +153,39 @@ absl::Status CheckCounts(absl::string_view reply,
   return absl::OkStatus();
 }
 
+// Reads what `from_child` has into the end of `reply`, straight into
+// place (a 1M-face reply is 24 MiB); true at the end of the reply. Past
+// `max_reply` bytes, or over the caps, an error.
+absl::StatusOr<bool> ReadSome(int from_child, int64_t max_reply,
+                              const IsolatedDecodeOptions& options,
+                              std::string* reply) {
+  constexpr int64_t kReadBytes = int64_t{1} << 20;
+  const size_t used = reply->size();
+  const bool had_counts = PeekDracoReplyCounts(*reply).has_value();
+  reply->resize(used +
+                static_cast<size_t>(std::min(
+                    kReadBytes, max_reply + 1 - static_cast<int64_t>(used))));
+  const ssize_t got =
+      read(from_child, reply->data() + used, reply->size() - used);
+  reply->resize(used + static_cast<size_t>(std::max<ssize_t>(got, 0)));
+  if (got == 0) return true;
+  // EAGAIN: nothing yet. Another error: the reply so far is judged as is.
+  if (got < 0) return errno != EAGAIN && errno != EINTR;
+  if (static_cast<int64_t>(reply->size()) > max_reply) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("malformed decoder reply: longer than the ", max_reply,
+                     " bytes a mesh within the caps needs"));
+  }
+  RIDGELINE_RETURN_IF_ERROR(CheckCounts(*reply, options));
+  const std::optional<DracoReplyCounts> counts = PeekDracoReplyCounts(*reply);
+  if (!had_counts && counts.has_value()) {
+    // Within the caps, so bounded by max_reply: one allocation, no regrowth.
+    reply->reserve(std::min<uint64_t>(
+        max_reply, 32 + 24 * counts->vertices + 12 * counts->faces));
+  }
+  return false;
+}
+
 // Writes `input` to `to_child` and reads `from_child` to its end, both
 // non-blocking under one poll, so a child that answers before it has read
 // everything cannot deadlock us. Stops at `max_reply` bytes, or when
@@ -162,7 +195,6 @@ absl::Status Exchange(absl::string_view input, int to_child, int from_child,
                       absl::Time give_up, std::string* reply) {
   Fd input_end(to_child);
   size_t written = 0;
-  char chunk[1 << 16];
   while (true) {
     if (absl::Status s = StopStatus(options, give_up); !s.ok()) return s;
     pollfd fds[2] = {{from_child, POLLIN, 0}, {input_end.get(), POLLOUT, 0}};
@@ -179,19 +211,9 @@ absl::Status Exchange(absl::string_view input, int to_child, int from_child,
       }
     }
     if (fds[0].revents == 0) continue;
-    const ssize_t got = read(from_child, chunk, sizeof(chunk));
-    if (got == 0) return absl::OkStatus();
-    if (got < 0) {
-      if (errno == EAGAIN || errno == EINTR) continue;
-      return absl::OkStatus();  // The reply so far is judged as it is.
-    }
-    if (static_cast<int64_t>(reply->size()) + got > max_reply) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("malformed decoder reply: longer than the ", max_reply,
-                       " bytes a mesh within the caps needs"));
-    }
-    reply->append(chunk, static_cast<size_t>(got));
-    if (absl::Status s = CheckCounts(*reply, options); !s.ok()) return s;
+    RIDGELINE_ASSIGN_OR_RETURN(const bool done,
+                               ReadSome(from_child, max_reply, options, reply));
+    if (done) return absl::OkStatus();
   }
 }
 
@@ -232,6 +254,9 @@ absl::StatusOr<MeshArrays> DecodeDracoMeshIsolated(
   child_stdout.Reset();
   fcntl(to_child.get(), F_SETFL, O_NONBLOCK);
   fcntl(from_child.get(), F_SETFL, O_NONBLOCK);
+  // Fewer wake-ups for a big reply (the default pipe holds 64 KiB); the
+  // system's cap may refuse, which costs only speed.
+  fcntl(from_child.get(), F_SETPIPE_SZ, 1 << 20);
   std::string reply;
   absl::Status exchanged =
       Exchange(buffer, to_child.Release(), from_child.get(),

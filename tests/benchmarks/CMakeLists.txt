@@ -57,3 +57,13 @@ target_compile_definitions(ridgeline-attack-probe PRIVATE
   RIDGELINE_DRACO_DECODER="$<TARGET_FILE:ridgeline-draco-decoder>")
 add_dependencies(ridgeline-attack-probe ridgeline-draco-decoder)
 ridgeline_strict_warnings(ridgeline-attack-probe)
+
+# ridgeline-isolation-bench: decoding in the server's child process against
+# decoding in process (server/isolated_decode.h), wall and CPU.
+add_executable(ridgeline-isolation-bench isolation_bench.cc)
+target_link_libraries(ridgeline-isolation-bench PRIVATE
+  ridgeline_test_fixtures ridgeline_server_lib ridgeline_wire absl::time)
+target_compile_definitions(ridgeline-isolation-bench PRIVATE
+  RIDGELINE_DRACO_DECODER="$<TARGET_FILE:ridgeline-draco-decoder>")
+add_dependencies(ridgeline-isolation-bench ridgeline-draco-decoder)
+ridgeline_strict_warnings(ridgeline-isolation-bench)
