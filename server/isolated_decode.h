@@ -39,11 +39,11 @@ struct IsolatedDecodeOptions {
 // signal, naming the exit status for a failed one, "malformed decoder
 // reply: ..." for a reply that does not parse; ResourceExhausted for a
 // mesh over `max_vertices` / `max_faces` (naming --max_vertices /
-// --max_faces); the
-// stop's Cancelled / DeadlineExceeded, or DeadlineExceeded past
-// `time_limit` (the child is killed); Internal when the decoder cannot be
-// started (naming the path). Cost: one process spawn (~1-3 ms) plus two
-// pipe copies of the data on top of the decoding.
+// --max_faces); the stop's Cancelled / DeadlineExceeded, or
+// DeadlineExceeded past `time_limit` (the child is killed); Internal when
+// the decoder cannot be started (naming the path). Cost: one process spawn (~5
+// ms CPU, the decoder's dynamic linking) plus the pipe copies and the child's
+// fresh pages: ridgeline-isolation-bench measured +125 ms CPU on 1M faces.
 absl::StatusOr<MeshArrays> DecodeDracoMeshIsolated(
     absl::string_view buffer, const IsolatedDecodeOptions& options);
 
