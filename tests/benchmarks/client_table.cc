@@ -26,7 +26,8 @@
 namespace ridgeline {
 namespace {
 
-constexpr MeshLimits kLimits{int64_t{1} << 40, int64_t{1} << 40};
+const MeshLimits kLimits{int64_t{1} << 40, int64_t{1} << 40, nullptr,
+                         RIDGELINE_DRACO_DECODER};
 constexpr int kClientCounts[] = {1, 2, 8};
 constexpr absl::Duration kSlice = absl::Seconds(1);
 
