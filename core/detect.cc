@@ -245,8 +245,9 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
                           rules.broad_flats, rules.apart_strong_neighbours,
                           rules.along_faces, rules.noise_scaled_floor,
                           rules.far_rims, rules.disk_rims, rules.ended_lines,
+                          rules.ended_lines && rules.unlike_sides,
                           rules.smooth_turning && rules.overfolded_runs,
-                          rules.ended_lines && rules.unlike_sides}));
+                          rules.trough_middles}));
     if (rules.crisp_seeds && rules.revolved_folds) {
       DropRevolvedFolds(mesh, measures, crease, t.face_angle.upper_rad,
                         rules.wide_fold_bands, j);

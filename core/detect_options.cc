@@ -57,6 +57,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"far_rims", &Rules::far_rims},
       {"disk_rims", &Rules::disk_rims},
       {"overfolded_runs", &Rules::overfolded_runs},
+      {"trough_middles", &Rules::trough_middles},
       {"uniform_circles", &Rules::uniform_circles},
       {"profile_circles", &Rules::profile_circles},
       {"revolved_folds", &Rules::revolved_folds},

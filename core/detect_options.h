@@ -133,6 +133,11 @@ struct DetectOptions {
     // twice as far as the mesh's typical facet line is a prism's corner
     // line, not smooth-turning (core/overfolded_runs.h).
     bool overfolded_runs = true;
+    // With smooth_turning: a clean middle folding at most 1 / sqrt(2) of both
+    // its like neighbours (a turned part's chamfer line between the
+    // chamfer's other line and a bore chamfer's) is no facet run's middle
+    // (core/trough_middles.h).
+    bool trough_middles = true;
     // With crisp_seeds: a closed circle of chords folding alike, in one
     // plane at one radius, that no facet run beside it outfolds, seeds a
     // curve however shallow (core/uniform_circles.h).

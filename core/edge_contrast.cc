@@ -17,6 +17,7 @@
 #include "core/overfolded_runs.h"
 #include "core/status_macros.h"
 #include "core/straight_lines.h"
+#include "core/trough_middles.h"
 
 namespace ridgeline {
 namespace {
@@ -99,11 +100,11 @@ bool IsLine(const TriMesh& mesh, const std::vector<double>& angle,
 // them): on each side a neighbour at least theta_u (`upper`) sharp, with
 // nothing between that the across search stops at, at least kFramedAspect
 // times as far from the edge as its straight line (LineEndArriving) is
-// long? Such a line is where
-// two planar faces meet, each bounded by real creases and broad for the
-// line (a rib's sloped top meeting the plate at its toe, a roof's ridge);
-// it need not go on at its ends (IsLine) to be a crease, since no smooth
-// surface is cut into two broad flat facets between two sharp creases. A
+// long? Such a line is where two planar faces meet, each bounded by real
+// creases and broad for the line (a rib's sloped top meeting the plate at
+// its toe, a roof's ridge); it need not go on at its ends (IsLine) to be a
+// crease, since no smooth surface is cut into two broad flat facets between
+// two sharp creases. A
 // facet line of a coarse curved surface has a like facet line across it on
 // some side, which is not theta_u-strong or lies closer than its facets are
 // long; a diagonal across a narrow chamfer band between the band's two
@@ -130,9 +131,7 @@ double LineDistance(const TriMesh& mesh, int e, int g) {
   return len > 0 ? OpenMesh::cross(mid - p, dir).norm() / len : 0;
 }
 
-// An edge with a similar neighbour, which side(s) it is on, and the wider
-// of its two bands.
-using Candidate = RunCandidate;
+using Candidate = RunCandidate;  // overfolded_runs.h
 
 // An edge that may be crisp, with what lies across it on each side.
 struct Contender {
@@ -194,11 +193,8 @@ std::vector<double> SteepLineLengths(const TriMesh& mesh,
 // kOpenRunMaxDeg, or a strip (its line at least kStripAspect times as long
 // as its bands are wide) that is one of three strip middles in a row across
 // (itself, a middle beside it, and a middle beyond that or on its other
-// side). Four parallel 45-degree lines (a ring's outer chamfer, its narrow
-// top and its inner chamfer) have two middles side by side; a coarse
-// hexagonal or octagonal cylinder has all its lines, and keeps three in a
-// row where noise spoils one; a hexagonal nut's corners are shorter than
-// its faces are wide. `candidates` ascend by edge.
+// side; header). A coarse octagonal cylinder keeps three in a row where
+// noise spoils one. `candidates` ascend by edge.
 void MarkSteadyMiddles(const TriMesh& mesh,
                        const std::vector<Candidate>& candidates,
                        const std::vector<double>& angle,
@@ -247,13 +243,17 @@ void MarkSteadyMiddles(const TriMesh& mesh,
 }
 
 // Smooth-turning edges (header) from the candidates, ascending by edge:
-// the steady middles and the candidates beside one.
+// the steady middles and those beside one; with `troughs`, no trough
+// (trough_middles.h) is a middle.
 std::vector<int> SmoothTurning(const TriMesh& mesh,
                                const std::vector<Candidate>& candidates,
-                               const std::vector<double>& angle) {
+                               const std::vector<double>& angle, bool troughs,
+                               const std::vector<uint8_t>* noisy_edge) {
   std::vector<uint8_t> smooth(mesh.n_edges(), 0);
   for (const Candidate& c : candidates) {
-    if (c.side[0] >= 0 && c.side[1] >= 0) smooth[c.edge] = 2;
+    if (c.side[0] >= 0 && c.side[1] >= 0 &&
+        !(troughs && IsTroughMiddle(angle, noisy_edge, c.edge, c.side)))
+      smooth[c.edge] = 2;
   }
   MarkSteadyMiddles(mesh, candidates, angle, smooth);
   std::vector<int> out;
@@ -571,8 +571,7 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
   EdgeContrast out;
   std::vector<Contender> contenders;
   std::vector<Candidate> candidates;
-  // The scan apart from the judging: in one loop with it, the index lives
-  // on the stack and the scan of every edge costs three times as much.
+  // Scanned apart from the judging: in one loop, the scan costs 3 times.
   std::vector<int> judged;
   const size_t n_edges = mesh.n_edges();
   for (size_t e = 0; e < n_edges; ++e) {
@@ -585,7 +584,8 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     if (i % kCheckEvery == 0) RIDGELINE_RETURN_IF_ERROR(CheckStop(stop));
     judge.Judge(judged[i], contenders, candidates);
   }
-  out.smooth_turning = SmoothTurning(mesh, candidates, angle);
+  out.smooth_turning =
+      SmoothTurning(mesh, candidates, angle, rules.trough_middles, noisy_edge);
   if (rules.overfolded_runs) {
     DropOverfolded(candidates, angle, noisy_edge, face.upper_rad,
                    out.smooth_turning);

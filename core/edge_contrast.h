@@ -59,6 +59,8 @@ namespace ridgeline {
 // hexagonal cylinder has nothing but middles, a hexagonal nut's corners
 // are shorter than its faces are wide. Smooth-turning edges are the steady
 // middles and the similar neighbours of steady middles (a run's ends).
+// With trough_middles, a clean middle folding at most 1 / kTroughRatio of
+// each like neighbour is none (trough_middles.h): a turned part's chamfer.
 // Similar: face angles within a factor kSimilarRatio, both below
 // kSmoothMaxDeg (a box's 90-degree edges are never taken for a 4-sided
 // cylinder), same convexity. Runs of two are kept: a chamfer between two
@@ -189,6 +191,9 @@ struct ContrastRules {
   // Smooth-turning edges folding and standing off their chords far beyond
   // the mesh's own facet lines are prism corners (overfolded_runs.h).
   bool overfolded_runs = false;
+  // A clean middle flatter than both its like neighbours is a chamfer's
+  // line, no run's middle (trough_middles.h).
+  bool trough_middles = false;
 };
 
 // Do edges e and other have an end in common? The ends are those of their

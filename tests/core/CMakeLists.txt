@@ -75,6 +75,7 @@ ridgeline_add_test(second_look_test SOURCES second_look_test.cc LIBS ridgeline_c
 ridgeline_add_test(straight_lines_test SOURCES straight_lines_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(smooth_turning_test SOURCES smooth_turning_test.cc LIBS ridgeline_core)
+ridgeline_add_test(trough_middles_test SOURCES trough_middles_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(inscribed_cylinder_test SOURCES inscribed_cylinder_test.cc LIBS ridgeline_core)
 ridgeline_add_test(revolved_folds_test SOURCES revolved_folds_test.cc LIBS ridgeline_core)
 ridgeline_add_test(turn_corners_test SOURCES turn_corners_test.cc LIBS ridgeline_core)
@@ -104,6 +105,8 @@ ridgeline_add_test(cad_holdout9_test SOURCES cad_holdout9_test.cc
 ridgeline_add_test(cad_holdout10_test SOURCES cad_holdout10_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(cad_holdout11_test SOURCES cad_holdout11_test.cc
+  LIBS ridgeline_test_fixtures)
+ridgeline_add_test(turned_chamfers_test SOURCES turned_chamfers_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(chamfered_blocks_test SOURCES chamfered_blocks_test.cc
   LIBS ridgeline_test_fixtures)
