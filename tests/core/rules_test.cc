@@ -245,7 +245,10 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout7/flanged_bushing_loose.stl",
       // sector_corners: the chamfered box's corners, where two 45-degree
       // chamfer lines meet two 35.3-degree corner-triangle edges.
-      dir + "/chamfered_blocks/chamfer_box_coarse.stl"};
+      dir + "/chamfered_blocks/chamfer_box_coarse.stl",
+      // trough_middles: the tube end's 30-degree entry-chamfer line, with
+      // its 60-degree line and the bore chamfer's 45 across its faces.
+      dir + "/turned_chamfers/tube_end_chordal.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
