@@ -227,6 +227,7 @@ ContrastRules ContrastRulesOf(const DetectOptions::Rules& rules) {
   c.flanked_edges = rules.ended_lines && rules.flanked_edges;
   c.sheet_bends = rules.ended_lines && rules.sheet_bends;
   c.overfolded_runs = rules.smooth_turning && rules.overfolded_runs;
+  c.trough_middles = rules.trough_middles;
   return c;
 }
 
@@ -248,6 +249,24 @@ void AddChordFlats(const TriMesh& mesh, const MeshMeasures& measures,
                       j.contrast.smooth_turning.end(), lines.begin(),
                       lines.end(), std::back_inserter(smooth));
   j.contrast.smooth_turning.swap(smooth);
+}
+
+// Edges whose pieces are no rungs, as flags by edge index (empty: none):
+// edges between two broad flats, sheet bends, and a chord flat's lines,
+// which meet a flat's end face at the corner where its outline turns by as
+// little as the line folds.
+std::vector<uint8_t> BetweenPlanes(const TriMesh& mesh,
+                                   const EdgeJudgement& j) {
+  std::vector<uint8_t> flags;
+  if (j.contrast.between_flats.empty() && j.contrast.sheet_bends.empty() &&
+      j.chord_flats.empty()) {
+    return flags;
+  }
+  flags.assign(mesh.n_edges(), 0);
+  for (int e : j.contrast.between_flats) flags[e] = 1;
+  for (int e : j.contrast.sheet_bends) flags[e] = 1;
+  for (int e : j.chord_flats) flags[e] = 1;
+  return flags;
 }
 
 // Ridgeline's stages before the paper's curves, each as its rule says
@@ -324,17 +343,7 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
     crisp.assign(mesh.n_edges(), 0);
     for (int e : j.contrast.crisp) crisp[e] = 1;
   }
-  // Pieces of these are no rungs: edges between two broad flats, sheet
-  // bends, and a chord flat's lines, which meet a flat's end face at the
-  // corner where its outline turns by as little as the line folds.
-  std::vector<uint8_t> between_planes;
-  if (!j.contrast.between_flats.empty() || !j.contrast.sheet_bends.empty() ||
-      !j.chord_flats.empty()) {
-    between_planes.assign(mesh.n_edges(), 0);
-    for (int e : j.contrast.between_flats) between_planes[e] = 1;
-    for (int e : j.contrast.sheet_bends) between_planes[e] = 1;
-    for (int e : j.chord_flats) between_planes[e] = 1;
-  }
+  const std::vector<uint8_t> between_planes = BetweenPlanes(mesh, j);
   // A curve along a uniform circle goes round it (core/uniform_circles.h).
   const CircleSteps circle_steps(mesh, j.circles);
   const std::vector<uint8_t> circle = j.circles.empty()

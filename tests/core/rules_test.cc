@@ -258,7 +258,11 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       // other's like rival across the top face.
       dir + "/cad_holdout6/slotted_angle_parallel.stl",
       // chord_flats: the dead centre's four 26-degree wrench-flat lines.
-      dir + "/cad_holdout9/dead_center_chordal.stl"};
+      dir + "/cad_holdout9/dead_center_chordal.stl",
+
+      // trough_middles: the tube end's 30-degree entry-chamfer line, with
+      // its 60-degree line and the bore chamfer's 45 across its faces.
+      dir + "/turned_chamfers/tube_end_chordal.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
