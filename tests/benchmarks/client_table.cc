@@ -31,15 +31,6 @@ const MeshLimits kLimits{int64_t{1} << 40, int64_t{1} << 40, nullptr,
 constexpr int kClientCounts[] = {1, 2, 8};
 constexpr absl::Duration kSlice = absl::Seconds(1);
 
-// CPU seconds of every thread of this process so far.
-double CpuSeconds() {
-  rusage usage;
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(usage.ru_utime.tv_usec +
-                                    usage.ru_stime.tv_usec);
-}
-
 // The small mesh (BoxWithCylinder(80), 9,440 triangles) as a client sends
 // it; the same bytes in both processes.
 DetectJob SmallJob() {
@@ -53,14 +44,14 @@ DetectJob SmallJob() {
 ClientRate InProcessRate(const DetectJob& job) {
   OrDie(RunDetectJob(job, kLimits, {}), "warm-up");
   int64_t done = 0;
-  const double cpu = CpuSeconds();
+  const double cpu = ProcessCpuSeconds();
   const absl::Time start = absl::Now();
   while (absl::Now() - start < kSlice) {
     OrDie(RunDetectJob(job, kLimits, {}), "job");
     ++done;
   }
   const double seconds = absl::ToDoubleSeconds(absl::Now() - start);
-  const double used = CpuSeconds() - cpu;
+  const double used = ProcessCpuSeconds() - cpu;
   ClientRate rate;
   rate.per_second = static_cast<double>(done) / seconds;
   rate.server_cpu_per_request = used / static_cast<double>(done);
@@ -81,12 +72,12 @@ ClientRate ChildRate(const std::string& self, const std::string& target,
   long long done = 0, failed = 0;
   double child_cpu = 0, child_wall = 0;
   int got = std::fscanf(pipe, "%15s", ready);
-  const double cpu = CpuSeconds();
+  const double cpu = ProcessCpuSeconds();
   const absl::Time start = absl::Now();
   got += std::fscanf(pipe, "%lld %lld %lf %lf", &done, &failed, &child_cpu,
                      &child_wall);
   const double seconds = absl::ToDoubleSeconds(absl::Now() - start);
-  const double used = CpuSeconds() - cpu;
+  const double used = ProcessCpuSeconds() - cpu;
   pclose(pipe);
   if (got != 5 || done <= 0 || child_wall <= 0) {
     OrDie<int>(absl::InternalError("no report"), "clients child");
@@ -199,7 +190,7 @@ int ClientsChild(const std::string& spec) {
   std::atomic<int64_t> done{0}, failed{0};
   std::printf("ready\n");
   std::fflush(stdout);
-  const double cpu = CpuSeconds();
+  const double cpu = ProcessCpuSeconds();
   const absl::Time start = absl::Now();
   const absl::Time end = start + absl::Milliseconds(ms);
   std::vector<std::thread> threads;
@@ -214,7 +205,8 @@ int ClientsChild(const std::string& spec) {
   for (std::thread& t : threads) t.join();
   const double wall = absl::ToDoubleSeconds(absl::Now() - start);
   std::printf("%lld %lld %.6f %.6f\n", static_cast<long long>(done.load()),
-              static_cast<long long>(failed.load()), CpuSeconds() - cpu, wall);
+              static_cast<long long>(failed.load()), ProcessCpuSeconds() - cpu,
+              wall);
   std::fflush(stdout);
   return 0;
 }

@@ -79,18 +79,6 @@ struct ProcessRun {
   double peak_mb = 0;
 };
 
-double CpuSeconds(const rusage& u) {
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-// CPU seconds of every thread of this process so far.
-double SelfCpuSeconds() {
-  rusage usage;
-  getrusage(RUSAGE_SELF, &usage);
-  return CpuSeconds(usage);
-}
-
 // Runs argv to completion; wall time and peak RSS. Output to /dev/null.
 ProcessRun RunProcess(const std::vector<std::string>& args) {
   std::vector<char*> argv;
@@ -137,18 +125,18 @@ void TimeArrays(const MeshArrays& arrays, int reps, Row& row) {
   for (int r = 0; r < reps; ++r) {
     absl::StatusOr<IntakeMesh> built;
     absl::Time start = absl::Now();
-    double cpu = SelfCpuSeconds();
+    double cpu = ProcessCpuSeconds();
     built = BuildIntakeMesh(arrays);
     intake.push_back(absl::ToDoubleSeconds(absl::Now() - start));
-    intake_cpu.push_back(SelfCpuSeconds() - cpu);
+    intake_cpu.push_back(ProcessCpuSeconds() - cpu);
     if (!built.ok()) OrDie(std::move(built), "intake");
     start = absl::Now();
-    cpu = SelfCpuSeconds();
+    cpu = ProcessCpuSeconds();
     OrDie(ComputeMeasures(built->mesh, built->non_manifold_edge,
                           built->normal_source_face),
           "measures");
     measures.push_back(absl::ToDoubleSeconds(absl::Now() - start));
-    measures_cpu.push_back(SelfCpuSeconds() - cpu);
+    measures_cpu.push_back(ProcessCpuSeconds() - cpu);
     const DetectionResult result =
         OrDie(DetectFeatures(arrays, DetectOptions{}, {}), "detect");
     double seconds = 0;
@@ -188,10 +176,10 @@ void TimeFile(const std::string& path, const Flags& flags, Row& row) {
   for (int r = 0; r < flags.reps; ++r) {
     arrays = MeshArrays{};
     const absl::Time start = absl::Now();
-    const double cpu = SelfCpuSeconds();
+    const double cpu = ProcessCpuSeconds();
     arrays = OrDie(ReadMeshFile(path), "read");
     read.push_back(absl::ToDoubleSeconds(absl::Now() - start));
-    read_cpu.push_back(SelfCpuSeconds() - cpu);
+    read_cpu.push_back(ProcessCpuSeconds() - cpu);
   }
   row.read = Median(read);
   row.read_cpu = Median(read_cpu);

@@ -137,15 +137,6 @@ double Seconds(const std::function<void()>& body) {
   return absl::ToDoubleSeconds(absl::Now() - start);
 }
 
-// CPU seconds of every thread of this process so far.
-double ProcessCpuSeconds() {
-  rusage usage;
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(usage.ru_utime.tv_usec +
-                                    usage.ru_stime.tv_usec);
-}
-
 std::unique_ptr<FeatureClient> ConnectTo(const std::string& target) {
   ConnectionOptions options;
   options.target = target;
