@@ -339,19 +339,24 @@ bool PrintHubTarget(double hub_ratio) {
   return hub_ratio <= 10;
 }
 
+// The bench's server: any free port, the built decoder, and room for all 8
+// throughput clients (the default queue, 4, would turn two of them away
+// with RESOURCE_EXHAUSTED).
+ServerOptions BenchServerOptions() {
+  ServerOptions options;
+  options.port = 0;
+  options.queue_length = 8;
+  options.draco_decoder = RIDGELINE_DRACO_DECODER;
+  return options;
+}
+
 int Run(int reps, bool quick, int only) {
   std::vector<BenchMesh> meshes = Meshes(quick);
   if (only >= 0 && only < static_cast<int>(meshes.size())) {
     meshes = {meshes[only]};
   }
-  ServerOptions server_options;
-  server_options.port = 0;
-  // Room for all 8 throughput clients: the default queue (4) would turn
-  // two of them away with RESOURCE_EXHAUSTED.
-  server_options.queue_length = 8;
-  server_options.draco_decoder = RIDGELINE_DRACO_DECODER;
   std::unique_ptr<RidgelineServer> server =
-      OrDie(RidgelineServer::Start(server_options), "server");
+      OrDie(RidgelineServer::Start(BenchServerOptions()), "server");
   const std::string target = absl::StrCat("127.0.0.1:", server->port());
   std::unique_ptr<FeatureClient> client = ConnectTo(target);
 
@@ -448,11 +453,8 @@ int Run(int reps, bool quick, int only) {
 
 // --clients: the small-mesh throughput table and its targets alone.
 int RunClients(int reps) {
-  ServerOptions server_options;
-  server_options.port = 0;
-  server_options.queue_length = 8;
   std::unique_ptr<RidgelineServer> server =
-      OrDie(RidgelineServer::Start(server_options), "server");
+      OrDie(RidgelineServer::Start(BenchServerOptions()), "server");
   const ClientTable table = MeasureClientTable(
       SelfPath(), absl::StrCat("127.0.0.1:", server->port()), reps);
   server->Drain();
