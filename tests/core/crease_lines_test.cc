@@ -405,8 +405,12 @@ std::vector<std::array<uint32_t, 2>> Features(const MeshArrays& arrays,
                                               bool sheet_bends) {
   DetectOptions options;
   options.rules.sheet_bends = sheet_bends;
+  // Held: a range-for over a temporary StatusOr's member would read it
+  // after it is gone.
+  const absl::StatusOr<DetectionResult> result =
+      DetectFeatures(arrays, options);
   std::vector<std::array<uint32_t, 2>> out;
-  for (const FeatureEdge& e : DetectFeatures(arrays, options)->edges) {
+  for (const FeatureEdge& e : result->edges) {
     out.push_back({std::min(e.v0, e.v1), std::max(e.v0, e.v1)});
   }
   std::sort(out.begin(), out.end());
