@@ -56,10 +56,7 @@ class FlatJudge {
 
  private:
   Vec3 Direction(int e) const {
-    const auto h = mesh_.halfedge_handle(TriMesh::EdgeHandle(e), 0);
-    return (mesh_.point(mesh_.to_vertex_handle(h)) -
-            mesh_.point(mesh_.from_vertex_handle(h)))
-        .normalized();
+    return mesh_.calc_edge_vector(TriMesh::EdgeHandle(e)).normalized();
   }
 
   // The walk across the side of `inside` (a halfedge of an edge of face

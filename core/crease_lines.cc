@@ -160,21 +160,19 @@ CreaseLineContender EndedLineContender(
     const std::vector<int8_t>* convexity, bool unlike, bool flanked,
     double angle, double upper_rad, int edge,
     const edge_across::Neighbour (&side)[2]) {
-  if (!unlike) {
-    CreaseLineContender l =
-        EndedLineContender(mesh, m.face_angle, angle, upper_rad, edge, side);
-    l.flanked &= flanked;
-    return l;
-  }
   auto bend = [&](int e) {
     return convexity != nullptr ? (*convexity)[e] : EdgeConvexity(mesh, m, e);
   };
-  SideBends bends{bend(edge), {0, 0}};
-  for (int k = 0; k < 2; ++k) {
-    if (side[k].edge >= 0) bends.side[k] = bend(side[k].edge);
+  SideBends bends{0, {0, 0}};
+  if (unlike) {
+    bends.edge = bend(edge);
+    for (int k = 0; k < 2; ++k) {
+      if (side[k].edge >= 0) bends.side[k] = bend(side[k].edge);
+    }
   }
-  CreaseLineContender l = EndedLineContender(mesh, m.face_angle, angle,
-                                             upper_rad, edge, side, &bends);
+  CreaseLineContender l =
+      EndedLineContender(mesh, m.face_angle, angle, upper_rad, edge, side,
+                         unlike ? &bends : nullptr);
   l.flanked &= flanked;
   return l;
 }

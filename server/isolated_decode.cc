@@ -133,21 +133,20 @@ absl::Status StopStatus(const IsolatedDecodeOptions& options,
   return absl::OkStatus();
 }
 
-// ResourceExhausted, naming the cap and its flag, once the start of
-// `reply` declares a mesh over the caps: the rest is not worth reading.
-absl::Status CheckCounts(absl::string_view reply,
+// ResourceExhausted, naming the cap and its flag, when the counts at the
+// start of a reply declare a mesh over the caps: the rest is not worth
+// reading.
+absl::Status CheckCounts(const DracoReplyCounts& counts,
                          const IsolatedDecodeOptions& options) {
-  const std::optional<DracoReplyCounts> counts = PeekDracoReplyCounts(reply);
-  if (!counts.has_value()) return absl::OkStatus();
-  if (counts->vertices > static_cast<uint64_t>(options.max_vertices)) {
+  if (counts.vertices > static_cast<uint64_t>(options.max_vertices)) {
     return absl::ResourceExhaustedError(
-        absl::StrCat("the mesh has ", counts->vertices,
+        absl::StrCat("the mesh has ", counts.vertices,
                      " vertices; this server accepts at most ",
                      options.max_vertices, " (--max_vertices)"));
   }
-  if (counts->faces > static_cast<uint64_t>(options.max_faces)) {
+  if (counts.faces > static_cast<uint64_t>(options.max_faces)) {
     return absl::ResourceExhaustedError(absl::StrCat(
-        "the mesh has ", counts->faces, " faces; this server accepts at most ",
+        "the mesh has ", counts.faces, " faces; this server accepts at most ",
         options.max_faces, " (--max_faces)"));
   }
   return absl::OkStatus();
@@ -176,9 +175,11 @@ absl::StatusOr<bool> ReadSome(int from_child, int64_t max_reply,
         absl::StrCat("malformed decoder reply: longer than the ", max_reply,
                      " bytes a mesh within the caps needs"));
   }
-  RIDGELINE_RETURN_IF_ERROR(CheckCounts(*reply, options));
+  // The counts are checked once, when the reply first holds them.
+  if (had_counts) return false;
   const std::optional<DracoReplyCounts> counts = PeekDracoReplyCounts(*reply);
-  if (!had_counts && counts.has_value()) {
+  if (counts.has_value()) {
+    RIDGELINE_RETURN_IF_ERROR(CheckCounts(*counts, options));
     // Within the caps, so bounded by max_reply: one allocation, no regrowth.
     reply->reserve(std::min<uint64_t>(
         max_reply, 32 + 24 * counts->vertices + 12 * counts->faces));
