@@ -33,7 +33,10 @@ from parts import PARTS  # noqa: E402
 # angle20 (new): 0.3 mm and 20 deg (0.35 rad), an STL dialog's "angle"
 # preset: the angle bound rules every radius under about 20 mm; smooth faces
 # fold 10-29 deg. Not for the reducer (its r3 bore mouths folded 18.8 deg
-# against its 20-deg cone).
+# against its 20-deg cone) nor the bracket (BRepMesh wrote one corner on the
+# upright's face twice, at y 2.37e-30 and 2.44e-30: a reader welds them, so
+# the scorer's vertex ids would not be the file's; dropped when the scorer
+# refused it, before any figure of the part was seen).
 # fine14 (new): 0.05 mm and 14.3 deg (0.25 rad), only for the parts that
 # lack a chordal or an angle20 mesh (the elbow, the gear blank, the reducer),
 # for size.
@@ -43,7 +46,7 @@ ANGLE20 = [("angle20", 0.3, 0.35, "mm")]
 FINE14 = [("fine14", 0.05, 0.25, "mm")]
 NOT_CHORDAL = ("flanged_elbow", "bevel_gear_blank")
 COARSE_PARTS = ("button_head_screw", "hex_flange_nut", "taper_lock_bush")
-NOT_ANGLE20 = ("flanged_reducer",)
+NOT_ANGLE20 = ("flanged_reducer", "gusset_bracket")
 FINE14_PARTS = ("flanged_elbow", "bevel_gear_blank", "flanged_reducer")
 
 Run(HERE, [p for p in PARTS if p[0] not in NOT_CHORDAL], (), CHORDAL, report_fold=True)
