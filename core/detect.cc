@@ -105,7 +105,7 @@ struct EdgeJudgement {
 // any). Then profile circles (core/profile_circles.h) on any chords: their
 // profile says they are creases, and their chords are not flattened.
 void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
-                       double max_rad, bool uniform, bool profile,
+                       double max_rad, bool uniform, bool profile, bool steep,
                        EdgeJudgement& j) {
   if (uniform) {
     std::vector<uint8_t> skip(mesh.n_edges(), 0);
@@ -123,7 +123,7 @@ void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
         ProfileCircles(mesh, measures, measures.face_angle,
                        j.circles.empty() ? std::vector<uint8_t>{}
                                          : CircleChords(mesh, j.circles),
-                       max_rad);
+                       max_rad, steep);
     if (!more.empty()) {
       const std::vector<int> chords = CircleEdges(mesh, more);
       std::vector<int>& smooth = j.contrast.smooth_turning;
@@ -161,8 +161,10 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
   const bool uniform = rules.crisp_seeds && rules.uniform_circles;
   const bool profile = rules.crisp_seeds && rules.profile_circles;
   const bool circles = uniform || profile;
+  const bool steep = rules.steep_profile_circles;
   if (!rules.smooth_turning) {
-    if (circles) AddUniformCircles(mesh, measures, upper, uniform, profile, j);
+    if (circles)
+      AddUniformCircles(mesh, measures, upper, uniform, profile, steep, j);
     return absl::OkStatus();
   }
   absl::StatusOr<std::vector<int>> inscribed;
@@ -171,7 +173,7 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
       inscribed =
           InscribedCylinderEdges(mesh, measures, crease, upper, control.stop);
     });
-    AddUniformCircles(mesh, measures, upper, uniform, profile, j);
+    AddUniformCircles(mesh, measures, upper, uniform, profile, steep, j);
     helper.join();
     RIDGELINE_RETURN_IF_ERROR(inscribed.status());
     FlattenSmoothTurning(j.contrast, crease);
@@ -179,7 +181,8 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
     std::set_difference(inscribed->begin(), inscribed->end(), flat.begin(),
                         flat.end(), std::back_inserter(j.inscribed));
   } else {
-    if (circles) AddUniformCircles(mesh, measures, upper, uniform, profile, j);
+    if (circles)
+      AddUniformCircles(mesh, measures, upper, uniform, profile, steep, j);
     FlattenSmoothTurning(j.contrast, crease);
     RIDGELINE_ASSIGN_OR_RETURN(
         j.inscribed,

@@ -158,6 +158,11 @@ struct DetectOptions {
     // next facet ring beside it, seeds a curve whatever its chords read
     // (core/profile_circles.h).
     bool profile_circles = true;
+    // With profile_circles: a profile circle folding theta_u or more (a
+    // 45-degree chamfer's rim read far under its crease on a coarse mesh)
+    // seeds a curve too, unless its rings turn as a round's
+    // (core/profile_circles.h).
+    bool steep_profile_circles = true;
     // With crisp_seeds: the two lines of a plane band across a cylinder
     // (a wrench flat), each folding 2.5 times the cylinder's next facet
     // line beyond it, seed curves: a chord that deep is no facet of that

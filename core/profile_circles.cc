@@ -187,8 +187,9 @@ class SideProfiles {
   SideProfiles(const TriMesh& mesh, VertexLines& lines)
       : mesh_(mesh), lines_(lines), label_(mesh.n_vertices(), 0) {}
 
-  bool Crease(const std::vector<HalfedgeHandle>& loop, double max_rad) {
-    const bool crease = Judge(loop, max_rad);
+  bool Crease(const std::vector<HalfedgeHandle>& loop, double max_rad,
+              bool steep) {
+    const bool crease = Judge(loop, max_rad, steep);
     for (int v : touched_) label_[v] = 0;
     touched_.clear();
     for (auto& ring : near_) ring.clear();
@@ -250,12 +251,13 @@ class SideProfiles {
     return true;
   }
 
-  bool Judge(const std::vector<HalfedgeHandle>& loop, double max_rad);
+  bool Judge(const std::vector<HalfedgeHandle>& loop, double max_rad,
+             bool steep);
   bool Rings(const std::vector<HalfedgeHandle>& loop,
              const std::vector<uint8_t>& passed);
   bool Line(const Circle& circle, int s, std::array<double, 2>& dir) const;
-  bool Round(const Circle& circle, int s, const std::array<double, 2>& dir,
-             double fold) const;
+  double Round(const Circle& circle, int s, const std::array<double, 2>& dir,
+               double fold) const;
 
   static constexpr int kMaxValence = 64;
   const TriMesh& mesh_;
@@ -320,11 +322,13 @@ bool SideProfiles::Line(const Circle& circle, int s,
   return true;
 }
 
-// Does side s's second ring turn off its line as a round's next facet ring
+// How side s's second ring turns off its line as a round's next facet ring
 // does: the same way as the circle's signed `fold`, by kCircleRoundShare
-// to kCircleFacetMaxRatio times it, from the line's far end?
-bool SideProfiles::Round(const Circle& circle, int s,
-                         const std::array<double, 2>& dir, double fold) const {
+// to kCircleFacetMaxRatio times it, from the line's far end. The largest
+// such turn, as a ratio to the fold; 0 when none turns so.
+double SideProfiles::Round(const Circle& circle, int s,
+                           const std::array<double, 2>& dir,
+                           double fold) const {
   const double tolerance = std::sin(kProfileStraightDeg * kRadPerDeg);
   double reach = 0;
   std::vector<std::array<double, 2>> off;
@@ -339,6 +343,7 @@ bool SideProfiles::Round(const Circle& circle, int s,
       }
     }
   }
+  double ratio = 0;
   for (const auto& q : off) {
     const std::array<double, 2> v = {q[0] - reach * dir[0],
                                      q[1] - reach * dir[1]};
@@ -348,14 +353,29 @@ bool SideProfiles::Round(const Circle& circle, int s,
     if (turn * fold > 0 &&
         std::fabs(turn) >= kCircleRoundShare * std::fabs(fold) &&
         std::fabs(turn) <= kCircleFacetMaxRatio * std::fabs(fold)) {
-      return true;
+      ratio = std::max(ratio, std::fabs(turn) / std::fabs(fold));
     }
   }
-  return false;
+  return ratio;
+}
+
+// Steep profile circles (docs/DETECTOR.md, "Steep profile circles"): is a
+// circle whose sides' next rings turn by `ratio` (Round's, per side) a
+// round's facet ring? Under theta_u, when either side turns so. At theta_u
+// or more, only as a round's rings turn: a tangent ring has the round's
+// first full ring, folding twice as much, beyond one side (and a wide
+// face on the other), a ring inside the round has rings folding alike or
+// half as much on both sides. One like ring beyond one side only, a wide
+// face on the other, is a chamfer's rim, or a round cut into one chord,
+// which at theta_u or more the paper keeps as it keeps the chamfer.
+bool RoundRing(const std::array<double, 2>& ratio, bool steep_fold) {
+  if (!steep_fold) return ratio[0] > 0 || ratio[1] > 0;
+  return ratio[0] >= kSteepTangentRatio || ratio[1] >= kSteepTangentRatio ||
+         (ratio[0] > 0 && ratio[1] > 0);
 }
 
 bool SideProfiles::Judge(const std::vector<HalfedgeHandle>& loop,
-                         double max_rad) {
+                         double max_rad, bool steep) {
   // The loop's corners: its vertices but the line points it passed
   // straight through, which lie on its chords, not on the circle.
   const size_t n = loop.size();
@@ -380,11 +400,13 @@ bool SideProfiles::Judge(const std::vector<HalfedgeHandle>& loop,
   // The profile arrives from side 0 (against its direction) and leaves
   // along side 1's.
   const double fold = SignedAngle({-dir[0][0], -dir[0][1]}, dir[1]);
-  if (std::fabs(fold) < kProfileMinDeg * kRadPerDeg ||
-      !(std::fabs(fold) < max_rad)) {
+  const bool steep_fold = !(std::fabs(fold) < max_rad);
+  if (std::fabs(fold) < kProfileMinDeg * kRadPerDeg || (steep_fold && !steep)) {
     return false;
   }
-  return !Round(circle, 0, dir[0], fold) && !Round(circle, 1, dir[1], fold);
+  return !RoundRing(
+      {Round(circle, 0, dir[0], fold), Round(circle, 1, dir[1], fold)},
+      steep_fold);
 }
 
 // The profile rule's walk (CircleWalk's Rule). The first step turns least
@@ -398,6 +420,7 @@ struct ProfileRule {
   const std::vector<uint8_t>& taken;
   double max_rad;
   SideProfiles& sides;
+  bool steep;  // Steep profile circles: chords and folds of theta_u too.
   int min_edges;
   int convexity;  // The first edge's.
   Vec3 start;
@@ -429,7 +452,7 @@ struct ProfileRule {
   }
   bool Chord(int e) {
     return face_angle[e] >= kProfileChordDeg * kRadPerDeg &&
-           face_angle[e] < max_rad &&
+           (steep || face_angle[e] < max_rad) &&
            !mesh.is_boundary(TriMesh::EdgeHandle(e)) &&
            Convexity(e) == convexity;
   }
@@ -499,7 +522,7 @@ struct ProfileRule {
     for (HalfedgeHandle h : loop) {
       if (!taken.empty() && taken[mesh.edge_handle(h).idx()]) return false;
     }
-    return sides.Crease(loop, max_rad);
+    return sides.Crease(loop, max_rad, steep);
   }
 };
 
@@ -508,12 +531,12 @@ struct ProfileRule {
 std::vector<std::vector<int>> ProfileCircles(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,
-    double max_rad) {
+    double max_rad, bool steep) {
   VertexLines lines(mesh, face_angle);
   SideProfiles sides(mesh, lines);
-  ProfileRule rule{mesh,  measures,      face_angle, lines,
-                   taken, max_rad,       sides,      kCircleMinEdges,
-                   0,     Vec3(0, 0, 0), Circle(),   {}};
+  ProfileRule rule{mesh,          measures, face_angle, lines,           taken,
+                   max_rad,       sides,    steep,      kCircleMinEdges, 0,
+                   Vec3(0, 0, 0), Circle(), {}};
   return WalkCircles(mesh, rule);
 }
 

@@ -68,16 +68,33 @@ namespace ridgeline {
 // start a step or two (the circle through three vertices goes on only
 // along a circle), each O(valence^2); per closed loop O(edges * valence^3),
 // no vertex of more than 130 edges asked.
+//
+// Steep profile circles (`steep`, DetectOptions::Rules::
+// steep_profile_circles; docs/DETECTOR.md, "Steep profile circles"): a
+// coarse mesh reads a 45-degree chamfer's rims far under their crease
+// (28 degrees on a gmsh spindle, 18-40 on a gmsh boss), so neither the
+// paper nor the shallow rules above see them. With `steep`, chords of
+// theta_u or more may be walked (a walk still starts under theta_u) and a
+// profile fold of theta_u or more is a crease too, unless its rings turn
+// as a round's do: a side's next ring turning kSteepTangentRatio times the
+// fold or more (a tangent ring beside the round's first full ring, which
+// folds twice as much), or rings turning beyond both sides (a ring inside
+// a round). A like ring beyond one side only, with a wide face on the
+// other, is a chamfer's other rim; under theta_u that is also a round cut
+// into one chord, and is left alone as before.
 std::vector<std::vector<int>> ProfileCircles(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,
-    double max_rad);
+    double max_rad, bool steep);
 
 inline constexpr double kProfileStartDeg = 4.0;
 inline constexpr double kProfileChordDeg = 0.5;
 inline constexpr double kProfileOnCircle = 1e-3;
 inline constexpr double kProfileStraightDeg = 0.5;
 inline constexpr double kProfileMinDeg = 5.0;
+// Halfway, in ratio, between a chamfer's other rim (folding alike, 1) and a
+// round's first full ring beyond its tangent ring (twice, 2): sqrt(2).
+inline constexpr double kSteepTangentRatio = 1.4142135623730951;
 
 }  // namespace ridgeline
 

@@ -86,7 +86,8 @@ std::vector<int> SplitRing(const TriMesh& split, const SubdividedMesh& x4,
 }
 
 std::vector<int> Found(const TriMesh& mesh, const MeshMeasures& m) {
-  return CircleEdges(mesh, ProfileCircles(mesh, m, m.face_angle, {}, kUpper));
+  return CircleEdges(mesh,
+                     ProfileCircles(mesh, m, m.face_angle, {}, kUpper, true));
 }
 
 // A shank (radius 4) whose taper falls in by `deg` degrees from a circle
@@ -113,7 +114,8 @@ TEST(ProfileCirclesTest, ATaperCircleIsOneWhateverItsChordsRead) {
     // A circle taken already is not found again.
     std::vector<uint8_t> taken(mesh.n_edges(), 0);
     for (int e : ring) taken[e] = 1;
-    EXPECT_TRUE(ProfileCircles(mesh, m, m.face_angle, taken, kUpper).empty());
+    EXPECT_TRUE(
+        ProfileCircles(mesh, m, m.face_angle, taken, kUpper, true).empty());
   }
 }
 
@@ -202,6 +204,76 @@ TEST(ProfileCirclesTest, SpheresAndPrismsHaveNone) {
   const TriMesh prism = ToTriMesh(PrismMesh(RegularPolygon(12), 3));
   const MeshMeasures m = ComputeMeasures(prism, {}).value();
   EXPECT_TRUE(Found(prism, m).empty());
+}
+
+// Steep profile circles: a shaft (radius 4) with a 45-degree chamfer
+// (1 mm) into its flat top, cut coarsely round (10 chords), its bottom
+// ring turned half a step and its top rim's vertices moved round unevenly,
+// so that the triangles cut across the shaft and the chamfer and some
+// chords read under theta_u. The chamfer's rims fold 45 degrees in the
+// profile, each with the other rim beyond one side and a wide face (the
+// shaft, the top) on the other. With the rule both rims are circles,
+// without it (a fold of theta_u or more) neither is; split 1-to-4, both
+// halves of every chord of both.
+TEST(ProfileCirclesTest, A45DegreeChamfersRimsAreCircles) {
+  const int k = 10;
+  const MeshArrays whole =
+      Revolved({{4, 0}, {4, 6}, {3, 7}}, {0.5, 0, 0}, k, 0.4);
+  const TriMesh mesh = ToTriMesh(whole);
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  std::vector<int> rims = Ring(mesh, 1, k), top = Ring(mesh, 2, k);
+  double least = M_PI;
+  for (int e : rims) least = std::min(least, m.face_angle[e]);
+  EXPECT_LT(least, kUpper);
+  rims.insert(rims.end(), top.begin(), top.end());
+  std::sort(rims.begin(), rims.end());
+  EXPECT_EQ(Found(mesh, m), rims);
+  EXPECT_TRUE(ProfileCircles(mesh, m, m.face_angle, {}, kUpper, false).empty());
+  const SubdividedMesh x4 = MidpointSubdivide(whole);
+  const TriMesh split = ToTriMesh(x4.mesh);
+  const MeshMeasures ms = ComputeMeasures(split, {}).value();
+  std::vector<int> halves = SplitRing(split, x4, 1, k),
+                   top_halves = SplitRing(split, x4, 2, k);
+  halves.insert(halves.end(), top_halves.begin(), top_halves.end());
+  std::sort(halves.begin(), halves.end());
+  EXPECT_EQ(Found(split, ms), halves);
+}
+
+// A round (radius 1) from the shaft into its top (90 degrees), or over
+// into a bore of radius 2 (180, a tube's rounded end), in 2, 3 or 4
+// facets: a ring inside it has rings beyond both sides, a tangent ring
+// the round's first full ring (folding twice as much) beyond one. None is
+// a circle, steep or shallow: the 180-degree round in two facets folds 45,
+// 90 and 45 degrees, and its tangent rings, at theta_u or more, are kept
+// out by the first full ring alone (cut in 8 with the shaft's bottom ring
+// turned half a step, some of their chords read under theta_u).
+TEST(ProfileCirclesTest, ASteepRoundsFacetRingsAreNone) {
+  for (int k : {8, 16})
+    for (double sweep : {90.0, 180.0}) {
+      for (int cuts : {2, 3, 4}) {
+        for (double twist : {0.0, 0.5}) {
+          std::vector<std::array<double, 2>> profile = {{4, 0}, {4, 6}};
+          std::vector<double> turns = {twist, 0};
+          for (int c = 1; c <= cuts; ++c) {
+            const double a = sweep * kRadPerDeg * c / cuts;
+            profile.push_back({3 + std::cos(a), 6 + std::sin(a)});
+            turns.push_back(c % 2 ? twist : 0);
+          }
+          if (sweep > 90) profile.push_back({2, 3}), turns.push_back(0);
+          const TriMesh mesh = ToTriMesh(Revolved(profile, turns, k));
+          const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+          EXPECT_TRUE(Found(mesh, m).empty())
+              << k << " chords, " << sweep << " degrees, " << cuts
+              << " cuts, twist " << twist;
+        }
+      }
+    }
+  // The tube's end in two facets, 8 chords, only the bottom ring turned:
+  // the tangent rings' chords read 39.8-45 degrees.
+  const TriMesh tube = ToTriMesh(
+      Revolved({{4, 0}, {4, 6}, {3, 7}, {2, 6}, {2, 3}}, {0.5, 0, 0, 0, 0}, 8));
+  const MeshMeasures m = ComputeMeasures(tube, {}).value();
+  EXPECT_TRUE(Found(tube, m).empty());
 }
 
 }  // namespace
