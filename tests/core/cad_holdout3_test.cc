@@ -40,9 +40,9 @@ const std::vector<PartRatchet> kRatchets = {
     {"hole_pattern", 1.0, 0},
     {"slot_plate", 1.0, 0},
     {"thin_chamfer_cover", 1.0, 0},
-    {"tapered_spindle", 0.9929, 6},
+    {"tapered_spindle", 0.9976, 6},
     {"rib_grid", 1.0, 0},
-    {"blended_boss", 0.990, 0},
+    {"blended_boss", 1.0, 0},
     {"hex_bolt", 1.0, 0},
     {"knob", 0.991, 0},
     {"sheet_bracket", 1.0, 0},
@@ -82,8 +82,12 @@ TEST(CadHoldout3Test, EdgeF1HoldsItsRatchets) {
   // Session 13's profile_circles (core/profile_circles.h): the spindle's two
   // 12-degree taper circles on all four meshes (tapered_spindle 0.9285 ->
   // 0.9929), pooled 0.9981 (gmsh 0.9964).
-  EXPECT_GE(f.pooled.F1(), 0.9981);
-  EXPECT_GE(f.style.F1(), 0.9964);
+  // Session 16's steep_profile_circles (core/profile_circles.h): the gmsh
+  // spindle's and boss's 45-degree chamfer rims, read 18-40 degrees
+  // (tapered_spindle 0.9929 -> 0.9976, blended_boss 0.9911 -> 1.0, both
+  // gmsh meshes exact), pooled 0.9991 (gmsh 1.0).
+  EXPECT_GE(f.pooled.F1(), 0.9991);
+  EXPECT_GE(f.style.F1(), 1.0);
 }
 
 }  // namespace
