@@ -6,6 +6,7 @@ add_library(ridgeline_core
   corner_matching.cc
   corner_bridges.cc
   corner_connectors.cc
+  corner_stops.cc
   crease_gaps.cc
   broad_flats.cc
   crease_lines.cc

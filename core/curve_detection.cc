@@ -125,7 +125,8 @@ void DetectCurveAt(const CurveInputs& in, int seed,
   const GrownCurve gamma =
       GrowCurve(in.mesh, in.crease_angle, thresholds_at, seed, visited,
                 known_or_strong, in.hubs, in.continuation,
-                t.rules.relaxed_past_lines ? &in.face_angle : nullptr);
+                t.rules.relaxed_past_lines ? &in.face_angle : nullptr,
+                t.rules.corner_stops);
   if (gamma.edges.size() > 1) ++stats.curves_grown;
   stats.relaxed_steps += gamma.relaxed_steps;
   std::vector<Subcurve> pieces = BreakAtStrongVertices(

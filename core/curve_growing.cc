@@ -4,6 +4,7 @@
 #include <deque>
 
 #include "core/bounded_valence.h"
+#include "core/corner_stops.h"
 #include "core/edge_strength.h"
 #include "core/geometric_order.h"
 #include "core/straight_lines.h"
@@ -76,7 +77,7 @@ GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
                      std::vector<uint8_t>& visited,
                      absl::FunctionRef<bool(int vertex)> known_or_strong,
                      HubIndex* hubs, const CurveContinuation* continuation,
-                     const std::vector<double>* line_angle) {
+                     const std::vector<double>* line_angle, bool corner_stops) {
   GrownCurve curve;
   std::deque<int> vertices;
   std::deque<int> edges;
@@ -102,7 +103,8 @@ GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
                (line_angle != nullptr &&
                 KnownPastLine(mesh, *line_angle, at, w, known_or_strong));
       };
-      auto next = UrlStrongestEdge(mesh, face_angle, thresholds(at), arriving,
+      const UrlThresholds at_thresholds = thresholds(at);
+      auto next = UrlStrongestEdge(mesh, face_angle, at_thresholds, arriving,
                                    far_end_ok, hubs);
       bool continued = false;
       if (!next.has_value() && continuation != nullptr) {
@@ -111,6 +113,11 @@ GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
         continued = c.has_value();
       }
       if (!next.has_value()) return;
+      if (corner_stops &&
+          StopsAtCorner(mesh, face_angle, at_thresholds.upper_rad, arriving,
+                        next->leaving)) {
+        return;
+      }
       const int e = mesh.edge_handle(next->leaving).idx();
       if (visited[e]) return;
       visited[e] = 1;

@@ -58,13 +58,17 @@ using ThresholdsAt = absl::FunctionRef<UrlThresholds(int vertex)>;
 // or strong is taken too. A 1-to-4 split puts a line point in the middle of
 // every bent edge, so the step the whole mesh took to a known vertex
 // arrived at the midpoint instead, and the curve stopped one edge short.
+// With `corner_stops` (DetectOptions::Rules::corner_stops), an end stops at
+// a corner rather than step on into an edge below theta_u
+// (core/corner_stops.h, StopsAtCorner).
 GrownCurve GrowCurve(const TriMesh& mesh, const std::vector<double>& face_angle,
                      ThresholdsAt thresholds, int seed,
                      std::vector<uint8_t>& visited,
                      absl::FunctionRef<bool(int vertex)> known_or_strong,
                      HubIndex* hubs = nullptr,
                      const CurveContinuation* continuation = nullptr,
-                     const std::vector<double>* line_angle = nullptr);
+                     const std::vector<double>* line_angle = nullptr,
+                     bool corner_stops = false);
 
 }  // namespace ridgeline
 

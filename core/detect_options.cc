@@ -81,6 +81,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"rungs", &Rules::rungs},
       {"near_past_lines", &Rules::near_past_lines},
       {"relaxed_past_lines", &Rules::relaxed_past_lines},
+      {"corner_stops", &Rules::corner_stops},
       {"strength_past_lines", &Rules::strength_past_lines},
       {"short_by_length", &Rules::short_by_length},
       {"piece_spans", &Rules::piece_spans},

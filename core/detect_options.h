@@ -228,6 +228,10 @@ struct DetectOptions {
     // The relaxed step's far end is read past line points, as a 1-to-4
     // split leaves it (core/curve_growing.h, GrowCurve).
     bool relaxed_past_lines = true;
+    // A curve that reaches a corner of three or more theta_u-strong creases
+    // ends there: it does not grow on into an edge below theta_u
+    // (core/corner_stops.h).
+    bool corner_stops = true;
     // A vertex strong in angle defect is compared with its neighbours past
     // line points, as a 1-to-4 split leaves them (core/vertex_strength.h).
     bool strength_past_lines = true;

@@ -36,7 +36,7 @@ const std::vector<std::string> kSettings = {"relative", "delaunay"};
 const std::vector<PartRatchet> kRatchets = {
     {"grooved_sleeve", 1.0, 0}, {"bent_bracket", 1.0, 0},
     {"ribbed_cap", 1.0, 0},     {"flatted_shaft", 0.9866, 0},
-    {"hole_sizes", 1.0, 0},     {"clevis", 0.9940, 0},
+    {"hole_sizes", 1.0, 0},     {"clevis", 0.9970, 0},
     {"snap_clip", 1.0, 0},      {"manifold", 0.9994, 1},
     {"star", 1.0, 0},           {"handwheel", 1.0, 0},
     {"lever", 1.0, 0},
@@ -86,9 +86,13 @@ TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
   // together pooled 0.9978 (Delaunay 0.9940), 18/22 exact.
   // Session 13's profile_circles (core/profile_circles.h): the Delaunay
   // sleeve's 10-degree taper circle, chords reading 0.9-6.2 (grooved_sleeve
-  // 0.9906 -> 1.0), pooled 0.9987 (Delaunay 0.9966).
-  EXPECT_GE(f.pooled.F1(), 0.9987);
-  EXPECT_GE(f.style.F1(), 0.9966);
+  // 0.9906 -> 1.0), pooled 0.9987 (Delaunay 0.9966). Session 16's corner
+  // stops (core/corner_stops.h): one of the Delaunay clevis's 4-edge
+  // 51-degree lines no longer grows on past its corner into a 20-degree
+  // facet edge, and is kept (clevis 0.9940 -> 0.9970), pooled 0.9990
+  // (Delaunay 0.9973).
+  EXPECT_GE(f.pooled.F1(), 0.9990);
+  EXPECT_GE(f.style.F1(), 0.9973);
 }
 
 }  // namespace

@@ -262,7 +262,10 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
 
       // trough_middles: the tube end's 30-degree entry-chamfer line, with
       // its 60-degree line and the bore chamfer's 45 across its faces.
-      dir + "/turned_chamfers/tube_end_chordal.stl"};
+      dir + "/turned_chamfers/tube_end_chordal.stl",
+      // corner_stops: the coarse slotted nut's slot wall lines, grown on
+      // past the slot floor's corners into facet lines of the bore.
+      dir + "/turned_chamfers/slotted_nut_30x4_dialog.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);

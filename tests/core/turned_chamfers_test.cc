@@ -11,7 +11,9 @@
 // coarse cylinder's facet line; the whole profile was flattened (the thin
 // slotted nuts 0.551 and 0.789 on their chordal meshes, the tube end
 // 0.785; pooled 0.8909, 5 of 12 exact). Trough middles
-// (core/trough_middles.h) keep them. The test needs no FreeCAD.
+// (core/trough_middles.h) keep them; corner stops (core/corner_stops.h)
+// end the slots' wall lines at the slot floor's corners. The test needs no
+// FreeCAD.
 
 #include <string>
 #include <vector>
@@ -27,9 +29,9 @@ const std::string kDir =
     std::string(RIDGELINE_TEST_DATA_DIR) + "/turned_chamfers";
 
 const std::vector<PartRatchet> kRatchets = {
-    {"slotted_nut_30x4", 0.9981, 6}, {"slotted_nut_45x6", 0.9969, 9},
-    {"slotted_nut_30x8", 1.0, 0},    {"slotted_nut_30x2", 0.9992, 2},
-    {"chamfered_ring", 1.0, 0},      {"tube_end", 1.0, 0},
+    {"slotted_nut_30x4", 1.0, 0}, {"slotted_nut_45x6", 1.0, 0},
+    {"slotted_nut_30x8", 1.0, 0}, {"slotted_nut_30x2", 1.0, 0},
+    {"chamfered_ring", 1.0, 0},   {"tube_end", 1.0, 0},
 };
 
 TEST(TurnedChamfersTest, RimAndBoreChamfersAreFound) {
@@ -42,11 +44,12 @@ TEST(TurnedChamfersTest, RimAndBoreChamfersAreFound) {
   // files or their reading change.
   EXPECT_NEAR(f.pooled_40.F1(), 0.87340, 5e-5);
   EXPECT_NEAR(f.style_40.F1(), 0.88877, 5e-5);
-  EXPECT_GE(f.pooled.F1(), 0.9990);
-  // The dialog meshes' 17 false edges: a facet line of the bore or the
+  // The dialog meshes' 17 false edges, a facet line of the bore or the
   // outer cylinder from each slot's corner (6-9 degrees), with and without
-  // trough middles.
-  EXPECT_GE(f.style.F1(), 0.9958);
+  // trough middles, went with corner stops (core/corner_stops.h): pooled
+  // 0.9990 -> 1.0 (dialog 0.9958 -> 1.0), all 12 exact.
+  EXPECT_GE(f.pooled.F1(), 1.0);
+  EXPECT_GE(f.style.F1(), 1.0);
 }
 
 }  // namespace
