@@ -377,6 +377,9 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
   if (rules.short_by_length && rules.piece_spans) {
     second_look.CountSpansBy(measures.face_angle);
   }
+  if (rules.lone_creases && rules.lone_heads) {
+    second_look.KeepLoneHeadsBy(growing);
+  }
   RIDGELINE_RETURN_IF_ERROR(
       DetectCurves(in, seeds, clock, features, look, stats));
   if (look != nullptr) {

@@ -76,6 +76,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"small_defect_corners", &Rules::small_defect_corners},
       {"sector_corners", &Rules::sector_corners},
       {"lone_creases", &Rules::lone_creases},
+      {"lone_heads", &Rules::lone_heads},
       {"parallel_curves", &Rules::parallel_curves},
       {"crisp_curves", &Rules::crisp_curves},
       {"rungs", &Rules::rungs},

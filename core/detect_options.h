@@ -213,6 +213,11 @@ struct DetectOptions {
     // parallel edge beside it and a strong edge at each end is not
     // short-false, however few its edges (core/lone_crease.h).
     bool lone_creases = true;
+    // With lone_creases (and second_look, which judges it): a short piece
+    // that starts at a known feature with a lone crease and fades after it
+    // (a corner line running into a fillet mitre) is not short
+    // (core/lone_crease.h, IsLoneHead).
+    bool lone_heads = true;
     // Equally sharp parallel curves are both kept by long-falseness
     // (core/falseness.h).
     bool parallel_curves = true;

@@ -197,4 +197,30 @@ bool IsLoneCrease(const TriMesh& mesh, const Subcurve& s,
          MeetsCreaseAt(mesh, s, angle, growing, s.vertices.back());
 }
 
+bool IsLoneHead(const TriMesh& mesh, const Subcurve& s,
+                const std::vector<double>& angle,
+                const GrowingThresholds& growing,
+                const std::vector<uint8_t>& known) {
+  const int n = static_cast<int>(s.edges.size());
+  if (s.closed || n < 2) return false;
+  const double rise = kFadeRiseDeg * kRadPerDeg;
+  for (const bool front : {true, false}) {
+    const int start = front ? s.vertices.front() : s.vertices.back();
+    if (!known[start]) continue;
+    auto edge = [&](int i) { return s.edges[front ? i : n - 1 - i]; };
+    // The tail fades: no edge sharper than the one before it by more than
+    // kFadeRiseDeg, and it ends shallower than a lone crease can be.
+    bool fades = angle[edge(n - 1)] < kSmoothMaxDeg * kRadPerDeg;
+    for (int i = 1; i < n && fades; ++i) {
+      fades = angle[edge(i)] <= angle[edge(i - 1)] + rise;
+    }
+    if (!fades) continue;
+    Subcurve head;
+    head.vertices = {start, s.vertices[front ? 1 : n - 1]};
+    head.edges = {edge(0)};
+    if (IsLoneCrease(mesh, head, angle, growing)) return true;
+  }
+  return false;
+}
+
 }  // namespace ridgeline

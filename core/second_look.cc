@@ -7,6 +7,7 @@
 #include "core/edge_strength.h"
 #include "core/falseness.h"
 #include "core/hub_index.h"
+#include "core/lone_crease.h"
 #include "core/piece_spans.h"
 #include "core/status_macros.h"
 
@@ -46,8 +47,10 @@ bool SecondLook::Passes(const TriMesh& mesh,
   s.corner_back =
       s.corner_back || curve_ends_[s.vertices.back()] >= kCurveEndsForCorner;
   static const std::vector<uint8_t> kNoFeatures;
-  return !IsShortFalse(s, known, defect_strength, short_length_edges, true,
-                       span_angle_ != nullptr ? count : 0) &&
+  return !(IsShortFalse(s, known, defect_strength, short_length_edges, true,
+                        span_angle_ != nullptr ? count : 0) &&
+           !(lone_growing_ != nullptr &&
+             IsLoneHead(mesh, s, crease_angle, *lone_growing_, known))) &&
          !IsLongFalse(mesh, s, known, defect_strength, crease_angle,
                       parallel_curves ? features.feature() : kNoFeatures,
                       crisp) &&

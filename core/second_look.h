@@ -95,6 +95,16 @@ class SecondLook {
                               AssertedFeatures& features, const StopToken* stop,
                               const GrowingThresholds* growing = nullptr);
 
+  // Also passes, as not short, a piece that is a lone head by `growing`
+  // (which must outlive the look): DetectOptions::Rules::lone_heads,
+  // core/lone_crease.h (IsLoneHead). Judged here only, once every seed is
+  // grown, because a lone head asks for a known end, and which features
+  // are known when a piece is first judged depends on the seeds' order
+  // (ties of equal angles, which a rotation reorders).
+  void KeepLoneHeadsBy(const GrowingThresholds& growing) {
+    lone_growing_ = &growing;
+  }
+
   // By vertex: how many grown curves end there (saturates at 255).
   const std::vector<uint8_t>& curve_ends() const { return curve_ends_; }
 
@@ -125,6 +135,7 @@ class SecondLook {
   std::vector<std::pair<int, int>> ends_;
   std::vector<uint8_t> curve_ends_;
   const std::vector<double>* span_angle_ = nullptr;  // Null: count edges.
+  const GrowingThresholds* lone_growing_ = nullptr;  // Null: no lone heads.
 };
 
 }  // namespace ridgeline

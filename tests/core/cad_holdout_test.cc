@@ -30,11 +30,11 @@ const std::vector<std::string> kSettings = {"fine", "typical", "coarse"};
 // 0.871, domed_cylinder 0.101 / 0.926, pulley 0.942 / 0.975, fillet_sizes
 // 0.839 / 0.891, roof_block 0.966 / 1.
 const std::vector<PartRatchet> kRatchets = {
-    {"ribbed_bracket", 0.9908, 0}, {"cross_drilled_tube", 0.997, 5},
+    {"ribbed_bracket", 0.9943, 0}, {"cross_drilled_tube", 0.997, 5},
     {"grooved_shaft", 0.999, 1},   {"gear", 0.999, 0},
     {"shelled_housing", 1.0, 0},   {"cone_transition", 1.0, 0},
     {"domed_cylinder", 1.0, 0},    {"pulley", 0.977, 0},
-    {"fillet_sizes", 0.930, 0},    {"roof_block", 1.0, 0},
+    {"fillet_sizes", 0.9714, 0},   {"roof_block", 1.0, 0},
 };
 
 TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
@@ -70,8 +70,11 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // (9 edges of 32-90 degrees) had passed as strips and been flattened.
   // Session 13's profile_circles (core/profile_circles.h): the coarse cone
   // transition's 20-degree circle (cone_transition 0.977 -> 1.0), pooled
-  // 0.9930.
-  EXPECT_GE(f.pooled.F1(), 0.9930);
+  // 0.9930. Session 16's lone_heads (core/lone_crease.h): the coarse fillet
+  // block's pocket corners and the coarse ribbed bracket's rib ends, a
+  // 90-degree line running on into a fading mitre (fillet_sizes 0.930 ->
+  // 0.9714, ribbed_bracket 0.9908 -> 0.9943; both exact), pooled 0.9946.
+  EXPECT_GE(f.pooled.F1(), 0.9946);
 }
 
 }  // namespace

@@ -140,5 +140,51 @@ TEST(LoneCreaseTest, AnIsolatedFoldedSliverIsNoCrease) {
   EXPECT_FALSE(PathIsLone(m, {0, 1}));
 }
 
+// Lone heads on a box 10 x 10 x 4 (PrismMesh: bottom corners 0-3, top
+// corners 4-7, the top's centre 9; side i's diagonal runs from i to the
+// next corner's top). Each piece starts at bottom corner 0 and goes up its
+// 90-degree vertical (0 to 4), as a pocket's corner line leaves its floor.
+Subcurve Path(const TriMesh& mesh, const std::vector<int>& vertices) {
+  Subcurve s;
+  s.vertices = vertices;
+  for (size_t i = 0; i + 1 < vertices.size(); ++i) {
+    s.edges.push_back(EdgeBetween(mesh, vertices[i], vertices[i + 1]));
+  }
+  return s;
+}
+
+bool Head(const MeshArrays& arrays, const std::vector<int>& known_vertices,
+          const std::vector<int>& path) {
+  const TriMesh mesh = ToTriMesh(arrays);
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  const GrowingThresholds growing(mesh, m.face_angle, kFace, nullptr);
+  std::vector<uint8_t> known(mesh.n_vertices(), 0);
+  for (int v : known_vertices) known[v] = 1;
+  return IsLoneHead(mesh, Path(mesh, path), m.face_angle, growing, known);
+}
+
+TEST(LoneCreaseTest, ALoneLineFromAKnownEndThatFadesIsALoneHead) {
+  const MeshArrays box = PrismMesh({{0, 0}, {10, 0}, {10, 10}, {0, 10}}, 4.0);
+  // Up the vertical, then flat into the top's centre: the line fades.
+  const std::vector<int> fading = {0, 4, 9};
+  EXPECT_TRUE(Head(box, {0}, fading));
+  // Either way round: the known end may be the piece's back.
+  EXPECT_TRUE(Head(box, {0}, {9, 4, 0}));
+  // From no known end, or from the tail's end (its first edge is flat).
+  EXPECT_FALSE(Head(box, {}, fading));
+  EXPECT_FALSE(Head(box, {9}, fading));
+  // A piece of one edge, all head, is IsLoneCrease's to judge.
+  EXPECT_FALSE(Head(box, {0}, {0, 4}));
+  // Sharp to its end (on along the top's 90-degree edge): no fade.
+  EXPECT_FALSE(Head(box, {0}, {0, 4, 5}));
+  // Flat across side 3's diagonal, then sharp again along the bottom edge
+  // 3-2 before going flat into the bottom's centre: its angle rises again,
+  // as noise's does, and a line running out into a blend's does not.
+  EXPECT_FALSE(Head(box, {0}, {0, 4, 3, 2, 8}));
+  // A column's vertical has its like edges nearer than it is long: paired.
+  EXPECT_FALSE(
+      Head(PrismMesh({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, 10.0), {0}, fading));
+}
+
 }  // namespace
 }  // namespace ridgeline

@@ -44,7 +44,8 @@
 // stars from vertex to vertex and is no noise; the chamfered box of
 // tests/data/chamfered_blocks, whose chamfer lines end at sector corners;
 // the sixth holdout's parallel slotted angle, whose two top bends see each
-// other across the top face and need far connectors), or
+// other across the top face and need far connectors; the holdout coarse
+// fillet block, whose pocket corner lines fade into mitres, lone heads), or
 // else on the analytic
 // CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
 // noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
@@ -262,7 +263,10 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
 
       // trough_middles: the tube end's 30-degree entry-chamfer line, with
       // its 60-degree line and the bore chamfer's 45 across its faces.
-      dir + "/turned_chamfers/tube_end_chordal.stl"};
+      dir + "/turned_chamfers/tube_end_chordal.stl",
+      // lone_heads: the fillet block's pocket corner lines, each a
+      // 90-degree edge running on into a fading mitre.
+      dir + "/cad_holdout/fillet_sizes_coarse.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
