@@ -203,6 +203,9 @@ bool IsLoneHead(const TriMesh& mesh, const Subcurve& s,
                 const std::vector<uint8_t>& known) {
   const int n = static_cast<int>(s.edges.size());
   if (s.closed || n < 2) return false;
+  if (growing.Noisy(s.vertices.front()) || growing.Noisy(s.vertices.back())) {
+    return false;
+  }
   const double rise = kFadeRiseDeg * kRadPerDeg;
   for (const bool front : {true, false}) {
     const int start = front ? s.vertices.front() : s.vertices.back();

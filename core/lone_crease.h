@@ -52,21 +52,24 @@ bool IsLoneCrease(const TriMesh& mesh, const Subcurve& s,
 
 // A lone head (DetectOptions::Rules::lone_heads, with lone_creases; judged
 // by the second look only, core/second_look.h): s (open, at least two
-// edges) starts at a known feature (`known`, by vertex) with an edge that
-// is a lone crease by IsLoneCrease (so the edge after it is theta_u-strong
-// where they meet), and from there its angle fades: no edge is sharper
-// than the one before it by more than kFadeRiseDeg, and the last is under
-// kSmoothMaxDeg. Such a piece is a sharp line running out into a blend: a
-// pocket's 90-degree corner line going on into the mitre where the
-// pocket's floor fillet and its wall round meet, the dihedral falling to
-// zero where the mitre turns tangent (tests/data/cad_holdout, fillet_sizes
-// and ribbed_bracket coarse: one 90-degree edge of 7.5 mm, then mitre
-// edges of 88 to 16 degrees, 4-5 samples against short-falseness's 6 with
-// one weak end). What short-falseness drops, a facet line or a noise
-// fragment, has no unpaired right-angled edge at a known feature to start
-// from, and noise's angles wobble rather than fall. A piece sharp to its
-// end is IsLoneCrease's to judge. Only the first edge is the head, so no
-// verdict hangs on a later edge's angle against kSmoothMaxDeg.
+// edges, neither end on noisy ground by `growing`) starts at a known feature
+// (`known`, by vertex) with an edge that is a lone crease by IsLoneCrease (so
+// the edge after it is theta_u-strong where they meet), and from there its
+// angle fades: no edge is sharper than the one before it by more than
+// kFadeRiseDeg, and the last is under kSmoothMaxDeg. Such a piece is a sharp
+// line running out into a blend: a pocket's 90-degree corner line going on into
+// the mitre where the pocket's floor fillet and its wall round meet, the
+// dihedral falling to zero where the mitre turns tangent
+// (tests/data/cad_holdout, fillet_sizes and ribbed_bracket coarse: one
+// 90-degree edge of 7.5 mm, then mitre edges of 88 to 16 degrees, 4-5 samples
+// against short-falseness's 6 with one weak end). What short-falseness drops, a
+// facet line or a noise fragment, has no unpaired right-angled edge at a known
+// feature to start from, and noise's angles wobble rather than fall. A piece
+// sharp to its end is IsLoneCrease's to judge. Only the first edge is the head,
+// so no verdict hangs on a later edge's angle against kSmoothMaxDeg. Noisy
+// ground is left to the edge count: there the one-ring pairing test reads
+// a head split 1-to-4 otherwise than whole (crank.off's split kept 16
+// halves more than its whole mesh does).
 // O(length * valence).
 inline constexpr double kFadeRiseDeg = 5.0;
 bool IsLoneHead(const TriMesh& mesh, const Subcurve& s,
