@@ -154,10 +154,13 @@ Subcurve Path(const TriMesh& mesh, const std::vector<int>& vertices) {
 }
 
 bool Head(const MeshArrays& arrays, const std::vector<int>& known_vertices,
-          const std::vector<int>& path) {
+          const std::vector<int>& path,
+          const std::vector<int>& noisy_vertices = {}) {
   const TriMesh mesh = ToTriMesh(arrays);
   const MeshMeasures m = *ComputeMeasures(mesh, {});
-  const GrowingThresholds growing(mesh, m.face_angle, kFace, nullptr);
+  std::vector<uint8_t> noisy(mesh.n_vertices(), 0);
+  for (int v : noisy_vertices) noisy[v] = 1;
+  const GrowingThresholds growing(mesh, m.face_angle, kFace, &noisy);
   std::vector<uint8_t> known(mesh.n_vertices(), 0);
   for (int v : known_vertices) known[v] = 1;
   return IsLoneHead(mesh, Path(mesh, path), m.face_angle, growing, known);
@@ -181,6 +184,8 @@ TEST(LoneCreaseTest, ALoneLineFromAKnownEndThatFadesIsALoneHead) {
   // 3-2 before going flat into the bottom's centre: its angle rises again,
   // as noise's does, and a line running out into a blend's does not.
   EXPECT_FALSE(Head(box, {0}, {0, 4, 3, 2, 8}));
+  // An end on noisy ground: left to the edge count.
+  EXPECT_FALSE(Head(box, {0}, fading, {9}));
   // A column's vertical has its like edges nearer than it is long: paired.
   EXPECT_FALSE(
       Head(PrismMesh({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, 10.0), {0}, fading));
