@@ -30,11 +30,11 @@ const std::vector<std::string> kSettings = {"fine", "typical", "coarse"};
 // 0.871, domed_cylinder 0.101 / 0.926, pulley 0.942 / 0.975, fillet_sizes
 // 0.839 / 0.891, roof_block 0.966 / 1.
 const std::vector<PartRatchet> kRatchets = {
-    {"ribbed_bracket", 0.9908, 0}, {"cross_drilled_tube", 0.997, 5},
+    {"ribbed_bracket", 0.9943, 0}, {"cross_drilled_tube", 0.997, 5},
     {"grooved_shaft", 1.0, 0},     {"gear", 0.999, 0},
     {"shelled_housing", 1.0, 0},   {"cone_transition", 1.0, 0},
     {"domed_cylinder", 1.0, 0},    {"pulley", 0.977, 0},
-    {"fillet_sizes", 0.930, 0},    {"roof_block", 1.0, 0},
+    {"fillet_sizes", 0.9714, 0},   {"roof_block", 1.0, 0},
 };
 
 TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
@@ -72,8 +72,12 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // transition's 20-degree circle (cone_transition 0.977 -> 1.0), pooled
   // 0.9930. Session 16's corner stops (core/corner_stops.h): the coarse
   // grooved shaft's keyway corner no longer grows on into a 23-degree
-  // facet edge of the shaft (grooved_shaft 0.9994 -> 1.0, exact), 0.9931.
-  EXPECT_GE(f.pooled.F1(), 0.9931);
+  // facet edge of the shaft (grooved_shaft 0.9994 -> 1.0, exact).
+  // Session 16's lone_heads (core/lone_crease.h): the coarse fillet
+  // block's pocket corners and the coarse ribbed bracket's rib ends, a
+  // 90-degree line running on into a fading mitre (fillet_sizes 0.930 ->
+  // 0.9714, ribbed_bracket 0.9908 -> 0.9943; both exact), pooled 0.9946.
+  EXPECT_GE(f.pooled.F1(), 0.9946);
 }
 
 }  // namespace
