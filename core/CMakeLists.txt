@@ -21,6 +21,7 @@ add_library(ridgeline_core
   detect_and_match.cc
   detect_options.cc
   edge_across.cc
+  chamfer_bands.cc
   chord_flats.cc
   edge_contrast.cc
   edge_strength.cc

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/angles.h"
+#include "core/chamfer_bands.h"
 #include "core/disjoint_sets.h"
 #include "core/edge_across.h"
 #include "core/edge_contrast.h"
@@ -57,6 +58,7 @@ bool Qualifies(const TriMesh& mesh, const std::vector<double>& angle,
   if (kCreaseLineSumRatio * (c.side_angle[0] + c.side_angle[1]) >= a) {
     return false;
   }
+  if (c.band) return true;
   const HalfedgeHandle h = mesh.halfedge_handle(TriMesh::EdgeHandle(c.edge), 0);
   return SharperThanTransverse(mesh, angle, upper_rad, h) &&
          SharperThanTransverse(mesh, angle, upper_rad,
@@ -157,7 +159,7 @@ CreaseLineContender EndedLineContender(const TriMesh& mesh,
 
 CreaseLineContender EndedLineContender(
     const TriMesh& mesh, const MeshMeasures& m,
-    const std::vector<int8_t>* convexity, bool unlike, bool flanked,
+    const std::vector<int8_t>* convexity, bool unlike, bool flanked, bool bands,
     double angle, double upper_rad, int edge,
     const edge_across::Neighbour (&side)[2]) {
   auto bend = [&](int e) {
@@ -174,6 +176,12 @@ CreaseLineContender EndedLineContender(
       EndedLineContender(mesh, m.face_angle, angle, upper_rad, edge, side,
                          unlike ? &bends : nullptr);
   l.flanked &= flanked;
+  if (bands && !l.unexplained &&
+      OnChamferBand(mesh, m, convexity, upper_rad, edge, angle, side)) {
+    l.side_angle[0] = l.side_angle[1] = 0;
+    l.beside_flat = l.unexplained = l.band = true;
+    l.flanked = false;
+  }
   return l;
 }
 

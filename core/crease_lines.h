@@ -95,6 +95,11 @@ struct CreaseLineContender {
   bool flanked = false;
   // Both sides flats up to such creases or unlike (sheet bends, header).
   bool unexplained = false;
+  // With chamfer bands: a chamfer band's line (chamfer_bands.h), its
+  // flanks read already, so the edges meeting it are not asked to be
+  // shallower (a graded cylinder's facet edges meet a shallow crease at
+  // any angle, folding as its facets do).
+  bool band = false;
 };
 
 // With ended lines: the contender of `edge` (face angle `angle`, across
@@ -130,11 +135,14 @@ CreaseLineContender EndedLineContender(const TriMesh& mesh,
 // The same, the bends read from the geometry (EdgeConvexity; on a noisy
 // mesh `convexity`, LineAverage::convexity, when non-null) when `unlike`;
 // `flanked` false clears CreaseLineContender::flanked (the rule off).
+// With `bands` (DetectOptions::Rules::chamfer_bands), an edge on a chamfer
+// band (chamfer_bands.h) lies beside a flat with both sides counting 0, and
+// is unexplained: the band's far line is a crease too, no facet line.
 CreaseLineContender EndedLineContender(const TriMesh& mesh,
                                        const MeshMeasures& m,
                                        const std::vector<int8_t>* convexity,
-                                       bool unlike, bool flanked, double angle,
-                                       double upper_rad, int edge,
+                                       bool unlike, bool flanked, bool bands,
+                                       double angle, double upper_rad, int edge,
                                        const edge_across::Neighbour (&side)[2]);
 
 // The contenders that lie on crease lines (header), ascending by edge.

@@ -226,6 +226,7 @@ ContrastRules ContrastRulesOf(const DetectOptions::Rules& rules) {
   c.unlike_sides = rules.ended_lines && rules.unlike_sides;
   c.flanked_edges = rules.ended_lines && rules.flanked_edges;
   c.sheet_bends = rules.ended_lines && rules.sheet_bends;
+  c.chamfer_bands = rules.ended_lines && rules.chamfer_bands;
   c.overfolded_runs = rules.smooth_turning && rules.overfolded_runs;
   c.trough_middles = rules.trough_middles;
   return c;

@@ -53,6 +53,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"unlike_sides", &Rules::unlike_sides},
       {"flanked_edges", &Rules::flanked_edges},
       {"sheet_bends", &Rules::sheet_bends},
+      {"chamfer_bands", &Rules::chamfer_bands},
       {"broad_flats", &Rules::broad_flats},
       {"apart_strong_neighbours", &Rules::apart_strong_neighbours},
       {"along_faces", &Rules::along_faces},

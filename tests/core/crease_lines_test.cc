@@ -376,8 +376,8 @@ TEST(CreaseLinesTest, BothSidesUpToFeaturesIsFlankedNotBesideAFlat) {
   EXPECT_EQ(c.side_angle[0], 0);
   EXPECT_EQ(c.side_angle[1], 0);
   // The rule off: not flanked (the same sides otherwise).
-  c = EndedLineContender(mesh, m, nullptr, true, false, a, kFace.upper_rad, e,
-                         ends);
+  c = EndedLineContender(mesh, m, nullptr, true, false, false, a,
+                         kFace.upper_rad, e, ends);
   EXPECT_FALSE(c.flanked);
   EXPECT_TRUE(c.unexplained);
   // A like fold shallower by 1.25 on one side: beside a flat, and that
