@@ -43,7 +43,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"bearing_cap", 1.0, 0},        {"shaft_collar", 0.9604, 1},
     {"flanged_bushing", 0.9983, 0}, {"chamfered_lug", 1.0, 0},
     {"mould_insert", 1.0, 0},       {"taper_arbor", 0.9920, 0},
-    {"cover_plate", 1.0, 0},        {"saddle_block", 0.9733, 0},
+    {"cover_plate", 1.0, 0},        {"saddle_block", 0.9979, 0},
 };
 
 std::vector<std::string> PartsWithLoose() {
@@ -109,8 +109,12 @@ TEST(CadHoldout7Test, EdgeF1HoldsItsRatchets) {
   // exact. Session 14's sector_corners (core/sector_corners.h): one more
   // true edge on the loose saddle block (saddle_block 0.9722 -> 0.9733):
   // pooled 0.99357, 13 of 19 exact.
-  EXPECT_GE(f.pooled.F1(), 0.9935);
-  EXPECT_GE(f.style.F1(), 0.9914);
+  // Session 16's chamfer_bands (core/chamfer_bands.h): the saddle's cradle
+  // chamfer, one plane band between the top face and the cradle turning
+  // back, both its lines on both meshes (saddle_block 0.9733 -> 0.9979, the
+  // graded mesh exact): pooled 0.99551 (graded 0.99474), 14 of 19 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9955);
+  EXPECT_GE(f.style.F1(), 0.9947);
 }
 
 }  // namespace
