@@ -50,9 +50,8 @@ class BandJudge {
   // convexity `bend` on one side, alike, a crisp contender itself: both
   // lines of a band are creases) explains none of n's turning, the other
   // side of n holding a like neighbour (the line it was seen from);
-  // kExplains when n is no such partner. `far_width`: that side's width.
-  Flank Partner(double a, int bend, const edge_across::Neighbour& n,
-                double& far_width) const {
+  // kExplains when n is no such partner.
+  Flank Partner(double a, int bend, const edge_across::Neighbour& n) const {
     if (!Alike(a, bend, n) || n.angle < kCrispMinDeg * kRadPerDeg) {
       return kExplains;
     }
@@ -76,10 +75,7 @@ class BandJudge {
     for (int j = 0; j < 2; ++j) {
       if (!Alike(a, bend, side[j])) continue;
       const Flank flank = FlankOf(n.edge, bend, side[1 - j]);
-      if (flank != kExplains) {
-        far_width = side[1 - j].width;
-        return flank;
-      }
+      if (flank != kExplains) return flank;
     }
     return kExplains;
   }
@@ -108,16 +104,13 @@ bool OnChamferBand(const TriMesh& mesh, const MeshMeasures& m,
   for (int k = 0; k < 2; ++k) {
     const Flank near = judge.FlankOf(e, bend, side[k]);
     if (near == kExplains) continue;
-    double far_width = 0;
-    const Flank far = judge.Partner(a, bend, side[1 - k], far_width);
+    const Flank far = judge.Partner(a, bend, side[1 - k]);
     if (far == kExplains) continue;
-    if (near == kGoesBack || far == kGoesBack) return true;
-    // Flats up to creases on both flanks: one face cut into three facets
-    // between two creases (a gear's flank) has them of about one width.
-    const double band = side[1 - k].width;
-    for (const double flank : {side[k].width, far_width}) {
-      if (!WithinFactor(band, flank, kBandWidthRatio)) return true;
-    }
+    // One flank a face of the part (a flat up to a crease), the other a
+    // surface turning back: both alike, a wavy surface's facets (crank.off's
+    // ring of 0.0006-wide bands) or one face cut into three facets between
+    // two creases (a gear's flank) pass as well.
+    if (near != far) return true;
   }
   return false;
 }

@@ -55,11 +55,13 @@ namespace ridgeline {
 //   (the search of edge_across.h by the true face angles, faces along the
 //   edge read as along_faces does) and on the other a flank that explains
 //   none of n's turning;
-// - when both flanks are flats up to creases, the band (between e and n)
-//   is kBandWidthRatio times narrower or wider than one of them: one face
-//   cut into three facets between two sharp creases has bands of about one
-//   width (cad_holdout's gear: each involute flank in three facets 1.73
-//   wide between its root and tip creases).
+// - of the two flanks (beyond e and beyond n), one is a flat up to a
+//   crease and the other bends back: the chamfer of a face of the part
+//   into a surface turning the other way. Both flats up to creases is also
+//   one face cut into three facets between two creases (cad_holdout's
+//   gear: each involute flank in three facets 1.73 wide between its root
+//   and tip creases, 64 false edges a mesh); both bending back, a wavy
+//   surface's facets (crank.off's ring of 0.0006-wide bands).
 // Both lines of a band so pass. Clean ground only (crease lines' contenders
 // are clean); `convexity` as for EndedLineContender (null: from the
 // geometry). Cost: up to two across searches for a contender with a flank.

@@ -120,10 +120,9 @@ struct DetectOptions {
     // (core/crease_lines.h, sheet bends; core/falseness.h, IsRung).
     bool sheet_bends = true;
     // With ended_lines: the two lines of a chamfer one band wide, each
-    // the other's across neighbour, whose far sides explain none of their
-    // turning (a flat up to a sharp crease, or a bend going back: a
-    // trough's chamfer into the top), are beside a flat, and no rungs
-    // (core/chamfer_bands.h).
+    // the other's across neighbour, whose far sides are a flat up to a
+    // sharp crease and a bend going back (a trough's chamfer into the
+    // top), are beside a flat, and no rungs (core/chamfer_bands.h).
     bool chamfer_bands = true;
     // An edge between two broad planar faces of the part (planar patches
     // whose corners do not lie on two lines, as a facet's do) is no facet

@@ -197,8 +197,9 @@ struct ContrastRules {
   // With ended_lines: their edges with nothing beside them that explains
   // their turning are listed in EdgeContrast::sheet_bends.
   bool sheet_bends = false;
-  // With ended_lines: both lines of a chamfer one band wide between flanks
-  // that explain none of their turning are beside a flat (chamfer_bands.h).
+  // With ended_lines: both lines of a chamfer one band wide between a flat
+  // up to a crease and a bend going back are beside a flat
+  // (chamfer_bands.h).
   bool chamfer_bands = false;
   // Smooth-turning edges folding and standing off their chords far beyond
   // the mesh's own facet lines are prism corners (overfolded_runs.h).

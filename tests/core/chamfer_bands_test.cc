@@ -153,7 +153,7 @@ std::vector<std::array<double, 2>> Flank(double outer) {
   return top;
 }
 
-TEST(ChamferBandsTest, FlatsUpToCreasesMustBeWiderThanTheBand) {
+TEST(ChamferBandsTest, FlatsUpToCreasesOnBothFlanksMakeNoBand) {
   for (const double outer : {2.0, 8.0}) {
     const std::vector<std::array<double, 2>> top = Flank(outer);
     const TriMesh mesh = ToTriMesh(SweptBlock(top));
@@ -165,8 +165,9 @@ TEST(ChamferBandsTest, FlatsUpToCreasesMustBeWiderThanTheBand) {
       EXPECT_NEAR(m.face_angle[e] / kRadPerDeg, 9.33, 0.01);
       EXPECT_FALSE(Has(Crisp(mesh, false), e)) << outer;
       // Facets of one width are one face's tessellation (a gear's flank);
-      // a band four times narrower than the flats beside it is a chamfer.
-      EXPECT_EQ(Has(with, e), outer > 6) << outer;
+      // a band four times narrower than the flats beside it may be a
+      // chamfer, but nothing here says which.
+      EXPECT_FALSE(Has(with, e)) << outer;
     }
   }
 }
