@@ -35,6 +35,7 @@ add_library(ridgeline_core
   feature_topology.cc
   line_corners.cc
   line_smoothing.cc
+  ring_folds.cc
   local_noise.cc
   regular_stars.cc
   star_fit.cc

@@ -9,6 +9,7 @@
 #include "core/fitted_creases.h"
 #include "core/lone_crease.h"
 #include "core/piece_spans.h"
+#include "core/ring_folds.h"
 #include "core/sector_corners.h"
 #include "core/smooth_folds.h"
 #include "core/status_macros.h"
@@ -82,8 +83,13 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
       t.rules.parallel_curves ? features.feature() : kNoFeatures;
   std::vector<const Subcurve*> kept;
   for (const Subcurve& s : pieces) {
-    if (IsShortFalse(s, features.known(), in.defect_strength,
-                     t.short_length_edges, true, CleanLengthInEdges(in, s)) &&
+    const int short_edges =
+        in.ring_folded != nullptr &&
+                RingFoldedPiece(s.edges, *in.ring_folded, in.crease_angle)
+            ? std::min(t.short_length_edges, kRingFoldShortEdges)
+            : t.short_length_edges;
+    if (IsShortFalse(s, features.known(), in.defect_strength, short_edges, true,
+                     CleanLengthInEdges(in, s)) &&
         !(t.rules.lone_creases &&
           IsLoneCrease(in.mesh, s, in.crease_angle, in.growing))) {
       ++stats.dropped_short;

@@ -61,6 +61,10 @@ struct CurveInputs {
   // Face normals (MeshMeasures::face_normal) when the sector_corners rule
   // runs, else null (core/sector_corners.h).
   const std::vector<OpenMesh::Vec3d>* face_normal = nullptr;
+  // Edges raised to their ring fold (core/ring_folds.h) as flags by edge
+  // index; null: none. A piece of them is short-false only below
+  // kRingFoldShortEdges.
+  const std::vector<uint8_t>* ring_folded = nullptr;
 };
 
 // The paper's Figure 7, lines 1-12 (docs/DETECTOR.md, "The algorithm"):

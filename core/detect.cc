@@ -30,6 +30,7 @@
 #include "core/prepared_mesh.h"
 #include "core/profile_circles.h"
 #include "core/revolved_folds.h"
+#include "core/ring_folds.h"
 #include "core/run_in_halves.h"
 #include "core/second_look.h"
 #include "core/smooth_turning.h"
@@ -89,6 +90,9 @@ struct EdgeJudgement {
   std::vector<std::vector<int>> circles;
   // Chord flats' lines (core/chord_flats.h), ascending.
   std::vector<int> chord_flats;
+  // Edges raised to their ring fold (core/ring_folds.h) as flags by edge
+  // index; empty: none.
+  std::vector<uint8_t> ring_folded;
 
   bool noisy() const { return noise.noisy_edges > 0; }
   // The angle every later stage judges an edge by: its line average where
@@ -292,6 +296,11 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
                           j.noise.noisy_edge, rules.round_lines,
                           rules.sharp_line_gaps, rules.corner_lines));
     stats.line_averaged_edges = j.line.averaged_edges;
+    if (rules.ring_folds) {
+      j.ring_folded = RaiseByRingFolds(mesh, measures, t.face_angle.upper_rad,
+                                       j.noise.noisy_edge, j.line.convexity,
+                                       j.line.crease_angle);
+    }
   }
   if (rules.smooth_turning || rules.crisp_seeds) {
     RIDGELINE_RETURN_IF_ERROR(clock.Start("edge_contrast", 0.5));
@@ -371,7 +380,8 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
                        between_planes.empty() ? nullptr : &between_planes,
                        fit ? &measures : nullptr,
                        circle.empty() ? nullptr : &circle,
-                       rules.sector_corners ? &measures.face_normal : nullptr};
+                       rules.sector_corners ? &measures.face_normal : nullptr,
+                       j.ring_folded.empty() ? nullptr : &j.ring_folded};
   SecondLook second_look(static_cast<int>(mesh.n_vertices()));
   SecondLook* look = rules.second_look ? &second_look : nullptr;
   if (rules.short_by_length && rules.piece_spans) {

@@ -43,6 +43,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"round_lines", &Rules::round_lines},
       {"sharp_line_gaps", &Rules::sharp_line_gaps},
       {"corner_lines", &Rules::corner_lines},
+      {"ring_folds", &Rules::ring_folds},
       {"noisy_growing", &Rules::noisy_growing},
       {"noisy_crisp_floor", &Rules::noisy_crisp_floor},
       {"noise_scaled_floor", &Rules::noise_scaled_floor},

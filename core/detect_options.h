@@ -79,6 +79,12 @@ struct DetectOptions {
     // A line of edges ended by corners at both ends within the averaging
     // window is averaged over itself (core/line_corners.h).
     bool corner_lines = true;
+    // With line_averaging: a noisy edge whose faces two rings out on either
+    // side fold by kRingFoldMinDeg, one side flat beyond it and both sides'
+    // vertices off their fitted surfaces (noise, not a clean mesher's fold),
+    // is raised to that fold, and a piece of such edges is short-false only
+    // below kRingFoldShortEdges (core/ring_folds.h).
+    bool ring_folds = true;
     // Curves arriving at a noisy vertex grow by the noisy rules
     // (core/noisy_growing.h).
     bool noisy_growing = true;
