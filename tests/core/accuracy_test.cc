@@ -109,9 +109,11 @@ TEST_F(AccuracyTest, FineAndCoarseFamilies) {
 // look's gap steps (second_look.h); the noisy 10-degree chamfer on 8 x 8
 // faces is lost (its line averages overlap flat noise's) and the 18-degree
 // one in part. Other noise seeds read less: NoiseSeedsTest below.
+// F1 0.9837 -> 0.9855 with ring_folds (core/ring_folds.h): the 18-degree
+// chamfer's back side, whose crease vertices the noise sank as a row.
 TEST_F(AccuracyTest, NoisyFamily) {
   const FamilyFigures f = Family(CaseFamily::kNoisy);
-  EXPECT_GE(f.detector.pooled.F1(), 0.983);  // Ratchet; target 0.985.
+  EXPECT_GE(f.detector.pooled.F1(), 0.9854);  // Ratchet; target 0.985.
   EXPECT_GE(f.TopologyFraction(f.detector), 0.80);
   EXPECT_GE(f.detector.topology_exact, 19);  // Ratchet.
 }
@@ -144,15 +146,17 @@ TEST_F(AccuracyTest, HalfNoisyFamily) {
 // noise bends them by 28 degrees and more (kLineRoundMinDeg 20 to 28 reads
 // the same), traded for whole chamfer circles on unstructured CAD meshes.
 // Noisy mean F1 0.9759 -> 0.9762 (topology 0.821 -> 0.827) with
-// corner_lines (core/line_corners.h).
+// corner_lines (core/line_corners.h). Noisy mean F1 0.9762 -> 0.9780
+// (worst 0.9679 -> 0.9714), half-noisy mean 0.9884 -> 0.9893 with
+// ring_folds (core/ring_folds.h); seed 5 0.9722 -> 0.9719.
 TEST(NoiseSeedsTest, NoisyFamiliesOverEightSeeds) {
   auto seeds = RunNoiseSeeds(RIDGELINE_TEST_DATA_DIR, DetectOptions{});
   ASSERT_TRUE(seeds.ok()) << seeds.status();
   PrintNoiseSeedTable(*seeds, std::cout);
   ASSERT_EQ(seeds->seeds.size(), std::size(kNoiseSeeds));
-  EXPECT_GE(seeds->noisy_mean_f1, 0.976);  // Ratchet; target 0.985.
-  EXPECT_GE(seeds->noisy_worst_f1, 0.967);
-  EXPECT_GE(seeds->half_mean_f1, 0.988);
+  EXPECT_GE(seeds->noisy_mean_f1, 0.9779);  // Ratchet; target 0.985.
+  EXPECT_GE(seeds->noisy_worst_f1, 0.9713);
+  EXPECT_GE(seeds->half_mean_f1, 0.9892);
   EXPECT_GE(seeds->half_mean_topology, 0.75);  // Ratchet; target 0.80.
   EXPECT_LE(seeds->noisy_smooth_false_edges, 21);
 }
@@ -170,8 +174,10 @@ TEST(NoiseSeedsTest, NoisyFamiliesOverEightSeeds) {
 //   CAD F1 at 1% 0.9782 -> 0.9876, 2% 0.9773 -> 0.9779; with corner_lines
 //   (core/line_corners.h: a chamfer's two-edge mitres on noisy ground)
 //   1-5% 0.9876/0.9779/0.9773/0.9791/0.9759 -> 0.9885/0.9856/0.9826/0.9811/
-//   0.9762, chamfer18_n8 at 2% 266 -> 62 lost. Ratchets at those figures;
-//   the targets are the threshold's.
+//   0.9762, chamfer18_n8 at 2% 266 -> 62 lost; with ring_folds
+//   (core/ring_folds.h) 3-5% 0.9832/0.9819/0.9780, chamfer18_n8 at 3-5%
+//   144/182/221 -> 128/162/188 lost. Ratchets at those figures; the
+//   targets are the threshold's.
 TEST(NoiseAmplitudesTest, ShallowChamfersUnderOneToFivePercentNoise) {
   auto figures = RunNoiseAmplitudes(DetectOptions{});
   ASSERT_TRUE(figures.ok()) << figures.status();
@@ -184,7 +190,7 @@ TEST(NoiseAmplitudesTest, ShallowChamfersUnderOneToFivePercentNoise) {
   EXPECT_LE(threshold_fn(figures->front(), "chamfer10_n8"), 16);
   EXPECT_GE(threshold_fn(figures->back(), "chamfer10_n8"), 160);
   // Ratchets: detector CAD F1 and smooth false edges per amplitude.
-  const double min_f1[] = {0.988, 0.985, 0.982, 0.981, 0.976};
+  const double min_f1[] = {0.988, 0.985, 0.9831, 0.9818, 0.9779};
   const int64_t max_smooth_fp[] = {0, 0, 6, 6, 21};
   for (size_t k = 0; k < figures->size(); ++k) {
     const AmplitudeFigures& a = (*figures)[k];
