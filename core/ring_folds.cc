@@ -65,8 +65,8 @@ class RingWalk {
   double Fold(int e);
   // After a nonzero Fold: the flatter side's bend (1e9: none read).
   double Flat();
-  // After Flat: the less noisy side's median star-fit residual (-1: a side
-  // with fewer than three fits).
+  // After Flat: the less noisy side's lower-quartile star-fit residual (-1: a
+  // side with fewer than three fits).
   double Residual();
 
  private:

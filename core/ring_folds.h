@@ -26,7 +26,7 @@ namespace ridgeline {
 //  - one side is flat beyond the crease: its faces one ring out and three
 //    rings out, and those 1-2 and 2-4 edge lengths across, each meet within
 //    kRingFoldFlatDeg (a round keeps bending);
-//  - the ground really is noisy on both sides: the median star-fit
+//  - the ground really is noisy on both sides: the lower-quartile star-fit
 //    residual (core/star_fit.h) of each side's vertices two and three rings
 //    out is kRingFoldMinResidual or more. A mesher puts every vertex on the
 //    surface (a plane, cylinder or cone fits to float precision), noise
@@ -49,7 +49,7 @@ inline constexpr int kRingFoldShortEdges = 3;
 struct RingFoldReading {
   double fold = 0;      // Signed, convex positive; 0: none read.
   double flat = 1e9;    // The flatter side's bend beyond the crease.
-  double residual = 0;  // The less noisy side's median star-fit residual.
+  double residual = 0;  // The less noisy side's lower-quartile star fit.
 };
 
 // Reads edge `e`, stopping (fold 0) at a boundary or a vertex of more than
