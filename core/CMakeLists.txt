@@ -68,6 +68,7 @@ add_library(ridgeline_core
   sharp_line_gap.cc
   straight_lines.cc
   smooth_turning.cc
+  tangent_ends.cc
   trough_middles.cc
   stage_clock.cc
   topology_to_input.cc

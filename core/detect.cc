@@ -228,6 +228,7 @@ ContrastRules ContrastRulesOf(const DetectOptions::Rules& rules) {
   c.sheet_bends = rules.ended_lines && rules.sheet_bends;
   c.overfolded_runs = rules.smooth_turning && rules.overfolded_runs;
   c.trough_middles = rules.trough_middles;
+  c.tangent_ends = rules.smooth_turning && rules.tangent_ends;
   return c;
 }
 

@@ -60,6 +60,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"disk_rims", &Rules::disk_rims},
       {"overfolded_runs", &Rules::overfolded_runs},
       {"trough_middles", &Rules::trough_middles},
+      {"tangent_ends", &Rules::tangent_ends},
       {"uniform_circles", &Rules::uniform_circles},
       {"profile_circles", &Rules::profile_circles},
       {"chord_flats", &Rules::chord_flats},

@@ -148,6 +148,11 @@ struct DetectOptions {
     // chamfer's other line and a bore chamfer's) is no facet run's middle
     // (core/trough_middles.h).
     bool trough_middles = true;
+    // With smooth_turning: a run's end with nothing of the round beyond it
+    // that folds three times the half step a tangent line of the round
+    // would (a wrench flat's line on a coarse shaft) is a crease, and no
+    // like neighbour of the run (core/tangent_ends.h).
+    bool tangent_ends = true;
     // With crisp_seeds: a closed circle of chords folding alike, in one
     // plane at one radius, that no facet run beside it outfolds, seeds a
     // curve however shallow (core/uniform_circles.h).

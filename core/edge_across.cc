@@ -264,5 +264,16 @@ Neighbour Across(const TriMesh& mesh, const std::vector<double>& angle,
   return Neighbour{-1, 0, std::max(face.width, band.width)};
 }
 
+double LineDistance(const TriMesh& mesh, int e, int g) {
+  const auto he = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+  const auto hg = mesh.halfedge_handle(TriMesh::EdgeHandle(g), 0);
+  const Vec3& p = mesh.point(mesh.from_vertex_handle(he));
+  const Vec3 dir = mesh.point(mesh.to_vertex_handle(he)) - p;
+  const Vec3 mid = 0.5 * (mesh.point(mesh.from_vertex_handle(hg)) +
+                          mesh.point(mesh.to_vertex_handle(hg)));
+  const double len = dir.norm();
+  return len > 0 ? OpenMesh::cross(mid - p, dir).norm() / len : 0;
+}
+
 }  // namespace edge_across
 }  // namespace ridgeline

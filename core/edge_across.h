@@ -47,6 +47,9 @@ double StraightLineLength(const TriMesh& mesh,
                           const std::vector<double>& face_angle,
                           TriMesh::HalfedgeHandle h);
 
+// Distance from the line through edge e to the midpoint of edge g.
+double LineDistance(const TriMesh& mesh, int e, int g);
+
 // The side of e (face angle `a`, unit direction `dir`) on the face of
 // `inside`, a halfedge of e: the stronger of what that face shows and what
 // lies beyond the flat band across it, among edges within the across cone

@@ -17,6 +17,7 @@
 #include "core/overfolded_runs.h"
 #include "core/status_macros.h"
 #include "core/straight_lines.h"
+#include "core/tangent_ends.h"
 #include "core/trough_middles.h"
 
 namespace ridgeline {
@@ -24,6 +25,7 @@ namespace {
 
 using edge_across::Across;
 using edge_across::IsHub;
+using edge_across::LineDistance;
 using edge_across::LineEndArriving;
 using edge_across::Neighbour;
 using edge_across::StraightLineLength;
@@ -117,18 +119,6 @@ bool IsFramed(const TriMesh& mesh, const std::vector<double>& face_angle,
   }
   return std::min(side[0].width, side[1].width) >=
          kFramedAspect * StraightLineLength(mesh, face_angle, h);
-}
-
-// Distance from the line through edge e to the midpoint of edge g.
-double LineDistance(const TriMesh& mesh, int e, int g) {
-  const auto he = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
-  const auto hg = mesh.halfedge_handle(TriMesh::EdgeHandle(g), 0);
-  const Vec3& p = mesh.point(mesh.from_vertex_handle(he));
-  const Vec3 dir = mesh.point(mesh.to_vertex_handle(he)) - p;
-  const Vec3 mid = 0.5 * (mesh.point(mesh.from_vertex_handle(hg)) +
-                          mesh.point(mesh.to_vertex_handle(hg)));
-  const double len = dir.norm();
-  return len > 0 ? OpenMesh::cross(mid - p, dir).norm() / len : 0;
 }
 
 using Candidate = RunCandidate;  // overfolded_runs.h
@@ -465,9 +455,11 @@ class EdgeJudge {
     const int convex = Convexity(e);
     if (convex == 0) return;
     const double a = angle_[e], max_rad = kSmoothMaxDeg * kRadPerDeg;
-    Candidate c{e, {-1, -1}, std::max(side[0].width, side[1].width)};
+    Candidate c{e, {-1, -1}, std::max(side[0].width, side[1].width), {}, {}};
     for (int k = 0; k < 2; ++k) {
       const double b = side[k].angle;
+      c.side_width[k] = side[k].width;
+      c.side_angle[k] = side[k].edge >= 0 ? b : -1;
       if (side[k].edge >= 0 && b < max_rad && b * kSimilarRatio >= a &&
           a * kSimilarRatio >= b && Convexity(side[k].edge) == convex &&
           !(disk_rims_ && OnOwnRim(mesh_, m_.face_angle, e, side[k]))) {
@@ -584,8 +576,15 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     if (i % kCheckEvery == 0) RIDGELINE_RETURN_IF_ERROR(CheckStop(stop));
     judge.Judge(judged[i], contenders, candidates);
   }
+  std::vector<Candidate> runs;  // With tangent_ends, cut (tangent_ends.h).
+  const std::vector<int> ends =
+      rules.tangent_ends ? CutUntangentEnds(mesh, m, angle, face.upper_rad,
+                                            noisy_edge, candidates, runs)
+                         : std::vector<int>{};
   out.smooth_turning =
-      SmoothTurning(mesh, candidates, angle, rules.trough_middles, noisy_edge);
+      SmoothTurning(mesh, rules.tangent_ends ? runs : candidates, angle,
+                    rules.trough_middles, noisy_edge);
+  DropEdges(ends, out.smooth_turning);
   if (rules.overfolded_runs) {
     DropOverfolded(candidates, angle, noisy_edge, face.upper_rad,
                    out.smooth_turning);

@@ -203,6 +203,9 @@ struct ContrastRules {
   // A clean middle flatter than both its like neighbours is a chamfer's
   // line, no run's middle (trough_middles.h).
   bool trough_middles = false;
+  // A run's end folding far more than a tangent line of the round beside
+  // it can is a crease, and no like neighbour of the run (tangent_ends.h).
+  bool tangent_ends = false;
 };
 
 // Do edges e and other have an end in common? The ends are those of their

@@ -46,11 +46,16 @@ inline constexpr int kMinOverfoldSample = 24;
 
 // A smooth-turning candidate of edge contrast (edge_contrast.cc): an edge
 // with a like parallel line across one or both of its faces (`side`, -1:
-// none there) and the width of the wider of its two bands.
+// none there), the width of the wider of its two bands, and each side's
+// width (its across neighbour's distance, or as far as it was seen flat)
+// and across neighbour's face angle (like or not; -1: none, flat as far as
+// it was seen).
 struct RunCandidate {
   int edge;
   int side[2];
   double width;
+  double side_width[2];
+  double side_angle[2];
 };
 
 // The sagitta of a facet line of fold `angle` between bands of `width`.

@@ -76,6 +76,7 @@ ridgeline_add_test(second_look_test SOURCES second_look_test.cc LIBS ridgeline_c
 ridgeline_add_test(straight_lines_test SOURCES straight_lines_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(smooth_turning_test SOURCES smooth_turning_test.cc LIBS ridgeline_core)
+ridgeline_add_test(tangent_ends_test SOURCES tangent_ends_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(trough_middles_test SOURCES trough_middles_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(inscribed_cylinder_test SOURCES inscribed_cylinder_test.cc LIBS ridgeline_core)
 ridgeline_add_test(revolved_folds_test SOURCES revolved_folds_test.cc LIBS ridgeline_core)

@@ -35,7 +35,7 @@ const std::vector<std::string> kSettings = {"relative", "delaunay"};
 // snap_clip 1 / 1, star 0.868 / 0.944.
 const std::vector<PartRatchet> kRatchets = {
     {"grooved_sleeve", 1.0, 0}, {"bent_bracket", 1.0, 0},
-    {"ribbed_cap", 1.0, 0},     {"flatted_shaft", 0.9866, 0},
+    {"ribbed_cap", 1.0, 0},     {"flatted_shaft", 0.9889, 0},
     {"hole_sizes", 1.0, 0},     {"clevis", 0.9940, 0},
     {"snap_clip", 1.0, 0},      {"manifold", 0.9994, 1},
     {"star", 1.0, 0},           {"handwheel", 1.0, 0},
@@ -87,8 +87,12 @@ TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
   // Session 13's profile_circles (core/profile_circles.h): the Delaunay
   // sleeve's 10-degree taper circle, chords reading 0.9-6.2 (grooved_sleeve
   // 0.9906 -> 1.0), pooled 0.9987 (Delaunay 0.9966).
-  EXPECT_GE(f.pooled.F1(), 0.9987);
-  EXPECT_GE(f.style.F1(), 0.9966);
+  // Session 16, tangent ends (core/tangent_ends.h): two edges of the
+  // Delaunay shaft's 48-degree flat lines, beside the broad flat, are no
+  // round's tangent lines (flatted_shaft 0.9867 -> 0.9889): pooled 0.99889
+  // (Delaunay 0.99703).
+  EXPECT_GE(f.pooled.F1(), 0.9988);
+  EXPECT_GE(f.style.F1(), 0.9970);
 }
 
 }  // namespace

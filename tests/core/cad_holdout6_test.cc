@@ -39,7 +39,7 @@ const std::vector<std::string> kFreeCadOnly = {"sprocket", "relief_pin",
 // 0.986 / 0.995, spotfaced_flange 0.981 / 0.992, sprocket 0.966 / 0.984,
 // taper_gib 0.995 / 0.995.
 const std::vector<PartRatchet> kRatchets = {
-    {"sprocket", 1.0, 0},       {"slotted_angle", 0.9972, 0},
+    {"sprocket", 1.0, 0},       {"slotted_angle", 1.0, 0},
     {"relief_pin", 1.0, 0},     {"chamfered_housing", 1.0, 0},
     {"blend_corner", 1.0, 0},   {"spotfaced_flange", 1.0, 0},
     {"taper_gib", 0.9957, 0},   {"snail_cam", 1.0, 0},
@@ -107,7 +107,11 @@ TEST(CadHoldout6Test, EdgeF1HoldsItsRatchets) {
   // 30-degree wrench-flat lines (read 33; nozzle 0.9959 -> 1.0, exact),
   // pooled 0.99957, 16 of 19 exact.
   // Both merged: pooled 0.99966 (parallelograms 0.9992), 17 of 19 exact.
-  EXPECT_GE(f.pooled.F1(), 0.9996);
+  // Session 16, tangent ends (core/tangent_ends.h): the angular slotted
+  // angle's 60-degree corner-cut lines fold 7 times what a round of the
+  // 30-degree bends' curvature would end in, so the four top bends are no
+  // run (slotted_angle 0.9972 -> 1.0, exact): pooled 0.99983, 18 of 19.
+  EXPECT_GE(f.pooled.F1(), 0.9998);
   EXPECT_GE(f.style.F1(), 0.9992);
 }
 

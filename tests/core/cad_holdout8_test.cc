@@ -40,7 +40,7 @@ const std::vector<std::string> kBRepMeshOnly = {"gear_blank"};
 // cast_housing 1 / 1, slotted_clamp 1 / 1, vee_block 0.991 / 0.991,
 // weld_neck 0.948 / 0.980.
 const std::vector<PartRatchet> kRatchets = {
-    {"keyed_hub", 0.9913, 0}, {"eccentric_shaft", 0.9902, 0},
+    {"keyed_hub", 0.9913, 0}, {"eccentric_shaft", 0.9951, 0},
     {"pillow_block", 1.0, 0}, {"socket_screw", 1.0, 0},
     {"valve_body", 1.0, 0},   {"gear_blank", 1.0, 0},
     {"cast_housing", 1.0, 0}, {"slotted_clamp", 1.0, 0},
@@ -99,8 +99,13 @@ TEST(CadHoldout8Test, EdgeF1HoldsItsRatchets) {
   // come back on both meshes (socket_screw 0.9814 -> 1.000, both exact).
   // Together: pooled 0.9983 (adaptgrown 0.9963, proportional 0.9996), 16 of
   // 19 exact, no false edges.
-  EXPECT_GE(f.pooled.F1(), 0.9982);
-  EXPECT_GE(f.style.F1(), 0.9962);
+  // Session 16, tangent ends (core/tangent_ends.h): the grown eccentric
+  // shaft's flat meets its chamfer cone and end face in lines that come
+  // back once the flat's 50-degree lines, beside a broad flat, are no
+  // round's tangent lines (eccentric_shaft 0.9902 -> 0.9951; the flat's own
+  // 37-degree lines are still lost): pooled 0.99861 (adaptgrown 0.99711).
+  EXPECT_GE(f.pooled.F1(), 0.9986);
+  EXPECT_GE(f.style.F1(), 0.9971);
   EXPECT_GE(proportional.F1(), 0.9995);
 }
 

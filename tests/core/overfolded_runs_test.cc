@@ -23,7 +23,7 @@ struct Runs {
   // its neighbours) when `ring`.
   void Add(int first, int count, double deg, double width, bool ring = false) {
     for (int i = 0; i < count; ++i) {
-      RunCandidate c{first + i, {-1, -1}, width};
+      RunCandidate c{first + i, {-1, -1}, width, {width, width}, {-1, -1}};
       if (ring) {
         c.side[0] = first + (i + count - 1) % count;
         c.side[1] = first + (i + 1) % count;
@@ -70,7 +70,7 @@ TEST(OverfoldedRunsTest, RunsAreTakenWhole) {
   Runs r;
   r.Add(100, 60, 25, 2.16);
   r.Add(10, 6, 60, 4.62, true);
-  r.lines.push_back({50, {100, -1}, 6});
+  r.lines.push_back({50, {100, -1}, 6, {6, 6}, {-1, -1}});
   r.angle[50] = 48 * kRadPerDeg;
   EXPECT_EQ(r.Overfolded(), (std::vector<int>{10, 11, 12, 13, 14, 15}));
   // One hex line folding as the shank does takes its neighbours and, run

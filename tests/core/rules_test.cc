@@ -262,7 +262,10 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
 
       // trough_middles: the tube end's 30-degree entry-chamfer line, with
       // its 60-degree line and the bore chamfer's 45 across its faces.
-      dir + "/turned_chamfers/tube_end_chordal.stl"};
+      dir + "/turned_chamfers/tube_end_chordal.stl",
+      // tangent_ends: the upright's 60-degree corner-cut lines, which no
+      // round of its 30-degree bends' curvature ends in.
+      dir + "/cad_holdout6/slotted_angle_angular.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
