@@ -23,10 +23,10 @@ bool Coplanar(const MeshMeasures& m, int f, int g) {
   return dot(m.face_normal[f], m.face_normal[g]) >= kCos;
 }
 
-// The faces of f's patch (header), f first, at most kMaxFlatFaces; `capped`
+// The faces of f's patch (header), f first, at most `max_faces`; `capped`
 // when a coplanar face was left out for the cap.
 std::vector<int> Patch(const TriMesh& mesh, const MeshMeasures& m, int f,
-                       bool& capped) {
+                       int max_faces, bool& capped) {
   std::vector<int> faces = {f};
   capped = false;
   for (size_t i = 0; i < faces.size(); ++i) {
@@ -36,7 +36,7 @@ std::vector<int> Patch(const TriMesh& mesh, const MeshMeasures& m, int f,
           !Coplanar(m, f, g.idx())) {
         continue;
       }
-      if (static_cast<int>(faces.size()) >= kMaxFlatFaces) {
+      if (static_cast<int>(faces.size()) >= max_faces) {
         capped = true;
         continue;
       }
@@ -119,11 +119,12 @@ bool NotOnOneLine(const std::vector<Vec3>& points, double tol) {
 }  // namespace
 
 bool InBroadFlat(const TriMesh& mesh, const MeshMeasures& measures,
-                 HalfedgeHandle h) {
+                 HalfedgeHandle h, int max_faces) {
   const FaceHandle f = mesh.face_handle(h);
   if (!f.is_valid()) return false;
   bool capped = false;
-  const std::vector<int> faces = Patch(mesh, measures, f.idx(), capped);
+  const std::vector<int> faces =
+      Patch(mesh, measures, f.idx(), max_faces, capped);
   if (faces.size() < 2) return false;  // One triangle: three corners, a strip.
   const Vec3 a = mesh.point(mesh.from_vertex_handle(h));
   const Vec3 along = mesh.point(mesh.to_vertex_handle(h)) - a;

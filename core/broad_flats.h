@@ -46,10 +46,11 @@ inline constexpr double kFlatOffLineFraction = 0.1;
 inline constexpr int kMaxFlatFaces = 64;
 
 // Is the face of `h` in a broad flat (header), judged against the line of
-// h's edge? Cost: O(kMaxFlatFaces^2) at most; O(1) where the face's
+// h's edge, its patch at most `max_faces`? Cost: O(max_faces^2) at most;
+// O(1) where the face's
 // neighbours are not coplanar with it (a curved surface's faces).
 bool InBroadFlat(const TriMesh& mesh, const MeshMeasures& measures,
-                 TriMesh::HalfedgeHandle h);
+                 TriMesh::HalfedgeHandle h, int max_faces = kMaxFlatFaces);
 
 // Of `edges` (edge indices, any order), those with a broad flat on both
 // sides, ascending. Boundary edges and edges inside one flat (their faces

@@ -63,7 +63,8 @@ double BandBeyond(const TriMesh& mesh, const MeshMeasures& measures,
   const int far = SideAwayFrom(mesh, e, g);
   const bool like = c->side[far] >= 0;
   if (InBroadFlat(mesh, measures,
-                  mesh.halfedge_handle(TriMesh::EdgeHandle(e), far))) {
+                  mesh.halfedge_handle(TriMesh::EdgeHandle(e), far),
+                  kTangentFlatFaces)) {
     return 0;
   }
   if (like) return -1;

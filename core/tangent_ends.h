@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/broad_flats.h"
 #include "core/measures.h"
 #include "core/overfolded_runs.h"
 #include "core/tri_mesh.h"
@@ -38,6 +39,11 @@ namespace ridgeline {
 // share's small-angle estimate and graded chords. Noise makes one line's
 // fold a chance reading, so noisy edges (LocalNoise) are not judged.
 inline constexpr double kTangentEndRatio = 3.0;
+// The broad flat beyond an end is read over up to this many faces: a
+// milled flat split 1-to-4 is four times the faces it was, and a patch cut
+// short by broad flats' own cap (kMaxFlatFaces) shows no corners past the
+// cut. Asked only of ends that fold 3 times their share, a few a mesh.
+inline constexpr int kTangentFlatFaces = 4 * kMaxFlatFaces;
 
 // Of `candidates` (edge contrast's, ascending by edge), the edges of
 // `min_angle_rad` (theta_u) or more that are no tangent end of the run

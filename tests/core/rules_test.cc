@@ -150,6 +150,13 @@ const BackedUpRule kBackedUp[] = {
     {"three_edge_corners", "sector_corners", "/cad_holdout3/hex_bolt_fine.stl"},
     {"small_defect_corners", "sector_corners",
      "/cad_holdout4/gusseted_angle_fine.stl"},
+    // tangent_ends (core/tangent_ends.h) reads the tube end's 60-degree rim
+    // chamfer line as no tangent end of the run through the 30-degree line
+    // (it folds 3.7 times its share, beside the outer wall), so the 30 is
+    // no middle there either: trough middles' one case. The trough rule is
+    // kept as the narrower test (a trough's neighbours need no flat beyond
+    // them) and lives with tangent_ends off.
+    {"trough_middles", "tangent_ends", "/turned_chamfers/tube_end_chordal.stl"},
 };
 
 bool IsBackedUp(const std::string& name) {
@@ -260,9 +267,6 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       // chord_flats: the dead centre's four 26-degree wrench-flat lines.
       dir + "/cad_holdout9/dead_center_chordal.stl",
 
-      // trough_middles: the tube end's 30-degree entry-chamfer line, with
-      // its 60-degree line and the bore chamfer's 45 across its faces.
-      dir + "/turned_chamfers/tube_end_chordal.stl",
       // tangent_ends: the upright's 60-degree corner-cut lines, which no
       // round of its 30-degree bends' curvature ends in.
       dir + "/cad_holdout6/slotted_angle_angular.stl"};
