@@ -19,10 +19,13 @@ namespace ridgeline {
 // chords subtend angles in proportion to their widths, so a run's middle g,
 // folding a(g) between bands w and w' (its like neighbours' distances),
 // gives the band of width w an angle of 2 a(g) w / (w + w'); a neighbour e
-// across that band with nothing of the round beyond it (no like line across
-// its other face, or a broad flat there: a plane of the part, broad_flats.h)
-// is the round's tangent end only if it folds about a(g) w / (w + w'). One
-// folding kTangentEndRatio times that is no tangent line but a crease where
+// across that band with nothing of the round beyond it (a broad flat there,
+// a plane of the part, broad_flats.h; or no like line across its other face,
+// a band b wide read as one more chord of the round when at most
+// kBandWidthRatio times w, the run rules' factor, as a plane when wider)
+// is the round's line there only if it folds about a(g) (w + b) / (w + w')
+// (b = 0: a tangent line, half a step). One folding kTangentEndRatio times
+// that is no facet line but a crease where
 // the round, or what looks like one, meets a face at an angle: a wrench
 // flat milled on a coarse shaft (the flat is a chord of the shaft's circle,
 // its line the flat's 37 degrees plus half the shaft's facet step), or the
