@@ -236,6 +236,7 @@ ContrastRules ContrastRulesOf(const DetectOptions::Rules& rules) {
   c.chamfer_bands = rules.ended_lines && rules.chamfer_bands;
   c.overfolded_runs = rules.smooth_turning && rules.overfolded_runs;
   c.trough_middles = rules.trough_middles;
+  c.tangent_ends = rules.smooth_turning && rules.tangent_ends;
   return c;
 }
 

@@ -35,7 +35,7 @@ const std::vector<std::string> kSettings = {"relative", "delaunay"};
 // snap_clip 1 / 1, star 0.868 / 0.944.
 const std::vector<PartRatchet> kRatchets = {
     {"grooved_sleeve", 1.0, 0}, {"bent_bracket", 1.0, 0},
-    {"ribbed_cap", 1.0, 0},     {"flatted_shaft", 0.9866, 0},
+    {"ribbed_cap", 1.0, 0},     {"flatted_shaft", 0.9889, 0},
     {"hole_sizes", 1.0, 0},     {"clevis", 0.9970, 0},
     {"snap_clip", 1.0, 0},      {"manifold", 0.9994, 1},
     {"star", 1.0, 0},           {"handwheel", 1.0, 0},
@@ -89,10 +89,12 @@ TEST(CadHoldout5Test, EdgeF1HoldsItsRatchets) {
   // 0.9906 -> 1.0), pooled 0.9987 (Delaunay 0.9966). Session 16's corner
   // stops (core/corner_stops.h): one of the Delaunay clevis's 4-edge
   // 51-degree lines no longer grows on past its corner into a 20-degree
-  // facet edge, and is kept (clevis 0.9940 -> 0.9970), pooled 0.9990
-  // (Delaunay 0.9973).
-  EXPECT_GE(f.pooled.F1(), 0.9990);
-  EXPECT_GE(f.style.F1(), 0.9973);
+  // facet edge, and is kept (clevis 0.9940 -> 0.9970). Session 16's
+  // tangent ends (core/tangent_ends.h): two edges of the Delaunay shaft's
+  // 48-degree flat lines, beside the broad flat, are no round's tangent
+  // lines (flatted_shaft 0.9867 -> 0.9889): pooled 0.9991 (Delaunay 0.9976).
+  EXPECT_GE(f.pooled.F1(), 0.9991);
+  EXPECT_GE(f.style.F1(), 0.9976);
 }
 
 }  // namespace
