@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <optional>
 #include <utility>
 
 #include "core/angles.h"
@@ -63,11 +62,17 @@ class RingWalk {
 
   // Starts on edge `e`: its signed fold over rings 0 and 1, 0 where none.
   double Fold(int e);
-  // After a nonzero Fold: the flatter side's bend (1e9: none read).
-  double Flat();
+  // After a nonzero Fold: the flatter side's bend (1e9: none read). Where
+  // the ring-1/ring-3 bend alone exceeds `stop_above`, returns it without
+  // growing the outer ring: the far band is complete at ring kFarBand, so
+  // the across-band test can only raise the maximum.
+  double Flat(double stop_above = 1e9);
   // After Flat: the less noisy side's lower-quartile star-fit residual (-1: a
   // side with fewer than three fits).
   double Residual();
+  // Residual() >= `least`, reading the second side only where the first
+  // passes.
+  bool NoisyGround(double least);
 
  private:
   bool Grow(int ring);  // False at a vertex past kLineMaxValence.
@@ -84,6 +89,8 @@ class RingWalk {
   std::vector<double> residual_;  // StarFitResidual by vertex, -1 unread.
   std::array<std::vector<int>, kRings> ring_;
   std::vector<std::pair<int, int>> faces_;  // (face, side), side -1: left out.
+  std::vector<int> fit_vertices_;           // SideResidual's scratch.
+  std::vector<double> fits_;
   Vec3 mid_, dir_, across_, normal_[2];
   double length_ = 0;
   bool first_up_ = true;
@@ -102,13 +109,16 @@ void RingWalk::Clear() {
 
 bool RingWalk::Grow(int ring) {
   for (int v : ring_[ring - 1]) {
-    const TriMesh::VertexHandle vh(v);
-    if (mesh_.valence(vh) > kLineMaxValence) return false;
-    for (auto w : mesh_.vv_range(vh)) {
+    // The valence is counted on the way round (one circulation, not two);
+    // a walk that stops is cleared by the next Fold.
+    size_t valence = 0;
+    for (auto w : mesh_.vv_range(TriMesh::VertexHandle(v))) {
+      ++valence;
       if (level_[w.idx()] >= 0) continue;
       level_[w.idx()] = static_cast<int8_t>(ring);
       ring_[ring].push_back(w.idx());
     }
+    if (valence > kLineMaxValence) return false;
   }
   return true;
 }
@@ -124,6 +134,13 @@ void RingWalk::Add(TriMesh::FaceHandle f) {
     if (level_[v.idx()] >= 0) nearest = std::min<int>(nearest, level_[v.idx()]);
   }
   const Vec3 c = (p[0] + p[1] + p[2]) / 3.0 - mid_;
+  // Past the far band a face counts only in the across bands (it has no
+  // vertex the residual reads), so one outside them along is left out.
+  if (nearest > kFarBand &&
+      std::fabs(OpenMesh::dot(c, dir_)) / length_ > kAlongMax) {
+    faces_.emplace_back(f.idx(), -1);
+    return;
+  }
   const int side = (OpenMesh::dot(c, across_) >= 0) == first_up_ ? 0 : 1;
   const Vec3& n = m_.face_normal[f.idx()];
   if (OpenMesh::dot(n, normal_[side]) < cos_upper_) {
@@ -131,13 +148,18 @@ void RingWalk::Add(TriMesh::FaceHandle f) {
     return;
   }
   faces_.emplace_back(f.idx(), side);
-  const double area = 0.5 * OpenMesh::cross(p[1] - p[0], p[2] - p[0]).norm();
-  if (nearest <= kFarBand) band_[side][nearest] += n * area;
   const double across = std::fabs(OpenMesh::dot(c, across_)) / length_;
-  if (std::fabs(OpenMesh::dot(c, dir_)) / length_ <= kAlongMax) {
-    if (across >= kNearAcross && across < kMidAcross) near_[side] += n * area;
-    if (across >= kMidAcross && across < kFarAcross) far_[side] += n * area;
-  }
+  const bool along = std::fabs(OpenMesh::dot(c, dir_)) / length_ <= kAlongMax;
+  const bool in_near = along && across >= kNearAcross && across < kMidAcross;
+  const bool in_far = along && across >= kMidAcross && across < kFarAcross;
+  // Only rings 0, 1 and kFarBand are read (the fold and Flat): a face of
+  // ring 2 outside the across bands needs no area.
+  const bool in_ring = nearest <= 1 || nearest == kFarBand;
+  if (!in_ring && !in_near && !in_far) return;
+  const double area = 0.5 * OpenMesh::cross(p[1] - p[0], p[2] - p[0]).norm();
+  if (in_ring) band_[side][nearest] += n * area;
+  if (in_near) near_[side] += n * area;
+  if (in_far) far_[side] += n * area;
   if (side == 1 && nearest <= 1) {
     centre1_ += c * area;
     area1_ += area;
@@ -192,18 +214,27 @@ double RingWalk::Fold(int e) {
          Angle(left, s1.normalized());
 }
 
-double RingWalk::Flat() {
-  for (int r = 2; r < kRings; ++r) {
+double RingWalk::Flat(double stop_above) {
+  for (int r = 2; r <= kFarBand; ++r) {
     if (!Grow(r)) return 1e9;
   }
-  AddFaces(2, kRings - 1);
+  // A face's nearest ring is final once the rings below it are grown: the
+  // faces the outer ring adds all have their nearest vertex there.
+  AddFaces(2, kFarBand);
   const Vec3 ring1[2] = {band_[0][1], band_[1][1]};
   const Vec3 ring3[2] = {band_[0][kFarBand], band_[1][kFarBand]};
-  return std::max(LeastBend(ring1, ring3), LeastBend(near_, far_));
+  const double rings = LeastBend(ring1, ring3);
+  if (rings > stop_above) return rings;
+  for (int r = kFarBand + 1; r < kRings; ++r) {
+    if (!Grow(r)) return 1e9;
+  }
+  AddFaces(kFarBand + 1, kRings - 1);
+  return std::max(rings, LeastBend(near_, far_));
 }
 
 double RingWalk::SideResidual(int side) {
-  std::vector<int> vs;
+  std::vector<int>& vs = fit_vertices_;
+  vs.clear();
   for (const auto& [f, s] : faces_) {
     if (s != side) continue;
     for (auto v : mesh_.fv_range(TriMesh::FaceHandle(f))) {
@@ -213,7 +244,8 @@ double RingWalk::SideResidual(int side) {
   }
   std::sort(vs.begin(), vs.end());
   vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
-  std::vector<double> fits;
+  std::vector<double>& fits = fits_;
+  fits.clear();
   for (int v : vs) {
     if (residual_[v] < 0) residual_[v] = StarFitResidual(mesh_, v);
     if (std::isfinite(residual_[v])) fits.push_back(residual_[v]);
@@ -226,6 +258,10 @@ double RingWalk::SideResidual(int side) {
 
 double RingWalk::Residual() {
   return std::min(SideResidual(0), SideResidual(1));
+}
+
+bool RingWalk::NoisyGround(double least) {
+  return SideResidual(0) >= least && SideResidual(1) >= least;
 }
 
 // Does edge `e` run on straight into a candidate or a crisp edge of its
@@ -280,18 +316,31 @@ std::vector<uint8_t> RaiseByRingFolds(const TriMesh& mesh,
   const double high = DegToRad(kNoisyCrispMinDeg);
   const double need = DegToRad(kRingFoldMinDeg);
   const double flat_max = DegToRad(kRingFoldFlatDeg);
-  std::optional<RingWalk> walk;
-  std::vector<std::pair<int, double>> pending;
+  // A raise must run on into a candidate or a crisp edge, and running on is
+  // symmetric (the same two directions at the shared vertex). So an edge
+  // with no such neighbour among the eligible edges is neither raised nor
+  // needed by one that is: it is dropped before its rings are walked.
+  std::vector<uint8_t> maybe(crease.size(), 0);
+  bool any_maybe = false;
   for (size_t e = 0; e < crease.size(); ++e) {
     if (!noisy[e] || crease[e] < low || crease[e] >= high) continue;
     if (measures.face_angle[e] >= upper_rad || convexity[e] == 0) continue;
-    if (!walk) walk.emplace(mesh, measures, upper_rad);
-    const double fold = walk->Fold(static_cast<int>(e));
+    maybe[e] = 1;
+    any_maybe = true;
+  }
+  if (!any_maybe) return {};
+  RingWalk walk(mesh, measures, upper_rad);
+  std::vector<std::pair<int, double>> pending;
+  for (size_t e = 0; e < crease.size(); ++e) {
+    const int ei = static_cast<int>(e);
+    if (!maybe[e] || !RunsOn(mesh, ei, maybe, noisy, convexity, crease)) {
+      continue;
+    }
+    const double fold = walk.Fold(ei);
     if (BendSign(fold) != convexity[e] || std::fabs(fold) < need) continue;
-    if (walk->Flat() > flat_max) continue;
-    if (walk->Residual() < kRingFoldMinResidual) continue;
-    pending.emplace_back(static_cast<int>(e),
-                         std::min(std::fabs(fold), upper_rad * 0.999));
+    if (walk.Flat(flat_max) > flat_max) continue;
+    if (!walk.NoisyGround(kRingFoldMinResidual)) continue;
+    pending.emplace_back(ei, std::min(std::fabs(fold), upper_rad * 0.999));
   }
   if (pending.empty()) return {};
   std::vector<uint8_t> candidate(crease.size(), 0);
