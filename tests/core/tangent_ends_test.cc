@@ -12,24 +12,18 @@
 #include "core/angles.h"
 #include "core/edge_contrast.h"
 #include "gtest/gtest.h"
+#include "tests/fixtures/contrast_probe.h"
 #include "tests/fixtures/fixture_transforms.h"
 #include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
 
-const UrlThresholds kFace{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
-
 std::set<int> SmoothTurning(const MeshArrays& arrays, bool tangent_ends) {
-  const TriMesh mesh = ToTriMesh(arrays);
-  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
   ContrastRules rules;
   rules.trough_middles = true;
   rules.tangent_ends = tangent_ends;
-  const EdgeContrast c = ClassifyEdgeContrast(mesh, m, m.face_angle, kFace,
-                                              nullptr, nullptr, nullptr, rules)
-                             .value();
-  return {c.smooth_turning.begin(), c.smooth_turning.end()};
+  return SmoothTurningEdges(arrays, rules);
 }
 
 MeshArrays Subdivided(const MeshArrays& arrays) {

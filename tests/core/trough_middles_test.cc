@@ -10,23 +10,17 @@
 #include "core/angles.h"
 #include "core/edge_contrast.h"
 #include "gtest/gtest.h"
+#include "tests/fixtures/contrast_probe.h"
 #include "tests/fixtures/fixture_transforms.h"
 #include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
 namespace {
 
-const UrlThresholds kFace{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
-
 std::set<int> SmoothTurning(const MeshArrays& arrays, bool troughs) {
-  const TriMesh mesh = ToTriMesh(arrays);
-  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
   ContrastRules rules;
   rules.trough_middles = troughs;
-  const EdgeContrast c = ClassifyEdgeContrast(mesh, m, m.face_angle, kFace,
-                                              nullptr, nullptr, nullptr, rules)
-                             .value();
-  return {c.smooth_turning.begin(), c.smooth_turning.end()};
+  return SmoothTurningEdges(arrays, rules);
 }
 
 MeshArrays Subdivided(const MeshArrays& arrays) {
