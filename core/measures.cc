@@ -11,6 +11,7 @@
 #include "core/mesh_intake.h"
 #include "core/run_in_halves.h"
 #include "core/status_macros.h"
+#include "core/vector_angle.h"
 
 namespace ridgeline {
 namespace {
@@ -195,7 +196,7 @@ int EdgeConvexity(const TriMesh& mesh, const MeshMeasures& m, int edge) {
 double TurningAngle(const Vec3& u, const Vec3& v, const Vec3& w) {
   const Vec3 in = v - u;
   const Vec3 out = w - v;
-  return std::atan2(OpenMesh::cross(in, out).norm(), OpenMesh::dot(in, out));
+  return VectorAngle(in, out);
 }
 
 absl::StatusOr<MeshMeasures> ComputeMeasures(

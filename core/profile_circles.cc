@@ -10,6 +10,7 @@
 #include "core/least_turn.h"
 #include "core/straight_lines.h"
 #include "core/uniform_circles.h"
+#include "core/vector_angle.h"
 
 namespace ridgeline {
 namespace {
@@ -103,8 +104,7 @@ int StraightOn(const TriMesh& mesh, VertexLines& lines, int from, int at,
   for (auto out : mesh.voh_range(v)) {
     const int g = mesh.edge_handle(out).idx();
     const Vec3 d = mesh.point(mesh.to_vertex_handle(out)) - mesh.point(v);
-    const double turn =
-        std::atan2(OpenMesh::cross(in, d).norm(), OpenMesh::dot(in, d));
+    const double turn = VectorAngle(in, d);
     if (turn <= kLineStraightRad) straight = g;
   }
   return straight;

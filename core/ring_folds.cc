@@ -9,6 +9,7 @@
 #include "core/bend_sign.h"
 #include "core/line_smoothing.h"
 #include "core/star_fit.h"
+#include "core/vector_angle.h"
 
 namespace ridgeline {
 namespace {
@@ -33,17 +34,13 @@ constexpr double kAlongMax = 1.0;
 // to 0.0099), and a quarter of them on one surface read 0.
 constexpr size_t kFitQuarter = 4;
 
-double Angle(const Vec3& a, const Vec3& b) {
-  return std::atan2(OpenMesh::cross(a, b).norm(), OpenMesh::dot(a, b));
-}
-
 // The least angle between a side's two band normals over the sides where
 // both bands have faces; 1e9 where no side has.
 double LeastBend(const Vec3 (&near)[2], const Vec3 (&far)[2]) {
   double least = 1e9;
   for (int k = 0; k < 2; ++k) {
     if (near[k].sqrnorm() <= 0 || far[k].sqrnorm() <= 0) continue;
-    least = std::min(least, Angle(near[k], far[k]));
+    least = std::min(least, VectorAngle(near[k], far[k]));
   }
   return least;
 }
@@ -211,7 +208,7 @@ double RingWalk::Fold(int e) {
   if (s0.sqrnorm() <= 0 || s1.sqrnorm() <= 0 || area1_ <= 0) return 0;
   const Vec3 left = s0.normalized();
   return BendSign(-OpenMesh::dot(centre1_ / area1_, left)) *
-         Angle(left, s1.normalized());
+         VectorAngle(left, s1.normalized());
 }
 
 double RingWalk::Flat(double stop_above) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/vector_angle.h"
+
 namespace ridgeline {
 namespace {
 
@@ -29,8 +31,7 @@ std::array<int, 2> LineEdgesAt(const TriMesh& mesh,
   }
   if (n != 2) return {-1, -1};
   // Straight on: the angle between the two directions is pi.
-  const double across = std::atan2(cross(direction[0], direction[1]).norm(),
-                                   dot(direction[0], direction[1]));
+  const double across = VectorAngle(direction[0], direction[1]);
   if (M_PI - across > kLineStraightRad) return {-1, -1};
   return bent;
 }

@@ -17,16 +17,11 @@ bool Noisy(const std::vector<uint8_t>* noisy_edge, int e) {
   return noisy_edge != nullptr && (*noisy_edge)[e];
 }
 
-Vec3 Midpoint(const TriMesh& mesh, int e) {
-  const HalfedgeHandle h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
-  return 0.5 * (mesh.point(mesh.from_vertex_handle(h)) +
-                mesh.point(mesh.to_vertex_handle(h)));
-}
-
 // The side (0: the face of e's halfedge 0, 1: of its halfedge 1) of e away
 // from edge g: the face whose far vertex lies less toward g's midpoint.
 int SideAwayFrom(const TriMesh& mesh, int e, int g) {
-  const Vec3 toward = Midpoint(mesh, g) - Midpoint(mesh, e);
+  const Vec3 toward = mesh.calc_edge_midpoint(TriMesh::EdgeHandle(g)) -
+                      mesh.calc_edge_midpoint(TriMesh::EdgeHandle(e));
   double reach[2] = {0, 0};
   for (int j = 0; j < 2; ++j) {
     const HalfedgeHandle h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), j);
@@ -41,7 +36,9 @@ int SideAwayFrom(const TriMesh& mesh, int e, int g) {
   return reach[0] < reach[1] ? 0 : 1;
 }
 
-const RunCandidate* Find(const std::vector<RunCandidate>& candidates, int e) {
+// The candidate of edge e in a list sorted by edge, or null; const or not.
+template <typename Candidates>
+auto Find(Candidates& candidates, int e) -> decltype(&candidates[0]) {
   auto it = std::lower_bound(
       candidates.begin(), candidates.end(), e,
       [](const RunCandidate& c, int edge) { return c.edge < edge; });
@@ -112,11 +109,8 @@ std::vector<int> CutUntangentEnds(const TriMesh& mesh,
     RunCandidate& g = runs[cut.middle];
     ends.push_back(cut.end);
     // e is no member of g's run, either way.
-    auto it = std::lower_bound(
-        runs.begin(), runs.end(), cut.end,
-        [](const RunCandidate& c, int edge) { return c.edge < edge; });
-    if (it != runs.end() && it->edge == cut.end) {
-      for (int& s : it->side) {
+    if (RunCandidate* end = Find(runs, cut.end)) {
+      for (int& s : end->side) {
         if (s == g.edge) s = -1;
       }
     }
