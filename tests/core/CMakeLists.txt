@@ -114,6 +114,8 @@ ridgeline_add_test(cad_holdout11_test SOURCES cad_holdout11_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(cad_holdout12_test SOURCES cad_holdout12_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(cad_holdout13_test SOURCES cad_holdout13_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(turned_chamfers_test SOURCES turned_chamfers_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(chamfered_blocks_test SOURCES chamfered_blocks_test.cc

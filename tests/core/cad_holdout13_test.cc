@@ -1,0 +1,129 @@
+// Ridgeline on a thirteenth, independent set of CAD-kernel meshes: the parts
+// of tests/data/cad_holdout13 (a stud-type cam follower with a spherical
+// tread, a pipe saddle clamp with a stamped bead whose flanks rise at 25
+// degrees, a male-female hex standoff whose hex 30-degree cones chamfer, a
+// die-cast motor end bell with drafted walls, tori and cast lugs, a thrust
+// washer whose oil grooves run out through a 30-degree chamfer, a rod end
+// with 34-degree wrench flats, an eye bolt whose torus meets its collar, a
+// headed drill bushing with a 15-degree relief flank and lead chamfer and a
+// 29-degree lock-screw flat, a stamped corner brace with a pressed dart, a
+// hub-centric wheel spacer with 60-degree nut seats and a 20-degree pilot
+// chamfer), built with FreeCAD (OpenCASCADE), each meshed by its standard
+// mesher in four styles: an absolute chord height of 0.007 mm (five parts),
+// a coarse dialog's 0.2 mm / 0.8 rad (three parts), 0.3 mm / 20 degrees (all
+// ten) and a SolidWorks-like fine 0.02 mm / 10 degrees (eight parts); every
+// mesh folds its smooth faces by at most 0.8 of its smallest feature angle
+// (tests/data/cad_holdout13/make_cad_holdout13.py says which part has which
+// style, and why). The detector was not tuned on these: the figures are the
+// first ones measured. The test needs no FreeCAD.
+
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "tests/core/kernel_set_ratchets.h"
+#include "tests/fixtures/kernel_meshes.h"
+
+namespace ridgeline {
+namespace {
+
+const std::string kDir =
+    std::string(RIDGELINE_TEST_DATA_DIR) + "/cad_holdout13";
+// The parts whose chordal mesh takes at most 5 000 facets (for size), not
+// the saddle clamp (its STL holds one corner twice, 1e-15 apart;
+// make_cad_holdout13.py's CHORDAL_PARTS).
+const std::vector<std::string> kChordal = {"hex_standoff", "thrust_washer",
+                                           "rod_end", "drill_bushing",
+                                           "corner_brace"};
+// The parts whose coarse folds stay under 0.8 of their smallest feature
+// angle (COARSE_PARTS).
+const std::vector<std::string> kCoarse = {"thrust_washer", "rod_end",
+                                          "corner_brace"};
+const std::vector<std::string> kAngle20 = {
+    "cam_follower",  "saddle_clamp", "hex_standoff", "end_bell",
+    "thrust_washer", "rod_end",      "eye_bolt",     "drill_bushing",
+    "corner_brace",  "wheel_spacer"};
+// Not the end bell (18 236 facets) nor the eye bolt (13 044): for size
+// (NOT_FINE10).
+const std::vector<std::string> kFine10 = {
+    "cam_follower", "saddle_clamp",  "hex_standoff", "thrust_washer",
+    "rod_end",      "drill_bushing", "corner_brace", "wheel_spacer"};
+
+// Per part, pooled over its meshes: the edge F1 (floored to 4 digits) and
+// the false edges of main c4e9f69 when the set was made, before anyone
+// looked at it (ratchets: raise F1, lower false edges when the detector
+// improves). For comparison, a 40-degree threshold: cam_follower 0.936,
+// saddle_clamp 0.861, hex_standoff 0.859, end_bell 1.0, thrust_washer
+// 0.895, rod_end 0.997, eye_bolt 0.880, drill_bushing 0.759, corner_brace
+// 1.0, wheel_spacer 0.913.
+const std::vector<PartRatchet> kRatchets = {
+    {"cam_follower", 1.0, 0},     {"saddle_clamp", 0.9346, 0},
+    {"hex_standoff", 0.9968, 0},  {"end_bell", 1.0, 0},
+    {"thrust_washer", 0.9752, 0}, {"rod_end", 0.9997, 0},
+    {"eye_bolt", 1.0, 0},         {"drill_bushing", 0.9996, 0},
+    {"corner_brace", 1.0, 0},     {"wheel_spacer", 1.0, 0},
+};
+
+struct StyleFigures {
+  EdgeScore score, score_40;
+};
+
+// Scores `parts` meshed in `style`, appends them to `all` and pools them.
+StyleFigures ScoreStyle(const std::vector<std::string>& parts,
+                        const std::string& style,
+                        std::vector<KernelMeshFigures>* all) {
+  StyleFigures out;
+  const auto figures = ScoreKernelMeshes(kDir, parts, {style});
+  EXPECT_TRUE(figures.ok()) << figures.status();
+  if (!figures.ok()) return out;
+  for (const KernelMeshFigures& m : *figures) {
+    out.score += m.score;
+    out.score_40 += m.threshold_40;
+  }
+  all->insert(all->end(), figures->begin(), figures->end());
+  std::printf("%s meshes: F1 %.5f; 40 deg: F1 %.5f\n", style.c_str(),
+              out.score.F1(), out.score_40.F1());
+  return out;
+}
+
+TEST(CadHoldout13Test, EdgeF1HoldsItsRatchets) {
+  std::vector<KernelMeshFigures> figures;
+  const StyleFigures chordal = ScoreStyle(kChordal, "chordal", &figures);
+  const StyleFigures coarse = ScoreStyle(kCoarse, "coarse", &figures);
+  const StyleFigures angle20 = ScoreStyle(kAngle20, "angle20", &figures);
+  const StyleFigures fine10 = ScoreStyle(kFine10, "fine10", &figures);
+  ASSERT_EQ(figures.size(), kChordal.size() + kCoarse.size() + kAngle20.size() +
+                                kFine10.size());
+  const KernelSetFigures f = PoolAndCheckParts(figures, kRatchets, "");
+  std::printf("pooled 40 deg: F1 %.5f\n", f.pooled_40.F1());
+  // The 40-degree threshold scores the same meshes, so these fail if the
+  // files or their reading change.
+  EXPECT_NEAR(f.pooled_40.F1(), 0.91231, 5e-5);
+  EXPECT_NEAR(chordal.score_40.F1(), 0.90067, 5e-5);
+  EXPECT_NEAR(coarse.score_40.F1(), 0.95723, 5e-5);
+  EXPECT_NEAR(angle20.score_40.F1(), 0.92355, 5e-5);
+  EXPECT_NEAR(fine10.score_40.F1(), 0.90787, 5e-5);
+  // Ratchets at the first figures (main c4e9f69, untuned), floored: pooled
+  // 0.9927 (BRepMesh chordal 0.9994, coarse 0.9296, angle20 0.9922, fine10
+  // 0.9938), no false edge; above the best threshold chosen per mesh
+  // (0.9807; score_kernel_exports.py --data=tests/data/cad_holdout13),
+  // exact topology on 17 of 26 meshes. Lost today
+  // (tests/data/cad_holdout13/README.md lists them): on both saddle-clamp
+  // meshes, the two 25-degree lines where the stamped bead's flanks meet its
+  // top, outside and inside (the feet are found); on the washer's coarse
+  // and angle20 meshes, the 30-degree circle where the outer chamfer meets
+  // the face between the oil grooves and the grooves' 43-degree edges on
+  // the face (two at angle20, all at coarse, with the inner chamfer's
+  // circle); the long one-edge 25-degree lines where the standoff's hex
+  // flats meet its turned corners (4 of 12, 11 at angle20); one 29-degree
+  // line of the bushing's lock-screw flat (chordal) and one 34-degree line
+  // of a rod-end wrench flat (fine10).
+  EXPECT_GE(f.pooled.F1(), 0.9927);
+  EXPECT_GE(chordal.score.F1(), 0.9994);
+  EXPECT_GE(coarse.score.F1(), 0.9296);
+  EXPECT_GE(angle20.score.F1(), 0.9922);
+  EXPECT_GE(fine10.score.F1(), 0.9938);
+}
+
+}  // namespace
+}  // namespace ridgeline
