@@ -160,11 +160,13 @@ def SaddleClamp():
 
 
 def HexStandoff():
-    # A male-female hex standoff: a hex 10 across flats, 20 long, both ends
-    # chamfered by 30-deg cones; an M5 stud 8 long with a thread relief (a
-    # 30-deg flank) and a 0.5 x 45 end chamfer; a tapped-size bore r2.1, 10
-    # deep from the other end, with a 90-deg countersink and a 118-deg drill
-    # point; a cross hole r1.5 through two flats into the bore.
+    # A male-female hex standoff: a hex 10 across flats, 20 long, turned to
+    # r5.5 (its corners become narrow cylinder strips meeting the flats at
+    # 24.6 deg), both ends chamfered by 30-deg cones; an M5 stud 8 long with
+    # a thread relief (a 30-deg flank) and a 0.5 x 45 end chamfer; a
+    # tapped-size bore r2.1, 10 deep from the other end, with a 90-deg
+    # countersink and a 118-deg drill point; a cross hole r1.5 through two
+    # flats into the bore.
     rc = 5.5
     env = RevolveZ([(0, 0), (rc - 1.2, 0), (rc, 1.2 * Tan(30)), (rc, 20 - 1.2 * Tan(30)),
                     (rc - 1.2, 20), (0, 20)])
