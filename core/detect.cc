@@ -109,8 +109,10 @@ struct EdgeJudgement {
 // any). Then profile circles (core/profile_circles.h) on any chords: their
 // profile says they are creases, and their chords are not flattened.
 void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
-                       double max_rad, bool uniform, bool profile, bool steep,
+                       double max_rad, const DetectOptions::Rules& rules,
                        EdgeJudgement& j) {
+  const bool uniform = rules.crisp_seeds && rules.uniform_circles;
+  const bool profile = rules.crisp_seeds && rules.profile_circles;
   if (uniform) {
     std::vector<uint8_t> skip(mesh.n_edges(), 0);
     if (j.noisy()) {
@@ -119,15 +121,15 @@ void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
       }
     }
     for (int e : j.contrast.smooth_turning) skip[e] = kCircleNoCrease;
-    j.circles =
-        UniformCircles(mesh, measures, measures.face_angle, skip, max_rad);
+    j.circles = UniformCircles(mesh, measures, measures.face_angle, skip,
+                               max_rad, rules.next_facet_rings);
   }
   if (profile) {
     const std::vector<std::vector<int>> more =
         ProfileCircles(mesh, measures, measures.face_angle,
                        j.circles.empty() ? std::vector<uint8_t>{}
                                          : CircleChords(mesh, j.circles),
-                       max_rad, steep);
+                       max_rad, rules.steep_profile_circles);
     if (!more.empty()) {
       const std::vector<int> chords = CircleEdges(mesh, more);
       std::vector<int>& smooth = j.contrast.smooth_turning;
@@ -162,13 +164,10 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
                                  const RunControl& control, EdgeJudgement& j) {
   const DetectOptions::Rules& rules = t.rules;
   const double upper = t.face_angle.upper_rad;
-  const bool uniform = rules.crisp_seeds && rules.uniform_circles;
-  const bool profile = rules.crisp_seeds && rules.profile_circles;
-  const bool circles = uniform || profile;
-  const bool steep = rules.steep_profile_circles;
+  const bool circles =
+      rules.crisp_seeds && (rules.uniform_circles || rules.profile_circles);
   if (!rules.smooth_turning) {
-    if (circles)
-      AddUniformCircles(mesh, measures, upper, uniform, profile, steep, j);
+    if (circles) AddUniformCircles(mesh, measures, upper, rules, j);
     return absl::OkStatus();
   }
   absl::StatusOr<std::vector<int>> inscribed;
@@ -177,7 +176,7 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
       inscribed =
           InscribedCylinderEdges(mesh, measures, crease, upper, control.stop);
     });
-    AddUniformCircles(mesh, measures, upper, uniform, profile, steep, j);
+    AddUniformCircles(mesh, measures, upper, rules, j);
     helper.join();
     RIDGELINE_RETURN_IF_ERROR(inscribed.status());
     FlattenSmoothTurning(j.contrast, crease);
@@ -185,8 +184,7 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
     std::set_difference(inscribed->begin(), inscribed->end(), flat.begin(),
                         flat.end(), std::back_inserter(j.inscribed));
   } else {
-    if (circles)
-      AddUniformCircles(mesh, measures, upper, uniform, profile, steep, j);
+    if (circles) AddUniformCircles(mesh, measures, upper, rules, j);
     FlattenSmoothTurning(j.contrast, crease);
     RIDGELINE_ASSIGN_OR_RETURN(
         j.inscribed,

@@ -64,6 +64,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"trough_middles", &Rules::trough_middles},
       {"tangent_ends", &Rules::tangent_ends},
       {"uniform_circles", &Rules::uniform_circles},
+      {"next_facet_rings", &Rules::next_facet_rings},
       {"profile_circles", &Rules::profile_circles},
       {"steep_profile_circles", &Rules::steep_profile_circles},
       {"chord_flats", &Rules::chord_flats},

@@ -168,6 +168,12 @@ struct DetectOptions {
     // plane at one radius, that no facet run beside it outfolds, seeds a
     // curve however shallow (core/uniform_circles.h).
     bool uniform_circles = true;
+    // With uniform_circles: a circle's chord whose like neighbour, bending
+    // the same way one strip of facets across, is a facet line (noisy or
+    // smooth-turning) is a ring of a round cut into strips (a dome from
+    // its rim), not a crease, however wide the strip
+    // (core/uniform_circles.h, NextFacetRing).
+    bool next_facet_rings = true;
     // With crisp_seeds: a closed circle of edges whose two sides' vertices
     // lie, in the profile about its axis, on two straight lines meeting at
     // 5 degrees or more (two cones, cylinders or planes), and no round's

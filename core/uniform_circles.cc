@@ -22,6 +22,7 @@ struct UniformRule {
   const std::vector<double>& face_angle;
   const std::vector<uint8_t>& skip;
   double max_rad;
+  bool next_rings;  // With the next-facet-ring guard (NextFacetRing).
   int min_edges;
   double angle;  // The first edge's face angle and convexity.
   int convexity;
@@ -92,12 +93,47 @@ bool IsCircle(const TriMesh& mesh, const std::vector<HalfedgeHandle>& loop) {
   return true;
 }
 
+// Next facet rings (DetectOptions::Rules::next_facet_rings): is `g`, a
+// like neighbour across the circle's chord `e`, the next facet ring of a
+// round the circle is a ring of? It is when the detector reads it as no
+// crease (`skip`: noisy or smooth-turning), it bends the same way as `e`,
+// and one strip of facets joins it to the circle (a face of `g` has its
+// third vertex on the circle, `ring`: the circle's vertices, ascending,
+// and neither of its own: a fanned disk's far chord is the circle itself).
+// A sphere or torus cut into strips from a crease (a button head's dome
+// from its rim) has its first ring there, folding like it, and nothing
+// beside the ring folds more; a crease's like neighbour is another crease
+// (a chamfer's other rim), bends the other way (an emboss wall's foot) or
+// lies across a face, not one strip away.
+bool NextFacetRing(const TriMesh& mesh, const MeshMeasures& measures,
+                   const std::vector<uint8_t>& skip,
+                   const std::vector<int>& ring, int e, int g) {
+  auto on_ring = [&](TriMesh::VertexHandle v) {
+    return std::binary_search(ring.begin(), ring.end(), v.idx());
+  };
+  const HalfedgeHandle g0 = mesh.halfedge_handle(TriMesh::EdgeHandle(g), 0);
+  if (skip.empty() || !skip[g] || on_ring(mesh.from_vertex_handle(g0)) ||
+      on_ring(mesh.to_vertex_handle(g0)) ||
+      EdgeConvexity(mesh, measures, g) != EdgeConvexity(mesh, measures, e)) {
+    return false;
+  }
+  for (int side : {0, 1}) {
+    const HalfedgeHandle h = mesh.halfedge_handle(TriMesh::EdgeHandle(g), side);
+    if (mesh.is_boundary(h)) continue;
+    if (on_ring(mesh.to_vertex_handle(mesh.next_halfedge_handle(h))))
+      return true;
+  }
+  return false;
+}
+
 // Does no edge across e, on either side, fold more than kCircleAcrossRatio
 // (and at most kCircleFacetMaxRatio) times e, as the next facet ring of a
-// fillet beside its tangent ring does?
-bool StandsOut(const TriMesh& mesh, const std::vector<double>& face_angle,
+// fillet beside its tangent ring does? `ring`: the circle's vertices,
+// ascending, for the next-facet-ring guard (empty: not asked).
+bool StandsOut(const TriMesh& mesh, const MeshMeasures& measures,
+               const std::vector<double>& face_angle,
                const std::vector<uint8_t>& skip, double max_rad,
-               HalfedgeHandle h) {
+               const std::vector<int>& ring, HalfedgeHandle h) {
   const int e = mesh.edge_handle(h).idx();
   const double a = face_angle[e];
   auto dir = mesh.point(mesh.to_vertex_handle(h)) -
@@ -114,9 +150,12 @@ bool StandsOut(const TriMesh& mesh, const std::vector<double>& face_angle,
         n.angle <= kCircleFacetMaxRatio * a && !skip.empty() && skip[n.edge]) {
       return false;
     }
-    // A like ring one narrow strip across: a round cut into two chords.
+    // A like ring one narrow strip across: a round cut into two chords;
+    // or a round's next facet ring, however wide its strip.
     if (n.angle * kCircleFoldRatio >= a && a * kCircleFoldRatio >= n.angle &&
-        n.width < length) {
+        (n.width < length ||
+         (!ring.empty() &&
+          NextFacetRing(mesh, measures, skip, ring, e, n.edge)))) {
       return false;
     }
     // A shallower fold one narrow strip across on both sides: the middle
@@ -136,9 +175,15 @@ bool UniformRule::Keep(const std::vector<HalfedgeHandle>& loop) const {
       !IsCircle(mesh, loop)) {
     return false;
   }
+  std::vector<int> ring;
+  if (next_rings) {
+    for (HalfedgeHandle h : loop)
+      ring.push_back(mesh.from_vertex_handle(h).idx());
+    std::sort(ring.begin(), ring.end());
+  }
   int standing = 0;
   for (HalfedgeHandle h : loop)
-    standing += StandsOut(mesh, face_angle, skip, max_rad, h);
+    standing += StandsOut(mesh, measures, face_angle, skip, max_rad, ring, h);
   return standing >= kCircleStandShare * loop.size();
 }
 
@@ -147,9 +192,10 @@ bool UniformRule::Keep(const std::vector<HalfedgeHandle>& loop) const {
 std::vector<std::vector<int>> UniformCircles(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& face_angle, const std::vector<uint8_t>& skip,
-    double max_rad) {
+    double max_rad, bool next_rings) {
   // Short loops are walked (their edges walked), then fail IsCircle.
-  UniformRule rule{mesh, measures, face_angle, skip, max_rad, 0, 0, 0};
+  UniformRule rule{mesh,       measures, face_angle, skip, max_rad,
+                   next_rings, 0,        0,          0};
   return WalkCircles(mesh, rule);
 }
 
@@ -157,9 +203,9 @@ std::vector<int> UniformCircleEdges(const TriMesh& mesh,
                                     const MeshMeasures& measures,
                                     const std::vector<double>& face_angle,
                                     const std::vector<uint8_t>& skip,
-                                    double max_rad) {
-  return CircleEdges(mesh,
-                     UniformCircles(mesh, measures, face_angle, skip, max_rad));
+                                    double max_rad, bool next_rings) {
+  return CircleEdges(mesh, UniformCircles(mesh, measures, face_angle, skip,
+                                          max_rad, next_rings));
 }
 
 std::vector<int> CircleEdges(const TriMesh& mesh,

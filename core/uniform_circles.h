@@ -71,17 +71,20 @@ inline constexpr double kCircleNoisyShare = 0.5;
 std::vector<std::vector<int>> UniformCircles(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& face_angle, const std::vector<uint8_t>& skip,
-    double max_rad);
+    double max_rad, bool next_rings = true);
 
 // The edges of every uniform circle, ascending. `face_angle`: the true face
 // angles; `skip`: by edge index, kCircleNoCrease (smooth-turning),
 // kCircleNoisy (LocalNoise's noisy edges) or 0, or empty; `max_rad`: theta_u
-// (circles at least this strong are the paper's).
+// (circles at least this strong are the paper's); `next_rings`: a chord is
+// also no crease when its like neighbour is a round's next facet ring
+// beside it (DetectOptions::Rules::next_facet_rings): a `skip` edge bending
+// the same way, one strip of facets from the circle, however wide.
 std::vector<int> UniformCircleEdges(const TriMesh& mesh,
                                     const MeshMeasures& measures,
                                     const std::vector<double>& face_angle,
                                     const std::vector<uint8_t>& skip,
-                                    double max_rad);
+                                    double max_rad, bool next_rings = true);
 
 // The edges of `loops` (UniformCircles'), ascending.
 std::vector<int> CircleEdges(const TriMesh& mesh,

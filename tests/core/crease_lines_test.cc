@@ -23,39 +23,6 @@ namespace {
 
 const UrlThresholds kFace{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
 
-// The closed surface of revolution of `profile` ((radius, z) from the bottom
-// pole to the top pole, both of radius 0) about the z axis, in `segments`
-// sectors, each band cut into two triangles as a CAD export does.
-MeshArrays RevolvedMesh(const std::vector<std::array<double, 2>>& profile,
-                        int segments) {
-  MeshArrays m;
-  const int rings = static_cast<int>(profile.size()) - 2;
-  m.positions.push_back({0, 0, profile.front()[1]});
-  for (int r = 1; r <= rings; ++r) {
-    for (int s = 0; s < segments; ++s) {
-      const double p = 2 * M_PI * s / segments;
-      m.positions.push_back({profile[r][0] * std::cos(p),
-                             profile[r][0] * std::sin(p), profile[r][1]});
-    }
-  }
-  m.positions.push_back({0, 0, profile.back()[1]});
-  const uint32_t top = static_cast<uint32_t>(m.positions.size() - 1);
-  auto id = [&](int r, int s) {
-    return static_cast<uint32_t>(1 + (r - 1) * segments + (s % segments));
-  };
-  for (int s = 0; s < segments; ++s) {
-    m.triangles.push_back({0, id(1, s + 1), id(1, s)});
-    m.triangles.push_back({top, id(rings, s), id(rings, s + 1)});
-  }
-  for (int r = 1; r < rings; ++r) {
-    for (int s = 0; s < segments; ++s) {
-      m.triangles.push_back({id(r, s), id(r, s + 1), id(r + 1, s + 1)});
-      m.triangles.push_back({id(r, s), id(r + 1, s + 1), id(r + 1, s)});
-    }
-  }
-  return m;
-}
-
 // A cylinder of radius 1 and height 2.5 with a tangent hemisphere on top
 // (9 bands) and underneath a spherical cap (4 bands) whose rim normal is
 // 90 - crease_deg from the axis: a crease of crease_deg round z = 0, ring 5

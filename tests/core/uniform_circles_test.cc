@@ -5,13 +5,18 @@
 #include "core/uniform_circles.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/angles.h"
+#include "core/detect.h"
 #include "core/edge_contrast.h"
 #include "core/measures.h"
+#include "core/mesh_file_reader.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/mesh_builders.h"
 
@@ -129,6 +134,91 @@ TEST(UniformCirclesTest, APrismHasNone) {
   const MeshMeasures m = ComputeMeasures(mesh, {}).value();
   EXPECT_TRUE(
       UniformCircleEdges(mesh, m, m.face_angle, {}, 40 * kRadPerDeg).empty());
+}
+
+// A button head (a cylinder of radius 7, a dome on it meeting its rim at
+// 31.7 degrees, a flat top at the dome's end) whose dome is cut into three
+// equal strips, as a coarse export cuts it: its two inner rings (profile
+// rings 3 and 4) fold alike, 12.6 degrees, each one strip from the other,
+// the strip wider than a chord (so no two-chord round by width).
+std::vector<std::array<double, 2>> ButtonHeadProfile() {
+  const double a = (90 - 31.7) * kRadPerDeg, step = 12.6 * kRadPerDeg;
+  const double big = 7 / std::sin(a), centre = 0.5 - big * std::cos(a);
+  std::vector<std::array<double, 2>> p = {{0, -5}, {7, -5}};
+  for (int i = 0; i <= 3; ++i) {
+    const double phi = a - i * step;
+    p.push_back({big * std::sin(phi), centre + big * std::cos(phi)});
+  }
+  p.push_back({0, p.back()[1]});
+  return p;
+}
+
+// The edges of rings `rings` of a RevolvedMesh in `segments` sectors,
+// ascending.
+std::vector<int> Rings(const TriMesh& mesh, std::vector<int> rings,
+                       int segments) {
+  std::vector<int> out;
+  for (int ring : rings) {
+    for (int s = 0; s < segments; ++s) {
+      out.push_back(
+          EdgeBetween(mesh, 1 + (ring - 1) * segments + s,
+                      1 + (ring - 1) * segments + (s + 1) % segments));
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// When the detector reads the inner ring as no crease (local noise flags
+// it, as on cad_holdout12's coarse button head), the outer ring's like
+// neighbour one strip across is a round's next facet ring: no circle with
+// next_rings, a circle without (the rule is what drops it). The rim's
+// crease and the top's (each under theta_u, beside no like ring) are
+// circles either way.
+TEST(UniformCirclesTest, ADomesFirstRingBesideItsNextFacetRingIsNone) {
+  const int k = 22;
+  const TriMesh mesh = ToTriMesh(RevolvedMesh(ButtonHeadProfile(), k));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  const std::vector<int> outer = Rings(mesh, {3}, k),
+                         inner = Rings(mesh, {4}, k);
+  EXPECT_NEAR(m.face_angle[outer[0]] / kRadPerDeg, 12.6, 0.5);
+  EXPECT_NEAR(m.face_angle[inner[0]] / kRadPerDeg, 12.6, 0.5);
+  std::vector<uint8_t> skip(mesh.n_edges(), 0);
+  for (int e : inner) skip[e] = kCircleNoisy;
+  auto found = [&](bool next_rings) {
+    return UniformCircleEdges(mesh, m, m.face_angle, skip, 40 * kRadPerDeg,
+                              next_rings);
+  };
+  EXPECT_EQ(found(false), Rings(mesh, {2, 3, 5}, k));
+  EXPECT_EQ(found(true), Rings(mesh, {2, 5}, k));
+  // A clean inner ring is no facet line to the detector: both rings stay
+  // circles (what tells a round's ring from a like crease here is the
+  // detector's reading of the neighbour, which this rule only reads).
+  std::fill(skip.begin(), skip.end(), 0);
+  EXPECT_EQ(found(true), Rings(mesh, {2, 3, 4, 5}, k));
+}
+
+// The same on cad_holdout12's coarse button head, end to end: with the rule
+// the 22 chords of the dome's false ring (r 5.9) are no feature, and every
+// other feature edge stays.
+TEST(UniformCirclesTest, TheCoarseButtonHeadsDomeIsOnePatch) {
+  const auto mesh = ReadMeshFile(std::string(RIDGELINE_TEST_DATA_DIR) +
+                                 "/cad_holdout12/button_head_screw_coarse.stl");
+  ASSERT_TRUE(mesh.ok()) << mesh.status();
+  DetectOptions off;
+  off.rules.next_facet_rings = false;
+  const auto with = DetectFeatures(*mesh, DetectOptions{});
+  const auto without = DetectFeatures(*mesh, off);
+  ASSERT_TRUE(with.ok() && without.ok());
+  auto edges = [](const DetectionResult& r) {
+    std::vector<std::pair<uint32_t, uint32_t>> out;
+    for (const auto& e : r.edges) out.emplace_back(e.v0, e.v1);
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  const auto a = edges(*with), b = edges(*without);
+  EXPECT_EQ(a.size() + 22, b.size());
+  EXPECT_TRUE(std::includes(b.begin(), b.end(), a.begin(), a.end()));
 }
 
 }  // namespace
