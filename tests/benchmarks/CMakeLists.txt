@@ -2,7 +2,8 @@
 # one run and prints one table (ratios against the measures pass
 # measured in the same run, medians of several repetitions). Speed is only
 # ever measured here, never asserted in a test.
-add_executable(ridgeline-bench ridgeline_bench.cc hub_table.cc client_table.cc)
+add_executable(ridgeline-bench ridgeline_bench.cc hub_table.cc client_table.cc
+  pass_pairs.cc)
 target_link_libraries(ridgeline-bench PRIVATE
   ridgeline_test_fixtures
   ridgeline_core

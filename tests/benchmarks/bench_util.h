@@ -4,6 +4,7 @@
 // Small helpers the benchmark tools share.
 
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -34,11 +35,23 @@ inline double CpuSeconds(const rusage& u) {
          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-// CPU seconds of every thread of this process so far.
+// CPU seconds of every thread of this process so far, to the nanosecond
+// (getrusage counts in scheduler ticks on some kernels, too coarse for a
+// 1 ms stage).
 inline double ProcessCpuSeconds() {
-  rusage usage;
-  getrusage(RUSAGE_SELF, &usage);
-  return CpuSeconds(usage);
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The q-quantile (0 <= q <= 1) of `v`, linear between ranks; 0 if empty.
+inline double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const size_t below = static_cast<size_t>(at);
+  const size_t above = std::min(below + 1, v.size() - 1);
+  return v[below] + (at - static_cast<double>(below)) * (v[above] - v[below]);
 }
 
 // Seconds as milliseconds with one decimal for a table; "-" when unmeasured.

@@ -1,7 +1,5 @@
 #include "tests/benchmarks/hub_table.h"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -24,14 +22,6 @@
 namespace ridgeline {
 namespace {
 
-// Precise CPU seconds of every thread of this process (getrusage counts
-// in scheduler ticks on some kernels, too coarse for a 1 ms stage).
-double PreciseCpuSeconds() {
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 // CPU seconds of each stage of one DetectFeatures call on `mesh`, read at
 // the progress reports that open each stage (and "done" at the end): a
 // stage preempted by other work on the machine is not charged for the wait.
@@ -41,7 +31,7 @@ std::vector<StageTiming> StageCpuSeconds(const MeshArrays& mesh) {
   RunControl control;
   control.progress = [&](std::string_view stage, double) {
     if (!stages.empty() && stages.back().stage == stage) return;
-    const double now = PreciseCpuSeconds();
+    const double now = ProcessCpuSeconds();
     if (!stages.empty()) stages.back().seconds = now - opened;
     opened = now;
     if (stage != "done") stages.push_back({std::string(stage), 0});
@@ -125,9 +115,9 @@ double GapHubSeconds(int k, int reps) {
   std::vector<double> seconds;
   for (int r = 0; r < reps; ++r) {
     AngleDefectStrength strength(mesh, m.angle_defect, defect);
-    const double start = PreciseCpuSeconds();
+    const double start = ProcessCpuSeconds();
     CreaseGapEdges(mesh, m.face_normal, features, strength);
-    seconds.push_back(PreciseCpuSeconds() - start);
+    seconds.push_back(ProcessCpuSeconds() - start);
   }
   return Median(seconds);
 }

@@ -18,15 +18,21 @@
 //             defects) on the intake mesh: the paper's baseline pass.
 //   detect    DetectFeatures minus its intake stage: measures, curves,
 //             topology and output.
-//   det/meas  detect / measures (the paper's 1 + eps).
+//   det/meas  detect / measures (the paper's 1 + eps), read per pair: the
+//             two timed back to back, the median of the pairs' ratios
+//             (tests/benchmarks/pass_pairs.h says why).
 //   rpc       FeatureClient::Detect of the encoded mesh against the real
 //             FeatureService on 127.0.0.1 (in this process, its own port).
 //   in-proc   RunDetectJob on the same buffer: the server's whole work
 //             (digest, decode, intake, detection) without the RPC.
 //   B/tri     peak RSS of a fresh process that reads the encoded buffer and
 //             runs RunDetectJob on it (as a server does), per triangle.
-// Then intake, measures and detect again in process CPU time (every
-// thread's), which other work on the machine does not inflate.
+// Intake, measures and detect are medians of --pairs (15) pairs on the
+// target meshes (cad 1M and 4M), of --reps (5) on the others; the rest of
+// --reps runs. Then intake, measures and detect again in process CPU time
+// (every thread's), which other work on the machine inflates far less, with
+// the ratio's quartiles and range over its pairs: the CPU ratio is the one
+// the target is judged by.
 // Then small meshes (10k triangles) per second with 1, 2 and 8 concurrent
 // clients over loopback, against twice the single-thread in-process rate,
 // and the server's CPU per request against the in-process job's
@@ -38,7 +44,10 @@
 // crease gaps alone round a bare hub of sharp spokes with an open end on
 // each: no stage may be quadratic in a vertex's valence.
 //
-// Usage: ridgeline-bench [--reps=N] [--quick]   (--quick: no 4M mesh)
+// Usage: ridgeline-bench [--reps=N] [--pairs=N] [--quick]   (--quick: no 4M
+//        mesh)
+//        ridgeline-bench [--pairs=N] --ratio   (the detect/measures pairs on
+//        cad 1M and the target alone, about 15 s)
 //        ridgeline-bench [--reps=N] --mesh=I   (the table for mesh I only:
 //        0 crank, 1 cad 0.25M, 2 cad 1M, 3 cad 1M noisy, 4 cad 1M
 //        shuffled, 5 cad 4M)
@@ -84,6 +93,7 @@
 #include "tests/benchmarks/bench_util.h"
 #include "tests/benchmarks/client_table.h"
 #include "tests/benchmarks/hub_table.h"
+#include "tests/benchmarks/pass_pairs.h"
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/fixtures/fixture_transforms.h"
 
@@ -97,6 +107,9 @@ struct BenchMesh {
   // Builds the arrays (not timed).
   std::function<MeshArrays()> build;
   bool rpc = true;
+  // The detect/measures target is judged on it: timed in more
+  // pairs (--pairs) than the others (--reps).
+  bool target = false;
 };
 
 // BoxWithCylinder(around) has 1.5 around^2 triangles; around stays a
@@ -113,7 +126,8 @@ std::vector<BenchMesh> Meshes(bool quick) {
                       return *std::move(m);
                     }});
   meshes.push_back({"cad 0.25M", [] { return BoxWithCylinder(408).mesh; }});
-  meshes.push_back({"cad 1M", [] { return BoxWithCylinder(816).mesh; }});
+  meshes.push_back({"cad 1M", [] { return BoxWithCylinder(816).mesh; },
+                    /*rpc=*/true, /*target=*/true});
   // The same with 5% vertex noise: the noisy path (line averaging,
   // core/line_smoothing.h) and its cost against the same measures pass.
   meshes.push_back(
@@ -126,7 +140,8 @@ std::vector<BenchMesh> Meshes(bool quick) {
                     [] { return Shuffled(BoxWithCylinder(816).mesh, 1); },
                     /*rpc=*/false});
   if (!quick) {
-    meshes.push_back({"cad 4M", [] { return BoxWithCylinder(1632).mesh; }});
+    meshes.push_back({"cad 4M", [] { return BoxWithCylinder(1632).mesh; },
+                      /*rpc=*/true, /*target=*/true});
   }
   return meshes;
 }
@@ -251,60 +266,23 @@ bool ProfileMesh(const std::string& name, MeshArrays& out) {
 struct Row {
   std::string name;
   size_t faces = 0;
-  double decode = 0, intake = 0, measures = 0, detect = 0;
-  // Process CPU time of the same calls: what they cost without the other
-  // work this machine may be running.
-  double intake_cpu = 0, measures_cpu = 0, detect_cpu = 0;
-  double rpc = 0, in_process = 0;
+  // Intake, measures, detect and their ratio (tests/benchmarks/pass_pairs.h).
+  PassTimes passes;
+  double decode = 0, rpc = 0, in_process = 0;
   double bytes_per_triangle = 0;
 };
 
-Row TimeMesh(const BenchMesh& mesh, int index, int reps,
-             FeatureClient* client) {
-  Row row;
-  row.name = mesh.name;
-  const MeshArrays arrays = mesh.build();
-  row.faces = arrays.triangles.size();
-  const DetectJob job = MakeJob(OrDie(EncodeDracoMesh(arrays, {}), "encode"));
-  row.bytes_per_triangle = PeakBytesPerTriangle(job.encoded);
-  std::vector<double> decode, intake, measures, detect, rpc, in_process;
-  std::vector<double> intake_cpu, measures_cpu, detect_cpu;
-  size_t edges = 0;
+// The transport columns: decode, the in-process job and the RPC, `reps`
+// times each (after the passes, so their buffers do not move the heap
+// under a timed pair).
+void TimeTransport(const DetectJob& job, int reps, FeatureClient* client,
+                   Row& row) {
+  std::vector<double> decode, rpc, in_process;
   for (int r = 0; r < reps; ++r) {
     decode.push_back(Seconds([&] {
       const MeshArrays decoded = OrDie(DecodeDracoMesh(job.encoded), "decode");
     }));
-    {
-      absl::StatusOr<IntakeMesh> built;
-      double cpu = ProcessCpuSeconds();
-      intake.push_back(Seconds([&] { built = BuildIntakeMesh(arrays); }));
-      intake_cpu.push_back(ProcessCpuSeconds() - cpu);
-      if (!built.ok()) OrDie(std::move(built), "intake");
-      cpu = ProcessCpuSeconds();
-      measures.push_back(Seconds([&] {
-        OrDie(ComputeMeasures(built->mesh, built->non_manifold_edge,
-                              built->normal_source_face),
-              "measures");
-      }));
-      measures_cpu.push_back(ProcessCpuSeconds() - cpu);
-    }
-    // CPU time from the start of this call's own measures stage (its
-    // progress report) to its end: the same stages as `detect`.
-    double cpu_at_measures = 0;
-    RunControl control;
-    control.progress = [&](std::string_view stage, double) {
-      if (stage == "measures") cpu_at_measures = ProcessCpuSeconds();
-    };
-    const DetectionResult result =
-        OrDie(DetectFeatures(arrays, DetectOptions{}, control), "detect");
-    detect_cpu.push_back(ProcessCpuSeconds() - cpu_at_measures);
-    double seconds = 0;
-    for (const StageTiming& t : result.timings) {
-      if (t.stage != "intake") seconds += t.seconds;
-    }
-    detect.push_back(seconds);
-    edges = result.edges.size();
-    if (mesh.rpc && client != nullptr) {
+    if (client != nullptr) {
       in_process.push_back(Seconds(
           [&] { OrDie(RunDetectJob(job, kLimits, {}), "in-process job"); }));
       DetectCall call;
@@ -313,17 +291,26 @@ Row TimeMesh(const BenchMesh& mesh, int index, int reps,
     }
   }
   row.decode = Median(decode);
-  row.intake = Median(intake);
-  row.measures = Median(measures);
-  row.detect = Median(detect);
-  row.intake_cpu = Median(intake_cpu);
-  row.measures_cpu = Median(measures_cpu);
-  row.detect_cpu = Median(detect_cpu);
   row.rpc = Median(rpc);
   row.in_process = Median(in_process);
-  std::fprintf(stderr, "  %s: %zu triangles, %zu feature edges\n",
-               mesh.name.c_str(), row.faces, edges);
-  (void)index;
+}
+
+Row TimeMesh(const BenchMesh& mesh, int reps, int pairs,
+             FeatureClient* client) {
+  Row row;
+  row.name = mesh.name;
+  const MeshArrays arrays = mesh.build();
+  row.faces = arrays.triangles.size();
+  const DetectJob job = MakeJob(OrDie(EncodeDracoMesh(arrays, {}), "encode"));
+  row.bytes_per_triangle = PeakBytesPerTriangle(job.encoded);
+  row.passes = TimePasses(arrays, mesh.target ? pairs : reps);
+  std::fprintf(stderr,
+               "  %s: %zu triangles, %lld feature edges; each pair's "
+               "detect/measures cpu:%s\n",
+               mesh.name.c_str(), row.faces,
+               static_cast<long long>(row.passes.feature_edges),
+               row.passes.cpu_ratios.c_str());
+  TimeTransport(job, reps, mesh.rpc ? client : nullptr, row);
   return row;
 }
 
@@ -350,45 +337,25 @@ ServerOptions BenchServerOptions() {
   return options;
 }
 
-int Run(int reps, bool quick, int only) {
-  std::vector<BenchMesh> meshes = Meshes(quick);
-  if (only >= 0 && only < static_cast<int>(meshes.size())) {
-    meshes = {meshes[only]};
-  }
-  std::unique_ptr<RidgelineServer> server =
-      OrDie(RidgelineServer::Start(BenchServerOptions()), "server");
-  const std::string target = absl::StrCat("127.0.0.1:", server->port());
-  std::unique_ptr<FeatureClient> client = ConnectTo(target);
-
-  std::vector<Row> rows;
-  for (size_t i = 0; i < meshes.size(); ++i) {
-    std::fprintf(stderr, "timing %s (%d repetitions)...\n",
-                 meshes[i].name.c_str(), reps);
-    rows.push_back(
-        TimeMesh(meshes[i], static_cast<int>(i), reps, client.get()));
-  }
-
-  const ClientTable small =
-      MeasureClientTable(SelfPath(), target, std::max(reps, 3));
-  server->Drain();
-
+void PrintTables(const std::vector<Row>& rows, int reps, int pairs) {
   double load[3] = {0, 0, 0};
   if (getloadavg(load, 3) != 3) load[0] = 0;
   std::printf(
-      "\nridgeline-bench: median of %d runs, %u hardware threads, load "
-      "average %.1f at the end (other work shares these cores); ms unless "
-      "said\n\n",
-      reps, std::thread::hardware_concurrency(), load[0]);
+      "\nridgeline-bench: medians of %d runs (intake, measures and detect: "
+      "of %d pairs on the target meshes, cad 1M and 4M), %u hardware "
+      "threads, load average %.1f at the end (other work shares these "
+      "cores); ms unless said\n\n",
+      reps, pairs, std::thread::hardware_concurrency(), load[0]);
   std::printf(
       "| mesh | triangles | decode | intake | measures | detect | det/meas "
       "| rpc | in-proc | rpc/in-proc | peak B/tri |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Row& r : rows) {
-    std::printf("| %s | %zu | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+    const PassTimes& p = r.passes;
+    std::printf("| %s | %zu | %s | %s | %s | %s | %.2f | %s | %s | %s | %s |\n",
                 r.name.c_str(), r.faces, FormatMs(r.decode).c_str(),
-                FormatMs(r.intake).c_str(), FormatMs(r.measures).c_str(),
-                FormatMs(r.detect).c_str(),
-                FormatRatio(r.detect, r.measures).c_str(),
+                FormatMs(p.intake).c_str(), FormatMs(p.measures).c_str(),
+                FormatMs(p.detect).c_str(), p.ratio.median,
                 FormatMs(r.rpc).c_str(), FormatMs(r.in_process).c_str(),
                 FormatRatio(r.rpc, r.in_process).c_str(),
                 r.bytes_per_triangle > 0
@@ -396,41 +363,60 @@ int Run(int reps, bool quick, int only) {
                     : "-");
   }
   std::printf(
-      "\nthe same, in process CPU time (all threads; immune to other load):"
-      "\n\n| mesh | intake cpu | measures cpu | detect cpu | det/meas cpu "
-      "|\n|---|---:|---:|---:|---:|\n");
+      "\nthe same, in process CPU time (all threads), det/meas cpu with the "
+      "quartiles and range of its pairs:\n\n| mesh | pairs | intake cpu | "
+      "measures cpu | detect cpu | det/meas cpu | quartiles | range "
+      "|\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Row& r : rows) {
-    std::printf("| %s | %s | %s | %s | %s |\n", r.name.c_str(),
-                FormatMs(r.intake_cpu).c_str(),
-                FormatMs(r.measures_cpu).c_str(),
-                FormatMs(r.detect_cpu).c_str(),
-                FormatRatio(r.detect_cpu, r.measures_cpu).c_str());
+    const PassTimes& p = r.passes;
+    std::printf("| %s | %d | %s | %s | %s | %.2f | %.2f-%.2f | %.2f-%.2f |\n",
+                r.name.c_str(), p.pairs, FormatMs(p.intake_cpu).c_str(),
+                FormatMs(p.measures_cpu).c_str(),
+                FormatMs(p.detect_cpu).c_str(), p.ratio_cpu.median,
+                p.ratio_cpu.low, p.ratio_cpu.high, p.ratio_cpu.min,
+                p.ratio_cpu.max);
   }
-  PrintClientTable(small);
-  const double hub_ratio = PrintHubTable(reps);
+  std::printf(
+      "\ndet/meas: a whole detection (from its own measures stage to its "
+      "end, every thread) against the measures pass alone on the same mesh, "
+      "timed as a pair back to back; the median of the pairs' ratios. Judge "
+      "by CPU: the measures pass runs on two threads and most of detection "
+      "on one, so the wall ratio rises the freer the second core is "
+      "(tests/benchmarks/pass_pairs.h).\n");
+}
 
-  // The targets, judged on the figures above.
+// The ratio target on cad 1M and 4M: CPU decides; wall is shown with its
+// quartiles, since it moves with the second core's load.
+void PrintRatioTargets(const std::vector<Row>& rows) {
+  for (const Row& r : rows) {
+    if (r.name != "cad 1M" && r.name != "cad 4M") continue;
+    const RatioSpread& c = r.passes.ratio_cpu;
+    const RatioSpread& w = r.passes.ratio;
+    std::printf(
+        "  detect/measures <= 1.3 (%s, cpu, median of %d pairs): %.2f "
+        "(quartiles %.2f-%.2f) %s; wall %.2f (quartiles %.2f-%.2f)\n",
+        r.name.c_str(), r.passes.pairs, c.median, c.low, c.high,
+        Verdict(c.median <= 1.3), w.median, w.low, w.high);
+  }
+}
+
+void PrintTargets(const std::vector<Row>& rows) {
   const Row* one = nullptr;
   const Row* four = nullptr;
   for (const Row& r : rows) {
     if (r.name == "cad 1M") one = &r;
     if (r.name == "cad 4M") four = &r;
   }
-  std::printf("\ntargets:\n");
+  PrintRatioTargets(rows);
   if (one != nullptr) {
-    for (const Row* r : {one, four}) {
-      if (r == nullptr) continue;
-      std::printf("  detect/measures <= 1.3 (%s): %.2f %s\n", r->name.c_str(),
-                  r->detect / r->measures,
-                  Verdict(r->detect <= 1.3 * r->measures));
-    }
-    std::printf("  detect 1M <= 150 ms: %.1f ms %s\n", 1e3 * one->detect,
-                Verdict(one->detect <= 0.150));
-    std::printf("  intake 1M <= 250 ms: %.1f ms %s\n", 1e3 * one->intake,
-                Verdict(one->intake <= 0.250));
+    const PassTimes& p1 = one->passes;
+    std::printf("  detect 1M <= 150 ms: %.1f ms %s\n", 1e3 * p1.detect,
+                Verdict(p1.detect <= 0.150));
+    std::printf("  intake 1M <= 250 ms: %.1f ms %s\n", 1e3 * p1.intake,
+                Verdict(p1.intake <= 0.250));
     if (four != nullptr) {
-      const double t1 = one->intake + one->detect;
-      const double t4 = four->intake + four->detect;
+      const double t1 = p1.intake + p1.detect;
+      const double t4 = four->passes.intake + four->passes.detect;
       std::printf("  intake+detect 4M <= 4.5 x 1M: %.2f x %s\n", t4 / t1,
                   Verdict(t4 <= 4.5 * t1));
     }
@@ -446,8 +432,56 @@ int Run(int reps, bool quick, int only) {
   }
   std::printf("  peak RSS <= 400 B/tri (>= 1M): %.0f %s\n", worst_bytes,
               Verdict(worst_bytes > 0 && worst_bytes <= 400));
+}
+
+int Run(int reps, int pairs, bool quick, int only) {
+  std::vector<BenchMesh> meshes = Meshes(quick);
+  if (only >= 0 && only < static_cast<int>(meshes.size())) {
+    meshes = {meshes[only]};
+  }
+  std::unique_ptr<RidgelineServer> server =
+      OrDie(RidgelineServer::Start(BenchServerOptions()), "server");
+  const std::string target = absl::StrCat("127.0.0.1:", server->port());
+  std::unique_ptr<FeatureClient> client = ConnectTo(target);
+
+  std::vector<Row> rows;
+  for (const BenchMesh& mesh : meshes) {
+    std::fprintf(stderr, "timing %s (%d repetitions)...\n", mesh.name.c_str(),
+                 mesh.target ? pairs : reps);
+    rows.push_back(TimeMesh(mesh, reps, pairs, client.get()));
+  }
+
+  const ClientTable small =
+      MeasureClientTable(SelfPath(), target, std::max(reps, 3));
+  server->Drain();
+
+  PrintTables(rows, reps, pairs);
+  PrintClientTable(small);
+  const double hub_ratio = PrintHubTable(reps);
+
+  // The targets, judged on the figures above.
+  std::printf("\ntargets:\n");
+  PrintTargets(rows);
   PrintHubTarget(hub_ratio);
   PrintClientTargets(small);
+  return 0;
+}
+
+// --ratio: the detect/measures pairs on cad 1M and their target alone.
+int RunRatio(int pairs) {
+  const std::vector<BenchMesh> meshes = Meshes(true);
+  const BenchMesh& one = meshes[2];
+  std::fprintf(stderr, "timing %s (%d pairs)...\n", one.name.c_str(), pairs);
+  Row row;
+  row.name = one.name;
+  const MeshArrays arrays = one.build();
+  row.faces = arrays.triangles.size();
+  row.passes = TimePasses(arrays, pairs);
+  std::fprintf(stderr, "  each pair's detect/measures cpu:%s\n",
+               row.passes.cpu_ratios.c_str());
+  PrintTables({row}, 0, pairs);
+  std::printf("\ntargets:\n");
+  PrintRatioTargets({row});
   return 0;
 }
 
@@ -470,7 +504,9 @@ int main(int argc, char** argv) {
   // As ridgeline-server does, so the in-process server is the real one.
   ridgeline::TuneMallocForDetection();
   int reps = 5;
+  int pairs = 15;
   bool quick = false;
+  bool ratio = false;
   int only = -1;
   bool clients = false;
   ridgeline::MeshArrays profiled;
@@ -489,6 +525,11 @@ int main(int argc, char** argv) {
     } else if (absl::StartsWith(arg, "--reps=") &&
                absl::SimpleAtoi(arg.substr(7), &value) && value > 0) {
       reps = value;
+    } else if (absl::StartsWith(arg, "--pairs=") &&
+               absl::SimpleAtoi(arg.substr(8), &value) && value > 0) {
+      pairs = value;
+    } else if (arg == "--ratio") {
+      ratio = true;
     } else if (absl::StartsWith(arg, "--mesh=") &&
                absl::SimpleAtoi(arg.substr(7), &value)) {
       only = value;
@@ -498,10 +539,12 @@ int main(int argc, char** argv) {
     } else if (arg == "--quick") {
       quick = true;
     } else {
-      std::fprintf(stderr, "usage: %s [--reps=N] [--quick]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--reps=N] [--pairs=N] [--quick]\n",
+                   argv[0]);
       return 2;
     }
   }
   if (clients) return ridgeline::RunClients(reps);
-  return ridgeline::Run(reps, quick, only);
+  if (ratio) return ridgeline::RunRatio(pairs);
+  return ridgeline::Run(reps, pairs, quick, only);
 }
