@@ -115,13 +115,14 @@ Neighbour AcrossFace(const TriMesh& mesh, const std::vector<double>& angle,
   };
   Neighbour best;
   double best_width = 0;
+  // The angle first: it is one load, the cone test a square root, and an
+  // edge no stronger than the best so far is passed over either way.
   auto consider = [&](HalfedgeHandle g, double width) {
-    if (!NearParallel(mesh, g, dir, min_cos)) return;
     const int ge = mesh.edge_handle(g).idx();
-    if (best.edge < 0 || angle[ge] > best.angle) {
-      best = {ge, angle[ge], 0};
-      best_width = width;
-    }
+    if (best.edge >= 0 && !(angle[ge] > best.angle)) return;
+    if (!NearParallel(mesh, g, dir, min_cos)) return;
+    best = {ge, angle[ge], 0};
+    best_width = width;
   };
   const HalfedgeHandle n1 = mesh.next_halfedge_handle(inside);
   const HalfedgeHandle n2 = mesh.next_halfedge_handle(n1);
@@ -133,8 +134,8 @@ Neighbour AcrossFace(const TriMesh& mesh, const std::vector<double>& angle,
   }
   consider(n1, width);
   consider(n2, width);
+  // `v` is no hub (IsHub).
   auto scan = [&](VertexHandle v, double w) {
-    if (IsHub(mesh, v)) return;  // An end of the line may be a hub.
     for (auto g : mesh.voh_range(v)) {
       if (g == n2 || mesh.opposite_halfedge_handle(g) == n1) continue;
       consider(g, w);
@@ -155,7 +156,8 @@ Neighbour AcrossFace(const TriMesh& mesh, const std::vector<double>& angle,
     const VertexHandle end =
         mesh.to_vertex_handle(LineEndArriving(mesh, face_angle, out));
     const double end_width = distance(end);
-    if (end_width > width) scan(end, end_width);
+    // An end of the line may be a hub.
+    if (end_width > width && !IsHub(mesh, end)) scan(end, end_width);
   }
   best.width = best.edge >= 0 ? best_width : width;
   return best;
