@@ -10,6 +10,7 @@
 #include "core/angles.h"
 #include "core/asserted_features.h"
 #include "core/chord_flats.h"
+#include "core/circle_bands.h"
 #include "core/corner_bridges.h"
 #include "core/corner_connectors.h"
 #include "core/crease_gaps.h"
@@ -148,6 +149,21 @@ void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
   crisp.swap(merged);
 }
 
+// Circle bands (core/circle_bands.h): the facet lines between two coaxial
+// circles found leave the crisp seeds and are flattened, as inscribed
+// edges are, so that no later stage reads them as strong.
+void DropCircleBands(const TriMesh& mesh, std::vector<double>& crease,
+                     EdgeJudgement& j) {
+  const std::vector<int> band = CircleBandEdges(mesh, j.circles);
+  if (band.empty()) return;
+  std::vector<int>& crisp = j.contrast.crisp;
+  std::vector<int> kept;
+  std::set_difference(crisp.begin(), crisp.end(), band.begin(), band.end(),
+                      std::back_inserter(kept));
+  crisp.swap(kept);
+  for (int e : band) crease[e] = 0;
+}
+
 // Edge contrast's last rules: uniform circles join the crisp seeds, then
 // smooth-turning edges are flattened and edges inscribed in a cylinder
 // found and flattened. An edge is inscribed by its faces alone, and the
@@ -167,8 +183,10 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
   const bool circles = uniform || profile;
   const bool steep = rules.steep_profile_circles;
   if (!rules.smooth_turning) {
-    if (circles)
+    if (circles) {
       AddUniformCircles(mesh, measures, upper, uniform, profile, steep, j);
+      if (rules.circle_bands) DropCircleBands(mesh, crease, j);
+    }
     return absl::OkStatus();
   }
   absl::StatusOr<std::vector<int>> inscribed;
@@ -193,6 +211,7 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
         InscribedCylinderEdges(mesh, measures, crease, upper, control.stop));
   }
   for (int e : j.inscribed) crease[e] = 0;
+  if (circles && rules.circle_bands) DropCircleBands(mesh, crease, j);
   return absl::OkStatus();
 }
 

@@ -179,6 +179,10 @@ struct DetectOptions {
     // seeds a curve too, unless its rings turn as a round's
     // (core/profile_circles.h).
     bool steep_profile_circles = true;
+    // With uniform_circles or profile_circles: an edge whose two faces have
+    // every vertex on two coaxial circles found as creases is a facet line
+    // of the band between them, no crease (core/circle_bands.h).
+    bool circle_bands = true;
     // With crisp_seeds: the two lines of a plane band across a cylinder
     // (a wrench flat), each folding 2.5 times the cylinder's next facet
     // line beyond it, seed curves: a chord that deep is no facet of that

@@ -8,6 +8,7 @@
 #include "core/bounded_valence.h"
 #include "core/circle_walk.h"
 #include "core/least_turn.h"
+#include "core/space_circle.h"
 #include "core/straight_lines.h"
 #include "core/uniform_circles.h"
 #include "core/vector_angle.h"
@@ -143,36 +144,7 @@ bool OnLineAt(VertexLines& lines, TriMesh::VertexHandle v, int e) {
   return line[0] == e || line[1] == e;
 }
 
-// A circle in space: centre, unit normal, radius (0: none).
-struct Circle {
-  Vec3 centre{0, 0, 0}, normal{0, 0, 0};
-  double radius = 0;
-
-  // The point's profile: its height along the normal and its distance from
-  // the axis less the radius (the circle itself is at (0, 0)).
-  std::array<double, 2> Profile(const Vec3& p) const {
-    const Vec3 d = p - centre;
-    const double h = OpenMesh::dot(d, normal);
-    return {h, (d - normal * h).norm() - radius};
-  }
-  bool On(const Vec3& p) const {
-    const std::array<double, 2> q = Profile(p);
-    return std::hypot(q[0], q[1]) <= kProfileOnCircle * radius;
-  }
-};
-
-// The circle through a, b, c (none when they are nearly on one line).
-Circle Through(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 u = a - c, v = b - c, w = OpenMesh::cross(u, v);
-  const double w2 = w.sqrnorm();
-  Circle out;
-  if (!(w2 > 1e-12 * u.sqrnorm() * v.sqrnorm())) return out;
-  out.centre =
-      c + OpenMesh::cross(v * u.sqrnorm() - u * v.sqrnorm(), w) / (2 * w2);
-  out.normal = w / std::sqrt(w2);
-  out.radius = (a - out.centre).norm();
-  return out;
-}
+using Circle = SpaceCircle;
 
 // The signed angle from 2-vector a to b, in (-pi, pi].
 double SignedAngle(const std::array<double, 2>& a,
@@ -257,7 +229,7 @@ class SideProfiles {
              const std::vector<uint8_t>& passed);
   bool Line(const Circle& circle, int s, std::array<double, 2>& dir) const;
   double Round(const Circle& circle, int s, const std::array<double, 2>& dir,
-               double fold) const;
+               double fold, double* reach_out = nullptr) const;
 
   static constexpr int kMaxValence = 64;
   const TriMesh& mesh_;
@@ -327,8 +299,8 @@ bool SideProfiles::Line(const Circle& circle, int s,
 // to kCircleFacetMaxRatio times it, from the line's far end. The largest
 // such turn, as a ratio to the fold; 0 when none turns so.
 double SideProfiles::Round(const Circle& circle, int s,
-                           const std::array<double, 2>& dir,
-                           double fold) const {
+                           const std::array<double, 2>& dir, double fold,
+                           double* reach_out) const {
   const double tolerance = std::sin(kProfileStraightDeg * kRadPerDeg);
   double reach = 0;
   std::vector<std::array<double, 2>> off;
@@ -343,6 +315,7 @@ double SideProfiles::Round(const Circle& circle, int s,
       }
     }
   }
+  if (reach_out != nullptr) *reach_out = reach;
   double ratio = 0;
   for (const auto& q : off) {
     const std::array<double, 2> v = {q[0] - reach * dir[0],
@@ -363,15 +336,23 @@ double SideProfiles::Round(const Circle& circle, int s,
 // circle whose sides' next rings turn by `ratio` (Round's, per side) a
 // round's facet ring? Under theta_u, when either side turns so. At theta_u
 // or more, only as a round's rings turn: a tangent ring has the round's
-// first full ring, folding twice as much, beyond one side (and a wide
-// face on the other), a ring inside the round has rings folding alike or
-// half as much on both sides. One like ring beyond one side only, a wide
-// face on the other, is a chamfer's rim, or a round cut into one chord,
-// which at theta_u or more the paper keeps as it keeps the chamfer.
-bool RoundRing(const std::array<double, 2>& ratio, bool steep_fold) {
+// first full ring, folding twice as much, beyond one side, one chord
+// across, and a wide face on the other, so the side that turns so is the
+// narrower (`reach`, Round's, per side); a ring inside the round has rings
+// folding alike or half as much on both sides. One like ring beyond one
+// side only, a wide face on the other, is a chamfer's rim, or a round cut
+// into one chord, which at theta_u or more the paper keeps as it keeps the
+// chamfer; so is a rim whose wide side turns twice (a narrow flange face
+// beyond a 45-degree chamfer, its 90-degree edge one face across) and
+// whose narrow side is the chamfer, its other rim folding alike.
+bool RoundRing(const std::array<double, 2>& ratio,
+               const std::array<double, 2>& reach, bool steep_fold) {
   if (!steep_fold) return ratio[0] > 0 || ratio[1] > 0;
-  return ratio[0] >= kSteepTangentRatio || ratio[1] >= kSteepTangentRatio ||
-         (ratio[0] > 0 && ratio[1] > 0);
+  for (int s = 0; s < 2; ++s) {
+    if (ratio[s] >= kSteepTangentRatio && reach[s] <= reach[1 - s]) return true;
+  }
+  return ratio[0] > 0 && ratio[1] > 0 &&
+         (ratio[0] < kSteepTangentRatio && ratio[1] < kSteepTangentRatio);
 }
 
 bool SideProfiles::Judge(const std::vector<HalfedgeHandle>& loop,
@@ -389,10 +370,11 @@ bool SideProfiles::Judge(const std::vector<HalfedgeHandle>& loop,
   }
   const size_t m = corner.size();
   if (static_cast<int>(m) < kCircleMinEdges) return false;
-  const Circle circle = Through(corner[0], corner[m / 3], corner[2 * m / 3]);
+  const Circle circle =
+      CircleThrough(corner[0], corner[m / 3], corner[2 * m / 3]);
   if (!(circle.radius > 0)) return false;
   for (const Vec3& p : corner) {
-    if (!circle.On(p)) return false;
+    if (!circle.On(p, kProfileOnCircle)) return false;
   }
   if (!Rings(loop, passed)) return false;
   std::array<std::array<double, 2>, 2> dir;
@@ -404,9 +386,11 @@ bool SideProfiles::Judge(const std::vector<HalfedgeHandle>& loop,
   if (std::fabs(fold) < kProfileMinDeg * kRadPerDeg || (steep_fold && !steep)) {
     return false;
   }
-  return !RoundRing(
-      {Round(circle, 0, dir[0], fold), Round(circle, 1, dir[1], fold)},
-      steep_fold);
+  std::array<double, 2> reach = {0, 0};
+  const std::array<double, 2> ratio = {
+      Round(circle, 0, dir[0], fold, &reach[0]),
+      Round(circle, 1, dir[1], fold, &reach[1])};
+  return !RoundRing(ratio, reach, steep_fold);
 }
 
 // The profile rule's walk (CircleWalk's Rule). The first step turns least
@@ -493,7 +477,7 @@ struct ProfileRule {
         LeastTurningNext(mesh, h, kCircleMaxTurnDeg * kRadPerDeg,
                          [&](int c) { return Chord(c); });
     if (!g.is_valid()) return g;
-    circle = Through(start, To(h), Far(g));
+    circle = CircleThrough(start, To(h), Far(g));
     return circle.radius > 0 ? g : HalfedgeHandle();
   }
 
@@ -508,7 +492,7 @@ struct ProfileRule {
       const int g = mesh.edge_handle(out).idx();
       if (g == mesh.edge_handle(h).idx() || !Chord(g)) continue;
       const Vec3 w = Far(out);
-      if (!circle.On(w) ||
+      if (!circle.On(w, kProfileOnCircle) ||
           OpenMesh::dot(OpenMesh::cross(v - u, w - v), circle.normal) <= 0) {
         continue;
       }
