@@ -33,7 +33,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"ribbed_bracket", 0.9943, 0}, {"cross_drilled_tube", 0.997, 5},
     {"grooved_shaft", 1.0, 0},     {"gear", 0.999, 0},
     {"shelled_housing", 1.0, 0},   {"cone_transition", 1.0, 0},
-    {"domed_cylinder", 1.0, 0},    {"pulley", 0.977, 0},
+    {"domed_cylinder", 1.0, 0},    {"pulley", 1.0, 0},
     {"fillet_sizes", 0.9714, 0},   {"roof_block", 1.0, 0},
 };
 
@@ -77,7 +77,12 @@ TEST(CadHoldoutTest, EdgeF1HoldsItsRatchets) {
   // block's pocket corners and the coarse ribbed bracket's rib ends, a
   // 90-degree line running on into a fading mitre (fillet_sizes 0.930 ->
   // 0.9714, ribbed_bracket 0.9908 -> 0.9943; both exact), pooled 0.9946.
-  EXPECT_GE(f.pooled.F1(), 0.9946);
+  // Session 17's circle bands (core/circle_bands.h) with steep profile
+  // circles' narrower tangent side (core/profile_circles.h): the coarse
+  // pulley's four 45-degree chamfer rims, without the chamfer diagonals
+  // between them (pulley_coarse 0.854 -> 1.0, exact; pulley 0.978 -> 1.0),
+  // pooled 0.9980.
+  EXPECT_GE(f.pooled.F1(), 0.9980);
 }
 
 }  // namespace

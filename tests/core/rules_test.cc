@@ -231,6 +231,9 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout3/tapered_spindle_gmsh.stl",
       dir + "/cad_holdout/roof_block_typical.stl",
       dir + "/cad_holdout/cone_transition_coarse.stl",
+      // circle_bands: the chamfer diagonals between its 13- and 14-chord
+      // rims.
+      dir + "/cad_holdout/pulley_coarse.stl",
       dir + "/cad_holdout4/gusseted_angle_fine.stl",
       dir + "/cad_holdout4/polygon_flange_fine.stl",
       dir + "/cad_holdout4/bearing_housing_fine.stl",
