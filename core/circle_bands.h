@@ -29,11 +29,15 @@ namespace ridgeline {
 //
 // `loops`: the circles found, each as halfedge indices in walk order
 // (UniformCircles', ProfileCircles'); a loop whose vertices do not lie on
-// one circle (within kBandOnCircle of its radius: a split mesh's chord
-// midpoints) is not used. Returns the edges, ascending, whose ends lie on
-// two different coaxial circles (normals and axes within kBandOnCircle)
-// and whose two faces' third vertices each lie on one of the two.
-// Cost: O(loop vertices * valence), nothing when no circle was found.
+// one circle (within kBandOnCircle of its radius; its chords' midpoints
+// looked past) is not used. Returns the edges, ascending, whose ends lie
+// on two different coaxial circles (normals and axes within
+// kBandOnCircle) and whose two faces' third vertices each lie on one of
+// the two. Split-invariant: on a 1-to-4 split, a vertex that is the
+// midpoint of an edge from one circle to the other counts as on the band
+// (valence 6, within kBandOnCircle of the edge's length), so both halves
+// of every such edge are taken. Cost: O(loop vertices * valence^2),
+// nothing when no circle was found.
 std::vector<int> CircleBandEdges(const TriMesh& mesh,
                                  const std::vector<std::vector<int>>& loops);
 

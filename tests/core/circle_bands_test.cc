@@ -17,6 +17,7 @@
 #include "core/profile_circles.h"
 #include "core/uniform_circles.h"
 #include "gtest/gtest.h"
+#include "tests/fixtures/fixture_transforms.h"
 #include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
@@ -174,6 +175,34 @@ TEST(CircleBandsTest, TheFlangesRimsAreSteepProfileCircles) {
           << "ring " << ring;
     }
     EXPECT_LT(least, 40 * kRadPerDeg) << "ring " << ring;
+  }
+}
+
+// Split 1-to-4, the rims' loops (as profile circles walks them, through
+// their chords' midpoints) still bound the band: both halves of every
+// strip edge are taken, and no rim's half-chord.
+TEST(CircleBandsTest, ASplitStripIsItsBand) {
+  const RevolvedRings f = Flange();
+  const SubdividedMesh x4 = MidpointSubdivide(f.arrays);
+  const TriMesh split = ToTriMesh(x4.mesh);
+  const MeshMeasures m = ComputeMeasures(split, {}).value();
+  const auto loops =
+      ProfileCircles(split, m, m.face_angle, {}, 40 * kRadPerDeg, true);
+  const std::vector<int> band = CircleBandEdges(split, loops);
+  const TriMesh mesh = ToTriMesh(f.arrays);
+  for (int e : f.Strip(mesh, 0)) {
+    const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    const uint32_t a = mesh.from_vertex_handle(h).idx();
+    const uint32_t b = mesh.to_vertex_handle(h).idx();
+    const int mid = static_cast<int>(
+        x4.midpoint.at(VertexPair(std::min(a, b), std::max(a, b))));
+    for (int half : {EdgeBetween(split, static_cast<int>(a), mid),
+                     EdgeBetween(split, mid, static_cast<int>(b))}) {
+      EXPECT_TRUE(std::binary_search(band.begin(), band.end(), half));
+    }
+  }
+  for (int e : CircleEdges(split, loops)) {
+    EXPECT_FALSE(std::binary_search(band.begin(), band.end(), e));
   }
 }
 
