@@ -80,6 +80,7 @@ add_library(ridgeline_core
   turn_corners.cc
   uniform_circles.cc
   profile_circles.cc
+  profile_points.cc
   url_thresholds.cc
   vertex_strength.cc
   vertex_weld.cc

@@ -88,6 +88,9 @@ struct EdgeJudgement {
   std::vector<int> inscribed;
   // Uniform circles (core/uniform_circles.h), as halfedge loops.
   std::vector<std::vector<int>> circles;
+  // Profile arcs (core/profile_circles.h), each as its halfedges in walk
+  // order: open, so a curve along one stops at its ends.
+  std::vector<std::vector<int>> arcs;
   // Chord flats' lines (core/chord_flats.h), ascending.
   std::vector<int> chord_flats;
   // Edges raised to their ring fold (core/ring_folds.h) as flags by edge
@@ -107,10 +110,11 @@ struct EdgeJudgement {
 // smooth-turning edges, on noisy ones for at most kCircleNoisyShare of a
 // circle, by the true face angles (before the smooth-turning rule flattens
 // any). Then profile circles (core/profile_circles.h) on any chords: their
-// profile says they are creases, and their chords are not flattened.
+// profile says they are creases, and their chords are not flattened; then
+// profile arcs, likewise, on chords of neither.
 void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
                        double max_rad, bool uniform, bool profile, bool steep,
-                       EdgeJudgement& j) {
+                       bool arcs, EdgeJudgement& j) {
   if (uniform) {
     std::vector<uint8_t> skip(mesh.n_edges(), 0);
     if (j.noisy()) {
@@ -138,8 +142,24 @@ void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
       j.circles.insert(j.circles.end(), more.begin(), more.end());
     }
   }
-  if (j.circles.empty()) return;
-  const std::vector<int> circles = CircleEdges(mesh, j.circles);
+  if (profile && arcs) {
+    j.arcs = ProfileArcs(mesh, measures, measures.face_angle,
+                         j.circles.empty() ? std::vector<uint8_t>{}
+                                           : CircleChords(mesh, j.circles),
+                         max_rad, steep);
+    if (!j.arcs.empty()) {
+      const std::vector<int> chords = CircleEdges(mesh, j.arcs);
+      std::vector<int>& smooth = j.contrast.smooth_turning;
+      std::vector<int> kept;
+      std::set_difference(smooth.begin(), smooth.end(), chords.begin(),
+                          chords.end(), std::back_inserter(kept));
+      smooth.swap(kept);
+    }
+  }
+  if (j.circles.empty() && j.arcs.empty()) return;
+  std::vector<std::vector<int>> all = j.circles;
+  all.insert(all.end(), j.arcs.begin(), j.arcs.end());
+  const std::vector<int> circles = CircleEdges(mesh, all);
   std::vector<int>& crisp = j.contrast.crisp;
   std::vector<int> merged;
   merged.reserve(crisp.size() + circles.size());
@@ -166,9 +186,10 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
   const bool profile = rules.crisp_seeds && rules.profile_circles;
   const bool circles = uniform || profile;
   const bool steep = rules.steep_profile_circles;
+  const bool arcs = rules.profile_arcs;
   if (!rules.smooth_turning) {
     if (circles)
-      AddUniformCircles(mesh, measures, upper, uniform, profile, steep, j);
+      AddUniformCircles(mesh, measures, upper, uniform, profile, steep, arcs, j);
     return absl::OkStatus();
   }
   absl::StatusOr<std::vector<int>> inscribed;
@@ -177,7 +198,7 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
       inscribed =
           InscribedCylinderEdges(mesh, measures, crease, upper, control.stop);
     });
-    AddUniformCircles(mesh, measures, upper, uniform, profile, steep, j);
+    AddUniformCircles(mesh, measures, upper, uniform, profile, steep, arcs, j);
     helper.join();
     RIDGELINE_RETURN_IF_ERROR(inscribed.status());
     FlattenSmoothTurning(j.contrast, crease);
@@ -186,7 +207,7 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
                         flat.end(), std::back_inserter(j.inscribed));
   } else {
     if (circles)
-      AddUniformCircles(mesh, measures, upper, uniform, profile, steep, j);
+      AddUniformCircles(mesh, measures, upper, uniform, profile, steep, arcs, j);
     FlattenSmoothTurning(j.contrast, crease);
     RIDGELINE_ASSIGN_OR_RETURN(
         j.inscribed,
@@ -359,10 +380,11 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
   }
   const std::vector<uint8_t> between_planes = BetweenPlanes(mesh, j);
   // A curve along a uniform circle goes round it (core/uniform_circles.h).
-  const CircleSteps circle_steps(mesh, j.circles);
-  const std::vector<uint8_t> circle = j.circles.empty()
-                                          ? std::vector<uint8_t>{}
-                                          : CircleChords(mesh, j.circles);
+  const CircleSteps circle_steps(mesh, j.circles, j.arcs);
+  std::vector<std::vector<int>> all = j.circles;
+  all.insert(all.end(), j.arcs.begin(), j.arcs.end());
+  const std::vector<uint8_t> circle =
+      all.empty() ? std::vector<uint8_t>{} : CircleChords(mesh, all);
   std::optional<CurveContinuation> continuation;
   if (rules.curve_continuation) {
     continuation.emplace(mesh, crease, growing,

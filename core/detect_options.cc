@@ -66,6 +66,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"uniform_circles", &Rules::uniform_circles},
       {"profile_circles", &Rules::profile_circles},
       {"steep_profile_circles", &Rules::steep_profile_circles},
+      {"profile_arcs", &Rules::profile_arcs},
       {"chord_flats", &Rules::chord_flats},
       {"revolved_folds", &Rules::revolved_folds},
       {"wide_fold_bands", &Rules::wide_fold_bands},

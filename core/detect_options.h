@@ -179,6 +179,11 @@ struct DetectOptions {
     // seeds a curve too, unless its rings turn as a round's
     // (core/profile_circles.h).
     bool steep_profile_circles = true;
+    // With profile_circles: an open arc of a profile circle, cut off at both
+    // ends by edges of theta_u or more (a split collar's chamfer, a flatted
+    // shaft's rim), seeds a curve as a closed one does
+    // (core/profile_circles.h, ProfileArcs).
+    bool profile_arcs = true;
     // With crisp_seeds: the two lines of a plane band across a cylinder
     // (a wrench flat), each folding 2.5 times the cylinder's next facet
     // line beyond it, seed curves: a chord that deep is no facet of that

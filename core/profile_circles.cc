@@ -8,6 +8,7 @@
 #include "core/bounded_valence.h"
 #include "core/circle_walk.h"
 #include "core/least_turn.h"
+#include "core/profile_points.h"
 #include "core/straight_lines.h"
 #include "core/uniform_circles.h"
 #include "core/vector_angle.h"
@@ -17,168 +18,12 @@ namespace {
 
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
 using Vec3 = OpenMesh::Vec3d;
-
-// The side test (SideProfiles::Fan) rejects a loop vertex whose fan on
-// either side spans more than 64 faces, so a loop through a vertex of more
-// than 130 edges always fails it. The walk stops at such a hub before
-// scanning its star: otherwise every spoke's walk would scan the whole star,
-// a cost quadratic in the hub's valence.
-constexpr int kWalkMaxValence = 130;
-
-// What the walk and the side test ask of a vertex, each asked once
-// (LineEdgesAt, its valence above kWalkMaxValence, boundary, every edge
-// flat): on noisy ground nearly every edge starts a walk, and each walk and
-// each side test looks past the far ends of a star's edges (Beyond), so
-// the same vertices would be asked again and again. Sized at the first
-// question: a mesh the rule asks nothing of pays nothing.
-class VertexLines {
- public:
-  VertexLines(const TriMesh& mesh, const std::vector<double>& face_angle)
-      : mesh_(mesh), face_angle_(face_angle) {}
-
-  // LineEdgesAt(v).
-  const std::array<int, 2>& Line(int v) { return At(v).line; }
-  // ValenceAbove(v, kWalkMaxValence).
-  bool Hub(int v) { return At(v).flags & kHub; }
-  bool Boundary(int v) { return At(v).flags & kBoundary; }
-  // Every edge at v under kLineFlatRad (asked only when wanted).
-  bool Flat(int v) {
-    Vertex& x = At(v);
-    if (!(x.flags & kFlatAsked)) {
-      x.flags |= kFlatAsked;
-      bool flat = true;
-      for (auto out : mesh_.voh_range(TriMesh::VertexHandle(v))) {
-        if (face_angle_[mesh_.edge_handle(out).idx()] >= kLineFlatRad) {
-          flat = false;
-          break;
-        }
-      }
-      if (flat) x.flags |= kFlat;
-    }
-    return x.flags & kFlat;
-  }
-
- private:
-  static constexpr uint8_t kAsked = 1, kHub = 2, kBoundary = 4, kFlatAsked = 8,
-                           kFlat = 16;
-  struct Vertex {
-    std::array<int, 2> line = {-1, -1};
-    uint8_t flags = 0;
-  };
-
-  Vertex& At(int v) {
-    if (vertex_.empty()) vertex_.resize(mesh_.n_vertices());
-    Vertex& x = vertex_[v];
-    if (x.flags & kAsked) return x;
-    const TriMesh::VertexHandle vh(v);
-    x.flags = kAsked;
-    if (mesh_.is_boundary(vh)) x.flags |= kBoundary;
-    if (ValenceAbove(mesh_, vh, kWalkMaxValence)) x.flags |= kHub;
-    x.line = LineEdgesAt(mesh_, face_angle_, v);
-    return x;
-  }
-
-  const TriMesh& mesh_;
-  const std::vector<double>& face_angle_;
-  std::vector<Vertex> vertex_;
-};
-
-// The edge straight on from `edge` (arriving at `at` from `from`) through a
-// vertex that is none of the surface's: a line point (straight_lines.h)
-// along its line, or a flat point, every edge flat (under kLineFlatRad),
-// with an edge straight on (within kLineStraightRad). A 1-to-4 split adds
-// such midpoints on every edge: line points on the folded ones, flat points
-// on the flat ones (a cylinder strip's diagonal). -1 if none; a hub or a
-// boundary vertex is none (unasked).
-int StraightOn(const TriMesh& mesh, VertexLines& lines, int from, int at,
-               int edge) {
-  if (lines.Boundary(at) || lines.Hub(at)) return -1;
-  const std::array<int, 2>& line = lines.Line(at);
-  if (line[0] == edge || line[1] == edge) {
-    return line[0] == edge ? line[1] : line[0];
-  }
-  if (line[0] >= 0 || !lines.Flat(at)) return -1;
-  const TriMesh::VertexHandle v(at);
-  const Vec3 in = mesh.point(v) - mesh.point(TriMesh::VertexHandle(from));
-  int straight = -1;
-  for (auto out : mesh.voh_range(v)) {
-    const int g = mesh.edge_handle(out).idx();
-    const Vec3 d = mesh.point(mesh.to_vertex_handle(out)) - mesh.point(v);
-    const double turn = VectorAngle(in, d);
-    if (turn <= kLineStraightRad) straight = g;
-  }
-  return straight;
-}
-
-// The vertex reached from `from` along `edge`, on straight through the
-// vertices that are none of the surface's (StraightOn), at most
-// kMaxLineSteps of them, so that a split mesh shows the walk and the side
-// test the vertices the unsplit one does.
-int Beyond(const TriMesh& mesh, VertexLines& lines, int from, int edge) {
-  int at = mesh.from_vertex_handle(
-                   mesh.halfedge_handle(TriMesh::EdgeHandle(edge), 0))
-               .idx();
-  if (at == from) {
-    at = mesh.to_vertex_handle(
-                 mesh.halfedge_handle(TriMesh::EdgeHandle(edge), 0))
-             .idx();
-  }
-  for (int step = 0; step < kMaxLineSteps; ++step) {
-    const int g = StraightOn(mesh, lines, from, at, edge);
-    if (g < 0) break;
-    const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(g), 0);
-    from = at;
-    edge = g;
-    at = mesh.from_vertex_handle(h).idx() == at
-             ? mesh.to_vertex_handle(h).idx()
-             : mesh.from_vertex_handle(h).idx();
-  }
-  return at;
-}
-
-// Is v a line point whose line runs along edge e? A hub is none (unasked).
-bool OnLineAt(VertexLines& lines, TriMesh::VertexHandle v, int e) {
-  if (lines.Hub(v.idx())) return false;
-  const std::array<int, 2>& line = lines.Line(v.idx());
-  return line[0] == e || line[1] == e;
-}
-
-// A circle in space: centre, unit normal, radius (0: none).
-struct Circle {
-  Vec3 centre{0, 0, 0}, normal{0, 0, 0};
-  double radius = 0;
-
-  // The point's profile: its height along the normal and its distance from
-  // the axis less the radius (the circle itself is at (0, 0)).
-  std::array<double, 2> Profile(const Vec3& p) const {
-    const Vec3 d = p - centre;
-    const double h = OpenMesh::dot(d, normal);
-    return {h, (d - normal * h).norm() - radius};
-  }
-  bool On(const Vec3& p) const {
-    const std::array<double, 2> q = Profile(p);
-    return std::hypot(q[0], q[1]) <= kProfileOnCircle * radius;
-  }
-};
-
-// The circle through a, b, c (none when they are nearly on one line).
-Circle Through(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 u = a - c, v = b - c, w = OpenMesh::cross(u, v);
-  const double w2 = w.sqrnorm();
-  Circle out;
-  if (!(w2 > 1e-12 * u.sqrnorm() * v.sqrnorm())) return out;
-  out.centre =
-      c + OpenMesh::cross(v * u.sqrnorm() - u * v.sqrnorm(), w) / (2 * w2);
-  out.normal = w / std::sqrt(w2);
-  out.radius = (a - out.centre).norm();
-  return out;
-}
-
-// The signed angle from 2-vector a to b, in (-pi, pi].
-double SignedAngle(const std::array<double, 2>& a,
-                   const std::array<double, 2>& b) {
-  return std::atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]);
-}
+using profile::Beyond;
+using profile::Circle;
+using profile::OnLineAt;
+using profile::SignedAngle;
+using profile::Through;
+using profile::VertexLines;
 
 // The header's profile test of a closed loop, with the vertex labels it
 // needs kept between loops (reset after each).
@@ -187,8 +32,11 @@ class SideProfiles {
   SideProfiles(const TriMesh& mesh, VertexLines& lines)
       : mesh_(mesh), lines_(lines), label_(mesh.n_vertices(), 0) {}
 
+  // `open`: the loop is an open arc (profile arcs), its ends at its first
+  // halfedge's start and its last one's end.
   bool Crease(const std::vector<HalfedgeHandle>& loop, double max_rad,
-              bool steep) {
+              bool steep, bool open = false) {
+    open_ = open;
     const bool crease = Judge(loop, max_rad, steep);
     for (int v : touched_) label_[v] = 0;
     touched_.clear();
@@ -266,6 +114,7 @@ class SideProfiles {
   std::vector<int> touched_;
   std::array<std::vector<int>, 2> near_, far_;
   std::array<bool, 2> inward_ = {false, false};
+  bool open_ = false;
 };
 
 // The loop's vertices labelled kLoop, its fans as the first rings, and
@@ -279,8 +128,15 @@ bool SideProfiles::Rings(const std::vector<HalfedgeHandle>& loop,
     label_[v] = kLoop;
     touched_.push_back(v);
   }
-  const size_t n = loop.size();
-  for (size_t i = 0; i < n; ++i) {
+  if (open_) {
+    const int v = mesh_.from_vertex_handle(loop[0]).idx();
+    label_[v] = kLoop;
+    touched_.push_back(v);
+  }
+  // An open arc's ends have no fan: their stars hold the faces that cut
+  // the circle off (a slot's walls, a flat), which are no side of it.
+  const size_t n = loop.size(), fans = open_ ? n - 1 : n;
+  for (size_t i = 0; i < fans; ++i) {
     if (!passed[i] && !Fan(loop[i], loop[(i + 1) % n])) return false;
   }
   for (int s = 0; s < 2; ++s) {
@@ -381,15 +237,23 @@ bool SideProfiles::Judge(const std::vector<HalfedgeHandle>& loop,
   const size_t n = loop.size();
   std::vector<uint8_t> passed(n, 0);
   std::vector<Vec3> corner;
+  if (open_) corner.push_back(mesh_.point(mesh_.from_vertex_handle(loop[0])));
   for (size_t i = 0; i < n; ++i) {
     const auto v = mesh_.to_vertex_handle(loop[i]);
-    passed[i] = OnLineAt(lines_, v, mesh_.edge_handle(loop[i]).idx()) &&
+    passed[i] = (!open_ || i + 1 < n) &&
+                OnLineAt(lines_, v, mesh_.edge_handle(loop[i]).idx()) &&
                 OnLineAt(lines_, v, mesh_.edge_handle(loop[(i + 1) % n]).idx());
     if (!passed[i]) corner.push_back(mesh_.point(v));
   }
+  // An open arc's corners: one more than its chords, its ends the circle's
+  // first and last points.
   const size_t m = corner.size();
-  if (static_cast<int>(m) < kCircleMinEdges) return false;
-  const Circle circle = Through(corner[0], corner[m / 3], corner[2 * m / 3]);
+  if (static_cast<int>(m) < (open_ ? kArcMinEdges + 1 : kCircleMinEdges)) {
+    return false;
+  }
+  const Circle circle =
+      open_ ? Through(corner[0], corner[m / 2], corner[m - 1])
+            : Through(corner[0], corner[m / 3], corner[2 * m / 3]);
   if (!(circle.radius > 0)) return false;
   for (const Vec3& p : corner) {
     if (!circle.On(p)) return false;
@@ -526,7 +390,116 @@ struct ProfileRule {
   }
 };
 
+// Profile arcs (docs/DETECTOR.md, "Profile arcs"): the profile walk both
+// ways from a start, on the circle the first step gives, until no chord
+// goes on. Into `arc` as halfedges in walk order; false when there is no
+// circle, or the walk meets itself (a closed loop, profile circles' case).
+class ArcWalk {
+ public:
+  ArcWalk(const TriMesh& mesh, ProfileRule& rule)
+      : mesh_(mesh), rule_(rule), seen_(mesh.n_vertices(), 0) {}
+
+  bool Walk(HalfedgeHandle h0, std::vector<HalfedgeHandle>& arc) {
+    ++walk_id_;
+    std::vector<HalfedgeHandle> ahead, back;
+    rule_.Begin(h0);
+    if (!On(h0, ahead)) return false;
+    if (ahead.size() == 1) {
+      // h0 ends the arc: walk from its other end, which starts it.
+      ++walk_id_;
+      rule_.Begin(mesh_.opposite_halfedge_handle(h0));
+      if (!On(mesh_.opposite_halfedge_handle(h0), back)) return false;
+      arc.assign(back.rbegin(), back.rend());
+      for (HalfedgeHandle& h : arc) h = mesh_.opposite_halfedge_handle(h);
+      return rule_.circle.radius > 0;
+    }
+    // The same circle, walked the other way round its normal.
+    rule_.circle.normal = -rule_.circle.normal;
+    if (!On(mesh_.opposite_halfedge_handle(h0), back)) return false;
+    arc.clear();
+    for (size_t i = back.size(); i-- > 1;) {
+      arc.push_back(mesh_.opposite_halfedge_handle(back[i]));
+    }
+    arc.insert(arc.end(), ahead.begin(), ahead.end());
+    return true;
+  }
+
+ private:
+  // The walk from h on: false when it meets a vertex it has met.
+  bool On(HalfedgeHandle h, std::vector<HalfedgeHandle>& out) {
+    out.assign(1, h);
+    seen_[mesh_.from_vertex_handle(h).idx()] = walk_id_;
+    seen_[mesh_.to_vertex_handle(h).idx()] = walk_id_;
+    while (static_cast<int>(out.size()) < kCircleMaxEdges) {
+      h = rule_.Next(h);
+      if (!h.is_valid()) return true;
+      int& seen = seen_[mesh_.to_vertex_handle(h).idx()];
+      if (seen == walk_id_) return false;
+      seen = walk_id_;
+      out.push_back(h);
+    }
+    return false;
+  }
+
+  const TriMesh& mesh_;
+  ProfileRule& rule_;
+  std::vector<int> seen_;
+  int walk_id_ = 0;
+};
+
+// Does an edge of theta_u or more, none of the arc's, meet vertex v: a
+// feature line that cuts the circle off?
+bool CutAt(const TriMesh& mesh, const std::vector<double>& face_angle,
+           TriMesh::VertexHandle v, int arc_edge, double max_rad) {
+  for (auto out : mesh.voh_range(v)) {
+    const int g = mesh.edge_handle(out).idx();
+    if (g != arc_edge && !(face_angle[g] < max_rad)) return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+std::vector<std::vector<int>> ProfileArcs(
+    const TriMesh& mesh, const MeshMeasures& measures,
+    const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,
+    double max_rad, bool steep) {
+  VertexLines lines(mesh, face_angle);
+  SideProfiles sides(mesh, lines);
+  ProfileRule rule{mesh,          measures, face_angle, lines,        taken,
+                   max_rad,       sides,    steep,      kArcMinEdges, 0,
+                   Vec3(0, 0, 0), Circle(), {}};
+  ArcWalk walk(mesh, rule);
+  std::vector<uint8_t> walked(mesh.n_edges(), 0);
+  std::vector<std::vector<int>> out;
+  std::vector<HalfedgeHandle> arc;
+  const int n_edges = static_cast<int>(mesh.n_edges());
+  for (int e = 0; e < n_edges; ++e) {
+    if (walked[e] || !rule.Start(e)) continue;
+    walked[e] = 1;
+    if (!walk.Walk(mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0), arc) ||
+        static_cast<int>(arc.size()) < kArcMinEdges) {
+      continue;
+    }
+    for (auto h : arc) walked[mesh.edge_handle(h).idx()] = 1;
+    const auto first = mesh.from_vertex_handle(arc.front());
+    const auto last = mesh.to_vertex_handle(arc.back());
+    if (!CutAt(mesh, face_angle, first, mesh.edge_handle(arc.front()).idx(),
+               max_rad) ||
+        !CutAt(mesh, face_angle, last, mesh.edge_handle(arc.back()).idx(),
+               max_rad)) {
+      continue;
+    }
+    bool free = true;
+    for (auto h : arc) {
+      free = free && (taken.empty() || !taken[mesh.edge_handle(h).idx()]);
+    }
+    if (!free || !sides.Crease(arc, max_rad, steep, true)) continue;
+    out.emplace_back();
+    for (auto h : arc) out.back().push_back(h.idx());
+  }
+  return out;
+}
 
 std::vector<std::vector<int>> ProfileCircles(
     const TriMesh& mesh, const MeshMeasures& measures,

@@ -87,6 +87,25 @@ std::vector<std::vector<int>> ProfileCircles(
     const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,
     double max_rad, bool steep);
 
+// Profile arcs (docs/DETECTOR.md, "Profile arcs"; DetectOptions::Rules::
+// profile_arcs): the same circle cut open by a slot, a flat or a keyway (a
+// split collar's chamfer, a flatted shaft's rim) never closes, so the walk
+// above fails it. The arc walk goes both ways from a start on the circle
+// through its first three vertices until no chord goes on; an arc of at
+// least kArcMinEdges chords whose two ends are each met by an edge of
+// theta_u or more (the feature line that cuts the circle off) is judged as
+// a closed circle is (its corners on one circle, through its ends and its
+// middle; the faces along it on two straight profile lines; its rings not
+// a round's), its ends' stars left out of the sides. Every edge is walked
+// once; arguments and output as ProfileCircles', each arc's halfedges in
+// walk order, the first one's start and the last one's end its ends.
+std::vector<std::vector<int>> ProfileArcs(
+    const TriMesh& mesh, const MeshMeasures& measures,
+    const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,
+    double max_rad, bool steep);
+
+inline constexpr int kArcMinEdges = 4;
+
 inline constexpr double kProfileStartDeg = 4.0;
 inline constexpr double kProfileChordDeg = 0.5;
 inline constexpr double kProfileOnCircle = 1e-3;

@@ -183,15 +183,18 @@ std::vector<uint8_t> CircleChords(const TriMesh& mesh,
 }
 
 CircleSteps::CircleSteps(const TriMesh& mesh,
-                         const std::vector<std::vector<int>>& loops) {
-  for (const std::vector<int>& loop : loops) {
-    const size_t n = loop.size();
-    for (size_t i = 0; i < n; ++i) {
-      const auto h = HalfedgeHandle(loop[i]);
-      const auto g = HalfedgeHandle(loop[(i + 1) % n]);
-      next_.emplace_back(h.idx(), g.idx());
-      next_.emplace_back(mesh.opposite_halfedge_handle(g).idx(),
-                         mesh.opposite_halfedge_handle(h).idx());
+                         const std::vector<std::vector<int>>& loops,
+                         const std::vector<std::vector<int>>& arcs) {
+  for (const auto* open : {&loops, &arcs}) {
+    for (const std::vector<int>& loop : *open) {
+      const size_t n = loop.size(), steps = open == &arcs ? n - 1 : n;
+      for (size_t i = 0; i < steps; ++i) {
+        const auto h = HalfedgeHandle(loop[i]);
+        const auto g = HalfedgeHandle(loop[(i + 1) % n]);
+        next_.emplace_back(h.idx(), g.idx());
+        next_.emplace_back(mesh.opposite_halfedge_handle(g).idx(),
+                           mesh.opposite_halfedge_handle(h).idx());
+      }
     }
   }
   std::sort(next_.begin(), next_.end());

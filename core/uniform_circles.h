@@ -101,8 +101,10 @@ std::vector<uint8_t> CircleChords(const TriMesh& mesh,
 // every step. Both ways round: a curve may grow either way from its seed.
 class CircleSteps {
  public:
-  explicit CircleSteps(const TriMesh& mesh,
-                       const std::vector<std::vector<int>>& loops);
+  // `arcs`: open arcs (profile arcs, profile_circles.h) in the same form,
+  // whose last halfedge does not go on to the first.
+  CircleSteps(const TriMesh& mesh, const std::vector<std::vector<int>>& loops,
+              const std::vector<std::vector<int>>& arcs = {});
   bool empty() const { return next_.empty(); }
   // The halfedge (by index) that goes on round a circle from `arriving`
   // (a halfedge into a circle's vertex along one of its chords), or -1.

@@ -1,0 +1,63 @@
+#include "core/profile_points.h"
+
+#include "core/vector_angle.h"
+
+namespace ridgeline {
+namespace profile {
+
+int StraightOn(const TriMesh& mesh, VertexLines& lines, int from, int at,
+               int edge) {
+  if (lines.Boundary(at) || lines.Hub(at)) return -1;
+  const std::array<int, 2>& line = lines.Line(at);
+  if (line[0] == edge || line[1] == edge) {
+    return line[0] == edge ? line[1] : line[0];
+  }
+  if (line[0] >= 0 || !lines.Flat(at)) return -1;
+  const TriMesh::VertexHandle v(at);
+  const Vec3 in = mesh.point(v) - mesh.point(TriMesh::VertexHandle(from));
+  int straight = -1;
+  for (auto out : mesh.voh_range(v)) {
+    const int g = mesh.edge_handle(out).idx();
+    const Vec3 d = mesh.point(mesh.to_vertex_handle(out)) - mesh.point(v);
+    const double turn = VectorAngle(in, d);
+    if (turn <= kLineStraightRad) straight = g;
+  }
+  return straight;
+}
+
+int Beyond(const TriMesh& mesh, VertexLines& lines, int from, int edge) {
+  int at = mesh.from_vertex_handle(
+                   mesh.halfedge_handle(TriMesh::EdgeHandle(edge), 0))
+               .idx();
+  if (at == from) {
+    at = mesh.to_vertex_handle(
+                 mesh.halfedge_handle(TriMesh::EdgeHandle(edge), 0))
+             .idx();
+  }
+  for (int step = 0; step < kMaxLineSteps; ++step) {
+    const int g = StraightOn(mesh, lines, from, at, edge);
+    if (g < 0) break;
+    const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(g), 0);
+    from = at;
+    edge = g;
+    at = mesh.from_vertex_handle(h).idx() == at
+             ? mesh.to_vertex_handle(h).idx()
+             : mesh.from_vertex_handle(h).idx();
+  }
+  return at;
+}
+
+Circle Through(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 u = a - c, v = b - c, w = OpenMesh::cross(u, v);
+  const double w2 = w.sqrnorm();
+  Circle out;
+  if (!(w2 > 1e-12 * u.sqrnorm() * v.sqrnorm())) return out;
+  out.centre =
+      c + OpenMesh::cross(v * u.sqrnorm() - u * v.sqrnorm(), w) / (2 * w2);
+  out.normal = w / std::sqrt(w2);
+  out.radius = (a - out.centre).norm();
+  return out;
+}
+
+}  // namespace profile
+}  // namespace ridgeline
