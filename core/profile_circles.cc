@@ -47,13 +47,15 @@ class SideProfiles {
   }
 
  private:
-  static constexpr uint8_t kLoop = 1, kNear = 2, kFar = 4;
+  // kCut: an open arc's second-ring vertex that both sides reach (on the
+  // faces that cut the circle off), on neither side.
+  static constexpr uint8_t kLoop = 1, kNear = 2, kFar = 4, kCut = 8;
 
   // Labels x as `label` (kNear or kFar) of side s; false when it is the
   // other side's already (a part too thin to have two sides here).
   bool Mark(int x, uint8_t label, int s) {
     const uint8_t l = label_[x];
-    if (l == kLoop || l == label + s) return true;
+    if (l == kLoop || l == label + s || l == kCut) return true;
     if (l != 0) return false;
     label_[x] = static_cast<uint8_t>(label + s);
     touched_.push_back(x);
@@ -146,6 +148,12 @@ bool SideProfiles::Rings(const std::vector<HalfedgeHandle>& loop,
         const int y = Beyond(mesh_, lines_, x, mesh_.edge_handle(h).idx());
         const uint8_t l = label_[y];
         if (l == kLoop || l == kNear + s) continue;
+        if (open_ && l == kFar + 1 - s) {
+          std::vector<int>& other = far_[1 - s];
+          other.erase(std::find(other.begin(), other.end(), y));
+          label_[y] = kCut;
+          continue;
+        }
         if (l == kNear + 1 - s || !Mark(y, kFar, s)) return false;
       }
     }

@@ -14,6 +14,7 @@ ridgeline_add_test(disk_rims_test SOURCES disk_rims_test.cc LIBS ridgeline_test_
 ridgeline_add_test(circle_walk_test SOURCES circle_walk_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(uniform_circles_test SOURCES uniform_circles_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(profile_circles_test SOURCES profile_circles_test.cc LIBS ridgeline_test_fixtures)
+ridgeline_add_test(profile_arcs_test SOURCES profile_arcs_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(vertex_strength_test SOURCES vertex_strength_test.cc LIBS ridgeline_core)
 ridgeline_add_test(curve_growing_test SOURCES curve_growing_test.cc LIBS ridgeline_core)
 ridgeline_add_test(curve_continuation_test SOURCES curve_continuation_test.cc
