@@ -189,7 +189,8 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
   const bool arcs = rules.profile_arcs;
   if (!rules.smooth_turning) {
     if (circles)
-      AddUniformCircles(mesh, measures, upper, uniform, profile, steep, arcs, j);
+      AddUniformCircles(mesh, measures, upper, uniform, profile, steep, arcs,
+                        j);
     return absl::OkStatus();
   }
   absl::StatusOr<std::vector<int>> inscribed;
@@ -207,7 +208,8 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
                         flat.end(), std::back_inserter(j.inscribed));
   } else {
     if (circles)
-      AddUniformCircles(mesh, measures, upper, uniform, profile, steep, arcs, j);
+      AddUniformCircles(mesh, measures, upper, uniform, profile, steep, arcs,
+                        j);
     FlattenSmoothTurning(j.contrast, crease);
     RIDGELINE_ASSIGN_OR_RETURN(
         j.inscribed,

@@ -468,10 +468,11 @@ bool CutAt(const TriMesh& mesh, const std::vector<double>& face_angle,
 
 }  // namespace
 
-std::vector<std::vector<int>> ProfileArcs(
-    const TriMesh& mesh, const MeshMeasures& measures,
-    const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,
-    double max_rad, bool steep) {
+std::vector<std::vector<int>> ProfileArcs(const TriMesh& mesh,
+                                          const MeshMeasures& measures,
+                                          const std::vector<double>& face_angle,
+                                          const std::vector<uint8_t>& taken,
+                                          double max_rad, bool steep) {
   VertexLines lines(mesh, face_angle);
   SideProfiles sides(mesh, lines);
   ProfileRule rule{mesh,          measures, face_angle, lines,        taken,

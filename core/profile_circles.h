@@ -99,10 +99,11 @@ std::vector<std::vector<int>> ProfileCircles(
 // a round's), its ends' stars left out of the sides. Every edge is walked
 // once; arguments and output as ProfileCircles', each arc's halfedges in
 // walk order, the first one's start and the last one's end its ends.
-std::vector<std::vector<int>> ProfileArcs(
-    const TriMesh& mesh, const MeshMeasures& measures,
-    const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,
-    double max_rad, bool steep);
+std::vector<std::vector<int>> ProfileArcs(const TriMesh& mesh,
+                                          const MeshMeasures& measures,
+                                          const std::vector<double>& face_angle,
+                                          const std::vector<uint8_t>& taken,
+                                          double max_rad, bool steep);
 
 inline constexpr int kArcMinEdges = 4;
 

@@ -52,7 +52,7 @@ const std::vector<std::string> kWithGmsh = {"piston", "slotted_locknut"};
 // radial_rib_mount 0.999, instrument_lid 0.997, cast_pedestal 0.999,
 // bung_tube 0.915, slotted_locknut 0.890, sensor_sleeve 0.933.
 const std::vector<PartRatchet> kRatchets = {
-    {"piston", 0.9981, 0},      {"jic_adapter", 0.9970, 0},
+    {"piston", 1.0, 0},         {"jic_adapter", 0.9970, 0},
     {"woodruff_shaft", 1.0, 0}, {"heat_sink", 1.0, 0},
     {"hat_channel", 1.0, 0},    {"radial_rib_mount", 1.0, 0},
     {"instrument_lid", 1.0, 0}, {"cast_pedestal", 1.0, 0},
@@ -118,11 +118,15 @@ TEST(CadHoldout11Test, EdgeF1HoldsItsRatchets) {
   // this set showed smooth_turning flattening the lock nut's and the
   // adapter's chamfers, so no longer blind: pooled 0.99943 (chordal
   // 0.99988, coarse 0.99965, dialog 0.99746, curvature 1.0), 22 of 26
-  // exact; the lock nut whole, the adapter 0.9970.
-  EXPECT_GE(f.pooled.F1(), 0.9994);
+  // exact; the lock nut whole, the adapter 0.9970. Session 17's
+  // profile_arcs (core/profile_circles.h, ProfileArcs): the dialog
+  // piston's 20-degree crown circle, two 9-chord arcs between the valve
+  // pockets, whole (piston 0.9981 -> 1.0, exact): pooled 0.99981 (dialog
+  // 0.99954), 23 of 26 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9998);
   EXPECT_GE(chordal.score.F1(), 0.9998);
   EXPECT_GE(coarse.score.F1(), 0.9996);
-  EXPECT_GE(dialog.score.F1(), 0.9974);
+  EXPECT_GE(dialog.score.F1(), 0.9995);
   EXPECT_GE(curvature.score.F1(), 1.0);
 }
 

@@ -59,11 +59,11 @@ const std::vector<std::string> kFine14 = {"flanged_elbow", "bevel_gear_blank",
 // button_head_screw 0.861, bevel_gear_blank 0.969, drafted_rib_cover 0.959,
 // hose_barb 0.850.
 const std::vector<PartRatchet> kRatchets = {
-    {"flanged_reducer", 1.0, 0},    {"flanged_elbow", 1.0, 0},
-    {"louvred_panel", 0.9896, 0},   {"gusset_bracket", 1.0, 0},
-    {"cartridge_block", 0.9997, 1}, {"hex_flange_nut", 1.0, 0},
-    {"taper_lock_bush", 1.0, 0},    {"button_head_screw", 0.9899, 22},
-    {"bevel_gear_blank", 1.0, 0},   {"drafted_rib_cover", 1.0, 0},
+    {"flanged_reducer", 1.0, 0},  {"flanged_elbow", 1.0, 0},
+    {"louvred_panel", 0.9896, 0}, {"gusset_bracket", 1.0, 0},
+    {"cartridge_block", 1.0, 0},  {"hex_flange_nut", 1.0, 0},
+    {"taper_lock_bush", 1.0, 0},  {"button_head_screw", 0.9899, 22},
+    {"bevel_gear_blank", 1.0, 0}, {"drafted_rib_cover", 1.0, 0},
     {"hose_barb", 1.0, 0},
 };
 
@@ -115,11 +115,14 @@ TEST(CadHoldout12Test, EdgeF1HoldsItsRatchets) {
   // the 25-degree line where each hood's underside leaves the sheet's
   // underside and the outlines of each opening's far end; a false circle
   // round the coarse screw's dome; one edge of the block's 20-degree cone
-  // circle swapped for its neighbour.
-  EXPECT_GE(f.pooled.F1(), 0.9989);
+  // circle swapped for its neighbour. Session 17's profile_arcs
+  // (core/profile_circles.h, ProfileArcs): that edge is right, the true
+  // one seeded as an open arc's chord (cartridge_block 0.9997 -> 1.0, its
+  // false edge gone): pooled 0.99902 (angle20 0.99876), 21 of 24 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9990);
   EXPECT_GE(chordal.score.F1(), 0.9996);
   EXPECT_GE(coarse.score.F1(), 0.9835);
-  EXPECT_GE(angle20.score.F1(), 0.9985);
+  EXPECT_GE(angle20.score.F1(), 0.9987);
   EXPECT_GE(fine14.score.F1(), 1.0);
 }
 

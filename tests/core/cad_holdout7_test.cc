@@ -39,11 +39,11 @@ const std::vector<std::string> kGmshOnly = {"cover_plate"};
 // mould_insert 0.996 / 0.996, taper_arbor 0.805 / 0.885, cover_plate 0.982 /
 // 0.982, saddle_block 0.925 / 0.958.
 const std::vector<PartRatchet> kRatchets = {
-    {"hinge_leaf", 1.0, 0},         {"boss_plate", 0.9999, 0},
-    {"bearing_cap", 1.0, 0},        {"shaft_collar", 0.9604, 1},
-    {"flanged_bushing", 0.9983, 0}, {"chamfered_lug", 1.0, 0},
-    {"mould_insert", 1.0, 0},       {"taper_arbor", 0.9920, 0},
-    {"cover_plate", 1.0, 0},        {"saddle_block", 0.9979, 0},
+    {"hinge_leaf", 1.0, 0},      {"boss_plate", 0.9999, 0},
+    {"bearing_cap", 1.0, 0},     {"shaft_collar", 0.9604, 1},
+    {"flanged_bushing", 1.0, 0}, {"chamfered_lug", 1.0, 0},
+    {"mould_insert", 1.0, 0},    {"taper_arbor", 1.0, 0},
+    {"cover_plate", 1.0, 0},     {"saddle_block", 0.9979, 0},
 };
 
 std::vector<std::string> PartsWithLoose() {
@@ -113,8 +113,14 @@ TEST(CadHoldout7Test, EdgeF1HoldsItsRatchets) {
   // chamfer, one plane band between the top face and the cradle turning
   // back, both its lines on both meshes (saddle_block 0.9733 -> 0.9979, the
   // graded mesh exact): pooled 0.99551 (graded 0.99474), 14 of 19 exact.
-  EXPECT_GE(f.pooled.F1(), 0.9955);
-  EXPECT_GE(f.style.F1(), 0.9947);
+  // Session 17's profile_arcs (core/profile_circles.h, ProfileArcs): the
+  // graded arbor's 45-degree chamfer circle at the tang, cut into two
+  // 4-chord arcs by the tang's flats, and the graded bushing's 20-degree
+  // line, both whole (taper_arbor 0.9920 -> 1.0, flanged_bushing 0.9983 ->
+  // 1.0, both graded meshes exact): pooled 0.99631 (graded 0.99635), 16 of
+  // 19 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9963);
+  EXPECT_GE(f.style.F1(), 0.9963);
 }
 
 }  // namespace

@@ -91,9 +91,9 @@ TEST(ProfileArcsTest, ATaperCircleCutOpenIsAnArc) {
   for (int k : {8, 18}) {
     for (double deg : {10.0, 20.0}) {
       const double t = deg * kRadPerDeg;
-      const MeshArrays whole = Swept(
-          {{4, 0}, {4, 6}, {4 - 6 * std::sin(t), 6 + 6 * std::cos(t)}},
-          {0, 0, 0.5}, k, 270);
+      const MeshArrays whole =
+          Swept({{4, 0}, {4, 6}, {4 - 6 * std::sin(t), 6 + 6 * std::cos(t)}},
+                {0, 0, 0.5}, k, 270);
       const TriMesh mesh = ToTriMesh(whole);
       const MeshMeasures m = ComputeMeasures(mesh, {}).value();
       EXPECT_EQ(FoundArcs(mesh, m), Arc(mesh, 1, k)) << k << " " << deg;
@@ -157,8 +157,7 @@ TEST(ProfileArcsTest, AClosedCircleIsNoArc) {
   const double drop = 0.5 * std::tan(15 * kRadPerDeg);
   const TriMesh mesh = ToTriMesh(SteppedDiskMesh(k, 3, 0, 3.5, -drop, -5));
   const MeshMeasures m = ComputeMeasures(mesh, {}).value();
-  EXPECT_FALSE(
-      ProfileCircles(mesh, m, m.face_angle, {}, kUpper, true).empty());
+  EXPECT_FALSE(ProfileCircles(mesh, m, m.face_angle, {}, kUpper, true).empty());
   EXPECT_TRUE(FoundArcs(mesh, m).empty());
 }
 
