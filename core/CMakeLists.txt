@@ -81,6 +81,7 @@ add_library(ridgeline_core
   uniform_circles.cc
   profile_circles.cc
   circle_bands.cc
+  profile_points.cc
   url_thresholds.cc
   vertex_strength.cc
   vertex_weld.cc

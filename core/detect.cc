@@ -89,6 +89,9 @@ struct EdgeJudgement {
   std::vector<int> inscribed;
   // Uniform circles (core/uniform_circles.h), as halfedge loops.
   std::vector<std::vector<int>> circles;
+  // Profile arcs (core/profile_circles.h), each as its halfedges in walk
+  // order: open, so a curve along one stops at its ends.
+  std::vector<std::vector<int>> arcs;
   // Chord flats' lines (core/chord_flats.h), ascending.
   std::vector<int> chord_flats;
   // Edges raised to their ring fold (core/ring_folds.h) as flags by edge
@@ -104,11 +107,26 @@ struct EdgeJudgement {
   }
 };
 
+// The chords of profile circles and arcs leave the smooth-turning edges:
+// their profile says they are creases.
+void KeepUnflattened(const TriMesh& mesh,
+                     const std::vector<std::vector<int>>& loops,
+                     EdgeJudgement& j) {
+  if (loops.empty()) return;
+  const std::vector<int> chords = CircleEdges(mesh, loops);
+  std::vector<int>& smooth = j.contrast.smooth_turning;
+  std::vector<int> kept;
+  std::set_difference(smooth.begin(), smooth.end(), chords.begin(),
+                      chords.end(), std::back_inserter(kept));
+  smooth.swap(kept);
+}
+
 // Uniform circles (core/uniform_circles.h) join the crisp seeds: never on
 // smooth-turning edges, on noisy ones for at most kCircleNoisyShare of a
 // circle, by the true face angles (before the smooth-turning rule flattens
 // any). Then profile circles (core/profile_circles.h) on any chords: their
-// profile says they are creases, and their chords are not flattened.
+// profile says they are creases, and their chords are not flattened; then
+// profile arcs, likewise, on chords of neither.
 void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
                        double max_rad, const DetectOptions::Rules& rules,
                        EdgeJudgement& j) {
@@ -131,18 +149,20 @@ void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
                        j.circles.empty() ? std::vector<uint8_t>{}
                                          : CircleChords(mesh, j.circles),
                        max_rad, rules.steep_profile_circles);
-    if (!more.empty()) {
-      const std::vector<int> chords = CircleEdges(mesh, more);
-      std::vector<int>& smooth = j.contrast.smooth_turning;
-      std::vector<int> kept;
-      std::set_difference(smooth.begin(), smooth.end(), chords.begin(),
-                          chords.end(), std::back_inserter(kept));
-      smooth.swap(kept);
-      j.circles.insert(j.circles.end(), more.begin(), more.end());
-    }
+    KeepUnflattened(mesh, more, j);
+    j.circles.insert(j.circles.end(), more.begin(), more.end());
   }
-  if (j.circles.empty()) return;
-  const std::vector<int> circles = CircleEdges(mesh, j.circles);
+  if (profile && rules.profile_arcs) {
+    j.arcs = ProfileArcs(mesh, measures, measures.face_angle,
+                         j.circles.empty() ? std::vector<uint8_t>{}
+                                           : CircleChords(mesh, j.circles),
+                         max_rad, rules.steep_profile_circles);
+    KeepUnflattened(mesh, j.arcs, j);
+  }
+  if (j.circles.empty() && j.arcs.empty()) return;
+  std::vector<std::vector<int>> all = j.circles;
+  all.insert(all.end(), j.arcs.begin(), j.arcs.end());
+  const std::vector<int> circles = CircleEdges(mesh, all);
   std::vector<int>& crisp = j.contrast.crisp;
   std::vector<int> merged;
   merged.reserve(crisp.size() + circles.size());
@@ -377,10 +397,11 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
   }
   const std::vector<uint8_t> between_planes = BetweenPlanes(mesh, j);
   // A curve along a uniform circle goes round it (core/uniform_circles.h).
-  const CircleSteps circle_steps(mesh, j.circles);
-  const std::vector<uint8_t> circle = j.circles.empty()
-                                          ? std::vector<uint8_t>{}
-                                          : CircleChords(mesh, j.circles);
+  const CircleSteps circle_steps(mesh, j.circles, j.arcs);
+  std::vector<std::vector<int>> all = j.circles;
+  all.insert(all.end(), j.arcs.begin(), j.arcs.end());
+  const std::vector<uint8_t> circle =
+      all.empty() ? std::vector<uint8_t>{} : CircleChords(mesh, all);
   std::optional<CurveContinuation> continuation;
   if (rules.curve_continuation) {
     continuation.emplace(mesh, crease, growing,

@@ -68,6 +68,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"profile_circles", &Rules::profile_circles},
       {"steep_profile_circles", &Rules::steep_profile_circles},
       {"circle_bands", &Rules::circle_bands},
+      {"profile_arcs", &Rules::profile_arcs},
       {"chord_flats", &Rules::chord_flats},
       {"revolved_folds", &Rules::revolved_folds},
       {"wide_fold_bands", &Rules::wide_fold_bands},
