@@ -68,6 +68,7 @@ add_library(ridgeline_core
   prepared_mesh.cc
   revolved_folds.cc
   second_look.cc
+  turned_ends.cc
   sharp_line_gap.cc
   straight_lines.cc
   smooth_turning.cc

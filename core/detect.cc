@@ -395,6 +395,7 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
   if (rules.lone_creases && rules.lone_heads) {
     second_look.KeepLoneHeadsBy(growing);
   }
+  if (rules.turned_ends) second_look.CornersAtTurnedEnds();
   RIDGELINE_RETURN_IF_ERROR(
       DetectCurves(in, seeds, clock, features, look, stats));
   if (look != nullptr) {

@@ -93,6 +93,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"edge_samples", &Rules::edge_samples},
       {"samples_per_span", &Rules::samples_per_span},
       {"second_look", &Rules::second_look},
+      {"turned_ends", &Rules::turned_ends},
       {"crease_gaps", &Rules::crease_gaps},
       {"corner_bridges", &Rules::corner_bridges},
       {"corner_connectors", &Rules::corner_connectors},

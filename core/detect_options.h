@@ -278,6 +278,10 @@ struct DetectOptions {
     // Short pieces dropped before the curves ending at them were known are
     // judged again (core/second_look.h).
     bool second_look = true;
+    // With second_look: on noisy ground, two dropped pieces of
+    // short_length_edges or more that meet end to end, turning there, make
+    // a corner (core/turned_ends.h).
+    bool turned_ends = true;
     // Two open ends facing each other across a short path as sharp as the
     // curves are joined (core/crease_gaps.h).
     bool crease_gaps = true;

@@ -10,6 +10,7 @@
 #include "core/lone_crease.h"
 #include "core/piece_spans.h"
 #include "core/status_macros.h"
+#include "core/turned_ends.h"
 
 namespace ridgeline {
 
@@ -42,10 +43,12 @@ bool SecondLook::Passes(const TriMesh& mesh,
       !known[s.vertices.back()]) {
     return false;
   }
-  s.corner_front =
-      s.corner_front || curve_ends_[s.vertices.front()] >= kCurveEndsForCorner;
-  s.corner_back =
-      s.corner_back || curve_ends_[s.vertices.back()] >= kCurveEndsForCorner;
+  auto corner = [&](int v) {
+    return curve_ends_[v] >= kCurveEndsForCorner ||
+           (!turned_.empty() && turned_[v]);
+  };
+  s.corner_front = s.corner_front || corner(s.vertices.front());
+  s.corner_back = s.corner_back || corner(s.vertices.back());
   static const std::vector<uint8_t> kNoFeatures;
   return !(IsShortFalse(s, known, defect_strength, short_length_edges, true,
                         span_angle_ != nullptr ? count : 0) &&
@@ -217,6 +220,11 @@ absl::StatusOr<int64_t> SecondLook::Run(
     ends_.emplace_back(s.vertices.back(), static_cast<int>(i));
   }
   std::sort(ends_.begin(), ends_.end());
+  turned_.clear();
+  if (turned_ends_ && growing != nullptr) {
+    turned_ = FindTurnedEnds(mesh, dropped_short_, curve_ends_, *growing,
+                             short_length_edges, crisp);
+  }
   int64_t asserted = 0;
   for (bool changed = true; changed;) {
     changed = false;

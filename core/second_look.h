@@ -105,6 +105,11 @@ class SecondLook {
     lone_growing_ = &growing;
   }
 
+  // Also takes as corners the turned ends of the dropped pieces
+  // (core/turned_ends.h; DetectOptions::Rules::turned_ends), read at the
+  // start of Run on the noisy vertices of its `growing`.
+  void CornersAtTurnedEnds() { turned_ends_ = true; }
+
   // By vertex: how many grown curves end there (saturates at 255).
   const std::vector<uint8_t>& curve_ends() const { return curve_ends_; }
 
@@ -134,6 +139,8 @@ class SecondLook {
   // (end vertex, index in dropped_short_) for every open kept piece, sorted.
   std::vector<std::pair<int, int>> ends_;
   std::vector<uint8_t> curve_ends_;
+  bool turned_ends_ = false;
+  std::vector<uint8_t> turned_;  // FindTurnedEnds by vertex; empty: none.
   const std::vector<double>* span_angle_ = nullptr;  // Null: count edges.
   const GrowingThresholds* lone_growing_ = nullptr;  // Null: no lone heads.
 };

@@ -148,14 +148,18 @@ TEST_F(AccuracyTest, HalfNoisyFamily) {
 // Noisy mean F1 0.9759 -> 0.9762 (topology 0.821 -> 0.827) with
 // corner_lines (core/line_corners.h). Noisy mean F1 0.9762 -> 0.9780
 // (worst 0.9679 -> 0.9714), half-noisy mean 0.9884 -> 0.9893 with
-// ring_folds (core/ring_folds.h); seed 5 0.9722 -> 0.9719.
+// ring_folds (core/ring_folds.h); seed 5 0.9722 -> 0.9719. Noisy mean F1
+// 0.9780 -> 0.9815 (worst 0.9714 -> 0.9761) with turned_ends
+// (core/turned_ends.h): chamfer18_n8's ring, whose mitres noise lost, on
+// seeds 1-5 (the held-out seeds 100-115, `--noise_seeds=100-115`: 0.9748
+// -> 0.9785); half-noisy, topology and false edges unchanged.
 TEST(NoiseSeedsTest, NoisyFamiliesOverEightSeeds) {
   auto seeds = RunNoiseSeeds(RIDGELINE_TEST_DATA_DIR, DetectOptions{});
   ASSERT_TRUE(seeds.ok()) << seeds.status();
   PrintNoiseSeedTable(*seeds, std::cout);
   ASSERT_EQ(seeds->seeds.size(), std::size(kNoiseSeeds));
-  EXPECT_GE(seeds->noisy_mean_f1, 0.9779);  // Ratchet; target 0.985.
-  EXPECT_GE(seeds->noisy_worst_f1, 0.9713);
+  EXPECT_GE(seeds->noisy_mean_f1, 0.9814);  // Ratchet; target 0.985.
+  EXPECT_GE(seeds->noisy_worst_f1, 0.9760);
   EXPECT_GE(seeds->half_mean_f1, 0.9892);
   EXPECT_GE(seeds->half_mean_topology, 0.75);  // Ratchet; target 0.80.
   EXPECT_LE(seeds->noisy_smooth_false_edges, 21);
@@ -176,8 +180,11 @@ TEST(NoiseSeedsTest, NoisyFamiliesOverEightSeeds) {
 //   1-5% 0.9876/0.9779/0.9773/0.9791/0.9759 -> 0.9885/0.9856/0.9826/0.9811/
 //   0.9762, chamfer18_n8 at 2% 266 -> 62 lost; with ring_folds
 //   (core/ring_folds.h) 3-5% 0.9832/0.9819/0.9780, chamfer18_n8 at 3-5%
-//   144/182/221 -> 128/162/188 lost. Ratchets at those figures; the
-//   targets are the threshold's.
+//   144/182/221 -> 128/162/188 lost; with turned_ends (core/turned_ends.h)
+//   1-5% 0.9921/0.9868/0.9859/0.9849/0.9815, chamfer18_n8 at 2-5%
+//   62/128/162/188 -> 30/56/82/97 lost and chamfer10_n8 at 1% 302 -> 206,
+//   above the best threshold per mesh from 4% on. Ratchets at those
+//   figures; the targets are the threshold's.
 TEST(NoiseAmplitudesTest, ShallowChamfersUnderOneToFivePercentNoise) {
   auto figures = RunNoiseAmplitudes(DetectOptions{});
   ASSERT_TRUE(figures.ok()) << figures.status();
@@ -190,7 +197,7 @@ TEST(NoiseAmplitudesTest, ShallowChamfersUnderOneToFivePercentNoise) {
   EXPECT_LE(threshold_fn(figures->front(), "chamfer10_n8"), 16);
   EXPECT_GE(threshold_fn(figures->back(), "chamfer10_n8"), 160);
   // Ratchets: detector CAD F1 and smooth false edges per amplitude.
-  const double min_f1[] = {0.988, 0.985, 0.9831, 0.9818, 0.9779};
+  const double min_f1[] = {0.992, 0.9867, 0.9858, 0.9848, 0.9814};
   const int64_t max_smooth_fp[] = {0, 0, 6, 6, 21};
   for (size_t k = 0; k < figures->size(); ++k) {
     const AmplitudeFigures& a = (*figures)[k];
