@@ -78,6 +78,7 @@ add_library(ridgeline_core
   trihedral_corners.cc
   sector_corners.cc
   turn_corners.cc
+  turned_sectors.cc
   uniform_circles.cc
   profile_circles.cc
   url_thresholds.cc

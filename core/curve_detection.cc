@@ -1,6 +1,7 @@
 #include "core/curve_detection.h"
 
 #include <algorithm>
+#include <array>
 
 #include "core/angles.h"
 #include "core/curve_breaking.h"
@@ -15,6 +16,7 @@
 #include "core/status_macros.h"
 #include "core/trihedral_corners.h"
 #include "core/turn_corners.h"
+#include "core/turned_sectors.h"
 
 namespace ridgeline {
 namespace {
@@ -139,6 +141,12 @@ void DetectCurveAt(const CurveInputs& in, int seed,
       in.mesh, gamma, t.edge_angle,
       t.rules.wide_curve_strength ? kCurveNeighbourhood : 1,
       t.rules.strength_past_lines ? &in.face_angle : nullptr);
+  // The ends where the curve turned sharply, before the turn rule asks
+  // them for defect (core/turned_sectors.h).
+  const std::vector<std::array<bool, 2>> turned =
+      t.rules.turned_sectors && in.face_normal != nullptr
+          ? CornerEnds(pieces)
+          : std::vector<std::array<bool, 2>>();
   if (t.rules.turn_corners) {
     KeepTurnCornersWithDefect(in.angle_defect, t.angle_defect.lower_rad,
                               pieces);
@@ -155,12 +163,19 @@ void DetectCurveAt(const CurveInputs& in, int seed,
                          t.face_angle.upper_rad, in.angle_defect, defect_floor,
                          pieces, t.rules.three_edge_corners);
   }
-  if (in.face_normal != nullptr) {
+  if (in.face_normal != nullptr && t.rules.sector_corners) {
     MarkSectorCorners(
         in.mesh, in.crease_angle, in.face_angle, *in.face_normal,
         t.face_angle.upper_rad, in.angle_defect,
         std::min(t.angle_defect.lower_rad, kSmallCornerDefectDeg * kRadPerDeg),
         pieces);
+  }
+  if (!turned.empty()) {
+    MarkTurnedSectorCorners(
+        in.mesh, in.crease_angle, in.face_angle, *in.face_normal,
+        t.face_angle.upper_rad, in.angle_defect,
+        std::min(t.angle_defect.lower_rad, kSmallCornerDefectDeg * kRadPerDeg),
+        turned, pieces);
   }
   if (second_look != nullptr) second_look->CountCurveEnds(pieces);
   stats.subcurves += static_cast<int64_t>(pieces.size());

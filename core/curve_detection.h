@@ -58,8 +58,9 @@ struct CurveInputs {
   // has judged it a crease all round, against fillet, torus and sphere
   // rings, which is what the local fits of smooth_folds look for.
   const std::vector<uint8_t>* circle = nullptr;
-  // Face normals (MeshMeasures::face_normal) when the sector_corners rule
-  // runs, else null (core/sector_corners.h).
+  // Face normals (MeshMeasures::face_normal) when the sector_corners or the
+  // turned_sectors rule runs, else null (core/sector_corners.h,
+  // core/turned_sectors.h).
   const std::vector<OpenMesh::Vec3d>* face_normal = nullptr;
   // Edges raised to their ring fold (core/ring_folds.h) as flags by edge
   // index; null: none. A piece of them is short-false only below
@@ -75,12 +76,12 @@ struct CurveInputs {
 // the curve. Boundary and non-manifold edges of dropped pieces are asserted
 // all the same (features by definition). Ridgeline's rules among these
 // steps run as `in.thresholds.rules` says (wide_curve_strength,
-// turn_corners, trihedral_corners, sector_corners, lone_creases,
-// parallel_curves, curve_continuation); `second_look` (null: that rule off)
-// collects what the second look needs. Counts go to `stats`; progress and stop
-// checks go through `clock` every kSeedsPerCheck seeds, within the running
-// stage. Errors: Cancelled / DeadlineExceeded. Cost: O(m log m) for the sort
-// done by the caller, then O(curve length * valence) per curve.
+// turn_corners, trihedral_corners, sector_corners, turned_sectors,
+// lone_creases, parallel_curves, curve_continuation); `second_look` (null:
+// that rule off) collects what the second look needs. Counts go to `stats`;
+// progress and stop checks go through `clock` every kSeedsPerCheck seeds,
+// within the running stage. Errors: Cancelled / DeadlineExceeded. Cost: O(m log
+// m) for the sort done by the caller, then O(curve length * valence) per curve.
 inline constexpr size_t kSeedsPerCheck = 1024;
 absl::Status DetectCurves(const CurveInputs& in, const std::vector<int>& seeds,
                           const StageClock& clock, AssertedFeatures& features,

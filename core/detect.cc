@@ -385,7 +385,9 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
                        between_planes.empty() ? nullptr : &between_planes,
                        fit ? &measures : nullptr,
                        circle.empty() ? nullptr : &circle,
-                       rules.sector_corners ? &measures.face_normal : nullptr,
+                       rules.sector_corners || rules.turned_sectors
+                           ? &measures.face_normal
+                           : nullptr,
                        j.ring_folded.empty() ? nullptr : &j.ring_folded};
   SecondLook second_look(static_cast<int>(mesh.n_vertices()));
   SecondLook* look = rules.second_look ? &second_look : nullptr;

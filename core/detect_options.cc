@@ -79,6 +79,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"three_edge_corners", &Rules::three_edge_corners},
       {"small_defect_corners", &Rules::small_defect_corners},
       {"sector_corners", &Rules::sector_corners},
+      {"turned_sectors", &Rules::turned_sectors},
       {"lone_creases", &Rules::lone_creases},
       {"lone_heads", &Rules::lone_heads},
       {"parallel_curves", &Rules::parallel_curves},

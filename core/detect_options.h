@@ -230,6 +230,11 @@ struct DetectOptions {
     // short-falseness: a chamfered block's corners
     // (core/sector_corners.h).
     bool sector_corners = true;
+    // An end where the grown curve turns by theta_u or more, at a vertex
+    // of flat sectors one of whose creases is shallow (from 8 degrees: a
+    // louvre wall's foot, 90 and 90 beside a 25-degree bend), counts as
+    // strong for short-falseness (core/turned_sectors.h).
+    bool turned_sectors = true;
     // A short piece of few, steep, theta_u-strong edges with no like
     // parallel edge beside it and a strong edge at each end is not
     // short-false, however few its edges (core/lone_crease.h).

@@ -42,9 +42,8 @@ struct Star {
 bool ReadStar(const TriMesh& mesh, const std::vector<double>& crease_angle,
               const std::vector<double>& face_angle,
               const std::vector<OpenMesh::Vec3d>& face_normal,
-              TriMesh::VertexHandle vh, Star& star) {
+              TriMesh::VertexHandle vh, double floor, Star& star) {
   if (mesh.is_boundary(vh)) return false;
-  const double floor = kSectorCreaseMinDeg * kRadPerDeg;
   OpenMesh::Vec3d before(0, 0, 0);  // The faces before the first crease.
   const TriMesh::HalfedgeHandle first = mesh.halfedge_handle(vh);
   TriMesh::HalfedgeHandle h = first;
@@ -84,8 +83,7 @@ bool ReadStar(const TriMesh& mesh, const std::vector<double>& crease_angle,
 bool FarSectorsTurning(const TriMesh& mesh,
                        const std::vector<double>& crease_angle,
                        const std::vector<double>& face_angle,
-                       TriMesh::VertexHandle vh, Star& star) {
-  const double floor = kSectorCreaseMinDeg * kRadPerDeg;
+                       TriMesh::VertexHandle vh, double floor, Star& star) {
   int facets = 0;
   for (auto h : mesh.voh_range(vh)) {
     const auto far = mesh.edge_handle(mesh.next_halfedge_handle(h));
@@ -106,18 +104,20 @@ bool IsSectorCorner(const TriMesh& mesh,
                     const std::vector<double>& face_angle,
                     const std::vector<OpenMesh::Vec3d>& face_normal,
                     const std::vector<double>& angle_defect,
-                    double angle_defect_lower_rad, int v) {
+                    double angle_defect_lower_rad, int v,
+                    double crease_min_rad) {
   const double defect = std::fabs(angle_defect[v]);
   if (defect < angle_defect_lower_rad) return false;
   const TriMesh::VertexHandle vh(v);
   Star star;
-  if (!ReadStar(mesh, crease_angle, face_angle, face_normal, vh, star)) {
+  if (!ReadStar(mesh, crease_angle, face_angle, face_normal, vh, crease_min_rad,
+                star)) {
     return false;
   }
   const size_t k = star.far.size();
   if (k < 3) return false;
-  if (star.others == 0 &&
-      !FarSectorsTurning(mesh, crease_angle, face_angle, vh, star)) {
+  if (star.others == 0 && !FarSectorsTurning(mesh, crease_angle, face_angle, vh,
+                                             crease_min_rad, star)) {
     return false;
   }
   const double weakest =

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "core/angles.h"
 #include "core/curve_breaking.h"
 #include "core/tri_mesh.h"
 
@@ -48,7 +49,9 @@ namespace ridgeline {
 // kTrihedralDefectTolerance (relatively) of the area of the polygon of
 // the sectors' normals (`face_normal`, MeshMeasures::face_normal, summed
 // over each sector's faces). O(valence), at most kSectorMaxCreases
-// creases read.
+// creases read. `crease_min_rad`: the crease floor, kSectorCreaseMinDeg
+// unless a caller has other evidence against a fillet's facets
+// (core/turned_sectors.h).
 inline constexpr double kSectorCreaseMinDeg = 30.0;
 inline constexpr int kSectorMaxCreases = 6;
 inline constexpr double kSectorFoldMaxDeg = 150.0;
@@ -57,7 +60,8 @@ bool IsSectorCorner(const TriMesh& mesh,
                     const std::vector<double>& face_angle,
                     const std::vector<OpenMesh::Vec3d>& face_normal,
                     const std::vector<double>& angle_defect,
-                    double angle_defect_lower_rad, int v);
+                    double angle_defect_lower_rad, int v,
+                    double crease_min_rad = kSectorCreaseMinDeg * kRadPerDeg);
 
 // The signed area of the spherical polygon with unit corners `n` in order
 // (a fan of spherical triangles from n[0]; positive when counterclockwise

@@ -87,6 +87,7 @@ ridgeline_add_test(revolved_folds_test SOURCES revolved_folds_test.cc LIBS ridge
 ridgeline_add_test(turn_corners_test SOURCES turn_corners_test.cc LIBS ridgeline_core)
 ridgeline_add_test(trihedral_corners_test SOURCES trihedral_corners_test.cc LIBS ridgeline_core)
 ridgeline_add_test(sector_corners_test SOURCES sector_corners_test.cc LIBS ridgeline_core)
+ridgeline_add_test(turned_sectors_test SOURCES turned_sectors_test.cc LIBS ridgeline_core)
 ridgeline_add_test(rules_test SOURCES rules_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(prepared_mesh_test SOURCES prepared_mesh_test.cc
   LIBS ridgeline_test_fixtures)

@@ -60,7 +60,7 @@ const std::vector<std::string> kFine14 = {"flanged_elbow", "bevel_gear_blank",
 // hose_barb 0.850.
 const std::vector<PartRatchet> kRatchets = {
     {"flanged_reducer", 1.0, 0},    {"flanged_elbow", 1.0, 0},
-    {"louvred_panel", 0.9896, 0},   {"gusset_bracket", 1.0, 0},
+    {"louvred_panel", 1.0, 0},      {"gusset_bracket", 1.0, 0},
     {"cartridge_block", 0.9997, 1}, {"hex_flange_nut", 1.0, 0},
     {"taper_lock_bush", 1.0, 0},    {"button_head_screw", 0.9899, 22},
     {"bevel_gear_blank", 1.0, 0},   {"drafted_rib_cover", 1.0, 0},
@@ -110,16 +110,19 @@ TEST(CadHoldout12Test, EdgeF1HoldsItsRatchets) {
   // 0.9989 (BRepMesh chordal 0.9996, coarse 0.9835, angle20 0.9985, fine14
   // 1.0), 23 false edges; above the best threshold chosen per mesh
   // (0.9824; score_kernel_exports.py --data=tests/data/cad_holdout12), exact
-  // topology on 21 of 24 meshes. Lost today
+  // topology on 21 of 24 meshes. Lost then
   // (tests/data/cad_holdout12/README.md lists them): on the louvred panel,
   // the 25-degree line where each hood's underside leaves the sheet's
   // underside and the outlines of each opening's far end; a false circle
   // round the coarse screw's dome; one edge of the block's 20-degree cone
   // circle swapped for its neighbour.
-  EXPECT_GE(f.pooled.F1(), 0.9989);
-  EXPECT_GE(chordal.score.F1(), 0.9996);
+  // Session 17's turned sectors (core/turned_sectors.h): the louvres' far
+  // ends and bend lines are found, the panel exact on both meshes (pooled
+  // 0.9995, chordal 1.0, angle20 0.9998; 23 of 24 exact).
+  EXPECT_GE(f.pooled.F1(), 0.9995);
+  EXPECT_GE(chordal.score.F1(), 1.0);
   EXPECT_GE(coarse.score.F1(), 0.9835);
-  EXPECT_GE(angle20.score.F1(), 0.9985);
+  EXPECT_GE(angle20.score.F1(), 0.9998);
   EXPECT_GE(fine14.score.F1(), 1.0);
 }
 

@@ -131,6 +131,8 @@ struct BackedUpRule {
   const char* rule;
   const char* backup;  // The rule that also finds its cases.
   const char* mesh;    // Under RIDGELINE_TEST_DATA_DIR, or a suite case.
+  // A third rule that also finds the case, off in both runs (null: none).
+  const char* also_off = nullptr;
 };
 const BackedUpRule kBackedUp[] = {
     {"crease_lines", "uniform_circles",
@@ -149,8 +151,18 @@ const BackedUpRule kBackedUp[] = {
     {"trihedral_corners", "sector_corners",
      "/kernel_exports/hex_nut_typical.stl"},
     {"three_edge_corners", "sector_corners", "/cad_holdout3/hex_bolt_fine.stl"},
+    // turned_sectors (core/turned_sectors.h) asks the sector test, with a
+    // lower crease floor, at the ends where a curve turns sharply: the
+    // chamfered box's corners are such ends. sector_corners is kept for
+    // the corners a curve reaches without turning (its own end, or a
+    // crease going on straight through).
+    {"sector_corners", "turned_sectors",
+     "/chamfered_blocks/chamfer_box_coarse.stl"},
+    // turned_sectors (core/turned_sectors.h) asks the sector test too,
+    // with a lower crease floor, where the curve turns sharply: the
+    // gusset's chamfer ends are such turns, so it is off in both runs.
     {"small_defect_corners", "sector_corners",
-     "/cad_holdout4/gusseted_angle_fine.stl"},
+     "/cad_holdout4/gusseted_angle_fine.stl", "turned_sectors"},
     // tangent_ends (core/tangent_ends.h) reads the tube end's 60-degree rim
     // chamfer line as no tangent end of the run through the 30-degree line
     // (it folds 3.7 times its share, beside the outer wall), so the 30 is
@@ -198,6 +210,12 @@ TEST(RulesTest, BackedUpRulesMatterWithTheirBackupOff) {
     bool* rule = RuleField(without_both, b.rule);
     ASSERT_TRUE(backup && backup2 && rule);
     *backup = *backup2 = *rule = false;
+    if (b.also_off != nullptr) {
+      bool* one_also = RuleField(without_backup, b.also_off);
+      bool* both_also = RuleField(without_both, b.also_off);
+      ASSERT_TRUE(one_also && both_also);
+      *one_also = *both_also = false;
+    }
     const auto one = DetectFeatures(*mesh, without_backup);
     const auto both = DetectFeatures(*mesh, without_both);
     ASSERT_TRUE(one.ok() && both.ok());
@@ -219,6 +237,12 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
   }
   const std::string dir = RIDGELINE_TEST_DATA_DIR;
   const std::vector<std::string> outside = {
+      // turned_sectors (first: no suite case shows it, so every case
+      // before it runs it once more): the louvres' far-end wall feet, two
+      // 90-degree
+      // creases beside the 25-degree bend where the wall's outline folds
+      // back.
+      dir + "/cad_holdout12/louvred_panel_chordal.stl",
       dir + "/counter.unitsmm.stl", dir + "/casting.off",
       dir + "/kernel_exports/hex_nut_typical.stl",
       dir + "/cad_holdout/gear_typical.stl",

@@ -150,6 +150,9 @@ TEST(SectorCornersTest, DetectionKeepsTheChamferNetwork) {
   EXPECT_EQ(on->corners.size(), 24u);
   DetectOptions off;
   off.rules.sector_corners = false;
+  // Turned sectors (core/turned_sectors.h) ask the same test where the
+  // curve turns sharply, as it does at these corners: off too.
+  off.rules.turned_sectors = false;
   const auto without = DetectFeatures(cube, off);
   ASSERT_TRUE(without.ok()) << without.status();
   // Every chamfer line is one edge between two corners of 30 degrees of
