@@ -165,7 +165,7 @@ class ConnectorSearch {
   }
 
   bool Shallow(int e) const {
-    return crease_[e] >= kCrispMinDeg * kRadPerDeg &&
+    return crease_[e] >= face_.Floor(kCrispMinDeg) &&
            crease_[e] < face_.upper_rad;
   }
 
@@ -193,7 +193,7 @@ class ConnectorSearch {
     }
     const auto& far = star.far;
     const double defect = std::fabs(angle_defect_[v]);
-    const double floor = kCrispMinDeg * kRadPerDeg;
+    const double floor = face_.Floor(kCrispMinDeg);
     const double tolerance = kTrihedralDefectTolerance * defect;
     if (creases == 3) {
       const double excess = SphericalExcess(angle[0], angle[1], angle[2]);
@@ -269,7 +269,7 @@ class ConnectorSearch {
     const double rest = star.turning - a - b;
     if (rest * kTrihedralSectorRatio > std::min(a, b)) return kNone;
     const double defect = std::fabs(angle_defect_[v]);
-    if (defect < kCrispMinDeg * kRadPerDeg) return kNone;
+    if (defect < face_.Floor(kCrispMinDeg)) return kNone;
     const double excess = SphericalExcess(a, star.angle[0], star.angle[1]);
     const double tolerance = kTrihedralDefectTolerance * defect;
     return excess > 0 && std::fabs(defect - excess) <= tolerance ? kNone : g;

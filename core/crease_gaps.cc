@@ -17,8 +17,6 @@ namespace {
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
 using VertexHandle = TriMesh::VertexHandle;
 
-constexpr double kRadPerDeg = M_PI / 180.0;
-
 // An open end: its vertex, the vertex before it on its curve and the face
 // angle of the curve's last edge.
 struct OpenEnd {

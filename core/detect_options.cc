@@ -101,6 +101,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"far_connectors", &Rules::far_connectors},
       {"topology_rules", &Rules::topology_rules},
       {"cylinder_rims", &Rules::cylinder_rims},
+      {"designed_angles", &Rules::designed_angles},
   };
   return *fields;
 }

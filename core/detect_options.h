@@ -306,6 +306,11 @@ struct DetectOptions {
     // (inscribed cylinders, smooth_turning) is no turn: the curve through
     // it is the cylinder's rim (core/inscribed_cylinder.h).
     bool cylinder_rims = true;
+    // An angle within kDesignedAngleTolerance (relatively) under a threshold
+    // reaches it: theta_u, theta_l of all three groups and the crisp floor
+    // kCrispMinDeg. A crease designed at a threshold's angle reads a hair
+    // either side of it from float32 vertices (core/url_thresholds.h).
+    bool designed_angles = true;
 
     friend bool operator==(const Rules& a, const Rules& b);
   };

@@ -315,7 +315,7 @@ class EdgeJudge {
       return;
     }
     const bool may_smooth = a < kSmoothMaxDeg * kRadPerDeg;
-    const bool may_crisp = a >= kCrispMinDeg * kRadPerDeg &&
+    const bool may_crisp = a >= face_.Floor(kCrispMinDeg) &&
                            a < face_.upper_rad && a >= CrispFloor(e, h0);
     if (!may_smooth && !may_crisp) return;
     const double len = mesh_.calc_edge_length(h0);
@@ -404,7 +404,7 @@ class EdgeJudge {
   // median of feature edges, not of noise (a box's chamfer corner has no
   // edge that is not a feature).
   double CrispFloor(int e, HalfedgeHandle h) const {
-    if (!Noisy(e)) return kCrispMinDeg * kRadPerDeg;
+    if (!Noisy(e)) return face_.Floor(kCrispMinDeg);
     const int u = mesh_.from_vertex_handle(h).idx();
     const int v = mesh_.to_vertex_handle(h).idx();
     const double level = std::max(levels_.Level(u), levels_.Level(v));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "core/angles.h"
 #include "core/bounded_valence.h"
 #include "core/measures.h"
 #include "core/straight_lines.h"
@@ -68,8 +69,6 @@ double PieceSamples(const TriMesh& mesh, const Subcurve& s, double unit) {
 namespace {
 
 using VertexHandle = TriMesh::VertexHandle;
-
-constexpr double kRadPerDeg = M_PI / 180.0;
 
 // The two known feature edges at `end` (by their far vertices) when there
 // are exactly two; false otherwise.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/angles.h"
 #include "core/bend_sign.h"
 #include "core/bounded_valence.h"
 #include "core/edge_contrast.h"
@@ -13,8 +14,6 @@ namespace {
 
 using Vec3 = OpenMesh::Vec3d;
 using HalfedgeHandle = TriMesh::HalfedgeHandle;
-
-constexpr double kRadPerDeg = M_PI / 180.0;
 
 // +1 convex, -1 concave, 0 flat or boundary, from the geometry alone (as
 // EdgeConvexity, without the precomputed normals).

@@ -1,6 +1,7 @@
 #ifndef RIDGELINE_CORE_URL_THRESHOLDS_H_
 #define RIDGELINE_CORE_URL_THRESHOLDS_H_
 
+#include "core/angles.h"
 #include "core/detect_options.h"
 
 namespace ridgeline {
@@ -17,7 +18,33 @@ struct UrlThresholds {
   // paper's rule; a noisy mesh's creases zig-zag by 10-odd degrees
   // (line_smoothing.h, kLineStraightMaxDeg).
   double straight_rad = 0;
+  // What an angle must reach, as a share of a threshold: 1 is the paper's
+  // rule; with DetectOptions::Rules::designed_angles, 1 -
+  // kDesignedAngleTolerance (below). upper_rad and lower_rad are already
+  // scaled by it; Floor scales Ridgeline's own floors the same way.
+  double reach = 1;
+
+  // A floor of Ridgeline's own, in degrees (kCrispMinDeg), as the radians an
+  // angle must reach.
+  double Floor(double deg) const { return DegToRad(deg) * reach; }
 };
+
+// Designed angles (docs/DETECTOR.md, "Designed angles";
+// DetectOptions::Rules::designed_angles). CAD parts are designed in whole
+// and half degrees, and a crease drawn at exactly a threshold's angle (an
+// 8-degree taper against the crisp floor, a 30-degree chamfer) reads a hair
+// either side of it: STL vertices are float32, so a dihedral carries a
+// relative round-off of about 1e-7 for facets of a tenth of the part's
+// distance from the origin, and ten times that for facets ten times smaller.
+// The paper's `A >= theta` then decides by round-off whether a designed
+// crease is strong. With the rule, an angle within this share under a
+// threshold reaches it, so every crease at a threshold's angle does, however
+// it rounds. 1e-4 is 0.004 degrees at theta_u = 40: far above the
+// round-off, far below half a degree, so no two designed angles come
+// together. Relative, not absolute: it scales with the threshold it is
+// applied to, and angles are invariant under rotation, translation and
+// scale, so the invariances hold.
+inline constexpr double kDesignedAngleTolerance = 1e-4;
 
 // All ten parameters in the detector's units.
 struct DetectorThresholds {

@@ -82,6 +82,7 @@ ridgeline_add_test(smooth_turning_test SOURCES smooth_turning_test.cc LIBS ridge
 ridgeline_add_test(tangent_ends_test SOURCES tangent_ends_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(trough_middles_test SOURCES trough_middles_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(corner_stops_test SOURCES corner_stops_test.cc LIBS ridgeline_test_fixtures)
+ridgeline_add_test(designed_angles_test SOURCES designed_angles_test.cc LIBS ridgeline_core)
 ridgeline_add_test(inscribed_cylinder_test SOURCES inscribed_cylinder_test.cc LIBS ridgeline_core)
 ridgeline_add_test(revolved_folds_test SOURCES revolved_folds_test.cc LIBS ridgeline_core)
 ridgeline_add_test(turn_corners_test SOURCES turn_corners_test.cc LIBS ridgeline_core)

@@ -42,7 +42,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"sprocket", 1.0, 0},       {"slotted_angle", 1.0, 0},
     {"relief_pin", 1.0, 0},     {"chamfered_housing", 1.0, 0},
     {"blend_corner", 1.0, 0},   {"spotfaced_flange", 1.0, 0},
-    {"taper_gib", 0.9957, 0},   {"snail_cam", 1.0, 0},
+    {"taper_gib", 1.0, 0},      {"snail_cam", 1.0, 0},
     {"embossed_panel", 1.0, 0}, {"nozzle", 1.0, 0},
     {"ball_stud", 1.0, 0},
 };
@@ -111,8 +111,12 @@ TEST(CadHoldout6Test, EdgeF1HoldsItsRatchets) {
   // angle's 60-degree corner-cut lines fold 7 times what a round of the
   // 30-degree bends' curvature would end in, so the four top bends are no
   // run (slotted_angle 0.9972 -> 1.0, exact): pooled 0.99983, 18 of 19.
-  EXPECT_GE(f.pooled.F1(), 0.9998);
-  EXPECT_GE(f.style.F1(), 0.9992);
+  // Session 17, designed angles (core/url_thresholds.h): the parallel
+  // gib's 8-degree crease, one of whose four edges reads 7.9999985 against
+  // the crisp floor of 8 (taper_gib 0.9957 -> 1.0, exact): pooled 1.0
+  // (parallelograms 1.0), 19 of 19 exact.
+  EXPECT_GE(f.pooled.F1(), 1.0);
+  EXPECT_GE(f.style.F1(), 1.0);
 }
 
 }  // namespace
