@@ -45,7 +45,9 @@
 // tests/data/chamfered_blocks, whose chamfer lines end at sector corners;
 // the sixth holdout's parallel slotted angle, whose two top bends see each
 // other across the top face and need far connectors; the holdout coarse
-// fillet block, whose pocket corner lines fade into mitres, lone heads), or
+// fillet block, whose pocket corner lines fade into mitres, lone heads; the
+// sixth holdout's parallel taper gib, whose 8-degree crease reads a hair
+// under the crisp floor, designed angles), or
 // else on the analytic
 // CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
 // noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
@@ -276,7 +278,10 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout/fillet_sizes_coarse.stl",
       // tangent_ends: the upright's 60-degree corner-cut lines, which no
       // round of its 30-degree bends' curvature ends in.
-      dir + "/cad_holdout6/slotted_angle_angular.stl"};
+      dir + "/cad_holdout6/slotted_angle_angular.stl",
+      // designed_angles: the gib's 8-degree crease, one of whose four
+      // edges reads 7.9999985, a hair under the crisp floor.
+      dir + "/cad_holdout6/taper_gib_parallel.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
