@@ -32,18 +32,17 @@ struct UrlThresholds {
 // Designed angles (docs/DETECTOR.md, "Designed angles";
 // DetectOptions::Rules::designed_angles). CAD parts are designed in whole
 // and half degrees, and a crease drawn at exactly a threshold's angle (an
-// 8-degree taper against the crisp floor, a 30-degree chamfer) reads a hair
-// either side of it: STL vertices are float32, so a dihedral carries a
-// relative round-off of about 1e-7 for facets of a tenth of the part's
-// distance from the origin, and ten times that for facets ten times smaller.
-// The paper's `A >= theta` then decides by round-off whether a designed
-// crease is strong. With the rule, an angle within this share under a
-// threshold reaches it, so every crease at a threshold's angle does, however
-// it rounds. 1e-4 is 0.004 degrees at theta_u = 40: far above the
-// round-off, far below half a degree, so no two designed angles come
-// together. Relative, not absolute: it scales with the threshold it is
-// applied to, and angles are invariant under rotation, translation and
-// scale, so the invariances hold.
+// 8-degree taper against the crisp floor) reads a hair either side of it:
+// STL vertices are float32, off by about 6e-8 of their distance from the
+// origin, which turns a facet's normal by that times the distance over the
+// facet's size (the taper gib's edge reads 1.9e-7 under, relatively). The
+// paper's `A >= theta` then decides by round-off whether a designed crease
+// is strong. With the rule, an angle within this share under a threshold
+// reaches it. 1e-4 is 0.004 degrees at theta_u = 40: far above the
+// round-off of facets down to a hundredth of their distance from the
+// origin, far below half a degree, so no two designed angles come
+// together. Relative, so it scales with the threshold; angles do not
+// change under rotation, translation or scale, so the invariances hold.
 inline constexpr double kDesignedAngleTolerance = 1e-4;
 
 // All ten parameters in the detector's units.
