@@ -47,13 +47,13 @@
 // other across the top face and need far connectors; the holdout coarse
 // fillet block, whose pocket corner lines fade into mitres, lone heads; the
 // twelfth holdout's coarse button head, whose dome's first facet ring is a
-// round's, next facet rings), or
-// else on the analytic
-// CAD fixtures under 1% noise (noise_amplitudes.h: at that amplitude the
-// noise-scaled floor lets the 18-degree chamfer's ring ends seed it), turning
-// it alone off changes the features. A rule that changes nothing anywhere is
-// dead code or a switch that is not wired (what each rule buys:
-// ridgeline-accuracy
+// round's, next facet rings; the sixth holdout's parallel taper gib, whose
+// 8-degree crease reads a hair under the crisp floor, designed angles), or
+// else on the analytic CAD fixtures under 1% noise (noise_amplitudes.h: at
+// that amplitude the noise-scaled floor lets the 18-degree chamfer's ring
+// ends seed it), turning it alone off changes the features. A rule that
+// changes nothing anywhere is dead code or a switch that is not wired (what
+// each rule buys: ridgeline-accuracy
 // --rule_off).
 
 #include <string>
@@ -308,7 +308,10 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout6/slotted_angle_angular.stl",
       // next_facet_rings: the coarse button head's dome ring beside its
       // noisy next facet ring, no circle.
-      dir + "/cad_holdout12/button_head_screw_coarse.stl"};
+      dir + "/cad_holdout12/button_head_screw_coarse.stl",
+      // designed_angles: the gib's 8-degree crease, one of whose four
+      // edges reads 7.9999985, a hair under the crisp floor.
+      dir + "/cad_holdout6/taper_gib_parallel.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
