@@ -118,10 +118,10 @@ TEST(CadHoldout12Test, EdgeF1HoldsItsRatchets) {
   // open arc's chord, its swapped neighbour gone; turned sectors
   // (core/turned_sectors.h) find the louvred panel's far ends and bend
   // lines. Every mesh is exact now.
-  EXPECT_GE(f.pooled.F1(), 0.9999);
+  EXPECT_GE(f.pooled.F1(), 1.0);
   EXPECT_GE(chordal.score.F1(), 1.0);
   EXPECT_GE(coarse.score.F1(), 1.0);
-  EXPECT_GE(angle20.score.F1(), 0.9999);
+  EXPECT_GE(angle20.score.F1(), 1.0);
   EXPECT_GE(fine14.score.F1(), 1.0);
 }
 
