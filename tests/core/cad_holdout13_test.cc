@@ -59,7 +59,7 @@ const std::vector<std::string> kFine10 = {
 const std::vector<PartRatchet> kRatchets = {
     {"cam_follower", 1.0, 0},     {"saddle_clamp", 0.9346, 0},
     {"hex_standoff", 0.9968, 0},  {"end_bell", 1.0, 0},
-    {"thrust_washer", 0.9752, 0}, {"rod_end", 0.9997, 0},
+    {"thrust_washer", 0.9780, 0}, {"rod_end", 0.9997, 0},
     {"eye_bolt", 1.0, 0},         {"drill_bushing", 0.9996, 0},
     {"corner_brace", 1.0, 0},     {"wheel_spacer", 1.0, 0},
 };
@@ -117,10 +117,13 @@ TEST(CadHoldout13Test, EdgeF1HoldsItsRatchets) {
   // circle); the long one-edge 25-degree lines where the standoff's hex
   // flats meet its turned corners (4 of 12, 11 at angle20); one 29-degree
   // line of the bushing's lock-screw flat (chordal) and one 34-degree line
-  // of a rod-end wrench flat (fine10).
-  EXPECT_GE(f.pooled.F1(), 0.9927);
+  // of a rod-end wrench flat (fine10). Raised in session 17 by a rule built
+  // without this set: turned ends (core/turned_ends.h) find 15 more true
+  // edges on the coarse washer, read as noisy ground (0.782 -> 0.820;
+  // washer 0.9780, coarse 0.9406, pooled 0.9930).
+  EXPECT_GE(f.pooled.F1(), 0.9930);
   EXPECT_GE(chordal.score.F1(), 0.9994);
-  EXPECT_GE(coarse.score.F1(), 0.9296);
+  EXPECT_GE(coarse.score.F1(), 0.9406);
   EXPECT_GE(angle20.score.F1(), 0.9922);
   EXPECT_GE(fine10.score.F1(), 0.9938);
 }
