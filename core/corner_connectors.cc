@@ -67,7 +67,7 @@ class ConnectorSearch {
                   const std::vector<uint8_t>& feature,
                   const std::vector<int>& rank,
                   const std::vector<uint8_t>* noisy_vertex, bool junctions,
-                  bool pairs, bool far_rims)
+                  bool pairs, bool far_rims, bool open_ends)
       : mesh_(mesh),
         crease_(crease),
         face_normal_(face_normal),
@@ -78,7 +78,8 @@ class ConnectorSearch {
         noisy_vertex_(noisy_vertex),
         junctions_(junctions),
         pairs_(pairs),
-        far_rims_(far_rims) {}
+        far_rims_(far_rims),
+        open_ends_(open_ends) {}
 
   // The connector's edges leaving v by halfedge h (from v to the far end,
   // ascending vertex order between the ends so each line is found once),
@@ -151,7 +152,8 @@ class ConnectorSearch {
   // chamfer's top from its corner)?
   bool Qualifies(int v) const {
     const VertexHandle vh(v);
-    const bool rank = rank_[v] == 2 || (junctions_ && rank_[v] == 3);
+    const bool rank = rank_[v] == 2 || (junctions_ && rank_[v] == 3) ||
+                      (open_ends_ && rank_[v] == 1);
     return rank && !mesh_.is_boundary(vh) &&
            (junctions_ || !edge_across::IsHub(mesh_, vh)) &&
            !(noisy_vertex_ != nullptr && (*noisy_vertex_)[v]);
@@ -187,6 +189,7 @@ class ConnectorSearch {
     std::array<double, 4> angle = {a, 0, 0, 0};
     for (int k = 0; k < 3; ++k) angle[k + 1] = star.angle[k];
     const int creases = star.features + 1;
+    if (creases == 2) return open_ends_ ? OpenEndPartner(v, e, star) : kNone;
     const double sector_turning = star.turning - a;
     if (sector_turning * kTrihedralSectorRatio > a) {
       return creases == 3 && pairs_ ? Partner(v, e, star) : kNone;
@@ -256,14 +259,7 @@ class ConnectorSearch {
   // there is none. Not at a hub: its star would be scanned per line.
   int Partner(int v, int e, const Star& star) const {
     if (edge_across::IsHub(mesh_, VertexHandle(v))) return kNone;
-    int g = kNone;
-    double b = 0;
-    for (auto h : mesh_.voh_range(VertexHandle(v))) {
-      const int k = mesh_.edge_handle(h).idx();
-      if (feature_[k] || k == e) continue;
-      const double t = TrueFaceAngle(mesh_, face_normal_, k);
-      if (t > b) g = k, b = t;
-    }
+    const auto [g, b] = LargestOther(v, e);
     if (g == kNone || !Shallow(g)) return kNone;
     const double a = TrueFaceAngle(mesh_, face_normal_, e);
     const double rest = star.turning - a - b;
@@ -273,6 +269,40 @@ class ConnectorSearch {
     const double excess = SphericalExcess(a, star.angle[0], star.angle[1]);
     const double tolerance = kTrihedralDefectTolerance * defect;
     return excess > 0 && std::fabs(defect - excess) <= tolerance ? kNone : g;
+  }
+
+  // The shallow edge g beside the line's edge e at an open end v (one
+  // feature edge) such that the kept edge, e and g meet as three flat
+  // sectors: every other edge turns together by at most 1 /
+  // kTrihedralSectorRatio of the lesser of e and g, |d| is at least
+  // kCrispMinDeg and within kTrihedralDefectTolerance of the excess of the
+  // three face angles. kNone if there is none. Not at a hub.
+  int OpenEndPartner(int v, int e, const Star& star) const {
+    if (edge_across::IsHub(mesh_, VertexHandle(v))) return kNone;
+    const auto [g, b] = LargestOther(v, e);
+    if (g == kNone || !Shallow(g)) return kNone;
+    const double a = TrueFaceAngle(mesh_, face_normal_, e);
+    const double rest = star.turning - a - b;
+    if (rest * kTrihedralSectorRatio > std::min(a, b)) return kNone;
+    const double defect = std::fabs(angle_defect_[v]);
+    if (defect < face_.Floor(kCrispMinDeg)) return kNone;
+    const double excess = SphericalExcess(a, b, star.angle[0]);
+    const double tolerance = kTrihedralDefectTolerance * defect;
+    return excess > 0 && std::fabs(defect - excess) <= tolerance ? g : kNone;
+  }
+
+  // The non-feature edge at v other than e with the largest true face
+  // angle, and that angle; kNone if there is none.
+  std::pair<int, double> LargestOther(int v, int e) const {
+    int g = kNone;
+    double b = 0;
+    for (auto h : mesh_.voh_range(VertexHandle(v))) {
+      const int k = mesh_.edge_handle(h).idx();
+      if (feature_[k] || k == e) continue;
+      const double t = TrueFaceAngle(mesh_, face_normal_, k);
+      if (t > b) g = k, b = t;
+    }
+    return {g, b};
   }
 
   const TriMesh& mesh_;
@@ -286,6 +316,7 @@ class ConnectorSearch {
   const bool junctions_;
   const bool pairs_;
   const bool far_rims_;
+  const bool open_ends_;
   mutable absl::flat_hash_map<int, Star> star_;
 };
 
@@ -297,7 +328,7 @@ std::vector<int> CornerConnectorEdges(
     const std::vector<double>& angle_defect, const UrlThresholds& face,
     const std::vector<int>& feature_edges,
     const std::vector<uint8_t>* noisy_vertex, bool junctions, bool pairs,
-    bool far_rims) {
+    bool far_rims, bool open_ends) {
   std::vector<uint8_t> feature(mesh.n_edges(), 0);
   std::vector<int> rank(mesh.n_vertices(), 0);
   std::vector<int> ends;
@@ -306,13 +337,13 @@ std::vector<int> CornerConnectorEdges(
     const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
     for (const VertexHandle v :
          {mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)}) {
-      if (++rank[v.idx()] == 2) ends.push_back(v.idx());
+      if (++rank[v.idx()] == (open_ends ? 1 : 2)) ends.push_back(v.idx());
     }
   }
   std::sort(ends.begin(), ends.end());
   const ConnectorSearch search(mesh, crease_angle, face_normal, angle_defect,
                                face, feature, rank, noisy_vertex, junctions,
-                               pairs, far_rims);
+                               pairs, far_rims, open_ends);
   std::vector<Line> lines;
   for (int v : ends) {
     if (!search.Qualifies(v)) continue;

@@ -101,7 +101,7 @@ std::vector<int> CornerConnectorEdges(
     const std::vector<double>& angle_defect, const UrlThresholds& face,
     const std::vector<int>& feature_edges,
     const std::vector<uint8_t>* noisy_vertex, bool junctions = false,
-    bool pairs = false, bool far_rims = false);
+    bool pairs = false, bool far_rims = false, bool open_ends = false);
 
 }  // namespace ridgeline
 

@@ -519,7 +519,7 @@ absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
              t.face_angle, features.edges(),
              judged.noisy() ? &judged.noise.noisy_vertex : nullptr,
              t.rules.junction_connectors, t.rules.paired_connectors,
-             t.rules.far_connectors)) {
+             t.rules.far_connectors, t.rules.open_connectors)) {
       features.AssertEdge(e);
     }
   }

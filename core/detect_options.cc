@@ -104,6 +104,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"junction_connectors", &Rules::junction_connectors},
       {"paired_connectors", &Rules::paired_connectors},
       {"far_connectors", &Rules::far_connectors},
+      {"open_connectors", &Rules::open_connectors},
       {"topology_rules", &Rules::topology_rules},
       {"cylinder_rims", &Rules::cylinder_rims},
       {"designed_angles", &Rules::designed_angles},

@@ -323,6 +323,11 @@ struct DetectOptions {
     // crease on the other side, is no rival in the connectors' contrast, as
     // in crisp's (far_rims; core/corner_connectors.h).
     bool far_connectors = true;
+    // With corner_connectors and paired_connectors: a connector may end at
+    // an open end of a kept curve where it, one more shallow crease and the
+    // kept edge meet as three flat sectors (|d| their excess); the two lines
+    // are kept together or not at all (core/corner_connectors.h).
+    bool open_connectors = true;
     // Rank-2 turns by edge angle alone, tips by theta_u, strength in the
     // merged curve two positions either side (core/feature_topology.h).
     bool topology_rules = true;
