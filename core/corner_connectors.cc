@@ -181,6 +181,8 @@ class ConnectorSearch {
   //   of the three, so flat sectors need a fourth crease.
   // With pairs, a rank-2 end bent by one more shallow edge beside the line
   // may be a corner of four (Partner): then the partner edge is returned.
+  // With open_ends too, an open end (one feature edge) may be a corner of
+  // three planes with one more shallow edge (OpenEndPartner), returned.
   // Otherwise kAlone for a corner, kNone for none.
   int Corner(int v, int e) const {
     const Star star = StarAt(v);
@@ -189,7 +191,9 @@ class ConnectorSearch {
     std::array<double, 4> angle = {a, 0, 0, 0};
     for (int k = 0; k < 3; ++k) angle[k + 1] = star.angle[k];
     const int creases = star.features + 1;
-    if (creases == 2) return open_ends_ ? OpenEndPartner(v, e, star) : kNone;
+    if (creases == 2) {
+      return open_ends_ && pairs_ ? OpenEndPartner(v, e, star) : kNone;
+    }
     const double sector_turning = star.turning - a;
     if (sector_turning * kTrihedralSectorRatio > a) {
       return creases == 3 && pairs_ ? Partner(v, e, star) : kNone;

@@ -93,6 +93,19 @@ namespace ridgeline {
 // the other as its rival (36 against the 13.9 mm chamfer, a factor 2.6,
 // under kBandWidthRatio), so neither was kept, though each joins two clean
 // corners of the plate's 90-degree outlines (|d| = E = 30).
+//
+// With `open_ends` and `pairs` (DetectOptions::Rules::open_connectors), a
+// line may also end at an open end of the kept curves (one feature edge)
+// where the kept edge, the line's and one more shallow edge, its partner,
+// meet as three flat sectors: the other edges turn together by at most
+// 1 / kTrihedralSectorRatio of the lesser of line and partner, |d| is at
+// least kCrispMinDeg and within kTrihedralDefectTolerance of the excess of
+// the three face angles. The pair is kept together or not at all, as
+// above. A block whose bottom edges are chamfered (tests/data/cad_holdout7,
+// saddle_block loose: 1.5 mm at 30/60 degrees) keeps only the chamfers'
+// 41-degree mitre at a bottom corner; the two 30-degree feet, one mesh edge
+// each, end at the mitre's open end, where bottom and chamfers are three
+// planes.
 // Returns the edges to add, ascending, no repeats. Cost:
 // O(m + feature vertices * valence * line length), m feature edges.
 std::vector<int> CornerConnectorEdges(

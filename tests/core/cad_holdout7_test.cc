@@ -43,7 +43,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"bearing_cap", 1.0, 0},     {"shaft_collar", 0.9604, 1},
     {"flanged_bushing", 1.0, 0}, {"chamfered_lug", 1.0, 0},
     {"mould_insert", 1.0, 0},    {"taper_arbor", 1.0, 0},
-    {"cover_plate", 1.0, 0},     {"saddle_block", 0.9979, 0},
+    {"cover_plate", 1.0, 0},     {"saddle_block", 1.0, 0},
 };
 
 std::vector<std::string> PartsWithLoose() {
@@ -118,8 +118,11 @@ TEST(CadHoldout7Test, EdgeF1HoldsItsRatchets) {
   // 4-chord arcs by the tang's flats, and the graded bushing's 20-degree
   // line, both whole (taper_arbor 0.9920 -> 1.0, flanged_bushing 0.9983 ->
   // 1.0, both graded meshes exact): pooled 0.99631 (graded 0.99635), 16 of
-  // 19 exact.
-  EXPECT_GE(f.pooled.F1(), 0.9963);
+  // 19 exact. Session 18's open_connectors (core/corner_connectors.h): the
+  // loose saddle's bottom-chamfer feet, two 30-degree one-edge lines ending
+  // at the open end of the 41-degree corner mitre (saddle_block 0.9979 ->
+  // 1.0, the loose mesh exact): pooled 0.99647, 17 of 19 exact.
+  EXPECT_GE(f.pooled.F1(), 0.9964);
   EXPECT_GE(f.style.F1(), 0.9963);
 }
 

@@ -6,10 +6,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <string>
+#include <utility>
 
 #include "core/angles.h"
 #include "core/detect.h"
 #include "core/measures.h"
+#include "core/mesh_file_reader.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/fixture_transforms.h"
@@ -273,6 +277,33 @@ TEST(CornerConnectorsTest, TheDetectorKeepsTheRidgeOnlyWithTheRule) {
   const auto without = DetectFeatures(roof, off);
   ASSERT_TRUE(without.ok());
   EXPECT_FALSE(has_ridge(*without));
+}
+
+// tests/data/cad_holdout7's loose saddle block: its bottom edges are
+// chamfered 1.5 mm at 30/60 degrees, and at the corner v39 the bottom and
+// two chamfers meet as three planes. The chamfers' 41-degree mitre (18, 39)
+// is kept and v39 is its open end; the chamfers' feet, 30-degree lines one
+// mesh edge each, run from v39 to the rank-2 corners v40 and v156. Each
+// foot needs the other as its partner at v39 (three flat sectors, |d| their
+// excess), so the two are kept together with the rule, neither without it.
+TEST(CornerConnectorsTest, ChamferFeetEndAtTheMitresOpenEndOnlyWithTheRule) {
+  const auto mesh = ReadMeshFile(std::string(RIDGELINE_TEST_DATA_DIR) +
+                                 "/cad_holdout7/saddle_block_loose.stl");
+  ASSERT_TRUE(mesh.ok()) << mesh.status();
+  // Vertex ids by first appearance in the STL (its truth file's rule).
+  const std::set<std::pair<uint32_t, uint32_t>> feet = {{39, 40}, {39, 156}};
+  auto kept = [&](const DetectOptions& options) {
+    const auto result = DetectFeatures(*mesh, options);
+    EXPECT_TRUE(result.ok()) << result.status();
+    int n = 0;
+    if (!result.ok()) return n;
+    for (const auto& e : result->edges) n += feet.count({e.v0, e.v1});
+    return n;
+  };
+  EXPECT_EQ(kept(DetectOptions{}), 2);
+  DetectOptions off;
+  off.rules.open_connectors = false;
+  EXPECT_EQ(kept(off), 0);
 }
 
 }  // namespace

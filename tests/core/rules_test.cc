@@ -311,7 +311,10 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       dir + "/cad_holdout12/button_head_screw_coarse.stl",
       // designed_angles: the gib's 8-degree crease, one of whose four
       // edges reads 7.9999985, a hair under the crisp floor.
-      dir + "/cad_holdout6/taper_gib_parallel.stl"};
+      dir + "/cad_holdout6/taper_gib_parallel.stl",
+      // open_connectors: the loose saddle's two 30-degree bottom-chamfer
+      // feet, ending at the open end of the corner's 41-degree mitre.
+      dir + "/cad_holdout7/saddle_block_loose.stl"};
   for (const std::string& file : outside) {
     if (untested.empty()) break;
     const auto mesh = ReadMeshFile(file);
