@@ -1,61 +1,17 @@
-// Every one of Ridgeline's rules (DetectOptions::Rules) is live: on the
-// accuracy suite's meshes, or else on a real CAD export outside the suite
-// (tests/data/counter.unitsmm.stl, whose threads and rims are what crease
-// gaps and rungs are for; tests/data/casting.off, whose flange holes' walls
-// are crossed by a two-edge facet-line rung and whose fillets' facet lines
-// are short counted past line points (piece spans); the OpenCASCADE hex nut of
-// tests/data/kernel_exports, whose chamfer corners and circle are what
-// trihedral corners and crisp curves are for; the holdout gear, whose teeth
-// are lone creases; the holdout domed cylinder, whose 25-degree rim is a
-// uniform circle (and a crease line: BackedUpRule below); plane_holes.obj, 82
-// of whose 1362 edges go with turn corners; the OpenCASCADE flange, whose
-// tilted chamfer circle needs curve continuation; the holdout ribbed bracket,
-// whose rib toes are framed creases; the third holdout's thin chamfer cover,
-// whose chamfer lines are a few long edges each and not short by length and
-// whose corner patches are corner bridges; the third holdout's fine hex bolt,
-// whose chamfer corners are vertices of three edges; its typical knob, whose
-// flats are broad flats; its tapered spindle's gmsh mesh, whose groove bottom
-// one triangle wide is cut into diagonals between the walls' creases, which
-// apart strong neighbours keeps from being crisp; the holdout roof block,
-// whose one-edge ridge joins two gable corners; the holdout coarse cone
-// transition, whose 30-degree chamfer circle of 13 chords on noisy ground
-// needs round lines; the fourth holdout's fine
-// gusseted angle, whose gussets' chamfer corners have 19.5 degrees of
-// defect, and its fine polygon flange, whose chamfer-corner lines end at
-// junctions; its fine bearing housing, whose seat circles fit as
-// creases; the fifth holdout's relative hole plate, whose steep chamfer's
-// one-edge feet need each other as pairs; the holdout coarse domed
-// cylinder, whose bottom rim sees its own far side across the bottom and
-// needs disk rims; the fifth holdout's Delaunay flatted shaft, whose clean
-// curved faces read as noise without fitted noise, and Delaunay grooved
-// sleeve, whose facet folds fit one smooth surface and need smooth folds;
-// the Delaunay handwheel needs either of those two, so neither alone; the
-// sixth holdout's angular sprocket, whose chain chamfer crosses each tooth-tip
-// round in one chord between sharp edges, a sharp line's gap; the seventh
-// holdout's graded saddle block, whose cradle chamfer's top line is a short
-// ended line between the end faces' outlines; the fifth
-// holdout's Delaunay ribbed cap, whose facet circle on one surface of
-// revolution is a revolved fold; the seventh holdout's graded flanged
-// bushing, whose flange rim's fold bands must be widened; the eighth
-// holdout's proportional socket screw, whose hex socket's corner lines are
-// overfolded runs; the ninth holdout's gmsh joggle strap, whose bend lines
-// have the ramp's other bend, going back, for an unlike side; the seventh
-// holdout's loose flanged bushing, whose flange root round repeats its
-// stars from vertex to vertex and is no noise; the chamfered box of
-// tests/data/chamfered_blocks, whose chamfer lines end at sector corners;
-// the sixth holdout's parallel slotted angle, whose two top bends see each
-// other across the top face and need far connectors; the holdout coarse
-// fillet block, whose pocket corner lines fade into mitres, lone heads; the
-// twelfth holdout's coarse button head, whose dome's first facet ring is a
-// round's, next facet rings; the sixth holdout's parallel taper gib, whose
-// 8-degree crease reads a hair under the crisp floor, designed angles), or
-// else on the analytic CAD fixtures under 1% noise (noise_amplitudes.h: at
-// that amplitude the noise-scaled floor lets the 18-degree chamfer's ring
-// ends seed it), turning it alone off changes the features. A rule that
+// Every one of Ridgeline's rules (DetectOptions::Rules) is live: turning it
+// alone off changes the features of its witness (kWitnesses below: a case
+// of the accuracy suite, a real CAD export or kernel-set mesh in tests/data,
+// one split 1-to-4, or an analytic CAD fixture under 1% noise). A rule that
 // changes nothing anywhere is dead code or a switch that is not wired (what
-// each rule buys: ridgeline-accuracy
-// --rule_off).
+// each rule buys: ridgeline-accuracy --rule_off). A rule that another rule
+// now backs up everywhere is tested with that backup off instead
+// (kBackedUp).
 
+#include <algorithm>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -225,130 +181,289 @@ TEST(RulesTest, BackedUpRulesMatterWithTheirBackupOff) {
   }
 }
 
-TEST(RulesTest, EveryRuleOffChangesSomeCase) {
-  auto suite = BuildAccuracySuite(RIDGELINE_TEST_DATA_DIR);
-  ASSERT_TRUE(suite.ok()) << suite.status();
-  std::vector<const DetectOptions::NamedRule*> untested;
-  for (const auto& r : DetectOptions::RuleFields()) {
-    if (!IsBackedUp(r.name)) untested.push_back(&r);
-  }
-  // Case by case, so that the test stops as soon as every rule has shown
-  // that it matters.
-  for (const AccuracyCase& c : *suite) {
-    untested = RulesWithNoEffect(c.mesh, c.name, untested);
-  }
-  const std::string dir = RIDGELINE_TEST_DATA_DIR;
-  const std::vector<std::string> outside = {
-      // turned_sectors (first: no suite case shows it, so every case
-      // before it runs it once more): the louvres' far-end wall feet, two
-      // 90-degree
-      // creases beside the 25-degree bend where the wall's outline folds
-      // back.
-      dir + "/cad_holdout12/louvred_panel_chordal.stl",
-      dir + "/counter.unitsmm.stl", dir + "/casting.off",
-      dir + "/kernel_exports/hex_nut_typical.stl",
-      dir + "/cad_holdout/gear_typical.stl",
-      dir + "/cad_holdout/domed_cylinder_typical.stl", dir + "/plane_holes.obj",
-      dir + "/kernel_exports/flange_typical.stl",
-      dir + "/cad_holdout/ribbed_bracket_typical.stl",
-      dir + "/cad_holdout3/thin_chamfer_cover_typical.stl",
-      dir + "/cad_holdout3/hex_bolt_fine.stl",
-      dir + "/cad_holdout3/knob_typical.stl",
-      dir + "/cad_holdout3/tapered_spindle_gmsh.stl",
-      dir + "/cad_holdout/roof_block_typical.stl",
-      dir + "/cad_holdout/cone_transition_coarse.stl",
-      // circle_bands: the chamfer diagonals between its 13- and 14-chord
-      // rims.
-      dir + "/cad_holdout/pulley_coarse.stl",
-      dir + "/cad_holdout4/gusseted_angle_fine.stl",
-      dir + "/cad_holdout4/polygon_flange_fine.stl",
-      dir + "/cad_holdout4/bearing_housing_fine.stl",
-      // fitted_creases keeps 72 edges here; no mesh above shows it once
-      // uniform circles may have noisy chords and grow round themselves.
-      dir + "/cad_holdout4/bearing_housing_typical.stl",
-      dir + "/cad_holdout5/hole_sizes_relative.stl",
-      dir + "/cad_holdout/domed_cylinder_coarse.stl",
-      dir + "/cad_holdout5/flatted_shaft_delaunay.stl",
-      dir + "/cad_holdout5/grooved_sleeve_delaunay.stl",
-      dir + "/cad_holdout6/sprocket_angular.stl",
-      dir + "/cad_holdout7/saddle_block_graded.stl",
-      dir + "/cad_holdout5/ribbed_cap_delaunay.stl",
-      dir + "/cad_holdout7/flanged_bushing_graded.stl",
-      // profile_circles: the loose arbor's 10-degree taper circle.
-      dir + "/cad_holdout7/taper_arbor_loose.stl",
-      dir + "/cad_holdout8/socket_screw_proportional.stl",
-      // unlike_sides: the strap's joggle bends, each beside the ramp's
-      // other bend going back.
-      dir + "/cad_holdout9/joggle_strap_curvature.stl",
-      // flanked_edges: the tab's 35-degree bend line, its middle edge
-      // between the slot's end and the free end's outline.
-      dir + "/cad_holdout10/bent_tab_curvature.stl",
-      // sheet_bends: the strap's BRepMesh bends, one edge from one side
-      // outline to the other (rungs by their ends).
-      dir + "/cad_holdout9/joggle_strap_chordal.stl",
-      // regular_stars: the loose bushing's flange root round.
-      dir + "/cad_holdout7/flanged_bushing_loose.stl",
-      // sector_corners: the chamfered box's corners, where two 45-degree
-      // chamfer lines meet two 35.3-degree corner-triangle edges.
-      dir + "/chamfered_blocks/chamfer_box_coarse.stl",
-      // far_connectors: the upright's two 30-degree bends, each the
-      // other's like rival across the top face.
-      dir + "/cad_holdout6/slotted_angle_parallel.stl",
-      // chord_flats: the dead centre's four 26-degree wrench-flat lines.
-      dir + "/cad_holdout9/dead_center_chordal.stl",
+// Each rule's witness: a case whose features change when that rule alone
+// is off (with, where it is known, what the rule finds there). The test
+// runs one detection with every rule on per witness, shared by the rules
+// it witnesses, and one with the rule off per rule. A witness that no
+// longer shows its rule fails, naming the rule (and the case the search
+// below finds instead, if any). Only a rule with no witness here falls back
+// to the search of every case, which passes slowly and prints the case to
+// name; a rule that no case shows fails.
+struct RuleWitness {
+  const char* rule;
+  // A file under RIDGELINE_TEST_DATA_DIR ("/..."), else a suite case
+  // (BuildAccuracySuite's names), else a CAD fixture (CadFixtures) under
+  // kNoiseAmplitudes[0] of normal noise at `seed`.
+  const char* mesh;
+  bool split = false;  // The file split 1-to-4 (MidpointSubdivide).
+  uint64_t seed = 0;   // 0: no noise.
+};
+const RuleWitness kWitnesses[] = {
+    {"crisp_seeds", "chamfer10_n8"},
+    {"local_noise", "chamfer18_n8_noise5"},
+    {"line_averaging", "chamfer18_n8_noise5"},
+    {"ring_folds", "chamfer18_n8_noise5"},
+    {"noisy_growing", "chamfer18_n8_noise5"},
+    {"noisy_crisp_floor", "chamfer18_n8_noise5"},
+    {"smooth_turning", "chamfer18_n8_noise5"},
+    {"second_look", "chamfer18_n8_noise5"},
+    {"topology_rules", "cylinder_6_noise5"},
+    {"parallel_curves", "export_block_round_c30_k3"},
+    {"samples_per_span", "export_block_round_c60_k3_x4"},
+    {"crisp_curves", "export_boss_48_k4_c60"},
+    {"cylinder_rims", "abc_00007974_5"},
+    {"rungs", "idler_riser.stl"},
+    {"corner_connectors", "octagonal_pocket.stl"},
+    {"junction_connectors", "octagonal_pocket.stl"},
+    // The louvres' far-end wall feet, two 90-degree creases beside the
+    // 25-degree bend where the wall's outline folds back.
+    {"turned_sectors", "/cad_holdout12/louvred_panel_chordal.stl"},
+    {"along_faces", "/cad_holdout7/shaft_collar_loose.stl"},
+    // The flange holes' walls, crossed by a two-edge facet-line rung, and
+    // the fillets' facet lines, short counted past line points.
+    {"short_by_length", "/casting.off"},
+    {"piece_spans", "/casting.off"},
+    {"sharp_line_gaps", "/plane_holes.obj"},
+    {"corner_lines", "/plane_holes.obj"},
+    {"framed_creases", "/plane_holes.obj"},
+    {"wide_curve_strength", "/plane_holes.obj"},
+    // 82 of its 1362 edges go with turn corners.
+    {"turn_corners", "/plane_holes.obj"},
+    {"lone_creases", "/plane_holes.obj"},
+    // The OpenCASCADE flange's tilted chamfer circle.
+    {"curve_continuation", "/kernel_exports/flange_typical.stl"},
+    // The thin chamfer cover's corner patches.
+    {"corner_bridges", "/cad_holdout3/thin_chamfer_cover_typical.stl"},
+    {"uniform_circles", "/cad_holdout3/hex_bolt_fine.stl"},
+    // The typical knob's flats.
+    {"broad_flats", "/cad_holdout3/knob_typical.stl"},
+    {"profile_circles", "/cad_holdout3/tapered_spindle_gmsh.stl"},
+    {"steep_profile_circles", "/cad_holdout3/tapered_spindle_gmsh.stl"},
+    // The chamfer diagonals between its 13- and 14-chord rims.
+    {"circle_bands", "/cad_holdout/pulley_coarse.stl"},
+    // 72 edges kept; no mesh above shows it once uniform circles may have
+    // noisy chords and grow round themselves.
+    {"fitted_creases", "/cad_holdout4/bearing_housing_typical.stl"},
+    // The relative hole plate's steep chamfer, whose one-edge feet need
+    // each other as pairs.
+    {"paired_connectors", "/cad_holdout5/hole_sizes_relative.stl"},
+    {"round_lines", "/cad_holdout/domed_cylinder_coarse.stl"},
+    // Its bottom rim sees its own far side across the bottom: disk rims.
+    {"disk_rims", "/cad_holdout/domed_cylinder_coarse.stl"},
+    {"crease_gaps", "/cad_holdout/domed_cylinder_coarse.stl"},
+    {"tangent_ends", "/cad_holdout5/flatted_shaft_delaunay.stl"},
+    {"fitted_noise", "/cad_holdout7/saddle_block_graded.stl"},
+    // The graded saddle block's cradle chamfer top line, a short ended line
+    // between the end faces' outlines.
+    {"ended_lines", "/cad_holdout7/saddle_block_graded.stl"},
+    {"chamfer_bands", "/cad_holdout7/saddle_block_graded.stl"},
+    // The Delaunay ribbed cap's facet circle on one surface of revolution.
+    {"revolved_folds", "/cad_holdout5/ribbed_cap_delaunay.stl"},
+    {"profile_arcs", "/cad_holdout7/flanged_bushing_graded.stl"},
+    // The flange rim's fold bands, which must be widened.
+    {"wide_fold_bands", "/cad_holdout7/flanged_bushing_graded.stl"},
+    // The proportional socket screw's hex socket corner lines.
+    {"overfolded_runs", "/cad_holdout8/socket_screw_proportional.stl"},
+    // The strap's joggle bends, each beside the ramp's other bend going
+    // back.
+    {"unlike_sides", "/cad_holdout9/joggle_strap_curvature.stl"},
+    // The tab's 35-degree bend line, its middle edge between the slot's end
+    // and the free end's outline.
+    {"flanked_edges", "/cad_holdout10/bent_tab_curvature.stl"},
+    // The strap's BRepMesh bends, one edge from one side outline to the
+    // other (rungs by their ends).
+    {"sheet_bends", "/cad_holdout9/joggle_strap_chordal.stl"},
+    // The loose bushing's flange root round.
+    {"regular_stars", "/cad_holdout7/flanged_bushing_loose.stl"},
+    // The upright's two 30-degree bends, each the other's like rival across
+    // the top face.
+    {"far_connectors", "/cad_holdout6/slotted_angle_parallel.stl"},
+    // The dead centre's four 26-degree wrench-flat lines.
+    {"chord_flats", "/cad_holdout9/dead_center_chordal.stl"},
+    // The coarse slotted nut's slot wall lines, grown on past the slot
+    // floor's corners into facet lines of the bore.
+    {"corner_stops", "/turned_chamfers/slotted_nut_30x4_dialog.stl"},
+    // The fillet block's pocket corner lines, each a 90-degree edge running
+    // on into a fading mitre.
+    {"lone_heads", "/cad_holdout/fillet_sizes_coarse.stl"},
+    // The coarse button head's dome ring beside its noisy next facet ring,
+    // no circle.
+    {"next_facet_rings", "/cad_holdout12/button_head_screw_coarse.stl"},
+    // The gib's 8-degree crease, one of whose four edges reads 7.9999985, a
+    // hair under the crisp floor.
+    {"designed_angles", "/cad_holdout6/taper_gib_parallel.stl"},
+    // Under 1% noise (noise_amplitudes.h). With corner_lines
+    // (core/line_corners.h) noise_scaled_floor changes no fixture of the
+    // default seed, so the seed is of kNoiseSeeds' second run (seed 1,
+    // fixture 3 takes 4, as RunNoiseAmplitudes numbers them).
+    {"noise_scaled_floor", "chamfer10_n8", false, 4},
+    {"turned_ends", "chamfer10_n8", false, 4},
+    // Neither need change a whole mesh: split 1-to-4, block's rounded box
+    // edges reach their corners with relaxed_past_lines
+    // (core/curve_growing.h).
+    {"relaxed_past_lines", "/block.off", true},
+    {"edge_samples", "/block.off", true},
+    // Neither need change a whole mesh; split 1-to-4, the adaptive cam
+    // changes with near_past_lines (core/falseness.h) off and the coarse
+    // tapered spindle with strength_past_lines off (so does crank.off
+    // split, whose facet arc beside its gear rim is long-false with them,
+    // but it is a hundred times their size).
+    {"near_past_lines", "/cad_holdout4/cam_adapt.stl", true},
+    {"strength_past_lines", "/cad_holdout3/tapered_spindle_coarse.stl", true},
+};
 
-      // corner_stops: the coarse slotted nut's slot wall lines, grown on
-      // past the slot floor's corners into facet lines of the bore.
-      dir + "/turned_chamfers/slotted_nut_30x4_dialog.stl",
-      // lone_heads: the fillet block's pocket corner lines, each a
-      // 90-degree edge running on into a fading mitre.
-      dir + "/cad_holdout/fillet_sizes_coarse.stl",
-      // tangent_ends: the upright's 60-degree corner-cut lines, which no
-      // round of its 30-degree bends' curvature ends in.
-      dir + "/cad_holdout6/slotted_angle_angular.stl",
-      // next_facet_rings: the coarse button head's dome ring beside its
-      // noisy next facet ring, no circle.
-      dir + "/cad_holdout12/button_head_screw_coarse.stl",
-      // designed_angles: the gib's 8-degree crease, one of whose four
-      // edges reads 7.9999985, a hair under the crisp floor.
-      dir + "/cad_holdout6/taper_gib_parallel.stl"};
-  for (const std::string& file : outside) {
-    if (untested.empty()) break;
-    const auto mesh = ReadMeshFile(file);
-    ASSERT_TRUE(mesh.ok()) << mesh.status();
-    untested = RulesWithNoEffect(*mesh, file, untested);
+std::string WitnessName(const RuleWitness& w) {
+  std::string name = w.mesh;
+  if (w.split) name += " split 1-to-4";
+  if (w.seed != 0) name += " noise seed " + std::to_string(w.seed);
+  return name;
+}
+
+// The witnesses' meshes, each built once; the suite only if a witness (or
+// the search) needs it.
+class WitnessMeshes {
+ public:
+  absl::StatusOr<MeshArrays> Get(const RuleWitness& w) {
+    const std::string dir = RIDGELINE_TEST_DATA_DIR;
+    if (w.mesh[0] == '/') {
+      auto mesh = ReadMeshFile(dir + w.mesh);
+      if (!mesh.ok() || !w.split) return mesh;
+      return MidpointSubdivide(*mesh).mesh;
+    }
+    if (w.seed != 0) {
+      for (const Fixture& f : CadFixtures()) {
+        if (f.name == w.mesh) {
+          return WithNormalNoise(f, kNoiseAmplitudes[0], w.seed).mesh;
+        }
+      }
+      return absl::NotFoundError(w.mesh);
+    }
+    const auto suite = Suite();
+    if (!suite.ok()) return suite.status();
+    for (const AccuracyCase& c : **suite) {
+      if (c.name == w.mesh) return c.mesh;
+    }
+    return absl::NotFoundError(w.mesh);
   }
-  // As RunNoiseAmplitudes numbers its seeds: fixture k takes seed + k. Over
-  // its seeds, not the default one alone: with corner_lines
-  // (core/line_corners.h) noise_scaled_floor changes no fixture of the
-  // default seed at 1%, but still 22 ring edges over the eight.
+  absl::StatusOr<const std::vector<AccuracyCase>*> Suite() {
+    if (!suite_.has_value()) {
+      suite_ = BuildAccuracySuite(RIDGELINE_TEST_DATA_DIR);
+    }
+    if (!suite_->ok()) return suite_->status();
+    return &**suite_;
+  }
+
+ private:
+  std::optional<absl::StatusOr<std::vector<AccuracyCase>>> suite_;
+};
+
+// The first case of the search that shows each of `rules`, by rule name:
+// the suite, every witness mesh, then the CAD fixtures under 1% noise over
+// kNoiseSeeds (as RunNoiseAmplitudes numbers them: fixture k takes seed +
+// k). Slow: one detection per rule on each case until it shows.
+std::map<std::string, std::string> Search(
+    WitnessMeshes& meshes, std::vector<const DetectOptions::NamedRule*> rules) {
+  std::map<std::string, std::string> found;
+  const auto record = [&](const MeshArrays& mesh, const std::string& name) {
+    const auto still = RulesWithNoEffect(mesh, name, rules);
+    for (const DetectOptions::NamedRule* r : rules) {
+      if (std::find(still.begin(), still.end(), r) == still.end()) {
+        found[r->name] = name;
+      }
+    }
+    rules = still;
+  };
+  const auto suite = meshes.Suite();
+  EXPECT_TRUE(suite.ok()) << suite.status();
+  if (suite.ok()) {
+    for (const AccuracyCase& c : **suite) {
+      if (rules.empty()) return found;
+      record(c.mesh, c.name);
+    }
+  }
+  std::set<std::string> seen;
+  for (const RuleWitness& w : kWitnesses) {
+    if (rules.empty()) return found;
+    if (!seen.insert(WitnessName(w)).second) continue;
+    const auto mesh = meshes.Get(w);
+    if (mesh.ok()) record(*mesh, WitnessName(w));
+  }
   for (const uint64_t first : kNoiseSeeds) {
     uint64_t seed = first;
     for (const Fixture& f : CadFixtures()) {
-      if (untested.empty()) break;
-      const Fixture noisy = WithNormalNoise(f, kNoiseAmplitudes[0], seed++);
-      untested = RulesWithNoEffect(noisy.mesh, noisy.name, untested);
+      if (rules.empty()) return found;
+      const Fixture noisy = WithNormalNoise(f, kNoiseAmplitudes[0], seed);
+      record(noisy.mesh, f.name + " noise seed " + std::to_string(seed++));
     }
   }
-  // relaxed_past_lines (core/curve_growing.h) need change no whole mesh:
-  // split 1-to-4, block's rounded box edges reach their corners with it.
-  if (!untested.empty()) {
-    const auto block = ReadMeshFile(dir + "/block.off");
-    ASSERT_TRUE(block.ok()) << block.status();
-    untested = RulesWithNoEffect(MidpointSubdivide(*block).mesh,
-                                 "block.off split 1-to-4", untested);
+  return found;
+}
+
+// The rules of `rules` that their witness `w` shows not.
+std::vector<const DetectOptions::NamedRule*> CheckWitness(
+    WitnessMeshes& meshes, const RuleWitness& w,
+    const std::vector<const DetectOptions::NamedRule*>& rules) {
+  const auto mesh = meshes.Get(w);
+  EXPECT_TRUE(mesh.ok()) << WitnessName(w) << ": " << mesh.status();
+  if (!mesh.ok()) return rules;
+  return RulesWithNoEffect(*mesh, WitnessName(w), rules);
+}
+
+const DetectOptions::NamedRule* NamedRuleOf(const std::string& name) {
+  for (const auto& r : DetectOptions::RuleFields()) {
+    if (r.name == name) return &r;
   }
-  // near_past_lines (core/falseness.h) need change no whole mesh: split
-  // 1-to-4, crank's facet arc beside its gear rim is long-false with it.
-  if (!untested.empty()) {
-    const auto crank = ReadMeshFile(dir + "/crank.off");
-    ASSERT_TRUE(crank.ok()) << crank.status();
-    untested = RulesWithNoEffect(MidpointSubdivide(*crank).mesh,
-                                 "crank.off split 1-to-4", untested);
+  return nullptr;
+}
+
+TEST(RulesTest, EveryRuleOffChangesSomeCase) {
+  // The witnesses in table order, each with the rules it witnesses.
+  std::vector<std::pair<const RuleWitness*,
+                        std::vector<const DetectOptions::NamedRule*>>>
+      groups;
+  std::set<std::string> named;
+  for (const RuleWitness& w : kWitnesses) {
+    const DetectOptions::NamedRule* r = NamedRuleOf(w.rule);
+    EXPECT_TRUE(r != nullptr) << "a witness for no rule: " << w.rule;
+    EXPECT_FALSE(IsBackedUp(w.rule)) << w.rule << " is in kBackedUp";
+    EXPECT_TRUE(named.insert(w.rule).second) << w.rule << " named twice";
+    if (r == nullptr) continue;
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& other) {
+      return WitnessName(*other.first) == WitnessName(w);
+    });
+    if (g == groups.end()) {
+      groups.push_back({&w, {r}});
+    } else {
+      g->second.push_back(r);
+    }
   }
-  for (const DetectOptions::NamedRule* r : untested) {
-    ADD_FAILURE() << r->name
-                  << " changes no case of the suite nor the meshes outside it";
+  WitnessMeshes meshes;
+  std::vector<const DetectOptions::NamedRule*> stale, unnamed;
+  for (const auto& [w, rules] : groups) {
+    for (const auto* r : CheckWitness(meshes, *w, rules)) {
+      ADD_FAILURE() << r->name << ": its witness " << WitnessName(*w)
+                    << " is the same with it off";
+      stale.push_back(r);
+    }
+  }
+  for (const auto& r : DetectOptions::RuleFields()) {
+    if (!IsBackedUp(r.name) && named.count(r.name) == 0) unnamed.push_back(&r);
+  }
+  std::vector<const DetectOptions::NamedRule*> lost = stale;
+  lost.insert(lost.end(), unnamed.begin(), unnamed.end());
+  if (lost.empty()) return;
+  const auto found = Search(meshes, lost);
+  for (const DetectOptions::NamedRule* r : lost) {
+    const auto it = found.find(r->name);
+    if (it == found.end()) {
+      ADD_FAILURE() << r->name
+                    << " changes no case of the suite, no witness's mesh and "
+                       "no noisy CAD fixture";
+    } else {
+      // A stale witness has failed above; an unnamed rule passes, slowly.
+      std::cout << "rules_test: " << r->name << " is shown by " << it->second
+                << ": name it in kWitnesses\n";
+    }
   }
 }
 
