@@ -26,14 +26,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 for t in $core_tests $wire_tests fuzz_regression_test; do
   bin=$(find "$build/tests" -type f -name "$t" -perm -u+x | head -1)
   echo "== sanitized: $t"
-  # EveryRuleOffChangesSomeCase runs a detection per rule on every suite
-  # case for each rule that no case shows: over 15 minutes under ASan. It
-  # runs in the ordinary build only, as accuracy_test does; the rest of
-  # rules_test runs here.
-  filter=()
-  [ "$t" = rules_test ] &&
-    filter=(--gtest_filter=-RulesTest.EveryRuleOffChangesSomeCase)
-  "$bin" --gtest_brief=1 "${filter[@]}"
+  "$bin" --gtest_brief=1
 done
 
 corpus="$build/fuzz-corpus"
