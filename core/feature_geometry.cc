@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <thread>
 #include <utility>
 
@@ -29,9 +30,8 @@ double Dot(const Vec3& u, const Vec3& v) {
 // Six times the signed volume the faces enclose (meaningful when closed).
 double SignedVolume6(const MeshArrays& mesh) {
   double sum = 0;
-  for (const auto& t : mesh.triangles) {
-    sum += Dot(mesh.positions[t[0]],
-               Cross(mesh.positions[t[1]], mesh.positions[t[2]]));
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    sum += VolumeTerm6(mesh, f);
   }
   return sum;
 }
@@ -95,14 +95,19 @@ void DescribeFeatures(const IntakeMesh& intake, const MeshArrays& mesh,
   const bool closed = result.intake.boundary_edges == 0 &&
                       result.intake.non_manifold_edges == 0;
   // The volume is one serial sum over every face (its order kept, so its
-  // sign is the same): on a large mesh a helper thread adds it up while
-  // this one finds the edge signs.
-  double volume6 = 0;
+  // sign is the same): the early patches' helper adds it up as it numbers
+  // the faces; else, on a large mesh, a helper thread adds it up while this
+  // one finds the edge signs.
+  std::optional<double> early_volume6;
+  if (closed && early != nullptr) early_volume6 = early->Volume6();
+  double volume6 = early_volume6.value_or(0);
   std::thread volume;
-  if (closed && mesh.triangles.size() >= kParallelMin) {
-    volume = std::thread([&] { volume6 = SignedVolume6(mesh); });
-  } else if (closed) {
-    volume6 = SignedVolume6(mesh);
+  if (closed && !early_volume6) {
+    if (mesh.triangles.size() >= kParallelMin) {
+      volume = std::thread([&] { volume6 = SignedVolume6(mesh); });
+    } else {
+      volume6 = SignedVolume6(mesh);
+    }
   }
   std::vector<uint64_t> keys;
   for (const FeatureEdge& e : result.edges) keys.push_back(EdgeKey(e.v0, e.v1));

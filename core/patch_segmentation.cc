@@ -225,11 +225,9 @@ void LinkCorners(const MeshArrays& mesh, const std::vector<Corner>& corners,
 
 // Numbers the sets of the represented faces 0.. by their first face and
 // gives every face with a patch its set's (a copy its first copy's, which
-// comes earlier), counting faces and summing areas in face order. `area`,
-// when given, holds FaceArea of every represented face (by input face).
+// comes earlier), counting faces and summing areas in face order.
 void NumberPatches(const MeshArrays& mesh, const Represented& rep,
-                   FaceSets& sets, PatchGraph& graph,
-                   const std::vector<double>* area = nullptr) {
+                   FaceSets& sets, PatchGraph& graph) {
   graph.face_patch.assign(mesh.triangles.size(), -1);
   for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
     const int64_t r = rep[f];
@@ -248,10 +246,33 @@ void NumberPatches(const MeshArrays& mesh, const Represented& rep,
     }
     graph.face_patch[f] = p;
     ++graph.patches[p].faces;
-    if (r == f) {
-      graph.patches[p].area += area != nullptr ? (*area)[f] : FaceArea(mesh, f);
-    }
+    if (r == f) graph.patches[p].area += FaceArea(mesh, f);
   }
+}
+
+// NumberPatches where every input face represents itself, in the same one
+// pass over the faces that adds up their VolumeTerm6 (the signed volume
+// DescribeFeatures orients the edge signs by, core/feature_geometry.cc),
+// term for term in the same order: the corners are read once for both.
+void NumberWholeMesh(const MeshArrays& mesh, FaceSets& sets, PatchGraph& graph,
+                     double& volume6) {
+  graph.face_patch.assign(mesh.triangles.size(), -1);
+  double sum = 0;
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    const uint32_t root = sets.Find(f);
+    int32_t p;
+    if (root == f) {
+      p = static_cast<int32_t>(graph.patches.size());
+      graph.patches.emplace_back();
+    } else {
+      p = graph.face_patch[root];  // Roots come first.
+    }
+    graph.face_patch[f] = p;
+    ++graph.patches[p].faces;
+    graph.patches[p].area += FaceArea(mesh, f);
+    sum += VolumeTerm6(mesh, f);
+  }
+  volume6 = sum;
 }
 
 }  // namespace
@@ -370,14 +391,12 @@ void LinkPatches(const IntakeMesh& intake, const MeshArrays& mesh,
 struct EarlyPatchFaces::Work {
   explicit Work(size_t n_faces) : sets(n_faces) {}
   FaceSets sets;
-  // FaceArea of every input face: a join across a steep edge renumbers the
-  // patches, and their areas are then summed again without the square
-  // roots (the same values, in the same order).
-  std::vector<double> face_area;
   std::vector<std::array<uint64_t, 2>> steep;  // (key, face << 32 | face).
   // Too many steep edges (a noisy mesh): early joins would save nothing.
   bool given_up = false;
   PatchGraph graph;
+  // SignedVolume6 of the faces, summed in the numbering pass.
+  double volume6 = 0;
 };
 
 namespace {
@@ -421,13 +440,14 @@ EarlyPatchFaces::EarlyPatchFaces(const IntakeMesh& intake,
       work_->steep.push_back({EdgeKey(u, v), uint64_t{a} << 32 | b});
     }
     std::sort(work_->steep.begin(), work_->steep.end());
-    // A whole mesh: every input face represents itself.
-    std::vector<double>& area = work_->face_area;
-    area.resize(mesh_.triangles.size());
-    for (uint32_t f = 0; f < area.size(); ++f) area[f] = FaceArea(mesh_, f);
-    NumberPatches(mesh_, Represented(intake_, mesh_), work_->sets, work_->graph,
-                  &area);
+    NumberWholeMesh(mesh_, work_->sets, work_->graph, work_->volume6);
   });
+}
+
+std::optional<double> EarlyPatchFaces::Volume6() {
+  if (helper_.joinable()) helper_.join();
+  if (work_ == nullptr || work_->given_up) return std::nullopt;
+  return work_->volume6;
 }
 
 EarlyPatchFaces::~EarlyPatchFaces() {
@@ -436,11 +456,9 @@ EarlyPatchFaces::~EarlyPatchFaces() {
 
 PatchGraph EarlyPatchFaces::Finish(
     const std::vector<FeatureEdge>& feature_edges) {
-  // No helper: not a whole mesh (or Finish already called).
-  if (!helper_.joinable()) {
-    return JoinPatchFaces(intake_, mesh_, feature_edges);
-  }
-  helper_.join();
+  if (helper_.joinable()) helper_.join();
+  // No work: not a whole mesh (or Finish already called).
+  if (work_ == nullptr) return JoinPatchFaces(intake_, mesh_, feature_edges);
   if (work_->given_up) {
     work_.reset();  // Its sets, before JoinPatchFaces makes its own.
     return JoinPatchFaces(intake_, mesh_, feature_edges);
@@ -470,8 +488,7 @@ PatchGraph EarlyPatchFaces::Finish(
   for (; i < steep.size(); ++i) join_steep();
   PatchGraph graph;
   if (merged) {
-    NumberPatches(mesh_, Represented(intake_, mesh_), work_->sets, graph,
-                  &work_->face_area);
+    NumberPatches(mesh_, Represented(intake_, mesh_), work_->sets, graph);
   } else {
     graph = std::move(work_->graph);
   }

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -141,6 +142,11 @@ class EarlyPatchFaces {
   // JoinPatchFaces(intake, mesh, feature_edges). Call once.
   PatchGraph Finish(const std::vector<FeatureEdge>& feature_edges);
 
+  // The sum of VolumeTerm6 over every face in face order, when the helper
+  // added it up while numbering (it did unless it gave up or never began):
+  // the faces' corners are then read once for both. Call before Finish.
+  std::optional<double> Volume6();
+
  private:
   struct Work;
   const IntakeMesh& intake_;
@@ -154,6 +160,20 @@ class EarlyPatchFaces {
 // closing edge last for a loop. The one definition of a curve's edges for
 // patches, geometry and exports.
 std::vector<uint64_t> CurveEdgeKeys(const FeatureCurve& curve);
+
+// Six times the signed volume of the tetrahedron from the origin to face
+// f: p0 . (p1 x p2). Summed over a closed mesh's faces, six times the
+// volume it encloses; one definition, so that every sum of it is the same
+// bit for bit.
+inline double VolumeTerm6(const MeshArrays& mesh, uint32_t f) {
+  const auto& t = mesh.triangles[f];
+  const auto& a = mesh.positions[t[0]];
+  const auto& b = mesh.positions[t[1]];
+  const auto& c = mesh.positions[t[2]];
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) +
+         a[1] * (b[2] * c[0] - b[0] * c[2]) +
+         a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
 
 // The undirected key of edge (a, b): (min << 32) | max.
 inline uint64_t EdgeKey(uint32_t a, uint32_t b) {

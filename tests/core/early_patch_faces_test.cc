@@ -4,6 +4,7 @@
 // a feature between flat faces (it starts over), too many steep edges (it
 // gives up), and shuffled face ids.
 #include <cmath>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -107,6 +108,43 @@ TEST(EarlyPatchFacesTest, ShuffledFacesGiveTheSamePatches) {
 TEST(EarlyPatchFacesTest, CoarselyFacetedSphereGivesUp) {
   // Every edge folds by degrees: nothing to join early.
   EXPECT_EQ(ExpectEarlyAgrees(Sphere(200).mesh, {}).patches.size(), 1u);
+}
+
+// Volume6 of a large mesh: the helper's sum and the faces' serial sum, bit
+// for bit; Finish still gives JoinPatchFaces' patches after it.
+std::optional<double> ExpectVolumeIsTheSerialSum(
+    const MeshArrays& mesh, const std::vector<FeatureEdge>& edges) {
+  const absl::StatusOr<IntakeMesh> intake = BuildIntakeMesh(mesh);
+  EXPECT_TRUE(intake.ok()) << intake.status();
+  if (!intake.ok()) return std::nullopt;
+  const absl::StatusOr<MeshMeasures> measures = ComputeMeasures(
+      intake->mesh, intake->non_manifold_edge, intake->normal_source_face);
+  EXPECT_TRUE(measures.ok()) << measures.status();
+  if (!measures.ok()) return std::nullopt;
+  EarlyPatchFaces early(*intake, mesh, *measures);
+  const std::optional<double> volume6 = early.Volume6();
+  double serial = 0;
+  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    serial += VolumeTerm6(mesh, f);
+  }
+  if (volume6) {
+    EXPECT_EQ(*volume6, serial);
+  }
+  EXPECT_EQ(early.Finish(edges).face_patch,
+            JoinPatchFaces(*intake, mesh, edges).face_patch);
+  return volume6;
+}
+
+TEST(EarlyPatchFacesTest, VolumeIsSummedWhileNumbering) {
+  const Fixture cube = Cube(74);
+  const std::optional<double> volume6 =
+      ExpectVolumeIsTheSerialSum(cube.mesh, Edges(cube.truth.edges));
+  ASSERT_TRUE(volume6.has_value());
+  EXPECT_GT(*volume6, 0);  // Outward faces.
+}
+
+TEST(EarlyPatchFacesTest, NoVolumeWhenGivenUp) {
+  EXPECT_FALSE(ExpectVolumeIsTheSerialSum(Sphere(200).mesh, {}).has_value());
 }
 
 }  // namespace
