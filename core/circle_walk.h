@@ -65,30 +65,54 @@ class CircleWalk {
 // first halfedge. A closed loop's edges are walked once (no later walk
 // starts on them, kept or not); a walk that fails marks only its start,
 // since a walk from elsewhere may yet close where this one did not. Cost:
-// one walk per start edge, each at most kCircleMaxEdges steps.
+// one walk per start edge, each at most kCircleMaxEdges steps. `starts`,
+// when given, holds every edge rule.Start accepts (it may hold more),
+// ascending: only those are tried, the same starts in the same order
+// without a pass over every edge.
 template <typename Rule>
-std::vector<std::vector<int>> WalkCircles(const TriMesh& mesh, Rule& rule) {
+std::vector<std::vector<int>> WalkCircles(
+    const TriMesh& mesh, Rule& rule, const std::vector<int>* starts = nullptr) {
   CircleWalk walk(mesh);
   std::vector<uint8_t> walked(mesh.n_edges(), 0);
   std::vector<std::vector<int>> out;
   std::vector<TriMesh::HalfedgeHandle> loop;
-  // The count once: n_edges() is a virtual call, and this loop visits
-  // every edge of the mesh.
-  const int n_edges = static_cast<int>(mesh.n_edges());
-  for (int e = 0; e < n_edges; ++e) {
-    if (walked[e] || !rule.Start(e)) continue;
+  const auto from = [&](int e) {
+    if (walked[e] || !rule.Start(e)) return;
     walked[e] = 1;
     if (!walk.Loop(mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0), rule,
                    loop) ||
         static_cast<int>(loop.size()) < rule.min_edges) {
-      continue;
+      return;
     }
     for (auto h : loop) walked[mesh.edge_handle(h).idx()] = 1;
-    if (!rule.Keep(loop)) continue;
+    if (!rule.Keep(loop)) return;
     out.emplace_back();
     for (auto h : loop) out.back().push_back(h.idx());
+  };
+  if (starts != nullptr) {
+    for (int e : *starts) from(e);
+    return out;
   }
+  // The count once: n_edges() is a virtual call, and this loop visits
+  // every edge of the mesh.
+  const int n_edges = static_cast<int>(mesh.n_edges());
+  for (int e = 0; e < n_edges; ++e) from(e);
   return out;
+}
+
+// The edges whose face angle is at least `min_rad` and under `max_rad`,
+// ascending: with min_rad at or under a walk's own start angle, every edge
+// it may start from (WalkCircles' `starts`). One pass over the edges, which
+// the uniform circles and the profile circles and arcs then share.
+inline std::vector<int> WalkStarts(const std::vector<double>& face_angle,
+                                   double min_rad, double max_rad) {
+  std::vector<int> starts;
+  const int n_edges = static_cast<int>(face_angle.size());
+  for (int e = 0; e < n_edges; ++e) {
+    const double a = face_angle[e];
+    if (a >= min_rad && a < max_rad) starts.push_back(e);
+  }
+  return starts;
 }
 
 }  // namespace ridgeline

@@ -132,6 +132,10 @@ void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
                        EdgeJudgement& j) {
   const bool uniform = rules.crisp_seeds && rules.uniform_circles;
   const bool profile = rules.crisp_seeds && rules.profile_circles;
+  // The edges any of the walks may start from, found in one pass.
+  const std::vector<int> starts = WalkStarts(
+      measures.face_angle,
+      std::min(kCircleMinDeg, kProfileStartDeg) * kRadPerDeg, max_rad);
   if (uniform) {
     std::vector<uint8_t> skip(mesh.n_edges(), 0);
     if (j.noisy()) {
@@ -141,14 +145,14 @@ void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
     }
     for (int e : j.contrast.smooth_turning) skip[e] = kCircleNoCrease;
     j.circles = UniformCircles(mesh, measures, measures.face_angle, skip,
-                               max_rad, rules.next_facet_rings);
+                               max_rad, rules.next_facet_rings, &starts);
   }
   if (profile) {
     const std::vector<std::vector<int>> more =
         ProfileCircles(mesh, measures, measures.face_angle,
                        j.circles.empty() ? std::vector<uint8_t>{}
                                          : CircleChords(mesh, j.circles),
-                       max_rad, rules.steep_profile_circles);
+                       max_rad, rules.steep_profile_circles, &starts);
     KeepUnflattened(mesh, more, j);
     j.circles.insert(j.circles.end(), more.begin(), more.end());
   }
@@ -156,7 +160,7 @@ void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
     j.arcs = ProfileArcs(mesh, measures, measures.face_angle,
                          j.circles.empty() ? std::vector<uint8_t>{}
                                            : CircleChords(mesh, j.circles),
-                         max_rad, rules.steep_profile_circles);
+                         max_rad, rules.steep_profile_circles, &starts);
     KeepUnflattened(mesh, j.arcs, j);
   }
   if (j.circles.empty() && j.arcs.empty()) return;

@@ -483,7 +483,8 @@ std::vector<std::vector<int>> ProfileArcs(const TriMesh& mesh,
                                           const MeshMeasures& measures,
                                           const std::vector<double>& face_angle,
                                           const std::vector<uint8_t>& taken,
-                                          double max_rad, bool steep) {
+                                          double max_rad, bool steep,
+                                          const std::vector<int>* starts) {
   VertexLines lines(mesh, face_angle);
   SideProfiles sides(mesh, lines);
   ProfileRule rule{mesh,          measures, face_angle, lines,        taken,
@@ -494,7 +495,10 @@ std::vector<std::vector<int>> ProfileArcs(const TriMesh& mesh,
   std::vector<std::vector<int>> out;
   std::vector<HalfedgeHandle> arc;
   const int n_edges = static_cast<int>(mesh.n_edges());
-  for (int e = 0; e < n_edges; ++e) {
+  const int n_starts =
+      starts != nullptr ? static_cast<int>(starts->size()) : n_edges;
+  for (int i = 0; i < n_starts; ++i) {
+    const int e = starts != nullptr ? (*starts)[i] : i;
     if (walked[e] || !rule.Start(e)) continue;
     walked[e] = 1;
     if (!walk.Walk(mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0), arc) ||
@@ -524,13 +528,13 @@ std::vector<std::vector<int>> ProfileArcs(const TriMesh& mesh,
 std::vector<std::vector<int>> ProfileCircles(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,
-    double max_rad, bool steep) {
+    double max_rad, bool steep, const std::vector<int>* starts) {
   VertexLines lines(mesh, face_angle);
   SideProfiles sides(mesh, lines);
   ProfileRule rule{mesh,          measures, face_angle, lines,           taken,
                    max_rad,       sides,    steep,      kCircleMinEdges, 0,
                    Vec3(0, 0, 0), Circle(), {}};
-  return WalkCircles(mesh, rule);
+  return WalkCircles(mesh, rule, starts);
 }
 
 }  // namespace ridgeline

@@ -82,10 +82,13 @@ namespace ridgeline {
 // a round). A like ring beyond one side only, with a wide face on the
 // other, is a chamfer's other rim; under theta_u that is also a round cut
 // into one chord, and is left alone as before.
+// `starts`, when given: every edge of kProfileStartDeg or more under
+// max_rad at least, ascending (WalkStarts, core/circle_walk.h); only those
+// are tried as starts.
 std::vector<std::vector<int>> ProfileCircles(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,
-    double max_rad, bool steep);
+    double max_rad, bool steep, const std::vector<int>* starts = nullptr);
 
 // Profile arcs (docs/DETECTOR.md, "Profile arcs"; DetectOptions::Rules::
 // profile_arcs): the same circle cut open by a slot, a flat or a keyway (a
@@ -99,11 +102,10 @@ std::vector<std::vector<int>> ProfileCircles(
 // a round's), its ends' stars left out of the sides. Every edge is walked
 // once; arguments and output as ProfileCircles', each arc's halfedges in
 // walk order, the first one's start and the last one's end its ends.
-std::vector<std::vector<int>> ProfileArcs(const TriMesh& mesh,
-                                          const MeshMeasures& measures,
-                                          const std::vector<double>& face_angle,
-                                          const std::vector<uint8_t>& taken,
-                                          double max_rad, bool steep);
+std::vector<std::vector<int>> ProfileArcs(
+    const TriMesh& mesh, const MeshMeasures& measures,
+    const std::vector<double>& face_angle, const std::vector<uint8_t>& taken,
+    double max_rad, bool steep, const std::vector<int>* starts = nullptr);
 
 inline constexpr int kArcMinEdges = 4;
 

@@ -192,11 +192,11 @@ bool UniformRule::Keep(const std::vector<HalfedgeHandle>& loop) const {
 std::vector<std::vector<int>> UniformCircles(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& face_angle, const std::vector<uint8_t>& skip,
-    double max_rad, bool next_rings) {
+    double max_rad, bool next_rings, const std::vector<int>* starts) {
   // Short loops are walked (their edges walked), then fail IsCircle.
   UniformRule rule{mesh,       measures, face_angle, skip, max_rad,
                    next_rings, 0,        0,          0};
-  return WalkCircles(mesh, rule);
+  return WalkCircles(mesh, rule, starts);
 }
 
 std::vector<int> UniformCircleEdges(const TriMesh& mesh,

@@ -67,11 +67,15 @@ inline constexpr double kCircleNoisyShare = 0.5;
 
 // Every uniform circle, each as its halfedges (by index) in walk order, so
 // halfedge i + 1 leaves the vertex halfedge i arrives at and the last
-// arrives at the first's start. Arguments as UniformCircleEdges'.
+// arrives at the first's start. Arguments as UniformCircleEdges';
+// `starts`, when given, every edge of kCircleMinDeg or more under max_rad
+// at least, ascending (WalkStarts, core/circle_walk.h): only those are
+// tried as starts.
 std::vector<std::vector<int>> UniformCircles(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& face_angle, const std::vector<uint8_t>& skip,
-    double max_rad, bool next_rings = true);
+    double max_rad, bool next_rings = true,
+    const std::vector<int>* starts = nullptr);
 
 // The edges of every uniform circle, ascending. `face_angle`: the true face
 // angles; `skip`: by edge index, kCircleNoCrease (smooth-turning),
