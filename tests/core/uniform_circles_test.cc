@@ -17,6 +17,7 @@
 #include "core/edge_contrast.h"
 #include "core/measures.h"
 #include "core/mesh_file_reader.h"
+#include "core/profile_circles.h"
 #include "gtest/gtest.h"
 #include "tests/fixtures/mesh_builders.h"
 
@@ -97,6 +98,30 @@ TEST(UniformCirclesTest, CircleStepsGoRoundTheRimBothWays) {
 // LocalNoise may read some chords of a circle noisy: a circle half of
 // whose chords are is still one, a circle with more is not, and a
 // smooth-turning chord is never one.
+// Started from WalkStarts' edges only, the walks find the same loops: the
+// list holds every edge a walk may start from. Without the rim's edges in
+// it, no walk starts and nothing is found (so the list is what is read).
+TEST(UniformCirclesTest, SharedStartsFindTheSameLoops) {
+  const TriMesh mesh = ToTriMesh(SteppedDiskMesh(16, 3, 0, 3.5, -0.1, -5));
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  const double upper = 40 * kRadPerDeg;
+  const std::vector<int> starts =
+      WalkStarts(m.face_angle,
+                 std::min(kCircleMinDeg, kProfileStartDeg) * kRadPerDeg, upper);
+  const std::vector<std::vector<int>> all =
+      UniformCircles(mesh, m, m.face_angle, {}, upper);
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_EQ(UniformCircles(mesh, m, m.face_angle, {}, upper, true, &starts),
+            all);
+  EXPECT_EQ(ProfileCircles(mesh, m, m.face_angle, {}, upper, true, &starts),
+            ProfileCircles(mesh, m, m.face_angle, {}, upper, true));
+  EXPECT_EQ(ProfileArcs(mesh, m, m.face_angle, {}, upper, true, &starts),
+            ProfileArcs(mesh, m, m.face_angle, {}, upper, true));
+  const std::vector<int> none;
+  EXPECT_TRUE(
+      UniformCircles(mesh, m, m.face_angle, {}, upper, true, &none).empty());
+}
+
 TEST(UniformCirclesTest, AtMostHalfTheChordsMayBeNoisy) {
   const int k = 16;
   const TriMesh mesh = ToTriMesh(SteppedDiskMesh(k, 3, 0, 3.5, -0.1, -5));
