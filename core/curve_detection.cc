@@ -105,7 +105,8 @@ void FilterAndAssert(const CurveInputs& in, const std::vector<Subcurve>& pieces,
                (in.fitted != nullptr && t.rules.smooth_folds &&
                 !OnCircle(in, s) &&
                 SmoothFoldAlong(in.mesh, *in.fitted, s.edges,
-                                t.face_angle.upper_rad)) ||
+                                t.face_angle.upper_rad,
+                                t.rules.cornered_folds)) ||
                (t.rules.rungs &&
                 IsRung(in.mesh, s, in.crease_angle, features.feature(),
                        in.between_planes))) {

@@ -74,6 +74,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"wide_fold_bands", &Rules::wide_fold_bands},
       {"fitted_creases", &Rules::fitted_creases},
       {"smooth_folds", &Rules::smooth_folds},
+      {"cornered_folds", &Rules::cornered_folds},
       {"curve_continuation", &Rules::curve_continuation},
       {"framed_creases", &Rules::framed_creases},
       {"wide_curve_strength", &Rules::wide_curve_strength},

@@ -215,6 +215,10 @@ struct DetectOptions {
     // (their fitted tangents meet at a small share of the face angle) is a
     // fold of that surface's facets, dropped (core/smooth_folds.h).
     bool smooth_folds = true;
+    // With smooth_folds: an edge whose line leaves it at a corner (its line
+    // going on leaves the edge's plane more steeply than its face angle) is
+    // not judged a smooth fold (core/smooth_folds.h).
+    bool cornered_folds = true;
     // A curve the url rules stop goes on into the edge that continues its
     // shape: about its angle, turning as it turned (core/curve_continuation.h).
     bool curve_continuation = true;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "core/angles.h"
 #include "core/falseness.h"
@@ -138,6 +139,15 @@ SidesFit FitSides(const TriMesh& mesh, const MeshMeasures& m, int edge) {
   Vec3 across = OpenMesh::cross(t, n);
   if (OpenMesh::dot(Point(mesh, FarCorner(mesh, h0)) - mid, across) < 0) {
     across = -across;
+  }
+  for (const auto& [end, on] : {std::pair{a, a_on}, std::pair{b, b_on}}) {
+    const Vec3 d = Point(mesh, on) - Point(mesh, end);
+    const double dist = d.norm();
+    if (dist > 0) {
+      out.end_dip = std::max(
+          out.end_dip,
+          std::asin(std::min(1.0, std::fabs(OpenMesh::dot(d, n)) / dist)));
+    }
   }
   Side sides[2];
   int seen[kMaxPoints], n_seen = 0;

@@ -49,15 +49,32 @@ inline constexpr double kFoldCurveShare = 0.75;
 inline constexpr int kFoldMinPoints = 5;
 inline constexpr double kFoldMaxResidual = 0.02;
 
+// Cornered folds (docs/DETECTOR.md, "Cornered folds"; DetectOptions::
+// Rules::cornered_folds): the fit reads the surface beyond an edge's ends
+// too, through the edge's line going on (core/fitted_creases.h). Where the
+// edge ends at a corner of the part, that point lies on another face: a
+// flat's boundary on a hex bar with turned corners (tests/data/
+// cad_holdout13's hex standoff, 24.6 degrees, one mesh edge 18.6 long from
+// chamfer to chamfer) goes on down the chamfer, 50 degrees out of the
+// edge's plane, and bends both sides' fits until they meet at 7-9 degrees;
+// a drill bushing's lock-screw flat (29 degrees, one 5.1-long edge) fits
+// at 3.3. On one smooth surface the line going on stays on the surface,
+// leaving the edge's plane by about the facets' own fold or less. So with
+// the rule an edge whose line going on leaves the plane through it (normal
+// the mean of its faces' normals) more steeply than its face angle at
+// either end is not judged: its fit is no evidence of a smooth fold.
+
 // Does `edge` fold smoothly, by m.face_angle (the true face angles) under
-// `max_rad`? O(valence of its ends).
+// `max_rad`? With `cornered`, not where its line leaves it at a corner.
+// O(valence of its ends).
 bool FoldsSmoothly(const TriMesh& mesh, const MeshMeasures& m, int edge,
-                   double max_rad);
+                   double max_rad, bool cornered);
 
 // Do at least kFoldCurveShare of `edges` (not empty) fold smoothly?
 // O(edges * valence).
 bool SmoothFoldAlong(const TriMesh& mesh, const MeshMeasures& m,
-                     const std::vector<int>& edges, double max_rad);
+                     const std::vector<int>& edges, double max_rad,
+                     bool cornered);
 
 }  // namespace ridgeline
 

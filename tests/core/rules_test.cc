@@ -245,6 +245,9 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       // creases beside the 25-degree bend where the wall's outline folds
       // back.
       dir + "/cad_holdout12/louvred_panel_chordal.stl",
+      // cornered_folds: the hex standoff's flat lines, one edge each from
+      // chamfer to chamfer, whose lines go on down the chamfers.
+      dir + "/cad_holdout13/hex_standoff_angle20.stl",
       dir + "/counter.unitsmm.stl", dir + "/casting.off",
       dir + "/kernel_exports/hex_nut_typical.stl",
       dir + "/cad_holdout/gear_typical.stl",

@@ -67,26 +67,30 @@ int EdgeAt(const TriMesh& mesh, const std::map<std::array<float, 3>, int>& ids,
   return h.is_valid() ? mesh.edge_handle(h).idx() : -1;
 }
 
-// tests/data/cad_holdout5's gmsh Delaunay handwheel: the torus rim's facets
-// fold by up to 37.8 degrees where the B-rep has no edge. Most of those
-// folds fit one smooth surface; no B-rep edge's mesh edges do.
-TEST(SmoothFoldsTest, TheHandwheelsRimFoldsSmoothlyAndItsEdgesDoNot) {
-  const std::string dir =
-      std::string(RIDGELINE_TEST_DATA_DIR) + "/cad_holdout5/handwheel_delaunay";
+// A kernel mesh under RIDGELINE_TEST_DATA_DIR (`stem` without .stl) and its
+// truth: the mesh edges of each B-rep edge, and which edges are sharp.
+struct TruthMesh {
+  TriMesh mesh;
+  std::map<int, std::vector<int>> brep_edges;
+  std::vector<uint8_t> sharp;
+};
+
+TruthMesh ReadTruthMesh(const std::string& stem) {
+  const std::string dir = std::string(RIDGELINE_TEST_DATA_DIR) + stem;
+  TruthMesh out;
   const auto arrays = ReadMeshFile(dir + ".stl");
-  ASSERT_TRUE(arrays.ok()) << arrays.status();
-  const TriMesh mesh = ToTriMesh(*arrays);
-  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  EXPECT_TRUE(arrays.ok()) << arrays.status();
+  if (!arrays.ok()) return out;
+  out.mesh = ToTriMesh(*arrays);
   std::map<std::array<float, 3>, int> ids;
-  for (auto v : mesh.vertices()) {
-    const auto p = mesh.point(v);
+  for (auto v : out.mesh.vertices()) {
+    const auto p = out.mesh.point(v);
     ids[{static_cast<float>(p[0]), static_cast<float>(p[1]),
          static_cast<float>(p[2])}] = v.idx();
   }
   std::ifstream truth(dir + ".truth");
   std::string line;
-  std::map<int, std::vector<int>> brep_edges;
-  std::vector<uint8_t> sharp(mesh.n_edges(), 0);
+  out.sharp.assign(out.mesh.n_edges(), 0);
   while (std::getline(truth, line)) {
     std::istringstream in(line);
     std::string kind;
@@ -97,24 +101,59 @@ TEST(SmoothFoldsTest, TheHandwheelsRimFoldsSmoothlyAndItsEdgesDoNot) {
           brep_deg >> mesh_deg >> brep)) {
       continue;
     }
-    const int e = EdgeAt(mesh, ids, a, b);
-    ASSERT_GE(e, 0) << line;
-    sharp[e] = 1;
-    brep_edges[brep].push_back(e);
+    const int e = EdgeAt(out.mesh, ids, a, b);
+    EXPECT_GE(e, 0) << line;
+    if (e < 0) continue;
+    out.sharp[e] = 1;
+    out.brep_edges[brep].push_back(e);
   }
-  ASSERT_GE(brep_edges.size(), 20u);
-  for (const auto& [brep, edges] : brep_edges) {
-    EXPECT_FALSE(SmoothFoldAlong(mesh, m, edges, kThetaU)) << brep;
+  return out;
+}
+
+// tests/data/cad_holdout5's gmsh Delaunay handwheel: the torus rim's facets
+// fold by up to 37.8 degrees where the B-rep has no edge. Most of those
+// folds fit one smooth surface; no B-rep edge's mesh edges do.
+TEST(SmoothFoldsTest, TheHandwheelsRimFoldsSmoothlyAndItsEdgesDoNot) {
+  const TruthMesh t = ReadTruthMesh("/cad_holdout5/handwheel_delaunay");
+  const MeshMeasures m = *ComputeMeasures(t.mesh, {});
+  ASSERT_GE(t.brep_edges.size(), 20u);
+  for (const auto& [brep, edges] : t.brep_edges) {
+    EXPECT_FALSE(SmoothFoldAlong(t.mesh, m, edges, kThetaU, true)) << brep;
   }
-  int folding = 0, smooth = 0;
-  for (TriMesh::EdgeHandle e : mesh.edges()) {
+  int folding = 0, smooth = 0, cornered = 0;
+  for (TriMesh::EdgeHandle e : t.mesh.edges()) {
     const double deg = m.face_angle[e.idx()] / kRadPerDeg;
-    if (sharp[e.idx()] || deg < 20 || deg >= 40) continue;
+    if (t.sharp[e.idx()] || deg < 20 || deg >= 40) continue;
     ++folding;
-    smooth += FoldsSmoothly(mesh, m, e.idx(), kThetaU);
+    smooth += FoldsSmoothly(t.mesh, m, e.idx(), kThetaU, false);
+    cornered += FoldsSmoothly(t.mesh, m, e.idx(), kThetaU, true);
   }
   EXPECT_GT(folding, 100);
   EXPECT_GT(smooth * 2, folding);
+  // The torus's facet lines go on along the torus: cornered_folds judges
+  // nearly all of them as before.
+  EXPECT_GE(cornered * 10, smooth * 9);
+}
+
+// tests/data/cad_holdout13's hex standoff (angle20 export): each flat meets
+// the turned corners at 24.6 degrees along one mesh edge 18.6 long, whose
+// line goes on down the end chamfers. Fitted through those points, most
+// such edges fold "smoothly"; with cornered_folds none does.
+TEST(SmoothFoldsTest, AFlatsBoundaryEndingAtCornersIsNoSmoothFold) {
+  const TruthMesh t = ReadTruthMesh("/cad_holdout13/hex_standoff_angle20");
+  const MeshMeasures m = *ComputeMeasures(t.mesh, {});
+  int lines = 0, smooth = 0, cornered = 0;
+  for (const auto& [brep, edges] : t.brep_edges) {
+    if (edges.size() != 1) continue;
+    const double deg = m.face_angle[edges[0]] / kRadPerDeg;
+    if (deg < 24 || deg > 28) continue;
+    ++lines;
+    smooth += SmoothFoldAlong(t.mesh, m, edges, kThetaU, false);
+    cornered += SmoothFoldAlong(t.mesh, m, edges, kThetaU, true);
+  }
+  EXPECT_EQ(lines, 12);
+  EXPECT_GE(smooth, 6);
+  EXPECT_EQ(cornered, 0);
 }
 
 TEST(SmoothFoldsTest, ACreaseAmongFoldingFacetsIsNoSmoothFold) {
@@ -124,16 +163,16 @@ TEST(SmoothFoldsTest, ACreaseAmongFoldingFacetsIsNoSmoothFold) {
     const std::vector<int> ridge = RidgeEdges(mesh);
     ASSERT_EQ(ridge.size(), 10u);
     int smooth = 0;
-    for (int e : ridge) smooth += FoldsSmoothly(mesh, m, e, kThetaU);
+    for (int e : ridge) smooth += FoldsSmoothly(mesh, m, e, kThetaU, true);
     EXPECT_EQ(smooth, 0) << crease_deg;
-    EXPECT_FALSE(SmoothFoldAlong(mesh, m, ridge, kThetaU)) << crease_deg;
+    EXPECT_FALSE(SmoothFoldAlong(mesh, m, ridge, kThetaU, true)) << crease_deg;
   }
 }
 
 TEST(SmoothFoldsTest, AnEmptyPieceIsNoSmoothFold) {
   const TriMesh mesh = ToTriMesh(Roof(0));
   const MeshMeasures m = *ComputeMeasures(mesh, {});
-  EXPECT_FALSE(SmoothFoldAlong(mesh, m, {}, kThetaU));
+  EXPECT_FALSE(SmoothFoldAlong(mesh, m, {}, kThetaU, true));
 }
 
 }  // namespace
