@@ -19,10 +19,11 @@ using HalfedgeHandle = TriMesh::HalfedgeHandle;
 class FlatJudge {
  public:
   FlatJudge(const TriMesh& mesh, const MeshMeasures& m,
-            const std::vector<double>& angle)
+            const std::vector<double>& angle, double upper_rad, bool holed)
       : mesh_(mesh),
         m_(m),
         angle_(angle),
+        holed_upper_rad_(holed ? upper_rad : HUGE_VAL),
         across_cos_(std::cos(kAcrossMaxDeg * kRadPerDeg)),
         parallel_cos_(std::cos(kChordFlatParallelDeg * kRadPerDeg)),
         tilt_sin_(std::sin(kChordFlatTiltDeg * kRadPerDeg)) {}
@@ -39,6 +40,10 @@ class FlatJudge {
     for (int k = 0; k < 2; ++k) {
       // The flat's other line, across one plane.
       const Neighbour other = Walk(h[k], dir, a);
+      if (Holed(other)) {
+        if (Outfolds(e, h[1 - k], dir, convex, other.width)) return true;
+        continue;
+      }
       if (!OtherLine(e, convex, other.edge) || !(other.width > 0)) continue;
       const double b = angle_[other.edge];
       if (a * kSimilarRatio < b || b * kSimilarRatio < a) continue;
@@ -65,6 +70,14 @@ class FlatJudge {
   Neighbour Walk(HalfedgeHandle inside, const Vec3& dir, double a) const {
     return Across(mesh_, angle_, m_.face_angle, inside, dir, across_cos_, a,
                   true, true);
+  }
+
+  // With holed_flats: does the walk across the flat meet a sharp edge (of
+  // theta_u or more: a hole or pocket cut into the flat, header) before
+  // its other line?
+  bool Holed(const Neighbour& other) const {
+    return other.edge >= 0 && other.width > 0 &&
+           angle_[other.edge] >= holed_upper_rad_;
   }
 
   // Is g an edge other than e, bending as `convex`, parallel to e within
@@ -142,6 +155,7 @@ class FlatJudge {
   const TriMesh& mesh_;
   const MeshMeasures& m_;
   const std::vector<double>& angle_;
+  const double holed_upper_rad_;  // HUGE_VAL without holed_flats.
   const double across_cos_;
   const double parallel_cos_;
   const double tilt_sin_;
@@ -153,8 +167,8 @@ std::vector<int> ChordFlatEdges(const TriMesh& mesh, const MeshMeasures& m,
                                 const std::vector<double>& angle,
                                 double upper_rad,
                                 const std::vector<uint8_t>* noisy_edge,
-                                const std::vector<int>& crisp) {
-  const FlatJudge judge(mesh, m, angle);
+                                const std::vector<int>& crisp, bool holed) {
+  const FlatJudge judge(mesh, m, angle, upper_rad, holed);
   std::vector<int> out;
   const double floor = kCrispMinDeg * kRadPerDeg;
   for (size_t i = 0; i < mesh.n_edges(); ++i) {

@@ -46,6 +46,17 @@ namespace ridgeline {
 // lines; a plane tangent to a cylinder folds half a facet, less than the
 // next facet line; a fillet's facet lines fold alike.
 //
+// Holed flats (DetectOptions::Rules::holed_flats): a hole or pocket cut
+// into the flat (tests/data/cad_holdout13's hex standoff, a cross hole
+// through two flats) stops the walk across it at the hole's rim, an edge
+// of theta_u or more, before the other line. Then the line is judged on
+// its own side alone: the plane band reaching to the rim must still be
+// kChordFlatFoldRatio times as wide as the first facet band beyond the
+// line, which must fold kChordFlatFoldRatio times less than the line. A
+// tangent plane folds half a facet, less than the next facet line, so
+// only a plane cutting the cylinder at a crease passes; the other line's
+// likeness is the evidence the hole takes away, not the depth.
+//
 // Only clean ground (a noisy edge's neighbours are noise) and shallow
 // edges (kCrispMinDeg <= A < theta_u) that are not crisp already; the
 // flats' lines of theta_u or more seed by the paper's rule (a clevis pin's
@@ -58,13 +69,13 @@ inline constexpr double kChordFlatTiltDeg = 3.0;
 // crease angle judged (by edge index), `face_angle` the true one (line
 // points, straight_lines.h), `upper_rad` theta_u; `noisy_edge` (by edge
 // index; null: none) is LocalNoise::noisy_edge; `crisp` (ascending) the
-// crisp edges already found, not asked again. Cost: per shallow clean edge,
-// at most six bounded walks (kMaxBandFaces faces each).
+// crisp edges already found, not asked again; `holed`: holed_flats. Cost: per
+// shallow clean edge, at most six bounded walks (kMaxBandFaces faces each).
 std::vector<int> ChordFlatEdges(const TriMesh& mesh, const MeshMeasures& m,
                                 const std::vector<double>& angle,
                                 double upper_rad,
                                 const std::vector<uint8_t>* noisy_edge,
-                                const std::vector<int>& crisp);
+                                const std::vector<int>& crisp, bool holed);
 
 }  // namespace ridgeline
 

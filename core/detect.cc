@@ -282,10 +282,10 @@ ContrastRules ContrastRulesOf(const DetectOptions::Rules& rules) {
 // facet lines; they are no rungs either (DetectAllCurves).
 void AddChordFlats(const TriMesh& mesh, const MeshMeasures& measures,
                    const std::vector<double>& crease, double upper_rad,
-                   EdgeJudgement& j) {
+                   bool holed, EdgeJudgement& j) {
   const std::vector<int> lines = ChordFlatEdges(
       mesh, measures, crease, upper_rad,
-      j.noisy() ? &j.noise.noisy_edge : nullptr, j.contrast.crisp);
+      j.noisy() ? &j.noise.noisy_edge : nullptr, j.contrast.crisp, holed);
   if (lines.empty()) return;
   j.chord_flats = lines;
   std::vector<int> crisp, smooth;
@@ -361,7 +361,8 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
                         rules.wide_fold_bands, j);
     }
     if (rules.crisp_seeds && rules.chord_flats) {
-      AddChordFlats(mesh, measures, crease, t.face_angle.upper_rad, j);
+      AddChordFlats(mesh, measures, crease, t.face_angle.upper_rad,
+                    rules.holed_flats, j);
     }
     RIDGELINE_RETURN_IF_ERROR(
         CirclesAndCylinders(mesh, measures, crease, t, control, j));

@@ -70,6 +70,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"circle_bands", &Rules::circle_bands},
       {"profile_arcs", &Rules::profile_arcs},
       {"chord_flats", &Rules::chord_flats},
+      {"holed_flats", &Rules::holed_flats},
       {"revolved_folds", &Rules::revolved_folds},
       {"wide_fold_bands", &Rules::wide_fold_bands},
       {"fitted_creases", &Rules::fitted_creases},

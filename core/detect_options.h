@@ -199,6 +199,10 @@ struct DetectOptions {
     // line beyond it, seed curves: a chord that deep is no facet of that
     // cylinder (core/chord_flats.h).
     bool chord_flats = true;
+    // With chord_flats: a line whose walk across the flat meets a hole or
+    // pocket's sharp rim before the other line is judged on its own side
+    // (core/chord_flats.h, holed flats).
+    bool holed_flats = true;
     // With crisp_seeds: a crisp edge whose band (the faces reached across
     // edges below theta_u) lies on one cone or cylinder is a fold of its
     // facets, not crisp (core/revolved_folds.h).

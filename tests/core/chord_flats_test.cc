@@ -8,13 +8,17 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/angles.h"
 #include "core/detect.h"
 #include "core/measures.h"
+#include "core/mesh_file_reader.h"
 #include "gtest/gtest.h"
+#include "tests/fixtures/feature_truth.h"
 #include "tests/fixtures/fixture_transforms.h"
+#include "tests/fixtures/kernel_meshes.h"
 #include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
@@ -53,10 +57,11 @@ struct FlattedCylinder {
 };
 
 std::vector<int> Flats(const TriMesh& mesh,
-                       const std::vector<uint8_t>* noisy = nullptr) {
+                       const std::vector<uint8_t>* noisy = nullptr,
+                       bool holed = true) {
   const auto m = ComputeMeasures(mesh, {});
   EXPECT_TRUE(m.ok()) << m.status();
-  return ChordFlatEdges(mesh, *m, m->face_angle, kUpper, noisy, {});
+  return ChordFlatEdges(mesh, *m, m->face_angle, kUpper, noisy, {}, holed);
 }
 
 TEST(ChordFlatsTest, AWrenchFlatsTwoLinesAreTaken) {
@@ -111,6 +116,42 @@ TEST(ChordFlatsTest, AFlatOnAConeIsNoChordFlat) {
     if (p[2] == kHeight) p[0] *= 0.8, p[1] *= 0.8;
   }
   EXPECT_TRUE(Flats(ToTriMesh(c.arrays)).empty());
+}
+
+// tests/data/cad_holdout13's hex standoff (chordal export): its six flats
+// meet the turned corners in twelve 24.6-degree lines, one mesh edge each.
+// A cross hole runs through two flats, and the walk across each of those
+// meets the hole's 90-degree rim before the flat's other line: only with
+// holed_flats are their four lines taken, each on its own side's facets.
+TEST(ChordFlatsTest, AFlatWithAHoleKeepsItsLines) {
+  const std::string stem = std::string(RIDGELINE_TEST_DATA_DIR) +
+                           "/cad_holdout13/hex_standoff_chordal";
+  const auto arrays = ReadMeshFile(stem + ".stl");
+  ASSERT_TRUE(arrays.ok()) << arrays.status();
+  const auto truth = ReadKernelTruth(stem + ".truth", *arrays);
+  ASSERT_TRUE(truth.ok()) << truth.status();
+  const TriMesh mesh = ToTriMesh(*arrays);
+  auto all_true = [&](const std::vector<int>& lines) {
+    for (int e : lines) {
+      const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+      const VertexPair p = MakePair(mesh.from_vertex_handle(h).idx(),
+                                    mesh.to_vertex_handle(h).idx());
+      if (truth->edges.count(p) == 0) return false;
+    }
+    return true;
+  };
+  const std::vector<int> whole = Flats(mesh, nullptr, false);
+  const std::vector<int> holed = Flats(mesh, nullptr, true);
+  EXPECT_EQ(whole.size(), 8u);
+  EXPECT_EQ(holed.size(), 12u);
+  EXPECT_TRUE(
+      std::includes(holed.begin(), holed.end(), whole.begin(), whole.end()));
+  EXPECT_TRUE(all_true(holed));
+  // The cylinders' own facets stay facets with the rule.
+  for (double step : {4.3, 12.0, 22.5, 30.0}) {
+    EXPECT_TRUE(Flats(ToTriMesh(FlattedCylinder(0, step).arrays)).empty())
+        << step;
+  }
 }
 
 TEST(ChordFlatsTest, DetectionKeepsTheLinesOnlyWithTheRule) {

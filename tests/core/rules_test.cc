@@ -246,7 +246,8 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       // back.
       dir + "/cad_holdout12/louvred_panel_chordal.stl",
       // cornered_folds: the hex standoff's flat lines, one edge each from
-      // chamfer to chamfer, whose lines go on down the chamfers.
+      // chamfer to chamfer, whose lines go on down the chamfers;
+      // holed_flats: the lines of its two cross-holed flats.
       dir + "/cad_holdout13/hex_standoff_angle20.stl",
       dir + "/counter.unitsmm.stl", dir + "/casting.off",
       dir + "/kernel_exports/hex_nut_typical.stl",
