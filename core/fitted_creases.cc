@@ -140,14 +140,15 @@ SidesFit FitSides(const TriMesh& mesh, const MeshMeasures& m, int edge) {
   if (OpenMesh::dot(Point(mesh, FarCorner(mesh, h0)) - mid, across) < 0) {
     across = -across;
   }
+  out.end_dip = M_PI / 2;
   for (const auto& [end, on] : {std::pair{a, a_on}, std::pair{b, b_on}}) {
     const Vec3 d = Point(mesh, on) - Point(mesh, end);
     const double dist = d.norm();
-    if (dist > 0) {
-      out.end_dip = std::max(
-          out.end_dip,
-          std::asin(std::min(1.0, std::fabs(OpenMesh::dot(d, n)) / dist)));
-    }
+    const double dip =
+        dist > 0
+            ? std::asin(std::min(1.0, std::fabs(OpenMesh::dot(d, n)) / dist))
+            : 0;
+    out.end_dip = std::min(out.end_dip, dip);
   }
   Side sides[2];
   int seen[kMaxPoints], n_seen = 0;

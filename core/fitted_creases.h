@@ -58,7 +58,7 @@ struct SidesFit {
   double fold = 0;      // Radians, >= 0.
   double residual = 0;  // The larger side's RMS residual, in edge lengths.
   int points = 0;       // The fewer points of a side.
-  // Radians: the steeper of the two going-on points' slopes out of the
+  // Radians: the gentler of the two going-on points' slopes out of the
   // plane through the edge whose normal is its faces' mean normal (where
   // the edge's line leaves the surface at an end; core/smooth_folds.h).
   double end_dip = 0;

@@ -62,7 +62,10 @@ inline constexpr double kFoldMaxResidual = 0.02;
 // leaving the edge's plane by about the facets' own fold or less. So with
 // the rule an edge whose line going on leaves the plane through it (normal
 // the mean of its faces' normals) more steeply than its face angle at
-// either end is not judged: its fit is no evidence of a smooth fold.
+// both ends (the edge is the whole line, corner to corner) is not judged:
+// its fit is no evidence of a smooth fold. One end is not enough: a facet
+// line of a bore ends at the bore's rim too (the Delaunay grooved sleeve of
+// cad_holdout5, whose bore folds this rule then leaves to revolved_folds).
 
 // Does `edge` fold smoothly, by m.face_angle (the true face angles) under
 // `max_rad`? With `cornered`, not where its line leaves it at a corner.
