@@ -199,6 +199,10 @@ struct DetectOptions {
     // line beyond it, seed curves: a chord that deep is no facet of that
     // cylinder (core/chord_flats.h).
     bool chord_flats = true;
+    // With chord_flats: a line whose walk across the flat meets a hole or
+    // pocket's sharp rim before the other line is judged on its own side
+    // (core/chord_flats.h, holed flats).
+    bool holed_flats = true;
     // With crisp_seeds: a crisp edge whose band (the faces reached across
     // edges below theta_u) lies on one cone or cylinder is a fold of its
     // facets, not crisp (core/revolved_folds.h).
@@ -215,6 +219,10 @@ struct DetectOptions {
     // (their fitted tangents meet at a small share of the face angle) is a
     // fold of that surface's facets, dropped (core/smooth_folds.h).
     bool smooth_folds = true;
+    // With smooth_folds: an edge whose line leaves it at a corner (its line
+    // going on leaves the edge's plane more steeply than its face angle) is
+    // not judged a smooth fold (core/smooth_folds.h).
+    bool cornered_folds = true;
     // A curve the url rules stop goes on into the edge that continues its
     // shape: about its angle, turning as it turned (core/curve_continuation.h).
     bool curve_continuation = true;

@@ -97,8 +97,11 @@ const BackedUpRule kBackedUp[] = {
      "/cad_holdout/domed_cylinder_typical.stl"},
     {"apart_strong_neighbours", "revolved_folds",
      "/cad_holdout3/tapered_spindle_gmsh.stl"},
+    // The sleeve's bore folds end at the groove's rims: cornered_folds
+    // (core/smooth_folds.h) leaves them unjudged, so they are dropped only
+    // with it off.
     {"smooth_folds", "revolved_folds",
-     "/cad_holdout5/grooved_sleeve_delaunay.stl"},
+     "/cad_holdout5/grooved_sleeve_delaunay.stl", "cornered_folds"},
     {"far_rims", "profile_circles", "export_boss_48_k4_c60_x4"},
     // sector_corners (core/sector_corners.h) asks of any three to six
     // creases of 30 degrees or more what trihedral corners ask of exactly
@@ -295,6 +298,11 @@ const RuleWitness kWitnesses[] = {
     // The loose saddle's two 30-degree bottom-chamfer feet, ending at the
     // open end of the corner's 41-degree mitre.
     {"open_connectors", "/cad_holdout7/saddle_block_loose.stl"},
+    // The hex standoff's flat lines, one edge each from chamfer to chamfer,
+    // whose lines go on down the chamfers (cornered_folds), and the lines of
+    // its two cross-holed flats (holed_flats).
+    {"cornered_folds", "/cad_holdout13/hex_standoff_angle20.stl"},
+    {"holed_flats", "/cad_holdout13/hex_standoff_angle20.stl"},
     // Under 1% noise (noise_amplitudes.h). With corner_lines
     // (core/line_corners.h) noise_scaled_floor changes no fixture of the
     // default seed, so the seed is of kNoiseSeeds' second run (seed 1,
