@@ -153,19 +153,25 @@ std::vector<int> ChordFlatEdges(const TriMesh& mesh, const MeshMeasures& m,
                                 const std::vector<double>& angle,
                                 double upper_rad,
                                 const std::vector<uint8_t>* noisy_edge,
-                                const std::vector<int>& crisp) {
+                                const std::vector<int>& crisp,
+                                const std::vector<int>* among) {
   const FlatJudge judge(mesh, m, angle);
   std::vector<int> out;
   const double floor = kCrispMinDeg * kRadPerDeg;
-  for (size_t i = 0; i < mesh.n_edges(); ++i) {
-    const int e = static_cast<int>(i);
-    if (!(angle[e] >= floor && angle[e] < upper_rad)) continue;
-    if (noisy_edge != nullptr && (*noisy_edge)[e]) continue;
-    if (std::binary_search(crisp.begin(), crisp.end(), e)) continue;
+  auto ask = [&](int e) {
+    if (!(angle[e] >= floor && angle[e] < upper_rad)) return;
+    if (noisy_edge != nullptr && (*noisy_edge)[e]) return;
+    if (std::binary_search(crisp.begin(), crisp.end(), e)) return;
     const TriMesh::EdgeHandle eh(e);
-    if (mesh.is_boundary(eh) || !(mesh.calc_edge_length(eh) > 0)) continue;
+    if (mesh.is_boundary(eh) || !(mesh.calc_edge_length(eh) > 0)) return;
     if (judge.OnFlat(e)) out.push_back(e);
+  };
+  if (among != nullptr) {
+    for (int e : *among) ask(e);
+    return out;
   }
+  const int n_edges = static_cast<int>(mesh.n_edges());
+  for (int e = 0; e < n_edges; ++e) ask(e);
   return out;
 }
 

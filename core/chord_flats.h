@@ -58,13 +58,17 @@ inline constexpr double kChordFlatTiltDeg = 3.0;
 // crease angle judged (by edge index), `face_angle` the true one (line
 // points, straight_lines.h), `upper_rad` theta_u; `noisy_edge` (by edge
 // index; null: none) is LocalNoise::noisy_edge; `crisp` (ascending) the
-// crisp edges already found, not asked again. Cost: per shallow clean edge,
-// at most six bounded walks (kMaxBandFaces faces each).
+// crisp edges already found, not asked again. `among` (ascending; null:
+// every edge) are the edges asked: it must hold every edge of `angle` in
+// [kCrispMinDeg, upper_rad), as EdgeContrast::judged does when theta_l is at
+// most kCrispMinDeg. Cost: an O(n) scan without `among`; per shallow clean
+// edge, at most six bounded walks (kMaxBandFaces faces each).
 std::vector<int> ChordFlatEdges(const TriMesh& mesh, const MeshMeasures& m,
                                 const std::vector<double>& angle,
                                 double upper_rad,
                                 const std::vector<uint8_t>* noisy_edge,
-                                const std::vector<int>& crisp);
+                                const std::vector<int>& crisp,
+                                const std::vector<int>* among = nullptr);
 
 }  // namespace ridgeline
 

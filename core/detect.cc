@@ -209,11 +209,15 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
     }
     return absl::OkStatus();
   }
+  // Inscribed edges are of theta_u or more: among those edge contrast
+  // judged when theta_l is no higher (flattening only lowers angles).
+  const std::vector<int>* judged =
+      t.face_angle.lower_rad <= upper ? &j.contrast.judged : nullptr;
   absl::StatusOr<std::vector<int>> inscribed;
   if (circles && upper > 0 && mesh.n_edges() >= kParallelMin) {
     std::thread helper([&] {
-      inscribed =
-          InscribedCylinderEdges(mesh, measures, crease, upper, control.stop);
+      inscribed = InscribedCylinderEdges(mesh, measures, crease, upper,
+                                         control.stop, judged);
     });
     AddUniformCircles(mesh, measures, upper, rules, j);
     helper.join();
@@ -226,8 +230,8 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
     if (circles) AddUniformCircles(mesh, measures, upper, rules, j);
     FlattenSmoothTurning(j.contrast, crease);
     RIDGELINE_ASSIGN_OR_RETURN(
-        j.inscribed,
-        InscribedCylinderEdges(mesh, measures, crease, upper, control.stop));
+        j.inscribed, InscribedCylinderEdges(mesh, measures, crease, upper,
+                                            control.stop, judged));
   }
   for (int e : j.inscribed) crease[e] = 0;
   if (circles && rules.circle_bands) DropCircleBands(mesh, crease, j);
@@ -279,13 +283,17 @@ ContrastRules ContrastRulesOf(const DetectOptions::Rules& rules) {
 }
 
 // Chord flats' lines (core/chord_flats.h) join the crisp seeds and are no
-// facet lines; they are no rungs either (DetectAllCurves).
+// facet lines; they are no rungs either (DetectAllCurves). They are asked
+// only among the edges edge contrast judged when theta_l is at most
+// kCrispMinDeg, which then holds every edge they take.
 void AddChordFlats(const TriMesh& mesh, const MeshMeasures& measures,
-                   const std::vector<double>& crease, double upper_rad,
+                   const std::vector<double>& crease, const UrlThresholds& face,
                    EdgeJudgement& j) {
   const std::vector<int> lines = ChordFlatEdges(
-      mesh, measures, crease, upper_rad,
-      j.noisy() ? &j.noise.noisy_edge : nullptr, j.contrast.crisp);
+      mesh, measures, crease, face.upper_rad,
+      j.noisy() ? &j.noise.noisy_edge : nullptr, j.contrast.crisp,
+      face.lower_rad <= kCrispMinDeg * kRadPerDeg ? &j.contrast.judged
+                                                  : nullptr);
   if (lines.empty()) return;
   j.chord_flats = lines;
   std::vector<int> crisp, smooth;
@@ -361,7 +369,7 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
                         rules.wide_fold_bands, j);
     }
     if (rules.crisp_seeds && rules.chord_flats) {
-      AddChordFlats(mesh, measures, crease, t.face_angle.upper_rad, j);
+      AddChordFlats(mesh, measures, crease, t.face_angle, j);
     }
     RIDGELINE_RETURN_IF_ERROR(
         CirclesAndCylinders(mesh, measures, crease, t, control, j));

@@ -593,6 +593,7 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
   if (rules.crease_lines)
     AddCreaseLines(mesh, m, angle, face, judge, contenders, rules, out);
   if (rules.broad_flats) AddBroadFlats(mesh, m, contenders, out);
+  out.judged = std::move(judged);
   return out;
 }
 

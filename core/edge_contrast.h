@@ -111,6 +111,12 @@ struct EdgeContrast {
   // Edges of ended lines both of whose sides explain none of their turning
   // (crease_lines.h, sheet bends; ContrastRules::sheet_bends), ascending.
   std::vector<int> sheet_bends;
+  // The edges judged at all, ascending: crease angle in [theta_l, pi) when
+  // judged. Later stages that take only edges of theta_l or more (chord
+  // flats, inscribed cylinders) read them from here instead of scanning
+  // every edge again: on a clean 1M-triangle mesh a few thousand edges
+  // against 1.5M.
+  std::vector<int> judged;
 };
 
 inline constexpr double kAcrossMaxDeg = 40.0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 
 #include "core/angles.h"
 #include "core/axis_frame.h"
@@ -200,15 +201,21 @@ bool Inscribed(const TriMesh& mesh, const MeshMeasures& m, int e,
 absl::StatusOr<std::vector<int>> InscribedCylinderEdges(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& crease, double min_angle_rad,
-    const StopToken* stop) {
+    const StopToken* stop, const std::vector<int>* among) {
+  auto takes = [&](int e) {
+    return !(crease[e] < min_angle_rad || crease[e] >= M_PI);
+  };
   // The scan apart from the fits: in one loop with them, the index lives
   // on the stack and the scan of every edge costs three times as much.
   std::vector<int> examined;
-  const size_t n_edges = mesh.n_edges();
-  for (size_t e = 0; e < n_edges; ++e) {
-    RIDGELINE_RETURN_IF_ERROR(PollStop(stop, e));
-    if (!(crease[e] < min_angle_rad || crease[e] >= M_PI)) {
-      examined.push_back(static_cast<int>(e));
+  if (among != nullptr) {
+    std::copy_if(among->begin(), among->end(), std::back_inserter(examined),
+                 takes);
+  } else {
+    const size_t n_edges = mesh.n_edges();
+    for (size_t e = 0; e < n_edges; ++e) {
+      RIDGELINE_RETURN_IF_ERROR(PollStop(stop, e));
+      if (takes(static_cast<int>(e))) examined.push_back(static_cast<int>(e));
     }
   }
   std::vector<int> out;

@@ -43,13 +43,17 @@ namespace ridgeline {
 // - no face turns its normal more than kInscribedMaxTiltDeg off the plane
 //   normal to the axis: a cap or a flat beside a cylinder's rim faces along
 //   the axis, so rims stay.
-// Errors: Cancelled / DeadlineExceeded from `stop`. Cost: an O(n) scan; per
-// edge examined a bounded fit (kInscribedMaxValence faces an end), run only
-// where the faces there have kInscribedMinNormals distinct normals.
+// `among` (ascending; null: every edge) are the edges examined: it must hold
+// every edge of `crease` in [min_angle_rad, pi), as EdgeContrast::judged
+// does when theta_l is at most min_angle_rad and no crease angle was raised
+// since. Errors: Cancelled / DeadlineExceeded from `stop`. Cost: an O(n)
+// scan without `among`; per edge examined a bounded fit
+// (kInscribedMaxValence faces an end), run only where the faces there have
+// kInscribedMinNormals distinct normals.
 absl::StatusOr<std::vector<int>> InscribedCylinderEdges(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& crease, double min_angle_rad,
-    const StopToken* stop = nullptr);
+    const StopToken* stop = nullptr, const std::vector<int>* among = nullptr);
 
 // The points the fits of `inscribed` (InscribedCylinderEdges' result) put
 // on their cylinders, by vertex index (1: on one): every vertex of the
