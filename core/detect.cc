@@ -356,6 +356,11 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
   if (rules.smooth_turning || rules.crisp_seeds) {
     RIDGELINE_RETURN_IF_ERROR(clock.Start("edge_contrast", 0.5));
     std::vector<double>& crease = j.CreaseAngle(measures);
+    // The edges local noise found not flat hold every edge judged while the
+    // crease angles are its face angles (no line averaging).
+    const bool not_flat = j.noise.not_flat_known &&
+                          j.line.crease_angle.empty() &&
+                          t.face_angle.lower_rad >= DegToRad(kNoiseFlatDeg);
     RIDGELINE_ASSIGN_OR_RETURN(
         j.contrast,
         ClassifyEdgeContrast(
@@ -363,7 +368,7 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
             j.line.convexity.empty() ? nullptr : &j.line.convexity,
             rules.noisy_crisp_floor && j.noisy() ? &j.noise.noisy_edge
                                                  : nullptr,
-            ContrastRulesOf(rules)));
+            ContrastRulesOf(rules), not_flat ? &j.noise.not_flat : nullptr));
     if (rules.crisp_seeds && rules.revolved_folds) {
       DropRevolvedFolds(mesh, measures, crease, t.face_angle.upper_rad,
                         rules.wide_fold_bands, j);

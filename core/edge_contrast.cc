@@ -11,6 +11,7 @@
 #include "core/crease_lines.h"
 #include "core/disk_rims.h"
 #include "core/edge_across.h"
+#include "core/edges_taken.h"
 #include "core/far_rims.h"
 #include "core/local_noise.h"
 #include "core/noise_amplitude.h"
@@ -558,20 +559,17 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const TriMesh& mesh, const MeshMeasures& m,
     const std::vector<double>& angle, const UrlThresholds& face,
     const StopToken* stop, const std::vector<int8_t>* convexity,
-    const std::vector<uint8_t>* noisy_edge, const ContrastRules& rules) {
+    const std::vector<uint8_t>* noisy_edge, const ContrastRules& rules,
+    const std::vector<int>* among) {
   const EdgeJudge judge(mesh, m, angle, face, convexity, noisy_edge, rules);
   EdgeContrast out;
   std::vector<Contender> contenders;
   std::vector<Candidate> candidates;
   // Scanned apart from the judging: in one loop, the scan costs 3 times.
-  std::vector<int> judged;
-  const size_t n_edges = mesh.n_edges();
-  for (size_t e = 0; e < n_edges; ++e) {
-    RIDGELINE_RETURN_IF_ERROR(PollStop(stop, e));
-    if (judge.MayJudge(static_cast<int>(e))) {
-      judged.push_back(static_cast<int>(e));
-    }
-  }
+  RIDGELINE_ASSIGN_OR_RETURN(
+      std::vector<int> judged,
+      EdgesTaken(mesh.n_edges(), among, stop,
+                 [&](int e) { return judge.MayJudge(e); }));
   for (size_t i = 0; i < judged.size(); ++i) {
     if (i % kCheckEvery == 0) RIDGELINE_RETURN_IF_ERROR(CheckStop(stop));
     judge.Judge(judged[i], contenders, candidates);

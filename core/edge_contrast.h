@@ -225,13 +225,17 @@ struct ContrastRules {
 bool SharesVertex(const TriMesh& mesh, const std::vector<double>& face_angle,
                   int e, int other);
 
+// `among` (ascending; null: every edge) are the edges that may be judged:
+// it must hold every edge of `angle` in [theta_l, pi), as
+// LocalNoise::not_flat does when `angle` is its face angles and theta_l is
+// at least kNoiseFlatDeg.
 absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& angle, const UrlThresholds& face,
     const StopToken* stop = nullptr,
     const std::vector<int8_t>* convexity = nullptr,
     const std::vector<uint8_t>* noisy_edge = nullptr,
-    const ContrastRules& rules = {});
+    const ContrastRules& rules = {}, const std::vector<int>* among = nullptr);
 
 }  // namespace ridgeline
 

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <iterator>
 
 #include "core/angles.h"
 #include "core/axis_frame.h"
+#include "core/edges_taken.h"
 #include "core/status_macros.h"
 
 namespace ridgeline {
@@ -202,22 +202,13 @@ absl::StatusOr<std::vector<int>> InscribedCylinderEdges(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& crease, double min_angle_rad,
     const StopToken* stop, const std::vector<int>* among) {
-  auto takes = [&](int e) {
-    return !(crease[e] < min_angle_rad || crease[e] >= M_PI);
-  };
   // The scan apart from the fits: in one loop with them, the index lives
   // on the stack and the scan of every edge costs three times as much.
-  std::vector<int> examined;
-  if (among != nullptr) {
-    std::copy_if(among->begin(), among->end(), std::back_inserter(examined),
-                 takes);
-  } else {
-    const size_t n_edges = mesh.n_edges();
-    for (size_t e = 0; e < n_edges; ++e) {
-      RIDGELINE_RETURN_IF_ERROR(PollStop(stop, e));
-      if (takes(static_cast<int>(e))) examined.push_back(static_cast<int>(e));
-    }
-  }
+  RIDGELINE_ASSIGN_OR_RETURN(
+      const std::vector<int> examined,
+      EdgesTaken(mesh.n_edges(), among, stop, [&](int e) {
+        return !(crease[e] < min_angle_rad || crease[e] >= M_PI);
+      }));
   std::vector<int> out;
   std::vector<TriMesh::FaceHandle> faces;
   for (size_t i = 0; i < examined.size(); ++i) {

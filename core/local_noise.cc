@@ -14,9 +14,7 @@
 namespace ridgeline {
 namespace {
 
-// Edges flatter than this take no part in the alternation: a clean
-// export's flat fans read float noise of about 1e-5 rad.
-constexpr double kFlatRad = DegToRad(0.5);
+constexpr double kFlatRad = DegToRad(kNoiseFlatDeg);
 
 // The end of `edge` that is not `v`.
 int OtherEnd(const TriMesh& mesh, int edge, int v) {
@@ -35,32 +33,54 @@ struct Sums {
 
 // By edge: the sign each bent edge (kFlatRad up to kNoiseMaxDeg) bends by
 // (EdgeConvexity), 0 for every other edge. Computed once per edge, though
-// both ends' sums read it.
+// both ends' sums read it. The same scan lists the edges that are not flat
+// into `out` (LocalNoise::not_flat), each half its own while few.
 absl::StatusOr<std::vector<int8_t>> BentSigns(const TriMesh& mesh,
                                               const MeshMeasures& m,
-                                              const StopToken* stop) {
+                                              const StopToken* stop,
+                                              LocalNoise& out) {
   const double max_noise = DegToRad(kNoiseMaxDeg);
   std::vector<int8_t> sign(mesh.n_edges(), 0);
+  const size_t most = sign.size() / kNotFlatSparseShare;
+  std::vector<int> listed[2];
+  bool many[2] = {false, false};
   RIDGELINE_RETURN_IF_ERROR(
-      RunInHalves(sign.size(), stop, [&](size_t begin, size_t end, int) {
+      RunInHalves(sign.size(), stop, [&](size_t begin, size_t end, int half) {
+        std::vector<int>& list = listed[half];
         for (size_t e = begin; e < end; ++e) {
           const double a = m.face_angle[e];
-          if (a >= kFlatRad && a < max_noise) {
+          if (a < kFlatRad) continue;
+          if (!many[half]) {
+            list.push_back(static_cast<int>(e));
+            many[half] = list.size() > most;
+          }
+          if (a < max_noise) {
             sign[e] = static_cast<int8_t>(
                 EdgeConvexity(mesh, m, static_cast<int>(e)));
           }
         }
       }));
+  if (!many[0] && !many[1] && listed[0].size() + listed[1].size() <= most) {
+    out.not_flat = std::move(listed[0]);
+    out.not_flat.insert(out.not_flat.end(), listed[1].begin(), listed[1].end());
+    out.not_flat_known = true;
+  }
   return sign;
 }
 
 // Does some vertex have both a convex and a concave bent edge? None can
 // balance (Balanced) without: both sums must be above 0. On a clean mesh
 // (flat fans, strips bending one way) this answers for the whole stage
-// from the few bent edges, without a pass round every vertex.
-bool MayBalance(const TriMesh& mesh, const std::vector<int8_t>& bent_sign) {
+// from the few bent edges, without a pass round every vertex: only the
+// edges not flat (`noise.not_flat`) are looked at where they are known.
+bool MayBalance(const TriMesh& mesh, const std::vector<int8_t>& bent_sign,
+                const LocalNoise& noise) {
   std::vector<uint8_t> ways(mesh.n_vertices(), 0);  // Bit 1 convex, 2 concave.
-  for (size_t e = 0; e < bent_sign.size(); ++e) {
+  const size_t n =
+      noise.not_flat_known ? noise.not_flat.size() : bent_sign.size();
+  for (size_t i = 0; i < n; ++i) {
+    const size_t e =
+        noise.not_flat_known ? static_cast<size_t>(noise.not_flat[i]) : i;
     if (bent_sign[e] == 0) continue;
     const uint8_t way = bent_sign[e] > 0 ? 1 : 2;
     const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
@@ -238,11 +258,11 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
   out.noisy_vertex.assign(n_vertices, 0);
   out.noisy_edge.assign(mesh.n_edges(), 0);
   RIDGELINE_ASSIGN_OR_RETURN(const std::vector<int8_t> bent_sign,
-                             BentSigns(mesh, m, stop));
+                             BentSigns(mesh, m, stop, out));
   // No neighbourhood alternates unless a quarter of its vertices balance on
   // their own edges: where none does anywhere (a clean mesh), nothing is
   // noisy, and the passes over neighbourhoods would find nothing.
-  if (!MayBalance(mesh, bent_sign)) return out;
+  if (!MayBalance(mesh, bent_sign, out)) return out;
   RIDGELINE_ASSIGN_OR_RETURN(const std::vector<Sums> own,
                              OwnSums(mesh, m, bent_sign, stop));
   if (std::none_of(own.begin(), own.end(), Balanced)) return out;

@@ -51,11 +51,25 @@ inline constexpr double kNoiseBentFraction = 0.6;
 inline constexpr double kNoiseMaxDeg = 20.0;
 inline constexpr double kNoiseFitMinResidual = 0.004;
 
+// Edges flatter than this take no part in the alternation: a clean
+// export's flat fans read float noise of about 1e-5 rad.
+inline constexpr double kNoiseFlatDeg = 0.5;
+// LocalNoise::not_flat is kept while at most one edge in this many is not
+// flat: a clean mesh's few bends, not a noisy mesh's every edge.
+inline constexpr int kNotFlatSparseShare = 8;
+
 struct LocalNoise {
   std::vector<uint8_t> noisy_vertex;  // By vertex index, 0 / 1.
   std::vector<uint8_t> noisy_edge;    // By edge index, 0 / 1.
   int64_t noisy_vertices = 0;
   int64_t noisy_edges = 0;
+  // With not_flat_known: every edge whose face angle is not below
+  // kNoiseFlatDeg (NaN too), ascending, found by the one scan of the face
+  // angles local noise makes anyway: a later stage that takes only such
+  // edges reads them here instead of scanning every edge again. Not known
+  // where more than one edge in kNotFlatSparseShare is not flat.
+  std::vector<int> not_flat;
+  bool not_flat_known = false;
 };
 
 // Cost: one pass over the edges, with one EdgeConvexity per edge that is

@@ -6,7 +6,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
+#include "core/angles.h"
+#include "core/edge_contrast.h"
 #include "core/mesh_intake.h"
 #include "core/straight_lines.h"
 #include "gtest/gtest.h"
@@ -52,6 +55,40 @@ TEST(LocalNoiseTest, CleanMeshesHaveNone) {
     const TriMesh mesh = ToTriMesh(arrays);
     EXPECT_EQ(Find(mesh).noisy_vertices, 0);
   }
+}
+
+// The edges not flat are listed where few (a clean mesh: exactly those not
+// below kNoiseFlatDeg, ascending) and not at all where most are (noise
+// everywhere): a later stage reads the list instead of scanning.
+TEST(LocalNoiseTest, NotFlatEdgesAreListedWhereFew) {
+  const TriMesh clean = ToTriMesh(CubeMesh(8));
+  const MeshMeasures m = ComputeMeasures(clean, {}).value();
+  const LocalNoise noise = FindLocalNoise(clean, m).value();
+  std::vector<int> expected;
+  for (size_t e = 0; e < m.face_angle.size(); ++e) {
+    if (!(m.face_angle[e] < DegToRad(kNoiseFlatDeg))) {
+      expected.push_back(static_cast<int>(e));
+    }
+  }
+  ASSERT_TRUE(noise.not_flat_known);
+  EXPECT_FALSE(expected.empty());
+  EXPECT_LE(expected.size() * kNotFlatSparseShare, m.face_angle.size());
+  EXPECT_EQ(noise.not_flat, expected);
+  // Edge contrast judges the same edges from the list as from its own scan.
+  const UrlThresholds face{40 * kRadPerDeg, 5 * kRadPerDeg, 4};
+  const EdgeContrast scanned =
+      ClassifyEdgeContrast(clean, m, m.face_angle, face).value();
+  const EdgeContrast listed =
+      ClassifyEdgeContrast(clean, m, m.face_angle, face, nullptr, nullptr,
+                           nullptr, {}, &noise.not_flat)
+          .value();
+  EXPECT_FALSE(scanned.judged.empty());
+  EXPECT_EQ(listed.judged, scanned.judged);
+  EXPECT_EQ(listed.crisp, scanned.crisp);
+  EXPECT_EQ(listed.smooth_turning, scanned.smooth_turning);
+  const Fixture noisy = WithNormalNoise(ChamferedBox(25, 12), 0.05, 7);
+  const TriMesh mesh = BuildIntakeMesh(noisy.mesh).value().mesh;
+  EXPECT_FALSE(Find(mesh).not_flat_known);
 }
 
 // How many coordinates of a CubeMesh vertex are 0 or 1: 2 or 3 on the
