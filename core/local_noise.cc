@@ -42,17 +42,20 @@ absl::StatusOr<std::vector<int8_t>> BentSigns(const TriMesh& mesh,
   const double max_noise = DegToRad(kNoiseMaxDeg);
   std::vector<int8_t> sign(mesh.n_edges(), 0);
   const size_t most = sign.size() / kNotFlatSparseShare;
-  std::vector<int> listed[2];
-  bool many[2] = {false, false};
+  // A cache line each: the two halves' threads push at once.
+  struct alignas(64) Listed {
+    std::vector<int> edges;
+    bool many = false;
+  } listed[2];
   RIDGELINE_RETURN_IF_ERROR(
       RunInHalves(sign.size(), stop, [&](size_t begin, size_t end, int half) {
-        std::vector<int>& list = listed[half];
+        Listed& list = listed[half];
         for (size_t e = begin; e < end; ++e) {
           const double a = m.face_angle[e];
           if (a < kFlatRad) continue;
-          if (!many[half]) {
-            list.push_back(static_cast<int>(e));
-            many[half] = list.size() > most;
+          if (!list.many) {
+            list.edges.push_back(static_cast<int>(e));
+            list.many = list.edges.size() > most;
           }
           if (a < max_noise) {
             sign[e] = static_cast<int8_t>(
@@ -60,9 +63,11 @@ absl::StatusOr<std::vector<int8_t>> BentSigns(const TriMesh& mesh,
           }
         }
       }));
-  if (!many[0] && !many[1] && listed[0].size() + listed[1].size() <= most) {
-    out.not_flat = std::move(listed[0]);
-    out.not_flat.insert(out.not_flat.end(), listed[1].begin(), listed[1].end());
+  if (!listed[0].many && !listed[1].many &&
+      listed[0].edges.size() + listed[1].edges.size() <= most) {
+    out.not_flat = std::move(listed[0].edges);
+    out.not_flat.insert(out.not_flat.end(), listed[1].edges.begin(),
+                        listed[1].edges.end());
     out.not_flat_known = true;
   }
   return sign;
