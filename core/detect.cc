@@ -213,11 +213,15 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
     }
     return absl::OkStatus();
   }
+  // Inscribed edges are of theta_u or more: among those edge contrast
+  // judged when theta_l is no higher (flattening only lowers angles).
+  const std::vector<int>* judged =
+      t.face_angle.lower_rad <= upper ? &j.contrast.judged : nullptr;
   absl::StatusOr<std::vector<int>> inscribed;
   if (circles && upper > 0 && mesh.n_edges() >= kParallelMin) {
     std::thread helper([&] {
-      inscribed =
-          InscribedCylinderEdges(mesh, measures, crease, upper, control.stop);
+      inscribed = InscribedCylinderEdges(mesh, measures, crease, upper,
+                                         control.stop, judged);
     });
     AddUniformCircles(mesh, measures, upper, rules, j);
     helper.join();
@@ -230,8 +234,8 @@ absl::Status CirclesAndCylinders(const TriMesh& mesh,
     if (circles) AddUniformCircles(mesh, measures, upper, rules, j);
     FlattenSmoothTurning(j.contrast, crease);
     RIDGELINE_ASSIGN_OR_RETURN(
-        j.inscribed,
-        InscribedCylinderEdges(mesh, measures, crease, upper, control.stop));
+        j.inscribed, InscribedCylinderEdges(mesh, measures, crease, upper,
+                                            control.stop, judged));
   }
   for (int e : j.inscribed) crease[e] = 0;
   if (circles && rules.circle_bands) DropCircleBands(mesh, crease, j);
@@ -283,13 +287,17 @@ ContrastRules ContrastRulesOf(const DetectOptions::Rules& rules) {
 }
 
 // Chord flats' lines (core/chord_flats.h) join the crisp seeds and are no
-// facet lines; they are no rungs either (DetectAllCurves).
+// facet lines; they are no rungs either (DetectAllCurves). They are asked
+// only among the edges edge contrast judged when theta_l is at most
+// kCrispMinDeg, which then holds every edge they take.
 void AddChordFlats(const TriMesh& mesh, const MeshMeasures& measures,
-                   const std::vector<double>& crease, double upper_rad,
+                   const std::vector<double>& crease, const UrlThresholds& face,
                    bool holed, EdgeJudgement& j) {
   const std::vector<int> lines = ChordFlatEdges(
-      mesh, measures, crease, upper_rad,
-      j.noisy() ? &j.noise.noisy_edge : nullptr, j.contrast.crisp, holed);
+      mesh, measures, crease, face.upper_rad,
+      j.noisy() ? &j.noise.noisy_edge : nullptr, j.contrast.crisp, holed,
+      face.lower_rad <= kCrispMinDeg * kRadPerDeg ? &j.contrast.judged
+                                                  : nullptr);
   if (lines.empty()) return;
   j.chord_flats = lines;
   std::vector<int> crisp, smooth;
@@ -352,6 +360,11 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
   if (rules.smooth_turning || rules.crisp_seeds) {
     RIDGELINE_RETURN_IF_ERROR(clock.Start("edge_contrast", 0.5));
     std::vector<double>& crease = j.CreaseAngle(measures);
+    // The edges local noise found not flat hold every edge judged while the
+    // crease angles are its face angles (no line averaging).
+    const bool not_flat = j.noise.not_flat_known &&
+                          j.line.crease_angle.empty() &&
+                          t.face_angle.lower_rad >= DegToRad(kNoiseFlatDeg);
     RIDGELINE_ASSIGN_OR_RETURN(
         j.contrast,
         ClassifyEdgeContrast(
@@ -359,14 +372,13 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
             j.line.convexity.empty() ? nullptr : &j.line.convexity,
             rules.noisy_crisp_floor && j.noisy() ? &j.noise.noisy_edge
                                                  : nullptr,
-            ContrastRulesOf(rules)));
+            ContrastRulesOf(rules), not_flat ? &j.noise.not_flat : nullptr));
     if (rules.crisp_seeds && rules.revolved_folds) {
       DropRevolvedFolds(mesh, measures, crease, t.face_angle.upper_rad,
                         rules.wide_fold_bands, j);
     }
     if (rules.crisp_seeds && rules.chord_flats) {
-      AddChordFlats(mesh, measures, crease, t.face_angle.upper_rad,
-                    rules.holed_flats, j);
+      AddChordFlats(mesh, measures, crease, t.face_angle, rules.holed_flats, j);
     }
     RIDGELINE_RETURN_IF_ERROR(
         CirclesAndCylinders(mesh, measures, crease, t, control, j));

@@ -6,6 +6,7 @@
 
 #include "core/angles.h"
 #include "core/axis_frame.h"
+#include "core/edges_taken.h"
 #include "core/status_macros.h"
 
 namespace ridgeline {
@@ -200,17 +201,14 @@ bool Inscribed(const TriMesh& mesh, const MeshMeasures& m, int e,
 absl::StatusOr<std::vector<int>> InscribedCylinderEdges(
     const TriMesh& mesh, const MeshMeasures& measures,
     const std::vector<double>& crease, double min_angle_rad,
-    const StopToken* stop) {
+    const StopToken* stop, const std::vector<int>* among) {
   // The scan apart from the fits: in one loop with them, the index lives
   // on the stack and the scan of every edge costs three times as much.
-  std::vector<int> examined;
-  const size_t n_edges = mesh.n_edges();
-  for (size_t e = 0; e < n_edges; ++e) {
-    RIDGELINE_RETURN_IF_ERROR(PollStop(stop, e));
-    if (!(crease[e] < min_angle_rad || crease[e] >= M_PI)) {
-      examined.push_back(static_cast<int>(e));
-    }
-  }
+  RIDGELINE_ASSIGN_OR_RETURN(
+      const std::vector<int> examined,
+      EdgesTaken(mesh.n_edges(), among, stop, [&](int e) {
+        return !(crease[e] < min_angle_rad || crease[e] >= M_PI);
+      }));
   std::vector<int> out;
   std::vector<TriMesh::FaceHandle> faces;
   for (size_t i = 0; i < examined.size(); ++i) {
