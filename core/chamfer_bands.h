@@ -65,10 +65,27 @@ namespace ridgeline {
 // Both lines of a band so pass. Clean ground only (crease lines' contenders
 // are clean); `convexity` as for EndedLineContender (null: from the
 // geometry). Cost: up to two across searches for a contender with a flank.
+//
+// Bead bands (DetectOptions::Rules::bead_bands; `beads`): both flanks
+// bending back pass too when each goes back to quiet ground: beyond the
+// line bending back (the band's foot), away from the band, the surface is
+// flat as far as the across search sees, or a flat up to a theta_u-strong
+// crease apart from the foot. That is a raised or sunk band, a stamped
+// bead (tests/data/cad_holdout13's saddle clamp: a top 4.6 wide between
+// two 25-degree lines, 25-degree flanks 1.9 wide, and beyond the concave
+// feet the strap's face, flat up to its 90-degree outline) or a flat-
+// bottomed groove seen from inside. The feet are creases of the part by
+// the sheet-bend reading (each side explains none of their turning), and
+// the band between them folds where no facet of a smooth surface does: a
+// coarse round crown between two fillets has a like facet line beyond
+// each fillet's first line, or a tangent plane. A wavy surface's next line
+// beyond the foot bends like the foot again (crank.off's ring of
+// 0.0006-wide bands), and is not quiet.
 inline constexpr double kChamferFlankLength = 0.5;
 bool OnChamferBand(const TriMesh& mesh, const MeshMeasures& m,
                    const std::vector<int8_t>* convexity, double upper_rad,
-                   int e, double a, const edge_across::Neighbour (&side)[2]);
+                   int e, double a, const edge_across::Neighbour (&side)[2],
+                   bool beads = false);
 
 }  // namespace ridgeline
 

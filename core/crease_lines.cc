@@ -157,11 +157,13 @@ CreaseLineContender EndedLineContender(const TriMesh& mesh,
   return l;
 }
 
-CreaseLineContender EndedLineContender(
-    const TriMesh& mesh, const MeshMeasures& m,
-    const std::vector<int8_t>* convexity, bool unlike, bool flanked, bool bands,
-    double angle, double upper_rad, int edge,
-    const edge_across::Neighbour (&side)[2]) {
+CreaseLineContender EndedLineContender(const TriMesh& mesh,
+                                       const MeshMeasures& m,
+                                       const std::vector<int8_t>* convexity,
+                                       bool unlike, bool flanked, bool bands,
+                                       double angle, double upper_rad, int edge,
+                                       const edge_across::Neighbour (&side)[2],
+                                       bool beads) {
   auto bend = [&](int e) {
     return convexity != nullptr ? (*convexity)[e] : EdgeConvexity(mesh, m, e);
   };
@@ -177,7 +179,7 @@ CreaseLineContender EndedLineContender(
                          unlike ? &bends : nullptr);
   l.flanked &= flanked;
   if (bands && !l.unexplained &&
-      OnChamferBand(mesh, m, convexity, upper_rad, edge, angle, side)) {
+      OnChamferBand(mesh, m, convexity, upper_rad, edge, angle, side, beads)) {
     l.side_angle[0] = l.side_angle[1] = 0;
     l.beside_flat = l.unexplained = l.band = true;
     l.flanked = false;

@@ -138,12 +138,14 @@ CreaseLineContender EndedLineContender(const TriMesh& mesh,
 // With `bands` (DetectOptions::Rules::chamfer_bands), an edge on a chamfer
 // band (chamfer_bands.h) lies beside a flat with both sides counting 0, and
 // is unexplained: the band's far line is a crease too, no facet line.
+// With `beads` too, a bead band's line (chamfer_bands.h, bead bands) is one.
 CreaseLineContender EndedLineContender(const TriMesh& mesh,
                                        const MeshMeasures& m,
                                        const std::vector<int8_t>* convexity,
                                        bool unlike, bool flanked, bool bands,
                                        double angle, double upper_rad, int edge,
-                                       const edge_across::Neighbour (&side)[2]);
+                                       const edge_across::Neighbour (&side)[2],
+                                       bool beads = false);
 
 // The contenders that lie on crease lines (header), ascending by edge.
 // `angle` is the crease angle judged (by edge index), `face_angle` the true

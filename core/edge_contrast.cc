@@ -357,13 +357,14 @@ class EdgeJudge {
           std::binary_search(crisp.begin(), crisp.end(), c.edge)) {
         continue;
       }
-      out.push_back(ended != nullptr
-                        ? EndedLineContender(
-                              mesh_, m_, convexity_, ended->unlike_sides,
-                              ended->flanked_edges, ended->chamfer_bands,
-                              angle_[c.edge], face_.upper_rad, c.edge, c.side)
-                        : CreaseLineContender{
-                              c.edge, {c.side[0].angle, c.side[1].angle}});
+      out.push_back(
+          ended != nullptr
+              ? EndedLineContender(mesh_, m_, convexity_, ended->unlike_sides,
+                                   ended->flanked_edges, ended->chamfer_bands,
+                                   angle_[c.edge], face_.upper_rad, c.edge,
+                                   c.side, ended->bead_bands)
+              : CreaseLineContender{c.edge,
+                                    {c.side[0].angle, c.side[1].angle}});
     }
     return out;
   }

@@ -201,6 +201,9 @@ struct ContrastRules {
   // up to a crease and a bend going back are beside a flat
   // (chamfer_bands.h).
   bool chamfer_bands = false;
+  // With chamfer_bands: a raised or sunk band whose flanks both go back to
+  // quiet ground is a chamfer band too (chamfer_bands.h, bead bands).
+  bool bead_bands = false;
   // Smooth-turning edges folding and standing off their chords far beyond
   // the mesh's own facet lines are prism corners (overfolded_runs.h).
   bool overfolded_runs = false;

@@ -61,13 +61,14 @@ int LineAt(const TriMesh& mesh, int t, int i) {
   return EdgeBetween(mesh, t + i, 3 * t + i);
 }
 
-std::vector<int> Crisp(const TriMesh& mesh, bool bands) {
+std::vector<int> Crisp(const TriMesh& mesh, bool bands, bool beads = true) {
   const MeshMeasures m = *ComputeMeasures(mesh, {});
   ContrastRules rules{true, true};
   rules.ended_lines = true;
   rules.unlike_sides = true;
   rules.sheet_bends = true;
   rules.chamfer_bands = bands;
+  rules.bead_bands = beads;
   return ClassifyEdgeContrast(mesh, m, m.face_angle, kFace, nullptr, nullptr,
                               nullptr, rules)
       ->crisp;
@@ -170,6 +171,59 @@ TEST(ChamferBandsTest, FlatsUpToCreasesOnBothFlanksMakeNoBand) {
       EXPECT_FALSE(Has(with, e)) << outer;
     }
   }
+}
+
+// A strip 2 thick with `beads` stamped beads side by side along x, each
+// 0.8 high with 25-degree flanks (1.716 across) and a top 4.568 wide, as
+// tests/data/cad_holdout13's saddle clamp; beyond the outer feet, flat
+// ground 8 wide up to the strip's 90-degree sides. Beads side by side
+// share their feet's bottoms (0.5 wide): a corrugated sheet.
+std::vector<std::array<double, 2>> Beads(int beads) {
+  const double flank = 0.8 / std::tan(25 * kRadPerDeg), top = 4.568;
+  const double pitch = 2 * flank + top + 0.5;
+  std::vector<std::array<double, 2>> chain = {{16 + beads * pitch, 2}};
+  double y = 8 + beads * pitch;
+  for (int b = 0; b < beads; ++b) {
+    if (b > 0) y -= 0.5;
+    chain.push_back({y, 2});
+    chain.push_back({y - flank, 2.8});
+    chain.push_back({y - flank - top, 2.8});
+    chain.push_back({y - 2 * flank - top, 2});
+    y -= 2 * flank + top;
+  }
+  chain.push_back({0, 2});
+  return chain;
+}
+
+// Bead bands: a bead's top lines (25 degrees each, the other line its
+// like rival across the top, the feet bending back across the flanks) are
+// crisp with bead bands, and lines of nothing else; not without it, nor
+// on a corrugated sheet, whose feet have the next bead's feet beyond them.
+TEST(ChamferBandsTest, ABeadsTopLinesAreCrispWithBeadBands) {
+  const std::vector<std::array<double, 2>> one = Beads(1);
+  const TriMesh mesh = ToTriMesh(SweptBlock(one));
+  const MeshMeasures m = *ComputeMeasures(mesh, {});
+  const int t = static_cast<int>(one.size());
+  const int tops[2] = {LineAt(mesh, t, 2), LineAt(mesh, t, 3)};
+  const int feet[2] = {LineAt(mesh, t, 1), LineAt(mesh, t, 4)};
+  for (int e : tops) EXPECT_NEAR(m.face_angle[e] / kRadPerDeg, 25.0, 1e-6);
+  const std::vector<int> with = Crisp(mesh, true, true);
+  const std::vector<int> without = Crisp(mesh, true, false);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_TRUE(Has(with, tops[k])) << k;
+    EXPECT_FALSE(Has(without, tops[k])) << k;
+    // The feet are sheet bends either way.
+    EXPECT_TRUE(Has(with, feet[k])) << k;
+    EXPECT_TRUE(Has(without, feet[k])) << k;
+  }
+  EXPECT_FALSE(Has(Crisp(mesh, false, true), tops[0]));  // With chamfer bands.
+  const std::vector<std::array<double, 2>> three = Beads(3);
+  const TriMesh sheet = ToTriMesh(SweptBlock(three));
+  const int n = static_cast<int>(three.size());
+  const std::vector<int> corrugated = Crisp(sheet, true, true);
+  // The middle bead's top lines: its feet have the next beads' feet beyond.
+  EXPECT_FALSE(Has(corrugated, LineAt(sheet, n, 6)));
+  EXPECT_FALSE(Has(corrugated, LineAt(sheet, n, 7)));
 }
 
 }  // namespace
