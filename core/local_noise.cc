@@ -31,7 +31,49 @@ struct Sums {
   double convex = 0, concave = 0;
   int interior = 0;
   int bent = 0;  // Of those, edges at kFlatRad or more.
+  // With crease sides: the vertex's sharp edges cut its star into sides
+  // that each bend one way (OneWaySides); never summed.
+  bool one_way_sides = false;
 };
+
+// Do the small bent edges at v bend one way on each side of its creases?
+// The sharp edges (kNoiseMaxDeg or more, boundaries too) cut the star, in
+// its rotational order, into sides; with two sharp edges or more, a side
+// that holds bent edges both ways in balance (kNoiseBalance) is what
+// noise makes, and a clean crease between a convex and a concave surface
+// (a cone meeting a groove's cylinder) has none.
+bool OneWaySides(const TriMesh& mesh, const MeshMeasures& m,
+                 const std::vector<int8_t>& bent_sign, double upper_rad,
+                 int v) {
+  const double max_noise = DegToRad(kNoiseMaxDeg);
+  double sum[2] = {0, 0}, first[2] = {0, 0};
+  int sharp = 0;
+  bool mixed = false;
+  auto close = [&] {
+    const double lo = std::min(sum[0], sum[1]), hi = std::max(sum[0], sum[1]);
+    mixed |= lo > 0 && lo >= kNoiseBalance * hi;
+  };
+  for (auto h : mesh.voh_range(TriMesh::VertexHandle(v))) {
+    const int e = mesh.edge_handle(h).idx();
+    if (m.face_angle[e] >= max_noise) {
+      if (m.face_angle[e] >= upper_rad) return false;
+      if (sharp++ == 0) {
+        first[0] = sum[0], first[1] = sum[1];
+      } else {
+        close();
+      }
+      sum[0] = sum[1] = 0;
+      continue;
+    }
+    if (bent_sign[e] > 0) sum[0] += m.face_angle[e];
+    if (bent_sign[e] < 0) sum[1] += m.face_angle[e];
+  }
+  if (sharp < 2) return false;
+  // The side before the first sharp edge goes on after the last.
+  sum[0] += first[0], sum[1] += first[1];
+  close();
+  return !mixed;
+}
 
 // By edge: the sign each bent edge (kFlatRad up to kNoiseMaxDeg) bends by
 // (EdgeConvexity), 0 for every other edge. Computed once per edge, though
@@ -74,6 +116,7 @@ bool MayBalance(const TriMesh& mesh, const std::vector<int8_t>& bent_sign) {
 absl::StatusOr<std::vector<Sums>> OwnSums(const TriMesh& mesh,
                                           const MeshMeasures& m,
                                           const std::vector<int8_t>& bent_sign,
+                                          double crease_sides,
                                           const StopToken* stop) {
   const double max_noise = DegToRad(kNoiseMaxDeg);
   std::vector<Sums> own(mesh.n_vertices());
@@ -92,6 +135,10 @@ absl::StatusOr<std::vector<Sums>> OwnSums(const TriMesh& mesh,
             if (bent_sign[e] > 0) sums.convex += a;
             if (bent_sign[e] < 0) sums.concave += a;
           }
+          sums.one_way_sides = crease_sides > 0 && sums.convex > 0 &&
+                               sums.concave > 0 &&
+                               OneWaySides(mesh, m, bent_sign, crease_sides,
+                                           static_cast<int>(v));
         }
       }));
   return own;
@@ -138,11 +185,11 @@ class OwnNoise {
   int Ask(int v) {
     const int known = Known(v);
     if (known >= 0) return known;
-    const bool noisy =
-        Balanced(own_[v]) && (lines_.line_point[v] ||
-                              ((!regular_ || !Regular(v)) &&
-                               (!fitted_ || StarFitResidual(mesh_, v, &lines_) >
-                                                kNoiseFitMinResidual)));
+    const bool noisy = Balanced(own_[v]) && !own_[v].one_way_sides &&
+                       (lines_.line_point[v] ||
+                        ((!regular_ || !Regular(v)) &&
+                         (!fitted_ || StarFitResidual(mesh_, v, &lines_) >
+                                          kNoiseFitMinResidual)));
     answer_[v].store(noisy ? kYes : kNo, std::memory_order_relaxed);
     return noisy;
   }
@@ -232,7 +279,7 @@ absl::StatusOr<std::vector<uint8_t>> Alternating(const TriMesh& mesh,
 absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
                                           const MeshMeasures& m,
                                           const StopToken* stop, bool fitted,
-                                          bool regular) {
+                                          bool regular, double crease_sides) {
   const size_t n_vertices = mesh.n_vertices();
   LocalNoise out;
   out.noisy_vertex.assign(n_vertices, 0);
@@ -244,7 +291,7 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
   // noisy, and the passes over neighbourhoods would find nothing.
   if (!MayBalance(mesh, bent_sign)) return out;
   RIDGELINE_ASSIGN_OR_RETURN(const std::vector<Sums> own,
-                             OwnSums(mesh, m, bent_sign, stop));
+                             OwnSums(mesh, m, bent_sign, crease_sides, stop));
   if (std::none_of(own.begin(), own.end(), Balanced)) return out;
   const StraightLines lines = FindStraightLines(mesh, m.face_angle);
   RIDGELINE_ASSIGN_OR_RETURN(

@@ -45,6 +45,19 @@ namespace ridgeline {
 // regular_stars), neither does a vertex whose star repeats at two of its
 // neighbours (IsRegularStar, core/regular_stars.h): the rings of a clean
 // coarse revolved round, whose diagonals balance and which is no quadric.
+//
+// With `crease_sides` > 0 (DetectOptions::Rules::crease_sides; theta_u),
+// neither does a vertex on a shallow crease whose sides each bend one way:
+// its edges of kNoiseMaxDeg or more, all under `crease_sides`, cut its star
+// (in rotational order) into sides, and no side holds bent edges of both
+// signs in balance. Noise tilts facets at random on each side of a crease;
+// a clean crease between a convex and a concave surface (a chamfer cone
+// meeting an oil groove's cylinder, tests/data/cad_holdout13's thrust
+// washer) balances over the whole star only because its two sides are two
+// surfaces. A theta_u-strong crease grows by the paper's rules whatever
+// the reading, and the reading beside it is left as it was: a coarse dome's
+// next facet ring is known for a round's by it (next facet rings,
+// core/uniform_circles.h).
 inline constexpr double kNoiseAlternationDeg = 1.0;
 inline constexpr double kNoiseBalance = 0.25;
 inline constexpr double kNoiseBentFraction = 0.6;
@@ -68,7 +81,8 @@ absl::StatusOr<LocalNoise> FindLocalNoise(const TriMesh& mesh,
                                           const MeshMeasures& measures,
                                           const StopToken* stop = nullptr,
                                           bool fitted = true,
-                                          bool regular = true);
+                                          bool regular = true,
+                                          double crease_sides = 0);
 
 // The median of `angle` (by edge index) over the interior edges at
 // `vertex`, the lower one of an even count; 0 without any. O(valence).

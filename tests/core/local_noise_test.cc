@@ -6,7 +6,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <string>
 
+#include "core/angles.h"
+#include "core/mesh_file_reader.h"
 #include "core/mesh_intake.h"
 #include "core/straight_lines.h"
 #include "gtest/gtest.h"
@@ -95,6 +98,35 @@ TEST(LocalNoiseTest, NoiseIsFoundWhereItIsAndOnlyThere) {
 // vertices on the chamfer's lines, whose own edges bend one way and whose
 // neighbours are half on the narrow chamfer, are noisy too, so that curves
 // arriving there grow by the noisy rules.
+// Crease sides (DetectOptions::Rules::crease_sides): the coarse thrust
+// washer of tests/data/cad_holdout13 (a clean BRepMesh export) has its
+// 30-degree chamfer cone meet an oil groove's concave cylinder in a crease
+// of 30-38 degrees; that crease's vertices see the cone's facet edges
+// bend one way and the groove's the other, and read noisy without the
+// rule. With it they do not; the noisy cube keeps its reading.
+TEST(LocalNoiseTest, OneWaySidesOfAShallowCreaseAreNoNoise) {
+  const auto washer = ReadMeshFile(std::string(RIDGELINE_TEST_DATA_DIR) +
+                                   "/cad_holdout13/thrust_washer_angle20.stl");
+  ASSERT_TRUE(washer.ok()) << washer.status();
+  const double upper = 40 * kRadPerDeg;
+  const TriMesh mesh = ToTriMesh(*washer);
+  const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+  EXPECT_GT(FindLocalNoise(mesh, m, nullptr, true, true, 0)->noisy_vertices, 0);
+  EXPECT_EQ(FindLocalNoise(mesh, m, nullptr, true, true, upper)->noisy_vertices,
+            0);
+  // Under theta_u only: a crease of 5 degrees' theta_u is no shallow one.
+  EXPECT_GT(FindLocalNoise(mesh, m, nullptr, true, true, 5 * kRadPerDeg)
+                ->noisy_vertices,
+            0);
+  const TriMesh cube = ToTriMesh(CubeNoisyAbove(-1));
+  const MeshMeasures c = ComputeMeasures(cube, {}).value();
+  const int64_t without =
+      FindLocalNoise(cube, c, nullptr, true, true, 0)->noisy_vertices;
+  EXPECT_GT(without, 0);
+  EXPECT_EQ(FindLocalNoise(cube, c, nullptr, true, true, upper)->noisy_vertices,
+            without);
+}
+
 TEST(LocalNoiseTest, ChamferLinesInNoiseAreNoisy) {
   const Fixture f = WithNormalNoise(ChamferedBox(25, 12), 0.05, 7);
   const absl::StatusOr<IntakeMesh> intake = BuildIntakeMesh(f.mesh);
