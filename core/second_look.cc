@@ -223,7 +223,7 @@ absl::StatusOr<int64_t> SecondLook::Run(
   turned_.clear();
   if (turned_ends_ && growing != nullptr) {
     turned_ = FindTurnedEnds(mesh, dropped_short_, curve_ends_, *growing,
-                             short_length_edges, crisp);
+                             short_length_edges, crisp, clean_turned_ends_);
   }
   int64_t asserted = 0;
   for (bool changed = true; changed;) {

@@ -9,6 +9,7 @@
 #include "absl/status/statusor.h"
 #include "core/asserted_features.h"
 #include "core/curve_breaking.h"
+#include "core/detect_options.h"
 #include "core/noisy_growing.h"
 #include "core/stop_token.h"
 #include "core/tri_mesh.h"
@@ -107,8 +108,16 @@ class SecondLook {
 
   // Also takes as corners the turned ends of the dropped pieces
   // (core/turned_ends.h; DetectOptions::Rules::turned_ends), read at the
-  // start of Run on the noisy vertices of its `growing`.
-  void CornersAtTurnedEnds() { turned_ends_ = true; }
+  // start of Run on the noisy vertices of its `growing` (with `clean`, on
+  // every vertex: DetectOptions::Rules::clean_turned_ends).
+  void CornersAtTurnedEnds(bool clean = false) {
+    turned_ends_ = true;
+    clean_turned_ends_ = clean;
+  }
+  // The same, clean ground by `rules`' clean_turned_ends.
+  void CornersAtTurnedEnds(const DetectOptions::Rules& rules) {
+    CornersAtTurnedEnds(rules.clean_turned_ends);
+  }
 
   // By vertex: how many grown curves end there (saturates at 255).
   const std::vector<uint8_t>& curve_ends() const { return curve_ends_; }
@@ -140,6 +149,7 @@ class SecondLook {
   std::vector<std::pair<int, int>> ends_;
   std::vector<uint8_t> curve_ends_;
   bool turned_ends_ = false;
+  bool clean_turned_ends_ = false;
   std::vector<uint8_t> turned_;  // FindTurnedEnds by vertex; empty: none.
   const std::vector<double>* span_angle_ = nullptr;  // Null: count edges.
   const GrowingThresholds* lone_growing_ = nullptr;  // Null: no lone heads.

@@ -36,7 +36,8 @@ bool HasCrisp(const Subcurve& s, const std::vector<uint8_t>& crisp) {
                      [&](int e) { return crisp[e] != 0; });
 }
 
-// One end of a long open piece on noisy ground.
+// One end of a long open piece (on noisy ground, unless clean ground is
+// asked too).
 struct End {
   int vertex, piece;
   bool back;
@@ -47,7 +48,7 @@ std::vector<End> LongEnds(const std::vector<Subcurve>& dropped,
                           const std::vector<uint8_t>& curve_ends,
                           const GrowingThresholds& growing,
                           int short_length_edges,
-                          const std::vector<uint8_t>& crisp) {
+                          const std::vector<uint8_t>& crisp, bool clean) {
   std::vector<End> ends;
   for (size_t i = 0; i < dropped.size(); ++i) {
     const Subcurve& s = dropped[i];
@@ -58,7 +59,7 @@ std::vector<End> LongEnds(const std::vector<Subcurve>& dropped,
     }
     for (bool back : {false, true}) {
       const int v = back ? s.vertices.back() : s.vertices.front();
-      if (curve_ends[v] >= 2 && growing.Noisy(v)) {
+      if (curve_ends[v] >= 2 && (clean || growing.Noisy(v))) {
         ends.push_back({v, static_cast<int>(i), back});
       }
     }
@@ -71,16 +72,14 @@ std::vector<End> LongEnds(const std::vector<Subcurve>& dropped,
 
 }  // namespace
 
-std::vector<uint8_t> FindTurnedEnds(const TriMesh& mesh,
-                                    const std::vector<Subcurve>& dropped,
-                                    const std::vector<uint8_t>& curve_ends,
-                                    const GrowingThresholds& growing,
-                                    int short_length_edges,
-                                    const std::vector<uint8_t>& crisp) {
+std::vector<uint8_t> FindTurnedEnds(
+    const TriMesh& mesh, const std::vector<Subcurve>& dropped,
+    const std::vector<uint8_t>& curve_ends, const GrowingThresholds& growing,
+    int short_length_edges, const std::vector<uint8_t>& crisp, bool clean) {
   // Without crisp edges (crisp_seeds off) no piece can be a turned end's.
   if (crisp.empty()) return {};
   const std::vector<End> ends =
-      LongEnds(dropped, curve_ends, growing, short_length_edges, crisp);
+      LongEnds(dropped, curve_ends, growing, short_length_edges, crisp, clean);
   const double cos_open = std::cos(DegToRad(kTurnedEndMaxOpenDeg));
   std::vector<uint8_t> turned;
   for (size_t i = 0; i < ends.size();) {

@@ -25,9 +25,9 @@ namespace ridgeline {
 // two creases meeting at a corner, not noise: noise makes short pieces by
 // the hundred, few long ones, and those few do not end at one vertex
 // turning sharply. So such an end counts as a corner when
-//  - it is noisy (GrowingThresholds::Noisy: clean ground keeps the three
-//    curves), and two grown curves end there (SecondLook::curve_ends), not
-//    one curve's own break;
+//  - it is noisy (GrowingThresholds::Noisy), or with clean turned ends
+//    (below) on any ground, and two grown curves end there
+//    (SecondLook::curve_ends), not one curve's own break;
 //  - exactly two dropped pieces of short_length_edges or more, each with a
 //    crisp edge (edge_contrast.h: the crease stands out from its
 //    neighbours somewhere along it), end there (other pieces are not
@@ -38,19 +38,33 @@ namespace ridgeline {
 //  - their first edges from the vertex make kTurnedEndMaxOpenDeg or less
 //    (a turn of 45 degrees or more: a crease noise cut in its middle goes
 //    on straight and is the gap step's, second_look.h).
+//
+// Clean turned ends (DetectOptions::Rules::clean_turned_ends): clean
+// ground keeps a corner's three curves only when its third crease grows.
+// Where that crease is one shallow edge that no rule seeds (a coarse
+// export's 34-38-degree line where an oil groove meets a washer's face,
+// tests/data/cad_holdout13's thrust washer), the chamfer circle's arcs
+// between the grooves (8 edges, 28-31 degrees, crisp) and the groove's
+// chamfer curves (7 edges) end two by two at the groove's corners and are
+// short-false with two weak ends. Two long crisp pieces meeting end to
+// end at a turn of 45 degrees or more are two creases meeting at a corner
+// on clean ground too: a facet line is no crisp crease, and a crease's own
+// break goes on straight.
 inline constexpr double kTurnedEndMaxOpenDeg = 135.0;
 
 // Flags by vertex (empty when none): the turned ends of `dropped` (the
 // pieces dropped as short), where `curve_ends` counts the grown curves
 // ending at each vertex, `growing` says which vertices are noisy and
-// `crisp` (by edge) flags the crisp edges.
+// `crisp` (by edge) flags the crisp edges; with `clean`
+// (DetectOptions::Rules::clean_turned_ends) the ends need not be noisy.
 // O(dropped pieces log dropped pieces).
 std::vector<uint8_t> FindTurnedEnds(const TriMesh& mesh,
                                     const std::vector<Subcurve>& dropped,
                                     const std::vector<uint8_t>& curve_ends,
                                     const GrowingThresholds& growing,
                                     int short_length_edges,
-                                    const std::vector<uint8_t>& crisp);
+                                    const std::vector<uint8_t>& crisp,
+                                    bool clean = false);
 
 }  // namespace ridgeline
 

@@ -103,7 +103,8 @@ Subcurve Walk(const TriMesh& mesh, OpenMesh::Vec3d from,
 // Two long pieces with a crisp edge each, meeting at a right angle where
 // two curves end on noisy ground, make a turned end; not so when they go on
 // straight (a crease cut in its middle is the gap step's), when one has no
-// crisp edge, when one curve ends there, or on clean ground.
+// crisp edge, when one curve ends there, or on clean ground (unless clean
+// turned ends are asked).
 TEST(TurnedEndsTest, OnlyTurningCrispPiecesMeet) {
   const TriMesh mesh = ToTriMesh(Cube(8).mesh);
   const OpenMesh::Vec3d centre(0, 0, 1);
@@ -123,15 +124,20 @@ TEST(TurnedEndsTest, OnlyTurningCrispPiecesMeet) {
   std::vector<uint8_t> crisp(mesh.n_edges(), 0);
   crisp[x.edges[2]] = crisp[y.edges[1]] = crisp[back.edges[3]] = 1;
   const auto turned = [&](const std::vector<Subcurve>& pieces,
-                          const GrowingThresholds& g, int length) {
+                          const GrowingThresholds& g, int length,
+                          bool clean = false) {
     const std::vector<uint8_t> t =
-        FindTurnedEnds(mesh, pieces, ends, g, length, crisp);
+        FindTurnedEnds(mesh, pieces, ends, g, length, crisp, clean);
     return !t.empty() && t[v] != 0;
   };
   EXPECT_TRUE(turned({x, y}, on_noise, 4));
   EXPECT_FALSE(turned({x, y}, on_noise, 5));  // Shorter than asked.
   EXPECT_FALSE(turned({x, back}, on_noise, 4));
   EXPECT_FALSE(turned({x, y}, on_clean, 4));
+  // Clean turned ends: on clean ground too, by the same tests.
+  EXPECT_TRUE(turned({x, y}, on_clean, 4, true));
+  EXPECT_FALSE(turned({x, back}, on_clean, 4, true));
+  EXPECT_FALSE(turned({x, y}, on_clean, 5, true));
   EXPECT_FALSE(turned({x, y, back}, on_noise, 4));  // Three: no pair.
   ends[v] = 1;
   EXPECT_FALSE(turned({x, y}, on_noise, 4));
