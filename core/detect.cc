@@ -272,6 +272,7 @@ ContrastRules ContrastRulesOf(const DetectOptions::Rules& rules) {
   c.flanked_edges = rules.ended_lines && rules.flanked_edges;
   c.sheet_bends = rules.ended_lines && rules.sheet_bends;
   c.chamfer_bands = rules.ended_lines && rules.chamfer_bands;
+  c.bead_bands = c.chamfer_bands && rules.bead_bands;
   c.overfolded_runs = rules.smooth_turning && rules.overfolded_runs;
   c.trough_middles = rules.trough_middles;
   c.tangent_ends = rules.smooth_turning && rules.tangent_ends;
@@ -328,8 +329,10 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
   if (rules.local_noise) {
     RIDGELINE_RETURN_IF_ERROR(clock.Start("local_noise", 0.35));
     RIDGELINE_ASSIGN_OR_RETURN(
-        j.noise, FindLocalNoise(mesh, measures, control.stop,
-                                rules.fitted_noise, rules.regular_stars));
+        j.noise,
+        FindLocalNoise(mesh, measures, control.stop, rules.fitted_noise,
+                       rules.regular_stars,
+                       rules.crease_sides ? t.face_angle.upper_rad : 0));
   }
   if (rules.line_averaging && j.noisy()) {
     RIDGELINE_RETURN_IF_ERROR(clock.Start("line_average", 0.4));
@@ -436,7 +439,7 @@ absl::Status DetectAllCurves(const IntakeMesh& intake,
   if (rules.lone_creases && rules.lone_heads) {
     second_look.KeepLoneHeadsBy(growing);
   }
-  if (rules.turned_ends) second_look.CornersAtTurnedEnds();
+  if (rules.turned_ends) second_look.CornersAtTurnedEnds(rules);
   RIDGELINE_RETURN_IF_ERROR(
       DetectCurves(in, seeds, clock, features, look, stats));
   if (look != nullptr) {

@@ -66,6 +66,10 @@ struct DetectOptions {
     // ring of a clean revolved or swept surface) does not count as
     // alternating (core/regular_stars.h).
     bool regular_stars = true;
+    // With local_noise: a vertex on a shallow crease (its sharp edges all
+    // under theta_u) whose small edges bend one way on each side of the
+    // crease does not count as alternating (core/local_noise.h).
+    bool crease_sides = true;
     // Noisy edges judged by their angle averaged along straight lines
     // (core/line_smoothing.h).
     bool line_averaging = true;
@@ -130,6 +134,10 @@ struct DetectOptions {
     // sharp crease and a bend going back (a trough's chamfer into the
     // top), are beside a flat, and no rungs (core/chamfer_bands.h).
     bool chamfer_bands = true;
+    // With chamfer_bands: the two lines of a raised (or sunk) band whose
+    // flanks both go back to quiet ground, a stamped bead's top lines, lie
+    // on a chamfer band too (core/chamfer_bands.h, BeadBand).
+    bool bead_bands = true;
     // An edge between two broad planar faces of the part (planar patches
     // whose corners do not lie on two lines, as a facet's do) is no facet
     // line, and crisp when shallow (core/broad_flats.h).
@@ -302,6 +310,9 @@ struct DetectOptions {
     // short_length_edges or more that meet end to end, turning there, make
     // a corner (core/turned_ends.h).
     bool turned_ends = true;
+    // With turned_ends: on clean ground too, where the third crease at the
+    // corner is one shallow edge no rule seeds (core/turned_ends.h).
+    bool clean_turned_ends = true;
     // Two open ends facing each other across a short path as sharp as the
     // curves are joined (core/crease_gaps.h).
     bool crease_gaps = true;
