@@ -48,7 +48,10 @@
 // fillet block, whose pocket corner lines fade into mitres, lone heads; the
 // twelfth holdout's coarse button head, whose dome's first facet ring is a
 // round's, next facet rings; the sixth holdout's parallel taper gib, whose
-// 8-degree crease reads a hair under the crisp floor, designed angles), or
+// 8-degree crease reads a hair under the crisp floor, designed angles; the
+// thirteenth holdout's saddle clamp, whose bead's top lines are bead bands,
+// and thrust washer, whose groove-chamfer crease is no noise at angle20 by
+// crease sides and whose coarse chamfer arcs end at clean turned ends), or
 // else on the analytic CAD fixtures under 1% noise (noise_amplitudes.h: at
 // that amplitude the noise-scaled floor lets the 18-degree chamfer's ring
 // ends seed it), turning it alone off changes the features. A rule that
@@ -245,6 +248,12 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
       // creases beside the 25-degree bend where the wall's outline folds
       // back.
       dir + "/cad_holdout12/louvred_panel_chordal.stl",
+      // bead_bands: the clamp's bead top lines; crease_sides: the washer's
+      // groove-chamfer crease vertices; clean_turned_ends: the coarse
+      // washer's chamfer arcs at the grooves' corners.
+      dir + "/cad_holdout13/saddle_clamp_angle20.stl",
+      dir + "/cad_holdout13/thrust_washer_angle20.stl",
+      dir + "/cad_holdout13/thrust_washer_coarse.stl",
       dir + "/counter.unitsmm.stl", dir + "/casting.off",
       dir + "/kernel_exports/hex_nut_typical.stl",
       dir + "/cad_holdout/gear_typical.stl",
