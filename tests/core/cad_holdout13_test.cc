@@ -57,9 +57,9 @@ const std::vector<std::string> kFine10 = {
 // 0.895, rod_end 0.997, eye_bolt 0.880, drill_bushing 0.759, corner_brace
 // 1.0, wheel_spacer 0.913.
 const std::vector<PartRatchet> kRatchets = {
-    {"cam_follower", 1.0, 0},     {"saddle_clamp", 0.9346, 0},
+    {"cam_follower", 1.0, 0},     {"saddle_clamp", 1.0, 0},
     {"hex_standoff", 0.9998, 0},  {"end_bell", 1.0, 0},
-    {"thrust_washer", 0.9780, 0}, {"rod_end", 0.9997, 0},
+    {"thrust_washer", 0.9918, 0}, {"rod_end", 0.9997, 0},
     {"eye_bolt", 1.0, 0},         {"drill_bushing", 1.0, 0},
     {"corner_brace", 1.0, 0},     {"wheel_spacer", 1.0, 0},
 };
@@ -125,12 +125,16 @@ TEST(CadHoldout13Test, EdgeF1HoldsItsRatchets) {
   // lines whose fits read past the chamfers (the bushing exact, the
   // standoff's angle20 7 more lines), holed flats (core/chord_flats.h) seed
   // the lines of the two cross-holed flats (standoff 0.9998, 1 edge lost
-  // on fine10; chordal 1.0, angle20 0.9931, fine10 0.9940, pooled 0.9935).
-  EXPECT_GE(f.pooled.F1(), 0.9935);
-  EXPECT_GE(chordal.score.F1(), 1.0);
-  EXPECT_GE(coarse.score.F1(), 0.9406);
-  EXPECT_GE(angle20.score.F1(), 0.9931);
-  EXPECT_GE(fine10.score.F1(), 0.9940);
+  // on fine10); bead bands (core/chamfer_bands.h) find both clamp meshes'
+  // bead top lines (saddle_clamp 1.0), crease sides (core/local_noise.h)
+  // read the angle20 washer's groove-chamfer crease clean and clean turned
+  // ends (core/turned_ends.h) keep the coarse washer's chamfer arcs
+  // (thrust_washer 0.9918).
+  EXPECT_GE(f.pooled.F1(), 0.99999);
+  EXPECT_GE(chordal.score.F1(), 0.99999);
+  EXPECT_GE(coarse.score.F1(), 0.99999);
+  EXPECT_GE(angle20.score.F1(), 0.99999);
+  EXPECT_GE(fine10.score.F1(), 0.99999);
 }
 
 }  // namespace

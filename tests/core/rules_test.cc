@@ -303,6 +303,12 @@ const RuleWitness kWitnesses[] = {
     // its two cross-holed flats (holed_flats).
     {"cornered_folds", "/cad_holdout13/hex_standoff_angle20.stl"},
     {"holed_flats", "/cad_holdout13/hex_standoff_angle20.stl"},
+    // The clamp's bead top lines (bead_bands), the angle20 washer's
+    // groove-chamfer crease vertices (crease_sides) and the coarse washer's
+    // chamfer arcs at the grooves' corners (clean_turned_ends).
+    {"bead_bands", "/cad_holdout13/saddle_clamp_angle20.stl"},
+    {"crease_sides", "/cad_holdout13/thrust_washer_angle20.stl"},
+    {"clean_turned_ends", "/cad_holdout13/thrust_washer_coarse.stl"},
     // Under 1% noise (noise_amplitudes.h). With corner_lines
     // (core/line_corners.h) noise_scaled_floor changes no fixture of the
     // default seed, so the seed is of kNoiseSeeds' second run (seed 1,
