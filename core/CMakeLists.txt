@@ -74,6 +74,7 @@ add_library(ridgeline_core
   smooth_turning.cc
   tangent_ends.cc
   trough_middles.cc
+  turning_sides.cc
   stage_clock.cc
   topology_to_input.cc
   trihedral_corners.cc

@@ -267,6 +267,7 @@ ContrastRules ContrastRulesOf(const DetectOptions::Rules& rules) {
   c.noise_scaled_floor = rules.noise_scaled_floor;
   c.far_rims = rules.far_rims;
   c.disk_rims = rules.disk_rims;
+  c.turning_sides = rules.noisy_crisp_floor && rules.turning_sides;
   c.ended_lines = rules.ended_lines;
   c.unlike_sides = rules.ended_lines && rules.unlike_sides;
   c.flanked_edges = rules.ended_lines && rules.flanked_edges;

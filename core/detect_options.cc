@@ -46,6 +46,7 @@ const std::vector<DetectOptions::NamedRule>& DetectOptions::RuleFields() {
       {"ring_folds", &Rules::ring_folds},
       {"noisy_growing", &Rules::noisy_growing},
       {"noisy_crisp_floor", &Rules::noisy_crisp_floor},
+      {"turning_sides", &Rules::turning_sides},
       {"noise_scaled_floor", &Rules::noise_scaled_floor},
       {"smooth_turning", &Rules::smooth_turning},
       {"crisp_seeds", &Rules::crisp_seeds},

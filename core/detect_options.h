@@ -91,6 +91,10 @@ struct DetectOptions {
     // Crisp edges on noisy ground need kNoisyCrispMinDeg and a multiple of
     // the local median angle (core/edge_contrast.h).
     bool noisy_crisp_floor = true;
+    // With noisy_crisp_floor, a noisy edge whose surface turns its way on
+    // both sides over the next two parallel lines is not crisp
+    // (core/turning_sides.h).
+    bool turning_sides = true;
     // With noisy_crisp_floor, the fixed kNoisyCrispMinDeg comes down to
     // kCrispMinDeg where the noise is small (core/noise_amplitude.h).
     bool noise_scaled_floor = true;

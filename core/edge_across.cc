@@ -278,4 +278,24 @@ double LineDistance(const TriMesh& mesh, int e, int g) {
 }
 
 }  // namespace edge_across
+
+// Declared in edge_contrast.h, whose rule it serves; it lives beside the
+// line walk it is made of.
+bool SharesVertex(const TriMesh& mesh, const std::vector<double>& face_angle,
+                  int e, int other) {
+  const auto a = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+  const auto b = mesh.halfedge_handle(TriMesh::EdgeHandle(other), 0);
+  for (auto ha : {a, mesh.opposite_halfedge_handle(a)}) {
+    const auto u = mesh.to_vertex_handle(
+        edge_across::LineEndArriving(mesh, face_angle, ha));
+    for (auto hb : {b, mesh.opposite_halfedge_handle(b)}) {
+      if (u == mesh.to_vertex_handle(
+                   edge_across::LineEndArriving(mesh, face_angle, hb))) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 }  // namespace ridgeline

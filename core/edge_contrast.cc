@@ -19,6 +19,7 @@
 #include "core/straight_lines.h"
 #include "core/tangent_ends.h"
 #include "core/trough_middles.h"
+#include "core/turning_sides.h"
 
 namespace ridgeline {
 namespace {
@@ -255,25 +256,6 @@ std::vector<int> SmoothTurning(const TriMesh& mesh,
   return out;
 }
 
-}  // namespace
-
-bool SharesVertex(const TriMesh& mesh, const std::vector<double>& face_angle,
-                  int e, int other) {
-  const auto a = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
-  const auto b = mesh.halfedge_handle(TriMesh::EdgeHandle(other), 0);
-  for (auto ha : {a, mesh.opposite_halfedge_handle(a)}) {
-    const auto u = mesh.to_vertex_handle(LineEndArriving(mesh, face_angle, ha));
-    for (auto hb : {b, mesh.opposite_halfedge_handle(b)}) {
-      if (u == mesh.to_vertex_handle(LineEndArriving(mesh, face_angle, hb))) {
-        return true;
-      }
-    }
-  }
-  return false;
-}
-
-namespace {
-
 // The per-edge rules of ClassifyEdgeContrast, over one mesh.
 class EdgeJudge {
  public:
@@ -293,6 +275,7 @@ class EdgeJudge {
         noise_scaled_(rules.noise_scaled_floor),
         far_rims_(rules.far_rims),
         disk_rims_(rules.disk_rims),
+        turning_sides_(rules.turning_sides),
         min_cos_(std::cos(kAcrossMaxDeg * kRadPerDeg)),
         levels_(mesh, angle),
         amplitudes_(mesh, m.face_angle) {}
@@ -426,6 +409,11 @@ class EdgeJudge {
   // With far_rims, a rival across a plane (FarAcrossPlane) counts for
   // nothing either: a disk's rim sees its own far rim.
   bool StandsOut(int e, double a, const Neighbour (&side)[2]) const {
+    if (turning_sides_ && convexity_ != nullptr && Noisy(e) &&
+        TurnsOnBothSides(mesh_, angle_, m_.face_angle, *convexity_,
+                         face_.upper_rad, min_cos_, along_faces_, e, a, side)) {
+      return false;
+    }
     for (int k = 0; k < 2; ++k) {
       const Neighbour& n = side[k];
       if (n.edge < 0 || n.angle * face_.ratio <= a) continue;
@@ -486,6 +474,7 @@ class EdgeJudge {
   const bool noise_scaled_;
   const bool far_rims_;
   const bool disk_rims_;
+  const bool turning_sides_;
   const double min_cos_;
   // Each end's level once: a hub's spokes all ask for it.
   mutable NoiseLevels levels_;

@@ -186,6 +186,10 @@ struct ContrastRules {
   // round (a small disk's far side) makes no smooth-turning run (OnOwnRim,
   // disk_rims.h).
   bool disk_rims = false;
+  // On noisy ground, a contender whose surface turns its way on both sides
+  // over the next two parallel lines is a facet line, not crisp
+  // (turning_sides.h).
+  bool turning_sides = false;
   // With crease_lines: short straight crease lines whose ends lie on
   // theta_u-strong creases (crease_lines.h, ended lines).
   bool ended_lines = false;

@@ -158,7 +158,7 @@ TEST(NoiseSeedsTest, NoisyFamiliesOverEightSeeds) {
   ASSERT_TRUE(seeds.ok()) << seeds.status();
   PrintNoiseSeedTable(*seeds, std::cout);
   ASSERT_EQ(seeds->seeds.size(), std::size(kNoiseSeeds));
-  EXPECT_GE(seeds->noisy_mean_f1, 0.9814);  // Ratchet; target 0.985.
+  EXPECT_GE(seeds->noisy_mean_f1, 0.9818);  // Ratchet; target 0.985.
   EXPECT_GE(seeds->noisy_worst_f1, 0.9760);
   EXPECT_GE(seeds->half_mean_f1, 0.9892);
   EXPECT_GE(seeds->half_mean_topology, 0.75);  // Ratchet; target 0.80.
