@@ -346,6 +346,18 @@ TEST(RulesTest, EveryRuleOffChangesSomeCase) {
     untested = RulesWithNoEffect(MidpointSubdivide(*crank).mesh,
                                  "crank.off split 1-to-4", untested);
   }
+  // turning_sides (core/turning_sides.h) changes no 1% fixture: its
+  // witness is the 5% noisy cylinder_48 at noise seed 1 (fixture k takes
+  // 1 + k), whose false facet line it removes.
+  uint64_t seed = 1;
+  for (const Fixture& f : CadFixtures()) {
+    if (untested.empty()) break;
+    if (f.name == "cylinder_48") {
+      const Fixture noisy = WithNormalNoise(f, 0.05, seed);
+      untested = RulesWithNoEffect(noisy.mesh, noisy.name, untested);
+    }
+    ++seed;
+  }
   for (const DetectOptions::NamedRule* r : untested) {
     ADD_FAILURE() << r->name
                   << " changes no case of the suite nor the meshes outside it";
