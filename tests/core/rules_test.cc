@@ -196,10 +196,11 @@ struct RuleWitness {
   const char* rule;
   // A file under RIDGELINE_TEST_DATA_DIR ("/..."), else a suite case
   // (BuildAccuracySuite's names), else a CAD fixture (CadFixtures) under
-  // kNoiseAmplitudes[0] of normal noise at `seed`.
+  // normal noise of `amplitude` (0: kNoiseAmplitudes[0]) at `seed`.
   const char* mesh;
-  bool split = false;  // The file split 1-to-4 (MidpointSubdivide).
-  uint64_t seed = 0;   // 0: no noise.
+  bool split = false;    // The file split 1-to-4 (MidpointSubdivide).
+  uint64_t seed = 0;     // 0: no noise.
+  double amplitude = 0;  // Relative to the fixture's size, as WithNormalNoise.
 };
 const RuleWitness kWitnesses[] = {
     {"crisp_seeds", "chamfer10_n8"},
@@ -309,6 +310,10 @@ const RuleWitness kWitnesses[] = {
     {"bead_bands", "/cad_holdout13/saddle_clamp_angle20.stl"},
     {"crease_sides", "/cad_holdout13/thrust_washer_angle20.stl"},
     {"clean_turned_ends", "/cad_holdout13/thrust_washer_coarse.stl"},
+    // turning_sides changes no 1% fixture: the 5% noisy cylinder_48 (the
+    // eleventh CAD fixture: seed 1 + 10, as RunNoiseAmplitudes numbers
+    // them), whose false facet line it removes.
+    {"turning_sides", "cylinder_48", false, 11, 0.05},
     // Under 1% noise (noise_amplitudes.h). With corner_lines
     // (core/line_corners.h) noise_scaled_floor changes no fixture of the
     // default seed, so the seed is of kNoiseSeeds' second run (seed 1,
@@ -333,6 +338,7 @@ std::string WitnessName(const RuleWitness& w) {
   std::string name = w.mesh;
   if (w.split) name += " split 1-to-4";
   if (w.seed != 0) name += " noise seed " + std::to_string(w.seed);
+  if (w.amplitude != 0) name += " amplitude " + std::to_string(w.amplitude);
   return name;
 }
 
@@ -350,7 +356,9 @@ class WitnessMeshes {
     if (w.seed != 0) {
       for (const Fixture& f : CadFixtures()) {
         if (f.name == w.mesh) {
-          return WithNormalNoise(f, kNoiseAmplitudes[0], w.seed).mesh;
+          const double amplitude =
+              w.amplitude != 0 ? w.amplitude : kNoiseAmplitudes[0];
+          return WithNormalNoise(f, amplitude, w.seed).mesh;
         }
       }
       return absl::NotFoundError(w.mesh);
