@@ -21,6 +21,7 @@ add_library(ridgeline_core
   detect.cc
   detect_and_match.cc
   detect_options.cc
+  detection_result.cc
   edge_across.cc
   chamfer_bands.cc
   chord_flats.cc

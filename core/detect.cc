@@ -569,22 +569,6 @@ absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
 
 }  // namespace
 
-const char* CornerKindName(CornerKind kind) {
-  switch (kind) {
-    case CornerKind::kTip:
-      return "tip";
-    case CornerKind::kTerminus:
-      return "terminus";
-    case CornerKind::kTurn:
-      return "turn";
-    case CornerKind::kJunction:
-      return "junction";
-    case CornerKind::kOpenEnd:
-      return "open_end";
-  }
-  return "unknown";
-}
-
 absl::StatusOr<DetectionResult> DetectFeatures(const MeshArrays& arrays,
                                                const DetectOptions& options,
                                                const RunControl& control) {
