@@ -262,17 +262,10 @@ class ConnectorSearch {
   // kept two (three creases would leave the fourth sector bent). kNone if
   // there is none. Not at a hub: its star would be scanned per line.
   int Partner(int v, int e, const Star& star) const {
-    if (edge_across::IsHub(mesh_, VertexHandle(v))) return kNone;
-    const auto [g, b] = LargestOther(v, e);
-    if (g == kNone || !Shallow(g)) return kNone;
-    const double a = TrueFaceAngle(mesh_, face_normal_, e);
-    const double rest = star.turning - a - b;
-    if (rest * kTrihedralSectorRatio > std::min(a, b)) return kNone;
-    const double defect = std::fabs(angle_defect_[v]);
-    if (defect < face_.Floor(kCrispMinDeg)) return kNone;
-    const double excess = SphericalExcess(a, star.angle[0], star.angle[1]);
-    const double tolerance = kTrihedralDefectTolerance * defect;
-    return excess > 0 && std::fabs(defect - excess) <= tolerance ? kNone : g;
+    const FlatSectors s = FlatSectorsAt(v, e, star);
+    if (s.g == kNone) return kNone;
+    const double excess = SphericalExcess(s.a, star.angle[0], star.angle[1]);
+    return ExcessMatches(excess, s.defect) ? kNone : s.g;
   }
 
   // The shallow edge g beside the line's edge e at an open end v (one
@@ -282,17 +275,36 @@ class ConnectorSearch {
   // kCrispMinDeg and within kTrihedralDefectTolerance of the excess of the
   // three face angles. kNone if there is none. Not at a hub.
   int OpenEndPartner(int v, int e, const Star& star) const {
-    if (edge_across::IsHub(mesh_, VertexHandle(v))) return kNone;
+    const FlatSectors s = FlatSectorsAt(v, e, star);
+    if (s.g == kNone) return kNone;
+    const double excess = SphericalExcess(s.a, s.b, star.angle[0]);
+    return ExcessMatches(excess, s.defect) ? s.g : kNone;
+  }
+
+  // What Partner and OpenEndPartner both ask first: the shallow strongest
+  // other edge g at v (not a hub) with e's angle a and g's b, where the
+  // rest of the star turns by at most 1 / kTrihedralSectorRatio of the
+  // lesser and |d| reaches kCrispMinDeg. g is kNone if any of it fails.
+  struct FlatSectors {
+    int g = kNone;
+    double a = 0, b = 0, defect = 0;
+  };
+  FlatSectors FlatSectorsAt(int v, int e, const Star& star) const {
+    if (edge_across::IsHub(mesh_, VertexHandle(v))) return {};
     const auto [g, b] = LargestOther(v, e);
-    if (g == kNone || !Shallow(g)) return kNone;
+    if (g == kNone || !Shallow(g)) return {};
     const double a = TrueFaceAngle(mesh_, face_normal_, e);
     const double rest = star.turning - a - b;
-    if (rest * kTrihedralSectorRatio > std::min(a, b)) return kNone;
+    if (rest * kTrihedralSectorRatio > std::min(a, b)) return {};
     const double defect = std::fabs(angle_defect_[v]);
-    if (defect < face_.Floor(kCrispMinDeg)) return kNone;
-    const double excess = SphericalExcess(a, b, star.angle[0]);
-    const double tolerance = kTrihedralDefectTolerance * defect;
-    return excess > 0 && std::fabs(defect - excess) <= tolerance ? g : kNone;
+    if (defect < face_.Floor(kCrispMinDeg)) return {};
+    return {g, a, b, defect};
+  }
+
+  // Is |d| within kTrihedralDefectTolerance of a positive excess?
+  static bool ExcessMatches(double excess, double defect) {
+    return excess > 0 &&
+           std::fabs(defect - excess) <= kTrihedralDefectTolerance * defect;
   }
 
   // The non-feature edge at v other than e with the largest true face
