@@ -126,6 +126,8 @@ ridgeline_add_test(cad_holdout13_test SOURCES cad_holdout13_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(cad_holdout14_test SOURCES cad_holdout14_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(cad_holdout15_test SOURCES cad_holdout15_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(turned_chamfers_test SOURCES turned_chamfers_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(chamfered_blocks_test SOURCES chamfered_blocks_test.cc
