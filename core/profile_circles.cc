@@ -107,7 +107,8 @@ class SideProfiles {
              const std::vector<uint8_t>& passed);
   bool Line(const Circle& circle, int s, std::array<double, 2>& dir) const;
   double Round(const Circle& circle, int s, const std::array<double, 2>& dir,
-               double fold, double* reach_out = nullptr) const;
+               double fold, double* reach_out = nullptr,
+               double* back_out = nullptr) const;
 
   static constexpr int kMaxValence = 64;
   const TriMesh& mesh_;
@@ -189,10 +190,11 @@ bool SideProfiles::Line(const Circle& circle, int s,
 // How side s's second ring turns off its line as a round's next facet ring
 // does: the same way as the circle's signed `fold`, by kCircleRoundShare
 // to kCircleFacetMaxRatio times it, from the line's far end. The largest
-// such turn, as a ratio to the fold; 0 when none turns so.
+// such turn, as a ratio to the fold; 0 when none turns so. `back_out`
+// (may be null): the largest turn the other way, as a ratio to the fold.
 double SideProfiles::Round(const Circle& circle, int s,
                            const std::array<double, 2>& dir, double fold,
-                           double* reach_out) const {
+                           double* reach_out, double* back_out) const {
   const double tolerance = std::sin(kProfileStraightDeg * kRadPerDeg);
   double reach = 0;
   std::vector<std::array<double, 2>> off;
@@ -208,7 +210,7 @@ double SideProfiles::Round(const Circle& circle, int s,
     }
   }
   if (reach_out != nullptr) *reach_out = reach;
-  double ratio = 0;
+  double ratio = 0, back = 0;
   for (const auto& q : off) {
     const std::array<double, 2> v = {q[0] - reach * dir[0],
                                      q[1] - reach * dir[1]};
@@ -220,7 +222,9 @@ double SideProfiles::Round(const Circle& circle, int s,
         std::fabs(turn) <= kCircleFacetMaxRatio * std::fabs(fold)) {
       ratio = std::max(ratio, std::fabs(turn) / std::fabs(fold));
     }
+    if (turn * fold < 0) back = std::max(back, std::fabs(turn / fold));
   }
+  if (back_out != nullptr) *back_out = back;
   return ratio;
 }
 
@@ -237,9 +241,32 @@ double SideProfiles::Round(const Circle& circle, int s,
 // chamfer; so is a rim whose wide side turns twice (a narrow flange face
 // beyond a 45-degree chamfer, its 90-degree edge one face across) and
 // whose narrow side is the chamfer, its other rim folding alike.
+//
+// Groove rims (docs/DETECTOR.md, "Profile circles"): under theta_u, a like
+// ring beyond one side only, that side more than kGrooveRimWidthRatio times
+// as wide as the other (`reach`), while the narrower side's far ring turns
+// back the other way by kCircleRoundShare to kCircleFacetMaxRatio times the
+// fold (`back`, Round's), is no round's ring. A round's strips are alike
+// in width and its next ring lies beyond its own strip, never beyond a side
+// much wider than the other; and no round turns back within one strip.
+// Here the narrower side is a face between two creases of opposite sense,
+// a groove's flank, and the wide side a face up to the next feature (a
+// run-out groove's 30-degree flank, 1.2 long, rising onto a coarse bolt's
+// 9.6-long bar strip that ends at its 30-degree thread chamfer).
 bool RoundRing(const std::array<double, 2>& ratio,
-               const std::array<double, 2>& reach, bool steep_fold) {
-  if (!steep_fold) return ratio[0] > 0 || ratio[1] > 0;
+               const std::array<double, 2>& reach,
+               const std::array<double, 2>& back, bool steep_fold) {
+  if (!steep_fold) {
+    for (int s = 0; s < 2; ++s) {
+      if (ratio[s] > 0 && ratio[1 - s] == 0 &&
+          reach[s] > kGrooveRimWidthRatio * reach[1 - s] &&
+          back[1 - s] >= kCircleRoundShare &&
+          back[1 - s] <= kCircleFacetMaxRatio) {
+        return false;
+      }
+    }
+    return ratio[0] > 0 || ratio[1] > 0;
+  }
   for (int s = 0; s < 2; ++s) {
     if (ratio[s] >= kSteepTangentRatio && reach[s] <= reach[1 - s]) return true;
   }
@@ -285,11 +312,11 @@ bool SideProfiles::Judge(const std::vector<HalfedgeHandle>& loop,
   if (std::fabs(fold) < kProfileMinDeg * kRadPerDeg || (steep_fold && !steep)) {
     return false;
   }
-  std::array<double, 2> reach = {0, 0};
+  std::array<double, 2> reach = {0, 0}, back = {0, 0};
   const std::array<double, 2> ratio = {
-      Round(circle, 0, dir[0], fold, &reach[0]),
-      Round(circle, 1, dir[1], fold, &reach[1])};
-  return !RoundRing(ratio, reach, steep_fold);
+      Round(circle, 0, dir[0], fold, &reach[0], &back[0]),
+      Round(circle, 1, dir[1], fold, &reach[1], &back[1])};
+  return !RoundRing(ratio, reach, back, steep_fold);
 }
 
 // The profile rule's walk (CircleWalk's Rule). The first step turns least

@@ -114,6 +114,9 @@ inline constexpr double kProfileChordDeg = 0.5;
 inline constexpr double kProfileOnCircle = 1e-3;
 inline constexpr double kProfileStraightDeg = 0.5;
 inline constexpr double kProfileMinDeg = 5.0;
+// A groove rim's wide side against its flank (profile_circles.cc,
+// RoundRing): a round's strips are alike, within a factor 2 of each other.
+inline constexpr double kGrooveRimWidthRatio = 2.0;
 // Halfway, in ratio, between a chamfer's other rim (folding alike, 1) and a
 // round's first full ring beyond its tangent ring (twice, 2): sqrt(2).
 inline constexpr double kSteepTangentRatio = 1.4142135623730951;

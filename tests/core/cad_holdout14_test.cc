@@ -57,7 +57,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"gear_rack", 1.0, 0},   {"impeller", 1.0, 0},
     {"spanner", 0.9964, 0},  {"turnbuckle", 0.9987, 8},
     {"pump_cover", 1.0, 0},  {"hex_key", 0.9140, 0},
-    {"wing_nut", 0.9943, 0}, {"u_bolt", 0.9864, 0},
+    {"wing_nut", 0.9943, 0}, {"u_bolt", 1.0, 0},
 };
 
 struct StyleFigures {
@@ -115,13 +115,14 @@ TEST(CadHoldout14Test, EdgeF1HoldsItsRatchets) {
   // (and at coarse, the 30-40-degree end-chamfer curves); on the wing
   // nut's four meshes, the 31-39-degree creases across the wings' thin
   // tops; on three spanner meshes, the short 15-31-degree edges where the
-  // handle's chamfers run into the end ring's; on the coarse U-bolt, the
-  // 30-degree circles where the run-out grooves' flanks meet the bar; and
-  // on the turnbuckle's mid15 mesh a false line along a side bar's flat
-  // face (8 edges).
-  EXPECT_GE(f.pooled.F1(), 0.9914);
+  // handle's chamfers run into the end ring's; and on the turnbuckle's
+  // mid15 mesh a false line along a side bar's flat face (8 edges). The
+  // coarse U-bolt's 30-degree groove rims, lost at first, are profile
+  // circles since session 19 (core/profile_circles.cc, groove rims):
+  // pooled 0.9924, coarse 0.9565.
+  EXPECT_GE(f.pooled.F1(), 0.9924);
   EXPECT_GE(chordal.score.F1(), 0.9980);
-  EXPECT_GE(coarse.score.F1(), 0.9420);
+  EXPECT_GE(coarse.score.F1(), 0.9565);
   EXPECT_GE(angle20.score.F1(), 0.9965);
   EXPECT_GE(fine10.score.F1(), 0.9904);
   EXPECT_GE(mid15.score.F1(), 0.9911);

@@ -276,5 +276,51 @@ TEST(ProfileCirclesTest, ASteepRoundsFacetRingsAreNone) {
   EXPECT_TRUE(Found(tube, m).empty());
 }
 
+// Groove rims: a bolt's leg (radius 4, 16 chords) with a run-out groove
+// (bottom radius 3.4, 1 long) whose flank rises at 30 degrees, 1.2 long,
+// onto a bar strip of `bar` up to a 30-degree thread chamfer (the coarse
+// U-bolt of tests/data/cad_holdout14). The groove's rim has the chamfer's
+// foot beyond the bar, turning the same way by as much (as a round's next
+// ring does), but the bar is more than twice as wide as the flank, and the
+// flank's far ring (the groove's bottom) turns back: a circle, whole and
+// split 1-to-4. A bar no wider than twice the flank could be a round's
+// strip: the rim is none, as before.
+TEST(ProfileCirclesTest, AGroovesRimBesideAWideBarIsOne) {
+  const int k = 16;
+  const double rise = 0.6 / std::tan(30 * kRadPerDeg);
+  for (double bar : {9.6, 2.0}) {
+    const double top = 1 + rise + bar;
+    const MeshArrays whole =
+        Revolved({{3.4, 0},
+                  {3.4, 1},
+                  {4, 1 + rise},
+                  {4, top},
+                  {3.6, top + 0.4 / std::tan(30 * kRadPerDeg)}},
+                 {0, 0, 0, 0, 0}, k);
+    const TriMesh mesh = ToTriMesh(whole);
+    const MeshMeasures m = ComputeMeasures(mesh, {}).value();
+    const std::vector<int> found = Found(mesh, m);
+    const std::vector<int> rim = Ring(mesh, 2, k);
+    for (int e : rim) {
+      EXPECT_LT(m.face_angle[e], kUpper);
+      EXPECT_EQ(std::binary_search(found.begin(), found.end(), e), bar > 3)
+          << bar;
+    }
+    // The groove's bottom circle is one either way.
+    const std::vector<int> bottom = Ring(mesh, 1, k);
+    EXPECT_TRUE(
+        std::includes(found.begin(), found.end(), bottom.begin(), bottom.end()))
+        << bar;
+    if (bar < 3) continue;
+    const SubdividedMesh x4 = MidpointSubdivide(whole);
+    const TriMesh split = ToTriMesh(x4.mesh);
+    const MeshMeasures ms = ComputeMeasures(split, {}).value();
+    const std::vector<int> split_found = Found(split, ms);
+    const std::vector<int> halves = SplitRing(split, x4, 2, k);
+    EXPECT_TRUE(std::includes(split_found.begin(), split_found.end(),
+                              halves.begin(), halves.end()));
+  }
+}
+
 }  // namespace
 }  // namespace ridgeline
