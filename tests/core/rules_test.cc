@@ -304,10 +304,12 @@ const RuleWitness kWitnesses[] = {
     // its two cross-holed flats (holed_flats).
     {"cornered_folds", "/cad_holdout13/hex_standoff_angle20.stl"},
     {"holed_flats", "/cad_holdout13/hex_standoff_angle20.stl"},
-    // The clamp's bead top lines (bead_bands), the angle20 washer's
-    // groove-chamfer crease vertices (crease_sides) and the coarse washer's
-    // chamfer arcs at the grooves' corners (clean_turned_ends).
-    {"bead_bands", "/cad_holdout13/saddle_clamp_angle20.stl"},
+    // The clamp's bead top lines (bead_bands; on the fine10 mesh: on the
+    // angle20 one, profile circles' groove rims find them too since
+    // session 19), the angle20 washer's groove-chamfer crease vertices
+    // (crease_sides) and the coarse washer's chamfer arcs at the grooves'
+    // corners (clean_turned_ends).
+    {"bead_bands", "/cad_holdout13/saddle_clamp_fine10.stl"},
     {"crease_sides", "/cad_holdout13/thrust_washer_angle20.stl"},
     {"clean_turned_ends", "/cad_holdout13/thrust_washer_coarse.stl"},
     // turning_sides changes no 1% fixture: the 5% noisy cylinder_48 (the
