@@ -141,14 +141,19 @@ SidesFit FitSides(const TriMesh& mesh, const MeshMeasures& m, int edge) {
     across = -across;
   }
   out.end_dip = M_PI / 2;
-  for (const auto& [end, on] : {std::pair{a, a_on}, std::pair{b, b_on}}) {
+  for (int i = 0; i < 2; ++i) {
+    const int end = i == 0 ? a : b, on = i == 0 ? a_on : b_on;
     const Vec3 d = Point(mesh, on) - Point(mesh, end);
     const double dist = d.norm();
-    const double dip =
+    out.dip[i] =
         dist > 0
             ? std::asin(std::min(1.0, std::fabs(OpenMesh::dot(d, n)) / dist))
             : 0;
-    out.end_dip = std::min(out.end_dip, dip);
+    out.end_dip = std::min(out.end_dip, out.dip[i]);
+    out.on_edge[i] =
+        mesh.edge_handle(mesh.find_halfedge(TriMesh::VertexHandle(end),
+                                            TriMesh::VertexHandle(on)))
+            .idx();
   }
   Side sides[2];
   int seen[kMaxPoints], n_seen = 0;

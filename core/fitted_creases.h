@@ -62,6 +62,11 @@ struct SidesFit {
   // plane through the edge whose normal is its faces' mean normal (where
   // the edge's line leaves the surface at an end; core/smooth_folds.h).
   double end_dip = 0;
+  // At each end (the edge's halfedge 0's from-vertex first): the going-on
+  // point's slope out of that plane (radians) and the going-on edge (-1
+  // when not fitted).
+  double dip[2] = {0, 0};
+  int on_edge[2] = {-1, -1};
 };
 
 // Cost: O(valence of the edge's ends).

@@ -64,14 +64,20 @@ inline constexpr double kFoldMaxResidual = 0.02;
 // the mean of its faces' normals) more steeply than its face angle at
 // both ends (the edge is the whole line, corner to corner) is not judged:
 // its fit is no evidence of a smooth fold. One end is not enough: a facet
-// line of a bore ends at the bore's rim too (the Delaunay grooved sleeve of
-// cad_holdout5, whose bore folds this rule then leaves to revolved_folds).
+// line of a bore ends at the bore's rim too. An end whose going-on edge is
+// an edge of the piece judged is no corner either: the line goes on
+// through it on the same surface, as the chords of a ring of facet folds
+// round the Delaunay grooved sleeve of cad_holdout5 do, each turning 22.5
+// degrees out of the last one's plane (more than its 8-degree fold).
 
 // Does `edge` fold smoothly, by m.face_angle (the true face angles) under
-// `max_rad`? With `cornered`, not where its line leaves it at a corner.
-// O(valence of its ends).
+// `max_rad`? With `cornered`, not where its line leaves it at a corner at
+// both ends; an end whose going-on edge is an edge of `line` (the grown
+// piece the edge is judged in; null: the edge alone) is no corner.
+// O(valence of its ends + the length of `line` at a cornered end).
 bool FoldsSmoothly(const TriMesh& mesh, const MeshMeasures& m, int edge,
-                   double max_rad, bool cornered);
+                   double max_rad, bool cornered,
+                   const std::vector<int>* line = nullptr);
 
 // Do at least kFoldCurveShare of `edges` (not empty) fold smoothly?
 // O(edges * valence).

@@ -97,11 +97,8 @@ const BackedUpRule kBackedUp[] = {
      "/cad_holdout/domed_cylinder_typical.stl"},
     {"apart_strong_neighbours", "revolved_folds",
      "/cad_holdout3/tapered_spindle_gmsh.stl"},
-    // The sleeve's bore folds end at the groove's rims: cornered_folds
-    // (core/smooth_folds.h) leaves them unjudged, so they are dropped only
-    // with it off.
     {"smooth_folds", "revolved_folds",
-     "/cad_holdout5/grooved_sleeve_delaunay.stl", "cornered_folds"},
+     "/cad_holdout5/grooved_sleeve_delaunay.stl"},
     {"far_rims", "profile_circles", "export_boss_48_k4_c60_x4"},
     // sector_corners (core/sector_corners.h) asks of any three to six
     // creases of 30 degrees or more what trihedral corners ask of exactly

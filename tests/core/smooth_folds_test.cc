@@ -156,6 +156,71 @@ TEST(SmoothFoldsTest, AFlatsBoundaryEndingAtCornersIsNoSmoothFold) {
   EXPECT_EQ(cornered, 0);
 }
 
+// The connected components of the graph `edges` make.
+std::vector<std::vector<int>> Pieces(const TriMesh& mesh,
+                                     const std::vector<int>& edges) {
+  std::map<int, std::vector<int>> at;  // Vertex -> its edges of `edges`.
+  auto ends = [&](int e) {
+    const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    return std::array<int, 2>{mesh.from_vertex_handle(h).idx(),
+                              mesh.to_vertex_handle(h).idx()};
+  };
+  for (int e : edges) {
+    for (int v : ends(e)) at[v].push_back(e);
+  }
+  std::vector<std::vector<int>> pieces;
+  std::map<int, bool> seen;
+  for (int start : edges) {
+    if (seen[start]) continue;
+    std::vector<int> piece, stack = {start};
+    seen[start] = true;
+    while (!stack.empty()) {
+      const int e = stack.back();
+      stack.pop_back();
+      piece.push_back(e);
+      for (int v : ends(e)) {
+        for (int f : at[v]) {
+          if (!seen[f]) seen[f] = true, stack.push_back(f);
+        }
+      }
+    }
+    pieces.push_back(piece);
+  }
+  return pieces;
+}
+
+// tests/data/cad_holdout5's Delaunay grooved sleeve: rings of 8-degree
+// facet folds (16 chords of a circle of radius 17) where no B-rep edge is.
+// Each chord's line goes on into the next chord, out of its plane by the
+// polygon's turn (22.5 degrees, more than the fold): judged alone,
+// cornered_folds takes both its ends for corners and leaves it unjudged;
+// judged in the piece of smooth folds it belongs to, the next chord is the
+// line going on, and the piece folds smoothly as without the rule.
+TEST(SmoothFoldsTest, ARingOfFacetFoldsIsNoCorneredLine) {
+  const TruthMesh t = ReadTruthMesh("/cad_holdout5/grooved_sleeve_delaunay");
+  const MeshMeasures m = *ComputeMeasures(t.mesh, {});
+  std::vector<int> folds;
+  for (TriMesh::EdgeHandle e : t.mesh.edges()) {
+    const double deg = m.face_angle[e.idx()] / kRadPerDeg;
+    if (t.sharp[e.idx()] || deg < 5 || deg >= 20) continue;
+    if (FoldsSmoothly(t.mesh, m, e.idx(), kThetaU, false)) {
+      folds.push_back(e.idx());
+    }
+  }
+  // The rings: pieces of eight chords or more that cornered_folds leaves
+  // unjudged edge by edge.
+  int rings = 0;
+  for (const std::vector<int>& piece : Pieces(t.mesh, folds)) {
+    int alone = 0;
+    for (int e : piece) alone += FoldsSmoothly(t.mesh, m, e, kThetaU, true);
+    if (piece.size() < 8 || alone > 0) continue;
+    ++rings;
+    EXPECT_TRUE(SmoothFoldAlong(t.mesh, m, piece, kThetaU, true))
+        << piece.size();
+  }
+  EXPECT_GE(rings, 3);
+}
+
 TEST(SmoothFoldsTest, ACreaseAmongFoldingFacetsIsNoSmoothFold) {
   for (double crease_deg : {12.0, 20.0, 30.0, 38.0}) {
     const TriMesh mesh = ToTriMesh(Roof(std::tan(DegToRad(crease_deg) / 2)));
