@@ -23,6 +23,9 @@ class FaceSets {
     while (parent_[f] != f) f = parent_[f] = parent_[parent_[f]];
     return f;
   }
+  // A face of f's set no later than f (f itself only at its root), so
+  // numbered before f in a pass in face order.
+  uint32_t Parent(uint32_t f) const { return parent_[f]; }
   // The smaller root wins, so a set's root is its first face.
   // True when a and b were in two sets.
   bool Join(uint32_t a, uint32_t b) {
@@ -153,7 +156,7 @@ void JoinUnlinkedPairs(const IntakeMesh& intake, const Cuts& cuts,
   }
 }
 
-double FaceArea(const MeshArrays& mesh, uint32_t f) {
+inline double FaceArea(const MeshArrays& mesh, uint32_t f) {
   const auto& t = mesh.triangles[f];
   const auto& a = mesh.positions[t[0]];
   const auto& b = mesh.positions[t[1]];
@@ -236,12 +239,13 @@ void NumberPatches(const MeshArrays& mesh, const Represented& rep,
     if (r != f) {
       p = graph.face_patch[r];
     } else {
-      const uint32_t root = sets.Find(f);
-      if (root == f) {
+      // f's parent is an earlier face of its set, numbered already: no Find.
+      const uint32_t up = sets.Parent(f);
+      if (up == f) {
         p = static_cast<int32_t>(graph.patches.size());
         graph.patches.emplace_back();
       } else {
-        p = graph.face_patch[root];  // Roots come first.
+        p = graph.face_patch[up];
       }
     }
     graph.face_patch[f] = p;
@@ -254,23 +258,39 @@ void NumberPatches(const MeshArrays& mesh, const Represented& rep,
 // pass over the faces that adds up their VolumeTerm6 (the signed volume
 // DescribeFeatures orients the edge signs by, core/feature_geometry.cc),
 // term for term in the same order: the corners are read once for both.
-void NumberWholeMesh(const MeshArrays& mesh, FaceSets& sets, PatchGraph& graph,
-                     double& volume6) {
-  graph.face_patch.assign(mesh.triangles.size(), -1);
+// The current patch's face count and area are held in locals, the same
+// additions in the same order as through its Patch, stored when the patch
+// changes: no store and reload per face.
+void NumberWholeMesh(const MeshArrays& mesh, const FaceSets& sets,
+                     PatchGraph& graph, double& volume6) {
+  const uint32_t n = static_cast<uint32_t>(mesh.triangles.size());
+  graph.face_patch.assign(n, -1);
   double sum = 0;
-  for (uint32_t f = 0; f < mesh.triangles.size(); ++f) {
-    const uint32_t root = sets.Find(f);
-    int32_t p;
-    if (root == f) {
-      p = static_cast<int32_t>(graph.patches.size());
-      graph.patches.emplace_back();
-    } else {
-      p = graph.face_patch[root];  // Roots come first.
+  int32_t cur = -1;
+  int64_t faces = 0;
+  double area = 0;
+  for (uint32_t f = 0; f < n; ++f) {
+    const uint32_t up = sets.Parent(f);  // As in NumberPatches.
+    const int32_t p = up == f ? static_cast<int32_t>(graph.patches.size())
+                              : graph.face_patch[up];
+    if (p != cur) {
+      if (cur >= 0) {
+        graph.patches[cur].faces = faces;
+        graph.patches[cur].area = area;
+      }
+      if (up == f) graph.patches.emplace_back();
+      cur = p;
+      faces = graph.patches[p].faces;
+      area = graph.patches[p].area;
     }
     graph.face_patch[f] = p;
-    ++graph.patches[p].faces;
-    graph.patches[p].area += FaceArea(mesh, f);
+    ++faces;
+    area += FaceArea(mesh, f);
     sum += VolumeTerm6(mesh, f);
+  }
+  if (cur >= 0) {
+    graph.patches[cur].faces = faces;
+    graph.patches[cur].area = area;
   }
   volume6 = sum;
 }
