@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <utility>
 
 #include "core/bounded_valence.h"
 #include "core/corner_stops.h"
@@ -21,10 +22,18 @@ std::vector<int> SortedSeeds(const TriMesh& mesh,
   for (int e : extra) {
     if (face_angle[e] > 0 && face_angle[e] < upper_rad) seeds.push_back(e);
   }
-  std::sort(seeds.begin(), seeds.end(), [&](int a, int b) {
-    if (face_angle[a] != face_angle[b]) return face_angle[a] > face_angle[b];
-    return EdgeBeforeByGeometry(mesh, a, b);
+  // Each seed's angle and geometry key made once, not at every comparison:
+  // the same order as EdgeBeforeByGeometry's.
+  std::vector<std::pair<double, EdgeGeometryKey>> keyed;
+  keyed.reserve(seeds.size());
+  for (int e : seeds) {
+    keyed.push_back({face_angle[e], EdgeGeometryKey::Of(mesh, e)});
+  }
+  std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first > b.first;
+    return a.second < b.second;
   });
+  for (size_t i = 0; i < keyed.size(); ++i) seeds[i] = keyed[i].second.edge;
   return seeds;
 }
 

@@ -6,19 +6,18 @@
 
 namespace ridgeline {
 
+EdgeGeometryKey EdgeGeometryKey::Of(const TriMesh& mesh, int e) {
+  const auto h = mesh.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+  const OpenMesh::Vec3d p = mesh.point(mesh.from_vertex_handle(h));
+  const OpenMesh::Vec3d q = mesh.point(mesh.to_vertex_handle(h));
+  // Sums, not halves: exact in either end order.
+  const OpenMesh::Vec3d m = p + q;
+  return {(q - p).sqrnorm(), {m[0], m[1], m[2]}, e};
+}
+
 bool EdgeBeforeByGeometry(const TriMesh& mesh, int a, int b) {
   if (a == b) return false;
-  const auto ha = mesh.halfedge_handle(TriMesh::EdgeHandle(a), 0);
-  const auto hb = mesh.halfedge_handle(TriMesh::EdgeHandle(b), 0);
-  const OpenMesh::Vec3d pa = mesh.point(mesh.from_vertex_handle(ha));
-  const OpenMesh::Vec3d qa = mesh.point(mesh.to_vertex_handle(ha));
-  const OpenMesh::Vec3d pb = mesh.point(mesh.from_vertex_handle(hb));
-  const OpenMesh::Vec3d qb = mesh.point(mesh.to_vertex_handle(hb));
-  const double la = (qa - pa).sqrnorm(), lb = (qb - pb).sqrnorm();
-  if (la != lb) return la > lb;
-  // Sums, not halves: exact in either end order.
-  const OpenMesh::Vec3d ma = pa + qa, mb = pb + qb;
-  return std::tie(ma[0], ma[1], ma[2], a) < std::tie(mb[0], mb[1], mb[2], b);
+  return EdgeGeometryKey::Of(mesh, a) < EdgeGeometryKey::Of(mesh, b);
 }
 
 namespace {

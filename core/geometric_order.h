@@ -1,6 +1,9 @@
 #ifndef RIDGELINE_CORE_GEOMETRIC_ORDER_H_
 #define RIDGELINE_CORE_GEOMETRIC_ORDER_H_
 
+#include <array>
+#include <tuple>
+
 #include "core/tri_mesh.h"
 
 namespace ridgeline {
@@ -14,6 +17,23 @@ namespace ridgeline {
 // was split lie in the same place). Length first because a rotation keeps
 // it to the last bits while it reorders the coordinates. O(1).
 bool EdgeBeforeByGeometry(const TriMesh& mesh, int a, int b);
+
+// EdgeBeforeByGeometry's order as a key: Of(mesh, a) < Of(mesh, b) exactly
+// when EdgeBeforeByGeometry(mesh, a, b), which is defined by it. A sort of
+// many edges makes each edge's key once instead of reading both edges' ends
+// at every comparison.
+struct EdgeGeometryKey {
+  double length2 = 0;           // Squared length.
+  std::array<double, 3> mid{};  // The sum of the two ends.
+  int edge = -1;
+
+  static EdgeGeometryKey Of(const TriMesh& mesh, int e);
+  bool operator<(const EdgeGeometryKey& o) const {
+    if (length2 != o.length2) return length2 > o.length2;
+    return std::tie(mid[0], mid[1], mid[2], edge) <
+           std::tie(o.mid[0], o.mid[1], o.mid[2], o.edge);
+  }
+};
 
 // The same for vertices, by what a rotation keeps: fewer edges first, then
 // the longer longest edge, the shorter shortest edge, then position by x,
