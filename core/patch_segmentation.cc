@@ -13,27 +13,33 @@
 namespace ridgeline {
 namespace {
 
-// Disjoint sets over faces, joined with path halving.
+// Disjoint sets over faces, each face's parent an earlier face of its set
+// (so a set's root is its first face), joined by Rem's algorithm.
 class FaceSets {
  public:
   explicit FaceSets(size_t n) : parent_(n) {
     std::iota(parent_.begin(), parent_.end(), uint32_t{0});
   }
-  uint32_t Find(uint32_t f) {
-    while (parent_[f] != f) f = parent_[f] = parent_[parent_[f]];
-    return f;
-  }
   // A face of f's set no later than f (f itself only at its root), so
   // numbered before f in a pass in face order.
   uint32_t Parent(uint32_t f) const { return parent_[f]; }
-  // The smaller root wins, so a set's root is its first face.
-  // True when a and b were in two sets.
+  // True when a and b were in two sets. Rem's union with splicing: both
+  // paths are climbed at once, the face with the later parent each step
+  // taking the other's parent, until the parents meet (one set) or a root
+  // takes the other's parent (the sets joined, the smaller root winning).
+  // Each step keeps every parent at or before its face and moves a face
+  // only within the set the two are joined into, so the sets are any
+  // union's of the same pairs; it reads and writes fewer parents than two
+  // finds with path halving.
   bool Join(uint32_t a, uint32_t b) {
-    a = Find(a);
-    b = Find(b);
-    if (a == b) return false;
-    parent_[std::max(a, b)] = std::min(a, b);
-    return true;
+    while (parent_[a] != parent_[b]) {
+      if (parent_[a] < parent_[b]) std::swap(a, b);
+      const uint32_t up = parent_[a];
+      parent_[a] = parent_[b];
+      if (up == a) return true;
+      a = up;
+    }
+    return false;
   }
 
  private:
