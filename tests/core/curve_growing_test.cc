@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/angles.h"
+#include "core/geometric_order.h"
 #include "core/measures.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -59,6 +60,12 @@ TEST(SortedSeedsTest, LargestFirstTiesByGeometryNotIndex) {
   const std::vector<int> seeds = SortedSeeds(mesh, m->face_angle, 0.1);
   for (size_t i = 1; i < seeds.size(); ++i) {
     EXPECT_GE(m->face_angle[seeds[i - 1]], m->face_angle[seeds[i]]);
+  }
+  // Sorted by keys made once, in EdgeBeforeByGeometry's order among ties.
+  const std::vector<int> rim = SortedSeeds(mesh, m->face_angle, 1.5);
+  ASSERT_EQ(rim.size(), 36u);
+  for (size_t i = 1; i < rim.size(); ++i) {
+    EXPECT_TRUE(EdgeBeforeByGeometry(mesh, rim[i - 1], rim[i])) << i;
   }
 }
 
