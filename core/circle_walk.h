@@ -103,15 +103,23 @@ std::vector<std::vector<int>> WalkCircles(
 // The edges whose face angle is at least `min_rad` and under `max_rad`,
 // ascending: with min_rad at or under a walk's own start angle, every edge
 // it may start from (WalkCircles' `starts`). One pass over the edges, which
-// the uniform circles and the profile circles and arcs then share.
+// the uniform circles and the profile circles and arcs then share; or,
+// when `among` is given (ascending, holding every such edge), a pass over
+// those alone.
 inline std::vector<int> WalkStarts(const std::vector<double>& face_angle,
-                                   double min_rad, double max_rad) {
+                                   double min_rad, double max_rad,
+                                   const std::vector<int>* among = nullptr) {
   std::vector<int> starts;
-  const int n_edges = static_cast<int>(face_angle.size());
-  for (int e = 0; e < n_edges; ++e) {
+  const auto take = [&](int e) {
     const double a = face_angle[e];
     if (a >= min_rad && a < max_rad) starts.push_back(e);
+  };
+  if (among != nullptr) {
+    for (int e : *among) take(e);
+    return starts;
   }
+  const int n_edges = static_cast<int>(face_angle.size());
+  for (int e = 0; e < n_edges; ++e) take(e);
   return starts;
 }
 

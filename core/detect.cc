@@ -132,10 +132,14 @@ void AddUniformCircles(const TriMesh& mesh, const MeshMeasures& measures,
                        EdgeJudgement& j) {
   const bool uniform = rules.crisp_seeds && rules.uniform_circles;
   const bool profile = rules.crisp_seeds && rules.profile_circles;
-  // The edges any of the walks may start from, found in one pass.
-  const std::vector<int> starts = WalkStarts(
-      measures.face_angle,
-      std::min(kCircleMinDeg, kProfileStartDeg) * kRadPerDeg, max_rad);
+  // The edges any of the walks may start from, found in one pass: among the
+  // edges local noise found not flat where it listed them, as no stage
+  // since has changed a face angle (flattening comes after the walks).
+  static_assert(kNoiseFlatDeg <= std::min(kCircleMinDeg, kProfileStartDeg));
+  const std::vector<int> starts =
+      WalkStarts(measures.face_angle,
+                 std::min(kCircleMinDeg, kProfileStartDeg) * kRadPerDeg,
+                 max_rad, j.noise.not_flat_known ? &j.noise.not_flat : nullptr);
   if (uniform) {
     std::vector<uint8_t> skip(mesh.n_edges(), 0);
     if (j.noisy()) {

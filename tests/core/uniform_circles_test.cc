@@ -15,6 +15,7 @@
 #include "core/angles.h"
 #include "core/detect.h"
 #include "core/edge_contrast.h"
+#include "core/local_noise.h"
 #include "core/measures.h"
 #include "core/mesh_file_reader.h"
 #include "core/profile_circles.h"
@@ -108,6 +109,17 @@ TEST(UniformCirclesTest, SharedStartsFindTheSameLoops) {
   const std::vector<int> starts =
       WalkStarts(m.face_angle,
                  std::min(kCircleMinDeg, kProfileStartDeg) * kRadPerDeg, upper);
+  // Read among a list holding them all (local noise's not-flat edges),
+  // the same starts.
+  std::vector<int> not_flat;
+  for (int e = 0; e < static_cast<int>(m.face_angle.size()); ++e) {
+    if (!(m.face_angle[e] < DegToRad(kNoiseFlatDeg))) not_flat.push_back(e);
+  }
+  ASSERT_LT(not_flat.size(), m.face_angle.size());
+  EXPECT_EQ(WalkStarts(m.face_angle,
+                       std::min(kCircleMinDeg, kProfileStartDeg) * kRadPerDeg,
+                       upper, &not_flat),
+            starts);
   const std::vector<std::vector<int>> all =
       UniformCircles(mesh, m, m.face_angle, {}, upper);
   ASSERT_EQ(all.size(), 1u);
