@@ -33,6 +33,7 @@ add_library(ridgeline_core
   fitted_creases.cc
   lone_crease.cc
   overfolded_runs.cc
+  bent_runs.cc
   feature_geometry.cc
   feature_matching.cc
   feature_topology.cc

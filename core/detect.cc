@@ -283,6 +283,7 @@ ContrastRules ContrastRulesOf(const DetectOptions::Rules& rules) {
   c.chamfer_bands = rules.ended_lines && rules.chamfer_bands;
   c.bead_bands = c.chamfer_bands && rules.bead_bands;
   c.overfolded_runs = rules.smooth_turning && rules.overfolded_runs;
+  c.bent_runs = rules.smooth_turning && rules.bent_runs;
   c.trough_middles = rules.trough_middles;
   c.tangent_ends = rules.smooth_turning && rules.tangent_ends;
   return c;

@@ -66,6 +66,7 @@ const DetectOptions::NamedRule kRuleFields[] = {
     {"far_rims", &Rules::far_rims},
     {"disk_rims", &Rules::disk_rims},
     {"overfolded_runs", &Rules::overfolded_runs},
+    {"bent_runs", &Rules::bent_runs},
     {"trough_middles", &Rules::trough_middles},
     {"tangent_ends", &Rules::tangent_ends},
     {"uniform_circles", &Rules::uniform_circles},

@@ -166,6 +166,10 @@ struct DetectOptions {
     // twice as far as the mesh's typical facet line is a prism's corner
     // line, not smooth-turning (core/overfolded_runs.h).
     bool overfolded_runs = true;
+    // With smooth_turning: an edge on a curved line that folds, and stands
+    // off its chord, three times as far as the line steps along is a bent
+    // prism's corner (a hex key's), not smooth-turning (core/bent_runs.h).
+    bool bent_runs = true;
     // With smooth_turning: a clean middle folding at most 1 / sqrt(2) of both
     // its like neighbours (a turned part's chamfer line between the
     // chamfer's other line and a bore chamfer's) is no facet run's middle

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/angles.h"
+#include "core/bent_runs.h"
 #include "core/broad_flats.h"
 #include "core/crease_lines.h"
 #include "core/disk_rims.h"
@@ -576,6 +577,10 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
   if (rules.overfolded_runs) {
     DropOverfolded(candidates, angle, noisy_edge, face.upper_rad,
                    out.smooth_turning);
+  }
+  if (rules.bent_runs) {
+    DropBentRuns(mesh, candidates, angle, m.face_angle, noisy_edge,
+                 face.upper_rad, out.smooth_turning);
   }
   out.crisp = judge.Crisp(contenders);
   if (rules.crease_lines)

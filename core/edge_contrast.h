@@ -217,6 +217,10 @@ struct ContrastRules {
   // Smooth-turning edges folding and standing off their chords far beyond
   // the mesh's own facet lines are prism corners (overfolded_runs.h).
   bool overfolded_runs = false;
+  // Smooth-turning edges on a curved line folding and standing off their
+  // chords far beyond the line's own steps along are bent prisms' corners
+  // (bent_runs.h).
+  bool bent_runs = false;
   // A clean middle flatter than both its like neighbours is a chamfer's
   // line, no run's middle (trough_middles.h).
   bool trough_middles = false;

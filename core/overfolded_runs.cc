@@ -15,8 +15,8 @@ double Median(std::vector<double> values) {
   return *mid;
 }
 
-// Whole runs only: drops from `taken` (ascending) every edge with a side
-// not taken, until none is left so.
+}  // namespace
+
 void KeepWholeRuns(const std::vector<const RunCandidate*>& lines,
                    std::vector<int>& taken) {
   auto in = [&](int e) {
@@ -39,8 +39,6 @@ void KeepWholeRuns(const std::vector<const RunCandidate*>& lines,
     taken = std::move(kept);
   }
 }
-
-}  // namespace
 
 double FacetSagitta(double angle, double width) {
   return 0.5 * width * std::tan(0.25 * angle);

@@ -58,6 +58,12 @@ struct RunCandidate {
   double side_angle[2];
 };
 
+// Whole runs only: drops from `taken` (ascending edge indices) every line of
+// `lines` with a like line across it (`side`) not taken, until none is left
+// so; edges not in `lines` go too. O(rounds * lines * log).
+void KeepWholeRuns(const std::vector<const RunCandidate*>& lines,
+                   std::vector<int>& taken);
+
 // The sagitta of a facet line of fold `angle` between bands of `width`.
 double FacetSagitta(double angle, double width);
 

@@ -86,6 +86,7 @@ ridgeline_add_test(straight_lines_test SOURCES straight_lines_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(smooth_turning_test SOURCES smooth_turning_test.cc LIBS ridgeline_core)
 ridgeline_add_test(tangent_ends_test SOURCES tangent_ends_test.cc LIBS ridgeline_test_fixtures)
+ridgeline_add_test(bent_runs_test SOURCES bent_runs_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(trough_middles_test SOURCES trough_middles_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(corner_stops_test SOURCES corner_stops_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(designed_angles_test SOURCES designed_angles_test.cc LIBS ridgeline_core)

@@ -56,7 +56,7 @@ const std::vector<PartRatchet> kRatchets = {
     {"con_rod", 0.9875, 0},  {"tslot_profile", 1.0, 0},
     {"gear_rack", 1.0, 0},   {"impeller", 1.0, 0},
     {"spanner", 0.9964, 0},  {"turnbuckle", 0.9987, 8},
-    {"pump_cover", 1.0, 0},  {"hex_key", 0.9140, 0},
+    {"pump_cover", 1.0, 0},  {"hex_key", 0.9757, 0},
     {"wing_nut", 0.9943, 0}, {"u_bolt", 0.9864, 0},
 };
 
@@ -110,21 +110,24 @@ TEST(CadHoldout14Test, EdgeF1HoldsItsRatchets) {
   // Lost today (tests/data/cad_holdout14/README.md lists them): on every
   // connecting-rod mesh, the 30-degree rims and floor lines of both I-beam
   // pockets (long single mesh edges) and half of their 41-degree corner
-  // lines; on the hex key's fine10, mid15 and coarse meshes, the 60-degree
-  // corner lines of the revolved hexagon round the bend and along the legs
-  // (and at coarse, the 30-40-degree end-chamfer curves); on the wing
+  // lines; on the hex key's mid15 and coarse meshes, some 60-degree corner
+  // lines of the revolved hexagon round the bend and along the legs (and
+  // at coarse, the 30-40-degree end-chamfer curves); on the wing
   // nut's four meshes, the 31-39-degree creases across the wings' thin
   // tops; on three spanner meshes, the short 15-31-degree edges where the
   // handle's chamfers run into the end ring's; on the coarse U-bolt, the
   // 30-degree circles where the run-out grooves' flanks meet the bar; and
   // on the turnbuckle's mid15 mesh a false line along a side bar's flat
   // face (8 edges).
-  EXPECT_GE(f.pooled.F1(), 0.9914);
+  // Bent runs (core/bent_runs.h) found the hex key's corners round the
+  // bend: fine10 exact, mid15 0.895 -> 0.965, coarse 0.549 -> 0.731; pooled
+  // 0.9954, coarse 0.9538, fine10 0.9982, mid15 0.9951.
+  EXPECT_GE(f.pooled.F1(), 0.9954);
   EXPECT_GE(chordal.score.F1(), 0.9980);
-  EXPECT_GE(coarse.score.F1(), 0.9420);
+  EXPECT_GE(coarse.score.F1(), 0.9538);
   EXPECT_GE(angle20.score.F1(), 0.9965);
-  EXPECT_GE(fine10.score.F1(), 0.9904);
-  EXPECT_GE(mid15.score.F1(), 0.9911);
+  EXPECT_GE(fine10.score.F1(), 0.9982);
+  EXPECT_GE(mid15.score.F1(), 0.9951);
 }
 
 }  // namespace

@@ -268,6 +268,8 @@ const RuleWitness kWitnesses[] = {
     {"wide_fold_bands", "/cad_holdout7/flanged_bushing_graded.stl"},
     // The proportional socket screw's hex socket corner lines.
     {"overfolded_runs", "/cad_holdout8/socket_screw_proportional.stl"},
+    // The fine bent hex key's corner circles round the bend.
+    {"bent_runs", "/cad_holdout14/hex_key_fine10.stl"},
     // The strap's joggle bends, each beside the ramp's other bend going
     // back.
     {"unlike_sides", "/cad_holdout9/joggle_strap_curvature.stl"},
