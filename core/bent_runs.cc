@@ -23,6 +23,8 @@ using OpenMesh::VertexHandle;
 struct GoingOn {
   double turn = -1;
   int edge = -1;
+  // The axis the line turns about there (unit; zero when straight).
+  OpenMesh::Vec3d axis{0, 0, 0};
 };
 
 // How the line arriving at `end` from `from`, folding `a`, goes on there.
@@ -44,7 +46,12 @@ GoingOn EndTurning(const TriMesh& mesh, const std::vector<double>& angle,
                       mesh.point(VertexHandle(far)));
     if (c < min_cos) continue;
     const double turn = std::acos(std::min(1.0, c));
-    if (best.turn < 0 || turn < best.turn) best = {turn, g};
+    if (best.turn >= 0 && turn >= best.turn) continue;
+    OpenMesh::Vec3d axis =
+        OpenMesh::cross(mesh.point(v) - mesh.point(VertexHandle(from)),
+                        mesh.point(VertexHandle(far)) - mesh.point(v));
+    const double norm = axis.norm();
+    best = {turn, g, norm > 0 ? axis / norm : OpenMesh::Vec3d(0, 0, 0)};
   }
   return best;
 }
@@ -55,13 +62,19 @@ struct LineSteps {
   GoingOn end[2];
   double chord = 0;
 
-  // The line's step along, radians: its larger end turning; 0 when it
-  // does not go on at both ends (its own ends cut it at no tolerance) or
-  // turns by less than kMinBentDeg.
+  // The line's step along, radians: its larger end turning; 0 unless it
+  // goes on at both ends (its own ends cut it at no tolerance) and bends
+  // steadily, as an arc does: by kMinBentDeg or more, its ends' turnings
+  // within kSimilarRatio of each other and about axes within kAlongMaxDeg
+  // (walked from each end, an arc turns about opposite axes). Noise turns
+  // a straight line by a few degrees each way at random.
   double Step() const {
     const double step = std::max(end[0].turn, end[1].turn);
-    if (std::min(end[0].turn, end[1].turn) < 0 ||
-        step < kMinBentDeg * kRadPerDeg) {
+    const double least = std::min(end[0].turn, end[1].turn);
+    if (least < 0 || step < kMinBentDeg * kRadPerDeg ||
+        step > kSimilarRatio * least ||
+        -OpenMesh::dot(end[0].axis, end[1].axis) <
+            std::cos(kAlongMaxDeg * kRadPerDeg)) {
       return 0;
     }
     return step;
