@@ -13,6 +13,7 @@
 #include "core/far_rims.h"
 #include "core/measures.h"
 #include "core/straight_lines.h"
+#include "core/tangent_ends.h"
 #include "core/trihedral_corners.h"
 #include "core/true_face_angle.h"
 
@@ -67,7 +68,8 @@ class ConnectorSearch {
                   const std::vector<uint8_t>& feature,
                   const std::vector<int>& rank,
                   const std::vector<uint8_t>* noisy_vertex, bool junctions,
-                  bool pairs, bool far_rims, bool open_ends)
+                  bool pairs, bool far_rims, bool open_ends, bool planar_ends,
+                  bool round_rivals)
       : mesh_(mesh),
         crease_(crease),
         face_normal_(face_normal),
@@ -79,7 +81,9 @@ class ConnectorSearch {
         junctions_(junctions),
         pairs_(pairs),
         far_rims_(far_rims),
-        open_ends_(open_ends) {}
+        open_ends_(open_ends),
+        planar_ends_(planar_ends),
+        round_rivals_(round_rivals) {}
 
   // The connector's edges leaving v by halfedge h (from v to the far end,
   // ascending vertex order between the ends so each line is found once),
@@ -142,6 +146,7 @@ class ConnectorSearch {
                                       face_.upper_rad, true)) {
         continue;
       }
+      if (round_rivals_ && RoundRival(face_angle, e, a, n)) continue;
       return false;
     }
     return true;
@@ -160,6 +165,55 @@ class ConnectorSearch {
   }
 
  private:
+  // Is the rival n (across from e, whose face angle is a) a facet line of a
+  // round (round_rivals): beyond it, on its face away from e, a like line
+  // (face angles within kSimilarRatio) over a band within kBandWidthRatio of
+  // n's, such that the round, ending at e as at its tangent line, would make
+  // of e under 1 / kTangentEndRatio of a (tangent_ends.h: the band of width
+  // w beside n takes n's fold times w / (w + w'))?
+  bool RoundRival(const std::vector<double>& face_angle, int e, double a,
+                  const edge_across::Neighbour& n) const {
+    const auto g = mesh_.halfedge_handle(TriMesh::EdgeHandle(n.edge), 0);
+    const auto h = mesh_.halfedge_handle(TriMesh::EdgeHandle(e), 0);
+    const double len = mesh_.calc_edge_length(g);
+    if (!(len > 0) || mesh_.is_boundary(mesh_.edge_handle(g))) return false;
+    const OpenMesh::Vec3d dir = (mesh_.point(mesh_.to_vertex_handle(g)) -
+                                 mesh_.point(mesh_.from_vertex_handle(g))) /
+                                len;
+    // n's face away from e: the one whose far vertex lies farther from e's
+    // line.
+    const HalfedgeHandle g1 = mesh_.opposite_halfedge_handle(g);
+    const HalfedgeHandle away =
+        LineDistanceTo(h, FarVertex(g)) >= LineDistanceTo(h, FarVertex(g1))
+            ? g
+            : g1;
+    const edge_across::Neighbour m = edge_across::Across(
+        mesh_, face_angle, face_angle, away, dir,
+        std::cos(kAcrossMaxDeg * kRadPerDeg), n.angle, false);
+    if (m.edge < 0 || m.angle > kSimilarRatio * n.angle ||
+        n.angle > kSimilarRatio * m.angle ||
+        m.width > kBandWidthRatio * n.width ||
+        n.width > kBandWidthRatio * m.width) {
+      return false;
+    }
+    const double share = n.angle * n.width / (n.width + m.width);
+    return a >= kTangentEndRatio * share;
+  }
+
+  VertexHandle FarVertex(HalfedgeHandle g) const {
+    return mesh_.to_vertex_handle(mesh_.next_halfedge_handle(g));
+  }
+
+  // Distance from the line through halfedge h's edge to vertex v.
+  double LineDistanceTo(HalfedgeHandle h, VertexHandle v) const {
+    const OpenMesh::Vec3d p = mesh_.point(mesh_.from_vertex_handle(h));
+    const OpenMesh::Vec3d d = mesh_.point(mesh_.to_vertex_handle(h)) - p;
+    const OpenMesh::Vec3d q = mesh_.point(v) - p;
+    const double dd = OpenMesh::dot(d, d);
+    if (!(dd > 0)) return 0;
+    return (q - d * (OpenMesh::dot(q, d) / dd)).norm();
+  }
+
   int OtherEnd(int e, int v) const {
     const auto h = mesh_.halfedge_handle(TriMesh::EdgeHandle(e), 0);
     const int a = mesh_.from_vertex_handle(h).idx();
@@ -208,7 +262,10 @@ class ConnectorSearch {
         return kNone;
       }
       const bool turns = junctions_ && Turns(v, far[0], far[1]);
-      return defect >= floor || turns ? kAlone : kNone;
+      // Three planes make a corner whatever its defect (planar_ends).
+      const bool planes =
+          planar_ends_ && sector_turning <= kFlatBandMaxDeg * kRadPerDeg;
+      return defect >= floor || turns || planes ? kAlone : kNone;
     }
     if (creases != 4 || !junctions_ || defect < floor) return kNone;
     const double kept = SphericalExcess(angle[1], angle[2], angle[3]);
@@ -333,6 +390,8 @@ class ConnectorSearch {
   const bool pairs_;
   const bool far_rims_;
   const bool open_ends_;
+  const bool planar_ends_;
+  const bool round_rivals_;
   mutable absl::flat_hash_map<int, Star> star_;
 };
 
@@ -344,7 +403,7 @@ std::vector<int> CornerConnectorEdges(
     const std::vector<double>& angle_defect, const UrlThresholds& face,
     const std::vector<int>& feature_edges,
     const std::vector<uint8_t>* noisy_vertex, bool junctions, bool pairs,
-    bool far_rims, bool open_ends) {
+    bool far_rims, bool open_ends, bool planar_ends, bool round_rivals) {
   std::vector<uint8_t> feature(mesh.n_edges(), 0);
   std::vector<int> rank(mesh.n_vertices(), 0);
   std::vector<int> ends;
@@ -359,7 +418,8 @@ std::vector<int> CornerConnectorEdges(
   std::sort(ends.begin(), ends.end());
   const ConnectorSearch search(mesh, crease_angle, face_normal, angle_defect,
                                face, feature, rank, noisy_vertex, junctions,
-                               pairs, far_rims, open_ends);
+                               pairs, far_rims, open_ends, planar_ends,
+                               round_rivals);
   std::vector<Line> lines;
   for (int v : ends) {
     if (!search.Qualifies(v)) continue;

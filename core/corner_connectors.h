@@ -106,6 +106,18 @@ namespace ridgeline {
 // 41-degree mitre at a bottom corner; the two 30-degree feet, one mesh edge
 // each, end at the mitre's open end, where bottom and chamfers are three
 // planes.
+//
+// With `planar_ends` (DetectOptions::Rules::planar_connector_ends), an end
+// of two kept curves whose other edges turn by at most kFlatBandMaxDeg
+// together (three planar sectors, |d| their excess) is a corner whatever
+// its defect: a 14-degree chamfer mitre between two 30-degree chamfer lines
+// that turn a little (tests/data/cad_holdout14, spanner) has 3.7 degrees.
+// With `round_rivals`, a rival across the line that is a round's facet line
+// (a like line beyond it, within kSimilarRatio in fold and kBandWidthRatio
+// in band) counts for nothing where the line folds kTangentEndRatio times
+// what that round would make of its tangent line (tangent_ends.h): the
+// spanner's handle side meeting the end ring's cylinder at 26 degrees,
+// beside its 9-degree facet lines.
 // Returns the edges to add, ascending, no repeats. Cost:
 // O(m + feature vertices * valence * line length), m feature edges.
 std::vector<int> CornerConnectorEdges(
@@ -114,7 +126,8 @@ std::vector<int> CornerConnectorEdges(
     const std::vector<double>& angle_defect, const UrlThresholds& face,
     const std::vector<int>& feature_edges,
     const std::vector<uint8_t>* noisy_vertex, bool junctions = false,
-    bool pairs = false, bool far_rims = false, bool open_ends = false);
+    bool pairs = false, bool far_rims = false, bool open_ends = false,
+    bool planar_ends = false, bool round_rivals = false);
 
 }  // namespace ridgeline
 

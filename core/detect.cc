@@ -540,9 +540,9 @@ absl::StatusOr<DetectionResult> DetectPrepared(const PreparedMesh& prepared,
              t.face_angle, features.edges(),
              judged.noisy() ? &judged.noise.noisy_vertex : nullptr,
              t.rules.junction_connectors, t.rules.paired_connectors,
-             t.rules.far_connectors, t.rules.open_connectors)) {
+             t.rules.far_connectors, t.rules.open_connectors,
+             t.rules.planar_connector_ends, t.rules.round_rivals))
       features.AssertEdge(e);
-    }
   }
 
   // Lines 13-14: ranks, breaking at rank >= 3, merging at weak rank-2

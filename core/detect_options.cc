@@ -113,6 +113,8 @@ const DetectOptions::NamedRule kRuleFields[] = {
     {"paired_connectors", &Rules::paired_connectors},
     {"far_connectors", &Rules::far_connectors},
     {"open_connectors", &Rules::open_connectors},
+    {"planar_connector_ends", &Rules::planar_connector_ends},
+    {"round_rivals", &Rules::round_rivals},
     {"topology_rules", &Rules::topology_rules},
     {"cylinder_rims", &Rules::cylinder_rims},
     {"designed_angles", &Rules::designed_angles},

@@ -351,6 +351,16 @@ struct DetectOptions {
     // kept edge meet as three flat sectors (|d| their excess); the two lines
     // are kept together or not at all (core/corner_connectors.h).
     bool open_connectors = true;
+    // With corner_connectors: an end where the line and two kept curves
+    // meet as three planar sectors (the rest of the star flat to a degree)
+    // is a corner however small its defect, which is their excess
+    // (core/corner_connectors.h).
+    bool planar_connector_ends = true;
+    // With corner_connectors: a rival across from a connector that is a
+    // round's facet line, the round ending at the connector as at its
+    // tangent line and folding there under a third of it, is no rival
+    // (core/corner_connectors.h).
+    bool round_rivals = true;
     // Rank-2 turns by edge angle alone, tips by theta_u, strength in the
     // merged curve two positions either side (core/feature_topology.h).
     bool topology_rules = true;

@@ -5,6 +5,7 @@
 #include "core/corner_connectors.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 #include <string>
@@ -304,6 +305,75 @@ TEST(CornerConnectorsTest, ChamferFeetEndAtTheMitresOpenEndOnlyWithTheRule) {
   DetectOptions off;
   off.rules.open_connectors = false;
   EXPECT_EQ(kept(off), 0);
+}
+
+// A plate whose bottom face meets a coarse round at a 26-degree line (the
+// spanner's handle side meeting its end ring): profile (0, 0), (30, 0),
+// then 13 chords 1.2 long turning 9 degrees each, straight back to x = 0
+// (46 degrees) and down (90). The 26-degree line joins two cap corners of
+// three flat sectors; across it on the round's side lies the first facet
+// line, 9 degrees 1.2 away, over A / r, and beyond that a like line as far
+// again: a round that would make of the 26-degree line a tangent line of
+// 9 x 1.2 / 2.4 = 4.5 degrees. With round_rivals that rival counts for
+// nothing; the facet lines themselves keep their rivals (9 against 4.5).
+TEST(CornerConnectorsTest, ALineEndingACoarseRoundNeedsRoundRivals) {
+  std::vector<std::array<double, 2>> profile = {{0, 0}, {30, 0}};
+  for (int k = 0; k < 13; ++k) {
+    const double t = (26 + 9 * k) * kRadPerDeg;
+    const auto& p = profile.back();
+    profile.push_back({p[0] + 1.2 * std::cos(t), p[1] + 1.2 * std::sin(t)});
+  }
+  profile.push_back({0, profile.back()[1]});
+  const int n = static_cast<int>(profile.size());
+  const TriMesh mesh = ToTriMesh(PrismMesh(profile, 4));
+  const auto m = ComputeMeasures(mesh, {});
+  ASSERT_TRUE(m.ok());
+  const int line = EdgeBetween(mesh, 1, 1 + n);
+  EXPECT_NEAR(m->face_angle[line] / kRadPerDeg, 26.0, 1e-6);
+  EXPECT_NEAR(m->face_angle[EdgeBetween(mesh, 2, 2 + n)] / kRadPerDeg, 9.0,
+              1e-6);
+  std::vector<int> kept;
+  for (size_t e = 0; e < mesh.n_edges(); ++e) {
+    if (m->face_angle[e] >= kFace.upper_rad) kept.push_back(int(e));
+  }
+  auto connectors = [&](bool round_rivals) {
+    return CornerConnectorEdges(mesh, m->face_angle, m->face_normal,
+                                m->angle_defect, kFace, kept, nullptr, true,
+                                true, true, true, true, round_rivals);
+  };
+  EXPECT_THAT(connectors(false), IsEmpty());
+  EXPECT_THAT(connectors(true), ElementsAre(line));
+}
+
+// tests/data/cad_holdout14's spanner (angle20): where the handle meets the
+// end ring, a vertical 26-degree line and two chamfer mitres (14 degrees
+// at the top, 19 at the bottom) run from the bottom outline to the top one
+// on each side. The mitres' outline ends are corners of three planar
+// sectors whose defect, their excess, is under the 8-degree floor (3.7 and
+// 7.7 degrees); the vertical line's rival is the ring's next facet line.
+// All six edges are kept with both rules, none without either.
+TEST(CornerConnectorsTest, TheSpannersJunctionLinesNeedPlanarEndsAndRounds) {
+  const auto mesh = ReadMeshFile(std::string(RIDGELINE_TEST_DATA_DIR) +
+                                 "/cad_holdout14/spanner_angle20.stl");
+  ASSERT_TRUE(mesh.ok()) << mesh.status();
+  // Vertex ids by first appearance in the STL (its truth file's rule).
+  const std::set<std::pair<uint32_t, uint32_t>> chain = {
+      {2, 3}, {3, 35}, {35, 195}, {90, 210}, {210, 379}, {353, 379}};
+  auto kept = [&](const DetectOptions& options) {
+    const auto result = DetectFeatures(*mesh, options);
+    EXPECT_TRUE(result.ok()) << result.status();
+    int k = 0;
+    if (!result.ok()) return k;
+    for (const auto& e : result->edges) k += chain.count({e.v0, e.v1});
+    return k;
+  };
+  EXPECT_EQ(kept(DetectOptions{}), 6);
+  DetectOptions no_planar;
+  no_planar.rules.planar_connector_ends = false;
+  EXPECT_EQ(kept(no_planar), 0);
+  DetectOptions no_rounds;
+  no_rounds.rules.round_rivals = false;
+  EXPECT_EQ(kept(no_rounds), 0);
 }
 
 }  // namespace

@@ -299,6 +299,12 @@ const RuleWitness kWitnesses[] = {
     // The loose saddle's two 30-degree bottom-chamfer feet, ending at the
     // open end of the corner's 41-degree mitre.
     {"open_connectors", "/cad_holdout7/saddle_block_loose.stl"},
+    // The spanner's chamfer mitres where the handle meets the end ring, whose
+    // outline ends are three planar sectors of 3.7-7.7 degrees of defect
+    // (planar_connector_ends), and the vertical line between them, whose
+    // rival is the ring's next facet line (round_rivals).
+    {"planar_connector_ends", "/cad_holdout14/spanner_angle20.stl"},
+    {"round_rivals", "/cad_holdout14/spanner_angle20.stl"},
     // The hex standoff's flat lines, one edge each from chamfer to chamfer,
     // whose lines go on down the chamfers (cornered_folds), and the lines of
     // its two cross-holed flats (holed_flats).
