@@ -55,7 +55,7 @@ const std::vector<std::string> kFine10 = {
 const std::vector<PartRatchet> kRatchets = {
     {"con_rod", 0.9875, 0},  {"tslot_profile", 1.0, 0},
     {"gear_rack", 1.0, 0},   {"impeller", 1.0, 0},
-    {"spanner", 0.9964, 0},  {"turnbuckle", 0.9987, 8},
+    {"spanner", 0.9986, 0},  {"turnbuckle", 0.9987, 8},
     {"pump_cover", 1.0, 0},  {"hex_key", 0.9140, 0},
     {"wing_nut", 0.9943, 0}, {"u_bolt", 0.9864, 0},
 };
@@ -114,17 +114,19 @@ TEST(CadHoldout14Test, EdgeF1HoldsItsRatchets) {
   // corner lines of the revolved hexagon round the bend and along the legs
   // (and at coarse, the 30-40-degree end-chamfer curves); on the wing
   // nut's four meshes, the 31-39-degree creases across the wings' thin
-  // tops; on three spanner meshes, the short 15-31-degree edges where the
-  // handle's chamfers run into the end ring's; on the coarse U-bolt, the
+  // tops; on the spanner's fine10 mesh, the short 15-31-degree edges where
+  // the handle's chamfers run into the end ring's (angle20 and mid15 keep
+  // them since planar_connector_ends and round_rivals: pooled 0.9921,
+  // angle20 0.9978, mid15 0.9921, 27 of 42 exact); on the coarse U-bolt, the
   // 30-degree circles where the run-out grooves' flanks meet the bar; and
   // on the turnbuckle's mid15 mesh a false line along a side bar's flat
   // face (8 edges).
-  EXPECT_GE(f.pooled.F1(), 0.9914);
+  EXPECT_GE(f.pooled.F1(), 0.9921);
   EXPECT_GE(chordal.score.F1(), 0.9980);
   EXPECT_GE(coarse.score.F1(), 0.9420);
-  EXPECT_GE(angle20.score.F1(), 0.9965);
+  EXPECT_GE(angle20.score.F1(), 0.9978);
   EXPECT_GE(fine10.score.F1(), 0.9904);
-  EXPECT_GE(mid15.score.F1(), 0.9911);
+  EXPECT_GE(mid15.score.F1(), 0.9921);
 }
 
 }  // namespace
