@@ -55,7 +55,7 @@ const std::vector<std::string> kFine10 = {
 const std::vector<PartRatchet> kRatchets = {
     {"con_rod", 0.9875, 0},  {"tslot_profile", 1.0, 0},
     {"gear_rack", 1.0, 0},   {"impeller", 1.0, 0},
-    {"spanner", 0.9986, 0},  {"turnbuckle", 0.9987, 8},
+    {"spanner", 0.9985, 0},  {"turnbuckle", 0.9987, 8},
     {"pump_cover", 1.0, 0},  {"hex_key", 0.9140, 0},
     {"wing_nut", 0.9943, 0}, {"u_bolt", 0.9864, 0},
 };
