@@ -55,7 +55,7 @@ const std::vector<std::string> kFine10 = {
 const std::vector<PartRatchet> kRatchets = {
     {"con_rod", 0.9875, 0},  {"tslot_profile", 1.0, 0},
     {"gear_rack", 1.0, 0},   {"impeller", 1.0, 0},
-    {"spanner", 0.9964, 0},  {"turnbuckle", 0.9987, 8},
+    {"spanner", 0.9985, 0},  {"turnbuckle", 0.9987, 8},
     {"pump_cover", 1.0, 0},  {"hex_key", 0.9732, 0},
     {"wing_nut", 0.9943, 0}, {"u_bolt", 1.0, 0},
 };
@@ -114,17 +114,18 @@ TEST(CadHoldout14Test, EdgeF1HoldsItsRatchets) {
   // lines of the revolved hexagon round the bend and along the legs (and
   // at coarse, the 30-40-degree end-chamfer curves); on the wing
   // nut's four meshes, the 31-39-degree creases across the wings' thin
-  // tops; on three spanner meshes, the short 15-31-degree edges where the
-  // handle's chamfers run into the end ring's; and on the turnbuckle's
-  // mid15 mesh a false line along a side bar's flat face (8 edges). The
-  // coarse U-bolt's 30-degree groove rims, lost at first, are profile
-  // circles since session 19 (core/profile_circles.cc, groove rims).
+  // tops; on the spanner's fine10 mesh, the short 15-31-degree edges where
+  // the handle's chamfers run into the end ring's (angle20 and mid15 keep
+  // them since planar_connector_ends and round_rivals); and on the
+  // turnbuckle's mid15 mesh a false line along a side bar's flat face (8
+  // edges). The coarse U-bolt's 30-degree groove rims, lost at first, are
+  // profile circles since session 19 (core/profile_circles.cc, groove rims).
   // Bent runs (core/bent_runs.h) found the hex key's corners round the
   // bend: fine10 exact, mid15 0.895 -> 0.952, coarse 0.549 -> 0.731.
   EXPECT_GE(f.pooled.F1(), 0.9952);
   EXPECT_GE(chordal.score.F1(), 0.9980);
   EXPECT_GE(coarse.score.F1(), 0.9565);
-  EXPECT_GE(angle20.score.F1(), 0.9965);
+  EXPECT_GE(angle20.score.F1(), 0.9978);
   EXPECT_GE(fine10.score.F1(), 0.9982);
   EXPECT_GE(mid15.score.F1(), 0.9944);
 }
