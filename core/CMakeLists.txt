@@ -24,6 +24,7 @@ add_library(ridgeline_core
   detection_result.cc
   edge_across.cc
   chamfer_bands.cc
+  step_floors.cc
   chord_flats.cc
   edge_contrast.cc
   edge_strength.cc

@@ -31,20 +31,35 @@ bool Continues(const TriMesh& mesh, const std::vector<double>& angle,
                        mesh.point(mesh.to_vertex_handle(g))) >= max_turn_cos;
 }
 
+// Has `v` at most kSheetCornerMaxValence edges? Counts no further.
+bool WithinValence(const TriMesh& mesh, VertexHandle v) {
+  int valence = 0;
+  for (auto g = mesh.cvoh_begin(v); g.is_valid(); ++g) {
+    if (++valence > kSheetCornerMaxValence) return false;
+  }
+  return true;
+}
+
 // Is the edge of `arriving` sharper than every edge meeting it at its head
 // that neither continues it nor is theta_u-strong, by kTransverseRatio? A
 // hub's star is not scanned (each of its spokes would scan it again) and
 // counts as failing.
 bool SharperThanTransverse(const TriMesh& mesh,
                            const std::vector<double>& angle, double upper_rad,
-                           HalfedgeHandle arriving) {
+                           HalfedgeHandle arriving,
+                           const std::vector<uint8_t>* corner_bends) {
   const VertexHandle v = mesh.to_vertex_handle(arriving);
-  if (edge_across::IsHub(mesh, v)) return false;
+  if (edge_across::IsHub(mesh, v) &&
+      (corner_bends == nullptr || !WithinValence(mesh, v))) {
+    return false;
+  }
   const double a = angle[mesh.edge_handle(arriving).idx()];
   for (HalfedgeHandle g : mesh.voh_range(v)) {
     if (g == mesh.opposite_halfedge_handle(arriving)) continue;
     const double b = angle[mesh.edge_handle(g).idx()];
     if (b >= upper_rad || b * kTransverseRatio <= a) continue;
+    if (corner_bends != nullptr && (*corner_bends)[mesh.edge_handle(g).idx()])
+      continue;
     if (!Continues(mesh, angle, arriving, g)) return false;
   }
   return true;
@@ -53,16 +68,21 @@ bool SharperThanTransverse(const TriMesh& mesh,
 // A contender sharper than its two across neighbours together and than the
 // transverse edges at both ends.
 bool Qualifies(const TriMesh& mesh, const std::vector<double>& angle,
-               double upper_rad, const CreaseLineContender& c) {
+               double upper_rad, const CreaseLineContender& c,
+               const std::vector<uint8_t>& sheet_bends) {
   const double a = angle[c.edge];
   if (kCreaseLineSumRatio * (c.side_angle[0] + c.side_angle[1]) >= a) {
     return false;
   }
   if (c.band) return true;
   const HalfedgeHandle h = mesh.halfedge_handle(TriMesh::EdgeHandle(c.edge), 0);
-  return SharperThanTransverse(mesh, angle, upper_rad, h) &&
+  // Sheet corners: another sheet bend meeting a sheet bend's end is the
+  // next bend of the same sheet, no facet line crossing it.
+  const std::vector<uint8_t>* corner_bends =
+      c.unexplained && !sheet_bends.empty() ? &sheet_bends : nullptr;
+  return SharperThanTransverse(mesh, angle, upper_rad, h, corner_bends) &&
          SharperThanTransverse(mesh, angle, upper_rad,
-                               mesh.opposite_halfedge_handle(h));
+                               mesh.opposite_halfedge_handle(h), corner_bends);
 }
 
 // What is known of one line (by its root in the union of edges).
@@ -79,8 +99,10 @@ struct LineTally {
 
 // Does a theta_u-strong edge meet v? A hub's star is not scanned.
 bool OnStrongEdge(const TriMesh& mesh, const std::vector<double>& angle,
-                  double upper_rad, VertexHandle v) {
-  if (edge_across::IsHub(mesh, v)) return false;
+                  double upper_rad, VertexHandle v, bool scan_hub) {
+  if (edge_across::IsHub(mesh, v) && !(scan_hub && WithinValence(mesh, v))) {
+    return false;
+  }
   for (HalfedgeHandle g : mesh.voh_range(v)) {
     if (angle[mesh.edge_handle(g).idx()] >= upper_rad) return true;
   }
@@ -95,13 +117,11 @@ constexpr uint8_t kFlanked = 2;
 // The tallies of `edges` (tally[i] for edges[i]) summed per line, with
 // each line's ends (vertices where no join was made) and how many of them
 // lie on a theta_u-strong edge; indexed by the line's root in `lines`.
-std::vector<LineTally> PerLine(const TriMesh& mesh,
-                               const std::vector<double>& angle,
-                               double upper_rad, const std::vector<int>& edges,
-                               const std::vector<uint8_t>& framed,
-                               const std::vector<LineTally>& tally,
-                               const std::vector<uint8_t>& joined,
-                               DisjointSets& lines) {
+std::vector<LineTally> PerLine(
+    const TriMesh& mesh, const std::vector<double>& angle, double upper_rad,
+    const std::vector<int>& edges, const std::vector<uint8_t>& framed,
+    const std::vector<LineTally>& tally, const std::vector<uint8_t>& joined,
+    const std::vector<uint8_t>& corner_bends, DisjointSets& lines) {
   std::vector<LineTally> per_line(edges.size());
   for (size_t i = 0; i < edges.size(); ++i) {
     LineTally& t = per_line[lines.Find(i)];
@@ -116,10 +136,32 @@ std::vector<LineTally> PerLine(const TriMesh& mesh,
           mesh.halfedge_handle(TriMesh::EdgeHandle(edges[i]), k));
       if (joined[v.idx()]) continue;
       ++t.ends;
-      t.strong_ends += OnStrongEdge(mesh, angle, upper_rad, v);
+      t.strong_ends +=
+          OnStrongEdge(mesh, angle, upper_rad, v,
+                       !corner_bends.empty() && corner_bends[edges[i]]);
     }
   }
   return per_line;
+}
+
+// How contender c's edge lies (CreaseLineEdges' `framed`).
+uint8_t Framing(const CreaseLineContender& c) {
+  return c.beside_flat ? kBesideFlat : c.flanked ? kFlanked : kUnframed;
+}
+
+// Sheet corners (`on`): 1 for each edge of an `unexplained` contender
+// (sheet bends, header); empty when there is none (most meshes) or off.
+std::vector<uint8_t> SheetBends(
+    const TriMesh& mesh, const std::vector<CreaseLineContender>& contenders,
+    bool on) {
+  std::vector<uint8_t> out;
+  for (const CreaseLineContender& c : contenders) {
+    if (!on) break;
+    if (!c.unexplained) continue;
+    if (out.empty()) out.assign(mesh.n_edges(), 0);
+    out[c.edge] = 1;
+  }
+  return out;
 }
 
 }  // namespace
@@ -191,7 +233,7 @@ std::vector<int> CreaseLineEdges(
     const TriMesh& mesh, const std::vector<double>& angle,
     const std::vector<double>& face_angle, double upper_rad,
     const std::vector<CreaseLineContender>& contenders, bool ended_only,
-    std::vector<int>* unexplained) {
+    std::vector<int>* unexplained, bool sheet_corners) {
   // slot[e]: e's place in `edges` (-1: does not qualify). Tallies and
   // joins are kept per qualifying edge, not per mesh edge: a few of them
   // against the whole mesh's edges. The slots are filled only when some
@@ -199,13 +241,13 @@ std::vector<int> CreaseLineEdges(
   // per mesh edge.
   std::vector<int> edges;
   std::vector<uint8_t> framed, bare;
+  const std::vector<uint8_t> sheet_bends =
+      SheetBends(mesh, contenders, sheet_corners && ended_only);
   for (const CreaseLineContender& c : contenders) {
-    if (Qualifies(mesh, angle, upper_rad, c)) {
+    if (Qualifies(mesh, angle, upper_rad, c, sheet_bends)) {
       edges.push_back(c.edge);
       bare.push_back(c.unexplained);
-      framed.push_back(c.beside_flat ? kBesideFlat
-                       : c.flanked   ? kFlanked
-                                     : kUnframed);
+      framed.push_back(Framing(c));
     }
   }
   if (edges.empty()) return {};
@@ -249,8 +291,8 @@ std::vector<int> CreaseLineEdges(
       t.line_point_joins += LineEdgesAt(mesh, face_angle, v.idx())[0] >= 0;
     }
   }
-  const std::vector<LineTally> per_line =
-      PerLine(mesh, angle, upper_rad, edges, framed, tally, joined, lines);
+  const std::vector<LineTally> per_line = PerLine(
+      mesh, angle, upper_rad, edges, framed, tally, joined, sheet_bends, lines);
   std::vector<int> out;
   for (size_t i = 0; i < edges.size(); ++i) {
     const LineTally& t = per_line[lines.Find(i)];

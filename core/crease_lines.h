@@ -70,9 +70,24 @@ namespace ridgeline {
 // no facet of a smooth surface, whose facet lines lean on like folds
 // beside them. The rung rule (falseness.h, IsRung) spares a piece of them.
 //
+// Sheet corners (DetectOptions::Rules::sheet_corners; CreaseLineEdges'
+// `sheet_corners`): a sheet bend is not asked to be sharper than another
+// sheet bend meeting its end, and its ends are scanned up to
+// kSheetCornerMaxValence edges though they are hubs. Two sheet bends
+// meeting at a vertex are two bends of one sheet turning a corner (a sunk
+// pocket's rim lines, tests/data/cad_holdout14's con_rod: each rim one
+// 30-degree edge meeting the next, as sharp, at the pocket's corner), no
+// facet line crossing a crease; a smooth surface's facet lines are no
+// sheet bends (like folds beside them explain their turning). A chordal
+// export fans a planar face from its corners, so a pocket's corner is a
+// hub of 18-28 edges.
+//
 // Only clean ground: a noisy edge's neighbours are noise, and noisy crisp
 // has its own floor.
 inline constexpr double kCreaseLineSumRatio = 1.1;
+// Sheet corners: the valence up to which a sheet bend's end is scanned
+// though it is a hub (a planar face's fan meets a pocket's corner).
+inline constexpr int kSheetCornerMaxValence = 64;
 inline constexpr double kCreaseLineTurnMaxDeg = 45.0;
 inline constexpr double kTransverseRatio = 2.0;
 // Twice the paper's l = 6: as long as a piece between two weak ends must be
@@ -161,7 +176,7 @@ std::vector<int> CreaseLineEdges(
     const TriMesh& mesh, const std::vector<double>& angle,
     const std::vector<double>& face_angle, double upper_rad,
     const std::vector<CreaseLineContender>& contenders, bool ended_only,
-    std::vector<int>* unexplained = nullptr);
+    std::vector<int>* unexplained = nullptr, bool sheet_corners = false);
 
 }  // namespace ridgeline
 

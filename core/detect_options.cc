@@ -60,6 +60,8 @@ const DetectOptions::NamedRule kRuleFields[] = {
     {"sheet_bends", &Rules::sheet_bends},
     {"chamfer_bands", &Rules::chamfer_bands},
     {"bead_bands", &Rules::bead_bands},
+    {"sheet_corners", &Rules::sheet_corners},
+    {"step_floors", &Rules::step_floors},
     {"broad_flats", &Rules::broad_flats},
     {"apart_strong_neighbours", &Rules::apart_strong_neighbours},
     {"along_faces", &Rules::along_faces},

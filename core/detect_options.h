@@ -142,6 +142,14 @@ struct DetectOptions {
     // flanks both go back to quiet ground, a stamped bead's top lines, lie
     // on a chamfer band too (core/chamfer_bands.h, BeadBand).
     bool bead_bands = true;
+    // With ended_lines: two sheet bends meeting at a corner (a pocket's
+    // rim lines) are each other's next bend, not a transverse facet line
+    // the bend must be sharper than (core/crease_lines.h, sheet corners).
+    bool sheet_corners = true;
+    // With sheet_bends: the floor line of a wall one band wide whose rim
+    // is a sheet bend, folding back by a like amount, is crisp (a sunk
+    // pocket's drafted walls; core/step_floors.h).
+    bool step_floors = true;
     // An edge between two broad planar faces of the part (planar patches
     // whose corners do not lie on two lines, as a facet's do) is no facet
     // line, and crisp when shallow (core/broad_flats.h).

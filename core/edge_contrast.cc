@@ -17,6 +17,7 @@
 #include "core/noise_amplitude.h"
 #include "core/overfolded_runs.h"
 #include "core/status_macros.h"
+#include "core/step_floors.h"
 #include "core/straight_lines.h"
 #include "core/tangent_ends.h"
 #include "core/trough_middles.h"
@@ -126,10 +127,7 @@ bool IsFramed(const TriMesh& mesh, const std::vector<double>& face_angle,
 using Candidate = RunCandidate;  // overfolded_runs.h
 
 // An edge that may be crisp, with what lies across it on each side.
-struct Contender {
-  int edge;
-  Neighbour side[2];
-};
+using Contender = StepContender;  // step_floors.h
 
 // The length of the straight line each steep middle lies on: steep middles
 // meeting at a vertex and continuing each other within kAlongMaxDeg of
@@ -484,6 +482,19 @@ class EdgeJudge {
   mutable NoiseAmplitudes amplitudes_;
 };
 
+// `lines` (ascending) are crisp and not smooth-turning.
+void AddCrisp(const std::vector<int>& lines, EdgeContrast& out) {
+  if (lines.empty()) return;
+  std::vector<int> crisp;
+  std::set_union(out.crisp.begin(), out.crisp.end(), lines.begin(), lines.end(),
+                 std::back_inserter(crisp));
+  out.crisp = std::move(crisp);
+  std::vector<int> smooth;
+  std::set_difference(out.smooth_turning.begin(), out.smooth_turning.end(),
+                      lines.begin(), lines.end(), std::back_inserter(smooth));
+  out.smooth_turning = std::move(smooth);
+}
+
 // Crease lines (crease_lines.h) are crisp, and no facet lines: each is
 // sharper than a smooth surface's facet line can be beside its neighbours.
 void AddCreaseLines(const TriMesh& mesh, const MeshMeasures& m,
@@ -495,24 +506,16 @@ void AddCreaseLines(const TriMesh& mesh, const MeshMeasures& m,
       mesh, angle, m.face_angle, face.upper_rad,
       judge.LineContenders(contenders, out.crisp, nullptr), false);
   if (rules.ended_lines) {
-    const std::vector<int> ended =
-        CreaseLineEdges(mesh, angle, m.face_angle, face.upper_rad,
-                        judge.LineContenders(contenders, out.crisp, &rules),
-                        true, rules.sheet_bends ? &out.sheet_bends : nullptr);
+    const std::vector<int> ended = CreaseLineEdges(
+        mesh, angle, m.face_angle, face.upper_rad,
+        judge.LineContenders(contenders, out.crisp, &rules), true,
+        rules.sheet_bends ? &out.sheet_bends : nullptr, rules.sheet_corners);
     std::vector<int> both;
     std::set_union(lines.begin(), lines.end(), ended.begin(), ended.end(),
                    std::back_inserter(both));
     lines = std::move(both);
   }
-  if (lines.empty()) return;
-  std::vector<int> crisp;
-  std::set_union(out.crisp.begin(), out.crisp.end(), lines.begin(), lines.end(),
-                 std::back_inserter(crisp));
-  out.crisp = std::move(crisp);
-  std::vector<int> smooth;
-  std::set_difference(out.smooth_turning.begin(), out.smooth_turning.end(),
-                      lines.begin(), lines.end(), std::back_inserter(smooth));
-  out.smooth_turning = std::move(smooth);
+  AddCrisp(lines, out);
 }
 
 // Edges between two broad flats (broad_flats.h) lie between two planes of
@@ -580,6 +583,11 @@ absl::StatusOr<EdgeContrast> ClassifyEdgeContrast(
   out.crisp = judge.Crisp(contenders);
   if (rules.crease_lines)
     AddCreaseLines(mesh, m, angle, face, judge, contenders, rules, out);
+  if (rules.step_floors) {
+    AddCrisp(StepFloorEdges(mesh, m, angle, convexity, noisy_edge,
+                            face.upper_rad, contenders, out.crisp),
+             out);
+  }
   if (rules.broad_flats) AddBroadFlats(mesh, m, contenders, out);
   out.judged = std::move(judged);
   return out;

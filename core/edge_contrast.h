@@ -214,6 +214,12 @@ struct ContrastRules {
   // With chamfer_bands: a raised or sunk band whose flanks both go back to
   // quiet ground is a chamfer band too (chamfer_bands.h, bead bands).
   bool bead_bands = false;
+  // With ended_lines: a sheet bend meeting another at its end is not asked
+  // to be sharper than it (crease_lines.h, sheet corners).
+  bool sheet_corners = false;
+  // With sheet_bends: a drafted wall's floor line, across from a rim that
+  // is a sheet bend, is crisp (step_floors.h).
+  bool step_floors = false;
   // Smooth-turning edges folding and standing off their chords far beyond
   // the mesh's own facet lines are prism corners (overfolded_runs.h).
   bool overfolded_runs = false;

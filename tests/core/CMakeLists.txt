@@ -4,6 +4,7 @@ ridgeline_add_test(lone_crease_test SOURCES lone_crease_test.cc LIBS ridgeline_t
 ridgeline_add_test(crease_lines_test SOURCES crease_lines_test.cc LIBS ridgeline_core)
 ridgeline_add_test(broad_flats_test SOURCES broad_flats_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(chamfer_bands_test SOURCES chamfer_bands_test.cc LIBS ridgeline_test_fixtures)
+ridgeline_add_test(step_floors_test SOURCES step_floors_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(chord_flats_test SOURCES chord_flats_test.cc LIBS ridgeline_test_fixtures)
 ridgeline_add_test(edge_strength_test SOURCES edge_strength_test.cc LIBS ridgeline_core)
 ridgeline_add_test(geometric_order_test SOURCES geometric_order_test.cc LIBS ridgeline_core)

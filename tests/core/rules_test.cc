@@ -310,6 +310,11 @@ const RuleWitness kWitnesses[] = {
     {"bead_bands", "/cad_holdout13/saddle_clamp_angle20.stl"},
     {"crease_sides", "/cad_holdout13/thrust_washer_angle20.stl"},
     {"clean_turned_ends", "/cad_holdout13/thrust_washer_coarse.stl"},
+    // The con_rod's pocket rims, each meeting the next rim line at the
+    // pocket's corners (sheet_corners), and the small end's floor lines
+    // (step_floors).
+    {"sheet_corners", "/cad_holdout14/con_rod_angle20.stl"},
+    {"step_floors", "/cad_holdout14/con_rod_angle20.stl"},
     // turning_sides changes no 1% fixture: the 5% noisy cylinder_48 (the
     // eleventh CAD fixture: seed 1 + 10, as RunNoiseAmplitudes numbers
     // them), whose false facet line it removes.
