@@ -53,11 +53,11 @@ const std::vector<std::string> kFine10 = {
 // turnbuckle 0.907, pump_cover 0.961, hex_key 0.772, wing_nut 0.936,
 // u_bolt 0.667.
 const std::vector<PartRatchet> kRatchets = {
-    {"con_rod", 0.9875, 0},  {"tslot_profile", 1.0, 0},
+    {"con_rod", 1.0, 0},     {"tslot_profile", 1.0, 0},
     {"gear_rack", 1.0, 0},   {"impeller", 1.0, 0},
     {"spanner", 0.9964, 0},  {"turnbuckle", 0.9987, 8},
     {"pump_cover", 1.0, 0},  {"hex_key", 0.9140, 0},
-    {"wing_nut", 0.9943, 0}, {"u_bolt", 0.9864, 0},
+    {"wing_nut", 0.9943, 0}, {"u_bolt", 1.0, 0},
 };
 
 struct StyleFigures {
@@ -107,24 +107,27 @@ TEST(CadHoldout14Test, EdgeF1HoldsItsRatchets) {
   // 0.9904, mid15 0.9911), 8 false edges (one mesh); a hair under the best
   // threshold chosen per mesh (0.9922; score_kernel_exports.py
   // --data=tests/data/cad_holdout14), exact topology on 25 of 42 meshes.
-  // Lost today (tests/data/cad_holdout14/README.md lists them): on every
+  // Raised (pocket19, sheet corners and step floors): every con_rod mesh
+  // and u_bolt_coarse exact, pooled 0.9939 (chordal 0.9995, coarse 0.9653,
+  // angle20 0.9986, fine10 0.9917, mid15 0.9928), 31 of 42 exact.
+  // Lost at first (tests/data/cad_holdout14/README.md lists them): on every
   // connecting-rod mesh, the 30-degree rims and floor lines of both I-beam
   // pockets (long single mesh edges) and half of their 41-degree corner
-  // lines; on the hex key's fine10, mid15 and coarse meshes, the 60-degree
-  // corner lines of the revolved hexagon round the bend and along the legs
-  // (and at coarse, the 30-40-degree end-chamfer curves); on the wing
+  // lines (found now); on the hex key's fine10, mid15 and coarse meshes, the
+  // 60-degree corner lines of the revolved hexagon round the bend and along the
+  // legs (and at coarse, the 30-40-degree end-chamfer curves); on the wing
   // nut's four meshes, the 31-39-degree creases across the wings' thin
   // tops; on three spanner meshes, the short 15-31-degree edges where the
   // handle's chamfers run into the end ring's; on the coarse U-bolt, the
-  // 30-degree circles where the run-out grooves' flanks meet the bar; and
-  // on the turnbuckle's mid15 mesh a false line along a side bar's flat
-  // face (8 edges).
-  EXPECT_GE(f.pooled.F1(), 0.9914);
-  EXPECT_GE(chordal.score.F1(), 0.9980);
-  EXPECT_GE(coarse.score.F1(), 0.9420);
-  EXPECT_GE(angle20.score.F1(), 0.9965);
-  EXPECT_GE(fine10.score.F1(), 0.9904);
-  EXPECT_GE(mid15.score.F1(), 0.9911);
+  // 30-degree circles where the run-out grooves' flanks meet the bar (found
+  // now); and on the turnbuckle's mid15 mesh a false line along a side bar's
+  // flat face (8 edges).
+  EXPECT_GE(f.pooled.F1(), 0.9939);
+  EXPECT_GE(chordal.score.F1(), 0.9995);
+  EXPECT_GE(coarse.score.F1(), 0.9653);
+  EXPECT_GE(angle20.score.F1(), 0.9986);
+  EXPECT_GE(fine10.score.F1(), 0.9917);
+  EXPECT_GE(mid15.score.F1(), 0.9928);
 }
 
 }  // namespace
