@@ -55,7 +55,9 @@ class StepJudge {
       const Neighbour& rim = c.side[k];
       if (rim.edge < 0 || Noisy(rim.edge) || !(rim.angle < upper_rad_) ||
           !WithinFactor(rim.angle, a, kSimilarRatio) ||
-          Bend(rim.edge) != -bend || !RimBeyond(c.edge, rim.edge)) {
+          Bend(rim.edge) != -bend ||
+          SharesVertex(mesh_, m_.face_angle, c.edge, rim.edge) ||
+          !RimBeyond(c.edge, rim.edge)) {
         continue;
       }
       const Neighbour& far = c.side[1 - k];
