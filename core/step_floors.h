@@ -37,11 +37,13 @@ struct StepContender {
 // normal back, as no facet of a convex or concave surface does), with n a
 // sheet bend beyond it (a flat up to a theta_u-strong crease apart from
 // n, or flat as far as the search saw), each the other's across
-// neighbour; and beyond e nothing that explains its turning in a wave or a
-// round: no neighbour, a theta_u-strong crease apart from e, or a like
-// line bending as e does more than kBandWidthRatio wall widths away (a
-// floor, broad against the wall, ending in the opposite wall's floor
-// line). A wave's next line bends back again (crank.off's ring); an
+// neighbour, the two apart (SharesVertex: a wall has a width; the real
+// crank.off has small triangles of three 39-degree edges at corners, each
+// edge bending against the next); and beyond e nothing that explains its
+// turning in a wave or a round: no neighbour, a theta_u-strong crease apart
+// from e, or a like line bending as e does more than kBandWidthRatio wall
+// widths away (a floor, broad against the wall, ending in the opposite wall's
+// floor line). A wave's next line bends back again (crank.off's ring); an
 // S-shaped blend's facets go on in like lines of about equal width, and
 // its convex end has a like facet line beyond it, no flat up to a crease,
 // so it is no sheet bend.
