@@ -283,7 +283,7 @@ ContrastRules ContrastRulesOf(const DetectOptions::Rules& rules) {
   c.chamfer_bands = rules.ended_lines && rules.chamfer_bands;
   c.bead_bands = c.chamfer_bands && rules.bead_bands;
   c.sheet_corners = rules.ended_lines && rules.sheet_corners;
-  c.step_floors = c.sheet_bends && rules.step_floors;
+  c.step_floors = c.sheet_bends && c.unlike_sides && rules.step_floors;
   c.overfolded_runs = rules.smooth_turning && rules.overfolded_runs;
   c.trough_middles = rules.trough_middles;
   c.tangent_ends = rules.smooth_turning && rules.tangent_ends;

@@ -146,7 +146,8 @@ struct DetectOptions {
     // rim lines) are each other's next bend, not a transverse facet line
     // the bend must be sharper than (core/crease_lines.h, sheet corners).
     bool sheet_corners = true;
-    // With sheet_bends: the floor line of a wall one band wide whose rim
+    // With sheet_bends and unlike_sides (it reads a bend going back, as
+    // unlike sides do): the floor line of a wall one band wide whose rim
     // is a sheet bend, folding back by a like amount, is crisp (a sunk
     // pocket's drafted walls; core/step_floors.h).
     bool step_floors = true;
