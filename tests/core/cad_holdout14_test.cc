@@ -53,7 +53,7 @@ const std::vector<std::string> kFine10 = {
 // turnbuckle 0.907, pump_cover 0.961, hex_key 0.772, wing_nut 0.936,
 // u_bolt 0.667.
 const std::vector<PartRatchet> kRatchets = {
-    {"con_rod", 0.9875, 0},  {"tslot_profile", 1.0, 0},
+    {"con_rod", 1.0, 0},     {"tslot_profile", 1.0, 0},
     {"gear_rack", 1.0, 0},   {"impeller", 1.0, 0},
     {"spanner", 0.9985, 0},  {"turnbuckle", 0.9987, 8},
     {"pump_cover", 1.0, 0},  {"hex_key", 0.9732, 0},
@@ -107,25 +107,30 @@ TEST(CadHoldout14Test, EdgeF1HoldsItsRatchets) {
   // 0.9904, mid15 0.9911), 8 false edges (one mesh); a hair under the best
   // threshold chosen per mesh (0.9922; score_kernel_exports.py
   // --data=tests/data/cad_holdout14), exact topology on 25 of 42 meshes.
-  // Lost today (tests/data/cad_holdout14/README.md lists them): on every
+  // Raised in session 19 (sheet corners, step floors, bent runs, groove
+  // rims, planar connector ends, round rivals): every con_rod mesh,
+  // and u_bolt_coarse exact, pooled 0.9939 (chordal 0.9995, coarse 0.9653,
+  // angle20 0.9986, fine10 0.9917, mid15 0.9928), 31 of 42 exact.
+  // Lost at first (tests/data/cad_holdout14/README.md lists them): on every
   // connecting-rod mesh, the 30-degree rims and floor lines of both I-beam
   // pockets (long single mesh edges) and half of their 41-degree corner
-  // lines; on the hex key's mid15 and coarse meshes, some 60-degree corner
-  // lines of the revolved hexagon round the bend and along the legs (and
-  // at coarse, the 30-40-degree end-chamfer curves); on the wing
-  // nut's four meshes, the 31-39-degree creases across the wings' thin
-  // tops; on the spanner's fine10 mesh, the short 15-31-degree edges where
-  // the handle's chamfers run into the end ring's (angle20 and mid15 keep
-  // them since planar_connector_ends and round_rivals); and on the
-  // turnbuckle's mid15 mesh a false line along a side bar's flat face (8
-  // edges). The coarse U-bolt's 30-degree groove rims, lost at first, are
-  // profile circles since session 19 (core/profile_circles.cc, groove rims).
-  // Bent runs (core/bent_runs.h) found the hex key's corners round the
-  // bend: fine10 exact, mid15 0.895 -> 0.952, coarse 0.549 -> 0.731.
+  // lines (found since: sheet corners and step floors); on the hex key's
+  // mid15 and coarse meshes, some 60-degree corner lines of the revolved
+  // hexagon round the bend and along the legs (and at coarse, the
+  // 30-40-degree end-chamfer curves); on the wing nut's four meshes, the
+  // 31-39-degree creases across the wings' thin tops; on the spanner's fine10
+  // mesh, the short 15-31-degree edges where the handle's chamfers run into
+  // the end ring's (angle20 and mid15 keep them since planar_connector_ends
+  // and round_rivals); and on the turnbuckle's mid15 mesh a false line along
+  // a side bar's flat face (8 edges). The coarse U-bolt's 30-degree groove
+  // rims, lost at first, are profile circles since session 19
+  // (core/profile_circles.cc, groove rims) and step floors' too. Bent runs
+  // (core/bent_runs.h) found the hex key's corners round the bend: fine10
+  // exact, mid15 0.895 -> 0.952, coarse 0.549 -> 0.731.
   EXPECT_GE(f.pooled.F1(), 0.9952);
-  EXPECT_GE(chordal.score.F1(), 0.9980);
-  EXPECT_GE(coarse.score.F1(), 0.9565);
-  EXPECT_GE(angle20.score.F1(), 0.9978);
+  EXPECT_GE(chordal.score.F1(), 0.9995);
+  EXPECT_GE(coarse.score.F1(), 0.9653);
+  EXPECT_GE(angle20.score.F1(), 0.9986);
   EXPECT_GE(fine10.score.F1(), 0.9982);
   EXPECT_GE(mid15.score.F1(), 0.9944);
 }
