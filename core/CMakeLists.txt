@@ -76,6 +76,7 @@ add_library(ridgeline_core
   tangent_ends.cc
   trough_middles.cc
   turning_sides.cc
+  strip_lines.cc
   stage_clock.cc
   topology_to_input.cc
   trihedral_corners.cc

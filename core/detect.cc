@@ -37,6 +37,7 @@
 #include "core/smooth_turning.h"
 #include "core/stage_clock.h"
 #include "core/status_macros.h"
+#include "core/strip_lines.h"
 #include "core/topology_to_input.h"
 #include "core/uniform_circles.h"
 #include "core/url_thresholds.h"
@@ -386,6 +387,13 @@ absl::StatusOr<EdgeJudgement> JudgeEdges(
     }
     RIDGELINE_RETURN_IF_ERROR(
         CirclesAndCylinders(mesh, measures, crease, t, control, j));
+    if (rules.crisp_seeds && rules.strip_lines && j.noisy() &&
+        !j.line.crease_angle.empty()) {
+      AddStripLines(mesh,
+                    FindStripLines(mesh, measures, crease, j.line.convexity,
+                                   j.noise.noisy_edge, t.face_angle.upper_rad),
+                    crease, j.ring_folded, j.contrast.crisp, j.arcs);
+    }
   }
   return j;
 }

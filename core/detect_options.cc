@@ -47,6 +47,7 @@ const DetectOptions::NamedRule kRuleFields[] = {
     {"sharp_line_gaps", &Rules::sharp_line_gaps},
     {"corner_lines", &Rules::corner_lines},
     {"ring_folds", &Rules::ring_folds},
+    {"strip_lines", &Rules::strip_lines},
     {"noisy_growing", &Rules::noisy_growing},
     {"noisy_crisp_floor", &Rules::noisy_crisp_floor},
     {"turning_sides", &Rules::turning_sides},

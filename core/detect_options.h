@@ -89,6 +89,12 @@ struct DetectOptions {
     // is raised to that fold, and a piece of such edges is short-false only
     // below kRingFoldShortEdges (core/ring_folds.h).
     bool ring_folds = true;
+    // With line_averaging and crisp_seeds: a straight chain of noisy edges
+    // whose two sides' strip normals, averaged along it, fold steadily well
+    // above their noise, between flat sides, is raised to that fold, seeds
+    // a curve that runs its length, and is short-false as a ring fold is
+    // (core/strip_lines.h).
+    bool strip_lines = true;
     // Curves arriving at a noisy vertex grow by the noisy rules
     // (core/noisy_growing.h).
     bool noisy_growing = true;

@@ -62,6 +62,8 @@ ridgeline_add_test(turned_ends_test SOURCES turned_ends_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(turning_sides_test SOURCES turning_sides_test.cc
   LIBS ridgeline_test_fixtures)
+ridgeline_add_test(strip_lines_test SOURCES strip_lines_test.cc
+  LIBS ridgeline_test_fixtures)
 ridgeline_add_test(regular_stars_test SOURCES regular_stars_test.cc
   LIBS ridgeline_test_fixtures)
 ridgeline_add_test(noise_amplitude_test SOURCES noise_amplitude_test.cc
