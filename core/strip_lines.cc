@@ -6,6 +6,7 @@
 
 #include "core/angles.h"
 #include "core/line_smoothing.h"
+#include "core/straight_lines.h"
 #include "core/vector_angle.h"
 
 namespace ridgeline {
@@ -237,6 +238,23 @@ int StraightOn(const TriMesh& mesh, const std::vector<uint8_t>& candidate,
   return found;
 }
 
+// Does the chain go exactly straight on at a vertex (within
+// kLineStraightRad)? Noise never puts a vertex on its neighbours' line; a
+// 1-to-4 split or a mesher's line point does, and on such clean ground
+// (read noisy in part: crank.off and casting.off split) the rule added
+// 1-4% feature edges.
+bool HasLinePoint(const TriMesh& mesh, const std::vector<int>& chain) {
+  for (size_t i = 1; i < chain.size(); ++i) {
+    const HH a(chain[i - 1]), b(chain[i]);
+    const Vec3 d0 = mesh.point(mesh.to_vertex_handle(a)) -
+                    mesh.point(mesh.from_vertex_handle(a));
+    const Vec3 d1 = mesh.point(mesh.to_vertex_handle(b)) -
+                    mesh.point(mesh.from_vertex_handle(b));
+    if (VectorAngle(d0, d1) < kLineStraightRad) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<StripLine> FindStripLines(const TriMesh& mesh,
@@ -284,7 +302,10 @@ std::vector<StripLine> FindStripLines(const TriMesh& mesh,
       taken[edge] = 1;
       chain.push_back(h);
     }
-    if (static_cast<int>(chain.size()) < kStripMinEdges) continue;
+    if (static_cast<int>(chain.size()) < kStripMinEdges ||
+        HasLinePoint(mesh, chain)) {
+      continue;
+    }
     double sum = 0;
     for (int h : chain) {
       const int edge = mesh.edge_handle(HH(h)).idx();
