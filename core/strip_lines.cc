@@ -215,23 +215,29 @@ double SignedAbout(const Vec3& a, const Vec3& b, const Vec3& axis) {
 }
 
 // The straightest halfedge going on from `h` at its to-vertex among the
-// candidate edges, turning by at most kStripStraightDeg, or -1.
+// candidate edges, turning by at most kStripStraightDeg, or -1. The turn
+// is compared by its cosine (unit directions): no arc function per
+// neighbour on a noisy mesh's every edge.
 int StraightOn(const TriMesh& mesh, const std::vector<uint8_t>& candidate,
                HH h) {
   const auto v = mesh.to_vertex_handle(h);
-  const Vec3 d = mesh.point(v) - mesh.point(mesh.from_vertex_handle(h));
+  Vec3 d = mesh.point(v) - mesh.point(mesh.from_vertex_handle(h));
+  const double length = d.norm();
+  if (length <= 0) return -1;
+  d /= length;
   const HH back = mesh.opposite_halfedge_handle(h);
-  const double max_turn = DegToRad(kStripStraightDeg);
-  double best = max_turn;
+  double best = std::cos(DegToRad(kStripStraightDeg));
   int found = -1;
   size_t valence = 0;
   for (HH g : mesh.voh_range(v)) {
     if (++valence > kLineMaxValence) return -1;
     if (g == back || !candidate[mesh.edge_handle(g).idx()]) continue;
     const Vec3 e = mesh.point(mesh.to_vertex_handle(g)) - mesh.point(v);
-    const double turn = VectorAngle(d, e);
-    if (turn <= best) {
-      best = turn;
+    const double n = e.norm();
+    if (n <= 0) continue;
+    const double c = OpenMesh::dot(d, e) / n;
+    if (c >= best) {
+      best = c;
       found = g.idx();
     }
   }
@@ -271,11 +277,16 @@ std::vector<StripLine> FindStripLines(const TriMesh& mesh,
                    !mesh.is_boundary(TriMesh::EdgeHandle(e));
   }
   // The mutual straight continuation of `h`, or -1.
+  // Each halfedge's straightest continuation once (-2: not yet asked).
+  std::vector<int> on(mesh.n_halfedges(), -2);
+  const auto straight = [&](int h) {
+    if (on[h] == -2) on[h] = StraightOn(mesh, candidate, HH(h));
+    return on[h];
+  };
   const auto next = [&](int h) {
-    const int g = StraightOn(mesh, candidate, HH(h));
+    const int g = straight(h);
     if (g < 0) return -1;
-    const int back =
-        StraightOn(mesh, candidate, mesh.opposite_halfedge_handle(HH(g)));
+    const int back = straight(mesh.opposite_halfedge_handle(HH(g)).idx());
     return back == mesh.opposite_halfedge_handle(HH(h)).idx() ? g : -1;
   };
   const auto opposite = [&](int h) {
