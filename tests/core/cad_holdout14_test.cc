@@ -109,8 +109,8 @@ TEST(CadHoldout14Test, EdgeF1HoldsItsRatchets) {
   // --data=tests/data/cad_holdout14), exact topology on 25 of 42 meshes.
   // Raised in session 19 (sheet corners, step floors, bent runs, groove
   // rims, planar connector ends, round rivals): every con_rod mesh,
-  // and u_bolt_coarse exact, pooled 0.9939 (chordal 0.9995, coarse 0.9653,
-  // angle20 0.9986, fine10 0.9917, mid15 0.9928), 31 of 42 exact.
+  // and u_bolt_coarse exact; with all of them pooled 0.9975 (chordal 0.9995,
+  // coarse 0.9765, angle20 0.9993, fine10 0.9991, mid15 0.9961), 34 of 42.
   // Lost at first (tests/data/cad_holdout14/README.md lists them): on every
   // connecting-rod mesh, the 30-degree rims and floor lines of both I-beam
   // pockets (long single mesh edges) and half of their 41-degree corner
@@ -127,12 +127,12 @@ TEST(CadHoldout14Test, EdgeF1HoldsItsRatchets) {
   // (core/profile_circles.cc, groove rims) and step floors' too. Bent runs
   // (core/bent_runs.h) found the hex key's corners round the bend: fine10
   // exact, mid15 0.895 -> 0.952, coarse 0.549 -> 0.731.
-  EXPECT_GE(f.pooled.F1(), 0.9952);
+  EXPECT_GE(f.pooled.F1(), 0.9975);
   EXPECT_GE(chordal.score.F1(), 0.9995);
-  EXPECT_GE(coarse.score.F1(), 0.9653);
-  EXPECT_GE(angle20.score.F1(), 0.9986);
-  EXPECT_GE(fine10.score.F1(), 0.9982);
-  EXPECT_GE(mid15.score.F1(), 0.9944);
+  EXPECT_GE(coarse.score.F1(), 0.9765);
+  EXPECT_GE(angle20.score.F1(), 0.9993);
+  EXPECT_GE(fine10.score.F1(), 0.9991);
+  EXPECT_GE(mid15.score.F1(), 0.9961);
 }
 
 }  // namespace

@@ -120,6 +120,9 @@ TEST(ChamferBandsTest, AChamferBandOneEdgeLongIsNoRung) {
   for (const bool bands : {false, true}) {
     DetectOptions options;
     options.rules.chamfer_bands = bands;
+    // Round rivals keep two of the four on their own (the band's far line
+    // is a like facet line beyond it): this test is chamfer bands' alone.
+    options.rules.round_rivals = false;
     const absl::StatusOr<DetectionResult> result =
         DetectFeatures(arrays, options);
     ASSERT_TRUE(result.ok());

@@ -204,9 +204,13 @@ const RuleWitness kWitnesses[] = {
     {"local_noise", "chamfer18_n8_noise5"},
     {"line_averaging", "chamfer18_n8_noise5"},
     {"ring_folds", "chamfer18_n8_noise5"},
-    {"noisy_growing", "chamfer18_n8_noise5"},
+    // Since strip_lines reads the 18-degree chamfer's noisy lines whole, the
+    // 25-degree chamfer shows noisy growing and the 6-facet cylinder smooth
+    // turning.
+    {"noisy_growing", "chamfer25_n12_noise5"},
     {"noisy_crisp_floor", "chamfer18_n8_noise5"},
-    {"smooth_turning", "chamfer18_n8_noise5"},
+    {"smooth_turning", "cylinder_6"},
+    {"strip_lines", "chamfer10_n8_noise5"},
     {"second_look", "chamfer18_n8_noise5"},
     {"topology_rules", "cylinder_6_noise5"},
     {"parallel_curves", "export_block_round_c30_k3"},
@@ -318,10 +322,10 @@ const RuleWitness kWitnesses[] = {
     {"crease_sides", "/cad_holdout13/thrust_washer_angle20.stl"},
     {"clean_turned_ends", "/cad_holdout13/thrust_washer_coarse.stl"},
     // The con_rod's pocket rims, each meeting the next rim line at the
-    // pocket's corners (sheet_corners), and the small end's floor lines
-    // (step_floors).
+    // pocket's corners (sheet_corners), and the coarse mesh's floor lines
+    // (step_floors; at angle20 the other rules take them too).
     {"sheet_corners", "/cad_holdout14/con_rod_angle20.stl"},
-    {"step_floors", "/cad_holdout14/con_rod_angle20.stl"},
+    {"step_floors", "/cad_holdout14/con_rod_coarse.stl"},
     // turning_sides changes no 1% fixture: the 5% noisy cylinder_48 (the
     // eleventh CAD fixture: seed 1 + 10, as RunNoiseAmplitudes numbers
     // them), whose false facet line it removes.

@@ -29,6 +29,9 @@ Fixture CadFixture(const std::string& name) {
 std::set<VertexPair> Detect(const Fixture& f, bool rule) {
   DetectOptions options;
   options.rules.turned_ends = rule;
+  // Strip lines read the ring's noisy sides whole whether turned ends run
+  // or not: this test is turned ends' alone.
+  options.rules.strip_lines = false;
   const auto result = DetectFeatures(f.mesh, options);
   EXPECT_TRUE(result.ok()) << result.status();
   std::set<VertexPair> edges;
