@@ -26,6 +26,7 @@ add_library(ridgeline_core
   chamfer_bands.cc
   step_floors.cc
   chord_flats.cc
+  contrast_rules_of.cc
   edge_contrast.cc
   edge_strength.cc
   disk_rims.cc

@@ -127,8 +127,7 @@ bool IsFramed(const TriMesh& mesh, const std::vector<double>& face_angle,
 
 using Candidate = RunCandidate;  // overfolded_runs.h
 
-// An edge that may be crisp, with what lies across it on each side.
-using Contender = StepContender;  // step_floors.h
+using Contender = StepContender;  // may be crisp (step_floors.h)
 
 // The length of the straight line each steep middle lies on: steep middles
 // meeting at a vertex and continuing each other within kAlongMaxDeg of
