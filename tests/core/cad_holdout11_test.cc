@@ -60,35 +60,14 @@ const std::vector<PartRatchet> kRatchets = {
     {"sensor_sleeve", 1.0, 0},
 };
 
-struct StyleFigures {
-  EdgeScore score, score_40;
-};
-
-// Scores `parts` meshed in `style`, appends them to `all` and pools them.
-StyleFigures ScoreStyle(const std::vector<std::string>& parts,
-                        const std::string& style,
-                        std::vector<KernelMeshFigures>* all) {
-  StyleFigures out;
-  const auto figures = ScoreKernelMeshes(kDir, parts, {style});
-  EXPECT_TRUE(figures.ok()) << figures.status();
-  if (!figures.ok()) return out;
-  for (const KernelMeshFigures& m : *figures) {
-    out.score += m.score;
-    out.score_40 += m.threshold_40;
-  }
-  all->insert(all->end(), figures->begin(), figures->end());
-  std::printf("%s meshes: F1 %.5f; 40 deg: F1 %.5f\n", style.c_str(),
-              out.score.F1(), out.score_40.F1());
-  return out;
-}
-
 TEST(CadHoldout11Test, EdgeF1HoldsItsRatchets) {
   std::vector<KernelMeshFigures> figures;
   const StyleFigures chordal =
-      ScoreStyle(RatchetedParts(kRatchets), "chordal", &figures);
-  const StyleFigures coarse = ScoreStyle(kCoarse, "coarse", &figures);
-  const StyleFigures dialog = ScoreStyle(kDialog, "dialog", &figures);
-  const StyleFigures curvature = ScoreStyle(kWithGmsh, "curvature", &figures);
+      ScoreStyle(kDir, RatchetedParts(kRatchets), "chordal", &figures);
+  const StyleFigures coarse = ScoreStyle(kDir, kCoarse, "coarse", &figures);
+  const StyleFigures dialog = ScoreStyle(kDir, kDialog, "dialog", &figures);
+  const StyleFigures curvature =
+      ScoreStyle(kDir, kWithGmsh, "curvature", &figures);
   ASSERT_EQ(figures.size(), kRatchets.size() + kCoarse.size() + kDialog.size() +
                                 kWithGmsh.size());
   const KernelSetFigures f = PoolAndCheckParts(figures, kRatchets, "");

@@ -64,34 +64,12 @@ const std::vector<PartRatchet> kRatchets = {
     {"corner_brace", 1.0, 0},     {"wheel_spacer", 1.0, 0},
 };
 
-struct StyleFigures {
-  EdgeScore score, score_40;
-};
-
-// Scores `parts` meshed in `style`, appends them to `all` and pools them.
-StyleFigures ScoreStyle(const std::vector<std::string>& parts,
-                        const std::string& style,
-                        std::vector<KernelMeshFigures>* all) {
-  StyleFigures out;
-  const auto figures = ScoreKernelMeshes(kDir, parts, {style});
-  EXPECT_TRUE(figures.ok()) << figures.status();
-  if (!figures.ok()) return out;
-  for (const KernelMeshFigures& m : *figures) {
-    out.score += m.score;
-    out.score_40 += m.threshold_40;
-  }
-  all->insert(all->end(), figures->begin(), figures->end());
-  std::printf("%s meshes: F1 %.5f; 40 deg: F1 %.5f\n", style.c_str(),
-              out.score.F1(), out.score_40.F1());
-  return out;
-}
-
 TEST(CadHoldout13Test, EdgeF1HoldsItsRatchets) {
   std::vector<KernelMeshFigures> figures;
-  const StyleFigures chordal = ScoreStyle(kChordal, "chordal", &figures);
-  const StyleFigures coarse = ScoreStyle(kCoarse, "coarse", &figures);
-  const StyleFigures angle20 = ScoreStyle(kAngle20, "angle20", &figures);
-  const StyleFigures fine10 = ScoreStyle(kFine10, "fine10", &figures);
+  const StyleFigures chordal = ScoreStyle(kDir, kChordal, "chordal", &figures);
+  const StyleFigures coarse = ScoreStyle(kDir, kCoarse, "coarse", &figures);
+  const StyleFigures angle20 = ScoreStyle(kDir, kAngle20, "angle20", &figures);
+  const StyleFigures fine10 = ScoreStyle(kDir, kFine10, "fine10", &figures);
   ASSERT_EQ(figures.size(), kChordal.size() + kCoarse.size() + kAngle20.size() +
                                 kFine10.size());
   const KernelSetFigures f = PoolAndCheckParts(figures, kRatchets, "");

@@ -67,35 +67,15 @@ const std::vector<PartRatchet> kRatchets = {
     {"grease_nipple", 1.0, 0},
 };
 
-struct StyleFigures {
-  EdgeScore score, score_40;
-};
-
-// Scores `parts` meshed in `style`, appends them to `all` and pools them.
-StyleFigures ScoreStyle(const std::vector<std::string>& parts,
-                        const std::string& style,
-                        std::vector<KernelMeshFigures>* all) {
-  StyleFigures out;
-  const auto figures = ScoreKernelMeshes(kDir, parts, {style});
-  EXPECT_TRUE(figures.ok()) << figures.status();
-  if (!figures.ok()) return out;
-  for (const KernelMeshFigures& m : *figures) {
-    out.score += m.score;
-    out.score_40 += m.threshold_40;
-  }
-  all->insert(all->end(), figures->begin(), figures->end());
-  std::printf("%s meshes: F1 %.6f; 40 deg: F1 %.6f\n", style.c_str(),
-              out.score.F1(), out.score_40.F1());
-  return out;
-}
-
 TEST(CadHoldout15Test, EdgeF1HoldsItsRatchets) {
   std::vector<KernelMeshFigures> figures;
-  const StyleFigures chordal = ScoreStyle(kChordal, "chordal", &figures);
-  const StyleFigures coarse = ScoreStyle(kCoarse, "coarse", &figures);
-  const StyleFigures angle20 = ScoreStyle(kNotInsert, "angle20", &figures);
-  const StyleFigures mid15 = ScoreStyle(kAll, "mid15", &figures);
-  const StyleFigures medium22 = ScoreStyle(kNotInsert, "medium22", &figures);
+  const StyleFigures chordal = ScoreStyle(kDir, kChordal, "chordal", &figures);
+  const StyleFigures coarse = ScoreStyle(kDir, kCoarse, "coarse", &figures);
+  const StyleFigures angle20 =
+      ScoreStyle(kDir, kNotInsert, "angle20", &figures);
+  const StyleFigures mid15 = ScoreStyle(kDir, kAll, "mid15", &figures);
+  const StyleFigures medium22 =
+      ScoreStyle(kDir, kNotInsert, "medium22", &figures);
   ASSERT_EQ(figures.size(), kChordal.size() + kCoarse.size() + kAll.size() +
                                 2 * kNotInsert.size());
   const KernelSetFigures f = PoolAndCheckParts(figures, kRatchets, "");

@@ -76,6 +76,31 @@ inline KernelSetFigures PoolAndCheckParts(
   return out;
 }
 
+// Ridgeline and the 40-degree threshold pooled over one style's meshes.
+struct StyleFigures {
+  EdgeScore score, score_40;
+};
+
+// Scores `parts` of the set in `dir` meshed in `style`, appends them to
+// `all` and pools them.
+inline StyleFigures ScoreStyle(const std::string& dir,
+                               const std::vector<std::string>& parts,
+                               const std::string& style,
+                               std::vector<KernelMeshFigures>* all) {
+  StyleFigures out;
+  const auto figures = ScoreKernelMeshes(dir, parts, {style});
+  EXPECT_TRUE(figures.ok()) << figures.status();
+  if (!figures.ok()) return out;
+  for (const KernelMeshFigures& m : *figures) {
+    out.score += m.score;
+    out.score_40 += m.threshold_40;
+  }
+  all->insert(all->end(), figures->begin(), figures->end());
+  std::printf("%s meshes: F1 %.6f; 40 deg: F1 %.6f\n", style.c_str(),
+              out.score.F1(), out.score_40.F1());
+  return out;
+}
+
 }  // namespace ridgeline
 
 #endif  // RIDGELINE_TESTS_CORE_KERNEL_SET_RATCHETS_H_
