@@ -13,6 +13,7 @@
 #include "tests/fixtures/accuracy_suite.h"
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/fixtures/fixture_transforms.h"
+#include "tests/fixtures/invariance_measures.h"
 #include "tests/fixtures/mesh_builders.h"
 
 namespace ridgeline {
@@ -32,12 +33,9 @@ std::set<VertexPair> Detect(const Fixture& f, bool rule) {
   // Strip lines read the ring's noisy sides whole whether turned ends run
   // or not: this test is turned ends' alone.
   options.rules.strip_lines = false;
-  const auto result = DetectFeatures(f.mesh, options);
-  EXPECT_TRUE(result.ok()) << result.status();
-  std::set<VertexPair> edges;
-  if (!result.ok()) return edges;
-  for (const FeatureEdge& e : result->edges) edges.insert(MakePair(e.v0, e.v1));
-  return edges;
+  const auto edges = DetectedEdges(f.mesh, options);
+  EXPECT_TRUE(edges.ok()) << edges.status();
+  return edges.ok() ? *edges : std::set<VertexPair>();
 }
 
 int TruthOf(const Fixture& f, const std::set<VertexPair>& edges) {

@@ -12,6 +12,7 @@
 #include "tests/fixtures/accuracy_suite.h"
 #include "tests/fixtures/analytic_fixtures.h"
 #include "tests/fixtures/fixture_transforms.h"
+#include "tests/fixtures/invariance_measures.h"
 
 namespace ridgeline {
 namespace {
@@ -34,12 +35,9 @@ Fixture CadFixture(const std::string& name, int* index) {
 std::set<VertexPair> Detect(const Fixture& f, bool rule) {
   DetectOptions options;
   options.rules.turning_sides = rule;
-  const auto result = DetectFeatures(f.mesh, options);
-  EXPECT_TRUE(result.ok()) << result.status();
-  std::set<VertexPair> edges;
-  if (!result.ok()) return edges;
-  for (const FeatureEdge& e : result->edges) edges.insert(MakePair(e.v0, e.v1));
-  return edges;
+  const auto edges = DetectedEdges(f.mesh, options);
+  EXPECT_TRUE(edges.ok()) << edges.status();
+  return edges.ok() ? *edges : std::set<VertexPair>();
 }
 
 int FalseOf(const Fixture& f, const std::set<VertexPair>& edges) {
